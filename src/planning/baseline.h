@@ -1,0 +1,78 @@
+// The baseline: the polyline on the bone along which a plate lies, sampled every
+// `accuracy` mm, each sample with its surface normal and signed arc length from
+// the centre (negative toward -D, positive toward +D).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planning/surface.h"
+
+namespace platefit {
+
+enum class BaselineMethod { Walk, Cascade };
+
+const char* methodName(BaselineMethod method);                   // "walk" / "cascade"
+std::optional<BaselineMethod> parseMethod(const std::string& name);
+
+// Where a plate sits: a surface point, its normal and the plate's axis in the
+// tangent plane (unit, perpendicular to normal).
+struct Placement {
+    glm::vec3 center{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec3 direction{1.0f, 0.0f, 0.0f};
+};
+
+// A baseline point the user dragged: the sample at arc length s now passes
+// through position (a point on the surface).
+struct EditedMarker {
+    float s = 0.0f;
+    glm::vec3 position{0.0f};
+};
+
+struct BaselineRequest {
+    Placement placement;
+    float halfLength = 0.0f; // arc length to cover on each side of the centre, mm
+    float accuracy = 1.0f;   // sample spacing, mm
+    BaselineMethod method = BaselineMethod::Walk;
+    std::vector<EditedMarker> markers;
+};
+
+struct BaselineSample {
+    glm::vec3 p{0.0f};
+    glm::vec3 n{0.0f, 0.0f, 1.0f};
+    float s = 0.0f;
+};
+
+// Where the surface gave out (a hole, the edge of the mesh, a grazing ray).
+struct SurfaceEnd {
+    int side = 1;          // +1 toward +D, -1 toward -D
+    float distance = 0.0f; // arc length from the centre, mm
+};
+
+struct Baseline {
+    std::vector<BaselineSample> samples; // ordered by s, always contains s = 0
+    std::optional<SurfaceEnd> end;       // set when the surface ended before halfLength
+    std::string problem; // human message, empty when complete:
+                         // "surface ends 8.4 mm from the centre toward +D"
+
+    bool complete() const { return problem.empty(); }
+};
+
+// Angle convention: 0 deg is normalize(N x Z) (X when N is parallel to Z); the
+// angle turns counter-clockwise about N.
+glm::vec3 directionFromAngle(const glm::vec3& normal, float degrees);
+float angleOfDirection(const glm::vec3& normal, const glm::vec3& direction);
+
+// The old direction re-projected onto a new tangent plane (moving a plate keeps its aim).
+glm::vec3 reprojectDirection(const glm::vec3& direction, const glm::vec3& newNormal);
+
+// Snaps a point to the nearest surface point; keeps `direction` re-projected
+// onto the new tangent plane. Fails when the surface has no point near enough.
+Expected<Placement> placeOnSurface(const Surface& surface, const glm::vec3& point,
+                                   const glm::vec3& direction);
+
+Baseline computeBaseline(const Surface& surface, const BaselineRequest& request);
+
+} // namespace platefit

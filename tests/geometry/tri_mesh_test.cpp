@@ -1,0 +1,71 @@
+// TriMesh basics and the shell checks, on meshes whose answers are known.
+#include <doctest/doctest.h>
+
+#include "geometry/mesh_topology.h"
+#include "geometry/tri_mesh.h"
+#include "support/test_meshes.h"
+
+using namespace platefit;
+
+TEST_CASE("a box is a closed outward shell of the right volume")
+{
+    const TriMesh box = test::boxMesh({0, 0, 0}, {2, 3, 4});
+    const ShellCheck check = checkShell(box);
+    CHECK(check.closedOutward());
+    CHECK(check.edges == 18);
+    CHECK(check.components == 1);
+    CHECK(check.eulerCharacteristic == 2);
+    CHECK(check.volume == doctest::Approx(24.0));
+    const Box bounds = boundingBox(box);
+    CHECK(bounds.diagonal() == doctest::Approx(std::sqrt(29.0)));
+}
+
+TEST_CASE("flipping one triangle or removing one is detected")
+{
+    TriMesh box = test::boxMesh({0, 0, 0}, {1, 1, 1});
+    std::swap(box.triangles[0].y, box.triangles[0].z);
+    CHECK(checkShell(box).misorientedEdges == 3);
+    CHECK_FALSE(checkShell(box).closedManifold());
+    box.triangles.erase(box.triangles.begin());
+    CHECK(checkShell(box).boundaryEdges == 3);
+}
+
+TEST_CASE("an inside-out box has negative volume")
+{
+    TriMesh box = test::boxMesh({0, 0, 0}, {1, 1, 1});
+    for (glm::uvec3& t : box.triangles) {
+        std::swap(t.y, t.z);
+    }
+    CHECK(checkShell(box).closedManifold());
+    CHECK_FALSE(checkShell(box).closedOutward());
+}
+
+TEST_CASE("welding merges repeated corners, and degenerate triangles go")
+{
+    TriMesh box = test::boxMesh({0, 0, 0}, {1, 1, 1});
+    TriMesh soup;
+    for (const glm::uvec3& t : box.triangles) {
+        const auto base = static_cast<unsigned>(soup.positions.size());
+        soup.positions.push_back(box.positions[t.x]);
+        soup.positions.push_back(box.positions[t.y]);
+        soup.positions.push_back(box.positions[t.z]);
+        soup.triangles.push_back({base, base + 1, base + 2});
+    }
+    soup.triangles.push_back({0, 0, 1});
+    CHECK(weldIdenticalPositions(soup) == 36 - 8);
+    CHECK(soup.positions.size() == 8);
+    CHECK(removeDegenerateTriangles(soup) == 1);
+    CHECK(checkShell(soup).closedOutward());
+}
+
+TEST_CASE("vertex normals of a box corner point outward along the diagonal")
+{
+    TriMesh box = test::boxMesh({-1, -1, -1}, {1, 1, 1});
+    computeVertexNormals(box);
+    REQUIRE(box.normals.size() == 8);
+    for (std::size_t i = 0; i < 8; ++i) {
+        const glm::vec3 expected = glm::normalize(box.positions[i]);
+        CHECK(glm::dot(box.normals[i], expected) > 0.9f);
+        CHECK(glm::length(box.normals[i]) == doctest::Approx(1.0f));
+    }
+}

@@ -1,0 +1,1 @@
+# Programs that write files committed to the repository.

@@ -28,6 +28,7 @@ struct Plan {
     std::filesystem::path meshPath;
     std::string meshHash; // hex FNV-1a 64 of the file's bytes; empty when unknown
     float meshScale = 1.0f;
+    std::string meshIso; // threshold when the source is a CT volume; empty for a surface file
     std::vector<PlannedPlate> plates;
 };
 

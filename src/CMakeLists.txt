@@ -15,6 +15,8 @@ add_library(platefit_cli STATIC ${cli_sources})
 target_compile_options(platefit_cli PRIVATE ${PLATEFIT_WARNINGS})
 target_link_libraries(platefit_cli PUBLIC platefit_core)
 
+add_subdirectory(app)
+
 add_executable(platefit main.cpp)
 target_compile_options(platefit PRIVATE ${PLATEFIT_WARNINGS})
-target_link_libraries(platefit PRIVATE platefit_cli)
+target_link_libraries(platefit PRIVATE platefit_cli platefit_app)

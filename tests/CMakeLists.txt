@@ -26,3 +26,17 @@ endfunction()
 platefit_test_suite(geometry)
 platefit_test_suite(planning)
 platefit_test_suite(cli platefit_cli)
+platefit_test_suite(app platefit_app)
+
+# The worker's tests again under ThreadSanitizer. The worker is a header-only
+# template, so only the test itself is built with -fsanitize=thread.
+if(PLATEFIT_TSAN_TESTS)
+  add_executable(platefit_worker_tsan_tests app/implant_worker_test.cpp support/doctest_main.cpp)
+  target_compile_options(platefit_worker_tsan_tests PRIVATE ${PLATEFIT_WARNINGS} -fsanitize=thread -O1 -g)
+  target_link_options(platefit_worker_tsan_tests PRIVATE -fsanitize=thread)
+  target_include_directories(platefit_worker_tsan_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(platefit_worker_tsan_tests PRIVATE doctest::doctest glm::glm Threads::Threads)
+  add_test(NAME app_worker_tsan COMMAND platefit_worker_tsan_tests --no-intro=true)
+  set_tests_properties(app_worker_tsan PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
+endif()

@@ -1,0 +1,11 @@
+// The job the viewer's worker runs: the whole plate, shell included.
+#include "app/implant_worker.h"
+
+namespace platefit {
+
+PlateGeometry buildPlateJob(const PlateJob& job)
+{
+    return computePlate(*job.surface, *job.catalog, job.plate, true);
+}
+
+} // namespace platefit

@@ -1,0 +1,42 @@
+// The viewer's command line: `platefit [MESH | PLAN.json] [--plan PLAN.json]
+// [--plate ARTICLE] [--center X,Y,Z [--angle DEG]] [--view NAME] [--size WxH]
+// [--iso VALUE] [--frames N [--screenshot OUT.png]]`.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "geometry/expected.h"
+
+namespace platefit {
+
+// The directions the camera can start from (patient directions: z superior, -y anterior).
+enum class StartView { All, Anterior, Posterior, Left, Right, Superior, Inferior };
+
+struct ViewerOptions {
+    std::optional<std::filesystem::path> mesh; // a bone surface or CT volume
+    std::optional<std::filesystem::path> plan;
+    std::string plate; // article of the current plate; empty: the catalog's first
+    std::optional<glm::vec3> center;
+    std::optional<float> angle; // degrees, see directionFromAngle
+    StartView view = StartView::All;
+    glm::ivec2 size{1280, 800}; // framebuffer size
+    std::optional<float> iso;   // threshold when the mesh is a CT volume
+    int frames = 0;             // 0: run until the window closes
+    std::optional<std::filesystem::path> screenshot;
+    bool help = false;
+};
+
+// Names accepted by --view: coronal, sagittal, axial, their opposites and all.
+std::optional<StartView> parseStartView(const std::string& name);
+
+// args excludes the program name. A positional *.json is taken as the plan.
+Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args);
+
+const char* viewerUsage();
+
+} // namespace platefit

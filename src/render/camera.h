@@ -1,0 +1,76 @@
+// The viewer's camera: pure math, no GL. An orbit camera around a pivot whose
+// orientation is a quaternion turned by a virtual trackball, so it never flips at
+// the poles. Pixels are measured from the top-left corner of the 3D view (x right,
+// y down); depths are window depths in [0, 1] as the depth buffer holds them.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "geometry/tri_mesh.h"
+#include "planning/surface.h"
+
+namespace platefit {
+
+// Standard views of a mesh that has z superior and -y anterior.
+enum class ViewPreset {
+    Coronal,  // from anterior: looking along +y, z up
+    Sagittal, // from the patient's left (+x): looking along -x, z up
+    Axial,    // from superior: looking along -z, anterior up in the image
+};
+
+class Camera {
+public:
+    Camera();
+
+    // World-to-eye and eye-to-clip transforms (OpenGL conventions).
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+
+    // The ray from the eye through the centre of a pixel (unit direction).
+    Ray rayThroughPixel(glm::vec2 pixel, glm::ivec2 viewport) const;
+    // A world point in pixels (x right, y down from the top-left) and window depth.
+    glm::vec3 project(glm::vec3 world, glm::ivec2 viewport) const;
+
+    // Trackball: the point under fromPixel follows the mouse to toPixel.
+    void orbit(glm::vec2 fromPixel, glm::vec2 toPixel, glm::ivec2 viewport);
+    // Moves the pivot so the plane through it follows the mouse.
+    void pan(glm::vec2 fromPixel, glm::vec2 toPixel, glm::ivec2 viewport);
+    // factor > 1 moves closer (distance / factor).
+    void zoom(float factor);
+    // Turns about the screen's horizontal (rotateX) or vertical (rotateY) axis.
+    void rotateX(float degrees);
+    void rotateY(float degrees);
+
+    // View all: pivot at the box centre, distance so its bounding sphere fits
+    // (aspect = width / height of the view), and clip planes for that scene size.
+    void frame(const Box& box, float aspect = 1.0f);
+    void setPreset(ViewPreset preset);
+    // The same view from the other side (half a turn about the screen's vertical).
+    void opposite();
+    // Orbit about this point from now on; the view does not jump.
+    void setPivot(glm::vec3 point);
+
+    glm::vec3 pivot() const { return m_pivot; }
+    float distance() const { return m_distance; }
+    void setDistance(float distance);
+    const glm::quat& orientation() const { return m_orientation; } // eye-to-world
+    void setOrientation(const glm::quat& orientation);
+    float fovyDegrees() const { return m_fovyDegrees; }
+    glm::vec3 eye() const;
+    glm::vec3 forward() const; // unit, from the eye toward the pivot
+    glm::vec3 up() const;      // unit, the screen's up in world space
+    glm::vec3 right() const;   // unit, the screen's right in world space
+    // Size of the scene the clip planes must hold (set by frame()).
+    float sceneRadius() const { return m_sceneRadius; }
+
+private:
+    glm::vec3 m_pivot{0.0f};
+    float m_distance = 100.0f;
+    glm::quat m_orientation{1.0f, 0.0f, 0.0f, 0.0f};
+    float m_fovyDegrees = 30.0f;
+    float m_sceneRadius = 50.0f;
+    glm::vec3 m_sceneCenter{0.0f};
+};
+
+} // namespace platefit

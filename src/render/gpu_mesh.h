@@ -1,0 +1,42 @@
+// A triangle mesh on the GPU: one VAO with interleaved positions and normals and
+// a 32-bit index buffer. Create, draw and destroy it with its context current.
+#pragma once
+
+#include <cstddef>
+
+#include <glad/gl.h>
+
+#include "geometry/expected.h"
+#include "geometry/tri_mesh.h"
+
+namespace platefit {
+
+class GpuMesh {
+public:
+    GpuMesh() = default;
+    ~GpuMesh();
+    GpuMesh(GpuMesh&& other) noexcept;
+    GpuMesh& operator=(GpuMesh&& other) noexcept;
+    GpuMesh(const GpuMesh&) = delete;
+    GpuMesh& operator=(const GpuMesh&) = delete;
+
+    // Replaces the contents; vertex normals are computed when the mesh has none.
+    Status upload(const TriMesh& mesh);
+    // Draws the triangles with attribute 0 = position, 1 = normal.
+    void draw() const;
+
+    bool empty() const { return m_indexCount == 0; }
+    std::size_t triangleCount() const { return m_indexCount / 3; }
+    const Box& bounds() const { return m_bounds; }
+
+private:
+    void release();
+
+    GLuint m_vao = 0;
+    GLuint m_vertexBuffer = 0;
+    GLuint m_indexBuffer = 0;
+    GLsizei m_indexCount = 0;
+    Box m_bounds;
+};
+
+} // namespace platefit

@@ -73,7 +73,7 @@ std::optional<StartView> parseStartView(const std::string& name)
     static constexpr std::pair<const char*, StartView> names[] = {
         {"all", StartView::All},           {"coronal", StartView::Anterior},
         {"anterior", StartView::Anterior}, {"posterior", StartView::Posterior},
-        {"sagittal", StartView::Right},    {"right", StartView::Right},
+        {"sagittal", StartView::Left},     {"right", StartView::Right},
         {"left", StartView::Left},         {"axial", StartView::Superior},
         {"superior", StartView::Superior}, {"inferior", StartView::Inferior},
     };
@@ -92,7 +92,7 @@ const char* viewerUsage()
            "                [--iso VALUE] [--frames N [--screenshot OUT.png]]\n"
            "       platefit <subcommand> ...   (headless; see platefit help)\n"
            "  MESH      bone surface (.stl, .obj) or CT volume\n"
-           "  --view    all, coronal|anterior, posterior, sagittal|right, left,\n"
+           "  --view    all, coronal|anterior, posterior, sagittal|left, right,\n"
            "            axial|superior, inferior\n"
            "  --frames  render N frames and exit (benchmark, screenshots)\n";
 }

@@ -23,7 +23,7 @@ TEST_CASE("the viewer's command line with every option")
     CHECK(o.center->z == doctest::Approx(30.0));
     REQUIRE(o.angle);
     CHECK(*o.angle == doctest::Approx(-45.0));
-    CHECK(o.view == StartView::Right);
+    CHECK(o.view == StartView::Left); // render's sagittal preset looks from the left
     CHECK(o.size == glm::ivec2(640, 480));
     CHECK(o.frames == 3);
     REQUIRE(o.screenshot);

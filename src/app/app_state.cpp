@@ -1,0 +1,238 @@
+// Editing plates: every change recomputes the current baseline on this thread
+// and bumps the revision the worker's results are matched against.
+#include "app/app_state.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "geometry/mesh_io.h"
+
+namespace platefit {
+
+Expected<Bone> loadBone(const std::filesystem::path& path, std::optional<float> iso)
+{
+    (void)iso; // surfaces need no threshold; CT volumes are read by the volume room
+    auto loaded = loadMesh(path);
+    if (!loaded) {
+        return fail(loaded.error());
+    }
+    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(loaded->mesh)));
+    if (!surface) {
+        return fail("cannot use '" + path.string() + "': " + surface.error());
+    }
+    return Bone{std::move(*surface), path, ""};
+}
+
+AppState::AppState(std::shared_ptr<const Catalog> catalog)
+    : m_catalog(std::move(catalog)), m_current(newSlot(""))
+{
+}
+
+PlateSlot AppState::newSlot(const std::string& article)
+{
+    PlateSlot slot;
+    slot.id = m_nextId++;
+    bool known = m_catalog->find(article) != nullptr;
+    slot.planned.article = known || m_catalog->plates().empty() ? article
+                                                                : m_catalog->plates().front().article;
+    return slot;
+}
+
+void AppState::edited(PlateSlot& slot)
+{
+    ++slot.revision;
+    if (slot.placed && hasBone()) {
+        slot.geometry = computePlate(*m_bone.surface, *m_catalog, slot.planned, false);
+    } else {
+        slot.geometry = {};
+    }
+}
+
+Status AppState::openBone(const std::filesystem::path& path, std::optional<float> iso)
+{
+    auto bone = loadBone(path, iso);
+    if (!bone) {
+        return fail(bone.error());
+    }
+    m_bone = std::move(*bone);
+    m_kept.clear();
+    m_selected.reset();
+    m_current = newSlot(m_current.planned.article);
+    return Done{};
+}
+
+void AppState::select(std::optional<std::size_t> index)
+{
+    m_selected = index && *index < m_kept.size() ? index : std::nullopt;
+}
+
+std::vector<const PlateSlot*> AppState::placedPlates() const
+{
+    std::vector<const PlateSlot*> plates;
+    for (const PlateSlot& slot : m_kept) {
+        plates.push_back(&slot);
+    }
+    if (m_current.placed) {
+        plates.push_back(&m_current);
+    }
+    return plates;
+}
+
+void AppState::setArticle(const std::string& article)
+{
+    if (m_catalog->find(article) == nullptr || article == m_current.planned.article) {
+        return;
+    }
+    m_current.planned.article = article;
+    edited(m_current);
+}
+
+Status AppState::placeAt(const glm::vec3& point)
+{
+    if (!hasBone()) {
+        return fail("open a bone surface first");
+    }
+    auto placement = placeOnSurface(*m_bone.surface, point, m_current.planned.direction);
+    if (!placement) {
+        return fail(placement.error());
+    }
+    m_current.planned.center = placement->center;
+    m_current.planned.direction = placement->direction;
+    m_current.planned.markers.clear(); // edits belong to the old position
+    m_current.placed = true;
+    edited(m_current);
+    return Done{};
+}
+
+float AppState::angle() const
+{
+    return angleOfDirection(m_current.geometry.placement.normal, m_current.planned.direction);
+}
+
+void AppState::setAngle(float degrees)
+{
+    if (!m_current.placed) {
+        return;
+    }
+    m_current.planned.direction = directionFromAngle(m_current.geometry.placement.normal, degrees);
+    m_current.planned.markers.clear(); // a new aim makes the old edits meaningless
+    edited(m_current);
+}
+
+void AppState::turn(float degrees) { setAngle(angle() + degrees); }
+
+void AppState::moveMarker(float s, const glm::vec3& position)
+{
+    if (!m_current.placed) {
+        return;
+    }
+    auto& markers = m_current.planned.markers;
+    auto same = std::find_if(markers.begin(), markers.end(),
+                             [s](const EditedMarker& m) { return std::abs(m.s - s) < 1e-3f; });
+    if (same != markers.end()) {
+        same->position = position;
+    } else {
+        markers.push_back({s, position});
+    }
+    edited(m_current);
+}
+
+void AppState::resetMarkers()
+{
+    if (m_current.planned.markers.empty()) {
+        return;
+    }
+    m_current.planned.markers.clear();
+    edited(m_current);
+}
+
+bool AppState::keep()
+{
+    if (!m_current.placed) {
+        return false;
+    }
+    PlateSlot next = newSlot(m_current.planned.article);
+    next.planned.direction = m_current.planned.direction;
+    m_current.planned.kept = true;
+    m_kept.push_back(std::move(m_current));
+    m_current = std::move(next);
+    m_selected.reset();
+    return true;
+}
+
+void AppState::removeKept(std::size_t index)
+{
+    if (index >= m_kept.size()) {
+        return;
+    }
+    m_kept.erase(m_kept.begin() + static_cast<std::ptrdiff_t>(index));
+    if (m_selected && *m_selected == index) {
+        m_selected.reset();
+    } else if (m_selected && *m_selected > index) {
+        --*m_selected;
+    }
+}
+
+void AppState::makeCurrent(std::size_t index)
+{
+    if (index >= m_kept.size()) {
+        return;
+    }
+    PlateSlot chosen = std::move(m_kept[index]);
+    m_kept.erase(m_kept.begin() + static_cast<std::ptrdiff_t>(index));
+    if (m_current.placed) {
+        m_current.planned.kept = true;
+        m_kept.push_back(std::move(m_current));
+    }
+    chosen.planned.kept = false;
+    m_current = std::move(chosen);
+    m_selected.reset();
+}
+
+std::vector<std::pair<PlateSlot*, PlateJob>> AppState::takeJobs(bool withCurrent)
+{
+    std::vector<std::pair<PlateSlot*, PlateJob>> jobs;
+    auto want = [&](PlateSlot& slot) {
+        if (slot.placed && slot.submittedRevision != slot.revision && hasBone()) {
+            slot.submittedRevision = slot.revision;
+            jobs.push_back({&slot, PlateJob{m_bone.surface, m_catalog, slot.planned}});
+        }
+    };
+    for (PlateSlot& slot : m_kept) {
+        want(slot);
+    }
+    if (withCurrent) {
+        want(m_current);
+    }
+    return jobs;
+}
+
+PlateSlot* AppState::findSlot(int id)
+{
+    if (m_current.id == id) {
+        return &m_current;
+    }
+    auto found = std::find_if(m_kept.begin(), m_kept.end(), [id](const PlateSlot& s) { return s.id == id; });
+    return found == m_kept.end() ? nullptr : &*found;
+}
+
+bool AppState::acceptResult(int id, std::uint64_t revision, PlateGeometry geometry)
+{
+    PlateSlot* slot = findSlot(id);
+    if (slot == nullptr || slot->revision != revision) {
+        return false;
+    }
+    slot->implant = geometry.implant ? std::make_shared<const Implant>(std::move(*geometry.implant))
+                                     : nullptr;
+    slot->builtRevision = revision;
+    slot->buildProblem = geometry.problem;
+    return true;
+}
+
+bool AppState::building(bool withCurrent) const
+{
+    auto stale = [](const PlateSlot& s) { return s.placed && s.builtRevision != s.revision; };
+    return std::any_of(m_kept.begin(), m_kept.end(), stale) || (withCurrent && stale(m_current));
+}
+
+} // namespace platefit

@@ -1,0 +1,118 @@
+// What the viewer is working on, without any window: the bone surface, the
+// current plate being placed, the kept plates and the selection. Every edit
+// recomputes the current baseline at once (it is cheap) and bumps the plate's
+// revision so the worker rebuilds its shell. A file that cannot be opened
+// leaves everything as it was.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/implant_worker.h"
+#include "geometry/expected.h"
+#include "planning/plan.h"
+#include "planning/plate_pipeline.h"
+
+namespace platefit {
+
+struct PlateSlot {
+    int id = 0; // stable key for the worker and the GPU meshes
+    PlannedPlate planned;
+    bool placed = false;        // has a centre on the bone
+    std::uint64_t revision = 1; // bumped by every edit
+    PlateGeometry geometry;     // baseline (UI thread) for the current revision
+    std::shared_ptr<const Implant> implant; // shell built for builtRevision
+    std::uint64_t builtRevision = 0;
+    std::uint64_t submittedRevision = 0; // last revision handed to the worker
+    std::string buildProblem;            // why the worker could not build it
+};
+
+struct Bone {
+    std::shared_ptr<const Surface> surface;
+    std::filesystem::path path;
+    std::string iso; // threshold when it came from a CT volume
+};
+
+class AppState {
+public:
+    explicit AppState(std::shared_ptr<const Catalog> catalog);
+
+    const Catalog& catalog() const { return *m_catalog; }
+    const std::shared_ptr<const Catalog>& sharedCatalog() const { return m_catalog; }
+
+    // --- the bone
+    bool hasBone() const { return m_bone.surface != nullptr; }
+    const Bone& bone() const { return m_bone; }
+    // Loads a surface (or a CT volume at iso); a new bone starts a new plan.
+    Status openBone(const std::filesystem::path& path, std::optional<float> iso = std::nullopt);
+
+    // --- plates
+    const PlateSlot& current() const { return m_current; }
+    const std::vector<PlateSlot>& kept() const { return m_kept; }
+    std::optional<std::size_t> selected() const { return m_selected; }
+    void select(std::optional<std::size_t> index);
+    // Every plate that has a centre, kept first (the order of a saved plan).
+    std::vector<const PlateSlot*> placedPlates() const;
+
+    void setArticle(const std::string& article);
+    // Moves the current plate's centre to (near) point; keeps its aim.
+    Status placeAt(const glm::vec3& point);
+    // Sets the aim as an angle about the centre normal (see directionFromAngle).
+    void setAngle(float degrees);
+    void turn(float degrees);
+    float angle() const;
+    // A dragged baseline marker: the baseline at arc length s passes through position.
+    void moveMarker(float s, const glm::vec3& position);
+    void resetMarkers();
+
+    // The current plate becomes a kept plate; a new one (same model) starts. False when unplaced.
+    bool keep();
+    void removeKept(std::size_t index);
+    // A kept plate becomes the current one again; a placed current plate is kept in its stead.
+    void makeCurrent(std::size_t index);
+
+    // --- the worker
+    // Plates whose shell is wanted and out of date, marked as submitted.
+    // The current plate is wanted only when withCurrent (Show plate on).
+    std::vector<std::pair<PlateSlot*, PlateJob>> takeJobs(bool withCurrent);
+    // False when the result is stale (an older revision or a plate that is gone).
+    bool acceptResult(int id, std::uint64_t revision, PlateGeometry geometry);
+    // True when a wanted shell is not built yet.
+    bool building(bool withCurrent) const;
+
+    // --- files
+    Plan toPlan() const;
+    Status savePlan(const std::filesystem::path& path) const;
+    // Loads a plan and its bone (or the given bone instead of the plan's). A
+    // warning (a bone that changed since the plan was saved) lands in *warning.
+    Status openPlan(const std::filesystem::path& path,
+                    const std::optional<std::filesystem::path>& boneOverride, std::string* warning);
+    // All placed plates to one STL, or one file per plate next to it.
+    // Returns the files written.
+    Expected<std::vector<std::filesystem::path>> exportPlates(const std::filesystem::path& path,
+                                                              bool separate) const;
+    // <mesh folder>/<mesh stem>_plates.stl
+    std::filesystem::path defaultExportPath() const;
+
+private:
+    PlateSlot newSlot(const std::string& article);
+    void edited(PlateSlot& slot);
+    PlateSlot* findSlot(int id);
+    Status applyPlan(const Plan& plan);
+
+    std::shared_ptr<const Catalog> m_catalog;
+    Bone m_bone;
+    PlateSlot m_current;
+    std::vector<PlateSlot> m_kept;
+    std::optional<std::size_t> m_selected;
+    int m_nextId = 1;
+};
+
+// Loads a bone surface file (or CT volume) into a queryable surface.
+Expected<Bone> loadBone(const std::filesystem::path& path, std::optional<float> iso);
+
+} // namespace platefit

@@ -1,0 +1,157 @@
+// The viewer's files: plans in and out, plates exported as STL. Nothing in the
+// state changes until a file has been read completely and checked.
+#include <charconv>
+#include <utility>
+
+#include "app/app_state.h"
+#include "geometry/mesh_io.h"
+
+namespace platefit {
+namespace {
+
+std::optional<float> isoOf(const std::string& text)
+{
+    float value = 0.0f;
+    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+} // namespace
+
+Plan AppState::toPlan() const
+{
+    Plan plan;
+    plan.meshPath = m_bone.path.empty() ? m_bone.path : std::filesystem::absolute(m_bone.path);
+    if (auto hash = hashFile(m_bone.path)) {
+        plan.meshHash = *hash;
+    }
+    plan.meshIso = m_bone.iso;
+    for (const PlateSlot* slot : placedPlates()) {
+        plan.plates.push_back(slot->planned);
+    }
+    return plan;
+}
+
+Status AppState::savePlan(const std::filesystem::path& path) const
+{
+    if (!hasBone()) {
+        return fail("nothing to save: no bone surface is open");
+    }
+    return platefit::savePlan(toPlan(), path);
+}
+
+Status AppState::openPlan(const std::filesystem::path& path,
+                          const std::optional<std::filesystem::path>& boneOverride, std::string* warning)
+{
+    auto plan = loadPlan(path);
+    if (!plan) {
+        return fail(plan.error());
+    }
+    for (const PlannedPlate& plate : plan->plates) {
+        if (m_catalog->find(plate.article) == nullptr) {
+            return fail("plan '" + path.string() + "' names plate '" + plate.article +
+                        "', which is not in the catalog");
+        }
+    }
+    std::filesystem::path bonePath = boneOverride ? *boneOverride : plan->meshPath;
+    if (bonePath.empty()) {
+        return fail("plan '" + path.string() + "' names no bone surface");
+    }
+    bool sameBone = hasBone() && bonePath == m_bone.path && plan->meshIso == m_bone.iso;
+    Bone bone = m_bone;
+    if (!sameBone) {
+        auto loaded = loadBone(bonePath, isoOf(plan->meshIso));
+        if (!loaded) {
+            return fail("plan '" + path.string() + "': " + loaded.error());
+        }
+        bone = std::move(*loaded);
+    }
+    if (warning != nullptr && !boneOverride && !plan->meshHash.empty()) {
+        auto hash = hashFile(bonePath);
+        if (hash && *hash != plan->meshHash) {
+            *warning = "'" + bonePath.string() + "' has changed since the plan was saved";
+        }
+    }
+    m_bone = std::move(bone);
+    return applyPlan(*plan);
+}
+
+Status AppState::applyPlan(const Plan& plan)
+{
+    m_kept.clear();
+    m_selected.reset();
+    m_current = newSlot(m_current.planned.article);
+    bool haveCurrent = false;
+    for (const PlannedPlate& planned : plan.plates) {
+        bool asCurrent = !planned.kept && !haveCurrent;
+        PlateSlot slot = newSlot(planned.article);
+        slot.planned = planned;
+        slot.planned.kept = !asCurrent;
+        slot.placed = true;
+        edited(slot);
+        if (asCurrent) {
+            m_current = std::move(slot);
+            haveCurrent = true;
+        } else {
+            m_kept.push_back(std::move(slot));
+        }
+    }
+    return Done{};
+}
+
+std::filesystem::path AppState::defaultExportPath() const
+{
+    if (m_bone.path.empty()) {
+        return "plates.stl";
+    }
+    return m_bone.path.parent_path() / (m_bone.path.stem().string() + "_plates.stl");
+}
+
+Expected<std::vector<std::filesystem::path>> AppState::exportPlates(const std::filesystem::path& path,
+                                                                    bool separate) const
+{
+    std::vector<const PlateSlot*> plates = placedPlates();
+    if (plates.empty()) {
+        return fail("no plates to export: place a plate first");
+    }
+    std::vector<TriMesh> shells;
+    for (std::size_t i = 0; i < plates.size(); ++i) {
+        const PlateSlot& slot = *plates[i];
+        if (slot.implant && slot.builtRevision == slot.revision) {
+            shells.push_back(slot.implant->shell);
+            continue;
+        }
+        PlateGeometry built = computePlate(*m_bone.surface, *m_catalog, slot.planned, true);
+        if (!built.implant) {
+            return fail("plate " + std::to_string(i + 1) + " (" + slot.planned.article +
+                        ") cannot be built: " + built.problem);
+        }
+        shells.push_back(std::move(built.implant->shell));
+    }
+    std::vector<std::filesystem::path> written;
+    if (!separate) {
+        TriMesh all;
+        for (const TriMesh& shell : shells) {
+            appendMesh(all, shell);
+        }
+        if (Status status = writeStl(path, all); !status) {
+            return fail(status.error());
+        }
+        written.push_back(path);
+        return written;
+    }
+    for (std::size_t i = 0; i < shells.size(); ++i) {
+        std::filesystem::path file = path.parent_path() / (path.stem().string() + "_" + std::to_string(i + 1) +
+                                                           "_" + plates[i]->planned.article + ".stl");
+        if (Status status = writeStl(file, shells[i]); !status) {
+            return fail(status.error());
+        }
+        written.push_back(file);
+    }
+    return written;
+}
+
+} // namespace platefit

@@ -1,0 +1,316 @@
+// The window and its frame loop: poll events, collect the worker's plates, draw
+// the controls, apply the mouse, draw the scene. Files are opened here so a bad
+// one only ever produces a message.
+#include "app/viewer_app.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "render/png_writer.h"
+
+namespace platefit {
+
+ViewerApp::ViewerApp(GLFWwindow* window, std::shared_ptr<const Catalog> catalog,
+                     std::unique_ptr<SceneRenderer> renderer)
+    : m_window(window), m_catalog(catalog), m_renderer(std::move(renderer)), m_state(catalog),
+      m_worker(buildPlateJob), m_crossCursor(glfwCreateStandardCursor(GLFW_CROSSHAIR_CURSOR))
+{
+}
+
+ViewerApp::~ViewerApp() { glfwDestroyCursor(m_crossCursor); }
+
+void ViewerApp::report(const std::string& message, bool error)
+{
+    m_message = message;
+    m_messageIsError = error;
+    if (error) {
+        std::fprintf(stderr, "platefit: %s\n", message.c_str());
+    }
+}
+
+bool ViewerApp::start(const ViewerOptions& options)
+{
+    glm::ivec2 framebuffer, window;
+    glfwGetFramebufferSize(m_window, &framebuffer.x, &framebuffer.y);
+    glfwGetWindowSize(m_window, &window.x, &window.y);
+    layout(framebuffer, window);
+    bool ok = true;
+    auto failed = [&](const std::string& message) {
+        report(message, true);
+        ok = false;
+    };
+    if (options.plan) {
+        std::string warning;
+        if (Status s = m_state.openPlan(*options.plan, options.mesh, &warning); !s) {
+            failed(s.error());
+        } else {
+            boneChanged();
+            report(warning.empty() ? "opened plan " + options.plan->filename().string() : warning,
+                   !warning.empty());
+        }
+    } else if (options.mesh) {
+        if (Status s = openAny(*options.mesh, options.iso); !s) {
+            failed(s.error());
+        }
+    }
+    if (!options.plate.empty()) {
+        if (m_catalog->find(options.plate) == nullptr) {
+            failed("unknown plate '" + options.plate + "' (see platefit plates)");
+        } else {
+            m_state.setArticle(options.plate);
+        }
+    }
+    if (options.center && ok) {
+        if (Status s = m_state.placeAt(*options.center); !s) {
+            failed(s.error());
+        } else if (options.angle) {
+            m_state.setAngle(*options.angle);
+        }
+    }
+    applyView(options.view);
+    return ok || options.frames == 0; // interactively the message is enough
+}
+
+int ViewerApp::run(const ViewerOptions& options)
+{
+    using Clock = std::chrono::steady_clock;
+    for (int n = 0; !glfwWindowShouldClose(m_window); ++n) {
+        bool last = options.frames > 0 && n + 1 == options.frames;
+        if (last) {
+            // The final frame (and its screenshot) shows every plate built.
+            submitJobs();
+            m_worker.waitIdle();
+        }
+        auto begin = Clock::now();
+        frame(last ? options.screenshot : std::nullopt);
+        m_stats.add(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
+        if (last) {
+            break;
+        }
+    }
+    if (options.frames > 0) {
+        std::printf("%s\n", m_stats.summary().c_str());
+    }
+    return m_screenshotError.empty() ? 0 : 1;
+}
+
+void ViewerApp::layout(glm::ivec2 framebuffer, glm::ivec2 window)
+{
+    constexpr float panelWidth = 340.0f;
+    constexpr float statusHeight = 30.0f;
+    m_pixelScale = window.x > 0 ? static_cast<float>(framebuffer.x) / static_cast<float>(window.x) : 1.0f;
+    int x = static_cast<int>(panelWidth * m_pixelScale);
+    int bottom = static_cast<int>(statusHeight * m_pixelScale);
+    m_view = glm::ivec4(x, 0, std::max(1, framebuffer.x - x), std::max(1, framebuffer.y - bottom));
+}
+
+void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot)
+{
+    glfwPollEvents();
+    if (m_dropped) {
+        std::filesystem::path path = *std::exchange(m_dropped, std::nullopt);
+        if (Status s = openAny(path, std::nullopt); !s) {
+            report(s.error(), true);
+        }
+    }
+    collectResults();
+
+    glm::ivec2 framebuffer, window;
+    glfwGetFramebufferSize(m_window, &framebuffer.x, &framebuffer.y);
+    glfwGetWindowSize(m_window, &window.x, &window.y);
+    layout(framebuffer, window);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    drawControls();
+    drawStatusLine();
+    if (!m_state.hasBone()) {
+        drawWelcome();
+    }
+    drawVolumePrompt();
+    drawBrowser();
+    handleKeys();
+    handleViewInput(); // after the panel, so a wheel notch turns the baseline drawn this frame
+    submitJobs();
+    syncPlateMeshes();
+
+    glViewport(0, 0, framebuffer.x, framebuffer.y);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    renderScene();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (screenshot) {
+        if (Status s = writeScreenshot(*screenshot, framebuffer); !s) {
+            m_screenshotError = s.error();
+            report(s.error(), true);
+        }
+    }
+    glfwSwapBuffers(m_window);
+}
+
+Status ViewerApp::writeScreenshot(const std::filesystem::path& path, glm::ivec2 size) const
+{
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(size.x) * size.y * 4);
+    glFinish();
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    std::size_t row = static_cast<std::size_t>(size.x) * 4;
+    for (int y = 0; y < size.y / 2; ++y) { // GL's rows run bottom-up, PNG's top-down
+        std::swap_ranges(pixels.begin() + y * row, pixels.begin() + (y + 1) * row,
+                         pixels.begin() + (size.y - 1 - y) * row);
+    }
+    return writePng(path, size.x, size.y, pixels);
+}
+
+void ViewerApp::submitJobs()
+{
+    for (auto& [slot, job] : m_state.takeJobs(withCurrent())) {
+        m_worker.submit(slot->id, slot->revision, std::move(job));
+    }
+}
+
+void ViewerApp::collectResults()
+{
+    for (auto& done : m_worker.poll()) {
+        m_state.acceptResult(done.key, done.revision, std::move(done.result));
+    }
+}
+
+void ViewerApp::syncPlateMeshes()
+{
+    std::map<int, PlateMesh> meshes;
+    for (const PlateSlot* slot : m_state.placedPlates()) {
+        if (!slot->implant) {
+            continue;
+        }
+        auto cached = m_plateMeshes.find(slot->id);
+        PlateMesh entry;
+        if (cached != m_plateMeshes.end() && cached->second.revision == slot->builtRevision) {
+            entry = std::move(cached->second);
+        } else if (Status s = entry.mesh.upload(slot->implant->shell); !s) {
+            report(s.error(), true);
+            continue;
+        }
+        entry.revision = slot->builtRevision;
+        meshes.emplace(slot->id, std::move(entry));
+    }
+    m_plateMeshes = std::move(meshes);
+}
+
+void ViewerApp::renderScene()
+{
+    SceneContent content;
+    if (m_state.hasBone()) {
+        content.bone = &m_boneMesh;
+        const auto& kept = m_state.kept();
+        for (std::size_t i = 0; i < kept.size(); ++i) {
+            auto mesh = m_plateMeshes.find(kept[i].id);
+            if (mesh != m_plateMeshes.end()) {
+                bool selected = m_state.selected() == i;
+                content.plates.push_back({&mesh->second.mesh, selected ? PlateLook::Selected : PlateLook::Kept});
+            }
+        }
+        const PlateSlot& current = m_state.current();
+        if (current.placed) {
+            auto mesh = m_plateMeshes.find(current.id);
+            if (m_showPlate && mesh != m_plateMeshes.end()) {
+                content.plates.push_back({&mesh->second.mesh, PlateLook::Current});
+            }
+            for (const BaselineSample& sample : current.geometry.baseline.samples) {
+                content.markers.push_back(sample.p);
+            }
+            content.hoveredMarker = m_hoveredMarker;
+            content.center = current.geometry.placement.center;
+        }
+    }
+    glm::ivec2 framebuffer;
+    glfwGetFramebufferSize(m_window, &framebuffer.x, &framebuffer.y);
+    m_renderer->render(content, m_camera, framebuffer, m_view);
+}
+
+Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float> iso)
+{
+    Status status = Done{};
+    if (path.extension() == ".json") {
+        std::string warning;
+        status = m_state.openPlan(path, std::nullopt, &warning);
+        if (status) {
+            boneChanged();
+            report(warning.empty() ? "opened plan " + path.filename().string() : warning, !warning.empty());
+        }
+        return status;
+    }
+    status = m_state.openBone(path, iso);
+    if (status) {
+        boneChanged();
+        report("opened " + path.filename().string());
+    }
+    return status;
+}
+
+void ViewerApp::boneChanged()
+{
+    if (Status s = m_boneMesh.upload(m_state.bone().surface->mesh()); !s) {
+        report(s.error(), true);
+    }
+    m_plateMeshes.clear();
+    m_openPath = m_state.bone().path.string();
+    m_exportPath = m_state.defaultExportPath().string();
+    const auto& bonePath = m_state.bone().path;
+    m_planPath = (bonePath.parent_path() / (bonePath.stem().string() + "_plan.json")).string();
+    applyView(StartView::Anterior);
+}
+
+void ViewerApp::applyView(StartView view)
+{
+    float aspect = static_cast<float>(std::max(1, m_view.z)) / static_cast<float>(std::max(1, m_view.w));
+    switch (view) {
+    case StartView::All:
+    case StartView::Anterior:
+    case StartView::Posterior: m_camera.setPreset(ViewPreset::Coronal); break;
+    case StartView::Left:
+    case StartView::Right: m_camera.setPreset(ViewPreset::Sagittal); break;
+    case StartView::Superior:
+    case StartView::Inferior: m_camera.setPreset(ViewPreset::Axial); break;
+    }
+    if (view == StartView::Posterior || view == StartView::Right || view == StartView::Inferior) {
+        m_camera.opposite();
+    }
+    if (m_state.hasBone()) {
+        m_camera.frame(m_state.bone().surface->bounds(), aspect);
+        m_frameDistance = m_camera.distance();
+    }
+}
+
+void ViewerApp::exportPlates()
+{
+    auto written = m_state.exportPlates(m_exportPath, m_separateFiles);
+    if (!written) {
+        report(written.error(), true);
+        return;
+    }
+    std::size_t count = m_state.placedPlates().size();
+    report("exported " + std::to_string(count) + (count == 1 ? " plate to " : " plates to ") +
+           (written->size() == 1 ? written->front().string()
+                                 : std::to_string(written->size()) + " files beside " + m_exportPath));
+}
+
+void ViewerApp::savePlan()
+{
+    if (Status s = m_state.savePlan(m_planPath); !s) {
+        report(s.error(), true);
+    } else {
+        report("saved plan " + m_planPath);
+    }
+}
+
+} // namespace platefit

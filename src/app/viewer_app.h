@@ -1,0 +1,131 @@
+// The viewer's window object: owns the GLFW window, the ImGui context, the
+// renderer, the plan being edited and the implant worker. Its methods are
+// split by concern: viewer_app.cpp (window, frame loop, files), viewer_panel.cpp
+// (the Controls panel and status line), viewer_input.cpp (mouse and keys in the 3D view).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/app_state.h"
+#include "app/file_browser.h"
+#include "app/frame_stats.h"
+#include "app/implant_worker.h"
+#include "app/viewer_options.h"
+#include "render/camera.h"
+#include "render/gpu_mesh.h"
+#include "render/scene_renderer.h"
+
+struct GLFWwindow;
+struct GLFWcursor;
+
+namespace platefit {
+
+class ViewerApp {
+public:
+    ViewerApp(GLFWwindow* window, std::shared_ptr<const Catalog> catalog,
+              std::unique_ptr<SceneRenderer> renderer);
+    ~ViewerApp();
+    ViewerApp(const ViewerApp&) = delete;
+    ViewerApp& operator=(const ViewerApp&) = delete;
+
+    // Applies the command line (mesh, plan, plate, centre, view); false when it failed.
+    bool start(const ViewerOptions& options);
+    // Runs until the window closes, or options.frames frames; returns the exit code.
+    int run(const ViewerOptions& options);
+
+    // A file dropped onto the window (called from GLFW's drop callback).
+    void dropped(const std::filesystem::path& path) { m_dropped = path; }
+
+private:
+    enum class Drag { None, Orbit, Pan, Marker };
+    enum class Browse { Open, SavePlan, Export };
+    struct PlateMesh {
+        std::uint64_t revision = 0;
+        GpuMesh mesh;
+    };
+
+    // viewer_app.cpp
+    void frame(const std::optional<std::filesystem::path>& screenshot);
+    void submitJobs();
+    void collectResults();
+    Status writeScreenshot(const std::filesystem::path& path, glm::ivec2 size) const;
+    void syncPlateMeshes();
+    void renderScene();
+    Status openAny(const std::filesystem::path& path, std::optional<float> iso);
+    void boneChanged();
+    void exportPlates();
+    void savePlan();
+    void applyView(StartView view);
+    void report(const std::string& message, bool error = false);
+    bool withCurrent() const { return m_showPlate; }
+
+    // viewer_panel.cpp
+    void drawControls();
+    void drawPlateModels();
+    void drawPlacement();
+    void drawKeptList();
+    void drawViewButtons();
+    void drawFiles();
+    void drawStatusLine();
+    void drawWelcome();
+    void drawVolumePrompt();
+    void drawBrowser();
+    void layout(glm::ivec2 framebuffer, glm::ivec2 window);
+
+    // viewer_input.cpp
+    void handleViewInput();
+    void handleKeys();
+    bool pickMode() const;
+    std::optional<SurfaceHit> pickAt(glm::vec2 pixel) const;
+    int markerUnder(glm::vec2 pixel) const;
+    std::string mouseHint() const;
+    void updateCursor(bool overView);
+
+    GLFWwindow* m_window;
+    std::shared_ptr<const Catalog> m_catalog;
+    std::unique_ptr<SceneRenderer> m_renderer;
+    AppState m_state;
+    ImplantWorker m_worker;
+    Camera m_camera;
+    GpuMesh m_boneMesh;
+    std::map<int, PlateMesh> m_plateMeshes;
+    FrameStats m_stats;
+    std::string m_screenshotError;
+
+    // The 3D view's rectangle in framebuffer pixels (x, y from the top-left, w, h).
+    glm::ivec4 m_view{0};
+    float m_pixelScale = 1.0f; // framebuffer pixels per window coordinate
+
+    // Controls
+    float m_frameDistance = 100.0f; // camera distance of View all: Zoom 1x
+    float m_wheelStep = 5.0f;
+    bool m_showPlate = true;
+    bool m_pickToggle = false;
+    bool m_separateFiles = false;
+    std::string m_openPath;
+    std::string m_exportPath;
+    std::string m_planPath;
+    FileBrowser m_browser;
+    Browse m_browseFor = Browse::Open;
+    std::optional<std::filesystem::path> m_pendingVolume; // waiting for its threshold
+    float m_volumeIso = 2.9f;
+
+    // Status line
+    std::string m_message;
+    bool m_messageIsError = false;
+
+    // Mouse
+    Drag m_drag = Drag::None;
+    int m_dragButton = 0; // the ImGui mouse button holding the drag
+    glm::vec2 m_lastMouse{0.0f};
+    float m_dragS = 0.0f;
+    int m_hoveredMarker = -1;
+    GLFWcursor* m_crossCursor = nullptr;
+    std::optional<std::filesystem::path> m_dropped;
+};
+
+} // namespace platefit

@@ -1,0 +1,161 @@
+// The mouse in the 3D view. Pick mode (Alt held or the Pick toggle): a click
+// sets the centre, the wheel turns the plate, a green marker can be dragged
+// over the bone. View mode: orbit, pan, zoom, double-click to centre the orbit.
+#include <cmath>
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "app/viewer_app.h"
+
+namespace platefit {
+
+bool ViewerApp::pickMode() const { return m_pickToggle || ImGui::GetIO().KeyAlt; }
+
+std::optional<SurfaceHit> ViewerApp::pickAt(glm::vec2 pixel) const
+{
+    if (!m_state.hasBone()) {
+        return std::nullopt;
+    }
+    return m_state.bone().surface->pick(m_camera.rayThroughPixel(pixel, glm::ivec2(m_view.z, m_view.w)));
+}
+
+int ViewerApp::markerUnder(glm::vec2 pixel) const
+{
+    const PlateSlot& current = m_state.current();
+    if (!current.placed) {
+        return -1;
+    }
+    float reach = 9.0f * m_pixelScale;
+    float best = reach * reach;
+    int found = -1;
+    const auto& samples = current.geometry.baseline.samples;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        glm::vec3 p = m_camera.project(samples[i].p, glm::ivec2(m_view.z, m_view.w));
+        glm::vec2 d = glm::vec2(p) - pixel;
+        if (p.z >= 0.0f && p.z <= 1.0f && glm::dot(d, d) < best) {
+            best = glm::dot(d, d);
+            found = static_cast<int>(i);
+        }
+    }
+    return found;
+}
+
+std::string ViewerApp::mouseHint() const
+{
+    if (!m_state.hasBone()) {
+        return "Open a bone surface to begin";
+    }
+    if (m_drag == Drag::Marker) {
+        return "Dragging a baseline marker over the bone";
+    }
+    if (pickMode()) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "Pick: click the bone to set the centre, wheel turns %.1f deg, drag a green marker",
+                      m_wheelStep);
+        return text;
+    }
+    return "View: drag orbits, Shift/middle drag pans, wheel zooms, double-click centres, Alt picks";
+}
+
+void ViewerApp::updateCursor(bool overView)
+{
+    ImGuiIO& io = ImGui::GetIO();
+    if (overView && pickMode()) {
+        io.ConfigFlags |= ImGuiConfigFlags_NoMouseCursorChange;
+        glfwSetCursor(m_window, m_crossCursor);
+    } else if (io.ConfigFlags & ImGuiConfigFlags_NoMouseCursorChange) {
+        io.ConfigFlags &= ~ImGuiConfigFlags_NoMouseCursorChange;
+        glfwSetCursor(m_window, nullptr);
+    }
+}
+
+void ViewerApp::handleKeys()
+{
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || !io.KeyCtrl) {
+        return;
+    }
+    if (ImGui::IsKeyPressed(GLFW_KEY_E, false)) {
+        exportPlates(); // quick export: the path in the Export field, no questions
+    } else if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
+        savePlan();
+    }
+}
+
+void ViewerApp::handleViewInput()
+{
+    ImGuiIO& io = ImGui::GetIO();
+    glm::ivec2 viewport(m_view.z, m_view.w);
+    glm::vec2 pixel = glm::vec2(io.MousePos.x, io.MousePos.y) * m_pixelScale - glm::vec2(m_view.x, m_view.y);
+    bool inside = pixel.x >= 0 && pixel.y >= 0 && pixel.x < viewport.x && pixel.y < viewport.y;
+    bool over = inside && !io.WantCaptureMouse;
+    updateCursor(over);
+    if (!m_state.hasBone()) {
+        return;
+    }
+    const auto& samples = m_state.current().geometry.baseline.samples;
+    if (m_drag == Drag::Marker) {
+        m_hoveredMarker = -1;
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            if (std::abs(samples[i].s - m_dragS) < 1e-3f) {
+                m_hoveredMarker = static_cast<int>(i);
+            }
+        }
+    } else {
+        m_hoveredMarker = over && pickMode() ? markerUnder(pixel) : -1;
+    }
+
+    if (over && m_drag == Drag::None) {
+        if (ImGui::IsMouseDoubleClicked(0) && !pickMode()) {
+            if (auto hit = pickAt(pixel)) {
+                m_camera.setPivot(hit->point);
+                report("orbit centred on the bone under the mouse");
+            }
+        } else if (ImGui::IsMouseClicked(0) && pickMode()) {
+            if (m_hoveredMarker >= 0) {
+                m_drag = Drag::Marker;
+                m_dragButton = 0;
+                m_dragS = samples[static_cast<std::size_t>(m_hoveredMarker)].s;
+            } else if (auto hit = pickAt(pixel)) {
+                if (Status s = m_state.placeAt(hit->point); !s) {
+                    report(s.error(), true);
+                }
+            }
+        } else if (ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(2)) {
+            m_dragButton = ImGui::IsMouseClicked(0) ? 0 : 2;
+            m_drag = m_dragButton == 2 || io.KeyShift ? Drag::Pan : Drag::Orbit;
+        }
+        m_lastMouse = pixel;
+    }
+
+    if (m_drag != Drag::None) {
+        if (!ImGui::IsMouseDown(m_dragButton)) {
+            m_drag = Drag::None;
+        } else if (pixel != m_lastMouse) {
+            switch (m_drag) {
+            case Drag::Orbit: m_camera.orbit(m_lastMouse, pixel, viewport); break;
+            case Drag::Pan: m_camera.pan(m_lastMouse, pixel, viewport); break;
+            case Drag::Marker:
+                if (auto hit = pickAt(pixel)) {
+                    m_state.moveMarker(m_dragS, hit->point); // the baseline re-forms this frame
+                }
+                break;
+            case Drag::None: break;
+            }
+        }
+        m_lastMouse = pixel;
+    }
+
+    if (over && io.MouseWheel != 0.0f) {
+        bool aiming = pickMode() || markerUnder(pixel) >= 0;
+        if (!io.KeyCtrl && aiming && m_state.current().placed) {
+            m_state.turn(io.MouseWheel * m_wheelStep); // the baseline follows in this frame
+        } else {
+            m_camera.zoom(std::pow(1.15f, io.MouseWheel));
+        }
+    }
+}
+
+} // namespace platefit

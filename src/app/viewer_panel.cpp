@@ -1,0 +1,393 @@
+// The Controls panel (left), the status line (bottom), the welcome screen and
+// the popups. Every button calls into AppState or the camera; nothing here
+// holds plan data of its own.
+#include <algorithm>
+#include <cstdio>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "app/plate_icon.h"
+#include "app/viewer_app.h"
+
+namespace platefit {
+namespace {
+
+const ImVec4 errorColour(1.0f, 0.42f, 0.36f, 1.0f);
+const ImVec4 goldColour(0.96f, 0.74f, 0.22f, 1.0f);
+
+void section(const char* title)
+{
+    ImGui::Spacing();
+    ImGui::TextColored(ImVec4(0.62f, 0.66f, 0.72f, 1.0f), "%s", title);
+    ImGui::Separator();
+}
+
+// A button drawn as pressed when active (for the Pick/View toggle).
+bool toggleButton(const char* label, bool active, ImVec2 size)
+{
+    if (active) {
+        ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.72f, 0.55f, 0.20f, 1.0f));
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.08f, 0.08f, 0.08f, 1.0f));
+    }
+    bool pressed = ImGui::Button(label, size);
+    if (active) {
+        ImGui::PopStyleColor(2);
+    }
+    return pressed;
+}
+
+// A path field with a browse button ("...") after it; true when browse was pressed.
+bool pathField(const char* id, std::string* path)
+{
+    ImGui::PushID(id);
+    ImGui::SetNextItemWidth(-ImGui::GetFrameHeight() * 1.6f);
+    ImGui::InputText("##path", path);
+    ImGui::SameLine();
+    bool browse = ImGui::Button("...", ImVec2(-1, 0));
+    ImGui::PopID();
+    return browse;
+}
+
+} // namespace
+
+void ViewerApp::drawControls()
+{
+    float scale = 1.0f / m_pixelScale;
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(m_view.x * scale, (m_view.y + m_view.w) * scale));
+    ImGui::Begin("Controls", nullptr,
+                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBringToFrontOnFocus);
+    ImGui::TextColored(goldColour, "platefit");
+    ImGui::SameLine();
+    ImGui::TextDisabled("miniplate planning");
+    drawPlateModels();
+    drawPlacement();
+    drawKeptList();
+    drawViewButtons();
+    drawFiles();
+    ImGui::End();
+}
+
+void ViewerApp::drawPlateModels()
+{
+    section("PLATE MODEL");
+    float longest = 0.0f;
+    for (const PlateSpec& plate : m_catalog->plates()) {
+        longest = std::max(longest, plate.overallLength());
+    }
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    ImU32 metal = ImGui::GetColorU32(goldColour);
+    ImU32 background = ImGui::GetColorU32(ImGuiCol_WindowBg);
+    for (const PlateSpec& plate : m_catalog->plates()) {
+        bool chosen = m_state.current().planned.article == plate.article;
+        if (ImGui::RadioButton(plate.article.c_str(), chosen)) {
+            m_state.setArticle(plate.article);
+        }
+        ImGui::SameLine(92.0f);
+        ImVec2 at = ImGui::GetCursorScreenPos();
+        ImVec2 iconSize(120.0f, ImGui::GetFrameHeight());
+        drawPlateIcon(list, at, iconSize, plate, longest, metal, background);
+        ImGui::Dummy(iconSize);
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("%s", plate.description.c_str());
+        }
+        ImGui::SameLine();
+        ImGui::Text("%d holes  %.0f mm", plate.holes(), plate.overallLength());
+    }
+}
+
+void ViewerApp::drawPlacement()
+{
+    section("PLACEMENT");
+    float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+    bool altHeld = ImGui::GetIO().KeyAlt;
+    if (toggleButton("Pick", m_pickToggle || altHeld, ImVec2(half, 0))) {
+        m_pickToggle = true;
+    }
+    ImGui::SameLine();
+    if (toggleButton("View", !m_pickToggle && !altHeld, ImVec2(half, 0))) {
+        m_pickToggle = false;
+    }
+    ImGui::SetNextItemWidth(half);
+    ImGui::InputFloat("Wheel step", &m_wheelStep, 1.0f, 5.0f, "%.1f deg");
+    m_wheelStep = std::clamp(m_wheelStep, 0.1f, 90.0f);
+
+    const PlateSlot& current = m_state.current();
+    if (current.placed) {
+        float angle = m_state.angle();
+        ImGui::SetNextItemWidth(half);
+        if (ImGui::DragFloat("Angle", &angle, 0.5f, 0.0f, 0.0f, "%.1f deg")) {
+            m_state.setAngle(angle);
+        }
+    }
+    ImGui::Checkbox("Show plate", &m_showPlate);
+    if (m_showPlate && current.placed && current.builtRevision != current.revision) {
+        ImGui::SameLine();
+        ImGui::TextColored(goldColour, "building...");
+    }
+    ImGui::BeginDisabled(!current.placed);
+    if (ImGui::Button("Keep plate", ImVec2(half, 0))) {
+        m_state.keep();
+        report("plate kept; place the next one (Alt+click)");
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(current.planned.markers.empty());
+    if (ImGui::Button("Reset markers", ImVec2(half, 0))) {
+        m_state.resetMarkers();
+    }
+    ImGui::EndDisabled();
+
+    if (!current.placed) {
+        ImGui::TextDisabled("Alt+click on the bone to place the plate");
+        return;
+    }
+    const glm::vec3& c = current.geometry.placement.center;
+    ImGui::TextDisabled("Centre %.1f, %.1f, %.1f mm", c.x, c.y, c.z);
+    const std::string& problem = !current.geometry.problem.empty() ? current.geometry.problem
+                                 : current.builtRevision == current.revision ? current.buildProblem
+                                                                             : std::string();
+    if (!problem.empty()) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(errorColour, "%s", problem.c_str());
+        ImGui::PopTextWrapPos();
+    }
+}
+
+void ViewerApp::drawKeptList()
+{
+    const auto& kept = m_state.kept();
+    char title[48];
+    std::snprintf(title, sizeof title, "KEPT PLATES (%zu)", kept.size());
+    section(title);
+    if (kept.empty()) {
+        ImGui::TextDisabled("Keep a placed plate to add it here");
+        return;
+    }
+    std::optional<std::size_t> remove, makeCurrent;
+    ImGui::BeginChild("kept", ImVec2(0, std::min(6.0f, static_cast<float>(kept.size())) *
+                                            ImGui::GetFrameHeightWithSpacing() + 4.0f));
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+        ImGui::PushID(static_cast<int>(i));
+        const PlateSpec* spec = m_catalog->find(kept[i].planned.article);
+        char label[96];
+        std::snprintf(label, sizeof label, "%zu   %s   %.0f mm%s", i + 1, kept[i].planned.article.c_str(),
+                      spec ? spec->overallLength() : 0.0f, kept[i].implant ? "" : "  (building)");
+        float buttons = 110.0f;
+        bool selected = m_state.selected() == i;
+        if (ImGui::Selectable(label, selected, 0, ImVec2(ImGui::GetContentRegionAvail().x - buttons, 0))) {
+            m_state.select(selected ? std::nullopt : std::optional<std::size_t>(i));
+        }
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Edit")) {
+            makeCurrent = i;
+        }
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Delete")) {
+            remove = i;
+        }
+        ImGui::PopID();
+    }
+    ImGui::EndChild();
+    if (makeCurrent) {
+        m_state.makeCurrent(*makeCurrent);
+        report("plate " + std::to_string(*makeCurrent + 1) + " is the current plate again");
+    } else if (remove) {
+        m_state.removeKept(*remove);
+        report("plate " + std::to_string(*remove + 1) + " deleted");
+    }
+}
+
+void ViewerApp::drawViewButtons()
+{
+    section("VIEW");
+    ImGuiStyle& style = ImGui::GetStyle();
+    float width = ImGui::GetContentRegionAvail().x;
+    float third = (width - 2.0f * style.ItemSpacing.x) / 3.0f;
+    float half = (width - style.ItemSpacing.x) * 0.5f;
+    if (ImGui::Button("View all", ImVec2(half, 0)) && m_state.hasBone()) {
+        float aspect = static_cast<float>(m_view.z) / static_cast<float>(std::max(1, m_view.w));
+        m_camera.frame(m_state.bone().surface->bounds(), aspect);
+        m_frameDistance = m_camera.distance();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Opposite", ImVec2(half, 0))) {
+        m_camera.opposite();
+    }
+    if (ImGui::Button("Axial", ImVec2(third, 0))) {
+        applyView(StartView::Superior);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Sagittal", ImVec2(third, 0))) {
+        applyView(StartView::Left);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Coronal", ImVec2(third, 0))) {
+        applyView(StartView::Anterior);
+    }
+    // Drag fields that turn the camera by how far they are dragged.
+    float rotateX = 0.0f, rotateY = 0.0f;
+    ImGui::SetNextItemWidth(half);
+    if (ImGui::DragFloat("Rotate X", &rotateX, 0.5f, 0.0f, 0.0f, "<  drag  >")) {
+        m_camera.rotateX(rotateX);
+    }
+    ImGui::SetNextItemWidth(half);
+    if (ImGui::DragFloat("Rotate Y", &rotateY, 0.5f, 0.0f, 0.0f, "<  drag  >")) {
+        m_camera.rotateY(rotateY);
+    }
+    float zoom = m_frameDistance / std::max(1e-3f, m_camera.distance());
+    ImGui::SetNextItemWidth(half);
+    if (ImGui::SliderFloat("Zoom", &zoom, 0.25f, 16.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) {
+        m_camera.setDistance(m_frameDistance / zoom);
+    }
+}
+
+void ViewerApp::drawFiles()
+{
+    section("FILES");
+    ImGuiStyle& style = ImGui::GetStyle();
+    float half = (ImGui::GetContentRegionAvail().x - style.ItemSpacing.x) * 0.5f;
+    ImGui::TextUnformatted("Bone surface or plan");
+    if (pathField("open", &m_openPath)) {
+        m_browseFor = Browse::Open;
+        m_browser.open(m_openPath, "Open a bone surface or plan");
+    }
+    if (ImGui::Button("Open", ImVec2(-1, 0))) {
+        if (Status s = openAny(m_openPath, std::nullopt); !s) {
+            report(s.error(), true);
+        }
+    }
+    ImGui::Spacing();
+    ImGui::TextUnformatted("Export plates (STL)");
+    if (pathField("export", &m_exportPath)) {
+        m_browseFor = Browse::Export;
+        m_browser.open(m_exportPath, "Export plates to", true);
+    }
+    ImGui::Checkbox("Separate files", &m_separateFiles);
+    ImGui::SameLine();
+    if (ImGui::Button("Export  (Ctrl+E)", ImVec2(-1, 0))) {
+        exportPlates();
+    }
+    ImGui::Spacing();
+    ImGui::TextUnformatted("Plan (JSON)");
+    if (pathField("plan", &m_planPath)) {
+        m_browseFor = Browse::SavePlan;
+        m_browser.open(m_planPath, "Save the plan as", true);
+    }
+    if (ImGui::Button("Save plan", ImVec2(half, 0))) {
+        savePlan();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Open plan", ImVec2(half, 0))) {
+        if (Status s = openAny(m_planPath, std::nullopt); !s) {
+            report(s.error(), true);
+        }
+    }
+}
+
+void ViewerApp::drawBrowser()
+{
+    auto chosen = m_browser.draw();
+    if (!chosen) {
+        return;
+    }
+    switch (m_browseFor) {
+    case Browse::Open:
+        m_openPath = chosen->string();
+        if (Status s = openAny(*chosen, std::nullopt); !s) {
+            report(s.error(), true);
+        }
+        break;
+    case Browse::SavePlan:
+        m_planPath = chosen->string();
+        savePlan();
+        break;
+    case Browse::Export: m_exportPath = chosen->string(); break;
+    }
+}
+
+void ViewerApp::drawStatusLine()
+{
+    float scale = 1.0f / m_pixelScale;
+    float top = (m_view.y + m_view.w) * scale;
+    ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(0, top));
+    ImGui::SetNextWindowSize(ImVec2(size.x, size.y - top));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(12, 6));
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.09f, 0.10f, 0.11f, 1.0f));
+    ImGui::Begin("Status", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoBringToFrontOnFocus);
+    if (m_state.hasBone()) {
+        ImGui::Text("%s  |  %zu triangles", m_state.bone().path.filename().string().c_str(),
+                    m_state.bone().surface->mesh().triangles.size());
+    } else {
+        ImGui::TextDisabled("no bone surface open");
+    }
+    ImGui::SameLine(0.0f, 24.0f);
+    ImGui::TextDisabled("%s", mouseHint().c_str());
+    if (m_worker.busy() || m_state.building(withCurrent())) {
+        ImGui::SameLine(0.0f, 24.0f);
+        ImGui::TextColored(goldColour, "building plates...");
+    }
+    if (!m_message.empty()) {
+        ImGui::SameLine(0.0f, 24.0f);
+        if (m_messageIsError) {
+            ImGui::TextColored(errorColour, "%s", m_message.c_str());
+        } else {
+            ImGui::TextUnformatted(m_message.c_str());
+        }
+    }
+    ImGui::End();
+    ImGui::PopStyleColor();
+    ImGui::PopStyleVar();
+}
+
+void ViewerApp::drawWelcome()
+{
+    float scale = 1.0f / m_pixelScale;
+    ImVec2 centre((m_view.x + m_view.z * 0.5f) * scale, (m_view.y + m_view.w * 0.5f) * scale);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(420, 0));
+    ImGui::Begin("Welcome", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                         ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextColored(goldColour, "platefit");
+    ImGui::TextWrapped("Open the patient's bone surface (STL or OBJ from CT) or a saved plan to begin.");
+    ImGui::Spacing();
+    if (ImGui::Button("Open...", ImVec2(-1, 0))) {
+        m_browseFor = Browse::Open;
+        m_browser.open(m_openPath, "Open a bone surface or plan");
+    }
+    ImGui::TextDisabled("or drop a file onto this window");
+    ImGui::End();
+}
+
+void ViewerApp::drawVolumePrompt()
+{
+    if (!m_pendingVolume) {
+        return;
+    }
+    ImGui::OpenPopup("CT volume threshold");
+    if (ImGui::BeginPopupModal("CT volume threshold", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("%s is a CT volume.", m_pendingVolume->filename().string().c_str());
+        ImGui::TextUnformatted("The bone surface is taken where the volume crosses:");
+        ImGui::InputFloat("threshold", &m_volumeIso, 0.1f, 1.0f, "%.2f");
+        if (ImGui::Button("Open", ImVec2(120, 0))) {
+            std::filesystem::path path = *std::exchange(m_pendingVolume, std::nullopt);
+            if (Status s = openAny(path, m_volumeIso); !s) {
+                report(s.error(), true);
+            }
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel", ImVec2(120, 0))) {
+            m_pendingVolume.reset();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+}
+
+} // namespace platefit

@@ -1,0 +1,111 @@
+// Opening a bone surface: pick the reader by extension, then clean the raw
+// triangles into a welded mesh with normals, and tell the user what was done.
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+
+#include "geometry/file_io.h"
+#include "geometry/mesh_io.h"
+
+namespace platefit {
+
+namespace {
+
+// Bone surfaces are between a child's orbit and a whole skeleton: outside this
+// range the file is most likely in other units.
+constexpr float kMinPlausibleDiagonal = 20.0f;
+constexpr float kMaxPlausibleDiagonal = 2000.0f;
+
+std::string lowerCase(std::string text)
+{
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return text;
+}
+
+std::string formatNumber(float value)
+{
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 4);
+    return std::string(buffer, result.ptr);
+}
+
+// A warning that names the likely unit and the scale that would fix it.
+std::string sizeWarning(const std::filesystem::path& path, float diagonal)
+{
+    struct Unit {
+        const char* name;
+        float toMm;
+    };
+    static constexpr Unit kUnits[] = {{"cm", 10.0f}, {"inches", 25.4f}, {"m", 1000.0f},
+                                      {"0.1 mm", 0.1f}, {"um", 0.001f}};
+    std::string warning = quotedPath(path) + " is " + formatNumber(diagonal) +
+                          " mm across (bounding-box diagonal), " +
+                          (diagonal < kMinPlausibleDiagonal ? "small" : "large") +
+                          " for a bone in mm; ";
+    for (const Unit& unit : kUnits) {
+        const float scaled = diagonal * unit.toMm;
+        if (scaled >= kMinPlausibleDiagonal && scaled <= kMaxPlausibleDiagonal) {
+            return warning + "if it is in " + unit.name + ", load it with --scale " +
+                   formatNumber(unit.toMm);
+        }
+    }
+    return warning + "load it with --scale to convert it to mm";
+}
+
+} // namespace
+
+Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptions& options)
+{
+    const std::string prefix = "cannot read " + quotedPath(path) + ": ";
+    if (!std::isfinite(options.scale) || options.scale <= 0.0f) {
+        return fail(prefix + "the scale " + formatNumber(options.scale) + " is not a positive number");
+    }
+    const std::string extension = lowerCase(path.extension().string());
+    std::size_t nonFinite = 0;
+    auto read = extension == ".stl"   ? readStl(path, &nonFinite)
+                : extension == ".obj" ? readObj(path, &nonFinite)
+                                      : Expected<TriMesh>(fail(
+                                            prefix + "unknown file type '" + extension +
+                                            "' (expected .stl or .obj)"));
+    if (!read) {
+        return fail(read.error());
+    }
+    LoadedMesh loaded{std::move(*read), {}};
+    TriMesh& mesh = loaded.mesh;
+    LoadReport& report = loaded.report;
+    report.nonFiniteDropped = nonFinite;
+    report.trianglesRead = mesh.triangles.size() + nonFinite;
+    if (mesh.empty()) {
+        if (nonFinite > 0) {
+            return fail(prefix + "no usable triangles: all " + std::to_string(nonFinite) +
+                        " have NaN or infinite coordinates");
+        }
+        return fail(prefix + "the file holds no triangles");
+    }
+    // Degenerate triangles first, so the weld also drops the vertices only they used.
+    report.degenerateRemoved = removeDegenerateTriangles(mesh);
+    if (mesh.empty()) {
+        return fail(prefix + "no usable triangles: all " + std::to_string(report.trianglesRead) +
+                    " are degenerate (zero area)" +
+                    (nonFinite > 0 ? " or have NaN or infinite coordinates" : ""));
+    }
+    report.verticesWelded = weldIdenticalPositions(mesh);
+    if (options.scale != 1.0f) {
+        scaleMesh(mesh, options.scale);
+    }
+    computeVertexNormals(mesh);
+    if (nonFinite > 0) {
+        report.warnings.push_back(quotedPath(path) + ": dropped " + std::to_string(nonFinite) + " of " +
+                                  std::to_string(report.trianglesRead) +
+                                  " triangles with NaN or infinite coordinates");
+    }
+    const float diagonal = boundingBox(mesh).diagonal();
+    if (diagonal < kMinPlausibleDiagonal || diagonal > kMaxPlausibleDiagonal) {
+        report.warnings.push_back(sizeWarning(path, diagonal));
+    }
+    return loaded;
+}
+
+} // namespace platefit

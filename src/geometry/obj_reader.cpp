@@ -1,0 +1,174 @@
+// Reading Wavefront OBJ surfaces through tinyobjloader. Faces are parsed
+// untriangulated so every index can be checked before it is used (the
+// library's own triangulation reads out-of-range indices unchecked), then
+// polygons are split by ear clipping, which also handles concave ones.
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <tiny_obj_loader.h>
+
+#include "geometry/file_io.h"
+#include "geometry/mesh_io.h"
+
+namespace platefit {
+
+namespace {
+
+float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
+
+bool insideOrOn(glm::vec2 p, glm::vec2 a, glm::vec2 b, glm::vec2 c)
+{
+    return cross2(b - a, p - a) >= 0.0f && cross2(c - b, p - b) >= 0.0f && cross2(a - c, p - c) >= 0.0f;
+}
+
+// Appends the triangles of one face, keeping its winding.
+void triangulatePolygon(const std::vector<glm::vec3>& positions, std::span<const std::uint32_t> corners,
+                        std::vector<glm::uvec3>& out)
+{
+    const std::size_t n = corners.size();
+    auto fan = [&](std::span<const std::uint32_t> ring) {
+        for (std::size_t i = 1; i + 1 < ring.size(); ++i) {
+            out.push_back({ring[0], ring[i], ring[i + 1]});
+        }
+    };
+    const glm::vec3 origin = positions[corners[0]];
+    glm::vec3 normal(0.0f); // Newell's normal: robust for non-planar polygons
+    for (std::size_t i = 0; i < n; ++i) {
+        normal += glm::cross(positions[corners[i]] - origin, positions[corners[(i + 1) % n]] - origin);
+    }
+    const float length = glm::length(normal);
+    if (n == 3 || !(length > 0.0f) || !std::isfinite(length)) {
+        fan(corners); // a triangle, or a degenerate polygon that the clean-up removes anyway
+        return;
+    }
+    normal /= length;
+    const glm::vec3 u = glm::normalize(std::abs(normal.x) < 0.9f ? glm::cross(normal, glm::vec3(1, 0, 0))
+                                                                 : glm::cross(normal, glm::vec3(0, 1, 0)));
+    const glm::vec3 v = glm::cross(normal, u); // (u, v, normal) right-handed: the face is counter-clockwise
+    std::vector<glm::vec2> flat(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 d = positions[corners[i]] - origin;
+        flat[i] = {glm::dot(d, u), glm::dot(d, v)};
+    }
+    std::vector<std::size_t> ring(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        ring[i] = i;
+    }
+    while (ring.size() > 3) {
+        const std::size_t m = ring.size();
+        bool clipped = false;
+        for (std::size_t i = 0; i < m && !clipped; ++i) {
+            const std::size_t a = ring[(i + m - 1) % m], b = ring[i], c = ring[(i + 1) % m];
+            if (cross2(flat[b] - flat[a], flat[c] - flat[b]) <= 0.0f) {
+                continue; // reflex or straight corner: not an ear
+            }
+            bool empty = true;
+            for (std::size_t j : ring) {
+                if (j != a && j != b && j != c && insideOrOn(flat[j], flat[a], flat[b], flat[c])) {
+                    empty = false;
+                    break;
+                }
+            }
+            if (empty) {
+                out.push_back({corners[a], corners[b], corners[c]});
+                ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+                clipped = true;
+            }
+        }
+        if (!clipped) {
+            break; // self-intersecting: no ear left, fan the rest
+        }
+    }
+    std::vector<std::uint32_t> rest;
+    for (std::size_t i : ring) {
+        rest.push_back(corners[i]);
+    }
+    fan(rest);
+}
+
+std::string joinLines(const std::string& text)
+{
+    std::string joined;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find('\n', start);
+        end = end == std::string::npos ? text.size() : end;
+        const std::string line = text.substr(start, end - start);
+        if (line.find_first_not_of(" \t\r.") != std::string::npos) {
+            joined += (joined.empty() ? "" : "; ") + line;
+        }
+        start = end + 1;
+    }
+    return joined;
+}
+
+} // namespace
+
+Expected<TriMesh> readObj(const std::filesystem::path& path, std::size_t* nonFiniteDropped)
+{
+    auto read = readWholeFile(path);
+    if (!read) {
+        return fail(read.error());
+    }
+    const std::string prefix = "cannot read " + quotedPath(path) + ": ";
+    if (read->empty()) {
+        return fail(prefix + "the file is empty");
+    }
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = false;
+    config.vertex_color = false;
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromString(*read, "", config)) {
+        return fail(prefix + joinLines(reader.Error()));
+    }
+    const std::vector<tinyobj::real_t>& coordinates = reader.GetAttrib().vertices;
+    TriMesh mesh;
+    mesh.positions.resize(coordinates.size() / 3);
+    std::vector<bool> finite(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        mesh.positions[i] = {coordinates[3 * i], coordinates[3 * i + 1], coordinates[3 * i + 2]};
+        finite[i] = std::isfinite(mesh.positions[i].x) && std::isfinite(mesh.positions[i].y) &&
+                    std::isfinite(mesh.positions[i].z);
+    }
+    std::size_t faceNumber = 0;
+    std::size_t nonFinite = 0;
+    std::vector<std::uint32_t> corners;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        std::size_t offset = 0;
+        for (const unsigned int faceSize : shape.mesh.num_face_vertices) {
+            ++faceNumber;
+            corners.clear();
+            bool usable = true;
+            for (std::size_t k = 0; k < faceSize; ++k) {
+                const int index = shape.mesh.indices[offset + k].vertex_index;
+                if (index < 0) {
+                    return fail(prefix + "face " + std::to_string(faceNumber) +
+                                " has a relative vertex index that points before the first vertex");
+                }
+                if (static_cast<std::size_t>(index) >= mesh.positions.size()) {
+                    return fail(prefix + "face " + std::to_string(faceNumber) + " refers to vertex " +
+                                std::to_string(index + 1) + ", but the file has only " +
+                                std::to_string(mesh.positions.size()) + " vertices");
+                }
+                usable = usable && finite[index];
+                corners.push_back(static_cast<std::uint32_t>(index));
+            }
+            offset += faceSize;
+            const std::size_t before = mesh.triangles.size();
+            triangulatePolygon(mesh.positions, corners, mesh.triangles);
+            if (!usable) {
+                nonFinite += mesh.triangles.size() - before;
+                mesh.triangles.resize(before);
+            }
+        }
+    }
+    if (nonFiniteDropped) {
+        *nonFiniteDropped = nonFinite;
+    }
+    return mesh;
+}
+
+} // namespace platefit

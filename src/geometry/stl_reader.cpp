@@ -1,0 +1,321 @@
+// Reading STL files, binary or ASCII. The format is decided by content: many
+// binary files start their 80-byte header with "solid", so the word alone
+// proves nothing; a size of exactly 84 + 50 * count bytes does.
+#include <algorithm>
+#include <bit>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string_view>
+
+#include "geometry/file_io.h"
+#include "geometry/mesh_io.h"
+
+namespace platefit {
+
+static_assert(std::endian::native == std::endian::little,
+              "binary STL is little-endian and is read by memcpy");
+
+namespace {
+
+constexpr std::size_t kHeaderBytes = 80;
+constexpr std::size_t kPreambleBytes = kHeaderBytes + 4;
+constexpr std::size_t kTriangleBytes = 50;
+
+// Collects the file's triangles as a soup (three fresh positions each),
+// skipping those with a NaN or infinite coordinate.
+class SoupBuilder {
+public:
+    explicit SoupBuilder(std::size_t expectedTriangles)
+    {
+        m_mesh.positions.reserve(3 * expectedTriangles);
+        m_mesh.triangles.reserve(expectedTriangles);
+    }
+
+    void add(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
+    {
+        for (const glm::vec3& p : {a, b, c}) {
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+                ++m_nonFinite;
+                return;
+            }
+        }
+        const auto base = static_cast<std::uint32_t>(m_mesh.positions.size());
+        m_mesh.positions.insert(m_mesh.positions.end(), {a, b, c});
+        m_mesh.triangles.push_back({base, base + 1, base + 2});
+    }
+
+    TriMesh finish(std::size_t* nonFiniteDropped)
+    {
+        if (nonFiniteDropped) {
+            *nonFiniteDropped = m_nonFinite;
+        }
+        return std::move(m_mesh);
+    }
+
+private:
+    TriMesh m_mesh;
+    std::size_t m_nonFinite = 0;
+};
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+
+// keyword is lower case.
+bool equalsIgnoreCase(std::string_view word, std::string_view keyword)
+{
+    return word.size() == keyword.size() &&
+           std::equal(word.begin(), word.end(), keyword.begin(), [](char x, char y) {
+               return std::tolower(static_cast<unsigned char>(x)) == y;
+           });
+}
+
+bool startsWithSolid(std::string_view bytes)
+{
+    const auto first = std::find_if_not(bytes.begin(), bytes.end(), isSpace);
+    const std::string_view rest(first, bytes.end());
+    return rest.size() >= 5 && equalsIgnoreCase(rest.substr(0, 5), "solid") &&
+           (rest.size() == 5 || isSpace(rest[5]));
+}
+
+// Text has no control bytes but whitespace; a binary STL's triangle count
+// (byte 83 is zero below 16 million triangles) and floats always do.
+bool looksLikeText(std::string_view bytes)
+{
+    const std::string_view head = bytes.substr(0, 1024);
+    return std::none_of(head.begin(), head.end(), [](char c) {
+        const auto u = static_cast<unsigned char>(c);
+        return u < 0x20 && !isSpace(c);
+    });
+}
+
+// The ASCII grammar: solid name, { facet normal n n n, outer loop,
+// 3 x vertex x y z, endloop, endfacet }, endsolid name; possibly several solids.
+class AsciiStlParser {
+public:
+    AsciiStlParser(std::string_view text, const std::filesystem::path& path)
+        : m_text(text), m_path(path), m_soup(text.size() / 250)
+    {
+    }
+
+    Expected<TriMesh> parse(std::size_t* nonFiniteDropped)
+    {
+        while (true) {
+            const std::string_view word = next();
+            if (word.empty()) {
+                break;
+            }
+            if (!equalsIgnoreCase(word, "solid")) {
+                return unexpected(word, "'solid'");
+            }
+            skipName();
+            if (auto status = parseSolid(); !status) {
+                return fail(status.error());
+            }
+        }
+        return m_soup.finish(nonFiniteDropped);
+    }
+
+private:
+    Status parseSolid()
+    {
+        while (true) {
+            const std::string_view word = next();
+            if (word.empty()) {
+                return fail(where() + "file ends before 'endsolid'");
+            }
+            if (equalsIgnoreCase(word, "endsolid")) {
+                skipName();
+                return Done{};
+            }
+            if (!equalsIgnoreCase(word, "facet")) {
+                return unexpected(word, "'facet' or 'endsolid'");
+            }
+            if (auto status = parseFacet(); !status) {
+                return status;
+            }
+        }
+    }
+
+    Status parseFacet()
+    {
+        glm::vec3 normal; // recomputed from the corners; read only to check the syntax
+        Status status = expect("normal");
+        if (status) {
+            status = readVector(normal);
+        }
+        if (status) {
+            status = expect("outer");
+        }
+        if (status) {
+            status = expect("loop");
+        }
+        glm::vec3 corners[3];
+        for (int k = 0; k < 3 && status; ++k) {
+            const std::string_view word = next();
+            if (!equalsIgnoreCase(word, "vertex")) {
+                return unexpected(word, "'vertex' (a facet has 3 vertices, this one has " +
+                                            std::to_string(k) + ")");
+            }
+            status = readVector(corners[k]);
+        }
+        if (status) {
+            status = expect("endloop");
+        }
+        if (status) {
+            status = expect("endfacet");
+        }
+        if (status) {
+            m_soup.add(corners[0], corners[1], corners[2]);
+        }
+        return status;
+    }
+
+    Status readVector(glm::vec3& v)
+    {
+        for (int k = 0; k < 3; ++k) {
+            std::string_view word = next();
+            if (word.empty()) {
+                return unexpected(word, "a number");
+            }
+            std::string_view digits = word.front() == '+' ? word.substr(1) : word;
+            const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v[k]);
+            // Out-of-range values are not NaN: they become Inf and are dropped as such.
+            if (ec == std::errc::result_out_of_range) {
+                const float infinity = std::numeric_limits<float>::infinity();
+                v[k] = digits.front() == '-' ? -infinity : infinity;
+            } else if (ec != std::errc() || end != digits.data() + digits.size()) {
+                return fail(where() + "'" + std::string(word) + "' is not a number");
+            }
+        }
+        return Done{};
+    }
+
+    Status expect(std::string_view keyword)
+    {
+        const std::string_view word = next();
+        if (!equalsIgnoreCase(word, keyword)) {
+            return unexpected(word, "'" + std::string(keyword) + "'");
+        }
+        return Done{};
+    }
+
+    Error unexpected(std::string_view word, const std::string& wanted) const
+    {
+        if (word.empty()) {
+            return fail(where() + "file ends where " + wanted + " should follow");
+        }
+        std::string shown(word.substr(0, 40));
+        if (word.size() > 40) {
+            shown += "...";
+        }
+        return fail(where() + "expected " + wanted + ", found '" + shown + "'");
+    }
+
+    std::string where() const
+    {
+        return "cannot read " + quotedPath(m_path) + ": line " + std::to_string(m_tokenLine) + ": ";
+    }
+
+    std::string_view next()
+    {
+        while (m_pos < m_text.size() && isSpace(m_text[m_pos])) {
+            m_line += m_text[m_pos] == '\n';
+            ++m_pos;
+        }
+        const std::size_t start = m_pos;
+        while (m_pos < m_text.size() && !isSpace(m_text[m_pos])) {
+            ++m_pos;
+        }
+        m_tokenLine = m_line;
+        return m_text.substr(start, m_pos - start);
+    }
+
+    // A solid's name is the rest of its line; a file written on one line has
+    // its first keyword there, so the name stops at it.
+    void skipName()
+    {
+        while (true) {
+            const std::size_t pos = m_pos;
+            const std::size_t line = m_line;
+            const std::string_view word = next();
+            const bool keyword = equalsIgnoreCase(word, "facet") ||
+                                 equalsIgnoreCase(word, "endsolid") || equalsIgnoreCase(word, "solid");
+            if (word.empty() || m_line != line || keyword) {
+                m_pos = pos;
+                m_line = line;
+                return;
+            }
+        }
+    }
+
+    std::string_view m_text;
+    const std::filesystem::path& m_path;
+    SoupBuilder m_soup;
+    std::size_t m_pos = 0;
+    std::size_t m_line = 1;
+    std::size_t m_tokenLine = 1;
+};
+
+glm::vec3 readVec3(const char* bytes)
+{
+    glm::vec3 v;
+    std::memcpy(&v, bytes, sizeof v);
+    return v;
+}
+
+TriMesh parseBinaryStl(std::string_view bytes, std::uint32_t count, std::size_t* nonFiniteDropped)
+{
+    SoupBuilder soup(count);
+    const char* triangle = bytes.data() + kPreambleBytes;
+    for (std::uint32_t t = 0; t < count; ++t, triangle += kTriangleBytes) {
+        // Skip the stored facet normal: it is often wrong or zero, and recomputed anyway.
+        soup.add(readVec3(triangle + 12), readVec3(triangle + 24), readVec3(triangle + 36));
+    }
+    return soup.finish(nonFiniteDropped);
+}
+
+} // namespace
+
+Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped)
+{
+    auto read = readWholeFile(path);
+    if (!read) {
+        return fail(read.error());
+    }
+    const std::string_view bytes = *read;
+    const std::string prefix = "cannot read " + quotedPath(path) + ": ";
+    if (bytes.empty()) {
+        return fail(prefix + "the file is empty");
+    }
+    const bool asciiCandidate = startsWithSolid(bytes) && looksLikeText(bytes);
+    if (bytes.size() < kPreambleBytes) {
+        if (asciiCandidate) {
+            return AsciiStlParser(bytes, path).parse(nonFiniteDropped);
+        }
+        return fail(prefix + "the file is too short for a binary STL (" + std::to_string(bytes.size()) +
+                    " bytes; the header alone has 84) and is not an ASCII STL");
+    }
+    std::uint32_t count = 0;
+    std::memcpy(&count, bytes.data() + kHeaderBytes, sizeof count);
+    const std::uint64_t expectedSize = kPreambleBytes + std::uint64_t{kTriangleBytes} * count;
+    if (bytes.size() == expectedSize || !asciiCandidate) {
+        if (looksLikeText(bytes) && bytes.size() != expectedSize) {
+            return fail(prefix + "not an STL file: text that does not start with 'solid'");
+        }
+        if (bytes.size() < expectedSize) {
+            const std::size_t complete = (bytes.size() - kPreambleBytes) / kTriangleBytes;
+            return fail(prefix + "file ends after " + std::to_string(complete) + " of " +
+                        std::to_string(count) + " triangles (binary STL of " +
+                        std::to_string(bytes.size()) + " bytes, " + std::to_string(expectedSize) +
+                        " expected)");
+        }
+        // Extra bytes after the last triangle are padding some exporters add.
+        return parseBinaryStl(bytes, count, nonFiniteDropped);
+    }
+    return AsciiStlParser(bytes, path).parse(nonFiniteDropped);
+}
+
+} // namespace platefit

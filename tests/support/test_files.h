@@ -1,0 +1,21 @@
+// Files for tests: a fresh scratch folder per test and quick writers, so IO
+// tests never touch the source tree.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace platefit::test {
+
+// An empty folder named name under PLATEFIT_TEST_OUTPUT_DIR (or the system's
+// temporary folder), emptied first if it exists.
+std::filesystem::path scratchDir(const std::string& name);
+
+// Writes bytes to path as they are (binary), replacing what was there.
+void writeBytes(const std::filesystem::path& path, std::string_view bytes);
+
+// The folder of shared test data (skull_yahoo.stl), which may be absent.
+std::filesystem::path sharedDataDir();
+
+} // namespace platefit::test

@@ -53,11 +53,16 @@ Expected<std::string> readWholeFile(const std::filesystem::path& path)
     if (!ec) {
         bytes.resize(static_cast<std::size_t>(size));
     }
-    // Read in one go; keep reading past the reported size in case the file grew
-    // or is not a regular file (a pipe reports no size).
+    // Read in one go; grow only if the file holds more than its reported size
+    // (it grew, or is not a regular file: a pipe reports no size).
     std::size_t used = std::fread(bytes.data(), 1, bytes.size(), file.get());
-    while (used == bytes.size() && !std::feof(file.get()) && !std::ferror(file.get())) {
+    while (used == bytes.size()) {
+        const int more = std::fgetc(file.get());
+        if (more == EOF) {
+            break;
+        }
         bytes.resize(std::max<std::size_t>(bytes.size() * 2, 4096));
+        bytes[used++] = static_cast<char>(more);
         used += std::fread(bytes.data() + used, 1, bytes.size() - used, file.get());
     }
     if (std::ferror(file.get())) {

@@ -158,10 +158,16 @@ TEST_CASE("the shared skull loads welded, closed and of plausible size")
         MESSAGE("skipped: " << path.string() << " is absent");
         return;
     }
-    const auto start = std::chrono::steady_clock::now();
-    const auto loaded = loadMesh(path);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    MESSAGE("loadMesh(skull_yahoo.stl) took " << ms << " ms (read, clean, weld, normals)");
+    // Timing is reported, not asserted: the fastest of three loads, the first one cold.
+    double fastestMs = 1e30;
+    auto loaded = loadMesh(path);
+    for (int run = 0; run < 3; ++run) {
+        const auto start = std::chrono::steady_clock::now();
+        loaded = loadMesh(path);
+        const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
+        fastestMs = std::min(fastestMs, took.count());
+    }
+    MESSAGE("loadMesh(skull_yahoo.stl), read + clean + weld + normals: " << fastestMs << " ms");
     REQUIRE(loaded.ok());
     const TriMesh& mesh = loaded->mesh;
     CHECK(loaded->report.trianglesRead == 100002);

@@ -2,9 +2,15 @@
 // Surface: picks, casts and closest points against analytic answers.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <random>
+#include <thread>
+#include <vector>
 
 #include "geometry/mesh_topology.h"
+#include "planning/surface.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;
@@ -22,6 +28,51 @@ float nearestFacetPlane(const TriMesh& mesh)
         nearest = std::min(nearest, glm::dot(n, mesh.positions[mesh.triangles[t].x]));
     }
     return nearest;
+}
+
+std::shared_ptr<const Surface> buildSurface(TriMesh mesh)
+{
+    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(mesh)));
+    REQUIRE_MESSAGE(surface.ok(), (surface.ok() ? "" : surface.error()));
+    return *surface;
+}
+
+glm::vec3 randomUnit(std::mt19937& random)
+{
+    std::normal_distribution<float> gauss;
+    return glm::normalize(glm::vec3(gauss(random), gauss(random), gauss(random)));
+}
+
+float degreesBetween(const glm::vec3& a, const glm::vec3& b)
+{
+    return glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)));
+}
+
+// The sphere's facets lie between r - depth and r.
+constexpr float kSphereDepth = 0.005f;
+
+// Checks of one pick and one closest-point query on the r = 50 sphere, against the
+// analytic sphere; returns how many failed (so threads can count without doctest).
+int sphereQueryFailures(const Surface& sphere, const glm::vec3& direction)
+{
+    int failures = 0;
+    const auto hit = sphere.pick({200.0f * direction, -direction});
+    if (!hit || std::abs(glm::length(hit->point) - (50.0f - 0.5f * kSphereDepth)) > 0.5f * kSphereDepth + 1e-4f ||
+        degreesBetween(hit->normal, direction) > 0.1f ||
+        std::abs(hit->distance - (200.0f - glm::length(hit->point))) > 1e-3f) {
+        ++failures;
+    }
+    for (const float radius : {60.0f, 45.0f}) {
+        const auto closest = sphere.closestPoint(radius * direction);
+        if (!closest || std::abs(glm::length(closest->point) - (50.0f - 0.5f * kSphereDepth)) >
+                            0.5f * kSphereDepth + 1e-4f ||
+            // The foot on a facet leans off the radial line by at most the facet's tilt.
+            degreesBetween(closest->point, direction) > 0.2f || degreesBetween(closest->normal, direction) > 1.0f ||
+            std::abs(closest->distance - std::abs(radius - 50.0f)) > kSphereDepth + 1e-4f) {
+            ++failures;
+        }
+    }
+    return failures;
 }
 
 } // namespace
@@ -119,4 +170,132 @@ TEST_CASE("synthetic open sheets: consistent, one component, normals as document
         REQUIRE(p.z == doctest::Approx(5.0 * std::sin(2.0 * kPi * p.x / 40.0)).epsilon(1e-4));
         CHECK(sine.normals[i].z > 0.0f);
     }
+}
+
+TEST_CASE("Surface::build refuses meshes it cannot hold")
+{
+    const auto none = Surface::build(std::make_shared<const TriMesh>());
+    REQUIRE_FALSE(none.ok());
+    CHECK(none.error().find("no triangles") != std::string::npos);
+    CHECK_FALSE(Surface::build(nullptr).ok());
+
+    TriMesh broken = test::planeMesh(10.0f, 1.0f);
+    broken.triangles.push_back({0, 1, std::uint32_t(broken.positions.size())});
+    const auto outOfRange = Surface::build(std::make_shared<const TriMesh>(broken));
+    REQUIRE_FALSE(outOfRange.ok());
+    CHECK(outOfRange.error().find("refers to vertex") != std::string::npos);
+
+    TriMesh nan = test::planeMesh(10.0f, 1.0f);
+    nan.positions[3].y = std::numeric_limits<float>::quiet_NaN();
+    CHECK_FALSE(Surface::build(std::make_shared<const TriMesh>(nan)).ok());
+}
+
+TEST_CASE("Surface computes missing normals and reports its bounds")
+{
+    TriMesh plane = test::planeMesh(20.0f, 2.0f);
+    plane.normals.clear();
+    const auto surface = buildSurface(plane);
+    CHECK(surface->mesh().normals.size() == surface->mesh().positions.size());
+    CHECK(surface->bounds().min.x == doctest::Approx(-10.0f));
+    CHECK(surface->bounds().max.y == doctest::Approx(10.0f));
+    CHECK(surface->faceNormal(0).z == doctest::Approx(1.0f));
+    CHECK(surface->interpolatedNormal(5, 0.2f, 0.3f).z == doctest::Approx(1.0f));
+}
+
+TEST_CASE("pick: first hit, interpolated normal, misses and ray limits")
+{
+    const auto plane = buildSurface(test::planeMesh(100.0f, 1.0f));
+    const auto hit = plane->pick({{3.3f, -7.1f, 10.0f}, {0.0f, 0.0f, -2.0f}});
+    REQUIRE(hit);
+    CHECK(hit->point.x == doctest::Approx(3.3f));
+    CHECK(hit->point.y == doctest::Approx(-7.1f));
+    CHECK(hit->point.z == doctest::Approx(0.0f).epsilon(1e-6));
+    CHECK(hit->distance == doctest::Approx(5.0f)); // in units of |direction| = 2
+    CHECK(hit->normal.z == doctest::Approx(1.0f));
+    const glm::vec3 a = plane->mesh().positions[plane->mesh().triangles[hit->triangle].x];
+    CHECK(std::abs(a.x - 3.3f) <= 1.0f);
+    CHECK(std::abs(a.y + 7.1f) <= 1.0f);
+    CHECK_FALSE(plane->pick({{60.0f, 0.0f, 10.0f}, {0.0f, 0.0f, -1.0f}}));              // beside the plane
+    CHECK_FALSE(plane->pick({{0.0f, 0.0f, 10.0f}, {0.0f, 0.0f, 1.0f}}));               // away from it
+    CHECK_FALSE(plane->pick({{0.0f, 0.0f, 10.0f}, {0.0f, 0.0f, -1.0f}, 0.0f, 9.0f})); // too short
+
+    // Grid lines and vertices are no gaps for the ray.
+    for (float x = -3.0f; x <= 3.0f; x += 0.5f) {
+        CHECK(plane->pick({{x, 2.0f, 10.0f}, {0.0f, 0.0f, -1.0f}}));
+    }
+
+    const auto box = buildSurface(test::boxEdgeMesh());
+    const auto top = box->pick({{-10.0f, 0.0f, 50.0f}, {0.0f, 0.0f, -1.0f}});
+    REQUIRE(top);
+    CHECK(top->point.z == doctest::Approx(0.0f).epsilon(1e-6)); // the first hit, not the bottom
+    CHECK(top->normal.z == doctest::Approx(1.0f));
+}
+
+TEST_CASE("closestPoint: the analytic nearest point of a box, within the radius only")
+{
+    const glm::vec3 lo{-60.0f, -30.0f, -40.0f}, hi{0.0f, 30.0f, 0.0f};
+    const auto box = buildSurface(test::boxEdgeMesh());
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> coordinate(-80.0f, 20.0f);
+    for (int i = 0; i < 500; ++i) {
+        const glm::vec3 p{coordinate(random), coordinate(random), coordinate(random)};
+        const glm::vec3 outside = glm::clamp(p, lo, hi);
+        if (outside == p) {
+            continue; // inside: the nearest face is what the answer depends on, tested below
+        }
+        const auto hit = box->closestPoint(p);
+        REQUIRE(hit);
+        const float distance = glm::length(p - outside);
+        CHECK(hit->distance == doctest::Approx(distance).epsilon(1e-5));
+        // Along an edge the distance is flat to second order, so float rounding
+        // lets the foot slide by about distance * 8e-4.
+        CHECK(glm::length(hit->point - outside) < 1e-4f + 1e-3f * distance);
+    }
+    const auto inside = box->closestPoint({-20.0f, 5.0f, -3.0f});
+    REQUIRE(inside);
+    CHECK(glm::length(inside->point - glm::vec3(-20.0f, 5.0f, 0.0f)) < 1e-4f);
+    CHECK(inside->normal.z == doctest::Approx(1.0f));
+
+    CHECK_FALSE(box->closestPoint({-20.0f, 5.0f, 3.0f}, 2.9f));
+    const auto near = box->closestPoint({-20.0f, 5.0f, 3.0f}, 3.1f);
+    REQUIRE(near);
+    CHECK(near->distance == doctest::Approx(3.0f));
+
+    const auto plane = buildSurface(test::planeMesh(100.0f, 1.0f));
+    const auto beyond = plane->closestPoint({53.0f, 10.0f, 4.0f});
+    REQUIRE(beyond);
+    CHECK(glm::length(beyond->point - glm::vec3(50.0f, 10.0f, 0.0f)) < 1e-4f);
+    CHECK(beyond->distance == doctest::Approx(5.0f));
+}
+
+TEST_CASE("sphere: picks and closest points match the analytic sphere")
+{
+    const auto sphere = buildSurface(test::sphereMesh());
+    std::mt19937 random(11);
+    int failures = 0;
+    for (int i = 0; i < 300; ++i) {
+        failures += sphereQueryFailures(*sphere, randomUnit(random));
+    }
+    CHECK(failures == 0);
+}
+
+TEST_CASE("queries from several threads at once give the single-threaded answers")
+{
+    const auto sphere = buildSurface(test::sphereMesh());
+    std::atomic<int> failures{0}, queries{0};
+    std::vector<std::thread> threads;
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        threads.emplace_back([&, seed] {
+            std::mt19937 random(seed);
+            for (int i = 0; i < 1500; ++i) {
+                failures += sphereQueryFailures(*sphere, randomUnit(random));
+                ++queries;
+            }
+        });
+    }
+    for (auto& t : threads) {
+        t.join();
+    }
+    CHECK(queries == 6000);
+    CHECK(failures == 0);
 }

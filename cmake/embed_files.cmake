@@ -8,6 +8,7 @@ function(platefit_embed target name)
     OUTPUT ${out_cpp}
     COMMAND ${CMAKE_COMMAND} -DOUT=${out_cpp} -DNAME=${name} "-DFILES=${ARGN}"
             -P ${CMAKE_SOURCE_DIR}/cmake/write_embedded.cmake
+    VERBATIM
     DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/cmake/write_embedded.cmake
     COMMENT "Embedding ${name}")
   target_sources(${target} PRIVATE ${out_cpp})

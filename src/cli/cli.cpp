@@ -1,14 +1,110 @@
-// Subcommand dispatch (being written).
+// Subcommand dispatch and the top-level help. Adding a subcommand is one line in
+// the table below (and its run function and usage text in its own file).
 #include "cli/cli.h"
 
-#include <cstdio>
+#include <algorithm>
+#include <array>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
 
 namespace platefit {
 
-int runCli(int, char**)
+namespace {
+
+constexpr std::array kSubcommands{
+    Subcommand{"plates", "list the plate catalog (article, holes, length)", platesUsage, runPlates},
+    Subcommand{"place", "place one plate on a bone surface; write its STL, report, plan", placeUsage, runPlace},
+    Subcommand{"export", "build every plate of a plan and write STL", exportUsage, runExport},
+    Subcommand{"bench", "time loading, BVH, baselines, implants; compare with brute force", benchUsage,
+               runBench},
+};
+
+bool isHelpWord(std::string_view word) { return word == "help" || word == "--help" || word == "-h"; }
+
+const Subcommand* findSubcommand(std::string_view name)
 {
-    std::fputs("usage: platefit <plates|place|export|bench> ...\n", stderr);
+    for (const Subcommand& command : kSubcommands) {
+        if (command.name == name) {
+            return &command;
+        }
+    }
+    return nullptr;
+}
+
+void printHelp(std::ostream& out)
+{
+    out << "usage: platefit <subcommand> [options]\n"
+           "       platefit <subcommand> --help\n\n"
+           "subcommands:\n";
+    for (const Subcommand& command : kSubcommands) {
+        out << "  " << command.name << std::string(10 - command.name.size(), ' ') << command.summary << '\n';
+    }
+    out << "\nexit codes: 0 ok, 2 usage error, 3 unreadable input (or unwritable output),\n"
+           "            4 placement failed (the message says where and why)\n"
+           "lengths are in mm.\n";
+}
+
+} // namespace
+
+std::span<const Subcommand> subcommands() { return kSubcommands; }
+
+bool isSubcommand(std::string_view name) { return isHelpWord(name) || findSubcommand(name) != nullptr; }
+
+int usageError(CliStreams& io, std::string_view command, const std::string& message)
+{
+    io.err << "platefit " << command << ": " << message << "\n(see 'platefit " << command << " --help')\n";
     return ExitUsage;
+}
+
+int commandError(CliStreams& io, std::string_view command, int code, const std::string& message)
+{
+    io.err << "platefit " << command << ": " << message << '\n';
+    return code;
+}
+
+int runCommand(std::span<const std::string> words, CliStreams& io)
+{
+    if (words.empty()) {
+        printHelp(io.err);
+        return ExitUsage;
+    }
+    if (isHelpWord(words[0])) {
+        if (words.size() > 1) {
+            if (const Subcommand* command = findSubcommand(words[1])) {
+                io.out << command->usage();
+                return ExitOk;
+            }
+            io.err << "platefit: no subcommand '" << words[1] << "'\n";
+            printHelp(io.err);
+            return ExitUsage;
+        }
+        printHelp(io.out);
+        return ExitOk;
+    }
+    const Subcommand* command = findSubcommand(words[0]);
+    if (!command) {
+        io.err << "platefit: no subcommand '" << words[0] << "'\n";
+        printHelp(io.err);
+        return ExitUsage;
+    }
+    const auto arguments = words.subspan(1);
+    for (const std::string& word : arguments) {
+        if (word == "--help" || word == "-h") {
+            io.out << command->usage();
+            return ExitOk;
+        }
+    }
+    return command->run(arguments, io);
+}
+
+int runCli(int argc, char** argv)
+{
+    const std::vector<std::string> words(argv + std::min(argc, 1), argv + argc);
+    CliStreams io{std::cout, std::cerr};
+    return runCommand(words, io);
 }
 
 } // namespace platefit

@@ -18,11 +18,19 @@ float baselineHalfLength(const PlateSpec& plate);
 BaselineRequest baselineRequestFor(const PlateSpec& plate, const Placement& placement,
                                    const PlannedPlate& planned);
 
+// Wall-clock time of each step, ms (0 for a step that did not run).
+struct PlateTimings {
+    double snap = 0.0;
+    double baseline = 0.0;
+    double implant = 0.0;
+};
+
 struct PlateGeometry {
     Placement placement;
     Baseline baseline;
     std::optional<Implant> implant; // empty when not asked for or when it failed
     std::string problem;            // why the plate could not be built; empty when fine
+    PlateTimings timings;
 };
 
 // buildShell = false stops after the baseline (what the UI thread does each frame).

@@ -1,0 +1,44 @@
+// Command-line options of a subcommand: `--name value`, `--name=value` and
+// `--flag`, checked against the options the subcommand knows. Every message
+// names the option so the user knows what to fix.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "geometry/expected.h"
+
+namespace platefit {
+
+struct OptionSpec {
+    std::string_view name; // without the leading "--"
+    bool takesValue = true;
+};
+
+class Arguments {
+public:
+    // Fails on an unknown option, a missing value, a repeated option or a stray word.
+    static Expected<Arguments> parse(std::span<const std::string> words, std::span<const OptionSpec> options);
+
+    bool flag(std::string_view name) const { return m_values.count(std::string(name)) != 0; }
+    // nullptr when the option was not given.
+    const std::string* value(std::string_view name) const;
+
+    Expected<std::string> required(std::string_view name) const;
+    // Absent options give the fallback; malformed ones an error naming the option.
+    Expected<float> number(std::string_view name, float fallback) const;
+    Expected<int> integer(std::string_view name, int fallback) const;
+    // "X,Y,Z"
+    Expected<glm::vec3> vec3(std::string_view name) const;
+
+private:
+    std::map<std::string, std::string> m_values; // flags map to ""
+};
+
+} // namespace platefit

@@ -1,0 +1,244 @@
+// `platefit bench`: medians of every step of the planning job on one surface,
+// and the original tool's brute-force cascade on the same points to compare.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "cli/arguments.h"
+#include "cli/bench_points.h"
+#include "cli/brute_force_baseline.h"
+#include "cli/cli.h"
+#include "cli/commands.h"
+#include "cli/input_surface.h"
+#include "geometry/stopwatch.h"
+#include "geometry/subdivide.h"
+#include "planning/plate_pipeline.h"
+
+namespace platefit {
+
+std::string_view benchUsage()
+{
+    return R"(usage: platefit bench --mesh FILE [--scale S] [--subdivide N] [--runs K]
+
+Times each step of the planning job on the bone surface in FILE and prints the
+median of each, in ms:
+  load (read, clean, weld, normals), weld alone, subdivide, BVH build,
+  baseline walk and cascade (longest plate), the original tool's brute-force
+  cascade (every ray against every triangle near the centre, Möller–Trumbore,
+  no BVH), implant build for each plate, export of the longest plate to a
+  temporary binary STL; and the brute-force / BVH ratios.
+Baselines and implants are measured at up to 8 fixed points of the surface
+(rays from outside toward the centre of the bounding box along the 26 cube
+directions; a point is used when the longest plate fits there).
+
+  --mesh FILE     the bone surface (.stl or .obj, mm)
+  --scale S       multiply the surface's coordinates by S
+  --subdivide N   split every triangle into 4, N times, before building the BVH
+  --runs K        repetitions of each measurement, default 10
+
+exit codes: 0 ok, 2 usage, 3 unreadable input, 4 no point of the surface fits a plate
+)";
+}
+
+namespace {
+
+constexpr std::string_view kName = "bench";
+constexpr std::size_t kMaxPoints = 8;
+
+double median(std::vector<double> values)
+{
+    if (values.empty()) {
+        return 0.0;
+    }
+    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    return *middle;
+}
+
+// Named series of timings, printed in the order they were first recorded.
+class Timings {
+public:
+    void add(const std::string& row, double ms)
+    {
+        if (!m_series.count(row)) {
+            m_order.push_back(row);
+        }
+        m_series[row].push_back(ms);
+    }
+    double median(const std::string& row) const
+    {
+        const auto it = m_series.find(row);
+        return it == m_series.end() ? 0.0 : platefit::median(it->second);
+    }
+    void print(std::ostream& out) const
+    {
+        char line[128];
+        std::snprintf(line, sizeof line, "%-34s %12s %8s\n", "step", "median ms", "samples");
+        out << line;
+        for (const std::string& row : m_order) {
+            std::snprintf(line, sizeof line, "%-34s %12.4f %8zu\n", row.c_str(), median(row),
+                          m_series.at(row).size());
+            out << line;
+        }
+    }
+
+private:
+    std::vector<std::string> m_order;
+    std::map<std::string, std::vector<double>> m_series;
+};
+
+// Raw triangles as the file has them, to time welding on its own (surface files only).
+Expected<TriMesh> readRaw(const SurfaceSource& source)
+{
+    std::string extension = source.path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    return extension == ".obj" ? readObj(source.path) : readStl(source.path);
+}
+
+Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& source, int subdivisions, int runs,
+                                                      Timings& timings, CliStreams& io)
+{
+    std::shared_ptr<const Surface> surface;
+    for (int run = 0; run < runs; ++run) {
+        std::ostringstream ignored; // warnings are printed once, below
+        auto mesh = loadSurfaceMesh(source, run == 0 ? io.err : ignored);
+        if (!mesh) {
+            return Error{mesh.error()};
+        }
+        timings.add("load (read+clean+weld+normals)", mesh->loadMs);
+        if (source.iso.empty()) {
+            if (auto raw = readRaw(source)) {
+                const Stopwatch weld;
+                weldIdenticalPositions(*raw);
+                timings.add("  weld alone", weld.elapsedMs());
+            }
+        }
+        TriMesh triangles = std::move(mesh->loaded.mesh);
+        if (subdivisions > 0) {
+            const Stopwatch subdivide;
+            triangles = subdivideMidpoint(triangles, subdivisions);
+            computeVertexNormals(triangles);
+            timings.add("subdivide x" + std::to_string(subdivisions) + " (+normals)", subdivide.elapsedMs());
+        }
+        const Stopwatch bvh;
+        auto built = buildSurface(std::move(triangles));
+        if (!built) {
+            return Error{built.error()};
+        }
+        timings.add("BVH build", bvh.elapsedMs());
+        timings.add("load + BVH", mesh->loadMs + bvh.elapsedMs());
+        surface = std::move(*built);
+    }
+    return surface;
+}
+
+void benchPlates(const Surface& surface, const Catalog& catalog, const std::vector<Placement>& placements,
+                 int runs, Timings& timings)
+{
+    const PlateSpec& longest = longestPlate(catalog);
+    const std::filesystem::path exportPath =
+        std::filesystem::temp_directory_path() /
+        ("platefit_bench_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + ".stl");
+    const std::string walkRow = "baseline walk " + longest.article;
+    const std::string cascadeRow = "baseline cascade " + longest.article;
+    const std::string bruteRow = "brute-force cascade " + longest.article;
+    for (const Placement& placement : placements) {
+        BaselineRequest request;
+        request.placement = placement;
+        request.halfLength = baselineHalfLength(longest);
+        for (int run = 0; run < runs; ++run) {
+            const Stopwatch walk;
+            computeBaseline(surface, request);
+            timings.add(walkRow, walk.elapsedMs());
+        }
+        request.method = BaselineMethod::Cascade;
+        for (int run = 0; run < runs; ++run) {
+            const Stopwatch cascade;
+            computeBaseline(surface, request);
+            timings.add(cascadeRow, cascade.elapsedMs());
+        }
+        for (int run = 0; run < runs; ++run) {
+            const Stopwatch brute;
+            bruteForceCascade(surface.mesh(), placement, request.halfLength, request.accuracy);
+            timings.add(bruteRow, brute.elapsedMs());
+        }
+        for (const PlateSpec& plate : catalog.plates()) {
+            BaselineRequest plateRequest;
+            plateRequest.placement = placement;
+            plateRequest.halfLength = baselineHalfLength(plate);
+            const Baseline baseline = computeBaseline(surface, plateRequest);
+            for (int run = 0; run < runs && baseline.complete(); ++run) {
+                const Stopwatch implant;
+                const auto built = buildImplant(plate, catalog.rings(), baseline);
+                timings.add("implant " + plate.article, implant.elapsedMs());
+                if (built && &plate == &longest) {
+                    const Stopwatch exporting;
+                    if (writeStl(exportPath, built->shell)) {
+                        timings.add("export " + plate.article + " (binary STL)", exporting.elapsedMs());
+                    }
+                }
+            }
+        }
+    }
+    std::error_code ignored;
+    std::filesystem::remove(exportPath, ignored);
+}
+
+} // namespace
+
+int runBench(std::span<const std::string> words, CliStreams& io)
+{
+    const auto arguments =
+        Arguments::parse(words, withSurfaceOptions({{"subdivide", true}, {"runs", true}}));
+    if (!arguments) {
+        return usageError(io, kName, arguments.error());
+    }
+    const auto source = surfaceSourceFrom(*arguments);
+    const auto subdivisions = arguments->integer("subdivide", 0);
+    const auto runs = arguments->integer("runs", 10);
+    if (!source || !subdivisions || !runs) {
+        return usageError(io, kName, !source ? source.error() : !subdivisions ? subdivisions.error() : runs.error());
+    }
+    if (*subdivisions < 0 || *subdivisions > 6) {
+        return usageError(io, kName, "--subdivide must be between 0 and 6");
+    }
+    if (*runs < 1) {
+        return usageError(io, kName, "--runs must be at least 1");
+    }
+    const auto catalog = Catalog::builtin();
+    if (!catalog) {
+        return commandError(io, kName, ExitBadInput, catalog.error());
+    }
+    Timings timings;
+    const auto surface = benchLoading(*source, *subdivisions, *runs, timings, io);
+    if (!surface) {
+        return commandError(io, kName, ExitBadInput, surface.error());
+    }
+    const auto placements = benchPlacements(**surface, *catalog, kMaxPoints);
+    if (placements.empty()) {
+        return commandError(io, kName, ExitPlacementFailed,
+                            "no point of '" + source->path.string() + "' has room for " +
+                                longestPlate(*catalog).article);
+    }
+    benchPlates(**surface, *catalog, placements, *runs, timings);
+
+    const PlateSpec& longest = longestPlate(*catalog);
+    io.out << "surface " << source->path.string() << ": " << (*surface)->mesh().triangles.size() << " triangles";
+    if (*subdivisions > 0) {
+        io.out << " (subdivided " << *subdivisions << " times)";
+    }
+    io.out << ", " << placements.size() << " points, " << *runs << " runs\n";
+    timings.print(io.out);
+    const double brute = timings.median("brute-force cascade " + longest.article);
+    char line[160];
+    std::snprintf(line, sizeof line, "brute force / BVH cascade: %.0fx   brute force / walk: %.0fx\n",
+                  brute / std::max(timings.median("baseline cascade " + longest.article), 1e-9),
+                  brute / std::max(timings.median("baseline walk " + longest.article), 1e-9));
+    io.out << line;
+    return ExitOk;
+}
+
+} // namespace platefit

@@ -1,0 +1,318 @@
+// Plans on disk: JSON with a format version, the bone surface's path (relative
+// to the plan's folder when the surface lies in or below it) and hash, and the
+// plates. Reading checks every field so a damaged file says what is wrong.
+#include "planning/plan.h"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <type_traits>
+
+#include <nlohmann/json.hpp>
+
+namespace platefit {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kFormatName = "platefit-plan";
+
+json vec3Json(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+// Reads fields checking their types; each message names the file and where in
+// it the field sits ("plates[1].center").
+class Reader {
+public:
+    explicit Reader(std::string file) : m_file(std::move(file)) {}
+
+    Error problem(const std::string& where, const std::string& what) const
+    {
+        return fail("plan '" + m_file + "': " + where + " " + what);
+    }
+
+    // A required field (fallback empty) or an optional one with its default.
+    template <class T>
+    Expected<T> get(const json& object, const std::string& prefix, const char* name,
+                    std::optional<T> fallback = std::nullopt) const
+    {
+        const auto it = object.find(name);
+        if (it == object.end()) {
+            if (fallback) {
+                return *fallback;
+            }
+            return problem(prefix + name, "is missing");
+        }
+        return read<T>(*it, prefix + name);
+    }
+
+    template <class T> Expected<T> read(const json& value, const std::string& where) const
+    {
+        if constexpr (std::is_same_v<T, float>) {
+            if (value.is_number()) {
+                return value.get<float>();
+            }
+            return problem(where, "must be a number, not " + value.dump());
+        } else if constexpr (std::is_same_v<T, int>) {
+            if (value.is_number_integer()) {
+                return value.get<int>();
+            }
+            return problem(where, "must be an integer, not " + value.dump());
+        } else if constexpr (std::is_same_v<T, bool>) {
+            if (value.is_boolean()) {
+                return value.get<bool>();
+            }
+            return problem(where, "must be true or false, not " + value.dump());
+        } else if constexpr (std::is_same_v<T, std::string>) {
+            if (value.is_string()) {
+                return value.get<std::string>();
+            }
+            return problem(where, "must be a string, not " + value.dump());
+        } else if constexpr (std::is_same_v<T, glm::vec3>) {
+            if (value.is_array() && value.size() == 3 && value[0].is_number() &&
+                value[1].is_number() && value[2].is_number()) {
+                return glm::vec3(value[0].get<float>(), value[1].get<float>(), value[2].get<float>());
+            }
+            return problem(where, "must be an array of 3 numbers, not " + value.dump());
+        } else {
+            static_assert(std::is_same_v<T, const json*>, "no reader for this type");
+            return &value;
+        }
+    }
+
+    // An object or array field: the json itself, checked for its kind.
+    Expected<const json*> container(const json& object, const std::string& prefix, const char* name,
+                                    bool array) const
+    {
+        auto value = get<const json*>(object, prefix, name);
+        if (value && (array ? !(*value)->is_array() : !(*value)->is_object())) {
+            return problem(prefix + name, array ? "must be an array" : "must be an object");
+        }
+        return value;
+    }
+
+private:
+    std::string m_file;
+};
+
+// The first failure of several reads, or Done.
+template <class... T> Status firstProblem(const Expected<T>&... results)
+{
+    Status status = Done{};
+    ((status.ok() && !results.ok() ? (status = Error{results.error()}, 0) : 0), ...);
+    return status;
+}
+
+Expected<EditedMarker> readMarker(const Reader& reader, const json& value, const std::string& where)
+{
+    if (!value.is_object()) {
+        return reader.problem(where, "must be an object {s, position}");
+    }
+    const auto s = reader.get<float>(value, where + ".", "s");
+    const auto position = reader.get<glm::vec3>(value, where + ".", "position");
+    if (Status status = firstProblem(s, position); !status) {
+        return Error{status.error()};
+    }
+    return EditedMarker{*s, *position};
+}
+
+Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const std::string& where)
+{
+    if (!value.is_object()) {
+        return reader.problem(where, "must be an object");
+    }
+    const std::string prefix = where + ".";
+    const PlannedPlate defaults;
+    const auto article = reader.get<std::string>(value, prefix, "article");
+    const auto center = reader.get<glm::vec3>(value, prefix, "center");
+    const auto direction = reader.get<glm::vec3>(value, prefix, "direction");
+    const auto method = reader.get<std::string>(value, prefix, "method", std::string(methodName(defaults.method)));
+    const auto accuracy = reader.get<float>(value, prefix, "accuracy", defaults.accuracy);
+    const auto kept = reader.get<bool>(value, prefix, "kept", defaults.kept);
+    // Absent markers read as nullptr: the plate has none.
+    const auto markers = reader.get<const json*>(value, prefix, "markers", nullptr);
+    if (Status status = firstProblem(article, center, direction, method, accuracy, kept, markers); !status) {
+        return Error{status.error()};
+    }
+    const auto parsedMethod = parseMethod(*method);
+    if (!parsedMethod) {
+        return reader.problem(prefix + "method", "must be \"walk\" or \"cascade\", not \"" + *method + "\"");
+    }
+    if (!(*accuracy > 0.0f)) {
+        return reader.problem(prefix + "accuracy", "must be positive");
+    }
+    if (*markers && !(*markers)->is_array()) {
+        return reader.problem(prefix + "markers", "must be an array");
+    }
+    PlannedPlate plate{*article, *center, *direction, {}, *parsedMethod, *accuracy, *kept};
+    for (std::size_t i = 0; *markers && i < (*markers)->size(); ++i) {
+        auto marker = readMarker(reader, (**markers)[i], prefix + "markers[" + std::to_string(i) + "]");
+        if (!marker) {
+            return Error{marker.error()};
+        }
+        plate.markers.push_back(*marker);
+    }
+    return plate;
+}
+
+Expected<Plan> readPlan(const Reader& reader, const json& document, const std::filesystem::path& folder)
+{
+    if (!document.is_object()) {
+        return reader.problem("the document", "must be a JSON object");
+    }
+    const auto version = reader.get<int>(document, "", "version");
+    if (!version) {
+        return Error{version.error()};
+    }
+    if (*version > Plan::formatVersion) {
+        return reader.problem("version", std::to_string(*version) + " is newer than this platefit reads (" +
+                                             std::to_string(Plan::formatVersion) + "): update platefit");
+    }
+    if (*version < 1) {
+        return reader.problem("version", std::to_string(*version) + " is not a valid format version");
+    }
+    const auto mesh = reader.container(document, "", "mesh", false);
+    if (!mesh) {
+        return Error{mesh.error()};
+    }
+    const auto path = reader.get<std::string>(**mesh, "mesh.", "path");
+    const auto hash = reader.get<std::string>(**mesh, "mesh.", "hash", std::string());
+    const auto iso = reader.get<std::string>(**mesh, "mesh.", "iso", std::string());
+    const auto scale = reader.get<float>(**mesh, "mesh.", "scale", 1.0f);
+    const auto plates = reader.container(document, "", "plates", true);
+    if (Status status = firstProblem(path, hash, iso, scale, plates); !status) {
+        return Error{status.error()};
+    }
+    if (!(*scale > 0.0f)) {
+        return reader.problem("mesh.scale", "must be positive");
+    }
+    Plan plan;
+    const std::filesystem::path meshPath(*path);
+    plan.meshPath = meshPath.is_relative() ? (folder / meshPath).lexically_normal() : meshPath;
+    plan.meshHash = *hash;
+    plan.meshIso = *iso;
+    plan.meshScale = *scale;
+    for (std::size_t i = 0; i < (*plates)->size(); ++i) {
+        auto plate = readPlate(reader, (**plates)[i], "plates[" + std::to_string(i) + "]");
+        if (!plate) {
+            return Error{plate.error()};
+        }
+        plan.plates.push_back(*plate);
+    }
+    return plan;
+}
+
+// Relative (forward slashes) when the mesh lies in the plan's folder or below it,
+// so a folder holding both can be moved; absolute otherwise.
+std::string storedMeshPath(const std::filesystem::path& meshPath, const std::filesystem::path& planPath)
+{
+    if (meshPath.empty()) {
+        return "";
+    }
+    const auto mesh = std::filesystem::absolute(meshPath).lexically_normal();
+    const auto folder = std::filesystem::absolute(planPath).lexically_normal().parent_path();
+    const auto relative = mesh.lexically_relative(folder);
+    if (!relative.empty() && *relative.begin() != "..") {
+        return relative.generic_string();
+    }
+    return mesh.generic_string();
+}
+
+json planJson(const Plan& plan, const std::filesystem::path& path)
+{
+    json plates = json::array();
+    for (const PlannedPlate& plate : plan.plates) {
+        json markers = json::array();
+        for (const EditedMarker& marker : plate.markers) {
+            markers.push_back({{"s", marker.s}, {"position", vec3Json(marker.position)}});
+        }
+        plates.push_back({{"article", plate.article},
+                          {"center", vec3Json(plate.center)},
+                          {"direction", vec3Json(plate.direction)},
+                          {"markers", markers},
+                          {"method", methodName(plate.method)},
+                          {"accuracy", plate.accuracy},
+                          {"kept", plate.kept}});
+    }
+    return {{"format", kFormatName},
+            {"version", Plan::formatVersion},
+            {"mesh",
+             {{"path", storedMeshPath(plan.meshPath, path)},
+              {"hash", plan.meshHash},
+              {"scale", plan.meshScale},
+              {"iso", plan.meshIso}}},
+            {"plates", plates}};
+}
+
+} // namespace
+
+Expected<std::string> hashFile(const std::filesystem::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        return fail("cannot hash '" + path.string() + "': the file cannot be opened");
+    }
+    std::uint64_t hash = 0xcbf29ce484222325ull;
+    std::array<char, 1 << 16> buffer;
+    while (in) {
+        in.read(buffer.data(), buffer.size());
+        for (std::streamsize i = 0; i < in.gcount(); ++i) {
+            hash ^= static_cast<unsigned char>(buffer[static_cast<std::size_t>(i)]);
+            hash *= 0x100000001b3ull;
+        }
+    }
+    if (in.bad()) {
+        return fail("cannot hash '" + path.string() + "': reading failed");
+    }
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+    return std::string(text);
+}
+
+Status savePlan(const Plan& plan, const std::filesystem::path& path)
+{
+    const std::filesystem::path temporary = path.string() + ".tmp";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        if (!out) {
+            return fail("cannot save plan '" + path.string() + "': cannot write '" + temporary.string() + "'");
+        }
+        out << planJson(plan, path).dump(2) << '\n';
+        out.close();
+        if (!out) {
+            return fail("cannot save plan '" + path.string() + "': writing '" + temporary.string() + "' failed");
+        }
+    }
+    std::error_code error;
+    std::filesystem::rename(temporary, path, error);
+    if (error) {
+        std::filesystem::remove(temporary, error);
+        return fail("cannot save plan '" + path.string() + "': " + error.message());
+    }
+    return Done{};
+}
+
+Expected<Plan> loadPlan(const std::filesystem::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        return fail("cannot read plan '" + path.string() + "': the file cannot be opened");
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    json document;
+    try {
+        document = json::parse(text.str());
+    } catch (const json::parse_error& error) {
+        // The library reports bad input by exception; here it becomes a message.
+        return fail("cannot read plan '" + path.string() + "': not valid JSON (at byte " +
+                    std::to_string(error.byte) + ")");
+    }
+    const Reader reader(path.string());
+    const auto folder = std::filesystem::absolute(path).lexically_normal().parent_path();
+    return readPlan(reader, document, folder);
+}
+
+} // namespace platefit

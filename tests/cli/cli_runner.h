@@ -1,0 +1,49 @@
+// Runs platefit subcommands in-process for the tests, capturing what they print,
+// and writes synthetic surfaces to files for them to read.
+#pragma once
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "geometry/mesh_io.h"
+
+namespace platefit::test {
+
+struct CliRun {
+    int code = -1;
+    std::string out;
+    std::string err;
+};
+
+inline CliRun runPlatefit(const std::vector<std::string>& words)
+{
+    std::ostringstream out;
+    std::ostringstream err;
+    CliStreams io{out, err};
+    const int code = runCommand(words, io);
+    return {code, out.str(), err.str()};
+}
+
+// An empty folder of the build tree for one test's files.
+inline std::filesystem::path cliFolder(const std::string& name)
+{
+    const auto folder = std::filesystem::path(PLATEFIT_TEST_OUTPUT_DIR) / "cli" / name;
+    std::filesystem::remove_all(folder);
+    std::filesystem::create_directories(folder);
+    return folder;
+}
+
+inline std::string writeMeshFile(const TriMesh& mesh, const std::filesystem::path& path)
+{
+    if (!writeStl(path, mesh).ok()) {
+        throw std::runtime_error("test set-up: cannot write " + path.string());
+    }
+    return path.string();
+}
+
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+} // namespace platefit::test

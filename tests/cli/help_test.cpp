@@ -1,0 +1,71 @@
+// Help, dispatch and the catalog listing.
+#include <doctest/doctest.h>
+
+#include "cli/cli.h"
+#include "cli_runner.h"
+#include "planning/catalog.h"
+
+using namespace platefit;
+using test::contains;
+using test::runPlatefit;
+
+TEST_CASE("help lists every subcommand and each has its own usage")
+{
+    for (const auto& words : {std::vector<std::string>{"help"}, {"--help"}, {"-h"}}) {
+        const auto run = runPlatefit(words);
+        CHECK(run.code == ExitOk);
+        for (const Subcommand& command : subcommands()) {
+            CHECK(contains(run.out, "  " + std::string(command.name)));
+        }
+    }
+    for (const Subcommand& command : subcommands()) {
+        const std::string name(command.name);
+        const auto run = runPlatefit({name, "--help"});
+        CHECK(run.code == ExitOk);
+        CHECK(contains(run.out, "usage: platefit " + name));
+        CHECK(runPlatefit({"help", name}).out == run.out);
+    }
+    CHECK(contains(runPlatefit({"place", "--help"}).out, "--mesh FILE"));
+    CHECK(contains(runPlatefit({"export", "--help"}).out, "PLATES_1_M-4322.stl"));
+}
+
+TEST_CASE("subcommands are told from other first arguments")
+{
+    CHECK(isSubcommand("place"));
+    CHECK(isSubcommand("export"));
+    CHECK(isSubcommand("bench"));
+    CHECK(isSubcommand("plates"));
+    CHECK(isSubcommand("--help"));
+    CHECK_FALSE(isSubcommand("skull.stl"));
+    CHECK_FALSE(isSubcommand("--frames"));
+    const auto unknown = runPlatefit({"plase"});
+    CHECK(unknown.code == ExitUsage);
+    CHECK(contains(unknown.err, "no subcommand 'plase'"));
+    CHECK(runPlatefit({}).code == ExitUsage);
+}
+
+TEST_CASE("plates prints the catalog, one plate per line")
+{
+    const auto run = runPlatefit({"plates"});
+    REQUIRE(run.code == ExitOk);
+    const Catalog catalog = Catalog::builtin().value();
+    std::istringstream lines(run.out);
+    std::string line;
+    std::size_t count = 0;
+    while (std::getline(lines, line)) {
+        REQUIRE(count < catalog.plates().size());
+        const PlateSpec& plate = catalog.plates()[count++];
+        std::istringstream words(line);
+        std::string article;
+        int holes = 0;
+        std::string holesWord;
+        float length = 0.0f;
+        words >> article >> holes >> holesWord >> length;
+        CHECK(article == plate.article);
+        CHECK(holes == plate.holes());
+        CHECK(length == doctest::Approx(plate.overallLength()).epsilon(0.01));
+    }
+    CHECK(count == catalog.plates().size());
+    CHECK(contains(run.out, "M-4322"));
+    CHECK(runPlatefit({"plates", "--extra"}).code == ExitUsage);
+}

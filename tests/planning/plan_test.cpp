@@ -1,0 +1,208 @@
+// Plans on disk: hashes against known FNV-1a values, round trips, where the
+// surface's path is written, and a clear message for each kind of bad file.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "planning/plan.h"
+
+using namespace platefit;
+
+namespace {
+
+std::filesystem::path freshFolder(const std::string& name)
+{
+    const auto folder = std::filesystem::path(PLATEFIT_TEST_OUTPUT_DIR) / "plan_test" / name;
+    std::filesystem::remove_all(folder);
+    std::filesystem::create_directories(folder);
+    return folder;
+}
+
+void writeText(const std::filesystem::path& path, const std::string& text)
+{
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string readText(const std::filesystem::path& path)
+{
+    std::stringstream text;
+    text << std::ifstream(path, std::ios::binary).rdbuf();
+    return text.str();
+}
+
+Plan samplePlan(const std::filesystem::path& meshPath)
+{
+    Plan plan;
+    plan.meshPath = meshPath;
+    plan.meshHash = "0123456789abcdef";
+    plan.meshScale = 0.5f;
+    plan.meshIso = "2.9";
+    PlannedPlate first{"M-4322", {1.5f, -2.25f, 3.0f}, {0.0f, 1.0f, 0.0f}, {}, BaselineMethod::Walk, 1.0f, true};
+    first.markers = {{-6.0f, {1.0f, 2.0f, 3.0f}}, {12.5f, {-4.0f, 5.0f, 6.125f}}};
+    const PlannedPlate second{"M-4138", {10, 20, 30}, {0.6f, 0.8f, 0.0f}, {}, BaselineMethod::Cascade, 0.5f, false};
+    plan.plates = {first, second};
+    return plan;
+}
+
+// A valid plan file with one part replaced, for the bad-file cases.
+std::string planText(const std::string& version, const std::string& plate)
+{
+    return R"({"version": )" + version + R"(, "mesh": {"path": "bone.stl"}, "plates": [)" + plate + "]}";
+}
+
+const std::string goodPlate = R"({"article": "M-4322", "center": [0, 0, 50], "direction": [1, 0, 0]})";
+
+std::string loadError(const std::string& name, const std::string& text)
+{
+    const auto path = freshFolder("bad") / name;
+    writeText(path, text);
+    const auto plan = loadPlan(path);
+    REQUIRE_FALSE(plan.ok());
+    CHECK(plan.error().find(path.string()) != std::string::npos);
+    return plan.error();
+}
+
+} // namespace
+
+TEST_CASE("hashFile is FNV-1a 64 of the bytes, as 16 hex digits")
+{
+    const auto folder = freshFolder("hash");
+    writeText(folder / "a.txt", "a");
+    writeText(folder / "foobar.txt", "foobar");
+    writeText(folder / "empty.txt", "");
+    CHECK(hashFile(folder / "a.txt").value() == "af63dc4c8601ec8c");
+    CHECK(hashFile(folder / "foobar.txt").value() == "85944171f73967e8");
+    CHECK(hashFile(folder / "empty.txt").value() == "cbf29ce484222325");
+    const auto missing = hashFile(folder / "missing.stl");
+    REQUIRE_FALSE(missing.ok());
+    CHECK(missing.error().find("missing.stl") != std::string::npos);
+}
+
+TEST_CASE("a plan survives saving and loading, with the surface beside it written relative")
+{
+    const auto folder = freshFolder("round_trip");
+    const Plan plan = samplePlan(folder / "bone.stl");
+    const auto path = folder / "plan.json";
+    REQUIRE(savePlan(plan, path).ok());
+    CHECK_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+    CHECK(readText(path).find(R"("path": "bone.stl")") != std::string::npos);
+
+    const auto loaded = loadPlan(path);
+    REQUIRE(loaded.ok());
+    CHECK(loaded->meshPath == std::filesystem::absolute(folder / "bone.stl").lexically_normal());
+    CHECK(loaded->meshHash == plan.meshHash);
+    CHECK(loaded->meshScale == plan.meshScale);
+    CHECK(loaded->meshIso == plan.meshIso);
+    REQUIRE(loaded->plates.size() == 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const PlannedPlate& a = plan.plates[i];
+        const PlannedPlate& b = loaded->plates[i];
+        CHECK(a.article == b.article);
+        CHECK(a.center == b.center);
+        CHECK(a.direction == b.direction);
+        CHECK(a.method == b.method);
+        CHECK(a.accuracy == b.accuracy);
+        CHECK(a.kept == b.kept);
+        REQUIRE(a.markers.size() == b.markers.size());
+        for (std::size_t m = 0; m < a.markers.size(); ++m) {
+            CHECK(a.markers[m].s == b.markers[m].s);
+            CHECK(a.markers[m].position == b.markers[m].position);
+        }
+    }
+
+    // Saving over an existing plan replaces it.
+    Plan smaller = plan;
+    smaller.plates.pop_back();
+    REQUIRE(savePlan(smaller, path).ok());
+    CHECK(loadPlan(path)->plates.size() == 1);
+}
+
+TEST_CASE("the surface's path: relative below the plan's folder, absolute elsewhere")
+{
+    const auto folder = freshFolder("paths");
+    std::filesystem::create_directories(folder / "plans");
+    const auto below = folder / "plans" / "plan_below.json";
+    REQUIRE(savePlan(samplePlan(folder / "plans" / "meshes" / "bone.stl"), below).ok());
+    CHECK(readText(below).find(R"("path": "meshes/bone.stl")") != std::string::npos);
+    CHECK(loadPlan(below)->meshPath == std::filesystem::absolute(folder / "plans" / "meshes" / "bone.stl"));
+
+    const auto beside = folder / "plans" / "plan_outside.json";
+    const auto outside = std::filesystem::absolute(folder / "elsewhere" / "bone.stl");
+    REQUIRE(savePlan(samplePlan(outside), beside).ok());
+    CHECK(readText(beside).find("\"path\": \"" + outside.generic_string() + "\"") != std::string::npos);
+    CHECK(loadPlan(beside)->meshPath == outside);
+
+    // A plan moved together with its surface still finds it.
+    std::filesystem::rename(folder / "plans", folder / "moved");
+    CHECK(loadPlan(folder / "moved" / "plan_below.json")->meshPath ==
+          std::filesystem::absolute(folder / "moved" / "meshes" / "bone.stl"));
+}
+
+TEST_CASE("optional fields take their defaults")
+{
+    const auto path = freshFolder("defaults") / "plan.json";
+    writeText(path, planText("1", goodPlate));
+    const auto plan = loadPlan(path);
+    REQUIRE(plan.ok());
+    CHECK(plan->meshHash.empty());
+    CHECK(plan->meshScale == 1.0f);
+    CHECK(plan->meshIso.empty());
+    REQUIRE(plan->plates.size() == 1);
+    CHECK(plan->plates[0].method == BaselineMethod::Walk);
+    CHECK(plan->plates[0].accuracy == 1.0f);
+    CHECK_FALSE(plan->plates[0].kept);
+    CHECK(plan->plates[0].markers.empty());
+}
+
+TEST_CASE("bad plan files say what is wrong and where")
+{
+    CHECK(loadError("not_json.json", "{\"version\": 1,").find("not valid JSON") != std::string::npos);
+    CHECK(loadError("array.json", "[1, 2]").find("must be a JSON object") != std::string::npos);
+    const std::string newer = loadError("newer.json", planText("2", goodPlate));
+    CHECK(newer.find("version 2 is newer") != std::string::npos);
+    CHECK(newer.find("update platefit") != std::string::npos);
+    CHECK(loadError("no_version.json", R"({"mesh": {"path": "a.stl"}, "plates": []})").find("version is missing") !=
+          std::string::npos);
+    CHECK(loadError("text_version.json", planText("\"1\"", goodPlate)).find("version must be an integer") !=
+          std::string::npos);
+    CHECK(loadError("no_mesh_path.json", R"({"version": 1, "mesh": {}, "plates": []})")
+              .find("mesh.path is missing") != std::string::npos);
+    CHECK(loadError("no_plates.json", R"({"version": 1, "mesh": {"path": "a.stl"}})").find("plates is missing") !=
+          std::string::npos);
+    CHECK(loadError("plates_object.json", R"({"version": 1, "mesh": {"path": "a.stl"}, "plates": {}})")
+              .find("plates must be an array") != std::string::npos);
+    CHECK(loadError("no_center.json", planText("1", R"({"article": "M-4322", "direction": [1, 0, 0]})"))
+              .find("plates[0].center is missing") != std::string::npos);
+    CHECK(loadError("short_center.json",
+                    planText("1", goodPlate + R"(, {"article": "M-4138", "center": [1, 2], "direction": [1, 0, 0]})"))
+              .find("plates[1].center must be an array of 3 numbers") != std::string::npos);
+    CHECK(loadError("number_article.json", planText("1", R"({"article": 4322, "center": [0, 0, 0], "direction": [1, 0, 0]})"))
+              .find("plates[0].article must be a string") != std::string::npos);
+    CHECK(loadError("bad_method.json",
+                    planText("1", R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "method": "fly"})"))
+              .find("plates[0].method must be \"walk\" or \"cascade\"") != std::string::npos);
+    CHECK(loadError("bad_kept.json",
+                    planText("1", R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "kept": 1})"))
+              .find("plates[0].kept must be true or false") != std::string::npos);
+    CHECK(loadError("bad_marker.json",
+                    planText("1", R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "markers": [{"s": 1}]})"))
+              .find("plates[0].markers[0].position is missing") != std::string::npos);
+    CHECK(loadError("bad_scale.json", R"({"version": 1, "mesh": {"path": "a.stl", "scale": -1}, "plates": []})")
+              .find("mesh.scale must be positive") != std::string::npos);
+
+    const auto missing = loadPlan(freshFolder("missing") / "nothing.json");
+    REQUIRE_FALSE(missing.ok());
+    CHECK(missing.error().find("nothing.json") != std::string::npos);
+}
+
+TEST_CASE("a plan that cannot be written says so and leaves no temporary file")
+{
+    const auto folder = freshFolder("unwritable");
+    const auto path = folder / "no_such_folder" / "plan.json";
+    const Status saved = savePlan(samplePlan(folder / "bone.stl"), path);
+    REQUIRE_FALSE(saved.ok());
+    CHECK(saved.error().find("plan.json") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+}

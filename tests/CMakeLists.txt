@@ -40,3 +40,19 @@ if(PLATEFIT_TSAN_TESTS)
   set_tests_properties(app_worker_tsan PROPERTIES TIMEOUT 300
                        ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
 endif()
+
+# The whole viewer under a virtual display, when xvfb-run is installed.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+  add_executable(platefit_viewer_program_tests app/program/viewer_program_test.cpp)
+  target_compile_options(platefit_viewer_program_tests PRIVATE ${PLATEFIT_WARNINGS})
+  target_link_libraries(platefit_viewer_program_tests PRIVATE platefit_test_support PkgConfig::STB)
+  target_compile_definitions(platefit_viewer_program_tests PRIVATE
+    PLATEFIT_XVFB_RUN="${XVFB_RUN}" PLATEFIT_VIEWER="$<TARGET_FILE:platefit>")
+  add_dependencies(platefit_viewer_program_tests platefit)
+  add_test(NAME app_viewer_program COMMAND platefit_viewer_program_tests --no-intro=true)
+  set_tests_properties(app_viewer_program PROPERTIES TIMEOUT 600)
+else()
+  message(STATUS "xvfb-run not found: the whole-program viewer test is not built")
+endif()

@@ -1,0 +1,285 @@
+// The viewer's state without a window: placing, turning, dragging markers,
+// keeping plates, stale worker results, plans and exports, and bad files that
+// must leave the work untouched.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "app/app_state.h"
+#include "geometry/mesh_io.h"
+#include "support/synthetic_surfaces.h"
+#include "support/test_files.h"
+
+namespace platefit {
+namespace {
+
+std::shared_ptr<const Catalog> builtinCatalog()
+{
+    auto catalog = Catalog::builtin();
+    REQUIRE(catalog.ok());
+    return std::make_shared<const Catalog>(std::move(*catalog));
+}
+
+// A flat 100 mm plate of bone in z = 0 saved as STL.
+std::filesystem::path writePlane(const std::filesystem::path& folder)
+{
+    std::filesystem::path path = folder / "plane.stl";
+    REQUIRE(writeStl(path, test::planeMesh(100.0f, 1.0f)).ok());
+    return path;
+}
+
+// Builds what the worker would build and hands it back as the worker would.
+void buildAll(AppState& state, bool withCurrent)
+{
+    for (auto& [slot, job] : state.takeJobs(withCurrent)) {
+        int id = slot->id;
+        std::uint64_t revision = slot->revision;
+        CHECK(state.acceptResult(id, revision, buildPlateJob(job)));
+    }
+}
+
+float angleDifference(float a, float b)
+{
+    float d = std::fmod(a - b + 540.0f, 360.0f) - 180.0f;
+    return std::abs(d);
+}
+
+} // namespace
+
+TEST_CASE("a click places the current plate on the bone and traces its baseline")
+{
+    auto folder = test::scratchDir("app_state_place");
+    AppState state(builtinCatalog());
+    CHECK_FALSE(state.placeAt({0, 0, 0}).ok()); // nothing to place on yet
+    REQUIRE(state.openBone(writePlane(folder)).ok());
+    REQUIRE(state.placeAt({3.0f, -2.0f, 4.0f}).ok()); // above the plane: snapped down
+    const PlateSlot& current = state.current();
+    CHECK(current.placed);
+    CHECK(current.geometry.placement.center.z == doctest::Approx(0.0f).epsilon(1e-4));
+    CHECK(current.geometry.placement.center.x == doctest::Approx(3.0f).epsilon(1e-3));
+    const PlateSpec* spec = state.catalog().find(current.planned.article);
+    REQUIRE(spec != nullptr);
+    const auto& samples = current.geometry.baseline.samples;
+    REQUIRE(samples.size() >= 2);
+    // The baseline spans the plate's length on the flat bone.
+    CHECK(samples.back().s - samples.front().s >= spec->overallLength() - 1e-3f);
+    for (const BaselineSample& sample : samples) {
+        CHECK(std::abs(sample.p.z) < 1e-3f);
+    }
+}
+
+TEST_CASE("moving the centre keeps the plate's direction; the wheel turns it by the step")
+{
+    auto folder = test::scratchDir("app_state_turn");
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(writePlane(folder)).ok());
+    REQUIRE(state.placeAt({0, 0, 0}).ok());
+    state.setAngle(30.0f);
+    CHECK(angleDifference(state.angle(), 30.0f) < 1e-3f);
+    std::uint64_t before = state.current().revision;
+    REQUIRE(state.placeAt({10, 5, 0}).ok());
+    CHECK(state.current().revision > before);
+    CHECK(angleDifference(state.angle(), 30.0f) < 1e-3f);
+    state.turn(5.0f);
+    CHECK(angleDifference(state.angle(), 35.0f) < 1e-3f);
+    // The baseline follows the new aim at once.
+    const auto& samples = state.current().geometry.baseline.samples;
+    glm::vec3 along = glm::normalize(samples.back().p - samples.front().p);
+    CHECK(std::abs(glm::dot(along, state.current().planned.direction)) > 0.999f);
+}
+
+TEST_CASE("a dragged marker bends the baseline; Reset markers undoes it")
+{
+    auto folder = test::scratchDir("app_state_markers");
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(writePlane(folder)).ok());
+    REQUIRE(state.placeAt({0, 0, 0}).ok());
+    state.setAngle(0.0f);
+    glm::vec3 dir = state.current().planned.direction;
+    glm::vec3 side = glm::cross(glm::vec3(0, 0, 1), dir);
+    glm::vec3 target = 10.0f * dir + 3.0f * side;
+    state.moveMarker(10.0f, target);
+    REQUIRE(state.current().planned.markers.size() == 1);
+    state.moveMarker(10.0f, target); // the same marker again: still one edit
+    CHECK(state.current().planned.markers.size() == 1);
+    float nearest = 1e9f;
+    for (const BaselineSample& sample : state.current().geometry.baseline.samples) {
+        nearest = std::min(nearest, glm::length(sample.p - target));
+    }
+    CHECK(nearest < 0.5f);
+    state.resetMarkers();
+    CHECK(state.current().planned.markers.empty());
+    for (const BaselineSample& sample : state.current().geometry.baseline.samples) {
+        CHECK(std::abs(glm::dot(sample.p, side)) < 1e-3f); // straight again
+    }
+}
+
+TEST_CASE("results for an older revision are dropped")
+{
+    auto folder = test::scratchDir("app_state_stale");
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(writePlane(folder)).ok());
+    REQUIRE(state.placeAt({0, 0, 0}).ok());
+    auto jobs = state.takeJobs(true);
+    REQUIRE(jobs.size() == 1);
+    int id = jobs[0].first->id;
+    std::uint64_t old = jobs[0].first->revision;
+    PlateJob oldJob = jobs[0].second;
+    CHECK(state.takeJobs(true).empty()); // already submitted
+    state.turn(5.0f);
+    CHECK(state.building(true));
+    CHECK_FALSE(state.acceptResult(id, old, buildPlateJob(oldJob)));
+    CHECK(state.current().implant == nullptr);
+    CHECK_FALSE(state.acceptResult(id + 100, state.current().revision, {})); // no such plate
+    buildAll(state, true);
+    REQUIRE(state.current().implant != nullptr);
+    CHECK_FALSE(state.building(true));
+    // The shell lies on the flat bone: between its bottom and the plate's thickness.
+    const PlateSpec* spec = state.catalog().find(state.current().planned.article);
+    for (const glm::vec3& p : state.current().implant->shell.positions) {
+        CHECK(p.z > -0.05f);
+        CHECK(p.z < spec->thickness + 0.05f);
+    }
+}
+
+TEST_CASE("keeping, selecting, editing and deleting plates")
+{
+    auto folder = test::scratchDir("app_state_keep");
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(writePlane(folder)).ok());
+    CHECK_FALSE(state.keep()); // nothing placed
+    state.setArticle("M-4322");
+    REQUIRE(state.placeAt({-20, 0, 0}).ok());
+    int firstId = state.current().id;
+    REQUIRE(state.keep());
+    CHECK(state.current().planned.article == "M-4322");
+    CHECK_FALSE(state.current().placed);
+    REQUIRE(state.placeAt({20, 0, 0}).ok());
+    REQUIRE(state.keep());
+    REQUIRE(state.placeAt({0, 20, 0}).ok());
+    REQUIRE(state.kept().size() == 2);
+    CHECK(state.placedPlates().size() == 3);
+    CHECK(state.takeJobs(false).size() == 2); // kept plates always get built
+
+    state.select(1);
+    CHECK(state.selected() == 1u);
+    state.removeKept(0);
+    CHECK(state.selected() == 0u); // the selection follows its plate
+    state.select(0);
+    state.makeCurrent(0); // the placed current plate is kept in its stead
+    CHECK(state.current().geometry.placement.center.x == doctest::Approx(20.0f).epsilon(1e-3));
+    REQUIRE(state.kept().size() == 1);
+    CHECK(state.kept()[0].geometry.placement.center.y == doctest::Approx(20.0f).epsilon(1e-3));
+    CHECK_FALSE(state.selected());
+    for (const PlateSlot& slot : state.kept()) {
+        CHECK(slot.id != firstId);
+    }
+}
+
+TEST_CASE("a bad file leaves the work untouched")
+{
+    auto folder = test::scratchDir("app_state_bad");
+    AppState state(builtinCatalog());
+    std::filesystem::path plane = writePlane(folder);
+    REQUIRE(state.openBone(plane).ok());
+    REQUIRE(state.placeAt({5, 5, 0}).ok());
+    REQUIRE(state.keep());
+    REQUIRE(state.placeAt({-5, -5, 0}).ok());
+
+    test::writeBytes(folder / "broken.stl", "solid x\nfacet normal 0 0 1\nouter loop\n");
+    auto bad = state.openBone(folder / "broken.stl");
+    REQUIRE_FALSE(bad.ok());
+    CHECK(bad.error().find("broken.stl") != std::string::npos);
+    test::writeBytes(folder / "broken.json", "{ \"plates\": [");
+    auto badPlan = state.openPlan(folder / "broken.json", std::nullopt, nullptr);
+    REQUIRE_FALSE(badPlan.ok());
+    CHECK(badPlan.error().find("broken.json") != std::string::npos);
+
+    CHECK(state.bone().path == plane);
+    CHECK(state.kept().size() == 1);
+    CHECK(state.current().placed);
+    CHECK(state.current().geometry.placement.center.x == doctest::Approx(-5.0f).epsilon(1e-3));
+}
+
+TEST_CASE("a saved plan opens again with its plates")
+{
+    auto folder = test::scratchDir("app_state_plan");
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(writePlane(folder)).ok());
+    state.setArticle("M-4320");
+    REQUIRE(state.placeAt({-15, 10, 0}).ok());
+    state.setAngle(45.0f);
+    REQUIRE(state.keep());
+    REQUIRE(state.placeAt({15, -10, 0}).ok());
+    REQUIRE(state.savePlan(folder / "case.json").ok());
+
+    AppState reopened(builtinCatalog());
+    std::string warning;
+    REQUIRE(reopened.openPlan(folder / "case.json", std::nullopt, &warning).ok());
+    CHECK(warning.empty());
+    REQUIRE(reopened.kept().size() == 1);
+    CHECK(reopened.kept()[0].planned.article == "M-4320");
+    CHECK(angleDifference(angleOfDirection({0, 0, 1}, reopened.kept()[0].planned.direction), 45.0f) < 1e-2f);
+    REQUIRE(reopened.current().placed);
+    CHECK(reopened.current().geometry.placement.center.x == doctest::Approx(15.0f).epsilon(1e-3));
+    CHECK(reopened.current().geometry.placement.center.y == doctest::Approx(-10.0f).epsilon(1e-3));
+}
+
+TEST_CASE("exporting all plates to one STL or to separate files")
+{
+    auto folder = test::scratchDir("app_state_export");
+    AppState state(builtinCatalog());
+    CHECK_FALSE(state.exportPlates(folder / "none.stl", false).ok());
+    std::filesystem::path plane = writePlane(folder);
+    REQUIRE(state.openBone(plane).ok());
+    CHECK(state.defaultExportPath() == folder / "plane_plates.stl");
+    REQUIRE(state.placeAt({-20, 0, 0}).ok());
+    REQUIRE(state.keep());
+    REQUIRE(state.placeAt({20, 0, 0}).ok()); // never built by a worker: export builds it
+
+    auto one = state.exportPlates(folder / "plates.stl", false);
+    REQUIRE(one.ok());
+    REQUIRE(one->size() == 1);
+    auto separate = state.exportPlates(folder / "plates.stl", true);
+    REQUIRE(separate.ok());
+    REQUIRE(separate->size() == 2);
+    std::size_t separateTriangles = 0;
+    for (const auto& file : *separate) {
+        auto mesh = readStl(file);
+        REQUIRE(mesh.ok());
+        separateTriangles += mesh->triangles.size();
+        Box box = boundingBox(*mesh);
+        CHECK(box.min.z > -0.05f); // every plate sits on the bone, none inside it
+    }
+    auto all = readStl(folder / "plates.stl");
+    REQUIRE(all.ok());
+    CHECK(all->triangles.size() == separateTriangles);
+    CHECK(separateTriangles > 0);
+}
+
+TEST_CASE("the worker builds the plates the state hands it")
+{
+    auto folder = test::scratchDir("app_state_worker");
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(writePlane(folder)).ok());
+    ImplantWorker worker(buildPlateJob);
+    REQUIRE(state.placeAt({0, 0, 0}).ok());
+    for (int notch = 0; notch < 5; ++notch) { // a burst of wheel notches
+        state.turn(5.0f);
+        for (auto& [slot, job] : state.takeJobs(true)) {
+            worker.submit(slot->id, slot->revision, std::move(job));
+        }
+    }
+    worker.waitIdle();
+    int accepted = 0;
+    for (auto& done : worker.poll()) {
+        accepted += state.acceptResult(done.key, done.revision, std::move(done.result)) ? 1 : 0;
+    }
+    CHECK(accepted == 1); // only the newest revision is shown
+    REQUIRE(state.current().implant != nullptr);
+    CHECK(state.current().builtRevision == state.current().revision);
+    CHECK(state.current().implant->rings.size() ==
+          static_cast<std::size_t>(state.catalog().find(state.current().planned.article)->holes()));
+}
+
+} // namespace platefit

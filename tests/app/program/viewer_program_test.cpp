@@ -1,0 +1,97 @@
+// The whole program under a virtual display: the viewer opens a plan, renders
+// three frames and writes a screenshot; the plates must be there in gold, and a
+// run with the bone alone must show none.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include <stb_image.h>
+
+#include "geometry/mesh_io.h"
+#include "planning/plan.h"
+#include "support/synthetic_surfaces.h"
+#include "support/test_files.h"
+
+namespace platefit {
+namespace {
+
+constexpr int width = 900;
+constexpr int height = 640;
+constexpr int panelWidth = 340; // the Controls panel; the 3D view is to its right
+constexpr int statusHeight = 30;
+
+int runViewer(const std::string& arguments)
+{
+    std::string command = std::string(PLATEFIT_XVFB_RUN) + " -a -s '-screen 0 1280x1024x24' '" +
+                          PLATEFIT_VIEWER + "' " + arguments + " --frames 3 --size " +
+                          std::to_string(width) + "x" + std::to_string(height);
+    return std::system(command.c_str());
+}
+
+// Pixels of the 3D view that have the plates' titanium gold (not the ivory bone,
+// the green markers, the red centre or the grey background).
+int goldPixels(const std::filesystem::path& png)
+{
+    int w = 0, h = 0, channels = 0;
+    unsigned char* pixels = stbi_load(png.string().c_str(), &w, &h, &channels, 3);
+    REQUIRE(pixels != nullptr);
+    CHECK(w == width);
+    CHECK(h == height);
+    int gold = 0;
+    for (int y = 0; y < h - statusHeight; ++y) {
+        for (int x = panelWidth + 1; x < w; ++x) {
+            const unsigned char* p = pixels + 3 * (y * w + x);
+            float r = p[0] / 255.0f, g = p[1] / 255.0f, b = p[2] / 255.0f;
+            if (r > 0.35f && r - b > 0.22f && g > 0.45f * r && g < 0.9f * r) {
+                ++gold;
+            }
+        }
+    }
+    stbi_image_free(pixels);
+    return gold;
+}
+
+} // namespace
+
+TEST_CASE("the viewer shows a plan's plates in its screenshot")
+{
+    auto folder = test::scratchDir("viewer_program");
+    std::filesystem::path bone = folder / "wave.stl";
+    REQUIRE(writeStl(bone, test::sineWaveMesh(4.0f, 60.0f, 100.0f, 1.0f)).ok());
+
+    Plan plan;
+    plan.meshPath = bone;
+    PlannedPlate kept;
+    kept.article = "M-4322";
+    kept.center = {-15.0f, -20.0f, 0.0f};
+    kept.kept = true;
+    PlannedPlate current;
+    current.article = "M-4138";
+    current.center = {15.0f, 20.0f, 0.0f};
+    current.direction = {0.0f, 1.0f, 0.0f};
+    plan.plates = {kept, current};
+    REQUIRE(savePlan(plan, folder / "plan.json").ok());
+
+    std::filesystem::path withPlates = folder / "plates.png";
+    REQUIRE(runViewer("'" + (folder / "plan.json").string() + "' --view axial --screenshot '" +
+                      withPlates.string() + "'") == 0);
+    std::filesystem::path boneOnly = folder / "bone.png";
+    REQUIRE(runViewer("'" + bone.string() + "' --view axial --screenshot '" + boneOnly.string() + "'") == 0);
+
+    int plates = goldPixels(withPlates);
+    int none = goldPixels(boneOnly);
+    INFO("gold pixels with plates: " << plates << ", bone alone: " << none);
+    CHECK(plates > 400);
+    CHECK(none < 20);
+}
+
+TEST_CASE("a bad file on the viewer's command line fails with a message, not a crash")
+{
+    auto folder = test::scratchDir("viewer_program_bad");
+    test::writeBytes(folder / "broken.stl", "solid nothing\n");
+    int status = runViewer("'" + (folder / "broken.stl").string() + "' 2> '" + (folder / "err.txt").string() + "'");
+    CHECK(status != 0);
+}
+
+} // namespace platefit

@@ -290,32 +290,33 @@ Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFin
     if (bytes.empty()) {
         return fail(prefix + "the file is empty");
     }
-    const bool asciiCandidate = startsWithSolid(bytes) && looksLikeText(bytes);
-    if (bytes.size() < kPreambleBytes) {
-        if (asciiCandidate) {
+    std::uint32_t count = 0;
+    std::uint64_t expectedSize = 0;
+    if (bytes.size() >= kPreambleBytes) {
+        std::memcpy(&count, bytes.data() + kHeaderBytes, sizeof count);
+        expectedSize = kPreambleBytes + std::uint64_t{kTriangleBytes} * count;
+        if (bytes.size() == expectedSize) {
+            return parseBinaryStl(bytes, count, nonFiniteDropped);
+        }
+    }
+    if (looksLikeText(bytes)) {
+        if (startsWithSolid(bytes)) {
             return AsciiStlParser(bytes, path).parse(nonFiniteDropped);
         }
+        return fail(prefix + "not an STL file: text that does not start with 'solid'");
+    }
+    if (bytes.size() < kPreambleBytes) {
         return fail(prefix + "the file is too short for a binary STL (" + std::to_string(bytes.size()) +
-                    " bytes; the header alone has 84) and is not an ASCII STL");
+                    " bytes; the header alone has 84)");
     }
-    std::uint32_t count = 0;
-    std::memcpy(&count, bytes.data() + kHeaderBytes, sizeof count);
-    const std::uint64_t expectedSize = kPreambleBytes + std::uint64_t{kTriangleBytes} * count;
-    if (bytes.size() == expectedSize || !asciiCandidate) {
-        if (looksLikeText(bytes) && bytes.size() != expectedSize) {
-            return fail(prefix + "not an STL file: text that does not start with 'solid'");
-        }
-        if (bytes.size() < expectedSize) {
-            const std::size_t complete = (bytes.size() - kPreambleBytes) / kTriangleBytes;
-            return fail(prefix + "file ends after " + std::to_string(complete) + " of " +
-                        std::to_string(count) + " triangles (binary STL of " +
-                        std::to_string(bytes.size()) + " bytes, " + std::to_string(expectedSize) +
-                        " expected)");
-        }
-        // Extra bytes after the last triangle are padding some exporters add.
-        return parseBinaryStl(bytes, count, nonFiniteDropped);
+    if (bytes.size() < expectedSize) {
+        const std::size_t complete = (bytes.size() - kPreambleBytes) / kTriangleBytes;
+        return fail(prefix + "file ends after " + std::to_string(complete) + " of " + std::to_string(count) +
+                    " triangles (binary STL of " + std::to_string(bytes.size()) + " bytes, " +
+                    std::to_string(expectedSize) + " expected)");
     }
-    return AsciiStlParser(bytes, path).parse(nonFiniteDropped);
+    // Extra bytes after the last triangle are padding some exporters add.
+    return parseBinaryStl(bytes, count, nonFiniteDropped);
 }
 
 } // namespace platefit

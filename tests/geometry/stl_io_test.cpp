@@ -114,7 +114,7 @@ TEST_CASE("writing replaces an existing file and fails cleanly into a missing fo
     CHECK_FALSE(std::filesystem::exists(missing));
 }
 
-TEST_CASE("a binary STL whose header starts with 'solid' is read as binary")
+TEST_CASE("a binary STL whose header starts with 'solid' is read as binary, padded or not")
 {
     const auto dir = test::scratchDir("stl_solid_header");
     const auto path = dir / "solid_header.stl";
@@ -122,6 +122,13 @@ TEST_CASE("a binary STL whose header starts with 'solid' is read as binary")
     const auto read = readStl(path);
     REQUIRE(read.ok());
     CHECK(cornersOf(*read) == std::vector<Corners>{kTriangleA, kTriangleB});
+
+    // Some exporters pad the file after the last triangle.
+    const auto padded = dir / "padded.stl";
+    test::writeBytes(padded, test::binaryStlBytes("solid padded", 1, {kTriangleB}) + std::string(7, '\0'));
+    const auto readPadded = readStl(padded);
+    REQUIRE(readPadded.ok());
+    CHECK(cornersOf(*readPadded) == std::vector<Corners>{kTriangleB});
 }
 
 TEST_CASE("ASCII STL: any whitespace, any case, scientific notation, several solids")
@@ -248,5 +255,33 @@ TEST_CASE("broken STL files give a message naming the file and the problem")
         check("no_endsolid.stl",
               "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n",
               "file ends before 'endsolid'");
+    }
+}
+
+TEST_CASE("a file cut anywhere gives a message naming it, never a crash or a silent part")
+{
+    const auto dir = test::scratchDir("stl_cut_anywhere");
+    const TriMesh box = test::boxMesh({0.5f, -1.25f, 2.0f}, {3.0f, 4.0f, 5.5f});
+    const auto whole = dir / "whole.stl";
+    for (const StlFormat format : {StlFormat::Binary, StlFormat::Ascii}) {
+        REQUIRE(writeStl(whole, box, format).ok());
+        const auto bytes = readWholeFile(whole);
+        REQUIRE(bytes.ok());
+        // The name after "endsolid" may be cut without loss; nothing before it may.
+        const std::size_t complete =
+            format == StlFormat::Binary ? bytes->size() : bytes->rfind("endsolid") + 8;
+        const auto cut = dir / "cut.stl";
+        for (std::size_t length = 0; length < bytes->size(); length += 3) {
+            test::writeBytes(cut, std::string_view(*bytes).substr(0, length));
+            const auto read = readStl(cut);
+            INFO("format " << (format == StlFormat::Binary ? "binary" : "ASCII") << ", cut at " << length);
+            if (length < complete) {
+                REQUIRE_FALSE(read.ok());
+                CHECK(read.error().find("cannot read '" + cut.string() + "': ") == 0);
+            } else {
+                REQUIRE(read.ok());
+                CHECK(cornersOf(*read) == cornersOf(box));
+            }
+        }
     }
 }

@@ -261,17 +261,19 @@ TEST_CASE("broken STL files give a message naming the file and the problem")
 TEST_CASE("a file cut anywhere gives a message naming it, never a crash or a silent part")
 {
     const auto dir = test::scratchDir("stl_cut_anywhere");
-    const TriMesh box = test::boxMesh({0.5f, -1.25f, 2.0f}, {3.0f, 4.0f, 5.5f});
+    // Two triangles reach every state of the ASCII grammar, including a facet after a facet.
+    TriMesh pair = test::boxMesh({0.5f, -1.25f, 2.0f}, {3.0f, 4.0f, 5.5f});
+    pair.triangles.resize(2);
     const auto whole = dir / "whole.stl";
     for (const StlFormat format : {StlFormat::Binary, StlFormat::Ascii}) {
-        REQUIRE(writeStl(whole, box, format).ok());
+        REQUIRE(writeStl(whole, pair, format).ok());
         const auto bytes = readWholeFile(whole);
         REQUIRE(bytes.ok());
         // The name after "endsolid" may be cut without loss; nothing before it may.
         const std::size_t complete =
             format == StlFormat::Binary ? bytes->size() : bytes->rfind("endsolid") + 8;
         const auto cut = dir / "cut.stl";
-        for (std::size_t length = 0; length < bytes->size(); length += 3) {
+        for (std::size_t length = 0; length < bytes->size(); length += 2) {
             test::writeBytes(cut, std::string_view(*bytes).substr(0, length));
             const auto read = readStl(cut);
             INFO("format " << (format == StlFormat::Binary ? "binary" : "ASCII") << ", cut at " << length);
@@ -280,7 +282,7 @@ TEST_CASE("a file cut anywhere gives a message naming it, never a crash or a sil
                 CHECK(read.error().find("cannot read '" + cut.string() + "': ") == 0);
             } else {
                 REQUIRE(read.ok());
-                CHECK(cornersOf(*read) == cornersOf(box));
+                CHECK(cornersOf(*read) == cornersOf(pair));
             }
         }
     }

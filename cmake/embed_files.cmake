@@ -4,11 +4,14 @@
 # key is the file name ("bone.frag"); an unknown key gives an empty view.
 function(platefit_embed target name)
   set(out_cpp ${CMAKE_BINARY_DIR}/embedded/${name}.cpp)
+  # A ';' list would be split into separate command arguments: pass it joined by '|'.
+  string(REPLACE ";" "|" file_list "${ARGN}")
   add_custom_command(
     OUTPUT ${out_cpp}
-    COMMAND ${CMAKE_COMMAND} -DOUT=${out_cpp} -DNAME=${name} "-DFILES=${ARGN}"
+    COMMAND ${CMAKE_COMMAND} -DOUT=${out_cpp} -DNAME=${name} "-DFILES=${file_list}"
             -P ${CMAKE_SOURCE_DIR}/cmake/write_embedded.cmake
     DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/cmake/write_embedded.cmake
-    COMMENT "Embedding ${name}")
+    COMMENT "Embedding ${name}"
+    VERBATIM)
   target_sources(${target} PRIVATE ${out_cpp})
 endfunction()

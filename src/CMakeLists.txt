@@ -9,6 +9,8 @@ target_link_libraries(platefit_core PUBLIC glm::glm tinyobjloader::tinyobjloader
 file(GLOB ring_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rings/*.obj ${CMAKE_SOURCE_DIR}/rings/*.json)
 platefit_embed(platefit_core rings ${ring_files})
 
+add_subdirectory(render)
+
 # platefit_cli: the headless subcommands.
 platefit_sources(cli_sources src/cli)
 add_library(platefit_cli STATIC ${cli_sources})

@@ -27,7 +27,8 @@ public:
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;
 
-    // The ray from the eye through the centre of a pixel (unit direction).
+    // The ray from the eye through a position in pixels (unit direction). Pixel
+    // positions are continuous: pixel (i, j) covers [i, i+1) x [j, j+1).
     Ray rayThroughPixel(glm::vec2 pixel, glm::ivec2 viewport) const;
     // A world point in pixels (x right, y down from the top-left) and window depth.
     glm::vec3 project(glm::vec3 world, glm::ivec2 viewport) const;
@@ -38,7 +39,8 @@ public:
     void pan(glm::vec2 fromPixel, glm::vec2 toPixel, glm::ivec2 viewport);
     // factor > 1 moves closer (distance / factor).
     void zoom(float factor);
-    // Turns about the screen's horizontal (rotateX) or vertical (rotateY) axis.
+    // Turns the camera about the pivot, about the screen's horizontal (rotateX:
+    // positive tilts the view up) or vertical (rotateY: positive swings it left) axis.
     void rotateX(float degrees);
     void rotateY(float degrees);
 
@@ -48,7 +50,8 @@ public:
     void setPreset(ViewPreset preset);
     // The same view from the other side (half a turn about the screen's vertical).
     void opposite();
-    // Orbit about this point from now on; the view does not jump.
+    // Orbit about this point from now on: it moves to the middle of the view,
+    // the orientation stays and so does the zoom at that point.
     void setPivot(glm::vec3 point);
 
     glm::vec3 pivot() const { return m_pivot; }

@@ -69,6 +69,9 @@ public:
 
 private:
     SceneRenderer(const SceneStyle& style, std::unique_ptr<Programs> programs);
+    void drawMarkers(const SceneContent& content, const Camera& camera, const glm::mat4& view,
+                     const glm::mat4& projection, int viewHeight);
+    void drawInset(const Camera& camera, glm::ivec4 glViewportRect);
 
     SceneStyle m_style;
     std::unique_ptr<Programs> m_programs;

@@ -1,0 +1,19 @@
+#version 330 core
+// Bone and plates: positions and normals into eye space for headlight shading.
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+
+uniform mat4 uView;
+uniform mat4 uProjection;
+
+out vec3 vPositionEye;
+out vec3 vNormalEye;
+
+void main()
+{
+    vec4 positionEye = uView * vec4(aPosition, 1.0);
+    vPositionEye = positionEye.xyz;
+    // The view is a rigid motion, so its upper 3x3 turns normals correctly.
+    vNormalEye = mat3(uView) * aNormal;
+    gl_Position = uProjection * positionEye;
+}

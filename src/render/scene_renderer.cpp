@@ -1,0 +1,213 @@
+// Draws the scene: bone and plates with headlight shading, markers and the
+// centre as sprites lifted over the bone, then the orientation inset.
+#include "render/scene_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/orientation_inset.h"
+#include "render/shader_program.h"
+#include "render/stream_buffer.h"
+
+namespace platefit {
+
+struct SceneRenderer::Programs {
+    ShaderProgram mesh;
+    ShaderProgram marker;
+    ShaderProgram overlay;
+    StreamBuffer points{3};
+    StreamBuffer inset{2, 4};
+};
+
+namespace {
+
+struct Material {
+    glm::vec3 color{1.0f};
+    float ambient = 0.3f;
+    float specular = 0.0f;
+    float shininess = 16.0f;
+    float metallic = 0.0f;
+    glm::vec3 emissive{0.0f};
+    glm::vec3 rim{0.0f};
+};
+
+Material boneMaterial(const SceneStyle& style)
+{
+    // Matte: a faint white sheen only where the bone faces the eye.
+    return {style.bone, 0.28f, 0.07f, 24.0f, 0.0f, {}, {}};
+}
+
+Material plateMaterial(const SceneStyle& style, PlateLook look)
+{
+    switch (look) {
+    case PlateLook::Current:
+        return {style.plateCurrent, 0.35f, 0.55f, 40.0f, 0.8f, {}, {}};
+    case PlateLook::Kept:
+        return {style.plateKept, 0.35f, 0.30f, 40.0f, 0.8f, {}, {}};
+    case PlateLook::Selected:
+        return {style.plateKept, 0.35f, 0.30f, 40.0f, 0.8f, style.plateSelectedGlow, {0.9f, 0.8f, 0.4f}};
+    }
+    return {};
+}
+
+void applyMaterial(const ShaderProgram& program, const Material& material)
+{
+    program.set("uColor", material.color);
+    program.set("uAmbient", material.ambient);
+    program.set("uSpecular", material.specular);
+    program.set("uShininess", material.shininess);
+    program.set("uMetallic", material.metallic);
+    program.set("uEmissive", material.emissive);
+    program.set("uRim", material.rim);
+}
+
+} // namespace
+
+Expected<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const SceneStyle& style)
+{
+    auto mesh = ShaderProgram::fromEmbedded("mesh.vert", "mesh.frag");
+    if (!mesh) {
+        return fail(mesh.error());
+    }
+    auto marker = ShaderProgram::fromEmbedded("marker.vert", "marker.frag");
+    if (!marker) {
+        return fail(marker.error());
+    }
+    auto overlay = ShaderProgram::fromEmbedded("overlay.vert", "overlay.frag");
+    if (!overlay) {
+        return fail(overlay.error());
+    }
+    auto programs = std::unique_ptr<Programs>(
+        new Programs{std::move(*mesh), std::move(*marker), std::move(*overlay)});
+    return std::unique_ptr<SceneRenderer>(new SceneRenderer(style, std::move(programs)));
+}
+
+SceneRenderer::SceneRenderer(const SceneStyle& style, std::unique_ptr<Programs> programs)
+    : m_style(style), m_programs(std::move(programs))
+{
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+void SceneRenderer::render(const SceneContent& content, const Camera& camera,
+                           glm::ivec2 framebufferSize, glm::ivec4 viewport)
+{
+    if (viewport.z <= 0 || viewport.w <= 0) {
+        return;
+    }
+    // GL counts rows from the bottom; the UI (and the viewport given) from the top.
+    const int bottom = framebufferSize.y - (viewport.y + viewport.w);
+    glViewport(viewport.x, bottom, viewport.z, viewport.w);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(viewport.x, bottom, viewport.z, viewport.w);
+    glClearColor(m_style.background.r, m_style.background.g, m_style.background.b, 1.0f);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_MULTISAMPLE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE); // open meshes show their inside, lit from the same side
+    glDisable(GL_BLEND);
+
+    const glm::ivec2 viewSize{viewport.z, viewport.w};
+    const glm::mat4 view = camera.view();
+    const glm::mat4 projection =
+        camera.projection(static_cast<float>(viewSize.x) / static_cast<float>(viewSize.y));
+
+    const ShaderProgram& mesh = m_programs->mesh;
+    mesh.use();
+    mesh.set("uView", view);
+    mesh.set("uProjection", projection);
+    if (content.bone != nullptr) {
+        applyMaterial(mesh, boneMaterial(m_style));
+        content.bone->draw();
+    }
+    for (const PlateDrawItem& plate : content.plates) {
+        if (plate.mesh != nullptr) {
+            applyMaterial(mesh, plateMaterial(m_style, plate.look));
+            plate.mesh->draw();
+        }
+    }
+
+    drawMarkers(content, camera, view, projection, viewSize.y);
+    if (content.showInset) {
+        drawInset(camera, glm::ivec4(viewport.x, bottom, viewport.z, viewport.w));
+    }
+
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_BLEND);
+    glViewport(0, 0, framebufferSize.x, framebufferSize.y);
+}
+
+void SceneRenderer::drawMarkers(const SceneContent& content, const Camera& camera,
+                                const glm::mat4& view, const glm::mat4& projection, int viewHeight)
+{
+    std::vector<float> points;
+    points.reserve(3 * (content.markers.size() + 1));
+    for (const glm::vec3& marker : content.markers) {
+        points.insert(points.end(), {marker.x, marker.y, marker.z});
+    }
+    if (content.center) {
+        points.insert(points.end(), {content.center->x, content.center->y, content.center->z});
+    }
+    if (points.empty()) {
+        return;
+    }
+    m_programs->points.upload(points);
+
+    const ShaderProgram& marker = m_programs->marker;
+    marker.use();
+    marker.set("uView", view);
+    marker.set("uProjection", projection);
+    // Lift by a plate's thickness and by twice the sprite's radius in mm at its
+    // depth, so a sprite on a steep slope is not cut by the bone it sits on.
+    marker.set("uLift", 1.5f);
+    marker.set("uLiftPerPixel", 2.0f * 2.0f * std::tan(glm::radians(camera.fovyDegrees()) * 0.5f) /
+                                    static_cast<float>(viewHeight));
+    glEnable(GL_PROGRAM_POINT_SIZE);
+
+    const auto markerCount = static_cast<GLsizei>(content.markers.size());
+    marker.set("uDiameter", m_style.markerDiameter);
+    marker.set("uColor", m_style.marker);
+    marker.set("uOutline", 0.3f * m_style.marker);
+    m_programs->points.draw(GL_POINTS, 0, markerCount);
+    if (content.hoveredMarker >= 0 && content.hoveredMarker < markerCount) {
+        marker.set("uDiameter", m_style.hoveredMarkerDiameter);
+        marker.set("uColor", m_style.markerHovered);
+        marker.set("uOutline", glm::vec3(1.0f));
+        m_programs->points.draw(GL_POINTS, content.hoveredMarker, 1);
+    }
+    if (content.center) {
+        marker.set("uDiameter", m_style.centerDiameter);
+        marker.set("uColor", m_style.center);
+        marker.set("uOutline", glm::vec3(1.0f));
+        m_programs->points.draw(GL_POINTS, markerCount, 1);
+    }
+    glDisable(GL_PROGRAM_POINT_SIZE);
+}
+
+void SceneRenderer::drawInset(const Camera& camera, glm::ivec4 glViewportRect)
+{
+    constexpr int margin = 8;
+    const int size = std::min({m_style.insetSize, glViewportRect.z / 3, glViewportRect.w / 3});
+    if (size < 24) {
+        return; // too small to read
+    }
+    const std::vector<float> triangles =
+        orientationInsetTriangles(camera.orientation(), static_cast<float>(size));
+    m_programs->inset.upload(triangles);
+
+    const int x = glViewportRect.x + glViewportRect.z - size - margin;
+    const int y = glViewportRect.y + margin;
+    glViewport(x, y, size, size);
+    glScissor(x, y, size, size);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    // Keep the destination's alpha at 1 so screenshots stay opaque.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    m_programs->overlay.use();
+    m_programs->inset.draw(GL_TRIANGLES, 0, m_programs->inset.vertexCount());
+    glEnable(GL_DEPTH_TEST);
+}
+
+} // namespace platefit

@@ -1,0 +1,174 @@
+// OSMesa context, test meshes and pixel checks for the render tests.
+#include "render/render_test_support.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include <doctest/doctest.h>
+
+#include "render/gl_loader.h" // glad before GL/osmesa.h, which would include GL/gl.h
+#include "render/png_writer.h"
+
+#include <GL/osmesa.h>
+
+namespace platefit::test {
+
+OsMesaContext::OsMesaContext() : m_buffer(16 * 16 * 4)
+{
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
+    m_context = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (m_context == nullptr) {
+        m_problem = "OSMesa gives no OpenGL 3.3 core context";
+        return;
+    }
+    if (!OSMesaMakeCurrent(m_context, m_buffer.data(), GL_UNSIGNED_BYTE, 16, 16)) {
+        m_problem = "OSMesa cannot make its context current";
+        return;
+    }
+    const Status loaded = loadGl(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress));
+    if (!loaded) {
+        m_problem = loaded.error();
+        return;
+    }
+    m_ok = true;
+}
+
+OsMesaContext::~OsMesaContext()
+{
+    if (m_context != nullptr) {
+        OSMesaDestroyContext(m_context);
+    }
+}
+
+glm::vec3 ellipsoidPoint(glm::vec3 radii, glm::vec3 d)
+{
+    const glm::vec3 scaled = d / radii;
+    return d / std::sqrt(glm::dot(scaled, scaled));
+}
+
+glm::vec3 ellipsoidNormal(glm::vec3 radii, glm::vec3 point)
+{
+    return glm::normalize(point / (radii * radii));
+}
+
+TriMesh ellipsoidMesh(glm::vec3 radii, int slices, int stacks)
+{
+    constexpr float pi = 3.14159265358979f;
+    TriMesh mesh;
+    for (int i = 0; i <= stacks; ++i) {
+        const float theta = pi * static_cast<float>(i) / static_cast<float>(stacks);
+        for (int j = 0; j < slices; ++j) {
+            const float phi = 2.0f * pi * static_cast<float>(j) / static_cast<float>(slices);
+            const glm::vec3 unit{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                                 std::cos(theta)};
+            const glm::vec3 p = radii * unit;
+            mesh.positions.push_back(p);
+            mesh.normals.push_back(ellipsoidNormal(radii, p));
+        }
+    }
+    const auto index = [slices](int i, int j) {
+        return static_cast<unsigned>(i * slices + (j % slices));
+    };
+    for (int i = 0; i < stacks; ++i) {
+        for (int j = 0; j < slices; ++j) {
+            // theta grows downward from +z and phi counter-clockwise about +z:
+            // (i,j) (i+1,j) (i+1,j+1) is counter-clockwise seen from outside.
+            if (i > 0) {
+                mesh.triangles.push_back({index(i, j), index(i + 1, j), index(i, j + 1)});
+            }
+            if (i + 1 < stacks) {
+                mesh.triangles.push_back({index(i, j + 1), index(i + 1, j), index(i + 1, j + 1)});
+            }
+        }
+    }
+    return mesh;
+}
+
+std::optional<glm::vec3> castAgainstMesh(const TriMesh& mesh, const Ray& ray)
+{
+    const glm::dvec3 origin(ray.origin);
+    const glm::dvec3 direction(ray.direction);
+    double best = std::numeric_limits<double>::infinity();
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::dvec3 a(mesh.positions[t.x]);
+        const glm::dvec3 e1 = glm::dvec3(mesh.positions[t.y]) - a;
+        const glm::dvec3 e2 = glm::dvec3(mesh.positions[t.z]) - a;
+        const glm::dvec3 p = glm::cross(direction, e2);
+        const double det = glm::dot(e1, p);
+        if (std::abs(det) < 1e-12) {
+            continue;
+        }
+        const glm::dvec3 s = origin - a;
+        const double u = glm::dot(s, p) / det;
+        const glm::dvec3 q = glm::cross(s, e1);
+        const double v = glm::dot(direction, q) / det;
+        const double distance = glm::dot(e2, q) / det;
+        if (u >= 0.0 && v >= 0.0 && u + v <= 1.0 && distance > 0.0 && distance < best) {
+            best = distance;
+        }
+    }
+    if (!std::isfinite(best)) {
+        return std::nullopt;
+    }
+    return glm::vec3(origin + best * direction);
+}
+
+glm::vec3 Image::atPixel(int x, int y) const
+{
+    const std::size_t i = 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                               static_cast<std::size_t>(x));
+    return glm::vec3(rgba[i], rgba[i + 1], rgba[i + 2]) / 255.0f;
+}
+
+glm::vec3 Image::at(glm::vec2 p) const
+{
+    return atPixel(std::clamp(static_cast<int>(std::floor(p.x)), 0, width - 1),
+                   std::clamp(static_cast<int>(std::floor(p.y)), 0, height - 1));
+}
+
+bool isIvory(glm::vec3 c)
+{
+    return c.r > 0.3f && c.r >= c.g && c.g >= c.b && c.b > 0.72f * c.r;
+}
+
+bool isGold(glm::vec3 c) { return c.r > 0.3f && c.r >= c.g && c.g > c.b && c.b < 0.55f * c.r; }
+
+bool isGreen(glm::vec3 c) { return c.g > 0.3f && c.g > 1.5f * c.r && c.g > 1.5f * c.b; }
+
+bool near(glm::vec3 a, glm::vec3 b, float tolerance)
+{
+    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(tolerance)));
+}
+
+void ImageChecks::check(bool condition, const std::string& what)
+{
+    CHECK_MESSAGE(condition, (what + " (image " + m_name + ".png)"));
+    m_failed = m_failed || !condition;
+}
+
+ImageChecks::~ImageChecks()
+{
+    if (!m_failed) {
+        return;
+    }
+    const std::filesystem::path folder = PLATEFIT_TEST_OUTPUT_DIR;
+    std::error_code ignored;
+    std::filesystem::create_directories(folder, ignored);
+    const Status written = writePng(folder / (m_name + ".png"), m_image.width, m_image.height,
+                                    m_image.rgba);
+    MESSAGE((written ? "saved " + (folder / (m_name + ".png")).string() : written.error()));
+}
+
+} // namespace platefit::test

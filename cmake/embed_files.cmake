@@ -10,6 +10,7 @@ function(platefit_embed target name)
     OUTPUT ${out_cpp}
     COMMAND ${CMAKE_COMMAND} -DOUT=${out_cpp} -DNAME=${name} "-DFILES=${file_list}"
             -P ${CMAKE_SOURCE_DIR}/cmake/write_embedded.cmake
+    VERBATIM
     DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/cmake/write_embedded.cmake
     COMMENT "Embedding ${name}"
     VERBATIM)

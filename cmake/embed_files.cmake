@@ -4,15 +4,12 @@
 # key is the file name ("bone.frag"); an unknown key gives an empty view.
 function(platefit_embed target name)
   set(out_cpp ${CMAKE_BINARY_DIR}/embedded/${name}.cpp)
-  # A ';' list would be split into separate command arguments: pass it joined by '|'.
-  string(REPLACE ";" "|" file_list "${ARGN}")
   add_custom_command(
     OUTPUT ${out_cpp}
-    COMMAND ${CMAKE_COMMAND} -DOUT=${out_cpp} -DNAME=${name} "-DFILES=${file_list}"
+    COMMAND ${CMAKE_COMMAND} -DOUT=${out_cpp} -DNAME=${name} "-DFILES=${ARGN}"
             -P ${CMAKE_SOURCE_DIR}/cmake/write_embedded.cmake
     VERBATIM
     DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/cmake/write_embedded.cmake
-    COMMENT "Embedding ${name}"
-    VERBATIM)
+    COMMENT "Embedding ${name}")
   target_sources(${target} PRIVATE ${out_cpp})
 endfunction()

@@ -26,6 +26,7 @@ endfunction()
 platefit_test_suite(geometry)
 platefit_test_suite(planning)
 platefit_test_suite(cli platefit_cli)
+platefit_test_suite(render platefit_render PkgConfig::OSMESA)
 platefit_test_suite(app platefit_app)
 
 # The worker's tests again under ThreadSanitizer. The worker is a header-only

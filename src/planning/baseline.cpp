@@ -1,0 +1,164 @@
+// The baseline's conventions (angles, carrying a direction to a new spot) and
+// its assembly: both sides of the centre are traced by the chosen method,
+// resampled by arc length and joined around the centre sample.
+#include "planning/baseline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "planning/baseline_trace.h"
+
+namespace platefit {
+
+namespace {
+
+using baseline_detail::SidePath;
+using baseline_detail::SideRequest;
+
+glm::vec3 zeroAngleDirection(const glm::vec3& n)
+{
+    const glm::vec3 across = glm::cross(n, glm::vec3(0.0f, 0.0f, 1.0f));
+    const float length = glm::length(across);
+    if (length > 1e-6f) {
+        return across / length;
+    }
+    return glm::vec3(1.0f, 0.0f, 0.0f); // N is parallel to Z, so X is tangent
+}
+
+glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
+{
+    const float length = glm::length(v);
+    return length > 1e-12f && std::isfinite(length) ? v / length : fallback;
+}
+
+std::string formatMm(float value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", double(value));
+    return text;
+}
+
+Baseline centreOnly(const Placement& placement, std::string problem)
+{
+    Baseline baseline;
+    baseline.samples.push_back({placement.center, placement.normal, 0.0f});
+    baseline.problem = std::move(problem);
+    return baseline;
+}
+
+} // namespace
+
+namespace baseline_detail {
+
+std::string endMessage(const std::string& what, float distance, int side, const std::string& why)
+{
+    std::string message = what + " " + formatMm(distance) + " mm from the centre toward " + (side > 0 ? "+D" : "-D");
+    return why.empty() ? message : message + " (" + why + ")";
+}
+
+} // namespace baseline_detail
+
+const char* methodName(BaselineMethod method) { return method == BaselineMethod::Walk ? "walk" : "cascade"; }
+
+std::optional<BaselineMethod> parseMethod(const std::string& name)
+{
+    if (name == "walk") {
+        return BaselineMethod::Walk;
+    }
+    if (name == "cascade") {
+        return BaselineMethod::Cascade;
+    }
+    return std::nullopt;
+}
+
+glm::vec3 directionFromAngle(const glm::vec3& normal, float degrees)
+{
+    const glm::vec3 n = unitOr(normal, glm::vec3(0.0f, 0.0f, 1.0f));
+    const glm::vec3 d0 = zeroAngleDirection(n);
+    const float radians = glm::radians(degrees);
+    return glm::normalize(std::cos(radians) * d0 + std::sin(radians) * glm::cross(n, d0));
+}
+
+// In [0, 360).
+float angleOfDirection(const glm::vec3& normal, const glm::vec3& direction)
+{
+    const glm::vec3 n = unitOr(normal, glm::vec3(0.0f, 0.0f, 1.0f));
+    const glm::vec3 d0 = zeroAngleDirection(n);
+    float degrees = glm::degrees(std::atan2(glm::dot(direction, glm::cross(n, d0)), glm::dot(direction, d0)));
+    if (degrees < 0.0f) {
+        degrees += 360.0f;
+    }
+    return degrees >= 360.0f ? 0.0f : degrees;
+}
+
+glm::vec3 reprojectDirection(const glm::vec3& direction, const glm::vec3& newNormal)
+{
+    const glm::vec3 n = unitOr(newNormal, glm::vec3(0.0f, 0.0f, 1.0f));
+    const glm::vec3 tangent = direction - glm::dot(direction, n) * n;
+    // A direction along the new normal has no aim left in the plane: start from 0 deg.
+    if (glm::length(tangent) <= 1e-4f * glm::length(direction) || !std::isfinite(glm::length(tangent))) {
+        return directionFromAngle(n, 0.0f);
+    }
+    return glm::normalize(tangent);
+}
+
+Expected<Placement> placeOnSurface(const Surface& surface, const glm::vec3& point, const glm::vec3& direction)
+{
+    // A centre typed in by hand may be off the bone by a little, not by a part of the skull.
+    const float reach = std::max(5.0f, 0.05f * surface.bounds().diagonal());
+    const auto hit = surface.closestPoint(point, reach);
+    if (!hit) {
+        return fail("no surface within " + formatMm(reach) + " mm of the centre (" + formatMm(point.x) + ", " +
+                    formatMm(point.y) + ", " + formatMm(point.z) + ")");
+    }
+    return Placement{hit->point, hit->normal, reprojectDirection(direction, hit->normal)};
+}
+
+Baseline computeBaseline(const Surface& surface, const BaselineRequest& request)
+{
+    Placement placement = request.placement;
+    placement.normal = unitOr(placement.normal, glm::vec3(0.0f, 0.0f, 1.0f));
+    placement.direction = reprojectDirection(placement.direction, placement.normal);
+    const float accuracy = request.accuracy, halfLength = request.halfLength;
+    if (!(accuracy > 0.0f) || !std::isfinite(accuracy)) {
+        return centreOnly(placement, "the accuracy must be a positive number of mm");
+    }
+    if (!(halfLength >= 0.0f) || !std::isfinite(halfLength)) {
+        return centreOnly(placement, "the baseline length must be a non-negative number of mm");
+    }
+
+    Baseline baseline = centreOnly(placement, {});
+    for (const int side : {-1, 1}) {
+        SideRequest sideRequest{placement, side, halfLength, accuracy, {}};
+        for (const auto& marker : request.markers) {
+            if (float(side) * marker.s > 1e-6f) {
+                sideRequest.markers.push_back(marker);
+            }
+        }
+        std::sort(sideRequest.markers.begin(), sideRequest.markers.end(),
+                  [](const EditedMarker& a, const EditedMarker& b) { return std::abs(a.s) < std::abs(b.s); });
+        const SidePath path = request.method == BaselineMethod::Walk
+                                  ? baseline_detail::walkSide(surface, sideRequest)
+                                  : baseline_detail::cascadeSide(surface, sideRequest);
+        std::vector<BaselineSample> samples = baseline_detail::resampleSide(path, accuracy, halfLength);
+        const float reached = path.points.back().s;
+        if (!path.problem.empty() && reached < halfLength - 1e-3f) {
+            baseline.problem += (baseline.problem.empty() ? "" : "; ") + path.problem;
+            if (!baseline.end || reached < baseline.end->distance) {
+                baseline.end = SurfaceEnd{side, reached};
+            }
+        }
+        if (side < 0) {
+            for (auto& sample : samples) {
+                sample.s = -sample.s;
+            }
+            baseline.samples.insert(baseline.samples.begin(), samples.rbegin(), samples.rend());
+        } else {
+            baseline.samples.insert(baseline.samples.end(), samples.begin(), samples.end());
+        }
+    }
+    return baseline;
+}
+
+} // namespace platefit

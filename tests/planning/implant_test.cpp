@@ -1,0 +1,214 @@
+// The implant builder on hand-made baselines: a plane, a convex and a concave
+// circle. Plates must be one closed outward shell with rings one pitch apart.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/mesh_topology.h"
+#include "planning/catalog.h"
+#include "planning/implant.h"
+
+using namespace platefit;
+
+namespace {
+
+const Catalog& catalog()
+{
+    static const Catalog builtin = Catalog::builtin().value();
+    return builtin;
+}
+
+float degreesBetween(const glm::vec3& a, const glm::vec3& b)
+{
+    return glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)));
+}
+
+// Samples every 1 mm along +X on the plane z = 0, normal +Z.
+Baseline flatBaseline(float halfLength)
+{
+    Baseline baseline;
+    for (float s = -std::floor(halfLength); s <= halfLength; s += 1.0f) {
+        baseline.samples.push_back({{s, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, s});
+    }
+    return baseline;
+}
+
+// Samples every 1 mm (of arc) on the circle of radius r in the XZ plane; the
+// normal points away from the centre (convex bone) or toward it (concave bone).
+Baseline circleBaseline(float r, float halfLength, bool convex)
+{
+    Baseline baseline;
+    for (float s = -std::floor(halfLength); s <= halfLength; s += 1.0f) {
+        const glm::vec3 p = r * glm::vec3(std::sin(s / r), 0.0f, std::cos(s / r));
+        baseline.samples.push_back({p, (convex ? 1.0f : -1.0f) * p / r, s});
+    }
+    return baseline;
+}
+
+// Area outside a disk of radius r of the strip |lateral| <= hw running from the
+// disk's centre out to r: what a port's tab adds to a ring.
+double tabArea(double r, double hw) { return 2.0 * hw * r - (hw * std::sqrt(r * r - hw * hw) + r * r * std::asin(hw / r)); }
+
+// The plate's volume from its dimensions: each ring a disk less its screw hole
+// and 90 degree countersink cone, and bars of bar width from rim to rim.
+double analyticVolume(const PlateSpec& plate)
+{
+    const double t = plate.thickness, r = 0.5 * plate.ringOuterDiameter, hw = 0.5 * plate.barWidth;
+    const double rh = 0.5 * plate.holeDiameter, rc = 0.5 * plate.countersinkDiameter, depth = rc - rh;
+    const double cone = M_PI * depth / 3.0 * (rh * rh + rh * rc + rc * rc);
+    const double ring = M_PI * r * r * t - M_PI * rh * rh * (t - depth) - cone;
+    double bars = 0.0;
+    for (float pitch : plate.pitches) {
+        bars += (2.0 * hw * (pitch - 2.0 * r) + 2.0 * tabArea(r, hw)) * t;
+    }
+    return plate.holes() * ring + bars;
+}
+
+Implant build(const PlateSpec& plate, const Baseline& baseline)
+{
+    Expected<Implant> implant = buildImplant(plate, catalog().rings(), baseline);
+    REQUIRE_MESSAGE(implant.ok(), implant.error());
+    return std::move(*implant);
+}
+
+void checkClosed(const Implant& implant)
+{
+    const ShellCheck check = checkShell(implant.shell);
+    CHECK(check.boundaryEdges == 0);
+    CHECK(check.nonManifoldEdges == 0);
+    CHECK(check.misorientedEdges == 0);
+    CHECK(check.closedOutward());
+    CHECK(check.components == 1);
+    // One handle per screw hole: V - E + F = 2 - 2 * holes.
+    CHECK(check.eulerCharacteristic == 2 - 2 * static_cast<long>(implant.rings.size()));
+    CHECK(implant.shell.normals.size() == implant.shell.positions.size());
+}
+
+} // namespace
+
+TEST_CASE("on a plane every plate is a closed shell of the analytic volume")
+{
+    for (const PlateSpec& plate : catalog().plates()) {
+        CAPTURE(plate.article);
+        const Baseline baseline = flatBaseline(0.5f * plate.overallLength() + 1.0f);
+        const Implant implant = build(plate, baseline);
+        checkClosed(implant);
+        CHECK(checkShell(implant.shell).volume == doctest::Approx(analyticVolume(plate)).epsilon(0.02));
+
+        REQUIRE(implant.rings.size() == static_cast<std::size_t>(plate.holes()));
+        const std::vector<float> offsets = plate.holeOffsets();
+        for (std::size_t i = 0; i < implant.rings.size(); ++i) {
+            const ImplantRing& ring = implant.rings[i];
+            CHECK(glm::length(ring.center - glm::vec3(offsets[i], 0, 0)) < 1e-4f);
+            CHECK(degreesBetween(ring.normal, {0, 0, 1}) < 1.0f);
+            CHECK(degreesBetween(ring.screwAxis, {0, 0, -1}) < 1.0f);
+            if (i > 0) {
+                CHECK(glm::distance(ring.center, implant.rings[i - 1].center) ==
+                      doctest::Approx(plate.pitches[i - 1]).epsilon(0.05 / plate.pitches[i - 1]));
+            }
+            // The screw hole is open: no vertex comes nearer the screw axis than its radius.
+            for (const glm::vec3& p : implant.shell.positions) {
+                CHECK(std::hypot(p.x - ring.center.x, p.y - ring.center.y) > 0.5f * plate.holeDiameter - 1e-4f);
+            }
+        }
+
+        // Rings plus eight triangles per bridge segment; a segment ends at each
+        // baseline sample (every mm) strictly between two ports' end planes.
+        std::size_t expected = 2 * catalog().rings().end.mesh.triangles.size() +
+                               (plate.holes() - 2) * catalog().rings().middle.mesh.triangles.size();
+        const float radius = 0.5f * plate.ringOuterDiameter;
+        for (std::size_t i = 0; i + 1 < offsets.size(); ++i) {
+            std::size_t segments = 1;
+            for (const BaselineSample& sample : baseline.samples) {
+                segments += sample.s > offsets[i] + radius && sample.s < offsets[i + 1] - radius ? 1 : 0;
+            }
+            expected += 8 * segments;
+        }
+        CHECK(implant.shell.triangles.size() == expected);
+
+        // Flat on the bone: the bottom at z = 0, the top at z = thickness, the
+        // outline as long as the plate and as wide as a ring.
+        const Box box = boundingBox(implant.shell);
+        CHECK(box.min.z == doctest::Approx(0.0f));
+        CHECK(box.max.z == doctest::Approx(plate.thickness));
+        CHECK(box.size().x == doctest::Approx(plate.overallLength()).epsilon(1e-4));
+        CHECK(box.size().y == doctest::Approx(plate.ringOuterDiameter).epsilon(1e-3));
+        for (std::size_t t = 0; t < implant.shell.triangles.size(); ++t) {
+            const glm::vec3 n = triangleAreaNormal(implant.shell, t);
+            const float z = implant.shell.positions[implant.shell.triangles[t].x].z;
+            if (std::abs(n.z) > 0.999f * glm::length(n)) {
+                CHECK(std::abs(z - (n.z > 0.0f ? plate.thickness : 0.0f)) < 1e-5f);
+            }
+        }
+    }
+}
+
+TEST_CASE("on a circle of r = 50 mm the rings sit on the arc one pitch apart")
+{
+    const float r = 50.0f;
+    for (const PlateSpec& plate : catalog().plates()) {
+        CAPTURE(plate.article);
+        const Implant implant = build(plate, circleBaseline(r, 0.5f * plate.overallLength() + 1.0f, true));
+        checkClosed(implant);
+        // Bending a plate this gently changes its volume by well under 10%.
+        CHECK(checkShell(implant.shell).volume == doctest::Approx(analyticVolume(plate)).epsilon(0.1));
+        for (std::size_t i = 0; i < implant.rings.size(); ++i) {
+            const ImplantRing& ring = implant.rings[i];
+            CHECK(glm::length(ring.center) == doctest::Approx(r).epsilon(1e-5));
+            CHECK(std::abs(ring.center.y) < 1e-5f);
+            CHECK(degreesBetween(ring.normal, ring.center) < 1.0f);
+            CHECK(degreesBetween(ring.screwAxis, -ring.center) < 1.0f);
+            if (i > 0) {
+                const float pitch = plate.pitches[i - 1];
+                const float chord = 2.0f * r * std::sin(pitch / (2.0f * r));
+                CHECK(std::abs(glm::distance(ring.center, implant.rings[i - 1].center) - chord) < 0.05f);
+            }
+        }
+        // Taking the circle as the section of a cylinder about Y, the plate lies
+        // on it, not in it and not above it: bridges sit on the samples, flat
+        // rings touch at their centres and rise a little toward their rims.
+        float nearest = 1e9f, farthest = 0.0f;
+        for (const glm::vec3& p : implant.shell.positions) {
+            nearest = std::min(nearest, std::hypot(p.x, p.z));
+            farthest = std::max(farthest, std::hypot(p.x, p.z));
+        }
+        CHECK(nearest == doctest::Approx(r).epsilon(1e-5));
+        CHECK(farthest < r + plate.thickness + 0.1f);
+    }
+}
+
+TEST_CASE("inside a concave circle the plate is still one closed shell")
+{
+    const PlateSpec& plate = *catalog().find("M-4322");
+    const Implant implant = build(plate, circleBaseline(30.0f, 0.5f * plate.overallLength() + 1.0f, false));
+    checkClosed(implant);
+    for (std::size_t i = 1; i < implant.rings.size(); ++i) {
+        const float chord = 2.0f * 30.0f * std::sin(6.0f / 60.0f);
+        CHECK(std::abs(glm::distance(implant.rings[i].center, implant.rings[i - 1].center) - chord) < 0.05f);
+        CHECK(degreesBetween(implant.rings[i].normal, -implant.rings[i].center) < 1.0f);
+    }
+}
+
+TEST_CASE("a baseline that is incomplete or too short is refused with the reason")
+{
+    const PlateSpec& plate = *catalog().find("M-4322");
+    Baseline ended = flatBaseline(10.0f);
+    ended.end = SurfaceEnd{1, 10.0f};
+    ended.problem = "surface ends 10.0 mm from the centre toward +D";
+    Expected<Implant> incomplete = buildImplant(plate, catalog().rings(), ended);
+    REQUIRE_FALSE(incomplete.ok());
+    CHECK(incomplete.error().find("surface ends 10.0 mm") != std::string::npos);
+
+    Expected<Implant> shorter = buildImplant(plate, catalog().rings(), flatBaseline(12.0f));
+    REQUIRE_FALSE(shorter.ok());
+    CHECK_MESSAGE(shorter.error().find("shorter") != std::string::npos, shorter.error());
+
+    CHECK_FALSE(buildImplant(plate, catalog().rings(), Baseline{}).ok());
+
+    PlateSpec thick = plate;
+    thick.thickness = 2.0f;
+    Expected<Implant> mismatch = buildImplant(thick, catalog().rings(), flatBaseline(20.0f));
+    REQUIRE_FALSE(mismatch.ok());
+    CHECK_MESSAGE(mismatch.error().find("ring elements") != std::string::npos, mismatch.error());
+}

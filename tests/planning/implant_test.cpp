@@ -13,10 +13,11 @@ using namespace platefit;
 
 namespace {
 
-const Catalog& catalog()
+Catalog builtinCatalog()
 {
-    static const Catalog builtin = Catalog::builtin().value();
-    return builtin;
+    Expected<Catalog> catalog = Catalog::builtin();
+    REQUIRE_MESSAGE(catalog.ok(), catalog.error());
+    return std::move(*catalog);
 }
 
 float degreesBetween(const glm::vec3& a, const glm::vec3& b)
@@ -65,9 +66,9 @@ double analyticVolume(const PlateSpec& plate)
     return plate.holes() * ring + bars;
 }
 
-Implant build(const PlateSpec& plate, const Baseline& baseline)
+Implant build(const Catalog& catalog, const PlateSpec& plate, const Baseline& baseline)
 {
-    Expected<Implant> implant = buildImplant(plate, catalog().rings(), baseline);
+    Expected<Implant> implant = buildImplant(plate, catalog.rings(), baseline);
     REQUIRE_MESSAGE(implant.ok(), implant.error());
     return std::move(*implant);
 }
@@ -89,10 +90,11 @@ void checkClosed(const Implant& implant)
 
 TEST_CASE("on a plane every plate is a closed shell of the analytic volume")
 {
-    for (const PlateSpec& plate : catalog().plates()) {
+    const Catalog catalog = builtinCatalog();
+    for (const PlateSpec& plate : catalog.plates()) {
         CAPTURE(plate.article);
         const Baseline baseline = flatBaseline(0.5f * plate.overallLength() + 1.0f);
-        const Implant implant = build(plate, baseline);
+        const Implant implant = build(catalog, plate, baseline);
         checkClosed(implant);
         CHECK(checkShell(implant.shell).volume == doctest::Approx(analyticVolume(plate)).epsilon(0.02));
 
@@ -115,8 +117,8 @@ TEST_CASE("on a plane every plate is a closed shell of the analytic volume")
 
         // Rings plus eight triangles per bridge segment; a segment ends at each
         // baseline sample (every mm) strictly between two ports' end planes.
-        std::size_t expected = 2 * catalog().rings().end.mesh.triangles.size() +
-                               (plate.holes() - 2) * catalog().rings().middle.mesh.triangles.size();
+        std::size_t expected = 2 * catalog.rings().end.mesh.triangles.size() +
+                               (plate.holes() - 2) * catalog.rings().middle.mesh.triangles.size();
         const float radius = 0.5f * plate.ringOuterDiameter;
         for (std::size_t i = 0; i + 1 < offsets.size(); ++i) {
             std::size_t segments = 1;
@@ -146,10 +148,11 @@ TEST_CASE("on a plane every plate is a closed shell of the analytic volume")
 
 TEST_CASE("on a circle of r = 50 mm the rings sit on the arc one pitch apart")
 {
+    const Catalog catalog = builtinCatalog();
     const float r = 50.0f;
-    for (const PlateSpec& plate : catalog().plates()) {
+    for (const PlateSpec& plate : catalog.plates()) {
         CAPTURE(plate.article);
-        const Implant implant = build(plate, circleBaseline(r, 0.5f * plate.overallLength() + 1.0f, true));
+        const Implant implant = build(catalog, plate, circleBaseline(r, 0.5f * plate.overallLength() + 1.0f, true));
         checkClosed(implant);
         // Bending a plate this gently changes its volume by well under 10%.
         CHECK(checkShell(implant.shell).volume == doctest::Approx(analyticVolume(plate)).epsilon(0.1));
@@ -180,8 +183,9 @@ TEST_CASE("on a circle of r = 50 mm the rings sit on the arc one pitch apart")
 
 TEST_CASE("inside a concave circle the plate is still one closed shell")
 {
-    const PlateSpec& plate = *catalog().find("M-4322");
-    const Implant implant = build(plate, circleBaseline(30.0f, 0.5f * plate.overallLength() + 1.0f, false));
+    const Catalog catalog = builtinCatalog();
+    const PlateSpec& plate = *catalog.find("M-4322");
+    const Implant implant = build(catalog, plate, circleBaseline(30.0f, 0.5f * plate.overallLength() + 1.0f, false));
     checkClosed(implant);
     for (std::size_t i = 1; i < implant.rings.size(); ++i) {
         const float chord = 2.0f * 30.0f * std::sin(6.0f / 60.0f);
@@ -192,23 +196,24 @@ TEST_CASE("inside a concave circle the plate is still one closed shell")
 
 TEST_CASE("a baseline that is incomplete or too short is refused with the reason")
 {
-    const PlateSpec& plate = *catalog().find("M-4322");
+    const Catalog catalog = builtinCatalog();
+    const PlateSpec& plate = *catalog.find("M-4322");
     Baseline ended = flatBaseline(10.0f);
     ended.end = SurfaceEnd{1, 10.0f};
     ended.problem = "surface ends 10.0 mm from the centre toward +D";
-    Expected<Implant> incomplete = buildImplant(plate, catalog().rings(), ended);
+    Expected<Implant> incomplete = buildImplant(plate, catalog.rings(), ended);
     REQUIRE_FALSE(incomplete.ok());
     CHECK(incomplete.error().find("surface ends 10.0 mm") != std::string::npos);
 
-    Expected<Implant> shorter = buildImplant(plate, catalog().rings(), flatBaseline(12.0f));
+    Expected<Implant> shorter = buildImplant(plate, catalog.rings(), flatBaseline(12.0f));
     REQUIRE_FALSE(shorter.ok());
     CHECK_MESSAGE(shorter.error().find("shorter") != std::string::npos, shorter.error());
 
-    CHECK_FALSE(buildImplant(plate, catalog().rings(), Baseline{}).ok());
+    CHECK_FALSE(buildImplant(plate, catalog.rings(), Baseline{}).ok());
 
     PlateSpec thick = plate;
     thick.thickness = 2.0f;
-    Expected<Implant> mismatch = buildImplant(thick, catalog().rings(), flatBaseline(20.0f));
+    Expected<Implant> mismatch = buildImplant(thick, catalog.rings(), flatBaseline(20.0f));
     REQUIRE_FALSE(mismatch.ok());
     CHECK_MESSAGE(mismatch.error().find("ring elements") != std::string::npos, mismatch.error());
 }

@@ -20,6 +20,7 @@ endif()
 include(cmake/dependencies.cmake)
 include(cmake/embed_files.cmake)
 include(cmake/glad.cmake)
+include(cmake/sample_data.cmake)
 
 # Every room's sources are picked up by folder so adding a file needs no edit here.
 function(platefit_sources out_var)

@@ -1,0 +1,74 @@
+// Surface files through the mesh reader, volumes through a volume reader and the isosurface.
+#include "geometry/bone_source.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "geometry/isosurface.h"
+
+namespace platefit {
+
+Expected<float> parseIso(std::string_view text)
+{
+    if (text == "bone") {
+        return boneHu;
+    }
+    if (text == "dense-bone") {
+        return denseBoneHu;
+    }
+    float value = 0.0f;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value)) {
+        return fail("--iso must be a number, 'bone' (300 HU) or 'dense-bone' (700 HU), not '" +
+                    std::string(text) + "'");
+    }
+    return value;
+}
+
+Expected<LoadedMesh> loadBoneSurface(const SurfaceSource& source)
+{
+    if (!isVolumePath(source.path)) {
+        Expected<LoadedMesh> loaded = loadMesh(source.path, LoadOptions{source.scale});
+        if (loaded && !source.iso.empty()) {
+            loaded->report.warnings.push_back("--iso is ignored: '" + source.path.string() +
+                                              "' is a surface, not a volume");
+        }
+        return loaded;
+    }
+    if (source.iso.empty()) {
+        return fail("'" + source.path.string() +
+                    "' is a CT volume: pass --iso VALUE (or --iso bone for 300 HU) to choose the "
+                    "bone threshold");
+    }
+    const Expected<float> iso = parseIso(source.iso);
+    if (!iso) {
+        return fail(iso.error());
+    }
+    if (source.step < 1) {
+        return fail("--step must be 1 or more");
+    }
+    const Expected<Volume> volume = readVolume(source.path);
+    if (!volume) {
+        return fail(volume.error());
+    }
+    Isosurface surface = extractIsosurface(*volume, {*iso, source.step, !source.allPieces});
+    if (surface.mesh.empty()) {
+        const auto [lo, hi] = std::minmax_element(volume->values.begin(), volume->values.end());
+        return fail("'" + source.path.string() + "' has no surface at iso " + source.iso + " (its values run from " +
+                    std::to_string(*lo) + " to " + std::to_string(*hi) + ")");
+    }
+    LoadedMesh loaded;
+    loaded.report.trianglesRead = surface.mesh.triangles.size();
+    if (surface.piecesDropped > 0) {
+        loaded.report.warnings.push_back("kept the largest of " + std::to_string(surface.pieces) +
+                                         " pieces of the surface (use --all-pieces to keep them all)");
+    }
+    if (source.scale != 1.0f) {
+        scaleMesh(surface.mesh, source.scale);
+    }
+    loaded.mesh = std::move(surface.mesh);
+    return loaded;
+}
+
+} // namespace platefit

@@ -1,0 +1,34 @@
+// One way in for the bone surface, whatever the user points at: a surface file
+// (STL, OBJ) is loaded as it is; a CT volume (NRRD, NIfTI, MetaImage, INR, a DICOM
+// folder) is read and turned into the isosurface at the given threshold.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "geometry/expected.h"
+#include "geometry/mesh_io.h"
+#include "geometry/volume.h"
+
+namespace platefit {
+
+struct SurfaceSource {
+    std::filesystem::path path;
+    std::string iso;        // threshold for volumes: a number, "bone" or "dense-bone"; empty for surfaces
+    float scale = 1.0f;     // positions are multiplied by this
+    int step = 1;           // voxel step for volumes (1: full resolution)
+    bool allPieces = false; // keep every piece of a volume's surface, not only the largest
+};
+
+// Thresholds in Hounsfield units for CT.
+inline constexpr float boneHu = 300.0f;
+inline constexpr float denseBoneHu = 700.0f;
+
+// "bone" (300 HU), "dense-bone" (700 HU) or a number.
+Expected<float> parseIso(std::string_view text);
+
+// Loads the surface; a volume without an iso is an error that says to pass --iso.
+Expected<LoadedMesh> loadBoneSurface(const SurfaceSource& source);
+
+} // namespace platefit

@@ -1,0 +1,99 @@
+// INRIMAGE-4 (.inr, .inr.gz): a text header of 256-byte blocks (XDIM/YDIM/ZDIM,
+// VX/VY/VZ, TYPE, PIXSIZE, CPU for the byte order) followed by the voxels.
+#include <optional>
+
+#include "geometry/volume.h"
+#include "geometry/volume_io.h"
+
+namespace platefit {
+
+namespace {
+
+std::optional<VoxelType> inrType(const std::string& type, int bits)
+{
+    const std::string t = lowercase(type);
+    if (t == "float") {
+        return bits == 32 ? std::optional(VoxelType::Float32)
+                          : bits == 64 ? std::optional(VoxelType::Float64) : std::nullopt;
+    }
+    const bool isSigned = t == "signed fixed";
+    if (!isSigned && t != "unsigned fixed") {
+        return std::nullopt;
+    }
+    switch (bits) {
+    case 8: return isSigned ? VoxelType::Int8 : VoxelType::UInt8;
+    case 16: return isSigned ? VoxelType::Int16 : VoxelType::UInt16;
+    case 32: return isSigned ? VoxelType::Int32 : VoxelType::UInt32;
+    default: return std::nullopt;
+    }
+}
+
+} // namespace
+
+Expected<Volume> readInr(const std::filesystem::path& path)
+{
+    Expected<std::vector<char>> file = readFileBytes(path);
+    if (!file) {
+        return fail(file.error());
+    }
+    const std::string name = "cannot read '" + path.string() + "': ";
+    const std::vector<char>& bytes = *file;
+    const std::string_view text(bytes.data(), bytes.size());
+    if (!text.starts_with("#INRIMAGE-4#{")) {
+        return fail(name + "not an INRIMAGE-4 file (it does not start with \"#INRIMAGE-4#{\")");
+    }
+    const std::size_t close = text.find("##}");
+    if (close == std::string_view::npos) {
+        return fail(name + "the header never ends (no \"##}\")");
+    }
+    // The header is padded to a whole number of 256-byte blocks.
+    const std::size_t headerBytes = (close + 4 + 255) / 256 * 256;
+    const std::vector<HeaderField> fields = parseHeaderFields(text.substr(0, close), '=');
+    const auto number = [&](std::string_view key) -> std::optional<double> {
+        const std::optional<std::string> value = findField(fields, key);
+        if (!value) {
+            return std::nullopt;
+        }
+        const std::optional<std::vector<double>> n = parseNumbers(value->substr(0, value->find(' ')));
+        return n && n->size() == 1 ? std::optional((*n)[0]) : std::nullopt;
+    };
+    VolumeHeader header;
+    for (int a = 0; a < 3; ++a) {
+        const std::string key = std::string(1, char('X' + a)) + "DIM";
+        const std::optional<double> dim = number(key);
+        if (!dim) {
+            return fail(name + "the header has no '" + key + "' field");
+        }
+        header.dims[a] = int(*dim);
+        header.spacing[a] = float(number(std::string("V") + char('X' + a)).value_or(1.0));
+        header.origin[a] = float(number(std::string(1, char('X' + a)) + "O")
+                                     .value_or(number(std::string("T") + char('X' + a)).value_or(0.0)));
+    }
+    if (number("VDIM").value_or(1.0) != 1.0) {
+        return fail(name + "only scalar images are read (VDIM is not 1)");
+    }
+    const std::optional<std::string> type = findField(fields, "TYPE");
+    const std::optional<double> bits = number("PIXSIZE");
+    if (!type) {
+        return fail(name + "the header has no 'TYPE' field");
+    }
+    if (!bits) {
+        return fail(name + "the header has no 'PIXSIZE' field");
+    }
+    const std::optional<VoxelType> voxelType = inrType(*type, int(*bits));
+    if (!voxelType) {
+        return fail(name + "unsupported voxel type '" + *type + "' of " + std::to_string(int(*bits)) +
+                    " bits");
+    }
+    header.type = *voxelType;
+    const std::string cpu = lowercase(findField(fields, "CPU").value_or("decm"));
+    if (cpu == "sun" || cpu == "sgi") {
+        header.bigEndian = true;
+    } else if (cpu != "decm" && cpu != "alpha" && cpu != "pc") {
+        return fail(name + "unknown CPU '" + cpu + "' (byte order)");
+    }
+    const std::size_t start = std::min(headerBytes, bytes.size());
+    return volumeFromBytes(path, header, bytes.data() + start, bytes.size() - start);
+}
+
+} // namespace platefit

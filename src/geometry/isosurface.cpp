@@ -1,0 +1,368 @@
+// Marching cubes over the volume, layer by layer of cells, in slabs that run on
+// separate threads and are stitched where they meet. Edge vertices are cached per
+// slice so each is made once; a cache entry is trusted only when its vertex id was
+// made since the slice came into use, which spares clearing the caches.
+#include "geometry/isosurface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <thread>
+
+#include "geometry/isosurface_cases.h"
+
+namespace platefit {
+
+namespace {
+
+constexpr std::uint32_t noVertex = 0xffffffffu;
+
+// The volume as the extraction sees it: every step-th voxel, index units of one step.
+struct Grid {
+    const float* values = nullptr;
+    glm::ivec3 n{0};
+    std::size_t stride[3] = {0, 0, 0};
+    float iso = 0.0f;
+    glm::mat3 linear{1.0f};          // grid index -> world
+    glm::mat3 gradientToWorld{1.0f}; // inverse transpose of linear
+    glm::vec3 origin{0.0f};
+
+    float value(glm::ivec3 p) const
+    {
+        return values[std::size_t(p.x) * stride[0] + std::size_t(p.y) * stride[1] + std::size_t(p.z) * stride[2]];
+    }
+    bool contains(glm::ivec3 p) const
+    {
+        return p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x < n.x && p.y < n.y && p.z < n.z;
+    }
+    glm::vec3 gradient(glm::ivec3 p) const
+    {
+        glm::vec3 g;
+        for (int a = 0; a < 3; ++a) {
+            glm::ivec3 lo = p, hi = p;
+            lo[a] = std::max(p[a] - 1, 0);
+            hi[a] = std::min(p[a] + 1, n[a] - 1);
+            g[a] = (value(hi) - value(lo)) / float(std::max(hi[a] - lo[a], 1));
+        }
+        return g;
+    }
+};
+
+// Edge vertex ids of one slice of grid points, indexed like the padded masks.
+struct SliceCache {
+    std::vector<std::uint32_t> x, y;
+    std::uint32_t validFrom = 0;
+
+    void keepOnlyValid()
+    {
+        for (std::vector<std::uint32_t>* v : {&x, &y}) {
+            for (std::uint32_t& id : *v) {
+                id = id >= validFrom ? id : noVertex;
+            }
+        }
+        validFrom = 0;
+    }
+};
+
+struct Slab {
+    TriMesh mesh;
+    SliceCache first, last; // the slices where this slab meets its neighbours
+};
+
+class SlabExtractor {
+public:
+    SlabExtractor(const Grid& grid, const CaseTable& table, bool flip)
+        : m_grid(grid), m_table(table), m_flip(flip), m_px(grid.n.x + 2),
+          m_sliceSize(std::size_t(grid.n.x + 2) * std::size_t(grid.n.y + 2))
+    {
+    }
+
+    // Cells between slices k and k + 1 for k in [begin, end); k runs from -1 to n.z - 1.
+    Slab run(int begin, int end)
+    {
+        Slab slab;
+        SliceCache bottom{std::vector<std::uint32_t>(m_sliceSize, noVertex), std::vector<std::uint32_t>(m_sliceSize, noVertex), 0};
+        SliceCache top = bottom;
+        m_z.assign(m_sliceSize, noVertex);
+        std::vector<std::uint8_t> lowMask(m_sliceSize), highMask(m_sliceSize);
+        buildMask(begin, lowMask);
+        for (int k = begin; k < end; ++k) {
+            buildMask(k + 1, highMask);
+            m_zValidFrom = std::uint32_t(m_mesh.positions.size());
+            processLayer(k, lowMask, highMask, bottom, top);
+            if (k == begin) {
+                slab.first = bottom;
+            }
+            std::swap(lowMask, highMask);
+            std::swap(bottom, top);
+            top.validFrom = std::uint32_t(m_mesh.positions.size());
+        }
+        slab.last = bottom;
+        slab.last.keepOnlyValid();
+        slab.mesh = std::move(m_mesh);
+        return slab;
+    }
+
+private:
+    void buildMask(int k, std::vector<std::uint8_t>& mask) const
+    {
+        std::fill(mask.begin(), mask.end(), std::uint8_t(0));
+        if (k < 0 || k >= m_grid.n.z) {
+            return;
+        }
+        for (int j = 0; j < m_grid.n.y; ++j) {
+            const float* row = m_grid.values + std::size_t(j) * m_grid.stride[1] + std::size_t(k) * m_grid.stride[2];
+            std::uint8_t* out = mask.data() + std::size_t(j + 1) * m_px + 1;
+            const std::size_t sx = m_grid.stride[0];
+            const float iso = m_grid.iso;
+            for (int i = 0; i < m_grid.n.x; ++i) {
+                out[i] = row[std::size_t(i) * sx] >= iso ? 1 : 0;
+            }
+        }
+    }
+
+    void processLayer(int k, const std::vector<std::uint8_t>& m0, const std::vector<std::uint8_t>& m1,
+                      SliceCache& bottom, SliceCache& top)
+    {
+        const std::size_t px = m_px;
+        for (int j = -1; j < m_grid.n.y; ++j) {
+            const std::size_t rowStart = std::size_t(j + 1) * px;
+            for (int i = -1; i < m_grid.n.x; ++i) {
+                const std::size_t idx = rowStart + std::size_t(i + 1);
+                const int code = m0[idx] | m0[idx + 1] << 1 | m0[idx + px] << 2 | m0[idx + px + 1] << 3 |
+                                 m1[idx] << 4 | m1[idx + 1] << 5 | m1[idx + px] << 6 | m1[idx + px + 1] << 7;
+                if (code == 0 || code == 255) {
+                    continue;
+                }
+                emitCell(code, glm::ivec3(i, j, k), idx, bottom, top);
+            }
+        }
+    }
+
+    void emitCell(int code, glm::ivec3 cell, std::size_t idx, SliceCache& bottom, SliceCache& top)
+    {
+        const CellCase& cases = m_table[code];
+        std::uint32_t ids[16];
+        std::fill(std::begin(ids), std::end(ids), noVertex);
+        const auto edgeVertex = [&](int e) {
+            if (ids[e] != noVertex) {
+                return ids[e];
+            }
+            const int c0 = m_table.edges().corners[e][0];
+            const glm::ivec3 offset(c0 & 1, (c0 >> 1) & 1, (c0 >> 2) & 1);
+            const int axis = e / 4;
+            std::uint32_t* slot = nullptr;
+            std::uint32_t validFrom = 0;
+            if (axis == 2) {
+                slot = &m_z[idx + std::size_t(offset.x) + std::size_t(offset.y) * m_px];
+                validFrom = m_zValidFrom;
+            } else {
+                SliceCache& slice = offset.z ? top : bottom;
+                std::vector<std::uint32_t>& cache = axis == 0 ? slice.x : slice.y;
+                slot = &cache[idx + (axis == 0 ? std::size_t(offset.y) * m_px : std::size_t(offset.x))];
+                validFrom = slice.validFrom;
+            }
+            if (*slot == noVertex || *slot < validFrom) {
+                const glm::ivec3 a = cell + offset;
+                glm::ivec3 b = a;
+                b[axis] += 1;
+                const bool aInside = ((code >> c0) & 1) != 0;
+                *slot = makeVertex(aInside ? a : b, aInside ? b : a);
+            }
+            return ids[e] = *slot;
+        };
+        for (std::size_t l = 0; l < cases.centredLoops.size(); ++l) {
+            glm::vec3 position(0.0f), normal(0.0f);
+            for (std::uint8_t e : cases.centredLoops[l]) {
+                const std::uint32_t v = edgeVertex(e);
+                position += m_mesh.positions[v];
+                normal += m_mesh.normals[v];
+            }
+            ids[12 + l] = addVertex(position / float(cases.centredLoops[l].size()), normal);
+        }
+        for (const auto& t : cases.triangles) {
+            const std::uint32_t a = edgeVertex(t[0]), b = edgeVertex(t[1]), c = edgeVertex(t[2]);
+            m_mesh.triangles.push_back(m_flip ? glm::uvec3(a, c, b) : glm::uvec3(a, b, c));
+        }
+    }
+
+    // The vertex on the edge from an inside grid point to an outside one.
+    std::uint32_t makeVertex(glm::ivec3 in, glm::ivec3 out)
+    {
+        const glm::vec3 along = m_grid.linear * glm::vec3(out - in);
+        if (!m_grid.contains(out)) {
+            // Past the border: close the surface half a voxel outside the data.
+            return addVertex(m_grid.origin + m_grid.linear * (glm::vec3(in) + 0.5f * glm::vec3(out - in)), along);
+        }
+        const float vIn = m_grid.value(in), vOut = m_grid.value(out);
+        // Clamped so a voxel exactly at the threshold does not give a zero-area triangle.
+        const float t = std::clamp((m_grid.iso - vIn) / (vOut - vIn), 1e-3f, 1.0f - 1e-3f);
+        const glm::vec3 index = glm::vec3(in) + t * glm::vec3(out - in);
+        const glm::vec3 gradient = glm::mix(m_grid.gradient(in), m_grid.gradient(out), t);
+        const glm::vec3 normal = -(m_grid.gradientToWorld * gradient);
+        return addVertex(m_grid.origin + m_grid.linear * index, glm::dot(normal, normal) > 1e-20f ? normal : along);
+    }
+
+    std::uint32_t addVertex(glm::vec3 position, glm::vec3 normal)
+    {
+        m_mesh.positions.push_back(position);
+        const float length = glm::length(normal);
+        m_mesh.normals.push_back(length > 0.0f ? normal / length : glm::vec3(0.0f, 0.0f, 1.0f));
+        return std::uint32_t(m_mesh.positions.size() - 1);
+    }
+
+    const Grid& m_grid;
+    const CaseTable& m_table;
+    bool m_flip;
+    std::size_t m_px;
+    std::size_t m_sliceSize;
+    TriMesh m_mesh;
+    std::vector<std::uint32_t> m_z; // vertical edges of the current layer
+    std::uint32_t m_zValidFrom = 0;
+};
+
+// Drops vertices no triangle uses, keeping the order of the rest.
+void dropUnusedVertices(TriMesh& mesh)
+{
+    std::vector<std::uint32_t> remap(mesh.positions.size(), noVertex);
+    for (const glm::uvec3& t : mesh.triangles) {
+        remap[t.x] = remap[t.y] = remap[t.z] = 0;
+    }
+    std::uint32_t next = 0;
+    for (std::size_t v = 0; v < remap.size(); ++v) {
+        if (remap[v] != noVertex) {
+            remap[v] = next;
+            mesh.positions[next] = mesh.positions[v];
+            if (!mesh.normals.empty()) {
+                mesh.normals[next] = mesh.normals[v];
+            }
+            ++next;
+        }
+    }
+    mesh.positions.resize(next);
+    if (!mesh.normals.empty()) {
+        mesh.normals.resize(next);
+    }
+    for (glm::uvec3& t : mesh.triangles) {
+        t = glm::uvec3(remap[t.x], remap[t.y], remap[t.z]);
+    }
+}
+
+// Appends slab b to the stitched mesh; b's first slice is the same grid slice as
+// the previous slab's last one, so its vertices there are the ones already made.
+void stitch(Slab& into, Slab& b)
+{
+    const std::uint32_t offset = std::uint32_t(into.mesh.positions.size());
+    std::vector<std::uint32_t> remap(b.mesh.positions.size());
+    std::iota(remap.begin(), remap.end(), offset);
+    for (const auto& [mine, theirs] : {std::pair{&b.first.x, &into.last.x}, std::pair{&b.first.y, &into.last.y}}) {
+        for (std::size_t q = 0; q < mine->size(); ++q) {
+            if ((*mine)[q] != noVertex && (*theirs)[q] != noVertex) {
+                remap[(*mine)[q]] = (*theirs)[q];
+            }
+        }
+    }
+    into.mesh.positions.insert(into.mesh.positions.end(), b.mesh.positions.begin(), b.mesh.positions.end());
+    into.mesh.normals.insert(into.mesh.normals.end(), b.mesh.normals.begin(), b.mesh.normals.end());
+    into.mesh.triangles.reserve(into.mesh.triangles.size() + b.mesh.triangles.size());
+    for (const glm::uvec3& t : b.mesh.triangles) {
+        into.mesh.triangles.push_back(glm::uvec3(remap[t.x], remap[t.y], remap[t.z]));
+    }
+    for (std::vector<std::uint32_t>* v : {&b.last.x, &b.last.y}) {
+        for (std::uint32_t& id : *v) {
+            id = id == noVertex ? noVertex : remap[id];
+        }
+    }
+    into.last = std::move(b.last);
+}
+
+std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t i)
+{
+    while (parent[i] != i) {
+        parent[i] = parent[parent[i]];
+        i = parent[i];
+    }
+    return i;
+}
+
+} // namespace
+
+std::size_t keepLargestPiece(TriMesh& mesh)
+{
+    std::vector<std::uint32_t> parent(mesh.positions.size());
+    std::iota(parent.begin(), parent.end(), 0u);
+    for (const glm::uvec3& t : mesh.triangles) {
+        for (const std::uint32_t other : {t.y, t.z}) {
+            const std::uint32_t ra = findRoot(parent, t.x), rb = findRoot(parent, other);
+            if (ra != rb) {
+                parent[std::max(ra, rb)] = std::min(ra, rb);
+            }
+        }
+    }
+    std::vector<std::uint32_t> count(mesh.positions.size(), 0);
+    std::size_t pieces = 0;
+    for (const glm::uvec3& t : mesh.triangles) {
+        pieces += count[findRoot(parent, t.x)]++ == 0 ? 1 : 0;
+    }
+    if (pieces <= 1) {
+        return pieces;
+    }
+    const std::uint32_t largest = std::uint32_t(std::max_element(count.begin(), count.end()) - count.begin());
+    std::erase_if(mesh.triangles, [&](const glm::uvec3& t) { return findRoot(parent, t.x) != largest; });
+    dropUnusedVertices(mesh);
+    return pieces;
+}
+
+Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& options)
+{
+    const int step = std::max(options.step, 1);
+    Grid grid;
+    grid.values = volume.values.data();
+    grid.n = (volume.dims - 1) / step + 1;
+    grid.stride[0] = std::size_t(step);
+    grid.stride[1] = std::size_t(step) * std::size_t(volume.dims.x);
+    grid.stride[2] = std::size_t(step) * std::size_t(volume.dims.x) * std::size_t(volume.dims.y);
+    grid.iso = options.iso;
+    grid.linear = volume.linear() * float(step);
+    grid.gradientToWorld = glm::transpose(glm::inverse(grid.linear));
+    grid.origin = volume.origin;
+    const bool flip = glm::determinant(grid.linear) < 0.0f;
+
+    const CaseTable table;
+    const int layers = grid.n.z + 1; // from -1 to n.z - 1
+    const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+    const int slabCount = std::clamp(options.threads > 0 ? options.threads : int(hardware), 1, std::max(1, layers / 4));
+    std::vector<Slab> slabs(static_cast<std::size_t>(slabCount));
+    {
+        std::vector<std::jthread> workers;
+        for (int s = 0; s < slabCount; ++s) {
+            const int begin = -1 + layers * s / slabCount;
+            const int end = -1 + layers * (s + 1) / slabCount;
+            const auto work = [&grid, &table, &slabs, flip, s, begin, end] {
+                slabs[std::size_t(s)] = SlabExtractor(grid, table, flip).run(begin, end);
+            };
+            if (s + 1 < slabCount) {
+                workers.emplace_back(work);
+            } else {
+                work();
+            }
+        }
+    }
+    for (std::size_t s = 1; s < slabs.size(); ++s) {
+        stitch(slabs[0], slabs[s]);
+        slabs[s] = Slab{};
+    }
+    Isosurface result;
+    result.mesh = std::move(slabs[0].mesh);
+    if (slabs.size() > 1) {
+        dropUnusedVertices(result.mesh);
+    }
+    if (options.keepLargestPiece) {
+        result.pieces = keepLargestPiece(result.mesh);
+        result.piecesDropped = result.pieces > 1 ? result.pieces - 1 : 0;
+    }
+    return result;
+}
+
+} // namespace platefit

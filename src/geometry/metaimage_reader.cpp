@@ -1,0 +1,165 @@
+// MetaImage (.mhd with a separate raw file, .mha with the data inline): DimSize,
+// ElementSpacing, Offset, TransformMatrix (each row the world direction of one
+// axis, as ITK writes it), byte order, zlib-compressed data.
+#include <algorithm>
+#include <optional>
+
+#include "geometry/volume.h"
+#include "geometry/volume_io.h"
+
+namespace platefit {
+
+namespace {
+
+std::optional<VoxelType> metaType(const std::string& text)
+{
+    const std::string t = lowercase(text);
+    if (t == "met_char") {
+        return VoxelType::Int8;
+    }
+    if (t == "met_uchar") {
+        return VoxelType::UInt8;
+    }
+    if (t == "met_short") {
+        return VoxelType::Int16;
+    }
+    if (t == "met_ushort") {
+        return VoxelType::UInt16;
+    }
+    if (t == "met_int") {
+        return VoxelType::Int32;
+    }
+    if (t == "met_uint") {
+        return VoxelType::UInt32;
+    }
+    if (t == "met_float") {
+        return VoxelType::Float32;
+    }
+    if (t == "met_double") {
+        return VoxelType::Float64;
+    }
+    return std::nullopt;
+}
+
+bool isTrue(const std::optional<std::string>& value)
+{
+    const std::string v = lowercase(value.value_or("false"));
+    return v == "true" || v == "1";
+}
+
+} // namespace
+
+Expected<Volume> readMetaImage(const std::filesystem::path& path)
+{
+    Expected<std::vector<char>> file = readFileBytes(path);
+    if (!file) {
+        return fail(file.error());
+    }
+    const std::string name = "cannot read '" + path.string() + "': ";
+    const std::vector<char>& bytes = *file;
+    const std::string_view text(bytes.data(), bytes.size());
+    // The header ends with the ElementDataFile line; inline data follows it.
+    const std::size_t dataKey = lowercase(text.substr(0, std::min<std::size_t>(text.size(), 65536)))
+                                    .find("elementdatafile");
+    if (dataKey == std::string::npos) {
+        if (lowercase(text.substr(0, 64)).find("objecttype") == std::string::npos &&
+            lowercase(text.substr(0, 64)).find("ndims") == std::string::npos) {
+            return fail(name + "not a MetaImage file (no ObjectType or NDims at the start)");
+        }
+        return fail(name + "the header has no 'ElementDataFile' field");
+    }
+    const std::size_t lineEnd = std::min(text.find('\n', dataKey), text.size());
+    const std::vector<HeaderField> fields = parseHeaderFields(text.substr(0, lineEnd), '=');
+    const auto field = [&](std::string_view key) { return findField(fields, key); };
+    if (!field("NDims") && !field("ObjectType")) {
+        return fail(name + "not a MetaImage file (no ObjectType or NDims)");
+    }
+    if (field("NDims").value_or("3") != "3") {
+        return fail(name + "only 3-dimensional images are read (NDims = " + *field("NDims") + ")");
+    }
+    if (field("ElementNumberOfChannels").value_or("1") != "1") {
+        return fail(name + "only single-channel images are read");
+    }
+    const std::optional<std::string> dimText = field("DimSize");
+    const std::optional<std::string> typeText = field("ElementType");
+    if (!dimText) {
+        return fail(name + "the header has no 'DimSize' field");
+    }
+    if (!typeText) {
+        return fail(name + "the header has no 'ElementType' field");
+    }
+    VolumeHeader header;
+    const std::optional<VoxelType> type = metaType(*typeText);
+    if (!type) {
+        return fail(name + "unsupported voxel type '" + *typeText + "'");
+    }
+    header.type = *type;
+    const std::optional<std::vector<double>> dims = parseNumbers(*dimText);
+    if (!dims || dims->size() != 3) {
+        return fail(name + "'DimSize' must give three numbers");
+    }
+    header.dims = {int((*dims)[0]), int((*dims)[1]), int((*dims)[2])};
+    const auto vec3Field = [&](std::initializer_list<std::string_view> keys, int count)
+        -> std::optional<std::vector<double>> {
+        for (std::string_view key : keys) {
+            if (const std::optional<std::string> value = field(key)) {
+                std::optional<std::vector<double>> n = parseNumbers(*value);
+                if (n && int(n->size()) == count) {
+                    return n;
+                }
+            }
+        }
+        return std::nullopt;
+    };
+    if (const auto s = vec3Field({"ElementSpacing", "ElementSize"}, 3)) {
+        header.spacing = {float((*s)[0]), float((*s)[1]), float((*s)[2])};
+    }
+    if (const auto o = vec3Field({"Offset", "Position", "Origin"}, 3)) {
+        header.origin = {float((*o)[0]), float((*o)[1]), float((*o)[2])};
+    }
+    if (const auto m = vec3Field({"TransformMatrix", "Rotation", "Orientation"}, 9)) {
+        for (int a = 0; a < 3; ++a) {
+            header.direction[a] = glm::vec3((*m)[3 * a], (*m)[3 * a + 1], (*m)[3 * a + 2]);
+        }
+    }
+    header.bigEndian = isTrue(field("ElementByteOrderMSB")) || isTrue(field("BinaryDataByteOrderMSB"));
+    const bool compressed = isTrue(field("CompressedData"));
+
+    const std::string dataFile = *field("ElementDataFile");
+    std::vector<char> detached;
+    const char* data = bytes.data() + std::min(lineEnd + 1, bytes.size());
+    std::size_t available = bytes.size() - std::min(lineEnd + 1, bytes.size());
+    std::filesystem::path dataPath = path;
+    if (lowercase(dataFile) != "local") {
+        dataPath = path.parent_path() / dataFile;
+        Expected<std::vector<char>> read = readFileBytes(dataPath);
+        if (!read) {
+            return fail(name + "its data file: " + read.error());
+        }
+        detached = std::move(*read);
+        data = detached.data();
+        available = detached.size();
+    }
+    const std::size_t needed = std::size_t(std::max(header.dims.x, 0)) * std::max(header.dims.y, 0) *
+                               std::max(header.dims.z, 0) * voxelBytes(header.type);
+    // A gzip data file was inflated on reading; a zlib stream still needs it.
+    std::vector<char> inflated;
+    if (compressed && available != needed) {
+        Expected<std::vector<char>> out = inflateBytes(dataPath, data, available, needed);
+        if (!out) {
+            return fail(out.error());
+        }
+        inflated = std::move(*out);
+        data = inflated.data();
+        available = inflated.size();
+    }
+    if (const auto skip = vec3Field({"HeaderSize"}, 1)) {
+        const std::size_t offset = (*skip)[0] < 0 ? (available >= needed ? available - needed : 0)
+                                                  : std::min(available, std::size_t((*skip)[0]));
+        data += offset;
+        available -= offset;
+    }
+    return volumeFromBytes(path, header, data, available);
+}
+
+} // namespace platefit

@@ -1,0 +1,189 @@
+// NRRD (.nrrd with attached data, .nhdr with a detached data file): raw and
+// gzip encodings, space directions and origin (or plain spacings).
+#include <optional>
+
+#include "geometry/volume.h"
+#include "geometry/volume_io.h"
+
+namespace platefit {
+
+namespace {
+
+std::optional<VoxelType> nrrdType(const std::string& text)
+{
+    const std::string t = lowercase(text);
+    if (t == "signed char" || t == "int8" || t == "int8_t") {
+        return VoxelType::Int8;
+    }
+    if (t == "uchar" || t == "unsigned char" || t == "uint8" || t == "uint8_t") {
+        return VoxelType::UInt8;
+    }
+    if (t == "short" || t == "short int" || t == "signed short" || t == "signed short int" ||
+        t == "int16" || t == "int16_t") {
+        return VoxelType::Int16;
+    }
+    if (t == "ushort" || t == "unsigned short" || t == "unsigned short int" || t == "uint16" ||
+        t == "uint16_t") {
+        return VoxelType::UInt16;
+    }
+    if (t == "int" || t == "signed int" || t == "int32" || t == "int32_t") {
+        return VoxelType::Int32;
+    }
+    if (t == "uint" || t == "unsigned int" || t == "uint32" || t == "uint32_t") {
+        return VoxelType::UInt32;
+    }
+    if (t == "float") {
+        return VoxelType::Float32;
+    }
+    if (t == "double") {
+        return VoxelType::Float64;
+    }
+    return std::nullopt;
+}
+
+// Skips `lines` newline-terminated lines at the start of the data.
+std::size_t skipLines(const std::vector<char>& data, std::size_t start, long lines)
+{
+    std::size_t at = start;
+    for (long l = 0; l < lines && at < data.size(); ++l) {
+        while (at < data.size() && data[at] != '\n') {
+            ++at;
+        }
+        ++at;
+    }
+    return std::min(at, data.size());
+}
+
+} // namespace
+
+Expected<Volume> readNrrd(const std::filesystem::path& path)
+{
+    Expected<std::vector<char>> file = readFileBytes(path);
+    if (!file) {
+        return fail(file.error());
+    }
+    const std::string name = "cannot read '" + path.string() + "': ";
+    const std::vector<char>& bytes = *file;
+    if (bytes.size() < 8 || std::string_view(bytes.data(), 7) != "NRRD000") {
+        return fail(name + "not a NRRD file (it does not start with \"NRRD000\")");
+    }
+    std::string_view text(bytes.data(), bytes.size());
+    std::size_t headerEnd = text.find("\n\n");
+    std::size_t dataStart = headerEnd + 2;
+    if (const std::size_t crlf = text.find("\r\n\r\n"); crlf < headerEnd) {
+        headerEnd = crlf;
+        dataStart = crlf + 4;
+    }
+    if (headerEnd == std::string_view::npos) {
+        headerEnd = text.size();
+        dataStart = text.size();
+    }
+    const std::vector<HeaderField> fields = parseHeaderFields(text.substr(0, headerEnd), ':');
+    const auto field = [&](std::string_view key) { return findField(fields, key); };
+    const auto integer = [&](std::string_view key) {
+        const std::optional<std::vector<double>> n = parseNumbers(field(key).value_or("0"));
+        return n && n->size() == 1 ? long((*n)[0]) : 0L;
+    };
+
+    VolumeHeader header;
+    const std::optional<std::string> typeText = field("type");
+    const std::optional<std::string> dimension = field("dimension");
+    const std::optional<std::string> sizesText = field("sizes");
+    const std::optional<std::string> encodingText = field("encoding");
+    for (const auto& [key, value] : {std::pair{"type", &typeText}, std::pair{"dimension", &dimension},
+                                      std::pair{"sizes", &sizesText}, std::pair{"encoding", &encodingText}}) {
+        if (!*value) {
+            return fail(name + "the header has no '" + key + "' field");
+        }
+    }
+    const std::optional<VoxelType> type = nrrdType(*typeText);
+    if (!type) {
+        return fail(name + "unsupported voxel type '" + *typeText + "'");
+    }
+    header.type = *type;
+    if (*dimension != "3") {
+        return fail(name + "only 3-dimensional NRRD volumes are supported (dimension: " + *dimension + ")");
+    }
+    const std::optional<std::vector<double>> sizes = parseNumbers(*sizesText);
+    if (!sizes || sizes->size() != 3) {
+        return fail(name + "'sizes' must give three numbers");
+    }
+    header.dims = {int((*sizes)[0]), int((*sizes)[1]), int((*sizes)[2])};
+    const std::string encoding = lowercase(*encodingText);
+    const bool gzip = encoding == "gzip" || encoding == "gz";
+    if (!gzip && encoding != "raw") {
+        return fail(name + "unsupported encoding '" + *encodingText + "' (raw and gzip are read)");
+    }
+    header.bigEndian = lowercase(field("endian").value_or("little")) == "big";
+
+    if (const std::optional<std::string> directions = field("space directions")) {
+        const std::optional<std::vector<double>> d = parseNumbers(*directions);
+        if (!d || d->size() != 9) {
+            return fail(name + "'space directions' must give three 3-vectors");
+        }
+        for (int a = 0; a < 3; ++a) {
+            const glm::vec3 axis((*d)[3 * a], (*d)[3 * a + 1], (*d)[3 * a + 2]);
+            header.spacing[a] = glm::length(axis);
+            header.direction[a] = header.spacing[a] > 0.0f ? axis / header.spacing[a] : axis;
+        }
+    } else if (const std::optional<std::string> spacings = field("spacings")) {
+        const std::optional<std::vector<double>> s = parseNumbers(*spacings);
+        if (!s || s->size() != 3) {
+            return fail(name + "'spacings' must give three numbers");
+        }
+        header.spacing = {float((*s)[0]), float((*s)[1]), float((*s)[2])};
+    }
+    if (const std::optional<std::string> originText = field("space origin")) {
+        const std::optional<std::vector<double>> o = parseNumbers(*originText);
+        if (!o || o->size() != 3) {
+            return fail(name + "'space origin' must give three numbers");
+        }
+        header.origin = {float((*o)[0]), float((*o)[1]), float((*o)[2])};
+    }
+
+    std::optional<std::string> dataFile = field("data file");
+    if (!dataFile) {
+        dataFile = field("datafile");
+    }
+    std::vector<char> detached;
+    const std::vector<char>* payload = &bytes;
+    std::size_t start = dataStart;
+    std::filesystem::path dataPath = path;
+    if (dataFile && *dataFile != "LIST") {
+        dataPath = std::filesystem::path(*dataFile).is_absolute() ? std::filesystem::path(*dataFile)
+                                                                  : path.parent_path() / *dataFile;
+        Expected<std::vector<char>> data = readFileBytes(dataPath);
+        if (!data) {
+            return fail(name + "its data file: " + data.error());
+        }
+        detached = std::move(*data);
+        payload = &detached;
+        start = skipLines(detached, 0, integer("line skip"));
+    } else if (dataFile) {
+        return fail(name + "data file lists are not supported");
+    }
+    std::vector<char> inflated;
+    if (gzip && !isGzip(payload->data() + start, payload->size() - start) && payload == &detached) {
+        // readFileBytes already inflated the detached file.
+    } else if (gzip) {
+        Expected<std::vector<char>> data = inflateBytes(dataPath, payload->data() + start,
+                                                        payload->size() - start, 0);
+        if (!data) {
+            return fail(data.error());
+        }
+        inflated = std::move(*data);
+        payload = &inflated;
+        start = 0;
+    }
+    const long byteSkip = integer("byte skip");
+    const std::size_t needed = header.dims.x * std::size_t(header.dims.y) * header.dims.z *
+                               voxelBytes(header.type);
+    if (byteSkip == -1) {
+        start = payload->size() >= needed ? payload->size() - needed : start;
+    } else {
+        start = std::min(payload->size(), start + std::size_t(std::max(0L, byteSkip)));
+    }
+    return volumeFromBytes(path, header, payload->data() + start, payload->size() - start);
+}
+
+} // namespace platefit

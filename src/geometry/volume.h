@@ -1,0 +1,81 @@
+// CT volumes in memory: a grid of float voxel values (converted from whatever type
+// the file stores) with the index-to-world transform of the file, so positions
+// come out in mm in the file's own world frame. Readers for NRRD, NIfTI-1,
+// MetaImage, INRIMAGE-4 and DICOM series fill it.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "geometry/expected.h"
+
+namespace platefit {
+
+struct Volume {
+    glm::ivec3 dims{0};       // voxels along i, j, k (i fastest in values)
+    glm::vec3 spacing{1.0f};  // mm between voxel centres along i, j, k
+    glm::vec3 origin{0.0f};   // world position of voxel (0, 0, 0)
+    glm::mat3 direction{1.0f}; // columns: unit world directions of the i, j, k axes
+    std::vector<float> values;
+
+    std::size_t voxelCount() const
+    {
+        return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
+    }
+    float at(int i, int j, int k) const
+    {
+        return values[(std::size_t(k) * std::size_t(dims.y) + std::size_t(j)) * std::size_t(dims.x) +
+                      std::size_t(i)];
+    }
+    // world = linear() * index + origin
+    glm::mat3 linear() const;
+    glm::vec3 toWorld(glm::vec3 index) const { return linear() * index + origin; }
+};
+
+// How voxels are stored on disk.
+enum class VoxelType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+
+std::size_t voxelBytes(VoxelType type);
+std::string voxelTypeName(VoxelType type);
+
+// Converts count voxels stored at bytes into floats, swapping bytes when the
+// file's byte order is not the machine's.
+void convertVoxels(const char* bytes, std::size_t count, VoxelType type, bool bigEndian,
+                   float* out);
+
+// The grid a header describes before its data is read.
+struct VolumeHeader {
+    glm::ivec3 dims{0};
+    glm::vec3 spacing{1.0f};
+    glm::vec3 origin{0.0f};
+    glm::mat3 direction{1.0f};
+    VoxelType type = VoxelType::UInt8;
+    bool bigEndian = false;
+    float slope = 1.0f; // value = slope * stored + intercept
+    float intercept = 0.0f;
+};
+
+// Fills a Volume from a header and the voxel bytes that follow it; fails with
+// "data ends after N of M bytes" when the bytes are too few.
+Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const VolumeHeader& header,
+                                 const char* bytes, std::size_t available);
+
+// True when the path names a format readVolume understands (by extension, or a folder).
+bool isVolumePath(const std::filesystem::path& path);
+
+// Reads a volume, choosing the reader by extension (.nrrd/.nhdr, .nii/.nii.gz,
+// .mhd/.mha, .inr/.inr.gz) or, for a folder, as a DICOM series.
+Expected<Volume> readVolume(const std::filesystem::path& path);
+
+Expected<Volume> readNrrd(const std::filesystem::path& path);
+Expected<Volume> readNifti(const std::filesystem::path& path);
+Expected<Volume> readMetaImage(const std::filesystem::path& path);
+Expected<Volume> readInr(const std::filesystem::path& path);
+// A folder of slices, or one slice file naming its folder.
+Expected<Volume> readDicomSeries(const std::filesystem::path& folder);
+
+} // namespace platefit

@@ -1,0 +1,164 @@
+// File reading, zlib inflation and text header parsing for the volume readers.
+#include "geometry/volume_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <fstream>
+#include <limits>
+
+#include <zlib.h>
+
+namespace platefit {
+
+bool isGzip(const char* data, std::size_t size)
+{
+    return size >= 2 && static_cast<unsigned char>(data[0]) == 0x1f &&
+           static_cast<unsigned char>(data[1]) == 0x8b;
+}
+
+Expected<std::vector<char>> inflateBytes(const std::filesystem::path& path, const char* data,
+                                         std::size_t size, std::size_t expectedSize)
+{
+    const std::string name = "cannot read '" + path.string() + "': ";
+    z_stream stream{};
+    // 15 + 32: accept both gzip and zlib headers.
+    if (inflateInit2(&stream, 15 + 32) != Z_OK) {
+        return fail(name + "cannot start zlib");
+    }
+    std::vector<char> out(expectedSize > 0 ? expectedSize : std::max<std::size_t>(size * 4, 1024));
+    std::size_t written = 0;
+    std::size_t consumed = 0;
+    int status = Z_OK;
+    constexpr std::size_t chunk = std::numeric_limits<uInt>::max() / 2;
+    while (status != Z_STREAM_END) {
+        if (written == out.size()) {
+            out.resize(out.size() * 2);
+        }
+        if (stream.avail_in == 0 && consumed < size) {
+            const std::size_t n = std::min(chunk, size - consumed);
+            stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data + consumed));
+            stream.avail_in = uInt(n);
+            consumed += n;
+        }
+        const std::size_t room = std::min(chunk, out.size() - written);
+        stream.next_out = reinterpret_cast<Bytef*>(out.data() + written);
+        stream.avail_out = uInt(room);
+        status = inflate(&stream, Z_NO_FLUSH);
+        written += room - stream.avail_out;
+        if (status == Z_BUF_ERROR && stream.avail_in == 0 && consumed == size) {
+            inflateEnd(&stream);
+            return fail(name + "gzip data ends early (after " + std::to_string(written) +
+                        " inflated bytes)");
+        }
+        if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR) {
+            const std::string why = stream.msg ? stream.msg : "unknown error";
+            inflateEnd(&stream);
+            return fail(name + "gzip data is corrupt (" + why + ")");
+        }
+    }
+    inflateEnd(&stream);
+    out.resize(written);
+    return out;
+}
+
+Expected<std::vector<char>> readFileBytes(const std::filesystem::path& path)
+{
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in) {
+        return fail("cannot read '" + path.string() + "': no such file or not readable");
+    }
+    const std::streamsize size = in.tellg();
+    in.seekg(0);
+    std::vector<char> bytes(std::size_t(std::max<std::streamsize>(size, 0)));
+    if (size > 0 && !in.read(bytes.data(), size)) {
+        return fail("cannot read '" + path.string() + "': read error");
+    }
+    if (bytes.empty()) {
+        return fail("cannot read '" + path.string() + "': the file is empty");
+    }
+    if (isGzip(bytes.data(), bytes.size())) {
+        return inflateBytes(path, bytes.data(), bytes.size(), 0);
+    }
+    return bytes;
+}
+
+namespace {
+
+std::string_view trim(std::string_view s)
+{
+    const auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+    while (!s.empty() && space(s.front())) {
+        s.remove_prefix(1);
+    }
+    while (!s.empty() && space(s.back())) {
+        s.remove_suffix(1);
+    }
+    return s;
+}
+
+} // namespace
+
+std::string lowercase(std::string_view text)
+{
+    std::string out(text);
+    std::transform(out.begin(), out.end(), out.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return out;
+}
+
+std::vector<HeaderField> parseHeaderFields(std::string_view text, char separator)
+{
+    std::vector<HeaderField> fields;
+    while (!text.empty()) {
+        const std::size_t end = std::min(text.find('\n'), text.size());
+        const std::string_view line = text.substr(0, end);
+        text.remove_prefix(std::min(end + 1, text.size()));
+        const std::size_t at = line.find(separator);
+        if (at == std::string_view::npos) {
+            continue;
+        }
+        fields.push_back({std::string(trim(line.substr(0, at))), std::string(trim(line.substr(at + 1)))});
+    }
+    return fields;
+}
+
+std::optional<std::string> findField(const std::vector<HeaderField>& fields, std::string_view key)
+{
+    const std::string wanted = lowercase(key);
+    for (const HeaderField& f : fields) {
+        if (lowercase(f.key) == wanted) {
+            return f.value;
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<std::vector<double>> parseNumbers(std::string_view text)
+{
+    std::string cleaned(text);
+    for (char& c : cleaned) {
+        if (c == '(' || c == ')' || c == ',' || c == '[' || c == ']') {
+            c = ' ';
+        }
+    }
+    std::vector<double> numbers;
+    std::string_view rest = cleaned;
+    while (true) {
+        rest = trim(rest);
+        if (rest.empty()) {
+            return numbers;
+        }
+        const std::size_t end = std::min(rest.find_first_of(" \t\r\n"), rest.size());
+        const std::string_view word = rest.substr(0, end);
+        double value = 0.0;
+        const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+        if (ec != std::errc() || ptr != word.data() + word.size()) {
+            return std::nullopt;
+        }
+        numbers.push_back(value);
+        rest.remove_prefix(end);
+    }
+}
+
+} // namespace platefit

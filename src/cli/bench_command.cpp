@@ -135,9 +135,11 @@ Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& sourc
     return surface;
 }
 
-void benchPlates(const Surface& surface, const Catalog& catalog, const std::vector<Placement>& placements,
-                 int runs, Timings& timings)
+// Returns the median number of triangles in the brute force's region of interest.
+double benchPlates(const Surface& surface, const Catalog& catalog, const std::vector<Placement>& placements,
+                   int runs, Timings& timings)
 {
+    std::vector<double> regionTriangles;
     const PlateSpec& longest = longestPlate(catalog);
     const std::filesystem::path exportPath =
         std::filesystem::temp_directory_path() /
@@ -162,8 +164,9 @@ void benchPlates(const Surface& surface, const Catalog& catalog, const std::vect
         }
         for (int run = 0; run < runs; ++run) {
             const Stopwatch brute;
-            bruteForceCascade(surface.mesh(), placement, request.halfLength, request.accuracy);
+            const auto result = bruteForceCascade(surface.mesh(), placement, request.halfLength, request.accuracy);
             timings.add(bruteRow, brute.elapsedMs());
+            regionTriangles.push_back(static_cast<double>(result.regionTriangles));
         }
         for (const PlateSpec& plate : catalog.plates()) {
             BaselineRequest plateRequest;
@@ -185,6 +188,7 @@ void benchPlates(const Surface& surface, const Catalog& catalog, const std::vect
     }
     std::error_code ignored;
     std::filesystem::remove(exportPath, ignored);
+    return median(regionTriangles);
 }
 
 } // namespace
@@ -223,7 +227,7 @@ int runBench(std::span<const std::string> words, CliStreams& io)
                             "no point of '" + source->path.string() + "' has room for " +
                                 longestPlate(*catalog).article);
     }
-    benchPlates(**surface, *catalog, placements, *runs, timings);
+    const double regionTriangles = benchPlates(**surface, *catalog, placements, *runs, timings);
 
     const PlateSpec& longest = longestPlate(*catalog);
     io.out << "surface " << source->path.string() << ": " << (*surface)->mesh().triangles.size() << " triangles";
@@ -238,6 +242,9 @@ int runBench(std::span<const std::string> words, CliStreams& io)
                   brute / std::max(timings.median("baseline cascade " + longest.article), 1e-9),
                   brute / std::max(timings.median("baseline walk " + longest.article), 1e-9));
     io.out << line;
+    io.out << "brute force tests each ray against the " << static_cast<long>(regionTriangles)
+           << " triangles (median) with a corner within " << 2.0f * baselineHalfLength(longest)
+           << " mm of the centre\n";
     return ExitOk;
 }
 

@@ -5,14 +5,17 @@
 #include <algorithm>
 #include <utility>
 
-#include "geometry/mesh_io.h"
+#include "geometry/bone_source.h"
 
 namespace platefit {
 
-Expected<Bone> loadBone(const std::filesystem::path& path, std::optional<float> iso)
+Expected<Bone> loadBone(const std::filesystem::path& path, const std::string& iso, float scale)
 {
-    (void)iso; // surfaces need no threshold; CT volumes are read by the volume room
-    auto loaded = loadMesh(path);
+    SurfaceSource source;
+    source.path = path;
+    source.iso = iso;
+    source.scale = scale;
+    auto loaded = loadBoneSurface(source);
     if (!loaded) {
         return fail(loaded.error());
     }
@@ -20,7 +23,7 @@ Expected<Bone> loadBone(const std::filesystem::path& path, std::optional<float> 
     if (!surface) {
         return fail("cannot use '" + path.string() + "': " + surface.error());
     }
-    return Bone{std::move(*surface), path, ""};
+    return Bone{std::move(*surface), path, isVolumePath(path) ? iso : "", scale};
 }
 
 AppState::AppState(std::shared_ptr<const Catalog> catalog)
@@ -48,7 +51,7 @@ void AppState::edited(PlateSlot& slot)
     }
 }
 
-Status AppState::openBone(const std::filesystem::path& path, std::optional<float> iso)
+Status AppState::openBone(const std::filesystem::path& path, const std::string& iso)
 {
     auto bone = loadBone(path, iso);
     if (!bone) {

@@ -35,6 +35,7 @@ struct Bone {
     std::shared_ptr<const Surface> surface;
     std::filesystem::path path;
     std::string iso; // threshold when it came from a CT volume
+    float scale = 1.0f;
 };
 
 class AppState {
@@ -48,7 +49,7 @@ public:
     bool hasBone() const { return m_bone.surface != nullptr; }
     const Bone& bone() const { return m_bone; }
     // Loads a surface (or a CT volume at iso); a new bone starts a new plan.
-    Status openBone(const std::filesystem::path& path, std::optional<float> iso = std::nullopt);
+    Status openBone(const std::filesystem::path& path, const std::string& iso = "");
 
     // --- plates
     const PlateSlot& current() const { return m_current; }
@@ -112,7 +113,7 @@ private:
     int m_nextId = 1;
 };
 
-// Loads a bone surface file (or CT volume) into a queryable surface.
-Expected<Bone> loadBone(const std::filesystem::path& path, std::optional<float> iso);
+// Loads a bone surface file (or a CT volume at iso) into a queryable surface.
+Expected<Bone> loadBone(const std::filesystem::path& path, const std::string& iso, float scale = 1.0f);
 
 } // namespace platefit

@@ -1,26 +1,11 @@
 // The viewer's files: plans in and out, plates exported as STL. Nothing in the
 // state changes until a file has been read completely and checked.
-#include <charconv>
 #include <utility>
 
 #include "app/app_state.h"
 #include "geometry/mesh_io.h"
 
 namespace platefit {
-namespace {
-
-std::optional<float> isoOf(const std::string& text)
-{
-    float value = 0.0f;
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-        return std::nullopt;
-    }
-    return value;
-}
-
-} // namespace
-
 Plan AppState::toPlan() const
 {
     Plan plan;
@@ -29,6 +14,7 @@ Plan AppState::toPlan() const
         plan.meshHash = *hash;
     }
     plan.meshIso = m_bone.iso;
+    plan.meshScale = m_bone.scale;
     for (const PlateSlot* slot : placedPlates()) {
         plan.plates.push_back(slot->planned);
     }
@@ -63,7 +49,7 @@ Status AppState::openPlan(const std::filesystem::path& path,
     bool sameBone = hasBone() && bonePath == m_bone.path && plan->meshIso == m_bone.iso;
     Bone bone = m_bone;
     if (!sameBone) {
-        auto loaded = loadBone(bonePath, isoOf(plan->meshIso));
+        auto loaded = loadBone(bonePath, plan->meshIso, boneOverride ? 1.0f : plan->meshScale);
         if (!loaded) {
             return fail("plan '" + path.string() + "': " + loaded.error());
         }

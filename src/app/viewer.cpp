@@ -40,8 +40,8 @@ void styleUi(float scale)
     style.FrameRounding = 3.0f;
     style.GrabRounding = 3.0f;
     style.WindowBorderSize = 0.0f;
-    style.FramePadding = ImVec2(7, 4);
-    style.ItemSpacing = ImVec2(8, 6);
+    style.FramePadding = ImVec2(7, 3);
+    style.ItemSpacing = ImVec2(8, 4);
     style.WindowPadding = ImVec2(12, 10);
     ImVec4* c = style.Colors;
     c[ImGuiCol_WindowBg] = ImVec4(0.13f, 0.14f, 0.16f, 1.0f);
@@ -73,7 +73,7 @@ int runViewer(const ViewerOptions& options)
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
+    glfwWindowHint(GLFW_SAMPLES, options.samples);
     GLFWwindow* window = glfwCreateWindow(options.size.x, options.size.y, "platefit", nullptr, nullptr);
     if (window == nullptr) {
         std::fputs("platefit: cannot create an OpenGL 3.3 core window\n", stderr);

@@ -5,12 +5,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include "geometry/volume.h"
 #include "render/png_writer.h"
 
 namespace platefit {
@@ -57,6 +59,11 @@ bool ViewerApp::start(const ViewerOptions& options)
         if (Status s = openAny(*options.mesh, options.iso); !s) {
             failed(s.error());
         }
+    } else if (std::filesystem::exists(PLATEFIT_SAMPLE_VOLUME)) {
+        // The bundled sample skull (a CT volume; bone at 2.9) so there is something to try at once.
+        if (Status s = openAny(PLATEFIT_SAMPLE_VOLUME, "2.9"); !s) {
+            report(s.error(), true);
+        }
     }
     if (!options.plate.empty()) {
         if (m_catalog->find(options.plate) == nullptr) {
@@ -87,14 +94,16 @@ int ViewerApp::run(const ViewerOptions& options)
             m_worker.waitIdle();
         }
         auto begin = Clock::now();
-        frame(last ? options.screenshot : std::nullopt);
+        std::clock_t cpuBegin = std::clock();
+        frame(last ? options.screenshot : std::nullopt, options.frames == 0);
         m_stats.add(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
+        m_cpuStats.add(1000.0 * static_cast<double>(std::clock() - cpuBegin) / CLOCKS_PER_SEC);
         if (last) {
             break;
         }
     }
     if (options.frames > 0) {
-        std::printf("%s\n", m_stats.summary().c_str());
+        std::printf("frame time %s\ncpu time   %s\n", m_stats.summary().c_str(), m_cpuStats.summary().c_str());
     }
     return m_screenshotError.empty() ? 0 : 1;
 }
@@ -109,12 +118,16 @@ void ViewerApp::layout(glm::ivec2 framebuffer, glm::ivec2 window)
     m_view = glm::ivec4(x, 0, std::max(1, framebuffer.x - x), std::max(1, framebuffer.y - bottom));
 }
 
-void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot)
+void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bool interactive)
 {
-    glfwPollEvents();
+    if (interactive && !m_worker.busy()) {
+        glfwWaitEventsTimeout(0.1); // nothing moves by itself: sleep until the user acts
+    } else {
+        glfwPollEvents();
+    }
     if (m_dropped) {
         std::filesystem::path path = *std::exchange(m_dropped, std::nullopt);
-        if (Status s = openAny(path, std::nullopt); !s) {
+        if (Status s = openAny(path, ""); !s) {
             report(s.error(), true);
         }
     }
@@ -225,10 +238,13 @@ void ViewerApp::renderScene()
             if (m_showPlate && mesh != m_plateMeshes.end()) {
                 content.plates.push_back({&mesh->second.mesh, PlateLook::Current});
             }
-            for (const BaselineSample& sample : current.geometry.baseline.samples) {
-                content.markers.push_back(sample.p);
+            const auto& samples = current.geometry.baseline.samples;
+            for (std::size_t i : visibleMarkers()) {
+                if (static_cast<int>(i) == m_hoveredMarker) {
+                    content.hoveredMarker = static_cast<int>(content.markers.size());
+                }
+                content.markers.push_back(samples[i].p);
             }
-            content.hoveredMarker = m_hoveredMarker;
             content.center = current.geometry.placement.center;
         }
     }
@@ -237,8 +253,12 @@ void ViewerApp::renderScene()
     m_renderer->render(content, m_camera, framebuffer, m_view);
 }
 
-Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float> iso)
+Status ViewerApp::openAny(const std::filesystem::path& path, const std::string& iso)
 {
+    if (isVolumePath(path) && iso.empty()) {
+        m_pendingVolume = path;
+        return Done{};
+    }
     Status status = Done{};
     if (path.extension() == ".json") {
         std::string warning;

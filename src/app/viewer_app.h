@@ -49,13 +49,14 @@ private:
     };
 
     // viewer_app.cpp
-    void frame(const std::optional<std::filesystem::path>& screenshot);
+    void frame(const std::optional<std::filesystem::path>& screenshot, bool interactive);
     void submitJobs();
     void collectResults();
     Status writeScreenshot(const std::filesystem::path& path, glm::ivec2 size) const;
     void syncPlateMeshes();
     void renderScene();
-    Status openAny(const std::filesystem::path& path, std::optional<float> iso);
+    // A CT volume without a threshold asks for one first.
+    Status openAny(const std::filesystem::path& path, const std::string& iso);
     void boneChanged();
     void exportPlates();
     void savePlan();
@@ -81,7 +82,10 @@ private:
     void handleKeys();
     bool pickMode() const;
     std::optional<SurfaceHit> pickAt(glm::vec2 pixel) const;
-    int markerUnder(glm::vec2 pixel) const;
+    // Indices of the baseline samples drawn as markers: every sample when zoomed
+    // in, every n-th (always the centre) when they would crowd each other.
+    std::vector<std::size_t> visibleMarkers() const;
+    int markerUnder(glm::vec2 pixel) const; // a sample index, -1: none
     std::string mouseHint() const;
     void updateCursor(bool overView);
 
@@ -94,6 +98,7 @@ private:
     GpuMesh m_boneMesh;
     std::map<int, PlateMesh> m_plateMeshes;
     FrameStats m_stats;
+    FrameStats m_cpuStats; // process CPU (all threads, llvmpipe's too): unaffected by a busy machine
     std::string m_screenshotError;
 
     // The 3D view's rectangle in framebuffer pixels (x, y from the top-left, w, h).

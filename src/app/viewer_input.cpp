@@ -20,6 +20,31 @@ std::optional<SurfaceHit> ViewerApp::pickAt(glm::vec2 pixel) const
     return m_state.bone().surface->pick(m_camera.rayThroughPixel(pixel, glm::ivec2(m_view.z, m_view.w)));
 }
 
+std::vector<std::size_t> ViewerApp::visibleMarkers() const
+{
+    const PlateSlot& current = m_state.current();
+    const auto& samples = current.geometry.baseline.samples;
+    std::vector<std::size_t> shown;
+    if (!current.placed || samples.empty()) {
+        return shown;
+    }
+    glm::ivec2 viewport(m_view.z, m_view.w);
+    glm::vec2 first(m_camera.project(samples.front().p, viewport));
+    glm::vec2 last(m_camera.project(samples.back().p, viewport));
+    float length = std::max(samples.back().s - samples.front().s, 1e-3f);
+    float pixelsPerMm = glm::length(last - first) / length; // foreshortened: errs toward fewer markers
+    float spacing = std::max(current.planned.accuracy, 1e-3f);
+    float minimumGap = 12.0f * m_pixelScale; // pixels between neighbouring markers
+    int stride = std::max(1, static_cast<int>(std::ceil(minimumGap / std::max(pixelsPerMm * spacing, 1e-3f))));
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        long step = std::lround(samples[i].s / spacing);
+        if (step % stride == 0) {
+            shown.push_back(i);
+        }
+    }
+    return shown;
+}
+
 int ViewerApp::markerUnder(glm::vec2 pixel) const
 {
     const PlateSlot& current = m_state.current();
@@ -30,7 +55,7 @@ int ViewerApp::markerUnder(glm::vec2 pixel) const
     float best = reach * reach;
     int found = -1;
     const auto& samples = current.geometry.baseline.samples;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
+    for (std::size_t i : visibleMarkers()) {
         glm::vec3 p = m_camera.project(samples[i].p, glm::ivec2(m_view.z, m_view.w));
         glm::vec2 d = glm::vec2(p) - pixel;
         if (p.z >= 0.0f && p.z <= 1.0f && glm::dot(d, d) < best) {

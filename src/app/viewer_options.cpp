@@ -1,6 +1,8 @@
 // Parsing the viewer's command line; every mistake gets a message naming the option.
 #include "app/viewer_options.h"
 
+#include "geometry/bone_source.h"
+
 #include <charconv>
 #include <cmath>
 #include <utility>
@@ -89,12 +91,13 @@ const char* viewerUsage()
 {
     return "usage: platefit [MESH | PLAN.json] [--plan PLAN.json] [--plate ARTICLE]\n"
            "                [--center X,Y,Z [--angle DEG]] [--view NAME] [--size WxH]\n"
-           "                [--iso VALUE] [--frames N [--screenshot OUT.png]]\n"
+           "                [--iso VALUE|bone|dense-bone] [--samples N] [--frames N [--screenshot OUT.png]]\n"
            "       platefit <subcommand> ...   (headless; see platefit help)\n"
-           "  MESH      bone surface (.stl, .obj) or CT volume\n"
+           "  MESH      bone surface (.stl, .obj) or CT volume (NRRD, NIfTI, MetaImage, INR, DICOM folder)\n"
            "  --view    all, coronal|anterior, posterior, sagittal|left, right,\n"
            "            axial|superior, inferior\n"
-           "  --frames  render N frames and exit (benchmark, screenshots)\n";
+           "  --samples multisampling (default 4; 0 renders faster in software)\n"
+           "  --frames  render N frames and exit, printing frame times (benchmark, screenshots)\n";
 }
 
 Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
@@ -154,10 +157,16 @@ Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
             }
             options.size = *size;
         } else if (arg == "--iso") {
-            options.iso = parseFloat(value);
-            if (!options.iso) {
-                return bad("a threshold");
+            if (auto iso = parseIso(value); !iso) {
+                return fail(iso.error());
             }
+            options.iso = value;
+        } else if (arg == "--samples") {
+            auto samples = parseInt(value);
+            if (!samples || *samples < 0 || *samples > 16) {
+                return bad("a number of samples from 0 to 16");
+            }
+            options.samples = *samples;
         } else if (arg == "--frames") {
             auto frames = parseInt(value);
             if (!frames || *frames < 1) {

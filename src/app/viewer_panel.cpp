@@ -37,16 +37,34 @@ bool toggleButton(const char* label, bool active, ImVec2 size)
     return pressed;
 }
 
-// A path field with a browse button ("...") after it; true when browse was pressed.
-bool pathField(const char* id, std::string* path)
+enum class PathAction { None, Browse, Act };
+
+// A path field, a browse button ("...") and an optional action button on one row.
+PathAction pathField(const char* id, std::string* path, const char* hint, const char* action)
 {
     ImGui::PushID(id);
-    ImGui::SetNextItemWidth(-ImGui::GetFrameHeight() * 1.6f);
-    ImGui::InputText("##path", path);
+    float browse = ImGui::GetFrameHeight() * 1.4f;
+    float actionWidth = action ? 70.0f : 0.0f;
+    float spacing = ImGui::GetStyle().ItemSpacing.x;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - browse - spacing -
+                            (action ? actionWidth + spacing : 0.0f));
+    ImGui::InputTextWithHint("##path", hint, path);
+    if (ImGui::IsItemHovered() && !path->empty()) {
+        ImGui::SetTooltip("%s", path->c_str()); // the field shows only the start of a long path
+    }
+    PathAction result = PathAction::None;
     ImGui::SameLine();
-    bool browse = ImGui::Button("...", ImVec2(-1, 0));
+    if (ImGui::Button("...", ImVec2(browse, 0))) {
+        result = PathAction::Browse;
+    }
+    if (action) {
+        ImGui::SameLine();
+        if (ImGui::Button(action, ImVec2(actionWidth, 0))) {
+            result = PathAction::Act;
+        }
+    }
     ImGui::PopID();
-    return browse;
+    return result;
 }
 
 } // namespace
@@ -167,18 +185,30 @@ void ViewerApp::drawKeptList()
         return;
     }
     std::optional<std::size_t> remove, makeCurrent;
-    ImGui::BeginChild("kept", ImVec2(0, std::min(6.0f, static_cast<float>(kept.size())) *
+    ImGui::BeginChild("kept", ImVec2(0, std::min(4.0f, static_cast<float>(kept.size())) *
                                             ImGui::GetFrameHeightWithSpacing() + 4.0f));
     for (std::size_t i = 0; i < kept.size(); ++i) {
         ImGui::PushID(static_cast<int>(i));
         const PlateSpec* spec = m_catalog->find(kept[i].planned.article);
+        const PlateSlot& slot = kept[i];
+        bool failed = slot.builtRevision == slot.revision && !slot.implant;
+        const char* state = slot.implant ? "" : failed ? "  (not built)" : "  (building)";
         char label[96];
-        std::snprintf(label, sizeof label, "%zu   %s   %.0f mm%s", i + 1, kept[i].planned.article.c_str(),
-                      spec ? spec->overallLength() : 0.0f, kept[i].implant ? "" : "  (building)");
+        std::snprintf(label, sizeof label, "%zu   %s   %.0f mm%s", i + 1, slot.planned.article.c_str(),
+                      spec ? spec->overallLength() : 0.0f, state);
+        if (failed) {
+            ImGui::PushStyleColor(ImGuiCol_Text, errorColour);
+        }
         float buttons = 110.0f;
         bool selected = m_state.selected() == i;
         if (ImGui::Selectable(label, selected, 0, ImVec2(ImGui::GetContentRegionAvail().x - buttons, 0))) {
             m_state.select(selected ? std::nullopt : std::optional<std::size_t>(i));
+        }
+        if (failed) {
+            ImGui::PopStyleColor();
+            if (ImGui::IsItemHovered()) {
+                ImGui::SetTooltip("%s", slot.buildProblem.c_str());
+            }
         }
         ImGui::SameLine();
         if (ImGui::SmallButton("Edit")) {
@@ -249,30 +279,30 @@ void ViewerApp::drawFiles()
     section("FILES");
     ImGuiStyle& style = ImGui::GetStyle();
     float half = (ImGui::GetContentRegionAvail().x - style.ItemSpacing.x) * 0.5f;
-    ImGui::TextUnformatted("Bone surface or plan");
-    if (pathField("open", &m_openPath)) {
+    switch (pathField("open", &m_openPath, "bone surface, CT volume or plan", "Open")) {
+    case PathAction::Browse:
         m_browseFor = Browse::Open;
         m_browser.open(m_openPath, "Open a bone surface or plan");
-    }
-    if (ImGui::Button("Open", ImVec2(-1, 0))) {
-        if (Status s = openAny(m_openPath, std::nullopt); !s) {
+        break;
+    case PathAction::Act:
+        if (Status s = openAny(m_openPath, ""); !s) {
             report(s.error(), true);
         }
+        break;
+    case PathAction::None: break;
     }
-    ImGui::Spacing();
-    ImGui::TextUnformatted("Export plates (STL)");
-    if (pathField("export", &m_exportPath)) {
+    switch (pathField("export", &m_exportPath, "plates STL file", "Export")) {
+    case PathAction::Browse:
         m_browseFor = Browse::Export;
         m_browser.open(m_exportPath, "Export plates to", true);
+        break;
+    case PathAction::Act: exportPlates(); break;
+    case PathAction::None: break;
     }
     ImGui::Checkbox("Separate files", &m_separateFiles);
     ImGui::SameLine();
-    if (ImGui::Button("Export  (Ctrl+E)", ImVec2(-1, 0))) {
-        exportPlates();
-    }
-    ImGui::Spacing();
-    ImGui::TextUnformatted("Plan (JSON)");
-    if (pathField("plan", &m_planPath)) {
+    ImGui::TextDisabled("  Ctrl+E exports");
+    if (pathField("plan", &m_planPath, "plan JSON file", nullptr) == PathAction::Browse) {
         m_browseFor = Browse::SavePlan;
         m_browser.open(m_planPath, "Save the plan as", true);
     }
@@ -281,7 +311,7 @@ void ViewerApp::drawFiles()
     }
     ImGui::SameLine();
     if (ImGui::Button("Open plan", ImVec2(half, 0))) {
-        if (Status s = openAny(m_planPath, std::nullopt); !s) {
+        if (Status s = openAny(m_planPath, ""); !s) {
             report(s.error(), true);
         }
     }
@@ -296,7 +326,7 @@ void ViewerApp::drawBrowser()
     switch (m_browseFor) {
     case Browse::Open:
         m_openPath = chosen->string();
-        if (Status s = openAny(*chosen, std::nullopt); !s) {
+        if (Status s = openAny(*chosen, ""); !s) {
             report(s.error(), true);
         }
         break;
@@ -372,11 +402,14 @@ void ViewerApp::drawVolumePrompt()
     ImGui::OpenPopup("CT volume threshold");
     if (ImGui::BeginPopupModal("CT volume threshold", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::Text("%s is a CT volume.", m_pendingVolume->filename().string().c_str());
-        ImGui::TextUnformatted("The bone surface is taken where the volume crosses:");
+        ImGui::TextUnformatted("The bone surface is taken where the volume crosses the threshold");
+        ImGui::TextDisabled("(CT in Hounsfield units: about 300 for bone, 700 for dense bone)");
         ImGui::InputFloat("threshold", &m_volumeIso, 0.1f, 1.0f, "%.2f");
         if (ImGui::Button("Open", ImVec2(120, 0))) {
             std::filesystem::path path = *std::exchange(m_pendingVolume, std::nullopt);
-            if (Status s = openAny(path, m_volumeIso); !s) {
+            char iso[32];
+            std::snprintf(iso, sizeof iso, "%g", m_volumeIso);
+            if (Status s = openAny(path, iso); !s) {
                 report(s.error(), true);
             }
             ImGui::CloseCurrentPopup();

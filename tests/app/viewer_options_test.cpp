@@ -10,7 +10,7 @@ TEST_CASE("the viewer's command line with every option")
 {
     auto parsed = parseViewerOptions({"skull.stl", "--plate", "M-4322", "--center", "1.5,-2,30",
                                       "--angle", "-45", "--view", "sagittal", "--size", "640x480",
-                                      "--frames", "3", "--screenshot", "out.png", "--iso", "2.9"});
+                                      "--frames", "3", "--screenshot", "out.png", "--iso", "2.9", "--samples", "0"});
     REQUIRE(parsed.ok());
     const ViewerOptions& o = *parsed;
     REQUIRE(o.mesh);
@@ -28,8 +28,8 @@ TEST_CASE("the viewer's command line with every option")
     CHECK(o.frames == 3);
     REQUIRE(o.screenshot);
     CHECK(*o.screenshot == "out.png");
-    REQUIRE(o.iso);
-    CHECK(*o.iso == doctest::Approx(2.9));
+    CHECK(o.iso == "2.9");
+    CHECK(o.samples == 0);
 }
 
 TEST_CASE("no arguments: defaults, no mesh")
@@ -41,6 +41,7 @@ TEST_CASE("no arguments: defaults, no mesh")
     CHECK(parsed->frames == 0);
     CHECK(parsed->size == glm::ivec2(1280, 800));
     CHECK(parsed->view == StartView::All);
+    CHECK(parsed->samples == 4);
 }
 
 TEST_CASE("a positional json file is the plan")
@@ -84,6 +85,8 @@ TEST_CASE("mistakes are reported with the option's name")
     CHECK(message({"--bogus", "1"}).find("unknown option --bogus") != std::string::npos);
     CHECK(message({"--angle", "10"}).find("--center") != std::string::npos);
     CHECK(message({"--screenshot", "x.png"}).find("--frames") != std::string::npos);
+    CHECK(message({"--samples", "32"}).find("--samples") != std::string::npos);
+    CHECK(message({"--iso", "soft"}).find("--iso") != std::string::npos);
     CHECK(message({"a.stl", "b.stl"}).find("more than one mesh") != std::string::npos);
     CHECK(message({"a.json", "--plan", "b.json"}).find("more than one plan") != std::string::npos);
 }

@@ -52,6 +52,7 @@ bool ViewerApp::start(const ViewerOptions& options)
             failed(s.error());
         } else {
             boneChanged();
+            m_planPath = options.plan->string();
             report(warning.empty() ? "opened plan " + options.plan->filename().string() : warning,
                    !warning.empty());
         }
@@ -63,6 +64,8 @@ bool ViewerApp::start(const ViewerOptions& options)
         // The bundled sample skull (a CT volume; bone at 2.9) so there is something to try at once.
         if (Status s = openAny(PLATEFIT_SAMPLE_VOLUME, "2.9"); !s) {
             report(s.error(), true);
+        } else {
+            report("sample skull (CT volume, bone at 2.9): open the patient's bone surface to plan");
         }
     }
     if (!options.plate.empty()) {
@@ -153,11 +156,10 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     submitJobs();
     syncPlateMeshes();
 
-    glViewport(0, 0, framebuffer.x, framebuffer.y);
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // No clear of the whole window: the renderer clears the 3D view and the
+    // opaque panel and status line cover the rest (a software renderer pays per pixel).
     renderScene();
+    glViewport(0, 0, framebuffer.x, framebuffer.y);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (screenshot) {
@@ -265,6 +267,7 @@ Status ViewerApp::openAny(const std::filesystem::path& path, const std::string& 
         status = m_state.openPlan(path, std::nullopt, &warning);
         if (status) {
             boneChanged();
+            m_planPath = path.string();
             report(warning.empty() ? "opened plan " + path.filename().string() : warning, !warning.empty());
         }
         return status;

@@ -43,6 +43,18 @@ struct TestJob {
 
 using TestWorker = RevisionWorker<TestJob, int>;
 
+// What every test job does: say it started, wait at its gate, give its value.
+int runJob(const TestJob& job)
+{
+    if (job.started) {
+        job.started->store(true);
+    }
+    if (job.gate) {
+        job.gate->wait();
+    }
+    return job.value;
+}
+
 void waitUntil(const std::atomic<bool>& flag)
 {
     while (!flag.load()) {
@@ -72,14 +84,8 @@ TEST_CASE("a newer job for the same key supersedes one that has not started")
     Gate gate;
     std::atomic<bool> started{false};
     TestWorker worker([&](const TestJob& job) {
-        if (job.started) {
-            job.started->store(true);
-        }
-        if (job.gate) {
-            job.gate->wait();
-        }
         ++calls;
-        return job.value;
+        return runJob(job);
     });
     worker.submit(0, 1, TestJob{100, &gate, &started});
     waitUntil(started); // the worker is now busy with key 0
@@ -106,15 +112,7 @@ TEST_CASE("a job submitted while the same key is building is built afterwards")
 {
     Gate gate;
     std::atomic<bool> started{false};
-    TestWorker worker([](const TestJob& job) {
-        if (job.started) {
-            job.started->store(true);
-        }
-        if (job.gate) {
-            job.gate->wait();
-        }
-        return job.value;
-    });
+    TestWorker worker(runJob);
     worker.submit(5, 1, TestJob{1, &gate, &started});
     waitUntil(started);
     worker.submit(5, 2, TestJob{2});
@@ -135,14 +133,9 @@ TEST_CASE("destroying the worker while a job runs finishes that job and drops th
     std::thread opener;
     {
         TestWorker worker([&](const TestJob& job) {
-            if (job.started) {
-                job.started->store(true);
-            }
-            if (job.gate) {
-                job.gate->wait();
-            }
+            int value = runJob(job);
             ++finished;
-            return job.value;
+            return value;
         });
         worker.submit(0, 1, TestJob{1, &gate, &started});
         worker.submit(1, 1, TestJob{2});

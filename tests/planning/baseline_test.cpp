@@ -7,69 +7,12 @@
 #include <random>
 #include <string>
 
-#include "planning/baseline.h"
+#include "planning/baseline_checks.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;
+using namespace platefit::test;
 
-namespace {
-
-constexpr float kHalfLength = 18.5f; // M-4322: 35 mm / 2 + 1 mm
-
-std::shared_ptr<const Surface> surfaceOf(TriMesh mesh)
-{
-    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(mesh)));
-    REQUIRE(surface.ok());
-    return *surface;
-}
-
-float degreesBetween(const glm::vec3& a, const glm::vec3& b)
-{
-    // atan2 keeps small angles exact, where acos of a dot product near 1 does not.
-    return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
-}
-
-Baseline trace(const Surface& surface, glm::vec3 centre, glm::vec3 normal, glm::vec3 direction,
-               BaselineMethod method = BaselineMethod::Walk, float halfLength = kHalfLength)
-{
-    BaselineRequest request;
-    request.placement = {centre, normal, direction};
-    request.halfLength = halfLength;
-    request.method = method;
-    return computeBaseline(surface, request);
-}
-
-// What every baseline must satisfy: ordered by s with s = 0 at the centre, each
-// sample on the mesh, consecutive samples `accuracy` apart along the polyline.
-void checkWellFormed(const Surface& surface, const Baseline& baseline, float accuracy = 1.0f)
-{
-    REQUIRE(baseline.samples.size() >= 1);
-    int centres = 0;
-    for (std::size_t i = 0; i < baseline.samples.size(); ++i) {
-        const BaselineSample& sample = baseline.samples[i];
-        centres += sample.s == 0.0f;
-        const auto onMesh = surface.closestPoint(sample.p, 1.0f);
-        REQUIRE(onMesh);
-        CHECK(onMesh->distance < 0.01f);
-        CHECK(glm::length(sample.n) == doctest::Approx(1.0f));
-        if (i > 0) {
-            const BaselineSample& previous = baseline.samples[i - 1];
-            CHECK(sample.s > previous.s);
-            if (baseline.complete()) {
-                CHECK(sample.s - previous.s == doctest::Approx(accuracy).epsilon(0.05 / accuracy));
-                CHECK(glm::distance(sample.p, previous.p) == doctest::Approx(accuracy).epsilon(0.05 / accuracy));
-            }
-        }
-    }
-    CHECK(centres == 1);
-    if (baseline.complete()) {
-        CHECK(baseline.samples.front().s <= -kHalfLength + 1e-4f);
-        CHECK(baseline.samples.back().s >= kHalfLength - 1e-4f);
-        CHECK_FALSE(baseline.end);
-    }
-}
-
-} // namespace
 
 TEST_CASE("angle conventions: 0 deg is N x Z (X when N is parallel to Z), counter-clockwise about N")
 {
@@ -99,7 +42,7 @@ TEST_CASE("angle conventions: 0 deg is N x Z (X when N is parallel to Z), counte
 
 TEST_CASE("plane: a straight line of samples with the plane's normal, for both methods")
 {
-    const auto plane = surfaceOf(test::planeMesh());
+    const auto plane = surfaceOf(planeMesh());
     const glm::vec3 centre{2.3f, -1.7f, 0.0f};
     const glm::vec3 d = directionFromAngle({0, 0, 1}, 30.0f);
     for (const auto method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
@@ -117,7 +60,7 @@ TEST_CASE("plane: a straight line of samples with the plane's normal, for both m
 
 TEST_CASE("sphere: samples on the great circle, arc between samples equals the spacing")
 {
-    const auto sphere = surfaceOf(test::sphereMesh());
+    const auto sphere = surfaceOf(sphereMesh());
     std::mt19937 random(3);
     std::normal_distribution<float> gauss;
     for (int trial = 0; trial < 8; ++trial) {
@@ -149,7 +92,7 @@ TEST_CASE("sphere: samples on the great circle, arc between samples equals the s
 
 TEST_CASE("cylinder: a circle across the axis and a straight line along it")
 {
-    const auto cylinder = surfaceOf(test::cylinderMesh({0, 0, 1}, 30.0f, 120.0f));
+    const auto cylinder = surfaceOf(cylinderMesh({0, 0, 1}, 30.0f, 120.0f));
     const glm::vec3 centre{30.0f, 0.0f, 5.0f}, normal{1, 0, 0};
     const Baseline across = trace(*cylinder, centre, normal, directionFromAngle(normal, 0.0f));
     CHECK(across.complete());
@@ -175,7 +118,7 @@ TEST_CASE("cylinder: a circle across the axis and a straight line along it")
 TEST_CASE("sine wave: arc length matches the integral along the curve")
 {
     const float amplitude = 5.0f, wavelength = 40.0f, k = 2.0f * 3.14159265f / wavelength;
-    const auto sine = surfaceOf(test::sineWaveMesh(amplitude, wavelength));
+    const auto sine = surfaceOf(sineWaveMesh(amplitude, wavelength));
     const auto placement = placeOnSurface(*sine, {3.0f, 0.0f, 10.0f}, {1, 0, 0});
     REQUIRE(placement.ok());
     const Baseline baseline = trace(*sine, placement->center, placement->normal, placement->direction);
@@ -201,7 +144,7 @@ TEST_CASE("sine wave: arc length matches the integral along the curve")
 
 TEST_CASE("box edge: walk goes over the 90 deg edge, cascade reports that it cannot")
 {
-    const auto box = surfaceOf(test::boxEdgeMesh());
+    const auto box = surfaceOf(boxEdgeMesh());
     const glm::vec3 centre{-5.0f, 0.0f, 0.0f};
     const Baseline walk = trace(*box, centre, {0, 0, 1}, directionFromAngle({0, 0, 1}, 0.0f));
     CHECK(walk.complete());
@@ -230,7 +173,7 @@ TEST_CASE("box edge: walk goes over the 90 deg edge, cascade reports that it can
 
 TEST_CASE("concave corner: walk turns from the floor up the wall")
 {
-    const auto corner = surfaceOf(test::concaveCornerMesh());
+    const auto corner = surfaceOf(concaveCornerMesh());
     const glm::vec3 centre{-5.0f, 0.0f, 0.0f};
     const Baseline walk = trace(*corner, centre, {0, 0, 1}, {1, 0, 0});
     CHECK(walk.complete());
@@ -246,7 +189,7 @@ TEST_CASE("concave corner: walk turns from the floor up the wall")
 
 TEST_CASE("a hole or the mesh's edge is reported with its side and distance")
 {
-    const auto holed = surfaceOf(test::planeWithHoleMesh(100.0f, 5.0f, 1.0f));
+    const auto holed = surfaceOf(planeWithHoleMesh(100.0f, 5.0f, 1.0f));
     for (const int side : {1, -1}) {
         CAPTURE(side);
         // The rim is at x = -5 (side +1) or x = +5 (side -1): 7.3 mm from the centre.
@@ -269,7 +212,7 @@ TEST_CASE("a hole or the mesh's edge is reported with its side and distance")
         CHECK(cascade.end->distance <= 7.3f);
         CHECK(cascade.problem.find("misses") != std::string::npos);
     }
-    const auto plane = surfaceOf(test::planeMesh(100.0f, 1.0f));
+    const auto plane = surfaceOf(planeMesh(100.0f, 1.0f));
     const Baseline atEdge = trace(*plane, {40.0f, 3.0f, 0.0f}, {0, 0, 1}, {1, 0, 0});
     REQUIRE(atEdge.end);
     CHECK(atEdge.end->side == 1);
@@ -279,7 +222,7 @@ TEST_CASE("a hole or the mesh's edge is reported with its side and distance")
 
 TEST_CASE("walk never turns onto the far side of a thin wall")
 {
-    const auto wall = surfaceOf(test::gridBoxMesh({-30.0f, -30.0f, -0.3f}, {0.0f, 30.0f, 0.0f}, 1.0f));
+    const auto wall = surfaceOf(gridBoxMesh({-30.0f, -30.0f, -0.3f}, {0.0f, 30.0f, 0.0f}, 1.0f));
     const Baseline walk = trace(*wall, {-5.0f, 0.0f, 0.0f}, {0, 0, 1}, {1, 0, 0});
     CHECK_FALSE(walk.complete());
     REQUIRE(walk.end);
@@ -293,7 +236,7 @@ TEST_CASE("walk never turns onto the far side of a thin wall")
 
 TEST_CASE("the direction survives a move: re-projected, tangent, closest to the old one")
 {
-    const auto sphere = surfaceOf(test::sphereMesh());
+    const auto sphere = surfaceOf(sphereMesh());
     const glm::vec3 oldDirection = directionFromAngle(glm::normalize(glm::vec3(0.2f, 0.1f, 1.0f)), 25.0f);
     const glm::vec3 target = 55.0f * glm::normalize(glm::vec3(0.4f, -0.3f, 1.0f)); // off the surface
     const auto moved = placeOnSurface(*sphere, target, oldDirection);
@@ -315,7 +258,7 @@ TEST_CASE("the direction survives a move: re-projected, tangent, closest to the 
 
 TEST_CASE("bad requests give a problem, not a crash")
 {
-    const auto plane = surfaceOf(test::planeMesh());
+    const auto plane = surfaceOf(planeMesh());
     BaselineRequest request;
     request.halfLength = 10.0f;
     request.accuracy = 0.0f;

@@ -3,10 +3,10 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "planning/catalog.h"
 #include "planning/catalog_io.h"
+#include "support/test_files.h"
 
 using namespace platefit;
 
@@ -14,10 +14,8 @@ namespace {
 
 std::filesystem::path writeTemp(const std::string& name, const std::string& text)
 {
-    const std::filesystem::path dir = std::filesystem::path(PLATEFIT_TEST_OUTPUT_DIR) / "catalog";
-    std::filesystem::create_directories(dir);
-    const std::filesystem::path path = dir / name;
-    std::ofstream(path, std::ios::binary) << text;
+    const std::filesystem::path path = test::scratchDir("catalog_" + name) / name;
+    test::writeBytes(path, text);
     return path;
 }
 

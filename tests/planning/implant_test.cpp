@@ -1,15 +1,21 @@
-// The implant builder on hand-made baselines: a plane, a convex and a concave
-// circle. Plates must be one closed outward shell with rings one pitch apart.
+// The implant builder on hand-made baselines (a plane, a convex and a concave
+// circle), on traced baselines over a sphere and a cylinder, and on the skull.
+// Plates must be one closed outward shell with rings one pitch apart.
 #include <doctest/doctest.h>
 
-#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
+#include "geometry/mesh_io.h"
 #include "geometry/mesh_topology.h"
+#include "planning/baseline_checks.h"
 #include "planning/catalog.h"
 #include "planning/implant.h"
+#include "support/synthetic_surfaces.h"
+#include "support/test_files.h"
 
 using namespace platefit;
+using test::degreesBetween;
 
 namespace {
 
@@ -18,11 +24,6 @@ Catalog builtinCatalog()
     Expected<Catalog> catalog = Catalog::builtin();
     REQUIRE_MESSAGE(catalog.ok(), catalog.error());
     return std::move(*catalog);
-}
-
-float degreesBetween(const glm::vec3& a, const glm::vec3& b)
-{
-    return glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)));
 }
 
 // Samples every 1 mm along +X on the plane z = 0, normal +Z.
@@ -84,6 +85,65 @@ void checkClosed(const Implant& implant)
     // One handle per screw hole: V - E + F = 2 - 2 * holes.
     CHECK(check.eulerCharacteristic == 2 - 2 * static_cast<long>(implant.rings.size()));
     CHECK(implant.shell.normals.size() == implant.shell.positions.size());
+}
+
+float halfLengthOf(const PlateSpec& plate) { return 0.5f * plate.overallLength() + 1.0f; }
+
+// Arc length along the baseline polyline between arc lengths a < b, summed
+// from the sample positions (not from their s values).
+float polylineLength(const Baseline& baseline, float a, float b)
+{
+    auto pointAt = [&](float s) {
+        const auto& samples = baseline.samples;
+        std::size_t k = 1;
+        while (k + 1 < samples.size() && samples[k].s < s) {
+            ++k;
+        }
+        const float u = (s - samples[k - 1].s) / (samples[k].s - samples[k - 1].s);
+        return glm::mix(samples[k - 1].p, samples[k].p, u);
+    };
+    float length = 0.0f;
+    glm::vec3 previous = pointAt(a);
+    for (const BaselineSample& sample : baseline.samples) {
+        if (sample.s > a && sample.s < b) {
+            length += glm::distance(previous, sample.p);
+            previous = sample.p;
+        }
+    }
+    return length + glm::distance(previous, pointAt(b));
+}
+
+// Rings on the surface with its normal, one pitch apart along the baseline.
+void checkOnSurface(const Surface& surface, const PlateSpec& plate, const Baseline& baseline,
+                    const Implant& implant)
+{
+    for (std::size_t i = 0; i < implant.rings.size(); ++i) {
+        const ImplantRing& ring = implant.rings[i];
+        const auto nearest = surface.closestPoint(ring.center, 1.0f);
+        REQUIRE(nearest);
+        CHECK(nearest->distance < 0.02f);
+        CHECK(degreesBetween(ring.normal, nearest->normal) < 1.0f);
+        CHECK(degreesBetween(ring.screwAxis, -ring.normal) < 0.01f);
+        if (i > 0) {
+            const float pitch = plate.pitches[i - 1];
+            CHECK(std::abs(polylineLength(baseline, implant.rings[i - 1].s, ring.s) - pitch) < 0.05f);
+            CHECK(glm::distance(ring.center, implant.rings[i - 1].center) < pitch + 0.05f);
+        }
+    }
+}
+
+// Traces a walk baseline on the surface and builds the plate on it, checking
+// what every plate on every surface must satisfy.
+Implant placeAndCheck(const Catalog& catalog, const Surface& surface, const PlateSpec& plate, glm::vec3 centre,
+                      glm::vec3 normal, glm::vec3 direction)
+{
+    const Baseline baseline =
+        test::trace(surface, centre, normal, direction, BaselineMethod::Walk, halfLengthOf(plate));
+    REQUIRE_MESSAGE(baseline.complete(), baseline.problem);
+    Implant implant = build(catalog, plate, baseline);
+    checkClosed(implant);
+    checkOnSurface(surface, plate, baseline, implant);
+    return implant;
 }
 
 } // namespace
@@ -216,4 +276,107 @@ TEST_CASE("a baseline that is incomplete or too short is refused with the reason
     Expected<Implant> mismatch = buildImplant(thick, catalog.rings(), flatBaseline(20.0f));
     REQUIRE_FALSE(mismatch.ok());
     CHECK_MESSAGE(mismatch.error().find("ring elements") != std::string::npos, mismatch.error());
+}
+
+TEST_CASE("on a traced sphere of r = 50 mm the rings are one great-circle pitch apart")
+{
+    const Catalog catalog = builtinCatalog();
+    const float r = 50.0f;
+    const auto sphere = test::surfaceOf(test::sphereMesh(r));
+    const glm::vec3 centre = r * glm::normalize(glm::vec3(1.0f, 2.0f, 3.0f));
+    const glm::vec3 normal = glm::normalize(centre);
+    for (const PlateSpec& plate : catalog.plates()) {
+        CAPTURE(plate.article);
+        const glm::vec3 direction = directionFromAngle(normal, 30.0f);
+        const Implant implant = placeAndCheck(catalog, *sphere, plate, centre, normal, direction);
+        const glm::vec3 greatCircleAxis = glm::normalize(glm::cross(centre, direction));
+        for (std::size_t i = 0; i < implant.rings.size(); ++i) {
+            const ImplantRing& ring = implant.rings[i];
+            CHECK(glm::length(ring.center) == doctest::Approx(r).epsilon(1e-3));
+            CHECK(degreesBetween(ring.normal, ring.center) < 1.0f);
+            CHECK(std::abs(glm::dot(ring.center, greatCircleAxis)) < 0.1f);
+            if (i > 0) {
+                const float arc = r * glm::radians(degreesBetween(ring.center, implant.rings[i - 1].center));
+                CHECK(std::abs(arc - plate.pitches[i - 1]) < 0.05f);
+            }
+        }
+    }
+}
+
+TEST_CASE("on a traced cylinder of r = 30 mm: a straight plate along the axis, a bent one across")
+{
+    const Catalog catalog = builtinCatalog();
+    const float r = 30.0f;
+    const auto cylinder = test::surfaceOf(test::cylinderMesh({0.0f, 0.0f, 1.0f}, r, 120.0f));
+    const glm::vec3 centre(r, 0.0f, 0.0f), normal(1.0f, 0.0f, 0.0f);
+    const PlateSpec& plate = *catalog.find("M-4322");
+
+    const Implant straight = placeAndCheck(catalog, *cylinder, plate, centre, normal, {0.0f, 0.0f, 1.0f});
+    const std::vector<float> offsets = plate.holeOffsets();
+    for (std::size_t i = 0; i < straight.rings.size(); ++i) {
+        CHECK(glm::distance(straight.rings[i].center, glm::vec3(r, 0.0f, offsets[i])) < 0.05f);
+        CHECK(degreesBetween(straight.rings[i].normal, normal) < 1.0f);
+    }
+
+    const Implant bent = placeAndCheck(catalog, *cylinder, plate, centre, normal, {0.0f, 1.0f, 0.0f});
+    for (std::size_t i = 0; i < bent.rings.size(); ++i) {
+        const glm::vec3 c = bent.rings[i].center;
+        CHECK(std::hypot(c.x, c.y) == doctest::Approx(r).epsilon(1e-3));
+        CHECK(std::abs(c.z) < 0.05f);
+        CHECK(degreesBetween(bent.rings[i].normal, {c.x, c.y, 0.0f}) < 1.0f);
+        if (i > 0) {
+            const glm::vec3 b = bent.rings[i - 1].center;
+            const float arc = r * glm::radians(degreesBetween({c.x, c.y, 0.0f}, {b.x, b.y, 0.0f}));
+            CHECK(std::abs(arc - plate.pitches[i - 1]) < 0.05f);
+        }
+    }
+}
+
+TEST_CASE("skull: every plate placed at a dozen points is closed with rings one pitch apart")
+{
+    const auto path = test::sharedDataDir() / "skull_yahoo.stl";
+    if (!std::filesystem::exists(path)) {
+        MESSAGE("skipped: " << path.string() << " is absent");
+        return;
+    }
+    Expected<LoadedMesh> loaded = loadMesh(path);
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+    const auto skull = test::surfaceOf(std::move(loaded->mesh));
+    const Catalog catalog = builtinCatalog();
+    const glm::vec3 middle = skull->bounds().center();
+    // Twelve directions around the skull (an icosahedron's corners); a ray from
+    // outside toward the middle picks where each plate goes.
+    const float g = 1.618034f;
+    const glm::vec3 corners[12] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+                                   {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+    int built = 0, tried = 0;
+    for (const glm::vec3& corner : corners) {
+        const glm::vec3 toward = -glm::normalize(corner);
+        const auto hit = skull->pick({middle - 400.0f * toward, toward});
+        if (!hit) {
+            continue;
+        }
+        for (const PlateSpec& plate : catalog.plates()) {
+            ++tried;
+            const float angle = 45.0f * static_cast<float>(tried);
+            const Baseline baseline = test::trace(*skull, hit->point, hit->normal,
+                                                  directionFromAngle(hit->normal, angle), BaselineMethod::Walk,
+                                                  halfLengthOf(plate));
+            CAPTURE(plate.article);
+            CAPTURE(hit->point.x);
+            CAPTURE(hit->point.y);
+            CAPTURE(hit->point.z);
+            Expected<Implant> implant = buildImplant(plate, catalog.rings(), baseline);
+            CHECK(implant.ok() == baseline.complete());
+            if (!implant) {
+                continue;
+            }
+            ++built;
+            checkClosed(*implant);
+            checkOnSurface(*skull, plate, baseline, *implant);
+        }
+    }
+    CHECK(tried >= 30);
+    CHECK(built >= tried - 6); // a plate may honestly run off a thin edge
+    MESSAGE(built << " of " << tried << " skull plates built");
 }

@@ -25,7 +25,11 @@ struct Placement {
 };
 
 // A baseline point the user dragged: the sample at arc length s now passes
-// through position (a point on the surface).
+// through position (a point on the surface). The walk traces the surface from
+// the centre through each marker and on along the last tangent; s stays the
+// true arc length, so the marker's sample gets the traced length to it and the
+// samples between markers are evenly spaced (close to accuracy). The cascade
+// ignores markers.
 struct EditedMarker {
     float s = 0.0f;
     glm::vec3 position{0.0f};
@@ -61,7 +65,8 @@ struct Baseline {
 };
 
 // Angle convention: 0 deg is normalize(N x Z) (X when N is parallel to Z); the
-// angle turns counter-clockwise about N.
+// angle turns counter-clockwise about N (90 deg is N x D0). angleOfDirection
+// returns degrees in [0, 360).
 glm::vec3 directionFromAngle(const glm::vec3& normal, float degrees);
 float angleOfDirection(const glm::vec3& normal, const glm::vec3& direction);
 

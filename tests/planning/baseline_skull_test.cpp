@@ -6,6 +6,7 @@
 
 #include "geometry/mesh_io.h"
 #include "planning/baseline_checks.h"
+#include "support/synthetic_surfaces.h"
 #include "support/test_files.h"
 
 using namespace platefit;
@@ -25,10 +26,7 @@ TEST_CASE("skull: walk baselines at a dozen points are on the surface and evenly
     int traced = 0, complete = 0;
     // Twelve directions around the skull (an icosahedron's corners); each ray
     // from outside toward the middle picks where a plate is placed.
-    const float g = 1.618034f;
-    const glm::vec3 corners[12] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                                   {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
-    for (const auto& corner : corners) {
+    for (const auto& corner : sphereMesh(1.0f, 0).positions) {
         const glm::vec3 toward = -glm::normalize(corner);
         const auto hit = skull->pick({middle - 400.0f * toward, toward});
         if (!hit) {

@@ -274,3 +274,21 @@ TEST_CASE("bad requests give a problem, not a crash")
     CHECK(point.complete());
     CHECK(point.samples.size() == 1);
 }
+
+TEST_CASE("other accuracies: samples that far apart along the surface")
+{
+    const auto sphere = surfaceOf(sphereMesh());
+    const auto centre = placeOnSurface(*sphere, {10.0f, -20.0f, 45.0f}, {1, 1, 0});
+    REQUIRE(centre.ok());
+    for (const float accuracy : {0.5f, 2.0f}) {
+        CAPTURE(accuracy);
+        BaselineRequest request;
+        request.placement = *centre;
+        request.halfLength = 11.5f; // M-4138
+        request.accuracy = accuracy;
+        const Baseline baseline = computeBaseline(*sphere, request);
+        CHECK(baseline.complete());
+        checkWellFormed(*sphere, baseline, accuracy, 0.05f, 11.5f);
+        CHECK(baseline.samples.size() == 2 * std::size_t(std::ceil(11.5f / accuracy)) + 1);
+    }
+}

@@ -135,10 +135,15 @@ Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& sourc
     return surface;
 }
 
-// Returns the median number of triangles in the brute force's region of interest.
-double benchPlates(const Surface& surface, const Catalog& catalog, const std::vector<Placement>& placements,
-                   int runs, Timings& timings)
+struct PlateBenchFacts {
+    double regionTriangles = 0.0; // median, in the brute force's region of interest
+    std::size_t cascadeComplete = 0; // points where the cascade covered the plate
+};
+
+PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog, const std::vector<Placement>& placements,
+                            int runs, Timings& timings)
 {
+    PlateBenchFacts facts;
     std::vector<double> regionTriangles;
     const PlateSpec& longest = longestPlate(catalog);
     const std::filesystem::path exportPath =
@@ -159,8 +164,9 @@ double benchPlates(const Surface& surface, const Catalog& catalog, const std::ve
         request.method = BaselineMethod::Cascade;
         for (int run = 0; run < runs; ++run) {
             const Stopwatch cascade;
-            computeBaseline(surface, request);
+            const Baseline baseline = computeBaseline(surface, request);
             timings.add(cascadeRow, cascade.elapsedMs());
+            facts.cascadeComplete += run == 0 && baseline.complete() ? 1 : 0;
         }
         for (int run = 0; run < runs; ++run) {
             const Stopwatch brute;
@@ -188,7 +194,8 @@ double benchPlates(const Surface& surface, const Catalog& catalog, const std::ve
     }
     std::error_code ignored;
     std::filesystem::remove(exportPath, ignored);
-    return median(regionTriangles);
+    facts.regionTriangles = median(regionTriangles);
+    return facts;
 }
 
 } // namespace
@@ -227,7 +234,7 @@ int runBench(std::span<const std::string> words, CliStreams& io)
                             "no point of '" + source->path.string() + "' has room for " +
                                 longestPlate(*catalog).article);
     }
-    const double regionTriangles = benchPlates(**surface, *catalog, placements, *runs, timings);
+    const PlateBenchFacts facts = benchPlates(**surface, *catalog, placements, *runs, timings);
 
     const PlateSpec& longest = longestPlate(*catalog);
     io.out << "surface " << source->path.string() << ": " << (*surface)->mesh().triangles.size() << " triangles";
@@ -242,9 +249,11 @@ int runBench(std::span<const std::string> words, CliStreams& io)
                   brute / std::max(timings.median("baseline cascade " + longest.article), 1e-9),
                   brute / std::max(timings.median("baseline walk " + longest.article), 1e-9));
     io.out << line;
-    io.out << "brute force tests each ray against the " << static_cast<long>(regionTriangles)
+    io.out << "brute force tests each ray against the " << static_cast<long>(facts.regionTriangles)
            << " triangles (median) with a corner within " << 2.0f * baselineHalfLength(longest)
-           << " mm of the centre\n";
+           << " mm of the centre\n"
+           << "the cascade covered the plate at " << facts.cascadeComplete << " of " << placements.size()
+           << " points (the walk at all of them)\n";
     return ExitOk;
 }
 

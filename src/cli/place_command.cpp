@@ -1,13 +1,12 @@
 // `platefit place`: one plate on a bone surface, with its STL, a JSON report of
 // the geometry and timings, and optionally a plan holding it.
-#include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "cli/arguments.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/input_surface.h"
+#include "geometry/file_io.h"
 #include "geometry/mesh_topology.h"
 #include "geometry/stopwatch.h"
 #include "planning/plate_pipeline.h"
@@ -147,13 +146,7 @@ Status writeReport(const std::string& path, const nlohmann::json& report, CliStr
         io.out << report.dump(2) << '\n';
         return Done{};
     }
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << report.dump(2) << '\n';
-    out.close();
-    if (!out) {
-        return fail("cannot write report '" + path + "'");
-    }
-    return Done{};
+    return writeFileAtomically(path, report.dump(2) + "\n");
 }
 
 Status savePlatePlan(const std::string& path, const PlaceRequest& request, const PlateGeometry& geometry)

@@ -7,10 +7,11 @@
 #include <cstdio>
 #include <fstream>
 #include <optional>
-#include <sstream>
 #include <type_traits>
 
 #include <nlohmann/json.hpp>
+
+#include "geometry/file_io.h"
 
 namespace platefit {
 
@@ -30,7 +31,7 @@ public:
 
     Error problem(const std::string& where, const std::string& what) const
     {
-        return fail("plan '" + m_file + "': " + where + " " + what);
+        return fail("plan " + m_file + ": " + where + " " + what);
     }
 
     // A required field (fallback empty) or an optional one with its default.
@@ -273,44 +274,24 @@ Expected<std::string> hashFile(const std::filesystem::path& path)
 
 Status savePlan(const Plan& plan, const std::filesystem::path& path)
 {
-    const std::filesystem::path temporary = path.string() + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            return fail("cannot save plan '" + path.string() + "': cannot write '" + temporary.string() + "'");
-        }
-        out << planJson(plan, path).dump(2) << '\n';
-        out.close();
-        if (!out) {
-            return fail("cannot save plan '" + path.string() + "': writing '" + temporary.string() + "' failed");
-        }
-    }
-    std::error_code error;
-    std::filesystem::rename(temporary, path, error);
-    if (error) {
-        std::filesystem::remove(temporary, error);
-        return fail("cannot save plan '" + path.string() + "': " + error.message());
-    }
-    return Done{};
+    return writeFileAtomically(path, planJson(plan, path).dump(2) + "\n");
 }
 
 Expected<Plan> loadPlan(const std::filesystem::path& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        return fail("cannot read plan '" + path.string() + "': the file cannot be opened");
+    const auto text = readWholeFile(path);
+    if (!text) {
+        return Error{text.error()};
     }
-    std::stringstream text;
-    text << in.rdbuf();
     json document;
     try {
-        document = json::parse(text.str());
+        document = json::parse(*text);
     } catch (const json::parse_error& error) {
         // The library reports bad input by exception; here it becomes a message.
-        return fail("cannot read plan '" + path.string() + "': not valid JSON (at byte " +
+        return fail("cannot read plan " + quotedPath(path) + ": not valid JSON (at byte " +
                     std::to_string(error.byte) + ")");
     }
-    const Reader reader(path.string());
+    const Reader reader(quotedPath(path));
     const auto folder = std::filesystem::absolute(path).lexically_normal().parent_path();
     return readPlan(reader, document, folder);
 }

@@ -174,6 +174,16 @@ TEST_CASE("an unreadable surface is exit 3 naming the file")
     CHECK(contains(unwritable.err, blocked));
 }
 
+TEST_CASE("a centre far from the surface is not snapped: exit 4")
+{
+    const auto folder = test::cliFolder("place_far");
+    const std::string mesh = test::writeMeshFile(test::sphereMesh(kRadius, 4), folder / "sphere.stl");
+    // 30 mm above the sphere: more than a centre typed a little off the bone.
+    const auto run = runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "0,0,80"});
+    CHECK(run.code == ExitPlacementFailed);
+    CHECK(contains(run.err, "no surface within"));
+}
+
 TEST_CASE("a plate that runs into a hole fails with exit 4 and says where")
 {
     const auto folder = test::cliFolder("place_hole");

@@ -86,7 +86,7 @@ TEST_CASE("a plan survives saving and loading, with the surface beside it writte
     const Plan plan = samplePlan(folder / "bone.stl");
     const auto path = folder / "plan.json";
     REQUIRE(savePlan(plan, path).ok());
-    CHECK_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+    CHECK_FALSE(std::filesystem::exists(path.string() + ".partial"));
     CHECK(readText(path).find(R"("path": "bone.stl")") != std::string::npos);
 
     const auto loaded = loadPlan(path);
@@ -204,5 +204,5 @@ TEST_CASE("a plan that cannot be written says so and leaves no temporary file")
     const Status saved = savePlan(samplePlan(folder / "bone.stl"), path);
     REQUIRE_FALSE(saved.ok());
     CHECK(saved.error().find("plan.json") != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+    CHECK_FALSE(std::filesystem::exists(path.string() + ".partial"));
 }

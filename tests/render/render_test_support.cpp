@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 
 #include <doctest/doctest.h>
 
@@ -94,35 +93,6 @@ TriMesh ellipsoidMesh(glm::vec3 radii, int slices, int stacks)
         }
     }
     return mesh;
-}
-
-std::optional<glm::vec3> castAgainstMesh(const TriMesh& mesh, const Ray& ray)
-{
-    const glm::dvec3 origin(ray.origin);
-    const glm::dvec3 direction(ray.direction);
-    double best = std::numeric_limits<double>::infinity();
-    for (const glm::uvec3& t : mesh.triangles) {
-        const glm::dvec3 a(mesh.positions[t.x]);
-        const glm::dvec3 e1 = glm::dvec3(mesh.positions[t.y]) - a;
-        const glm::dvec3 e2 = glm::dvec3(mesh.positions[t.z]) - a;
-        const glm::dvec3 p = glm::cross(direction, e2);
-        const double det = glm::dot(e1, p);
-        if (std::abs(det) < 1e-12) {
-            continue;
-        }
-        const glm::dvec3 s = origin - a;
-        const double u = glm::dot(s, p) / det;
-        const glm::dvec3 q = glm::cross(s, e1);
-        const double v = glm::dot(direction, q) / det;
-        const double distance = glm::dot(e2, q) / det;
-        if (u >= 0.0 && v >= 0.0 && u + v <= 1.0 && distance > 0.0 && distance < best) {
-            best = distance;
-        }
-    }
-    if (!std::isfinite(best)) {
-        return std::nullopt;
-    }
-    return glm::vec3(origin + best * direction);
 }
 
 glm::vec3 Image::atPixel(int x, int y) const

@@ -1,17 +1,15 @@
 // Shared pieces of the render tests: an OSMesa core-profile context, a smooth
-// ellipsoid to draw, a brute-force ray cast against it, pixel colour classes,
+// ellipsoid to draw, pixel colour classes,
 // and images saved under PLATEFIT_TEST_OUTPUT_DIR when a check on them fails.
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "geometry/tri_mesh.h"
-#include "planning/surface.h"
 
 struct osmesa_context; // GL/osmesa.h's OSMesaContext points to one
 
@@ -43,9 +41,6 @@ TriMesh ellipsoidMesh(glm::vec3 radii, int slices = 96, int stacks = 64);
 // from its centre, and the outward normal there.
 glm::vec3 ellipsoidPoint(glm::vec3 radii, glm::vec3 d);
 glm::vec3 ellipsoidNormal(glm::vec3 radii, glm::vec3 point);
-
-// The nearest hit of a ray with any triangle (Moller-Trumbore over all of them).
-std::optional<glm::vec3> castAgainstMesh(const TriMesh& mesh, const Ray& ray);
 
 struct Image {
     int width = 0;

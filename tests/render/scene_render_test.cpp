@@ -8,6 +8,9 @@
 #include <optional>
 #include <string>
 
+#include "planning/catalog.h"
+#include "planning/implant.h"
+#include "planning/surface.h"
 #include "render/offscreen_target.h"
 #include "render/render_test_support.h"
 #include "render/scene_renderer.h"
@@ -30,15 +33,57 @@ glm::vec3 lateralPoint(float y, float z)
     return {radii.x * std::sqrt(1.0f - u * u - v * v), y, z};
 }
 
-// A plate-like slab along y over the lateral surface at height z; its holes
-// would sit at the returned points on its outer face.
-TriMesh slabPlate(float z, std::vector<glm::vec3>& ringCenters)
+// A baseline along +y over the lateral surface at height z, as the planning
+// layer would trace it: samples every 0.25 mm of y with their normals and arc
+// lengths from y = 0.
+Baseline lateralBaseline(float z, float halfLength)
 {
-    const float x = lateralPoint(0, z).x;
-    for (float y : {-9.0f, -3.0f, 3.0f, 9.0f}) {
-        ringCenters.push_back({x + 1.0f, y, z});
+    std::vector<BaselineSample> forward{{lateralPoint(0, z), {}, 0.0f}};
+    std::vector<BaselineSample> backward;
+    for (int side : {1, -1}) {
+        std::vector<BaselineSample>& samples = side > 0 ? forward : backward;
+        glm::vec3 previous = lateralPoint(0, z);
+        float s = 0.0f;
+        for (float y = 0.25f; s < halfLength + 1.0f; y += 0.25f) {
+            const glm::vec3 p = lateralPoint(static_cast<float>(side) * y, z);
+            s += glm::length(p - previous);
+            previous = p;
+            samples.push_back({p, {}, static_cast<float>(side) * s});
+        }
     }
-    return test::boxMesh({x - 0.5f, -10, z - 1.5f}, {x + 1.0f, 10, z + 1.5f});
+    Baseline baseline;
+    baseline.samples.assign(backward.rbegin(), backward.rend());
+    baseline.samples.insert(baseline.samples.end(), forward.begin(), forward.end());
+    for (BaselineSample& sample : baseline.samples) {
+        sample.n = test::ellipsoidNormal(radii, sample.p);
+    }
+    return baseline;
+}
+
+const PlateSpec& sixHolePlate(const Catalog& catalog)
+{
+    const PlateSpec* plate = catalog.find("M-4322");
+    REQUIRE(plate != nullptr);
+    return *plate;
+}
+
+// The plate built on the lateral surface at height z.
+Implant lateralPlate(const Catalog& catalog, const PlateSpec& plate, float z)
+{
+    Expected<Implant> implant =
+        buildImplant(plate, catalog.rings(), lateralBaseline(z, 0.5f * plate.overallLength() + 1.0f));
+    REQUIRE_MESSAGE(implant.ok(), (implant.ok() ? "" : implant.error()));
+    return std::move(*implant);
+}
+
+// Points on the top face of a ring, halfway across its rim on either side of
+// the baseline (the middle is the screw hole): toward +z first, then -z.
+std::vector<glm::vec3> ringRimPoints(const ImplantRing& ring, const PlateSpec& plate)
+{
+    const glm::vec3 across = glm::normalize(glm::cross(ring.normal, glm::vec3(0, 1, 0)));
+    const float rim = 0.25f * (plate.countersinkDiameter + plate.ringOuterDiameter);
+    const glm::vec3 top = ring.center + plate.thickness * ring.normal;
+    return {top + rim * across, top - rim * across};
 }
 
 struct Fixture {
@@ -47,10 +92,12 @@ struct Fixture {
     std::optional<OffscreenTarget> target;
     TriMesh boneMesh = test::ellipsoidMesh(radii);
     GpuMesh bone;
+    Catalog catalog = loadCatalog();
+    const PlateSpec& plateSpec = sixHolePlate(catalog);
+    Implant current = lateralPlate(catalog, plateSpec, 8.0f);
+    Implant kept = lateralPlate(catalog, plateSpec, -8.0f);
     GpuMesh currentPlate;
     GpuMesh keptPlate;
-    std::vector<glm::vec3> currentRings;
-    std::vector<glm::vec3> keptRings;
 
     Fixture()
     {
@@ -62,8 +109,15 @@ struct Fixture {
         REQUIRE_MESSAGE(made.ok(), (made.ok() ? "" : made.error()));
         target.emplace(std::move(*made));
         REQUIRE(bone.upload(boneMesh).ok());
-        REQUIRE(currentPlate.upload(slabPlate(8.0f, currentRings)).ok());
-        REQUIRE(keptPlate.upload(slabPlate(-8.0f, keptRings)).ok());
+        REQUIRE(currentPlate.upload(current.shell).ok());
+        REQUIRE(keptPlate.upload(kept.shell).ok());
+    }
+
+    static Catalog loadCatalog()
+    {
+        Expected<Catalog> builtin = Catalog::builtin();
+        REQUIRE_MESSAGE(builtin.ok(), (builtin.ok() ? "" : builtin.error()));
+        return std::move(*builtin);
     }
 
     test::Image render(const SceneContent& content, const Camera& camera, glm::ivec4 viewport)
@@ -109,19 +163,21 @@ TEST_CASE("the scene shows bone, plates, markers, centre and inset where they pr
     const glm::ivec4 viewport{100, 20, 380, 320};
     const glm::ivec2 view{viewport.z, viewport.w};
     const glm::vec2 offset{viewport.x, viewport.y};
-    const Camera camera = presetCamera(ViewPreset::Sagittal, view);
+    // Close enough that a ring's rim is several pixels wide.
+    Camera camera = presetCamera(ViewPreset::Sagittal, view);
+    camera.zoom(2.2f);
     const SceneStyle& style = f.renderer->style();
 
     SceneContent content;
     content.bone = &f.bone;
     content.plates = {{&f.currentPlate, PlateLook::Current}, {&f.keptPlate, PlateLook::Kept}};
     for (float z : {-10.0f, -5.0f, 0.0f, 5.0f, 10.0f}) {
-        content.markers.push_back(lateralPoint(25.0f, z));
+        content.markers.push_back(lateralPoint(-22.0f, z));
     }
-    const glm::vec3 hidden = lateralPoint(25.0f, 0.0f) * glm::vec3(-1, 1, 1); // far side
+    const glm::vec3 hidden = lateralPoint(-22.0f, 0.0f) * glm::vec3(-1, 1, 1); // far side
     content.markers.push_back(hidden);
     content.hoveredMarker = 2;
-    content.center = lateralPoint(-25.0f, 0.0f);
+    content.center = lateralPoint(0.0f, 8.0f); // the current plate's centre, under its bar
 
     const test::Image image = f.render(content, camera, viewport);
     test::ImageChecks checks(image, "scene_sagittal");
@@ -139,18 +195,26 @@ TEST_CASE("the scene shows bone, plates, markers, centre and inset where they pr
     checks.check(test::near(image.atPixel(50, 100), untouched), "left of the view is not drawn");
     checks.check(test::near(image.atPixel(300, 5), untouched), "above the view is not drawn");
 
-    for (glm::vec3 surfacePoint : {lateralPoint(10, -18), lateralPoint(-30, 12), lateralPoint(0, 0)}) {
+    for (glm::vec3 surfacePoint : {lateralPoint(10, -18), lateralPoint(-24, 14), lateralPoint(0, 0)}) {
         checks.check(test::isIvory(pixel(surfacePoint)), "bone colour at a surface point");
     }
 
-    for (std::size_t i = 0; i < f.currentRings.size(); ++i) {
-        const glm::vec3 current = pixel(f.currentRings[i]);
-        const glm::vec3 kept = pixel(f.keptRings[i]);
-        checks.check(test::isGold(current), "gold at ring " + std::to_string(i) + " of the current plate");
-        checks.check(test::isGold(kept), "gold at ring " + std::to_string(i) + " of the kept plate");
-        // Mirror images about z = 0 are lit alike, so the difference is the look.
-        checks.check(current.r + current.g > kept.r + kept.g + 0.2f,
-                     "the current plate is brighter than a kept one");
+    REQUIRE(f.current.rings.size() == 6);
+    for (std::size_t i = 0; i < f.current.rings.size(); ++i) {
+        const std::string ring = "ring " + std::to_string(i);
+        const std::vector<glm::vec3> currentRim = ringRimPoints(f.current.rings[i], f.plateSpec);
+        const std::vector<glm::vec3> keptRim = ringRimPoints(f.kept.rings[i], f.plateSpec);
+        for (std::size_t k = 0; k < currentRim.size(); ++k) {
+            const glm::vec3 current = pixel(currentRim[k]);
+            const glm::vec3 kept = pixel(keptRim[keptRim.size() - 1 - k]); // the mirror image
+            checks.check(test::isGold(current), "gold on " + ring + " of the current plate");
+            checks.check(test::isGold(kept), "gold on " + ring + " of the kept plate");
+            // The plates are mirror images about z = 0, lit alike: what differs is the look.
+            checks.check(current.r + current.g > kept.r + kept.g + 0.2f,
+                         "the current plate is brighter than a kept one at " + ring);
+        }
+        // Through the screw hole, on the ring's axis, the bone shows.
+        checks.check(test::isIvory(pixel(f.current.rings[i].center)), "bone through the hole of " + ring);
     }
 
     for (int i = 0; i < 5; ++i) {
@@ -184,7 +248,8 @@ TEST_CASE("a selected kept plate is highlighted")
 {
     Fixture f;
     const glm::ivec4 viewport{0, 0, imageSize.x, imageSize.y};
-    const Camera camera = presetCamera(ViewPreset::Sagittal, imageSize);
+    Camera camera = presetCamera(ViewPreset::Sagittal, imageSize);
+    camera.zoom(2.2f);
     SceneContent content;
     content.bone = &f.bone;
     content.plates = {{&f.keptPlate, PlateLook::Kept}};
@@ -192,12 +257,14 @@ TEST_CASE("a selected kept plate is highlighted")
     content.plates = {{&f.keptPlate, PlateLook::Selected}};
     const test::Image selected = f.render(content, camera, viewport);
     test::ImageChecks checks(selected, "scene_selected");
-    for (const glm::vec3& ring : f.keptRings) {
-        const glm::vec2 p{camera.project(ring, imageSize)};
-        const glm::vec3 a = kept.at(p);
-        const glm::vec3 b = selected.at(p);
-        checks.check(test::isGold(b), "the selected plate is still gold");
-        checks.check(b.r + b.g + b.b > a.r + a.g + a.b + 0.3f, "the selected plate is brighter");
+    for (const ImplantRing& ring : f.kept.rings) {
+        for (const glm::vec3& rimPoint : ringRimPoints(ring, f.plateSpec)) {
+            const glm::vec2 p{camera.project(rimPoint, imageSize)};
+            const glm::vec3 a = kept.at(p);
+            const glm::vec3 b = selected.at(p);
+            checks.check(test::isGold(b), "the selected plate is still gold");
+            checks.check(b.r + b.g + b.b > a.r + a.g + a.b + 0.3f, "the selected plate is brighter");
+        }
     }
 }
 
@@ -267,6 +334,8 @@ TEST_CASE("presets give the silhouettes of a mesh long in y, and the inset turns
 TEST_CASE("the ray through a projected surface point picks that point back")
 {
     Fixture f;
+    auto surface = Surface::build(std::make_shared<const TriMesh>(f.boneMesh));
+    REQUIRE_MESSAGE(surface.ok(), (surface.ok() ? "" : surface.error()));
     const glm::ivec2 view{380, 320};
     Camera camera = presetCamera(ViewPreset::Sagittal, view);
     camera.orbit({190, 160}, {230, 120}, view);
@@ -287,10 +356,10 @@ TEST_CASE("the ray through a projected surface point picks that point back")
             continue; // seen edge-on or from behind: another part of the bone may be first
         }
         const glm::vec2 pixel{camera.project(p, view)};
-        const std::optional<glm::vec3> hit = test::castAgainstMesh(f.boneMesh, camera.rayThroughPixel(pixel, view));
+        const std::optional<SurfaceHit> hit = (*surface)->pick(camera.rayThroughPixel(pixel, view));
         REQUIRE(hit.has_value());
-        checks.check(glm::length(*hit - p) < 0.1f,
-                     "picked back within 0.1 mm (off by " + std::to_string(glm::length(*hit - p)) + ")");
+        const float error = glm::length(hit->point - p);
+        checks.check(error < 0.1f, "picked back within 0.1 mm (off by " + std::to_string(error) + ")");
         checks.check(test::isIvory(image.at(pixel)), "the picked pixel shows bone");
         ++tested;
     }

@@ -121,19 +121,29 @@ std::vector<float> orientationInsetTriangles(const glm::quat& orientation, float
     std::sort(placed.begin(), placed.end(),
               [](const Placed& a, const Placed& b) { return a.eye.z < b.eye.z; });
 
+    const auto isAway = [](const Placed& item) { return item.eye.z < -1e-3f; };
+    const auto letterCenter = [&](const Placed& item) {
+        return labelDistance * glm::vec2(item.eye.x, item.eye.y);
+    };
+    // A letter on an axis pointing away is left out where a nearer letter would cover it.
+    const auto hiddenLetter = [&](const Placed& item) {
+        return isAway(item) && std::any_of(placed.begin(), placed.end(), [&](const Placed& other) {
+                   return !isAway(other) &&
+                          glm::length(letterCenter(other) - letterCenter(item)) < 1.2f * letterHeight;
+               });
+    };
+
     TriangleSink sink(sizePixels);
     sink.disc(radius - 1.0f, {0.0f, 0.0f, 0.0f, 0.45f});
     for (const Placed& item : placed) {
-        const bool away = item.eye.z < -1e-3f; // an axis across the screen is not "away"
+        const bool away = isAway(item);
         const glm::vec2 direction{item.eye.x, item.eye.y};
         const float dim = away ? 0.55f : 1.0f;
         sink.segment({0, 0}, direction * axisLength, axisWidth, glm::vec4(item.axis->color * dim, 1));
-        // A letter on an axis pointing straight away would sit under its partner.
-        if (away && glm::length(direction) < 0.35f) {
+        if (hiddenLetter(item)) {
             continue;
         }
-        const glm::vec2 letterCenter = direction * labelDistance;
-        const glm::vec2 origin = letterCenter - letterHeight * glm::vec2(0.35f, 0.5f);
+        const glm::vec2 origin = letterCenter(item) - letterHeight * glm::vec2(0.35f, 0.5f);
         const glm::vec4 letterColor = away ? glm::vec4(0.7f, 0.7f, 0.7f, 1) : glm::vec4(1, 1, 1, 1);
         for (const Stroke& stroke : letterStrokes(item.axis->letter)) {
             for (std::size_t i = 1; i < stroke.size(); ++i) {

@@ -19,8 +19,8 @@ struct PathPoint {
 };
 
 struct SideRequest {
-    Placement placement;  // direction already unit and tangent
-    int side = 1;         // +1 traces along +D, -1 along -D
+    Placement placement; // direction already unit and tangent
+    int side = 1;        // +1 traces along +D, -1 along -D
     float halfLength = 0.0f;
     float accuracy = 1.0f;
     std::vector<EditedMarker> markers; // this side's only, nearest the centre first
@@ -36,7 +36,8 @@ struct SidePath {
 float coveringLength(float lastKnot, float halfLength, float accuracy);
 
 // "surface ends 8.4 mm from the centre toward +D", with an optional reason appended.
-std::string endMessage(const std::string& what, float distance, int side, const std::string& why = {});
+std::string endMessage(const std::string& what, float distance, int side,
+                       const std::string& why = {});
 
 SidePath walkSide(const Surface& surface, const SideRequest& request);
 SidePath cascadeSide(const Surface& surface, const SideRequest& request);

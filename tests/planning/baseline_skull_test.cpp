@@ -34,7 +34,8 @@ TEST_CASE("skull: walk baselines at a dozen points are on the surface and evenly
         }
         ++traced;
         const float angle = 30.0f * float(traced);
-        const Baseline baseline = trace(*skull, hit->point, hit->normal, directionFromAngle(hit->normal, angle));
+        const Baseline baseline =
+            trace(*skull, hit->point, hit->normal, directionFromAngle(hit->normal, angle));
         CAPTURE(hit->point.x);
         CAPTURE(hit->point.y);
         CAPTURE(hit->point.z);

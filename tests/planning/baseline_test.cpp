@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "planning/baseline_checks.h"
 #include "support/synthetic_surfaces.h"
@@ -13,8 +15,8 @@
 using namespace platefit;
 using namespace platefit::test;
 
-
-TEST_CASE("angle conventions: 0 deg is N x Z (X when N is parallel to Z), counter-clockwise about N")
+TEST_CASE(
+    "angle conventions: 0 deg is N x Z (X when N is parallel to Z), counter-clockwise about N")
 {
     const glm::vec3 z{0, 0, 1};
     CHECK(glm::distance(directionFromAngle(z, 0.0f), glm::vec3(1, 0, 0)) < 1e-6f);
@@ -65,11 +67,13 @@ TEST_CASE("sphere: samples on the great circle, arc between samples equals the s
     std::normal_distribution<float> gauss;
     for (int trial = 0; trial < 8; ++trial) {
         const glm::vec3 up = glm::normalize(glm::vec3(gauss(random), gauss(random), gauss(random)));
-        const auto placement = placeOnSurface(*sphere, 51.0f * up, directionFromAngle(up, 40.0f * float(trial)));
+        const auto placement =
+            placeOnSurface(*sphere, 51.0f * up, directionFromAngle(up, 40.0f * float(trial)));
         REQUIRE(placement.ok());
         for (const auto method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
             CAPTURE(methodName(method));
-            const Baseline baseline = trace(*sphere, placement->center, placement->normal, placement->direction, method);
+            const Baseline baseline =
+                trace(*sphere, placement->center, placement->normal, placement->direction, method);
             CHECK(baseline.complete());
             checkWellFormed(*sphere, baseline);
             const glm::vec3 c = placement->center;
@@ -82,7 +86,8 @@ TEST_CASE("sphere: samples on the great circle, arc between samples equals the s
                 const float arcFromCentre = 50.0f * glm::radians(degreesBetween(c, sample.p));
                 CHECK(arcFromCentre == doctest::Approx(std::abs(sample.s)).epsilon(0.05 / 18.0));
                 if (i > 0) {
-                    const float arc = 50.0f * glm::radians(degreesBetween(baseline.samples[i - 1].p, sample.p));
+                    const float arc =
+                        50.0f * glm::radians(degreesBetween(baseline.samples[i - 1].p, sample.p));
                     CHECK(arc == doctest::Approx(1.0f).epsilon(0.05));
                 }
             }
@@ -101,7 +106,8 @@ TEST_CASE("cylinder: a circle across the axis and a straight line along it")
         const glm::vec3 radial{sample.p.x, sample.p.y, 0.0f};
         CHECK(glm::length(radial) == doctest::Approx(30.0f).epsilon(0.01 / 30.0));
         CHECK(sample.p.z == doctest::Approx(5.0f).epsilon(1e-3));
-        CHECK(30.0f * glm::radians(degreesBetween(radial, normal)) == doctest::Approx(std::abs(sample.s)).epsilon(0.003));
+        CHECK(30.0f * glm::radians(degreesBetween(radial, normal)) ==
+              doctest::Approx(std::abs(sample.s)).epsilon(0.003));
         CHECK(degreesBetween(sample.n, radial) < 1.0f);
     }
     const glm::vec3 axisDirection = directionFromAngle(normal, 90.0f);
@@ -121,7 +127,8 @@ TEST_CASE("sine wave: arc length matches the integral along the curve")
     const auto sine = surfaceOf(sineWaveMesh(amplitude, wavelength));
     const auto placement = placeOnSurface(*sine, {3.0f, 0.0f, 10.0f}, {1, 0, 0});
     REQUIRE(placement.ok());
-    const Baseline baseline = trace(*sine, placement->center, placement->normal, placement->direction);
+    const Baseline baseline =
+        trace(*sine, placement->center, placement->normal, placement->direction);
     CHECK(baseline.complete());
     checkWellFormed(*sine, baseline);
     const float x0 = placement->center.x;
@@ -137,7 +144,8 @@ TEST_CASE("sine wave: arc length matches the integral along the curve")
             arc += std::abs(dx) * std::sqrt(1.0 + double(slope) * slope);
         }
         CHECK(arc == doctest::Approx(std::abs(sample.s)).epsilon(0.05 / 18.0));
-        const glm::vec3 analyticNormal = glm::normalize(glm::vec3(-amplitude * k * std::cos(k * sample.p.x), 0, 1));
+        const glm::vec3 analyticNormal =
+            glm::normalize(glm::vec3(-amplitude * k * std::cos(k * sample.p.x), 0, 1));
         CHECK(degreesBetween(sample.n, analyticNormal) < 1.0f);
     }
 }
@@ -150,7 +158,8 @@ TEST_CASE("box edge: walk goes over the 90 deg edge, cascade reports that it can
     CHECK(walk.complete());
     checkWellFormed(*box, walk);
     for (const auto& sample : walk.samples) {
-        const glm::vec3 expected = sample.s <= 5.0f ? centre + glm::vec3(sample.s, 0, 0) : glm::vec3(0, 0, 5.0f - sample.s);
+        const glm::vec3 expected = sample.s <= 5.0f ? centre + glm::vec3(sample.s, 0, 0)
+                                                    : glm::vec3(0, 0, 5.0f - sample.s);
         CHECK(glm::distance(sample.p, expected) < 0.02f);
         if (sample.s < 3.5f) {
             CHECK(degreesBetween(sample.n, {0, 0, 1}) < 1.0f);
@@ -179,7 +188,8 @@ TEST_CASE("concave corner: walk turns from the floor up the wall")
     CHECK(walk.complete());
     checkWellFormed(*corner, walk);
     for (const auto& sample : walk.samples) {
-        const glm::vec3 expected = sample.s <= 5.0f ? centre + glm::vec3(sample.s, 0, 0) : glm::vec3(0, 0, sample.s - 5.0f);
+        const glm::vec3 expected = sample.s <= 5.0f ? centre + glm::vec3(sample.s, 0, 0)
+                                                    : glm::vec3(0, 0, sample.s - 5.0f);
         CHECK(glm::distance(sample.p, expected) < 0.02f);
         if (sample.s > 6.5f) {
             CHECK(degreesBetween(sample.n, {-1, 0, 0}) < 1.0f);
@@ -199,13 +209,15 @@ TEST_CASE("a hole or the mesh's edge is reported with its side and distance")
         REQUIRE(walk.end);
         CHECK(walk.end->side == side);
         CHECK(walk.end->distance == doctest::Approx(7.3f).epsilon(0.05 / 7.3));
-        CHECK(walk.problem == std::string("surface ends 7.3 mm from the centre toward ") + (side > 0 ? "+D" : "-D"));
+        CHECK(walk.problem == std::string("surface ends 7.3 mm from the centre toward ") +
+                                  (side > 0 ? "+D" : "-D"));
         checkWellFormed(*holed, walk);
         const BaselineSample& last = side > 0 ? walk.samples.back() : walk.samples.front();
         CHECK(std::abs(last.p.x + 5.0f * float(side)) < 0.01f); // the last sample is on the rim
         CHECK(std::abs(last.s) == doctest::Approx(7.3f).epsilon(0.01));
 
-        const Baseline cascade = trace(*holed, centre, {0, 0, 1}, {1, 0, 0}, BaselineMethod::Cascade);
+        const Baseline cascade =
+            trace(*holed, centre, {0, 0, 1}, {1, 0, 0}, BaselineMethod::Cascade);
         CHECK_FALSE(cascade.complete());
         REQUIRE(cascade.end);
         CHECK(cascade.end->side == side);
@@ -237,8 +249,10 @@ TEST_CASE("walk never turns onto the far side of a thin wall")
 TEST_CASE("the direction survives a move: re-projected, tangent, closest to the old one")
 {
     const auto sphere = surfaceOf(sphereMesh());
-    const glm::vec3 oldDirection = directionFromAngle(glm::normalize(glm::vec3(0.2f, 0.1f, 1.0f)), 25.0f);
-    const glm::vec3 target = 55.0f * glm::normalize(glm::vec3(0.4f, -0.3f, 1.0f)); // off the surface
+    const glm::vec3 oldDirection =
+        directionFromAngle(glm::normalize(glm::vec3(0.2f, 0.1f, 1.0f)), 25.0f);
+    const glm::vec3 target =
+        55.0f * glm::normalize(glm::vec3(0.4f, -0.3f, 1.0f)); // off the surface
     const auto moved = placeOnSurface(*sphere, target, oldDirection);
     REQUIRE(moved.ok());
     CHECK(glm::length(moved->center) == doctest::Approx(50.0f).epsilon(1e-4));
@@ -291,4 +305,35 @@ TEST_CASE("other accuracies: samples that far apart along the surface")
         checkWellFormed(*sphere, baseline, accuracy, 0.05f, 11.5f);
         CHECK(baseline.samples.size() == 2 * std::size_t(std::ceil(11.5f / accuracy)) + 1);
     }
+}
+
+TEST_CASE("baselines traced from several threads at once equal the single-threaded one")
+{
+    const auto sphere = surfaceOf(sphereMesh());
+    const auto centre = placeOnSurface(*sphere, {-20.0f, 30.0f, 33.0f}, {0, 0, 1});
+    REQUIRE(centre.ok());
+    BaselineRequest request;
+    request.placement = *centre;
+    request.halfLength = kHalfLength;
+    const Baseline reference = computeBaseline(*sphere, request);
+    REQUIRE(reference.complete());
+    std::vector<int> differing(4, 0);
+    std::vector<std::thread> threads;
+    for (std::size_t t = 0; t < differing.size(); ++t) {
+        threads.emplace_back([&, t] {
+            for (int run = 0; run < 50; ++run) {
+                const Baseline again = computeBaseline(*sphere, request);
+                bool same = again.samples.size() == reference.samples.size();
+                for (std::size_t i = 0; same && i < again.samples.size(); ++i) {
+                    same = again.samples[i].p == reference.samples[i].p &&
+                           again.samples[i].s == reference.samples[i].s;
+                }
+                differing[t] += !same;
+            }
+        });
+    }
+    for (auto& thread : threads) {
+        thread.join();
+    }
+    CHECK(differing == std::vector<int>(4, 0));
 }

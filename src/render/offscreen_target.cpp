@@ -168,22 +168,27 @@ void OffscreenTarget::resolve() const
                       GL_NEAREST);
 }
 
+std::vector<std::uint8_t> readFramebufferPixels(glm::ivec2 size)
+{
+    const std::size_t rowBytes = static_cast<std::size_t>(std::max(size.x, 0)) * 4;
+    const auto rows = static_cast<std::size_t>(std::max(size.y, 0));
+    std::vector<std::uint8_t> bottomUp(rowBytes * rows);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    std::vector<std::uint8_t> topDown(bottomUp.size());
+    for (std::size_t row = 0; row < rows; ++row) {
+        std::memcpy(topDown.data() + row * rowBytes, bottomUp.data() + (rows - 1 - row) * rowBytes,
+                    rowBytes);
+    }
+    return topDown;
+}
+
 std::vector<std::uint8_t> OffscreenTarget::readPixels() const
 {
     resolve();
     FramebufferBindingGuard guard;
-    const std::size_t rowBytes = static_cast<std::size_t>(m_size.x) * 4;
-    std::vector<std::uint8_t> bottomUp(rowBytes * static_cast<std::size_t>(m_size.y));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_resolveFramebuffer);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, m_size.x, m_size.y, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
-    std::vector<std::uint8_t> topDown(bottomUp.size());
-    for (int row = 0; row < m_size.y; ++row) {
-        std::memcpy(topDown.data() + static_cast<std::size_t>(row) * rowBytes,
-                    bottomUp.data() + static_cast<std::size_t>(m_size.y - 1 - row) * rowBytes,
-                    rowBytes);
-    }
-    return topDown;
+    return readFramebufferPixels(m_size);
 }
 
 } // namespace platefit

@@ -12,6 +12,10 @@
 
 namespace platefit {
 
+// RGBA8 of the lower-left `size` pixels of the framebuffer bound for reading
+// (the window's back buffer, say, for a screenshot), top row first.
+std::vector<std::uint8_t> readFramebufferPixels(glm::ivec2 size);
+
 class OffscreenTarget {
 public:
     // samples is clamped to what the context offers (GL_MAX_SAMPLES); 0 or 1: none.

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/mesh_topology.h"
+
 namespace platefit {
 
 GpuMesh::~GpuMesh() { release(); }
@@ -12,7 +14,8 @@ GpuMesh::~GpuMesh() { release(); }
 GpuMesh::GpuMesh(GpuMesh&& other) noexcept
     : m_vao(std::exchange(other.m_vao, 0)), m_vertexBuffer(std::exchange(other.m_vertexBuffer, 0)),
       m_indexBuffer(std::exchange(other.m_indexBuffer, 0)),
-      m_indexCount(std::exchange(other.m_indexCount, 0)), m_bounds(other.m_bounds)
+      m_indexCount(std::exchange(other.m_indexCount, 0)),
+      m_closedOutward(std::exchange(other.m_closedOutward, false)), m_bounds(other.m_bounds)
 {
 }
 
@@ -24,6 +27,7 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept
         m_vertexBuffer = std::exchange(other.m_vertexBuffer, 0);
         m_indexBuffer = std::exchange(other.m_indexBuffer, 0);
         m_indexCount = std::exchange(other.m_indexCount, 0);
+        m_closedOutward = std::exchange(other.m_closedOutward, false);
         m_bounds = other.m_bounds;
     }
     return *this;
@@ -38,6 +42,7 @@ void GpuMesh::release()
     }
     m_vao = m_vertexBuffer = m_indexBuffer = 0;
     m_indexCount = 0;
+    m_closedOutward = false;
 }
 
 Status GpuMesh::upload(const TriMesh& mesh)
@@ -88,6 +93,7 @@ Status GpuMesh::upload(const TriMesh& mesh)
                         : "cannot upload the mesh: OpenGL error " + std::to_string(error));
     }
     m_indexCount = static_cast<GLsizei>(3 * source->triangles.size());
+    m_closedOutward = checkShell(*source).closedOutward();
     m_bounds = boundingBox(*source);
     return Done{};
 }

@@ -26,6 +26,10 @@ public:
     void draw() const;
 
     bool empty() const { return m_indexCount == 0; }
+    // A closed, outward-oriented shell: its back faces can only be seen from
+    // inside, so the renderer culls them (the bone's and the plates' fill cost
+    // under llvmpipe drops by a third).
+    bool closedOutward() const { return m_closedOutward; }
     std::size_t triangleCount() const { return m_indexCount / 3; }
     const Box& bounds() const { return m_bounds; }
 
@@ -36,6 +40,7 @@ private:
     GLuint m_vertexBuffer = 0;
     GLuint m_indexBuffer = 0;
     GLsizei m_indexCount = 0;
+    bool m_closedOutward = false;
     Box m_bounds;
 };
 

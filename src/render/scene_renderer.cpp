@@ -50,6 +50,18 @@ Material plateMaterial(const SceneStyle& style, PlateLook look)
     return {};
 }
 
+// Back faces of a closed outward shell are never seen from outside; an open
+// mesh shows its inside, lit as its outside (two-sided lighting).
+void drawMesh(const GpuMesh& mesh)
+{
+    if (mesh.closedOutward()) {
+        glEnable(GL_CULL_FACE);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    mesh.draw();
+}
+
 void applyMaterial(const ShaderProgram& program, const Material& material)
 {
     program.set("uColor", material.color);
@@ -106,7 +118,7 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera,
     glEnable(GL_MULTISAMPLE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE); // open meshes show their inside, lit from the same side
+    glCullFace(GL_BACK);
     glDisable(GL_BLEND);
 
     const glm::ivec2 viewSize{viewport.z, viewport.w};
@@ -120,14 +132,15 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera,
     mesh.set("uProjection", projection);
     if (content.bone != nullptr) {
         applyMaterial(mesh, boneMaterial(m_style));
-        content.bone->draw();
+        drawMesh(*content.bone);
     }
     for (const PlateDrawItem& plate : content.plates) {
         if (plate.mesh != nullptr) {
             applyMaterial(mesh, plateMaterial(m_style, plate.look));
-            plate.mesh->draw();
+            drawMesh(*plate.mesh);
         }
     }
+    glDisable(GL_CULL_FACE);
 
     drawMarkers(content, camera, view, projection, viewSize.y);
     if (content.showInset) {

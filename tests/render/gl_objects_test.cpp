@@ -11,6 +11,7 @@
 #include "render/offscreen_target.h"
 #include "render/png_writer.h"
 #include "render/render_test_support.h"
+#include "support/synthetic_surfaces.h"
 #include "support/test_meshes.h"
 
 using namespace platefit;
@@ -59,10 +60,23 @@ TEST_CASE("a GPU mesh uploads, counts its triangles and moves")
     REQUIRE(mesh.upload(box).ok()); // no normals: they are computed
     CHECK(mesh.triangleCount() == 12);
     CHECK(mesh.bounds().max == glm::vec3(1, 2, 3));
+    CHECK(mesh.closedOutward());
     GpuMesh moved = std::move(mesh);
     CHECK(moved.triangleCount() == 12);
     CHECK(mesh.empty()); // NOLINT(bugprone-use-after-move): a moved-from mesh is empty
     CHECK(glGetError() == GL_NO_ERROR);
+
+    // Open, or turned inside out: nothing may be culled.
+    GpuMesh plane;
+    REQUIRE(plane.upload(test::planeMesh(10.0f, 1.0f)).ok());
+    CHECK_FALSE(plane.closedOutward());
+    TriMesh insideOut = box;
+    for (glm::uvec3& t : insideOut.triangles) {
+        std::swap(t.y, t.z);
+    }
+    GpuMesh inverted;
+    REQUIRE(inverted.upload(insideOut).ok());
+    CHECK_FALSE(inverted.closedOutward());
 }
 
 TEST_CASE("writePng writes the pixels it is given and reports bad input")

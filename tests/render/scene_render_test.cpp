@@ -14,6 +14,7 @@
 #include "render/offscreen_target.h"
 #include "render/render_test_support.h"
 #include "render/scene_renderer.h"
+#include "support/synthetic_surfaces.h"
 #include "support/test_meshes.h"
 
 using namespace platefit;
@@ -329,6 +330,26 @@ TEST_CASE("presets give the silhouettes of a mesh long in y, and the inset turns
     const test::Image axial = f.render(content, camera, viewport);
     test::ImageChecks axialChecks(axial, "inset_axial");
     axialChecks.check(isGreenish(axial.at(insetCenter + glm::vec2(0, -step))), "axial: A up");
+}
+
+TEST_CASE("an open surface shows from both sides")
+{
+    Fixture f;
+    GpuMesh plane;
+    REQUIRE(plane.upload(test::planeMesh(60.0f, 2.0f)).ok()); // z = 0, normal +Z
+    Camera camera;
+    camera.setPreset(ViewPreset::Axial);
+    camera.frame(Box{{-30, -30, -30}, {30, 30, 30}}, static_cast<float>(imageSize.x) / imageSize.y);
+    SceneContent content;
+    content.bone = &plane;
+    content.showInset = false;
+    for (const char* side : {"above", "below"}) {
+        const test::Image image = f.render(content, camera, {0, 0, imageSize.x, imageSize.y});
+        test::ImageChecks checks(image, std::string("open_plane_") + side);
+        checks.check(test::isIvory(image.at(0.5f * glm::vec2(imageSize))),
+                     std::string("the plane seen from ") + side);
+        camera.opposite();
+    }
 }
 
 TEST_CASE("the ray through a projected surface point picks that point back")

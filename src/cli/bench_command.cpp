@@ -36,7 +36,9 @@ directions; a point is used when the longest plate fits there).
 
   --mesh FILE     the bone surface (.stl or .obj, mm)
   --scale S       multiply the surface's coordinates by S
-  --subdivide N   split every triangle into 4, N times, before building the BVH
+  --subdivide N   split every triangle into 4, N times (4^N as many triangles:
+                  N = 2 makes the 100k-triangle skull 1.6 M), write the result to a
+                  temporary STL and time loading and the BVH on that
   --runs K        repetitions of each measurement, default 10
 
 exit codes: 0 ok, 2 usage, 3 unreadable input, 4 no point of the surface fits a plate
@@ -98,12 +100,52 @@ Expected<TriMesh> readRaw(const SurfaceSource& source)
     return extension == ".obj" ? readObj(source.path) : readStl(source.path);
 }
 
-Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& source, int subdivisions, int runs,
-                                                      Timings& timings, CliStreams& io)
+// A file in the temporary folder, removed when this goes out of scope.
+class TemporaryFile {
+public:
+    explicit TemporaryFile(const std::string& name)
+        : m_path(std::filesystem::temp_directory_path() /
+                 ("platefit_bench_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) +
+                  "_" + name))
+    {
+    }
+    ~TemporaryFile()
+    {
+        std::error_code ignored;
+        std::filesystem::remove(m_path, ignored);
+    }
+    TemporaryFile(const TemporaryFile&) = delete;
+    TemporaryFile& operator=(const TemporaryFile&) = delete;
+    const std::filesystem::path& path() const { return m_path; }
+
+private:
+    std::filesystem::path m_path;
+};
+
+// The subdivided surface is written to a file so that loading is measured on a
+// file of that size, as a user's would be.
+Expected<SurfaceSource> subdividedSource(const SurfaceSource& source, int subdivisions, const TemporaryFile& file,
+                                         Timings& timings, CliStreams& io)
+{
+    auto mesh = loadSurfaceMesh(source, io.err);
+    if (!mesh) {
+        return Error{mesh.error()};
+    }
+    const Stopwatch subdivide;
+    const TriMesh fine = subdivideMidpoint(mesh->loaded.mesh, subdivisions);
+    timings.add("subdivide x" + std::to_string(subdivisions) + " (once)", subdivide.elapsedMs());
+    if (Status written = writeStl(file.path(), fine); !written) {
+        return Error{written.error()};
+    }
+    return SurfaceSource{file.path(), 1.0f, ""};
+}
+
+Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& source, int runs, Timings& timings,
+                                                      CliStreams& io)
 {
     std::shared_ptr<const Surface> surface;
     for (int run = 0; run < runs; ++run) {
-        std::ostringstream ignored; // warnings are printed once, below
+        std::ostringstream ignored; // warnings are printed once
         auto mesh = loadSurfaceMesh(source, run == 0 ? io.err : ignored);
         if (!mesh) {
             return Error{mesh.error()};
@@ -116,15 +158,8 @@ Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& sourc
                 timings.add("  weld alone", weld.elapsedMs());
             }
         }
-        TriMesh triangles = std::move(mesh->loaded.mesh);
-        if (subdivisions > 0) {
-            const Stopwatch subdivide;
-            triangles = subdivideMidpoint(triangles, subdivisions);
-            computeVertexNormals(triangles);
-            timings.add("subdivide x" + std::to_string(subdivisions) + " (+normals)", subdivide.elapsedMs());
-        }
         const Stopwatch bvh;
-        auto built = buildSurface(std::move(triangles));
+        auto built = buildSurface(std::move(mesh->loaded.mesh));
         if (!built) {
             return Error{built.error()};
         }
@@ -146,9 +181,7 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog, cons
     PlateBenchFacts facts;
     std::vector<double> regionTriangles;
     const PlateSpec& longest = longestPlate(catalog);
-    const std::filesystem::path exportPath =
-        std::filesystem::temp_directory_path() /
-        ("platefit_bench_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + ".stl");
+    const TemporaryFile exportFile("plate.stl");
     const std::string walkRow = "baseline walk " + longest.article;
     const std::string cascadeRow = "baseline cascade " + longest.article;
     const std::string bruteRow = "brute-force cascade " + longest.article;
@@ -185,15 +218,13 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog, cons
                 timings.add("implant " + plate.article, implant.elapsedMs());
                 if (built && &plate == &longest) {
                     const Stopwatch exporting;
-                    if (writeStl(exportPath, built->shell)) {
+                    if (writeStl(exportFile.path(), built->shell)) {
                         timings.add("export " + plate.article + " (binary STL)", exporting.elapsedMs());
                     }
                 }
             }
         }
     }
-    std::error_code ignored;
-    std::filesystem::remove(exportPath, ignored);
     facts.regionTriangles = median(regionTriangles);
     return facts;
 }
@@ -224,7 +255,13 @@ int runBench(std::span<const std::string> words, CliStreams& io)
         return commandError(io, kName, ExitBadInput, catalog.error());
     }
     Timings timings;
-    const auto surface = benchLoading(*source, *subdivisions, *runs, timings, io);
+    const TemporaryFile subdividedFile("subdivided.stl");
+    auto loadSource = *subdivisions > 0 ? subdividedSource(*source, *subdivisions, subdividedFile, timings, io)
+                                        : Expected<SurfaceSource>(*source);
+    if (!loadSource) {
+        return commandError(io, kName, ExitBadInput, loadSource.error());
+    }
+    const auto surface = benchLoading(*loadSource, *runs, timings, io);
     if (!surface) {
         return commandError(io, kName, ExitBadInput, surface.error());
     }

@@ -30,7 +30,7 @@ TEST_CASE("bench with one run prints every row")
     const auto subdivided = runPlatefit({"bench", "--mesh", mesh, "--runs", "1", "--subdivide", "1"});
     REQUIRE_MESSAGE(subdivided.code == ExitOk, subdivided.err);
     CHECK(contains(subdivided.out, "20480 triangles (subdivided 1 times)"));
-    CHECK(contains(subdivided.out, "subdivide x1"));
+    CHECK(contains(subdivided.out, "subdivide x1 (once)"));
 
     CHECK(runPlatefit({"bench", "--mesh", mesh, "--runs", "0"}).code == ExitUsage);
     CHECK(runPlatefit({"bench", "--mesh", mesh, "--subdivide", "two"}).code == ExitUsage);

@@ -1,6 +1,7 @@
 // `platefit bench`: medians of every step of the planning job on one surface,
 // and the original tool's brute-force cascade on the same points to compare.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -96,7 +97,8 @@ private:
 Expected<TriMesh> readRaw(const SurfaceSource& source)
 {
     std::string extension = source.path.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return extension == ".obj" ? readObj(source.path) : readStl(source.path);
 }
 

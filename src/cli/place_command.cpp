@@ -201,7 +201,7 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     request->plate.direction = directionFromAngle(snapped->normal, request->angle);
     const PlateGeometry geometry = computePlate(*input->surface, *catalog, request->plate, true);
 
-    Stopwatch writing;
+    const Stopwatch writing;
     Status written = Done{};
     if (const std::string* out = arguments->value("out"); out && geometry.implant) {
         written = writeStl(*out, geometry.implant->shell);

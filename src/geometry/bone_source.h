@@ -15,8 +15,8 @@ namespace platefit {
 
 struct SurfaceSource {
     std::filesystem::path path;
-    std::string iso;        // threshold for volumes: a number, "bone" or "dense-bone"; empty for surfaces
     float scale = 1.0f;     // positions are multiplied by this
+    std::string iso;        // threshold for volumes: a number, "bone" or "dense-bone"; empty for surfaces
     int step = 1;           // voxel step for volumes (1: full resolution)
     bool allPieces = false; // keep every piece of a volume's surface, not only the largest
 };

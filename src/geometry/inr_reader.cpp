@@ -32,12 +32,12 @@ std::optional<VoxelType> inrType(const std::string& type, int bits)
 
 Expected<Volume> readInr(const std::filesystem::path& path)
 {
-    Expected<std::vector<char>> file = readFileBytes(path);
+    Expected<FileBytes> file = readFileBytes(path);
     if (!file) {
         return fail(file.error());
     }
     const std::string name = "cannot read '" + path.string() + "': ";
-    const std::vector<char>& bytes = *file;
+    const FileBytes& bytes = *file;
     const std::string_view text(bytes.data(), bytes.size());
     if (!text.starts_with("#INRIMAGE-4#{")) {
         return fail(name + "not an INRIMAGE-4 file (it does not start with \"#INRIMAGE-4#{\")");

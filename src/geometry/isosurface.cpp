@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <thread>
 
 #include "geometry/isosurface_cases.h"
+#include "geometry/volume_io.h"
 
 namespace platefit {
 
@@ -36,14 +38,17 @@ struct Grid {
     {
         return p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x < n.x && p.y < n.y && p.z < n.z;
     }
+    // Central differences, one-sided at the border, in grid units.
     glm::vec3 gradient(glm::ivec3 p) const
     {
+        const float* at = values + std::size_t(p.x) * stride[0] + std::size_t(p.y) * stride[1] +
+                          std::size_t(p.z) * stride[2];
         glm::vec3 g;
         for (int a = 0; a < 3; ++a) {
-            glm::ivec3 lo = p, hi = p;
-            lo[a] = std::max(p[a] - 1, 0);
-            hi[a] = std::min(p[a] + 1, n[a] - 1);
-            g[a] = (value(hi) - value(lo)) / float(std::max(hi[a] - lo[a], 1));
+            const bool hasLow = p[a] > 0, hasHigh = p[a] < n[a] - 1;
+            const float low = hasLow ? *(at - stride[a]) : *at;
+            const float high = hasHigh ? *(at + stride[a]) : *at;
+            g[a] = hasLow && hasHigh ? 0.5f * (high - low) : high - low;
         }
         return g;
     }
@@ -72,8 +77,10 @@ struct Slab {
 
 class SlabExtractor {
 public:
-    SlabExtractor(const Grid& grid, const CaseTable& table, bool flip)
-        : m_grid(grid), m_table(table), m_flip(flip), m_px(grid.n.x + 2),
+    // reserveShare: how many slabs' worth of output to reserve room for (the first
+    // slab's vectors become the stitched mesh, so it reserves for all of them).
+    SlabExtractor(const Grid& grid, const CaseTable& table, bool flip, int reserveShare)
+        : m_grid(grid), m_table(table), m_flip(flip), m_reserveShare(std::size_t(reserveShare)), m_px(grid.n.x + 2),
           m_sliceSize(std::size_t(grid.n.x + 2) * std::size_t(grid.n.y + 2))
     {
     }
@@ -82,6 +89,7 @@ public:
     Slab run(int begin, int end)
     {
         Slab slab;
+        reserveOutput(begin, end);
         SliceCache bottom{std::vector<std::uint32_t>(m_sliceSize, noVertex), std::vector<std::uint32_t>(m_sliceSize, noVertex), 0};
         SliceCache top = bottom;
         m_z.assign(m_sliceSize, noVertex);
@@ -105,6 +113,47 @@ public:
     }
 
 private:
+    static std::uint64_t word(const std::vector<std::uint8_t>& mask, std::size_t at)
+    {
+        std::uint64_t w;
+        std::memcpy(&w, mask.data() + at, sizeof(w));
+        return w;
+    }
+
+    int cellCode(const std::uint8_t* m0, const std::uint8_t* m1, std::size_t idx) const
+    {
+        const std::size_t px = m_px;
+        return m0[idx] | m0[idx + 1] << 1 | m0[idx + px] << 2 | m0[idx + px + 1] << 3 | m1[idx] << 4 |
+               m1[idx + 1] << 5 | m1[idx + px] << 6 | m1[idx + px + 1] << 7;
+    }
+
+    // Growing the output vectors would copy and page-fault hundreds of MB: their
+    // sizes are estimated from every 8th layer and reserved (in huge pages) up front.
+    void reserveOutput(int begin, int end)
+    {
+        constexpr int every = 8;
+        std::vector<std::uint8_t> low(m_sliceSize), high(m_sliceSize);
+        std::size_t triangles = 0;
+        int sampled = 0;
+        for (int k = begin; k < end; k += every, ++sampled) {
+            buildMask(k, low);
+            buildMask(k + 1, high);
+            for (std::size_t idx = 0; idx + m_px + 1 < m_sliceSize; ++idx) {
+                triangles += m_table[cellCode(low.data(), high.data(), idx)].triangles.size();
+            }
+        }
+        const std::size_t estimate =
+            m_reserveShare * triangles * std::size_t(end - begin) / std::size_t(std::max(sampled, 1));
+        const std::size_t reserveTriangles = estimate + estimate / 4 + 1024;
+        const std::size_t reserveVertices = reserveTriangles * 6 / 10 + 1024;
+        m_mesh.triangles.reserve(reserveTriangles);
+        m_mesh.positions.reserve(reserveVertices);
+        m_mesh.normals.reserve(reserveVertices);
+        adviseHugePages(m_mesh.triangles.data(), reserveTriangles * sizeof(glm::uvec3));
+        adviseHugePages(m_mesh.positions.data(), reserveVertices * sizeof(glm::vec3));
+        adviseHugePages(m_mesh.normals.data(), reserveVertices * sizeof(glm::vec3));
+    }
+
     void buildMask(int k, std::vector<std::uint8_t>& mask) const
     {
         std::fill(mask.begin(), mask.end(), std::uint8_t(0));
@@ -128,10 +177,20 @@ private:
         const std::size_t px = m_px;
         for (int j = -1; j < m_grid.n.y; ++j) {
             const std::size_t rowStart = std::size_t(j + 1) * px;
-            for (int i = -1; i < m_grid.n.x; ++i) {
-                const std::size_t idx = rowStart + std::size_t(i + 1);
-                const int code = m0[idx] | m0[idx + 1] << 1 | m0[idx + px] << 2 | m0[idx + px + 1] << 3 |
-                                 m1[idx] << 4 | m1[idx + 1] << 5 | m1[idx + px] << 6 | m1[idx + px + 1] << 7;
+            const std::size_t rowEnd = rowStart + std::size_t(m_grid.n.x + 1);
+            for (std::size_t idx = rowStart; idx < rowEnd; ++idx) {
+                // Most cells are all air or all bone: skip 7 at a time when the 8 corner
+                // bytes of both rows of both slices agree.
+                if (idx + 8 <= rowEnd) {
+                    const std::uint64_t any = word(m0, idx) | word(m0, idx + px) | word(m1, idx) | word(m1, idx + px);
+                    const std::uint64_t all = word(m0, idx) & word(m0, idx + px) & word(m1, idx) & word(m1, idx + px);
+                    if (any == 0 || all == 0x0101010101010101ull) {
+                        idx += 6;
+                        continue;
+                    }
+                }
+                const int i = int(idx - rowStart) - 1;
+                const int code = cellCode(m0.data(), m1.data(), idx);
                 if (code == 0 || code == 255) {
                     continue;
                 }
@@ -215,6 +274,7 @@ private:
     const Grid& m_grid;
     const CaseTable& m_table;
     bool m_flip;
+    std::size_t m_reserveShare;
     std::size_t m_px;
     std::size_t m_sliceSize;
     TriMesh m_mesh;
@@ -253,9 +313,7 @@ void dropUnusedVertices(TriMesh& mesh)
 // the previous slab's last one, so its vertices there are the ones already made.
 void stitch(Slab& into, Slab& b)
 {
-    const std::uint32_t offset = std::uint32_t(into.mesh.positions.size());
-    std::vector<std::uint32_t> remap(b.mesh.positions.size());
-    std::iota(remap.begin(), remap.end(), offset);
+    std::vector<std::uint32_t> remap(b.mesh.positions.size(), noVertex);
     for (const auto& [mine, theirs] : {std::pair{&b.first.x, &into.last.x}, std::pair{&b.first.y, &into.last.y}}) {
         for (std::size_t q = 0; q < mine->size(); ++q) {
             if ((*mine)[q] != noVertex && (*theirs)[q] != noVertex) {
@@ -263,9 +321,14 @@ void stitch(Slab& into, Slab& b)
             }
         }
     }
-    into.mesh.positions.insert(into.mesh.positions.end(), b.mesh.positions.begin(), b.mesh.positions.end());
-    into.mesh.normals.insert(into.mesh.normals.end(), b.mesh.normals.begin(), b.mesh.normals.end());
-    into.mesh.triangles.reserve(into.mesh.triangles.size() + b.mesh.triangles.size());
+    std::uint32_t next = std::uint32_t(into.mesh.positions.size());
+    for (std::size_t v = 0; v < remap.size(); ++v) {
+        if (remap[v] == noVertex) {
+            remap[v] = next++;
+            into.mesh.positions.push_back(b.mesh.positions[v]);
+            into.mesh.normals.push_back(b.mesh.normals[v]);
+        }
+    }
     for (const glm::uvec3& t : b.mesh.triangles) {
         into.mesh.triangles.push_back(glm::uvec3(remap[t.x], remap[t.y], remap[t.z]));
     }
@@ -339,8 +402,8 @@ Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& opti
         for (int s = 0; s < slabCount; ++s) {
             const int begin = -1 + layers * s / slabCount;
             const int end = -1 + layers * (s + 1) / slabCount;
-            const auto work = [&grid, &table, &slabs, flip, s, begin, end] {
-                slabs[std::size_t(s)] = SlabExtractor(grid, table, flip).run(begin, end);
+            const auto work = [&grid, &table, &slabs, flip, s, begin, end, slabCount] {
+                slabs[std::size_t(s)] = SlabExtractor(grid, table, flip, s == 0 ? slabCount : 1).run(begin, end);
             };
             if (s + 1 < slabCount) {
                 workers.emplace_back(work);
@@ -349,15 +412,26 @@ Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& opti
             }
         }
     }
+    if (slabs.size() > 1) {
+        std::size_t triangles = 0, vertices = 0;
+        for (const Slab& slab : slabs) {
+            triangles += slab.mesh.triangles.size();
+            vertices += slab.mesh.positions.size();
+        }
+        TriMesh& mesh = slabs[0].mesh;
+        mesh.triangles.reserve(triangles);
+        mesh.positions.reserve(vertices);
+        mesh.normals.reserve(vertices);
+        adviseHugePages(mesh.triangles.data(), triangles * sizeof(glm::uvec3));
+        adviseHugePages(mesh.positions.data(), vertices * sizeof(glm::vec3));
+        adviseHugePages(mesh.normals.data(), vertices * sizeof(glm::vec3));
+    }
     for (std::size_t s = 1; s < slabs.size(); ++s) {
         stitch(slabs[0], slabs[s]);
         slabs[s] = Slab{};
     }
     Isosurface result;
     result.mesh = std::move(slabs[0].mesh);
-    if (slabs.size() > 1) {
-        dropUnusedVertices(result.mesh);
-    }
     if (options.keepLargestPiece) {
         result.pieces = keepLargestPiece(result.mesh);
         result.piecesDropped = result.pieces > 1 ? result.pieces - 1 : 0;

@@ -51,12 +51,12 @@ bool isTrue(const std::optional<std::string>& value)
 
 Expected<Volume> readMetaImage(const std::filesystem::path& path)
 {
-    Expected<std::vector<char>> file = readFileBytes(path);
+    Expected<FileBytes> file = readFileBytes(path);
     if (!file) {
         return fail(file.error());
     }
     const std::string name = "cannot read '" + path.string() + "': ";
-    const std::vector<char>& bytes = *file;
+    const FileBytes& bytes = *file;
     const std::string_view text(bytes.data(), bytes.size());
     // The header ends with the ElementDataFile line; inline data follows it.
     const std::size_t dataKey = lowercase(text.substr(0, std::min<std::size_t>(text.size(), 65536)))
@@ -126,13 +126,13 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
     const bool compressed = isTrue(field("CompressedData"));
 
     const std::string dataFile = *field("ElementDataFile");
-    std::vector<char> detached;
+    FileBytes detached;
     const char* data = bytes.data() + std::min(lineEnd + 1, bytes.size());
     std::size_t available = bytes.size() - std::min(lineEnd + 1, bytes.size());
     std::filesystem::path dataPath = path;
     if (lowercase(dataFile) != "local") {
         dataPath = path.parent_path() / dataFile;
-        Expected<std::vector<char>> read = readFileBytes(dataPath);
+        Expected<FileBytes> read = readFileBytes(dataPath);
         if (!read) {
             return fail(name + "its data file: " + read.error());
         }

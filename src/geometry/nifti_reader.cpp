@@ -70,12 +70,12 @@ void setLinear(VolumeHeader& header, const glm::mat3& linear)
 
 Expected<Volume> readNifti(const std::filesystem::path& path)
 {
-    Expected<std::vector<char>> file = readFileBytes(path);
+    Expected<FileBytes> file = readFileBytes(path);
     if (!file) {
         return fail(file.error());
     }
     const std::string name = "cannot read '" + path.string() + "': ";
-    const std::vector<char>& bytes = *file;
+    const FileBytes& bytes = *file;
     if (bytes.size() < headerSize) {
         return fail(name + "the file ends inside the 348-byte NIfTI header");
     }
@@ -117,7 +117,7 @@ Expected<Volume> readNifti(const std::filesystem::path& path)
         header.slope = slope;
         header.intercept = h.f32(116);
     }
-    const int units = bytes[123] & 7;
+    const int units = bytes.data()[123] & 7;
     const float toMm = units == 1 ? 1000.0f : units == 3 ? 0.001f : 1.0f;
     const glm::vec3 pixdim(std::fabs(h.f32(80)), std::fabs(h.f32(84)), std::fabs(h.f32(88)));
     const int qformCode = h.i16(252);

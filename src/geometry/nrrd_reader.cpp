@@ -42,11 +42,11 @@ std::optional<VoxelType> nrrdType(const std::string& text)
 }
 
 // Skips `lines` newline-terminated lines at the start of the data.
-std::size_t skipLines(const std::vector<char>& data, std::size_t start, long lines)
+std::size_t skipLines(const FileBytes& data, long lines)
 {
-    std::size_t at = start;
+    std::size_t at = 0;
     for (long l = 0; l < lines && at < data.size(); ++l) {
-        while (at < data.size() && data[at] != '\n') {
+        while (at < data.size() && data.data()[at] != '\n') {
             ++at;
         }
         ++at;
@@ -58,25 +58,22 @@ std::size_t skipLines(const std::vector<char>& data, std::size_t start, long lin
 
 Expected<Volume> readNrrd(const std::filesystem::path& path)
 {
-    Expected<std::vector<char>> file = readFileBytes(path);
+    Expected<FileBytes> file = readFileBytes(path);
     if (!file) {
         return fail(file.error());
     }
     const std::string name = "cannot read '" + path.string() + "': ";
-    const std::vector<char>& bytes = *file;
+    const FileBytes& bytes = *file;
     if (bytes.size() < 8 || std::string_view(bytes.data(), 7) != "NRRD000") {
         return fail(name + "not a NRRD file (it does not start with \"NRRD000\")");
     }
     std::string_view text(bytes.data(), bytes.size());
-    std::size_t headerEnd = text.find("\n\n");
-    std::size_t dataStart = headerEnd + 2;
-    if (const std::size_t crlf = text.find("\r\n\r\n"); crlf < headerEnd) {
+    // The header ends at the first empty line ("\n\n", or "\r\n\r\n" from Windows).
+    std::size_t headerEnd = std::min(text.find("\n\n"), text.size());
+    std::size_t dataStart = std::min(headerEnd + 2, text.size());
+    if (const std::size_t crlf = text.substr(0, headerEnd).find("\r\n\r"); crlf != std::string_view::npos) {
         headerEnd = crlf;
         dataStart = crlf + 4;
-    }
-    if (headerEnd == std::string_view::npos) {
-        headerEnd = text.size();
-        dataStart = text.size();
     }
     const std::vector<HeaderField> fields = parseHeaderFields(text.substr(0, headerEnd), ':');
     const auto field = [&](std::string_view key) { return findField(fields, key); };
@@ -145,33 +142,33 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
     if (!dataFile) {
         dataFile = field("datafile");
     }
-    std::vector<char> detached;
-    const std::vector<char>* payload = &bytes;
+    FileBytes detached;
+    const FileBytes* payload = &bytes;
     std::size_t start = dataStart;
     std::filesystem::path dataPath = path;
     if (dataFile && *dataFile != "LIST") {
         dataPath = std::filesystem::path(*dataFile).is_absolute() ? std::filesystem::path(*dataFile)
                                                                   : path.parent_path() / *dataFile;
-        Expected<std::vector<char>> data = readFileBytes(dataPath);
+        Expected<FileBytes> data = readFileBytes(dataPath);
         if (!data) {
             return fail(name + "its data file: " + data.error());
         }
         detached = std::move(*data);
         payload = &detached;
-        start = skipLines(detached, 0, integer("line skip"));
+        start = skipLines(detached, integer("line skip"));
     } else if (dataFile) {
         return fail(name + "data file lists are not supported");
     }
-    std::vector<char> inflated;
-    if (gzip && !isGzip(payload->data() + start, payload->size() - start) && payload == &detached) {
-        // readFileBytes already inflated the detached file.
-    } else if (gzip) {
+    FileBytes inflated;
+    // readFileBytes has already inflated a gzip data file.
+    const bool inflatedOnReading = payload == &detached && !isGzip(payload->data() + start, payload->size() - start);
+    if (gzip && !inflatedOnReading) {
         Expected<std::vector<char>> data = inflateBytes(dataPath, payload->data() + start,
                                                         payload->size() - start, 0);
         if (!data) {
             return fail(data.error());
         }
-        inflated = std::move(*data);
+        inflated = FileBytes(std::move(*data));
         payload = &inflated;
         start = 0;
     }

@@ -1,5 +1,6 @@
 // Voxel type conversion and the choice of reader by file name.
 #include "geometry/volume.h"
+#include "geometry/volume_io.h"
 
 #include <algorithm>
 #include <bit>
@@ -121,6 +122,8 @@ Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const Volume
         return fail(name + "data ends after " + std::to_string(available) + " of " +
                     std::to_string(needed) + " bytes");
     }
+    volume.values.reserve(count);
+    adviseHugePages(volume.values.data(), count * sizeof(float));
     volume.values.resize(count);
     convertVoxels(bytes, count, header.type, header.bigEndian, volume.values.data());
     if (header.slope != 1.0f || header.intercept != 0.0f) {

@@ -4,8 +4,15 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
-#include <fstream>
+#include <cstdint>
 #include <limits>
+#include <new>
+#include <utility>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <zlib.h>
 
@@ -62,25 +69,69 @@ Expected<std::vector<char>> inflateBytes(const std::filesystem::path& path, cons
     return out;
 }
 
-Expected<std::vector<char>> readFileBytes(const std::filesystem::path& path)
+FileBytes::FileBytes(FileBytes&& other) noexcept
+    : m_owned(std::move(other.m_owned)), m_mapped(std::exchange(other.m_mapped, nullptr)),
+      m_mappedSize(std::exchange(other.m_mappedSize, 0))
 {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in) {
-        return fail("cannot read '" + path.string() + "': no such file or not readable");
+}
+
+FileBytes& FileBytes::operator=(FileBytes&& other) noexcept
+{
+    if (this != &other) {
+        this->~FileBytes();
+        new (this) FileBytes(std::move(other));
     }
-    const std::streamsize size = in.tellg();
-    in.seekg(0);
-    std::vector<char> bytes(std::size_t(std::max<std::streamsize>(size, 0)));
-    if (size > 0 && !in.read(bytes.data(), size)) {
-        return fail("cannot read '" + path.string() + "': read error");
+    return *this;
+}
+
+FileBytes::~FileBytes()
+{
+    if (m_mapped) {
+        munmap(const_cast<char*>(m_mapped), m_mappedSize);
     }
-    if (bytes.empty()) {
-        return fail("cannot read '" + path.string() + "': the file is empty");
+}
+
+Expected<FileBytes> readFileBytes(const std::filesystem::path& path)
+{
+    const std::string name = "cannot read '" + path.string() + "': ";
+    const int fd = open(path.c_str(), O_RDONLY);
+    if (fd < 0) {
+        return fail(name + "no such file or not readable");
     }
+    struct stat info {};
+    if (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+        close(fd);
+        return fail(name + "not a regular file");
+    }
+    const std::size_t size = std::size_t(info.st_size);
+    if (size == 0) {
+        close(fd);
+        return fail(name + "the file is empty");
+    }
+    void* mapped = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    close(fd);
+    if (mapped == MAP_FAILED) {
+        return fail(name + "cannot map the file into memory");
+    }
+    FileBytes bytes(static_cast<const char*>(mapped), size);
     if (isGzip(bytes.data(), bytes.size())) {
-        return inflateBytes(path, bytes.data(), bytes.size(), 0);
+        Expected<std::vector<char>> inflated = inflateBytes(path, bytes.data(), bytes.size(), 0);
+        if (!inflated) {
+            return fail(inflated.error());
+        }
+        return FileBytes(std::move(*inflated));
     }
     return bytes;
+}
+
+void adviseHugePages(const void* data, std::size_t bytes)
+{
+    constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+    if (end > begin) {
+        madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    }
 }
 
 namespace {

@@ -14,8 +14,34 @@
 
 namespace platefit {
 
+// The bytes of a file: mapped into memory when stored plainly (a CT volume is
+// hundreds of MB, so it is not copied), or inflated when gzip-compressed.
+class FileBytes {
+public:
+    FileBytes() = default;
+    explicit FileBytes(std::vector<char> owned) : m_owned(std::move(owned)) {}
+    FileBytes(const char* mapped, std::size_t size) : m_mapped(mapped), m_mappedSize(size) {}
+    FileBytes(FileBytes&& other) noexcept;
+    FileBytes& operator=(FileBytes&& other) noexcept;
+    FileBytes(const FileBytes&) = delete;
+    FileBytes& operator=(const FileBytes&) = delete;
+    ~FileBytes();
+
+    const char* data() const { return m_mapped ? m_mapped : m_owned.data(); }
+    std::size_t size() const { return m_mapped ? m_mappedSize : m_owned.size(); }
+
+private:
+    std::vector<char> m_owned;
+    const char* m_mapped = nullptr;
+    std::size_t m_mappedSize = 0;
+};
+
 // The file's bytes; when they start with the gzip magic they are inflated first.
-Expected<std::vector<char>> readFileBytes(const std::filesystem::path& path);
+Expected<FileBytes> readFileBytes(const std::filesystem::path& path);
+
+// Asks the kernel to back a large buffer with huge pages: filling a 300 MB volume
+// page by page costs more than converting it (the call is a hint; it may do nothing).
+void adviseHugePages(const void* data, std::size_t bytes);
 
 // Inflates a gzip or zlib stream. expectedSize is a hint (0: unknown).
 Expected<std::vector<char>> inflateBytes(const std::filesystem::path& path, const char* data,

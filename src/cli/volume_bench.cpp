@@ -1,0 +1,140 @@
+// Synthetic CT and the timing of read + isosurface (see volume_bench.h).
+#include "cli/volume_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iomanip>
+#include <thread>
+#include <vector>
+
+#include "geometry/isosurface.h"
+#include "geometry/volume.h"
+
+namespace platefit {
+
+namespace {
+
+constexpr float boneIso = 300.0f;
+
+double millisecondsSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double median(std::vector<double> values)
+{
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+}
+
+// Hounsfield units of a head: air outside, soft tissue inside, a skull shell of
+// 7 mm whose middle layer is porous (a gyroid), so the surface has the many small
+// holes of real cancellous bone.
+std::int16_t headHu(glm::vec3 p, glm::vec3 radii)
+{
+    const float r = glm::length(p / radii);
+    if (r > 1.04f) {
+        return -1000;
+    }
+    if (r > 1.0f) {
+        return 40; // skin
+    }
+    const float depth = (1.0f - r) * radii.x; // mm below the outer skull surface (roughly)
+    if (depth > 7.0f) {
+        return 40;
+    }
+    if (depth < 2.0f || depth > 5.0f) {
+        return 1200; // cortical tables
+    }
+    const float f = 0.9f;
+    const float gyroid = std::sin(f * p.x) * std::cos(f * p.y) + std::sin(f * p.y) * std::cos(f * p.z) +
+                         std::sin(f * p.z) * std::cos(f * p.x);
+    return std::int16_t(300.0f + 600.0f * gyroid);
+}
+
+std::vector<std::int16_t> syntheticHead(glm::ivec3 dims, glm::vec3 spacing)
+{
+    std::vector<std::int16_t> voxels(std::size_t(dims.x) * dims.y * dims.z);
+    const glm::vec3 extent = glm::vec3(dims - 1) * spacing;
+    const glm::vec3 radii = 0.45f * extent;
+    const auto fill = [&](int zBegin, int zEnd) {
+        for (int k = zBegin; k < zEnd; ++k) {
+            for (int j = 0; j < dims.y; ++j) {
+                std::int16_t* row = voxels.data() + (std::size_t(k) * dims.y + j) * dims.x;
+                for (int i = 0; i < dims.x; ++i) {
+                    row[i] = headHu(glm::vec3(i, j, k) * spacing - 0.5f * extent, radii);
+                }
+            }
+        }
+    };
+    std::thread half([&] { fill(0, dims.z / 2); });
+    fill(dims.z / 2, dims.z);
+    half.join();
+    return voxels;
+}
+
+Status writeNrrd16(const std::filesystem::path& path, glm::ivec3 dims, glm::vec3 spacing,
+                   const std::vector<std::int16_t>& voxels)
+{
+    std::ofstream out(path, std::ios::binary);
+    out << "NRRD0004\ntype: short\ndimension: 3\nspace: left-posterior-superior\nsizes: " << dims.x << " "
+        << dims.y << " " << dims.z << "\nspace directions: (" << spacing.x << ",0,0) (0," << spacing.y
+        << ",0) (0,0," << spacing.z << ")\nendian: little\nencoding: raw\nspace origin: (0,0,0)\n\n";
+    out.write(reinterpret_cast<const char*>(voxels.data()), std::streamsize(voxels.size() * sizeof(std::int16_t)));
+    if (!out) {
+        return fail("cannot write the benchmark volume '" + path.string() + "'");
+    }
+    return Done{};
+}
+
+} // namespace
+
+Status runVolumeBenchmark(const VolumeBenchOptions& options, std::ostream& out)
+{
+    const glm::vec3 spacing(0.5f, 0.5f, 0.8f);
+    const std::filesystem::path folder =
+        options.scratch.empty() ? std::filesystem::temp_directory_path() : options.scratch;
+    const std::filesystem::path path = folder / "platefit_bench_volume.nrrd";
+    out << "synthetic head CT " << options.dims.x << " x " << options.dims.y << " x " << options.dims.z
+        << " int16, written to " << path.string() << '\n';
+    {
+        const Status written = writeNrrd16(path, options.dims, spacing, syntheticHead(options.dims, spacing));
+        if (!written) {
+            return written;
+        }
+    }
+    std::vector<double> readMs, surfaceMs, totalMs;
+    std::size_t triangles = 0, pieces = 0;
+    for (int run = 0; run < std::max(options.runs, 1); ++run) {
+        const auto start = std::chrono::steady_clock::now();
+        Expected<Volume> volume = readVolume(path);
+        if (!volume) {
+            std::filesystem::remove(path);
+            return fail(volume.error());
+        }
+        readMs.push_back(millisecondsSince(start));
+        const auto surfaceStart = std::chrono::steady_clock::now();
+        const Isosurface surface = extractIsosurface(*volume, {boneIso, options.step, true, options.threads});
+        surfaceMs.push_back(millisecondsSince(surfaceStart));
+        totalMs.push_back(millisecondsSince(start));
+        triangles = surface.mesh.triangles.size();
+        pieces = surface.pieces;
+    }
+    if (!options.keep) std::filesystem::remove(path);
+    const double voxels = double(options.dims.x) * options.dims.y * options.dims.z;
+    const double surface = median(surfaceMs), total = median(totalMs);
+    out << std::fixed << std::setprecision(1) << "  read NRRD          " << std::setw(8) << median(readMs) << " ms\n"
+        << "  isosurface         " << std::setw(8) << surface << " ms   (" << triangles << " triangles kept of "
+        << pieces << " pieces, step " << options.step << ")\n"
+        << "  read + isosurface  " << std::setw(8) << total << " ms   (median of " << totalMs.size() << ")\n"
+        << std::setprecision(0) << "  voxels/s           " << std::setw(8) << voxels / (surface / 1000.0) / 1e6
+        << " M (isosurface), " << voxels / (total / 1000.0) / 1e6 << " M (with reading)\n"
+        << "  triangles/s        " << std::setw(8) << double(triangles) / (surface / 1000.0) / 1e6
+        << " M (published flying edges: about 60 M triangles/s serial)\n";
+    return Done{};
+}
+
+} // namespace platefit

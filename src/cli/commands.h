@@ -41,5 +41,9 @@ std::string_view exportUsage();
 int runExport(std::span<const std::string> arguments, CliStreams& io);
 std::string_view benchUsage();
 int runBench(std::span<const std::string> arguments, CliStreams& io);
+std::string_view convertUsage();
+int runConvert(std::span<const std::string> arguments, CliStreams& io);
+std::string_view benchVolumeUsage();
+int runBenchVolume(std::span<const std::string> arguments, CliStreams& io);
 
 } // namespace platefit

@@ -9,6 +9,9 @@ std::vector<OptionSpec> withSurfaceOptions(std::vector<OptionSpec> options)
 {
     options.push_back({"mesh", true});
     options.push_back({"scale", true});
+    options.push_back({"iso", true});
+    options.push_back({"step", true});
+    options.push_back({"all-pieces", false});
     return options;
 }
 
@@ -25,18 +28,20 @@ Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments)
     if (!(*scale > 0.0f)) {
         return fail("--scale must be positive, got '" + *arguments.value("scale") + "'");
     }
-    return SurfaceSource{*path, *scale, ""};
+    auto step = arguments.integer("step", 1);
+    if (!step) {
+        return Error{step.error()};
+    }
+    const std::string* iso = arguments.value("iso");
+    return SurfaceSource{*path, *scale, iso ? *iso : "", *step, arguments.flag("all-pieces")};
 }
 
 SurfaceSource surfaceSourceOf(const Plan& plan) { return {plan.meshPath, plan.meshScale, plan.meshIso}; }
 
 Expected<SurfaceMesh> loadSurfaceMesh(const SurfaceSource& source, std::ostream& warnings)
 {
-    if (!source.iso.empty()) {
-        return fail("cannot read '" + source.path.string() + "': CT volumes are not supported yet");
-    }
     const Stopwatch clock;
-    auto loaded = loadMesh(source.path, LoadOptions{source.scale});
+    auto loaded = loadBoneSurface(source);
     if (!loaded) {
         return Error{loaded.error()};
     }

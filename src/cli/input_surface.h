@@ -10,22 +10,16 @@
 #include <vector>
 
 #include "cli/arguments.h"
+#include "geometry/bone_source.h"
 #include "geometry/mesh_io.h"
 #include "planning/plan.h"
 #include "planning/surface.h"
 
 namespace platefit {
 
-// Where the bone surface comes from.
-struct SurfaceSource {
-    std::filesystem::path path;
-    float scale = 1.0f;
-    std::string iso; // threshold for a CT volume; empty for a surface file
-};
-
 // The options of the surface source, to append to a subcommand's own.
 std::vector<OptionSpec> withSurfaceOptions(std::vector<OptionSpec> options);
-// --mesh (required) and --scale; errors are usage errors.
+// --mesh (required), --scale, and for a CT volume --iso, --step, --all-pieces; errors are usage errors.
 Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments);
 SurfaceSource surfaceSourceOf(const Plan& plan);
 

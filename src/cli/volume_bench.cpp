@@ -2,7 +2,6 @@
 #include "cli/volume_bench.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -10,7 +9,11 @@
 #include <thread>
 #include <vector>
 
+#include "cli/arguments.h"
+#include "cli/cli.h"
+#include "cli/commands.h"
 #include "geometry/isosurface.h"
+#include "geometry/stopwatch.h"
 #include "geometry/volume.h"
 
 namespace platefit {
@@ -18,11 +21,6 @@ namespace platefit {
 namespace {
 
 constexpr float boneIso = 300.0f;
-
-double millisecondsSince(std::chrono::steady_clock::time_point start)
-{
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 double median(std::vector<double> values)
 {
@@ -109,21 +107,21 @@ Status runVolumeBenchmark(const VolumeBenchOptions& options, std::ostream& out)
     std::vector<double> readMs, surfaceMs, totalMs;
     std::size_t triangles = 0, pieces = 0;
     for (int run = 0; run < std::max(options.runs, 1); ++run) {
-        const auto start = std::chrono::steady_clock::now();
+        const Stopwatch clock;
         Expected<Volume> volume = readVolume(path);
         if (!volume) {
             std::filesystem::remove(path);
             return fail(volume.error());
         }
-        readMs.push_back(millisecondsSince(start));
-        const auto surfaceStart = std::chrono::steady_clock::now();
+        const double readDone = clock.elapsedMs();
+        readMs.push_back(readDone);
         const Isosurface surface = extractIsosurface(*volume, {boneIso, options.step, true, options.threads});
-        surfaceMs.push_back(millisecondsSince(surfaceStart));
-        totalMs.push_back(millisecondsSince(start));
+        totalMs.push_back(clock.elapsedMs());
+        surfaceMs.push_back(totalMs.back() - readDone);
         triangles = surface.mesh.triangles.size();
         pieces = surface.pieces;
     }
-    if (!options.keep) std::filesystem::remove(path);
+    std::filesystem::remove(path);
     const double voxels = double(options.dims.x) * options.dims.y * options.dims.z;
     const double surface = median(surfaceMs), total = median(totalMs);
     out << std::fixed << std::setprecision(1) << "  read NRRD          " << std::setw(8) << median(readMs) << " ms\n"
@@ -135,6 +133,61 @@ Status runVolumeBenchmark(const VolumeBenchOptions& options, std::ostream& out)
         << "  triangles/s        " << std::setw(8) << double(triangles) / (surface / 1000.0) / 1e6
         << " M (published flying edges: about 60 M triangles/s serial)\n";
     return Done{};
+}
+
+std::string_view benchVolumeUsage()
+{
+    return R"(usage: platefit bench-volume [--size X,Y,Z] [--runs K] [--step K] [--threads N] [--scratch DIR]
+
+Writes a synthetic 16-bit head CT (default 512 x 512 x 300 voxels of
+0.5 x 0.5 x 0.8 mm: skull with porous bone) to a temporary NRRD, then times
+reading it and extracting the bone surface at 300 HU, as medians of K runs
+(default 3). Prints voxels/s and triangles/s.
+
+  --size X,Y,Z   voxels along each axis
+  --step K       voxel step of the isosurface (default 1)
+  --threads N    isosurface threads (default: one per hardware thread)
+  --scratch DIR  where the temporary NRRD goes (default: the system's temp folder)
+
+exit codes: 0 ok, 2 usage, 3 the temporary file cannot be written or read
+)";
+}
+
+int runBenchVolume(std::span<const std::string> words, CliStreams& io)
+{
+    constexpr std::string_view name = "bench-volume";
+    const std::vector<OptionSpec> specs{{"size", true}, {"runs", true}, {"step", true}, {"threads", true}, {"scratch", true}};
+    const auto arguments = Arguments::parse(words, specs);
+    if (!arguments) {
+        return usageError(io, name, arguments.error());
+    }
+    VolumeBenchOptions options;
+    if (arguments->value("size")) {
+        const auto size = arguments->vec3("size");
+        if (!size || glm::any(glm::lessThan(*size, glm::vec3(2.0f)))) {
+            return usageError(io, name, size ? "--size needs at least 2 voxels along each axis" : size.error());
+        }
+        options.dims = glm::ivec3(*size);
+    }
+    const auto runs = arguments->integer("runs", options.runs);
+    const auto step = arguments->integer("step", options.step);
+    const auto threads = arguments->integer("threads", options.threads);
+    for (const auto* value : {&runs, &step, &threads}) {
+        if (!*value) {
+            return usageError(io, name, value->error());
+        }
+    }
+    if (*runs < 1 || *step < 1 || *threads < 0) {
+        return usageError(io, name, "--runs and --step must be 1 or more, --threads 0 or more");
+    }
+    options.runs = *runs;
+    options.step = *step;
+    options.threads = *threads;
+    if (const std::string* scratch = arguments->value("scratch")) {
+        options.scratch = *scratch;
+    }
+    const Status done = runVolumeBenchmark(options, io.out);
+    return done ? ExitOk : commandError(io, name, ExitBadInput, done.error());
 }
 
 } // namespace platefit

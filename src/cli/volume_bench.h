@@ -17,7 +17,6 @@ struct VolumeBenchOptions {
     int runs = 3;
     int step = 1;
     int threads = 0; // 0: one per hardware thread
-    bool keep = false;
     std::filesystem::path scratch; // where the temporary NRRD goes; empty: the system temp folder
 };
 

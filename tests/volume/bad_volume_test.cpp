@@ -1,6 +1,7 @@
 // Broken volume files: each is refused with a message naming the file and the problem.
 #include <doctest/doctest.h>
 
+#include "support/test_files.h"
 #include "volume_writers.h"
 
 using namespace platefit;
@@ -41,7 +42,7 @@ bool has(const std::string& message, const std::string& part)
 
 TEST_CASE("wrong magic")
 {
-    const std::filesystem::path dir = test::scratchFolder("bad_magic");
+    const std::filesystem::path dir = test::scratchDir("volume/bad_magic");
     test::writeNrrd(dir / "a.nrrd", small(), {});
     test::writeBytes(dir / "b.nrrd", "NRRX" + test::readAll(dir / "a.nrrd").substr(4));
     CHECK(has(errorOf(dir / "b.nrrd"), "not a NRRD file"));
@@ -59,7 +60,7 @@ TEST_CASE("wrong magic")
 
 TEST_CASE("header fields missing")
 {
-    const std::filesystem::path dir = test::scratchFolder("bad_fields");
+    const std::filesystem::path dir = test::scratchDir("volume/bad_fields");
     test::writeNrrd(dir / "a.nrrd", small(), {});
     test::writeBytes(dir / "b.nrrd", withLine(test::readAll(dir / "a.nrrd"), "sizes: 8 7 6\n", ""));
     CHECK(has(errorOf(dir / "b.nrrd"), "no 'sizes' field"));
@@ -79,7 +80,7 @@ TEST_CASE("header fields missing")
 
 TEST_CASE("data shorter than the header says")
 {
-    const std::filesystem::path dir = test::scratchFolder("bad_short");
+    const std::filesystem::path dir = test::scratchDir("volume/bad_short");
     const std::size_t bytes = 8 * 7 * 6 * 2;
     test::writeNrrd(dir / "a.nrrd", small(), {});
     std::string nrrd = test::readAll(dir / "a.nrrd");
@@ -104,7 +105,7 @@ TEST_CASE("data shorter than the header says")
 
 TEST_CASE("unsupported voxel types")
 {
-    const std::filesystem::path dir = test::scratchFolder("bad_type");
+    const std::filesystem::path dir = test::scratchDir("volume/bad_type");
     test::writeNrrd(dir / "a.nrrd", small(), {});
     test::writeBytes(dir / "b.nrrd", withLine(test::readAll(dir / "a.nrrd"), "type: short", "type: int64"));
     CHECK(has(errorOf(dir / "b.nrrd"), "unsupported voxel type 'int64'"));
@@ -126,7 +127,7 @@ TEST_CASE("unsupported voxel types")
 
 TEST_CASE("gzip errors")
 {
-    const std::filesystem::path dir = test::scratchFolder("bad_gzip");
+    const std::filesystem::path dir = test::scratchDir("volume/bad_gzip");
     test::writeNifti(dir / "a.nii.gz", small(), {}, true);
     const std::string gz = test::readAll(dir / "a.nii.gz");
     test::writeBytes(dir / "b.nii.gz", gz.substr(0, gz.size() / 2));
@@ -149,7 +150,7 @@ TEST_CASE("gzip errors")
 
 TEST_CASE("missing files and unknown extensions")
 {
-    const std::filesystem::path dir = test::scratchFolder("bad_missing");
+    const std::filesystem::path dir = test::scratchDir("volume/bad_missing");
     CHECK(has(errorOf(dir / "none.nrrd"), "no such file"));
     CHECK(has(errorOf(dir / "none.xyz"), "not a volume"));
     test::writeBytes(dir / "empty.nii", "");

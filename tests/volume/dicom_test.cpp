@@ -8,6 +8,7 @@
 #include "geometry/isosurface.h"
 #include "geometry/mesh_topology.h"
 #include "surface_checks.h"
+#include "support/test_files.h"
 #include "volume_writers.h"
 
 using namespace platefit;
@@ -32,7 +33,7 @@ TEST_CASE("a DICOM series written with GDCM reads back in Hounsfield units where
 {
     glm::vec3 centre;
     const Volume written = ctBall(centre);
-    const std::filesystem::path folder = test::scratchFolder("dicom_series");
+    const std::filesystem::path folder = test::scratchDir("volume/dicom_series");
     test::writeDicomSeries(folder, written, "1.2.826.0.1.3680043.2.1125.1.1", 0.5f, -1024.0f);
 
     const Expected<Volume> read = readVolume(folder);
@@ -64,7 +65,7 @@ TEST_CASE("a DICOM series written with GDCM reads back in Hounsfield units where
 TEST_CASE("a slice file stands for its folder")
 {
     glm::vec3 centre;
-    const std::filesystem::path folder = test::scratchFolder("dicom_file");
+    const std::filesystem::path folder = test::scratchDir("volume/dicom_file");
     test::writeDicomSeries(folder, ctBall(centre), "1.2.3.4");
     const Expected<Volume> read = readVolume(folder / "slice1005.dcm");
     REQUIRE(read.ok());
@@ -75,7 +76,7 @@ TEST_CASE("a folder with two series is refused and both are named")
 {
     glm::vec3 centre;
     const Volume v = ctBall(centre);
-    const std::filesystem::path folder = test::scratchFolder("dicom_mixed");
+    const std::filesystem::path folder = test::scratchDir("volume/dicom_mixed");
     test::writeDicomSeries(folder, v, "1.2.3.4.100", 1.0f, -1024.0f, "a");
     test::writeDicomSeries(folder, v, "1.2.3.4.200", 1.0f, -1024.0f, "b");
     const Expected<Volume> read = readVolume(folder);
@@ -88,7 +89,7 @@ TEST_CASE("a folder with two series is refused and both are named")
 TEST_CASE("missing slices are reported with the files on either side")
 {
     glm::vec3 centre;
-    const std::filesystem::path folder = test::scratchFolder("dicom_missing");
+    const std::filesystem::path folder = test::scratchDir("volume/dicom_missing");
     test::writeDicomSeries(folder, ctBall(centre), "1.2.3.4");
     std::filesystem::remove(folder / "slice1007.dcm");
     std::filesystem::remove(folder / "slice1008.dcm");
@@ -100,7 +101,7 @@ TEST_CASE("missing slices are reported with the files on either side")
 
 TEST_CASE("a folder without DICOM slices is refused")
 {
-    const std::filesystem::path folder = test::scratchFolder("dicom_empty");
+    const std::filesystem::path folder = test::scratchDir("volume/dicom_empty");
     test::writeBytes(folder / "notes.txt", "not an image");
     const Expected<Volume> read = readVolume(folder);
     REQUIRE_FALSE(read.ok());

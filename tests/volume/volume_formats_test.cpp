@@ -8,6 +8,7 @@
 #include "geometry/isosurface.h"
 #include "geometry/mesh_topology.h"
 #include "surface_checks.h"
+#include "support/test_files.h"
 #include "volume_writers.h"
 
 using namespace platefit;
@@ -48,7 +49,7 @@ Volume grid(const FormatCase& c, const std::function<float(glm::vec3)>& field)
 
 std::filesystem::path write(const FormatCase& c, const Volume& v, const std::string& stem)
 {
-    const std::filesystem::path dir = test::scratchFolder(std::string("formats_") + c.name + "_" + stem);
+    const std::filesystem::path dir = test::scratchDir(std::string("volume/formats_") + c.name + "_" + stem);
     switch (c.format) {
     case Format::Nrrd: test::writeNrrd(dir / "v.nrrd", v, c.encoding); return dir / "v.nrrd";
     case Format::NrrdGzip: test::writeNrrd(dir / "v.nrrd", v, c.encoding, true); return dir / "v.nrrd";
@@ -135,7 +136,7 @@ TEST_CASE("an anisotropic, translated, rotated NRRD lands where its header says"
     const glm::vec3 centre = origin + direction * (index * spacing);
     const float radius = 10.0f;
     const Volume v = test::sampleVolume(dims, spacing, origin, direction, test::ballField(centre, radius));
-    const std::filesystem::path path = test::scratchFolder("world") / "rotated.nrrd";
+    const std::filesystem::path path = test::scratchDir("volume/world") / "rotated.nrrd";
     test::writeNrrd(path, v, {VoxelType::Int16, 100, 0});
     CHECK(test::readAll(path).find("space origin: (120,-340,55)") != std::string::npos);
 

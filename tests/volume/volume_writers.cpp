@@ -1,6 +1,8 @@
 // Writers of test volumes in NRRD, NIfTI-1, MetaImage, INRIMAGE-4 and DICOM.
 #include "volume_writers.h"
 
+#include "support/test_files.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -127,15 +129,6 @@ std::vector<char> encodeVoxels(const Volume& volume, const Encoding& e)
     return out;
 }
 
-void writeBytes(const std::filesystem::path& path, const std::string& bytes)
-{
-    std::ofstream out(path, std::ios::binary);
-    out.write(bytes.data(), std::streamsize(bytes.size()));
-    if (!out) {
-        throw std::runtime_error("test could not write " + path.string());
-    }
-}
-
 void writeGzip(const std::filesystem::path& path, const std::string& bytes)
 {
     gzFile file = gzopen(path.string().c_str(), "wb6");
@@ -150,14 +143,6 @@ std::string readAll(const std::filesystem::path& path)
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
-}
-
-std::filesystem::path scratchFolder(const std::string& name)
-{
-    const std::filesystem::path folder = std::filesystem::path(PLATEFIT_TEST_OUTPUT_DIR) / "volume" / name;
-    std::filesystem::remove_all(folder);
-    std::filesystem::create_directories(folder);
-    return folder;
 }
 
 void writeNrrd(const std::filesystem::path& path, const Volume& volume, const Encoding& encoding, bool gzip,

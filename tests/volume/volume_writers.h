@@ -47,11 +47,7 @@ void writeInr(const std::filesystem::path& path, const Volume& volume, const Enc
 void writeDicomSeries(const std::filesystem::path& folder, const Volume& volume, const std::string& seriesUid,
                       float slope = 1.0f, float intercept = -1024.0f, const std::string& prefix = "slice");
 
-void writeBytes(const std::filesystem::path& path, const std::string& bytes);
 void writeGzip(const std::filesystem::path& path, const std::string& bytes);
 std::string readAll(const std::filesystem::path& path);
-
-// A fresh empty folder for one test under the build tree's test output.
-std::filesystem::path scratchFolder(const std::string& name);
 
 } // namespace platefit::test

@@ -1,0 +1,107 @@
+// `platefit convert`: a CT volume turned into its bone surface and written as STL,
+// the job that used to need a separate program.
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "cli/arguments.h"
+#include "cli/cli.h"
+#include "cli/commands.h"
+#include "geometry/bone_source.h"
+#include "geometry/mesh_topology.h"
+#include "geometry/stopwatch.h"
+
+namespace platefit {
+
+std::string_view convertUsage()
+{
+    return R"(usage: platefit convert VOLUME --iso VALUE|bone|dense-bone -o SURFACE.stl
+                        [--step K] [--all-pieces] [--scale S] [--ascii]
+
+Reads a CT volume and writes the isosurface at the threshold as STL, in mm in
+the volume's world frame (so it lines up with other surfaces of the same scan).
+
+  VOLUME            .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha, .inr, .inr.gz, or a
+                    folder holding one DICOM series
+  --iso VALUE       voxels at or above VALUE are bone; 'bone' is 300 HU and
+                    'dense-bone' 700 HU (for CT in Hounsfield units)
+  -o, --out FILE    the STL to write
+  --step K          use every K-th voxel along each axis (quick previews; default 1)
+  --all-pieces      keep every piece of the surface (default: only the largest,
+                    which drops speckle and loose fragments)
+  --scale S         multiply positions by S
+  --ascii           write ASCII STL instead of binary
+
+exit codes: 0 ok, 2 usage, 3 unreadable volume or unwritable output
+)";
+}
+
+namespace {
+
+constexpr std::string_view kName = "convert";
+
+} // namespace
+
+int runConvert(std::span<const std::string> words, CliStreams& io)
+{
+    if (words.empty() || words[0].rfind("-", 0) == 0) {
+        return usageError(io, kName, "the volume comes first: platefit convert VOLUME --iso VALUE -o OUT.stl");
+    }
+    std::vector<std::string> rest(words.begin() + 1, words.end());
+    for (std::string& word : rest) {
+        word = word == "-o" ? "--out" : word;
+    }
+    const std::vector<OptionSpec> options{{"iso", true},         {"out", true},   {"step", true},
+                                          {"all-pieces", false}, {"scale", true}, {"ascii", false}};
+    const auto arguments = Arguments::parse(rest, options);
+    if (!arguments) {
+        return usageError(io, kName, arguments.error());
+    }
+    const auto iso = arguments->required("iso");
+    const auto out = arguments->required("out");
+    const auto step = arguments->integer("step", 1);
+    const auto scale = arguments->number("scale", 1.0f);
+    for (const Expected<std::string>* required : {&iso, &out}) {
+        if (!*required) {
+            return usageError(io, kName, required->error());
+        }
+    }
+    if (!step || *step < 1) {
+        return usageError(io, kName, step ? "--step must be 1 or more" : step.error());
+    }
+    if (!scale || !(*scale > 0.0f)) {
+        return usageError(io, kName, scale ? "--scale must be positive" : scale.error());
+    }
+    if (const Expected<float> value = parseIso(*iso); !value) {
+        return usageError(io, kName, value.error());
+    }
+    const std::filesystem::path volume = words[0];
+    if (!isVolumePath(volume)) {
+        return usageError(io, kName, "'" + volume.string() + "' is not a volume (see --help for the formats)");
+    }
+    const Stopwatch clock;
+    const auto loaded = loadBoneSurface({volume, *scale, *iso, *step, arguments->flag("all-pieces")});
+    if (!loaded) {
+        return commandError(io, kName, ExitBadInput, loaded.error());
+    }
+    const double surfaceMs = clock.elapsedMs();
+    for (const std::string& warning : loaded->report.warnings) {
+        io.err << "warning: " << warning << '\n';
+    }
+    const Status written = writeStl(*out, loaded->mesh, arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary);
+    if (!written) {
+        return commandError(io, kName, ExitBadInput, written.error());
+    }
+    const ShellCheck shell = checkShell(loaded->mesh);
+    const glm::vec3 size = boundingBox(loaded->mesh).size();
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(1) << "wrote " << *out << ": " << loaded->mesh.triangles.size()
+         << " triangles, " << shell.components << (shell.components == 1 ? " piece" : " pieces")
+         << (shell.closedManifold() ? ", closed" : ", NOT closed") << ", " << size.x << " x " << size.y << " x "
+         << size.z << " mm, volume " << std::setprecision(0) << shell.volume << " mm3 (read + surface "
+         << surfaceMs << " ms)\n";
+    io.out << line.str();
+    return ExitOk;
+}
+
+} // namespace platefit

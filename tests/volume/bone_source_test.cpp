@@ -1,0 +1,163 @@
+// One entry point for the bone surface: surface files pass through the mesh
+// reader, volumes need a threshold and become their isosurface; the CLI's
+// `convert`, `bench-volume` and --mesh VOLUME --iso use it.
+#include <doctest/doctest.h>
+
+#include "cli/cli.h"
+#include "cli/cli_runner.h"
+#include "geometry/bone_source.h"
+#include "geometry/mesh_topology.h"
+#include "support/test_files.h"
+#include "support/test_meshes.h"
+#include "surface_checks.h"
+#include "volume_writers.h"
+
+using namespace platefit;
+using test::contains;
+using test::runPlatefit;
+
+namespace {
+
+const glm::vec3 centre(10.0f, -20.0f, 30.0f);
+
+// A CT-like shell in HU: bone (1000 HU) between radii 12 and 20 mm, air elsewhere.
+std::filesystem::path writeCtShell(const std::filesystem::path& dir)
+{
+    const auto shell = test::shellField(centre, 12.0f, 20.0f);
+    const Volume v = test::sampleVolume(glm::ivec3(48), glm::vec3(1.0f), centre - glm::vec3(23.5f), glm::mat3(1.0f),
+                                        [&](glm::vec3 p) { return std::clamp(300.0f + 150.0f * shell(p), -1000.0f, 1000.0f); });
+    const std::filesystem::path path = dir / "shell.nrrd";
+    test::writeNrrd(path, v, {VoxelType::Int16, 1, 0});
+    return path;
+}
+
+SurfaceSource source(const std::filesystem::path& path, const std::string& iso, int step = 1, bool allPieces = false,
+                     float scale = 1.0f)
+{
+    return SurfaceSource{path, scale, iso, step, allPieces};
+}
+
+} // namespace
+
+TEST_CASE("thresholds are numbers or the bone presets")
+{
+    CHECK(*parseIso("bone") == doctest::Approx(300.0f));
+    CHECK(*parseIso("dense-bone") == doctest::Approx(700.0f));
+    CHECK(*parseIso("-250.5") == doctest::Approx(-250.5f));
+    for (const char* bad : {"", "soft", "3x", "nan"}) {
+        CHECK_FALSE(parseIso(bad).ok());
+    }
+}
+
+TEST_CASE("a volume becomes its bone surface, the largest piece unless all are asked for")
+{
+    const std::filesystem::path path = writeCtShell(test::scratchDir("volume/bone_source"));
+    const Expected<LoadedMesh> none = loadBoneSurface(source(path, ""));
+    REQUIRE_FALSE(none.ok());
+    CHECK(contains(none.error(), "pass --iso"));
+
+    const Expected<LoadedMesh> outer = loadBoneSurface(source(path, "bone"));
+    REQUIRE_MESSAGE(outer.ok(), (outer.ok() ? "" : outer.error()));
+    CHECK(checkShell(outer->mesh).closedOutward());
+    CHECK(checkShell(outer->mesh).components == 1);
+    CHECK(test::worstSphereDistance(outer->mesh, centre, {20.0f}) < 0.5f);
+    CHECK(outer->report.trianglesRead == outer->mesh.triangles.size());
+    REQUIRE(outer->report.warnings.size() == 1);
+    CHECK(contains(outer->report.warnings[0], "largest of 2 pieces"));
+
+    const Expected<LoadedMesh> both = loadBoneSurface(source(path, "bone", 1, true));
+    REQUIRE(both.ok());
+    CHECK(checkShell(both->mesh).components == 2);
+    CHECK(both->report.warnings.empty());
+
+    const Expected<LoadedMesh> doubled = loadBoneSurface(source(path, "bone", 2, false, 2.0f));
+    REQUIRE(doubled.ok());
+    CHECK(doubled->mesh.triangles.size() * 3 < outer->mesh.triangles.size());
+    CHECK(test::worstSphereDistance(doubled->mesh, 2.0f * centre, {40.0f}) < 2.0f);
+
+    const Expected<LoadedMesh> above = loadBoneSurface(source(path, "5000"));
+    REQUIRE_FALSE(above.ok());
+    CHECK(contains(above.error(), "no surface at iso 5000"));
+    CHECK_FALSE(loadBoneSurface(source(path, "lots")).ok());
+}
+
+TEST_CASE("a surface file passes through the mesh reader")
+{
+    const std::filesystem::path dir = test::scratchDir("volume/bone_source_stl");
+    REQUIRE(writeStl(dir / "box.stl", test::boxMesh({0, 0, 0}, {30, 40, 50})).ok());
+    const Expected<LoadedMesh> box = loadBoneSurface(source(dir / "box.stl", "bone"));
+    REQUIRE(box.ok());
+    CHECK(box->mesh.triangles.size() == 12);
+    CHECK(box->report.warnings.size() == 1);
+    CHECK(contains(box->report.warnings.back(), "--iso is ignored"));
+}
+
+TEST_CASE("platefit convert writes the bone surface as STL")
+{
+    const std::filesystem::path dir = test::scratchDir("volume/convert");
+    const std::string volume = writeCtShell(dir).string();
+    const std::string out = (dir / "bone.stl").string();
+    const auto run = runPlatefit({"convert", volume, "--iso", "bone", "-o", out});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    CHECK(contains(run.out, "1 piece, closed"));
+    CHECK(contains(run.err, "largest of 2 pieces"));
+    const Expected<LoadedMesh> written = loadMesh(out);
+    REQUIRE(written.ok());
+    CHECK(checkShell(written->mesh).closedOutward());
+    CHECK(test::worstSphereDistance(written->mesh, centre, {20.0f}) < 0.5f);
+
+    const auto all = runPlatefit({"convert", volume, "--iso", "300", "--all-pieces", "--step", "2", "--out", out});
+    REQUIRE_MESSAGE(all.code == ExitOk, all.err);
+    CHECK(contains(all.out, "2 pieces, closed"));
+
+    CHECK(runPlatefit({"convert", volume, "-o", out}).code == ExitUsage);
+    CHECK(runPlatefit({"convert", volume, "--iso", "bone"}).code == ExitUsage);
+    CHECK(runPlatefit({"convert", volume, "--iso", "soft", "-o", out}).code == ExitUsage);
+    CHECK(runPlatefit({"convert", volume, "--iso", "bone", "--step", "0", "-o", out}).code == ExitUsage);
+    CHECK(runPlatefit({"convert", "--iso", "bone", "-o", out}).code == ExitUsage);
+    CHECK(runPlatefit({"convert", (dir / "x.stl").string(), "--iso", "bone", "-o", out}).code == ExitUsage);
+    const auto missing = runPlatefit({"convert", (dir / "none.nrrd").string(), "--iso", "bone", "-o", out});
+    CHECK(missing.code == ExitBadInput);
+    CHECK(contains(missing.err, "none.nrrd"));
+}
+
+TEST_CASE("--mesh accepts a volume with --iso")
+{
+    const std::filesystem::path dir = test::scratchDir("volume/place_volume");
+    const std::string volume = writeCtShell(dir).string();
+    const std::string top = std::to_string(centre.x) + "," + std::to_string(centre.y) + "," +
+                            std::to_string(centre.z + 20.0f);
+    const auto placed = runPlatefit({"place", "--mesh", volume, "--iso", "bone", "--plate", "M-4138", "--center", top,
+                                     "--out", (dir / "plate.stl").string()});
+    CHECK_MESSAGE(placed.code == ExitOk, placed.err);
+    CHECK(std::filesystem::exists(dir / "plate.stl"));
+    const auto noIso = runPlatefit({"place", "--mesh", volume, "--plate", "M-4138", "--center", top});
+    CHECK(noIso.code == ExitBadInput);
+    CHECK(contains(noIso.err, "pass --iso"));
+}
+
+TEST_CASE("platefit convert opens the sample skull")
+{
+    const std::filesystem::path sample = PLATEFIT_SAMPLE_VOLUME;
+    if (sample.empty() || !std::filesystem::exists(sample)) {
+        MESSAGE("skipped: the sample volume is missing (install libcgal-demo and re-run cmake)");
+        return;
+    }
+    const std::string out = (test::scratchDir("volume/convert_sample") / "skull.stl").string();
+    const auto run = runPlatefit({"convert", sample.string(), "--iso", "2.9", "-o", out});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    CHECK(contains(run.out, "1 piece, closed"));
+}
+
+TEST_CASE("bench-volume times a small synthetic CT")
+{
+    const std::filesystem::path dir = test::scratchDir("volume/bench");
+    const auto run = runPlatefit({"bench-volume", "--size", "96,80,40", "--runs", "1", "--scratch", dir.string()});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    for (const char* row : {"read NRRD", "isosurface", "read + isosurface", "voxels/s", "triangles/s"}) {
+        CHECK_MESSAGE(contains(run.out, row), row);
+    }
+    CHECK_FALSE(std::filesystem::exists(dir / "platefit_bench_volume.nrrd"));
+    CHECK(runPlatefit({"bench-volume", "--size", "1,2,3"}).code == ExitUsage);
+    CHECK(runPlatefit({"bench-volume", "--runs", "0"}).code == ExitUsage);
+}

@@ -1,0 +1,193 @@
+// Synthetic CT and the timing of read + isosurface (see volume_bench.h).
+#include "cli/volume_bench.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iomanip>
+#include <thread>
+#include <vector>
+
+#include "cli/arguments.h"
+#include "cli/cli.h"
+#include "cli/commands.h"
+#include "geometry/isosurface.h"
+#include "geometry/stopwatch.h"
+#include "geometry/volume.h"
+
+namespace platefit {
+
+namespace {
+
+constexpr float boneIso = 300.0f;
+
+double median(std::vector<double> values)
+{
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+}
+
+// Hounsfield units of a head: air outside, soft tissue inside, a skull shell of
+// 7 mm whose middle layer is porous (a gyroid), so the surface has the many small
+// holes of real cancellous bone.
+std::int16_t headHu(glm::vec3 p, glm::vec3 radii)
+{
+    const float r = glm::length(p / radii);
+    if (r > 1.04f) {
+        return -1000;
+    }
+    if (r > 1.0f) {
+        return 40; // skin
+    }
+    const float depth = (1.0f - r) * radii.x; // mm below the outer skull surface (roughly)
+    if (depth > 7.0f) {
+        return 40;
+    }
+    if (depth < 2.0f || depth > 5.0f) {
+        return 1200; // cortical tables
+    }
+    const float f = 0.9f;
+    const float gyroid = std::sin(f * p.x) * std::cos(f * p.y) + std::sin(f * p.y) * std::cos(f * p.z) +
+                         std::sin(f * p.z) * std::cos(f * p.x);
+    return std::int16_t(300.0f + 600.0f * gyroid);
+}
+
+std::vector<std::int16_t> syntheticHead(glm::ivec3 dims, glm::vec3 spacing)
+{
+    std::vector<std::int16_t> voxels(std::size_t(dims.x) * dims.y * dims.z);
+    const glm::vec3 extent = glm::vec3(dims - 1) * spacing;
+    const glm::vec3 radii = 0.45f * extent;
+    const auto fill = [&](int zBegin, int zEnd) {
+        for (int k = zBegin; k < zEnd; ++k) {
+            for (int j = 0; j < dims.y; ++j) {
+                std::int16_t* row = voxels.data() + (std::size_t(k) * dims.y + j) * dims.x;
+                for (int i = 0; i < dims.x; ++i) {
+                    row[i] = headHu(glm::vec3(i, j, k) * spacing - 0.5f * extent, radii);
+                }
+            }
+        }
+    };
+    std::thread half([&] { fill(0, dims.z / 2); });
+    fill(dims.z / 2, dims.z);
+    half.join();
+    return voxels;
+}
+
+Status writeNrrd16(const std::filesystem::path& path, glm::ivec3 dims, glm::vec3 spacing,
+                   const std::vector<std::int16_t>& voxels)
+{
+    std::ofstream out(path, std::ios::binary);
+    out << "NRRD0004\ntype: short\ndimension: 3\nspace: left-posterior-superior\nsizes: " << dims.x << " "
+        << dims.y << " " << dims.z << "\nspace directions: (" << spacing.x << ",0,0) (0," << spacing.y
+        << ",0) (0,0," << spacing.z << ")\nendian: little\nencoding: raw\nspace origin: (0,0,0)\n\n";
+    out.write(reinterpret_cast<const char*>(voxels.data()), std::streamsize(voxels.size() * sizeof(std::int16_t)));
+    if (!out) {
+        return fail("cannot write the benchmark volume '" + path.string() + "'");
+    }
+    return Done{};
+}
+
+} // namespace
+
+Status runVolumeBenchmark(const VolumeBenchOptions& options, std::ostream& out)
+{
+    const glm::vec3 spacing(0.5f, 0.5f, 0.8f);
+    const std::filesystem::path folder =
+        options.scratch.empty() ? std::filesystem::temp_directory_path() : options.scratch;
+    const std::filesystem::path path = folder / "platefit_bench_volume.nrrd";
+    out << "synthetic head CT " << options.dims.x << " x " << options.dims.y << " x " << options.dims.z
+        << " int16, written to " << path.string() << '\n';
+    {
+        const Status written = writeNrrd16(path, options.dims, spacing, syntheticHead(options.dims, spacing));
+        if (!written) {
+            return written;
+        }
+    }
+    std::vector<double> readMs, surfaceMs, totalMs;
+    std::size_t triangles = 0, pieces = 0;
+    for (int run = 0; run < std::max(options.runs, 1); ++run) {
+        const Stopwatch clock;
+        Expected<Volume> volume = readVolume(path);
+        if (!volume) {
+            std::filesystem::remove(path);
+            return fail(volume.error());
+        }
+        const double readDone = clock.elapsedMs();
+        readMs.push_back(readDone);
+        const Isosurface surface = extractIsosurface(*volume, {boneIso, options.step, true, options.threads});
+        totalMs.push_back(clock.elapsedMs());
+        surfaceMs.push_back(totalMs.back() - readDone);
+        triangles = surface.mesh.triangles.size();
+        pieces = surface.pieces;
+    }
+    std::filesystem::remove(path);
+    const double voxels = double(options.dims.x) * options.dims.y * options.dims.z;
+    const double surface = median(surfaceMs), total = median(totalMs);
+    out << std::fixed << std::setprecision(1) << "  read NRRD          " << std::setw(8) << median(readMs) << " ms\n"
+        << "  isosurface         " << std::setw(8) << surface << " ms   (" << triangles << " triangles kept of "
+        << pieces << " pieces, step " << options.step << ")\n"
+        << "  read + isosurface  " << std::setw(8) << total << " ms   (median of " << totalMs.size() << ")\n"
+        << std::setprecision(0) << "  voxels/s           " << std::setw(8) << voxels / (surface / 1000.0) / 1e6
+        << " M (isosurface), " << voxels / (total / 1000.0) / 1e6 << " M (with reading)\n"
+        << "  triangles/s        " << std::setw(8) << double(triangles) / (surface / 1000.0) / 1e6
+        << " M (published flying edges: about 60 M triangles/s serial)\n";
+    return Done{};
+}
+
+std::string_view benchVolumeUsage()
+{
+    return R"(usage: platefit bench-volume [--size X,Y,Z] [--runs K] [--step K] [--threads N] [--scratch DIR]
+
+Writes a synthetic 16-bit head CT (default 512 x 512 x 300 voxels of
+0.5 x 0.5 x 0.8 mm: skull with porous bone) to a temporary NRRD, then times
+reading it and extracting the bone surface at 300 HU, as medians of K runs
+(default 3). Prints voxels/s and triangles/s.
+
+  --size X,Y,Z   voxels along each axis
+  --step K       voxel step of the isosurface (default 1)
+  --threads N    isosurface threads (default: one per hardware thread)
+  --scratch DIR  where the temporary NRRD goes (default: the system's temp folder)
+
+exit codes: 0 ok, 2 usage, 3 the temporary file cannot be written or read
+)";
+}
+
+int runBenchVolume(std::span<const std::string> words, CliStreams& io)
+{
+    constexpr std::string_view name = "bench-volume";
+    const std::vector<OptionSpec> specs{{"size", true}, {"runs", true}, {"step", true}, {"threads", true}, {"scratch", true}};
+    const auto arguments = Arguments::parse(words, specs);
+    if (!arguments) {
+        return usageError(io, name, arguments.error());
+    }
+    VolumeBenchOptions options;
+    if (arguments->value("size")) {
+        const auto size = arguments->vec3("size");
+        if (!size || glm::any(glm::lessThan(*size, glm::vec3(2.0f)))) {
+            return usageError(io, name, size ? "--size needs at least 2 voxels along each axis" : size.error());
+        }
+        options.dims = glm::ivec3(*size);
+    }
+    const auto runs = arguments->integer("runs", options.runs);
+    const auto step = arguments->integer("step", options.step);
+    const auto threads = arguments->integer("threads", options.threads);
+    for (const auto* value : {&runs, &step, &threads}) {
+        if (!*value) {
+            return usageError(io, name, value->error());
+        }
+    }
+    if (*runs < 1 || *step < 1 || *threads < 0) {
+        return usageError(io, name, "--runs and --step must be 1 or more, --threads 0 or more");
+    }
+    options.runs = *runs;
+    options.step = *step;
+    options.threads = *threads;
+    if (const std::string* scratch = arguments->value("scratch")) {
+        options.scratch = *scratch;
+    }
+    const Status done = runVolumeBenchmark(options, io.out);
+    return done ? ExitOk : commandError(io, name, ExitBadInput, done.error());
+}
+
+} // namespace platefit

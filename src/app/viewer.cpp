@@ -73,12 +73,21 @@ int runViewer(const ViewerOptions& options)
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, options.samples);
+    // The 3D view is multisampled in its own offscreen target; the window holds
+    // only that image and the 2D panels (which ImGui anti-aliases itself).
+    glfwWindowHint(GLFW_SAMPLES, 0);
     GLFWwindow* window = glfwCreateWindow(options.size.x, options.size.y, "platefit", nullptr, nullptr);
     if (window == nullptr) {
         std::fputs("platefit: cannot create an OpenGL 3.3 core window\n", stderr);
         glfwTerminate();
         return 1;
+    }
+    glm::ivec2 framebuffer;
+    glfwGetFramebufferSize(window, &framebuffer.x, &framebuffer.y);
+    if (framebuffer != options.size && framebuffer.x > 0 && framebuffer.y > 0) {
+        // A high-DPI screen scales the window: --size is the framebuffer's (the screenshot's) size.
+        glfwSetWindowSize(window, options.size.x * options.size.x / framebuffer.x,
+                          options.size.y * options.size.y / framebuffer.y);
     }
     glfwMakeContextCurrent(window);
     glfwSwapInterval(options.frames > 0 ? 0 : 1); // a benchmark must not wait for vsync

@@ -41,6 +41,7 @@ bool ViewerApp::start(const ViewerOptions& options)
     glfwGetFramebufferSize(m_window, &framebuffer.x, &framebuffer.y);
     glfwGetWindowSize(m_window, &window.x, &window.y);
     layout(framebuffer, window);
+    m_samples = options.samples;
     bool ok = true;
     auto failed = [&](const std::string& message) {
         report(message, true);
@@ -95,6 +96,9 @@ int ViewerApp::run(const ViewerOptions& options)
             // The final frame (and its screenshot) shows every plate built.
             submitJobs();
             m_worker.waitIdle();
+        }
+        if (options.spin != 0.0f) {
+            m_camera.rotateY(options.spin);
         }
         auto begin = Clock::now();
         std::clock_t cpuBegin = std::clock();
@@ -224,14 +228,19 @@ void ViewerApp::syncPlateMeshes()
 void ViewerApp::renderScene()
 {
     SceneContent content;
+    SceneKey key;
+    key.view = m_camera.view();
+    key.viewport = m_view;
     if (m_state.hasBone()) {
         content.bone = &m_boneMesh;
+        key.bone = true;
         const auto& kept = m_state.kept();
         for (std::size_t i = 0; i < kept.size(); ++i) {
             auto mesh = m_plateMeshes.find(kept[i].id);
             if (mesh != m_plateMeshes.end()) {
-                bool selected = m_state.selected() == i;
-                content.plates.push_back({&mesh->second.mesh, selected ? PlateLook::Selected : PlateLook::Kept});
+                PlateLook look = m_state.selected() == i ? PlateLook::Selected : PlateLook::Kept;
+                content.plates.push_back({&mesh->second.mesh, look});
+                key.plates.emplace_back(kept[i].id, mesh->second.revision, static_cast<int>(look));
             }
         }
         const PlateSlot& current = m_state.current();
@@ -239,6 +248,7 @@ void ViewerApp::renderScene()
             auto mesh = m_plateMeshes.find(current.id);
             if (m_showPlate && mesh != m_plateMeshes.end()) {
                 content.plates.push_back({&mesh->second.mesh, PlateLook::Current});
+                key.plates.emplace_back(current.id, mesh->second.revision, static_cast<int>(PlateLook::Current));
             }
             const auto& samples = current.geometry.baseline.samples;
             for (std::size_t i : visibleMarkers()) {
@@ -250,9 +260,48 @@ void ViewerApp::renderScene()
             content.center = current.geometry.placement.center;
         }
     }
+    key.markers = content.markers;
+    key.hovered = content.hoveredMarker;
+    key.center = content.center;
+    if (renderCachedScene(content, key)) {
+        return;
+    }
     glm::ivec2 framebuffer;
     glfwGetFramebufferSize(m_window, &framebuffer.x, &framebuffer.y);
     m_renderer->render(content, m_camera, framebuffer, m_view);
+}
+
+bool ViewerApp::renderCachedScene(const SceneContent& content, const SceneKey& key)
+{
+    glm::ivec2 size(m_view.z, m_view.w);
+    bool fresh = false;
+    if (!m_viewTargetFailed && (!m_viewTarget || m_viewTarget->size() != size)) {
+        m_viewTarget.reset();
+        auto target = OffscreenTarget::create(size, m_samples);
+        if (!target) {
+            m_viewTargetFailed = true; // draw to the window from now on
+            report("drawing without an offscreen buffer: " + target.error(), true);
+        } else {
+            m_viewTarget = std::move(*target);
+            fresh = true;
+        }
+    }
+    if (!m_viewTarget) {
+        return false;
+    }
+    if (fresh || !(key == m_drawnKey)) {
+        m_viewTarget->bind();
+        m_renderer->render(content, m_camera, size, glm::ivec4(0, 0, size));
+        m_viewTarget->resolve();
+        OffscreenTarget::bindDefault();
+        m_drawnKey = key;
+    }
+    float scale = 1.0f / m_pixelScale;
+    ImVec2 from(m_view.x * scale, m_view.y * scale);
+    ImVec2 to((m_view.x + m_view.z) * scale, (m_view.y + m_view.w) * scale);
+    auto texture = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(m_viewTarget->colorTexture()));
+    ImGui::GetBackgroundDrawList()->AddImage(texture, from, to, ImVec2(0, 1), ImVec2(1, 0));
+    return true;
 }
 
 Status ViewerApp::openAny(const std::filesystem::path& path, const std::string& iso)

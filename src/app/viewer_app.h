@@ -4,11 +4,14 @@
 // (the Controls panel and status line), viewer_input.cpp (mouse and keys in the 3D view).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "app/app_state.h"
 #include "app/file_browser.h"
@@ -17,6 +20,7 @@
 #include "app/viewer_options.h"
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
+#include "render/offscreen_target.h"
 #include "render/scene_renderer.h"
 
 struct GLFWwindow;
@@ -47,6 +51,18 @@ private:
         std::uint64_t revision = 0;
         GpuMesh mesh;
     };
+    // Everything the 3D view's pixels depend on: when it is unchanged the last
+    // image is shown again instead of drawing 100,000 triangles in software.
+    struct SceneKey {
+        glm::mat4 view{0.0f};
+        glm::ivec4 viewport{0};
+        bool bone = false;
+        std::vector<std::tuple<int, std::uint64_t, int>> plates; // id, built revision, look
+        std::vector<glm::vec3> markers;
+        int hovered = -1;
+        std::optional<glm::vec3> center;
+        bool operator==(const SceneKey&) const = default;
+    };
 
     // viewer_app.cpp
     void frame(const std::optional<std::filesystem::path>& screenshot, bool interactive);
@@ -55,6 +71,9 @@ private:
     Status writeScreenshot(const std::filesystem::path& path, glm::ivec2 size) const;
     void syncPlateMeshes();
     void renderScene();
+    // The scene drawn into m_viewTarget only when its key changed; false when
+    // there is no offscreen target (then the scene is drawn straight to the window).
+    bool renderCachedScene(const SceneContent& content, const SceneKey& key);
     // A CT volume without a threshold asks for one first.
     Status openAny(const std::filesystem::path& path, const std::string& iso);
     void boneChanged();
@@ -97,6 +116,10 @@ private:
     Camera m_camera;
     GpuMesh m_boneMesh;
     std::map<int, PlateMesh> m_plateMeshes;
+    std::optional<OffscreenTarget> m_viewTarget;
+    bool m_viewTargetFailed = false;
+    SceneKey m_drawnKey;
+    int m_samples = 4;
     FrameStats m_stats;
     FrameStats m_cpuStats; // process CPU (all threads, llvmpipe's too): unaffected by a busy machine
     std::string m_screenshotError;

@@ -91,13 +91,15 @@ const char* viewerUsage()
 {
     return "usage: platefit [MESH | PLAN.json] [--plan PLAN.json] [--plate ARTICLE]\n"
            "                [--center X,Y,Z [--angle DEG]] [--view NAME] [--size WxH]\n"
-           "                [--iso VALUE|bone|dense-bone] [--samples N] [--frames N [--screenshot OUT.png]]\n"
+           "                [--iso VALUE|bone|dense-bone] [--samples N]\n"
+           "                [--frames N [--spin DEG] [--screenshot OUT.png]]\n"
            "       platefit <subcommand> ...   (headless; see platefit help)\n"
            "  MESH      bone surface (.stl, .obj) or CT volume (NRRD, NIfTI, MetaImage, INR, DICOM folder)\n"
            "  --view    all, coronal|anterior, posterior, sagittal|left, right,\n"
            "            axial|superior, inferior\n"
            "  --samples multisampling (default 4; 0 renders faster in software)\n"
-           "  --frames  render N frames and exit, printing frame times (benchmark, screenshots)\n";
+           "  --frames  render N frames and exit, printing frame times (benchmark, screenshots)\n"
+           "  --spin    turn the view by DEG each frame, so every frame is drawn anew\n";
 }
 
 Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
@@ -173,6 +175,12 @@ Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
                 return bad("a positive number of frames");
             }
             options.frames = *frames;
+        } else if (arg == "--spin") {
+            auto spin = parseFloat(value);
+            if (!spin) {
+                return bad("an angle in degrees per frame");
+            }
+            options.spin = *spin;
         } else if (arg == "--screenshot") {
             options.screenshot = value;
         } else {
@@ -184,6 +192,9 @@ Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
     }
     if (options.screenshot && options.frames == 0) {
         return fail("--screenshot needs --frames N");
+    }
+    if (options.spin != 0.0f && options.frames == 0) {
+        return fail("--spin needs --frames N");
     }
     return options;
 }

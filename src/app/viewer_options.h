@@ -1,6 +1,6 @@
 // The viewer's command line: `platefit [MESH | PLAN.json] [--plan PLAN.json]
 // [--plate ARTICLE] [--center X,Y,Z [--angle DEG]] [--view NAME] [--size WxH]
-// [--iso VALUE] [--samples N] [--frames N [--screenshot OUT.png]]`.
+// [--iso VALUE] [--samples N] [--frames N [--spin DEG] [--screenshot OUT.png]]`.
 #pragma once
 
 #include <filesystem>
@@ -25,9 +25,10 @@ struct ViewerOptions {
     std::optional<float> angle; // degrees, see directionFromAngle
     StartView view = StartView::All;
     glm::ivec2 size{1280, 800}; // framebuffer size
-    int samples = 4;            // multisampling; 0 is much faster on a software renderer
+    int samples = 4;            // multisampling of the 3D view; 0 is much faster in software
     std::string iso;            // threshold when the mesh is a CT volume: a number, bone, dense-bone
     int frames = 0;             // 0: run until the window closes
+    float spin = 0.0f;          // degrees the camera turns each frame (benchmarks every frame redrawn)
     std::optional<std::filesystem::path> screenshot;
     bool help = false;
 };

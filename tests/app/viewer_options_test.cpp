@@ -10,7 +10,7 @@ TEST_CASE("the viewer's command line with every option")
 {
     auto parsed = parseViewerOptions({"skull.stl", "--plate", "M-4322", "--center", "1.5,-2,30",
                                       "--angle", "-45", "--view", "sagittal", "--size", "640x480",
-                                      "--frames", "3", "--screenshot", "out.png", "--iso", "2.9", "--samples", "0"});
+                                      "--frames", "3", "--screenshot", "out.png", "--iso", "2.9", "--samples", "0", "--spin", "2"});
     REQUIRE(parsed.ok());
     const ViewerOptions& o = *parsed;
     REQUIRE(o.mesh);
@@ -30,6 +30,7 @@ TEST_CASE("the viewer's command line with every option")
     CHECK(*o.screenshot == "out.png");
     CHECK(o.iso == "2.9");
     CHECK(o.samples == 0);
+    CHECK(o.spin == doctest::Approx(2.0));
 }
 
 TEST_CASE("no arguments: defaults, no mesh")
@@ -85,6 +86,7 @@ TEST_CASE("mistakes are reported with the option's name")
     CHECK(message({"--bogus", "1"}).find("unknown option --bogus") != std::string::npos);
     CHECK(message({"--angle", "10"}).find("--center") != std::string::npos);
     CHECK(message({"--screenshot", "x.png"}).find("--frames") != std::string::npos);
+    CHECK(message({"--spin", "3"}).find("--frames") != std::string::npos);
     CHECK(message({"--samples", "32"}).find("--samples") != std::string::npos);
     CHECK(message({"--iso", "soft"}).find("--iso") != std::string::npos);
     CHECK(message({"a.stl", "b.stl"}).find("more than one mesh") != std::string::npos);

@@ -1,7 +1,8 @@
 // The viewer's window object: owns the GLFW window, the ImGui context, the
 // renderer, the plan being edited and the implant worker. Its methods are
-// split by concern: viewer_app.cpp (window, frame loop, files), viewer_panel.cpp
-// (the Controls panel and status line), viewer_input.cpp (mouse and keys in the 3D view).
+// split by concern: viewer_app.cpp (window, frame loop, files, the 3D view),
+// viewer_panel.cpp (the Controls panel), viewer_overlays.cpp (status line, welcome,
+// popups), viewer_input.cpp (mouse and keys in the 3D view).
 #pragma once
 
 #include <cstdint>
@@ -83,7 +84,7 @@ private:
     void report(const std::string& message, bool error = false);
     bool withCurrent() const { return m_showPlate; }
 
-    // viewer_panel.cpp
+    // viewer_panel.cpp and viewer_overlays.cpp
     void drawControls();
     void drawPlateModels();
     void drawPlacement();

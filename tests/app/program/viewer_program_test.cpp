@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <stb_image.h>
@@ -92,6 +94,10 @@ TEST_CASE("a bad file on the viewer's command line fails with a message, not a c
     test::writeBytes(folder / "broken.stl", "solid nothing\n");
     int status = runViewer("'" + (folder / "broken.stl").string() + "' 2> '" + (folder / "err.txt").string() + "'");
     CHECK(status != 0);
+    std::ifstream err(folder / "err.txt");
+    std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+    INFO("stderr: " << message);
+    CHECK(message.find("broken.stl") != std::string::npos); // the message names the file
 }
 
 } // namespace platefit

@@ -1,0 +1,118 @@
+// What the viewer shows besides the Controls panel: the status line at the
+// bottom, the welcome screen, the file browser and the volume threshold popup.
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "app/ui_colours.h"
+#include "app/viewer_app.h"
+
+namespace platefit {
+
+void ViewerApp::drawBrowser()
+{
+    auto chosen = m_browser.draw();
+    if (!chosen) {
+        return;
+    }
+    switch (m_browseFor) {
+    case Browse::Open:
+        m_openPath = chosen->string();
+        if (Status s = openAny(*chosen, ""); !s) {
+            report(s.error(), true);
+        }
+        break;
+    case Browse::SavePlan:
+        m_planPath = chosen->string();
+        savePlan();
+        break;
+    case Browse::Export: m_exportPath = chosen->string(); break;
+    }
+}
+
+void ViewerApp::drawStatusLine()
+{
+    float scale = 1.0f / m_pixelScale;
+    float top = (m_view.y + m_view.w) * scale;
+    ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(0, top));
+    ImGui::SetNextWindowSize(ImVec2(size.x, size.y - top));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(12, 6));
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.09f, 0.10f, 0.11f, 1.0f));
+    ImGui::Begin("Status", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoBringToFrontOnFocus);
+    if (m_state.hasBone()) {
+        ImGui::Text("%s  |  %zu triangles", m_state.bone().path.filename().string().c_str(),
+                    m_state.bone().surface->mesh().triangles.size());
+    } else {
+        ImGui::TextDisabled("no bone surface open");
+    }
+    ImGui::SameLine(0.0f, 24.0f);
+    ImGui::TextDisabled("%s", mouseHint().c_str());
+    if (m_worker.busy() || m_state.building(withCurrent())) {
+        ImGui::SameLine(0.0f, 24.0f);
+        ImGui::TextColored(goldColour, "building plates...");
+    }
+    if (!m_message.empty()) {
+        ImGui::SameLine(0.0f, 24.0f);
+        if (m_messageIsError) {
+            ImGui::TextColored(errorColour, "%s", m_message.c_str());
+        } else {
+            ImGui::TextUnformatted(m_message.c_str());
+        }
+    }
+    ImGui::End();
+    ImGui::PopStyleColor();
+    ImGui::PopStyleVar();
+}
+
+void ViewerApp::drawWelcome()
+{
+    float scale = 1.0f / m_pixelScale;
+    ImVec2 centre((m_view.x + m_view.z * 0.5f) * scale, (m_view.y + m_view.w * 0.5f) * scale);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(420, 0));
+    ImGui::Begin("Welcome", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                         ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextColored(goldColour, "platefit");
+    ImGui::TextWrapped("Open the patient's bone surface (STL or OBJ from CT) or a saved plan to begin.");
+    ImGui::Spacing();
+    if (ImGui::Button("Open...", ImVec2(-1, 0))) {
+        m_browseFor = Browse::Open;
+        m_browser.open(m_openPath, "Open a bone surface or plan");
+    }
+    ImGui::TextDisabled("or drop a file onto this window");
+    ImGui::End();
+}
+
+void ViewerApp::drawVolumePrompt()
+{
+    if (!m_pendingVolume) {
+        return;
+    }
+    ImGui::OpenPopup("CT volume threshold");
+    if (ImGui::BeginPopupModal("CT volume threshold", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("%s is a CT volume.", m_pendingVolume->filename().string().c_str());
+        ImGui::TextUnformatted("The bone surface is taken where the volume crosses the threshold");
+        ImGui::TextDisabled("(CT in Hounsfield units: about 300 for bone, 700 for dense bone)");
+        ImGui::InputFloat("threshold", &m_volumeIso, 0.1f, 1.0f, "%.2f");
+        if (ImGui::Button("Open", ImVec2(120, 0))) {
+            std::filesystem::path path = *std::exchange(m_pendingVolume, std::nullopt);
+            char iso[32];
+            std::snprintf(iso, sizeof iso, "%g", m_volumeIso);
+            if (Status s = openAny(path, iso); !s) {
+                report(s.error(), true);
+            }
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel", ImVec2(120, 0))) {
+            m_pendingVolume.reset();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+}
+
+} // namespace platefit

@@ -105,7 +105,7 @@ Status runVolumeBenchmark(const VolumeBenchOptions& options, std::ostream& out)
         }
     }
     std::vector<double> readMs, surfaceMs, totalMs;
-    std::size_t triangles = 0, pieces = 0;
+    std::size_t triangles = 0, kept = 0, pieces = 0;
     for (int run = 0; run < std::max(options.runs, 1); ++run) {
         const Stopwatch clock;
         Expected<Volume> volume = readVolume(path);
@@ -118,15 +118,16 @@ Status runVolumeBenchmark(const VolumeBenchOptions& options, std::ostream& out)
         const Isosurface surface = extractIsosurface(*volume, {boneIso, options.step, true, options.threads});
         totalMs.push_back(clock.elapsedMs());
         surfaceMs.push_back(totalMs.back() - readDone);
-        triangles = surface.mesh.triangles.size();
+        triangles = surface.trianglesExtracted;
+        kept = surface.mesh.triangles.size();
         pieces = surface.pieces;
     }
     std::filesystem::remove(path);
     const double voxels = double(options.dims.x) * options.dims.y * options.dims.z;
     const double surface = median(surfaceMs), total = median(totalMs);
     out << std::fixed << std::setprecision(1) << "  read NRRD          " << std::setw(8) << median(readMs) << " ms\n"
-        << "  isosurface         " << std::setw(8) << surface << " ms   (" << triangles << " triangles kept of "
-        << pieces << " pieces, step " << options.step << ")\n"
+        << "  isosurface         " << std::setw(8) << surface << " ms   (" << triangles << " triangles in " << pieces
+        << " pieces; the largest, kept, has " << kept << "; step " << options.step << ")\n"
         << "  read + isosurface  " << std::setw(8) << total << " ms   (median of " << totalMs.size() << ")\n"
         << std::setprecision(0) << "  voxels/s           " << std::setw(8) << voxels / (surface / 1000.0) / 1e6
         << " M (isosurface), " << voxels / (total / 1000.0) / 1e6 << " M (with reading)\n"

@@ -75,6 +75,17 @@ struct Slab {
     SliceCache first, last; // the slices where this slab meets its neighbours
 };
 
+// Room for the output without regrowing, in huge pages (see adviseHugePages).
+void reserveMesh(TriMesh& mesh, std::size_t triangles, std::size_t vertices)
+{
+    mesh.triangles.reserve(triangles);
+    mesh.positions.reserve(vertices);
+    mesh.normals.reserve(vertices);
+    adviseHugePages(mesh.triangles.data(), triangles * sizeof(glm::uvec3));
+    adviseHugePages(mesh.positions.data(), vertices * sizeof(glm::vec3));
+    adviseHugePages(mesh.normals.data(), vertices * sizeof(glm::vec3));
+}
+
 class SlabExtractor {
 public:
     // reserveShare: how many slabs' worth of output to reserve room for (the first
@@ -146,12 +157,7 @@ private:
             m_reserveShare * triangles * std::size_t(end - begin) / std::size_t(std::max(sampled, 1));
         const std::size_t reserveTriangles = estimate + estimate / 4 + 1024;
         const std::size_t reserveVertices = reserveTriangles * 6 / 10 + 1024;
-        m_mesh.triangles.reserve(reserveTriangles);
-        m_mesh.positions.reserve(reserveVertices);
-        m_mesh.normals.reserve(reserveVertices);
-        adviseHugePages(m_mesh.triangles.data(), reserveTriangles * sizeof(glm::uvec3));
-        adviseHugePages(m_mesh.positions.data(), reserveVertices * sizeof(glm::vec3));
-        adviseHugePages(m_mesh.normals.data(), reserveVertices * sizeof(glm::vec3));
+        reserveMesh(m_mesh, reserveTriangles, reserveVertices);
     }
 
     void buildMask(int k, std::vector<std::uint8_t>& mask) const
@@ -282,33 +288,6 @@ private:
     std::uint32_t m_zValidFrom = 0;
 };
 
-// Drops vertices no triangle uses, keeping the order of the rest.
-void dropUnusedVertices(TriMesh& mesh)
-{
-    std::vector<std::uint32_t> remap(mesh.positions.size(), noVertex);
-    for (const glm::uvec3& t : mesh.triangles) {
-        remap[t.x] = remap[t.y] = remap[t.z] = 0;
-    }
-    std::uint32_t next = 0;
-    for (std::size_t v = 0; v < remap.size(); ++v) {
-        if (remap[v] != noVertex) {
-            remap[v] = next;
-            mesh.positions[next] = mesh.positions[v];
-            if (!mesh.normals.empty()) {
-                mesh.normals[next] = mesh.normals[v];
-            }
-            ++next;
-        }
-    }
-    mesh.positions.resize(next);
-    if (!mesh.normals.empty()) {
-        mesh.normals.resize(next);
-    }
-    for (glm::uvec3& t : mesh.triangles) {
-        t = glm::uvec3(remap[t.x], remap[t.y], remap[t.z]);
-    }
-}
-
 // Appends slab b to the stitched mesh; b's first slice is the same grid slice as
 // the previous slab's last one, so its vertices there are the ones already made.
 void stitch(Slab& into, Slab& b)
@@ -340,42 +319,7 @@ void stitch(Slab& into, Slab& b)
     into.last = std::move(b.last);
 }
 
-std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t i)
-{
-    while (parent[i] != i) {
-        parent[i] = parent[parent[i]];
-        i = parent[i];
-    }
-    return i;
-}
-
 } // namespace
-
-std::size_t keepLargestPiece(TriMesh& mesh)
-{
-    std::vector<std::uint32_t> parent(mesh.positions.size());
-    std::iota(parent.begin(), parent.end(), 0u);
-    for (const glm::uvec3& t : mesh.triangles) {
-        for (const std::uint32_t other : {t.y, t.z}) {
-            const std::uint32_t ra = findRoot(parent, t.x), rb = findRoot(parent, other);
-            if (ra != rb) {
-                parent[std::max(ra, rb)] = std::min(ra, rb);
-            }
-        }
-    }
-    std::vector<std::uint32_t> count(mesh.positions.size(), 0);
-    std::size_t pieces = 0;
-    for (const glm::uvec3& t : mesh.triangles) {
-        pieces += count[findRoot(parent, t.x)]++ == 0 ? 1 : 0;
-    }
-    if (pieces <= 1) {
-        return pieces;
-    }
-    const std::uint32_t largest = std::uint32_t(std::max_element(count.begin(), count.end()) - count.begin());
-    std::erase_if(mesh.triangles, [&](const glm::uvec3& t) { return findRoot(parent, t.x) != largest; });
-    dropUnusedVertices(mesh);
-    return pieces;
-}
 
 Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& options)
 {
@@ -418,13 +362,7 @@ Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& opti
             triangles += slab.mesh.triangles.size();
             vertices += slab.mesh.positions.size();
         }
-        TriMesh& mesh = slabs[0].mesh;
-        mesh.triangles.reserve(triangles);
-        mesh.positions.reserve(vertices);
-        mesh.normals.reserve(vertices);
-        adviseHugePages(mesh.triangles.data(), triangles * sizeof(glm::uvec3));
-        adviseHugePages(mesh.positions.data(), vertices * sizeof(glm::vec3));
-        adviseHugePages(mesh.normals.data(), vertices * sizeof(glm::vec3));
+        reserveMesh(slabs[0].mesh, triangles, vertices);
     }
     for (std::size_t s = 1; s < slabs.size(); ++s) {
         stitch(slabs[0], slabs[s]);
@@ -432,6 +370,7 @@ Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& opti
     }
     Isosurface result;
     result.mesh = std::move(slabs[0].mesh);
+    result.trianglesExtracted = result.mesh.triangles.size();
     if (options.keepLargestPiece) {
         result.pieces = keepLargestPiece(result.mesh);
         result.piecesDropped = result.pieces > 1 ? result.pieces - 1 : 0;

@@ -31,6 +31,7 @@ TEST_CASE("a ball becomes one closed outward sphere within half a voxel")
     CHECK(check.components == 1);
     CHECK(check.eulerCharacteristic == 2); // genus 0
     CHECK(s.pieces == 1);
+    CHECK(s.trianglesExtracted == s.mesh.triangles.size());
     CHECK(test::worstSphereDistance(s.mesh, centre, {radius}) < 0.5f);
     CHECK(check.volume == doctest::Approx(test::ballVolume(radius)).epsilon(0.03));
     REQUIRE(s.mesh.normals.size() == s.mesh.positions.size());
@@ -52,6 +53,8 @@ TEST_CASE("a shell gives two closed pieces with all pieces kept, the outer one b
     const Isosurface largest = extractIsosurface(shell, {});
     CHECK(largest.pieces == 2);
     CHECK(largest.piecesDropped == 1);
+    CHECK(largest.trianglesExtracted == all.mesh.triangles.size());
+    CHECK(largest.mesh.triangles.size() < all.mesh.triangles.size());
     const ShellCheck outer = checkShell(largest.mesh);
     CHECK(outer.closedOutward());
     CHECK(outer.components == 1);

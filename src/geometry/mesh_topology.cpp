@@ -1,9 +1,10 @@
 // Edge-based topology checks of triangle meshes.
 #include "geometry/mesh_topology.h"
 
+#include "geometry/disjoint_sets.h"
+
 #include <algorithm>
 #include <cstdint>
-#include <numeric>
 #include <vector>
 
 namespace platefit {
@@ -28,15 +29,6 @@ struct HalfEdge {
     std::uint32_t triangle;
 };
 
-std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t i)
-{
-    while (parent[i] != i) {
-        parent[i] = parent[parent[i]];
-        i = parent[i];
-    }
-    return i;
-}
-
 } // namespace
 
 ShellCheck checkShell(const TriMesh& mesh)
@@ -58,8 +50,7 @@ ShellCheck checkShell(const TriMesh& mesh)
         return x.low != y.low ? x.low < y.low : x.high < y.high;
     });
 
-    std::vector<std::uint32_t> parent(mesh.triangles.size());
-    std::iota(parent.begin(), parent.end(), 0u);
+    DisjointSets pieces(mesh.triangles.size());
     for (std::size_t i = 0; i < halfEdges.size();) {
         std::size_t j = i + 1;
         while (j < halfEdges.size() && halfEdges[j].low == halfEdges[i].low &&
@@ -76,7 +67,7 @@ ShellCheck checkShell(const TriMesh& mesh)
             ++check.misorientedEdges;
         }
         for (std::size_t k = i + 1; k < j; ++k) {
-            parent[findRoot(parent, halfEdges[k].triangle)] = findRoot(parent, halfEdges[i].triangle);
+            pieces.unite(halfEdges[k].triangle, halfEdges[i].triangle);
         }
         i = j;
     }
@@ -88,8 +79,8 @@ ShellCheck checkShell(const TriMesh& mesh)
     const auto vertices = static_cast<long>(std::count(used.begin(), used.end(), true));
     check.eulerCharacteristic =
         vertices - static_cast<long>(check.edges) + static_cast<long>(mesh.triangles.size());
-    for (std::uint32_t t = 0; t < parent.size(); ++t) {
-        if (findRoot(parent, t) == t) {
+    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+        if (pieces.find(t) == t) {
             ++check.components;
         }
     }

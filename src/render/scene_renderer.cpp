@@ -73,6 +73,26 @@ void applyMaterial(const ShaderProgram& program, const Material& material)
     program.set("uRim", material.rim);
 }
 
+// Markers a baseline samples every millimetre merge into a blob that hides the
+// plate when zoomed out: no wider than their typical spacing on screen.
+float crowdedDiameter(const std::vector<glm::vec3>& markers, const Camera& camera,
+                      glm::ivec2 viewSize, float diameter)
+{
+    if (markers.size() < 2) {
+        return diameter;
+    }
+    std::vector<float> spacing;
+    spacing.reserve(markers.size() - 1);
+    glm::vec2 previous{camera.project(markers.front(), viewSize)};
+    for (std::size_t i = 1; i < markers.size(); ++i) {
+        const glm::vec2 next{camera.project(markers[i], viewSize)};
+        spacing.push_back(glm::length(next - previous));
+        previous = next;
+    }
+    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+    return std::clamp(spacing[spacing.size() / 2], std::min(4.0f, diameter), diameter);
+}
+
 } // namespace
 
 Expected<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const SceneStyle& style)
@@ -142,7 +162,7 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera,
     }
     glDisable(GL_CULL_FACE);
 
-    drawMarkers(content, camera, view, projection, viewSize.y);
+    drawMarkers(content, camera, view, projection, viewSize);
     if (content.showInset) {
         drawInset(camera, glm::ivec4(viewport.x, bottom, viewport.z, viewport.w));
     }
@@ -153,7 +173,7 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera,
 }
 
 void SceneRenderer::drawMarkers(const SceneContent& content, const Camera& camera,
-                                const glm::mat4& view, const glm::mat4& projection, int viewHeight)
+                                const glm::mat4& view, const glm::mat4& projection, glm::ivec2 viewSize)
 {
     std::vector<float> points;
     points.reserve(3 * (content.markers.size() + 1));
@@ -176,11 +196,11 @@ void SceneRenderer::drawMarkers(const SceneContent& content, const Camera& camer
     // depth, so a sprite on a steep slope is not cut by the bone it sits on.
     marker.set("uLift", 1.5f);
     marker.set("uLiftPerPixel", 2.0f * 2.0f * std::tan(glm::radians(camera.fovyDegrees()) * 0.5f) /
-                                    static_cast<float>(viewHeight));
+                                    static_cast<float>(viewSize.y));
     glEnable(GL_PROGRAM_POINT_SIZE);
 
     const auto markerCount = static_cast<GLsizei>(content.markers.size());
-    marker.set("uDiameter", m_style.markerDiameter);
+    marker.set("uDiameter", crowdedDiameter(content.markers, camera, viewSize, m_style.markerDiameter));
     marker.set("uColor", m_style.marker);
     marker.set("uOutline", 0.3f * m_style.marker);
     m_programs->points.draw(GL_POINTS, 0, markerCount);

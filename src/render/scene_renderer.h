@@ -41,7 +41,7 @@ struct SceneStyle {
     glm::vec3 marker{0.15f, 0.85f, 0.25f};
     glm::vec3 markerHovered{0.65f, 1.0f, 0.35f};
     glm::vec3 center{0.95f, 0.20f, 0.15f};
-    float markerDiameter = 9.0f;
+    float markerDiameter = 9.0f; // shrinks (to 4) where markers crowd, so they read as a dotted line
     float hoveredMarkerDiameter = 15.0f;
     float centerDiameter = 13.0f;
     int insetSize = 110; // side of the square inset in the lower-right corner
@@ -70,7 +70,7 @@ public:
 private:
     SceneRenderer(const SceneStyle& style, std::unique_ptr<Programs> programs);
     void drawMarkers(const SceneContent& content, const Camera& camera, const glm::mat4& view,
-                     const glm::mat4& projection, int viewHeight);
+                     const glm::mat4& projection, glm::ivec2 viewSize);
     void drawInset(const Camera& camera, glm::ivec4 glViewportRect);
 
     SceneStyle m_style;

@@ -332,6 +332,44 @@ TEST_CASE("presets give the silhouettes of a mesh long in y, and the inset turns
     axialChecks.check(isGreenish(axial.at(insetCenter + glm::vec2(0, -step))), "axial: A up");
 }
 
+// Height in pixels of the run of marker-coloured pixels through p, up and down.
+int markerRunHeight(const test::Image& image, glm::vec2 p, glm::vec3 color)
+{
+    int height = 0;
+    for (int dy = -15; dy <= 15; ++dy) {
+        height += test::near(image.at(p + glm::vec2(0, dy)), color, 0.02f) ? 1 : 0;
+    }
+    return height;
+}
+
+TEST_CASE("markers crowded on screen shrink to a dotted line; spaced ones keep their size")
+{
+    Fixture f;
+    const SceneStyle& style = f.renderer->style();
+    const Camera camera = presetCamera(ViewPreset::Sagittal, imageSize); // about 3 px per mm
+    SceneContent content;
+    content.bone = &f.bone;
+    content.showInset = false;
+    for (const BaselineSample& sample : lateralBaseline(0.0f, 15.0f).samples) {
+        if (std::abs(sample.s - std::round(sample.s)) < 0.01f) {
+            content.markers.push_back(sample.p); // one a millimetre, as the UI shows them
+        }
+    }
+    const glm::vec2 middle{camera.project(lateralPoint(0, 0), imageSize)};
+    const test::Image crowded = f.render(content, camera, {0, 0, imageSize.x, imageSize.y});
+    test::ImageChecks crowdedChecks(crowded, "markers_crowded");
+    const int thin = markerRunHeight(crowded, middle, style.marker);
+    crowdedChecks.check(thin >= 1 && thin <= 5, "crowded markers are a thin line (" + std::to_string(thin) + " px)");
+
+    content.markers = {lateralPoint(-10, 0), lateralPoint(0, 0), lateralPoint(10, 0)};
+    const test::Image spaced = f.render(content, camera, {0, 0, imageSize.x, imageSize.y});
+    test::ImageChecks spacedChecks(spaced, "markers_spaced");
+    // The disc's middle 70 % is the marker colour, the rest its outline.
+    const int full = markerRunHeight(spaced, middle, style.marker);
+    spacedChecks.check(full >= static_cast<int>(0.7f * style.markerDiameter) - 1,
+                       "spaced markers keep their size (" + std::to_string(full) + " px)");
+}
+
 TEST_CASE("an open surface shows from both sides")
 {
     Fixture f;

@@ -332,12 +332,13 @@ TEST_CASE("presets give the silhouettes of a mesh long in y, and the inset turns
     axialChecks.check(isGreenish(axial.at(insetCenter + glm::vec2(0, -step))), "axial: A up");
 }
 
-// Height in pixels of the run of marker-coloured pixels through p, up and down.
+// Height in pixels of the marker discs (fill or outline) over p, up and down.
 int markerRunHeight(const test::Image& image, glm::vec2 p, glm::vec3 color)
 {
     int height = 0;
     for (int dy = -15; dy <= 15; ++dy) {
-        height += test::near(image.at(p + glm::vec2(0, dy)), color, 0.02f) ? 1 : 0;
+        const glm::vec3 c = image.at(p + glm::vec2(0, dy));
+        height += test::near(c, color, 0.02f) || test::near(c, 0.3f * color, 0.02f) ? 1 : 0;
     }
     return height;
 }
@@ -359,14 +360,13 @@ TEST_CASE("markers crowded on screen shrink to a dotted line; spaced ones keep t
     const test::Image crowded = f.render(content, camera, {0, 0, imageSize.x, imageSize.y});
     test::ImageChecks crowdedChecks(crowded, "markers_crowded");
     const int thin = markerRunHeight(crowded, middle, style.marker);
-    crowdedChecks.check(thin >= 1 && thin <= 5, "crowded markers are a thin line (" + std::to_string(thin) + " px)");
+    crowdedChecks.check(thin >= 3 && thin <= 5, "crowded markers are a thin line (" + std::to_string(thin) + " px)");
 
     content.markers = {lateralPoint(-10, 0), lateralPoint(0, 0), lateralPoint(10, 0)};
     const test::Image spaced = f.render(content, camera, {0, 0, imageSize.x, imageSize.y});
     test::ImageChecks spacedChecks(spaced, "markers_spaced");
-    // The disc's middle 70 % is the marker colour, the rest its outline.
     const int full = markerRunHeight(spaced, middle, style.marker);
-    spacedChecks.check(full >= static_cast<int>(0.7f * style.markerDiameter) - 1,
+    spacedChecks.check(full >= static_cast<int>(style.markerDiameter) - 1,
                        "spaced markers keep their size (" + std::to_string(full) + " px)");
 }
 

@@ -50,6 +50,18 @@ Material plateMaterial(const SceneStyle& style, PlateLook look)
     return {};
 }
 
+// Back faces of a closed outward shell are never seen from outside; an open
+// mesh shows its inside, lit as its outside (two-sided lighting).
+void drawMesh(const GpuMesh& mesh)
+{
+    if (mesh.closedOutward()) {
+        glEnable(GL_CULL_FACE);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    mesh.draw();
+}
+
 void applyMaterial(const ShaderProgram& program, const Material& material)
 {
     program.set("uColor", material.color);
@@ -59,6 +71,26 @@ void applyMaterial(const ShaderProgram& program, const Material& material)
     program.set("uMetallic", material.metallic);
     program.set("uEmissive", material.emissive);
     program.set("uRim", material.rim);
+}
+
+// Markers a baseline samples every millimetre merge into a blob that hides the
+// plate when zoomed out: no wider than their typical spacing on screen.
+float crowdedDiameter(const std::vector<glm::vec3>& markers, const Camera& camera,
+                      glm::ivec2 viewSize, float diameter)
+{
+    if (markers.size() < 2) {
+        return diameter;
+    }
+    std::vector<float> spacing;
+    spacing.reserve(markers.size() - 1);
+    glm::vec2 previous{camera.project(markers.front(), viewSize)};
+    for (std::size_t i = 1; i < markers.size(); ++i) {
+        const glm::vec2 next{camera.project(markers[i], viewSize)};
+        spacing.push_back(glm::length(next - previous));
+        previous = next;
+    }
+    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+    return std::clamp(spacing[spacing.size() / 2], std::min(4.0f, diameter), diameter);
 }
 
 } // namespace
@@ -106,7 +138,7 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera,
     glEnable(GL_MULTISAMPLE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE); // open meshes show their inside, lit from the same side
+    glCullFace(GL_BACK);
     glDisable(GL_BLEND);
 
     const glm::ivec2 viewSize{viewport.z, viewport.w};
@@ -120,16 +152,17 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera,
     mesh.set("uProjection", projection);
     if (content.bone != nullptr) {
         applyMaterial(mesh, boneMaterial(m_style));
-        content.bone->draw();
+        drawMesh(*content.bone);
     }
     for (const PlateDrawItem& plate : content.plates) {
         if (plate.mesh != nullptr) {
             applyMaterial(mesh, plateMaterial(m_style, plate.look));
-            plate.mesh->draw();
+            drawMesh(*plate.mesh);
         }
     }
+    glDisable(GL_CULL_FACE);
 
-    drawMarkers(content, camera, view, projection, viewSize.y);
+    drawMarkers(content, camera, view, projection, viewSize);
     if (content.showInset) {
         drawInset(camera, glm::ivec4(viewport.x, bottom, viewport.z, viewport.w));
     }
@@ -140,7 +173,7 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera,
 }
 
 void SceneRenderer::drawMarkers(const SceneContent& content, const Camera& camera,
-                                const glm::mat4& view, const glm::mat4& projection, int viewHeight)
+                                const glm::mat4& view, const glm::mat4& projection, glm::ivec2 viewSize)
 {
     std::vector<float> points;
     points.reserve(3 * (content.markers.size() + 1));
@@ -163,11 +196,11 @@ void SceneRenderer::drawMarkers(const SceneContent& content, const Camera& camer
     // depth, so a sprite on a steep slope is not cut by the bone it sits on.
     marker.set("uLift", 1.5f);
     marker.set("uLiftPerPixel", 2.0f * 2.0f * std::tan(glm::radians(camera.fovyDegrees()) * 0.5f) /
-                                    static_cast<float>(viewHeight));
+                                    static_cast<float>(viewSize.y));
     glEnable(GL_PROGRAM_POINT_SIZE);
 
     const auto markerCount = static_cast<GLsizei>(content.markers.size());
-    marker.set("uDiameter", m_style.markerDiameter);
+    marker.set("uDiameter", crowdedDiameter(content.markers, camera, viewSize, m_style.markerDiameter));
     marker.set("uColor", m_style.marker);
     marker.set("uOutline", 0.3f * m_style.marker);
     m_programs->points.draw(GL_POINTS, 0, markerCount);

@@ -31,7 +31,8 @@ struct SceneContent {
     bool showInset = true;
 };
 
-// Colours are linear RGB in [0, 1]; sizes are in framebuffer pixels.
+// Colours are RGB in [0, 1] as written to the framebuffer (no sRGB conversion);
+// sizes are in framebuffer pixels.
 struct SceneStyle {
     glm::vec3 background{0.16f, 0.18f, 0.21f};
     glm::vec3 bone{0.92f, 0.88f, 0.78f};

@@ -6,7 +6,6 @@
 #include <charconv>
 #include <cstdint>
 #include <limits>
-#include <new>
 #include <utility>
 
 #include <fcntl.h>
@@ -78,16 +77,22 @@ FileBytes::FileBytes(FileBytes&& other) noexcept
 FileBytes& FileBytes::operator=(FileBytes&& other) noexcept
 {
     if (this != &other) {
-        this->~FileBytes();
-        new (this) FileBytes(std::move(other));
+        unmap();
+        m_owned = std::move(other.m_owned);
+        m_mapped = std::exchange(other.m_mapped, nullptr);
+        m_mappedSize = std::exchange(other.m_mappedSize, 0);
     }
     return *this;
 }
 
-FileBytes::~FileBytes()
+FileBytes::~FileBytes() { unmap(); }
+
+void FileBytes::unmap()
 {
     if (m_mapped) {
         munmap(const_cast<char*>(m_mapped), m_mappedSize);
+        m_mapped = nullptr;
+        m_mappedSize = 0;
     }
 }
 

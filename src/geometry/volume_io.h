@@ -31,6 +31,8 @@ public:
     std::size_t size() const { return m_mapped ? m_mappedSize : m_owned.size(); }
 
 private:
+    void unmap();
+
     std::vector<char> m_owned;
     const char* m_mapped = nullptr;
     std::size_t m_mappedSize = 0;

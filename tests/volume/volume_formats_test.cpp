@@ -152,3 +152,23 @@ TEST_CASE("an anisotropic, translated, rotated NRRD lands where its header says"
     CHECK(check.volume == doctest::Approx(test::ballVolume(radius)).epsilon(0.03));
     CHECK(test::radialNormalFraction(s.mesh, centre, 1.0f) > 0.97f);
 }
+
+TEST_CASE("a NRRD header with Windows line ends reads the same")
+{
+    const Volume v = test::sampleVolume(glm::ivec3(10, 9, 8), glm::vec3(1.5f), glm::vec3(5.0f), glm::mat3(1.0f),
+                                        test::ballField(glm::vec3(12.0f), 4.0f));
+    const std::filesystem::path dir = test::scratchDir("volume/crlf");
+    test::writeNrrd(dir / "unix.nrrd", v, {VoxelType::Float32, 1, 0});
+    const std::string lf = test::readAll(dir / "unix.nrrd");
+    const std::size_t end = lf.find("\n\n");
+    std::string windows;
+    for (char c : lf.substr(0, end + 2)) {
+        windows += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    }
+    test::writeBytes(dir / "windows.nrrd", windows + lf.substr(end + 2));
+    const Expected<Volume> read = readVolume(dir / "windows.nrrd");
+    REQUIRE_MESSAGE(read.ok(), (read.ok() ? "" : read.error()));
+    CHECK(read->values == v.values);
+    CHECK(read->origin == v.origin);
+    CHECK(read->spacing == v.spacing);
+}

@@ -35,6 +35,11 @@ TEST_CASE("a DICOM series written with GDCM reads back in Hounsfield units where
     const Volume written = ctBall(centre);
     const std::filesystem::path folder = test::scratchDir("volume/dicom_series");
     test::writeDicomSeries(folder, written, "1.2.826.0.1.3680043.2.1125.1.1", 0.5f, -1024.0f);
+    // File names in no particular order: the reader must sort by Image Position (Patient).
+    for (int k = 0; k < written.dims.z; ++k) {
+        std::filesystem::rename(folder / ("slice" + std::to_string(1000 + k) + ".dcm"),
+                                folder / ("img" + std::to_string((k * 13) % written.dims.z) + "x.dcm"));
+    }
 
     const Expected<Volume> read = readVolume(folder);
     REQUIRE_MESSAGE(read.ok(), (read.ok() ? "" : read.error()));

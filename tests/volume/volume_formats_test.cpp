@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "geometry/isosurface.h"
@@ -171,4 +172,21 @@ TEST_CASE("a NRRD header with Windows line ends reads the same")
     CHECK(read->values == v.values);
     CHECK(read->origin == v.origin);
     CHECK(read->spacing == v.spacing);
+}
+
+TEST_CASE("NIfTI scl_slope and scl_inter rescale the stored values")
+{
+    const Volume v = test::sampleVolume(glm::ivec3(6, 5, 4), glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                                        [](glm::vec3 p) { return p.x + 10.0f * p.y + 100.0f * p.z; });
+    const std::filesystem::path dir = test::scratchDir("volume/nifti_slope");
+    test::writeNifti(dir / "plain.nii", v, {VoxelType::Int16, 1, 0});
+    std::string bytes = test::readAll(dir / "plain.nii");
+    const float slope = 2.0f, intercept = -1000.0f;
+    std::memcpy(bytes.data() + 112, &slope, 4);
+    std::memcpy(bytes.data() + 116, &intercept, 4);
+    test::writeBytes(dir / "scaled.nii", bytes);
+    const Expected<Volume> read = readVolume(dir / "scaled.nii");
+    REQUIRE(read.ok());
+    CHECK(read->at(5, 4, 3) == doctest::Approx(2.0f * (5 + 40 + 300) - 1000.0f));
+    CHECK(read->at(0, 0, 0) == doctest::Approx(-1000.0f));
 }

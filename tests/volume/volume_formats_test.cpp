@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "geometry/isosurface.h"
@@ -151,4 +152,41 @@ TEST_CASE("an anisotropic, translated, rotated NRRD lands where its header says"
     CHECK(test::worstSphereDistance(s.mesh, centre, {radius}) < 0.5f * 2.0f);
     CHECK(check.volume == doctest::Approx(test::ballVolume(radius)).epsilon(0.03));
     CHECK(test::radialNormalFraction(s.mesh, centre, 1.0f) > 0.97f);
+}
+
+TEST_CASE("a NRRD header with Windows line ends reads the same")
+{
+    const Volume v = test::sampleVolume(glm::ivec3(10, 9, 8), glm::vec3(1.5f), glm::vec3(5.0f), glm::mat3(1.0f),
+                                        test::ballField(glm::vec3(12.0f), 4.0f));
+    const std::filesystem::path dir = test::scratchDir("volume/crlf");
+    test::writeNrrd(dir / "unix.nrrd", v, {VoxelType::Float32, 1, 0});
+    const std::string lf = test::readAll(dir / "unix.nrrd");
+    const std::size_t end = lf.find("\n\n");
+    std::string windows;
+    for (char c : lf.substr(0, end + 2)) {
+        windows += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    }
+    test::writeBytes(dir / "windows.nrrd", windows + lf.substr(end + 2));
+    const Expected<Volume> read = readVolume(dir / "windows.nrrd");
+    REQUIRE_MESSAGE(read.ok(), (read.ok() ? "" : read.error()));
+    CHECK(read->values == v.values);
+    CHECK(read->origin == v.origin);
+    CHECK(read->spacing == v.spacing);
+}
+
+TEST_CASE("NIfTI scl_slope and scl_inter rescale the stored values")
+{
+    const Volume v = test::sampleVolume(glm::ivec3(6, 5, 4), glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                                        [](glm::vec3 p) { return p.x + 10.0f * p.y + 100.0f * p.z; });
+    const std::filesystem::path dir = test::scratchDir("volume/nifti_slope");
+    test::writeNifti(dir / "plain.nii", v, {VoxelType::Int16, 1, 0});
+    std::string bytes = test::readAll(dir / "plain.nii");
+    const float slope = 2.0f, intercept = -1000.0f;
+    std::memcpy(bytes.data() + 112, &slope, 4);
+    std::memcpy(bytes.data() + 116, &intercept, 4);
+    test::writeBytes(dir / "scaled.nii", bytes);
+    const Expected<Volume> read = readVolume(dir / "scaled.nii");
+    REQUIRE(read.ok());
+    CHECK(read->at(5, 4, 3) == doctest::Approx(2.0f * (5 + 40 + 300) - 1000.0f));
+    CHECK(read->at(0, 0, 0) == doctest::Approx(-1000.0f));
 }

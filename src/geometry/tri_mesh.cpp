@@ -2,9 +2,11 @@
 #include "geometry/tri_mesh.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <limits>
-#include <unordered_map>
+
+#include "geometry/page_prefault.h"
 
 namespace platefit {
 
@@ -40,7 +42,9 @@ glm::vec3 triangleAreaNormal(const TriMesh& mesh, std::size_t t)
 
 void computeVertexNormals(TriMesh& mesh)
 {
-    std::vector<glm::vec3> sum(mesh.positions.size(), glm::vec3(0.0f));
+    std::vector<glm::vec3> sum;
+    reservePrefaulted(sum, mesh.positions.size());
+    sum.assign(mesh.positions.size(), glm::vec3(0.0f));
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const glm::vec3 n = triangleAreaNormal(mesh, t);
         for (int k = 0; k < 3; ++k) {
@@ -61,17 +65,6 @@ struct PositionBits {
     bool operator==(const PositionBits&) const = default;
 };
 
-struct PositionBitsHash {
-    std::size_t operator()(const PositionBits& p) const
-    {
-        std::uint64_t h = 1469598103934665603ull;
-        for (std::uint32_t v : {p.x, p.y, p.z}) {
-            h = (h ^ v) * 1099511628211ull;
-        }
-        return static_cast<std::size_t>(h);
-    }
-};
-
 PositionBits bitsOf(glm::vec3 p)
 {
     // -0 and +0 are the same point.
@@ -83,32 +76,97 @@ PositionBits bitsOf(glm::vec3 p)
     return bits;
 }
 
+// The distinct positions of a mesh in order of first insertion, found through an
+// open-addressing table (linear probing, power-of-two size, at most half full).
+// std::unordered_map allocated a node per vertex and took most of the weld's time.
+class PositionSet {
+public:
+    explicit PositionSet(std::size_t expected)
+    {
+        reservePrefaulted(m_positions, expected);
+        resizeTable(std::bit_ceil(std::max<std::size_t>(2 * expected, 64)));
+    }
+
+    // The index of p, added if it is new.
+    std::uint32_t insert(const glm::vec3& p)
+    {
+        if (2 * (m_positions.size() + 1) > m_slots.size()) {
+            resizeTable(2 * m_slots.size());
+        }
+        const PositionBits bits = bitsOf(p);
+        for (std::size_t slot = slotOf(bits);; slot = (slot + 1) & m_mask) {
+            const std::uint32_t entry = m_slots[slot];
+            if (entry == kEmpty) {
+                const auto index = static_cast<std::uint32_t>(m_positions.size());
+                m_slots[slot] = index;
+                m_positions.push_back(p);
+                return index;
+            }
+            if (bitsOf(m_positions[entry]) == bits) {
+                return entry;
+            }
+        }
+    }
+
+    std::vector<glm::vec3> release() { return std::move(m_positions); }
+
+private:
+    static constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
+
+    std::size_t slotOf(const PositionBits& bits) const
+    {
+        // Mix all 96 bits; the top bits of the product index the table.
+        std::uint64_t h = (std::uint64_t{bits.x} | std::uint64_t{bits.y} << 32) * 0x9E3779B97F4A7C15ull;
+        h ^= (h >> 29) ^ (std::uint64_t{bits.z} * 0xC2B2AE3D27D4EB4Full);
+        h *= 0x165667B19E3779F9ull;
+        return static_cast<std::size_t>(h >> m_shift);
+    }
+
+    void resizeTable(std::size_t size)
+    {
+        m_slots.clear();
+        reservePrefaulted(m_slots, size);
+        m_slots.assign(size, kEmpty);
+        m_mask = size - 1;
+        m_shift = 64 - std::countr_zero(size);
+        for (std::uint32_t index = 0; index < m_positions.size(); ++index) {
+            std::size_t slot = slotOf(bitsOf(m_positions[index]));
+            while (m_slots[slot] != kEmpty) {
+                slot = (slot + 1) & m_mask;
+            }
+            m_slots[slot] = index;
+        }
+    }
+
+    std::vector<glm::vec3> m_positions;
+    std::vector<std::uint32_t> m_slots;
+    std::size_t m_mask = 0;
+    int m_shift = 0;
+};
+
 } // namespace
 
 std::size_t weldIdenticalPositions(TriMesh& mesh)
 {
-    std::unordered_map<PositionBits, std::uint32_t, PositionBitsHash> index;
-    index.reserve(mesh.positions.size());
-    std::vector<glm::vec3> welded;
-    welded.reserve(mesh.positions.size() / 4 + 16);
-    std::vector<std::uint32_t> remap(mesh.positions.size(), std::numeric_limits<std::uint32_t>::max());
+    // An STL soup repeats each vertex about six times (three per triangle, six
+    // triangles a vertex); the table grows if there are more distinct positions.
+    PositionSet welded(mesh.positions.size() / 4 + 16);
+    constexpr std::uint32_t kUnmapped = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> remap;
+    reservePrefaulted(remap, mesh.positions.size());
+    remap.assign(mesh.positions.size(), kUnmapped);
     for (glm::uvec3& tri : mesh.triangles) {
         for (int k = 0; k < 3; ++k) {
             std::uint32_t& target = remap[tri[k]];
-            if (target == std::numeric_limits<std::uint32_t>::max()) {
-                const glm::vec3 p = mesh.positions[tri[k]];
-                auto [it, inserted] =
-                    index.try_emplace(bitsOf(p), static_cast<std::uint32_t>(welded.size()));
-                if (inserted) {
-                    welded.push_back(p);
-                }
-                target = it->second;
+            if (target == kUnmapped) {
+                target = welded.insert(mesh.positions[tri[k]]);
             }
             tri[k] = target;
         }
     }
-    const std::size_t removed = mesh.positions.size() - welded.size();
-    mesh.positions = std::move(welded);
+    std::vector<glm::vec3> positions = welded.release();
+    const std::size_t removed = mesh.positions.size() - positions.size();
+    mesh.positions = std::move(positions);
     mesh.normals.clear();
     return removed;
 }

@@ -8,11 +8,15 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <optional>
 #include <string_view>
+#include <vector>
 
 #include "geometry/file_io.h"
 #include "geometry/mesh_io.h"
+#include "geometry/page_prefault.h"
 
 namespace platefit {
 
@@ -31,8 +35,8 @@ class SoupBuilder {
 public:
     explicit SoupBuilder(std::size_t expectedTriangles)
     {
-        m_mesh.positions.reserve(3 * expectedTriangles);
-        m_mesh.triangles.reserve(expectedTriangles);
+        reservePrefaulted(m_mesh.positions, 3 * expectedTriangles);
+        reservePrefaulted(m_mesh.triangles, expectedTriangles);
     }
 
     void add(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
@@ -266,13 +270,49 @@ glm::vec3 readVec3(const char* bytes)
     return v;
 }
 
+void addBinaryTriangles(SoupBuilder& soup, const char* triangle, std::size_t count)
+{
+    for (std::size_t t = 0; t < count; ++t, triangle += kTriangleBytes) {
+        // Skip the stored facet normal: it is often wrong or zero, and recomputed anyway.
+        soup.add(readVec3(triangle + 12), readVec3(triangle + 24), readVec3(triangle + 36));
+    }
+}
+
 TriMesh parseBinaryStl(std::string_view bytes, std::uint32_t count, std::size_t* nonFiniteDropped)
 {
     SoupBuilder soup(count);
-    const char* triangle = bytes.data() + kPreambleBytes;
-    for (std::uint32_t t = 0; t < count; ++t, triangle += kTriangleBytes) {
-        // Skip the stored facet normal: it is often wrong or zero, and recomputed anyway.
-        soup.add(readVec3(triangle + 12), readVec3(triangle + 24), readVec3(triangle + 36));
+    addBinaryTriangles(soup, bytes.data() + kPreambleBytes, count);
+    return soup.finish(nonFiniteDropped);
+}
+
+// A binary STL of exactly the size its count declares, read block by block so
+// the file is never held whole (80 MB at 1.6 M triangles, all of it fresh
+// memory to fault in). Anything else, a missing file included, is left to the
+// whole-file reader, which says what is wrong.
+std::optional<TriMesh> readExactBinaryStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped)
+{
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
+    std::ifstream file(path, std::ios::binary);
+    char preamble[kPreambleBytes];
+    if (ec || size < kPreambleBytes || !file.read(preamble, kPreambleBytes)) {
+        return std::nullopt;
+    }
+    std::uint32_t count = 0;
+    std::memcpy(&count, preamble + kHeaderBytes, sizeof count);
+    if (size != kPreambleBytes + std::uint64_t{kTriangleBytes} * count) {
+        return std::nullopt;
+    }
+    constexpr std::size_t kBlockTriangles = 8192;
+    std::vector<char> block(kBlockTriangles * kTriangleBytes);
+    SoupBuilder soup(count);
+    for (std::size_t left = count; left > 0;) {
+        const std::size_t triangles = std::min(left, kBlockTriangles);
+        if (!file.read(block.data(), static_cast<std::streamsize>(triangles * kTriangleBytes))) {
+            return std::nullopt; // it changed while being read
+        }
+        addBinaryTriangles(soup, block.data(), triangles);
+        left -= triangles;
     }
     return soup.finish(nonFiniteDropped);
 }
@@ -281,6 +321,9 @@ TriMesh parseBinaryStl(std::string_view bytes, std::uint32_t count, std::size_t*
 
 Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped)
 {
+    if (auto binary = readExactBinaryStl(path, nonFiniteDropped)) {
+        return std::move(*binary);
+    }
     auto read = readWholeFile(path);
     if (!read) {
         return fail(read.error());

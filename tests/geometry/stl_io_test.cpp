@@ -190,6 +190,30 @@ TEST_CASE("NaN and Inf triangles are dropped and counted, binary and ASCII")
     CHECK(cornersOf(*read) == std::vector<Corners>{kTriangleA});
 }
 
+TEST_CASE("a large binary STL reads whole, read in blocks or (padded) at once")
+{
+    // More triangles than one read block, with NaN triangles on both sides of a block edge.
+    const auto dir = test::scratchDir("stl_large_binary");
+    const TriMesh soup = randomSoup(20000);
+    std::vector<Corners> triangles = cornersOf(soup);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    triangles[8191][1].z = nan;
+    triangles[8192][0].x = nan;
+    std::vector<Corners> finite = triangles;
+    finite.erase(finite.begin() + 8191, finite.begin() + 8193);
+    const std::string bytes = test::binaryStlBytes("large", 20000, triangles);
+    for (const std::size_t padding : {0, 3}) {
+        const auto path = dir / "large.stl";
+        test::writeBytes(path, bytes + std::string(padding, '\0'));
+        std::size_t nonFinite = 0;
+        const auto read = readStl(path, &nonFinite);
+        INFO("padding " << padding);
+        REQUIRE(read.ok());
+        CHECK(nonFinite == 2);
+        CHECK(cornersOf(*read) == finite);
+    }
+}
+
 TEST_CASE("broken STL files give a message naming the file and the problem")
 {
     const auto dir = test::scratchDir("stl_bad_input");

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "geometry/page_prefault.h"
+
 namespace platefit {
 
 namespace {
@@ -18,9 +20,20 @@ namespace {
 static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "Embree reads positions as packed float3");
 static_assert(sizeof(glm::uvec3) == 3 * sizeof(unsigned), "Embree reads triangles as packed uint3");
 
-// Measured on the 100k-triangle skull: HIGH builds as fast as MEDIUM (~40 ms)
-// and answers picks ~15% faster (0.39 vs 0.46 us); point queries take ~1.2 us either way.
-constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_HIGH;
+// Build quality by size. CPU time of the build (robust scene) and of a pick,
+// on the skull and its subdivisions, this 2-core machine:
+//   100k triangles: HIGH 32 ms, LOW 30 ms; picks 0.36 vs 0.46 us
+//   400k triangles: HIGH 130 ms, LOW 45 ms
+//   1.6M triangles: HIGH 510 ms, LOW 190 ms; picks 1.0 vs 1.25 us
+// (MEDIUM builds no faster than HIGH.) Small meshes get HIGH's faster queries
+// for free; on large ones LOW saves a third of a second of loading, and a
+// baseline (about a hundred queries) stays far below a millisecond.
+constexpr std::size_t kHighQualityMaxTriangles = 250'000;
+
+RTCBuildQuality buildQualityFor(std::size_t triangles)
+{
+    return triangles <= kHighQualityMaxTriangles ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_LOW;
+}
 
 const char* errorName(RTCError code)
 {
@@ -196,7 +209,7 @@ Expected<std::shared_ptr<const Surface>> Surface::build(std::shared_ptr<const Tr
     }
     rtcSetDeviceErrorFunction(impl->device, &Impl::onError, &impl->errors);
 
-    impl->paddedPositions.reserve(vertexCount + 1);
+    reservePrefaulted(impl->paddedPositions, vertexCount + 1);
     impl->paddedPositions.assign(mesh->positions.begin(), mesh->positions.end());
     impl->paddedPositions.push_back(glm::vec3(0.0f));
 
@@ -204,7 +217,8 @@ Expected<std::shared_ptr<const Surface>> Surface::build(std::shared_ptr<const Tr
     if (impl->scene) {
         // Robust traversal: cascade rays along grid lines must not slip between triangles.
         rtcSetSceneFlags(impl->scene, RTC_SCENE_FLAG_ROBUST);
-        rtcSetSceneBuildQuality(impl->scene, kBuildQuality);
+        const RTCBuildQuality quality = buildQualityFor(mesh->triangles.size());
+        rtcSetSceneBuildQuality(impl->scene, quality);
         RTCGeometry geometry = rtcNewGeometry(impl->device, RTC_GEOMETRY_TYPE_TRIANGLE);
         if (geometry) {
             rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -213,7 +227,7 @@ Expected<std::shared_ptr<const Surface>> Surface::build(std::shared_ptr<const Tr
             rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                        mesh->triangles.data(), 0, sizeof(glm::uvec3),
                                        mesh->triangles.size());
-            rtcSetGeometryBuildQuality(geometry, kBuildQuality);
+            rtcSetGeometryBuildQuality(geometry, quality);
             rtcCommitGeometry(geometry);
             rtcAttachGeometry(impl->scene, geometry);
             rtcReleaseGeometry(geometry);

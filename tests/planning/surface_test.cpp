@@ -284,6 +284,21 @@ TEST_CASE("sphere: picks and closest points match the analytic sphere")
     CHECK(failures == 0);
 }
 
+TEST_CASE("a large sphere (built at a lower BVH quality) answers like the analytic sphere")
+{
+    // 7 subdivisions: 327,680 triangles, above the size where the build trades
+    // query speed for build time; its facets are shallower than the 6-subdivision sphere's.
+    TriMesh mesh = test::sphereMesh(50.0f, 7);
+    REQUIRE(mesh.triangles.size() == 327680);
+    const auto sphere = buildSurface(std::move(mesh));
+    std::mt19937 random(12);
+    int failures = 0;
+    for (int i = 0; i < 300; ++i) {
+        failures += sphereQueryFailures(*sphere, randomUnit(random));
+    }
+    CHECK(failures == 0);
+}
+
 TEST_CASE("queries from several threads at once give the single-threaded answers")
 {
     const auto sphere = buildSurface(test::sphereMesh());

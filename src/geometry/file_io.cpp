@@ -22,7 +22,7 @@ using FileHandle = std::unique_ptr<std::FILE, FileCloser>;
 
 Error readError(const std::filesystem::path& path, const std::string& reason)
 {
-    return fail("cannot read " + quotedPath(path) + ": " + reason);
+    return fail(cannotRead(path) + reason);
 }
 
 Error writeError(const std::filesystem::path& path, const std::string& reason)
@@ -33,6 +33,8 @@ Error writeError(const std::filesystem::path& path, const std::string& reason)
 } // namespace
 
 std::string quotedPath(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
+std::string cannotRead(const std::filesystem::path& path) { return "cannot read " + quotedPath(path) + ": "; }
 
 Expected<std::string> readWholeFile(const std::filesystem::path& path)
 {

@@ -13,6 +13,9 @@ namespace platefit {
 // "'dir/x.stl'": how messages name a file.
 std::string quotedPath(const std::filesystem::path& path);
 
+// "cannot read 'dir/x.stl': ", the start of every reader's error message.
+std::string cannotRead(const std::filesystem::path& path);
+
 // The file's bytes. Fails with "cannot read 'x': <reason>" when the file is
 // missing, is a directory or cannot be read; an empty file is not an error here.
 Expected<std::string> readWholeFile(const std::filesystem::path& path);

@@ -2,6 +2,7 @@
 // VX/VY/VZ, TYPE, PIXSIZE, CPU for the byte order) followed by the voxels.
 #include <optional>
 
+#include "geometry/file_io.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
 
@@ -36,7 +37,7 @@ Expected<Volume> readInr(const std::filesystem::path& path)
     if (!file) {
         return fail(file.error());
     }
-    const std::string name = "cannot read '" + path.string() + "': ";
+    const std::string name = cannotRead(path);
     const FileBytes& bytes = *file;
     const std::string_view text(bytes.data(), bytes.size());
     if (!text.starts_with("#INRIMAGE-4#{")) {

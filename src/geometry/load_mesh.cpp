@@ -58,7 +58,7 @@ std::string sizeWarning(const std::filesystem::path& path, float diagonal)
 
 Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptions& options)
 {
-    const std::string prefix = "cannot read " + quotedPath(path) + ": ";
+    const std::string prefix = cannotRead(path);
     if (!std::isfinite(options.scale) || options.scale <= 0.0f) {
         return fail(prefix + "the scale " + formatNumber(options.scale) + " is not a positive number");
     }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "geometry/file_io.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
 
@@ -55,7 +56,7 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
     if (!file) {
         return fail(file.error());
     }
-    const std::string name = "cannot read '" + path.string() + "': ";
+    const std::string name = cannotRead(path);
     const FileBytes& bytes = *file;
     const std::string_view text(bytes.data(), bytes.size());
     // The header ends with the ElementDataFile line; inline data follows it.

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "geometry/file_io.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
 
@@ -74,7 +75,7 @@ Expected<Volume> readNifti(const std::filesystem::path& path)
     if (!file) {
         return fail(file.error());
     }
-    const std::string name = "cannot read '" + path.string() + "': ";
+    const std::string name = cannotRead(path);
     const FileBytes& bytes = *file;
     if (bytes.size() < headerSize) {
         return fail(name + "the file ends inside the 348-byte NIfTI header");

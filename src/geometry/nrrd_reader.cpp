@@ -2,6 +2,7 @@
 // gzip encodings, space directions and origin (or plain spacings).
 #include <optional>
 
+#include "geometry/file_io.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
 
@@ -62,7 +63,7 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
     if (!file) {
         return fail(file.error());
     }
-    const std::string name = "cannot read '" + path.string() + "': ";
+    const std::string name = cannotRead(path);
     const FileBytes& bytes = *file;
     if (bytes.size() < 8 || std::string_view(bytes.data(), 7) != "NRRD000") {
         return fail(name + "not a NRRD file (it does not start with \"NRRD000\")");

@@ -113,7 +113,7 @@ Expected<TriMesh> readObj(const std::filesystem::path& path, std::size_t* nonFin
     if (!read) {
         return fail(read.error());
     }
-    const std::string prefix = "cannot read " + quotedPath(path) + ": ";
+    const std::string prefix = cannotRead(path);
     if (read->empty()) {
         return fail(prefix + "the file is empty");
     }

@@ -329,7 +329,7 @@ Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFin
         return fail(read.error());
     }
     const std::string_view bytes = *read;
-    const std::string prefix = "cannot read " + quotedPath(path) + ": ";
+    const std::string prefix = cannotRead(path);
     if (bytes.empty()) {
         return fail(prefix + "the file is empty");
     }

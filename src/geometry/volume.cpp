@@ -1,4 +1,5 @@
 // Voxel type conversion and the choice of reader by file name.
+#include "geometry/file_io.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
 
@@ -99,7 +100,7 @@ void convertVoxels(const char* bytes, std::size_t count, VoxelType type, bool bi
 Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const VolumeHeader& header,
                                  const char* bytes, std::size_t available)
 {
-    const std::string name = "cannot read '" + path.string() + "': ";
+    const std::string name = cannotRead(path);
     if (header.dims.x < 1 || header.dims.y < 1 || header.dims.z < 1) {
         return fail(name + "the header gives no positive size for all three dimensions");
     }
@@ -190,8 +191,8 @@ Expected<Volume> readVolume(const std::filesystem::path& path)
     case Format::Dicom: return readDicomSeries(path);
     case Format::None: break;
     }
-    return fail("cannot read '" + path.string() +
-                "': not a volume (expected .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha, .inr, "
+    return fail(cannotRead(path) +
+                "not a volume (expected .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha, .inr, "
                 ".inr.gz or a DICOM folder)");
 }
 

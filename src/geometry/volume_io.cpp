@@ -1,4 +1,5 @@
 // File reading, zlib inflation and text header parsing for the volume readers.
+#include "geometry/file_io.h"
 #include "geometry/volume_io.h"
 
 #include <algorithm>
@@ -26,7 +27,7 @@ bool isGzip(const char* data, std::size_t size)
 Expected<std::vector<char>> inflateBytes(const std::filesystem::path& path, const char* data,
                                          std::size_t size, std::size_t expectedSize)
 {
-    const std::string name = "cannot read '" + path.string() + "': ";
+    const std::string name = cannotRead(path);
     z_stream stream{};
     // 15 + 32: accept both gzip and zlib headers.
     if (inflateInit2(&stream, 15 + 32) != Z_OK) {
@@ -98,7 +99,7 @@ void FileBytes::unmap()
 
 Expected<FileBytes> readFileBytes(const std::filesystem::path& path)
 {
-    const std::string name = "cannot read '" + path.string() + "': ";
+    const std::string name = cannotRead(path);
     const int fd = open(path.c_str(), O_RDONLY);
     if (fd < 0) {
         return fail(name + "no such file or not readable");

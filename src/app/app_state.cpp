@@ -140,6 +140,59 @@ void AppState::moveMarker(float s, const glm::vec3& position)
     edited(m_current);
 }
 
+namespace {
+
+// The baseline sample that the walk put on an edited marker (it ends exactly
+// on the marker's surface point); -1 when the walk did not reach it.
+int sampleAt(const std::vector<BaselineSample>& samples, const glm::vec3& position)
+{
+    constexpr float reach = 1e-2f; // mm: the walk snaps to the closest surface point
+    int found = -1;
+    float best = reach * reach;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        glm::vec3 d = samples[i].p - position;
+        if (glm::dot(d, d) <= best) {
+            best = glm::dot(d, d);
+            found = static_cast<int>(i);
+        }
+    }
+    return found;
+}
+
+} // namespace
+
+float AppState::markerKey(std::size_t sample) const
+{
+    const auto& samples = m_current.geometry.baseline.samples;
+    for (const EditedMarker& marker : m_current.planned.markers) {
+        if (sampleAt(samples, marker.position) == static_cast<int>(sample)) {
+            return marker.s;
+        }
+    }
+    return samples.at(sample).s;
+}
+
+int AppState::markerSample(float key) const
+{
+    for (const EditedMarker& marker : m_current.planned.markers) {
+        if (std::abs(marker.s - key) < 1e-3f) {
+            return sampleAt(m_current.geometry.baseline.samples, marker.position);
+        }
+    }
+    return -1;
+}
+
+std::vector<std::size_t> AppState::editedSamples() const
+{
+    std::vector<std::size_t> found;
+    for (const EditedMarker& marker : m_current.planned.markers) {
+        if (int i = sampleAt(m_current.geometry.baseline.samples, marker.position); i >= 0) {
+            found.push_back(static_cast<std::size_t>(i));
+        }
+    }
+    return found;
+}
+
 void AppState::resetMarkers()
 {
     if (m_current.planned.markers.empty()) {

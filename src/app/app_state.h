@@ -69,6 +69,14 @@ public:
     // A dragged baseline marker: the baseline at arc length s passes through position.
     void moveMarker(float s, const glm::vec3& position);
     void resetMarkers();
+    // An edited marker is keyed by the arc length it was dragged from, but its
+    // baseline sample carries the traced length to it: these map between the two.
+    // The key of the marker at a baseline sample (the sample's own s when unedited).
+    float markerKey(std::size_t sample) const;
+    // The baseline sample of the edited marker with this key; -1 when there is none.
+    int markerSample(float key) const;
+    // The baseline samples of every edited marker (to be drawn however crowded).
+    std::vector<std::size_t> editedSamples() const;
 
     // The current plate becomes a kept plate; a new one (same model) starts. False when unplaced.
     bool keep();

@@ -61,6 +61,17 @@ void styleUi(float scale)
     c[ImGuiCol_TextDisabled] = ImVec4(0.55f, 0.58f, 0.62f, 1.0f);
 }
 
+// ImGui 1.86 samples key state once per frame, so a press and release within
+// one (slow, software-rendered) frame would be lost: shortcuts are taken from
+// the event itself, and ImGui still gets every key.
+void onKey(GLFWwindow* window, int key, int scancode, int action, int mods)
+{
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+    if (action == GLFW_PRESS) {
+        static_cast<ViewerApp*>(glfwGetWindowUserPointer(window))->keyPressed(key, mods);
+    }
+}
+
 } // namespace
 
 int runViewer(const ViewerOptions& options)
@@ -110,7 +121,9 @@ int runViewer(const ViewerOptions& options)
                 ViewerApp app(window, std::make_shared<const Catalog>(std::move(*catalog)), std::move(*renderer));
                 glfwSetWindowUserPointer(window, &app);
                 glfwSetDropCallback(window, onDrop);
+                glfwSetKeyCallback(window, onKey);
                 code = app.start(options) ? app.run(options) : ExitBadInput;
+                glfwSetKeyCallback(window, ImGui_ImplGlfw_KeyCallback);
                 glfwSetDropCallback(window, nullptr);
             }
             ImGui_ImplOpenGL3_Shutdown();

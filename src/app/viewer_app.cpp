@@ -376,6 +376,13 @@ void ViewerApp::exportPlates()
                                  : std::to_string(written->size()) + " files beside " + m_exportPath));
 }
 
+void ViewerApp::keepPlate()
+{
+    if (m_state.keep()) {
+        report("plate kept; place the next one (Alt+click)");
+    }
+}
+
 void ViewerApp::savePlan()
 {
     if (Status s = m_state.savePlan(m_planPath); !s) {

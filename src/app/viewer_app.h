@@ -44,6 +44,8 @@ public:
 
     // A file dropped onto the window (called from GLFW's drop callback).
     void dropped(const std::filesystem::path& path) { m_dropped = path; }
+    // A key went down (called from GLFW's key callback): Ctrl shortcuts run next frame.
+    void keyPressed(int key, int mods);
 
 private:
     enum class Drag { None, Orbit, Pan, Marker };
@@ -80,6 +82,7 @@ private:
     void boneChanged();
     void exportPlates();
     void savePlan();
+    void keepPlate();
     void applyView(StartView view);
     void report(const std::string& message, bool error = false);
     bool withCurrent() const { return m_showPlate; }
@@ -155,6 +158,7 @@ private:
     int m_hoveredMarker = -1;
     GLFWcursor* m_crossCursor = nullptr;
     std::optional<std::filesystem::path> m_dropped;
+    std::vector<int> m_shortcuts; // keys pressed with Ctrl since the last frame
 };
 
 } // namespace platefit

@@ -1,7 +1,9 @@
 // The mouse in the 3D view. Pick mode (Alt held or the Pick toggle): a click
 // sets the centre, the wheel turns the plate, a green marker can be dragged
 // over the bone. View mode: orbit, pan, zoom, double-click to centre the orbit.
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -39,6 +41,13 @@ std::vector<std::size_t> ViewerApp::visibleMarkers() const
     for (std::size_t i = 0; i < samples.size(); ++i) {
         long step = std::lround(samples[i].s / spacing);
         if (step % stride == 0) {
+            shown.push_back(i);
+        }
+    }
+    // An edited marker's sample has its traced arc length, off the stride: it
+    // is drawn anyway, or the dot being dragged would not be the one shown.
+    for (std::size_t i : m_state.editedSamples()) {
+        if (std::find(shown.begin(), shown.end(), i) == shown.end()) {
             shown.push_back(i);
         }
     }
@@ -96,16 +105,26 @@ void ViewerApp::updateCursor(bool overView)
     }
 }
 
+void ViewerApp::keyPressed(int key, int mods)
+{
+    if (mods & GLFW_MOD_CONTROL) {
+        m_shortcuts.push_back(key);
+    }
+}
+
 void ViewerApp::handleKeys()
 {
-    ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput || !io.KeyCtrl) {
-        return;
+    std::vector<int> keys = std::exchange(m_shortcuts, {});
+    if (ImGui::GetIO().WantTextInput) {
+        return; // Ctrl+E, Ctrl+S... belong to the text field being edited
     }
-    if (ImGui::IsKeyPressed(GLFW_KEY_E, false)) {
-        exportPlates(); // quick export: the path in the Export field, no questions
-    } else if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-        savePlan();
+    for (int key : keys) {
+        switch (key) {
+        case GLFW_KEY_E: exportPlates(); break; // quick export: the path in the Export field, no questions
+        case GLFW_KEY_S: savePlan(); break;
+        case GLFW_KEY_K: keepPlate(); break;
+        default: break;
+        }
     }
 }
 
@@ -120,14 +139,8 @@ void ViewerApp::handleViewInput()
     if (!m_state.hasBone()) {
         return;
     }
-    const auto& samples = m_state.current().geometry.baseline.samples;
     if (m_drag == Drag::Marker) {
-        m_hoveredMarker = -1;
-        for (std::size_t i = 0; i < samples.size(); ++i) {
-            if (std::abs(samples[i].s - m_dragS) < 1e-3f) {
-                m_hoveredMarker = static_cast<int>(i);
-            }
-        }
+        m_hoveredMarker = m_state.markerSample(m_dragS);
     } else {
         m_hoveredMarker = over && pickMode() ? markerUnder(pixel) : -1;
     }
@@ -142,7 +155,7 @@ void ViewerApp::handleViewInput()
             if (m_hoveredMarker >= 0) {
                 m_drag = Drag::Marker;
                 m_dragButton = 0;
-                m_dragS = samples[static_cast<std::size_t>(m_hoveredMarker)].s;
+                m_dragS = m_state.markerKey(static_cast<std::size_t>(m_hoveredMarker));
             } else if (auto hit = pickAt(pixel)) {
                 if (Status s = m_state.placeAt(hit->point); !s) {
                     report(s.error(), true);

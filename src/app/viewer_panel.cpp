@@ -144,8 +144,10 @@ void ViewerApp::drawPlacement()
     }
     ImGui::BeginDisabled(!current.placed);
     if (ImGui::Button("Keep plate", ImVec2(half, 0))) {
-        m_state.keep();
-        report("plate kept; place the next one (Alt+click)");
+        keepPlate();
+    }
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+        ImGui::SetTooltip("Ctrl+K");
     }
     ImGui::EndDisabled();
     ImGui::SameLine();

@@ -1,0 +1,99 @@
+// The viewer's interactive input under a virtual display, driven by real X
+// events (xdotool): Alt+click on a box's front face places the plate there, two
+// wheel notches turn it by two wheel steps, Ctrl+K keeps it, Ctrl+S saves the
+// plan and Ctrl+E exports the plates. Skips when xdotool or Xvfb is missing.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "geometry/mesh_io.h"
+#include "geometry/mesh_topology.h"
+#include "planning/plan.h"
+#include "render/camera.h"
+#include "support/synthetic_surfaces.h"
+#include "support/test_files.h"
+
+namespace platefit {
+namespace {
+
+constexpr int width = 1000;
+constexpr int height = 700;
+constexpr int panelWidth = 340; // the Controls panel; the 3D view is to its right
+constexpr int statusHeight = 30;
+constexpr float wheelStepDegrees = 5.0f; // the viewer's default Wheel step
+
+float degreesBetween(glm::vec3 a, glm::vec3 b)
+{
+    float cosine = glm::dot(glm::normalize(a), glm::normalize(b));
+    return glm::degrees(std::acos(std::clamp(cosine, -1.0f, 1.0f)));
+}
+
+} // namespace
+
+TEST_CASE("Alt+click, wheel, Keep, Ctrl+S and Ctrl+E under real X events")
+{
+    if (std::string(PLATEFIT_XDOTOOL).empty() || std::string(PLATEFIT_XVFB).empty()) {
+        MESSAGE("skipped: xdotool or Xvfb is not installed (Debian packages xdotool, xvfb)");
+        return;
+    }
+    auto folder = test::scratchDir("viewer_input");
+    std::filesystem::path bone = folder / "box.stl";
+    TriMesh box = test::gridBoxMesh({-40.0f, -20.0f, -30.0f}, {40.0f, 20.0f, 30.0f}, 2.0f);
+    REQUIRE(writeStl(bone, box).ok());
+
+    // Where the viewer's coronal view shows a point of the front face (y = -20,
+    // facing the camera): the same camera the viewer sets up for its view rectangle.
+    const glm::vec3 target{8.0f, -20.0f, 6.0f};
+    const glm::ivec2 view(width - panelWidth, height - statusHeight);
+    Camera camera;
+    camera.setPreset(ViewPreset::Coronal);
+    camera.frame(boundingBox(box), static_cast<float>(view.x) / static_cast<float>(view.y));
+    glm::vec3 projected = camera.project(target, view);
+    int x = panelWidth + static_cast<int>(std::lround(projected.x));
+    int y = static_cast<int>(std::lround(projected.y));
+    INFO("clicking window pixel " << x << ", " << y);
+
+    std::filesystem::path plan = folder / "box_plan.json"; // the viewer's default paths
+    std::filesystem::path exported = folder / "box_plates.stl";
+    std::string command = "timeout 60 '" + std::string(PLATEFIT_XVFB_RUN) + "' -a -s '-screen 0 1280x900x24' bash '" +
+                          PLATEFIT_SOURCE_DIR + "/tests/app/program/drive_viewer.sh' '" + PLATEFIT_VIEWER +
+                          "' '" + bone.string() + "' " + std::to_string(width) + "x" + std::to_string(height) +
+                          " " + std::to_string(x) + " " + std::to_string(y) + " '" + plan.string() + "' '" +
+                          exported.string() + "' '" + folder.string() + "'";
+    REQUIRE(std::system(command.c_str()) == 0);
+
+    // After the click: the current plate's centre is the clicked surface point.
+    auto placed = loadPlan(folder / "placed.json");
+    REQUIRE(placed.ok());
+    REQUIRE(placed->plates.size() == 1);
+    CHECK_FALSE(placed->plates[0].kept);
+    CHECK(glm::distance(placed->plates[0].center, target) < 1.0f);
+
+    // At the end: the same plate, kept, turned by two wheel steps about the face normal.
+    auto saved = loadPlan(plan);
+    REQUIRE(saved.ok());
+    REQUIRE(saved->plates.size() == 1); // the new current plate has no centre yet
+    const PlannedPlate& kept = saved->plates[0];
+    CHECK(kept.kept);
+    CHECK(glm::distance(kept.center, placed->plates[0].center) < 1e-3f);
+    CHECK(std::abs(degreesBetween(kept.direction, placed->plates[0].direction) - 2.0f * wheelStepDegrees) < 0.2f);
+    CHECK(std::abs(glm::dot(kept.direction, glm::vec3(0.0f, 1.0f, 0.0f))) < 1e-3f); // still in the face
+
+    // The quick export: one closed, outward shell lying on the face around the click.
+    auto plates = loadMesh(exported);
+    REQUIRE(plates.ok());
+    ShellCheck shell = checkShell(plates->mesh);
+    CHECK(shell.closedOutward());
+    CHECK(shell.components == 1);
+    for (const glm::vec3& p : plates->mesh.positions) {
+        REQUIRE(glm::distance(p, target) < 20.0f); // M-4138 is 23 mm long
+        REQUIRE(p.y < -20.0f + 0.1f);              // on the face, not through it
+    }
+}
+
+} // namespace platefit

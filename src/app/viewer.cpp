@@ -4,6 +4,10 @@
 
 #include <cstdio>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -76,6 +80,13 @@ void onKey(GLFWwindow* window, int key, int scancode, int action, int mods)
 
 int runViewer(const ViewerOptions& options)
 {
+#ifdef __GLIBC__
+    // llvmpipe allocates and frees large buffers for every draw; with glibc's
+    // defaults they go back to the OS each frame (mmap, trim) and come back as
+    // page faults, which doubled the frame time of a 100,000-triangle skull.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
     if (!glfwInit()) {
         std::fputs("platefit: cannot open a window (no display?); the subcommands run without one\n", stderr);
         return 1;

@@ -162,7 +162,7 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
 
     // No clear of the whole window: the renderer clears the 3D view and the
     // opaque panel and status line cover the rest (a software renderer pays per pixel).
-    renderScene();
+    renderScene(screenshot.has_value());
     glViewport(0, 0, framebuffer.x, framebuffer.y);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -225,7 +225,7 @@ void ViewerApp::syncPlateMeshes()
     m_plateMeshes = std::move(meshes);
 }
 
-void ViewerApp::renderScene()
+void ViewerApp::renderScene(bool finalFrame)
 {
     SceneContent content;
     SceneKey key;
@@ -263,7 +263,7 @@ void ViewerApp::renderScene()
     key.markers = content.markers;
     key.hovered = content.hoveredMarker;
     key.center = content.center;
-    if (renderCachedScene(content, key)) {
+    if (renderCachedScene(content, key, finalFrame)) {
         return;
     }
     glm::ivec2 framebuffer;
@@ -271,35 +271,44 @@ void ViewerApp::renderScene()
     m_renderer->render(content, m_camera, framebuffer, m_view);
 }
 
-bool ViewerApp::renderCachedScene(const SceneContent& content, const SceneKey& key)
+bool ViewerApp::renderCachedScene(const SceneContent& content, const SceneKey& key, bool finalFrame)
 {
+    // While the scene changes from frame to frame (orbit, pan, zoom, spin, a
+    // dragged marker) it is drawn without multisampling, which costs llvmpipe
+    // about twice the time; the first still frame draws it again multisampled.
+    bool moving = !finalFrame && !(key == m_previousKey);
+    m_previousKey = key;
+    bool fast = moving && m_samples > 1;
+    std::optional<OffscreenTarget>& target = fast ? m_movingTarget : m_viewTarget;
     glm::ivec2 size(m_view.z, m_view.w);
     bool fresh = false;
-    if (!m_viewTargetFailed && (!m_viewTarget || m_viewTarget->size() != size)) {
-        m_viewTarget.reset();
-        auto target = OffscreenTarget::create(size, m_samples);
-        if (!target) {
+    if (!m_viewTargetFailed && (!target || target->size() != size)) {
+        target.reset();
+        auto created = OffscreenTarget::create(size, fast ? 0 : m_samples);
+        if (!created) {
             m_viewTargetFailed = true; // draw to the window from now on
-            report("drawing without an offscreen buffer: " + target.error(), true);
+            m_viewTarget.reset();
+            m_movingTarget.reset();
+            report("drawing without an offscreen buffer: " + created.error(), true);
         } else {
-            m_viewTarget = std::move(*target);
+            target = std::move(*created);
             fresh = true;
         }
     }
-    if (!m_viewTarget) {
+    if (!target) {
         return false;
     }
-    if (fresh || !(key == m_drawnKey)) {
-        m_viewTarget->bind();
+    if (fast || fresh || !(key == m_drawnKey)) {
+        target->bind();
         m_renderer->render(content, m_camera, size, glm::ivec4(0, 0, size));
-        m_viewTarget->resolve();
+        target->resolve();
         OffscreenTarget::bindDefault();
-        m_drawnKey = key;
+        m_drawnKey = fast ? SceneKey{} : key; // a fast image is redrawn once the scene is still
     }
     float scale = 1.0f / m_pixelScale;
     ImVec2 from(m_view.x * scale, m_view.y * scale);
     ImVec2 to((m_view.x + m_view.z) * scale, (m_view.y + m_view.w) * scale);
-    auto texture = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(m_viewTarget->colorTexture()));
+    auto texture = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target->colorTexture()));
     ImGui::GetBackgroundDrawList()->AddImage(texture, from, to, ImVec2(0, 1), ImVec2(1, 0));
     return true;
 }

@@ -73,10 +73,11 @@ private:
     void collectResults();
     Status writeScreenshot(const std::filesystem::path& path, glm::ivec2 size) const;
     void syncPlateMeshes();
-    void renderScene();
-    // The scene drawn into m_viewTarget only when its key changed; false when
+    // finalFrame: the frame of a screenshot, drawn at full quality even while spinning.
+    void renderScene(bool finalFrame);
+    // The scene drawn into an offscreen target only when its key changed; false when
     // there is no offscreen target (then the scene is drawn straight to the window).
-    bool renderCachedScene(const SceneContent& content, const SceneKey& key);
+    bool renderCachedScene(const SceneContent& content, const SceneKey& key, bool finalFrame);
     // A CT volume without a threshold asks for one first.
     Status openAny(const std::filesystem::path& path, const std::string& iso);
     void boneChanged();
@@ -120,9 +121,11 @@ private:
     Camera m_camera;
     GpuMesh m_boneMesh;
     std::map<int, PlateMesh> m_plateMeshes;
-    std::optional<OffscreenTarget> m_viewTarget;
+    std::optional<OffscreenTarget> m_viewTarget;   // multisampled: the still scene
+    std::optional<OffscreenTarget> m_movingTarget; // single-sampled: while the scene changes
     bool m_viewTargetFailed = false;
-    SceneKey m_drawnKey;
+    SceneKey m_drawnKey;    // what m_viewTarget holds
+    SceneKey m_previousKey; // the scene of the last frame
     int m_samples = 4;
     FrameStats m_stats;
     FrameStats m_cpuStats; // process CPU (all threads, llvmpipe's too): unaffected by a busy machine

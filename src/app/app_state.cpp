@@ -9,21 +9,64 @@
 
 namespace platefit {
 
+namespace {
+
+Expected<Bone> boneFromMesh(TriMesh mesh, const std::filesystem::path& path, float scale)
+{
+    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(mesh)));
+    if (!surface) {
+        return fail("cannot use '" + path.string() + "': " + surface.error());
+    }
+    Bone bone;
+    bone.surface = std::move(*surface);
+    bone.path = path;
+    bone.scale = scale;
+    return bone;
+}
+
+} // namespace
+
 Expected<Bone> loadBone(const std::filesystem::path& path, const std::string& iso, float scale)
 {
+    if (isVolumePath(path) && !iso.empty()) {
+        if (auto value = parseIso(iso); !value) {
+            return fail(value.error()); // before reading: a bad threshold is the first problem
+        }
+        auto volume = readVolume(path);
+        if (!volume) {
+            return fail(volume.error());
+        }
+        return boneFromVolume(std::make_shared<const Volume>(std::move(*volume)), path, iso, 1, scale);
+    }
     SurfaceSource source;
     source.path = path;
     source.iso = iso;
     source.scale = scale;
-    auto loaded = loadBoneSurface(source);
+    auto loaded = loadBoneSurface(source); // a volume without a threshold says to give one
     if (!loaded) {
         return fail(loaded.error());
     }
-    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(loaded->mesh)));
-    if (!surface) {
-        return fail("cannot use '" + path.string() + "': " + surface.error());
+    return boneFromMesh(std::move(loaded->mesh), path, scale);
+}
+
+Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const std::filesystem::path& path,
+                              const std::string& iso, int step, float scale)
+{
+    SurfaceSource source;
+    source.path = path;
+    source.iso = iso;
+    source.step = step;
+    source.scale = scale;
+    auto loaded = volumeSurface(*volume, source);
+    if (!loaded) {
+        return fail(loaded.error());
     }
-    return Bone{std::move(*surface), path, isVolumePath(path) ? iso : "", scale};
+    auto bone = boneFromMesh(std::move(loaded->mesh), path, scale);
+    if (bone) {
+        bone->iso = iso;
+        bone->volume = std::move(volume);
+    }
+    return bone;
 }
 
 AppState::AppState(std::shared_ptr<const Catalog> catalog)
@@ -57,11 +100,45 @@ Status AppState::openBone(const std::filesystem::path& path, const std::string& 
     if (!bone) {
         return fail(bone.error());
     }
-    m_bone = std::move(*bone);
+    openBone(std::move(*bone));
+    return Done{};
+}
+
+void AppState::openBone(Bone bone)
+{
+    m_bone = std::move(bone);
     m_kept.clear();
     m_selected.reset();
     m_current = newSlot(m_current.planned.article);
-    return Done{};
+}
+
+void AppState::replaceBone(Bone bone)
+{
+    m_bone = std::move(bone);
+    auto resnap = [this](PlateSlot& slot) {
+        if (!slot.placed) {
+            return;
+        }
+        PlannedPlate& planned = slot.planned;
+        // The nearest point however far: a new threshold can move the surface by
+        // more than the reach of a centre typed in by hand.
+        if (auto nearest = m_bone.surface->closestPoint(planned.center)) {
+            if (auto placement = placeOnSurface(*m_bone.surface, nearest->point, planned.direction)) {
+                planned.center = placement->center;
+                planned.direction = placement->direction;
+            }
+        }
+        for (EditedMarker& marker : planned.markers) {
+            if (auto hit = m_bone.surface->closestPoint(marker.position)) {
+                marker.position = hit->point;
+            }
+        }
+        edited(slot);
+    };
+    for (PlateSlot& slot : m_kept) {
+        resnap(slot);
+    }
+    resnap(m_current);
 }
 
 void AppState::select(std::optional<std::size_t> index)

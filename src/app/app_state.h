@@ -14,6 +14,7 @@
 
 #include "app/implant_worker.h"
 #include "geometry/expected.h"
+#include "geometry/volume.h"
 #include "planning/plan.h"
 #include "planning/plate_pipeline.h"
 
@@ -34,7 +35,8 @@ struct PlateSlot {
 struct Bone {
     std::shared_ptr<const Surface> surface;
     std::filesystem::path path;
-    std::string iso; // threshold when it came from a CT volume
+    std::string iso;                      // threshold when it came from a CT volume
+    std::shared_ptr<const Volume> volume; // that volume, kept to change the threshold
     float scale = 1.0f;
 };
 
@@ -50,6 +52,12 @@ public:
     const Bone& bone() const { return m_bone; }
     // Loads a surface (or a CT volume at iso); a new bone starts a new plan.
     Status openBone(const std::filesystem::path& path, const std::string& iso = "");
+    // A bone already loaded (the viewer builds a volume's surface on a worker).
+    void openBone(Bone bone);
+    // The same bone at another threshold: every plate stays, its centre and
+    // edited markers moved to the nearest point of the new surface (the
+    // direction kept), its baseline traced again and its shell rebuilt.
+    void replaceBone(Bone bone);
 
     // --- plates
     const PlateSlot& current() const { return m_current; }
@@ -123,5 +131,8 @@ private:
 
 // Loads a bone surface file (or a CT volume at iso) into a queryable surface.
 Expected<Bone> loadBone(const std::filesystem::path& path, const std::string& iso, float scale = 1.0f);
+// The isosurface of a volume already read (from path) at iso, every step-th voxel.
+Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const std::filesystem::path& path,
+                              const std::string& iso, int step, float scale = 1.0f);
 
 } // namespace platefit

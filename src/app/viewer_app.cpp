@@ -94,6 +94,8 @@ int ViewerApp::run(const ViewerOptions& options)
         bool last = options.frames > 0 && n + 1 == options.frames;
         if (last) {
             // The final frame (and its screenshot) shows every plate built.
+            m_surfaces.waitIdle();
+            collectSurfaces();
             submitJobs();
             m_worker.waitIdle();
         }
@@ -127,7 +129,7 @@ void ViewerApp::layout(glm::ivec2 framebuffer, glm::ivec2 window)
 
 void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bool interactive)
 {
-    if (interactive && !m_worker.busy()) {
+    if (interactive && !m_worker.busy() && !m_surfaces.busy()) {
         glfwWaitEventsTimeout(0.1); // nothing moves by itself: sleep until the user acts
     } else {
         glfwPollEvents();
@@ -139,6 +141,7 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
         }
     }
     collectResults();
+    collectSurfaces();
 
     glm::ivec2 framebuffer, window;
     glfwGetFramebufferSize(m_window, &framebuffer.x, &framebuffer.y);
@@ -150,10 +153,10 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     ImGui::NewFrame();
     drawControls();
     drawStatusLine();
-    if (!m_state.hasBone()) {
+    if (!m_state.hasBone() && !m_volumeChoice) {
         drawWelcome();
     }
-    drawVolumePrompt();
+    drawVolumeChoice();
     drawBrowser();
     handleKeys();
     handleViewInput(); // after the panel, so a wheel notch turns the baseline drawn this frame
@@ -231,9 +234,12 @@ void ViewerApp::renderScene(bool finalFrame)
     SceneKey key;
     key.view = m_camera.view();
     key.viewport = m_view;
-    if (m_state.hasBone()) {
+    if (!m_boneMesh.empty()) {
         content.bone = &m_boneMesh;
-        key.bone = true;
+        key.bone = m_boneMeshVersion;
+    }
+    // A new volume's preview is shown alone; the plates belong to the bone it may replace.
+    if (m_state.hasBone() && !(m_boneMeshIsPreview && m_surfaceForNewBone)) {
         const auto& kept = m_state.kept();
         for (std::size_t i = 0; i < kept.size(); ++i) {
             auto mesh = m_plateMeshes.find(kept[i].id);
@@ -315,9 +321,9 @@ bool ViewerApp::renderCachedScene(const SceneContent& content, const SceneKey& k
 
 Status ViewerApp::openAny(const std::filesystem::path& path, const std::string& iso)
 {
+    dropSurfaceRequest(); // whatever is opened now supersedes a surface still being built
     if (isVolumePath(path) && iso.empty()) {
-        m_pendingVolume = path;
-        return Done{};
+        return chooseVolumeThreshold(path);
     }
     Status status = Done{};
     if (path.extension() == ".json") {
@@ -338,17 +344,37 @@ Status ViewerApp::openAny(const std::filesystem::path& path, const std::string& 
     return status;
 }
 
-void ViewerApp::boneChanged()
+void ViewerApp::showBoneMesh(const TriMesh& mesh)
 {
-    if (Status s = m_boneMesh.upload(m_state.bone().surface->mesh()); !s) {
+    if (Status s = m_boneMesh.upload(mesh); !s) {
         report(s.error(), true);
     }
+    ++m_boneMeshVersion;
+}
+
+void ViewerApp::boneSurfaceChanged()
+{
+    const Bone& bone = m_state.bone();
+    showBoneMesh(bone.surface->mesh());
+    m_boneMeshIsPreview = false;
+    if (bone.volume) {
+        m_boneRange = isoRange(*bone.volume);
+        auto iso = parseIso(bone.iso);
+        m_boneIso = iso ? *iso : m_boneRange.suggested;
+    }
+}
+
+void ViewerApp::boneChanged(bool frameView)
+{
+    boneSurfaceChanged();
     m_plateMeshes.clear();
     m_openPath = m_state.bone().path.string();
     m_exportPath = m_state.defaultExportPath().string();
     const auto& bonePath = m_state.bone().path;
     m_planPath = (bonePath.parent_path() / (bonePath.stem().string() + "_plan.json")).string();
-    applyView(StartView::Anterior);
+    if (frameView) {
+        applyView(StartView::Anterior);
+    }
 }
 
 void ViewerApp::applyView(StartView view)
@@ -366,8 +392,8 @@ void ViewerApp::applyView(StartView view)
     if (view == StartView::Posterior || view == StartView::Right || view == StartView::Inferior) {
         m_camera.opposite();
     }
-    if (m_state.hasBone()) {
-        m_camera.frame(m_state.bone().surface->bounds(), aspect);
+    if (!m_boneMesh.empty()) {
+        m_camera.frame(m_boneMesh.bounds(), aspect);
         m_frameDistance = m_camera.distance();
     }
 }

@@ -19,6 +19,8 @@
 #include "app/frame_stats.h"
 #include "app/implant_worker.h"
 #include "app/viewer_options.h"
+#include "app/volume_surfaces.h"
+#include "geometry/bone_source.h"
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_target.h"
@@ -59,7 +61,7 @@ private:
     struct SceneKey {
         glm::mat4 view{0.0f};
         glm::ivec4 viewport{0};
-        bool bone = false;
+        std::uint64_t bone = 0; // which upload of the bone mesh (0: none)
         std::vector<std::tuple<int, std::uint64_t, int>> plates; // id, built revision, look
         std::vector<glm::vec3> markers;
         int hovered = -1;
@@ -80,7 +82,25 @@ private:
     bool renderCachedScene(const SceneContent& content, const SceneKey& key, bool finalFrame);
     // A CT volume without a threshold asks for one first.
     Status openAny(const std::filesystem::path& path, const std::string& iso);
-    void boneChanged();
+    // m_state has a new bone (a new plan): its mesh shown, the file fields
+    // follow; frameView also frames the camera on it.
+    void boneChanged(bool frameView = true);
+    // The bone's surface changed (a new bone, or the same at a new threshold).
+    void boneSurfaceChanged();
+    void showBoneMesh(const TriMesh& mesh);
+
+    // viewer_volume.cpp: a CT volume's threshold, chosen and changed with a live preview.
+    // Reads the volume and asks for its threshold; the preview is shown meanwhile.
+    Status chooseVolumeThreshold(const std::filesystem::path& path);
+    // Surfaces at iso on the worker: for a new plan, or to replace the bone's.
+    void requestSurface(std::shared_ptr<const Volume> volume, const std::filesystem::path& path, float iso,
+                        float scale, bool newBone);
+    void collectSurfaces();
+    void applySurface(Bone bone);
+    // Forgets an outstanding request and its preview (the shown bone is m_state's again).
+    void dropSurfaceRequest();
+    void drawVolumeChoice();
+    void drawThreshold();
     void exportPlates();
     void savePlan();
     void keepPlate();
@@ -97,7 +117,6 @@ private:
     void drawFiles();
     void drawStatusLine();
     void drawWelcome();
-    void drawVolumePrompt();
     void drawBrowser();
     void layout(glm::ivec2 framebuffer, glm::ivec2 window);
 
@@ -146,8 +165,23 @@ private:
     std::string m_planPath;
     FileBrowser m_browser;
     Browse m_browseFor = Browse::Open;
-    std::optional<std::filesystem::path> m_pendingVolume; // waiting for its threshold
-    float m_volumeIso = 2.9f;
+
+    // CT volumes: a volume opened without a threshold waits in m_volumeChoice
+    // while its preview is shown; its full surface opens a new plan once chosen.
+    struct VolumeChoice {
+        std::shared_ptr<const Volume> volume;
+        std::filesystem::path path;
+        IsoRange range;
+        std::optional<Bone> ready; // the full surface at the chosen threshold, once built
+    };
+    std::optional<VolumeChoice> m_volumeChoice;
+    VolumeSurfaces m_surfaces;
+    bool m_surfaceForNewBone = false; // else the requested surface replaces the bone's, plates kept
+    bool m_boneMeshIsPreview = false; // m_boneMesh shows a surface that is not m_state's bone
+    std::uint64_t m_boneMeshVersion = 0;
+    float m_volumeIso = 0.0f; // the choice's threshold field
+    float m_boneIso = 0.0f;   // the panel's threshold field, for a bone from a volume
+    IsoRange m_boneRange;     // the values of the bone's volume
 
     // Status line
     std::string m_message;

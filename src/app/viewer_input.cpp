@@ -12,11 +12,12 @@
 
 namespace platefit {
 
-bool ViewerApp::pickMode() const { return m_pickToggle || ImGui::GetIO().KeyAlt; }
+// No picking while a volume's threshold is being chosen.
+bool ViewerApp::pickMode() const { return !m_volumeChoice && (m_pickToggle || ImGui::GetIO().KeyAlt); }
 
 std::optional<SurfaceHit> ViewerApp::pickAt(glm::vec2 pixel) const
 {
-    if (!m_state.hasBone()) {
+    if (!m_state.hasBone() || m_boneMeshIsPreview) { // the surface shown is not the one planned on
         return std::nullopt;
     }
     return m_state.bone().surface->pick(m_camera.rayThroughPixel(pixel, glm::ivec2(m_view.z, m_view.w)));

@@ -1,7 +1,5 @@
 // What the viewer shows besides the Controls panel: the status line at the
-// bottom, the welcome screen, the file browser and the volume threshold popup.
-#include <cstdio>
-
+// bottom, the welcome screen and the file browser.
 #include <imgui.h>
 
 #include "app/ui_colours.h"
@@ -50,6 +48,10 @@ void ViewerApp::drawStatusLine()
     }
     ImGui::SameLine(0.0f, 24.0f);
     ImGui::TextDisabled("%s", mouseHint().c_str());
+    if (auto iso = m_surfaces.pendingIso()) {
+        ImGui::SameLine(0.0f, 24.0f);
+        ImGui::TextColored(goldColour, "building the bone surface at %g...", *iso);
+    }
     if (m_worker.busy() || m_state.building(withCurrent())) {
         ImGui::SameLine(0.0f, 24.0f);
         ImGui::TextColored(goldColour, "building plates...");
@@ -84,35 +86,6 @@ void ViewerApp::drawWelcome()
     }
     ImGui::TextDisabled("or drop a file onto this window");
     ImGui::End();
-}
-
-void ViewerApp::drawVolumePrompt()
-{
-    if (!m_pendingVolume) {
-        return;
-    }
-    ImGui::OpenPopup("CT volume threshold");
-    if (ImGui::BeginPopupModal("CT volume threshold", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::Text("%s is a CT volume.", m_pendingVolume->filename().string().c_str());
-        ImGui::TextUnformatted("The bone surface is taken where the volume crosses the threshold");
-        ImGui::TextDisabled("(CT in Hounsfield units: about 300 for bone, 700 for dense bone)");
-        ImGui::InputFloat("threshold", &m_volumeIso, 0.1f, 1.0f, "%.2f");
-        if (ImGui::Button("Open", ImVec2(120, 0))) {
-            std::filesystem::path path = *std::exchange(m_pendingVolume, std::nullopt);
-            char iso[32];
-            std::snprintf(iso, sizeof iso, "%g", m_volumeIso);
-            if (Status s = openAny(path, iso); !s) {
-                report(s.error(), true);
-            }
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("Cancel", ImVec2(120, 0))) {
-            m_pendingVolume.reset();
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::EndPopup();
-    }
 }
 
 } // namespace platefit

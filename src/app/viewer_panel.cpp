@@ -81,6 +81,7 @@ void ViewerApp::drawControls()
     drawPlacement();
     drawKeptList();
     drawViewButtons();
+    drawThreshold();
     drawFiles();
     ImGui::End();
 }
@@ -271,6 +272,25 @@ void ViewerApp::drawViewButtons()
     if (ImGui::SliderFloat("Zoom", &zoom, 0.25f, 16.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) {
         m_camera.setDistance(m_frameDistance / zoom);
     }
+}
+
+void ViewerApp::drawThreshold()
+{
+    const Bone& bone = m_state.bone();
+    if (!m_state.hasBone() || !bone.volume) {
+        return;
+    }
+    section("BONE THRESHOLD");
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
+    if (ImGui::SliderFloat("##bone threshold", &m_boneIso, m_boneRange.low, m_boneRange.high, "%.2f")) {
+        requestSurface(bone.volume, bone.path, m_boneIso, bone.scale, false);
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("The CT value where the bone surface is taken (Ctrl+click to type).\n"
+                          "The plates stay and move onto the new surface.");
+    }
+    ImGui::SameLine();
+    ImGui::TextDisabled("plates stay");
 }
 
 void ViewerApp::drawFiles()

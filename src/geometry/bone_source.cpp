@@ -26,6 +26,33 @@ Expected<float> parseIso(std::string_view text)
     return value;
 }
 
+IsoRange isoRange(const Volume& volume)
+{
+    IsoRange range;
+    if (volume.values.empty()) {
+        return range;
+    }
+    const auto [lo, hi] = std::minmax_element(volume.values.begin(), volume.values.end());
+    range.low = *lo;
+    range.high = *hi;
+    const bool hounsfield = range.low <= -500.0f && range.high >= 1000.0f;
+    range.suggested = hounsfield ? boneHu : 0.5f * (range.low + range.high);
+    return range;
+}
+
+namespace {
+
+// The threshold of a volume's extraction, once its options are checked.
+Expected<float> extractionIso(const SurfaceSource& source)
+{
+    if (source.step < 1) {
+        return fail("--step must be 1 or more");
+    }
+    return parseIso(source.iso);
+}
+
+} // namespace
+
 Expected<LoadedMesh> loadBoneSurface(const SurfaceSource& source)
 {
     if (!isVolumePath(source.path)) {
@@ -41,22 +68,27 @@ Expected<LoadedMesh> loadBoneSurface(const SurfaceSource& source)
                     "' is a CT volume: pass --iso VALUE (or --iso bone for 300 HU) to choose the "
                     "bone threshold");
     }
-    const Expected<float> iso = parseIso(source.iso);
-    if (!iso) {
-        return fail(iso.error());
-    }
-    if (source.step < 1) {
-        return fail("--step must be 1 or more");
+    if (const Expected<float> iso = extractionIso(source); !iso) {
+        return fail(iso.error()); // before reading: a bad option is the user's first problem
     }
     const Expected<Volume> volume = readVolume(source.path);
     if (!volume) {
         return fail(volume.error());
     }
-    Isosurface surface = extractIsosurface(*volume, {*iso, source.step, !source.allPieces});
+    return volumeSurface(*volume, source);
+}
+
+Expected<LoadedMesh> volumeSurface(const Volume& volume, const SurfaceSource& source)
+{
+    const Expected<float> iso = extractionIso(source);
+    if (!iso) {
+        return fail(iso.error());
+    }
+    Isosurface surface = extractIsosurface(volume, {*iso, source.step, !source.allPieces});
     if (surface.mesh.empty()) {
-        const auto [lo, hi] = std::minmax_element(volume->values.begin(), volume->values.end());
+        const IsoRange range = isoRange(volume);
         return fail("'" + source.path.string() + "' has no surface at iso " + source.iso + " (its values run from " +
-                    std::to_string(*lo) + " to " + std::to_string(*hi) + ")");
+                    std::to_string(range.low) + " to " + std::to_string(range.high) + ")");
     }
     LoadedMesh loaded;
     loaded.report.trianglesRead = surface.mesh.triangles.size();

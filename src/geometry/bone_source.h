@@ -28,7 +28,21 @@ inline constexpr float denseBoneHu = 700.0f;
 // "bone" (300 HU), "dense-bone" (700 HU) or a number.
 Expected<float> parseIso(std::string_view text);
 
+// The values of a volume and a threshold to start from: bone (300 HU) when the
+// values look like CT in Hounsfield units (air near -1000, bone above 1000),
+// else the middle of the range.
+struct IsoRange {
+    float low = 0.0f;
+    float high = 0.0f;
+    float suggested = 0.0f;
+};
+IsoRange isoRange(const Volume& volume);
+
 // Loads the surface; a volume without an iso is an error that says to pass --iso.
 Expected<LoadedMesh> loadBoneSurface(const SurfaceSource& source);
+
+// The isosurface of a volume already in memory (source.path names it in messages);
+// the viewer reads a volume once and extracts it again at other thresholds and steps.
+Expected<LoadedMesh> volumeSurface(const Volume& volume, const SurfaceSource& source);
 
 } // namespace platefit

@@ -108,15 +108,6 @@ glm::vec3 Image::at(glm::vec2 p) const
                    std::clamp(static_cast<int>(std::floor(p.y)), 0, height - 1));
 }
 
-bool isIvory(glm::vec3 c)
-{
-    return c.r > 0.3f && c.r >= c.g && c.g >= c.b && c.b > 0.72f * c.r;
-}
-
-bool isGold(glm::vec3 c) { return c.r > 0.3f && c.r >= c.g && c.g > c.b && c.b < 0.55f * c.r; }
-
-bool isGreen(glm::vec3 c) { return c.g > 0.3f && c.g > 1.5f * c.r && c.g > 1.5f * c.b; }
-
 bool near(glm::vec3 a, glm::vec3 b, float tolerance)
 {
     return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(tolerance)));

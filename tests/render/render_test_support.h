@@ -1,5 +1,5 @@
 // Shared pieces of the render tests: an OSMesa core-profile context, a smooth
-// ellipsoid to draw, pixel colour classes,
+// ellipsoid to draw (pixel colour classes: support/pixel_colours.h)
 // and images saved under PLATEFIT_TEST_OUTPUT_DIR when a check on them fails.
 #pragma once
 
@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "geometry/tri_mesh.h"
+#include "support/pixel_colours.h"
 
 struct osmesa_context; // GL/osmesa.h's OSMesaContext points to one
 
@@ -52,9 +53,6 @@ struct Image {
     glm::vec3 atPixel(int x, int y) const;
 };
 
-bool isIvory(glm::vec3 c); // the bone: bright, warm, nearly grey
-bool isGold(glm::vec3 c);  // plates: warm and saturated
-bool isGreen(glm::vec3 c); // markers
 bool near(glm::vec3 a, glm::vec3 b, float tolerance = 3.0f / 255.0f);
 
 // Collects the outcome of checks on one image and writes it as

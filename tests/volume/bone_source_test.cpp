@@ -161,3 +161,16 @@ TEST_CASE("bench-volume times a small synthetic CT")
     CHECK(runPlatefit({"bench-volume", "--size", "1,2,3"}).code == ExitUsage);
     CHECK(runPlatefit({"bench-volume", "--runs", "0"}).code == ExitUsage);
 }
+
+TEST_CASE("a suggested threshold: bone for CT in HU, the middle of the range otherwise")
+{
+    const IsoRange ball = isoRange(test::sampleVolume({81, 81, 81}, glm::vec3(1.0f), glm::vec3(-40.0f),
+                                                      glm::mat3(1.0f), test::ballField({}, 30.0f)));
+    CHECK(ball.high == doctest::Approx(30.0f));
+    CHECK(ball.low < -30.0f);
+    CHECK(ball.suggested == doctest::Approx(0.5f * (ball.low + ball.high)));
+
+    const Volume ct = test::sampleVolume({8, 8, 8}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                                         [](glm::vec3 p) { return p.x < 4.0f ? -1000.0f : 1500.0f; });
+    CHECK(isoRange(ct).suggested == boneHu);
+}

@@ -19,39 +19,6 @@
 
 namespace platefit::test {
 
-Volume sampleVolume(glm::ivec3 dims, glm::vec3 spacing, glm::vec3 origin, glm::mat3 direction,
-                    const std::function<float(glm::vec3)>& field)
-{
-    Volume v;
-    v.dims = dims;
-    v.spacing = spacing;
-    v.origin = origin;
-    v.direction = direction;
-    v.values.resize(v.voxelCount());
-    std::size_t n = 0;
-    for (int k = 0; k < dims.z; ++k) {
-        for (int j = 0; j < dims.y; ++j) {
-            for (int i = 0; i < dims.x; ++i) {
-                v.values[n++] = field(v.toWorld(glm::vec3(i, j, k)));
-            }
-        }
-    }
-    return v;
-}
-
-std::function<float(glm::vec3)> ballField(glm::vec3 centre, float radius)
-{
-    return [=](glm::vec3 p) { return radius - glm::distance(p, centre); };
-}
-
-std::function<float(glm::vec3)> shellField(glm::vec3 centre, float inner, float outer)
-{
-    return [=](glm::vec3 p) {
-        const float d = glm::distance(p, centre);
-        return std::min(outer - d, d - inner);
-    };
-}
-
 namespace {
 
 template <class T> void put(std::vector<char>& out, double value, bool bigEndian)

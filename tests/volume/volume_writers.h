@@ -1,5 +1,6 @@
-// Test volumes written by the tests themselves: analytic fields sampled on a grid,
-// encoded as any voxel type, and saved in every format the readers understand.
+// Test volumes written by the tests themselves: analytic fields (see
+// support/synthetic_volumes.h) encoded as any voxel type and saved in every
+// format the readers understand.
 #pragma once
 
 #include <filesystem>
@@ -8,17 +9,9 @@
 #include <vector>
 
 #include "geometry/volume.h"
+#include "support/synthetic_volumes.h"
 
 namespace platefit::test {
-
-// Samples field(world position) at every voxel centre of the grid.
-Volume sampleVolume(glm::ivec3 dims, glm::vec3 spacing, glm::vec3 origin, glm::mat3 direction,
-                    const std::function<float(glm::vec3)>& field);
-
-// Positive inside a ball, in mm: radius - distance from the centre.
-std::function<float(glm::vec3)> ballField(glm::vec3 centre, float radius);
-// Positive inside a shell between two radii.
-std::function<float(glm::vec3)> shellField(glm::vec3 centre, float inner, float outer);
 
 // How the field's mm values are stored: stored = round(scale * value + offset),
 // clamped to the type's range. The surface value == 0 is at stored == offset.

@@ -1,7 +1,9 @@
 // The viewer's interactive input under a virtual display, driven by real X
 // events (xdotool): Alt+click on a box's front face places the plate there, two
 // wheel notches turn it by two wheel steps, Ctrl+K keeps it, Ctrl+S saves the
-// plan and Ctrl+E exports the plates. Skips when xdotool or Xvfb is missing.
+// plan and Ctrl+E exports the plates; a new value typed into the Bone threshold
+// slider of a plan on a CT volume moves its plate onto the new surface. Skips
+// when xdotool or Xvfb is missing.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 #include "planning/plan.h"
 #include "render/camera.h"
 #include "support/synthetic_surfaces.h"
+#include "support/synthetic_volumes.h"
 #include "support/test_files.h"
 
 namespace platefit {
@@ -27,6 +30,26 @@ constexpr int panelWidth = 340; // the Controls panel; the 3D view is to its rig
 constexpr int statusHeight = 30;
 constexpr float wheelStepDegrees = 5.0f; // the viewer's default Wheel step
 
+bool canDriveX()
+{
+    if (std::string(PLATEFIT_XDOTOOL).empty() || std::string(PLATEFIT_XVFB).empty()) {
+        MESSAGE("skipped: xdotool or Xvfb is not installed (Debian packages xdotool, xvfb)");
+        return false;
+    }
+    return true;
+}
+
+// Runs a drive_*.sh script under a fresh virtual display.
+int drive(const std::string& script, const std::string& arguments)
+{
+    std::string command = "timeout 60 '" + std::string(PLATEFIT_XVFB_RUN) + "' -a -s '-screen 0 1280x900x24' bash '" +
+                          PLATEFIT_SOURCE_DIR + "/tests/app/program/" + script + "' '" + PLATEFIT_VIEWER + "' " +
+                          arguments;
+    return std::system(command.c_str());
+}
+
+std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
 float degreesBetween(glm::vec3 a, glm::vec3 b)
 {
     float cosine = glm::dot(glm::normalize(a), glm::normalize(b));
@@ -37,8 +60,7 @@ float degreesBetween(glm::vec3 a, glm::vec3 b)
 
 TEST_CASE("Alt+click, wheel, Keep, Ctrl+S and Ctrl+E under real X events")
 {
-    if (std::string(PLATEFIT_XDOTOOL).empty() || std::string(PLATEFIT_XVFB).empty()) {
-        MESSAGE("skipped: xdotool or Xvfb is not installed (Debian packages xdotool, xvfb)");
+    if (!canDriveX()) {
         return;
     }
     auto folder = test::scratchDir("viewer_input");
@@ -60,12 +82,9 @@ TEST_CASE("Alt+click, wheel, Keep, Ctrl+S and Ctrl+E under real X events")
 
     std::filesystem::path plan = folder / "box_plan.json"; // the viewer's default paths
     std::filesystem::path exported = folder / "box_plates.stl";
-    std::string command = "timeout 60 '" + std::string(PLATEFIT_XVFB_RUN) + "' -a -s '-screen 0 1280x900x24' bash '" +
-                          PLATEFIT_SOURCE_DIR + "/tests/app/program/drive_viewer.sh' '" + PLATEFIT_VIEWER +
-                          "' '" + bone.string() + "' " + std::to_string(width) + "x" + std::to_string(height) +
-                          " " + std::to_string(x) + " " + std::to_string(y) + " '" + plan.string() + "' '" +
-                          exported.string() + "' '" + folder.string() + "'";
-    REQUIRE(std::system(command.c_str()) == 0);
+    REQUIRE(drive("drive_viewer.sh", quoted(bone) + " " + std::to_string(width) + "x" + std::to_string(height) + " " +
+                                         std::to_string(x) + " " + std::to_string(y) + " " + quoted(plan) + " " +
+                                         quoted(exported) + " " + quoted(folder)) == 0);
 
     // After the click: the current plate's centre is the clicked surface point.
     auto placed = loadPlan(folder / "placed.json");
@@ -94,6 +113,48 @@ TEST_CASE("Alt+click, wheel, Keep, Ctrl+S and Ctrl+E under real X events")
         REQUIRE(glm::distance(p, target) < 20.0f); // M-4138 is 23 mm long
         REQUIRE(p.y < -20.0f + 0.1f);              // on the face, not through it
     }
+}
+
+TEST_CASE("a threshold typed into the Bone threshold slider keeps the plan's plate, moved onto the new surface")
+{
+    if (!canDriveX()) {
+        return;
+    }
+    auto folder = test::scratchDir("viewer_threshold");
+    // A ball of bone: the value is 18 - distance from (24, 24, 24), so the
+    // surface at threshold t is the sphere of radius 18 - t about it.
+    const glm::vec3 centre(24.0f);
+    std::filesystem::path volume = folder / "ball.inr";
+    test::writeFloatInr(volume, test::sampleVolume({48, 48, 48}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                                                   test::ballField(centre, 18.0f)));
+    Plan plan;
+    plan.meshPath = volume;
+    plan.meshIso = "0";
+    PlannedPlate top;
+    top.article = "M-4138";
+    top.center = centre + glm::vec3(0.0f, 0.0f, 18.0f);
+    top.direction = {1.0f, 0.0f, 0.0f};
+    top.kept = true;
+    plan.plates = {top};
+    std::filesystem::path planPath = folder / "plan.json";
+    REQUIRE(savePlan(plan, planPath).ok());
+
+    // Where the panel's Bone threshold slider is at 1000x700 with one kept
+    // plate and no current one (the panel's layout: re-measure it on a
+    // screenshot when the panel changes).
+    const glm::ivec2 slider(105, 526);
+    REQUIRE(drive("drive_threshold.sh", quoted(planPath) + " 1000x700 " + std::to_string(slider.x) + " " +
+                                            std::to_string(slider.y) + " 4 " + quoted(folder)) == 0);
+
+    auto saved = loadPlan(planPath);
+    REQUIRE(saved.ok());
+    CHECK(saved->meshIso == "4");
+    REQUIRE(saved->plates.size() == 1);
+    const PlannedPlate& moved = saved->plates[0];
+    CHECK(moved.kept);
+    CHECK(glm::distance(moved.center, centre) == doctest::Approx(14.0f).epsilon(0.02)); // radius 18 - 4
+    CHECK(degreesBetween(moved.center - centre, top.center - centre) < 1.0f);
+    CHECK(degreesBetween(moved.direction, top.direction) < 1.0f);
 }
 
 } // namespace platefit

@@ -1,9 +1,11 @@
 // The whole program under a virtual display: the viewer opens a plan, renders
-// three frames and writes a screenshot; the plates must be there in gold, and a
-// run with the bone alone must show none.
+// three frames and writes a screenshot; the plates must be there in gold, a run
+// with the bone alone must show none, and a CT volume opened without a threshold
+// must show its surface while the threshold is asked for.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
+#include <functional>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -12,7 +14,9 @@
 
 #include "geometry/mesh_io.h"
 #include "planning/plan.h"
+#include "support/pixel_colours.h"
 #include "support/synthetic_surfaces.h"
+#include "support/synthetic_volumes.h"
 #include "support/test_files.h"
 
 namespace platefit {
@@ -31,27 +35,30 @@ int runViewer(const std::string& arguments)
     return std::system(command.c_str());
 }
 
-// Pixels of the 3D view that have the plates' titanium gold (not the ivory bone,
-// the green markers, the red centre or the grey background).
-int goldPixels(const std::filesystem::path& png)
+// Pixels of the 3D view (right of the panel, above the status line) of a colour class.
+int viewPixels(const std::filesystem::path& png, const std::function<bool(glm::vec3)>& colour)
 {
     int w = 0, h = 0, channels = 0;
     unsigned char* pixels = stbi_load(png.string().c_str(), &w, &h, &channels, 3);
     REQUIRE(pixels != nullptr);
     CHECK(w == width);
     CHECK(h == height);
-    int gold = 0;
+    int count = 0;
     for (int y = 0; y < h - statusHeight; ++y) {
         for (int x = panelWidth + 1; x < w; ++x) {
             const unsigned char* p = pixels + 3 * (y * w + x);
-            float r = p[0] / 255.0f, g = p[1] / 255.0f, b = p[2] / 255.0f;
-            if (r > 0.35f && r - b > 0.22f && g > 0.45f * r && g < 0.9f * r) {
-                ++gold;
-            }
+            count += colour(glm::vec3(p[0], p[1], p[2]) / 255.0f) ? 1 : 0;
         }
     }
     stbi_image_free(pixels);
-    return gold;
+    return count;
+}
+
+// The plates' titanium gold (not the ivory bone, the green markers, the red
+// centre or the grey background).
+int goldPixels(const std::filesystem::path& png)
+{
+    return viewPixels(png, [](glm::vec3 c) { return c.r > 0.35f && c.r - c.b > 0.22f && c.g > 0.45f * c.r && c.g < 0.9f * c.r; });
 }
 
 } // namespace
@@ -86,6 +93,24 @@ TEST_CASE("the viewer shows a plan's plates in its screenshot")
     INFO("gold pixels with plates: " << plates << ", bone alone: " << none);
     CHECK(plates > 400);
     CHECK(none < 20);
+}
+
+TEST_CASE("a CT volume opened without a threshold is previewed while the threshold is asked for")
+{
+    auto folder = test::scratchDir("viewer_program_volume");
+    std::filesystem::path ball = folder / "ball.inr";
+    test::writeFloatInr(ball, test::sampleVolume({48, 48, 48}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                                      test::ballField(glm::vec3(24.0f), 18.0f)));
+    std::filesystem::path png = folder / "choice.png";
+    std::filesystem::path err = folder / "err.txt";
+    REQUIRE(runViewer("'" + ball.string() + "' --screenshot '" + png.string() + "' 2> '" + err.string() + "'") == 0);
+    std::ifstream errors(err);
+    std::string message((std::istreambuf_iterator<char>(errors)), std::istreambuf_iterator<char>());
+    CHECK(message.empty());
+    // The ball fills the middle of the view in ivory, below the threshold window.
+    int bone = viewPixels(png, test::isIvory);
+    INFO("ivory pixels: " << bone);
+    CHECK(bone > 20000);
 }
 
 TEST_CASE("a bad file on the viewer's command line fails with a message, not a crash")

@@ -1,0 +1,60 @@
+// The volume surface worker: jobs under two keys, so a new request replaces both
+// a queued preview and a queued full build; results are matched by revision. A
+// replaced job keeps its place in the queue, so a full build can come first.
+#include "app/volume_surfaces.h"
+
+#include <cstdio>
+
+namespace platefit {
+
+Expected<Bone> buildSurfaceJob(const SurfaceJob& job)
+{
+    return boneFromVolume(job.volume, job.path, job.iso, job.step, job.scale);
+}
+
+std::string isoText(float iso)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", iso);
+    return text;
+}
+
+VolumeSurfaces::VolumeSurfaces() : m_worker(buildSurfaceJob) {}
+
+void VolumeSurfaces::request(std::shared_ptr<const Volume> volume, const std::filesystem::path& path, float iso,
+                             float scale)
+{
+    ++m_revision;
+    m_pendingIso = iso;
+    SurfaceJob job{std::move(volume), path, isoText(iso), previewStep, scale};
+    m_worker.submit(Preview, m_revision, job);
+    job.step = 1;
+    m_worker.submit(Full, m_revision, std::move(job));
+}
+
+void VolumeSurfaces::cancel()
+{
+    ++m_revision;
+    m_pendingIso.reset();
+}
+
+std::vector<VolumeSurfaces::Update> VolumeSurfaces::poll()
+{
+    std::vector<Update> updates;
+    for (auto& done : m_worker.poll()) {
+        if (done.revision != m_revision) {
+            continue;
+        }
+        bool full = done.key == Full;
+        if (!full && !m_pendingIso) {
+            continue; // the queue can run a request's full build before its preview
+        }
+        if (full) {
+            m_pendingIso.reset();
+        }
+        updates.push_back({full, std::move(done.result)});
+    }
+    return updates;
+}
+
+} // namespace platefit

@@ -1,0 +1,24 @@
+# Sourced by the drive_*.sh scripts: starts the viewer (arguments: its command
+# line) in the background, stops it on exit, and waits for its window.
+# Defines $pid, $window and wait_until (a bounded wait for a condition).
+start_viewer() {
+  "$@" > "$out/viewer.log" 2>&1 &
+  pid=$!
+  trap 'kill "$pid" 2>/dev/null; wait "$pid" 2>/dev/null' EXIT
+  window=$(timeout 15 xdotool search --sync --onlyvisible --name '^platefit$' | head -n 1)
+  [ -n "$window" ] || { echo "no platefit window appeared" >&2; exit 1; }
+  sleep 1.5 # the bone is loaded and the first frames drawn
+}
+
+# wait_until DESCRIPTION COMMAND...: up to 10 s for COMMAND to succeed.
+wait_until() {
+  local what=$1
+  shift
+  for _ in $(seq 100); do
+    "$@" && return 0
+    kill -0 "$pid" 2>/dev/null || { echo "the viewer exited early" >&2; return 1; }
+    sleep 0.1
+  done
+  echo "timed out waiting for $what" >&2
+  return 1
+}

@@ -1,0 +1,164 @@
+// The viewer's CT volume surfaces: a step-2 preview, then the full surface, both
+// from the worker; only the latest request's come out; and a bone whose
+// threshold changes keeps its plates, moved onto the new surface.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "app/volume_surfaces.h"
+#include "support/synthetic_volumes.h"
+
+namespace platefit {
+namespace {
+
+// A ball of bone: the value is 30 - distance from the origin (mm), so the
+// surface at threshold t is the sphere of radius 30 - t.
+constexpr float ballRadius = 30.0f;
+
+std::shared_ptr<const Volume> ballVolume()
+{
+    return std::make_shared<const Volume>(test::sampleVolume({81, 81, 81}, glm::vec3(1.0f), glm::vec3(-40.0f),
+                                                             glm::mat3(1.0f), test::ballField({}, ballRadius)));
+}
+
+// The largest distance of a vertex from the sphere of this radius about the origin.
+float worstRadiusError(const TriMesh& mesh, float radius)
+{
+    float worst = 0.0f;
+    for (const glm::vec3& p : mesh.positions) {
+        worst = std::max(worst, std::abs(glm::length(p) - radius));
+    }
+    return worst;
+}
+
+float degreesBetween(glm::vec3 a, glm::vec3 b)
+{
+    float cosine = glm::dot(glm::normalize(a), glm::normalize(b));
+    return glm::degrees(std::acos(std::clamp(cosine, -1.0f, 1.0f)));
+}
+
+std::shared_ptr<const Catalog> builtinCatalog()
+{
+    auto catalog = Catalog::builtin();
+    REQUIRE(catalog.ok());
+    return std::make_shared<const Catalog>(std::move(*catalog));
+}
+
+} // namespace
+
+TEST_CASE("a threshold request gives a step-2 preview, then the full surface")
+{
+    VolumeSurfaces surfaces;
+    surfaces.request(ballVolume(), "ball.nrrd", 5.0f, 1.0f);
+    REQUIRE(surfaces.pendingIso().has_value());
+    CHECK(*surfaces.pendingIso() == 5.0f);
+    surfaces.waitIdle();
+    auto updates = surfaces.poll();
+    REQUIRE(updates.size() == 2);
+    REQUIRE(updates[0].bone.ok());
+    REQUIRE(updates[1].bone.ok());
+    CHECK_FALSE(updates[0].full);
+    CHECK(updates[1].full);
+    CHECK_FALSE(surfaces.pendingIso().has_value());
+
+    const TriMesh& preview = updates[0].bone->surface->mesh();
+    const TriMesh& full = updates[1].bone->surface->mesh();
+    CHECK(preview.triangles.size() * 3 < full.triangles.size()); // about a quarter
+    CHECK(worstRadiusError(full, ballRadius - 5.0f) < 0.5f);     // half a voxel
+    CHECK(worstRadiusError(preview, ballRadius - 5.0f) < 1.0f);  // half a preview voxel
+    const Bone& bone = *updates[1].bone;
+    CHECK(bone.iso == "5");
+    CHECK(bone.path == "ball.nrrd");
+    CHECK(bone.volume != nullptr); // kept for the next change of threshold
+}
+
+TEST_CASE("only the latest threshold's surfaces come out; a cancelled request gives none")
+{
+    auto volume = ballVolume();
+    VolumeSurfaces surfaces;
+    for (float iso : {2.0f, 4.0f, 6.0f, 8.0f}) { // a slider dragged faster than the worker builds
+        surfaces.request(volume, "ball.nrrd", iso, 1.0f);
+    }
+    surfaces.waitIdle();
+    auto updates = surfaces.poll();
+    REQUIRE_FALSE(updates.empty());
+    CHECK(updates.back().full);
+    for (const auto& update : updates) {
+        REQUIRE(update.bone.ok());
+        CHECK(update.bone->iso == "8");
+        CHECK(worstRadiusError(update.bone->surface->mesh(), ballRadius - 8.0f) < 1.0f);
+    }
+    int previews = 0;
+    for (const auto& update : updates) {
+        previews += update.full ? 0 : 1;
+    }
+    CHECK(previews <= 1);
+
+    surfaces.request(volume, "ball.nrrd", 3.0f, 1.0f);
+    surfaces.cancel();
+    CHECK_FALSE(surfaces.pendingIso().has_value());
+    surfaces.waitIdle();
+    CHECK(surfaces.poll().empty());
+}
+
+TEST_CASE("a threshold with no surface is an error naming the file and the values")
+{
+    VolumeSurfaces surfaces;
+    surfaces.request(ballVolume(), "ball.nrrd", 100.0f, 1.0f);
+    surfaces.waitIdle();
+    auto updates = surfaces.poll();
+    REQUIRE(updates.size() == 2);
+    for (const auto& update : updates) {
+        REQUIRE_FALSE(update.bone.ok());
+        CHECK(update.bone.error().find("ball.nrrd") != std::string::npos);
+        CHECK(update.bone.error().find("no surface at iso 100") != std::string::npos);
+    }
+}
+
+TEST_CASE("a new threshold keeps every plate and moves it onto the new surface")
+{
+    auto volume = ballVolume();
+    auto thick = boneFromVolume(volume, "ball.nrrd", "5", 1);
+    REQUIRE(thick.ok());
+    AppState state(builtinCatalog());
+    state.openBone(std::move(*thick));
+
+    REQUIRE(state.placeAt({0.0f, -27.0f, 0.0f}).ok()); // snapped onto the sphere of radius 25
+    state.setAngle(30.0f);
+    REQUIRE(state.keep());
+    REQUIRE(state.placeAt({5.0f, 0.0f, 26.0f}).ok());
+    const auto& samples = state.current().geometry.baseline.samples;
+    REQUIRE(samples.size() > 4);
+    state.moveMarker(samples[1].s, samples[1].p + glm::vec3(0.5f, 0.0f, 0.0f)); // an edit, off the surface a little
+    const PlannedPlate keptBefore = state.kept()[0].planned;
+    const PlannedPlate currentBefore = state.current().planned;
+    const std::uint64_t revision = state.current().revision;
+
+    auto thin = boneFromVolume(volume, "ball.nrrd", "10", 1); // radius 20
+    REQUIRE(thin.ok());
+    state.replaceBone(std::move(*thin));
+
+    REQUIRE(state.kept().size() == 1);
+    REQUIRE(state.current().placed);
+    CHECK(state.current().revision > revision); // its shell is built again
+    for (const PlateSlot* slot : state.placedPlates()) {
+        const PlannedPlate& before = slot == &state.kept()[0] ? keptBefore : currentBefore;
+        const PlannedPlate& after = slot->planned;
+        CHECK(glm::length(after.center) == doctest::Approx(20.0f).epsilon(0.02));
+        CHECK(degreesBetween(after.center, before.center) < 1.0f); // straight in, along the radius
+        CHECK(degreesBetween(after.direction, before.direction) < 1.0f);
+        REQUIRE(slot->geometry.problem.empty());
+        for (const BaselineSample& sample : slot->geometry.baseline.samples) {
+            CHECK(std::abs(glm::length(sample.p) - 20.0f) < 0.5f);
+        }
+        for (const EditedMarker& marker : after.markers) {
+            CHECK(std::abs(glm::length(marker.position) - 20.0f) < 0.5f);
+        }
+    }
+    CHECK(state.current().planned.markers.size() == 1);
+    Plan plan = state.toPlan();
+    CHECK(plan.meshIso == "10"); // a saved plan reopens at the new threshold
+    CHECK(plan.plates.size() == 2);
+}
+
+} // namespace platefit

@@ -3,10 +3,9 @@
 
 #include <string_view>
 
-namespace platefit {
+#include "planning/exit_codes.h"
 
-// Exit codes shared by every subcommand.
-enum ExitCode : int { ExitOk = 0, ExitUsage = 2, ExitBadInput = 3, ExitPlacementFailed = 4 };
+namespace platefit {
 
 // True when argv[1] names a subcommand (so main runs the CLI, not the viewer).
 bool isSubcommand(std::string_view name);

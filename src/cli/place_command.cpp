@@ -123,8 +123,12 @@ nlohmann::json reportJson(const PlannedPlate& plate, const PlateGeometry& geomet
     if (!geometry.problem.empty()) {
         report["problem"] = geometry.problem;
     }
+    // The plate's fields are there even when it could not be built (no rings, no shell).
+    nlohmann::json rings = nlohmann::json::array();
+    report["triangles"] = 0;
+    report["closed"] = false;
+    report["volume_mm3"] = 0.0;
     if (geometry.implant) {
-        nlohmann::json rings = nlohmann::json::array();
         for (const ImplantRing& ring : geometry.implant->rings) {
             rings.push_back({{"center", vec3Json(ring.center)},
                              {"normal", vec3Json(ring.normal)},
@@ -132,11 +136,11 @@ nlohmann::json reportJson(const PlannedPlate& plate, const PlateGeometry& geomet
                              {"s", ring.s}});
         }
         const ShellCheck check = checkShell(geometry.implant->shell);
-        report["rings"] = rings;
         report["triangles"] = geometry.implant->shell.triangles.size();
         report["closed"] = check.closedOutward();
         report["volume_mm3"] = check.volume;
     }
+    report["rings"] = rings;
     return report;
 }
 

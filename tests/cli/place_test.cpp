@@ -199,7 +199,11 @@ TEST_CASE("a plate that runs into a hole fails with exit 4 and says where")
     // The report still says what happened, for the caller to show.
     const nlohmann::json json = readJson(report);
     CHECK(contains(json["problem"].get<std::string>(), "surface ends"));
-    CHECK_FALSE(json.contains("rings"));
+    // and holds every field of a plate, empty: no rings, no shell.
+    CHECK(json["rings"].empty());
+    CHECK(json["triangles"] == 0);
+    CHECK(json["closed"] == false);
+    CHECK(json["volume_mm3"] == 0.0);
 
     // The same plate turned by 90 degrees clears the hole (it passes 8 mm beside it).
     CHECK(runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "8,0,0", "--angle", "90"}).code ==

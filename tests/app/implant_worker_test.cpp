@@ -150,13 +150,22 @@ TEST_CASE("destroying the worker while a job runs finishes that job and drops th
     CHECK(finished.load() == 1); // the running job completed; the queued one never ran
 }
 
-TEST_CASE("an idle worker shuts down at once")
+TEST_CASE("a worker whose jobs are done shuts down without running anything again")
 {
     std::atomic<int> calls{0};
     {
-        TestWorker worker([&](const TestJob&) { return ++calls; });
-    }
-    CHECK(calls.load() == 0);
+        TestWorker worker([&](const TestJob& job) {
+            ++calls;
+            return job.value;
+        });
+        worker.submit(1, 1, TestJob{7});
+        worker.waitIdle();
+        auto done = worker.poll();
+        REQUIRE(done.size() == 1);
+        CHECK(done[0].result == 7);
+        CHECK_FALSE(worker.busy());
+    } // the destructor wakes the idle thread and joins it (a hang fails by ctest's timeout)
+    CHECK(calls.load() == 1);
 }
 
 } // namespace platefit

@@ -17,10 +17,12 @@ if(PLATEFIT_WERROR)
   list(APPEND PLATEFIT_WARNINGS -Werror)
 endif()
 
-include(cmake/dependencies.cmake)
+# Outside code, all Debian's: libraries, the generated GL loader, the sample volume.
+include(third_party/dependencies.cmake)
+include(third_party/glad.cmake)
+include(third_party/sample_data.cmake)
+# Our own build step: shaders and ring meshes embedded into the binary.
 include(cmake/embed_files.cmake)
-include(cmake/glad.cmake)
-include(cmake/sample_data.cmake)
 
 # Every room's sources are picked up by folder so adding a file needs no edit here.
 function(platefit_sources out_var)
@@ -33,7 +35,7 @@ function(platefit_sources out_var)
 endfunction()
 
 add_subdirectory(src)
-add_subdirectory(tools)
+add_subdirectory(rings/generator)
 
 include(CTest)
 if(BUILD_TESTING)

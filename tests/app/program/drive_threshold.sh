@@ -16,10 +16,12 @@ sleep 0.3
 xdotool keydown ctrl click 1 keyup ctrl # Ctrl+click: the slider takes a typed value
 sleep 0.3
 xdotool key ctrl+a
-xdotool type "$value"
-xdotool key Return
+sleep 0.3
+xdotool type --delay 100 "$value"
+sleep 0.3
+xdotool key Return # the field lets go of the keyboard: Ctrl+S reaches the viewer again
+sleep 0.3
 sleep 1.5 # the surface at the new threshold is built and the plates moved
 xdotool key ctrl+s
 wait_until "$plan" test -s "$plan" || exit 1
-xwd -root -silent > "$out/screen.xwd" 2>/dev/null || true # for a look when the test fails
 exit 0

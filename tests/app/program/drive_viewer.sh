@@ -33,5 +33,4 @@ xdotool key ctrl+s
 wait_until "$plan" test -s "$plan" || exit 1
 xdotool key ctrl+e
 wait_until "$export" test -s "$export" || exit 1
-xwd -root -silent > "$out/screen.xwd" 2>/dev/null || true # for a look when the test fails
 exit 0

@@ -1,7 +1,8 @@
 // The viewer's interactive input under a virtual display, driven by real X
 // events (xdotool): Alt+click on a box's front face places the plate there, two
 // wheel notches turn it by two wheel steps, Ctrl+K keeps it, Ctrl+S saves the
-// plan and Ctrl+E exports the plates; a new value typed into the Bone threshold
+// plan and Ctrl+E exports the plates; dragging a baseline marker with Alt held
+// bends the baseline through the point it was dropped on; a new value typed into the Bone threshold
 // slider of a plan on a CT volume moves its plate onto the new surface. Skips
 // when xdotool or Xvfb is missing.
 #include <doctest/doctest.h>
@@ -9,25 +10,30 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include <glm/glm.hpp>
 
 #include "geometry/mesh_io.h"
 #include "geometry/mesh_topology.h"
+#include "planning/catalog.h"
 #include "planning/plan.h"
+#include "planning/plate_pipeline.h"
+#include "planning/surface.h"
 #include "render/camera.h"
 #include "support/synthetic_surfaces.h"
 #include "support/synthetic_volumes.h"
 #include "support/test_files.h"
+#include "viewer_layout.h"
 
 namespace platefit {
 namespace {
 
 constexpr int width = 1000;
 constexpr int height = 700;
-constexpr int panelWidth = 340; // the Controls panel; the 3D view is to its right
-constexpr int statusHeight = 30;
+using test::panelWidth;
+using test::statusHeight;
 constexpr float wheelStepDegrees = 5.0f; // the viewer's default Wheel step
 
 bool canDriveX()
@@ -113,6 +119,73 @@ TEST_CASE("Alt+click, wheel, Keep, Ctrl+S and Ctrl+E under real X events")
         REQUIRE(glm::distance(p, target) < 20.0f); // M-4138 is 23 mm long
         REQUIRE(p.y < -20.0f + 0.1f);              // on the face, not through it
     }
+}
+
+TEST_CASE("a baseline marker dragged with Alt held bends the baseline through where it is dropped")
+{
+    if (!canDriveX()) {
+        return;
+    }
+    auto folder = test::scratchDir("viewer_marker_drag");
+    std::filesystem::path bone = folder / "box.stl";
+    TriMesh box = test::gridBoxMesh({-40.0f, -20.0f, -30.0f}, {40.0f, 20.0f, 30.0f}, 2.0f);
+    REQUIRE(writeStl(bone, box).ok());
+
+    // The plate is placed at the middle of the front face (y = -20); at angle 0
+    // its baseline runs along normalize(N x Z) = -x.
+    const glm::vec3 centre{0.0f, -20.0f, 0.0f};
+    const glm::vec3 along{-1.0f, 0.0f, 0.0f};
+    const glm::ivec2 view(width - panelWidth, height - statusHeight);
+    Camera camera;
+    camera.setPreset(ViewPreset::Coronal);
+    camera.frame(boundingBox(box), static_cast<float>(view.x) / static_cast<float>(view.y));
+    auto pixel = [&](glm::vec3 p) {
+        glm::vec3 projected = camera.project(p, view);
+        return glm::ivec2(panelWidth + static_cast<int>(std::lround(projected.x)),
+                          static_cast<int>(std::lround(projected.y)));
+    };
+    // The viewer shows every stride-th sample (1 mm apart) so that markers stay
+    // 12 pixels apart; take the shown marker nearest 10 mm from the centre.
+    float pixelsPerMm = glm::length(glm::vec2(pixel(centre + 10.0f * along) - pixel(centre))) / 10.0f;
+    int stride = static_cast<int>(std::ceil(12.0f / pixelsPerMm));
+    float s = static_cast<float>(stride * std::max(1, static_cast<int>(std::lround(10.0f / static_cast<float>(stride)))));
+    const glm::vec3 from = centre + s * along;
+    const glm::vec3 to = from + glm::vec3(0.0f, 0.0f, 4.0f); // 4 mm up the face: an in-plane bend
+    glm::ivec2 fromPixel = pixel(from), toPixel = pixel(to);
+    INFO("dragging the marker at s = " << s << " mm from pixel " << fromPixel.x << ", " << fromPixel.y << " to "
+                                       << toPixel.x << ", " << toPixel.y);
+
+    std::filesystem::path plan = folder / "box_plan.json"; // the viewer's default path
+    REQUIRE(drive("drive_marker_drag.sh", quoted(bone) + " 0,-20,0 " + std::to_string(width) + "x" +
+                                              std::to_string(height) + " " + std::to_string(fromPixel.x) + " " +
+                                              std::to_string(fromPixel.y) + " " + std::to_string(toPixel.x) + " " +
+                                              std::to_string(toPixel.y) + " " + quoted(plan) + " " +
+                                              quoted(folder)) == 0);
+
+    auto saved = loadPlan(plan);
+    REQUIRE(saved.ok());
+    REQUIRE(saved->plates.size() == 1);
+    const PlannedPlate& dragged = saved->plates[0];
+    CHECK_FALSE(dragged.kept);
+    CHECK(glm::distance(dragged.direction, along) < 1e-3f);
+    REQUIRE(dragged.markers.size() == 1);
+    const EditedMarker& marker = dragged.markers[0];
+    CHECK(marker.s == doctest::Approx(s).epsilon(0.02));
+    CHECK(std::abs(marker.position.y - (-20.0f)) < 0.01f); // slid over the face, not off it
+    CHECK(glm::distance(marker.position, to) < 0.6f);      // where it was dropped (pixels are ~0.15 mm)
+
+    // The baseline of the saved plan passes through the dropped marker.
+    auto surface = Surface::build(std::make_shared<const TriMesh>(box));
+    REQUIRE(surface.ok());
+    auto catalog = Catalog::builtin();
+    REQUIRE(catalog.ok());
+    PlateGeometry geometry = computePlate(**surface, *catalog, dragged, false);
+    REQUIRE(geometry.problem.empty());
+    float nearest = std::numeric_limits<float>::infinity();
+    for (const BaselineSample& sample : geometry.baseline.samples) {
+        nearest = std::min(nearest, glm::distance(sample.p, marker.position));
+    }
+    CHECK(nearest < 0.05f);
 }
 
 TEST_CASE("a threshold typed into the Bone threshold slider keeps the plan's plate, moved onto the new surface")

@@ -18,14 +18,15 @@
 #include "support/synthetic_surfaces.h"
 #include "support/synthetic_volumes.h"
 #include "support/test_files.h"
+#include "viewer_layout.h"
 
 namespace platefit {
 namespace {
 
 constexpr int width = 900;
 constexpr int height = 640;
-constexpr int panelWidth = 340; // the Controls panel; the 3D view is to its right
-constexpr int statusHeight = 30;
+using test::panelWidth;
+using test::statusHeight;
 
 int runViewer(const std::string& arguments)
 {

@@ -1,10 +1,13 @@
 # Sourced by the drive_*.sh scripts: starts the viewer (arguments: its command
 # line) in the background, stops it on exit, and waits for its window.
-# Defines $pid, $window and wait_until (a bounded wait for a condition).
+# Defines $pid, $window and wait_until (a bounded wait for a condition); the
+# caller sets $out, the folder for the viewer's log.
 start_viewer() {
   "$@" > "$out/viewer.log" 2>&1 &
   pid=$!
-  trap 'kill "$pid" 2>/dev/null; wait "$pid" 2>/dev/null' EXIT
+  # The whole virtual screen is kept in $out/screen.xwd for a look when a step failed.
+  trap 'status=$?; [ $status -ne 0 ] && xwd -root -silent > "$out/screen.xwd" 2>/dev/null
+        kill "$pid" 2>/dev/null; wait "$pid" 2>/dev/null' EXIT
   window=$(timeout 15 xdotool search --sync --onlyvisible --name '^platefit$' | head -n 1)
   [ -n "$window" ] || { echo "no platefit window appeared" >&2; exit 1; }
   sleep 1.5 # the bone is loaded and the first frames drawn

@@ -13,7 +13,6 @@
 #include <imgui_impl_opengl3.h>
 
 #include "geometry/volume.h"
-#include "render/png_writer.h"
 
 namespace platefit {
 
@@ -178,21 +177,6 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     glfwSwapBuffers(m_window);
 }
 
-Status ViewerApp::writeScreenshot(const std::filesystem::path& path, glm::ivec2 size) const
-{
-    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(size.x) * size.y * 4);
-    glFinish();
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-    std::size_t row = static_cast<std::size_t>(size.x) * 4;
-    for (int y = 0; y < size.y / 2; ++y) { // GL's rows run bottom-up, PNG's top-down
-        std::swap_ranges(pixels.begin() + y * row, pixels.begin() + (y + 1) * row,
-                         pixels.begin() + (size.y - 1 - y) * row);
-    }
-    return writePng(path, size.x, size.y, pixels);
-}
-
 void ViewerApp::submitJobs()
 {
     for (auto& [slot, job] : m_state.takeJobs(withCurrent())) {
@@ -205,118 +189,6 @@ void ViewerApp::collectResults()
     for (auto& done : m_worker.poll()) {
         m_state.acceptResult(done.key, done.revision, std::move(done.result));
     }
-}
-
-void ViewerApp::syncPlateMeshes()
-{
-    std::map<int, PlateMesh> meshes;
-    for (const PlateSlot* slot : m_state.placedPlates()) {
-        if (!slot->implant) {
-            continue;
-        }
-        auto cached = m_plateMeshes.find(slot->id);
-        PlateMesh entry;
-        if (cached != m_plateMeshes.end() && cached->second.revision == slot->builtRevision) {
-            entry = std::move(cached->second);
-        } else if (Status s = entry.mesh.upload(slot->implant->shell); !s) {
-            report(s.error(), true);
-            continue;
-        }
-        entry.revision = slot->builtRevision;
-        meshes.emplace(slot->id, std::move(entry));
-    }
-    m_plateMeshes = std::move(meshes);
-}
-
-void ViewerApp::renderScene(bool finalFrame)
-{
-    SceneContent content;
-    SceneKey key;
-    key.view = m_camera.view();
-    key.viewport = m_view;
-    if (!m_boneMesh.empty()) {
-        content.bone = &m_boneMesh;
-        key.bone = m_boneMeshVersion;
-    }
-    // A new volume's preview is shown alone; the plates belong to the bone it may replace.
-    if (m_state.hasBone() && !(m_boneMeshIsPreview && m_surfaceForNewBone)) {
-        const auto& kept = m_state.kept();
-        for (std::size_t i = 0; i < kept.size(); ++i) {
-            auto mesh = m_plateMeshes.find(kept[i].id);
-            if (mesh != m_plateMeshes.end()) {
-                PlateLook look = m_state.selected() == i ? PlateLook::Selected : PlateLook::Kept;
-                content.plates.push_back({&mesh->second.mesh, look});
-                key.plates.emplace_back(kept[i].id, mesh->second.revision, static_cast<int>(look));
-            }
-        }
-        const PlateSlot& current = m_state.current();
-        if (current.placed) {
-            auto mesh = m_plateMeshes.find(current.id);
-            if (m_showPlate && mesh != m_plateMeshes.end()) {
-                content.plates.push_back({&mesh->second.mesh, PlateLook::Current});
-                key.plates.emplace_back(current.id, mesh->second.revision, static_cast<int>(PlateLook::Current));
-            }
-            const auto& samples = current.geometry.baseline.samples;
-            for (std::size_t i : visibleMarkers()) {
-                if (static_cast<int>(i) == m_hoveredMarker) {
-                    content.hoveredMarker = static_cast<int>(content.markers.size());
-                }
-                content.markers.push_back(samples[i].p);
-            }
-            content.center = current.geometry.placement.center;
-        }
-    }
-    key.markers = content.markers;
-    key.hovered = content.hoveredMarker;
-    key.center = content.center;
-    if (renderCachedScene(content, key, finalFrame)) {
-        return;
-    }
-    glm::ivec2 framebuffer;
-    glfwGetFramebufferSize(m_window, &framebuffer.x, &framebuffer.y);
-    m_renderer->render(content, m_camera, framebuffer, m_view);
-}
-
-bool ViewerApp::renderCachedScene(const SceneContent& content, const SceneKey& key, bool finalFrame)
-{
-    // While the scene changes from frame to frame (orbit, pan, zoom, spin, a
-    // dragged marker) it is drawn without multisampling, which costs llvmpipe
-    // about twice the time; the first still frame draws it again multisampled.
-    bool moving = !finalFrame && !(key == m_previousKey);
-    m_previousKey = key;
-    bool fast = moving && m_samples > 1;
-    std::optional<OffscreenTarget>& target = fast ? m_movingTarget : m_viewTarget;
-    glm::ivec2 size(m_view.z, m_view.w);
-    bool fresh = false;
-    if (!m_viewTargetFailed && (!target || target->size() != size)) {
-        target.reset();
-        auto created = OffscreenTarget::create(size, fast ? 0 : m_samples);
-        if (!created) {
-            m_viewTargetFailed = true; // draw to the window from now on
-            m_viewTarget.reset();
-            m_movingTarget.reset();
-            report("drawing without an offscreen buffer: " + created.error(), true);
-        } else {
-            target = std::move(*created);
-            fresh = true;
-        }
-    }
-    if (!target) {
-        return false;
-    }
-    if (fast || fresh || !(key == m_drawnKey)) {
-        target->bind();
-        m_renderer->render(content, m_camera, size, glm::ivec4(0, 0, size));
-        target->resolve();
-        OffscreenTarget::bindDefault();
-        m_drawnKey = fast ? SceneKey{} : key; // a fast image is redrawn once the scene is still
-    }
-    float scale = 1.0f / m_pixelScale;
-    ImVec2 from(m_view.x * scale, m_view.y * scale);
-    ImVec2 to((m_view.x + m_view.z) * scale, (m_view.y + m_view.w) * scale);
-    auto texture = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target->colorTexture()));
-    ImGui::GetBackgroundDrawList()->AddImage(texture, from, to, ImVec2(0, 1), ImVec2(1, 0));
-    return true;
 }
 
 Status ViewerApp::openAny(const std::filesystem::path& path, const std::string& iso)
@@ -344,14 +216,6 @@ Status ViewerApp::openAny(const std::filesystem::path& path, const std::string& 
     return status;
 }
 
-void ViewerApp::showBoneMesh(const TriMesh& mesh)
-{
-    if (Status s = m_boneMesh.upload(mesh); !s) {
-        report(s.error(), true);
-    }
-    ++m_boneMeshVersion;
-}
-
 void ViewerApp::boneSurfaceChanged()
 {
     const Bone& bone = m_state.bone();
@@ -374,27 +238,6 @@ void ViewerApp::boneChanged(bool frameView)
     m_planPath = (bonePath.parent_path() / (bonePath.stem().string() + "_plan.json")).string();
     if (frameView) {
         applyView(StartView::Anterior);
-    }
-}
-
-void ViewerApp::applyView(StartView view)
-{
-    float aspect = static_cast<float>(std::max(1, m_view.z)) / static_cast<float>(std::max(1, m_view.w));
-    switch (view) {
-    case StartView::All:
-    case StartView::Anterior:
-    case StartView::Posterior: m_camera.setPreset(ViewPreset::Coronal); break;
-    case StartView::Left:
-    case StartView::Right: m_camera.setPreset(ViewPreset::Sagittal); break;
-    case StartView::Superior:
-    case StartView::Inferior: m_camera.setPreset(ViewPreset::Axial); break;
-    }
-    if (view == StartView::Posterior || view == StartView::Right || view == StartView::Inferior) {
-        m_camera.opposite();
-    }
-    if (!m_boneMesh.empty()) {
-        m_camera.frame(m_boneMesh.bounds(), aspect);
-        m_frameDistance = m_camera.distance();
     }
 }
 

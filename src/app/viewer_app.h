@@ -1,8 +1,9 @@
 // The viewer's window object: owns the GLFW window, the ImGui context, the
-// renderer, the plan being edited and the implant worker. Its methods are
-// split by concern: viewer_app.cpp (window, frame loop, files, the 3D view),
-// viewer_panel.cpp (the Controls panel), viewer_overlays.cpp (status line, welcome,
-// popups), viewer_input.cpp (mouse and keys in the 3D view).
+// renderer, the plan being edited and the workers. Its methods are split by
+// concern: viewer_app.cpp (window, frame loop, files), viewer_scene.cpp (the 3D
+// view), viewer_volume.cpp (a CT volume's threshold), viewer_panel.cpp (the
+// Controls panel), viewer_overlays.cpp (status line, welcome, file browser),
+// viewer_input.cpp (mouse and keys in the 3D view).
 #pragma once
 
 #include <cstdint>
@@ -70,16 +71,11 @@ private:
     };
 
     // viewer_app.cpp
+    // The panel, status line and 3D view rectangles for this framebuffer size.
+    void layout(glm::ivec2 framebuffer, glm::ivec2 window);
     void frame(const std::optional<std::filesystem::path>& screenshot, bool interactive);
     void submitJobs();
     void collectResults();
-    Status writeScreenshot(const std::filesystem::path& path, glm::ivec2 size) const;
-    void syncPlateMeshes();
-    // finalFrame: the frame of a screenshot, drawn at full quality even while spinning.
-    void renderScene(bool finalFrame);
-    // The scene drawn into an offscreen target only when its key changed; false when
-    // there is no offscreen target (then the scene is drawn straight to the window).
-    bool renderCachedScene(const SceneContent& content, const SceneKey& key, bool finalFrame);
     // A CT volume without a threshold asks for one first.
     Status openAny(const std::filesystem::path& path, const std::string& iso);
     // m_state has a new bone (a new plan): its mesh shown, the file fields
@@ -87,7 +83,22 @@ private:
     void boneChanged(bool frameView = true);
     // The bone's surface changed (a new bone, or the same at a new threshold).
     void boneSurfaceChanged();
+    void exportPlates();
+    void savePlan();
+    void keepPlate();
+    void report(const std::string& message, bool error = false);
+    bool withCurrent() const { return m_showPlate; }
+
+    // viewer_scene.cpp
+    Status writeScreenshot(const std::filesystem::path& path, glm::ivec2 size) const;
+    void syncPlateMeshes();
+    // finalFrame: the frame of a screenshot, drawn at full quality even while spinning.
+    void renderScene(bool finalFrame);
+    // The scene drawn into an offscreen target only when its key changed; false when
+    // there is no offscreen target (then the scene is drawn straight to the window).
+    bool renderCachedScene(const SceneContent& content, const SceneKey& key, bool finalFrame);
     void showBoneMesh(const TriMesh& mesh);
+    void applyView(StartView view);
 
     // viewer_volume.cpp: a CT volume's threshold, chosen and changed with a live preview.
     // Reads the volume and asks for its threshold; the preview is shown meanwhile.
@@ -100,13 +111,6 @@ private:
     // Forgets an outstanding request and its preview (the shown bone is m_state's again).
     void dropSurfaceRequest();
     void drawVolumeChoice();
-    void drawThreshold();
-    void exportPlates();
-    void savePlan();
-    void keepPlate();
-    void applyView(StartView view);
-    void report(const std::string& message, bool error = false);
-    bool withCurrent() const { return m_showPlate; }
 
     // viewer_panel.cpp and viewer_overlays.cpp
     void drawControls();
@@ -114,11 +118,11 @@ private:
     void drawPlacement();
     void drawKeptList();
     void drawViewButtons();
+    void drawThreshold();
     void drawFiles();
     void drawStatusLine();
     void drawWelcome();
     void drawBrowser();
-    void layout(glm::ivec2 framebuffer, glm::ivec2 window);
 
     // viewer_input.cpp
     void handleViewInput();

@@ -11,59 +11,51 @@ namespace platefit {
 
 namespace {
 
-Expected<Bone> boneFromMesh(TriMesh mesh, const std::filesystem::path& path, float scale)
+Expected<Bone> boneFromMesh(TriMesh mesh, const SurfaceSource& source)
 {
     auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(mesh)));
     if (!surface) {
-        return fail("cannot use '" + path.string() + "': " + surface.error());
+        return fail("cannot use '" + source.path.string() + "': " + surface.error());
     }
     Bone bone;
     bone.surface = std::move(*surface);
-    bone.path = path;
-    bone.scale = scale;
+    bone.path = source.path;
+    bone.scale = source.scale;
+    bone.step = source.step;
+    bone.allPieces = source.allPieces;
     return bone;
 }
 
 } // namespace
 
-Expected<Bone> loadBone(const std::filesystem::path& path, const std::string& iso, float scale)
+Expected<Bone> loadBone(const SurfaceSource& source)
 {
-    if (isVolumePath(path) && !iso.empty()) {
-        if (auto value = parseIso(iso); !value) {
+    if (isVolumePath(source.path) && !source.iso.empty()) {
+        if (auto value = parseIso(source.iso); !value) {
             return fail(value.error()); // before reading: a bad threshold is the first problem
         }
-        auto volume = readVolume(path);
+        auto volume = readVolume(source.path);
         if (!volume) {
             return fail(volume.error());
         }
-        return boneFromVolume(std::make_shared<const Volume>(std::move(*volume)), path, iso, 1, scale);
+        return boneFromVolume(std::make_shared<const Volume>(std::move(*volume)), source);
     }
-    SurfaceSource source;
-    source.path = path;
-    source.iso = iso;
-    source.scale = scale;
     auto loaded = loadBoneSurface(source); // a volume without a threshold says to give one
     if (!loaded) {
         return fail(loaded.error());
     }
-    return boneFromMesh(std::move(loaded->mesh), path, scale);
+    return boneFromMesh(std::move(loaded->mesh), source);
 }
 
-Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const std::filesystem::path& path,
-                              const std::string& iso, int step, float scale)
+Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const SurfaceSource& source)
 {
-    SurfaceSource source;
-    source.path = path;
-    source.iso = iso;
-    source.step = step;
-    source.scale = scale;
     auto loaded = volumeSurface(*volume, source);
     if (!loaded) {
         return fail(loaded.error());
     }
-    auto bone = boneFromMesh(std::move(loaded->mesh), path, scale);
+    auto bone = boneFromMesh(std::move(loaded->mesh), source);
     if (bone) {
-        bone->iso = iso;
+        bone->iso = source.iso;
         bone->volume = std::move(volume);
     }
     return bone;
@@ -96,7 +88,7 @@ void AppState::edited(PlateSlot& slot)
 
 Status AppState::openBone(const std::filesystem::path& path, const std::string& iso)
 {
-    auto bone = loadBone(path, iso);
+    auto bone = loadBone(SurfaceSource{path, 1.0f, iso, 1, false});
     if (!bone) {
         return fail(bone.error());
     }

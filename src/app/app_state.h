@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/implant_worker.h"
+#include "geometry/bone_source.h"
 #include "geometry/expected.h"
 #include "geometry/volume.h"
 #include "planning/plan.h"
@@ -38,6 +39,13 @@ struct Bone {
     std::string iso;                      // threshold when it came from a CT volume
     std::shared_ptr<const Volume> volume; // that volume, kept to change the threshold
     float scale = 1.0f;
+    // How a volume's surface was extracted: the viewer's own are full resolution,
+    // largest piece; a plan's bone is rebuilt as the plan says.
+    int step = 1;
+    bool allPieces = false;
+
+    // What the surface was made from, as a plan records it.
+    SurfaceSource source() const { return {path, scale, iso, step, allPieces}; }
 };
 
 class AppState {
@@ -129,10 +137,9 @@ private:
     int m_nextId = 1;
 };
 
-// Loads a bone surface file (or a CT volume at iso) into a queryable surface.
-Expected<Bone> loadBone(const std::filesystem::path& path, const std::string& iso, float scale = 1.0f);
-// The isosurface of a volume already read (from path) at iso, every step-th voxel.
-Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const std::filesystem::path& path,
-                              const std::string& iso, int step, float scale = 1.0f);
+// Loads a bone surface file (or a CT volume at its iso) into a queryable surface.
+Expected<Bone> loadBone(const SurfaceSource& source);
+// The isosurface of a volume already read (from source.path) as source says.
+Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const SurfaceSource& source);
 
 } // namespace platefit

@@ -9,12 +9,10 @@ namespace platefit {
 Plan AppState::toPlan() const
 {
     Plan plan;
-    plan.meshPath = m_bone.path.empty() ? m_bone.path : std::filesystem::absolute(m_bone.path);
-    if (auto hash = hashFile(m_bone.path)) {
-        plan.meshHash = *hash;
+    recordSurfaceSource(plan, m_bone.source());
+    if (!plan.meshPath.empty()) {
+        plan.meshPath = std::filesystem::absolute(plan.meshPath);
     }
-    plan.meshIso = m_bone.iso;
-    plan.meshScale = m_bone.scale;
     for (const PlateSlot* slot : placedPlates()) {
         plan.plates.push_back(slot->planned);
     }
@@ -42,14 +40,20 @@ Status AppState::openPlan(const std::filesystem::path& path,
                         "', which is not in the catalog");
         }
     }
-    std::filesystem::path bonePath = boneOverride ? *boneOverride : plan->meshPath;
+    // Another bone file keeps the plan's threshold and extraction but not its scale.
+    SurfaceSource source = surfaceSourceOf(*plan);
+    if (boneOverride) {
+        source.path = *boneOverride;
+        source.scale = 1.0f;
+    }
+    const std::filesystem::path& bonePath = source.path;
     if (bonePath.empty()) {
         return fail("plan '" + path.string() + "' names no bone surface");
     }
-    bool sameBone = hasBone() && bonePath == m_bone.path && plan->meshIso == m_bone.iso;
+    bool sameBone = hasBone() && source == m_bone.source();
     Bone bone = m_bone;
     if (!sameBone) {
-        auto loaded = loadBone(bonePath, plan->meshIso, boneOverride ? 1.0f : plan->meshScale);
+        auto loaded = loadBone(source);
         if (!loaded) {
             return fail("plan '" + path.string() + "': " + loaded.error());
         }

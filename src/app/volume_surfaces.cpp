@@ -9,7 +9,7 @@ namespace platefit {
 
 Expected<Bone> buildSurfaceJob(const SurfaceJob& job)
 {
-    return boneFromVolume(job.volume, job.path, job.iso, job.step, job.scale);
+    return boneFromVolume(job.volume, SurfaceSource{job.path, job.scale, job.iso, job.step, false});
 }
 
 std::string isoText(float iso)

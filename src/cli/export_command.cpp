@@ -6,6 +6,7 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/input_surface.h"
+#include "planning/plan.h"
 #include "planning/plate_pipeline.h"
 
 namespace platefit {

@@ -36,8 +36,6 @@ Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments)
     return SurfaceSource{*path, *scale, iso ? *iso : "", *step, arguments.flag("all-pieces")};
 }
 
-SurfaceSource surfaceSourceOf(const Plan& plan) { return {plan.meshPath, plan.meshScale, plan.meshIso}; }
-
 Expected<SurfaceMesh> loadSurfaceMesh(const SurfaceSource& source, std::ostream& warnings)
 {
     const Stopwatch clock;

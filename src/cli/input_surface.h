@@ -12,7 +12,6 @@
 #include "cli/arguments.h"
 #include "geometry/bone_source.h"
 #include "geometry/mesh_io.h"
-#include "planning/plan.h"
 #include "planning/surface.h"
 
 namespace platefit {
@@ -21,7 +20,6 @@ namespace platefit {
 std::vector<OptionSpec> withSurfaceOptions(std::vector<OptionSpec> options);
 // --mesh (required), --scale, and for a CT volume --iso, --step, --all-pieces; errors are usage errors.
 Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments);
-SurfaceSource surfaceSourceOf(const Plan& plan);
 
 struct SurfaceMesh {
     LoadedMesh loaded;

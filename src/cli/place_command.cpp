@@ -9,6 +9,7 @@
 #include "geometry/file_io.h"
 #include "geometry/mesh_topology.h"
 #include "geometry/stopwatch.h"
+#include "planning/plan.h"
 #include "planning/plate_pipeline.h"
 
 namespace platefit {
@@ -156,11 +157,7 @@ Status writeReport(const std::string& path, const nlohmann::json& report, CliStr
 Status savePlatePlan(const std::string& path, const PlaceRequest& request, const PlateGeometry& geometry)
 {
     Plan plan;
-    plan.meshPath = request.source.path;
-    auto hash = hashFile(request.source.path);
-    plan.meshHash = hash ? *hash : "";
-    plan.meshScale = request.source.scale;
-    plan.meshIso = request.source.iso;
+    recordSurfaceSource(plan, request.source);
     PlannedPlate plate = request.plate;
     plate.center = geometry.placement.center;
     plate.direction = geometry.placement.direction;

@@ -19,6 +19,8 @@ struct SurfaceSource {
     std::string iso;        // threshold for volumes: a number, "bone" or "dense-bone"; empty for surfaces
     int step = 1;           // voxel step for volumes (1: full resolution)
     bool allPieces = false; // keep every piece of a volume's surface, not only the largest
+
+    bool operator==(const SurfaceSource&) const = default;
 };
 
 // Thresholds in Hounsfield units for CT.

@@ -182,12 +182,18 @@ Expected<Plan> readPlan(const Reader& reader, const json& document, const std::f
     const auto hash = reader.get<std::string>(**mesh, "mesh.", "hash", std::string());
     const auto iso = reader.get<std::string>(**mesh, "mesh.", "iso", std::string());
     const auto scale = reader.get<float>(**mesh, "mesh.", "scale", 1.0f);
+    // Plans written before these fields were built at full resolution, largest piece.
+    const auto step = reader.get<int>(**mesh, "mesh.", "step", 1);
+    const auto allPieces = reader.get<bool>(**mesh, "mesh.", "all_pieces", false);
     const auto plates = reader.container(document, "", "plates", true);
-    if (Status status = firstProblem(path, hash, iso, scale, plates); !status) {
+    if (Status status = firstProblem(path, hash, iso, scale, step, allPieces, plates); !status) {
         return Error{status.error()};
     }
     if (!(*scale > 0.0f)) {
         return reader.problem("mesh.scale", "must be positive");
+    }
+    if (*step < 1) {
+        return reader.problem("mesh.step", "must be 1 or more");
     }
     Plan plan;
     const std::filesystem::path meshPath(*path);
@@ -195,6 +201,8 @@ Expected<Plan> readPlan(const Reader& reader, const json& document, const std::f
     plan.meshHash = *hash;
     plan.meshIso = *iso;
     plan.meshScale = *scale;
+    plan.meshStep = *step;
+    plan.meshAllPieces = *allPieces;
     for (std::size_t i = 0; i < (*plates)->size(); ++i) {
         auto plate = readPlate(reader, (**plates)[i], "plates[" + std::to_string(i) + "]");
         if (!plate) {
@@ -243,11 +251,29 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
              {{"path", storedMeshPath(plan.meshPath, path)},
               {"hash", plan.meshHash},
               {"scale", plan.meshScale},
-              {"iso", plan.meshIso}}},
+              {"iso", plan.meshIso},
+              {"step", plan.meshStep},
+              {"all_pieces", plan.meshAllPieces}}},
             {"plates", plates}};
 }
 
 } // namespace
+
+SurfaceSource surfaceSourceOf(const Plan& plan)
+{
+    return {plan.meshPath, plan.meshScale, plan.meshIso, plan.meshStep, plan.meshAllPieces};
+}
+
+void recordSurfaceSource(Plan& plan, const SurfaceSource& source)
+{
+    plan.meshPath = source.path;
+    const auto hash = hashFile(source.path);
+    plan.meshHash = hash ? *hash : ""; // unknown: the plan is still worth saving
+    plan.meshScale = source.scale;
+    plan.meshIso = source.iso;
+    plan.meshStep = source.step;
+    plan.meshAllPieces = source.allPieces;
+}
 
 Expected<std::string> hashFile(const std::filesystem::path& path)
 {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/bone_source.h"
 #include "geometry/expected.h"
 #include "planning/baseline.h"
 
@@ -29,8 +30,17 @@ struct Plan {
     std::string meshHash; // hex FNV-1a 64 of the file's bytes; empty when unknown
     float meshScale = 1.0f;
     std::string meshIso; // threshold when the source is a CT volume; empty for a surface file
+    // How a volume's surface was extracted: the plates sit on that surface, so it
+    // is rebuilt the same way (another step or piece choice moves or drops bone).
+    int meshStep = 1;
+    bool meshAllPieces = false;
     std::vector<PlannedPlate> plates;
 };
+
+// The bone surface a plan's plates were placed on, as the loaders take it.
+SurfaceSource surfaceSourceOf(const Plan& plan);
+// Records source in the plan's mesh fields, with the hash of what it is read from.
+void recordSurfaceSource(Plan& plan, const SurfaceSource& source);
 
 // Hash of a file's contents as stored in a plan.
 Expected<std::string> hashFile(const std::filesystem::path& path);

@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "app/volume_surfaces.h"
+#include "geometry/mesh_topology.h"
 #include "support/synthetic_volumes.h"
+#include "support/test_files.h"
 
 namespace platefit {
 namespace {
@@ -118,7 +120,7 @@ TEST_CASE("a threshold with no surface is an error naming the file and the value
 TEST_CASE("a new threshold keeps every plate and moves it onto the new surface")
 {
     auto volume = ballVolume();
-    auto thick = boneFromVolume(volume, "ball.nrrd", "5", 1);
+    auto thick = boneFromVolume(volume, {"ball.nrrd", 1.0f, "5", 1, false});
     REQUIRE(thick.ok());
     AppState state(builtinCatalog());
     state.openBone(std::move(*thick));
@@ -134,7 +136,7 @@ TEST_CASE("a new threshold keeps every plate and moves it onto the new surface")
     const PlannedPlate currentBefore = state.current().planned;
     const std::uint64_t revision = state.current().revision;
 
-    auto thin = boneFromVolume(volume, "ball.nrrd", "10", 1); // radius 20
+    auto thin = boneFromVolume(volume, {"ball.nrrd", 1.0f, "10", 1, false}); // radius 20
     REQUIRE(thin.ok());
     state.replaceBone(std::move(*thin));
 
@@ -159,6 +161,50 @@ TEST_CASE("a new threshold keeps every plate and moves it onto the new surface")
     Plan plan = state.toPlan();
     CHECK(plan.meshIso == "10"); // a saved plan reopens at the new threshold
     CHECK(plan.plates.size() == 2);
+}
+
+TEST_CASE("a plan's volume is rebuilt at the plan's step and pieces, and saved so again")
+{
+    const auto folder = test::scratchDir("volume_plan_source");
+    const glm::vec3 centre(30.0f);
+    const auto volumePath = folder / "shell.inr";
+    test::writeFloatInr(volumePath,
+                        test::sampleVolume({61, 61, 61}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                                           test::shellField(centre, 14.0f, 24.0f)));
+    Plan plan;
+    plan.meshPath = volumePath;
+    plan.meshIso = "0";
+    plan.meshStep = 2;
+    plan.meshAllPieces = true;
+    // On the cavity's wall, which only every piece has.
+    plan.plates.push_back(
+        {"M-4138", centre + glm::vec3(0.0f, 0.0f, 14.0f), {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, false});
+    REQUIRE(savePlan(plan, folder / "plan.json").ok());
+
+    AppState state(builtinCatalog());
+    std::string warning;
+    REQUIRE(state.openPlan(folder / "plan.json", std::nullopt, &warning).ok());
+    CHECK(warning.empty());
+    CHECK(state.bone().step == 2);
+    CHECK(state.bone().allPieces);
+    const TriMesh& mesh = state.bone().surface->mesh();
+    CHECK(checkShell(mesh).components == 2);
+    auto full = boneFromVolume(state.bone().volume, {volumePath, 1.0f, "0", 1, true});
+    REQUIRE(full.ok());
+    CHECK(mesh.triangles.size() * 3 < full->surface->mesh().triangles.size()); // every second voxel
+    REQUIRE(state.current().placed);
+    CHECK(state.current().geometry.problem.empty());
+    CHECK(glm::distance(state.current().geometry.placement.center, centre) ==
+          doctest::Approx(14.0f).epsilon(0.05));
+    const Plan again = state.toPlan();
+    CHECK(again.meshStep == 2);
+    CHECK(again.meshAllPieces);
+
+    // The viewer's own bone of a volume: full resolution, the largest piece.
+    REQUIRE(state.openBone(volumePath, "0").ok());
+    CHECK(checkShell(state.bone().surface->mesh()).components == 1);
+    CHECK(state.toPlan().meshStep == 1);
+    CHECK_FALSE(state.toPlan().meshAllPieces);
 }
 
 } // namespace platefit

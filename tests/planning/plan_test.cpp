@@ -39,6 +39,8 @@ Plan samplePlan(const std::filesystem::path& meshPath)
     plan.meshHash = "0123456789abcdef";
     plan.meshScale = 0.5f;
     plan.meshIso = "2.9";
+    plan.meshStep = 2;
+    plan.meshAllPieces = true;
     PlannedPlate first{"M-4322", {1.5f, -2.25f, 3.0f}, {0.0f, 1.0f, 0.0f}, {}, BaselineMethod::Walk, 1.0f, true};
     first.markers = {{-6.0f, {1.0f, 2.0f, 3.0f}}, {12.5f, {-4.0f, 5.0f, 6.125f}}};
     const PlannedPlate second{"M-4138", {10, 20, 30}, {0.6f, 0.8f, 0.0f}, {}, BaselineMethod::Cascade, 0.5f, false};
@@ -95,6 +97,10 @@ TEST_CASE("a plan survives saving and loading, with the surface beside it writte
     CHECK(loaded->meshHash == plan.meshHash);
     CHECK(loaded->meshScale == plan.meshScale);
     CHECK(loaded->meshIso == plan.meshIso);
+    CHECK(readText(path).find(R"("step": 2)") != std::string::npos);
+    CHECK(readText(path).find(R"("all_pieces": true)") != std::string::npos);
+    CHECK(loaded->meshStep == 2);
+    CHECK(loaded->meshAllPieces);
     REQUIRE(loaded->plates.size() == 2);
     for (std::size_t i = 0; i < 2; ++i) {
         const PlannedPlate& a = plan.plates[i];
@@ -117,6 +123,28 @@ TEST_CASE("a plan survives saving and loading, with the surface beside it writte
     smaller.plates.pop_back();
     REQUIRE(savePlan(smaller, path).ok());
     CHECK(loadPlan(path)->plates.size() == 1);
+}
+
+TEST_CASE("a plan records the surface source it was placed on and gives it back")
+{
+    const auto folder = freshFolder("source");
+    writeText(folder / "bone.stl", "foobar");
+    const SurfaceSource placedOn{folder / "bone.stl", 0.5f, "bone", 3, true};
+    Plan plan;
+    recordSurfaceSource(plan, placedOn);
+    CHECK(plan.meshHash == "85944171f73967e8"); // FNV-1a 64 of "foobar"
+    CHECK(plan.meshStep == 3);
+    CHECK(plan.meshAllPieces);
+    CHECK(surfaceSourceOf(plan) == placedOn);
+    REQUIRE(savePlan(plan, folder / "plan.json").ok());
+    const auto loaded = loadPlan(folder / "plan.json");
+    REQUIRE(loaded.ok());
+    CHECK(surfaceSourceOf(*loaded) == placedOn);
+
+    recordSurfaceSource(plan, {folder / "missing.stl", 1.0f, "", 1, false});
+    CHECK(plan.meshHash.empty()); // unknown, not a reason to refuse saving
+    CHECK(plan.meshStep == 1);
+    CHECK_FALSE(plan.meshAllPieces);
 }
 
 TEST_CASE("the surface's path: relative below the plan's folder, absolute elsewhere")
@@ -149,6 +177,9 @@ TEST_CASE("optional fields take their defaults")
     CHECK(plan->meshHash.empty());
     CHECK(plan->meshScale == 1.0f);
     CHECK(plan->meshIso.empty());
+    // A plan from before step and all_pieces were stored: full resolution, largest piece.
+    CHECK(plan->meshStep == 1);
+    CHECK_FALSE(plan->meshAllPieces);
     REQUIRE(plan->plates.size() == 1);
     CHECK(plan->plates[0].method == BaselineMethod::Walk);
     CHECK(plan->plates[0].accuracy == 1.0f);
@@ -191,6 +222,14 @@ TEST_CASE("bad plan files say what is wrong and where")
               .find("plates[0].markers[0].position is missing") != std::string::npos);
     CHECK(loadError("bad_scale.json", R"({"version": 1, "mesh": {"path": "a.stl", "scale": -1}, "plates": []})")
               .find("mesh.scale must be positive") != std::string::npos);
+    CHECK(loadError("bad_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 0}, "plates": []})")
+              .find("mesh.step must be 1 or more") != std::string::npos);
+    CHECK(loadError("half_step.json",
+                    R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 1.5}, "plates": []})")
+              .find("mesh.step must be an integer") != std::string::npos);
+    CHECK(loadError("bad_pieces.json",
+                    R"({"version": 1, "mesh": {"path": "a.nrrd", "all_pieces": "yes"}, "plates": []})")
+              .find("mesh.all_pieces must be true or false") != std::string::npos);
 
     const auto missing = loadPlan(freshFolder("missing") / "nothing.json");
     REQUIRE_FALSE(missing.ok());

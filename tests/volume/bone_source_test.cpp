@@ -3,10 +3,17 @@
 // `convert`, `bench-volume` and --mesh VOLUME --iso use it.
 #include <doctest/doctest.h>
 
+#include <fstream>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
 #include "cli/cli.h"
 #include "cli/cli_runner.h"
 #include "geometry/bone_source.h"
 #include "geometry/mesh_topology.h"
+#include "planning/plan.h"
+#include "planning/surface.h"
 #include "support/test_files.h"
 #include "support/test_meshes.h"
 #include "surface_checks.h"
@@ -35,6 +42,23 @@ SurfaceSource source(const std::filesystem::path& path, const std::string& iso, 
                      float scale = 1.0f)
 {
     return SurfaceSource{path, scale, iso, step, allPieces};
+}
+
+std::string pointText(glm::vec3 p)
+{
+    return std::to_string(p.x) + "," + std::to_string(p.y) + "," + std::to_string(p.z);
+}
+
+// How far p is from the surface built from source.
+float distanceToSurface(const SurfaceSource& from, glm::vec3 p)
+{
+    Expected<LoadedMesh> loaded = loadBoneSurface(from);
+    REQUIRE(loaded.ok());
+    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(loaded->mesh)));
+    REQUIRE(surface.ok());
+    const auto hit = (*surface)->closestPoint(p);
+    REQUIRE(hit.has_value());
+    return glm::distance(hit->point, p);
 }
 
 } // namespace
@@ -134,6 +158,59 @@ TEST_CASE("--mesh accepts a volume with --iso")
     const auto noIso = runPlatefit({"place", "--mesh", volume, "--plate", "M-4138", "--center", top});
     CHECK(noIso.code == ExitBadInput);
     CHECK(contains(noIso.err, "pass --iso"));
+}
+
+TEST_CASE("a plan placed at step 2 on every piece exports the plate on that same surface")
+{
+    const std::filesystem::path dir = test::scratchDir("volume/plan_step_pieces");
+    const std::filesystem::path volume = writeCtShell(dir);
+    // Just inside the cavity: the inner sphere (radius 12) is nearest, and it is
+    // only there when every piece is kept.
+    const std::string inside = pointText(centre + glm::vec3(0.0f, 0.0f, 11.0f));
+    const std::string plan = (dir / "plan.json").string();
+    const auto placed =
+        runPlatefit({"place", "--mesh", volume.string(), "--iso", "bone", "--step", "2", "--all-pieces",
+                     "--plate", "M-4138", "--center", inside, "--out", (dir / "placed.stl").string(),
+                     "--json", (dir / "report.json").string(), "--save-plan", plan});
+    REQUIRE_MESSAGE(placed.code == ExitOk, placed.err);
+
+    const Expected<Plan> saved = loadPlan(plan);
+    REQUIRE(saved.ok());
+    CHECK(saved->meshStep == 2);
+    CHECK(saved->meshAllPieces);
+    REQUIRE(saved->plates.size() == 1);
+    const glm::vec3 plateCentre = saved->plates[0].center;
+    CHECK(glm::distance(plateCentre, centre) == doctest::Approx(12.0f).epsilon(0.05));
+    CHECK(distanceToSurface(source(volume, "bone", 2, true), plateCentre) < 1e-3f);
+    // The full-resolution largest piece is the outer sphere, far from the plate.
+    CHECK(distanceToSurface(source(volume, "bone"), plateCentre) > 5.0f);
+
+    const auto exported = runPlatefit({"export", "--plan", plan, "--out", (dir / "exported.stl").string()});
+    REQUIRE_MESSAGE(exported.code == ExitOk, exported.err);
+    const Expected<TriMesh> before = readStl(dir / "placed.stl");
+    const Expected<TriMesh> after = readStl(dir / "exported.stl");
+    REQUIRE(before.ok());
+    REQUIRE(after.ok());
+    REQUIRE(after->positions.size() == before->positions.size());
+    float worst = 0.0f;
+    for (std::size_t v = 0; v < before->positions.size(); ++v) {
+        worst = std::max(worst, glm::distance(before->positions[v], after->positions[v]));
+    }
+    CHECK(worst < 1e-3f);
+    // The place report's rings sit on the inner sphere, where the exported plate is.
+    std::ifstream reportFile(dir / "report.json");
+    const nlohmann::json report = nlohmann::json::parse(reportFile);
+    REQUIRE(report["rings"].size() == 4);
+    for (const auto& ring : report["rings"]) {
+        const glm::vec3 ringCentre(ring["center"][0].get<float>(), ring["center"][1].get<float>(),
+                                   ring["center"][2].get<float>());
+        CHECK(glm::distance(ringCentre, centre) == doctest::Approx(12.0f).epsilon(0.05));
+        float nearest = std::numeric_limits<float>::infinity();
+        for (const glm::vec3& p : after->positions) {
+            nearest = std::min(nearest, glm::distance(p, ringCentre));
+        }
+        CHECK(nearest < 3.0f); // a ring's corners are within its 2.5 mm radius and 1 mm thickness
+    }
 }
 
 TEST_CASE("platefit convert opens the sample skull")

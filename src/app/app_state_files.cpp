@@ -60,7 +60,7 @@ Status AppState::openPlan(const std::filesystem::path& path,
         bone = std::move(*loaded);
     }
     if (warning != nullptr && !boneOverride && !plan->meshHash.empty()) {
-        auto hash = hashFile(bonePath);
+        auto hash = hashBoneSource(bonePath);
         if (hash && *hash != plan->meshHash) {
             *warning = "'" + bonePath.string() + "' has changed since the plan was saved";
         }

@@ -77,7 +77,7 @@ int runExport(std::span<const std::string> words, CliStreams& io)
         return commandError(io, kName, ExitBadInput, input.error());
     }
     if (!plan->meshHash.empty()) {
-        const auto hash = hashFile(plan->meshPath);
+        const auto hash = hashBoneSource(plan->meshPath);
         if (hash && *hash != plan->meshHash) {
             io.err << "warning: '" << plan->meshPath.string()
                    << "' has changed since the plan was saved (its hash differs)\n";

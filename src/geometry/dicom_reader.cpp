@@ -52,13 +52,44 @@ std::optional<VoxelType> dicomType(const gdcm::PixelFormat& format)
 
 std::string fileName(const std::string& file) { return std::filesystem::path(file).filename().string(); }
 
+// A slice file stands for the folder it is in.
+std::filesystem::path seriesFolder(const std::filesystem::path& input)
+{
+    std::error_code ec;
+    return std::filesystem::is_directory(input, ec) ? input : input.parent_path();
+}
+
+std::string cannotReadSeries(const std::filesystem::path& folder)
+{
+    return "cannot read DICOM series '" + folder.string() + "': ";
+}
+
 } // namespace
+
+Expected<std::vector<std::filesystem::path>> dicomSeriesFiles(const std::filesystem::path& input)
+{
+    const std::filesystem::path folder = seriesFolder(input);
+    std::error_code ec;
+    std::vector<std::filesystem::path> files;
+    // The reader scans every file of the folder (not its subfolders) for slices.
+    for (auto it = std::filesystem::directory_iterator(folder, ec);
+         !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+        if (it->is_regular_file(ec)) {
+            files.push_back(it->path());
+        }
+    }
+    if (ec) {
+        return fail(cannotReadSeries(folder) + "cannot list the folder (" + ec.message() + ")");
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
 
 Expected<Volume> readDicomSeries(const std::filesystem::path& input)
 {
     std::error_code ec;
-    const std::filesystem::path folder = std::filesystem::is_directory(input, ec) ? input : input.parent_path();
-    const std::string name = "cannot read DICOM series '" + folder.string() + "': ";
+    const std::filesystem::path folder = seriesFolder(input);
+    const std::string name = cannotReadSeries(folder);
     if (!std::filesystem::is_directory(folder, ec)) {
         return fail(name + "no such folder");
     }

@@ -50,15 +50,15 @@ bool isTrue(const std::optional<std::string>& value)
 
 } // namespace
 
-Expected<Volume> readMetaImage(const std::filesystem::path& path)
+Expected<HeaderedFile> openMetaImage(const std::filesystem::path& path)
 {
     Expected<FileBytes> file = readFileBytes(path);
     if (!file) {
         return fail(file.error());
     }
     const std::string name = cannotRead(path);
-    const FileBytes& bytes = *file;
-    const std::string_view text(bytes.data(), bytes.size());
+    HeaderedFile meta{std::move(*file), {}, 0, std::nullopt};
+    const std::string_view text(meta.bytes.data(), meta.bytes.size());
     // The header ends with the ElementDataFile line; inline data follows it.
     const std::size_t dataKey = lowercase(text.substr(0, std::min<std::size_t>(text.size(), 65536)))
                                     .find("elementdatafile");
@@ -70,11 +70,27 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
         return fail(name + "the header has no 'ElementDataFile' field");
     }
     const std::size_t lineEnd = std::min(text.find('\n', dataKey), text.size());
-    const std::vector<HeaderField> fields = parseHeaderFields(text.substr(0, lineEnd), '=');
-    const auto field = [&](std::string_view key) { return findField(fields, key); };
-    if (!field("NDims") && !field("ObjectType")) {
+    meta.fields = parseHeaderFields(text.substr(0, lineEnd), '=');
+    meta.dataStart = std::min(lineEnd + 1, text.size());
+    if (!findField(meta.fields, "NDims") && !findField(meta.fields, "ObjectType")) {
         return fail(name + "not a MetaImage file (no ObjectType or NDims)");
     }
+    // LOCAL: the data follows the header in this file.
+    const std::string dataFile = findField(meta.fields, "ElementDataFile").value_or("LOCAL");
+    if (lowercase(dataFile) != "local") {
+        meta.dataFile = path.parent_path() / dataFile;
+    }
+    return meta;
+}
+
+Expected<Volume> readMetaImage(const std::filesystem::path& path)
+{
+    Expected<HeaderedFile> file = openMetaImage(path);
+    if (!file) {
+        return fail(file.error());
+    }
+    const auto field = [&](std::string_view key) { return findField(file->fields, key); };
+    const std::string name = cannotRead(path);
     if (field("NDims").value_or("3") != "3") {
         return fail(name + "only 3-dimensional images are read (NDims = " + *field("NDims") + ")");
     }
@@ -126,13 +142,12 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
     header.bigEndian = isTrue(field("ElementByteOrderMSB")) || isTrue(field("BinaryDataByteOrderMSB"));
     const bool compressed = isTrue(field("CompressedData"));
 
-    const std::string dataFile = *field("ElementDataFile");
     FileBytes detached;
-    const char* data = bytes.data() + std::min(lineEnd + 1, bytes.size());
-    std::size_t available = bytes.size() - std::min(lineEnd + 1, bytes.size());
+    const char* data = file->bytes.data() + file->dataStart;
+    std::size_t available = file->bytes.size() - file->dataStart;
     std::filesystem::path dataPath = path;
-    if (lowercase(dataFile) != "local") {
-        dataPath = path.parent_path() / dataFile;
+    if (file->dataFile) {
+        dataPath = *file->dataFile;
         Expected<FileBytes> read = readFileBytes(dataPath);
         if (!read) {
             return fail(name + "its data file: " + read.error());

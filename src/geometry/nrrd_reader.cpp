@@ -55,29 +55,62 @@ std::size_t skipLines(const FileBytes& data, long lines)
     return std::min(at, data.size());
 }
 
+// The detached data file the header names: absolute, or relative to the header's folder.
+Expected<std::optional<std::filesystem::path>> detachedData(const std::filesystem::path& path,
+                                                            const std::vector<HeaderField>& fields)
+{
+    std::optional<std::string> dataFile = findField(fields, "data file");
+    if (!dataFile) {
+        dataFile = findField(fields, "datafile");
+    }
+    if (!dataFile) {
+        return std::optional<std::filesystem::path>();
+    }
+    if (*dataFile == "LIST") {
+        return fail(cannotRead(path) + "data file lists are not supported");
+    }
+    const std::filesystem::path named(*dataFile);
+    return std::optional(named.is_absolute() ? named : path.parent_path() / named);
+}
+
 } // namespace
 
-Expected<Volume> readNrrd(const std::filesystem::path& path)
+Expected<HeaderedFile> openNrrd(const std::filesystem::path& path)
 {
     Expected<FileBytes> file = readFileBytes(path);
     if (!file) {
         return fail(file.error());
     }
-    const std::string name = cannotRead(path);
-    const FileBytes& bytes = *file;
+    HeaderedFile nrrd{std::move(*file), {}, 0, std::nullopt};
+    const FileBytes& bytes = nrrd.bytes;
     if (bytes.size() < 8 || std::string_view(bytes.data(), 7) != "NRRD000") {
-        return fail(name + "not a NRRD file (it does not start with \"NRRD000\")");
+        return fail(cannotRead(path) + "not a NRRD file (it does not start with \"NRRD000\")");
     }
     std::string_view text(bytes.data(), bytes.size());
     // The header ends at the first empty line ("\n\n", or "\r\n\r\n" from Windows).
     std::size_t headerEnd = std::min(text.find("\n\n"), text.size());
-    std::size_t dataStart = std::min(headerEnd + 2, text.size());
+    nrrd.dataStart = std::min(headerEnd + 2, text.size());
     if (const std::size_t crlf = text.substr(0, headerEnd).find("\r\n\r"); crlf != std::string_view::npos) {
         headerEnd = crlf;
-        dataStart = crlf + 4;
+        nrrd.dataStart = crlf + 4;
     }
-    const std::vector<HeaderField> fields = parseHeaderFields(text.substr(0, headerEnd), ':');
-    const auto field = [&](std::string_view key) { return findField(fields, key); };
+    nrrd.fields = parseHeaderFields(text.substr(0, headerEnd), ':');
+    Expected<std::optional<std::filesystem::path>> dataFile = detachedData(path, nrrd.fields);
+    if (!dataFile) {
+        return fail(dataFile.error());
+    }
+    nrrd.dataFile = std::move(*dataFile);
+    return nrrd;
+}
+
+Expected<Volume> readNrrd(const std::filesystem::path& path)
+{
+    Expected<HeaderedFile> file = openNrrd(path);
+    if (!file) {
+        return fail(file.error());
+    }
+    const std::string name = cannotRead(path);
+    const auto field = [&](std::string_view key) { return findField(file->fields, key); };
     const auto integer = [&](std::string_view key) {
         const std::optional<std::vector<double>> n = parseNumbers(field(key).value_or("0"));
         return n && n->size() == 1 ? long((*n)[0]) : 0L;
@@ -139,17 +172,12 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
         header.origin = {float((*o)[0]), float((*o)[1]), float((*o)[2])};
     }
 
-    std::optional<std::string> dataFile = field("data file");
-    if (!dataFile) {
-        dataFile = field("datafile");
-    }
     FileBytes detached;
-    const FileBytes* payload = &bytes;
-    std::size_t start = dataStart;
+    const FileBytes* payload = &file->bytes;
+    std::size_t start = file->dataStart;
     std::filesystem::path dataPath = path;
-    if (dataFile && *dataFile != "LIST") {
-        dataPath = std::filesystem::path(*dataFile).is_absolute() ? std::filesystem::path(*dataFile)
-                                                                  : path.parent_path() / *dataFile;
+    if (file->dataFile) {
+        dataPath = *file->dataFile;
         Expected<FileBytes> data = readFileBytes(dataPath);
         if (!data) {
             return fail(name + "its data file: " + data.error());
@@ -157,8 +185,6 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
         detached = std::move(*data);
         payload = &detached;
         start = skipLines(detached, integer("line skip"));
-    } else if (dataFile) {
-        return fail(name + "data file lists are not supported");
     }
     FileBytes inflated;
     // readFileBytes has already inflated a gzip data file.

@@ -1,4 +1,4 @@
-// Voxel type conversion and the choice of reader by file name.
+// Voxel type conversion, the choice of reader by file name and the files it reads.
 #include "geometry/file_io.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
@@ -194,6 +194,30 @@ Expected<Volume> readVolume(const std::filesystem::path& path)
     return fail(cannotRead(path) +
                 "not a volume (expected .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha, .inr, "
                 ".inr.gz or a DICOM folder)");
+}
+
+Expected<std::vector<std::filesystem::path>> volumeFiles(const std::filesystem::path& path)
+{
+    const auto withDataFile =
+        [&](const Expected<HeaderedFile>& header) -> Expected<std::vector<std::filesystem::path>> {
+        if (!header) {
+            return fail(header.error());
+        }
+        std::vector<std::filesystem::path> files{path};
+        if (header->dataFile) {
+            files.push_back(*header->dataFile);
+        }
+        return files;
+    };
+    switch (formatOf(path)) {
+    case Format::Nrrd: return withDataFile(openNrrd(path));
+    case Format::MetaImage: return withDataFile(openMetaImage(path));
+    case Format::Dicom: return dicomSeriesFiles(path);
+    case Format::Nifti:
+    case Format::Inr:
+    case Format::None: break;
+    }
+    return std::vector<std::filesystem::path>{path};
 }
 
 } // namespace platefit

@@ -78,4 +78,9 @@ Expected<Volume> readInr(const std::filesystem::path& path);
 // A folder of slices, or one slice file naming its folder.
 Expected<Volume> readDicomSeries(const std::filesystem::path& folder);
 
+// Every file a volume is read from, so that a change to any of them can be
+// noticed: the file itself and the data file a .nhdr or .mhd header names; for
+// a DICOM series every regular file of its folder, sorted by name.
+Expected<std::vector<std::filesystem::path>> volumeFiles(const std::filesystem::path& path);
+
 } // namespace platefit

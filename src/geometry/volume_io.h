@@ -1,6 +1,7 @@
 // What the volume readers share: reading a file whole (inflating it when it is
 // gzip-compressed), inflating a compressed payload, and picking apart the
-// "key: value" / "key = value" text headers of NRRD, MetaImage and INRIMAGE.
+// "key: value" / "key = value" text headers of NRRD, MetaImage and INRIMAGE;
+// and the readers' header parsing that volumeFiles uses to find their data files.
 #pragma once
 
 #include <cstddef>
@@ -68,5 +69,22 @@ std::optional<std::string> findField(const std::vector<HeaderField>& fields, std
 std::optional<std::vector<double>> parseNumbers(std::string_view text);
 
 std::string lowercase(std::string_view text);
+
+// A volume file with a text header (NRRD, MetaImage), as its reader splits it:
+// the bytes, the header's fields, where data inside the file starts, and the
+// detached data file the header names instead (beside the header unless absolute).
+struct HeaderedFile {
+    FileBytes bytes;
+    std::vector<HeaderField> fields;
+    std::size_t dataStart = 0;
+    std::optional<std::filesystem::path> dataFile;
+};
+
+// The readers' own header parsing, shared with volumeFiles so that it finds the
+// data file exactly as reading does.
+Expected<HeaderedFile> openNrrd(const std::filesystem::path& path);
+Expected<HeaderedFile> openMetaImage(const std::filesystem::path& path);
+// The files of a series' folder that the DICOM reader scans (a slice file stands for its folder).
+Expected<std::vector<std::filesystem::path>> dicomSeriesFiles(const std::filesystem::path& folder);
 
 } // namespace platefit

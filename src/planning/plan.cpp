@@ -3,9 +3,6 @@
 // plates. Reading checks every field so a damaged file says what is wrong.
 #include "planning/plan.h"
 
-#include <array>
-#include <cstdio>
-#include <fstream>
 #include <optional>
 #include <type_traits>
 
@@ -267,35 +264,12 @@ SurfaceSource surfaceSourceOf(const Plan& plan)
 void recordSurfaceSource(Plan& plan, const SurfaceSource& source)
 {
     plan.meshPath = source.path;
-    const auto hash = hashFile(source.path);
+    const auto hash = hashBoneSource(source.path);
     plan.meshHash = hash ? *hash : ""; // unknown: the plan is still worth saving
     plan.meshScale = source.scale;
     plan.meshIso = source.iso;
     plan.meshStep = source.step;
     plan.meshAllPieces = source.allPieces;
-}
-
-Expected<std::string> hashFile(const std::filesystem::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        return fail("cannot hash '" + path.string() + "': the file cannot be opened");
-    }
-    std::uint64_t hash = 0xcbf29ce484222325ull;
-    std::array<char, 1 << 16> buffer;
-    while (in) {
-        in.read(buffer.data(), buffer.size());
-        for (std::streamsize i = 0; i < in.gcount(); ++i) {
-            hash ^= static_cast<unsigned char>(buffer[static_cast<std::size_t>(i)]);
-            hash *= 0x100000001b3ull;
-        }
-    }
-    if (in.bad()) {
-        return fail("cannot hash '" + path.string() + "': reading failed");
-    }
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
-    return std::string(text);
 }
 
 Status savePlan(const Plan& plan, const std::filesystem::path& path)

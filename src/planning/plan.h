@@ -11,6 +11,7 @@
 #include "geometry/bone_source.h"
 #include "geometry/expected.h"
 #include "planning/baseline.h"
+#include "planning/bone_hash.h"
 
 namespace platefit {
 
@@ -27,7 +28,7 @@ struct PlannedPlate {
 struct Plan {
     static constexpr int formatVersion = 1;
     std::filesystem::path meshPath;
-    std::string meshHash; // hex FNV-1a 64 of the file's bytes; empty when unknown
+    std::string meshHash; // hashBoneSource of the surface's input; empty when unknown
     float meshScale = 1.0f;
     std::string meshIso; // threshold when the source is a CT volume; empty for a surface file
     // How a volume's surface was extracted: the plates sit on that surface, so it
@@ -41,9 +42,6 @@ struct Plan {
 SurfaceSource surfaceSourceOf(const Plan& plan);
 // Records source in the plan's mesh fields, with the hash of what it is read from.
 void recordSurfaceSource(Plan& plan, const SurfaceSource& source);
-
-// Hash of a file's contents as stored in a plan.
-Expected<std::string> hashFile(const std::filesystem::path& path);
 
 Status savePlan(const Plan& plan, const std::filesystem::path& path);
 // A relative meshPath in the file is taken relative to the plan's folder.

@@ -96,10 +96,14 @@ Expected<LoadedMesh> volumeSurface(const Volume& volume, const SurfaceSource& so
         loaded.report.warnings.push_back("kept the largest of " + std::to_string(surface.pieces) +
                                          " pieces of the surface (use --all-pieces to keep them all)");
     }
-    if (source.scale != 1.0f) {
-        scaleMesh(surface.mesh, source.scale);
-    }
     loaded.mesh = std::move(surface.mesh);
+    // A volume's header can give its spacing in other units than mm, as a surface file can.
+    if (Status checked = checkBoneSurface(source.path, source.scale, loaded); !checked) {
+        return fail(checked.error());
+    }
+    if (source.scale != 1.0f) {
+        scaleMesh(loaded.mesh, source.scale);
+    }
     return loaded;
 }
 

@@ -261,8 +261,12 @@ private:
             return addVertex(m_grid.origin + m_grid.linear * (glm::vec3(in) + 0.5f * glm::vec3(out - in)), along);
         }
         const float vIn = m_grid.value(in), vOut = m_grid.value(out);
-        // Clamped so a voxel exactly at the threshold does not give a zero-area triangle.
-        const float t = std::clamp((m_grid.iso - vIn) / (vOut - vIn), 1e-3f, 1.0f - 1e-3f);
+        // Clamped so a voxel exactly at the threshold (common in integer CT) does not
+        // give a zero-area triangle. 1% of a voxel keeps the smallest such triangle
+        // above what removeDegenerateTriangles drops for a surface up to some 13000
+        // voxels across; at 0.1% a surface over 1300 voxels (a fine CBCT) lost its
+        // smallest triangles to that check and was no longer closed.
+        const float t = std::clamp((m_grid.iso - vIn) / (vOut - vIn), 1e-2f, 1.0f - 1e-2f);
         const glm::vec3 index = glm::vec3(in) + t * glm::vec3(out - in);
         const glm::vec3 gradient = glm::mix(m_grid.gradient(in), m_grid.gradient(out), t);
         const glm::vec3 normal = -(m_grid.gradientToWorld * gradient);

@@ -56,6 +56,22 @@ std::string sizeWarning(const std::filesystem::path& path, float diagonal)
 
 } // namespace
 
+Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMesh& loaded)
+{
+    LoadReport& report = loaded.report;
+    report.degenerateRemoved = removeDegenerateTriangles(loaded.mesh);
+    if (loaded.mesh.empty()) {
+        return fail(cannotRead(path) + "no usable triangles: all " + std::to_string(report.trianglesRead) +
+                    " are degenerate (zero area)" +
+                    (report.nonFiniteDropped > 0 ? " or have NaN or infinite coordinates" : ""));
+    }
+    const float diagonal = boundingBox(loaded.mesh).diagonal() * scale;
+    if (diagonal < kMinPlausibleDiagonal || diagonal > kMaxPlausibleDiagonal) {
+        report.warnings.push_back(sizeWarning(path, diagonal));
+    }
+    return Done{};
+}
+
 Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptions& options)
 {
     const std::string prefix = cannotRead(path);
@@ -84,27 +100,20 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
         }
         return fail(prefix + "the file holds no triangles");
     }
-    // Degenerate triangles first, so the weld also drops the vertices only they used.
-    report.degenerateRemoved = removeDegenerateTriangles(mesh);
-    if (mesh.empty()) {
-        return fail(prefix + "no usable triangles: all " + std::to_string(report.trianglesRead) +
-                    " are degenerate (zero area)" +
-                    (nonFinite > 0 ? " or have NaN or infinite coordinates" : ""));
+    if (nonFinite > 0) {
+        report.warnings.push_back(quotedPath(path) + ": dropped " + std::to_string(nonFinite) + " of " +
+                                  std::to_string(report.trianglesRead) +
+                                  " triangles with NaN or infinite coordinates");
+    }
+    // Degenerate triangles before the weld, so that it also drops the vertices only they used.
+    if (Status checked = checkBoneSurface(path, options.scale, loaded); !checked) {
+        return fail(checked.error());
     }
     report.verticesWelded = weldIdenticalPositions(mesh);
     if (options.scale != 1.0f) {
         scaleMesh(mesh, options.scale);
     }
     computeVertexNormals(mesh);
-    if (nonFinite > 0) {
-        report.warnings.push_back(quotedPath(path) + ": dropped " + std::to_string(nonFinite) + " of " +
-                                  std::to_string(report.trianglesRead) +
-                                  " triangles with NaN or infinite coordinates");
-    }
-    const float diagonal = boundingBox(mesh).diagonal();
-    if (diagonal < kMinPlausibleDiagonal || diagonal > kMaxPlausibleDiagonal) {
-        report.warnings.push_back(sizeWarning(path, diagonal));
-    }
     return loaded;
 }
 

@@ -37,6 +37,12 @@ struct LoadedMesh {
 // normals. Fails when nothing usable is left.
 Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptions& options = {});
 
+// The checks every bone surface gets, read from a file or made from a volume:
+// degenerate triangles are removed (counted in the report), and a size that
+// suggests units other than mm (the diagonal once multiplied by scale) adds a
+// warning naming the --scale that would fix it. Fails when no triangle is left.
+Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMesh& loaded);
+
 // The raw readers, as the file has it (no welding). nonFiniteDropped counts
 // triangles skipped for NaN/Inf coordinates.
 Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);

@@ -105,6 +105,52 @@ TEST_CASE("a volume becomes its bone surface, the largest piece unless all are a
     CHECK_FALSE(loadBoneSurface(source(path, "lots")).ok());
 }
 
+TEST_CASE("a volume's surface is checked as a surface file is: degenerate triangles, a size for --scale")
+{
+    // Balls of radius 5 mm (about 17 mm across: small for a bone) and 20 mm, in 0.5 mm voxels.
+    const auto ball = [](float radius) {
+        return test::sampleVolume(glm::ivec3(int(4.0f * radius) + 8), glm::vec3(0.5f),
+                                  glm::vec3(-radius - 2.0f), glm::mat3(1.0f), test::ballField({}, radius));
+    };
+    const Volume tiny = ball(5.0f);
+    const Expected<LoadedMesh> small = volumeSurface(tiny, source("tiny.nrrd", "0"));
+    REQUIRE(small.ok());
+    CHECK(small->report.degenerateRemoved == 0);
+    CHECK(small->mesh.triangles.size() == small->report.trianglesRead);
+    REQUIRE(small->report.warnings.size() == 1);
+    CHECK(contains(small->report.warnings[0], "'tiny.nrrd' is 17."));
+    CHECK(contains(small->report.warnings[0], "small for a bone in mm"));
+    CHECK(contains(small->report.warnings[0], "--scale 10"));
+    // Scaled to cm, it is a plausible bone.
+    const Expected<LoadedMesh> scaled = volumeSurface(tiny, source("tiny.nrrd", "0", 1, false, 10.0f));
+    REQUIRE(scaled.ok());
+    CHECK(scaled->report.warnings.empty());
+    CHECK(boundingBox(scaled->mesh).diagonal() == doctest::Approx(173.2f).epsilon(0.03));
+
+    const Expected<LoadedMesh> normal = volumeSurface(ball(20.0f), source("ball.nrrd", "0"));
+    REQUIRE(normal.ok());
+    CHECK(normal->report.warnings.empty());
+    CHECK(normal->report.degenerateRemoved == 0);
+}
+
+TEST_CASE("a long integer-valued volume keeps its tiniest triangles through those checks and stays closed")
+{
+    // A rod 1500 voxels long with whole-number values, many exactly at the
+    // threshold: their vertices sit as close to a voxel as the extraction
+    // allows, and the surface is long enough that a margin of 0.1% of a voxel
+    // made triangles the degenerate check removed.
+    const Volume rod =
+        test::sampleVolume({1500, 9, 9}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f), [](glm::vec3 p) {
+            const float r = glm::length(glm::vec2(p.y - 4.0f, p.z - 4.0f));
+            return p.x > 2.0f && p.x < 1497.0f ? std::round(3.0f - r) : -3.0f;
+        });
+    const Expected<LoadedMesh> surface = volumeSurface(rod, source("rod.nrrd", "0"));
+    REQUIRE(surface.ok());
+    CHECK(boundingBox(surface->mesh).diagonal() > 1490.0f);
+    CHECK(surface->report.degenerateRemoved == 0);
+    CHECK(checkShell(surface->mesh).closedOutward());
+}
+
 TEST_CASE("a surface file passes through the mesh reader")
 {
     const std::filesystem::path dir = test::scratchDir("volume/bone_source_stl");

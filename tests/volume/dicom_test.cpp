@@ -1,30 +1,42 @@
 // DICOM series written slice by slice with GDCM and read back: sorting by
-// position, Hounsfield units from rescale slope and intercept, and the folders
-// a reader must refuse (two series, missing slices).
+// position, Hounsfield units from rescale slope and intercept, a hollow sphere's
+// two walls, and the folders a reader must refuse (two series, missing slices).
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <functional>
 
+#include "cli/cli.h"
+#include "cli/cli_runner.h"
 #include "geometry/isosurface.h"
 #include "geometry/mesh_topology.h"
-#include "surface_checks.h"
 #include "support/test_files.h"
+#include "surface_checks.h"
 #include "volume_writers.h"
 
 using namespace platefit;
 
 namespace {
 
-// A "skull" of 1000 HU in air (-1000 HU), a ball of radius 12 mm.
-Volume ctBall(glm::vec3& centre)
+// Bone of 1000 HU where field is positive, air (-1000 HU) elsewhere, in coronal
+// slices; centre is a point of the grid with some 14 mm of it on every side.
+Volume ctVolume(glm::vec3& centre,
+                const std::function<std::function<float(glm::vec3)>(glm::vec3)>& fieldAbout)
 {
     const glm::mat3 direction(glm::vec3(1, 0, 0), glm::vec3(0, 0, -1), glm::vec3(0, 1, 0)); // coronal slices
     const glm::vec3 spacing(0.7f, 0.8f, 1.5f);
     const glm::vec3 origin(-20.0f, 30.0f, -15.0f);
     centre = origin + direction * (glm::vec3(21.2f, 18.7f, 10.3f) * spacing);
-    const auto ball = test::ballField(centre, 12.0f);
-    return test::sampleVolume(glm::ivec3(42, 38, 21), spacing, origin, direction,
-                              [&](glm::vec3 p) { return std::clamp(300.0f + 200.0f * ball(p), -1000.0f, 1000.0f); });
+    const auto field = fieldAbout(centre);
+    return test::sampleVolume(glm::ivec3(42, 38, 21), spacing, origin, direction, [&](glm::vec3 p) {
+        return std::clamp(300.0f + 200.0f * field(p), -1000.0f, 1000.0f);
+    });
+}
+
+// A "skull" of 1000 HU in air (-1000 HU), a ball of radius 12 mm.
+Volume ctBall(glm::vec3& centre)
+{
+    return ctVolume(centre, [](glm::vec3 c) { return test::ballField(c, 12.0f); });
 }
 
 } // namespace
@@ -65,6 +77,27 @@ TEST_CASE("a DICOM series written with GDCM reads back in Hounsfield units where
     CHECK(check.closedOutward());
     CHECK(test::worstSphereDistance(s.mesh, centre, {12.0f}) < 0.5f * 1.5f);
     CHECK(check.volume == doctest::Approx(test::ballVolume(12.0f)).epsilon(0.03));
+}
+
+TEST_CASE("a hollow sphere as a DICOM series: both walls, closed, with --all-pieces")
+{
+    glm::vec3 centre;
+    const Volume written = ctVolume(centre, [](glm::vec3 c) { return test::shellField(c, 6.0f, 12.0f); });
+    const std::filesystem::path folder = test::scratchDir("volume/dicom_shell");
+    test::writeDicomSeries(folder / "series", written, "1.2.826.0.1.3680043.2.1125.1.2", 0.5f, -1024.0f);
+    const std::string out = (folder / "shell.stl").string();
+    const auto run = test::runPlatefit(
+        {"convert", (folder / "series").string(), "--iso", "bone", "--all-pieces", "-o", out});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    CHECK(test::contains(run.out, "2 pieces, closed"));
+
+    const Expected<LoadedMesh> shell = loadMesh(out);
+    REQUIRE(shell.ok());
+    const ShellCheck check = checkShell(shell->mesh);
+    CHECK(check.closedOutward());
+    CHECK(check.components == 2);
+    CHECK(test::worstSphereDistance(shell->mesh, centre, {6.0f, 12.0f}) < 0.5f * 1.5f);
+    CHECK(check.volume == doctest::Approx(test::ballVolume(12.0f) - test::ballVolume(6.0f)).epsilon(0.03));
 }
 
 TEST_CASE("a slice file stands for its folder")

@@ -11,9 +11,9 @@ namespace platefit {
 
 namespace {
 
-Expected<Bone> boneFromMesh(TriMesh mesh, const SurfaceSource& source)
+Expected<Bone> boneFromMesh(LoadedMesh loaded, const SurfaceSource& source)
 {
-    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(mesh)));
+    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(loaded.mesh)));
     if (!surface) {
         return fail("cannot use '" + source.path.string() + "': " + surface.error());
     }
@@ -23,6 +23,7 @@ Expected<Bone> boneFromMesh(TriMesh mesh, const SurfaceSource& source)
     bone.scale = source.scale;
     bone.step = source.step;
     bone.allPieces = source.allPieces;
+    bone.warnings = std::move(loaded.report.warnings);
     return bone;
 }
 
@@ -44,7 +45,7 @@ Expected<Bone> loadBone(const SurfaceSource& source)
     if (!loaded) {
         return fail(loaded.error());
     }
-    return boneFromMesh(std::move(loaded->mesh), source);
+    return boneFromMesh(std::move(*loaded), source);
 }
 
 Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const SurfaceSource& source)
@@ -53,7 +54,7 @@ Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const Surfac
     if (!loaded) {
         return fail(loaded.error());
     }
-    auto bone = boneFromMesh(std::move(loaded->mesh), source);
+    auto bone = boneFromMesh(std::move(*loaded), source);
     if (bone) {
         bone->iso = source.iso;
         bone->volume = std::move(volume);

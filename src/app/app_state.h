@@ -43,6 +43,8 @@ struct Bone {
     // largest piece; a plan's bone is rebuilt as the plan says.
     int step = 1;
     bool allPieces = false;
+    // What loading it had to say: a size that suggests --scale, pieces dropped.
+    std::vector<std::string> warnings;
 
     // What the surface was made from, as a plan records it.
     SurfaceSource source() const { return {path, scale, iso, step, allPieces}; }

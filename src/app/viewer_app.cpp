@@ -34,6 +34,19 @@ void ViewerApp::report(const std::string& message, bool error)
     }
 }
 
+void ViewerApp::reportOpened(const std::string& message, const std::string& planWarning)
+{
+    std::vector<std::string> warnings = m_state.bone().warnings;
+    if (!planWarning.empty()) {
+        warnings.insert(warnings.begin(), planWarning);
+    }
+    std::string text = message;
+    for (const std::string& warning : warnings) {
+        text += (text == message ? ": " : "; ") + warning;
+    }
+    report(text, !planWarning.empty()); // a changed bone is a problem; the loading notes are not
+}
+
 bool ViewerApp::start(const ViewerOptions& options)
 {
     glm::ivec2 framebuffer, window;
@@ -53,8 +66,7 @@ bool ViewerApp::start(const ViewerOptions& options)
         } else {
             boneChanged();
             m_planPath = options.plan->string();
-            report(warning.empty() ? "opened plan " + options.plan->filename().string() : warning,
-                   !warning.empty());
+            reportOpened("opened plan " + options.plan->filename().string(), warning);
         }
     } else if (options.mesh) {
         if (Status s = openAny(*options.mesh, options.iso); !s) {
@@ -204,14 +216,14 @@ Status ViewerApp::openAny(const std::filesystem::path& path, const std::string& 
         if (status) {
             boneChanged();
             m_planPath = path.string();
-            report(warning.empty() ? "opened plan " + path.filename().string() : warning, !warning.empty());
+            reportOpened("opened plan " + path.filename().string(), warning);
         }
         return status;
     }
     status = m_state.openBone(path, iso);
     if (status) {
         boneChanged();
-        report("opened " + path.filename().string());
+        reportOpened("opened " + path.filename().string());
     }
     return status;
 }

@@ -87,6 +87,8 @@ private:
     void savePlan();
     void keepPlate();
     void report(const std::string& message, bool error = false);
+    // "opened ..." with what the bone's loading noted and a plan's warning (shown as an error).
+    void reportOpened(const std::string& message, const std::string& planWarning = "");
     bool withCurrent() const { return m_showPlate; }
 
     // viewer_scene.cpp
@@ -104,8 +106,7 @@ private:
     // Reads the volume and asks for its threshold; the preview is shown meanwhile.
     Status chooseVolumeThreshold(const std::filesystem::path& path);
     // Surfaces at iso on the worker: for a new plan, or to replace the bone's.
-    void requestSurface(std::shared_ptr<const Volume> volume, const std::filesystem::path& path, float iso,
-                        float scale, bool newBone);
+    void requestSurface(std::shared_ptr<const Volume> volume, const SurfaceSource& source, float iso, bool newBone);
     void collectSurfaces();
     void applySurface(Bone bone);
     // Forgets an outstanding request and its preview (the shown bone is m_state's again).

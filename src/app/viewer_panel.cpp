@@ -283,7 +283,7 @@ void ViewerApp::drawThreshold()
     section("BONE THRESHOLD");
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
     if (ImGui::SliderFloat("##bone threshold", &m_boneIso, m_boneRange.low, m_boneRange.high, "%.2f")) {
-        requestSurface(bone.volume, bone.path, m_boneIso, bone.scale, false);
+        requestSurface(bone.volume, bone.source(), m_boneIso, false); // its scale, step and pieces kept
     }
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip("The CT value where the bone surface is taken (Ctrl+click to type).\n"

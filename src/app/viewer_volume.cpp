@@ -21,6 +21,14 @@ float roundedValue(float value, const IsoRange& range)
     return std::abs(value) < 1e-6f * (range.high - range.low) ? 0.0f : value;
 }
 
+// A volume the viewer opens itself: full resolution, the largest piece, no scale.
+SurfaceSource volumeSource(const std::filesystem::path& path)
+{
+    SurfaceSource source;
+    source.path = path;
+    return source;
+}
+
 } // namespace
 
 Status ViewerApp::chooseVolumeThreshold(const std::filesystem::path& path)
@@ -35,19 +43,19 @@ Status ViewerApp::chooseVolumeThreshold(const std::filesystem::path& path)
     choice.path = path;
     m_volumeIso = choice.range.suggested;
     m_volumeChoice = std::move(choice);
-    requestSurface(m_volumeChoice->volume, path, m_volumeIso, 1.0f, true);
+    requestSurface(m_volumeChoice->volume, volumeSource(path), m_volumeIso, true);
     report("choose the bone threshold of " + path.filename().string());
     return Done{};
 }
 
-void ViewerApp::requestSurface(std::shared_ptr<const Volume> volume, const std::filesystem::path& path, float iso,
-                               float scale, bool newBone)
+void ViewerApp::requestSurface(std::shared_ptr<const Volume> volume, const SurfaceSource& source, float iso,
+                               bool newBone)
 {
     m_surfaceForNewBone = newBone;
     if (m_volumeChoice) {
         m_volumeChoice->ready.reset();
     }
-    m_surfaces.request(std::move(volume), path, iso, scale);
+    m_surfaces.request(std::move(volume), source, iso);
 }
 
 void ViewerApp::dropSurfaceRequest()
@@ -99,7 +107,7 @@ void ViewerApp::applySurface(Bone bone)
         bool framed = m_boneMeshIsPreview;
         m_state.openBone(std::move(bone));
         boneChanged(!framed);
-        report("opened " + name + " at threshold " + iso);
+        reportOpened("opened " + name + " at threshold " + iso);
         return;
     }
     m_state.replaceBone(std::move(bone));
@@ -143,7 +151,7 @@ void ViewerApp::drawVolumeChoice()
         }
     }
     if (changed) {
-        requestSurface(choice.volume, choice.path, m_volumeIso, 1.0f, true);
+        requestSurface(choice.volume, volumeSource(choice.path), m_volumeIso, true);
     }
     if (m_volumeChoice->ready) {
         ImGui::TextDisabled("full surface: %zu triangles", m_volumeChoice->ready->surface->mesh().triangles.size());

@@ -9,7 +9,7 @@ namespace platefit {
 
 Expected<Bone> buildSurfaceJob(const SurfaceJob& job)
 {
-    return boneFromVolume(job.volume, SurfaceSource{job.path, job.scale, job.iso, job.step, false});
+    return boneFromVolume(job.volume, job.source);
 }
 
 std::string isoText(float iso)
@@ -21,14 +21,15 @@ std::string isoText(float iso)
 
 VolumeSurfaces::VolumeSurfaces() : m_worker(buildSurfaceJob) {}
 
-void VolumeSurfaces::request(std::shared_ptr<const Volume> volume, const std::filesystem::path& path, float iso,
-                             float scale)
+void VolumeSurfaces::request(std::shared_ptr<const Volume> volume, SurfaceSource source, float iso)
 {
     ++m_revision;
     m_pendingIso = iso;
-    SurfaceJob job{std::move(volume), path, isoText(iso), previewStep, scale};
+    source.iso = isoText(iso);
+    SurfaceJob job{std::move(volume), source};
+    job.source.step = source.step * previewStep;
     m_worker.submit(Preview, m_revision, job);
-    job.step = 1;
+    job.source.step = source.step;
     m_worker.submit(Full, m_revision, std::move(job));
 }
 

@@ -18,10 +18,7 @@ namespace platefit {
 
 struct SurfaceJob {
     std::shared_ptr<const Volume> volume; // shared read-only with the UI thread
-    std::filesystem::path path;
-    std::string iso;
-    int step = 1;
-    float scale = 1.0f;
+    SurfaceSource source;                 // names the volume's file, the threshold, step and pieces
 };
 
 Expected<Bone> buildSurfaceJob(const SurfaceJob& job);
@@ -32,9 +29,9 @@ public:
 
     VolumeSurfaces();
 
-    // Starts building the surface of volume at iso: the preview, then the full one.
-    void request(std::shared_ptr<const Volume> volume, const std::filesystem::path& path, float iso,
-                 float scale);
+    // Starts building the surface of volume at iso, otherwise as source says (its
+    // path, scale, pieces and step): the preview at previewStep times that step, then the full one.
+    void request(std::shared_ptr<const Volume> volume, SurfaceSource source, float iso);
     // Drops whatever the outstanding request would still produce.
     void cancel();
 

@@ -293,4 +293,18 @@ TEST_CASE("the worker builds the plates the state hands it")
           static_cast<std::size_t>(state.catalog().find(state.current().planned.article)->holes()));
 }
 
+TEST_CASE("what loading a bone notes stays with the bone, for the viewer to show")
+{
+    auto folder = test::scratchDir("app_state_warnings");
+    std::filesystem::path tiny = folder / "tiny.stl"; // 10 mm across: more likely metres or cm than mm
+    REQUIRE(writeStl(tiny, test::planeMesh(10.0f, 1.0f)).ok());
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(tiny).ok());
+    REQUIRE(state.bone().warnings.size() == 1);
+    CHECK(state.bone().warnings[0].find("--scale") != std::string::npos);
+
+    REQUIRE(state.openBone(writePlane(folder)).ok()); // 100 mm: nothing to say
+    CHECK(state.bone().warnings.empty());
+}
+
 } // namespace platefit

@@ -33,6 +33,13 @@ float worstRadiusError(const TriMesh& mesh, float radius)
     return worst;
 }
 
+SurfaceSource ballSource()
+{
+    SurfaceSource source;
+    source.path = "ball.nrrd";
+    return source;
+}
+
 float degreesBetween(glm::vec3 a, glm::vec3 b)
 {
     float cosine = glm::dot(glm::normalize(a), glm::normalize(b));
@@ -51,7 +58,7 @@ std::shared_ptr<const Catalog> builtinCatalog()
 TEST_CASE("a threshold request gives a step-2 preview, then the full surface")
 {
     VolumeSurfaces surfaces;
-    surfaces.request(ballVolume(), "ball.nrrd", 5.0f, 1.0f);
+    surfaces.request(ballVolume(), ballSource(), 5.0f);
     REQUIRE(surfaces.pendingIso().has_value());
     CHECK(*surfaces.pendingIso() == 5.0f);
     surfaces.waitIdle();
@@ -79,7 +86,7 @@ TEST_CASE("only the latest threshold's surfaces come out; a cancelled request gi
     auto volume = ballVolume();
     VolumeSurfaces surfaces;
     for (float iso : {2.0f, 4.0f, 6.0f, 8.0f}) { // a slider dragged faster than the worker builds
-        surfaces.request(volume, "ball.nrrd", iso, 1.0f);
+        surfaces.request(volume, ballSource(), iso);
     }
     surfaces.waitIdle();
     auto updates = surfaces.poll();
@@ -96,7 +103,7 @@ TEST_CASE("only the latest threshold's surfaces come out; a cancelled request gi
     }
     CHECK(previews <= 1);
 
-    surfaces.request(volume, "ball.nrrd", 3.0f, 1.0f);
+    surfaces.request(volume, ballSource(), 3.0f);
     surfaces.cancel();
     CHECK_FALSE(surfaces.pendingIso().has_value());
     surfaces.waitIdle();
@@ -106,7 +113,7 @@ TEST_CASE("only the latest threshold's surfaces come out; a cancelled request gi
 TEST_CASE("a threshold with no surface is an error naming the file and the values")
 {
     VolumeSurfaces surfaces;
-    surfaces.request(ballVolume(), "ball.nrrd", 100.0f, 1.0f);
+    surfaces.request(ballVolume(), ballSource(), 100.0f);
     surfaces.waitIdle();
     auto updates = surfaces.poll();
     REQUIRE(updates.size() == 2);
@@ -205,6 +212,27 @@ TEST_CASE("a plan's volume is rebuilt at the plan's step and pieces, and saved s
     CHECK(checkShell(state.bone().surface->mesh()).components == 1);
     CHECK(state.toPlan().meshStep == 1);
     CHECK_FALSE(state.toPlan().meshAllPieces);
+}
+
+TEST_CASE("a new threshold keeps the bone's step and pieces")
+{
+    const glm::vec3 centre(30.0f);
+    auto shell = std::make_shared<const Volume>(test::sampleVolume(
+        {61, 61, 61}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f), test::shellField(centre, 14.0f, 24.0f)));
+    VolumeSurfaces surfaces;
+    surfaces.request(shell, SurfaceSource{"shell.inr", 1.0f, "0", 2, true}, 1.0f);
+    surfaces.waitIdle();
+    auto updates = surfaces.poll();
+    REQUIRE(updates.size() == 2);
+    REQUIRE(updates[1].full);
+    REQUIRE(updates[1].bone.ok());
+    const Bone& bone = *updates[1].bone;
+    CHECK(bone.step == 2);
+    CHECK(bone.allPieces);
+    CHECK(bone.iso == "1");
+    CHECK(checkShell(bone.surface->mesh()).components == 2); // both walls, as the plan had them
+    REQUIRE(updates[0].bone.ok());
+    CHECK(updates[0].bone->step == 4); // the preview: every second voxel of those
 }
 
 } // namespace platefit

@@ -19,9 +19,14 @@ xdotool key ctrl+a
 sleep 0.3
 xdotool type --delay 100 "$value"
 sleep 0.3
-xdotool key Return # the field lets go of the keyboard: Ctrl+S reaches the viewer again
-sleep 0.3
-sleep 1.5 # the surface at the new threshold is built and the plates moved
-xdotool key ctrl+s
-wait_until "$plan" test -s "$plan" || exit 1
-exit 0
+# Return makes the field let go of the keyboard, so Ctrl+S reaches the viewer;
+# on a busy machine a key can land while the field is still taking the text, so
+# both are sent again until the plan is there.
+for _ in 1 2 3; do
+  xdotool key Return
+  sleep 1 # the surface at the new threshold is built and the plates moved
+  xdotool key ctrl+s
+  wait_tenths=30 wait_until "$plan" test -s "$plan" 2>/dev/null && exit 0
+done
+echo "the plan was not saved after three tries" >&2
+exit 1

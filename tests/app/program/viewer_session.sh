@@ -13,11 +13,11 @@ start_viewer() {
   sleep 1.5 # the bone is loaded and the first frames drawn
 }
 
-# wait_until DESCRIPTION COMMAND...: up to 10 s for COMMAND to succeed.
+# wait_until DESCRIPTION COMMAND...: up to 10 s (or $wait_tenths tenths) for COMMAND to succeed.
 wait_until() {
   local what=$1
   shift
-  for _ in $(seq 100); do
+  for _ in $(seq "${wait_tenths:-100}"); do
     "$@" && return 0
     kill -0 "$pid" 2>/dev/null || { echo "the viewer exited early" >&2; return 1; }
     sleep 0.1

@@ -47,7 +47,7 @@ public:
 
     // A file dropped onto the window (called from GLFW's drop callback).
     void dropped(const std::filesystem::path& path) { m_dropped = path; }
-    // A key went down (called from GLFW's key callback): Ctrl shortcuts run next frame.
+    // A key went down (called from GLFW's key callback): Ctrl shortcuts, Enter and Esc run next frame.
     void keyPressed(int key, int mods);
 
 private:
@@ -112,6 +112,9 @@ private:
     // Forgets an outstanding request and its preview (the shown bone is m_state's again).
     void dropSurfaceRequest();
     void drawVolumeChoice();
+    // The choice's Open (Enter): its full surface starts a plan. Cancel (Esc): the work stays as it was.
+    void acceptVolumeChoice();
+    void cancelVolumeChoice();
 
     // viewer_panel.cpp and viewer_overlays.cpp
     void drawControls();
@@ -200,7 +203,7 @@ private:
     int m_hoveredMarker = -1;
     GLFWcursor* m_crossCursor = nullptr;
     std::optional<std::filesystem::path> m_dropped;
-    std::vector<int> m_shortcuts; // keys pressed with Ctrl since the last frame
+    std::vector<int> m_shortcuts; // keys pressed with Ctrl, and Enter and Esc, since the last frame
 };
 
 } // namespace platefit

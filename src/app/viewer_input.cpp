@@ -108,7 +108,7 @@ void ViewerApp::updateCursor(bool overView)
 
 void ViewerApp::keyPressed(int key, int mods)
 {
-    if (mods & GLFW_MOD_CONTROL) {
+    if ((mods & GLFW_MOD_CONTROL) || key == GLFW_KEY_ENTER || key == GLFW_KEY_ESCAPE) {
         m_shortcuts.push_back(key);
     }
 }
@@ -117,13 +117,15 @@ void ViewerApp::handleKeys()
 {
     std::vector<int> keys = std::exchange(m_shortcuts, {});
     if (ImGui::GetIO().WantTextInput) {
-        return; // Ctrl+E, Ctrl+S... belong to the text field being edited
+        return; // Ctrl+E, Ctrl+S, Enter... belong to the text field being edited
     }
     for (int key : keys) {
         switch (key) {
         case GLFW_KEY_E: exportPlates(); break; // quick export: the path in the Export field, no questions
         case GLFW_KEY_S: savePlan(); break;
         case GLFW_KEY_K: keepPlate(); break;
+        case GLFW_KEY_ENTER: acceptVolumeChoice(); break; // a CT volume's threshold window
+        case GLFW_KEY_ESCAPE: cancelVolumeChoice(); break;
         default: break;
         }
     }

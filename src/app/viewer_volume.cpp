@@ -160,18 +160,36 @@ void ViewerApp::drawVolumeChoice()
                                                            : "building the surface...");
     }
     if (ImGui::Button("Open", ImVec2(120, 0))) {
-        std::optional<Bone> ready = std::move(m_volumeChoice->ready);
-        m_volumeChoice.reset(); // the full surface opens as soon as it is built
-        if (ready) {
-            applySurface(std::move(*ready));
-        }
+        acceptVolumeChoice();
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(120, 0))) {
-        dropSurfaceRequest();
-        report("");
+        cancelVolumeChoice();
     }
+    ImGui::SameLine();
+    ImGui::TextDisabled("Enter / Esc");
     ImGui::End();
+}
+
+void ViewerApp::acceptVolumeChoice()
+{
+    if (!m_volumeChoice) {
+        return;
+    }
+    std::optional<Bone> ready = std::move(m_volumeChoice->ready);
+    m_volumeChoice.reset(); // without a surface yet, it opens as soon as it is built
+    if (ready) {
+        applySurface(std::move(*ready));
+    }
+}
+
+void ViewerApp::cancelVolumeChoice()
+{
+    if (!m_volumeChoice) {
+        return;
+    }
+    dropSurfaceRequest();
+    report("");
 }
 
 } // namespace platefit

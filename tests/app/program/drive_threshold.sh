@@ -13,20 +13,18 @@ start_viewer "$viewer" "$plan" --size "$size"
 mv "$plan" "$out/opened.json"
 xdotool mousemove --window "$window" "$x" "$y"
 sleep 0.3
-xdotool keydown ctrl click 1 keyup ctrl # Ctrl+click: the slider takes a typed value
+xdotool keydown ctrl # Ctrl+click: the slider takes a typed value (Ctrl held over frames, see press)
+sleep 0.25
+xdotool click 1
+sleep 0.25
+xdotool keyup ctrl
 sleep 0.3
-xdotool key ctrl+a
-sleep 0.3
+press ctrl a
+sleep 0.2
 xdotool type --delay 100 "$value"
-sleep 0.3
-# Return makes the field let go of the keyboard, so Ctrl+S reaches the viewer;
-# on a busy machine a key can land while the field is still taking the text, so
-# both are sent again until the plan is there.
-for _ in 1 2 3; do
-  xdotool key Return
-  sleep 1 # the surface at the new threshold is built and the plates moved
-  xdotool key ctrl+s
-  wait_tenths=30 wait_until "$plan" test -s "$plan" 2>/dev/null && exit 0
-done
-echo "the plan was not saved after three tries" >&2
-exit 1
+sleep 0.2
+press Return # the field lets go of the keyboard, so Ctrl+S reaches the viewer
+sleep 1.5    # the surface at the new threshold is built and the plates moved
+xdotool key ctrl+s
+wait_until "$plan" test -s "$plan" || exit 1
+exit 0

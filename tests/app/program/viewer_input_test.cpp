@@ -2,9 +2,10 @@
 // events (xdotool): Alt+click on a box's front face places the plate there, two
 // wheel notches turn it by two wheel steps, Ctrl+K keeps it, Ctrl+S saves the
 // plan and Ctrl+E exports the plates; dragging a baseline marker with Alt held
-// bends the baseline through the point it was dropped on; a new value typed into the Bone threshold
-// slider of a plan on a CT volume moves its plate onto the new surface. Skips
-// when xdotool or Xvfb is missing.
+// bends the baseline through the point it was dropped on; a new value typed
+// into the Bone threshold slider of a plan on a CT volume moves its plate onto
+// the new surface; another volume opened from the panel is cancelled with Esc
+// (the plan stays) and opened with Enter. Skips when xdotool or Xvfb is missing.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 
 #include <glm/glm.hpp>
 
+#include "geometry/bone_source.h"
 #include "geometry/mesh_io.h"
 #include "geometry/mesh_topology.h"
 #include "planning/catalog.h"
@@ -55,6 +57,40 @@ int drive(const std::string& script, const std::string& arguments)
 }
 
 std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
+// A ball of bone in a 48^3 volume of 1 mm voxels: the value is radius - the
+// distance from ballCentre, so the surface at threshold t has radius radius - t.
+const glm::vec3 ballCentre(24.0f);
+
+Volume ballVolume(float radius)
+{
+    return test::sampleVolume({48, 48, 48}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                              test::ballField(ballCentre, radius));
+}
+
+// The plate of the ball plans: kept, on top of the radius-18 ball at threshold 0.
+PlannedPlate topPlate()
+{
+    PlannedPlate top;
+    top.article = "M-4138";
+    top.center = ballCentre + glm::vec3(0.0f, 0.0f, 18.0f);
+    top.direction = {1.0f, 0.0f, 0.0f};
+    top.kept = true;
+    return top;
+}
+
+// folder/plan.json: the radius-18 ball written to volume, at threshold 0, with topPlate().
+std::filesystem::path saveBallPlan(const std::filesystem::path& volume)
+{
+    test::writeFloatInr(volume, ballVolume(18.0f));
+    Plan plan;
+    plan.meshPath = volume;
+    plan.meshIso = "0";
+    plan.plates = {topPlate()};
+    std::filesystem::path path = volume.parent_path() / "plan.json";
+    REQUIRE(savePlan(plan, path).ok());
+    return path;
+}
 
 float degreesBetween(glm::vec3 a, glm::vec3 b)
 {
@@ -194,23 +230,9 @@ TEST_CASE("a threshold typed into the Bone threshold slider keeps the plan's pla
         return;
     }
     auto folder = test::scratchDir("viewer_threshold");
-    // A ball of bone: the value is 18 - distance from (24, 24, 24), so the
-    // surface at threshold t is the sphere of radius 18 - t about it.
-    const glm::vec3 centre(24.0f);
-    std::filesystem::path volume = folder / "ball.inr";
-    test::writeFloatInr(volume, test::sampleVolume({48, 48, 48}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
-                                                   test::ballField(centre, 18.0f)));
-    Plan plan;
-    plan.meshPath = volume;
-    plan.meshIso = "0";
-    PlannedPlate top;
-    top.article = "M-4138";
-    top.center = centre + glm::vec3(0.0f, 0.0f, 18.0f);
-    top.direction = {1.0f, 0.0f, 0.0f};
-    top.kept = true;
-    plan.plates = {top};
-    std::filesystem::path planPath = folder / "plan.json";
-    REQUIRE(savePlan(plan, planPath).ok());
+    std::filesystem::path planPath = saveBallPlan(folder / "ball.inr");
+    const PlannedPlate top = topPlate();
+    const glm::vec3 centre = ballCentre;
 
     // Where the panel's Bone threshold slider is at 1000x700 with one kept
     // plate and no current one (the panel's layout: re-measure it on a
@@ -228,6 +250,46 @@ TEST_CASE("a threshold typed into the Bone threshold slider keeps the plan's pla
     CHECK(glm::distance(moved.center, centre) == doctest::Approx(14.0f).epsilon(0.02)); // radius 18 - 4
     CHECK(degreesBetween(moved.center - centre, top.center - centre) < 1.0f);
     CHECK(degreesBetween(moved.direction, top.direction) < 1.0f);
+}
+
+TEST_CASE("another CT volume opened and cancelled with Esc leaves the plan; Enter opens it")
+{
+    if (!canDriveX()) {
+        return;
+    }
+    auto folder = test::scratchDir("viewer_open_cancel");
+    std::filesystem::path planPath = saveBallPlan(folder / "ball.inr");
+    const PlannedPlate top = topPlate();
+    std::filesystem::path other = folder / "other.inr";
+    test::writeFloatInr(other, ballVolume(12.0f));
+
+    // The panel's Open field and button at 1000x700 with one kept plate (re-measure
+    // them on a screenshot when the panel changes).
+    const glm::ivec2 field(105, 578), button(277, 578);
+    std::filesystem::path newPlan = folder / "other_plan.json"; // the default beside a newly opened bone
+    REQUIRE(drive("drive_open_cancel.sh", quoted(planPath) + " 1000x700 " + std::to_string(field.x) + " " +
+                                              std::to_string(field.y) + " " + std::to_string(button.x) + " " +
+                                              std::to_string(button.y) + " " + quoted(other) + " " +
+                                              quoted(newPlan) + " " + quoted(folder)) == 0);
+
+    // Cancelled: the same bone, threshold and plate.
+    auto kept = loadPlan(folder / "after_cancel.json");
+    REQUIRE(kept.ok());
+    CHECK(kept->meshPath.filename() == "ball.inr");
+    CHECK(kept->meshIso == "0");
+    REQUIRE(kept->plates.size() == 1);
+    CHECK(kept->plates[0].kept);
+    CHECK(glm::distance(kept->plates[0].center, top.center) < 0.5f);
+
+    // Opened: the other volume at its suggested threshold (the middle of its values), a new plan.
+    auto opened = loadPlan(newPlan);
+    REQUIRE(opened.ok());
+    CHECK(opened->meshPath.filename() == "other.inr");
+    CHECK(opened->plates.empty());
+    const IsoRange range = isoRange(ballVolume(12.0f));
+    auto iso = parseIso(opened->meshIso);
+    REQUIRE(iso.ok());
+    CHECK(*iso == doctest::Approx(range.suggested).epsilon(1e-3));
 }
 
 } // namespace platefit

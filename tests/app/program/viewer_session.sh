@@ -25,3 +25,13 @@ wait_until() {
   echo "timed out waiting for $what" >&2
   return 1
 }
+
+# press [MODIFIER...] KEY: the keys held down for a few frames. ImGui 1.86 (Debian 12)
+# samples key state once per frame, so a press and release within one frame
+# (what `xdotool key` sends) can be missed by its text fields.
+press() {
+  local key
+  for key in "$@"; do xdotool keydown "$key"; done
+  sleep 0.25
+  for ((i = $#; i >= 1; i--)); do xdotool keyup "${!i}"; done
+}

@@ -72,8 +72,8 @@ PlateSlot AppState::newSlot(const std::string& article)
     PlateSlot slot;
     slot.id = m_nextId++;
     bool known = m_catalog->find(article) != nullptr;
-    slot.planned.article = known || m_catalog->plates().empty() ? article
-                                                                : m_catalog->plates().front().article;
+    slot.planned.article =
+        known || m_catalog->plates().empty() ? article : m_catalog->plates().front().article;
     return slot;
 }
 
@@ -348,8 +348,8 @@ bool AppState::acceptResult(int id, std::uint64_t revision, PlateGeometry geomet
     if (slot == nullptr || slot->revision != revision) {
         return false;
     }
-    slot->implant = geometry.implant ? std::make_shared<const Implant>(std::move(*geometry.implant))
-                                     : nullptr;
+    slot->implant =
+        geometry.implant ? std::make_shared<const Implant>(std::move(*geometry.implant)) : nullptr;
     slot->builtRevision = revision;
     slot->buildProblem = geometry.problem;
     return true;

@@ -24,9 +24,9 @@ namespace platefit {
 struct PlateSlot {
     int id = 0; // stable key for the worker and the GPU meshes
     PlannedPlate planned;
-    bool placed = false;        // has a centre on the bone
-    std::uint64_t revision = 1; // bumped by every edit
-    PlateGeometry geometry;     // baseline (UI thread) for the current revision
+    bool placed = false;                    // has a centre on the bone
+    std::uint64_t revision = 1;             // bumped by every edit
+    PlateGeometry geometry;                 // baseline (UI thread) for the current revision
     std::shared_ptr<const Implant> implant; // shell built for builtRevision
     std::uint64_t builtRevision = 0;
     std::uint64_t submittedRevision = 0; // last revision handed to the worker

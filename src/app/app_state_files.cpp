@@ -134,8 +134,9 @@ Expected<std::vector<std::filesystem::path>> AppState::exportPlates(const std::f
         return written;
     }
     for (std::size_t i = 0; i < shells.size(); ++i) {
-        std::filesystem::path file = path.parent_path() / (path.stem().string() + "_" + std::to_string(i + 1) +
-                                                           "_" + plates[i]->planned.article + ".stl");
+        std::filesystem::path file =
+            path.parent_path() /
+            (path.stem().string() + "_" + std::to_string(i + 1) + "_" + plates[i]->planned.article + ".stl");
         if (Status status = writeStl(file, shells[i]); !status) {
             return fail(status.error());
         }

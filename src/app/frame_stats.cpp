@@ -22,8 +22,8 @@ double FrameStats::percentile(double p) const
 std::string FrameStats::summary() const
 {
     char text[128];
-    std::snprintf(text, sizeof text, "frames %zu: median %.1f ms, p90 %.1f ms, max %.1f ms",
-                  m_times.size(), median(), percentile(90.0), percentile(100.0));
+    std::snprintf(text, sizeof text, "frames %zu: median %.1f ms, p90 %.1f ms, max %.1f ms", m_times.size(),
+                  median(), percentile(90.0), percentile(100.0));
     return text;
 }
 

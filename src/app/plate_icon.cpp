@@ -6,8 +6,8 @@
 
 namespace platefit {
 
-void drawPlateIcon(ImDrawList* list, ImVec2 topLeft, ImVec2 size, const PlateSpec& plate,
-                   float longest, ImU32 metal, ImU32 background)
+void drawPlateIcon(ImDrawList* list, ImVec2 topLeft, ImVec2 size, const PlateSpec& plate, float longest,
+                   ImU32 metal, ImU32 background)
 {
     float scale = (size.x - 4.0f) / std::max(longest, plate.overallLength());
     scale = std::min(scale, (size.y - 2.0f) / plate.ringOuterDiameter);

@@ -10,7 +10,7 @@ namespace platefit {
 
 // Draws the plate scaled to fit the box (topLeft, size), centred; `longest` is
 // the overall length (mm) that fills the box's width, so plates compare in size.
-void drawPlateIcon(ImDrawList* list, ImVec2 topLeft, ImVec2 size, const PlateSpec& plate,
-                   float longest, ImU32 metal, ImU32 background);
+void drawPlateIcon(ImDrawList* list, ImVec2 topLeft, ImVec2 size, const PlateSpec& plate, float longest,
+                   ImU32 metal, ImU32 background);
 
 } // namespace platefit

@@ -117,7 +117,8 @@ int runViewer(const ViewerOptions& options)
     {
         auto catalog = Catalog::builtin();
         Status gl = loadGl(glfwGetProcAddress);
-        auto renderer = gl ? SceneRenderer::create() : Expected<std::unique_ptr<SceneRenderer>>(fail(gl.error()));
+        auto renderer =
+            gl ? SceneRenderer::create() : Expected<std::unique_ptr<SceneRenderer>>(fail(gl.error()));
         if (!catalog || !renderer) {
             std::fprintf(stderr, "platefit: %s\n", (!catalog ? catalog.error() : renderer.error()).c_str());
         } else {
@@ -129,7 +130,8 @@ int runViewer(const ViewerOptions& options)
             ImGui_ImplGlfw_InitForOpenGL(window, true);
             ImGui_ImplOpenGL3_Init("#version 330 core");
             {
-                ViewerApp app(window, std::make_shared<const Catalog>(std::move(*catalog)), std::move(*renderer));
+                ViewerApp app(window, std::make_shared<const Catalog>(std::move(*catalog)),
+                              std::move(*renderer));
                 glfwSetWindowUserPointer(window, &app);
                 glfwSetDropCallback(window, onDrop);
                 glfwSetKeyCallback(window, onKey);

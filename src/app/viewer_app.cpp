@@ -123,7 +123,8 @@ int ViewerApp::run(const ViewerOptions& options)
         }
     }
     if (options.frames > 0) {
-        std::printf("frame time %s\ncpu time   %s\n", m_stats.summary().c_str(), m_cpuStats.summary().c_str());
+        std::printf("frame time %s\ncpu time   %s\n", m_stats.summary().c_str(),
+                    m_cpuStats.summary().c_str());
     }
     return m_screenshotError.empty() ? 0 : 1;
 }

@@ -62,7 +62,7 @@ private:
     struct SceneKey {
         glm::mat4 view{0.0f};
         glm::ivec4 viewport{0};
-        std::uint64_t bone = 0; // which upload of the bone mesh (0: none)
+        std::uint64_t bone = 0;                                  // which upload of the bone mesh (0: none)
         std::vector<std::tuple<int, std::uint64_t, int>> plates; // id, built revision, look
         std::vector<glm::vec3> markers;
         int hovered = -1;
@@ -106,7 +106,8 @@ private:
     // Reads the volume and asks for its threshold; the preview is shown meanwhile.
     Status chooseVolumeThreshold(const std::filesystem::path& path);
     // Surfaces at iso on the worker: for a new plan, or to replace the bone's.
-    void requestSurface(std::shared_ptr<const Volume> volume, const SurfaceSource& source, float iso, bool newBone);
+    void requestSurface(std::shared_ptr<const Volume> volume, const SurfaceSource& source, float iso,
+                        bool newBone);
     void collectSurfaces();
     void applySurface(Bone bone);
     // Forgets an outstanding request and its preview (the shown bone is m_state's again).

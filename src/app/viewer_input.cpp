@@ -38,7 +38,8 @@ std::vector<std::size_t> ViewerApp::visibleMarkers() const
     float pixelsPerMm = glm::length(last - first) / length; // foreshortened: errs toward fewer markers
     float spacing = std::max(current.planned.accuracy, 1e-3f);
     float minimumGap = 12.0f * m_pixelScale; // pixels between neighbouring markers
-    int stride = std::max(1, static_cast<int>(std::ceil(minimumGap / std::max(pixelsPerMm * spacing, 1e-3f))));
+    int stride =
+        std::max(1, static_cast<int>(std::ceil(minimumGap / std::max(pixelsPerMm * spacing, 1e-3f))));
     for (std::size_t i = 0; i < samples.size(); ++i) {
         long step = std::lround(samples[i].s / spacing);
         if (step % stride == 0) {

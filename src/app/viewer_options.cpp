@@ -115,8 +115,8 @@ Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
             std::filesystem::path path(arg);
             auto& slot = isPlanFile(path) ? options.plan : options.mesh;
             if (slot) {
-                return fail("more than one " + std::string(isPlanFile(path) ? "plan" : "mesh") +
-                            " given: '" + slot->string() + "' and '" + arg + "'");
+                return fail("more than one " + std::string(isPlanFile(path) ? "plan" : "mesh") + " given: '" +
+                            slot->string() + "' and '" + arg + "'");
             }
             slot = path;
             continue;
@@ -130,8 +130,7 @@ Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
         };
         if (arg == "--plan") {
             if (options.plan) {
-                return fail("more than one plan given: '" + options.plan->string() + "' and '" +
-                            value + "'");
+                return fail("more than one plan given: '" + options.plan->string() + "' and '" + value + "'");
             }
             options.plan = value;
         } else if (arg == "--plate") {

@@ -75,8 +75,8 @@ void ViewerApp::drawWelcome()
     ImVec2 centre((m_view.x + m_view.z * 0.5f) * scale, (m_view.y + m_view.w * 0.5f) * scale);
     ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(420, 0));
-    ImGui::Begin("Welcome", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                         ImGuiWindowFlags_NoSavedSettings);
+    ImGui::Begin("Welcome", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
     ImGui::TextColored(goldColour, "platefit");
     ImGui::TextWrapped("Open the patient's bone surface (STL or OBJ from CT) or a saved plan to begin.");
     ImGui::Spacing();

@@ -164,7 +164,7 @@ void ViewerApp::drawPlacement()
     }
     const glm::vec3& c = current.geometry.placement.center;
     ImGui::TextDisabled("Centre %.1f, %.1f, %.1f mm", c.x, c.y, c.z);
-    const std::string& problem = !current.geometry.problem.empty() ? current.geometry.problem
+    const std::string& problem = !current.geometry.problem.empty()           ? current.geometry.problem
                                  : current.builtRevision == current.revision ? current.buildProblem
                                                                              : std::string();
     if (!problem.empty()) {
@@ -186,7 +186,8 @@ void ViewerApp::drawKeptList()
     }
     std::optional<std::size_t> remove, makeCurrent;
     ImGui::BeginChild("kept", ImVec2(0, std::min(4.0f, static_cast<float>(kept.size())) *
-                                            ImGui::GetFrameHeightWithSpacing() + 4.0f));
+                                                ImGui::GetFrameHeightWithSpacing() +
+                                            4.0f));
     for (std::size_t i = 0; i < kept.size(); ++i) {
         ImGui::PushID(static_cast<int>(i));
         const PlateSpec* spec = m_catalog->find(kept[i].planned.article);

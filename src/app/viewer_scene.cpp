@@ -76,7 +76,8 @@ void ViewerApp::renderScene(bool finalFrame)
             auto mesh = m_plateMeshes.find(current.id);
             if (m_showPlate && mesh != m_plateMeshes.end()) {
                 content.plates.push_back({&mesh->second.mesh, PlateLook::Current});
-                key.plates.emplace_back(current.id, mesh->second.revision, static_cast<int>(PlateLook::Current));
+                key.plates.emplace_back(current.id, mesh->second.revision,
+                                        static_cast<int>(PlateLook::Current));
             }
             const auto& samples = current.geometry.baseline.samples;
             for (std::size_t i : visibleMarkers()) {

@@ -136,12 +136,14 @@ void ViewerApp::drawVolumeChoice()
                        "the view shows it at the value below.",
                        choice.path.filename().string().c_str());
     const IsoRange& range = choice.range;
-    ImGui::TextDisabled("values from %.4g to %.4g", roundedValue(range.low, range), roundedValue(range.high, range));
+    ImGui::TextDisabled("values from %.4g to %.4g", roundedValue(range.low, range),
+                        roundedValue(range.high, range));
     ImGui::SetNextItemWidth(-1);
     bool changed = ImGui::SliderFloat("##threshold", &m_volumeIso, range.low, range.high, "threshold %.4g");
     ImGui::TextDisabled("Ctrl+click the slider to type a value");
     // CT in Hounsfield units: the presets of the command line's --iso.
-    for (auto [label, value] : {std::pair{"Bone (300 HU)", boneHu}, std::pair{"Dense bone (700 HU)", denseBoneHu}}) {
+    for (auto [label, value] :
+         {std::pair{"Bone (300 HU)", boneHu}, std::pair{"Dense bone (700 HU)", denseBoneHu}}) {
         if (value > range.low && value < range.high) {
             ImGui::SameLine();
             if (ImGui::SmallButton(label)) {
@@ -154,10 +156,12 @@ void ViewerApp::drawVolumeChoice()
         requestSurface(choice.volume, volumeSource(choice.path), m_volumeIso, true);
     }
     if (m_volumeChoice->ready) {
-        ImGui::TextDisabled("full surface: %zu triangles", m_volumeChoice->ready->surface->mesh().triangles.size());
+        ImGui::TextDisabled("full surface: %zu triangles",
+                            m_volumeChoice->ready->surface->mesh().triangles.size());
     } else {
-        ImGui::TextColored(goldColour, m_boneMeshIsPreview ? "preview (every 2nd voxel); full surface building..."
-                                                           : "building the surface...");
+        ImGui::TextColored(goldColour, m_boneMeshIsPreview
+                                           ? "preview (every 2nd voxel); full surface building..."
+                                           : "building the surface...");
     }
     if (ImGui::Button("Open", ImVec2(120, 0))) {
         acceptVolumeChoice();

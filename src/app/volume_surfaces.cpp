@@ -7,10 +7,7 @@
 
 namespace platefit {
 
-Expected<Bone> buildSurfaceJob(const SurfaceJob& job)
-{
-    return boneFromVolume(job.volume, job.source);
-}
+Expected<Bone> buildSurfaceJob(const SurfaceJob& job) { return boneFromVolume(job.volume, job.source); }
 
 std::string isoText(float iso)
 {

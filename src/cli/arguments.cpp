@@ -120,7 +120,8 @@ Expected<glm::vec3> Arguments::vec3(std::string_view name) const
         const auto parsed = parseFloat(rest.substr(0, comma));
         if (!parsed || (axis < 2 && comma == std::string_view::npos) ||
             (axis == 2 && rest.find(',') != std::string_view::npos)) {
-            return fail("--" + std::string(name) + ": expected X,Y,Z (three numbers in mm), got '" + *text + "'");
+            return fail("--" + std::string(name) + ": expected X,Y,Z (three numbers in mm), got '" + *text +
+                        "'");
         }
         result[axis] = *parsed;
         rest = axis < 2 ? rest.substr(comma + 1) : std::string_view();

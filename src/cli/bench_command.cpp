@@ -107,8 +107,8 @@ class TemporaryFile {
 public:
     explicit TemporaryFile(const std::string& name)
         : m_path(std::filesystem::temp_directory_path() /
-                 ("platefit_bench_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) +
-                  "_" + name))
+                 ("platefit_bench_" +
+                  std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + "_" + name))
     {
     }
     ~TemporaryFile()
@@ -126,8 +126,8 @@ private:
 
 // The subdivided surface is written to a file so that loading is measured on a
 // file of that size, as a user's would be.
-Expected<SurfaceSource> subdividedSource(const SurfaceSource& source, int subdivisions, const TemporaryFile& file,
-                                         Timings& timings, CliStreams& io)
+Expected<SurfaceSource> subdividedSource(const SurfaceSource& source, int subdivisions,
+                                         const TemporaryFile& file, Timings& timings, CliStreams& io)
 {
     auto mesh = loadSurfaceMesh(source, io.err);
     if (!mesh) {
@@ -173,12 +173,12 @@ Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& sourc
 }
 
 struct PlateBenchFacts {
-    double regionTriangles = 0.0; // median, in the brute force's region of interest
+    double regionTriangles = 0.0;    // median, in the brute force's region of interest
     std::size_t cascadeComplete = 0; // points where the cascade covered the plate
 };
 
-PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog, const std::vector<Placement>& placements,
-                            int runs, Timings& timings)
+PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog,
+                            const std::vector<Placement>& placements, int runs, Timings& timings)
 {
     PlateBenchFacts facts;
     std::vector<double> regionTriangles;
@@ -205,7 +205,8 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog, cons
         }
         for (int run = 0; run < runs; ++run) {
             const Stopwatch brute;
-            const auto result = bruteForceCascade(surface.mesh(), placement, request.halfLength, request.accuracy);
+            const auto result =
+                bruteForceCascade(surface.mesh(), placement, request.halfLength, request.accuracy);
             timings.add(bruteRow, brute.elapsedMs());
             regionTriangles.push_back(static_cast<double>(result.regionTriangles));
         }
@@ -235,8 +236,7 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog, cons
 
 int runBench(std::span<const std::string> words, CliStreams& io)
 {
-    const auto arguments =
-        Arguments::parse(words, withSurfaceOptions({{"subdivide", true}, {"runs", true}}));
+    const auto arguments = Arguments::parse(words, withSurfaceOptions({{"subdivide", true}, {"runs", true}}));
     if (!arguments) {
         return usageError(io, kName, arguments.error());
     }
@@ -244,7 +244,10 @@ int runBench(std::span<const std::string> words, CliStreams& io)
     const auto subdivisions = arguments->integer("subdivide", 0);
     const auto runs = arguments->integer("runs", 10);
     if (!source || !subdivisions || !runs) {
-        return usageError(io, kName, !source ? source.error() : !subdivisions ? subdivisions.error() : runs.error());
+        return usageError(io, kName,
+                          !source         ? source.error()
+                          : !subdivisions ? subdivisions.error()
+                                          : runs.error());
     }
     if (*subdivisions < 0 || *subdivisions > 6) {
         return usageError(io, kName, "--subdivide must be between 0 and 6");
@@ -258,8 +261,9 @@ int runBench(std::span<const std::string> words, CliStreams& io)
     }
     Timings timings;
     const TemporaryFile subdividedFile("subdivided.stl");
-    auto loadSource = *subdivisions > 0 ? subdividedSource(*source, *subdivisions, subdividedFile, timings, io)
-                                        : Expected<SurfaceSource>(*source);
+    auto loadSource = *subdivisions > 0
+                          ? subdividedSource(*source, *subdivisions, subdividedFile, timings, io)
+                          : Expected<SurfaceSource>(*source);
     if (!loadSource) {
         return commandError(io, kName, ExitBadInput, loadSource.error());
     }
@@ -276,7 +280,8 @@ int runBench(std::span<const std::string> words, CliStreams& io)
     const PlateBenchFacts facts = benchPlates(**surface, *catalog, placements, *runs, timings);
 
     const PlateSpec& longest = longestPlate(*catalog);
-    io.out << "surface " << source->path.string() << ": " << (*surface)->mesh().triangles.size() << " triangles";
+    io.out << "surface " << source->path.string() << ": " << (*surface)->mesh().triangles.size()
+           << " triangles";
     if (*subdivisions > 0) {
         io.out << " (subdivided " << *subdivisions << " times)";
     }

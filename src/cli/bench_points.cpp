@@ -9,10 +9,9 @@ namespace platefit {
 
 const PlateSpec& longestPlate(const Catalog& catalog)
 {
-    return *std::max_element(catalog.plates().begin(), catalog.plates().end(),
-                             [](const PlateSpec& a, const PlateSpec& b) {
-                                 return a.overallLength() < b.overallLength();
-                             });
+    return *std::max_element(
+        catalog.plates().begin(), catalog.plates().end(),
+        [](const PlateSpec& a, const PlateSpec& b) { return a.overallLength() < b.overallLength(); });
 }
 
 std::vector<Placement> benchPlacements(const Surface& surface, const Catalog& catalog, std::size_t maxPoints)

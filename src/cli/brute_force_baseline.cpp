@@ -71,8 +71,8 @@ BruteForceBaseline bruteForceCascade(const TriMesh& mesh, const Placement& place
         BaselineSample sample;
         for (std::size_t t : region) {
             const glm::uvec3& tri = mesh.triangles[t];
-            const auto hit = intersect(origin, down, mesh.positions[tri.x], mesh.positions[tri.y],
-                                       mesh.positions[tri.z]);
+            const auto hit =
+                intersect(origin, down, mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
             if (hit && hit->t >= 0.0f && hit->t < nearest) {
                 nearest = hit->t;
                 sample.p = origin + hit->t * down;

@@ -16,13 +16,14 @@ namespace {
 
 constexpr std::array kSubcommands{
     Subcommand{"plates", "list the plate catalog (article, holes, length)", platesUsage, runPlates},
-    Subcommand{"place", "place one plate on a bone surface; write its STL, report, plan", placeUsage, runPlace},
+    Subcommand{"place", "place one plate on a bone surface; write its STL, report, plan", placeUsage,
+               runPlace},
     Subcommand{"export", "build every plate of a plan and write STL", exportUsage, runExport},
     Subcommand{"bench", "time loading, BVH, baselines, implants; compare with brute force", benchUsage,
                runBench},
     Subcommand{"convert", "turn a CT volume into its bone surface (STL)", convertUsage, runConvert},
-    Subcommand{"bench-volume", "time reading a synthetic 512x512x300 CT and extracting its bone", benchVolumeUsage,
-               runBenchVolume},
+    Subcommand{"bench-volume", "time reading a synthetic 512x512x300 CT and extracting its bone",
+               benchVolumeUsage, runBenchVolume},
 };
 
 bool isHelpWord(std::string_view word) { return word == "help" || word == "--help" || word == "-h"; }
@@ -43,7 +44,8 @@ void printHelp(std::ostream& out)
            "       platefit <subcommand> --help\n\n"
            "subcommands:\n";
     for (const Subcommand& command : kSubcommands) {
-        out << "  " << command.name << std::string(14 - std::min<std::size_t>(command.name.size(), 13), ' ') << command.summary << '\n';
+        out << "  " << command.name << std::string(14 - std::min<std::size_t>(command.name.size(), 13), ' ')
+            << command.summary << '\n';
     }
     out << "\nexit codes: 0 ok, 2 usage error, 3 unreadable input (or unwritable output),\n"
            "            4 placement failed (the message says where and why)\n"

@@ -17,7 +17,7 @@ struct CliStreams {
 
 struct Subcommand {
     std::string_view name;
-    std::string_view summary; // one line for `platefit --help`
+    std::string_view summary;    // one line for `platefit --help`
     std::string_view (*usage)(); // the text of `platefit <name> --help`
     int (*run)(std::span<const std::string> arguments, CliStreams& io);
 };

@@ -45,7 +45,8 @@ constexpr std::string_view kName = "convert";
 int runConvert(std::span<const std::string> words, CliStreams& io)
 {
     if (words.empty() || words[0].rfind("-", 0) == 0) {
-        return usageError(io, kName, "the volume comes first: platefit convert VOLUME --iso VALUE -o OUT.stl");
+        return usageError(io, kName,
+                          "the volume comes first: platefit convert VOLUME --iso VALUE -o OUT.stl");
     }
     std::vector<std::string> rest(words.begin() + 1, words.end());
     for (std::string& word : rest) {
@@ -77,7 +78,8 @@ int runConvert(std::span<const std::string> words, CliStreams& io)
     }
     const std::filesystem::path volume = words[0];
     if (!isVolumePath(volume)) {
-        return usageError(io, kName, "'" + volume.string() + "' is not a volume (see --help for the formats)");
+        return usageError(io, kName,
+                          "'" + volume.string() + "' is not a volume (see --help for the formats)");
     }
     const Stopwatch clock;
     const auto loaded = loadBoneSurface({volume, *scale, *iso, *step, arguments->flag("all-pieces")});
@@ -88,7 +90,8 @@ int runConvert(std::span<const std::string> words, CliStreams& io)
     for (const std::string& warning : loaded->report.warnings) {
         io.err << "warning: " << warning << '\n';
     }
-    const Status written = writeStl(*out, loaded->mesh, arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary);
+    const Status written =
+        writeStl(*out, loaded->mesh, arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary);
     if (!written) {
         return commandError(io, kName, ExitBadInput, written.error());
     }
@@ -97,9 +100,9 @@ int runConvert(std::span<const std::string> words, CliStreams& io)
     std::ostringstream line;
     line << std::fixed << std::setprecision(1) << "wrote " << *out << ": " << loaded->mesh.triangles.size()
          << " triangles, " << shell.components << (shell.components == 1 ? " piece" : " pieces")
-         << (shell.closedManifold() ? ", closed" : ", NOT closed") << ", " << size.x << " x " << size.y << " x "
-         << size.z << " mm, volume " << std::setprecision(0) << shell.volume << " mm3 (read + surface "
-         << surfaceMs << " ms)\n";
+         << (shell.closedManifold() ? ", closed" : ", NOT closed") << ", " << size.x << " x " << size.y
+         << " x " << size.z << " mm, volume " << std::setprecision(0) << shell.volume
+         << " mm3 (read + surface " << surfaceMs << " ms)\n";
     io.out << line.str();
     return ExitOk;
 }

@@ -50,7 +50,8 @@ std::filesystem::path separatePath(const std::filesystem::path& out, std::size_t
 
 int runExport(std::span<const std::string> words, CliStreams& io)
 {
-    const std::vector<OptionSpec> options{{"plan", true}, {"out", true}, {"ascii", false}, {"separate", false}};
+    const std::vector<OptionSpec> options{
+        {"plan", true}, {"out", true}, {"ascii", false}, {"separate", false}};
     const auto arguments = Arguments::parse(words, options);
     if (!arguments) {
         return usageError(io, kName, arguments.error());
@@ -89,8 +90,8 @@ int runExport(std::span<const std::string> words, CliStreams& io)
         const PlannedPlate& planned = plan->plates[i];
         const PlateGeometry geometry = computePlate(*input->surface, *catalog, planned, true);
         if (!geometry.implant) {
-            io.err << "platefit export: plate " << i + 1 << " (" << planned.article << "): " << geometry.problem
-                   << '\n';
+            io.err << "platefit export: plate " << i + 1 << " (" << planned.article
+                   << "): " << geometry.problem << '\n';
             ++failed;
             continue;
         }

@@ -231,8 +231,8 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
         return commandError(io, kName, ExitBadInput, written.error());
     }
     io.err << request->plate.article << ": " << geometry.implant->shell.triangles.size() << " triangles, "
-           << geometry.implant->rings.size() << " rings, baseline " << geometry.timings.baseline << " ms, implant "
-           << geometry.timings.implant << " ms\n";
+           << geometry.implant->rings.size() << " rings, baseline " << geometry.timings.baseline
+           << " ms, implant " << geometry.timings.implant << " ms\n";
     return ExitOk;
 }
 

@@ -81,7 +81,8 @@ Status writeNrrd16(const std::filesystem::path& path, glm::ivec3 dims, glm::vec3
     out << "NRRD0004\ntype: short\ndimension: 3\nspace: left-posterior-superior\nsizes: " << dims.x << " "
         << dims.y << " " << dims.z << "\nspace directions: (" << spacing.x << ",0,0) (0," << spacing.y
         << ",0) (0,0," << spacing.z << ")\nendian: little\nencoding: raw\nspace origin: (0,0,0)\n\n";
-    out.write(reinterpret_cast<const char*>(voxels.data()), std::streamsize(voxels.size() * sizeof(std::int16_t)));
+    out.write(reinterpret_cast<const char*>(voxels.data()),
+              std::streamsize(voxels.size() * sizeof(std::int16_t)));
     if (!out) {
         return fail("cannot write the benchmark volume '" + path.string() + "'");
     }
@@ -125,12 +126,14 @@ Status runVolumeBenchmark(const VolumeBenchOptions& options, std::ostream& out)
     std::filesystem::remove(path);
     const double voxels = double(options.dims.x) * options.dims.y * options.dims.z;
     const double surface = median(surfaceMs), total = median(totalMs);
-    out << std::fixed << std::setprecision(1) << "  read NRRD          " << std::setw(8) << median(readMs) << " ms\n"
-        << "  isosurface         " << std::setw(8) << surface << " ms   (" << triangles << " triangles in " << pieces
-        << " pieces; the largest, kept, has " << kept << "; step " << options.step << ")\n"
+    out << std::fixed << std::setprecision(1) << "  read NRRD          " << std::setw(8) << median(readMs)
+        << " ms\n"
+        << "  isosurface         " << std::setw(8) << surface << " ms   (" << triangles << " triangles in "
+        << pieces << " pieces; the largest, kept, has " << kept << "; step " << options.step << ")\n"
         << "  read + isosurface  " << std::setw(8) << total << " ms   (median of " << totalMs.size() << ")\n"
-        << std::setprecision(0) << "  voxels/s           " << std::setw(8) << voxels / (surface / 1000.0) / 1e6
-        << " M (isosurface), " << voxels / (total / 1000.0) / 1e6 << " M (with reading)\n"
+        << std::setprecision(0) << "  voxels/s           " << std::setw(8)
+        << voxels / (surface / 1000.0) / 1e6 << " M (isosurface), " << voxels / (total / 1000.0) / 1e6
+        << " M (with reading)\n"
         << "  triangles/s        " << std::setw(8) << double(triangles) / (surface / 1000.0) / 1e6
         << " M (published flying edges: about 60 M triangles/s serial)\n";
     return Done{};
@@ -157,7 +160,8 @@ exit codes: 0 ok, 2 usage, 3 the temporary file cannot be written or read
 int runBenchVolume(std::span<const std::string> words, CliStreams& io)
 {
     constexpr std::string_view name = "bench-volume";
-    const std::vector<OptionSpec> specs{{"size", true}, {"runs", true}, {"step", true}, {"threads", true}, {"scratch", true}};
+    const std::vector<OptionSpec> specs{
+        {"size", true}, {"runs", true}, {"step", true}, {"threads", true}, {"scratch", true}};
     const auto arguments = Arguments::parse(words, specs);
     if (!arguments) {
         return usageError(io, name, arguments.error());
@@ -166,7 +170,8 @@ int runBenchVolume(std::span<const std::string> words, CliStreams& io)
     if (arguments->value("size")) {
         const auto size = arguments->vec3("size");
         if (!size || glm::any(glm::lessThan(*size, glm::vec3(2.0f)))) {
-            return usageError(io, name, size ? "--size needs at least 2 voxels along each axis" : size.error());
+            return usageError(io, name,
+                              size ? "--size needs at least 2 voxels along each axis" : size.error());
         }
         options.dims = glm::ivec3(*size);
     }

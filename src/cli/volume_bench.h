@@ -16,7 +16,7 @@ struct VolumeBenchOptions {
     glm::ivec3 dims{512, 512, 300};
     int runs = 3;
     int step = 1;
-    int threads = 0; // 0: one per hardware thread
+    int threads = 0;               // 0: one per hardware thread
     std::filesystem::path scratch; // where the temporary NRRD goes; empty: the system temp folder
 };
 

@@ -87,8 +87,9 @@ Expected<LoadedMesh> volumeSurface(const Volume& volume, const SurfaceSource& so
     Isosurface surface = extractIsosurface(volume, {*iso, source.step, !source.allPieces});
     if (surface.mesh.empty()) {
         const IsoRange range = isoRange(volume);
-        return fail("'" + source.path.string() + "' has no surface at iso " + source.iso + " (its values run from " +
-                    std::to_string(range.low) + " to " + std::to_string(range.high) + ")");
+        return fail("'" + source.path.string() + "' has no surface at iso " + source.iso +
+                    " (its values run from " + std::to_string(range.low) + " to " +
+                    std::to_string(range.high) + ")");
     }
     LoadedMesh loaded;
     loaded.report.trianglesRead = surface.mesh.triangles.size();

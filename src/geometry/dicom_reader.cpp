@@ -108,7 +108,8 @@ Expected<Volume> readDicomSeries(const std::filesystem::path& input)
     std::map<std::string, std::vector<Slice>> series;
     std::optional<std::vector<double>> orientation;
     for (const std::string& file : scanner.GetKeys()) {
-        const std::optional<std::vector<double>> position = dicomNumbers(scanner.GetValue(file.c_str(), positionTag));
+        const std::optional<std::vector<double>> position =
+            dicomNumbers(scanner.GetValue(file.c_str(), positionTag));
         if (!position || position->size() != 3) {
             continue; // not an image slice (e.g. a DICOMDIR)
         }
@@ -188,7 +189,8 @@ Expected<Volume> readDicomSeries(const std::filesystem::path& input)
         const glm::ivec3 dims(int(image.GetColumns()), int(image.GetRows()), int(slices.size()));
         if (s == 0) {
             volume.dims = dims;
-            volume.spacing = glm::vec3(float(image.GetSpacing(0)), float(image.GetSpacing(1)), float(spacing));
+            volume.spacing =
+                glm::vec3(float(image.GetSpacing(0)), float(image.GetSpacing(1)), float(spacing));
             volume.values.resize(volume.voxelCount());
         } else if (dims != volume.dims) {
             return fail(name + fileName(slices[s].file) + " has a different image size from " +

@@ -11,7 +11,10 @@ namespace platefit {
 
 class DisjointSets {
 public:
-    explicit DisjointSets(std::size_t count) : m_parent(count) { std::iota(m_parent.begin(), m_parent.end(), 0u); }
+    explicit DisjointSets(std::size_t count) : m_parent(count)
+    {
+        std::iota(m_parent.begin(), m_parent.end(), 0u);
+    }
 
     std::uint32_t find(std::uint32_t i)
     {

@@ -15,8 +15,7 @@ struct Error {
 };
 
 // The value of a Status that succeeded: there is nothing more to say.
-struct Done {
-};
+struct Done {};
 
 template <class T> class Expected {
 public:

@@ -14,8 +14,9 @@ std::optional<VoxelType> inrType(const std::string& type, int bits)
 {
     const std::string t = lowercase(type);
     if (t == "float") {
-        return bits == 32 ? std::optional(VoxelType::Float32)
-                          : bits == 64 ? std::optional(VoxelType::Float64) : std::nullopt;
+        return bits == 32   ? std::optional(VoxelType::Float32)
+               : bits == 64 ? std::optional(VoxelType::Float64)
+                            : std::nullopt;
     }
     const bool isSigned = t == "signed fixed";
     if (!isSigned && t != "unsigned fixed") {

@@ -32,7 +32,8 @@ struct Grid {
 
     float value(glm::ivec3 p) const
     {
-        return values[std::size_t(p.x) * stride[0] + std::size_t(p.y) * stride[1] + std::size_t(p.z) * stride[2]];
+        return values[std::size_t(p.x) * stride[0] + std::size_t(p.y) * stride[1] +
+                      std::size_t(p.z) * stride[2]];
     }
     bool contains(glm::ivec3 p) const
     {
@@ -91,8 +92,8 @@ public:
     // reserveShare: how many slabs' worth of output to reserve room for (the first
     // slab's vectors become the stitched mesh, so it reserves for all of them).
     SlabExtractor(const Grid& grid, const CaseTable& table, bool flip, int reserveShare)
-        : m_grid(grid), m_table(table), m_flip(flip), m_reserveShare(std::size_t(reserveShare)), m_px(grid.n.x + 2),
-          m_sliceSize(std::size_t(grid.n.x + 2) * std::size_t(grid.n.y + 2))
+        : m_grid(grid), m_table(table), m_flip(flip), m_reserveShare(std::size_t(reserveShare)),
+          m_px(grid.n.x + 2), m_sliceSize(std::size_t(grid.n.x + 2) * std::size_t(grid.n.y + 2))
     {
     }
 
@@ -101,7 +102,8 @@ public:
     {
         Slab slab;
         reserveOutput(begin, end);
-        SliceCache bottom{std::vector<std::uint32_t>(m_sliceSize, noVertex), std::vector<std::uint32_t>(m_sliceSize, noVertex), 0};
+        SliceCache bottom{std::vector<std::uint32_t>(m_sliceSize, noVertex),
+                          std::vector<std::uint32_t>(m_sliceSize, noVertex), 0};
         SliceCache top = bottom;
         m_z.assign(m_sliceSize, noVertex);
         std::vector<std::uint8_t> lowMask(m_sliceSize), highMask(m_sliceSize);
@@ -167,7 +169,8 @@ private:
             return;
         }
         for (int j = 0; j < m_grid.n.y; ++j) {
-            const float* row = m_grid.values + std::size_t(j) * m_grid.stride[1] + std::size_t(k) * m_grid.stride[2];
+            const float* row =
+                m_grid.values + std::size_t(j) * m_grid.stride[1] + std::size_t(k) * m_grid.stride[2];
             std::uint8_t* out = mask.data() + std::size_t(j + 1) * m_px + 1;
             const std::size_t sx = m_grid.stride[0];
             const float iso = m_grid.iso;
@@ -188,8 +191,10 @@ private:
                 // Most cells are all air or all bone: skip 7 at a time when the 8 corner
                 // bytes of both rows of both slices agree.
                 if (idx + 8 <= rowEnd) {
-                    const std::uint64_t any = word(m0, idx) | word(m0, idx + px) | word(m1, idx) | word(m1, idx + px);
-                    const std::uint64_t all = word(m0, idx) & word(m0, idx + px) & word(m1, idx) & word(m1, idx + px);
+                    const std::uint64_t any =
+                        word(m0, idx) | word(m0, idx + px) | word(m1, idx) | word(m1, idx + px);
+                    const std::uint64_t all =
+                        word(m0, idx) & word(m0, idx + px) & word(m1, idx) & word(m1, idx + px);
                     if (any == 0 || all == 0x0101010101010101ull) {
                         idx += 6;
                         continue;
@@ -258,7 +263,8 @@ private:
         const glm::vec3 along = m_grid.linear * glm::vec3(out - in);
         if (!m_grid.contains(out)) {
             // Past the border: close the surface half a voxel outside the data.
-            return addVertex(m_grid.origin + m_grid.linear * (glm::vec3(in) + 0.5f * glm::vec3(out - in)), along);
+            return addVertex(m_grid.origin + m_grid.linear * (glm::vec3(in) + 0.5f * glm::vec3(out - in)),
+                             along);
         }
         const float vIn = m_grid.value(in), vOut = m_grid.value(out);
         // Clamped so a voxel exactly at the threshold (common in integer CT) does not
@@ -270,7 +276,8 @@ private:
         const glm::vec3 index = glm::vec3(in) + t * glm::vec3(out - in);
         const glm::vec3 gradient = glm::mix(m_grid.gradient(in), m_grid.gradient(out), t);
         const glm::vec3 normal = -(m_grid.gradientToWorld * gradient);
-        return addVertex(m_grid.origin + m_grid.linear * index, glm::dot(normal, normal) > 1e-20f ? normal : along);
+        return addVertex(m_grid.origin + m_grid.linear * index,
+                         glm::dot(normal, normal) > 1e-20f ? normal : along);
     }
 
     std::uint32_t addVertex(glm::vec3 position, glm::vec3 normal)
@@ -297,7 +304,8 @@ private:
 void stitch(Slab& into, Slab& b)
 {
     std::vector<std::uint32_t> remap(b.mesh.positions.size(), noVertex);
-    for (const auto& [mine, theirs] : {std::pair{&b.first.x, &into.last.x}, std::pair{&b.first.y, &into.last.y}}) {
+    for (const auto& [mine, theirs] :
+         {std::pair{&b.first.x, &into.last.x}, std::pair{&b.first.y, &into.last.y}}) {
         for (std::size_t q = 0; q < mine->size(); ++q) {
             if ((*mine)[q] != noVertex && (*theirs)[q] != noVertex) {
                 remap[(*mine)[q]] = (*theirs)[q];
@@ -343,7 +351,8 @@ Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& opti
     const CaseTable table;
     const int layers = grid.n.z + 1; // from -1 to n.z - 1
     const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-    const int slabCount = std::clamp(options.threads > 0 ? options.threads : int(hardware), 1, std::max(1, layers / 4));
+    const int slabCount =
+        std::clamp(options.threads > 0 ? options.threads : int(hardware), 1, std::max(1, layers / 4));
     std::vector<Slab> slabs(static_cast<std::size_t>(slabCount));
     {
         std::vector<std::jthread> workers;
@@ -351,7 +360,8 @@ Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& opti
             const int begin = -1 + layers * s / slabCount;
             const int end = -1 + layers * (s + 1) / slabCount;
             const auto work = [&grid, &table, &slabs, flip, s, begin, end, slabCount] {
-                slabs[std::size_t(s)] = SlabExtractor(grid, table, flip, s == 0 ? slabCount : 1).run(begin, end);
+                slabs[std::size_t(s)] =
+                    SlabExtractor(grid, table, flip, s == 0 ? slabCount : 1).run(begin, end);
             };
             if (s + 1 < slabCount) {
                 workers.emplace_back(work);

@@ -22,7 +22,7 @@ struct IsosurfaceOptions {
 struct Isosurface {
     TriMesh mesh;
     std::size_t trianglesExtracted = 0; // before pieces were dropped
-    std::size_t pieces = 0;        // connected pieces found before any were dropped (0: not counted)
+    std::size_t pieces = 0;             // connected pieces found before any were dropped (0: not counted)
     std::size_t piecesDropped = 0;
 };
 

@@ -80,8 +80,10 @@ CaseTable::CaseTable()
                 for (const auto& [fa, fb, ref] : segments) {
                     int ea = edgeOf[q[fa]][q[(fa + 1) % 4]];
                     int eb = edgeOf[q[fb]][q[(fb + 1) % 4]];
-                    const glm::vec3 pa = 0.5f * (cornerPosition(m_edges.corners[ea][0]) + cornerPosition(m_edges.corners[ea][1]));
-                    const glm::vec3 pb = 0.5f * (cornerPosition(m_edges.corners[eb][0]) + cornerPosition(m_edges.corners[eb][1]));
+                    const glm::vec3 pa = 0.5f * (cornerPosition(m_edges.corners[ea][0]) +
+                                                 cornerPosition(m_edges.corners[ea][1]));
+                    const glm::vec3 pb = 0.5f * (cornerPosition(m_edges.corners[eb][0]) +
+                                                 cornerPosition(m_edges.corners[eb][1]));
                     int reference = ref;
                     if (reference < 0) {
                         for (int i = 0; i < 4 && reference < 0; ++i) {

@@ -22,7 +22,7 @@ struct CellEdges {
 // no corner of the loop can see all others without crossing a face (such a fan
 // diagonal could coincide with one in the neighbouring cell).
 struct CellCase {
-    std::vector<std::array<std::uint8_t, 3>> triangles; // counter-clockwise seen from outside
+    std::vector<std::array<std::uint8_t, 3>> triangles;  // counter-clockwise seen from outside
     std::vector<std::vector<std::uint8_t>> centredLoops; // edges of loops that need a centre
 };
 

@@ -38,17 +38,15 @@ std::string sizeWarning(const std::filesystem::path& path, float diagonal)
         const char* name;
         float toMm;
     };
-    static constexpr Unit kUnits[] = {{"cm", 10.0f}, {"inches", 25.4f}, {"m", 1000.0f},
-                                      {"0.1 mm", 0.1f}, {"um", 0.001f}};
+    static constexpr Unit kUnits[] = {
+        {"cm", 10.0f}, {"inches", 25.4f}, {"m", 1000.0f}, {"0.1 mm", 0.1f}, {"um", 0.001f}};
     std::string warning = quotedPath(path) + " is " + formatNumber(diagonal) +
                           " mm across (bounding-box diagonal), " +
-                          (diagonal < kMinPlausibleDiagonal ? "small" : "large") +
-                          " for a bone in mm; ";
+                          (diagonal < kMinPlausibleDiagonal ? "small" : "large") + " for a bone in mm; ";
     for (const Unit& unit : kUnits) {
         const float scaled = diagonal * unit.toMm;
         if (scaled >= kMinPlausibleDiagonal && scaled <= kMaxPlausibleDiagonal) {
-            return warning + "if it is in " + unit.name + ", load it with --scale " +
-                   formatNumber(unit.toMm);
+            return warning + "if it is in " + unit.name + ", load it with --scale " + formatNumber(unit.toMm);
         }
     }
     return warning + "load it with --scale to convert it to mm";
@@ -82,9 +80,8 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
     std::size_t nonFinite = 0;
     auto read = extension == ".stl"   ? readStl(path, &nonFinite)
                 : extension == ".obj" ? readObj(path, &nonFinite)
-                                      : Expected<TriMesh>(fail(
-                                            prefix + "unknown file type '" + extension +
-                                            "' (expected .stl or .obj)"));
+                                      : Expected<TriMesh>(fail(prefix + "unknown file type '" + extension +
+                                                               "' (expected .stl or .obj)"));
     if (!read) {
         return fail(read.error());
     }

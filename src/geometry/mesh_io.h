@@ -21,10 +21,10 @@ struct LoadOptions {
 // What loading did to the file's triangles, for the user to see.
 struct LoadReport {
     std::size_t trianglesRead = 0;
-    std::size_t nonFiniteDropped = 0;   // a coordinate was NaN or Inf
-    std::size_t degenerateRemoved = 0;  // zero area or repeated corner
+    std::size_t nonFiniteDropped = 0;  // a coordinate was NaN or Inf
+    std::size_t degenerateRemoved = 0; // zero area or repeated corner
     std::size_t verticesWelded = 0;
-    std::vector<std::string> warnings;  // e.g. the size suggests other units: use --scale
+    std::vector<std::string> warnings; // e.g. the size suggests other units: use --scale
 };
 
 struct LoadedMesh {
@@ -48,7 +48,6 @@ Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMe
 Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);
 Expected<TriMesh> readObj(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);
 
-Status writeStl(const std::filesystem::path& path, const TriMesh& mesh,
-                StlFormat format = StlFormat::Binary);
+Status writeStl(const std::filesystem::path& path, const TriMesh& mesh, StlFormat format = StlFormat::Binary);
 
 } // namespace platefit

@@ -60,8 +60,8 @@ Expected<HeaderedFile> openMetaImage(const std::filesystem::path& path)
     HeaderedFile meta{std::move(*file), {}, 0, std::nullopt};
     const std::string_view text(meta.bytes.data(), meta.bytes.size());
     // The header ends with the ElementDataFile line; inline data follows it.
-    const std::size_t dataKey = lowercase(text.substr(0, std::min<std::size_t>(text.size(), 65536)))
-                                    .find("elementdatafile");
+    const std::size_t dataKey =
+        lowercase(text.substr(0, std::min<std::size_t>(text.size(), 65536))).find("elementdatafile");
     if (dataKey == std::string::npos) {
         if (lowercase(text.substr(0, 64)).find("objecttype") == std::string::npos &&
             lowercase(text.substr(0, 64)).find("ndims") == std::string::npos) {
@@ -116,8 +116,8 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
         return fail(name + "'DimSize' must give three numbers");
     }
     header.dims = {int((*dims)[0]), int((*dims)[1]), int((*dims)[2])};
-    const auto vec3Field = [&](std::initializer_list<std::string_view> keys, int count)
-        -> std::optional<std::vector<double>> {
+    const auto vec3Field = [&](std::initializer_list<std::string_view> keys,
+                               int count) -> std::optional<std::vector<double>> {
         for (std::string_view key : keys) {
             if (const std::optional<std::string> value = field(key)) {
                 std::optional<std::vector<double>> n = parseNumbers(*value);

@@ -100,8 +100,8 @@ Expected<Volume> readNifti(const std::filesystem::path& path)
     }
     for (int d = 4; d <= ndim; ++d) {
         if (h.i16(40 + 2 * d) > 1) {
-            return fail(name + "only 3D volumes are read (dimension " + std::to_string(d) +
-                        " has size " + std::to_string(h.i16(40 + 2 * d)) + ")");
+            return fail(name + "only 3D volumes are read (dimension " + std::to_string(d) + " has size " +
+                        std::to_string(h.i16(40 + 2 * d)) + ")");
         }
     }
     const int datatype = h.i16(70);
@@ -135,9 +135,10 @@ Expected<Volume> readNifti(const std::filesystem::path& path)
     } else if (qformCode > 0) {
         const float b = h.f32(256), c = h.f32(260), d = h.f32(264);
         const float a = std::sqrt(std::max(0.0f, 1.0f - b * b - c * c - d * d));
-        const glm::mat3 rotation(glm::vec3(a * a + b * b - c * c - d * d, 2 * (b * c + a * d), 2 * (b * d - a * c)),
-                                 glm::vec3(2 * (b * c - a * d), a * a + c * c - b * b - d * d, 2 * (c * d + a * b)),
-                                 glm::vec3(2 * (b * d + a * c), 2 * (c * d - a * b), a * a + d * d - c * c - b * b));
+        const glm::mat3 rotation(
+            glm::vec3(a * a + b * b - c * c - d * d, 2 * (b * c + a * d), 2 * (b * d - a * c)),
+            glm::vec3(2 * (b * c - a * d), a * a + c * c - b * b - d * d, 2 * (c * d + a * b)),
+            glm::vec3(2 * (b * d + a * c), 2 * (c * d - a * b), a * a + d * d - c * c - b * b));
         const float qfac = h.f32(76) < 0.0f ? -1.0f : 1.0f;
         header.direction = glm::mat3(rotation[0], rotation[1], rotation[2] * qfac);
         header.spacing = pixdim * toMm;

@@ -19,8 +19,8 @@ std::optional<VoxelType> nrrdType(const std::string& text)
     if (t == "uchar" || t == "unsigned char" || t == "uint8" || t == "uint8_t") {
         return VoxelType::UInt8;
     }
-    if (t == "short" || t == "short int" || t == "signed short" || t == "signed short int" ||
-        t == "int16" || t == "int16_t") {
+    if (t == "short" || t == "short int" || t == "signed short" || t == "signed short int" || t == "int16" ||
+        t == "int16_t") {
         return VoxelType::Int16;
     }
     if (t == "ushort" || t == "unsigned short" || t == "unsigned short int" || t == "uint16" ||
@@ -122,7 +122,7 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
     const std::optional<std::string> sizesText = field("sizes");
     const std::optional<std::string> encodingText = field("encoding");
     for (const auto& [key, value] : {std::pair{"type", &typeText}, std::pair{"dimension", &dimension},
-                                      std::pair{"sizes", &sizesText}, std::pair{"encoding", &encodingText}}) {
+                                     std::pair{"sizes", &sizesText}, std::pair{"encoding", &encodingText}}) {
         if (!*value) {
             return fail(name + "the header has no '" + key + "' field");
         }
@@ -188,10 +188,11 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
     }
     FileBytes inflated;
     // readFileBytes has already inflated a gzip data file.
-    const bool inflatedOnReading = payload == &detached && !isGzip(payload->data() + start, payload->size() - start);
+    const bool inflatedOnReading =
+        payload == &detached && !isGzip(payload->data() + start, payload->size() - start);
     if (gzip && !inflatedOnReading) {
-        Expected<std::vector<char>> data = inflateBytes(dataPath, payload->data() + start,
-                                                        payload->size() - start, 0);
+        Expected<std::vector<char>> data =
+            inflateBytes(dataPath, payload->data() + start, payload->size() - start, 0);
         if (!data) {
             return fail(data.error());
         }
@@ -200,8 +201,8 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
         start = 0;
     }
     const long byteSkip = integer("byte skip");
-    const std::size_t needed = header.dims.x * std::size_t(header.dims.y) * header.dims.z *
-                               voxelBytes(header.type);
+    const std::size_t needed =
+        header.dims.x * std::size_t(header.dims.y) * header.dims.z * voxelBytes(header.type);
     if (byteSkip == -1) {
         start = payload->size() >= needed ? payload->size() - needed : start;
     } else {

@@ -15,8 +15,7 @@ namespace platefit {
 void prefaultPages(void* data, std::size_t bytes);
 
 // reserve(count), then the new storage is faulted in at once.
-template <class T>
-void reservePrefaulted(std::vector<T>& values, std::size_t count)
+template <class T> void reservePrefaulted(std::vector<T>& values, std::size_t count)
 {
     values.reserve(count);
     prefaultPages(values.data(), values.capacity() * sizeof(T));

@@ -71,9 +71,8 @@ bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' ||
 bool equalsIgnoreCase(std::string_view word, std::string_view keyword)
 {
     return word.size() == keyword.size() &&
-           std::equal(word.begin(), word.end(), keyword.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) == y;
-           });
+           std::equal(word.begin(), word.end(), keyword.begin(),
+                      [](char x, char y) { return std::tolower(static_cast<unsigned char>(x)) == y; });
 }
 
 bool startsWithSolid(std::string_view bytes)
@@ -245,8 +244,8 @@ private:
             const std::size_t pos = m_pos;
             const std::size_t line = m_line;
             const std::string_view word = next();
-            const bool keyword = equalsIgnoreCase(word, "facet") ||
-                                 equalsIgnoreCase(word, "endsolid") || equalsIgnoreCase(word, "solid");
+            const bool keyword = equalsIgnoreCase(word, "facet") || equalsIgnoreCase(word, "endsolid") ||
+                                 equalsIgnoreCase(word, "solid");
             if (word.empty() || m_line != line || keyword) {
                 m_pos = pos;
                 m_line = line;
@@ -292,7 +291,8 @@ TriMesh parseBinaryStl(std::string_view bytes, std::uint32_t count, std::size_t*
 std::optional<TriMesh> readExactBinaryStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped)
 {
     std::error_code ec;
-    const std::uintmax_t size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
+    const std::uintmax_t size =
+        std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
     std::ifstream file(path, std::ios::binary);
     char preamble[kPreambleBytes];
     if (ec || size < kPreambleBytes || !file.read(preamble, kPreambleBytes)) {

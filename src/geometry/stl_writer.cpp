@@ -90,8 +90,8 @@ Status writeStl(const std::filesystem::path& path, const TriMesh& mesh, StlForma
         }
     }
     if (mesh.triangles.size() > std::numeric_limits<std::uint32_t>::max()) {
-        return fail("cannot write " + quotedPath(path) + ": " +
-                    std::to_string(mesh.triangles.size()) + " triangles are too many for STL");
+        return fail("cannot write " + quotedPath(path) + ": " + std::to_string(mesh.triangles.size()) +
+                    " triangles are too many for STL");
     }
     return writeFileAtomically(path, format == StlFormat::Binary ? binaryStl(mesh) : asciiStl(mesh));
 }

@@ -20,7 +20,8 @@ TriMesh subdivideOnce(const TriMesh& mesh)
     midpoints.reserve(mesh.triangles.size() * 2);
     const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
         const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-        const auto [it, inserted] = midpoints.try_emplace(key, static_cast<std::uint32_t>(out.positions.size()));
+        const auto [it, inserted] =
+            midpoints.try_emplace(key, static_cast<std::uint32_t>(out.positions.size()));
         if (inserted) {
             out.positions.push_back(0.5f * (mesh.positions[a] + mesh.positions[b]));
         }

@@ -193,8 +193,7 @@ std::size_t removeDegenerateTriangles(TriMesh& mesh)
 void appendMesh(TriMesh& a, const TriMesh& b)
 {
     const auto offset = static_cast<std::uint32_t>(a.positions.size());
-    const bool keepNormals = a.normals.size() == a.positions.size() &&
-                             b.normals.size() == b.positions.size();
+    const bool keepNormals = a.normals.size() == a.positions.size() && b.normals.size() == b.positions.size();
     a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
     if (keepNormals) {
         a.normals.insert(a.normals.end(), b.normals.begin(), b.normals.end());

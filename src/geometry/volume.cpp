@@ -1,6 +1,6 @@
 // Voxel type conversion, the choice of reader by file name and the files it reads.
-#include "geometry/file_io.h"
 #include "geometry/volume.h"
+#include "geometry/file_io.h"
 #include "geometry/volume_io.h"
 
 #include <algorithm>
@@ -60,8 +60,7 @@ template <class U> U swapBytes(U v)
 }
 
 // T is the stored type, U the unsigned integer of the same size (for swapping).
-template <class T, class U>
-void convertAs(const char* bytes, std::size_t count, bool swap, float* out)
+template <class T, class U> void convertAs(const char* bytes, std::size_t count, bool swap, float* out)
 {
     static_assert(sizeof(T) == sizeof(U));
     if (!swap) {
@@ -81,8 +80,7 @@ void convertAs(const char* bytes, std::size_t count, bool swap, float* out)
 
 } // namespace
 
-void convertVoxels(const char* bytes, std::size_t count, VoxelType type, bool bigEndian,
-                   float* out)
+void convertVoxels(const char* bytes, std::size_t count, VoxelType type, bool bigEndian, float* out)
 {
     const bool swap = bigEndian != (std::endian::native == std::endian::big);
     switch (type) {
@@ -120,8 +118,8 @@ Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const Volume
     const std::size_t count = volume.voxelCount();
     const std::size_t needed = count * voxelBytes(header.type);
     if (available < needed) {
-        return fail(name + "data ends after " + std::to_string(available) + " of " +
-                    std::to_string(needed) + " bytes");
+        return fail(name + "data ends after " + std::to_string(available) + " of " + std::to_string(needed) +
+                    " bytes");
     }
     volume.values.reserve(count);
     adviseHugePages(volume.values.data(), count * sizeof(float));
@@ -191,9 +189,8 @@ Expected<Volume> readVolume(const std::filesystem::path& path)
     case Format::Dicom: return readDicomSeries(path);
     case Format::None: break;
     }
-    return fail(cannotRead(path) +
-                "not a volume (expected .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha, .inr, "
-                ".inr.gz or a DICOM folder)");
+    return fail(cannotRead(path) + "not a volume (expected .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha, .inr, "
+                                   ".inr.gz or a DICOM folder)");
 }
 
 Expected<std::vector<std::filesystem::path>> volumeFiles(const std::filesystem::path& path)

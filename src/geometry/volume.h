@@ -16,16 +16,13 @@
 namespace platefit {
 
 struct Volume {
-    glm::ivec3 dims{0};       // voxels along i, j, k (i fastest in values)
-    glm::vec3 spacing{1.0f};  // mm between voxel centres along i, j, k
-    glm::vec3 origin{0.0f};   // world position of voxel (0, 0, 0)
+    glm::ivec3 dims{0};        // voxels along i, j, k (i fastest in values)
+    glm::vec3 spacing{1.0f};   // mm between voxel centres along i, j, k
+    glm::vec3 origin{0.0f};    // world position of voxel (0, 0, 0)
     glm::mat3 direction{1.0f}; // columns: unit world directions of the i, j, k axes
     std::vector<float> values;
 
-    std::size_t voxelCount() const
-    {
-        return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
-    }
+    std::size_t voxelCount() const { return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z); }
     float at(int i, int j, int k) const
     {
         return values[(std::size_t(k) * std::size_t(dims.y) + std::size_t(j)) * std::size_t(dims.x) +
@@ -44,8 +41,7 @@ std::string voxelTypeName(VoxelType type);
 
 // Converts count voxels stored at bytes into floats, swapping bytes when the
 // file's byte order is not the machine's.
-void convertVoxels(const char* bytes, std::size_t count, VoxelType type, bool bigEndian,
-                   float* out);
+void convertVoxels(const char* bytes, std::size_t count, VoxelType type, bool bigEndian, float* out);
 
 // The grid a header describes before its data is read.
 struct VolumeHeader {

@@ -1,6 +1,6 @@
 // File reading, zlib inflation and text header parsing for the volume readers.
-#include "geometry/file_io.h"
 #include "geometry/volume_io.h"
+#include "geometry/file_io.h"
 
 #include <algorithm>
 #include <cctype>
@@ -55,8 +55,7 @@ Expected<std::vector<char>> inflateBytes(const std::filesystem::path& path, cons
         written += room - stream.avail_out;
         if (status == Z_BUF_ERROR && stream.avail_in == 0 && consumed == size) {
             inflateEnd(&stream);
-            return fail(name + "gzip data ends early (after " + std::to_string(written) +
-                        " inflated bytes)");
+            return fail(name + "gzip data ends early (after " + std::to_string(written) + " inflated bytes)");
         }
         if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR) {
             const std::string why = stream.msg ? stream.msg : "unknown error";

@@ -60,10 +60,7 @@ std::string endMessage(const std::string& what, float distance, int side, const 
 
 } // namespace baseline_detail
 
-const char* methodName(BaselineMethod method)
-{
-    return method == BaselineMethod::Walk ? "walk" : "cascade";
-}
+const char* methodName(BaselineMethod method) { return method == BaselineMethod::Walk ? "walk" : "cascade"; }
 
 std::optional<BaselineMethod> parseMethod(const std::string& name)
 {
@@ -89,8 +86,7 @@ float angleOfDirection(const glm::vec3& normal, const glm::vec3& direction)
 {
     const glm::vec3 n = unitOr(normal, glm::vec3(0.0f, 0.0f, 1.0f));
     const glm::vec3 d0 = zeroAngleDirection(n);
-    float degrees =
-        glm::degrees(std::atan2(glm::dot(direction, glm::cross(n, d0)), glm::dot(direction, d0)));
+    float degrees = glm::degrees(std::atan2(glm::dot(direction, glm::cross(n, d0)), glm::dot(direction, d0)));
     if (degrees < 0.0f) {
         degrees += 360.0f;
     }
@@ -102,22 +98,20 @@ glm::vec3 reprojectDirection(const glm::vec3& direction, const glm::vec3& newNor
     const glm::vec3 n = unitOr(newNormal, glm::vec3(0.0f, 0.0f, 1.0f));
     const glm::vec3 tangent = direction - glm::dot(direction, n) * n;
     // A direction along the new normal has no aim left in the plane: start from 0 deg.
-    if (glm::length(tangent) <= 1e-4f * glm::length(direction) ||
-        !std::isfinite(glm::length(tangent))) {
+    if (glm::length(tangent) <= 1e-4f * glm::length(direction) || !std::isfinite(glm::length(tangent))) {
         return directionFromAngle(n, 0.0f);
     }
     return glm::normalize(tangent);
 }
 
-Expected<Placement> placeOnSurface(const Surface& surface, const glm::vec3& point,
-                                   const glm::vec3& direction)
+Expected<Placement> placeOnSurface(const Surface& surface, const glm::vec3& point, const glm::vec3& direction)
 {
     // A centre typed in by hand may be off the bone by a little, not by a part of the skull.
     const float reach = std::max(5.0f, 0.05f * surface.bounds().diagonal());
     const auto hit = surface.closestPoint(point, reach);
     if (!hit) {
-        return fail("no surface within " + formatMm(reach) + " mm of the centre (" +
-                    formatMm(point.x) + ", " + formatMm(point.y) + ", " + formatMm(point.z) + ")");
+        return fail("no surface within " + formatMm(reach) + " mm of the centre (" + formatMm(point.x) +
+                    ", " + formatMm(point.y) + ", " + formatMm(point.z) + ")");
     }
     return Placement{hit->point, hit->normal, reprojectDirection(direction, hit->normal)};
 }
@@ -144,14 +138,11 @@ Baseline computeBaseline(const Surface& surface, const BaselineRequest& request)
             }
         }
         std::sort(sideRequest.markers.begin(), sideRequest.markers.end(),
-                  [](const EditedMarker& a, const EditedMarker& b) {
-                      return std::abs(a.s) < std::abs(b.s);
-                  });
+                  [](const EditedMarker& a, const EditedMarker& b) { return std::abs(a.s) < std::abs(b.s); });
         const SidePath path = request.method == BaselineMethod::Walk
                                   ? baseline_detail::walkSide(surface, sideRequest)
                                   : baseline_detail::cascadeSide(surface, sideRequest);
-        std::vector<BaselineSample> samples =
-            baseline_detail::resampleSide(path, accuracy, halfLength);
+        std::vector<BaselineSample> samples = baseline_detail::resampleSide(path, accuracy, halfLength);
         const float reached = path.points.back().s;
         if (!path.problem.empty() && reached < halfLength - 1e-3f) {
             baseline.problem += (baseline.problem.empty() ? "" : "; ") + path.problem;

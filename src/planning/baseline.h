@@ -13,7 +13,7 @@ namespace platefit {
 
 enum class BaselineMethod { Walk, Cascade };
 
-const char* methodName(BaselineMethod method);                   // "walk" / "cascade"
+const char* methodName(BaselineMethod method); // "walk" / "cascade"
 std::optional<BaselineMethod> parseMethod(const std::string& name);
 
 // Where a plate sits: a surface point, its normal and the plate's axis in the
@@ -58,8 +58,8 @@ struct SurfaceEnd {
 struct Baseline {
     std::vector<BaselineSample> samples; // ordered by s, always contains s = 0
     std::optional<SurfaceEnd> end;       // set when the surface ended before halfLength
-    std::string problem; // human message, empty when complete:
-                         // "surface ends 8.4 mm from the centre toward +D"
+    std::string problem;                 // human message, empty when complete:
+                                         // "surface ends 8.4 mm from the centre toward +D"
 
     bool complete() const { return problem.empty(); }
 };

@@ -42,8 +42,7 @@ SidePath cascadeSide(const Surface& surface, const SideRequest& request)
             return path;
         }
         const float gap = glm::distance(hit->point, previous.p);
-        if (glm::dot(hit->normal, placement.normal) < kMinFacing ||
-            gap > kMaxGap * request.accuracy) {
+        if (glm::dot(hit->normal, placement.normal) < kMinFacing || gap > kMaxGap * request.accuracy) {
             path.problem = endMessage("cascade: the surface is too steep", previous.s, request.side,
                                       "the rays graze it or drop to another part");
             return path;
@@ -51,8 +50,8 @@ SidePath cascadeSide(const Surface& surface, const SideRequest& request)
         path.points.push_back({hit->point, hit->normal, previous.s + gap, false});
     }
     if (path.points.back().s < target - 1e-3f) {
-        path.problem = endMessage("cascade: the surface is too steep", path.points.back().s,
-                                  request.side, "the rays graze it");
+        path.problem = endMessage("cascade: the surface is too steep", path.points.back().s, request.side,
+                                  "the rays graze it");
     }
     return path;
 }

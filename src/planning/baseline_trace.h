@@ -36,8 +36,7 @@ struct SidePath {
 float coveringLength(float lastKnot, float halfLength, float accuracy);
 
 // "surface ends 8.4 mm from the centre toward +D", with an optional reason appended.
-std::string endMessage(const std::string& what, float distance, int side,
-                       const std::string& why = {});
+std::string endMessage(const std::string& what, float distance, int side, const std::string& why = {});
 
 SidePath walkSide(const Surface& surface, const SideRequest& request);
 SidePath cascadeSide(const Surface& surface, const SideRequest& request);

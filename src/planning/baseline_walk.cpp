@@ -36,16 +36,13 @@ struct WalkState {
     float s = 0.0f;
 };
 
-glm::vec3 tangential(const glm::vec3& v, const glm::vec3& n)
-{
-    return v - glm::dot(v, n) * n;
-}
+glm::vec3 tangential(const glm::vec3& v, const glm::vec3& n) { return v - glm::dot(v, n) * n; }
 
 // Where the chord a -> b crosses the crease between a's facet plane and b's:
 // the meeting point of the two planes and the plane through the chord along
 // their mean normal. Empty when the chord stays on the surface.
-std::optional<glm::vec3> creaseBetween(const glm::vec3& a, const glm::vec3& facetA,
-                                       const glm::vec3& b, const glm::vec3& facetB)
+std::optional<glm::vec3> creaseBetween(const glm::vec3& a, const glm::vec3& facetA, const glm::vec3& b,
+                                       const glm::vec3& facetB)
 {
     const glm::vec3 mid = 0.5f * (a + b);
     const float offA = glm::dot(facetA, mid - a), offB = glm::dot(facetB, mid - b);
@@ -86,15 +83,14 @@ public:
         }
         const glm::vec3 pull = q - hit->point;
         const float pullLength = glm::length(pull);
-        const bool atBoundary =
-            pullLength > kMeasurablePull * length &&
-            std::abs(glm::dot(pull, hit->normal)) < kMinPullAlongNormal * pullLength;
+        const bool atBoundary = pullLength > kMeasurablePull * length &&
+                                std::abs(glm::dot(pull, hit->normal)) < kMinPullAlongNormal * pullLength;
         const glm::vec3 d = tangential(heading, hit->normal);
         if (!atBoundary && glm::length(d) < 1e-6f) {
             return StepResult::FoldsAway;
         }
-        if (const auto crease = creaseBetween(state.p, state.facet, hit->point,
-                                              m_surface.faceNormal(hit->triangle))) {
+        if (const auto crease =
+                creaseBetween(state.p, state.facet, hit->point, m_surface.faceNormal(hit->triangle))) {
             const auto onCrease = m_surface.closestPoint(*crease, 0.5f * length);
             if (onCrease && onCrease->distance < kCreaseTolerance) {
                 state.s += glm::distance(onCrease->point, state.p);
@@ -121,17 +117,14 @@ private:
 
 std::string stepProblem(StepResult result, float distance, int side)
 {
-    return result == StepResult::FoldsAway ? endMessage("surface folds away", distance, side,
-                                                        "a sharp fold or another sheet of bone")
-                                           : endMessage("surface ends", distance, side);
+    return result == StepResult::FoldsAway
+               ? endMessage("surface folds away", distance, side, "a sharp fold or another sheet of bone")
+               : endMessage("surface ends", distance, side);
 }
 
 // Every loop is bounded: a walk that makes no headway (a degenerate mesh)
 // stops instead of spinning.
-int stepBudget(float length, float step)
-{
-    return int(4.0f * length / step) + 64;
-}
+int stepBudget(float length, float step) { return int(4.0f * length / step) + 64; }
 
 // Walks straight on (parallel transport) until the arc length reaches `target`.
 std::optional<std::string> walkOn(Walker& walker, WalkState& state, float target, int side)
@@ -149,8 +142,8 @@ std::optional<std::string> walkOn(Walker& walker, WalkState& state, float target
 }
 
 // Walks toward a marker on the surface, heading each step at it, and ends on it.
-std::optional<std::string> walkTo(Walker& walker, WalkState& state, const EditedMarker& marker,
-                                  int side, const Surface& surface, std::vector<PathPoint>& points)
+std::optional<std::string> walkTo(Walker& walker, WalkState& state, const EditedMarker& marker, int side,
+                                  const Surface& surface, std::vector<PathPoint>& points)
 {
     char label[48];
     std::snprintf(label, sizeof label, "edited marker at s = %.1f mm", double(marker.s));
@@ -158,8 +151,7 @@ std::optional<std::string> walkTo(Walker& walker, WalkState& state, const Edited
     if (!target) {
         return std::string(label) + " is off the surface";
     }
-    for (int budget = stepBudget(3.0f * glm::distance(state.p, target->point), walker.step());;
-         --budget) {
+    for (int budget = stepBudget(3.0f * glm::distance(state.p, target->point), walker.step());; --budget) {
         const glm::vec3 toTarget = target->point - state.p;
         const float distance = glm::length(toTarget);
         if (distance <= walker.step()) {
@@ -167,8 +159,7 @@ std::optional<std::string> walkTo(Walker& walker, WalkState& state, const Edited
             state.p = target->point;
             state.n = target->normal;
             state.facet = surface.faceNormal(target->triangle);
-            const glm::vec3 d =
-                tangential(distance > 0.0f ? toTarget / distance : state.d, state.n);
+            const glm::vec3 d = tangential(distance > 0.0f ? toTarget / distance : state.d, state.n);
             if (glm::length(d) > 1e-6f) {
                 state.d = glm::normalize(d);
             }
@@ -196,8 +187,8 @@ SidePath walkSide(const Surface& surface, const SideRequest& request)
     Walker walker(surface, std::min(0.25f, 0.25f * request.accuracy), path.points);
     const auto onSurface = surface.closestPoint(placement.center, 0.01f);
     const glm::vec3 facet = onSurface ? surface.faceNormal(onSurface->triangle) : placement.normal;
-    WalkState state{placement.center, placement.normal, facet,
-                    float(request.side) * placement.direction, 0.0f};
+    WalkState state{placement.center, placement.normal, facet, float(request.side) * placement.direction,
+                    0.0f};
     for (const auto& marker : request.markers) {
         if (auto problem = walkTo(walker, state, marker, request.side, surface, path.points)) {
             path.problem = *problem;

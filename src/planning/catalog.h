@@ -14,8 +14,8 @@
 namespace platefit {
 
 struct PlateSpec {
-    std::string article;     // "M-4322"
-    std::string description; // "Modus 2.0 straight plate, 6 holes"
+    std::string article;        // "M-4322"
+    std::string description;    // "Modus 2.0 straight plate, 6 holes"
     std::vector<float> pitches; // centre-to-centre distances between neighbouring holes, mm
     float thickness = 1.0f;
     float ringOuterDiameter = 5.0f;
@@ -33,8 +33,8 @@ struct PlateSpec {
 
 // An open rectangular loop of four vertices where a bridge joins a ring.
 struct RingPort {
-    std::string name;        // "port_-z"
-    glm::vec3 direction{0};  // outward, in the ring's local frame
+    std::string name;                    // "port_-z"
+    glm::vec3 direction{0};              // outward, in the ring's local frame
     std::array<std::uint32_t, 4> loop{}; // vertex indices into the ring mesh
 };
 

@@ -67,9 +67,10 @@ Expected<PlateSpec> parsePlate(const json& plate, const std::string& where)
         }
         spec.pitches.push_back(pitch.get<float>());
     }
-    if (!(spec.holeDiameter < spec.countersinkDiameter &&
-          spec.countersinkDiameter < spec.ringOuterDiameter && spec.barWidth < spec.ringOuterDiameter)) {
-        return fail(named + ": needs hole < countersink < ring outer diameter and bar width < ring outer diameter");
+    if (!(spec.holeDiameter < spec.countersinkDiameter && spec.countersinkDiameter < spec.ringOuterDiameter &&
+          spec.barWidth < spec.ringOuterDiameter)) {
+        return fail(named +
+                    ": needs hole < countersink < ring outer diameter and bar width < ring outer diameter");
     }
     return spec;
 }
@@ -92,8 +93,8 @@ Expected<std::vector<PlateSpec>> parsePlates(std::string_view text, const std::s
         return fail(where + ": missing field 'format_version'");
     }
     if (document["format_version"].get<int>() != plateCatalogFormatVersion) {
-        return fail(where + ": format_version " + document["format_version"].dump() + " is not supported (expected " +
-                    std::to_string(plateCatalogFormatVersion) + ")");
+        return fail(where + ": format_version " + document["format_version"].dump() +
+                    " is not supported (expected " + std::to_string(plateCatalogFormatVersion) + ")");
     }
     if (!document.contains("plates") || !document["plates"].is_array() || document["plates"].empty()) {
         return fail(where + ": field 'plates' must be a non-empty list");
@@ -167,15 +168,14 @@ Expected<RingElement> parseRingObj(std::string_view text, const std::string& sou
             if (!inRange(faces[i]) || !inRange(faces[i + 1]) || !inRange(faces[i + 2])) {
                 return fail(where + ": a face refers to a vertex that does not exist");
             }
-            ring.mesh.triangles.push_back({faces[i].vertex_index, faces[i + 1].vertex_index,
-                                           faces[i + 2].vertex_index});
+            ring.mesh.triangles.push_back(
+                {faces[i].vertex_index, faces[i + 1].vertex_index, faces[i + 2].vertex_index});
         }
         if (shape.lines.indices.empty()) {
             continue;
         }
         const std::optional<glm::vec3> direction = portDirection(shape.name);
-        if (!direction || shape.lines.num_line_vertices.size() != 1 ||
-            shape.lines.indices.size() != 4) {
+        if (!direction || shape.lines.num_line_vertices.size() != 1 || shape.lines.indices.size() != 4) {
             return fail(where + ": '" + shape.name + "' must be one port_<sign><axis> loop of four vertices");
         }
         RingPort port{shape.name, *direction, {}};

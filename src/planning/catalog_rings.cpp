@@ -25,7 +25,7 @@ constexpr float countersinkHalfAngleDegrees = 45.0f;
 constexpr float twoPi = glm::two_pi<float>();
 
 struct RimPoint {
-    float angle;    // about +Y in the XZ plane, from +X toward +Z, in [0, 2 pi)
+    float angle; // about +Y in the XZ plane, from +X toward +Z, in [0, 2 pi)
     glm::vec2 xz;
     int opensPort; // index of the port whose open end face starts here, or -1
 };
@@ -101,7 +101,8 @@ Expected<RingElement> generateRing(const RingDimensions& dims, const std::vector
     const float sinkRadius = 0.5f * dims.countersinkDiameter;
     const float halfWidth = 0.5f * dims.barWidth;
     const float sinkDepth = (sinkRadius - holeRadius) / std::tan(glm::radians(countersinkHalfAngleDegrees));
-    if (!(holeRadius < sinkRadius && sinkRadius < radius && halfWidth < radius && sinkDepth < dims.thickness)) {
+    if (!(holeRadius < sinkRadius && sinkRadius < radius && halfWidth < radius &&
+          sinkDepth < dims.thickness)) {
         return fail("ring dimensions do not fit: need hole < countersink < outer diameter, bar width < outer "
                     "diameter and a countersink shallower than the plate");
     }
@@ -136,8 +137,9 @@ Expected<RingElement> generateRing(const RingDimensions& dims, const std::vector
     }
     for (int k = 0; k < segments; ++k) {
         const float phi = step * static_cast<float>(k);
-        const bool underTab = std::any_of(portAngles.begin(), portAngles.end(),
-                                          [&](float alpha) { return angularDistance(phi, alpha) < keepClear; });
+        const bool underTab = std::any_of(portAngles.begin(), portAngles.end(), [&](float alpha) {
+            return angularDistance(phi, alpha) < keepClear;
+        });
         if (!underTab) {
             rim.push_back({phi, radius * glm::vec2(std::cos(phi), std::sin(phi)), -1});
         }
@@ -148,7 +150,8 @@ Expected<RingElement> generateRing(const RingDimensions& dims, const std::vector
     TriMesh& mesh = ring.mesh;
     const auto m = static_cast<std::uint32_t>(rim.size());
     const auto n = static_cast<std::uint32_t>(segments);
-    const std::uint32_t rimBottom = 0, rimTop = m, holeBottom = 2 * m, holeTop = 2 * m + n, sinkTop = 2 * m + 2 * n;
+    const std::uint32_t rimBottom = 0, rimTop = m, holeBottom = 2 * m, holeTop = 2 * m + n,
+                        sinkTop = 2 * m + 2 * n;
     for (float y : {0.0f, dims.thickness}) {
         for (const RimPoint& point : rim) {
             mesh.positions.push_back(at(point.xz, y));
@@ -156,7 +159,8 @@ Expected<RingElement> generateRing(const RingDimensions& dims, const std::vector
     }
     const struct {
         float radius, y;
-    } circles[] = {{holeRadius, 0.0f}, {holeRadius, dims.thickness - sinkDepth}, {sinkRadius, dims.thickness}};
+    } circles[] = {
+        {holeRadius, 0.0f}, {holeRadius, dims.thickness - sinkDepth}, {sinkRadius, dims.thickness}};
     for (const auto& circle : circles) {
         for (std::uint32_t j = 0; j < n; ++j) {
             const float phi = step * static_cast<float>(j);
@@ -175,7 +179,8 @@ Expected<RingElement> generateRing(const RingDimensions& dims, const std::vector
         const std::uint32_t next = (i + 1) % m;
         if (rim[i].opensPort >= 0) {
             const auto k = static_cast<std::size_t>(rim[i].opensPort);
-            ring.ports[k] = {portName(portAxes[k]), portAxes[k],
+            ring.ports[k] = {portName(portAxes[k]),
+                             portAxes[k],
                              {rimBottom + i, rimTop + i, rimTop + next, rimBottom + next}};
             continue;
         }
@@ -207,12 +212,13 @@ Expected<std::vector<RingFile>> generateRingFiles(const RingDimensions& dims)
         if (!ring) {
             return fail(ring.error());
         }
-        std::snprintf(header, sizeof header,
-                      "platefit ring element '%s', written by platefit_ring_generator from "
-                      "rings/plates.json: do not edit.\n# mm; centre at the origin, bottom y = 0, top y = %.3f, "
-                      "normal +y; outer diameter %.3f, hole %.3f, countersink %.3f, bar width %.3f",
-                      kind.kind, dims.thickness, dims.outerDiameter, dims.holeDiameter,
-                      dims.countersinkDiameter, dims.barWidth);
+        std::snprintf(
+            header, sizeof header,
+            "platefit ring element '%s', written by platefit_ring_generator from "
+            "rings/plates.json: do not edit.\n# mm; centre at the origin, bottom y = 0, top y = %.3f, "
+            "normal +y; outer diameter %.3f, hole %.3f, countersink %.3f, bar width %.3f",
+            kind.kind, dims.thickness, dims.outerDiameter, dims.holeDiameter, dims.countersinkDiameter,
+            dims.barWidth);
         files.push_back({std::string("ring_") + kind.kind + ".obj", ringObjText(*ring, header)});
     }
     return files;
@@ -220,7 +226,8 @@ Expected<std::vector<RingFile>> generateRingFiles(const RingDimensions& dims)
 
 Expected<std::vector<RingFile>> generateBuiltinRingFiles()
 {
-    Expected<std::vector<PlateSpec>> plates = parsePlates(embedded::rings("plates.json"), "built-in plates.json");
+    Expected<std::vector<PlateSpec>> plates =
+        parsePlates(embedded::rings("plates.json"), "built-in plates.json");
     if (!plates) {
         return fail(plates.error());
     }
@@ -250,9 +257,11 @@ Status checkRingsFit(const PlateSpec& plate, const RingSet& rings)
             if (std::abs(hi.y - lo.y - plate.thickness) > tolerance ||
                 std::abs(width - plate.barWidth) > tolerance ||
                 std::abs(reach - 0.5f * plate.ringOuterDiameter) > tolerance) {
-                return fail("plate '" + plate.article + "': its thickness, bar width or ring diameter differ from "
-                            "the ring elements (" + port.name + " is " + std::to_string(width) + " x " +
-                            std::to_string(hi.y - lo.y) + " mm at " + std::to_string(reach) + " mm)");
+                return fail("plate '" + plate.article +
+                            "': its thickness, bar width or ring diameter differ from "
+                            "the ring elements (" +
+                            port.name + " is " + std::to_string(width) + " x " + std::to_string(hi.y - lo.y) +
+                            " mm at " + std::to_string(reach) + " mm)");
             }
         }
     }

@@ -33,7 +33,10 @@ struct Frame {
 // top -L, with L = t x n. Joining two in this order faces the tube outward.
 using Section = std::array<std::uint32_t, 4>;
 
-glm::vec3 tangentPart(const glm::vec3& v, const glm::vec3& n) { return glm::normalize(v - glm::dot(v, n) * n); }
+glm::vec3 tangentPart(const glm::vec3& v, const glm::vec3& n)
+{
+    return glm::normalize(v - glm::dot(v, n) * n);
+}
 
 // Central differences; one-sided at the two ends.
 std::vector<glm::vec3> sampleTangents(const std::vector<BaselineSample>& samples)
@@ -56,13 +59,15 @@ Frame sampleFrame(const std::vector<BaselineSample>& samples, const std::vector<
 // The baseline at arc length s, interpolated between the samples around it.
 Frame frameAt(const std::vector<BaselineSample>& samples, const std::vector<glm::vec3>& tangents, float s)
 {
-    const auto after = std::upper_bound(samples.begin(), samples.end(), s,
-                                        [](float value, const BaselineSample& sample) { return value < sample.s; });
+    const auto after =
+        std::upper_bound(samples.begin(), samples.end(), s,
+                         [](float value, const BaselineSample& sample) { return value < sample.s; });
     const std::size_t hi = std::clamp<std::size_t>(after - samples.begin(), 1, samples.size() - 1);
     const std::size_t lo = hi - 1;
     const float u = std::clamp((s - samples[lo].s) / (samples[hi].s - samples[lo].s), 0.0f, 1.0f);
     const glm::vec3 n = glm::normalize(glm::mix(samples[lo].n, samples[hi].n, u));
-    return {glm::mix(samples[lo].p, samples[hi].p, u), n, tangentPart(glm::mix(tangents[lo], tangents[hi], u), n)};
+    return {glm::mix(samples[lo].p, samples[hi].p, u), n,
+            tangentPart(glm::mix(tangents[lo], tangents[hi], u), n)};
 }
 
 // The ring's rotation: local +Y onto the normal, then about the normal so local
@@ -77,8 +82,8 @@ glm::quat ringRotation(const Frame& frame, const glm::vec3& forward)
 
 // Sorts a placed port's four vertices into the Section order of the bridge
 // running along frame.t.
-Expected<Section> portSection(const TriMesh& shell, const RingPort& port, std::uint32_t base, const Frame& frame,
-                              float thickness)
+Expected<Section> portSection(const TriMesh& shell, const RingPort& port, std::uint32_t base,
+                              const Frame& frame, float thickness)
 {
     Section section{};
     std::array<bool, 4> filled{};
@@ -151,9 +156,10 @@ Status checkBaseline(const PlateSpec& plate, const Baseline& baseline)
     const float half = 0.5f * plate.overallLength();
     constexpr float slack = 1e-3f; // mm; arc lengths are summed in float
     if (samples.front().s > -half + slack || samples.back().s < half - slack) {
-        return fail("cannot build " + plate.article + ": the baseline covers " + millimetres(samples.front().s) +
-                    " to " + millimetres(samples.back().s) + " mm but the plate is shorter than needed: it spans " +
-                    millimetres(-half) + " to " + millimetres(half) + " mm");
+        return fail("cannot build " + plate.article + ": the baseline covers " +
+                    millimetres(samples.front().s) + " to " + millimetres(samples.back().s) +
+                    " mm but the plate is shorter than needed: it spans " + millimetres(-half) + " to " +
+                    millimetres(half) + " mm");
     }
     return Done{};
 }
@@ -203,7 +209,8 @@ Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, con
     }
 
     // Samples this close to a port's end plane would make sliver triangles.
-    const float margin = 0.25f * (samples.back().s - samples.front().s) / static_cast<float>(samples.size() - 1);
+    const float margin =
+        0.25f * (samples.back().s - samples.front().s) / static_cast<float>(samples.size() - 1);
     for (std::size_t i = 0; i + 1 < placed.size(); ++i) {
         const PlacedRing& from = placed[i];
         const PlacedRing& to = placed[i + 1];
@@ -217,8 +224,8 @@ Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, con
             const glm::vec3& p = samples[k].p;
             if (samples[k].s > offsets[i] && samples[k].s < offsets[i + 1] &&
                 glm::dot(p - start, from.frame.t) > margin && glm::dot(p - end, to.frame.t) < -margin) {
-                const Section section =
-                    addSection(shell, sampleFrame(samples, tangents, k), 0.5f * plate.barWidth, plate.thickness);
+                const Section section = addSection(shell, sampleFrame(samples, tangents, k),
+                                                   0.5f * plate.barWidth, plate.thickness);
                 joinSections(shell, previous, section);
                 previous = section;
             }

@@ -13,10 +13,10 @@
 namespace platefit {
 
 struct ImplantRing {
-    glm::vec3 center{0.0f};  // where the ring's bone-facing side touches the bone
-    glm::vec3 normal{0.0f};  // plate normal there (away from the bone)
+    glm::vec3 center{0.0f};    // where the ring's bone-facing side touches the bone
+    glm::vec3 normal{0.0f};    // plate normal there (away from the bone)
     glm::vec3 screwAxis{0.0f}; // unit, into the bone (-normal for a plate on a flat spot)
-    float s = 0.0f;          // arc length along the baseline
+    float s = 0.0f;            // arc length along the baseline
 };
 
 struct Implant {

@@ -69,8 +69,8 @@ public:
             }
             return problem(where, "must be a string, not " + value.dump());
         } else if constexpr (std::is_same_v<T, glm::vec3>) {
-            if (value.is_array() && value.size() == 3 && value[0].is_number() &&
-                value[1].is_number() && value[2].is_number()) {
+            if (value.is_array() && value.size() == 3 && value[0].is_number() && value[1].is_number() &&
+                value[2].is_number()) {
                 return glm::vec3(value[0].get<float>(), value[1].get<float>(), value[2].get<float>());
             }
             return problem(where, "must be an array of 3 numbers, not " + value.dump());
@@ -126,7 +126,8 @@ Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const 
     const auto article = reader.get<std::string>(value, prefix, "article");
     const auto center = reader.get<glm::vec3>(value, prefix, "center");
     const auto direction = reader.get<glm::vec3>(value, prefix, "direction");
-    const auto method = reader.get<std::string>(value, prefix, "method", std::string(methodName(defaults.method)));
+    const auto method =
+        reader.get<std::string>(value, prefix, "method", std::string(methodName(defaults.method)));
     const auto accuracy = reader.get<float>(value, prefix, "accuracy", defaults.accuracy);
     const auto kept = reader.get<bool>(value, prefix, "kept", defaults.kept);
     // Absent markers read as nullptr: the plate has none.

@@ -34,7 +34,7 @@ struct PlateGeometry {
 };
 
 // buildShell = false stops after the baseline (what the UI thread does each frame).
-PlateGeometry computePlate(const Surface& surface, const Catalog& catalog,
-                           const PlannedPlate& planned, bool buildShell);
+PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const PlannedPlate& planned,
+                           bool buildShell);
 
 } // namespace platefit

@@ -65,8 +65,7 @@ TrianglePoint closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const gl
     // and keeps the products below small for far points (no cancellation).
     const glm::vec3 normal = glm::cross(ab, ac);
     const float area2 = glm::dot(normal, normal);
-    const glm::vec3 ap =
-        area2 > 0.0f ? (p - a) - (glm::dot(p - a, normal) / area2) * normal : p - a;
+    const glm::vec3 ap = area2 > 0.0f ? (p - a) - (glm::dot(p - a, normal) / area2) * normal : p - a;
     const glm::vec3 foot = a + ap;
     const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
     if (d1 <= 0.0f && d2 <= 0.0f) {
@@ -129,10 +128,7 @@ bool onPointQuery(RTCPointQueryFunctionArguments* args)
     return true;
 }
 
-Error buildError(const std::string& what)
-{
-    return fail("cannot build the surface: " + what);
-}
+Error buildError(const std::string& what) { return fail("cannot build the surface: " + what); }
 
 } // namespace
 
@@ -148,8 +144,7 @@ struct Surface::Impl {
         auto& sink = *static_cast<ErrorSink*>(user);
         const std::lock_guard lock(sink.mutex);
         if (sink.message.empty()) {
-            sink.message =
-                std::string("Embree ") + errorName(code) + ": " + (message ? message : "");
+            sink.message = std::string("Embree ") + errorName(code) + ": " + (message ? message : "");
         }
     }
 
@@ -185,9 +180,8 @@ Expected<std::shared_ptr<const Surface>> Surface::build(std::shared_ptr<const Tr
     const std::size_t vertexCount = mesh->positions.size();
     for (const auto& t : mesh->triangles) {
         if (t.x >= vertexCount || t.y >= vertexCount || t.z >= vertexCount) {
-            return buildError("a triangle refers to vertex " +
-                              std::to_string(std::max({t.x, t.y, t.z})) + " of " +
-                              std::to_string(vertexCount));
+            return buildError("a triangle refers to vertex " + std::to_string(std::max({t.x, t.y, t.z})) +
+                              " of " + std::to_string(vertexCount));
         }
     }
     for (const auto& p : mesh->positions) {
@@ -204,8 +198,7 @@ Expected<std::shared_ptr<const Surface>> Surface::build(std::shared_ptr<const Tr
     auto impl = std::make_unique<Impl>();
     impl->device = rtcNewDevice(nullptr);
     if (!impl->device) {
-        return buildError(std::string("no Embree device: ") +
-                          errorName(rtcGetDeviceError(nullptr)));
+        return buildError(std::string("no Embree device: ") + errorName(rtcGetDeviceError(nullptr)));
     }
     rtcSetDeviceErrorFunction(impl->device, &Impl::onError, &impl->errors);
 
@@ -222,11 +215,9 @@ Expected<std::shared_ptr<const Surface>> Surface::build(std::shared_ptr<const Tr
         RTCGeometry geometry = rtcNewGeometry(impl->device, RTC_GEOMETRY_TYPE_TRIANGLE);
         if (geometry) {
             rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                       impl->paddedPositions.data(), 0, sizeof(glm::vec3),
-                                       vertexCount);
+                                       impl->paddedPositions.data(), 0, sizeof(glm::vec3), vertexCount);
             rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                       mesh->triangles.data(), 0, sizeof(glm::uvec3),
-                                       mesh->triangles.size());
+                                       mesh->triangles.data(), 0, sizeof(glm::uvec3), mesh->triangles.size());
             rtcSetGeometryBuildQuality(geometry, quality);
             rtcCommitGeometry(geometry);
             rtcAttachGeometry(impl->scene, geometry);

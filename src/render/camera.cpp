@@ -145,15 +145,9 @@ void Camera::setPreset(ViewPreset preset)
 {
     // Columns: the screen's right, up, and the direction back toward the viewer.
     switch (preset) {
-    case ViewPreset::Coronal:
-        m_orientation = fromBasis({1, 0, 0}, {0, 0, 1}, {0, -1, 0});
-        break;
-    case ViewPreset::Sagittal:
-        m_orientation = fromBasis({0, 1, 0}, {0, 0, 1}, {1, 0, 0});
-        break;
-    case ViewPreset::Axial:
-        m_orientation = fromBasis({-1, 0, 0}, {0, -1, 0}, {0, 0, 1});
-        break;
+    case ViewPreset::Coronal: m_orientation = fromBasis({1, 0, 0}, {0, 0, 1}, {0, -1, 0}); break;
+    case ViewPreset::Sagittal: m_orientation = fromBasis({0, 1, 0}, {0, 0, 1}, {1, 0, 0}); break;
+    case ViewPreset::Axial: m_orientation = fromBasis({-1, 0, 0}, {0, -1, 0}, {0, 0, 1}); break;
     }
 }
 

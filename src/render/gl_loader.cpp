@@ -17,8 +17,8 @@ Status loadGl(GLADloadfunc getProc)
     const int major = GLAD_VERSION_MAJOR(version);
     const int minor = GLAD_VERSION_MINOR(version);
     if (major < 3 || (major == 3 && minor < 3)) {
-        return fail("OpenGL 3.3 core is needed, but the context offers only " +
-                    std::to_string(major) + "." + std::to_string(minor));
+        return fail("OpenGL 3.3 core is needed, but the context offers only " + std::to_string(major) + "." +
+                    std::to_string(minor));
     }
     return Done{};
 }

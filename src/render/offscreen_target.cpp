@@ -54,8 +54,7 @@ Expected<OffscreenTarget> OffscreenTarget::create(glm::ivec2 size, int samples)
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     if (size.x <= 0 || size.y <= 0 || size.x > maxSize || size.y > maxSize) {
         return fail("cannot make an offscreen image of " + std::to_string(size.x) + " x " +
-                    std::to_string(size.y) + " pixels (the limit is " + std::to_string(maxSize) +
-                    ")");
+                    std::to_string(size.y) + " pixels (the limit is " + std::to_string(maxSize) + ")");
     }
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
@@ -78,21 +77,18 @@ Expected<OffscreenTarget> OffscreenTarget::create(glm::ivec2 size, int samples)
     glBindTexture(GL_TEXTURE_2D, 0);
     glGenFramebuffers(1, &target.m_resolveFramebuffer);
     glBindFramebuffer(GL_FRAMEBUFFER, target.m_resolveFramebuffer);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                           target.m_resolveColor, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.m_resolveColor, 0);
 
     target.m_drawDepth = makeRenderbuffer(GL_DEPTH_COMPONENT24, size, target.m_samples);
     if (target.m_samples > 1) {
         target.m_drawColor = makeRenderbuffer(GL_RGBA8, size, target.m_samples);
         glGenFramebuffers(1, &target.m_drawFramebuffer);
         glBindFramebuffer(GL_FRAMEBUFFER, target.m_drawFramebuffer);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                  target.m_drawColor);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, target.m_drawColor);
     } else {
         target.m_drawFramebuffer = target.m_resolveFramebuffer;
     }
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                              target.m_drawDepth);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target.m_drawDepth);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         return fail("cannot make an offscreen image: the framebuffer is incomplete (status " +
@@ -106,8 +102,7 @@ OffscreenTarget::~OffscreenTarget() { release(); }
 OffscreenTarget::OffscreenTarget(OffscreenTarget&& other) noexcept
     : m_size(other.m_size), m_samples(other.m_samples),
       m_drawFramebuffer(std::exchange(other.m_drawFramebuffer, 0)),
-      m_drawColor(std::exchange(other.m_drawColor, 0)),
-      m_drawDepth(std::exchange(other.m_drawDepth, 0)),
+      m_drawColor(std::exchange(other.m_drawColor, 0)), m_drawDepth(std::exchange(other.m_drawDepth, 0)),
       m_resolveFramebuffer(std::exchange(other.m_resolveFramebuffer, 0)),
       m_resolveColor(std::exchange(other.m_resolveColor, 0))
 {
@@ -164,8 +159,7 @@ void OffscreenTarget::resolve() const
     FramebufferBindingGuard guard;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_drawFramebuffer);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolveFramebuffer);
-    glBlitFramebuffer(0, 0, m_size.x, m_size.y, 0, 0, m_size.x, m_size.y, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    glBlitFramebuffer(0, 0, m_size.x, m_size.y, 0, 0, m_size.x, m_size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 std::vector<std::uint8_t> readFramebufferPixels(glm::ivec2 size)
@@ -177,8 +171,7 @@ std::vector<std::uint8_t> readFramebufferPixels(glm::ivec2 size)
     glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
     std::vector<std::uint8_t> topDown(bottomUp.size());
     for (std::size_t row = 0; row < rows; ++row) {
-        std::memcpy(topDown.data() + row * rowBytes, bottomUp.data() + (rows - 1 - row) * rowBytes,
-                    rowBytes);
+        std::memcpy(topDown.data() + row * rowBytes, bottomUp.data() + (rows - 1 - row) * rowBytes, rowBytes);
     }
     return topDown;
 }

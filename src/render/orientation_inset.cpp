@@ -17,21 +17,25 @@ std::vector<Stroke> letterStrokes(char letter)
 {
     const Stroke bowl{{0, 0}, {0, 1}, {0.5f, 1}, {0.7f, 0.85f}, {0.7f, 0.65f}, {0.5f, 0.5f}, {0, 0.5f}};
     switch (letter) {
-    case 'A':
-        return {{{0, 0}, {0.35f, 1}, {0.7f, 0}}, {{0.12f, 0.35f}, {0.58f, 0.35f}}};
-    case 'P':
-        return {bowl};
-    case 'R':
-        return {bowl, {{0.3f, 0.5f}, {0.7f, 0}}};
-    case 'L':
-        return {{{0, 1}, {0, 0}, {0.65f, 0}}};
+    case 'A': return {{{0, 0}, {0.35f, 1}, {0.7f, 0}}, {{0.12f, 0.35f}, {0.58f, 0.35f}}};
+    case 'P': return {bowl};
+    case 'R': return {bowl, {{0.3f, 0.5f}, {0.7f, 0}}};
+    case 'L': return {{{0, 1}, {0, 0}, {0.65f, 0}}};
     case 'S':
-        return {{{0.7f, 0.85f}, {0.55f, 1}, {0.15f, 1}, {0, 0.85f}, {0, 0.65f}, {0.15f, 0.5f},
-                 {0.55f, 0.5f}, {0.7f, 0.35f}, {0.7f, 0.15f}, {0.55f, 0}, {0.15f, 0}, {0, 0.15f}}};
-    case 'I':
-        return {{{0.35f, 0}, {0.35f, 1}}, {{0.1f, 1}, {0.6f, 1}}, {{0.1f, 0}, {0.6f, 0}}};
-    default:
-        return {};
+        return {{{0.7f, 0.85f},
+                 {0.55f, 1},
+                 {0.15f, 1},
+                 {0, 0.85f},
+                 {0, 0.65f},
+                 {0.15f, 0.5f},
+                 {0.55f, 0.5f},
+                 {0.7f, 0.35f},
+                 {0.7f, 0.15f},
+                 {0.55f, 0},
+                 {0.15f, 0},
+                 {0, 0.15f}}};
+    case 'I': return {{{0.35f, 0}, {0.35f, 1}}, {{0.1f, 1}, {0.6f, 1}}, {{0.1f, 0}, {0.6f, 0}}};
+    default: return {};
     }
 }
 
@@ -73,8 +77,8 @@ public:
 private:
     void vertex(glm::vec2 pixel, glm::vec4 color)
     {
-        m_data.insert(m_data.end(), {pixel.x * m_toNdc, pixel.y * m_toNdc, color.r, color.g,
-                                     color.b, color.a});
+        m_data.insert(m_data.end(),
+                      {pixel.x * m_toNdc, pixel.y * m_toNdc, color.r, color.g, color.b, color.a});
     }
 
     float m_toNdc;

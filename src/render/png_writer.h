@@ -9,7 +9,6 @@
 
 namespace platefit {
 
-Status writePng(const std::filesystem::path& path, int width, int height,
-                std::span<const std::uint8_t> rgba);
+Status writePng(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> rgba);
 
 } // namespace platefit

@@ -40,10 +40,8 @@ Material boneMaterial(const SceneStyle& style)
 Material plateMaterial(const SceneStyle& style, PlateLook look)
 {
     switch (look) {
-    case PlateLook::Current:
-        return {style.plateCurrent, 0.35f, 0.55f, 40.0f, 0.8f, {}, {}};
-    case PlateLook::Kept:
-        return {style.plateKept, 0.35f, 0.30f, 40.0f, 0.8f, {}, {}};
+    case PlateLook::Current: return {style.plateCurrent, 0.35f, 0.55f, 40.0f, 0.8f, {}, {}};
+    case PlateLook::Kept: return {style.plateKept, 0.35f, 0.30f, 40.0f, 0.8f, {}, {}};
     case PlateLook::Selected:
         return {style.plateKept, 0.35f, 0.30f, 40.0f, 0.8f, style.plateSelectedGlow, {0.9f, 0.8f, 0.4f}};
     }
@@ -75,8 +73,8 @@ void applyMaterial(const ShaderProgram& program, const Material& material)
 
 // Markers a baseline samples every millimetre merge into a blob that hides the
 // plate when zoomed out: no wider than their typical spacing on screen.
-float crowdedDiameter(const std::vector<glm::vec3>& markers, const Camera& camera,
-                      glm::ivec2 viewSize, float diameter)
+float crowdedDiameter(const std::vector<glm::vec3>& markers, const Camera& camera, glm::ivec2 viewSize,
+                      float diameter)
 {
     if (markers.size() < 2) {
         return diameter;
@@ -109,8 +107,8 @@ Expected<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const SceneStyle&
     if (!overlay) {
         return fail(overlay.error());
     }
-    auto programs = std::unique_ptr<Programs>(
-        new Programs{std::move(*mesh), std::move(*marker), std::move(*overlay)});
+    auto programs =
+        std::unique_ptr<Programs>(new Programs{std::move(*mesh), std::move(*marker), std::move(*overlay)});
     return std::unique_ptr<SceneRenderer>(new SceneRenderer(style, std::move(programs)));
 }
 
@@ -121,8 +119,8 @@ SceneRenderer::SceneRenderer(const SceneStyle& style, std::unique_ptr<Programs> 
 
 SceneRenderer::~SceneRenderer() = default;
 
-void SceneRenderer::render(const SceneContent& content, const Camera& camera,
-                           glm::ivec2 framebufferSize, glm::ivec4 viewport)
+void SceneRenderer::render(const SceneContent& content, const Camera& camera, glm::ivec2 framebufferSize,
+                           glm::ivec4 viewport)
 {
     if (viewport.z <= 0 || viewport.w <= 0) {
         return;
@@ -172,8 +170,8 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera,
     glViewport(0, 0, framebufferSize.x, framebufferSize.y);
 }
 
-void SceneRenderer::drawMarkers(const SceneContent& content, const Camera& camera,
-                                const glm::mat4& view, const glm::mat4& projection, glm::ivec2 viewSize)
+void SceneRenderer::drawMarkers(const SceneContent& content, const Camera& camera, const glm::mat4& view,
+                                const glm::mat4& projection, glm::ivec2 viewSize)
 {
     std::vector<float> points;
     points.reserve(3 * (content.markers.size() + 1));

@@ -25,8 +25,8 @@ struct PlateDrawItem {
 struct SceneContent {
     const GpuMesh* bone = nullptr;
     std::vector<PlateDrawItem> plates;
-    std::vector<glm::vec3> markers; // baseline markers, drawn over the bone
-    int hoveredMarker = -1;         // index into markers, -1: none
+    std::vector<glm::vec3> markers;  // baseline markers, drawn over the bone
+    int hoveredMarker = -1;          // index into markers, -1: none
     std::optional<glm::vec3> center; // the current plate's centre
     bool showInset = true;
 };

@@ -14,8 +14,7 @@ namespace platefit {
 class ShaderProgram {
 public:
     // Fails with the file name and the compiler's or linker's log.
-    static Expected<ShaderProgram> fromEmbedded(std::string_view vertexFile,
-                                                std::string_view fragmentFile);
+    static Expected<ShaderProgram> fromEmbedded(std::string_view vertexFile, std::string_view fragmentFile);
 
     ~ShaderProgram();
     ShaderProgram(ShaderProgram&& other) noexcept;

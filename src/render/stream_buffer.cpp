@@ -53,8 +53,7 @@ StreamBuffer& StreamBuffer::operator=(StreamBuffer&& other) noexcept
 void StreamBuffer::upload(std::span<const float> data)
 {
     glBindBuffer(GL_ARRAY_BUFFER, m_buffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size_bytes()), data.data(),
-                 GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size_bytes()), data.data(), GL_STREAM_DRAW);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     m_vertexCount = static_cast<GLsizei>(data.size()) / m_strideFloats;
 }

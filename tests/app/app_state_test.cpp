@@ -111,7 +111,8 @@ TEST_CASE("a dragged marker bends the baseline; Reset markers undoes it")
     // detour), yet it maps back to the edit's key, so a second drag moves the same edit.
     int sample = state.markerSample(10.0f);
     REQUIRE(sample >= 0);
-    const BaselineSample& onMarker = state.current().geometry.baseline.samples[static_cast<std::size_t>(sample)];
+    const BaselineSample& onMarker =
+        state.current().geometry.baseline.samples[static_cast<std::size_t>(sample)];
     CHECK(glm::length(onMarker.p - target) < 1e-2f);
     CHECK(onMarker.s > 10.0f + 0.1f);
     CHECK(state.markerKey(static_cast<std::size_t>(sample)) == doctest::Approx(10.0f));

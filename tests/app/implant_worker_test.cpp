@@ -37,7 +37,7 @@ private:
 
 struct TestJob {
     int value = 0;
-    Gate* gate = nullptr;         // when set, the job waits for it
+    Gate* gate = nullptr; // when set, the job waits for it
     std::atomic<bool>* started = nullptr;
 };
 

@@ -8,9 +8,10 @@ namespace platefit {
 
 TEST_CASE("the viewer's command line with every option")
 {
-    auto parsed = parseViewerOptions({"skull.stl", "--plate", "M-4322", "--center", "1.5,-2,30",
-                                      "--angle", "-45", "--view", "sagittal", "--size", "640x480",
-                                      "--frames", "3", "--screenshot", "out.png", "--iso", "2.9", "--samples", "0", "--spin", "2"});
+    auto parsed = parseViewerOptions(
+        {"skull.stl", "--plate",  "M-4322", "--center",  "1.5,-2,30", "--angle", "-45",
+         "--view",    "sagittal", "--size", "640x480",   "--frames",  "3",       "--screenshot",
+         "out.png",   "--iso",    "2.9",    "--samples", "0",         "--spin",  "2"});
     REQUIRE(parsed.ok());
     const ViewerOptions& o = *parsed;
     REQUIRE(o.mesh);

@@ -19,8 +19,8 @@ constexpr float ballRadius = 30.0f;
 
 std::shared_ptr<const Volume> ballVolume()
 {
-    return std::make_shared<const Volume>(test::sampleVolume({81, 81, 81}, glm::vec3(1.0f), glm::vec3(-40.0f),
-                                                             glm::mat3(1.0f), test::ballField({}, ballRadius)));
+    return std::make_shared<const Volume>(test::sampleVolume(
+        {81, 81, 81}, glm::vec3(1.0f), glm::vec3(-40.0f), glm::mat3(1.0f), test::ballField({}, ballRadius)));
 }
 
 // The largest distance of a vertex from the sphere of this radius about the origin.
@@ -138,7 +138,8 @@ TEST_CASE("a new threshold keeps every plate and moves it onto the new surface")
     REQUIRE(state.placeAt({5.0f, 0.0f, 26.0f}).ok());
     const auto& samples = state.current().geometry.baseline.samples;
     REQUIRE(samples.size() > 4);
-    state.moveMarker(samples[1].s, samples[1].p + glm::vec3(0.5f, 0.0f, 0.0f)); // an edit, off the surface a little
+    state.moveMarker(samples[1].s,
+                     samples[1].p + glm::vec3(0.5f, 0.0f, 0.0f)); // an edit, off the surface a little
     const PlannedPlate keptBefore = state.kept()[0].planned;
     const PlannedPlate currentBefore = state.current().planned;
     const std::uint64_t revision = state.current().revision;
@@ -217,8 +218,9 @@ TEST_CASE("a plan's volume is rebuilt at the plan's step and pieces, and saved s
 TEST_CASE("a new threshold keeps the bone's step and pieces")
 {
     const glm::vec3 centre(30.0f);
-    auto shell = std::make_shared<const Volume>(test::sampleVolume(
-        {61, 61, 61}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f), test::shellField(centre, 14.0f, 24.0f)));
+    auto shell = std::make_shared<const Volume>(test::sampleVolume({61, 61, 61}, glm::vec3(1.0f),
+                                                                   glm::vec3(0.0f), glm::mat3(1.0f),
+                                                                   test::shellField(centre, 14.0f, 24.0f)));
     VolumeSurfaces surfaces;
     surfaces.request(shell, SurfaceSource{"shell.inr", 1.0f, "0", 2, true}, 1.0f);
     surfaces.waitIdle();

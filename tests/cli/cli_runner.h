@@ -44,6 +44,9 @@ inline std::string writeMeshFile(const TriMesh& mesh, const std::filesystem::pat
     return path.string();
 }
 
-inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+inline bool contains(const std::string& text, const std::string& part)
+{
+    return text.find(part) != std::string::npos;
+}
 
 } // namespace platefit::test

@@ -60,9 +60,8 @@ TEST_CASE("--separate writes one file per plate, named by number and article; --
 {
     const auto folder = test::cliFolder("export_separate");
     const auto plan = writeSpherePlan(folder, false);
-    const auto run =
-        runPlatefit({"export", "--plan", plan.string(), "--out", (folder / "plates.stl").string(), "--separate",
-                     "--ascii"});
+    const auto run = runPlatefit({"export", "--plan", plan.string(), "--out",
+                                  (folder / "plates.stl").string(), "--separate", "--ascii"});
     REQUIRE_MESSAGE(run.code == ExitOk, run.err);
     CHECK_FALSE(std::filesystem::exists(folder / "plates.stl"));
     for (const char* name : {"plates_1_M-4322.stl", "plates_2_M-4138.stl"}) {
@@ -88,8 +87,8 @@ TEST_CASE("a plate that cannot be built is named, the others are written, exit 4
     CHECK(contains(run.err, "1 of 3 plates could not be built"));
     CHECK(shellOf(out).components == 2);
 
-    const auto separate =
-        runPlatefit({"export", "--plan", plan.string(), "--out", (folder / "each.stl").string(), "--separate"});
+    const auto separate = runPlatefit(
+        {"export", "--plan", plan.string(), "--out", (folder / "each.stl").string(), "--separate"});
     CHECK(separate.code == ExitPlacementFailed);
     CHECK(std::filesystem::exists(folder / "each_1_M-4322.stl"));
     CHECK_FALSE(std::filesystem::exists(folder / "each_2_M-0000.stl"));
@@ -103,22 +102,25 @@ TEST_CASE("a plan moved with its surface still exports; bad plans and a changed 
     const auto plan = writeSpherePlan(folder / "case", false);
     std::filesystem::rename(folder / "case", folder / "moved");
     const auto moved = folder / "moved" / plan.filename();
-    CHECK(runPlatefit({"export", "--plan", moved.string(), "--out", (folder / "a.stl").string()}).code == ExitOk);
+    CHECK(runPlatefit({"export", "--plan", moved.string(), "--out", (folder / "a.stl").string()}).code ==
+          ExitOk);
 
     // The surface file changes: still exported, with a warning.
     test::writeMeshFile(test::sphereMesh(50.0f, 5), folder / "moved" / "sphere.stl");
-    const auto changed = runPlatefit({"export", "--plan", moved.string(), "--out", (folder / "b.stl").string()});
+    const auto changed =
+        runPlatefit({"export", "--plan", moved.string(), "--out", (folder / "b.stl").string()});
     CHECK(changed.code == ExitOk);
     CHECK(contains(changed.err, "has changed since the plan was saved"));
 
     std::filesystem::remove(folder / "moved" / "sphere.stl");
-    const auto noMesh = runPlatefit({"export", "--plan", moved.string(), "--out", (folder / "c.stl").string()});
+    const auto noMesh =
+        runPlatefit({"export", "--plan", moved.string(), "--out", (folder / "c.stl").string()});
     CHECK(noMesh.code == ExitBadInput);
     CHECK(contains(noMesh.err, "sphere.stl"));
 
     std::ofstream(folder / "broken.json") << "{\"version\": ";
-    const auto broken =
-        runPlatefit({"export", "--plan", (folder / "broken.json").string(), "--out", (folder / "d.stl").string()});
+    const auto broken = runPlatefit(
+        {"export", "--plan", (folder / "broken.json").string(), "--out", (folder / "d.stl").string()});
     CHECK(broken.code == ExitBadInput);
     CHECK(contains(broken.err, "broken.json"));
 

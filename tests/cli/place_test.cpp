@@ -21,7 +21,10 @@ namespace {
 
 constexpr float kRadius = 50.0f;
 
-glm::vec3 vec3Of(const nlohmann::json& value) { return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()}; }
+glm::vec3 vec3Of(const nlohmann::json& value)
+{
+    return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
+}
 
 nlohmann::json readJson(const std::filesystem::path& path)
 {
@@ -35,9 +38,10 @@ TEST_CASE("placing M-4322 on a sphere: report, STL and plan agree with the spher
 {
     const auto folder = test::cliFolder("place_sphere");
     const std::string mesh = test::writeMeshFile(test::sphereMesh(kRadius, 6), folder / "sphere.stl");
-    const auto run = runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "3,-2,56", "--angle",
-                                  "30", "--out", (folder / "plate.stl").string(), "--json",
-                                  (folder / "report.json").string(), "--save-plan", (folder / "plan.json").string()});
+    const auto run =
+        runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "3,-2,56", "--angle", "30",
+                     "--out", (folder / "plate.stl").string(), "--json", (folder / "report.json").string(),
+                     "--save-plan", (folder / "plan.json").string()});
     REQUIRE_MESSAGE(run.code == ExitOk, run.err);
 
     const nlohmann::json report = readJson(folder / "report.json");
@@ -92,8 +96,8 @@ TEST_CASE("the cascade method and a report on standard output")
 {
     const auto folder = test::cliFolder("place_cascade");
     const std::string mesh = test::writeMeshFile(test::sphereMesh(kRadius, 6), folder / "sphere.stl");
-    const auto run = runPlatefit({"place", "--mesh", mesh, "--plate", "M-4138", "--center", "0,50,0", "--method",
-                                  "cascade", "--accuracy", "0.5", "--json", "-"});
+    const auto run = runPlatefit({"place", "--mesh", mesh, "--plate", "M-4138", "--center", "0,50,0",
+                                  "--method", "cascade", "--accuracy", "0.5", "--json", "-"});
     REQUIRE_MESSAGE(run.code == ExitOk, run.err);
     const auto report = nlohmann::json::parse(run.out);
     CHECK(report["method"] == "cascade");
@@ -161,8 +165,8 @@ TEST_CASE("an unreadable surface is exit 3 naming the file")
     CHECK(contains(run.err, missing));
 
     std::ofstream(folder / "garbage.stl") << "solid nonsense\nfacet normal 0 0 1\n outer loop\n vertex 1 2\n";
-    const auto garbage = runPlatefit({"place", "--mesh", (folder / "garbage.stl").string(), "--plate", "M-4322",
-                                      "--center", "0,0,0"});
+    const auto garbage = runPlatefit(
+        {"place", "--mesh", (folder / "garbage.stl").string(), "--plate", "M-4322", "--center", "0,0,0"});
     CHECK(garbage.code == ExitBadInput);
     CHECK(contains(garbage.err, "garbage.stl"));
 
@@ -187,7 +191,8 @@ TEST_CASE("a centre far from the surface is not snapped: exit 4")
 TEST_CASE("a plate that runs into a hole fails with exit 4 and says where")
 {
     const auto folder = test::cliFolder("place_hole");
-    const std::string mesh = test::writeMeshFile(test::planeWithHoleMesh(100.0f, 5.0f, 1.0f), folder / "hole.stl");
+    const std::string mesh =
+        test::writeMeshFile(test::planeWithHoleMesh(100.0f, 5.0f, 1.0f), folder / "hole.stl");
     const auto report = folder / "report.json";
     const auto out = folder / "plate.stl";
     const auto run = runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "8,0,0", "--json",
@@ -206,6 +211,6 @@ TEST_CASE("a plate that runs into a hole fails with exit 4 and says where")
     CHECK(json["volume_mm3"] == 0.0);
 
     // The same plate turned by 90 degrees clears the hole (it passes 8 mm beside it).
-    CHECK(runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "8,0,0", "--angle", "90"}).code ==
-          ExitOk);
+    CHECK(runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "8,0,0", "--angle", "90"})
+              .code == ExitOk);
 }

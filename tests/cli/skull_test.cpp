@@ -28,9 +28,8 @@ TEST_CASE("placing each plate on the skull succeeds with a closed shell")
         for (const PlateSpec& plate : catalog.plates()) {
             const std::string center = std::to_string(point.center.x) + "," + std::to_string(point.center.y) +
                                        "," + std::to_string(point.center.z);
-            const auto run =
-                test::runPlatefit({"place", "--mesh", skull.string(), "--plate", plate.article, "--center", center,
-                                   "--json", "-"});
+            const auto run = test::runPlatefit({"place", "--mesh", skull.string(), "--plate", plate.article,
+                                                "--center", center, "--json", "-"});
             REQUIRE_MESSAGE(run.code == ExitOk, run.err);
             const auto report = nlohmann::json::parse(run.out);
             CHECK(report["closed"] == true);

@@ -76,8 +76,8 @@ TEST_CASE("degenerate triangles are removed and counted")
 {
     const auto dir = test::scratchDir("load_degenerate");
     auto soup = boxSoup({0, 0, 0}, {40, 30, 20});
-    soup.push_back({glm::vec3(0, 0, 0), glm::vec3(0, 0, 0), glm::vec3(40, 0, 0)});   // repeated corner
-    soup.push_back({glm::vec3(0, 0, 0), glm::vec3(20, 0, 0), glm::vec3(40, 0, 0)});  // collinear
+    soup.push_back({glm::vec3(0, 0, 0), glm::vec3(0, 0, 0), glm::vec3(40, 0, 0)});  // repeated corner
+    soup.push_back({glm::vec3(0, 0, 0), glm::vec3(20, 0, 0), glm::vec3(40, 0, 0)}); // collinear
     const auto loaded = loadMesh(writeSoup(dir / "box.stl", soup));
     REQUIRE(loaded.ok());
     CHECK(loaded->report.trianglesRead == 14);
@@ -130,7 +130,8 @@ TEST_CASE("NaN triangles are dropped with a warning; an error when nothing is le
 
     const auto allBad = writeSoup(dir / "all_nan.stl", {bad, bad});
     const std::string message = errorOf(loadMesh(allBad));
-    CHECK(message == "cannot read '" + allBad.string() + "': no usable triangles: all 2 have NaN or infinite coordinates");
+    CHECK(message == "cannot read '" + allBad.string() +
+                         "': no usable triangles: all 2 have NaN or infinite coordinates");
 }
 
 TEST_CASE("files without usable triangles and unknown file types are errors")
@@ -141,7 +142,8 @@ TEST_CASE("files without usable triangles and unknown file types are errors")
 
     const Corners flat{glm::vec3(0, 0, 0), glm::vec3(1, 1, 1), glm::vec3(2, 2, 2)};
     const auto degenerate = writeSoup(dir / "flat.stl", {flat, flat});
-    CHECK(errorOf(loadMesh(degenerate)).find("no usable triangles: all 2 are degenerate") != std::string::npos);
+    CHECK(errorOf(loadMesh(degenerate)).find("no usable triangles: all 2 are degenerate") !=
+          std::string::npos);
 
     const auto ply = dir / "mesh.ply";
     test::writeBytes(ply, "ply\n");

@@ -52,10 +52,9 @@ TEST_CASE("a concave polygon is split inside its outline, keeping its winding")
     // An L: a 3 x 3 square with the 2 x 2 upper right corner cut away (area 5),
     // starting at (3, 0), which does not see every corner (a fan from it fails),
     // written in its plane z = 1 and with slash-separated texture/normal indices.
-    const auto path = writeObj("obj_concave",
-                               "v 0 0 1\nv 3 0 1\nv 3 1 1\nv 1 1 1\nv 1 3 1\nv 0 3 1\n"
-                               "vt 0 0\nvn 0 0 1\n"
-                               "f 2/1/1 3/1/1 4/1/1 5/1/1 6/1/1 1/1/1\n");
+    const auto path = writeObj("obj_concave", "v 0 0 1\nv 3 0 1\nv 3 1 1\nv 1 1 1\nv 1 3 1\nv 0 3 1\n"
+                                              "vt 0 0\nvn 0 0 1\n"
+                                              "f 2/1/1 3/1/1 4/1/1 5/1/1 6/1/1 1/1/1\n");
     const auto read = readObj(path);
     REQUIRE(read.ok());
     REQUIRE(read->triangles.size() == 4);
@@ -73,8 +72,9 @@ TEST_CASE("a concave polygon is split inside its outline, keeping its winding")
 
 TEST_CASE("relative (negative) indices and several objects")
 {
-    const auto path = writeObj("obj_relative", "o first\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n"
-                                               "o second\nv 0 0 1\nv 2 0 1\nv 2 2 1\nv 0 2 1\nf -4 -3 -2 -1\n");
+    const auto path =
+        writeObj("obj_relative", "o first\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n"
+                                 "o second\nv 0 0 1\nv 2 0 1\nv 2 2 1\nv 0 2 1\nf -4 -3 -2 -1\n");
     const auto read = readObj(path);
     REQUIRE(read.ok());
     CHECK(read->triangles.size() == 3);
@@ -99,7 +99,9 @@ TEST_CASE("bad OBJ files give a message naming the file and the problem")
               .find("refers to vertex 1000000") != std::string::npos);
     CHECK(errorFor("obj_bad_relative", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -5\n")
               .find("relative vertex index that points before the first vertex") != std::string::npos);
-    CHECK(errorFor("obj_zero_index", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n").find("zero") != std::string::npos);
-    CHECK(errorFor("obj_no_faces", "v 0 0 0\nv 1 0 0\n").find("the file holds no triangles") != std::string::npos);
+    CHECK(errorFor("obj_zero_index", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n").find("zero") !=
+          std::string::npos);
+    CHECK(errorFor("obj_no_faces", "v 0 0 0\nv 1 0 0\n").find("the file holds no triangles") !=
+          std::string::npos);
     CHECK(errorFor("obj_empty", "").find("the file is empty") != std::string::npos);
 }

@@ -118,7 +118,8 @@ TEST_CASE("a binary STL whose header starts with 'solid' is read as binary, padd
 {
     const auto dir = test::scratchDir("stl_solid_header");
     const auto path = dir / "solid_header.stl";
-    test::writeBytes(path, test::binaryStlBytes("solid exported by a CAD program", 2, {kTriangleA, kTriangleB}));
+    test::writeBytes(path,
+                     test::binaryStlBytes("solid exported by a CAD program", 2, {kTriangleA, kTriangleB}));
     const auto read = readStl(path);
     REQUIRE(read.ok());
     CHECK(cornersOf(*read) == std::vector<Corners>{kTriangleA, kTriangleB});
@@ -178,12 +179,13 @@ TEST_CASE("NaN and Inf triangles are dropped and counted, binary and ASCII")
     CHECK(cornersOf(*read) == std::vector<Corners>{kTriangleA});
 
     const auto ascii = dir / "ascii.stl";
-    test::writeBytes(ascii, "solid s\n"
-                            "facet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\n"
-                            "facet normal 0 0 1 outer loop vertex nan 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\n"
-                            "facet normal 0 0 1 outer loop vertex 0 0 0 vertex -inf 0 0 vertex 0 1 0 endloop endfacet\n"
-                            "facet normal 0 0 1 outer loop vertex 0 0 0 vertex 1e999 0 0 vertex 0 1 0 endloop endfacet\n"
-                            "endsolid s\n");
+    test::writeBytes(
+        ascii, "solid s\n"
+               "facet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\n"
+               "facet normal 0 0 1 outer loop vertex nan 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet\n"
+               "facet normal 0 0 1 outer loop vertex 0 0 0 vertex -inf 0 0 vertex 0 1 0 endloop endfacet\n"
+               "facet normal 0 0 1 outer loop vertex 0 0 0 vertex 1e999 0 0 vertex 0 1 0 endloop endfacet\n"
+               "endsolid s\n");
     read = readStl(ascii, &nonFinite);
     REQUIRE(read.ok());
     CHECK(nonFinite == 3);
@@ -244,24 +246,29 @@ TEST_CASE("broken STL files give a message naming the file and the problem")
         check("truncated_solid.stl", test::binaryStlBytes("solid part", 10, {kTriangleA}),
               "file ends after 1 of 10 triangles");
     }
-    SUBCASE("shorter than a binary header") { check("short.stl", "\x01\x02garbage", "too short for a binary STL"); }
+    SUBCASE("shorter than a binary header")
+    {
+        check("short.stl", "\x01\x02garbage", "too short for a binary STL");
+    }
     SUBCASE("text that is not STL")
     {
         check("text.stl", std::string(200, 'x'), "not an STL file: text that does not start with 'solid'");
     }
     SUBCASE("ASCII garbage instead of a number")
     {
-        check("garbage_number.stl",
-              "solid s\n facet normal 0 0 1\n  outer loop\n   vertex 1 2 abc\n", "line 4: 'abc' is not a number");
+        check("garbage_number.stl", "solid s\n facet normal 0 0 1\n  outer loop\n   vertex 1 2 abc\n",
+              "line 4: 'abc' is not a number");
     }
     SUBCASE("ASCII garbage instead of a facet")
     {
-        check("garbage_facet.stl", "solid s\nhello world\n", "line 2: expected 'facet' or 'endsolid', found 'hello'");
+        check("garbage_facet.stl", "solid s\nhello world\n",
+              "line 2: expected 'facet' or 'endsolid', found 'hello'");
     }
     SUBCASE("ASCII facet with a missing vertex")
     {
         check("missing_vertex.stl",
-              "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid s\n",
+              "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 "
+              "0\nendloop\nendfacet\nendsolid s\n",
               "line 6: expected 'vertex' (a facet has 3 vertices, this one has 2), found 'endloop'");
     }
     SUBCASE("ASCII vertex with two coordinates")
@@ -277,7 +284,8 @@ TEST_CASE("broken STL files give a message naming the file and the problem")
     SUBCASE("ASCII file without endsolid")
     {
         check("no_endsolid.stl",
-              "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n",
+              "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 "
+              "0\nendloop\nendfacet\n",
               "file ends before 'endsolid'");
     }
 }

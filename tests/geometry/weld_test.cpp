@@ -36,7 +36,8 @@ TriMesh referenceWeld(const TriMesh& mesh)
         glm::uvec3 out;
         for (int k = 0; k < 3; ++k) {
             const glm::vec3 p = mesh.positions[t[k]];
-            const auto [it, inserted] = index.try_emplace(bitsOf(p), static_cast<std::uint32_t>(welded.positions.size()));
+            const auto [it, inserted] =
+                index.try_emplace(bitsOf(p), static_cast<std::uint32_t>(welded.positions.size()));
             if (inserted) {
                 welded.positions.push_back(p);
             }
@@ -86,8 +87,10 @@ TEST_CASE("welding many positions equals the reference weld")
         std::size_t count;
         int gridSize;
     };
-    // Few distinct positions; about as many distinct as in an STL soup; nearly all distinct (the table must grow).
-    for (const Case& c : {Case{"few", 200000, 3}, Case{"soup-like", 300000, 20}, Case{"distinct", 300000, 2000}}) {
+    // Few distinct positions; about as many distinct as in an STL soup; nearly all distinct (the table must
+    // grow).
+    for (const Case& c :
+         {Case{"few", 200000, 3}, Case{"soup-like", 300000, 20}, Case{"distinct", 300000, 2000}}) {
         INFO(c.name);
         TriMesh mesh = randomMesh(c.count, c.gridSize, 7);
         const TriMesh expected = referenceWeld(mesh);

@@ -30,8 +30,8 @@ Baseline trace(const Surface& surface, glm::vec3 centre, glm::vec3 normal, glm::
     return computeBaseline(surface, request);
 }
 
-void checkWellFormed(const Surface& surface, const Baseline& baseline, float spacing,
-                     float tolerance, float halfLength)
+void checkWellFormed(const Surface& surface, const Baseline& baseline, float spacing, float tolerance,
+                     float halfLength)
 {
     REQUIRE(baseline.samples.size() >= 1);
     int centres = 0;
@@ -47,8 +47,7 @@ void checkWellFormed(const Surface& surface, const Baseline& baseline, float spa
             CHECK(sample.s > previous.s);
             CHECK(glm::distance(sample.p, previous.p) <= spacing + tolerance);
             if (baseline.complete()) {
-                CHECK(sample.s - previous.s ==
-                      doctest::Approx(spacing).epsilon(tolerance / spacing));
+                CHECK(sample.s - previous.s == doctest::Approx(spacing).epsilon(tolerance / spacing));
                 CHECK(glm::distance(sample.p, previous.p) ==
                       doctest::Approx(spacing).epsilon(tolerance / spacing));
             }

@@ -46,8 +46,7 @@ TEST_CASE("plane: the baseline bends through a marker dragged sideways and runs 
     const glm::vec3 toMarker = marker / markerArc;
     for (const auto& sample : baseline.samples) {
         if (sample.s <= 0.0f) {
-            CHECK(glm::distance(sample.p, glm::vec3(sample.s, 0, 0)) <
-                  1e-3f); // the other side is untouched
+            CHECK(glm::distance(sample.p, glm::vec3(sample.s, 0, 0)) < 1e-3f); // the other side is untouched
         } else if (sample.s <= markerArc + 1e-4f) {
             CHECK(distanceToLine(sample.p, {0, 0, 0}, toMarker) < 0.01f);
             CHECK(glm::length(sample.p) == doctest::Approx(sample.s).epsilon(1e-3));
@@ -67,8 +66,8 @@ TEST_CASE("sphere: markers on both sides lie on the baseline, which stays on the
     // as a drag under the cursor does.
     const auto dragged = [&](float s, float aside) {
         const float angle = s / 50.0f;
-        const auto p = placeOnSurface(
-            *sphere, {50.0f * std::sin(angle), aside, 50.0f * std::cos(angle)}, {1, 0, 0});
+        const auto p =
+            placeOnSurface(*sphere, {50.0f * std::sin(angle), aside, 50.0f * std::cos(angle)}, {1, 0, 0});
         REQUIRE(p.ok());
         return EditedMarker{s, p->center};
     };

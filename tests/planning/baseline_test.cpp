@@ -15,8 +15,7 @@
 using namespace platefit;
 using namespace platefit::test;
 
-TEST_CASE(
-    "angle conventions: 0 deg is N x Z (X when N is parallel to Z), counter-clockwise about N")
+TEST_CASE("angle conventions: 0 deg is N x Z (X when N is parallel to Z), counter-clockwise about N")
 {
     const glm::vec3 z{0, 0, 1};
     CHECK(glm::distance(directionFromAngle(z, 0.0f), glm::vec3(1, 0, 0)) < 1e-6f);
@@ -127,8 +126,7 @@ TEST_CASE("sine wave: arc length matches the integral along the curve")
     const auto sine = surfaceOf(sineWaveMesh(amplitude, wavelength));
     const auto placement = placeOnSurface(*sine, {3.0f, 0.0f, 10.0f}, {1, 0, 0});
     REQUIRE(placement.ok());
-    const Baseline baseline =
-        trace(*sine, placement->center, placement->normal, placement->direction);
+    const Baseline baseline = trace(*sine, placement->center, placement->normal, placement->direction);
     CHECK(baseline.complete());
     checkWellFormed(*sine, baseline);
     const float x0 = placement->center.x;
@@ -158,8 +156,8 @@ TEST_CASE("box edge: walk goes over the 90 deg edge, cascade reports that it can
     CHECK(walk.complete());
     checkWellFormed(*box, walk);
     for (const auto& sample : walk.samples) {
-        const glm::vec3 expected = sample.s <= 5.0f ? centre + glm::vec3(sample.s, 0, 0)
-                                                    : glm::vec3(0, 0, 5.0f - sample.s);
+        const glm::vec3 expected =
+            sample.s <= 5.0f ? centre + glm::vec3(sample.s, 0, 0) : glm::vec3(0, 0, 5.0f - sample.s);
         CHECK(glm::distance(sample.p, expected) < 0.02f);
         if (sample.s < 3.5f) {
             CHECK(degreesBetween(sample.n, {0, 0, 1}) < 1.0f);
@@ -188,8 +186,8 @@ TEST_CASE("concave corner: walk turns from the floor up the wall")
     CHECK(walk.complete());
     checkWellFormed(*corner, walk);
     for (const auto& sample : walk.samples) {
-        const glm::vec3 expected = sample.s <= 5.0f ? centre + glm::vec3(sample.s, 0, 0)
-                                                    : glm::vec3(0, 0, sample.s - 5.0f);
+        const glm::vec3 expected =
+            sample.s <= 5.0f ? centre + glm::vec3(sample.s, 0, 0) : glm::vec3(0, 0, sample.s - 5.0f);
         CHECK(glm::distance(sample.p, expected) < 0.02f);
         if (sample.s > 6.5f) {
             CHECK(degreesBetween(sample.n, {-1, 0, 0}) < 1.0f);
@@ -209,15 +207,14 @@ TEST_CASE("a hole or the mesh's edge is reported with its side and distance")
         REQUIRE(walk.end);
         CHECK(walk.end->side == side);
         CHECK(walk.end->distance == doctest::Approx(7.3f).epsilon(0.05 / 7.3));
-        CHECK(walk.problem == std::string("surface ends 7.3 mm from the centre toward ") +
-                                  (side > 0 ? "+D" : "-D"));
+        CHECK(walk.problem ==
+              std::string("surface ends 7.3 mm from the centre toward ") + (side > 0 ? "+D" : "-D"));
         checkWellFormed(*holed, walk);
         const BaselineSample& last = side > 0 ? walk.samples.back() : walk.samples.front();
         CHECK(std::abs(last.p.x + 5.0f * float(side)) < 0.01f); // the last sample is on the rim
         CHECK(std::abs(last.s) == doctest::Approx(7.3f).epsilon(0.01));
 
-        const Baseline cascade =
-            trace(*holed, centre, {0, 0, 1}, {1, 0, 0}, BaselineMethod::Cascade);
+        const Baseline cascade = trace(*holed, centre, {0, 0, 1}, {1, 0, 0}, BaselineMethod::Cascade);
         CHECK_FALSE(cascade.complete());
         REQUIRE(cascade.end);
         CHECK(cascade.end->side == side);
@@ -249,10 +246,8 @@ TEST_CASE("walk never turns onto the far side of a thin wall")
 TEST_CASE("the direction survives a move: re-projected, tangent, closest to the old one")
 {
     const auto sphere = surfaceOf(sphereMesh());
-    const glm::vec3 oldDirection =
-        directionFromAngle(glm::normalize(glm::vec3(0.2f, 0.1f, 1.0f)), 25.0f);
-    const glm::vec3 target =
-        55.0f * glm::normalize(glm::vec3(0.4f, -0.3f, 1.0f)); // off the surface
+    const glm::vec3 oldDirection = directionFromAngle(glm::normalize(glm::vec3(0.2f, 0.1f, 1.0f)), 25.0f);
+    const glm::vec3 target = 55.0f * glm::normalize(glm::vec3(0.4f, -0.3f, 1.0f)); // off the surface
     const auto moved = placeOnSurface(*sphere, target, oldDirection);
     REQUIRE(moved.ok());
     CHECK(glm::length(moved->center) == doctest::Approx(50.0f).epsilon(1e-4));

@@ -24,8 +24,10 @@ std::string userCatalog(const std::string& dimensions = R"("thickness": 1.0, "ri
       "hole_diameter": 2.1, "countersink_diameter": 3.6, "bar_width": 2.0)",
                         const std::string& version = "1")
 {
-    return R"({"format_version": )" + version + R"(, "plates": [{"article": "X-3", "description": "test plate",
-      "pitches": [7.0, 8.0], )" + dimensions + "}]}";
+    return R"({"format_version": )" + version +
+           R"(, "plates": [{"article": "X-3", "description": "test plate",
+      "pitches": [7.0, 8.0], )" +
+           dimensions + "}]}";
 }
 
 } // namespace
@@ -90,24 +92,33 @@ TEST_CASE("bad user catalogs give a message naming the file and the problem")
         {"bad_json.json", "{\"format_version\": 1, \"plates\": [", "not valid JSON"},
         {"no_plates.json", "{\"format_version\": 1}", "'plates'"},
         {"no_version.json", "{\"plates\": []}", "format_version"},
-        {"future.json", userCatalog(R"("thickness": 1.0, "ring_outer_diameter": 5.0, "hole_diameter": 2.1,
-            "countersink_diameter": 3.6, "bar_width": 2.0)", "7"), "format_version 7"},
+        {"future.json",
+         userCatalog(R"("thickness": 1.0, "ring_outer_diameter": 5.0, "hole_diameter": 2.1,
+            "countersink_diameter": 3.6, "bar_width": 2.0)",
+                     "7"),
+         "format_version 7"},
         {"missing_field.json", userCatalog(R"("thickness": 1.0, "ring_outer_diameter": 5.0,
-            "hole_diameter": 2.1, "countersink_diameter": 3.6)"), "missing field 'bar_width'"},
+            "hole_diameter": 2.1, "countersink_diameter": 3.6)"),
+         "missing field 'bar_width'"},
         {"negative.json", userCatalog(R"("thickness": -1.0, "ring_outer_diameter": 5.0, "hole_diameter": 2.1,
-            "countersink_diameter": 3.6, "bar_width": 2.0)"), "'thickness' must be a positive number"},
+            "countersink_diameter": 3.6, "bar_width": 2.0)"),
+         "'thickness' must be a positive number"},
         {"text_field.json", userCatalog(R"("thickness": "thin", "ring_outer_diameter": 5.0,
-            "hole_diameter": 2.1, "countersink_diameter": 3.6, "bar_width": 2.0)"), "'thickness'"},
+            "hole_diameter": 2.1, "countersink_diameter": 3.6, "bar_width": 2.0)"),
+         "'thickness'"},
         {"thick.json", userCatalog(R"("thickness": 1.5, "ring_outer_diameter": 5.0, "hole_diameter": 2.1,
-            "countersink_diameter": 3.6, "bar_width": 2.0)"), "differ from the ring elements"},
+            "countersink_diameter": 3.6, "bar_width": 2.0)"),
+         "differ from the ring elements"},
         {"twice.json", R"({"format_version": 1, "plates": [
             {"article": "A", "description": "a", "pitches": [6], "thickness": 1, "ring_outer_diameter": 5,
              "hole_diameter": 2.1, "countersink_diameter": 3.6, "bar_width": 2},
             {"article": "A", "description": "a", "pitches": [6], "thickness": 1, "ring_outer_diameter": 5,
-             "hole_diameter": 2.1, "countersink_diameter": 3.6, "bar_width": 2}]})", "listed twice"},
+             "hole_diameter": 2.1, "countersink_diameter": 3.6, "bar_width": 2}]})",
+         "listed twice"},
         {"short_pitch.json", R"({"format_version": 1, "plates": [
             {"article": "A", "description": "a", "pitches": [4], "thickness": 1, "ring_outer_diameter": 5,
-             "hole_diameter": 2.1, "countersink_diameter": 3.6, "bar_width": 2}]})", "larger than the ring"},
+             "hole_diameter": 2.1, "countersink_diameter": 3.6, "bar_width": 2}]})",
+         "larger than the ring"},
     };
     for (const auto& c : cases) {
         CAPTURE(c.file);

@@ -50,7 +50,10 @@ Baseline circleBaseline(float r, float halfLength, bool convex)
 
 // Area outside a disk of radius r of the strip |lateral| <= hw running from the
 // disk's centre out to r: what a port's tab adds to a ring.
-double tabArea(double r, double hw) { return 2.0 * hw * r - (hw * std::sqrt(r * r - hw * hw) + r * r * std::asin(hw / r)); }
+double tabArea(double r, double hw)
+{
+    return 2.0 * hw * r - (hw * std::sqrt(r * r - hw * hw) + r * r * std::asin(hw / r));
+}
 
 // The plate's volume from its dimensions: each ring a disk less its screw hole
 // and 90 degree countersink cone, and bars of bar width from rim to rim.
@@ -134,8 +137,8 @@ void checkOnSurface(const Surface& surface, const PlateSpec& plate, const Baseli
 
 // Traces a walk baseline on the surface and builds the plate on it, checking
 // what every plate on every surface must satisfy.
-Implant placeAndCheck(const Catalog& catalog, const Surface& surface, const PlateSpec& plate, glm::vec3 centre,
-                      glm::vec3 normal, glm::vec3 direction)
+Implant placeAndCheck(const Catalog& catalog, const Surface& surface, const PlateSpec& plate,
+                      glm::vec3 centre, glm::vec3 normal, glm::vec3 direction)
 {
     const Baseline baseline =
         test::trace(surface, centre, normal, direction, BaselineMethod::Walk, halfLengthOf(plate));
@@ -171,7 +174,8 @@ TEST_CASE("on a plane every plate is a closed shell of the analytic volume")
             }
             // The screw hole is open: no vertex comes nearer the screw axis than its radius.
             for (const glm::vec3& p : implant.shell.positions) {
-                CHECK(std::hypot(p.x - ring.center.x, p.y - ring.center.y) > 0.5f * plate.holeDiameter - 1e-4f);
+                CHECK(std::hypot(p.x - ring.center.x, p.y - ring.center.y) >
+                      0.5f * plate.holeDiameter - 1e-4f);
             }
         }
 
@@ -212,7 +216,8 @@ TEST_CASE("on a circle of r = 50 mm the rings sit on the arc one pitch apart")
     const float r = 50.0f;
     for (const PlateSpec& plate : catalog.plates()) {
         CAPTURE(plate.article);
-        const Implant implant = build(catalog, plate, circleBaseline(r, 0.5f * plate.overallLength() + 1.0f, true));
+        const Implant implant =
+            build(catalog, plate, circleBaseline(r, 0.5f * plate.overallLength() + 1.0f, true));
         checkClosed(implant);
         // Bending a plate this gently changes its volume by well under 10%.
         CHECK(checkShell(implant.shell).volume == doctest::Approx(analyticVolume(plate)).epsilon(0.1));
@@ -245,7 +250,8 @@ TEST_CASE("inside a concave circle the plate is still one closed shell")
 {
     const Catalog catalog = builtinCatalog();
     const PlateSpec& plate = *catalog.find("M-4322");
-    const Implant implant = build(catalog, plate, circleBaseline(30.0f, 0.5f * plate.overallLength() + 1.0f, false));
+    const Implant implant =
+        build(catalog, plate, circleBaseline(30.0f, 0.5f * plate.overallLength() + 1.0f, false));
     checkClosed(implant);
     for (std::size_t i = 1; i < implant.rings.size(); ++i) {
         const float chord = 2.0f * 30.0f * std::sin(6.0f / 60.0f);
@@ -347,8 +353,8 @@ TEST_CASE("skull: every plate placed at a dozen points is closed with rings one 
     // Twelve directions around the skull (an icosahedron's corners); a ray from
     // outside toward the middle picks where each plate goes.
     const float g = 1.618034f;
-    const glm::vec3 corners[12] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                                   {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+    const glm::vec3 corners[12] = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+                                   {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
     int built = 0, tried = 0;
     for (const glm::vec3& corner : corners) {
         const glm::vec3 toward = -glm::normalize(corner);
@@ -359,9 +365,9 @@ TEST_CASE("skull: every plate placed at a dozen points is closed with rings one 
         for (const PlateSpec& plate : catalog.plates()) {
             ++tried;
             const float angle = 45.0f * static_cast<float>(tried);
-            const Baseline baseline = test::trace(*skull, hit->point, hit->normal,
-                                                  directionFromAngle(hit->normal, angle), BaselineMethod::Walk,
-                                                  halfLengthOf(plate));
+            const Baseline baseline =
+                test::trace(*skull, hit->point, hit->normal, directionFromAngle(hit->normal, angle),
+                            BaselineMethod::Walk, halfLengthOf(plate));
             CAPTURE(plate.article);
             CAPTURE(hit->point.x);
             CAPTURE(hit->point.y);

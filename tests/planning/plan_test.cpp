@@ -41,9 +41,11 @@ Plan samplePlan(const std::filesystem::path& meshPath)
     plan.meshIso = "2.9";
     plan.meshStep = 2;
     plan.meshAllPieces = true;
-    PlannedPlate first{"M-4322", {1.5f, -2.25f, 3.0f}, {0.0f, 1.0f, 0.0f}, {}, BaselineMethod::Walk, 1.0f, true};
+    PlannedPlate first{"M-4322", {1.5f, -2.25f, 3.0f}, {0.0f, 1.0f, 0.0f}, {}, BaselineMethod::Walk, 1.0f,
+                       true};
     first.markers = {{-6.0f, {1.0f, 2.0f, 3.0f}}, {12.5f, {-4.0f, 5.0f, 6.125f}}};
-    const PlannedPlate second{"M-4138", {10, 20, 30}, {0.6f, 0.8f, 0.0f}, {}, BaselineMethod::Cascade, 0.5f, false};
+    const PlannedPlate second{"M-4138", {10, 20, 30}, {0.6f, 0.8f, 0.0f}, {}, BaselineMethod::Cascade,
+                              0.5f,     false};
     plan.plates = {first, second};
     return plan;
 }
@@ -194,34 +196,46 @@ TEST_CASE("bad plan files say what is wrong and where")
     const std::string newer = loadError("newer.json", planText("2", goodPlate));
     CHECK(newer.find("version 2 is newer") != std::string::npos);
     CHECK(newer.find("update platefit") != std::string::npos);
-    CHECK(loadError("no_version.json", R"({"mesh": {"path": "a.stl"}, "plates": []})").find("version is missing") !=
-          std::string::npos);
+    CHECK(loadError("no_version.json", R"({"mesh": {"path": "a.stl"}, "plates": []})")
+              .find("version is missing") != std::string::npos);
     CHECK(loadError("text_version.json", planText("\"1\"", goodPlate)).find("version must be an integer") !=
           std::string::npos);
     CHECK(loadError("no_mesh_path.json", R"({"version": 1, "mesh": {}, "plates": []})")
               .find("mesh.path is missing") != std::string::npos);
-    CHECK(loadError("no_plates.json", R"({"version": 1, "mesh": {"path": "a.stl"}})").find("plates is missing") !=
-          std::string::npos);
+    CHECK(loadError("no_plates.json", R"({"version": 1, "mesh": {"path": "a.stl"}})")
+              .find("plates is missing") != std::string::npos);
     CHECK(loadError("plates_object.json", R"({"version": 1, "mesh": {"path": "a.stl"}, "plates": {}})")
               .find("plates must be an array") != std::string::npos);
     CHECK(loadError("no_center.json", planText("1", R"({"article": "M-4322", "direction": [1, 0, 0]})"))
               .find("plates[0].center is missing") != std::string::npos);
     CHECK(loadError("short_center.json",
-                    planText("1", goodPlate + R"(, {"article": "M-4138", "center": [1, 2], "direction": [1, 0, 0]})"))
+                    planText("1", goodPlate +
+                                      R"(, {"article": "M-4138", "center": [1, 2], "direction": [1, 0, 0]})"))
               .find("plates[1].center must be an array of 3 numbers") != std::string::npos);
-    CHECK(loadError("number_article.json", planText("1", R"({"article": 4322, "center": [0, 0, 0], "direction": [1, 0, 0]})"))
+    CHECK(loadError("number_article.json",
+                    planText("1", R"({"article": 4322, "center": [0, 0, 0], "direction": [1, 0, 0]})"))
               .find("plates[0].article must be a string") != std::string::npos);
-    CHECK(loadError("bad_method.json",
-                    planText("1", R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "method": "fly"})"))
+    CHECK(loadError(
+              "bad_method.json",
+              planText(
+                  "1",
+                  R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "method": "fly"})"))
               .find("plates[0].method must be \"walk\" or \"cascade\"") != std::string::npos);
-    CHECK(loadError("bad_kept.json",
-                    planText("1", R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "kept": 1})"))
-              .find("plates[0].kept must be true or false") != std::string::npos);
-    CHECK(loadError("bad_marker.json",
-                    planText("1", R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "markers": [{"s": 1}]})"))
-              .find("plates[0].markers[0].position is missing") != std::string::npos);
-    CHECK(loadError("bad_scale.json", R"({"version": 1, "mesh": {"path": "a.stl", "scale": -1}, "plates": []})")
-              .find("mesh.scale must be positive") != std::string::npos);
+    CHECK(
+        loadError(
+            "bad_kept.json",
+            planText("1", R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "kept": 1})"))
+            .find("plates[0].kept must be true or false") != std::string::npos);
+    CHECK(
+        loadError(
+            "bad_marker.json",
+            planText(
+                "1",
+                R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "markers": [{"s": 1}]})"))
+            .find("plates[0].markers[0].position is missing") != std::string::npos);
+    CHECK(
+        loadError("bad_scale.json", R"({"version": 1, "mesh": {"path": "a.stl", "scale": -1}, "plates": []})")
+            .find("mesh.scale must be positive") != std::string::npos);
     CHECK(loadError("bad_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 0}, "plates": []})")
               .find("mesh.step must be 1 or more") != std::string::npos);
     CHECK(loadError("half_step.json",

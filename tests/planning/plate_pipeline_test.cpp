@@ -28,7 +28,8 @@ TEST_CASE("the baseline covers half the plate's length plus 1 mm")
     CHECK(baselineHalfLength(plate) == doctest::Approx(35.0f / 2 + 1));
 
     const Placement placement{{1, 2, 3}, {0, 0, 1}, {0, 1, 0}};
-    PlannedPlate planned{"M-4322", {1, 2, 3}, {0, 1, 0}, {{2.0f, {1, 4, 3}}}, BaselineMethod::Cascade, 0.5f, true};
+    PlannedPlate planned{"M-4322", {1, 2, 3}, {0, 1, 0}, {{2.0f, {1, 4, 3}}}, BaselineMethod::Cascade,
+                         0.5f,     true};
     const BaselineRequest request = baselineRequestFor(plate, placement, planned);
     CHECK(request.halfLength == doctest::Approx(18.5f));
     CHECK(request.accuracy == 0.5f);

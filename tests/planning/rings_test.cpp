@@ -55,7 +55,8 @@ TEST_CASE("the committed ring OBJs are exactly what the generator writes")
         REQUIRE_MESSAGE(in.good(), "rings/" << file.name << " is missing");
         const std::string committed{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
         CHECK_MESSAGE(committed == file.text,
-                      "rings/" << file.name << " differs from the generator: run platefit_ring_generator rings");
+                      "rings/" << file.name
+                               << " differs from the generator: run platefit_ring_generator rings");
     }
 }
 
@@ -173,6 +174,7 @@ TEST_CASE("rings follow the catalog's dimensions, not constants")
     CHECK(std::abs(corner.x) == doctest::Approx(1.5f));
 
     CHECK_FALSE(generateRing({1.0f, 5.0f, 2.1f, 6.0f, 2.0f}, {{0, 0, -1}}).ok()); // countersink past the rim
-    CHECK_FALSE(generateRing({0.5f, 5.0f, 2.1f, 3.6f, 2.0f}, {{0, 0, -1}}).ok()); // countersink deeper than plate
-    CHECK_FALSE(generateRing(wide, {{0, 1, 0}}).ok());                          // a port out of the plane
+    CHECK_FALSE(
+        generateRing({0.5f, 5.0f, 2.1f, 3.6f, 2.0f}, {{0, 0, -1}}).ok()); // countersink deeper than plate
+    CHECK_FALSE(generateRing(wide, {{0, 1, 0}}).ok());                    // a port out of the plane
 }

@@ -45,8 +45,7 @@ glm::vec3 randomUnit(std::mt19937& random)
 
 float degreesBetween(const glm::vec3& a, const glm::vec3& b)
 {
-    return glm::degrees(
-        std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)));
+    return glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)));
 }
 
 // The sphere's facets lie between r - depth and r.
@@ -59,8 +58,7 @@ int sphereQueryFailures(const Surface& sphere, const glm::vec3& direction)
     int failures = 0;
     const auto hit = sphere.pick({200.0f * direction, -direction});
     if (!hit ||
-        std::abs(glm::length(hit->point) - (50.0f - 0.5f * kSphereDepth)) >
-            0.5f * kSphereDepth + 1e-4f ||
+        std::abs(glm::length(hit->point) - (50.0f - 0.5f * kSphereDepth)) > 0.5f * kSphereDepth + 1e-4f ||
         degreesBetween(hit->normal, direction) > 0.1f ||
         std::abs(hit->distance - (200.0f - glm::length(hit->point))) > 1e-3f) {
         ++failures;
@@ -220,8 +218,8 @@ TEST_CASE("pick: first hit, interpolated normal, misses and ray limits")
     const glm::vec3 a = plane->mesh().positions[plane->mesh().triangles[hit->triangle].x];
     CHECK(std::abs(a.x - 3.3f) <= 1.0f);
     CHECK(std::abs(a.y + 7.1f) <= 1.0f);
-    CHECK_FALSE(plane->pick({{60.0f, 0.0f, 10.0f}, {0.0f, 0.0f, -1.0f}})); // beside the plane
-    CHECK_FALSE(plane->pick({{0.0f, 0.0f, 10.0f}, {0.0f, 0.0f, 1.0f}}));   // away from it
+    CHECK_FALSE(plane->pick({{60.0f, 0.0f, 10.0f}, {0.0f, 0.0f, -1.0f}}));            // beside the plane
+    CHECK_FALSE(plane->pick({{0.0f, 0.0f, 10.0f}, {0.0f, 0.0f, 1.0f}}));              // away from it
     CHECK_FALSE(plane->pick({{0.0f, 0.0f, 10.0f}, {0.0f, 0.0f, -1.0f}, 0.0f, 9.0f})); // too short
 
     // Grid lines and vertices are no gaps for the ray.

@@ -84,8 +84,8 @@ TEST_CASE("writePng writes the pixels it is given and reports bad input")
     const std::filesystem::path folder = std::filesystem::path(PLATEFIT_TEST_OUTPUT_DIR);
     std::filesystem::create_directories(folder);
     const std::filesystem::path path = folder / "png_writer_test.png";
-    const std::vector<std::uint8_t> rgba{255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255,
-                                         10, 20, 30, 255, 1, 2, 3, 255, 200, 100, 50, 255};
+    const std::vector<std::uint8_t> rgba{255, 0,  0,  255, 0, 255, 0, 255, 0,   0,   255, 255,
+                                         10,  20, 30, 255, 1, 2,   3, 255, 200, 100, 50,  255};
     REQUIRE(writePng(path, 3, 2, rgba).ok());
     int width = 0;
     int height = 0;

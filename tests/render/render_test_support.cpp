@@ -77,9 +77,7 @@ TriMesh ellipsoidMesh(glm::vec3 radii, int slices, int stacks)
             mesh.normals.push_back(ellipsoidNormal(radii, p));
         }
     }
-    const auto index = [slices](int i, int j) {
-        return static_cast<unsigned>(i * slices + (j % slices));
-    };
+    const auto index = [slices](int i, int j) { return static_cast<unsigned>(i * slices + (j % slices)); };
     for (int i = 0; i < stacks; ++i) {
         for (int j = 0; j < slices; ++j) {
             // theta grows downward from +z and phi counter-clockwise about +z:
@@ -97,8 +95,8 @@ TriMesh ellipsoidMesh(glm::vec3 radii, int slices, int stacks)
 
 glm::vec3 Image::atPixel(int x, int y) const
 {
-    const std::size_t i = 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                               static_cast<std::size_t>(x));
+    const std::size_t i =
+        4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
     return glm::vec3(rgba[i], rgba[i + 1], rgba[i + 2]) / 255.0f;
 }
 
@@ -127,8 +125,7 @@ ImageChecks::~ImageChecks()
     const std::filesystem::path folder = PLATEFIT_TEST_OUTPUT_DIR;
     std::error_code ignored;
     std::filesystem::create_directories(folder, ignored);
-    const Status written = writePng(folder / (m_name + ".png"), m_image.width, m_image.height,
-                                    m_image.rgba);
+    const Status written = writePng(folder / (m_name + ".png"), m_image.width, m_image.height, m_image.rgba);
     MESSAGE((written ? "saved " + (folder / (m_name + ".png")).string() : written.error()));
 }
 

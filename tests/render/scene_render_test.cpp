@@ -296,8 +296,8 @@ TEST_CASE("presets give the silhouettes of a mesh long in y, and the inset turns
         const float ratio = size.x / size.y;
         const float expected = e.across / e.upDown;
         checks.check(std::abs(ratio - expected) < 0.06f * expected,
-                     std::string(e.name) + ": width / height " + std::to_string(ratio) +
-                         ", expected " + std::to_string(expected));
+                     std::string(e.name) + ": width / height " + std::to_string(ratio) + ", expected " +
+                         std::to_string(expected));
         if (e.preset == ViewPreset::Sagittal) {
             sagittalSize = size;
         } else if (e.preset == ViewPreset::Coronal) {
@@ -360,7 +360,8 @@ TEST_CASE("markers crowded on screen shrink to a dotted line; spaced ones keep t
     const test::Image crowded = f.render(content, camera, {0, 0, imageSize.x, imageSize.y});
     test::ImageChecks crowdedChecks(crowded, "markers_crowded");
     const int thin = markerRunHeight(crowded, middle, style.marker);
-    crowdedChecks.check(thin >= 3 && thin <= 5, "crowded markers are a thin line (" + std::to_string(thin) + " px)");
+    crowdedChecks.check(thin >= 3 && thin <= 5,
+                        "crowded markers are a thin line (" + std::to_string(thin) + " px)");
 
     content.markers = {lateralPoint(-10, 0), lateralPoint(0, 0), lateralPoint(10, 0)};
     const test::Image spaced = f.render(content, camera, {0, 0, imageSize.x, imageSize.y});
@@ -406,11 +407,11 @@ TEST_CASE("the ray through a projected surface point picks that point back")
     int tested = 0;
     for (std::size_t t = 0; t < f.boneMesh.triangles.size() && tested < 12; t += 397) {
         const glm::uvec3 tri = f.boneMesh.triangles[t];
-        const glm::vec3 p = (f.boneMesh.positions[tri.x] + f.boneMesh.positions[tri.y] +
-                             f.boneMesh.positions[tri.z]) / 3.0f;
-        const glm::vec3 normal = glm::normalize(glm::cross(
-            f.boneMesh.positions[tri.y] - f.boneMesh.positions[tri.x],
-            f.boneMesh.positions[tri.z] - f.boneMesh.positions[tri.x]));
+        const glm::vec3 p =
+            (f.boneMesh.positions[tri.x] + f.boneMesh.positions[tri.y] + f.boneMesh.positions[tri.z]) / 3.0f;
+        const glm::vec3 normal =
+            glm::normalize(glm::cross(f.boneMesh.positions[tri.y] - f.boneMesh.positions[tri.x],
+                                      f.boneMesh.positions[tri.z] - f.boneMesh.positions[tri.x]));
         if (glm::dot(normal, camera.forward()) > -0.3f) {
             continue; // seen edge-on or from behind: another part of the bone may be first
         }

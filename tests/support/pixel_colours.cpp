@@ -2,10 +2,7 @@
 
 namespace platefit::test {
 
-bool isIvory(glm::vec3 c)
-{
-    return c.r > 0.3f && c.r >= c.g && c.g >= c.b && c.b > 0.72f * c.r;
-}
+bool isIvory(glm::vec3 c) { return c.r > 0.3f && c.r >= c.g && c.g >= c.b && c.b > 0.72f * c.r; }
 
 bool isGold(glm::vec3 c) { return c.r > 0.3f && c.r >= c.g && c.g > c.b && c.b < 0.55f * c.r; }
 

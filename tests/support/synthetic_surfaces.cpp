@@ -14,22 +14,15 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 
-int cellCount(float extent, float cellSize)
-{
-    return std::max(1, int(std::lround(extent / cellSize)));
-}
+int cellCount(float extent, float cellSize) { return std::max(1, int(std::lround(extent / cellSize))); }
 
 // Coordinate i of n steps from lo to hi; every face that shares a line uses the
 // same call, so the shared vertices weld.
-float lattice(float lo, float hi, int n, int i)
-{
-    return i == n ? hi : lo + (hi - lo) * float(i) / float(n);
-}
+float lattice(float lo, float hi, int n, int i) { return i == n ? hi : lo + (hi - lo) * float(i) / float(n); }
 
 // Appends an nu x nv grid whose corner (i, j) is at(i, j). Triangles face along
 // (at(i+1, j) - at(i, j)) x (at(i, j+1) - at(i, j)), or the opposite when flip.
-template <class At, class Keep>
-void appendGrid(TriMesh& mesh, int nu, int nv, bool flip, At at, Keep keep)
+template <class At, class Keep> void appendGrid(TriMesh& mesh, int nu, int nv, bool flip, At at, Keep keep)
 {
     const auto base = std::uint32_t(mesh.positions.size());
     for (int j = 0; j <= nv; ++j) {
@@ -82,8 +75,7 @@ void orientAwayFromOrigin(TriMesh& mesh)
 }
 
 // Heightfield grid over |x|, |y| <= size / 2.
-template <class Height, class Keep>
-TriMesh heightField(float size, float cellSize, Height height, Keep keep)
+template <class Height, class Keep> TriMesh heightField(float size, float cellSize, Height height, Keep keep)
 {
     TriMesh mesh;
     const int n = cellCount(size, cellSize);
@@ -122,8 +114,7 @@ TriMesh planeWithHoleMesh(float size, float holeHalfWidth, float cellSize)
 TriMesh sineWaveMesh(float amplitude, float wavelength, float size, float cellSize)
 {
     return heightField(
-        size, cellSize,
-        [&](float x, float) { return amplitude * std::sin(2.0f * kPi * x / wavelength); },
+        size, cellSize, [&](float x, float) { return amplitude * std::sin(2.0f * kPi * x / wavelength); },
         [](int, int) { return true; });
 }
 
@@ -131,22 +122,19 @@ TriMesh sphereMesh(float radius, int subdivisions)
 {
     TriMesh mesh;
     const float g = (1.0f + std::sqrt(5.0f)) / 2.0f;
-    const glm::vec3 corners[12] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
-                                   {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
-                                   {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+    const glm::vec3 corners[12] = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+                                   {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
     for (const auto& c : corners) {
         mesh.positions.push_back(glm::normalize(c));
     }
-    mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                      {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                      {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                      {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+    mesh.triangles = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     for (int level = 0; level < subdivisions; ++level) {
         std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
         const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
             const auto key = std::minmax(a, b);
-            const auto [it, inserted] =
-                midpoints.try_emplace(key, std::uint32_t(mesh.positions.size()));
+            const auto [it, inserted] = midpoints.try_emplace(key, std::uint32_t(mesh.positions.size()));
             if (inserted) {
                 mesh.positions.push_back(glm::normalize(mesh.positions[a] + mesh.positions[b]));
             }
@@ -155,8 +143,7 @@ TriMesh sphereMesh(float radius, int subdivisions)
         std::vector<glm::uvec3> finer;
         finer.reserve(mesh.triangles.size() * 4);
         for (const auto& t : mesh.triangles) {
-            const std::uint32_t ab = midpoint(t.x, t.y), bc = midpoint(t.y, t.z),
-                                ca = midpoint(t.z, t.x);
+            const std::uint32_t ab = midpoint(t.x, t.y), bc = midpoint(t.y, t.z), ca = midpoint(t.z, t.x);
             finer.push_back({t.x, ab, ca});
             finer.push_back({t.y, bc, ab});
             finer.push_back({t.z, ca, bc});
@@ -184,9 +171,8 @@ TriMesh cylinderMesh(glm::vec3 axis, float radius, float length, int segments)
         return t * a + radius * (std::cos(angle) * u + std::sin(angle) * v);
     };
     TriMesh mesh;
-    appendGrid(mesh, segments, rows, false, [&](int i, int j) {
-        return rim(i, lattice(-0.5f * length, 0.5f * length, rows, j));
-    });
+    appendGrid(mesh, segments, rows, false,
+               [&](int i, int j) { return rim(i, lattice(-0.5f * length, 0.5f * length, rows, j)); });
     for (const float t : {-0.5f * length, 0.5f * length}) {
         const auto centre = std::uint32_t(mesh.positions.size());
         mesh.positions.push_back(t * a);

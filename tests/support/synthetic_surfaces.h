@@ -25,8 +25,8 @@ TriMesh sphereMesh(float radius = 50.0f, int subdivisions = 6);
 // Capped cylinder centred at the origin along unit `axis`. The side has
 // `segments` facets around (256 at r = 30: at most 0.0023 mm inside the
 // circle) and rows of about 1 mm along the axis. Closed.
-TriMesh cylinderMesh(glm::vec3 axis = {0.0f, 0.0f, 1.0f}, float radius = 30.0f,
-                     float length = 120.0f, int segments = 256);
+TriMesh cylinderMesh(glm::vec3 axis = {0.0f, 0.0f, 1.0f}, float radius = 30.0f, float length = 120.0f,
+                     int segments = 256);
 
 // Height field z = amplitude * sin(2 pi x / wavelength) over the square
 // |x|, |y| <= size / 2, normal roughly +Z. Open.

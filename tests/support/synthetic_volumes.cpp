@@ -43,12 +43,14 @@ std::function<float(glm::vec3)> shellField(glm::vec3 centre, float inner, float 
 // A CT volume as INRIMAGE-4 floats: a 256-byte header, then the voxels.
 void writeFloatInr(const std::filesystem::path& path, const Volume& volume)
 {
-    std::string header = "#INRIMAGE-4#{\nXDIM=" + std::to_string(volume.dims.x) + "\nYDIM=" +
-                         std::to_string(volume.dims.y) + "\nZDIM=" + std::to_string(volume.dims.z) +
+    std::string header = "#INRIMAGE-4#{\nXDIM=" + std::to_string(volume.dims.x) +
+                         "\nYDIM=" + std::to_string(volume.dims.y) +
+                         "\nZDIM=" + std::to_string(volume.dims.z) +
                          "\nVDIM=1\nTYPE=float\nPIXSIZE=32 bits\nCPU=decm\nVX=1\nVY=1\nVZ=1\n";
     header.append(256 - header.size() - 4, '\n');
     header += "##}\n";
-    std::string bytes(reinterpret_cast<const char*>(volume.values.data()), volume.values.size() * sizeof(float));
+    std::string bytes(reinterpret_cast<const char*>(volume.values.data()),
+                      volume.values.size() * sizeof(float));
     test::writeBytes(path, header + bytes);
 }
 

@@ -85,7 +85,8 @@ TEST_CASE("data shorter than the header says")
     test::writeNrrd(dir / "a.nrrd", small(), {});
     std::string nrrd = test::readAll(dir / "a.nrrd");
     test::writeBytes(dir / "b.nrrd", nrrd.substr(0, nrrd.size() - 10));
-    CHECK(has(errorOf(dir / "b.nrrd"), "data ends after " + std::to_string(bytes - 10) + " of " + std::to_string(bytes) + " bytes"));
+    CHECK(has(errorOf(dir / "b.nrrd"),
+              "data ends after " + std::to_string(bytes - 10) + " of " + std::to_string(bytes) + " bytes"));
     test::writeNifti(dir / "a.nii", small(), {});
     const std::string nii = test::readAll(dir / "a.nii");
     test::writeBytes(dir / "b.nii", nii.substr(0, nii.size() - 1));
@@ -109,7 +110,8 @@ TEST_CASE("unsupported voxel types")
     test::writeNrrd(dir / "a.nrrd", small(), {});
     test::writeBytes(dir / "b.nrrd", withLine(test::readAll(dir / "a.nrrd"), "type: short", "type: int64"));
     CHECK(has(errorOf(dir / "b.nrrd"), "unsupported voxel type 'int64'"));
-    test::writeBytes(dir / "c.nrrd", withLine(test::readAll(dir / "a.nrrd"), "encoding: raw", "encoding: bzip2"));
+    test::writeBytes(dir / "c.nrrd",
+                     withLine(test::readAll(dir / "a.nrrd"), "encoding: raw", "encoding: bzip2"));
     CHECK(has(errorOf(dir / "c.nrrd"), "unsupported encoding 'bzip2'"));
     test::writeNifti(dir / "a.nii", small(), {});
     std::string nii = test::readAll(dir / "a.nii");
@@ -121,7 +123,8 @@ TEST_CASE("unsupported voxel types")
     test::writeBytes(dir / "b.mha", withLine(test::readAll(dir / "a.mha"), "MET_SHORT", "MET_LONG_LONG"));
     CHECK(has(errorOf(dir / "b.mha"), "unsupported voxel type 'MET_LONG_LONG'"));
     test::writeInr(dir / "a.inr", small(), {});
-    test::writeBytes(dir / "b.inr", withLine(test::readAll(dir / "a.inr"), "TYPE=signed fixed", "TYPE=packed      "));
+    test::writeBytes(dir / "b.inr",
+                     withLine(test::readAll(dir / "a.inr"), "TYPE=signed fixed", "TYPE=packed      "));
     CHECK(has(errorOf(dir / "b.inr"), "unsupported voxel type 'packed'"));
 }
 

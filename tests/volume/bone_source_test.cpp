@@ -31,15 +31,16 @@ const glm::vec3 centre(10.0f, -20.0f, 30.0f);
 std::filesystem::path writeCtShell(const std::filesystem::path& dir)
 {
     const auto shell = test::shellField(centre, 12.0f, 20.0f);
-    const Volume v = test::sampleVolume(glm::ivec3(48), glm::vec3(1.0f), centre - glm::vec3(23.5f), glm::mat3(1.0f),
-                                        [&](glm::vec3 p) { return std::clamp(300.0f + 150.0f * shell(p), -1000.0f, 1000.0f); });
+    const Volume v = test::sampleVolume(
+        glm::ivec3(48), glm::vec3(1.0f), centre - glm::vec3(23.5f), glm::mat3(1.0f),
+        [&](glm::vec3 p) { return std::clamp(300.0f + 150.0f * shell(p), -1000.0f, 1000.0f); });
     const std::filesystem::path path = dir / "shell.nrrd";
     test::writeNrrd(path, v, {VoxelType::Int16, 1, 0});
     return path;
 }
 
-SurfaceSource source(const std::filesystem::path& path, const std::string& iso, int step = 1, bool allPieces = false,
-                     float scale = 1.0f)
+SurfaceSource source(const std::filesystem::path& path, const std::string& iso, int step = 1,
+                     bool allPieces = false, float scale = 1.0f)
 {
     return SurfaceSource{path, scale, iso, step, allPieces};
 }
@@ -176,7 +177,8 @@ TEST_CASE("platefit convert writes the bone surface as STL")
     CHECK(checkShell(written->mesh).closedOutward());
     CHECK(test::worstSphereDistance(written->mesh, centre, {20.0f}) < 0.5f);
 
-    const auto all = runPlatefit({"convert", volume, "--iso", "300", "--all-pieces", "--step", "2", "--out", out});
+    const auto all =
+        runPlatefit({"convert", volume, "--iso", "300", "--all-pieces", "--step", "2", "--out", out});
     REQUIRE_MESSAGE(all.code == ExitOk, all.err);
     CHECK(contains(all.out, "2 pieces, closed"));
 
@@ -195,10 +197,10 @@ TEST_CASE("--mesh accepts a volume with --iso")
 {
     const std::filesystem::path dir = test::scratchDir("volume/place_volume");
     const std::string volume = writeCtShell(dir).string();
-    const std::string top = std::to_string(centre.x) + "," + std::to_string(centre.y) + "," +
-                            std::to_string(centre.z + 20.0f);
-    const auto placed = runPlatefit({"place", "--mesh", volume, "--iso", "bone", "--plate", "M-4138", "--center", top,
-                                     "--out", (dir / "plate.stl").string()});
+    const std::string top =
+        std::to_string(centre.x) + "," + std::to_string(centre.y) + "," + std::to_string(centre.z + 20.0f);
+    const auto placed = runPlatefit({"place", "--mesh", volume, "--iso", "bone", "--plate", "M-4138",
+                                     "--center", top, "--out", (dir / "plate.stl").string()});
     CHECK_MESSAGE(placed.code == ExitOk, placed.err);
     CHECK(std::filesystem::exists(dir / "plate.stl"));
     const auto noIso = runPlatefit({"place", "--mesh", volume, "--plate", "M-4138", "--center", top});
@@ -275,7 +277,8 @@ TEST_CASE("platefit convert opens the sample skull")
 TEST_CASE("bench-volume times a small synthetic CT")
 {
     const std::filesystem::path dir = test::scratchDir("volume/bench");
-    const auto run = runPlatefit({"bench-volume", "--size", "96,80,40", "--runs", "1", "--scratch", dir.string()});
+    const auto run =
+        runPlatefit({"bench-volume", "--size", "96,80,40", "--runs", "1", "--scratch", dir.string()});
     REQUIRE_MESSAGE(run.code == ExitOk, run.err);
     for (const char* row : {"read NRRD", "isosurface", "read + isosurface", "voxels/s", "triangles/s"}) {
         CHECK_MESSAGE(contains(run.out, row), row);

@@ -17,7 +17,8 @@ const glm::vec3 centre(25.3f, 24.6f, 25.1f);
 
 Volume ball(float radius, glm::vec3 spacing = glm::vec3(1.0f))
 {
-    return test::sampleVolume(glm::ivec3(51), spacing, glm::vec3(0.0f), glm::mat3(1.0f), test::ballField(centre, radius));
+    return test::sampleVolume(glm::ivec3(51), spacing, glm::vec3(0.0f), glm::mat3(1.0f),
+                              test::ballField(centre, radius));
 }
 
 } // namespace

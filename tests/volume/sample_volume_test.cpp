@@ -28,8 +28,8 @@ TEST_CASE("the sample INR skull gives one closed piece of skull size at iso 2.9"
     CHECK(check.components == 1);
     const glm::vec3 size = boundingBox(s.mesh).size();
     const float longest = std::max({size.x, size.y, size.z});
-    MESSAGE("sample skull: " << s.mesh.triangles.size() << " triangles, " << s.pieces << " pieces, "
-                             << size.x << " x " << size.y << " x " << size.z << " mm");
+    MESSAGE("sample skull: " << s.mesh.triangles.size() << " triangles, " << s.pieces << " pieces, " << size.x
+                             << " x " << size.y << " x " << size.z << " mm");
     CHECK(longest > 180.0f);
     CHECK(longest < 240.0f);
     // A skull is hollow: far less bone than its bounding box.

@@ -25,7 +25,8 @@ float radialNormalFraction(const TriMesh& mesh, glm::vec3 centre, float sign)
     std::size_t good = 0;
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
         const glm::vec3 radial = glm::normalize(mesh.positions[v] - centre) * sign;
-        good += glm::dot(radial, mesh.normals[v]) > std::cos(25.0f * std::numbers::pi_v<float> / 180.0f) ? 1 : 0;
+        good +=
+            glm::dot(radial, mesh.normals[v]) > std::cos(25.0f * std::numbers::pi_v<float> / 180.0f) ? 1 : 0;
     }
     return mesh.positions.empty() ? 0.0f : float(good) / float(mesh.positions.size());
 }

@@ -8,15 +8,28 @@
 
 #include "geometry/isosurface.h"
 #include "geometry/mesh_topology.h"
-#include "surface_checks.h"
 #include "support/test_files.h"
+#include "surface_checks.h"
 #include "volume_writers.h"
 
 using namespace platefit;
 
 namespace {
 
-enum class Format { Nrrd, NrrdGzip, Nhdr, NhdrGzip, Nifti, NiftiGzip, NiftiQform, Mhd, MhdZlib, Mha, Inr, InrGzip };
+enum class Format {
+    Nrrd,
+    NrrdGzip,
+    Nhdr,
+    NhdrGzip,
+    Nifti,
+    NiftiGzip,
+    NiftiQform,
+    Mhd,
+    MhdZlib,
+    Mha,
+    Inr,
+    InrGzip
+};
 
 struct FormatCase {
     const char* name;
@@ -39,12 +52,14 @@ Volume grid(const FormatCase& c, const std::function<float(glm::vec3)>& field)
     const glm::mat3 rotation(glm::vec3(std::cos(a), std::sin(a), 0), glm::vec3(-std::sin(a), std::cos(a), 0),
                              glm::vec3(0, 0, 1));
     if (!hasFrame(c)) {
-        return test::sampleVolume(glm::ivec3(47), glm::vec3(1.0f, 1.0f, 1.1f), glm::vec3(0.0f), glm::mat3(1.0f), field);
+        return test::sampleVolume(glm::ivec3(47), glm::vec3(1.0f, 1.0f, 1.1f), glm::vec3(0.0f),
+                                  glm::mat3(1.0f), field);
     }
     const glm::vec3 spacing(0.9f, 1.0f, 1.2f);
     const glm::mat3 direction = rotation;
     // The grid's middle lands near the ball's centre.
-    const glm::vec3 origin = ballCentre(c) - direction * (0.5f * glm::vec3(46.0f) * spacing) + glm::vec3(0.31f, -0.22f, 0.17f);
+    const glm::vec3 origin =
+        ballCentre(c) - direction * (0.5f * glm::vec3(46.0f) * spacing) + glm::vec3(0.31f, -0.22f, 0.17f);
     return test::sampleVolume(glm::ivec3(47), spacing, origin, direction, field);
 }
 
@@ -58,7 +73,9 @@ std::filesystem::path write(const FormatCase& c, const Volume& v, const std::str
     case Format::NhdrGzip: test::writeNrrd(dir / "v.nhdr", v, c.encoding, true, true); return dir / "v.nhdr";
     case Format::Nifti: test::writeNifti(dir / "v.nii", v, c.encoding); return dir / "v.nii";
     case Format::NiftiGzip: test::writeNifti(dir / "v.nii.gz", v, c.encoding, true); return dir / "v.nii.gz";
-    case Format::NiftiQform: test::writeNifti(dir / "v.nii", v, c.encoding, false, true); return dir / "v.nii";
+    case Format::NiftiQform:
+        test::writeNifti(dir / "v.nii", v, c.encoding, false, true);
+        return dir / "v.nii";
     case Format::Mhd: test::writeMetaImage(dir / "v.mhd", v, c.encoding); return dir / "v.mhd";
     case Format::MhdZlib: test::writeMetaImage(dir / "v.mhd", v, c.encoding, true); return dir / "v.mhd";
     case Format::Mha: test::writeMetaImage(dir / "v.mha", v, c.encoding, true); return dir / "v.mha";
@@ -156,8 +173,8 @@ TEST_CASE("an anisotropic, translated, rotated NRRD lands where its header says"
 
 TEST_CASE("a NRRD header with Windows line ends reads the same")
 {
-    const Volume v = test::sampleVolume(glm::ivec3(10, 9, 8), glm::vec3(1.5f), glm::vec3(5.0f), glm::mat3(1.0f),
-                                        test::ballField(glm::vec3(12.0f), 4.0f));
+    const Volume v = test::sampleVolume(glm::ivec3(10, 9, 8), glm::vec3(1.5f), glm::vec3(5.0f),
+                                        glm::mat3(1.0f), test::ballField(glm::vec3(12.0f), 4.0f));
     const std::filesystem::path dir = test::scratchDir("volume/crlf");
     test::writeNrrd(dir / "unix.nrrd", v, {VoxelType::Float32, 1, 0});
     const std::string lf = test::readAll(dir / "unix.nrrd");
@@ -176,8 +193,9 @@ TEST_CASE("a NRRD header with Windows line ends reads the same")
 
 TEST_CASE("NIfTI scl_slope and scl_inter rescale the stored values")
 {
-    const Volume v = test::sampleVolume(glm::ivec3(6, 5, 4), glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
-                                        [](glm::vec3 p) { return p.x + 10.0f * p.y + 100.0f * p.z; });
+    const Volume v =
+        test::sampleVolume(glm::ivec3(6, 5, 4), glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                           [](glm::vec3 p) { return p.x + 10.0f * p.y + 100.0f * p.z; });
     const std::filesystem::path dir = test::scratchDir("volume/nifti_slope");
     test::writeNifti(dir / "plain.nii", v, {VoxelType::Int16, 1, 0});
     std::string bytes = test::readAll(dir / "plain.nii");

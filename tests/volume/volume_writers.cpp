@@ -50,7 +50,8 @@ std::string nrrdTypeName(VoxelType t)
 
 std::string metaTypeName(VoxelType t)
 {
-    const char* names[] = {"MET_CHAR", "MET_UCHAR", "MET_SHORT", "MET_USHORT", "MET_INT", "MET_UINT", "MET_FLOAT", "MET_DOUBLE"};
+    const char* names[] = {"MET_CHAR", "MET_UCHAR", "MET_SHORT", "MET_USHORT",
+                           "MET_INT",  "MET_UINT",  "MET_FLOAT", "MET_DOUBLE"};
     return names[int(t)];
 }
 
@@ -99,7 +100,8 @@ std::vector<char> encodeVoxels(const Volume& volume, const Encoding& e)
 void writeGzip(const std::filesystem::path& path, const std::string& bytes)
 {
     gzFile file = gzopen(path.string().c_str(), "wb6");
-    if (!file || gzwrite(file, bytes.data(), unsigned(bytes.size())) != int(bytes.size()) || gzclose(file) != Z_OK) {
+    if (!file || gzwrite(file, bytes.data(), unsigned(bytes.size())) != int(bytes.size()) ||
+        gzclose(file) != Z_OK) {
         throw std::runtime_error("test could not write gzip " + path.string());
     }
 }
@@ -117,8 +119,8 @@ void writeNrrd(const std::filesystem::path& path, const Volume& volume, const En
 {
     std::ostringstream h;
     h << "NRRD0004\n# written by the platefit tests\ntype: " << nrrdTypeName(encoding.type)
-      << "\ndimension: 3\nspace: left-posterior-superior\nsizes: " << volume.dims.x << " " << volume.dims.y << " "
-      << volume.dims.z << "\nspace directions: ";
+      << "\ndimension: 3\nspace: left-posterior-superior\nsizes: " << volume.dims.x << " " << volume.dims.y
+      << " " << volume.dims.z << "\nspace directions: ";
     for (int a = 0; a < 3; ++a) {
         h << vectorText(volume.direction[a] * volume.spacing[a]) << (a < 2 ? " " : "\n");
     }
@@ -126,7 +128,8 @@ void writeNrrd(const std::filesystem::path& path, const Volume& volume, const En
       << "\nspace origin: " << vectorText(volume.origin) << "\n";
     const std::vector<char> data = encodeVoxels(volume, encoding);
     if (detached) {
-        const std::filesystem::path dataPath = path.parent_path() / (path.stem().string() + (gzip ? ".raw.gz" : ".raw"));
+        const std::filesystem::path dataPath =
+            path.parent_path() / (path.stem().string() + (gzip ? ".raw.gz" : ".raw"));
         h << "data file: " << dataPath.filename().string() << "\n\n";
         writeBytes(path, h.str());
         gzip ? writeGzip(dataPath, asText(data)) : writeBytes(dataPath, asText(data));
@@ -147,7 +150,9 @@ void writeNifti(const std::filesystem::path& path, const Volume& volume, const E
                 bool qform)
 {
     std::vector<char> header(352, '\0');
-    const auto at = [&](std::size_t offset, auto value) { std::memcpy(header.data() + offset, &value, sizeof(value)); };
+    const auto at = [&](std::size_t offset, auto value) {
+        std::memcpy(header.data() + offset, &value, sizeof(value));
+    };
     const int codes[] = {256, 2, 4, 512, 8, 768, 16, 64};
     at(0, std::int32_t(348));
     at(40, std::int16_t(3));
@@ -184,7 +189,8 @@ void writeNifti(const std::filesystem::path& path, const Volume& volume, const E
     gzip ? writeGzip(path, bytes) : writeBytes(path, bytes);
 }
 
-void writeMetaImage(const std::filesystem::path& path, const Volume& volume, const Encoding& encoding, bool compressed)
+void writeMetaImage(const std::filesystem::path& path, const Volume& volume, const Encoding& encoding,
+                    bool compressed)
 {
     const std::vector<char> raw = encodeVoxels(volume, encoding);
     const std::string data = compressed ? zlibCompress(raw) : asText(raw);
@@ -219,9 +225,13 @@ void writeInr(const std::filesystem::path& path, const Volume& volume, const Enc
                           encoding.type == VoxelType::Int32;
     std::ostringstream h;
     h << "#INRIMAGE-4#{\nXDIM=" << volume.dims.x << "\nYDIM=" << volume.dims.y << "\nZDIM=" << volume.dims.z
-      << "\nVDIM=1\nTYPE=" << (isFloat ? "float" : isSigned ? "signed fixed" : "unsigned fixed")
-      << "\nPIXSIZE=" << 8 * voxelBytes(encoding.type) << " bits\nCPU=" << (encoding.bigEndian ? "sun" : "decm")
-      << "\nVX=" << volume.spacing.x << "\nVY=" << volume.spacing.y << "\nVZ=" << volume.spacing.z << "\n";
+      << "\nVDIM=1\nTYPE="
+      << (isFloat    ? "float"
+          : isSigned ? "signed fixed"
+                     : "unsigned fixed")
+      << "\nPIXSIZE=" << 8 * voxelBytes(encoding.type)
+      << " bits\nCPU=" << (encoding.bigEndian ? "sun" : "decm") << "\nVX=" << volume.spacing.x
+      << "\nVY=" << volume.spacing.y << "\nVZ=" << volume.spacing.z << "\n";
     std::string header = h.str();
     header.append(256 - header.size() - 4, '\n');
     header += "##}\n";
@@ -254,7 +264,8 @@ void writeDicomSeries(const std::filesystem::path& folder, const Volume& volume,
         image.SetIntercept(intercept);
         std::vector<std::int16_t> pixels(sliceSize);
         for (std::size_t p = 0; p < sliceSize; ++p) {
-            pixels[p] = std::int16_t(std::lround((volume.values[std::size_t(k) * sliceSize + p] - intercept) / slope));
+            pixels[p] = std::int16_t(
+                std::lround((volume.values[std::size_t(k) * sliceSize + p] - intercept) / slope));
         }
         gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
         pixelData.SetByteValue(reinterpret_cast<const char*>(pixels.data()), std::uint32_t(sliceSize * 2));

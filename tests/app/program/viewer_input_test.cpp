@@ -50,9 +50,9 @@ bool canDriveX()
 // Runs a drive_*.sh script under a fresh virtual display.
 int drive(const std::string& script, const std::string& arguments)
 {
-    std::string command = "timeout 60 '" + std::string(PLATEFIT_XVFB_RUN) + "' -a -s '-screen 0 1280x900x24' bash '" +
-                          PLATEFIT_SOURCE_DIR + "/tests/app/program/" + script + "' '" + PLATEFIT_VIEWER + "' " +
-                          arguments;
+    std::string command = "timeout 60 '" + std::string(PLATEFIT_XVFB_RUN) +
+                          "' -a -s '-screen 0 1280x900x24' bash '" + PLATEFIT_SOURCE_DIR +
+                          "/tests/app/program/" + script + "' '" + PLATEFIT_VIEWER + "' " + arguments;
     return std::system(command.c_str());
 }
 
@@ -124,9 +124,10 @@ TEST_CASE("Alt+click, wheel, Keep, Ctrl+S and Ctrl+E under real X events")
 
     std::filesystem::path plan = folder / "box_plan.json"; // the viewer's default paths
     std::filesystem::path exported = folder / "box_plates.stl";
-    REQUIRE(drive("drive_viewer.sh", quoted(bone) + " " + std::to_string(width) + "x" + std::to_string(height) + " " +
-                                         std::to_string(x) + " " + std::to_string(y) + " " + quoted(plan) + " " +
-                                         quoted(exported) + " " + quoted(folder)) == 0);
+    REQUIRE(drive("drive_viewer.sh", quoted(bone) + " " + std::to_string(width) + "x" +
+                                         std::to_string(height) + " " + std::to_string(x) + " " +
+                                         std::to_string(y) + " " + quoted(plan) + " " + quoted(exported) +
+                                         " " + quoted(folder)) == 0);
 
     // After the click: the current plate's centre is the clicked surface point.
     auto placed = loadPlan(folder / "placed.json");
@@ -142,7 +143,8 @@ TEST_CASE("Alt+click, wheel, Keep, Ctrl+S and Ctrl+E under real X events")
     const PlannedPlate& kept = saved->plates[0];
     CHECK(kept.kept);
     CHECK(glm::distance(kept.center, placed->plates[0].center) < 1e-3f);
-    CHECK(std::abs(degreesBetween(kept.direction, placed->plates[0].direction) - 2.0f * wheelStepDegrees) < 0.2f);
+    CHECK(std::abs(degreesBetween(kept.direction, placed->plates[0].direction) - 2.0f * wheelStepDegrees) <
+          0.2f);
     CHECK(std::abs(glm::dot(kept.direction, glm::vec3(0.0f, 1.0f, 0.0f))) < 1e-3f); // still in the face
 
     // The quick export: one closed, outward shell lying on the face around the click.
@@ -184,19 +186,20 @@ TEST_CASE("a baseline marker dragged with Alt held bends the baseline through wh
     // 12 pixels apart; take the shown marker nearest 10 mm from the centre.
     float pixelsPerMm = glm::length(glm::vec2(pixel(centre + 10.0f * along) - pixel(centre))) / 10.0f;
     int stride = static_cast<int>(std::ceil(12.0f / pixelsPerMm));
-    float s = static_cast<float>(stride * std::max(1, static_cast<int>(std::lround(10.0f / static_cast<float>(stride)))));
+    float s = static_cast<float>(
+        stride * std::max(1, static_cast<int>(std::lround(10.0f / static_cast<float>(stride)))));
     const glm::vec3 from = centre + s * along;
     const glm::vec3 to = from + glm::vec3(0.0f, 0.0f, 4.0f); // 4 mm up the face: an in-plane bend
     glm::ivec2 fromPixel = pixel(from), toPixel = pixel(to);
-    INFO("dragging the marker at s = " << s << " mm from pixel " << fromPixel.x << ", " << fromPixel.y << " to "
-                                       << toPixel.x << ", " << toPixel.y);
+    INFO("dragging the marker at s = " << s << " mm from pixel " << fromPixel.x << ", " << fromPixel.y
+                                       << " to " << toPixel.x << ", " << toPixel.y);
 
     std::filesystem::path plan = folder / "box_plan.json"; // the viewer's default path
     REQUIRE(drive("drive_marker_drag.sh", quoted(bone) + " 0,-20,0 " + std::to_string(width) + "x" +
-                                              std::to_string(height) + " " + std::to_string(fromPixel.x) + " " +
-                                              std::to_string(fromPixel.y) + " " + std::to_string(toPixel.x) + " " +
-                                              std::to_string(toPixel.y) + " " + quoted(plan) + " " +
-                                              quoted(folder)) == 0);
+                                              std::to_string(height) + " " + std::to_string(fromPixel.x) +
+                                              " " + std::to_string(fromPixel.y) + " " +
+                                              std::to_string(toPixel.x) + " " + std::to_string(toPixel.y) +
+                                              " " + quoted(plan) + " " + quoted(folder)) == 0);
 
     auto saved = loadPlan(plan);
     REQUIRE(saved.ok());
@@ -224,7 +227,8 @@ TEST_CASE("a baseline marker dragged with Alt held bends the baseline through wh
     CHECK(nearest < 0.05f);
 }
 
-TEST_CASE("a threshold typed into the Bone threshold slider keeps the plan's plate, moved onto the new surface")
+TEST_CASE(
+    "a threshold typed into the Bone threshold slider keeps the plan's plate, moved onto the new surface")
 {
     if (!canDriveX()) {
         return;

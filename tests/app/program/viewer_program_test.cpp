@@ -5,8 +5,8 @@
 #include <doctest/doctest.h>
 
 #include <cstdlib>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 
@@ -31,8 +31,8 @@ using test::statusHeight;
 int runViewer(const std::string& arguments)
 {
     std::string command = std::string(PLATEFIT_XVFB_RUN) + " -a -s '-screen 0 1280x1024x24' '" +
-                          PLATEFIT_VIEWER + "' " + arguments + " --frames 3 --size " +
-                          std::to_string(width) + "x" + std::to_string(height);
+                          PLATEFIT_VIEWER + "' " + arguments + " --frames 3 --size " + std::to_string(width) +
+                          "x" + std::to_string(height);
     return std::system(command.c_str());
 }
 
@@ -59,7 +59,9 @@ int viewPixels(const std::filesystem::path& png, const std::function<bool(glm::v
 // centre or the grey background).
 int goldPixels(const std::filesystem::path& png)
 {
-    return viewPixels(png, [](glm::vec3 c) { return c.r > 0.35f && c.r - c.b > 0.22f && c.g > 0.45f * c.r && c.g < 0.9f * c.r; });
+    return viewPixels(png, [](glm::vec3 c) {
+        return c.r > 0.35f && c.r - c.b > 0.22f && c.g > 0.45f * c.r && c.g < 0.9f * c.r;
+    });
 }
 
 } // namespace
@@ -100,11 +102,12 @@ TEST_CASE("a CT volume opened without a threshold is previewed while the thresho
 {
     auto folder = test::scratchDir("viewer_program_volume");
     std::filesystem::path ball = folder / "ball.inr";
-    test::writeFloatInr(ball, test::sampleVolume({48, 48, 48}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
-                                      test::ballField(glm::vec3(24.0f), 18.0f)));
+    test::writeFloatInr(ball, test::sampleVolume({48, 48, 48}, glm::vec3(1.0f), glm::vec3(0.0f),
+                                                 glm::mat3(1.0f), test::ballField(glm::vec3(24.0f), 18.0f)));
     std::filesystem::path png = folder / "choice.png";
     std::filesystem::path err = folder / "err.txt";
-    REQUIRE(runViewer("'" + ball.string() + "' --screenshot '" + png.string() + "' 2> '" + err.string() + "'") == 0);
+    REQUIRE(runViewer("'" + ball.string() + "' --screenshot '" + png.string() + "' 2> '" + err.string() +
+                      "'") == 0);
     std::ifstream errors(err);
     std::string message((std::istreambuf_iterator<char>(errors)), std::istreambuf_iterator<char>());
     CHECK(message.empty());
@@ -118,7 +121,8 @@ TEST_CASE("a bad file on the viewer's command line fails with a message, not a c
 {
     auto folder = test::scratchDir("viewer_program_bad");
     test::writeBytes(folder / "broken.stl", "solid nothing\n");
-    int status = runViewer("'" + (folder / "broken.stl").string() + "' 2> '" + (folder / "err.txt").string() + "'");
+    int status =
+        runViewer("'" + (folder / "broken.stl").string() + "' 2> '" + (folder / "err.txt").string() + "'");
     CHECK(status != 0);
     std::ifstream err(folder / "err.txt");
     std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());

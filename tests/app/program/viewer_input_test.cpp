@@ -58,6 +58,32 @@ int drive(const std::string& script, const std::string& arguments)
 
 std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
+// An 80 x 40 x 60 mm box saved as folder/box.stl, and where the viewer's
+// coronal view shows a point of it: the camera the viewer sets up for its view
+// rectangle. The front face (y = -20) faces that camera.
+struct CoronalBox {
+    std::filesystem::path file;
+    TriMesh mesh;
+    Camera camera;
+
+    explicit CoronalBox(const std::filesystem::path& folder)
+        : file(folder / "box.stl"),
+          mesh(test::gridBoxMesh({-40.0f, -20.0f, -30.0f}, {40.0f, 20.0f, 30.0f}, 2.0f))
+    {
+        REQUIRE(writeStl(file, mesh).ok());
+        camera.setPreset(ViewPreset::Coronal);
+        camera.frame(boundingBox(mesh), static_cast<float>(view().x) / static_cast<float>(view().y));
+    }
+    static glm::ivec2 view() { return {width - panelWidth, height - statusHeight}; }
+    // The window pixel showing p.
+    glm::ivec2 pixel(glm::vec3 p) const
+    {
+        glm::vec3 projected = camera.project(p, view());
+        return {panelWidth + static_cast<int>(std::lround(projected.x)),
+                static_cast<int>(std::lround(projected.y))};
+    }
+};
+
 // A ball of bone in a 48^3 volume of 1 mm voxels: the value is radius - the
 // distance from ballCentre, so the surface at threshold t has radius radius - t.
 const glm::vec3 ballCentre(24.0f);
@@ -106,20 +132,11 @@ TEST_CASE("Alt+click, wheel, Keep, Ctrl+S and Ctrl+E under real X events")
         return;
     }
     auto folder = test::scratchDir("viewer_input");
-    std::filesystem::path bone = folder / "box.stl";
-    TriMesh box = test::gridBoxMesh({-40.0f, -20.0f, -30.0f}, {40.0f, 20.0f, 30.0f}, 2.0f);
-    REQUIRE(writeStl(bone, box).ok());
-
-    // Where the viewer's coronal view shows a point of the front face (y = -20,
-    // facing the camera): the same camera the viewer sets up for its view rectangle.
-    const glm::vec3 target{8.0f, -20.0f, 6.0f};
-    const glm::ivec2 view(width - panelWidth, height - statusHeight);
-    Camera camera;
-    camera.setPreset(ViewPreset::Coronal);
-    camera.frame(boundingBox(box), static_cast<float>(view.x) / static_cast<float>(view.y));
-    glm::vec3 projected = camera.project(target, view);
-    int x = panelWidth + static_cast<int>(std::lround(projected.x));
-    int y = static_cast<int>(std::lround(projected.y));
+    const CoronalBox box(folder);
+    const std::filesystem::path& bone = box.file;
+    const glm::vec3 target{8.0f, -20.0f, 6.0f}; // on the front face
+    const glm::ivec2 click = box.pixel(target);
+    const int x = click.x, y = click.y;
     INFO("clicking window pixel " << x << ", " << y);
 
     std::filesystem::path plan = folder / "box_plan.json"; // the viewer's default paths
@@ -165,23 +182,14 @@ TEST_CASE("a baseline marker dragged with Alt held bends the baseline through wh
         return;
     }
     auto folder = test::scratchDir("viewer_marker_drag");
-    std::filesystem::path bone = folder / "box.stl";
-    TriMesh box = test::gridBoxMesh({-40.0f, -20.0f, -30.0f}, {40.0f, 20.0f, 30.0f}, 2.0f);
-    REQUIRE(writeStl(bone, box).ok());
+    const CoronalBox box(folder);
+    const std::filesystem::path& bone = box.file;
 
     // The plate is placed at the middle of the front face (y = -20); at angle 0
     // its baseline runs along normalize(N x Z) = -x.
     const glm::vec3 centre{0.0f, -20.0f, 0.0f};
     const glm::vec3 along{-1.0f, 0.0f, 0.0f};
-    const glm::ivec2 view(width - panelWidth, height - statusHeight);
-    Camera camera;
-    camera.setPreset(ViewPreset::Coronal);
-    camera.frame(boundingBox(box), static_cast<float>(view.x) / static_cast<float>(view.y));
-    auto pixel = [&](glm::vec3 p) {
-        glm::vec3 projected = camera.project(p, view);
-        return glm::ivec2(panelWidth + static_cast<int>(std::lround(projected.x)),
-                          static_cast<int>(std::lround(projected.y)));
-    };
+    auto pixel = [&](glm::vec3 p) { return box.pixel(p); };
     // The viewer shows every stride-th sample (1 mm apart) so that markers stay
     // 12 pixels apart; take the shown marker nearest 10 mm from the centre.
     float pixelsPerMm = glm::length(glm::vec2(pixel(centre + 10.0f * along) - pixel(centre))) / 10.0f;
@@ -214,7 +222,7 @@ TEST_CASE("a baseline marker dragged with Alt held bends the baseline through wh
     CHECK(glm::distance(marker.position, to) < 0.6f);      // where it was dropped (pixels are ~0.15 mm)
 
     // The baseline of the saved plan passes through the dropped marker.
-    auto surface = Surface::build(std::make_shared<const TriMesh>(box));
+    auto surface = Surface::build(std::make_shared<const TriMesh>(box.mesh));
     REQUIRE(surface.ok());
     auto catalog = Catalog::builtin();
     REQUIRE(catalog.ok());

@@ -1,5 +1,6 @@
 // The file browser lists one folder at a time; errors (no permission, a
-// vanished folder) show inside it instead of closing it.
+// vanished folder) show inside it instead of closing it. With no file named,
+// Open takes the folder itself (a DICOM series).
 #include "app/file_browser.h"
 
 #include <algorithm>
@@ -82,8 +83,9 @@ std::optional<std::filesystem::path> FileBrowser::draw()
         return std::nullopt;
     }
     std::optional<std::filesystem::path> chosen;
+    std::optional<std::filesystem::path> enter;
     if (ImGui::Button("Up") && m_folder.has_parent_path()) {
-        list(m_folder.parent_path());
+        enter = m_folder.parent_path();
     }
     ImGui::SameLine();
     ImGui::TextUnformatted(m_folder.string().c_str());
@@ -92,7 +94,6 @@ std::optional<std::filesystem::path> FileBrowser::draw()
     }
     float footer = ImGui::GetFrameHeightWithSpacing() * 2.0f + 4.0f;
     ImGui::BeginChild("entries", ImVec2(0, -footer), true);
-    std::optional<std::filesystem::path> enter;
     for (const Entry& entry : m_entries) {
         std::string label = entry.folder ? "[" + entry.name + "]" : entry.name;
         if (ImGui::Selectable(label.c_str(), !entry.folder && entry.name == m_name,
@@ -110,6 +111,9 @@ std::optional<std::filesystem::path> FileBrowser::draw()
     ImGui::EndChild();
     if (enter) {
         list(*enter);
+        if (!m_forSaving) {
+            m_name.clear(); // a file chosen in the folder left behind
+        }
     }
     ImGui::SetNextItemWidth(-200.0f);
     ImGui::InputText("##name", &m_name);
@@ -117,9 +121,18 @@ std::optional<std::filesystem::path> FileBrowser::draw()
     if (ImGui::Checkbox("All files", &m_allFiles)) {
         list(m_folder);
     }
-    if (ImGui::Button(m_forSaving ? "Save" : "Open", ImVec2(100, 0)) && !m_name.empty()) {
+    // With no file named, Open takes the folder itself: a DICOM series is a folder of slices.
+    const bool folderItself = !m_forSaving && m_name.empty();
+    if (ImGui::Button(m_forSaving ? "Save" : folderItself ? "Open folder" : "Open", ImVec2(100, 0))) {
         std::filesystem::path typed(m_name);
-        chosen = typed.is_absolute() ? typed : m_folder / typed;
+        if (folderItself) {
+            chosen = m_folder;
+        } else if (!m_name.empty()) {
+            chosen = typed.is_absolute() ? typed : m_folder / typed;
+        }
+    }
+    if (folderItself && ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Opens this folder as a DICOM series (its slices as one CT volume)");
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {

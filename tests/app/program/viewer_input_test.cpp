@@ -5,12 +5,15 @@
 // bends the baseline through the point it was dropped on; a new value typed
 // into the Bone threshold slider of a plan on a CT volume moves its plate onto
 // the new surface; another volume opened from the panel is cancelled with Esc
-// (the plan stays) and opened with Enter. Skips when xdotool or Xvfb is missing.
+// (the plan stays) and opened with Enter; the file browser opens a folder as a
+// DICOM series. Skips when xdotool or Xvfb is missing.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -302,6 +305,26 @@ TEST_CASE("another CT volume opened and cancelled with Esc leaves the plan; Ente
     auto iso = parseIso(opened->meshIso);
     REQUIRE(iso.ok());
     CHECK(*iso == doctest::Approx(range.suggested).epsilon(1e-3));
+}
+
+TEST_CASE("the file browser opens a folder itself as a DICOM series when no file is named")
+{
+    if (!canDriveX()) {
+        return;
+    }
+    auto folder = test::scratchDir("viewer_browse_folder");
+    std::filesystem::path planPath = saveBallPlan(folder / "ball.inr");
+
+    // At 1000x700: the Open field's browse button, and the browser's name field and
+    // Open button (re-measure them on a screenshot when the panel or browser changes).
+    REQUIRE(drive("drive_browse_folder.sh",
+                  quoted(planPath) + " 1000x700 219 578 400 520 282 545 " + quoted(folder)) == 0);
+    // The folder holds no DICOM slices: opening it says so, naming the folder.
+    std::ifstream log(folder / "viewer.log");
+    std::string said((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    INFO("the viewer said: " << said);
+    CHECK(said.find("DICOM series '" + folder.string() + "'") != std::string::npos);
+    CHECK(said.find("ball.inr") == std::string::npos); // not the file named before the name was cleared
 }
 
 } // namespace platefit

@@ -79,6 +79,7 @@ PlateSlot AppState::newSlot(const std::string& article)
 
 void AppState::edited(PlateSlot& slot)
 {
+    m_unsaved = true;
     ++slot.revision;
     if (slot.placed && hasBone()) {
         slot.geometry = computePlate(*m_bone.surface, *m_catalog, slot.planned, false);
@@ -103,6 +104,7 @@ void AppState::openBone(Bone bone)
     m_kept.clear();
     m_selected.reset();
     m_current = newSlot(m_current.planned.article);
+    m_unsaved = false;
 }
 
 void AppState::replaceBone(Bone bone)
@@ -283,6 +285,7 @@ bool AppState::keep()
     m_kept.push_back(std::move(m_current));
     m_current = std::move(next);
     m_selected.reset();
+    m_unsaved = true;
     return true;
 }
 
@@ -292,6 +295,7 @@ void AppState::removeKept(std::size_t index)
         return;
     }
     m_kept.erase(m_kept.begin() + static_cast<std::ptrdiff_t>(index));
+    m_unsaved = true;
     if (m_selected && *m_selected == index) {
         m_selected.reset();
     } else if (m_selected && *m_selected > index) {
@@ -313,6 +317,7 @@ void AppState::makeCurrent(std::size_t index)
     chosen.planned.kept = false;
     m_current = std::move(chosen);
     m_selected.reset();
+    m_unsaved = true;
 }
 
 std::vector<std::pair<PlateSlot*, PlateJob>> AppState::takeJobs(bool withCurrent)

@@ -113,7 +113,9 @@ public:
 
     // --- files
     Plan toPlan() const;
-    Status savePlan(const std::filesystem::path& path) const;
+    Status savePlan(const std::filesystem::path& path);
+    // True when a placed plate would be lost: the plan changed since it was opened or saved.
+    bool hasUnsavedChanges() const { return m_unsaved && !placedPlates().empty(); }
     // Loads a plan and its bone (or the given bone instead of the plan's). A
     // warning (a bone that changed since the plan was saved) lands in *warning.
     Status openPlan(const std::filesystem::path& path,
@@ -137,6 +139,7 @@ private:
     std::vector<PlateSlot> m_kept;
     std::optional<std::size_t> m_selected;
     int m_nextId = 1;
+    bool m_unsaved = false; // an edit since the plan was opened or saved
 };
 
 // Loads a bone surface file (or a CT volume at its iso) into a queryable surface.

@@ -19,12 +19,16 @@ Plan AppState::toPlan() const
     return plan;
 }
 
-Status AppState::savePlan(const std::filesystem::path& path) const
+Status AppState::savePlan(const std::filesystem::path& path)
 {
     if (!hasBone()) {
         return fail("nothing to save: no bone surface is open");
     }
-    return platefit::savePlan(toPlan(), path);
+    Status saved = platefit::savePlan(toPlan(), path);
+    if (saved) {
+        m_unsaved = false;
+    }
+    return saved;
 }
 
 Status AppState::openPlan(const std::filesystem::path& path,
@@ -89,6 +93,7 @@ Status AppState::applyPlan(const Plan& plan)
             m_kept.push_back(std::move(slot));
         }
     }
+    m_unsaved = false; // as it is on disk
     return Done{};
 }
 

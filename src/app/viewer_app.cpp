@@ -146,6 +146,10 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     } else {
         glfwPollEvents();
     }
+    if (interactive && glfwWindowShouldClose(m_window) && !m_quitAnyway && m_state.hasUnsavedChanges()) {
+        glfwSetWindowShouldClose(m_window, GLFW_FALSE);
+        m_askingToQuit = true;
+    }
     if (m_dropped) {
         std::filesystem::path path = *std::exchange(m_dropped, std::nullopt);
         if (Status s = openAny(path, ""); !s) {
@@ -170,6 +174,7 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     }
     drawVolumeChoice();
     drawBrowser();
+    drawQuitPrompt();
     handleKeys();
     handleViewInput(); // after the panel, so a wheel notch turns the baseline drawn this frame
     submitJobs();

@@ -128,6 +128,8 @@ private:
     void drawStatusLine();
     void drawWelcome();
     void drawBrowser();
+    // Asks before a close would lose a plan that changed since it was saved.
+    void drawQuitPrompt();
 
     // viewer_input.cpp
     void handleViewInput();
@@ -191,6 +193,10 @@ private:
     float m_volumeIso = 0.0f; // the choice's threshold field
     float m_boneIso = 0.0f;   // the panel's threshold field, for a bone from a volume
     IsoRange m_boneRange;     // the values of the bone's volume
+
+    // Closing the window with unsaved plates asks first.
+    bool m_askingToQuit = false;
+    bool m_quitAnyway = false;
 
     // Status line
     std::string m_message;

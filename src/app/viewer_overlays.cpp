@@ -1,5 +1,6 @@
 // What the viewer shows besides the Controls panel: the status line at the
-// bottom, the welcome screen and the file browser.
+// bottom, the welcome screen, the file browser and the unsaved-plan prompt.
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include "app/ui_colours.h"
@@ -86,6 +87,44 @@ void ViewerApp::drawWelcome()
     }
     ImGui::TextDisabled("or drop a file onto this window");
     ImGui::End();
+}
+
+void ViewerApp::drawQuitPrompt()
+{
+    if (!m_askingToQuit) {
+        return;
+    }
+    ImGui::OpenPopup("Unsaved plan");
+    if (!ImGui::BeginPopupModal("Unsaved plan", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        return;
+    }
+    ImGui::TextUnformatted("The plan has changed since it was saved.");
+    ImGui::TextDisabled("Save plan writes %s", m_planPath.c_str());
+    auto quit = [this] {
+        m_askingToQuit = false;
+        m_quitAnyway = true;
+        glfwSetWindowShouldClose(m_window, GLFW_TRUE);
+        ImGui::CloseCurrentPopup();
+    };
+    if (ImGui::Button("Save plan and quit", ImVec2(170, 0))) {
+        savePlan();
+        if (!m_state.hasUnsavedChanges()) {
+            quit();
+        } else { // the message says why; the window stays
+            m_askingToQuit = false;
+            ImGui::CloseCurrentPopup();
+        }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Quit without saving", ImVec2(170, 0))) {
+        quit();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(100, 0))) {
+        m_askingToQuit = false;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
 }
 
 } // namespace platefit

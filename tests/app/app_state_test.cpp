@@ -308,4 +308,39 @@ TEST_CASE("what loading a bone notes stays with the bone, for the viewer to show
     CHECK(state.bone().warnings.empty());
 }
 
+TEST_CASE("a plan is unsaved from its first edit until it is saved or opened again")
+{
+    auto folder = test::scratchDir("app_state_unsaved");
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(writePlane(folder)).ok());
+    CHECK_FALSE(state.hasUnsavedChanges()); // nothing placed: nothing to lose
+    REQUIRE(state.placeAt({0.0f, 0.0f, 0.0f}).ok());
+    CHECK(state.hasUnsavedChanges());
+    const auto path = folder / "plan.json";
+    REQUIRE(state.savePlan(path).ok());
+    CHECK_FALSE(state.hasUnsavedChanges());
+
+    state.turn(5.0f);
+    CHECK(state.hasUnsavedChanges());
+    std::string warning;
+    REQUIRE(state.openPlan(path, std::nullopt, &warning).ok());
+    CHECK_FALSE(state.hasUnsavedChanges()); // as it is on disk
+
+    REQUIRE(state.keep());
+    CHECK(state.hasUnsavedChanges());
+    REQUIRE(state.savePlan(path).ok());
+    state.makeCurrent(0);
+    CHECK(state.hasUnsavedChanges());
+    REQUIRE(state.savePlan(path).ok());
+    REQUIRE(state.keep());
+    REQUIRE(state.savePlan(path).ok());
+    state.removeKept(0);
+    CHECK_FALSE(state.hasUnsavedChanges()); // no plate left that could be lost
+
+    REQUIRE(state.placeAt({5.0f, 0.0f, 0.0f}).ok());
+    CHECK(state.hasUnsavedChanges());
+    REQUIRE(state.openBone(writePlane(folder)).ok()); // a new bone starts a new, empty plan
+    CHECK_FALSE(state.hasUnsavedChanges());
+}
+
 } // namespace platefit

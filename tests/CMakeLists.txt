@@ -58,6 +58,16 @@ if(XVFB_RUN)
     PLATEFIT_XVFB_RUN="${XVFB_RUN}" PLATEFIT_VIEWER="$<TARGET_FILE:platefit>"
     PLATEFIT_XDOTOOL="$<$<BOOL:${XDOTOOL}>:${XDOTOOL}>" PLATEFIT_XVFB="$<$<BOOL:${XVFB}>:${XVFB}>")
   add_dependencies(platefit_viewer_program_tests platefit)
+  # A window manager's close button, for the test of closing with an unsaved plan.
+  find_package(X11)
+  if(X11_FOUND)
+    add_executable(platefit_wm_close app/program/tools/wm_close.cpp)
+    target_compile_options(platefit_wm_close PRIVATE ${PLATEFIT_WARNINGS})
+    target_link_libraries(platefit_wm_close PRIVATE X11::X11)
+    add_dependencies(platefit_viewer_program_tests platefit_wm_close)
+  endif()
+  target_compile_definitions(platefit_viewer_program_tests PRIVATE
+    PLATEFIT_WM_CLOSE="$<$<BOOL:${X11_FOUND}>:$<TARGET_FILE_DIR:platefit>/platefit_wm_close>")
   add_test(NAME app_viewer_program COMMAND platefit_viewer_program_tests --no-intro=true)
   set_tests_properties(app_viewer_program PROPERTIES TIMEOUT 600)
 else()

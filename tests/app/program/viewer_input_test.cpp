@@ -6,7 +6,8 @@
 // into the Bone threshold slider of a plan on a CT volume moves its plate onto
 // the new surface; another volume opened from the panel is cancelled with Esc
 // (the plan stays) and opened with Enter; the file browser opens a folder as a
-// DICOM series. Skips when xdotool or Xvfb is missing.
+// DICOM series; closing the window with an unsaved plate asks first. Skips when
+// xdotool or Xvfb is missing.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -325,6 +326,33 @@ TEST_CASE("the file browser opens a folder itself as a DICOM series when no file
     INFO("the viewer said: " << said);
     CHECK(said.find("DICOM series '" + folder.string() + "'") != std::string::npos);
     CHECK(said.find("ball.inr") == std::string::npos); // not the file named before the name was cleared
+}
+
+TEST_CASE("closing the window with an unsaved plate asks: save and quit, or quit without saving")
+{
+    if (!canDriveX()) {
+        return;
+    }
+    if (std::string(PLATEFIT_WM_CLOSE).empty()) {
+        MESSAGE("skipped: built without Xlib (Debian package libx11-dev) to close the window");
+        return;
+    }
+    auto folder = test::scratchDir("viewer_close");
+    const CoronalBox box(folder);
+    const std::filesystem::path plan = folder / "box_plan.json"; // the viewer's default path
+    // The prompt's buttons at 1000x700 (re-measure them on a screenshot when it changes).
+    const std::string common =
+        "'" + std::string(PLATEFIT_WM_CLOSE) + "' " + quoted(box.file) + " 0,-20,0 1000x700 ";
+
+    REQUIRE(drive("drive_close.sh", common + "357 379 " + quoted(folder)) == 0); // Save plan and quit
+    auto saved = loadPlan(plan);
+    REQUIRE(saved.ok());
+    REQUIRE(saved->plates.size() == 1);
+    CHECK(glm::distance(saved->plates[0].center, glm::vec3(0.0f, -20.0f, 0.0f)) < 1e-3f);
+
+    std::filesystem::remove(plan);
+    REQUIRE(drive("drive_close.sh", common + "535 379 " + quoted(folder)) == 0); // Quit without saving
+    CHECK_FALSE(std::filesystem::exists(plan));
 }
 
 } // namespace platefit

@@ -77,7 +77,7 @@ bool ViewerApp::start(const ViewerOptions& options)
         if (Status s = openAny(PLATEFIT_SAMPLE_VOLUME, "2.9"); !s) {
             report(s.error(), true);
         } else {
-            report("sample skull (CT volume, bone at 2.9): open the patient's bone surface to plan");
+            report("the sample skull (a CT volume at 2.9); open the patient's bone to plan");
         }
     }
     if (!options.plate.empty()) {

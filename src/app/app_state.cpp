@@ -31,17 +31,14 @@ Expected<Bone> boneFromMesh(LoadedMesh loaded, const SurfaceSource& source)
 
 Expected<Bone> loadBone(const SurfaceSource& source)
 {
-    if (isVolumePath(source.path) && !source.iso.empty()) {
-        if (auto value = parseIso(source.iso); !value) {
-            return fail(value.error()); // before reading: a bad threshold is the first problem
-        }
-        auto volume = readVolume(source.path);
+    if (isVolumePath(source.path)) { // kept with the bone, to change its threshold later
+        auto volume = readBoneVolume(source);
         if (!volume) {
             return fail(volume.error());
         }
         return boneFromVolume(std::make_shared<const Volume>(std::move(*volume)), source);
     }
-    auto loaded = loadBoneSurface(source); // a volume without a threshold says to give one
+    auto loaded = loadBoneSurface(source);
     if (!loaded) {
         return fail(loaded.error());
     }

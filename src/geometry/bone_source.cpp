@@ -63,6 +63,15 @@ Expected<LoadedMesh> loadBoneSurface(const SurfaceSource& source)
         }
         return loaded;
     }
+    const Expected<Volume> volume = readBoneVolume(source);
+    if (!volume) {
+        return fail(volume.error());
+    }
+    return volumeSurface(*volume, source);
+}
+
+Expected<Volume> readBoneVolume(const SurfaceSource& source)
+{
     if (source.iso.empty()) {
         return fail("'" + source.path.string() +
                     "' is a CT volume: pass --iso VALUE (or --iso bone for 300 HU) to choose the "
@@ -71,11 +80,7 @@ Expected<LoadedMesh> loadBoneSurface(const SurfaceSource& source)
     if (const Expected<float> iso = extractionIso(source); !iso) {
         return fail(iso.error()); // before reading: a bad option is the user's first problem
     }
-    const Expected<Volume> volume = readVolume(source.path);
-    if (!volume) {
-        return fail(volume.error());
-    }
-    return volumeSurface(*volume, source);
+    return readVolume(source.path);
 }
 
 Expected<LoadedMesh> volumeSurface(const Volume& volume, const SurfaceSource& source)

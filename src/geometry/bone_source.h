@@ -43,6 +43,10 @@ IsoRange isoRange(const Volume& volume);
 // Loads the surface; a volume without an iso is an error that says to pass --iso.
 Expected<LoadedMesh> loadBoneSurface(const SurfaceSource& source);
 
+// The volume of a source that names one, once its threshold and step are
+// checked (a missing or bad --iso is reported before anything is read).
+Expected<Volume> readBoneVolume(const SurfaceSource& source);
+
 // The isosurface of a volume already in memory (source.path names it in messages);
 // the viewer reads a volume once and extracts it again at other thresholds and steps.
 Expected<LoadedMesh> volumeSurface(const Volume& volume, const SurfaceSource& source);

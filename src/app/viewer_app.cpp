@@ -240,7 +240,6 @@ void ViewerApp::boneSurfaceChanged()
     showBoneMesh(bone.surface->mesh());
     m_boneMeshIsPreview = false;
     if (bone.volume) {
-        m_boneRange = isoRange(*bone.volume);
         auto iso = parseIso(bone.iso);
         m_boneIso = iso ? *iso : m_boneRange.suggested;
     }
@@ -248,6 +247,9 @@ void ViewerApp::boneSurfaceChanged()
 
 void ViewerApp::boneChanged(bool frameView)
 {
+    if (const auto& volume = m_state.bone().volume) {
+        m_boneRange = isoRange(*volume); // a pass over every voxel: once per volume, not per threshold
+    }
     boneSurfaceChanged();
     m_plateMeshes.clear();
     m_openPath = m_state.bone().path.string();

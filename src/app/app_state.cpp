@@ -27,9 +27,7 @@ Expected<Bone> boneFromMesh(LoadedMesh loaded, const SurfaceSource& source)
     return bone;
 }
 
-} // namespace
-
-Expected<Bone> loadBone(const SurfaceSource& source)
+Expected<Bone> readBone(const SurfaceSource& source)
 {
     if (isVolumePath(source.path)) { // kept with the bone, to change its threshold later
         auto volume = readBoneVolume(source);
@@ -43,6 +41,23 @@ Expected<Bone> loadBone(const SurfaceSource& source)
         return fail(loaded.error());
     }
     return boneFromMesh(std::move(*loaded), source);
+}
+
+} // namespace
+
+std::string inputHash(const std::filesystem::path& path)
+{
+    auto hash = hashBoneSource(path);
+    return hash ? *hash : "";
+}
+
+Expected<Bone> loadBone(const SurfaceSource& source)
+{
+    auto bone = readBone(source);
+    if (bone) {
+        bone->hash = inputHash(source.path);
+    }
+    return bone;
 }
 
 Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const SurfaceSource& source)
@@ -106,6 +121,7 @@ void AppState::openBone(Bone bone)
 
 void AppState::replaceBone(Bone bone)
 {
+    bone.hash = m_bone.hash; // the same input, read once
     m_bone = std::move(bone);
     auto resnap = [this](PlateSlot& slot) {
         if (!slot.placed) {

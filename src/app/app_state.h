@@ -45,6 +45,8 @@ struct Bone {
     bool allPieces = false;
     // What loading it had to say: a size that suggests --scale, pieces dropped.
     std::vector<std::string> warnings;
+    // hashBoneSource of its input when it was read (empty: unknown), as plans record it.
+    std::string hash;
 
     // What the surface was made from, as a plan records it.
     SurfaceSource source() const { return {path, scale, iso, step, allPieces}; }
@@ -142,8 +144,11 @@ private:
     bool m_unsaved = false; // an edit since the plan was opened or saved
 };
 
-// Loads a bone surface file (or a CT volume at its iso) into a queryable surface.
+// Loads a bone surface file (or a CT volume at its iso) into a queryable surface,
+// with the hash of what it was read from.
 Expected<Bone> loadBone(const SurfaceSource& source);
+// That hash, for a bone read otherwise (the viewer reads a volume before its threshold is chosen).
+std::string inputHash(const std::filesystem::path& path);
 // The isosurface of a volume already read (from source.path) as source says.
 Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const SurfaceSource& source);
 

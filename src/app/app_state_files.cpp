@@ -9,7 +9,7 @@ namespace platefit {
 Plan AppState::toPlan() const
 {
     Plan plan;
-    recordSurfaceSource(plan, m_bone.source());
+    recordSurfaceSource(plan, m_bone.source(), m_bone.hash);
     if (!plan.meshPath.empty()) {
         plan.meshPath = std::filesystem::absolute(plan.meshPath);
     }
@@ -64,8 +64,7 @@ Status AppState::openPlan(const std::filesystem::path& path,
         bone = std::move(*loaded);
     }
     if (warning != nullptr && !boneOverride && !plan->meshHash.empty()) {
-        auto hash = hashBoneSource(bonePath);
-        if (hash && *hash != plan->meshHash) {
+        if (!bone.hash.empty() && bone.hash != plan->meshHash) {
             *warning = "'" + bonePath.string() + "' has changed since the plan was saved";
         }
     }

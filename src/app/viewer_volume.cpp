@@ -105,6 +105,7 @@ void ViewerApp::applySurface(Bone bone)
     std::string iso = bone.iso;
     if (m_surfaceForNewBone) {
         bool framed = m_boneMeshIsPreview;
+        bone.hash = inputHash(bone.path); // read by chooseVolumeThreshold, not by loadBone
         m_state.openBone(std::move(bone));
         boneChanged(!framed);
         reportOpened("opened " + name + " at threshold " + iso);

@@ -264,9 +264,14 @@ SurfaceSource surfaceSourceOf(const Plan& plan)
 
 void recordSurfaceSource(Plan& plan, const SurfaceSource& source)
 {
-    plan.meshPath = source.path;
     const auto hash = hashBoneSource(source.path);
-    plan.meshHash = hash ? *hash : ""; // unknown: the plan is still worth saving
+    recordSurfaceSource(plan, source, hash ? *hash : ""); // unknown: the plan is still worth saving
+}
+
+void recordSurfaceSource(Plan& plan, const SurfaceSource& source, std::string hash)
+{
+    plan.meshPath = source.path;
+    plan.meshHash = std::move(hash);
     plan.meshScale = source.scale;
     plan.meshIso = source.iso;
     plan.meshStep = source.step;

@@ -42,6 +42,9 @@ struct Plan {
 SurfaceSource surfaceSourceOf(const Plan& plan);
 // Records source in the plan's mesh fields, with the hash of what it is read from.
 void recordSurfaceSource(Plan& plan, const SurfaceSource& source);
+// The same with a hash taken when the surface was read (empty: unknown), so that
+// a large DICOM series is not read again for every save.
+void recordSurfaceSource(Plan& plan, const SurfaceSource& source, std::string hash);
 
 Status savePlan(const Plan& plan, const std::filesystem::path& path);
 // A relative meshPath in the file is taken relative to the plan's folder.

@@ -7,6 +7,7 @@
 
 #include "app/app_state.h"
 #include "geometry/mesh_io.h"
+#include "planning/bone_hash.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"
 
@@ -341,6 +342,39 @@ TEST_CASE("a plan is unsaved from its first edit until it is saved or opened aga
     CHECK(state.hasUnsavedChanges());
     REQUIRE(state.openBone(writePlane(folder)).ok()); // a new bone starts a new, empty plan
     CHECK_FALSE(state.hasUnsavedChanges());
+}
+
+TEST_CASE("a plan records the hash of its bone as it was read, and warns when the file has changed since")
+{
+    auto folder = test::scratchDir("app_state_hash");
+    const auto bonePath = writePlane(folder);
+    const auto asRead = hashBoneSource(bonePath);
+    REQUIRE(asRead.ok());
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(bonePath).ok());
+    REQUIRE(state.placeAt({0.0f, 0.0f, 0.0f}).ok());
+    CHECK(state.toPlan().meshHash == *asRead);
+
+    // A new threshold is the same input, rebuilt on the worker without hashing it again: the hash stays.
+    auto rebuilt = loadBone({bonePath, 1.0f, "", 1, false});
+    REQUIRE(rebuilt.ok());
+    rebuilt->hash.clear();
+    state.replaceBone(std::move(*rebuilt));
+    CHECK(state.toPlan().meshHash == *asRead);
+
+    const auto planPath = folder / "plan.json";
+    REQUIRE(state.savePlan(planPath).ok());
+    std::string warning;
+    AppState unchanged(builtinCatalog());
+    REQUIRE(unchanged.openPlan(planPath, std::nullopt, &warning).ok());
+    CHECK(warning.empty());
+
+    REQUIRE(writeStl(bonePath, test::planeMesh(80.0f, 1.0f)).ok()); // the file changes on disk
+    AppState reopened(builtinCatalog());
+    REQUIRE(reopened.openPlan(planPath, std::nullopt, &warning).ok());
+    CHECK(warning.find("has changed since the plan was saved") != std::string::npos);
+    // The open state still holds the surface as it was read: its plan says so.
+    CHECK(state.toPlan().meshHash == *asRead);
 }
 
 } // namespace platefit

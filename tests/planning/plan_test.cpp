@@ -196,54 +196,47 @@ TEST_CASE("bad plan files say what is wrong and where")
     const std::string newer = loadError("newer.json", planText("2", goodPlate));
     CHECK(newer.find("version 2 is newer") != std::string::npos);
     CHECK(newer.find("update platefit") != std::string::npos);
-    CHECK(loadError("no_version.json", R"({"mesh": {"path": "a.stl"}, "plates": []})")
-              .find("version is missing") != std::string::npos);
-    CHECK(loadError("text_version.json", planText("\"1\"", goodPlate)).find("version must be an integer") !=
-          std::string::npos);
-    CHECK(loadError("no_mesh_path.json", R"({"version": 1, "mesh": {}, "plates": []})")
-              .find("mesh.path is missing") != std::string::npos);
-    CHECK(loadError("no_plates.json", R"({"version": 1, "mesh": {"path": "a.stl"}})")
-              .find("plates is missing") != std::string::npos);
-    CHECK(loadError("plates_object.json", R"({"version": 1, "mesh": {"path": "a.stl"}, "plates": {}})")
-              .find("plates must be an array") != std::string::npos);
-    CHECK(loadError("no_center.json", planText("1", R"({"article": "M-4322", "direction": [1, 0, 0]})"))
-              .find("plates[0].center is missing") != std::string::npos);
-    CHECK(loadError("short_center.json",
-                    planText("1", goodPlate +
-                                      R"(, {"article": "M-4138", "center": [1, 2], "direction": [1, 0, 0]})"))
-              .find("plates[1].center must be an array of 3 numbers") != std::string::npos);
-    CHECK(loadError("number_article.json",
-                    planText("1", R"({"article": 4322, "center": [0, 0, 0], "direction": [1, 0, 0]})"))
-              .find("plates[0].article must be a string") != std::string::npos);
-    CHECK(loadError(
-              "bad_method.json",
-              planText(
-                  "1",
-                  R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "method": "fly"})"))
-              .find("plates[0].method must be \"walk\" or \"cascade\"") != std::string::npos);
-    CHECK(
-        loadError(
-            "bad_kept.json",
-            planText("1", R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "kept": 1})"))
-            .find("plates[0].kept must be true or false") != std::string::npos);
-    CHECK(
-        loadError(
-            "bad_marker.json",
-            planText(
-                "1",
-                R"({"article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0], "markers": [{"s": 1}]})"))
-            .find("plates[0].markers[0].position is missing") != std::string::npos);
-    CHECK(
-        loadError("bad_scale.json", R"({"version": 1, "mesh": {"path": "a.stl", "scale": -1}, "plates": []})")
-            .find("mesh.scale must be positive") != std::string::npos);
-    CHECK(loadError("bad_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 0}, "plates": []})")
-              .find("mesh.step must be 1 or more") != std::string::npos);
-    CHECK(loadError("half_step.json",
-                    R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 1.5}, "plates": []})")
-              .find("mesh.step must be an integer") != std::string::npos);
-    CHECK(loadError("bad_pieces.json",
-                    R"({"version": 1, "mesh": {"path": "a.nrrd", "all_pieces": "yes"}, "plates": []})")
-              .find("mesh.all_pieces must be true or false") != std::string::npos);
+    // Each bad file and what its message must say (besides naming the file).
+    const std::string plate = R"("article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0])";
+    const struct {
+        const char* name;
+        std::string text;
+        const char* says;
+    } cases[] = {
+        {"no_version.json", R"({"mesh": {"path": "a.stl"}, "plates": []})", "version is missing"},
+        {"text_version.json", planText("\"1\"", goodPlate), "version must be an integer"},
+        {"no_mesh_path.json", R"({"version": 1, "mesh": {}, "plates": []})", "mesh.path is missing"},
+        {"no_plates.json", R"({"version": 1, "mesh": {"path": "a.stl"}})", "plates is missing"},
+        {"plates_object.json", R"({"version": 1, "mesh": {"path": "a.stl"}, "plates": {}})",
+         "plates must be an array"},
+        {"no_center.json", planText("1", R"({"article": "M-4322", "direction": [1, 0, 0]})"),
+         "plates[0].center is missing"},
+        {"short_center.json",
+         planText("1", goodPlate + R"(, {"article": "M-4138", "center": [1, 2], "direction": [1, 0, 0]})"),
+         "plates[1].center must be an array of 3 numbers"},
+        {"number_article.json",
+         planText("1", R"({"article": 4322, "center": [0, 0, 0], "direction": [1, 0, 0]})"),
+         "plates[0].article must be a string"},
+        {"bad_method.json", planText("1", "{" + plate + R"(, "method": "fly"})"),
+         "plates[0].method must be \"walk\" or \"cascade\""},
+        {"bad_kept.json", planText("1", "{" + plate + R"(, "kept": 1})"),
+         "plates[0].kept must be true or false"},
+        {"bad_marker.json", planText("1", "{" + plate + R"(, "markers": [{"s": 1}]})"),
+         "plates[0].markers[0].position is missing"},
+        {"bad_scale.json", R"({"version": 1, "mesh": {"path": "a.stl", "scale": -1}, "plates": []})",
+         "mesh.scale must be positive"},
+        {"bad_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 0}, "plates": []})",
+         "mesh.step must be 1 or more"},
+        {"half_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 1.5}, "plates": []})",
+         "mesh.step must be an integer"},
+        {"bad_pieces.json",
+         R"({"version": 1, "mesh": {"path": "a.nrrd", "all_pieces": "yes"}, "plates": []})",
+         "mesh.all_pieces must be true or false"},
+    };
+    for (const auto& bad : cases) {
+        INFO(bad.name);
+        CHECK(loadError(bad.name, bad.text).find(bad.says) != std::string::npos);
+    }
 
     const auto missing = loadPlan(freshFolder("missing") / "nothing.json");
     REQUIRE_FALSE(missing.ok());

@@ -278,7 +278,9 @@ void ViewerApp::drawViewButtons()
 void ViewerApp::drawThreshold()
 {
     const Bone& bone = m_state.bone();
-    if (!m_state.hasBone() || !bone.volume) {
+    // While another volume's threshold is being chosen, one surface request at a
+    // time: a change here would replace that choice's surfaces.
+    if (!m_state.hasBone() || !bone.volume || m_volumeChoice) {
         return;
     }
     section("BONE THRESHOLD");

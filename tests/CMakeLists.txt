@@ -4,7 +4,7 @@ file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/
 target_sources(platefit_test_support PRIVATE ${support_sources})
 target_include_directories(platefit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(platefit_test_support PRIVATE ${PLATEFIT_WARNINGS})
-target_link_libraries(platefit_test_support PUBLIC platefit_core doctest::doctest)
+target_link_libraries(platefit_test_support PUBLIC platefit_planning doctest::doctest)
 target_compile_definitions(platefit_test_support PUBLIC
   PLATEFIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PLATEFIT_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
@@ -26,7 +26,9 @@ endfunction()
 platefit_test_suite(geometry)
 platefit_test_suite(planning)
 platefit_test_suite(cli platefit_cli)
-platefit_test_suite(volume platefit_cli)
+# The volume tests write DICOM series (GDCM) and gzip data (zlib) of their own.
+platefit_test_suite(volume platefit_cli gdcmMSFF ZLIB::ZLIB)
+target_include_directories(platefit_volume_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 platefit_test_suite(render platefit_render PkgConfig::OSMESA)
 platefit_test_suite(app platefit_app)
 
@@ -36,7 +38,7 @@ if(PLATEFIT_TSAN_TESTS)
   add_executable(platefit_worker_tsan_tests app/implant_worker_test.cpp support/doctest_main.cpp)
   target_compile_options(platefit_worker_tsan_tests PRIVATE ${PLATEFIT_WARNINGS} -fsanitize=thread -O1 -g)
   target_link_options(platefit_worker_tsan_tests PRIVATE -fsanitize=thread)
-  target_include_directories(platefit_worker_tsan_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_include_directories(platefit_worker_tsan_tests PRIVATE ${CMAKE_BINARY_DIR}/layers/app)
   target_link_libraries(platefit_worker_tsan_tests PRIVATE doctest::doctest glm::glm Threads::Threads)
   add_test(NAME app_worker_tsan COMMAND platefit_worker_tsan_tests --no-intro=true)
   set_tests_properties(app_worker_tsan PROPERTIES TIMEOUT 300

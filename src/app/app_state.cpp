@@ -5,74 +5,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "geometry/bone_source.h"
-
 namespace platefit {
-
-namespace {
-
-Expected<Bone> boneFromMesh(LoadedMesh loaded, const SurfaceSource& source)
-{
-    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(loaded.mesh)));
-    if (!surface) {
-        return fail("cannot use '" + source.path.string() + "': " + surface.error());
-    }
-    Bone bone;
-    bone.surface = std::move(*surface);
-    bone.path = source.path;
-    bone.scale = source.scale;
-    bone.step = source.step;
-    bone.allPieces = source.allPieces;
-    bone.warnings = std::move(loaded.report.warnings);
-    return bone;
-}
-
-Expected<Bone> readBone(const SurfaceSource& source)
-{
-    if (isVolumePath(source.path)) { // kept with the bone, to change its threshold later
-        auto volume = readBoneVolume(source);
-        if (!volume) {
-            return fail(volume.error());
-        }
-        return boneFromVolume(std::make_shared<const Volume>(std::move(*volume)), source);
-    }
-    auto loaded = loadBoneSurface(source);
-    if (!loaded) {
-        return fail(loaded.error());
-    }
-    return boneFromMesh(std::move(*loaded), source);
-}
-
-} // namespace
-
-std::string inputHash(const std::filesystem::path& path)
-{
-    auto hash = hashBoneSource(path);
-    return hash ? *hash : "";
-}
-
-Expected<Bone> loadBone(const SurfaceSource& source)
-{
-    auto bone = readBone(source);
-    if (bone) {
-        bone->hash = inputHash(source.path);
-    }
-    return bone;
-}
-
-Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const SurfaceSource& source)
-{
-    auto loaded = volumeSurface(*volume, source);
-    if (!loaded) {
-        return fail(loaded.error());
-    }
-    auto bone = boneFromMesh(std::move(*loaded), source);
-    if (bone) {
-        bone->iso = source.iso;
-        bone->volume = std::move(volume);
-    }
-    return bone;
-}
 
 AppState::AppState(std::shared_ptr<const Catalog> catalog)
     : m_catalog(std::move(catalog)), m_current(newSlot(""))
@@ -100,7 +33,7 @@ void AppState::edited(PlateSlot& slot)
     }
 }
 
-Status AppState::openBone(const std::filesystem::path& path, const std::string& iso)
+Status AppState::openBone(const std::filesystem::path& path, std::optional<float> iso)
 {
     auto bone = loadBone(SurfaceSource{path, 1.0f, iso, 1, false});
     if (!bone) {
@@ -121,7 +54,7 @@ void AppState::openBone(Bone bone)
 
 void AppState::replaceBone(Bone bone)
 {
-    bone.hash = m_bone.hash; // the same input, read once
+    bone.hash = m_bone.hash; // the same input, hashed when it was first read
     m_bone = std::move(bone);
     auto resnap = [this](PlateSlot& slot) {
         if (!slot.placed) {
@@ -333,13 +266,13 @@ void AppState::makeCurrent(std::size_t index)
     m_unsaved = true;
 }
 
-std::vector<std::pair<PlateSlot*, PlateJob>> AppState::takeJobs(bool withCurrent)
+std::vector<PlateJobTicket> AppState::takeJobs(bool withCurrent)
 {
-    std::vector<std::pair<PlateSlot*, PlateJob>> jobs;
+    std::vector<PlateJobTicket> jobs;
     auto want = [&](PlateSlot& slot) {
         if (slot.placed && slot.submittedRevision != slot.revision && hasBone()) {
             slot.submittedRevision = slot.revision;
-            jobs.push_back({&slot, PlateJob{m_bone.surface, m_catalog, slot.planned}});
+            jobs.push_back({slot.id, slot.revision, PlateJob{m_bone.surface, m_catalog, slot.planned}});
         }
     };
     for (PlateSlot& slot : m_kept) {

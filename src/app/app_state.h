@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "app/implant_worker.h"
-#include "geometry/bone_source.h"
 #include "geometry/expected.h"
-#include "geometry/volume.h"
+#include "planning/bone.h"
+#include "planning/export_plates.h"
 #include "planning/plan.h"
 #include "planning/plate_pipeline.h"
 
@@ -33,23 +33,11 @@ struct PlateSlot {
     std::string buildProblem;            // why the worker could not build it
 };
 
-struct Bone {
-    std::shared_ptr<const Surface> surface;
-    std::filesystem::path path;
-    std::string iso;                      // threshold when it came from a CT volume
-    std::shared_ptr<const Volume> volume; // that volume, kept to change the threshold
-    float scale = 1.0f;
-    // How a volume's surface was extracted: the viewer's own are full resolution,
-    // largest piece; a plan's bone is rebuilt as the plan says.
-    int step = 1;
-    bool allPieces = false;
-    // What loading it had to say: a size that suggests --scale, pieces dropped.
-    std::vector<std::string> warnings;
-    // hashBoneSource of its input when it was read (empty: unknown), as plans record it.
-    std::string hash;
-
-    // What the surface was made from, as a plan records it.
-    SurfaceSource source() const { return {path, scale, iso, step, allPieces}; }
+// A plate's build handed to the worker: which plate (its id) at which revision.
+struct PlateJobTicket {
+    int id = 0;
+    std::uint64_t revision = 0;
+    PlateJob job;
 };
 
 class AppState {
@@ -63,7 +51,7 @@ public:
     bool hasBone() const { return m_bone.surface != nullptr; }
     const Bone& bone() const { return m_bone; }
     // Loads a surface (or a CT volume at iso); a new bone starts a new plan.
-    Status openBone(const std::filesystem::path& path, const std::string& iso = "");
+    Status openBone(const std::filesystem::path& path, std::optional<float> iso = std::nullopt);
     // A bone already loaded (the viewer builds a volume's surface on a worker).
     void openBone(Bone bone);
     // The same bone at another threshold: every plate stays, its centre and
@@ -107,7 +95,7 @@ public:
     // --- the worker
     // Plates whose shell is wanted and out of date, marked as submitted.
     // The current plate is wanted only when withCurrent (Show plate on).
-    std::vector<std::pair<PlateSlot*, PlateJob>> takeJobs(bool withCurrent);
+    std::vector<PlateJobTicket> takeJobs(bool withCurrent);
     // False when the result is stale (an older revision or a plate that is gone).
     bool acceptResult(int id, std::uint64_t revision, PlateGeometry geometry);
     // True when a wanted shell is not built yet.
@@ -122,10 +110,9 @@ public:
     // warning (a bone that changed since the plan was saved) lands in *warning.
     Status openPlan(const std::filesystem::path& path,
                     const std::optional<std::filesystem::path>& boneOverride, std::string* warning);
-    // All placed plates to one STL, or one file per plate next to it.
-    // Returns the files written.
-    Expected<std::vector<std::filesystem::path>> exportPlates(const std::filesystem::path& path,
-                                                              bool separate) const;
+    // All placed plates to one STL, or one file per plate next to it (named
+    // by separatePlatePath); a plate that cannot be built is left out and named.
+    Expected<ExportResult> exportPlates(const std::filesystem::path& path, bool separate) const;
     // <mesh folder>/<mesh stem>_plates.stl
     std::filesystem::path defaultExportPath() const;
 
@@ -143,13 +130,5 @@ private:
     int m_nextId = 1;
     bool m_unsaved = false; // an edit since the plan was opened or saved
 };
-
-// Loads a bone surface file (or a CT volume at its iso) into a queryable surface,
-// with the hash of what it was read from.
-Expected<Bone> loadBone(const SurfaceSource& source);
-// That hash, for a bone read otherwise (the viewer reads a volume before its threshold is chosen).
-std::string inputHash(const std::filesystem::path& path);
-// The isosurface of a volume already read (from source.path) as source says.
-Expected<Bone> boneFromVolume(std::shared_ptr<const Volume> volume, const SurfaceSource& source);
 
 } // namespace platefit

@@ -3,13 +3,13 @@
 #include <utility>
 
 #include "app/app_state.h"
-#include "geometry/mesh_io.h"
+#include "planning/export_plates.h"
 
 namespace platefit {
 Plan AppState::toPlan() const
 {
     Plan plan;
-    recordSurfaceSource(plan, m_bone.source(), m_bone.hash);
+    recordBone(plan, m_bone);
     if (!plan.meshPath.empty()) {
         plan.meshPath = std::filesystem::absolute(plan.meshPath);
     }
@@ -54,7 +54,7 @@ Status AppState::openPlan(const std::filesystem::path& path,
     if (bonePath.empty()) {
         return fail("plan '" + path.string() + "' names no bone surface");
     }
-    bool sameBone = hasBone() && source == m_bone.source();
+    bool sameBone = hasBone() && source == m_bone.source;
     Bone bone = m_bone;
     if (!sameBone) {
         auto loaded = loadBone(source);
@@ -63,10 +63,8 @@ Status AppState::openPlan(const std::filesystem::path& path,
         }
         bone = std::move(*loaded);
     }
-    if (warning != nullptr && !boneOverride && !plan->meshHash.empty()) {
-        if (!bone.hash.empty() && bone.hash != plan->meshHash) {
-            *warning = "'" + bonePath.string() + "' has changed since the plan was saved";
-        }
+    if (warning != nullptr && !boneOverride) {
+        *warning = boneChangedWarning(*plan, bone).value_or("");
     }
     m_bone = std::move(bone);
     return applyPlan(*plan);
@@ -98,55 +96,24 @@ Status AppState::applyPlan(const Plan& plan)
 
 std::filesystem::path AppState::defaultExportPath() const
 {
-    if (m_bone.path.empty()) {
+    const std::filesystem::path& bone = m_bone.source.path;
+    if (bone.empty()) {
         return "plates.stl";
     }
-    return m_bone.path.parent_path() / (m_bone.path.stem().string() + "_plates.stl");
+    return bone.parent_path() / (bone.stem().string() + "_plates.stl");
 }
 
-Expected<std::vector<std::filesystem::path>> AppState::exportPlates(const std::filesystem::path& path,
-                                                                    bool separate) const
+Expected<ExportResult> AppState::exportPlates(const std::filesystem::path& path, bool separate) const
 {
-    std::vector<const PlateSlot*> plates = placedPlates();
+    std::vector<ExportPlate> plates;
+    for (const PlateSlot* slot : placedPlates()) {
+        const bool built = slot->implant && slot->builtRevision == slot->revision;
+        plates.push_back({slot->planned, built ? slot->implant : nullptr});
+    }
     if (plates.empty()) {
         return fail("no plates to export: place a plate first");
     }
-    std::vector<TriMesh> shells;
-    for (std::size_t i = 0; i < plates.size(); ++i) {
-        const PlateSlot& slot = *plates[i];
-        if (slot.implant && slot.builtRevision == slot.revision) {
-            shells.push_back(slot.implant->shell);
-            continue;
-        }
-        PlateGeometry built = computePlate(*m_bone.surface, *m_catalog, slot.planned, true);
-        if (!built.implant) {
-            return fail("plate " + std::to_string(i + 1) + " (" + slot.planned.article +
-                        ") cannot be built: " + built.problem);
-        }
-        shells.push_back(std::move(built.implant->shell));
-    }
-    std::vector<std::filesystem::path> written;
-    if (!separate) {
-        TriMesh all;
-        for (const TriMesh& shell : shells) {
-            appendMesh(all, shell);
-        }
-        if (Status status = writeStl(path, all); !status) {
-            return fail(status.error());
-        }
-        written.push_back(path);
-        return written;
-    }
-    for (std::size_t i = 0; i < shells.size(); ++i) {
-        std::filesystem::path file =
-            path.parent_path() /
-            (path.stem().string() + "_" + std::to_string(i + 1) + "_" + plates[i]->planned.article + ".stl");
-        if (Status status = writeStl(file, shells[i]); !status) {
-            return fail(status.error());
-        }
-        written.push_back(file);
-    }
-    return written;
+    return platefit::exportPlates(*m_bone.surface, *m_catalog, plates, {path, separate});
 }
 
 } // namespace platefit

@@ -12,7 +12,6 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-#include "geometry/volume.h"
 
 namespace platefit {
 
@@ -36,7 +35,7 @@ void ViewerApp::report(const std::string& message, bool error)
 
 void ViewerApp::reportOpened(const std::string& message, const std::string& planWarning)
 {
-    std::vector<std::string> warnings = m_state.bone().warnings;
+    std::vector<std::string> warnings = m_state.bone().report.warnings;
     if (!planWarning.empty()) {
         warnings.insert(warnings.begin(), planWarning);
     }
@@ -74,7 +73,7 @@ bool ViewerApp::start(const ViewerOptions& options)
         }
     } else if (std::filesystem::exists(PLATEFIT_SAMPLE_VOLUME)) {
         // The bundled sample skull (a CT volume; bone at 2.9) so there is something to try at once.
-        if (Status s = openAny(PLATEFIT_SAMPLE_VOLUME, "2.9"); !s) {
+        if (Status s = openAny(PLATEFIT_SAMPLE_VOLUME, 2.9f); !s) {
             report(s.error(), true);
         } else {
             report("the sample skull (a CT volume at 2.9); open the patient's bone to plan");
@@ -105,7 +104,7 @@ int ViewerApp::run(const ViewerOptions& options)
         bool last = options.frames > 0 && n + 1 == options.frames;
         if (last) {
             // The final frame (and its screenshot) shows every plate built.
-            m_surfaces.waitIdle();
+            m_threshold.waitIdle();
             collectSurfaces();
             submitJobs();
             m_worker.waitIdle();
@@ -141,7 +140,7 @@ void ViewerApp::layout(glm::ivec2 framebuffer, glm::ivec2 window)
 
 void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bool interactive)
 {
-    if (interactive && !m_worker.busy() && !m_surfaces.busy()) {
+    if (interactive && !m_worker.busy() && !m_threshold.busy()) {
         glfwWaitEventsTimeout(0.1); // nothing moves by itself: sleep until the user acts
     } else {
         glfwPollEvents();
@@ -152,7 +151,7 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     }
     if (m_dropped) {
         std::filesystem::path path = *std::exchange(m_dropped, std::nullopt);
-        if (Status s = openAny(path, ""); !s) {
+        if (Status s = openAny(path); !s) {
             report(s.error(), true);
         }
     }
@@ -169,7 +168,7 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     ImGui::NewFrame();
     drawControls();
     drawStatusLine();
-    if (!m_state.hasBone() && !m_volumeChoice) {
+    if (!m_state.hasBone() && !m_threshold.choice()) {
         drawWelcome();
     }
     drawVolumeChoice();
@@ -197,8 +196,8 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
 
 void ViewerApp::submitJobs()
 {
-    for (auto& [slot, job] : m_state.takeJobs(withCurrent())) {
-        m_worker.submit(slot->id, slot->revision, std::move(job));
+    for (PlateJobTicket& ticket : m_state.takeJobs(withCurrent())) {
+        m_worker.submit(ticket.id, ticket.revision, std::move(ticket.job));
     }
 }
 
@@ -209,10 +208,10 @@ void ViewerApp::collectResults()
     }
 }
 
-Status ViewerApp::openAny(const std::filesystem::path& path, const std::string& iso)
+Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float> iso)
 {
     dropSurfaceRequest(); // whatever is opened now supersedes a surface still being built
-    if (isVolumePath(path) && iso.empty()) {
+    if (isVolumePath(path) && !iso) {
         return chooseVolumeThreshold(path);
     }
     Status status = Done{};
@@ -236,25 +235,18 @@ Status ViewerApp::openAny(const std::filesystem::path& path, const std::string& 
 
 void ViewerApp::boneSurfaceChanged()
 {
-    const Bone& bone = m_state.bone();
-    showBoneMesh(bone.surface->mesh());
+    showBoneMesh(m_state.bone().mesh());
     m_boneMeshIsPreview = false;
-    if (bone.volume) {
-        auto iso = parseIso(bone.iso);
-        m_boneIso = iso ? *iso : m_boneRange.suggested;
-    }
+    m_threshold.boneShown(m_state.bone());
 }
 
 void ViewerApp::boneChanged(bool frameView)
 {
-    if (const auto& volume = m_state.bone().volume) {
-        m_boneRange = isoRange(*volume); // a pass over every voxel: once per volume, not per threshold
-    }
     boneSurfaceChanged();
     m_plateMeshes.clear();
-    m_openPath = m_state.bone().path.string();
+    const auto& bonePath = m_state.bone().source.path;
+    m_openPath = bonePath.string();
     m_exportPath = m_state.defaultExportPath().string();
-    const auto& bonePath = m_state.bone().path;
     m_planPath = (bonePath.parent_path() / (bonePath.stem().string() + "_plan.json")).string();
     if (frameView) {
         applyView(StartView::Anterior);
@@ -263,15 +255,22 @@ void ViewerApp::boneChanged(bool frameView)
 
 void ViewerApp::exportPlates()
 {
-    auto written = m_state.exportPlates(m_exportPath, m_separateFiles);
-    if (!written) {
-        report(written.error(), true);
+    auto exported = m_state.exportPlates(m_exportPath, m_separateFiles);
+    if (!exported) {
+        report(exported.error(), true);
         return;
     }
-    std::size_t count = m_state.placedPlates().size();
-    report("exported " + std::to_string(count) + (count == 1 ? " plate to " : " plates to ") +
-           (written->size() == 1 ? written->front().string()
-                                 : std::to_string(written->size()) + " files beside " + m_exportPath));
+    const std::size_t count = exported->platesWritten;
+    const auto& written = exported->written;
+    std::string message =
+        count == 0 ? std::string("no plate could be built")
+                   : "exported " + std::to_string(count) + (count == 1 ? " plate to " : " plates to ") +
+                         (written.size() == 1 ? written.front().string()
+                                              : std::to_string(written.size()) + " files beside " + m_exportPath);
+    for (const PlateExportFailure& failure : exported->failed) {
+        message += "; " + failure.describe();
+    }
+    report(message, !exported->failed.empty());
 }
 
 void ViewerApp::keepPlate()

@@ -1,7 +1,7 @@
 // The viewer's window object: owns the GLFW window, the ImGui context, the
 // renderer, the plan being edited and the workers. Its methods are split by
 // concern: viewer_app.cpp (window, frame loop, files), viewer_scene.cpp (the 3D
-// view), viewer_volume.cpp (a CT volume's threshold), viewer_panel.cpp (the
+// view), viewer_volume.cpp (a CT volume's threshold: VolumeThreshold's glue), viewer_panel.cpp (the
 // Controls panel), viewer_overlays.cpp (status line, welcome, file browser),
 // viewer_input.cpp (mouse and keys in the 3D view).
 #pragma once
@@ -20,8 +20,7 @@
 #include "app/frame_stats.h"
 #include "app/implant_worker.h"
 #include "app/viewer_options.h"
-#include "app/volume_surfaces.h"
-#include "geometry/bone_source.h"
+#include "app/volume_threshold.h"
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_target.h"
@@ -77,7 +76,7 @@ private:
     void submitJobs();
     void collectResults();
     // A CT volume without a threshold asks for one first.
-    Status openAny(const std::filesystem::path& path, const std::string& iso);
+    Status openAny(const std::filesystem::path& path, std::optional<float> iso = std::nullopt);
     // m_state has a new bone (a new plan): its mesh shown, the file fields
     // follow; frameView also frames the camera on it.
     void boneChanged(bool frameView = true);
@@ -105,9 +104,6 @@ private:
     // viewer_volume.cpp: a CT volume's threshold, chosen and changed with a live preview.
     // Reads the volume and asks for its threshold; the preview is shown meanwhile.
     Status chooseVolumeThreshold(const std::filesystem::path& path);
-    // Surfaces at iso on the worker: for a new plan, or to replace the bone's.
-    void requestSurface(std::shared_ptr<const Volume> volume, const SurfaceSource& source, float iso,
-                        bool newBone);
     void collectSurfaces();
     void applySurface(Bone bone);
     // Forgets an outstanding request and its preview (the shown bone is m_state's again).
@@ -177,22 +173,10 @@ private:
     FileBrowser m_browser;
     Browse m_browseFor = Browse::Open;
 
-    // CT volumes: a volume opened without a threshold waits in m_volumeChoice
-    // while its preview is shown; its full surface opens a new plan once chosen.
-    struct VolumeChoice {
-        std::shared_ptr<const Volume> volume;
-        std::filesystem::path path;
-        IsoRange range;
-        std::optional<Bone> ready; // the full surface at the chosen threshold, once built
-    };
-    std::optional<VolumeChoice> m_volumeChoice;
-    VolumeSurfaces m_surfaces;
-    bool m_surfaceForNewBone = false; // else the requested surface replaces the bone's, plates kept
+    // CT volumes: a volume's threshold, chosen with a live preview or changed from the panel.
+    VolumeThreshold m_threshold;
     bool m_boneMeshIsPreview = false; // m_boneMesh shows a surface that is not m_state's bone
     std::uint64_t m_boneMeshVersion = 0;
-    float m_volumeIso = 0.0f; // the choice's threshold field
-    float m_boneIso = 0.0f;   // the panel's threshold field, for a bone from a volume
-    IsoRange m_boneRange;     // the values of the bone's volume
 
     // Closing the window with unsaved plates asks first.
     bool m_askingToQuit = false;

@@ -13,7 +13,7 @@
 namespace platefit {
 
 // No picking while a volume's threshold is being chosen.
-bool ViewerApp::pickMode() const { return !m_volumeChoice && (m_pickToggle || ImGui::GetIO().KeyAlt); }
+bool ViewerApp::pickMode() const { return !m_threshold.choice() && (m_pickToggle || ImGui::GetIO().KeyAlt); }
 
 std::optional<SurfaceHit> ViewerApp::pickAt(glm::vec2 pixel) const
 {

@@ -1,7 +1,7 @@
 // Parsing the viewer's command line; every mistake gets a message naming the option.
 #include "app/viewer_options.h"
 
-#include "geometry/bone_source.h"
+#include "planning/bone.h"
 
 #include <charconv>
 #include <cmath>
@@ -158,10 +158,11 @@ Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
             }
             options.size = *size;
         } else if (arg == "--iso") {
-            if (auto iso = parseIso(value); !iso) {
-                return fail(iso.error());
+            auto iso = parseThreshold(value);
+            if (!iso) {
+                return fail("--iso: " + iso.error());
             }
-            options.iso = value;
+            options.iso = *iso;
         } else if (arg == "--samples") {
             auto samples = parseInt(value);
             if (!samples || *samples < 0 || *samples > 16) {

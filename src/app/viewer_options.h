@@ -26,7 +26,7 @@ struct ViewerOptions {
     StartView view = StartView::All;
     glm::ivec2 size{1280, 800}; // framebuffer size
     int samples = 4;            // multisampling of the 3D view; 0 is much faster in software
-    std::string iso;            // threshold when the mesh is a CT volume: a number, bone, dense-bone
+    std::optional<float> iso;   // threshold when the mesh is a CT volume ("bone" and "dense-bone" read as HU)
     int frames = 0;             // 0: run until the window closes
     float spin = 0.0f;          // degrees the camera turns each frame (benchmarks every frame redrawn)
     std::optional<std::filesystem::path> screenshot;

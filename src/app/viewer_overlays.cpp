@@ -17,7 +17,7 @@ void ViewerApp::drawBrowser()
     switch (m_browseFor) {
     case Browse::Open:
         m_openPath = chosen->string();
-        if (Status s = openAny(*chosen, ""); !s) {
+        if (Status s = openAny(*chosen); !s) {
             report(s.error(), true);
         }
         break;
@@ -42,14 +42,14 @@ void ViewerApp::drawStatusLine()
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                      ImGuiWindowFlags_NoBringToFrontOnFocus);
     if (m_state.hasBone()) {
-        ImGui::Text("%s  |  %zu triangles", m_state.bone().path.filename().string().c_str(),
+        ImGui::Text("%s  |  %zu triangles", m_state.bone().source.path.filename().string().c_str(),
                     m_state.bone().surface->mesh().triangles.size());
     } else {
         ImGui::TextDisabled("no bone surface open");
     }
     ImGui::SameLine(0.0f, 24.0f);
     ImGui::TextDisabled("%s", mouseHint().c_str());
-    if (auto iso = m_surfaces.pendingIso()) {
+    if (auto iso = m_threshold.pendingIso()) {
         ImGui::SameLine(0.0f, 24.0f);
         ImGui::TextColored(goldColour, "building the bone surface at %g...", *iso);
     }

@@ -280,18 +280,11 @@ void ViewerApp::drawThreshold()
     const Bone& bone = m_state.bone();
     // While another volume's threshold is being chosen, one surface request at a
     // time: a change here would replace that choice's surfaces.
-    if (!m_state.hasBone() || !bone.volume || m_volumeChoice) {
+    if (!m_state.hasBone() || !bone.volume || m_threshold.choice()) {
         return;
     }
     section("BONE THRESHOLD");
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
-    if (ImGui::SliderFloat("##bone threshold", &m_boneIso, m_boneRange.low, m_boneRange.high, "%.2f")) {
-        requestSurface(bone.volume, bone.source(), m_boneIso, false); // its scale, step and pieces kept
-    }
-    if (ImGui::IsItemHovered()) {
-        ImGui::SetTooltip("The CT value where the bone surface is taken (Ctrl+click to type).\n"
-                          "The plates stay and move onto the new surface.");
-    }
+    m_threshold.drawBoneSlider(bone);
     ImGui::SameLine();
     ImGui::TextDisabled("plates stay");
 }
@@ -307,7 +300,7 @@ void ViewerApp::drawFiles()
         m_browser.open(m_openPath, "Open a bone surface or plan");
         break;
     case PathAction::Act:
-        if (Status s = openAny(m_openPath, ""); !s) {
+        if (Status s = openAny(m_openPath); !s) {
             report(s.error(), true);
         }
         break;
@@ -333,7 +326,7 @@ void ViewerApp::drawFiles()
     }
     ImGui::SameLine();
     if (ImGui::Button("Open plan", ImVec2(half, 0))) {
-        if (Status s = openAny(m_planPath, ""); !s) {
+        if (Status s = openAny(m_planPath); !s) {
             report(s.error(), true);
         }
     }

@@ -61,7 +61,7 @@ void ViewerApp::renderScene(bool finalFrame)
         key.bone = m_boneMeshVersion;
     }
     // A new volume's preview is shown alone; the plates belong to the bone it may replace.
-    if (m_state.hasBone() && !(m_boneMeshIsPreview && m_surfaceForNewBone)) {
+    if (m_state.hasBone() && !(m_boneMeshIsPreview && m_threshold.forNewBone())) {
         const auto& kept = m_state.kept();
         for (std::size_t i = 0; i < kept.size(); ++i) {
             auto mesh = m_plateMeshes.find(kept[i].id);

@@ -1,71 +1,33 @@
-// CT volumes in the viewer. Opened without a threshold, a volume is read once
-// and a small window asks for the threshold while the surface at the current
-// value is previewed (voxel step 2, then full resolution, both on the surface
-// worker); Open starts a plan on it. A bone from a volume keeps the volume, so
-// the panel's threshold slider can rebuild its surface later: every plate stays
-// and moves onto the new surface.
-#include <cmath>
+// CT volumes in the viewer: the glue between the threshold's choice (its
+// worker and window, in VolumeThreshold) and what the viewer shows and plans
+// on. Opened without a threshold, a volume is read once and previewed while
+// the threshold is chosen; Open starts a plan on its full surface. A bone from
+// a volume keeps the volume, so the panel's slider can rebuild its surface
+// later: every plate stays and moves onto the new surface.
 #include <utility>
 
-#include <imgui.h>
-
-#include "app/ui_colours.h"
 #include "app/viewer_app.h"
 
 namespace platefit {
-namespace {
-
-// A value of the range as a person would write it: float noise near zero is zero.
-float roundedValue(float value, const IsoRange& range)
-{
-    return std::abs(value) < 1e-6f * (range.high - range.low) ? 0.0f : value;
-}
-
-// A volume the viewer opens itself: full resolution, the largest piece, no scale.
-SurfaceSource volumeSource(const std::filesystem::path& path)
-{
-    SurfaceSource source;
-    source.path = path;
-    return source;
-}
-
-} // namespace
 
 Status ViewerApp::chooseVolumeThreshold(const std::filesystem::path& path)
 {
-    auto volume = readVolume(path);
+    auto volume = readBoneVolume(path);
     if (!volume) {
-        return fail(volume.error());
+        return Error{volume.error()};
     }
-    VolumeChoice choice;
-    choice.range = isoRange(*volume);
-    choice.volume = std::make_shared<const Volume>(std::move(*volume));
-    choice.path = path;
-    m_volumeIso = choice.range.suggested;
-    m_volumeChoice = std::move(choice);
-    requestSurface(m_volumeChoice->volume, volumeSource(path), m_volumeIso, true);
+    m_threshold.choose(path, std::move(*volume));
     report("choose the bone threshold of " + path.filename().string());
     return Done{};
 }
 
-void ViewerApp::requestSurface(std::shared_ptr<const Volume> volume, const SurfaceSource& source, float iso,
-                               bool newBone)
-{
-    m_surfaceForNewBone = newBone;
-    if (m_volumeChoice) {
-        m_volumeChoice->ready.reset();
-    }
-    m_surfaces.request(std::move(volume), source, iso);
-}
-
 void ViewerApp::dropSurfaceRequest()
 {
-    m_surfaces.cancel();
-    m_volumeChoice.reset();
+    m_threshold.drop();
     if (m_boneMeshIsPreview) {
         m_boneMeshIsPreview = false;
         if (m_state.hasBone()) {
-            showBoneMesh(m_state.bone().surface->mesh());
+            showBoneMesh(m_state.bone().mesh());
             applyView(StartView::Anterior);
         } else {
             m_boneMesh = GpuMesh();
@@ -76,36 +38,32 @@ void ViewerApp::dropSurfaceRequest()
 
 void ViewerApp::collectSurfaces()
 {
-    for (VolumeSurfaces::Update& update : m_surfaces.poll()) {
+    using Kind = VolumeThreshold::Update::Kind;
+    for (VolumeThreshold::Update& update : m_threshold.poll()) {
         if (!update.bone) {
             report(update.bone.error(), true); // e.g. no surface at this threshold: choose another
             continue;
         }
-        if (!update.full) {
-            // The first preview of a new volume frames the camera on it.
-            bool frame = m_surfaceForNewBone && !m_boneMeshIsPreview;
-            showBoneMesh(update.bone->surface->mesh());
-            m_boneMeshIsPreview = true;
-            if (frame) {
-                applyView(StartView::Anterior);
-            }
-        } else if (m_surfaceForNewBone && m_volumeChoice) {
-            showBoneMesh(update.bone->surface->mesh()); // the threshold is not chosen yet
-            m_boneMeshIsPreview = true;
-            m_volumeChoice->ready = std::move(*update.bone);
-        } else {
+        if (update.kind == Kind::Ready) {
             applySurface(std::move(*update.bone));
+            continue;
+        }
+        // The first preview of a new volume frames the camera on it.
+        bool frame = update.kind == Kind::Preview && m_threshold.forNewBone() && !m_boneMeshIsPreview;
+        showBoneMesh(update.bone->mesh());
+        m_boneMeshIsPreview = true;
+        if (frame) {
+            applyView(StartView::Anterior);
         }
     }
 }
 
 void ViewerApp::applySurface(Bone bone)
 {
-    std::string name = bone.path.filename().string();
-    std::string iso = bone.iso;
-    if (m_surfaceForNewBone) {
+    std::string name = bone.source.path.filename().string();
+    std::string iso = bone.source.iso ? thresholdText(*bone.source.iso) : "";
+    if (m_threshold.forNewBone()) {
         bool framed = m_boneMeshIsPreview;
-        bone.hash = inputHash(bone.path); // read by chooseVolumeThreshold, not by loadBone
         m_state.openBone(std::move(bone));
         boneChanged(!framed);
         reportOpened("opened " + name + " at threshold " + iso);
@@ -122,75 +80,25 @@ void ViewerApp::applySurface(Bone bone)
 
 void ViewerApp::drawVolumeChoice()
 {
-    if (!m_volumeChoice) {
-        return;
-    }
     float scale = 1.0f / m_pixelScale;
-    ImGui::SetNextWindowPos(ImVec2((m_view.x + m_view.z * 0.5f) * scale, (m_view.y + 16.0f) * scale),
-                            ImGuiCond_Always, ImVec2(0.5f, 0.0f));
-    ImGui::SetNextWindowSize(ImVec2(440, 0));
-    ImGui::Begin("CT volume threshold", nullptr,
-                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                     ImGuiWindowFlags_NoResize);
-    const VolumeChoice& choice = *m_volumeChoice;
-    ImGui::TextWrapped("%s is a CT volume. The bone surface is where its values cross the threshold; "
-                       "the view shows it at the value below.",
-                       choice.path.filename().string().c_str());
-    const IsoRange& range = choice.range;
-    ImGui::TextDisabled("values from %.4g to %.4g", roundedValue(range.low, range),
-                        roundedValue(range.high, range));
-    ImGui::SetNextItemWidth(-1);
-    bool changed = ImGui::SliderFloat("##threshold", &m_volumeIso, range.low, range.high, "threshold %.4g");
-    ImGui::TextDisabled("Ctrl+click the slider to type a value");
-    // CT in Hounsfield units: the presets of the command line's --iso.
-    for (auto [label, value] :
-         {std::pair{"Bone (300 HU)", boneHu}, std::pair{"Dense bone (700 HU)", denseBoneHu}}) {
-        if (value > range.low && value < range.high) {
-            ImGui::SameLine();
-            if (ImGui::SmallButton(label)) {
-                m_volumeIso = value;
-                changed = true;
-            }
-        }
+    glm::vec2 topCentre((m_view.x + m_view.z * 0.5f) * scale, (m_view.y + 16.0f) * scale);
+    switch (m_threshold.drawChoice(topCentre, m_boneMeshIsPreview)) {
+    case VolumeThreshold::Action::Open: acceptVolumeChoice(); break;
+    case VolumeThreshold::Action::Cancel: cancelVolumeChoice(); break;
+    case VolumeThreshold::Action::None: break;
     }
-    if (changed) {
-        requestSurface(choice.volume, volumeSource(choice.path), m_volumeIso, true);
-    }
-    if (m_volumeChoice->ready) {
-        ImGui::TextDisabled("full surface: %zu triangles",
-                            m_volumeChoice->ready->surface->mesh().triangles.size());
-    } else {
-        ImGui::TextColored(goldColour, m_boneMeshIsPreview
-                                           ? "preview (every 2nd voxel); full surface building..."
-                                           : "building the surface...");
-    }
-    if (ImGui::Button("Open", ImVec2(120, 0))) {
-        acceptVolumeChoice();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(120, 0))) {
-        cancelVolumeChoice();
-    }
-    ImGui::SameLine();
-    ImGui::TextDisabled("Enter / Esc");
-    ImGui::End();
 }
 
 void ViewerApp::acceptVolumeChoice()
 {
-    if (!m_volumeChoice) {
-        return;
-    }
-    std::optional<Bone> ready = std::move(m_volumeChoice->ready);
-    m_volumeChoice.reset(); // without a surface yet, it opens as soon as it is built
-    if (ready) {
+    if (std::optional<Bone> ready = m_threshold.accept()) {
         applySurface(std::move(*ready));
     }
 }
 
 void ViewerApp::cancelVolumeChoice()
 {
-    if (!m_volumeChoice) {
+    if (!m_threshold.choice()) {
         return;
     }
     dropSurfaceRequest();

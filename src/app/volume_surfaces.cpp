@@ -3,26 +3,17 @@
 // replaced job keeps its place in the queue, so a full build can come first.
 #include "app/volume_surfaces.h"
 
-#include <cstdio>
-
 namespace platefit {
 
 Expected<Bone> buildSurfaceJob(const SurfaceJob& job) { return boneFromVolume(job.volume, job.source); }
 
-std::string isoText(float iso)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", iso);
-    return text;
-}
-
 VolumeSurfaces::VolumeSurfaces() : m_worker(buildSurfaceJob) {}
 
-void VolumeSurfaces::request(std::shared_ptr<const Volume> volume, SurfaceSource source, float iso)
+void VolumeSurfaces::request(BoneVolume volume, SurfaceSource source, float iso)
 {
     ++m_revision;
     m_pendingIso = iso;
-    source.iso = isoText(iso);
+    source.iso = iso;
     SurfaceJob job{std::move(volume), source};
     job.source.step = source.step * previewStep;
     m_worker.submit(Preview, m_revision, job);

@@ -10,15 +10,14 @@
 #include <optional>
 #include <vector>
 
-#include "app/app_state.h"
-#include "app/implant_worker.h"
-#include "geometry/volume.h"
+#include "app/revision_worker.h"
+#include "planning/bone.h"
 
 namespace platefit {
 
 struct SurfaceJob {
-    std::shared_ptr<const Volume> volume; // shared read-only with the UI thread
-    SurfaceSource source;                 // names the volume's file, the threshold, step and pieces
+    BoneVolume volume;    // its voxels shared read-only with the UI thread
+    SurfaceSource source; // names the volume's file, the threshold, step and pieces
 };
 
 Expected<Bone> buildSurfaceJob(const SurfaceJob& job);
@@ -31,7 +30,7 @@ public:
 
     // Starts building the surface of volume at iso, otherwise as source says (its
     // path, scale, pieces and step): the preview at previewStep times that step, then the full one.
-    void request(std::shared_ptr<const Volume> volume, SurfaceSource source, float iso);
+    void request(BoneVolume volume, SurfaceSource source, float iso);
     // Drops whatever the outstanding request would still produce.
     void cancel();
 
@@ -54,8 +53,5 @@ private:
     std::uint64_t m_revision = 0;
     std::optional<float> m_pendingIso;
 };
-
-// The text form of a threshold as a plan stores it ("%g").
-std::string isoText(float iso);
 
 } // namespace platefit

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <sstream>
 
 #include "cli/arguments.h"
 #include "cli/bench_points.h"
@@ -129,17 +128,20 @@ private:
 Expected<SurfaceSource> subdividedSource(const SurfaceSource& source, int subdivisions,
                                          const TemporaryFile& file, Timings& timings, CliStreams& io)
 {
-    auto mesh = loadSurfaceMesh(source, io.err);
+    auto mesh = loadBoneMesh(source);
     if (!mesh) {
         return Error{mesh.error()};
     }
+    printLoadWarnings(mesh->report, io.err);
     const Stopwatch subdivide;
-    const TriMesh fine = subdivideMidpoint(mesh->loaded.mesh, subdivisions);
+    const TriMesh fine = subdivideMidpoint(mesh->mesh, subdivisions);
     timings.add("subdivide x" + std::to_string(subdivisions) + " (once)", subdivide.elapsedMs());
     if (Status written = writeStl(file.path(), fine); !written) {
         return Error{written.error()};
     }
-    return SurfaceSource{file.path(), 1.0f, ""};
+    SurfaceSource subdivided;
+    subdivided.path = file.path();
+    return subdivided;
 }
 
 Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& source, int runs, Timings& timings,
@@ -147,13 +149,17 @@ Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& sourc
 {
     std::shared_ptr<const Surface> surface;
     for (int run = 0; run < runs; ++run) {
-        std::ostringstream ignored; // warnings are printed once
-        auto mesh = loadSurfaceMesh(source, run == 0 ? io.err : ignored);
+        const Stopwatch load;
+        auto mesh = loadBoneMesh(source);
         if (!mesh) {
             return Error{mesh.error()};
         }
-        timings.add("load (read+clean+weld+normals)", mesh->loadMs);
-        if (source.iso.empty()) {
+        const double loadMs = load.elapsedMs();
+        if (run == 0) {
+            printLoadWarnings(mesh->report, io.err); // once
+        }
+        timings.add("load (read+clean+weld+normals)", loadMs);
+        if (!source.iso) {
             if (auto raw = readRaw(source)) {
                 const Stopwatch weld;
                 weldIdenticalPositions(*raw);
@@ -161,12 +167,12 @@ Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& sourc
             }
         }
         const Stopwatch bvh;
-        auto built = buildSurface(std::move(mesh->loaded.mesh));
+        auto built = Surface::build(std::make_shared<const TriMesh>(std::move(mesh->mesh)));
         if (!built) {
             return Error{built.error()};
         }
         timings.add("BVH build", bvh.elapsedMs());
-        timings.add("load + BVH", mesh->loadMs + bvh.elapsedMs());
+        timings.add("load + BVH", loadMs + bvh.elapsedMs());
         surface = std::move(*built);
     }
     return surface;

@@ -7,7 +7,7 @@
 #include "cli/arguments.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
-#include "geometry/bone_source.h"
+#include "cli/input_surface.h"
 #include "geometry/mesh_topology.h"
 #include "geometry/stopwatch.h"
 
@@ -58,14 +58,15 @@ int runConvert(std::span<const std::string> words, CliStreams& io)
     if (!arguments) {
         return usageError(io, kName, arguments.error());
     }
-    const auto iso = arguments->required("iso");
+    const auto iso = isoOption(*arguments);
     const auto out = arguments->required("out");
     const auto step = arguments->integer("step", 1);
     const auto scale = arguments->number("scale", 1.0f);
-    for (const Expected<std::string>* required : {&iso, &out}) {
-        if (!*required) {
-            return usageError(io, kName, required->error());
-        }
+    if (!iso) {
+        return usageError(io, kName, iso.error());
+    }
+    if (!out) {
+        return usageError(io, kName, out.error());
     }
     if (!step || *step < 1) {
         return usageError(io, kName, step ? "--step must be 1 or more" : step.error());
@@ -73,23 +74,18 @@ int runConvert(std::span<const std::string> words, CliStreams& io)
     if (!scale || !(*scale > 0.0f)) {
         return usageError(io, kName, scale ? "--scale must be positive" : scale.error());
     }
-    if (const Expected<float> value = parseIso(*iso); !value) {
-        return usageError(io, kName, value.error());
-    }
     const std::filesystem::path volume = words[0];
     if (!isVolumePath(volume)) {
         return usageError(io, kName,
                           "'" + volume.string() + "' is not a volume (see --help for the formats)");
     }
     const Stopwatch clock;
-    const auto loaded = loadBoneSurface({volume, *scale, *iso, *step, arguments->flag("all-pieces")});
+    const auto loaded = loadBoneMesh({volume, *scale, *iso, *step, arguments->flag("all-pieces")});
     if (!loaded) {
         return commandError(io, kName, ExitBadInput, loaded.error());
     }
     const double surfaceMs = clock.elapsedMs();
-    for (const std::string& warning : loaded->report.warnings) {
-        io.err << "warning: " << warning << '\n';
-    }
+    printLoadWarnings(loaded->report, io.err);
     const Status written =
         writeStl(*out, loaded->mesh, arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary);
     if (!written) {

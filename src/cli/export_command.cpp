@@ -6,8 +6,8 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/input_surface.h"
+#include "planning/export_plates.h"
 #include "planning/plan.h"
-#include "planning/plate_pipeline.h"
 
 namespace platefit {
 
@@ -37,15 +37,6 @@ namespace {
 
 constexpr std::string_view kName = "export";
 
-std::filesystem::path separatePath(const std::filesystem::path& out, std::size_t number,
-                                   const std::string& article)
-{
-    std::filesystem::path path = out;
-    path.replace_filename(out.stem().string() + "_" + std::to_string(number) + "_" + article +
-                          out.extension().string());
-    return path;
-}
-
 } // namespace
 
 int runExport(std::span<const std::string> words, CliStreams& io)
@@ -61,7 +52,6 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     if (!planPath || !out) {
         return usageError(io, kName, !planPath ? planPath.error() : out.error());
     }
-    const StlFormat format = arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary;
     const auto plan = loadPlan(*planPath);
     if (!plan) {
         return commandError(io, kName, ExitBadInput, plan.error());
@@ -73,48 +63,38 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     if (!catalog) {
         return commandError(io, kName, ExitBadInput, catalog.error());
     }
-    const auto input = loadInputSurface(surfaceSourceOf(*plan), io.err);
-    if (!input) {
-        return commandError(io, kName, ExitBadInput, input.error());
+    const auto bone = loadBone(surfaceSourceOf(*plan));
+    if (!bone) {
+        return commandError(io, kName, ExitBadInput, bone.error());
     }
-    if (!plan->meshHash.empty()) {
-        const auto hash = hashBoneSource(plan->meshPath);
-        if (hash && *hash != plan->meshHash) {
-            io.err << "warning: '" << plan->meshPath.string()
-                   << "' has changed since the plan was saved (its hash differs)\n";
-        }
+    printLoadWarnings(bone->report, io.err);
+    if (const auto changed = boneChangedWarning(*plan, *bone)) {
+        io.err << "warning: " << *changed << '\n';
     }
-    TriMesh combined;
-    std::size_t failed = 0;
-    for (std::size_t i = 0; i < plan->plates.size(); ++i) {
-        const PlannedPlate& planned = plan->plates[i];
-        const PlateGeometry geometry = computePlate(*input->surface, *catalog, planned, true);
-        if (!geometry.implant) {
-            io.err << "platefit export: plate " << i + 1 << " (" << planned.article
-                   << "): " << geometry.problem << '\n';
-            ++failed;
-            continue;
-        }
-        if (!arguments->flag("separate")) {
-            appendMesh(combined, geometry.implant->shell);
-            continue;
-        }
-        const auto path = separatePath(*out, i + 1, planned.article);
-        if (Status written = writeStl(path, geometry.implant->shell, format); !written) {
-            return commandError(io, kName, ExitBadInput, written.error());
-        }
-        io.out << "wrote " << path.string() << '\n';
+    std::vector<ExportPlate> plates;
+    for (const PlannedPlate& planned : plan->plates) {
+        plates.push_back({planned, nullptr});
     }
-    if (!arguments->flag("separate") && !combined.empty()) {
-        if (Status written = writeStl(*out, combined, format); !written) {
-            return commandError(io, kName, ExitBadInput, written.error());
-        }
-        io.out << "wrote " << *out << " (" << plan->plates.size() - failed << " plates, "
-               << combined.triangles.size() << " triangles)\n";
+    const ExportOptions exportOptions{*out, arguments->flag("separate"),
+                                      arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary};
+    const auto exported = exportPlates(*bone->surface, *catalog, plates, exportOptions);
+    if (!exported) {
+        return commandError(io, kName, ExitBadInput, exported.error());
     }
-    if (failed > 0) {
+    for (const PlateExportFailure& failure : exported->failed) {
+        io.err << "platefit export: " << failure.describe() << '\n';
+    }
+    if (exportOptions.separate) {
+        for (const auto& path : exported->written) {
+            io.out << "wrote " << path.string() << '\n';
+        }
+    } else if (!exported->written.empty()) {
+        io.out << "wrote " << *out << " (" << exported->platesWritten << " plates, " << exported->triangles
+               << " triangles)\n";
+    }
+    if (!exported->failed.empty()) {
         return commandError(io, kName, ExitPlacementFailed,
-                            std::to_string(failed) + " of " + std::to_string(plan->plates.size()) +
+                            std::to_string(exported->failed.size()) + " of " + std::to_string(plates.size()) +
                                 " plates could not be built");
     }
     return ExitOk;

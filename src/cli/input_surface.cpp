@@ -1,9 +1,21 @@
-// Loading the bone surface for a subcommand (see input_surface.h).
+// Parsing the surface options and printing what loading noted (see input_surface.h).
 #include "cli/input_surface.h"
 
-#include "geometry/stopwatch.h"
+#include <cmath>
+#include <cstdio>
 
 namespace platefit {
+
+namespace {
+
+std::string numberText(float value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+} // namespace
 
 std::vector<OptionSpec> withSurfaceOptions(std::vector<OptionSpec> options)
 {
@@ -13,6 +25,19 @@ std::vector<OptionSpec> withSurfaceOptions(std::vector<OptionSpec> options)
     options.push_back({"step", true});
     options.push_back({"all-pieces", false});
     return options;
+}
+
+Expected<float> isoOption(const Arguments& arguments)
+{
+    const auto text = arguments.required("iso");
+    if (!text) {
+        return Error{text.error()};
+    }
+    auto iso = parseThreshold(*text);
+    if (!iso) {
+        return fail("--iso: " + iso.error());
+    }
+    return iso;
 }
 
 Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments)
@@ -25,48 +50,47 @@ Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments)
     if (!scale) {
         return Error{scale.error()};
     }
-    if (!(*scale > 0.0f)) {
+    if (!(*scale > 0.0f) || !std::isfinite(*scale)) {
         return fail("--scale must be positive, got '" + *arguments.value("scale") + "'");
     }
     auto step = arguments.integer("step", 1);
     if (!step) {
         return Error{step.error()};
     }
-    const std::string* iso = arguments.value("iso");
-    return SurfaceSource{*path, *scale, iso ? *iso : "", *step, arguments.flag("all-pieces")};
+    SurfaceSource source{*path, *scale, std::nullopt, *step, arguments.flag("all-pieces")};
+    if (arguments.value("iso") != nullptr) {
+        auto iso = isoOption(arguments);
+        if (!iso) {
+            return Error{iso.error()};
+        }
+        source.iso = *iso;
+    }
+    if (isVolumePath(source.path)) {
+        if (!source.iso) {
+            return fail("'" + source.path.string() +
+                        "' is a CT volume: pass --iso VALUE (or --iso bone for 300 HU) to choose the bone "
+                        "threshold");
+        }
+        if (source.step < 1) {
+            return fail("--step must be 1 or more");
+        }
+    }
+    return source;
 }
 
-Expected<SurfaceMesh> loadSurfaceMesh(const SurfaceSource& source, std::ostream& warnings)
+void printLoadWarnings(const LoadReport& report, std::ostream& out)
 {
-    const Stopwatch clock;
-    auto loaded = loadBoneSurface(source);
-    if (!loaded) {
-        return Error{loaded.error()};
+    for (const std::string& warning : report.warnings) {
+        out << "warning: " << warning << '\n';
     }
-    SurfaceMesh result{std::move(*loaded), clock.elapsedMs()};
-    for (const std::string& warning : result.loaded.report.warnings) {
-        warnings << "warning: " << warning << '\n';
+    if (report.likelyScale) {
+        out << "hint: load it with --scale " << numberText(*report.likelyScale) << " to convert it to mm\n";
+    } else if (report.implausibleSize) {
+        out << "hint: load it with --scale to convert it to mm\n";
     }
-    return result;
-}
-
-Expected<std::shared_ptr<const Surface>> buildSurface(TriMesh mesh)
-{
-    return Surface::build(std::make_shared<const TriMesh>(std::move(mesh)));
-}
-
-Expected<InputSurface> loadInputSurface(const SurfaceSource& source, std::ostream& warnings)
-{
-    auto mesh = loadSurfaceMesh(source, warnings);
-    if (!mesh) {
-        return Error{mesh.error()};
+    if (report.piecesDropped > 0) {
+        out << "hint: use --all-pieces to keep every piece\n";
     }
-    const Stopwatch clock;
-    auto surface = buildSurface(std::move(mesh->loaded.mesh));
-    if (!surface) {
-        return Error{surface.error()};
-    }
-    return InputSurface{std::move(*surface), std::move(mesh->loaded.report), mesh->loadMs, clock.elapsedMs()};
 }
 
 } // namespace platefit

@@ -1,42 +1,27 @@
-// The one way every subcommand gets its bone surface: from --mesh/--scale (or a
-// plan's mesh fields) to a loaded, welded mesh and its BVH. A new kind of input
-// (a CT volume with a threshold) is added here and nowhere else.
+// The CLI's side of the bone: the options that name it (--mesh, --scale, and
+// for a CT volume --iso, --step, --all-pieces) parsed into a SurfaceSource,
+// whose loading is planning's (planning/bone.h); and the load report's
+// warnings printed with the option that would answer each.
 #pragma once
 
-#include <filesystem>
-#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "cli/arguments.h"
-#include "geometry/bone_source.h"
-#include "geometry/mesh_io.h"
-#include "planning/surface.h"
+#include "planning/bone.h"
 
 namespace platefit {
 
 // The options of the surface source, to append to a subcommand's own.
 std::vector<OptionSpec> withSurfaceOptions(std::vector<OptionSpec> options);
-// --mesh (required), --scale, and for a CT volume --iso, --step, --all-pieces; errors are usage errors.
+// --mesh (required), --scale, --iso, --step, --all-pieces; errors are usage
+// errors that name the option ("bone" and "dense-bone" become numbers here).
 Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments);
+// --iso alone, for subcommands that take the volume otherwise.
+Expected<float> isoOption(const Arguments& arguments);
 
-struct SurfaceMesh {
-    LoadedMesh loaded;
-    double loadMs = 0.0; // reading, cleaning, welding, normals
-};
-
-struct InputSurface {
-    std::shared_ptr<const Surface> surface;
-    LoadReport report;
-    double loadMs = 0.0;
-    double bvhMs = 0.0;
-};
-
-// Reads the mesh; the load report's warnings go to `warnings`. Errors name the file.
-Expected<SurfaceMesh> loadSurfaceMesh(const SurfaceSource& source, std::ostream& warnings);
-Expected<std::shared_ptr<const Surface>> buildSurface(TriMesh mesh);
-// Both of the above.
-Expected<InputSurface> loadInputSurface(const SurfaceSource& source, std::ostream& warnings);
+// "warning: ..." lines, each with the option that would answer it.
+void printLoadWarnings(const LoadReport& report, std::ostream& out);
 
 } // namespace platefit

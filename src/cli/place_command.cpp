@@ -102,7 +102,7 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     return request;
 }
 
-nlohmann::json reportJson(const PlannedPlate& plate, const PlateGeometry& geometry, const InputSurface& input,
+nlohmann::json reportJson(const PlannedPlate& plate, const PlateGeometry& geometry, const Bone& bone,
                           const nlohmann::json& timings)
 {
     nlohmann::json baseline = nlohmann::json::array();
@@ -118,7 +118,7 @@ nlohmann::json reportJson(const PlannedPlate& plate, const PlateGeometry& geomet
         {"method", methodName(plate.method)},
         {"accuracy", plate.accuracy},
         {"baseline", baseline},
-        {"surface_triangles", input.surface->mesh().triangles.size()},
+        {"surface_triangles", bone.mesh().triangles.size()},
         {"timings_ms", timings},
     };
     if (!geometry.problem.empty()) {
@@ -154,10 +154,11 @@ Status writeReport(const std::string& path, const nlohmann::json& report, CliStr
     return writeFileAtomically(path, report.dump(2) + "\n");
 }
 
-Status savePlatePlan(const std::string& path, const PlaceRequest& request, const PlateGeometry& geometry)
+Status savePlatePlan(const std::string& path, const Bone& bone, const PlaceRequest& request,
+                     const PlateGeometry& geometry)
 {
     Plan plan;
-    recordSurfaceSource(plan, request.source);
+    recordBone(plan, bone);
     PlannedPlate plate = request.plate;
     plate.center = geometry.placement.center;
     plate.direction = geometry.placement.direction;
@@ -189,18 +190,19 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     if (!request) {
         return usageError(io, kName, request.error());
     }
-    const auto input = loadInputSurface(request->source, io.err);
-    if (!input) {
-        return commandError(io, kName, ExitBadInput, input.error());
+    const auto bone = loadBone(request->source);
+    if (!bone) {
+        return commandError(io, kName, ExitBadInput, bone.error());
     }
+    printLoadWarnings(bone->report, io.err);
     // The angle is measured about the normal where the centre lands, so snap first.
-    const auto snapped = placeOnSurface(*input->surface, request->plate.center, {1.0f, 0.0f, 0.0f});
+    const auto snapped = placeOnSurface(*bone->surface, request->plate.center, {1.0f, 0.0f, 0.0f});
     if (!snapped) {
         return commandError(io, kName, ExitPlacementFailed, snapped.error());
     }
     request->plate.center = snapped->center;
     request->plate.direction = directionFromAngle(snapped->normal, request->angle);
-    const PlateGeometry geometry = computePlate(*input->surface, *catalog, request->plate, true);
+    const PlateGeometry geometry = computePlate(*bone->surface, *catalog, request->plate, true);
 
     const Stopwatch writing;
     Status written = Done{};
@@ -208,18 +210,18 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
         written = writeStl(*out, geometry.implant->shell);
     }
     if (const std::string* plan = arguments->value("save-plan"); plan && written && geometry.implant) {
-        written = savePlatePlan(*plan, *request, geometry);
+        written = savePlatePlan(*plan, *bone, *request, geometry);
     }
     const double writeMs = writing.elapsedMs();
     if (const std::string* json = arguments->value("json")) {
-        const nlohmann::json timings = {{"load", input->loadMs},
-                                        {"bvh", input->bvhMs},
+        const nlohmann::json timings = {{"load", bone->readMs},
+                                        {"bvh", bone->bvhMs},
                                         {"snap", geometry.timings.snap},
                                         {"baseline", geometry.timings.baseline},
                                         {"implant", geometry.timings.implant},
                                         {"write", writeMs},
                                         {"total", total.elapsedMs()}};
-        if (Status status = writeReport(*json, reportJson(request->plate, geometry, *input, timings), io);
+        if (Status status = writeReport(*json, reportJson(request->plate, geometry, *bone, timings), io);
             !status && written) {
             written = status;
         }

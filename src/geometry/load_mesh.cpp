@@ -31,8 +31,8 @@ std::string formatNumber(float value)
     return std::string(buffer, result.ptr);
 }
 
-// A warning that names the likely unit and the scale that would fix it.
-std::string sizeWarning(const std::filesystem::path& path, float diagonal)
+// The warning, and the scale to mm of the unit the size most likely is in.
+void noteImplausibleSize(const std::filesystem::path& path, float diagonal, LoadReport& report)
 {
     struct Unit {
         const char* name;
@@ -42,14 +42,17 @@ std::string sizeWarning(const std::filesystem::path& path, float diagonal)
         {"cm", 10.0f}, {"inches", 25.4f}, {"m", 1000.0f}, {"0.1 mm", 0.1f}, {"um", 0.001f}};
     std::string warning = quotedPath(path) + " is " + formatNumber(diagonal) +
                           " mm across (bounding-box diagonal), " +
-                          (diagonal < kMinPlausibleDiagonal ? "small" : "large") + " for a bone in mm; ";
+                          (diagonal < kMinPlausibleDiagonal ? "small" : "large") + " for a bone in mm";
+    report.implausibleSize = true;
     for (const Unit& unit : kUnits) {
         const float scaled = diagonal * unit.toMm;
         if (scaled >= kMinPlausibleDiagonal && scaled <= kMaxPlausibleDiagonal) {
-            return warning + "if it is in " + unit.name + ", load it with --scale " + formatNumber(unit.toMm);
+            report.likelyScale = unit.toMm;
+            warning += std::string("; it may be in ") + unit.name + " (x" + formatNumber(unit.toMm) + " to mm)";
+            break;
         }
     }
-    return warning + "load it with --scale to convert it to mm";
+    report.warnings.push_back(warning);
 }
 
 } // namespace
@@ -65,7 +68,7 @@ Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMe
     }
     const float diagonal = boundingBox(loaded.mesh).diagonal() * scale;
     if (diagonal < kMinPlausibleDiagonal || diagonal > kMaxPlausibleDiagonal) {
-        report.warnings.push_back(sizeWarning(path, diagonal));
+        noteImplausibleSize(path, diagonal, report);
     }
     return Done{};
 }

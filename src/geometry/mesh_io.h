@@ -4,7 +4,10 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "geometry/expected.h"
@@ -24,7 +27,15 @@ struct LoadReport {
     std::size_t nonFiniteDropped = 0;  // a coordinate was NaN or Inf
     std::size_t degenerateRemoved = 0; // zero area or repeated corner
     std::size_t verticesWelded = 0;
-    std::vector<std::string> warnings; // e.g. the size suggests other units: use --scale
+    // What is odd about the input, naming the file. They say what is wrong, not
+    // which option to pass: the CLI adds its flags (see the fields below).
+    std::vector<std::string> warnings;
+    // The size suggests units other than mm (a warning says so) ...
+    bool implausibleSize = false;
+    // ... and the scale to mm of the unit it is most likely in, when a common one fits.
+    std::optional<float> likelyScale;
+    // A volume's surface: how many smaller pieces were left out (a warning says so).
+    std::size_t piecesDropped = 0;
 };
 
 struct LoadedMesh {
@@ -40,13 +51,31 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
 // The checks every bone surface gets, read from a file or made from a volume:
 // degenerate triangles are removed (counted in the report), and a size that
 // suggests units other than mm (the diagonal once multiplied by scale) adds a
-// warning naming the --scale that would fix it. Fails when no triangle is left.
+// warning and the likely unit's scale. Fails when no triangle is left.
 Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMesh& loaded);
 
 // The raw readers, as the file has it (no welding). nonFiniteDropped counts
 // triangles skipped for NaN/Inf coordinates.
 Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);
 Expected<TriMesh> readObj(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);
+
+// An OBJ's polylines (`l` elements), by the object or group that holds them:
+// the ring element meshes name their ports this way.
+struct ObjPolyline {
+    std::string name;
+    std::vector<std::uint32_t> vertices; // every line's vertices in turn, checked in range
+    std::size_t lines = 0;               // how many `l` elements they came from
+};
+
+struct ObjContent {
+    TriMesh mesh; // the faces, triangulated, as the file has them (no welding)
+    std::vector<ObjPolyline> polylines;
+    std::size_t nonFiniteDropped = 0; // triangles skipped for NaN/Inf coordinates
+};
+
+// OBJ text as readObj reads a file; every message starts with `prefix`
+// ("cannot read 'x.obj': ").
+Expected<ObjContent> parseObj(std::string_view text, const std::string& prefix);
 
 Status writeStl(const std::filesystem::path& path, const TriMesh& mesh, StlFormat format = StlFormat::Binary);
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <tiny_obj_loader.h>
@@ -107,6 +108,76 @@ std::string joinLines(const std::string& text)
 
 } // namespace
 
+Expected<ObjContent> parseObj(std::string_view text, const std::string& prefix)
+{
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = false;
+    config.vertex_color = false;
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromString(std::string(text), "", config)) {
+        return fail(prefix + joinLines(reader.Error()));
+    }
+    const std::vector<tinyobj::real_t>& coordinates = reader.GetAttrib().vertices;
+    ObjContent content;
+    TriMesh& mesh = content.mesh;
+    mesh.positions.resize(coordinates.size() / 3);
+    std::vector<bool> finite(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        mesh.positions[i] = {coordinates[3 * i], coordinates[3 * i + 1], coordinates[3 * i + 2]};
+        finite[i] = std::isfinite(mesh.positions[i].x) && std::isfinite(mesh.positions[i].y) &&
+                    std::isfinite(mesh.positions[i].z);
+    }
+    // An index as the file gives it (0-based after the library's conversion), checked.
+    auto vertexIndex = [&](int index, const std::string& what) -> Expected<std::uint32_t> {
+        if (index < 0) {
+            return fail(prefix + what + " has a relative vertex index that points before the first vertex");
+        }
+        if (static_cast<std::size_t>(index) >= mesh.positions.size()) {
+            return fail(prefix + what + " refers to vertex " + std::to_string(index + 1) +
+                        ", but the file has only " + std::to_string(mesh.positions.size()) + " vertices");
+        }
+        return static_cast<std::uint32_t>(index);
+    };
+    std::size_t faceNumber = 0;
+    std::vector<std::uint32_t> corners;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        std::size_t offset = 0;
+        for (const unsigned int faceSize : shape.mesh.num_face_vertices) {
+            const std::string face = "face " + std::to_string(++faceNumber);
+            corners.clear();
+            bool usable = true;
+            for (std::size_t k = 0; k < faceSize; ++k) {
+                auto index = vertexIndex(shape.mesh.indices[offset + k].vertex_index, face);
+                if (!index) {
+                    return Error{index.error()};
+                }
+                usable = usable && finite[*index];
+                corners.push_back(*index);
+            }
+            offset += faceSize;
+            const std::size_t before = mesh.triangles.size();
+            triangulatePolygon(mesh.positions, corners, mesh.triangles);
+            if (!usable) {
+                content.nonFiniteDropped += mesh.triangles.size() - before;
+                mesh.triangles.resize(before);
+            }
+        }
+        if (shape.lines.indices.empty()) {
+            continue;
+        }
+        ObjPolyline polyline{shape.name, {}, shape.lines.num_line_vertices.size()};
+        for (const tinyobj::index_t& corner : shape.lines.indices) {
+            auto index = vertexIndex(corner.vertex_index, "line '" + shape.name + "'");
+            if (!index) {
+                return Error{index.error()};
+            }
+            polyline.vertices.push_back(*index);
+        }
+        content.polylines.push_back(std::move(polyline));
+    }
+    return content;
+}
+
 Expected<TriMesh> readObj(const std::filesystem::path& path, std::size_t* nonFiniteDropped)
 {
     auto read = readWholeFile(path);
@@ -117,58 +188,14 @@ Expected<TriMesh> readObj(const std::filesystem::path& path, std::size_t* nonFin
     if (read->empty()) {
         return fail(prefix + "the file is empty");
     }
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = false;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromString(*read, "", config)) {
-        return fail(prefix + joinLines(reader.Error()));
-    }
-    const std::vector<tinyobj::real_t>& coordinates = reader.GetAttrib().vertices;
-    TriMesh mesh;
-    mesh.positions.resize(coordinates.size() / 3);
-    std::vector<bool> finite(mesh.positions.size());
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-        mesh.positions[i] = {coordinates[3 * i], coordinates[3 * i + 1], coordinates[3 * i + 2]};
-        finite[i] = std::isfinite(mesh.positions[i].x) && std::isfinite(mesh.positions[i].y) &&
-                    std::isfinite(mesh.positions[i].z);
-    }
-    std::size_t faceNumber = 0;
-    std::size_t nonFinite = 0;
-    std::vector<std::uint32_t> corners;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-        std::size_t offset = 0;
-        for (const unsigned int faceSize : shape.mesh.num_face_vertices) {
-            ++faceNumber;
-            corners.clear();
-            bool usable = true;
-            for (std::size_t k = 0; k < faceSize; ++k) {
-                const int index = shape.mesh.indices[offset + k].vertex_index;
-                if (index < 0) {
-                    return fail(prefix + "face " + std::to_string(faceNumber) +
-                                " has a relative vertex index that points before the first vertex");
-                }
-                if (static_cast<std::size_t>(index) >= mesh.positions.size()) {
-                    return fail(prefix + "face " + std::to_string(faceNumber) + " refers to vertex " +
-                                std::to_string(index + 1) + ", but the file has only " +
-                                std::to_string(mesh.positions.size()) + " vertices");
-                }
-                usable = usable && finite[index];
-                corners.push_back(static_cast<std::uint32_t>(index));
-            }
-            offset += faceSize;
-            const std::size_t before = mesh.triangles.size();
-            triangulatePolygon(mesh.positions, corners, mesh.triangles);
-            if (!usable) {
-                nonFinite += mesh.triangles.size() - before;
-                mesh.triangles.resize(before);
-            }
-        }
+    auto content = parseObj(*read, prefix);
+    if (!content) {
+        return Error{content.error()};
     }
     if (nonFiniteDropped) {
-        *nonFiniteDropped = nonFinite;
+        *nonFiniteDropped = content->nonFiniteDropped;
     }
-    return mesh;
+    return std::move(content->mesh);
 }
 
 } // namespace platefit

@@ -2,12 +2,13 @@
 // generator commits to rings/.
 #include "planning/catalog_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
-#include <tiny_obj_loader.h>
+
+#include "geometry/mesh_io.h"
 
 namespace platefit {
 
@@ -145,46 +146,19 @@ Expected<RingElement> parseRingObj(std::string_view text, const std::string& sou
     if (text.empty()) {
         return fail(where + ": missing or empty");
     }
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> materials;
-    std::string warning;
-    std::string error;
-    std::istringstream stream{std::string(text)};
-    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &stream) || !error.empty()) {
-        return fail(where + ": " + (error.empty() ? std::string("unreadable OBJ") : error));
+    auto content = parseObj(text, where + ": ");
+    if (!content) {
+        return Error{content.error()};
     }
     RingElement ring;
-    for (std::size_t i = 0; i + 2 < attrib.vertices.size(); i += 3) {
-        ring.mesh.positions.push_back({attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]});
-    }
-    const auto vertexCount = static_cast<int>(ring.mesh.positions.size());
-    auto inRange = [&](const tinyobj::index_t& index) {
-        return index.vertex_index >= 0 && index.vertex_index < vertexCount;
-    };
-    for (const tinyobj::shape_t& shape : shapes) {
-        const std::vector<tinyobj::index_t>& faces = shape.mesh.indices;
-        for (std::size_t i = 0; i + 2 < faces.size(); i += 3) {
-            if (!inRange(faces[i]) || !inRange(faces[i + 1]) || !inRange(faces[i + 2])) {
-                return fail(where + ": a face refers to a vertex that does not exist");
-            }
-            ring.mesh.triangles.push_back(
-                {faces[i].vertex_index, faces[i + 1].vertex_index, faces[i + 2].vertex_index});
+    ring.mesh = std::move(content->mesh);
+    for (const ObjPolyline& line : content->polylines) {
+        const std::optional<glm::vec3> direction = portDirection(line.name);
+        if (!direction || line.lines != 1 || line.vertices.size() != 4) {
+            return fail(where + ": '" + line.name + "' must be one port_<sign><axis> loop of four vertices");
         }
-        if (shape.lines.indices.empty()) {
-            continue;
-        }
-        const std::optional<glm::vec3> direction = portDirection(shape.name);
-        if (!direction || shape.lines.num_line_vertices.size() != 1 || shape.lines.indices.size() != 4) {
-            return fail(where + ": '" + shape.name + "' must be one port_<sign><axis> loop of four vertices");
-        }
-        RingPort port{shape.name, *direction, {}};
-        for (std::size_t k = 0; k < 4; ++k) {
-            if (!inRange(shape.lines.indices[k])) {
-                return fail(where + ": port '" + shape.name + "' refers to a vertex that does not exist");
-            }
-            port.loop[k] = static_cast<std::uint32_t>(shape.lines.indices[k].vertex_index);
-        }
+        RingPort port{line.name, *direction, {}};
+        std::copy(line.vertices.begin(), line.vertices.end(), port.loop.begin());
         ring.ports.push_back(std::move(port));
     }
     if (ring.mesh.triangles.empty() || ring.ports.empty()) {
@@ -210,7 +184,7 @@ std::string ringObjText(const RingElement& ring, const std::string& comment)
         text += line;
     }
     for (const RingPort& port : ring.ports) {
-        // tinyobjloader drops a group holding only lines when the next `g` starts,
+        // The OBJ reader (tinyobjloader) drops a group holding only lines when the next `g` starts,
         // but keeps it at an `o`: each port is its own object and group.
         text += "o " + port.name + "\ng " + port.name + "\n";
         std::snprintf(line, sizeof line, "l %u %u %u %u\n", port.loop[0] + 1, port.loop[1] + 1,

@@ -3,6 +3,7 @@
 // plates. Reading checks every field so a damaged file says what is wrong.
 #include "planning/plan.h"
 
+#include <charconv>
 #include <optional>
 #include <type_traits>
 
@@ -19,6 +20,17 @@ using nlohmann::json;
 constexpr const char* kFormatName = "platefit-plan";
 
 json vec3Json(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+// A number the user typed, as the shortest decimal that reads back as the same
+// float: a threshold of 2.9 is saved as 2.9, not as 2.9000000953674316.
+double typedNumber(float value)
+{
+    char text[32];
+    const auto written = std::to_chars(text, text + sizeof text, value);
+    double shortest = value;
+    std::from_chars(text, written.ptr, shortest);
+    return shortest;
+}
 
 // Reads fields checking their types; each message names the file and where in
 // it the field sits ("plates[1].center").
@@ -78,6 +90,28 @@ public:
             static_assert(std::is_same_v<T, const json*>, "no reader for this type");
             return &value;
         }
+    }
+
+    // A bone threshold: a number, or absent for a surface file. Plans written
+    // before it was a number hold it as text ("2.9", "bone"; "" for none).
+    Expected<std::optional<float>> threshold(const json& object, const std::string& prefix, const char* name) const
+    {
+        const auto it = object.find(name);
+        if (it == object.end() || (it->is_string() && it->get_ref<const std::string&>().empty())) {
+            return std::optional<float>();
+        }
+        if (it->is_string()) {
+            auto parsed = parseThreshold(it->get_ref<const std::string&>());
+            if (!parsed) {
+                return problem(prefix + name, parsed.error());
+            }
+            return std::optional<float>(*parsed);
+        }
+        auto number = read<float>(*it, prefix + name);
+        if (!number) {
+            return Error{number.error()};
+        }
+        return std::optional<float>(*number);
     }
 
     // An object or array field: the json itself, checked for its kind.
@@ -178,7 +212,7 @@ Expected<Plan> readPlan(const Reader& reader, const json& document, const std::f
     }
     const auto path = reader.get<std::string>(**mesh, "mesh.", "path");
     const auto hash = reader.get<std::string>(**mesh, "mesh.", "hash", std::string());
-    const auto iso = reader.get<std::string>(**mesh, "mesh.", "iso", std::string());
+    const auto iso = reader.threshold(**mesh, "mesh.", "iso");
     const auto scale = reader.get<float>(**mesh, "mesh.", "scale", 1.0f);
     // Plans written before these fields were built at full resolution, largest piece.
     const auto step = reader.get<int>(**mesh, "mesh.", "step", 1);
@@ -240,19 +274,22 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
                           {"direction", vec3Json(plate.direction)},
                           {"markers", markers},
                           {"method", methodName(plate.method)},
-                          {"accuracy", plate.accuracy},
+                          {"accuracy", typedNumber(plate.accuracy)},
                           {"kept", plate.kept}});
     }
-    return {{"format", kFormatName},
+    json document = {{"format", kFormatName},
             {"version", Plan::formatVersion},
             {"mesh",
              {{"path", storedMeshPath(plan.meshPath, path)},
               {"hash", plan.meshHash},
-              {"scale", plan.meshScale},
-              {"iso", plan.meshIso},
+              {"scale", typedNumber(plan.meshScale)},
               {"step", plan.meshStep},
               {"all_pieces", plan.meshAllPieces}}},
             {"plates", plates}};
+    if (plan.meshIso) {
+        document["mesh"]["iso"] = typedNumber(*plan.meshIso);
+    }
+    return document;
 }
 
 } // namespace
@@ -260,12 +297,6 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
 SurfaceSource surfaceSourceOf(const Plan& plan)
 {
     return {plan.meshPath, plan.meshScale, plan.meshIso, plan.meshStep, plan.meshAllPieces};
-}
-
-void recordSurfaceSource(Plan& plan, const SurfaceSource& source)
-{
-    const auto hash = hashBoneSource(source.path);
-    recordSurfaceSource(plan, source, hash ? *hash : ""); // unknown: the plan is still worth saving
 }
 
 void recordSurfaceSource(Plan& plan, const SurfaceSource& source, std::string hash)
@@ -277,6 +308,8 @@ void recordSurfaceSource(Plan& plan, const SurfaceSource& source, std::string ha
     plan.meshStep = source.step;
     plan.meshAllPieces = source.allPieces;
 }
+
+void recordBone(Plan& plan, const Bone& bone) { recordSurfaceSource(plan, bone.source, bone.hash); }
 
 Status savePlan(const Plan& plan, const std::filesystem::path& path)
 {

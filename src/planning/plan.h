@@ -5,13 +5,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "geometry/bone_source.h"
 #include "geometry/expected.h"
 #include "planning/baseline.h"
-#include "planning/bone_hash.h"
+#include "planning/bone.h"
 
 namespace platefit {
 
@@ -30,7 +30,7 @@ struct Plan {
     std::filesystem::path meshPath;
     std::string meshHash; // hashBoneSource of the surface's input; empty when unknown
     float meshScale = 1.0f;
-    std::string meshIso; // threshold when the source is a CT volume; empty for a surface file
+    std::optional<float> meshIso; // bone threshold when the source is a CT volume; empty for a surface file
     // How a volume's surface was extracted: the plates sit on that surface, so it
     // is rebuilt the same way (another step or piece choice moves or drops bone).
     int meshStep = 1;
@@ -40,11 +40,12 @@ struct Plan {
 
 // The bone surface a plan's plates were placed on, as the loaders take it.
 SurfaceSource surfaceSourceOf(const Plan& plan);
-// Records source in the plan's mesh fields, with the hash of what it is read from.
-void recordSurfaceSource(Plan& plan, const SurfaceSource& source);
-// The same with a hash taken when the surface was read (empty: unknown), so that
-// a large DICOM series is not read again for every save.
+// Records source in the plan's mesh fields, with the hash of what it was read
+// from when it was read (empty: unknown), so that a large DICOM series is not
+// read again for every save.
 void recordSurfaceSource(Plan& plan, const SurfaceSource& source, std::string hash);
+// The same for a bone as it was loaded.
+void recordBone(Plan& plan, const Bone& bone);
 
 Status savePlan(const Plan& plan, const std::filesystem::path& path);
 // A relative meshPath in the file is taken relative to the plan's folder.

@@ -9,16 +9,10 @@
 #include <optional>
 
 #include "geometry/expected.h"
+#include "geometry/ray.h"
 #include "geometry/tri_mesh.h"
 
 namespace platefit {
-
-struct Ray {
-    glm::vec3 origin{0.0f};
-    glm::vec3 direction{0.0f, 0.0f, -1.0f}; // need not be unit length
-    float tNear = 0.0f;
-    float tFar = std::numeric_limits<float>::infinity();
-};
 
 struct SurfaceHit {
     glm::vec3 point{0.0f};

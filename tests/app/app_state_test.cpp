@@ -32,10 +32,8 @@ std::filesystem::path writePlane(const std::filesystem::path& folder)
 // Builds what the worker would build and hands it back as the worker would.
 void buildAll(AppState& state, bool withCurrent)
 {
-    for (auto& [slot, job] : state.takeJobs(withCurrent)) {
-        int id = slot->id;
-        std::uint64_t revision = slot->revision;
-        CHECK(state.acceptResult(id, revision, buildPlateJob(job)));
+    for (PlateJobTicket& ticket : state.takeJobs(withCurrent)) {
+        CHECK(state.acceptResult(ticket.id, ticket.revision, buildPlateJob(ticket.job)));
     }
 }
 
@@ -135,9 +133,9 @@ TEST_CASE("results for an older revision are dropped")
     REQUIRE(state.placeAt({0, 0, 0}).ok());
     auto jobs = state.takeJobs(true);
     REQUIRE(jobs.size() == 1);
-    int id = jobs[0].first->id;
-    std::uint64_t old = jobs[0].first->revision;
-    PlateJob oldJob = jobs[0].second;
+    int id = jobs[0].id;
+    std::uint64_t old = jobs[0].revision;
+    PlateJob oldJob = jobs[0].job;
     CHECK(state.takeJobs(true).empty()); // already submitted
     state.turn(5.0f);
     CHECK(state.building(true));
@@ -208,7 +206,7 @@ TEST_CASE("a bad file leaves the work untouched")
     REQUIRE_FALSE(badPlan.ok());
     CHECK(badPlan.error().find("broken.json") != std::string::npos);
 
-    CHECK(state.bone().path == plane);
+    CHECK(state.bone().source.path == plane);
     CHECK(state.kept().size() == 1);
     CHECK(state.current().placed);
     CHECK(state.current().geometry.placement.center.x == doctest::Approx(-5.0f).epsilon(1e-3));
@@ -252,12 +250,13 @@ TEST_CASE("exporting all plates to one STL or to separate files")
 
     auto one = state.exportPlates(folder / "plates.stl", false);
     REQUIRE(one.ok());
-    REQUIRE(one->size() == 1);
+    REQUIRE(one->written.size() == 1);
     auto separate = state.exportPlates(folder / "plates.stl", true);
     REQUIRE(separate.ok());
-    REQUIRE(separate->size() == 2);
+    REQUIRE(separate->written.size() == 2);
+    CHECK(separate->written[0] == folder / "plates_1_M-4138.stl");
     std::size_t separateTriangles = 0;
-    for (const auto& file : *separate) {
+    for (const auto& file : separate->written) {
         auto mesh = readStl(file);
         REQUIRE(mesh.ok());
         separateTriangles += mesh->triangles.size();
@@ -279,8 +278,8 @@ TEST_CASE("the worker builds the plates the state hands it")
     REQUIRE(state.placeAt({0, 0, 0}).ok());
     for (int notch = 0; notch < 5; ++notch) { // a burst of wheel notches
         state.turn(5.0f);
-        for (auto& [slot, job] : state.takeJobs(true)) {
-            worker.submit(slot->id, slot->revision, std::move(job));
+        for (PlateJobTicket& ticket : state.takeJobs(true)) {
+            worker.submit(ticket.id, ticket.revision, std::move(ticket.job));
         }
     }
     worker.waitIdle();
@@ -302,11 +301,12 @@ TEST_CASE("what loading a bone notes stays with the bone, for the viewer to show
     REQUIRE(writeStl(tiny, test::planeMesh(10.0f, 1.0f)).ok());
     AppState state(builtinCatalog());
     REQUIRE(state.openBone(tiny).ok());
-    REQUIRE(state.bone().warnings.size() == 1);
-    CHECK(state.bone().warnings[0].find("--scale") != std::string::npos);
+    REQUIRE(state.bone().report.warnings.size() == 1);
+    CHECK(state.bone().report.warnings[0].find("small for a bone in mm") != std::string::npos);
+    CHECK(state.bone().report.likelyScale.has_value());
 
     REQUIRE(state.openBone(writePlane(folder)).ok()); // 100 mm: nothing to say
-    CHECK(state.bone().warnings.empty());
+    CHECK(state.bone().report.warnings.empty());
 }
 
 TEST_CASE("a plan is unsaved from its first edit until it is saved or opened again")
@@ -356,7 +356,7 @@ TEST_CASE("a plan records the hash of its bone as it was read, and warns when th
     CHECK(state.toPlan().meshHash == *asRead);
 
     // A new threshold is the same input, rebuilt on the worker without hashing it again: the hash stays.
-    auto rebuilt = loadBone({bonePath, 1.0f, "", 1, false});
+    auto rebuilt = loadBone({bonePath, 1.0f, std::nullopt, 1, false});
     REQUIRE(rebuilt.ok());
     rebuilt->hash.clear();
     state.replaceBone(std::move(*rebuilt));

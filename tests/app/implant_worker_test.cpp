@@ -7,7 +7,7 @@
 #include <mutex>
 #include <thread>
 
-#include "app/implant_worker.h"
+#include "app/revision_worker.h"
 
 namespace platefit {
 namespace {

@@ -29,7 +29,7 @@ TEST_CASE("the viewer's command line with every option")
     CHECK(o.frames == 3);
     REQUIRE(o.screenshot);
     CHECK(*o.screenshot == "out.png");
-    CHECK(o.iso == "2.9");
+    CHECK(o.iso == 2.9f);
     CHECK(o.samples == 0);
     CHECK(o.spin == doctest::Approx(2.0));
 }

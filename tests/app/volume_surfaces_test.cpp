@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "app/app_state.h"
 #include "app/volume_surfaces.h"
 #include "geometry/mesh_topology.h"
 #include "support/synthetic_volumes.h"
@@ -17,10 +18,17 @@ namespace {
 // surface at threshold t is the sphere of radius 30 - t.
 constexpr float ballRadius = 30.0f;
 
-std::shared_ptr<const Volume> ballVolume()
+// A volume as the viewer holds it once read.
+BoneVolume boneVolume(Volume volume)
 {
-    return std::make_shared<const Volume>(test::sampleVolume(
-        {81, 81, 81}, glm::vec3(1.0f), glm::vec3(-40.0f), glm::mat3(1.0f), test::ballField({}, ballRadius)));
+    const IsoRange range = isoRange(volume);
+    return {std::make_shared<const Volume>(std::move(volume)), range, ""};
+}
+
+BoneVolume ballVolume()
+{
+    return boneVolume(test::sampleVolume({81, 81, 81}, glm::vec3(1.0f), glm::vec3(-40.0f), glm::mat3(1.0f),
+                                         test::ballField({}, ballRadius)));
 }
 
 // The largest distance of a vertex from the sphere of this radius about the origin.
@@ -76,9 +84,9 @@ TEST_CASE("a threshold request gives a step-2 preview, then the full surface")
     CHECK(worstRadiusError(full, ballRadius - 5.0f) < 0.5f);     // half a voxel
     CHECK(worstRadiusError(preview, ballRadius - 5.0f) < 1.0f);  // half a preview voxel
     const Bone& bone = *updates[1].bone;
-    CHECK(bone.iso == "5");
-    CHECK(bone.path == "ball.nrrd");
-    CHECK(bone.volume != nullptr); // kept for the next change of threshold
+    CHECK(bone.source.iso == 5.0f);
+    CHECK(bone.source.path == "ball.nrrd");
+    CHECK(bone.volume.has_value()); // kept for the next change of threshold
 }
 
 TEST_CASE("only the latest threshold's surfaces come out; a cancelled request gives none")
@@ -94,7 +102,7 @@ TEST_CASE("only the latest threshold's surfaces come out; a cancelled request gi
     CHECK(updates.back().full);
     for (const auto& update : updates) {
         REQUIRE(update.bone.ok());
-        CHECK(update.bone->iso == "8");
+        CHECK(update.bone->source.iso == 8.0f);
         CHECK(worstRadiusError(update.bone->surface->mesh(), ballRadius - 8.0f) < 1.0f);
     }
     int previews = 0;
@@ -120,14 +128,14 @@ TEST_CASE("a threshold with no surface is an error naming the file and the value
     for (const auto& update : updates) {
         REQUIRE_FALSE(update.bone.ok());
         CHECK(update.bone.error().find("ball.nrrd") != std::string::npos);
-        CHECK(update.bone.error().find("no surface at iso 100") != std::string::npos);
+        CHECK(update.bone.error().find("no surface at threshold 100") != std::string::npos);
     }
 }
 
 TEST_CASE("a new threshold keeps every plate and moves it onto the new surface")
 {
     auto volume = ballVolume();
-    auto thick = boneFromVolume(volume, {"ball.nrrd", 1.0f, "5", 1, false});
+    auto thick = boneFromVolume(volume, {"ball.nrrd", 1.0f, 5.0f, 1, false});
     REQUIRE(thick.ok());
     AppState state(builtinCatalog());
     state.openBone(std::move(*thick));
@@ -144,7 +152,7 @@ TEST_CASE("a new threshold keeps every plate and moves it onto the new surface")
     const PlannedPlate currentBefore = state.current().planned;
     const std::uint64_t revision = state.current().revision;
 
-    auto thin = boneFromVolume(volume, {"ball.nrrd", 1.0f, "10", 1, false}); // radius 20
+    auto thin = boneFromVolume(volume, {"ball.nrrd", 1.0f, 10.0f, 1, false}); // radius 20
     REQUIRE(thin.ok());
     state.replaceBone(std::move(*thin));
 
@@ -167,7 +175,7 @@ TEST_CASE("a new threshold keeps every plate and moves it onto the new surface")
     }
     CHECK(state.current().planned.markers.size() == 1);
     Plan plan = state.toPlan();
-    CHECK(plan.meshIso == "10"); // a saved plan reopens at the new threshold
+    CHECK(plan.meshIso == 10.0f); // a saved plan reopens at the new threshold
     CHECK(plan.plates.size() == 2);
 }
 
@@ -181,7 +189,7 @@ TEST_CASE("a plan's volume is rebuilt at the plan's step and pieces, and saved s
                                            test::shellField(centre, 14.0f, 24.0f)));
     Plan plan;
     plan.meshPath = volumePath;
-    plan.meshIso = "0";
+    plan.meshIso = 0.0f;
     plan.meshStep = 2;
     plan.meshAllPieces = true;
     // On the cavity's wall, which only every piece has.
@@ -193,11 +201,11 @@ TEST_CASE("a plan's volume is rebuilt at the plan's step and pieces, and saved s
     std::string warning;
     REQUIRE(state.openPlan(folder / "plan.json", std::nullopt, &warning).ok());
     CHECK(warning.empty());
-    CHECK(state.bone().step == 2);
-    CHECK(state.bone().allPieces);
+    CHECK(state.bone().source.step == 2);
+    CHECK(state.bone().source.allPieces);
     const TriMesh& mesh = state.bone().surface->mesh();
     CHECK(checkShell(mesh).components == 2);
-    auto full = boneFromVolume(state.bone().volume, {volumePath, 1.0f, "0", 1, true});
+    auto full = boneFromVolume(*state.bone().volume, {volumePath, 1.0f, 0.0f, 1, true});
     REQUIRE(full.ok());
     CHECK(mesh.triangles.size() * 3 < full->surface->mesh().triangles.size()); // every second voxel
     REQUIRE(state.current().placed);
@@ -209,7 +217,7 @@ TEST_CASE("a plan's volume is rebuilt at the plan's step and pieces, and saved s
     CHECK(again.meshAllPieces);
 
     // The viewer's own bone of a volume: full resolution, the largest piece.
-    REQUIRE(state.openBone(volumePath, "0").ok());
+    REQUIRE(state.openBone(volumePath, 0.0f).ok());
     CHECK(checkShell(state.bone().surface->mesh()).components == 1);
     CHECK(state.toPlan().meshStep == 1);
     CHECK_FALSE(state.toPlan().meshAllPieces);
@@ -218,23 +226,22 @@ TEST_CASE("a plan's volume is rebuilt at the plan's step and pieces, and saved s
 TEST_CASE("a new threshold keeps the bone's step and pieces")
 {
     const glm::vec3 centre(30.0f);
-    auto shell = std::make_shared<const Volume>(test::sampleVolume({61, 61, 61}, glm::vec3(1.0f),
-                                                                   glm::vec3(0.0f), glm::mat3(1.0f),
-                                                                   test::shellField(centre, 14.0f, 24.0f)));
+    const BoneVolume shell = boneVolume(test::sampleVolume({61, 61, 61}, glm::vec3(1.0f), glm::vec3(0.0f),
+                                                           glm::mat3(1.0f), test::shellField(centre, 14.0f, 24.0f)));
     VolumeSurfaces surfaces;
-    surfaces.request(shell, SurfaceSource{"shell.inr", 1.0f, "0", 2, true}, 1.0f);
+    surfaces.request(shell, SurfaceSource{"shell.inr", 1.0f, 0.0f, 2, true}, 1.0f);
     surfaces.waitIdle();
     auto updates = surfaces.poll();
     REQUIRE(updates.size() == 2);
     REQUIRE(updates[1].full);
     REQUIRE(updates[1].bone.ok());
     const Bone& bone = *updates[1].bone;
-    CHECK(bone.step == 2);
-    CHECK(bone.allPieces);
-    CHECK(bone.iso == "1");
+    CHECK(bone.source.step == 2);
+    CHECK(bone.source.allPieces);
+    CHECK(bone.source.iso == 1.0f);
     CHECK(checkShell(bone.surface->mesh()).components == 2); // both walls, as the plan had them
     REQUIRE(updates[0].bone.ok());
-    CHECK(updates[0].bone->step == 4); // the preview: every second voxel of those
+    CHECK(updates[0].bone->source.step == 4); // the preview: every second voxel of those
 }
 
 } // namespace platefit

@@ -8,6 +8,7 @@
 #include "cli/cli.h"
 #include "cli_runner.h"
 #include "geometry/mesh_topology.h"
+#include "planning/bone_hash.h"
 #include "planning/plan.h"
 #include "support/synthetic_surfaces.h"
 

@@ -95,7 +95,10 @@ TEST_CASE("the scale option converts units, and a mesh of the wrong size warns")
     REQUIRE(unscaled.ok());
     REQUIRE(unscaled->report.warnings.size() == 1);
     CHECK(mentions(unscaled->report.warnings, "'" + metres.string() + "'"));
-    CHECK(mentions(unscaled->report.warnings, "--scale 1000"));
+    CHECK(mentions(unscaled->report.warnings, "it may be in m (x1000 to mm)"));
+    CHECK_FALSE(mentions(unscaled->report.warnings, "--")); // options are the CLI's to name
+    CHECK(unscaled->report.implausibleSize);
+    CHECK(unscaled->report.likelyScale == 1000.0f);
 
     const auto scaled = loadMesh(metres, LoadOptions{1000.0f});
     REQUIRE(scaled.ok());
@@ -108,7 +111,8 @@ TEST_CASE("the scale option converts units, and a mesh of the wrong size warns")
     const auto microns = loadMesh(writeSoup(dir / "microns.stl", boxSoup({0, 0, 0}, {40000, 30000, 20000})));
     REQUIRE(microns.ok());
     CHECK(mentions(microns->report.warnings, "large for a bone in mm"));
-    CHECK(mentions(microns->report.warnings, "--scale 0.001"));
+    CHECK(mentions(microns->report.warnings, "it may be in um"));
+    CHECK(microns->report.likelyScale == 0.001f);
 
     CHECK(errorOf(loadMesh(metres, LoadOptions{-2.0f})).find("scale -2 is not a positive number") !=
           std::string::npos);

@@ -166,8 +166,8 @@ TEST_CASE("broken ring OBJs are reported, not crashed on")
         {vertices + "f 1 2 3\n", "at least one port"},
         {vertices + "f 1 2 3\no port_-z\ng port_-z\nl 1 2 3\n", "four vertices"},
         {vertices + "f 1 2 3\no side\ng side\nl 1 2 3 4\n", "'side'"},
-        {vertices + "f 1 2 9\no port_-z\ng port_-z\nl 1 2 3 4\n", "does not exist"},
-        {vertices + "f 1 2 3\no port_-z\ng port_-z\nl 1 2 3 7\n", "does not exist"},
+        {vertices + "f 1 2 9\no port_-z\ng port_-z\nl 1 2 3 4\n", "face 1 refers to vertex 9"},
+        {vertices + "f 1 2 3\no port_-z\ng port_-z\nl 1 2 3 7\n", "line 'port_-z' refers to vertex 7"},
     };
     for (const auto& c : cases) {
         CAPTURE(c.text);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "planning/bone_hash.h"
 #include "planning/plan.h"
 
 using namespace platefit;
@@ -38,7 +39,7 @@ Plan samplePlan(const std::filesystem::path& meshPath)
     plan.meshPath = meshPath;
     plan.meshHash = "0123456789abcdef";
     plan.meshScale = 0.5f;
-    plan.meshIso = "2.9";
+    plan.meshIso = 2.9f;
     plan.meshStep = 2;
     plan.meshAllPieces = true;
     PlannedPlate first{"M-4322", {1.5f, -2.25f, 3.0f}, {0.0f, 1.0f, 0.0f}, {}, BaselineMethod::Walk, 1.0f,
@@ -131,9 +132,9 @@ TEST_CASE("a plan records the surface source it was placed on and gives it back"
 {
     const auto folder = freshFolder("source");
     writeText(folder / "bone.stl", "foobar");
-    const SurfaceSource placedOn{folder / "bone.stl", 0.5f, "bone", 3, true};
+    const SurfaceSource placedOn{folder / "bone.stl", 0.5f, boneHu, 3, true};
     Plan plan;
-    recordSurfaceSource(plan, placedOn);
+    recordSurfaceSource(plan, placedOn, hashBoneSource(placedOn.path).value());
     CHECK(plan.meshHash == "85944171f73967e8"); // FNV-1a 64 of "foobar"
     CHECK(plan.meshStep == 3);
     CHECK(plan.meshAllPieces);
@@ -143,7 +144,7 @@ TEST_CASE("a plan records the surface source it was placed on and gives it back"
     REQUIRE(loaded.ok());
     CHECK(surfaceSourceOf(*loaded) == placedOn);
 
-    recordSurfaceSource(plan, {folder / "missing.stl", 1.0f, "", 1, false});
+    recordSurfaceSource(plan, {folder / "missing.stl", 1.0f, std::nullopt, 1, false}, "");
     CHECK(plan.meshHash.empty()); // unknown, not a reason to refuse saving
     CHECK(plan.meshStep == 1);
     CHECK_FALSE(plan.meshAllPieces);
@@ -178,7 +179,7 @@ TEST_CASE("optional fields take their defaults")
     REQUIRE(plan.ok());
     CHECK(plan->meshHash.empty());
     CHECK(plan->meshScale == 1.0f);
-    CHECK(plan->meshIso.empty());
+    CHECK_FALSE(plan->meshIso.has_value());
     // A plan from before step and all_pieces were stored: full resolution, largest piece.
     CHECK(plan->meshStep == 1);
     CHECK_FALSE(plan->meshAllPieces);
@@ -232,6 +233,10 @@ TEST_CASE("bad plan files say what is wrong and where")
         {"bad_pieces.json",
          R"({"version": 1, "mesh": {"path": "a.nrrd", "all_pieces": "yes"}, "plates": []})",
          "mesh.all_pieces must be true or false"},
+        {"bad_iso.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "iso": "soft"}, "plates": []})",
+         "mesh.iso a bone threshold is a number, 'bone' (300 HU) or 'dense-bone' (700 HU), not 'soft'"},
+        {"bool_iso.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "iso": true}, "plates": []})",
+         "mesh.iso must be a number"},
     };
     for (const auto& bad : cases) {
         INFO(bad.name);
@@ -251,4 +256,43 @@ TEST_CASE("a plan that cannot be written says so and leaves no temporary file")
     REQUIRE_FALSE(saved.ok());
     CHECK(saved.error().find("plan.json") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(path.string() + ".partial"));
+}
+
+TEST_CASE("a threshold is a number in the plan: 'bone' and 300 give the same file, older text thresholds still read")
+{
+    const auto folder = freshFolder("threshold");
+    // As the CLI and the viewer read the user's input: the words become numbers there.
+    const float fromWord = parseThreshold("bone").value();
+    const float fromNumber = parseThreshold("300").value();
+    Plan plan = samplePlan(folder / "ct.nrrd");
+    plan.meshIso = fromWord;
+    REQUIRE(savePlan(plan, folder / "word.json").ok());
+    plan.meshIso = fromNumber;
+    REQUIRE(savePlan(plan, folder / "number.json").ok());
+    CHECK(readText(folder / "word.json") == readText(folder / "number.json"));
+    CHECK(readText(folder / "word.json").find(R"("iso": 300.0)") != std::string::npos);
+    // A typed threshold is saved as typed, and reads back as the same float.
+    plan.meshIso = 2.9f;
+    REQUIRE(savePlan(plan, folder / "typed.json").ok());
+    CHECK(readText(folder / "typed.json").find(R"("iso": 2.9,)") != std::string::npos);
+    CHECK(loadPlan(folder / "typed.json")->meshIso == 2.9f);
+
+    // A surface file has no threshold: the field is left out.
+    plan.meshIso.reset();
+    REQUIRE(savePlan(plan, folder / "surface.json").ok());
+    CHECK(readText(folder / "surface.json").find("\"iso\"") == std::string::npos);
+
+    // Plans saved when the threshold was text.
+    const struct {
+        const char* iso;
+        std::optional<float> reads;
+    } older[] = {{R"("bone")", boneHu}, {R"("dense-bone")", denseBoneHu}, {R"("2.9")", 2.9f}, {R"("")", {}}};
+    for (const auto& old : older) {
+        INFO(old.iso);
+        writeText(folder / "old.json", R"({"version": 1, "mesh": {"path": "ct.nrrd", "iso": )" +
+                                           std::string(old.iso) + R"(}, "plates": []})");
+        const auto loaded = loadPlan(folder / "old.json");
+        REQUIRE(loaded.ok());
+        CHECK(loaded->meshIso == old.reads);
+    }
 }

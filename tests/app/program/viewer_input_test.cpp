@@ -20,7 +20,7 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/bone_source.h"
+#include "planning/bone.h"
 #include "geometry/mesh_io.h"
 #include "geometry/mesh_topology.h"
 #include "planning/catalog.h"
@@ -115,7 +115,7 @@ std::filesystem::path saveBallPlan(const std::filesystem::path& volume)
     test::writeFloatInr(volume, ballVolume(18.0f));
     Plan plan;
     plan.meshPath = volume;
-    plan.meshIso = "0";
+    plan.meshIso = 0.0f;
     plan.plates = {topPlate()};
     std::filesystem::path path = volume.parent_path() / "plan.json";
     REQUIRE(savePlan(plan, path).ok());
@@ -259,7 +259,7 @@ TEST_CASE(
 
     auto saved = loadPlan(planPath);
     REQUIRE(saved.ok());
-    CHECK(saved->meshIso == "4");
+    CHECK(saved->meshIso == 4.0f);
     REQUIRE(saved->plates.size() == 1);
     const PlannedPlate& moved = saved->plates[0];
     CHECK(moved.kept);
@@ -292,7 +292,7 @@ TEST_CASE("another CT volume opened and cancelled with Esc leaves the plan; Ente
     auto kept = loadPlan(folder / "after_cancel.json");
     REQUIRE(kept.ok());
     CHECK(kept->meshPath.filename() == "ball.inr");
-    CHECK(kept->meshIso == "0");
+    CHECK(kept->meshIso == 0.0f);
     REQUIRE(kept->plates.size() == 1);
     CHECK(kept->plates[0].kept);
     CHECK(glm::distance(kept->plates[0].center, top.center) < 0.5f);
@@ -303,9 +303,8 @@ TEST_CASE("another CT volume opened and cancelled with Esc leaves the plan; Ente
     CHECK(opened->meshPath.filename() == "other.inr");
     CHECK(opened->plates.empty());
     const IsoRange range = isoRange(ballVolume(12.0f));
-    auto iso = parseIso(opened->meshIso);
-    REQUIRE(iso.ok());
-    CHECK(*iso == doctest::Approx(range.suggested).epsilon(1e-3));
+    REQUIRE(opened->meshIso.has_value());
+    CHECK(*opened->meshIso == doctest::Approx(range.suggested).epsilon(1e-3));
 }
 
 TEST_CASE("the file browser opens a folder itself as a DICOM series when no file is named")

@@ -1,4 +1,4 @@
-// One entry point for the bone surface: surface files pass through the mesh
+// One home for the bone (planning/bone.h): surface files pass through the mesh
 // reader, volumes need a threshold and become their isosurface; the CLI's
 // `convert`, `bench-volume` and --mesh VOLUME --iso use it.
 #include <doctest/doctest.h>
@@ -10,8 +10,9 @@
 
 #include "cli/cli.h"
 #include "cli/cli_runner.h"
-#include "geometry/bone_source.h"
+#include "planning/bone.h"
 #include "geometry/mesh_topology.h"
+#include "planning/bone_hash.h"
 #include "planning/plan.h"
 #include "planning/surface.h"
 #include "support/test_files.h"
@@ -39,10 +40,16 @@ std::filesystem::path writeCtShell(const std::filesystem::path& dir)
     return path;
 }
 
-SurfaceSource source(const std::filesystem::path& path, const std::string& iso, int step = 1,
+SurfaceSource source(const std::filesystem::path& path, std::optional<float> iso, int step = 1,
                      bool allPieces = false, float scale = 1.0f)
 {
     return SurfaceSource{path, scale, iso, step, allPieces};
+}
+
+// The bone of a volume already in memory, as the viewer makes it at each threshold.
+Expected<Bone> volumeBone(const Volume& volume, const SurfaceSource& from)
+{
+    return boneFromVolume({std::make_shared<const Volume>(volume), isoRange(volume), ""}, from);
 }
 
 std::string pointText(glm::vec3 p)
@@ -53,7 +60,7 @@ std::string pointText(glm::vec3 p)
 // How far p is from the surface built from source.
 float distanceToSurface(const SurfaceSource& from, glm::vec3 p)
 {
-    Expected<LoadedMesh> loaded = loadBoneSurface(from);
+    Expected<LoadedMesh> loaded = loadBoneMesh(from);
     REQUIRE(loaded.ok());
     auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(loaded->mesh)));
     REQUIRE(surface.ok());
@@ -66,22 +73,22 @@ float distanceToSurface(const SurfaceSource& from, glm::vec3 p)
 
 TEST_CASE("thresholds are numbers or the bone presets")
 {
-    CHECK(*parseIso("bone") == doctest::Approx(300.0f));
-    CHECK(*parseIso("dense-bone") == doctest::Approx(700.0f));
-    CHECK(*parseIso("-250.5") == doctest::Approx(-250.5f));
-    for (const char* bad : {"", "soft", "3x", "nan"}) {
-        CHECK_FALSE(parseIso(bad).ok());
+    CHECK(*parseThreshold("bone") == doctest::Approx(300.0f));
+    CHECK(*parseThreshold("dense-bone") == doctest::Approx(700.0f));
+    CHECK(*parseThreshold("-250.5") == doctest::Approx(-250.5f));
+    for (const char* bad : {"", "soft", "3x", "nan", "inf"}) {
+        CHECK_FALSE(parseThreshold(bad).ok());
     }
 }
 
 TEST_CASE("a volume becomes its bone surface, the largest piece unless all are asked for")
 {
     const std::filesystem::path path = writeCtShell(test::scratchDir("volume/bone_source"));
-    const Expected<LoadedMesh> none = loadBoneSurface(source(path, ""));
+    const Expected<LoadedMesh> none = loadBoneMesh(source(path, std::nullopt));
     REQUIRE_FALSE(none.ok());
-    CHECK(contains(none.error(), "pass --iso"));
+    CHECK(contains(none.error(), "is a CT volume: it needs a bone threshold"));
 
-    const Expected<LoadedMesh> outer = loadBoneSurface(source(path, "bone"));
+    const Expected<LoadedMesh> outer = loadBoneMesh(source(path, boneHu));
     REQUIRE_MESSAGE(outer.ok(), (outer.ok() ? "" : outer.error()));
     CHECK(checkShell(outer->mesh).closedOutward());
     CHECK(checkShell(outer->mesh).components == 1);
@@ -89,21 +96,22 @@ TEST_CASE("a volume becomes its bone surface, the largest piece unless all are a
     CHECK(outer->report.trianglesRead == outer->mesh.triangles.size());
     REQUIRE(outer->report.warnings.size() == 1);
     CHECK(contains(outer->report.warnings[0], "largest of 2 pieces"));
+    CHECK(outer->report.piecesDropped == 1);
 
-    const Expected<LoadedMesh> both = loadBoneSurface(source(path, "bone", 1, true));
+    const Expected<LoadedMesh> both = loadBoneMesh(source(path, boneHu, 1, true));
     REQUIRE(both.ok());
     CHECK(checkShell(both->mesh).components == 2);
     CHECK(both->report.warnings.empty());
 
-    const Expected<LoadedMesh> doubled = loadBoneSurface(source(path, "bone", 2, false, 2.0f));
+    const Expected<LoadedMesh> doubled = loadBoneMesh(source(path, boneHu, 2, false, 2.0f));
     REQUIRE(doubled.ok());
     CHECK(doubled->mesh.triangles.size() * 3 < outer->mesh.triangles.size());
     CHECK(test::worstSphereDistance(doubled->mesh, 2.0f * centre, {40.0f}) < 2.0f);
 
-    const Expected<LoadedMesh> above = loadBoneSurface(source(path, "5000"));
+    const Expected<LoadedMesh> above = loadBoneMesh(source(path, 5000.0f));
     REQUIRE_FALSE(above.ok());
-    CHECK(contains(above.error(), "no surface at iso 5000"));
-    CHECK_FALSE(loadBoneSurface(source(path, "lots")).ok());
+    CHECK(contains(above.error(), "no surface at threshold 5000"));
+    CHECK_FALSE(loadBoneMesh(source(path, boneHu, 0)).ok());
 }
 
 TEST_CASE("a volume's surface is checked as a surface file is: degenerate triangles, a size for --scale")
@@ -114,21 +122,21 @@ TEST_CASE("a volume's surface is checked as a surface file is: degenerate triang
                                   glm::vec3(-radius - 2.0f), glm::mat3(1.0f), test::ballField({}, radius));
     };
     const Volume tiny = ball(5.0f);
-    const Expected<LoadedMesh> small = volumeSurface(tiny, source("tiny.nrrd", "0"));
+    const Expected<Bone> small = volumeBone(tiny, source("tiny.nrrd", 0.0f));
     REQUIRE(small.ok());
     CHECK(small->report.degenerateRemoved == 0);
-    CHECK(small->mesh.triangles.size() == small->report.trianglesRead);
+    CHECK(small->mesh().triangles.size() == small->report.trianglesRead);
     REQUIRE(small->report.warnings.size() == 1);
     CHECK(contains(small->report.warnings[0], "'tiny.nrrd' is 17."));
     CHECK(contains(small->report.warnings[0], "small for a bone in mm"));
-    CHECK(contains(small->report.warnings[0], "--scale 10"));
+    CHECK(small->report.likelyScale == 10.0f);
     // Scaled to cm, it is a plausible bone.
-    const Expected<LoadedMesh> scaled = volumeSurface(tiny, source("tiny.nrrd", "0", 1, false, 10.0f));
+    const Expected<Bone> scaled = volumeBone(tiny, source("tiny.nrrd", 0.0f, 1, false, 10.0f));
     REQUIRE(scaled.ok());
     CHECK(scaled->report.warnings.empty());
-    CHECK(boundingBox(scaled->mesh).diagonal() == doctest::Approx(173.2f).epsilon(0.03));
+    CHECK(boundingBox(scaled->mesh()).diagonal() == doctest::Approx(173.2f).epsilon(0.03));
 
-    const Expected<LoadedMesh> normal = volumeSurface(ball(20.0f), source("ball.nrrd", "0"));
+    const Expected<Bone> normal = volumeBone(ball(20.0f), source("ball.nrrd", 0.0f));
     REQUIRE(normal.ok());
     CHECK(normal->report.warnings.empty());
     CHECK(normal->report.degenerateRemoved == 0);
@@ -145,22 +153,29 @@ TEST_CASE("a long integer-valued volume keeps its tiniest triangles through thos
             const float r = glm::length(glm::vec2(p.y - 4.0f, p.z - 4.0f));
             return p.x > 2.0f && p.x < 1497.0f ? std::round(3.0f - r) : -3.0f;
         });
-    const Expected<LoadedMesh> surface = volumeSurface(rod, source("rod.nrrd", "0"));
+    const Expected<Bone> surface = volumeBone(rod, source("rod.nrrd", 0.0f));
     REQUIRE(surface.ok());
-    CHECK(boundingBox(surface->mesh).diagonal() > 1490.0f);
+    CHECK(boundingBox(surface->mesh()).diagonal() > 1490.0f);
     CHECK(surface->report.degenerateRemoved == 0);
-    CHECK(checkShell(surface->mesh).closedOutward());
+    CHECK(checkShell(surface->mesh()).closedOutward());
 }
 
-TEST_CASE("a surface file passes through the mesh reader")
+TEST_CASE("a surface file passes through the mesh reader; a threshold given for it is dropped")
 {
     const std::filesystem::path dir = test::scratchDir("volume/bone_source_stl");
     REQUIRE(writeStl(dir / "box.stl", test::boxMesh({0, 0, 0}, {30, 40, 50})).ok());
-    const Expected<LoadedMesh> box = loadBoneSurface(source(dir / "box.stl", "bone"));
+    const Expected<LoadedMesh> box = loadBoneMesh(source(dir / "box.stl", boneHu));
     REQUIRE(box.ok());
     CHECK(box->mesh.triangles.size() == 12);
     CHECK(box->report.warnings.size() == 1);
-    CHECK(contains(box->report.warnings.back(), "--iso is ignored"));
+    CHECK(contains(box->report.warnings.back(), "a surface, not a CT volume: the bone threshold is ignored"));
+
+    const Expected<Bone> bone = loadBone(source(dir / "box.stl", boneHu));
+    REQUIRE(bone.ok());
+    CHECK_FALSE(bone->source.iso.has_value()); // a plan on it records no threshold
+    CHECK_FALSE(bone->volume.has_value());
+    CHECK(bone->hash == hashBoneSource(dir / "box.stl").value());
+    CHECK(bone->mesh().triangles.size() == 12);
 }
 
 TEST_CASE("platefit convert writes the bone surface as STL")
@@ -204,8 +219,47 @@ TEST_CASE("--mesh accepts a volume with --iso")
     CHECK_MESSAGE(placed.code == ExitOk, placed.err);
     CHECK(std::filesystem::exists(dir / "plate.stl"));
     const auto noIso = runPlatefit({"place", "--mesh", volume, "--plate", "M-4138", "--center", top});
-    CHECK(noIso.code == ExitBadInput);
+    // A volume needs its threshold before anything is read: a usage error.
+    CHECK(noIso.code == ExitUsage);
     CHECK(contains(noIso.err, "pass --iso"));
+}
+
+TEST_CASE("a threshold given as bone and as 300 gives the same plan")
+{
+    const std::filesystem::path dir = test::scratchDir("volume/plan_threshold_words");
+    const std::string volume = writeCtShell(dir).string();
+    const std::string top = pointText(centre + glm::vec3(0.0f, 0.0f, 20.0f));
+    std::string saved[2];
+    const char* thresholds[2] = {"bone", "300"};
+    for (int i = 0; i < 2; ++i) {
+        const auto plan = dir / (std::string("plan_") + thresholds[i] + ".json");
+        const auto placed = runPlatefit({"place", "--mesh", volume, "--iso", thresholds[i], "--plate", "M-4138",
+                                         "--center", top, "--save-plan", plan.string()});
+        REQUIRE_MESSAGE(placed.code == ExitOk, placed.err);
+        std::ifstream in(plan);
+        saved[i].assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    CHECK(saved[0] == saved[1]);
+    CHECK(contains(saved[0], R"("iso": 300.0)"));
+}
+
+TEST_CASE("the CLI names the option that answers a loading warning")
+{
+    const std::filesystem::path dir = test::scratchDir("volume/convert_hints");
+    // A ball of radius 5 in 0.5 mm voxels: 17 mm across, small for a bone in mm, plausible in cm.
+    const Volume tiny = test::sampleVolume(glm::ivec3(28), glm::vec3(0.5f), glm::vec3(-7.0f), glm::mat3(1.0f),
+                                           test::ballField({}, 5.0f));
+    test::writeNrrd(dir / "tiny.nrrd", tiny, {VoxelType::Float32, 1, 0});
+    const auto run = runPlatefit({"convert", (dir / "tiny.nrrd").string(), "--iso", "0", "-o",
+                                  (dir / "tiny.stl").string()});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    CHECK(contains(run.err, "small for a bone in mm; it may be in cm"));
+    CHECK(contains(run.err, "hint: load it with --scale 10 to convert it to mm"));
+
+    const auto pieces = runPlatefit({"convert", writeCtShell(dir).string(), "--iso", "bone", "-o",
+                                     (dir / "shell.stl").string()});
+    REQUIRE_MESSAGE(pieces.code == ExitOk, pieces.err);
+    CHECK(contains(pieces.err, "hint: use --all-pieces"));
 }
 
 TEST_CASE("a plan placed at step 2 on every piece exports the plate on that same surface")
@@ -229,9 +283,9 @@ TEST_CASE("a plan placed at step 2 on every piece exports the plate on that same
     REQUIRE(saved->plates.size() == 1);
     const glm::vec3 plateCentre = saved->plates[0].center;
     CHECK(glm::distance(plateCentre, centre) == doctest::Approx(12.0f).epsilon(0.05));
-    CHECK(distanceToSurface(source(volume, "bone", 2, true), plateCentre) < 1e-3f);
+    CHECK(distanceToSurface(source(volume, boneHu, 2, true), plateCentre) < 1e-3f);
     // The full-resolution largest piece is the outer sphere, far from the plate.
-    CHECK(distanceToSurface(source(volume, "bone"), plateCentre) > 5.0f);
+    CHECK(distanceToSurface(source(volume, boneHu), plateCentre) > 5.0f);
 
     const auto exported = runPlatefit({"export", "--plan", plan, "--out", (dir / "exported.stl").string()});
     REQUIRE_MESSAGE(exported.code == ExitOk, exported.err);

@@ -255,10 +255,13 @@ void writeDicomSeries(const std::filesystem::path& folder, const Volume& volume,
         image.SetPixelFormat(gdcm::PixelFormat::INT16);
         image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
         const glm::vec3 position = volume.toWorld(glm::vec3(0, 0, k));
+        // All six cosines at once: set one by one, GDCM loses some (an axial (1,0,0,0,1,0)
+        // became (1,0,0,0,0,0), which its writer replaced by its default).
+        const double cosines[6] = {volume.direction[0].x, volume.direction[0].y, volume.direction[0].z,
+                                   volume.direction[1].x, volume.direction[1].y, volume.direction[1].z};
+        image.SetDirectionCosines(cosines);
         for (int a = 0; a < 3; ++a) {
             image.SetOrigin(unsigned(a), position[a]);
-            image.SetDirectionCosines(unsigned(a), volume.direction[0][a]);
-            image.SetDirectionCosines(unsigned(a + 3), volume.direction[1][a]);
         }
         image.SetSlope(slope);
         image.SetIntercept(intercept);

@@ -1,6 +1,7 @@
 // DICOM series (a folder of slices) through GDCM: one series only, slices sorted
 // along the slice normal by Image Position (Patient), gaps reported, each slice's
-// rescale slope and intercept applied so CT values are Hounsfield units.
+// rescale slope and intercept applied so CT values are Hounsfield units. Image
+// Position and Orientation (Patient) are in LPS, platefit's world, as they are.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -173,6 +174,7 @@ Expected<Volume> readDicomSeries(const std::filesystem::path& input)
     Volume volume;
     volume.origin = glm::vec3(slices.front().position);
     volume.direction = glm::mat3(glm::vec3(row), glm::vec3(column), glm::vec3(normal));
+    volume.notes.push_back("orientation: DICOM patient coordinates (LPS), used as they are");
     for (std::size_t s = 0; s < slices.size(); ++s) {
         gdcm::ImageReader reader;
         reader.SetFileName(slices[s].file.c_str());

@@ -1,5 +1,6 @@
 // INRIMAGE-4 (.inr, .inr.gz): a text header of 256-byte blocks (XDIM/YDIM/ZDIM,
-// VX/VY/VZ, TYPE, PIXSIZE, CPU for the byte order) followed by the voxels.
+// VX/VY/VZ, TYPE, PIXSIZE, CPU for the byte order) followed by the voxels. The
+// format has no orientation: its grid is read as LPS, and the volume says so.
 #include <optional>
 
 #include "geometry/file_io.h"
@@ -88,6 +89,8 @@ Expected<Volume> readInr(const std::filesystem::path& path)
                     " bits");
     }
     header.type = *voxelType;
+    header.notes.push_back("orientation: INR has none, read as LPS");
+    header.orientationAssumed = true;
     const std::string cpu = lowercase(findField(fields, "CPU").value_or("decm"));
     if (cpu == "sun" || cpu == "sgi") {
         header.bigEndian = true;

@@ -1,8 +1,13 @@
 // MetaImage (.mhd with a separate raw file, .mha with the data inline): DimSize,
 // ElementSpacing, Offset, TransformMatrix (each row the world direction of one
-// axis, as ITK writes it), byte order, zlib-compressed data.
+// axis, as ITK writes it), byte order, zlib-compressed data. Offset and
+// TransformMatrix are in ITK's world, LPS, so they are used as they are; the
+// AnatomicalOrientation code only says the same again and is checked against them.
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <optional>
+#include <string_view>
 
 #include "geometry/file_io.h"
 #include "geometry/volume.h"
@@ -46,6 +51,91 @@ bool isTrue(const std::optional<std::string>& value)
 {
     const std::string v = lowercase(value.value_or("false"));
     return v == "true" || v == "1";
+}
+
+// MetaImage's AnatomicalOrientation names the side each axis comes from (ITK
+// writes RAI for axes along +x, +y, +z of LPS): an axis along +x, +y or +z of
+// LPS is R, A or I, one along -x, -y or -z is L, P or S.
+constexpr std::string_view fromPlus = "RAI";
+constexpr std::string_view fromMinus = "LPS";
+
+bool isSide(char letter)
+{
+    return fromPlus.find(letter) != std::string_view::npos ||
+           fromMinus.find(letter) != std::string_view::npos;
+}
+
+// R and L, A and P, I and S.
+char oppositeSide(char letter)
+{
+    const std::size_t plus = fromPlus.find(letter);
+    return plus != std::string_view::npos ? fromMinus[plus] : fromPlus[fromMinus.find(letter)];
+}
+
+// Whether a letter fits an axis: it names (one of) the axis' largest components
+// with the right sign, so an axis at 45 degrees fits either of its two letters.
+bool letterFits(char letter, glm::vec3 d)
+{
+    const std::size_t plus = fromPlus.find(letter);
+    const int c = int(plus != std::string_view::npos ? plus : fromMinus.find(letter));
+    const float along = plus != std::string_view::npos ? d[c] : -d[c];
+    const float largest = std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
+    return along >= largest * (1.0f - 1e-3f);
+}
+
+// The code the axes' directions make: each axis by its largest component.
+std::string orientationCode(const glm::mat3& direction)
+{
+    std::string code;
+    for (int a = 0; a < 3; ++a) {
+        for (char letter : std::string_view("RLAPIS")) {
+            if (letterFits(letter, direction[a])) {
+                code += letter;
+                break;
+            }
+        }
+    }
+    return code;
+}
+
+bool codeFits(const std::string& code, const glm::mat3& direction)
+{
+    for (int a = 0; a < 3; ++a) {
+        if (!letterFits(code[std::size_t(a)], direction[a])) {
+            return false;
+        }
+    }
+    return true;
+}
+
+// A warning when the AnatomicalOrientation code disagrees with the TransformMatrix
+// (or is no code at all); nothing when it agrees or is absent or unknown ("???").
+std::optional<std::string> orientationDisagreement(const std::optional<std::string>& given,
+                                                   const glm::mat3& direction)
+{
+    if (!given || given->empty() || *given == "???") {
+        return std::nullopt;
+    }
+    std::string code = *given;
+    std::transform(code.begin(), code.end(), code.begin(),
+                   [](unsigned char c) { return char(std::toupper(c)); });
+    const bool valid = code.size() == 3 && std::all_of(code.begin(), code.end(), isSide);
+    const std::string used = "; the TransformMatrix was used";
+    if (!valid) {
+        return "AnatomicalOrientation '" + *given + "' is not three of R/L, A/P, I/S" + used;
+    }
+    if (codeFits(code, direction)) {
+        return std::nullopt;
+    }
+    std::string warning = "AnatomicalOrientation " + *given +
+                          " disagrees with the TransformMatrix, which makes it " +
+                          orientationCode(direction) + " (MetaImage names the side each axis comes from)";
+    std::string reversed = code;
+    std::transform(code.begin(), code.end(), reversed.begin(), oppositeSide);
+    if (codeFits(reversed, direction)) {
+        warning += "; " + *given + " names the sides the axes point to instead";
+    }
+    return warning + used;
 }
 
 } // namespace
@@ -138,6 +228,13 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
         for (int a = 0; a < 3; ++a) {
             header.direction[a] = glm::vec3((*m)[3 * a], (*m)[3 * a + 1], (*m)[3 * a + 2]);
         }
+    }
+    header.notes.push_back(
+        "orientation: MetaImage TransformMatrix and Offset (LPS, as ITK writes them), used as "
+        "they are");
+    if (std::optional<std::string> warning =
+            orientationDisagreement(field("AnatomicalOrientation"), header.direction)) {
+        header.warnings.push_back(std::move(*warning));
     }
     header.bigEndian = isTrue(field("ElementByteOrderMSB")) || isTrue(field("BinaryDataByteOrderMSB"));
     const bool compressed = isTrue(field("CompressedData"));

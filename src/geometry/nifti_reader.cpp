@@ -1,5 +1,8 @@
 // NIfTI-1 single files (.nii, .nii.gz): the 348-byte header, either byte order,
 // world from the sform (preferred) or the qform quaternion, scl_slope/inter.
+// NIfTI's world is RAS whatever the form's code (scanner, aligned, Talairach, MNI),
+// so both forms are turned to LPS; a file with neither has no orientation (the
+// ANALYZE 7.5 way: spacings only) and is read as LPS.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -132,6 +135,7 @@ Expected<Volume> readNifti(const std::filesystem::path& path)
             header.origin[row] = h.f32(280 + 16 * row + 12);
         }
         setLinear(header, linear * toMm);
+        header.notes.push_back("orientation: NIfTI sform (RAS), converted to LPS");
     } else if (qformCode > 0) {
         const float b = h.f32(256), c = h.f32(260), d = h.f32(264);
         const float a = std::sqrt(std::max(0.0f, 1.0f - b * b - c * c - d * d));
@@ -143,10 +147,16 @@ Expected<Volume> readNifti(const std::filesystem::path& path)
         header.direction = glm::mat3(rotation[0], rotation[1], rotation[2] * qfac);
         header.spacing = pixdim * toMm;
         header.origin = glm::vec3(h.f32(268), h.f32(272), h.f32(276));
+        header.notes.push_back("orientation: NIfTI qform (RAS), converted to LPS");
     } else {
         header.spacing = pixdim * toMm;
+        header.notes.push_back("orientation: NIfTI has neither sform nor qform, read as LPS");
+        header.orientationAssumed = true;
     }
     header.origin *= toMm;
+    if (!header.orientationAssumed) {
+        flipWorldAxes(header, glm::vec3(-1.0f, -1.0f, 1.0f));
+    }
     const float voxOffset = h.f32(108);
     const std::size_t start = std::size_t(std::max(float(headerSize), voxOffset));
     if (start > bytes.size()) {

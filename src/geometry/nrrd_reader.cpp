@@ -1,5 +1,6 @@
 // NRRD (.nrrd with attached data, .nhdr with a detached data file): raw and
-// gzip encodings, space directions and origin (or plain spacings).
+// gzip encodings, space directions and origin (or plain spacings), and the
+// `space` they are given in, turned to LPS.
 #include <optional>
 
 #include "geometry/file_io.h"
@@ -71,6 +72,63 @@ Expected<std::optional<std::filesystem::path>> detachedData(const std::filesyste
     }
     const std::filesystem::path named(*dataFile);
     return std::optional(named.is_absolute() ? named : path.parent_path() / named);
+}
+
+// The spaces of the NRRD format that a CT volume can be read from, and how each
+// becomes LPS. scanner-xyz (ACR/NEMA 2.0's scanner frame) holds the numbers of
+// DICOM's patient frame in DICOM-derived files; 3D-right-handed names no anatomy
+// at all. Both are read as LPS, which keeps their handedness, and the note says
+// it was assumed.
+struct NrrdSpace {
+    const char* name;         // as the format spells it
+    const char* abbreviation; // the format's short name, or empty
+    glm::vec3 toLps;          // signs that flip its axes into LPS
+    bool assumed;             // no patient frame: read as LPS
+    const char* how;          // the end of the note
+};
+
+constexpr NrrdSpace nrrdSpaces[] = {
+    {"left-posterior-superior", "LPS", {1, 1, 1}, false, " (LPS), used as it is"},
+    {"right-anterior-superior", "RAS", {-1, -1, 1}, false, " (RAS), converted to LPS"},
+    {"left-anterior-superior", "LAS", {1, -1, 1}, false, " (LAS), converted to LPS"},
+    {"scanner-xyz", "", {1, 1, 1}, true, " read as LPS, as DICOM-derived scanner coordinates are"},
+    {"3D-right-handed", "", {1, 1, 1}, true, " names no anatomy, read as LPS"},
+};
+
+bool names(const NrrdSpace& space, const std::string& lowered)
+{
+    return lowered == lowercase(space.name) ||
+           (*space.abbreviation && lowered == lowercase(space.abbreviation));
+}
+
+// Turns the header's world into LPS as its `space` field says, and notes how.
+Status placeInLps(const std::filesystem::path& path, const std::optional<std::string>& space,
+                  VolumeHeader& header)
+{
+    if (!space) {
+        header.notes.push_back("orientation: NRRD has no space field, read as LPS");
+        header.orientationAssumed = true;
+        return Done{};
+    }
+    const std::string lowered = lowercase(*space);
+    for (const NrrdSpace& known : nrrdSpaces) {
+        if (names(known, lowered)) {
+            flipWorldAxes(header, known.toLps);
+            header.orientationAssumed = known.assumed;
+            header.notes.push_back(std::string("orientation: NRRD space ") + known.name + known.how);
+            return Done{};
+        }
+    }
+    std::string known;
+    for (const NrrdSpace& s : nrrdSpaces) {
+        known += std::string(known.empty() ? "" : ", ") + s.name +
+                 (*s.abbreviation ? std::string(" (") + s.abbreviation + ")" : std::string());
+    }
+    const std::string why =
+        lowered == "3d-left-handed"
+            ? "a left-handed frame without anatomy; read as LPS it would mirror the patient"
+            : "not a 3D space platefit can place in LPS";
+    return fail(cannotRead(path) + "NRRD space '" + *space + "' is " + why + " (spaces read: " + known + ")");
 }
 
 } // namespace
@@ -170,6 +228,9 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
             return fail(name + "'space origin' must give three numbers");
         }
         header.origin = {float((*o)[0]), float((*o)[1]), float((*o)[2])};
+    }
+    if (const Status placed = placeInLps(path, field("space"), header); !placed) {
+        return fail(placed.error());
     }
 
     FileBytes detached;

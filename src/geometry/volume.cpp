@@ -17,6 +17,14 @@ glm::mat3 Volume::linear() const
     return glm::mat3(direction[0] * spacing.x, direction[1] * spacing.y, direction[2] * spacing.z);
 }
 
+void flipWorldAxes(VolumeHeader& header, glm::vec3 signs)
+{
+    header.origin *= signs;
+    for (int a = 0; a < 3; ++a) {
+        header.direction[a] *= signs;
+    }
+}
+
 std::size_t voxelBytes(VoxelType type)
 {
     switch (type) {
@@ -115,6 +123,9 @@ Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const Volume
     volume.spacing = header.spacing;
     volume.origin = header.origin;
     volume.direction = header.direction;
+    volume.notes = header.notes;
+    volume.orientationAssumed = header.orientationAssumed;
+    volume.warnings = header.warnings;
     const std::size_t count = volume.voxelCount();
     const std::size_t needed = count * voxelBytes(header.type);
     if (available < needed) {

@@ -1,7 +1,8 @@
 // CT volumes in memory: a grid of float voxel values (converted from whatever type
-// the file stores) with the index-to-world transform of the file, so positions
-// come out in mm in the file's own world frame. Readers for NRRD, NIfTI-1,
-// MetaImage, INRIMAGE-4 and DICOM series fill it.
+// the file stores) with the index-to-world transform, so positions come out in mm
+// in LPS, DICOM's patient coordinates (+x the patient's left, +y posterior, +z
+// superior): every reader converts its file's world frame to it and says how.
+// Readers for NRRD, NIfTI-1, MetaImage, INRIMAGE-4 and DICOM series fill it.
 #pragma once
 
 #include <cstddef>
@@ -21,6 +22,21 @@ struct Volume {
     glm::vec3 origin{0.0f};    // world position of voxel (0, 0, 0)
     glm::mat3 direction{1.0f}; // columns: unit world directions of the i, j, k axes
     std::vector<float> values;
+
+    // What the reader has to say about orientation, for the load report; short
+    // sentences without the file's name (the caller knows which file it read).
+    // notes: each reader gives one, starting "orientation: ", saying which frame
+    //   the file gave and how it became LPS, e.g. "orientation: NRRD space
+    //   right-anterior-superior (RAS), converted to LPS".
+    // orientationAssumed: the file gave no patient frame (INR, a NRRD without a
+    //   space or with scanner-xyz or 3D-right-handed, a NIfTI with neither sform nor
+    //   qform) and was read as LPS; the note says so, and it is worth showing.
+    // warnings: the file contradicts itself about orientation and the reader chose
+    //   one reading (a MetaImage AnatomicalOrientation that disagrees with its
+    //   TransformMatrix); each says which it used.
+    std::vector<std::string> notes;
+    bool orientationAssumed = false;
+    std::vector<std::string> warnings;
 
     std::size_t voxelCount() const { return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z); }
     float at(int i, int j, int k) const
@@ -53,7 +69,17 @@ struct VolumeHeader {
     bool bigEndian = false;
     float slope = 1.0f; // value = slope * stored + intercept
     float intercept = 0.0f;
+    // Passed on to the Volume as they are (see Volume).
+    std::vector<std::string> notes;
+    bool orientationAssumed = false;
+    std::vector<std::string> warnings;
 };
+
+// Moves a header's world frame into LPS by flipping world axes: signs (-1, -1, 1)
+// from RAS, (1, -1, 1) from LAS. Origin and axis directions flip alike, so the
+// grid's voxels keep their patient positions. One flip (LAS) mirrors the frame:
+// the isosurface sees the negative determinant and turns its triangles to stay outward.
+void flipWorldAxes(VolumeHeader& header, glm::vec3 signs);
 
 // Fills a Volume from a header and the voxel bytes that follow it; fails with
 // "data ends after N of M bytes" when the bytes are too few.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -12,6 +13,8 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include <glm/gtc/quaternion.hpp>
 
 #include <gdcmAttribute.h>
 #include <gdcmImageWriter.h>
@@ -59,6 +62,7 @@ std::string asText(const std::vector<char>& bytes) { return std::string(bytes.be
 
 std::string vectorText(glm::vec3 v)
 {
+    v += glm::vec3(0.0f); // a flipped zero is written as 0, not -0
     std::ostringstream s;
     s.precision(9);
     s << "(" << v.x << "," << v.y << "," << v.z << ")";
@@ -114,18 +118,36 @@ std::string readAll(const std::filesystem::path& path)
     return s.str();
 }
 
-void writeNrrd(const std::filesystem::path& path, const Volume& volume, const Encoding& encoding, bool gzip,
-               bool detached)
+glm::vec3 lpsToSpace(const std::string& space)
 {
+    std::string name = space;
+    std::transform(name.begin(), name.end(), name.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (name == "right-anterior-superior" || name == "ras") {
+        return {-1.0f, -1.0f, 1.0f};
+    }
+    if (name == "left-anterior-superior" || name == "las") {
+        return {1.0f, -1.0f, 1.0f};
+    }
+    return glm::vec3(1.0f);
+}
+
+void writeNrrd(const std::filesystem::path& path, const Volume& volume, const Encoding& encoding, bool gzip,
+               bool detached, const std::string& space)
+{
+    const glm::vec3 signs = lpsToSpace(space);
     std::ostringstream h;
     h << "NRRD0004\n# written by the platefit tests\ntype: " << nrrdTypeName(encoding.type)
-      << "\ndimension: 3\nspace: left-posterior-superior\nsizes: " << volume.dims.x << " " << volume.dims.y
-      << " " << volume.dims.z << "\nspace directions: ";
+      << "\ndimension: 3\n";
+    if (!space.empty()) {
+        h << "space: " << space << "\n";
+    }
+    h << "sizes: " << volume.dims.x << " " << volume.dims.y << " " << volume.dims.z << "\nspace directions: ";
     for (int a = 0; a < 3; ++a) {
-        h << vectorText(volume.direction[a] * volume.spacing[a]) << (a < 2 ? " " : "\n");
+        h << vectorText(signs * volume.direction[a] * volume.spacing[a]) << (a < 2 ? " " : "\n");
     }
     h << "endian: " << (encoding.bigEndian ? "big" : "little") << "\nencoding: " << (gzip ? "gzip" : "raw")
-      << "\nspace origin: " << vectorText(volume.origin) << "\n";
+      << "\nspace origin: " << vectorText(signs * volume.origin) << "\n";
     const std::vector<char> data = encodeVoxels(volume, encoding);
     if (detached) {
         const std::filesystem::path dataPath =
@@ -163,25 +185,36 @@ void writeNifti(const std::filesystem::path& path, const Volume& volume, const E
     at(48, std::int16_t(1));
     at(70, std::int16_t(codes[int(encoding.type)]));
     at(72, std::int16_t(8 * voxelBytes(encoding.type)));
-    at(76, float(1.0f));
     at(108, float(352.0f));
     header[123] = 2; // mm
+    // NIfTI's world is RAS.
+    const glm::vec3 ras = lpsToSpace("right-anterior-superior");
+    const glm::mat3 toRas(glm::vec3(ras.x, 0, 0), glm::vec3(0, ras.y, 0), glm::vec3(0, 0, ras.z));
+    const glm::vec3 origin = toRas * volume.origin;
     if (qform) {
-        // Only rotations about z are written here: quaternion (cos a/2, 0, 0, sin a/2).
-        const float angle = std::atan2(volume.direction[0].y, volume.direction[0].x);
+        // qform = rotation * diag(1, 1, qfac): a mirrored frame is a rotation with its k axis turned round.
+        glm::mat3 rotation = toRas * volume.direction;
+        const float qfac = glm::determinant(rotation) < 0.0f ? -1.0f : 1.0f;
+        rotation[2] *= qfac;
+        glm::quat q = glm::quat_cast(rotation);
+        q = q.w < 0.0f ? -q : q; // NIfTI stores b, c, d and takes a >= 0
+        at(76, qfac);
         at(252, std::int16_t(1));
-        at(264, float(std::sin(angle / 2)));
-        at(268, volume.origin.x);
-        at(272, volume.origin.y);
-        at(276, volume.origin.z);
+        at(256, q.x);
+        at(260, q.y);
+        at(264, q.z);
+        at(268, origin.x);
+        at(272, origin.y);
+        at(276, origin.z);
     } else {
+        at(76, float(1.0f));
         at(254, std::int16_t(2));
-        const glm::mat3 linear = volume.linear();
+        const glm::mat3 linear = toRas * volume.linear();
         for (int row = 0; row < 3; ++row) {
             for (int col = 0; col < 3; ++col) {
                 at(280 + 16 * row + 4 * col, float(linear[col][row]));
             }
-            at(280 + 16 * row + 12, float(volume.origin[row]));
+            at(280 + 16 * row + 12, float(origin[row]));
         }
     }
     std::memcpy(header.data() + 344, "n+1\0", 4);
@@ -190,7 +223,7 @@ void writeNifti(const std::filesystem::path& path, const Volume& volume, const E
 }
 
 void writeMetaImage(const std::filesystem::path& path, const Volume& volume, const Encoding& encoding,
-                    bool compressed)
+                    bool compressed, const std::string& anatomicalOrientation)
 {
     const std::vector<char> raw = encodeVoxels(volume, encoding);
     const std::string data = compressed ? zlibCompress(raw) : asText(raw);
@@ -203,8 +236,9 @@ void writeMetaImage(const std::filesystem::path& path, const Volume& volume, con
     for (int a = 0; a < 3; ++a) {
         h << " " << volume.direction[a].x << " " << volume.direction[a].y << " " << volume.direction[a].z;
     }
-    h << "\nOffset = " << volume.origin.x << " " << volume.origin.y << " " << volume.origin.z
-      << "\nElementSpacing = " << volume.spacing.x << " " << volume.spacing.y << " " << volume.spacing.z
+    h << "\nOffset = " << volume.origin.x << " " << volume.origin.y << " " << volume.origin.z << "\n"
+      << (anatomicalOrientation.empty() ? "" : "AnatomicalOrientation = " + anatomicalOrientation + "\n")
+      << "ElementSpacing = " << volume.spacing.x << " " << volume.spacing.y << " " << volume.spacing.z
       << "\nDimSize = " << volume.dims.x << " " << volume.dims.y << " " << volume.dims.z
       << "\nElementType = " << metaTypeName(encoding.type) << "\nElementDataFile = ";
     if (inlineData) {

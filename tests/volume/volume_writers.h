@@ -1,6 +1,8 @@
 // Test volumes written by the tests themselves: analytic fields (see
 // support/synthetic_volumes.h) encoded as any voxel type and saved in every
-// format the readers understand.
+// format the readers understand. A Volume's frame is platefit's world, LPS; each
+// writer stores it in its format's own frame (NIfTI: RAS; NRRD: the space asked
+// for), so reading it back must give the same patient positions.
 #pragma once
 
 #include <filesystem>
@@ -24,14 +26,23 @@ struct Encoding {
 
 std::vector<char> encodeVoxels(const Volume& volume, const Encoding& encoding);
 
+// The signs that take LPS coordinates to a NRRD space's (named in any case):
+// right-anterior-superior flips x and y, left-anterior-superior flips y. Any other name (scanner-xyz,
+// 3D-right-handed, or one that is no space at all) gets the LPS numbers.
+glm::vec3 lpsToSpace(const std::string& space);
+
 // gzip: compress the data (NRRD: encoding gzip; INR, NIfTI: the whole file).
+// space: the NRRD space field, or empty for none.
 void writeNrrd(const std::filesystem::path& path, const Volume& volume, const Encoding& encoding,
-               bool gzip = false, bool detached = false);
-// The transform goes into the sform, or into the qform when the direction is a rotation and qform is set.
+               bool gzip = false, bool detached = false,
+               const std::string& space = "left-posterior-superior");
+// The transform, in RAS, goes into the sform, or into the qform alone when qform
+// is set (the direction must then be orthonormal; a mirrored one gets qfac -1).
 void writeNifti(const std::filesystem::path& path, const Volume& volume, const Encoding& encoding,
                 bool gzip = false, bool qform = false);
+// anatomicalOrientation: the AnatomicalOrientation line's code, or empty for none.
 void writeMetaImage(const std::filesystem::path& path, const Volume& volume, const Encoding& encoding,
-                    bool compressed = false);
+                    bool compressed = false, const std::string& anatomicalOrientation = "");
 // INR holds no direction or origin, only the spacing.
 void writeInr(const std::filesystem::path& path, const Volume& volume, const Encoding& encoding,
               bool gzip = false);

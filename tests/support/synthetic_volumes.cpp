@@ -1,6 +1,8 @@
 #include "support/synthetic_volumes.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <string>
 
 #include "support/test_files.h"
@@ -38,6 +40,66 @@ std::function<float(glm::vec3)> shellField(glm::vec3 centre, float inner, float 
         const float d = glm::distance(p, centre);
         return std::min(outer - d, d - inner);
     };
+}
+
+namespace {
+
+float depth(const Phantom::Ball& b, glm::vec3 p) { return b.radius - glm::distance(p, b.centre); }
+
+// Distance from p to the circle where the spheres of a and b meet.
+float distanceToSeam(const Phantom::Ball& a, const Phantom::Ball& b, glm::vec3 p)
+{
+    const glm::vec3 axis = glm::normalize(b.centre - a.centre);
+    const float d = glm::distance(a.centre, b.centre);
+    const float along = (d * d + a.radius * a.radius - b.radius * b.radius) / (2.0f * d);
+    const glm::vec3 centre = a.centre + along * axis;
+    const float radius = std::sqrt(a.radius * a.radius - along * along);
+    const glm::vec3 offset = p - centre;
+    const float height = glm::dot(offset, axis);
+    const float across = glm::length(offset - height * axis);
+    return std::hypot(height, across - radius);
+}
+
+} // namespace
+
+float Phantom::field(glm::vec3 p) const
+{
+    return std::max({depth(head, p), depth(left, p), depth(anterior, p)});
+}
+
+// The surface is made of the part of each sphere outside the other balls, bounded
+// by the two seams. The nearest point of a sphere to p is p's radial projection
+// onto it, and sphere points get farther from p with their angle from it; so the
+// nearest surface point is a projection that lies outside the other balls, or
+// else on a seam.
+float Phantom::distance(glm::vec3 p) const
+{
+    const std::array<const Ball*, 3> balls{&head, &left, &anterior};
+    float best = std::min(distanceToSeam(head, left, p), distanceToSeam(head, anterior, p));
+    for (const Ball* b : balls) {
+        const glm::vec3 radial = p - b->centre;
+        if (glm::length(radial) < 1e-6f) {
+            continue;
+        }
+        const glm::vec3 q = b->centre + b->radius * glm::normalize(radial);
+        bool onSurface = true;
+        for (const Ball* other : balls) {
+            onSurface = onSurface && (other == b || depth(*other, q) <= 1e-4f);
+        }
+        if (onSurface) {
+            best = std::min(best, std::fabs(depth(*b, p)));
+        }
+    }
+    return best;
+}
+
+glm::vec3 Phantom::normal(glm::vec3 p) const
+{
+    const Ball* deepest = &head;
+    for (const Ball* b : {&left, &anterior}) {
+        deepest = depth(*b, p) > depth(*deepest, p) ? b : deepest;
+    }
+    return glm::normalize(p - deepest->centre);
 }
 
 // A CT volume as INRIMAGE-4 floats: a 256-byte header, then the voxels.

@@ -1,0 +1,245 @@
+// Left is left: one asymmetric phantom, defined in LPS, written in every volume
+// format and frame the readers know (DICOM; NIfTI sform, qform, rotated, mirrored;
+// NRRD in LPS, RAS, LAS and the spaces without anatomy; MetaImage; INR), read back
+// and turned into a surface that must lie on the phantom with its left bump at +x
+// and its anterior bump at -y. Each file's header is also checked by hand where
+// the format's own frame is not LPS, so writer and reader cannot agree on a mistake.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <numbers>
+#include <sstream>
+
+#include "geometry/isosurface.h"
+#include "geometry/mesh_topology.h"
+#include "support/test_files.h"
+#include "volume_writers.h"
+
+using namespace platefit;
+
+namespace {
+
+const test::Phantom phantom;
+
+// Grid axes in LPS. A file in RAS or LAS whose own axes are its frame's x, y, z
+// has these directions once in LPS; lasAxes is mirrored (determinant -1).
+const glm::mat3 lpsAxes(1.0f);
+const glm::mat3 rasAxes(glm::vec3(-1, 0, 0), glm::vec3(0, -1, 0), glm::vec3(0, 0, 1));
+const glm::mat3 lasAxes(glm::vec3(1, 0, 0), glm::vec3(0, -1, 0), glm::vec3(0, 0, 1));
+const glm::mat3 coronalAxes(glm::vec3(1, 0, 0), glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));
+
+// 25 degrees about (1, 2, 2) / 3: no axis of the grid is an axis of the patient.
+glm::mat3 rotatedAxes()
+{
+    const glm::vec3 axis = glm::normalize(glm::vec3(1, 2, 2));
+    const float angle = 25.0f * std::numbers::pi_v<float> / 180.0f;
+    const auto rotate = [&](glm::vec3 v) {
+        return v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle) +
+               axis * glm::dot(axis, v) * (1.0f - std::cos(angle));
+    };
+    return glm::mat3(rotate({1, 0, 0}), rotate({0, 1, 0}), rotate({0, 0, 1}));
+}
+
+const glm::vec3 spacing(0.9f, 1.0f, 1.2f);
+
+// The phantom in 0.01 mm units (so 16-bit voxels keep its shape), threshold 0.
+std::function<float(glm::vec3)> field()
+{
+    return [](glm::vec3 p) { return 100.0f * phantom.field(p); };
+}
+
+// A grid with half-widths over 25 mm around a point near the head's centre:
+// the phantom (22 mm from the centre at most) fits whichever way it is turned.
+Volume phantomGrid(const glm::mat3& direction)
+{
+    const glm::ivec3 dims(58, 52, 44);
+    const glm::vec3 middle = phantom.head.centre + glm::vec3(0.31f, -0.22f, 0.17f);
+    const glm::vec3 origin = middle - direction * (0.5f * glm::vec3(dims - 1) * spacing);
+    return test::sampleVolume(dims, spacing, origin, direction, field());
+}
+
+// INR keeps no origin or direction: its grid starts at 0 along LPS's axes.
+Volume inrGrid()
+{
+    return test::sampleVolume(glm::ivec3(64, 50, 40), spacing, glm::vec3(0.0f), lpsAxes, field());
+}
+
+using Writer = std::function<std::filesystem::path(const std::filesystem::path& dir, const Volume& grid)>;
+
+struct Case {
+    const char* name;
+    Volume grid;
+    Writer write;
+    const char* noted; // a word the orientation note must hold
+    bool assumed;      // the file gives no patient frame
+};
+
+const test::Encoding int16{VoxelType::Int16, 1.0f, 0.0f};
+
+Writer nifti(bool qform)
+{
+    return [qform](const std::filesystem::path& dir, const Volume& grid) {
+        test::writeNifti(dir / "phantom.nii", grid, int16, false, qform);
+        return dir / "phantom.nii";
+    };
+}
+
+Writer nrrd(const std::string& space)
+{
+    return [space](const std::filesystem::path& dir, const Volume& grid) {
+        test::writeNrrd(dir / "phantom.nrrd", grid, int16, false, false, space);
+        return dir / "phantom.nrrd";
+    };
+}
+
+std::vector<Case> cases()
+{
+    const auto dicom = [](const std::filesystem::path& dir, const Volume& grid) {
+        test::writeDicomSeries(dir / "series", grid, "1.2.826.0.1.3680043.2.1125.12.1", 1.0f, -1024.0f);
+        return dir / "series";
+    };
+    const auto metaImage = [](const std::string& code) -> Writer {
+        return [code](const std::filesystem::path& dir, const Volume& grid) {
+            test::writeMetaImage(dir / "phantom.mha", grid, int16, true, code);
+            return dir / "phantom.mha";
+        };
+    };
+    const auto inr = [](const std::filesystem::path& dir, const Volume& grid) {
+        test::writeInr(dir / "phantom.inr", grid, int16);
+        return dir / "phantom.inr";
+    };
+    return {
+        {"dicom-axial", phantomGrid(lpsAxes), dicom, "DICOM", false},
+        {"nifti-sform-ras", phantomGrid(lpsAxes), nifti(false), "sform", false},
+        {"nifti-qform-ras", phantomGrid(lpsAxes), nifti(true), "qform", false},
+        {"nifti-sform-rotated", phantomGrid(rotatedAxes()), nifti(false), "sform", false},
+        {"nifti-qform-rotated", phantomGrid(rotatedAxes()), nifti(true), "qform", false},
+        {"nifti-sform-mirrored", phantomGrid(lasAxes), nifti(false), "sform", false},
+        {"nifti-qform-mirrored", phantomGrid(lasAxes), nifti(true), "qform", false},
+        {"nrrd-lps", phantomGrid(lpsAxes), nrrd("left-posterior-superior"), "(LPS)", false},
+        {"nrrd-ras", phantomGrid(rasAxes), nrrd("right-anterior-superior"), "(RAS)", false},
+        {"nrrd-las", phantomGrid(lasAxes), nrrd("left-anterior-superior"), "(LAS)", false},
+        {"nrrd-ras-short-rotated", phantomGrid(rotatedAxes()), nrrd("RAS"), "(RAS)", false},
+        {"nrrd-scanner-xyz", phantomGrid(lpsAxes), nrrd("scanner-xyz"), "scanner-xyz", true},
+        {"nrrd-3d-right-handed", phantomGrid(lpsAxes), nrrd("3D-right-handed"), "3D-right-handed", true},
+        {"nrrd-no-space", phantomGrid(lpsAxes), nrrd(""), "no space", true},
+        {"metaimage-coronal", phantomGrid(coronalAxes), metaImage("RSA"), "MetaImage", false},
+        {"metaimage-rotated", phantomGrid(rotatedAxes()), metaImage(""), "MetaImage", false},
+        {"inr", inrGrid(), inr, "INR", true},
+    };
+}
+
+// The numbers on the header line that starts with key, brackets and commas aside.
+std::vector<float> numbersAfter(const std::string& text, const std::string& key)
+{
+    const std::size_t at = text.find("\n" + key);
+    std::string line = text.substr(at + 1 + key.size(), text.find('\n', at + 1) - at - 1 - key.size());
+    for (char& ch : line) {
+        ch = ch == '(' || ch == ')' || ch == ',' ? ' ' : ch;
+    }
+    std::istringstream in(line);
+    std::vector<float> numbers;
+    for (float v; in >> v;) {
+        numbers.push_back(v);
+    }
+    return numbers;
+}
+
+// The vertex farthest along a direction.
+glm::vec3 extreme(const TriMesh& mesh, glm::vec3 along)
+{
+    glm::vec3 best = mesh.positions.front();
+    for (const glm::vec3& p : mesh.positions) {
+        best = glm::dot(p, along) > glm::dot(best, along) ? p : best;
+    }
+    return best;
+}
+
+// Where a surface of the phantom must be, from the phantom alone.
+void checkPhantomSurface(const TriMesh& mesh, float halfVoxel)
+{
+    const ShellCheck shell = checkShell(mesh);
+    CHECK(shell.closedOutward());
+    CHECK(shell.components == 1);
+    CHECK(shell.eulerCharacteristic == 2);
+    REQUIRE_FALSE(mesh.positions.empty());
+    float worst = 0.0f;
+    std::size_t alongNormal = 0;
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        worst = std::max(worst, phantom.distance(mesh.positions[v]));
+        alongNormal += glm::dot(mesh.normals[v], phantom.normal(mesh.positions[v])) > 0.9f ? 1 : 0;
+    }
+    CHECK(worst < halfVoxel);
+    CHECK(double(alongNormal) > 0.95 * double(mesh.positions.size()));
+    // The left bump's tip is the leftmost point (+x), the anterior bump's the most anterior (-y);
+    // the right and the back are the plain ball's.
+    const glm::vec3 c = phantom.head.centre;
+    CHECK(glm::distance(extreme(mesh, {1, 0, 0}), c + glm::vec3(22, 0, 0)) < 1.0f);
+    CHECK(glm::distance(extreme(mesh, {0, -1, 0}), c + glm::vec3(0, -20, 0)) < 1.0f);
+    CHECK(extreme(mesh, {-1, 0, 0}).x == doctest::Approx(c.x - 16.0f).epsilon(0.02));
+    CHECK(extreme(mesh, {0, 1, 0}).y == doctest::Approx(c.y + 16.0f).epsilon(0.02));
+}
+
+} // namespace
+
+TEST_CASE("the asymmetric phantom comes out in LPS from every format and frame")
+{
+    for (const Case& c : cases()) {
+        const std::string name = c.name;
+        CAPTURE(name);
+        const std::filesystem::path path = c.write(test::scratchDir("volume/orientation/" + name), c.grid);
+        const Expected<Volume> volume = readVolume(path);
+        REQUIRE_MESSAGE(volume.ok(), (volume.ok() ? "" : volume.error()));
+        REQUIRE(volume->notes.size() == 1);
+        const std::string note = volume->notes.front();
+        CAPTURE(note);
+        CHECK(note.starts_with("orientation: "));
+        CHECK(note.find(c.noted) != std::string::npos);
+        CHECK(volume->orientationAssumed == c.assumed);
+        CHECK(volume->warnings.empty());
+        // The reader's frame is the grid's, in LPS (INR's grid starts at 0, as INR's always
+        // does); the mirrored grids (lasAxes) keep their negative determinant, so the
+        // isosurface has to turn its triangles to stay outward.
+        for (const glm::vec3 corner : {glm::vec3(0), glm::vec3(c.grid.dims - 1), glm::vec3(7, 0, 3)}) {
+            CHECK(glm::distance(volume->toWorld(corner), c.grid.toWorld(corner)) < 1e-3f);
+        }
+        const Isosurface surface = extractIsosurface(*volume, {0.0f});
+        checkPhantomSurface(surface.mesh, 0.5f * 1.2f);
+    }
+}
+
+TEST_CASE("files in RAS and LAS hold the numbers of their own frame")
+{
+    // The phantom's grid along LPS, written as NIfTI: the sform is RAS, so its i and
+    // j columns point to -x and -y (the diag(-vx, -vy, vz)), and the origin flips too.
+    const Volume grid = phantomGrid(lpsAxes);
+    const std::filesystem::path dir = test::scratchDir("volume/orientation/headers");
+    test::writeNifti(dir / "lps_grid.nii", grid, int16);
+    const std::string nii = test::readAll(dir / "lps_grid.nii");
+    const auto f32 = [&](std::size_t offset) {
+        float v;
+        std::memcpy(&v, nii.data() + offset, 4);
+        return v;
+    };
+    CHECK(f32(280) == doctest::Approx(-0.9f)); // srow_x[0]
+    CHECK(f32(280 + 16 + 4) == doctest::Approx(-1.0f));
+    CHECK(f32(280 + 32 + 8) == doctest::Approx(1.2f));
+    CHECK(f32(280 + 12) == doctest::Approx(-grid.origin.x));
+    CHECK(f32(280 + 16 + 12) == doctest::Approx(-grid.origin.y));
+    CHECK(f32(280 + 32 + 12) == doctest::Approx(grid.origin.z));
+
+    // Grids along right, anterior, superior and along left, anterior, superior are
+    // plain in RAS and in LAS: their space directions are the spacings on the diagonal.
+    test::writeNrrd(dir / "ras.nrrd", phantomGrid(rasAxes), int16, false, false, "right-anterior-superior");
+    test::writeNrrd(dir / "las.nrrd", phantomGrid(lasAxes), int16, false, false, "left-anterior-superior");
+    for (const char* file : {"ras.nrrd", "las.nrrd"}) {
+        CAPTURE(file);
+        const std::vector<float> d = numbersAfter(test::readAll(dir / file), "space directions:");
+        REQUIRE(d.size() == 9);
+        for (int i = 0; i < 9; ++i) {
+            CHECK(d[std::size_t(i)] == doctest::Approx(i % 4 == 0 ? spacing[i / 4] : 0.0f));
+        }
+    }
+}

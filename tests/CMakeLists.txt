@@ -4,7 +4,9 @@ file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/
 target_sources(platefit_test_support PRIVATE ${support_sources})
 target_include_directories(platefit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(platefit_test_support PRIVATE ${PLATEFIT_WARNINGS})
-target_link_libraries(platefit_test_support PUBLIC platefit_planning doctest::doctest)
+# The support library writes test volumes in every format: DICOM series (GDCM), gzip (zlib).
+target_link_libraries(platefit_test_support PUBLIC platefit_planning doctest::doctest PRIVATE gdcmMSFF ZLIB::ZLIB)
+target_include_directories(platefit_test_support SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 target_compile_definitions(platefit_test_support PUBLIC
   PLATEFIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PLATEFIT_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
@@ -26,9 +28,7 @@ endfunction()
 platefit_test_suite(geometry)
 platefit_test_suite(planning)
 platefit_test_suite(cli platefit_cli)
-# The volume tests write DICOM series (GDCM) and gzip data (zlib) of their own.
-platefit_test_suite(volume platefit_cli gdcmMSFF ZLIB::ZLIB)
-target_include_directories(platefit_volume_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
+platefit_test_suite(volume platefit_cli)
 platefit_test_suite(render platefit_render PkgConfig::OSMESA)
 platefit_test_suite(app platefit_app)
 

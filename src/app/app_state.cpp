@@ -33,9 +33,9 @@ void AppState::edited(PlateSlot& slot)
     }
 }
 
-Status AppState::openBone(const std::filesystem::path& path, std::optional<float> iso)
+Status AppState::openBone(const std::filesystem::path& path, std::optional<float> iso, SurfaceSpace space)
 {
-    auto bone = loadBone(SurfaceSource{path, 1.0f, iso, 1, false});
+    auto bone = loadBone(SurfaceSource{path, 1.0f, iso, 1, false, space});
     if (!bone) {
         return fail(bone.error());
     }

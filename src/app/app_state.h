@@ -50,8 +50,10 @@ public:
     // --- the bone
     bool hasBone() const { return m_bone.surface != nullptr; }
     const Bone& bone() const { return m_bone; }
-    // Loads a surface (or a CT volume at iso); a new bone starts a new plan.
-    Status openBone(const std::filesystem::path& path, std::optional<float> iso = std::nullopt);
+    // Loads a surface (in the frame it is declared in) or a CT volume at iso; a
+    // new bone starts a new plan.
+    Status openBone(const std::filesystem::path& path, std::optional<float> iso = std::nullopt,
+                    SurfaceSpace space = SurfaceSpace::Lps);
     // A bone already loaded (the viewer builds a volume's surface on a worker).
     void openBone(Bone bone);
     // The same bone at another threshold: every plate stays, its centre and

@@ -16,7 +16,8 @@ bool openable(const std::filesystem::path& path)
 {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    for (const char* known : {".stl", ".obj", ".json", ".inr", ".dcm", ".nii", ".mhd"}) {
+    for (const char* known :
+         {".stl", ".obj", ".json", ".inr", ".dcm", ".nii", ".mhd", ".mha", ".nrrd", ".nhdr", ".gz"}) {
         if (ext == known) {
             return true;
         }
@@ -26,8 +27,10 @@ bool openable(const std::filesystem::path& path)
 
 } // namespace
 
-void FileBrowser::open(const std::filesystem::path& start, std::string title, bool forSaving)
+void FileBrowser::open(const std::filesystem::path& start, std::string title, bool forSaving,
+                       std::optional<BrowserOption> option)
 {
+    m_option = option;
     std::error_code ec;
     std::filesystem::path folder = start.empty() ? std::filesystem::current_path(ec) : start;
     if (!std::filesystem::is_directory(folder, ec)) {
@@ -121,6 +124,7 @@ std::optional<std::filesystem::path> FileBrowser::draw()
     if (ImGui::Checkbox("All files", &m_allFiles)) {
         list(m_folder);
     }
+
     // With no file named, Open takes the folder itself: a DICOM series is a folder of slices.
     const bool folderItself = !m_forSaving && m_name.empty();
     if (ImGui::Button(m_forSaving ? "Save" : folderItself ? "Open folder" : "Open", ImVec2(100, 0))) {
@@ -137,6 +141,13 @@ std::optional<std::filesystem::path> FileBrowser::draw()
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
         ImGui::CloseCurrentPopup();
+    }
+    if (m_option && m_option->value != nullptr) {
+        ImGui::SameLine(0.0f, 24.0f);
+        ImGui::Checkbox(m_option->label, m_option->value);
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("%s", m_option->tooltip);
+        }
     }
     if (chosen) {
         ImGui::CloseCurrentPopup();

@@ -9,10 +9,19 @@
 
 namespace platefit {
 
+// A checkbox the browser shows beside its file name, for a setting of what is
+// opened (a RAS surface); value must outlive the open browser.
+struct BrowserOption {
+    const char* label = "";
+    const char* tooltip = "";
+    bool* value = nullptr;
+};
+
 class FileBrowser {
 public:
     // Shows the browser at the folder of `start` (the working folder when empty).
-    void open(const std::filesystem::path& start, std::string title, bool forSaving = false);
+    void open(const std::filesystem::path& start, std::string title, bool forSaving = false,
+              std::optional<BrowserOption> option = std::nullopt);
     // Draws it while open; returns the chosen path once.
     std::optional<std::filesystem::path> draw();
 
@@ -26,6 +35,7 @@ private:
     bool m_requested = false;
     bool m_forSaving = false;
     bool m_allFiles = false;
+    std::optional<BrowserOption> m_option;
     std::string m_title;
     std::filesystem::path m_folder;
     std::vector<Entry> m_entries;

@@ -12,7 +12,6 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-
 namespace platefit {
 
 ViewerApp::ViewerApp(GLFWwindow* window, std::shared_ptr<const Catalog> catalog,
@@ -33,7 +32,7 @@ void ViewerApp::report(const std::string& message, bool error)
     }
 }
 
-void ViewerApp::reportOpened(const std::string& message, const std::string& planWarning)
+std::string ViewerApp::withLoadingNotes(const std::string& message, const std::string& planWarning) const
 {
     std::vector<std::string> warnings = m_state.bone().report.warnings;
     if (!planWarning.empty()) {
@@ -43,7 +42,15 @@ void ViewerApp::reportOpened(const std::string& message, const std::string& plan
     for (const std::string& warning : warnings) {
         text += (text == message ? ": " : "; ") + warning;
     }
-    report(text, !planWarning.empty()); // a changed bone is a problem; the loading notes are not
+    return text;
+}
+
+void ViewerApp::reportOpened(const std::string& message, const std::string& planWarning)
+{
+    for (const std::string& warning : m_state.bone().report.warnings) {
+        std::fprintf(stderr, "platefit: warning: %s\n", warning.c_str()); // once, when it is opened
+    }
+    report(withLoadingNotes(message, planWarning), !planWarning.empty()); // a changed bone is a problem
 }
 
 bool ViewerApp::start(const ViewerOptions& options)
@@ -53,6 +60,7 @@ bool ViewerApp::start(const ViewerOptions& options)
     glfwGetWindowSize(m_window, &window.x, &window.y);
     layout(framebuffer, window);
     m_samples = options.samples;
+    m_rasSurface = options.space == SurfaceSpace::Ras;
     bool ok = true;
     auto failed = [&](const std::string& message) {
         report(message, true);
@@ -76,7 +84,7 @@ bool ViewerApp::start(const ViewerOptions& options)
         if (Status s = openAny(PLATEFIT_SAMPLE_VOLUME, 2.9f); !s) {
             report(s.error(), true);
         } else {
-            report("the sample skull (a CT volume at 2.9); open the patient's bone to plan");
+            report(withLoadingNotes("sample skull (CT at 2.9)"));
         }
     }
     if (!options.plate.empty()) {
@@ -225,7 +233,7 @@ Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float
         }
         return status;
     }
-    status = m_state.openBone(path, iso);
+    status = m_state.openBone(path, iso, m_rasSurface ? SurfaceSpace::Ras : SurfaceSpace::Lps);
     if (status) {
         boneChanged();
         reportOpened("opened " + path.filename().string());
@@ -263,10 +271,11 @@ void ViewerApp::exportPlates()
     const std::size_t count = exported->platesWritten;
     const auto& written = exported->written;
     std::string message =
-        count == 0 ? std::string("no plate could be built")
-                   : "exported " + std::to_string(count) + (count == 1 ? " plate to " : " plates to ") +
-                         (written.size() == 1 ? written.front().string()
-                                              : std::to_string(written.size()) + " files beside " + m_exportPath);
+        count == 0
+            ? std::string("no plate could be built")
+            : "exported " + std::to_string(count) + (count == 1 ? " plate to " : " plates to ") +
+                  (written.size() == 1 ? written.front().string()
+                                       : std::to_string(written.size()) + " files beside " + m_exportPath);
     for (const PlateExportFailure& failure : exported->failed) {
         message += "; " + failure.describe();
     }

@@ -86,8 +86,10 @@ private:
     void savePlan();
     void keepPlate();
     void report(const std::string& message, bool error = false);
-    // "opened ..." with what the bone's loading noted and a plan's warning (shown as an error).
+    // "opened ..." with what the bone's loading noted and a plan's warning (shown as an
+    // error); the loading warnings also go to stderr.
     void reportOpened(const std::string& message, const std::string& planWarning = "");
+    std::string withLoadingNotes(const std::string& message, const std::string& planWarning = "") const;
     bool withCurrent() const { return m_showPlate; }
 
     // viewer_scene.cpp
@@ -124,6 +126,8 @@ private:
     void drawStatusLine();
     void drawWelcome();
     void drawBrowser();
+    // The file browser for Open, with the RAS surface checkbox.
+    void browseToOpen();
     // Asks before a close would lose a plan that changed since it was saved.
     void drawQuitPrompt();
 
@@ -167,6 +171,7 @@ private:
     bool m_showPlate = true;
     bool m_pickToggle = false;
     bool m_separateFiles = false;
+    bool m_rasSurface = false; // surface files opened are in RAS (--ras, the Open dialog's checkbox)
     std::string m_openPath;
     std::string m_exportPath;
     std::string m_planPath;

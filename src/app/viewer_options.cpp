@@ -91,10 +91,12 @@ const char* viewerUsage()
 {
     return "usage: platefit [MESH | PLAN.json] [--plan PLAN.json] [--plate ARTICLE]\n"
            "                [--center X,Y,Z [--angle DEG]] [--view NAME] [--size WxH]\n"
-           "                [--iso VALUE|bone|dense-bone] [--samples N]\n"
+           "                [--iso VALUE|bone|dense-bone] [--ras] [--samples N]\n"
            "                [--frames N [--spin DEG] [--screenshot OUT.png]]\n"
            "       platefit <subcommand> ...   (headless; see platefit help)\n"
            "  MESH      bone surface (.stl, .obj) or CT volume (NRRD, NIfTI, MetaImage, INR, DICOM folder)\n"
+           "  --ras     the surface file is in RAS (+x right, +y anterior): mirrored in x and y\n"
+           "            into platefit's LPS (+x the patient's left, +y posterior, +z superior)\n"
            "  --view    all, coronal|anterior, posterior, sagittal|left, right,\n"
            "            axial|superior, inferior\n"
            "  --samples multisampling (default 4; 0 renders faster in software)\n"
@@ -109,6 +111,10 @@ Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
         const std::string& arg = args[i];
         if (arg == "-h" || arg == "--help") {
             options.help = true;
+            continue;
+        }
+        if (arg == "--ras") {
+            options.space = SurfaceSpace::Ras;
             continue;
         }
         if (!arg.starts_with("--")) {

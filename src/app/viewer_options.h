@@ -1,6 +1,6 @@
 // The viewer's command line: `platefit [MESH | PLAN.json] [--plan PLAN.json]
 // [--plate ARTICLE] [--center X,Y,Z [--angle DEG]] [--view NAME] [--size WxH]
-// [--iso VALUE] [--samples N] [--frames N [--spin DEG] [--screenshot OUT.png]]`.
+// [--iso VALUE] [--ras] [--samples N] [--frames N [--spin DEG] [--screenshot OUT.png]]`.
 #pragma once
 
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "geometry/expected.h"
+#include "planning/bone.h"
 
 namespace platefit {
 
@@ -27,8 +28,9 @@ struct ViewerOptions {
     glm::ivec2 size{1280, 800}; // framebuffer size
     int samples = 4;            // multisampling of the 3D view; 0 is much faster in software
     std::optional<float> iso;   // threshold when the mesh is a CT volume ("bone" and "dense-bone" read as HU)
-    int frames = 0;             // 0: run until the window closes
-    float spin = 0.0f;          // degrees the camera turns each frame (benchmarks every frame redrawn)
+    SurfaceSpace space = SurfaceSpace::Lps; // --ras: the surface file is in RAS
+    int frames = 0;                         // 0: run until the window closes
+    float spin = 0.0f; // degrees the camera turns each frame (benchmarks every frame redrawn)
     std::optional<std::filesystem::path> screenshot;
     bool help = false;
 };

@@ -8,6 +8,17 @@
 
 namespace platefit {
 
+void ViewerApp::browseToOpen()
+{
+    m_browseFor = Browse::Open;
+    m_browser.open(m_openPath, "Open a bone surface or plan", false,
+                   BrowserOption{"RAS surface (mirror x, y)",
+                                 "The surface file is in RAS (+x right, +y anterior), as older 3D Slicer\n"
+                                 "exports are: it is mirrored in x and y into LPS (+x the patient's left,\n"
+                                 "+y posterior). CT volumes and plans say their own orientation.",
+                                 &m_rasSurface});
+}
+
 void ViewerApp::drawBrowser()
 {
     auto chosen = m_browser.draw();
@@ -42,8 +53,11 @@ void ViewerApp::drawStatusLine()
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                      ImGuiWindowFlags_NoBringToFrontOnFocus);
     if (m_state.hasBone()) {
-        ImGui::Text("%s  |  %zu triangles", m_state.bone().source.path.filename().string().c_str(),
-                    m_state.bone().surface->mesh().triangles.size());
+        const Bone& bone = m_state.bone();
+        // The frame, always in sight: a surface declared RAS has been mirrored into LPS.
+        const bool mirrored = !bone.volume && bone.source.space == SurfaceSpace::Ras;
+        ImGui::Text("%s  |  %zu triangles  |  %s", bone.source.path.filename().string().c_str(),
+                    bone.mesh().triangles.size(), mirrored ? "RAS, shown as LPS" : "LPS");
     } else {
         ImGui::TextDisabled("no bone surface open");
     }
@@ -82,8 +96,7 @@ void ViewerApp::drawWelcome()
     ImGui::TextWrapped("Open the patient's bone surface (STL or OBJ from CT) or a saved plan to begin.");
     ImGui::Spacing();
     if (ImGui::Button("Open...", ImVec2(-1, 0))) {
-        m_browseFor = Browse::Open;
-        m_browser.open(m_openPath, "Open a bone surface or plan");
+        browseToOpen();
     }
     ImGui::TextDisabled("or drop a file onto this window");
     ImGui::End();

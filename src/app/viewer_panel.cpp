@@ -295,16 +295,18 @@ void ViewerApp::drawFiles()
     ImGuiStyle& style = ImGui::GetStyle();
     float half = (ImGui::GetContentRegionAvail().x - style.ItemSpacing.x) * 0.5f;
     switch (pathField("open", &m_openPath, "bone surface, CT volume or plan", "Open")) {
-    case PathAction::Browse:
-        m_browseFor = Browse::Open;
-        m_browser.open(m_openPath, "Open a bone surface or plan");
-        break;
+    case PathAction::Browse: browseToOpen(); break;
     case PathAction::Act:
         if (Status s = openAny(m_openPath); !s) {
             report(s.error(), true);
         }
         break;
     case PathAction::None: break;
+    }
+    ImGui::Checkbox("RAS surface", &m_rasSurface);
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Surface files opened are in RAS (+x right, +y anterior), as older 3D Slicer\n"
+                          "exports are: mirrored in x and y into LPS. Volumes and plans say their own.");
     }
     switch (pathField("export", &m_exportPath, "plates STL file", "Export")) {
     case PathAction::Browse:

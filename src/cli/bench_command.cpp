@@ -21,7 +21,7 @@ namespace platefit {
 
 std::string_view benchUsage()
 {
-    return R"(usage: platefit bench --mesh FILE [--scale S] [--subdivide N] [--runs K]
+    return R"(usage: platefit bench --mesh FILE [--scale S] [--ras] [--subdivide N] [--runs K]
 
 Times each step of the planning job on the bone surface in FILE and prints the
 median of each, in ms:
@@ -36,6 +36,7 @@ directions; a point is used when the longest plate fits there).
 
   --mesh FILE     the bone surface (.stl or .obj, mm)
   --scale S       multiply the surface's coordinates by S
+  --ras           the surface file is in RAS: mirrored in x and y to LPS
   --subdivide N   split every triangle into 4, N times (4^N as many triangles:
                   N = 2 makes the 100k-triangle skull 1.6 M), write the result to a
                   temporary STL and time loading and the BVH on that

@@ -89,7 +89,8 @@ int runExport(std::span<const std::string> words, CliStreams& io)
             io.out << "wrote " << path.string() << '\n';
         }
     } else if (!exported->written.empty()) {
-        io.out << "wrote " << *out << " (" << exported->platesWritten << " plates, " << exported->triangles
+        io.out << "wrote " << *out << " (" << exported->platesWritten
+               << (exported->platesWritten == 1 ? " plate, " : " plates, ") << exported->triangles
                << " triangles)\n";
     }
     if (!exported->failed.empty()) {

@@ -24,6 +24,7 @@ std::vector<OptionSpec> withSurfaceOptions(std::vector<OptionSpec> options)
     options.push_back({"iso", true});
     options.push_back({"step", true});
     options.push_back({"all-pieces", false});
+    options.push_back({"ras", false});
     return options;
 }
 
@@ -57,7 +58,12 @@ Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments)
     if (!step) {
         return Error{step.error()};
     }
-    SurfaceSource source{*path, *scale, std::nullopt, *step, arguments.flag("all-pieces")};
+    SurfaceSource source{*path,
+                         *scale,
+                         std::nullopt,
+                         *step,
+                         arguments.flag("all-pieces"),
+                         arguments.flag("ras") ? SurfaceSpace::Ras : SurfaceSpace::Lps};
     if (arguments.value("iso") != nullptr) {
         auto iso = isoOption(arguments);
         if (!iso) {
@@ -80,6 +86,9 @@ Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments)
 
 void printLoadWarnings(const LoadReport& report, std::ostream& out)
 {
+    for (const std::string& note : report.notes) {
+        out << "note: " << note << '\n';
+    }
     for (const std::string& warning : report.warnings) {
         out << "warning: " << warning << '\n';
     }

@@ -21,8 +21,12 @@ std::string_view placeUsage()
 Places one plate on the bone surface in FILE (.stl or .obj, mm) and builds it.
 The centre is snapped to the nearest surface point.
 
-  --mesh FILE         the bone surface
+  --mesh FILE         the bone surface, or a CT volume (with --iso)
   --scale S           multiply the surface's coordinates by S (e.g. 1000 for metres)
+  --ras               the surface file is in RAS (+x right, +y anterior): mirrored in
+                      x and y into platefit's LPS (+x the patient's left, +y posterior)
+  --iso VALUE         a CT volume's bone threshold: a number, bone (300 HU) or dense-bone
+  --step K            a CT volume's voxel step (default 1)  --all-pieces  keep every piece
   --plate ARTICLE     a plate of the catalog (see 'platefit plates')
   --center X,Y,Z      where the plate's centre should sit, mm
   --angle DEG         the plate's axis, degrees counter-clockwise about the surface

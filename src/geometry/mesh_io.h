@@ -3,9 +3,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
-#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,6 +30,8 @@ struct LoadReport {
     // What is odd about the input, naming the file. They say what is wrong, not
     // which option to pass: the CLI adds its flags (see the fields below).
     std::vector<std::string> warnings;
+    // What is worth knowing but not wrong: how the input's orientation was read.
+    std::vector<std::string> notes;
     // The size suggests units other than mm (a warning says so) ...
     bool implausibleSize = false;
     // ... and the scale to mm of the unit it is most likely in, when a common one fits.

@@ -13,6 +13,19 @@
 
 namespace platefit {
 
+const char* spaceName(SurfaceSpace space) { return space == SurfaceSpace::Ras ? "RAS" : "LPS"; }
+
+std::optional<SurfaceSpace> parseSpace(std::string_view name)
+{
+    if (name == "LPS") {
+        return SurfaceSpace::Lps;
+    }
+    if (name == "RAS") {
+        return SurfaceSpace::Ras;
+    }
+    return std::nullopt;
+}
+
 Expected<float> parseThreshold(std::string_view text)
 {
     if (text == "bone") {
@@ -75,6 +88,52 @@ Status checkSource(const SurfaceSource& source)
 
 namespace {
 
+// A threshold means nothing to a surface file: noted, and not kept with its bone.
+SurfaceSource withoutThreshold(SurfaceSource source, LoadReport& report)
+{
+    if (source.iso) {
+        report.warnings.push_back("'" + source.path.string() +
+                                  "' is a surface, not a CT volume: the bone threshold is ignored");
+        source.iso.reset();
+    }
+    return source;
+}
+
+// A surface file in the frame its source declares, brought to LPS: RAS is the
+// half turn about the superior axis (x and y mirrored; winding and normals
+// stay outward).
+Expected<LoadedMesh> loadSurfaceFile(const SurfaceSource& source)
+{
+    auto loaded = loadMesh(source.path, LoadOptions{source.scale});
+    if (!loaded || source.space == SurfaceSpace::Lps) {
+        return loaded;
+    }
+    for (std::vector<glm::vec3>* vectors : {&loaded->mesh.positions, &loaded->mesh.normals}) {
+        for (glm::vec3& v : *vectors) {
+            v = {-v.x, -v.y, v.z};
+        }
+    }
+    loaded->report.notes.push_back("orientation: declared RAS, mirrored in x and y to LPS");
+    return loaded;
+}
+
+// What a volume's reader said about its orientation, into the load report: a
+// frame it had to assume is worth a warning, one it converted a note.
+void noteOrientation(const Volume& volume, const SurfaceSource& source, LoadReport& report)
+{
+    for (const std::string& note : volume.notes) {
+        (volume.orientationAssumed ? report.warnings : report.notes).push_back(note);
+    }
+    for (const std::string& warning : volume.warnings) {
+        report.warnings.push_back(warning);
+    }
+    if (source.space == SurfaceSpace::Ras) {
+        report.warnings.push_back("'" + source.path.string() +
+                                  "' is a CT volume: its orientation comes from its header, the RAS "
+                                  "declaration is ignored");
+    }
+}
+
 // The surface of a volume at source.iso, checked as a surface file is.
 Expected<LoadedMesh> volumeMesh(const Volume& volume, const SurfaceSource& source)
 {
@@ -84,11 +143,12 @@ Expected<LoadedMesh> volumeMesh(const Volume& volume, const SurfaceSource& sourc
     Isosurface surface = extractIsosurface(volume, {*source.iso, source.step, !source.allPieces});
     if (surface.mesh.empty()) {
         const IsoRange range = isoRange(volume);
-        return fail("'" + source.path.string() + "' has no surface at threshold " + thresholdText(*source.iso) +
-                    " (its values run from " + thresholdText(range.low) + " to " + thresholdText(range.high) +
-                    ")");
+        return fail("'" + source.path.string() + "' has no surface at threshold " +
+                    thresholdText(*source.iso) + " (its values run from " + thresholdText(range.low) +
+                    " to " + thresholdText(range.high) + ")");
     }
     LoadedMesh loaded;
+    noteOrientation(volume, source, loaded.report);
     loaded.report.trianglesRead = surface.mesh.triangles.size();
     loaded.report.piecesDropped = surface.piecesDropped;
     if (surface.piecesDropped > 0) {
@@ -104,17 +164,6 @@ Expected<LoadedMesh> volumeMesh(const Volume& volume, const SurfaceSource& sourc
         scaleMesh(loaded.mesh, source.scale);
     }
     return loaded;
-}
-
-// A threshold means nothing to a surface file: noted, and not kept with its bone.
-SurfaceSource withoutThreshold(SurfaceSource source, LoadReport& report)
-{
-    if (source.iso) {
-        report.warnings.push_back("'" + source.path.string() +
-                                  "' is a surface, not a CT volume: the bone threshold is ignored");
-        source.iso.reset();
-    }
-    return source;
 }
 
 Expected<Bone> boneFromMesh(LoadedMesh loaded, const SurfaceSource& source, double readMs)
@@ -155,7 +204,7 @@ Expected<LoadedMesh> loadBoneMesh(const SurfaceSource& source)
         return Error{checked.error()}; // before reading: a bad setting is the user's first problem
     }
     if (!isVolumePath(source.path)) {
-        auto loaded = loadMesh(source.path, LoadOptions{source.scale});
+        auto loaded = loadSurfaceFile(source);
         if (loaded) {
             withoutThreshold(source, loaded->report);
         }
@@ -186,7 +235,7 @@ Expected<Bone> loadBone(const SurfaceSource& source)
         }
         return bone;
     }
-    auto loaded = loadMesh(source.path, LoadOptions{source.scale});
+    auto loaded = loadSurfaceFile(source);
     if (!loaded) {
         return Error{loaded.error()};
     }

@@ -19,13 +19,24 @@
 
 namespace platefit {
 
+// The patient frame a surface file's coordinates are in. platefit works in LPS,
+// DICOM's patient coordinates (+x the patient's left, +y posterior, +z
+// superior); a surface file carries no orientation and is read as LPS unless
+// declared RAS (an older 3D Slicer export, say), which is mirrored in x and y.
+// A CT volume's orientation comes from its header (the readers convert it).
+enum class SurfaceSpace { Lps, Ras };
+
+const char* spaceName(SurfaceSpace space); // "LPS" / "RAS"
+std::optional<SurfaceSpace> parseSpace(std::string_view name);
+
 // Where a bone comes from, as a plan records it.
 struct SurfaceSource {
     std::filesystem::path path;
-    float scale = 1.0f;       // positions are multiplied by this
-    std::optional<float> iso; // a CT volume's bone threshold, in its values' units; empty for a surface file
-    int step = 1;             // voxel step for volumes (1: full resolution)
-    bool allPieces = false;   // keep every piece of a volume's surface, not only the largest
+    float scale = 1.0f;                      // positions are multiplied by this
+    std::optional<float> iso = std::nullopt; // a CT volume's bone threshold; empty for a surface file
+    int step = 1;                            // voxel step for volumes (1: full resolution)
+    bool allPieces = false;                  // keep every piece of a volume's surface, not only the largest
+    SurfaceSpace space = SurfaceSpace::Lps;  // a surface file's frame (volumes: always from the header)
 
     bool operator==(const SurfaceSource&) const = default;
 };

@@ -94,7 +94,8 @@ public:
 
     // A bone threshold: a number, or absent for a surface file. Plans written
     // before it was a number hold it as text ("2.9", "bone"; "" for none).
-    Expected<std::optional<float>> threshold(const json& object, const std::string& prefix, const char* name) const
+    Expected<std::optional<float>> threshold(const json& object, const std::string& prefix,
+                                             const char* name) const
     {
         const auto it = object.find(name);
         if (it == object.end() || (it->is_string() && it->get_ref<const std::string&>().empty())) {
@@ -217,9 +218,15 @@ Expected<Plan> readPlan(const Reader& reader, const json& document, const std::f
     // Plans written before these fields were built at full resolution, largest piece.
     const auto step = reader.get<int>(**mesh, "mesh.", "step", 1);
     const auto allPieces = reader.get<bool>(**mesh, "mesh.", "all_pieces", false);
+    // Plans written before the frame was recorded were all read as LPS.
+    const auto space = reader.get<std::string>(**mesh, "mesh.", "space", std::string("LPS"));
     const auto plates = reader.container(document, "", "plates", true);
-    if (Status status = firstProblem(path, hash, iso, scale, step, allPieces, plates); !status) {
+    if (Status status = firstProblem(path, hash, iso, scale, step, allPieces, space, plates); !status) {
         return Error{status.error()};
+    }
+    const std::optional<SurfaceSpace> parsedSpace = parseSpace(*space);
+    if (!parsedSpace) {
+        return reader.problem("mesh.space", "must be \"LPS\" or \"RAS\", not \"" + *space + "\"");
     }
     if (!(*scale > 0.0f)) {
         return reader.problem("mesh.scale", "must be positive");
@@ -235,6 +242,7 @@ Expected<Plan> readPlan(const Reader& reader, const json& document, const std::f
     plan.meshScale = *scale;
     plan.meshStep = *step;
     plan.meshAllPieces = *allPieces;
+    plan.meshSpace = *parsedSpace;
     for (std::size_t i = 0; i < (*plates)->size(); ++i) {
         auto plate = readPlate(reader, (**plates)[i], "plates[" + std::to_string(i) + "]");
         if (!plate) {
@@ -278,14 +286,15 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
                           {"kept", plate.kept}});
     }
     json document = {{"format", kFormatName},
-            {"version", Plan::formatVersion},
-            {"mesh",
-             {{"path", storedMeshPath(plan.meshPath, path)},
-              {"hash", plan.meshHash},
-              {"scale", typedNumber(plan.meshScale)},
-              {"step", plan.meshStep},
-              {"all_pieces", plan.meshAllPieces}}},
-            {"plates", plates}};
+                     {"version", Plan::formatVersion},
+                     {"mesh",
+                      {{"path", storedMeshPath(plan.meshPath, path)},
+                       {"hash", plan.meshHash},
+                       {"scale", typedNumber(plan.meshScale)},
+                       {"step", plan.meshStep},
+                       {"all_pieces", plan.meshAllPieces},
+                       {"space", spaceName(plan.meshSpace)}}},
+                     {"plates", plates}};
     if (plan.meshIso) {
         document["mesh"]["iso"] = typedNumber(*plan.meshIso);
     }
@@ -296,7 +305,7 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
 
 SurfaceSource surfaceSourceOf(const Plan& plan)
 {
-    return {plan.meshPath, plan.meshScale, plan.meshIso, plan.meshStep, plan.meshAllPieces};
+    return {plan.meshPath, plan.meshScale, plan.meshIso, plan.meshStep, plan.meshAllPieces, plan.meshSpace};
 }
 
 void recordSurfaceSource(Plan& plan, const SurfaceSource& source, std::string hash)
@@ -307,6 +316,7 @@ void recordSurfaceSource(Plan& plan, const SurfaceSource& source, std::string ha
     plan.meshIso = source.iso;
     plan.meshStep = source.step;
     plan.meshAllPieces = source.allPieces;
+    plan.meshSpace = source.space;
 }
 
 void recordBone(Plan& plan, const Bone& bone) { recordSurfaceSource(plan, bone.source, bone.hash); }

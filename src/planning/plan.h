@@ -35,6 +35,9 @@ struct Plan {
     // is rebuilt the same way (another step or piece choice moves or drops bone).
     int meshStep = 1;
     bool meshAllPieces = false;
+    // The frame the surface file was declared in (a RAS surface is mirrored to
+    // LPS when read), so the plan reopens it the same way.
+    SurfaceSpace meshSpace = SurfaceSpace::Lps;
     std::vector<PlannedPlate> plates;
 };
 

@@ -32,6 +32,17 @@ TEST_CASE("the viewer's command line with every option")
     CHECK(o.iso == 2.9f);
     CHECK(o.samples == 0);
     CHECK(o.spin == doctest::Approx(2.0));
+    CHECK(o.space == SurfaceSpace::Lps); // a surface file is LPS unless declared otherwise
+}
+
+TEST_CASE("--ras declares a RAS surface file, and the word thresholds become numbers")
+{
+    auto parsed = parseViewerOptions({"bone.stl", "--ras"});
+    REQUIRE(parsed.ok());
+    CHECK(parsed->space == SurfaceSpace::Ras);
+    auto dense = parseViewerOptions({"ct.nrrd", "--iso", "dense-bone"});
+    REQUIRE(dense.ok());
+    CHECK(dense->iso == denseBoneHu);
 }
 
 TEST_CASE("no arguments: defaults, no mesh")

@@ -42,6 +42,7 @@ Plan samplePlan(const std::filesystem::path& meshPath)
     plan.meshIso = 2.9f;
     plan.meshStep = 2;
     plan.meshAllPieces = true;
+    plan.meshSpace = SurfaceSpace::Ras;
     PlannedPlate first{"M-4322", {1.5f, -2.25f, 3.0f}, {0.0f, 1.0f, 0.0f}, {}, BaselineMethod::Walk, 1.0f,
                        true};
     first.markers = {{-6.0f, {1.0f, 2.0f, 3.0f}}, {12.5f, {-4.0f, 5.0f, 6.125f}}};
@@ -104,6 +105,8 @@ TEST_CASE("a plan survives saving and loading, with the surface beside it writte
     CHECK(readText(path).find(R"("all_pieces": true)") != std::string::npos);
     CHECK(loaded->meshStep == 2);
     CHECK(loaded->meshAllPieces);
+    CHECK(loaded->meshSpace == SurfaceSpace::Ras);
+    CHECK(readText(path).find(R"("space": "RAS")") != std::string::npos);
     REQUIRE(loaded->plates.size() == 2);
     for (std::size_t i = 0; i < 2; ++i) {
         const PlannedPlate& a = plan.plates[i];
@@ -183,6 +186,7 @@ TEST_CASE("optional fields take their defaults")
     // A plan from before step and all_pieces were stored: full resolution, largest piece.
     CHECK(plan->meshStep == 1);
     CHECK_FALSE(plan->meshAllPieces);
+    CHECK(plan->meshSpace == SurfaceSpace::Lps); // every plan before the frame was recorded was LPS
     REQUIRE(plan->plates.size() == 1);
     CHECK(plan->plates[0].method == BaselineMethod::Walk);
     CHECK(plan->plates[0].accuracy == 1.0f);
@@ -235,6 +239,8 @@ TEST_CASE("bad plan files say what is wrong and where")
          "mesh.all_pieces must be true or false"},
         {"bad_iso.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "iso": "soft"}, "plates": []})",
          "mesh.iso a bone threshold is a number, 'bone' (300 HU) or 'dense-bone' (700 HU), not 'soft'"},
+        {"bad_space.json", R"({"version": 1, "mesh": {"path": "a.stl", "space": "RAI"}, "plates": []})",
+         "mesh.space must be \"LPS\" or \"RAS\", not \"RAI\""},
         {"bool_iso.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "iso": true}, "plates": []})",
          "mesh.iso must be a number"},
     };
@@ -258,7 +264,8 @@ TEST_CASE("a plan that cannot be written says so and leaves no temporary file")
     CHECK_FALSE(std::filesystem::exists(path.string() + ".partial"));
 }
 
-TEST_CASE("a threshold is a number in the plan: 'bone' and 300 give the same file, older text thresholds still read")
+TEST_CASE("a threshold is a number in the plan: 'bone' and 300 give the same file, older text thresholds "
+          "still read")
 {
     const auto folder = freshFolder("threshold");
     // As the CLI and the viewer read the user's input: the words become numbers there.

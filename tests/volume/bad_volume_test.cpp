@@ -2,7 +2,7 @@
 #include <doctest/doctest.h>
 
 #include "support/test_files.h"
-#include "volume_writers.h"
+#include "support/volume_writers.h"
 
 using namespace platefit;
 

@@ -7,7 +7,7 @@
 #include "cli/cli_runner.h"
 #include "planning/bone_hash.h"
 #include "support/test_files.h"
-#include "volume_writers.h"
+#include "support/volume_writers.h"
 
 using namespace platefit;
 using test::contains;

@@ -10,15 +10,15 @@
 
 #include "cli/cli.h"
 #include "cli/cli_runner.h"
-#include "planning/bone.h"
 #include "geometry/mesh_topology.h"
+#include "planning/bone.h"
 #include "planning/bone_hash.h"
 #include "planning/plan.h"
 #include "planning/surface.h"
 #include "support/test_files.h"
 #include "support/test_meshes.h"
+#include "support/volume_writers.h"
 #include "surface_checks.h"
-#include "volume_writers.h"
 
 using namespace platefit;
 using test::contains;
@@ -233,8 +233,8 @@ TEST_CASE("a threshold given as bone and as 300 gives the same plan")
     const char* thresholds[2] = {"bone", "300"};
     for (int i = 0; i < 2; ++i) {
         const auto plan = dir / (std::string("plan_") + thresholds[i] + ".json");
-        const auto placed = runPlatefit({"place", "--mesh", volume, "--iso", thresholds[i], "--plate", "M-4138",
-                                         "--center", top, "--save-plan", plan.string()});
+        const auto placed = runPlatefit({"place", "--mesh", volume, "--iso", thresholds[i], "--plate",
+                                         "M-4138", "--center", top, "--save-plan", plan.string()});
         REQUIRE_MESSAGE(placed.code == ExitOk, placed.err);
         std::ifstream in(plan);
         saved[i].assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -250,14 +250,14 @@ TEST_CASE("the CLI names the option that answers a loading warning")
     const Volume tiny = test::sampleVolume(glm::ivec3(28), glm::vec3(0.5f), glm::vec3(-7.0f), glm::mat3(1.0f),
                                            test::ballField({}, 5.0f));
     test::writeNrrd(dir / "tiny.nrrd", tiny, {VoxelType::Float32, 1, 0});
-    const auto run = runPlatefit({"convert", (dir / "tiny.nrrd").string(), "--iso", "0", "-o",
-                                  (dir / "tiny.stl").string()});
+    const auto run = runPlatefit(
+        {"convert", (dir / "tiny.nrrd").string(), "--iso", "0", "-o", (dir / "tiny.stl").string()});
     REQUIRE_MESSAGE(run.code == ExitOk, run.err);
     CHECK(contains(run.err, "small for a bone in mm; it may be in cm"));
     CHECK(contains(run.err, "hint: load it with --scale 10 to convert it to mm"));
 
-    const auto pieces = runPlatefit({"convert", writeCtShell(dir).string(), "--iso", "bone", "-o",
-                                     (dir / "shell.stl").string()});
+    const auto pieces = runPlatefit(
+        {"convert", writeCtShell(dir).string(), "--iso", "bone", "-o", (dir / "shell.stl").string()});
     REQUIRE_MESSAGE(pieces.code == ExitOk, pieces.err);
     CHECK(contains(pieces.err, "hint: use --all-pieces"));
 }

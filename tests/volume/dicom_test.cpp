@@ -11,8 +11,8 @@
 #include "geometry/isosurface.h"
 #include "geometry/mesh_topology.h"
 #include "support/test_files.h"
+#include "support/volume_writers.h"
 #include "surface_checks.h"
-#include "volume_writers.h"
 
 using namespace platefit;
 

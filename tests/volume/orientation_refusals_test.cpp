@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "support/test_files.h"
-#include "volume_writers.h"
+#include "support/volume_writers.h"
 
 using namespace platefit;
 

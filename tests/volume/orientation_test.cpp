@@ -12,10 +12,15 @@
 #include <numbers>
 #include <sstream>
 
+#include "cli/cli.h"
+#include "cli/cli_runner.h"
 #include "geometry/isosurface.h"
+#include "geometry/mesh_io.h"
 #include "geometry/mesh_topology.h"
+#include "planning/bone.h"
+#include "planning/plan.h"
 #include "support/test_files.h"
-#include "volume_writers.h"
+#include "support/volume_writers.h"
 
 using namespace platefit;
 
@@ -242,4 +247,83 @@ TEST_CASE("files in RAS and LAS hold the numbers of their own frame")
             CHECK(d[std::size_t(i)] == doctest::Approx(i % 4 == 0 ? spacing[i / 4] : 0.0f));
         }
     }
+}
+
+TEST_CASE("a surface file is LPS unless declared RAS; a RAS one is mirrored in x and y to LPS")
+{
+    const std::filesystem::path dir = test::scratchDir("volume/orientation/surfaces");
+    const TriMesh lps = extractIsosurface(phantomGrid(lpsAxes), {0.0f}).mesh;
+    TriMesh ras = lps; // the same patient in RAS numbers: x and y negated
+    for (glm::vec3& p : ras.positions) {
+        p = {-p.x, -p.y, p.z};
+    }
+    REQUIRE(writeStl(dir / "lps.stl", lps).ok());
+    REQUIRE(writeStl(dir / "ras.stl", ras).ok());
+
+    const Expected<Bone> asLps = loadBone({dir / "lps.stl"});
+    REQUIRE(asLps.ok());
+    checkPhantomSurface(asLps->mesh(), 0.5f * 1.2f);
+    CHECK(asLps->report.notes.empty());
+
+    SurfaceSource declared{dir / "ras.stl"};
+    declared.space = SurfaceSpace::Ras;
+    const Expected<Bone> fromRas = loadBone(declared);
+    REQUIRE(fromRas.ok());
+    checkPhantomSurface(fromRas->mesh(), 0.5f * 1.2f);
+    CHECK(fromRas->source.space == SurfaceSpace::Ras); // a plan on it records the frame
+    REQUIRE(fromRas->report.notes.size() == 1);
+    CHECK(fromRas->report.notes[0].find("RAS") != std::string::npos);
+
+    // Undeclared, the RAS file's left bump is on the patient's right: the check above would fail.
+    const Expected<Bone> undeclared = loadBone({dir / "ras.stl"});
+    REQUIRE(undeclared.ok());
+    CHECK(extreme(undeclared->mesh(), {-1, 0, 0}).x < -phantom.head.centre.x - 20.0f);
+
+    // A CT volume says its own orientation: a RAS declaration is ignored, with a warning.
+    test::writeNrrd(dir / "phantom.nrrd", phantomGrid(rasAxes), int16, false, false,
+                    "right-anterior-superior");
+    SurfaceSource volume{dir / "phantom.nrrd", 1.0f, 0.0f};
+    volume.space = SurfaceSpace::Ras;
+    const Expected<Bone> ct = loadBone(volume);
+    REQUIRE(ct.ok());
+    checkPhantomSurface(ct->mesh(), 0.5f * 1.2f);
+    CHECK(ct->report.notes.size() == 1); // "NRRD space right-anterior-superior (RAS), converted to LPS"
+    REQUIRE(ct->report.warnings.size() == 1);
+    CHECK(ct->report.warnings[0].find("RAS declaration is ignored") != std::string::npos);
+}
+
+TEST_CASE("the CLI's --ras mirrors a surface file, and a plan records its frame")
+{
+    const std::filesystem::path dir = test::scratchDir("volume/orientation/cli_ras");
+    TriMesh ras = extractIsosurface(phantomGrid(lpsAxes), {0.0f}).mesh;
+    for (glm::vec3& p : ras.positions) {
+        p = {-p.x, -p.y, p.z};
+    }
+    REQUIRE(writeStl(dir / "ras.stl", ras).ok());
+    // The left bump's tip in LPS: only there when the file is mirrored back.
+    const glm::vec3 tip = phantom.head.centre + glm::vec3(22, 0, 0);
+    const std::string at = std::to_string(tip.x) + "," + std::to_string(tip.y) + "," + std::to_string(tip.z);
+    const auto plan = dir / "plan.json";
+    const auto placed = test::runPlatefit({"place", "--mesh", (dir / "ras.stl").string(), "--ras", "--plate",
+                                           "M-4138", "--center", at, "--save-plan", plan.string()});
+    REQUIRE_MESSAGE(placed.code == ExitOk, placed.err);
+    CHECK(placed.err.find("note: orientation: declared RAS") != std::string::npos);
+    const Expected<Plan> saved = loadPlan(plan);
+    REQUIRE(saved.ok());
+    CHECK(saved->meshSpace == SurfaceSpace::Ras);
+    REQUIRE(saved->plates.size() == 1);
+    CHECK(glm::distance(saved->plates[0].center, tip) < 1.0f);
+    CHECK(test::readAll(plan).find(R"("space": "RAS")") != std::string::npos);
+    // Exported from the plan, the plate lands on the mirrored surface again.
+    const auto exported =
+        test::runPlatefit({"export", "--plan", plan.string(), "--out", (dir / "p.stl").string()});
+    REQUIRE_MESSAGE(exported.code == ExitOk, exported.err);
+    const Expected<TriMesh> plate = readStl(dir / "p.stl");
+    REQUIRE(plate.ok());
+    CHECK(glm::distance(boundingBox(*plate).center(), tip) < 4.0f);
+
+    // Without --ras the bump is not there: the centre is far from any surface.
+    const auto undeclared = test::runPlatefit(
+        {"place", "--mesh", (dir / "ras.stl").string(), "--plate", "M-4138", "--center", at});
+    CHECK(undeclared.code == ExitPlacementFailed);
 }

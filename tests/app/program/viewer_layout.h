@@ -7,5 +7,8 @@ namespace platefit::test {
 
 constexpr int panelWidth = 340;
 constexpr int statusHeight = 30;
+// The orientation inset's square in the 3D view's lower-right corner (110 px
+// and an 8 px margin; its letters are as light as the bone).
+constexpr int insetCorner = 124;
 
 } // namespace platefit::test

@@ -1,5 +1,5 @@
 // Writers of test volumes in NRRD, NIfTI-1, MetaImage, INRIMAGE-4 and DICOM.
-#include "volume_writers.h"
+#include "support/volume_writers.h"
 
 #include "support/test_files.h"
 

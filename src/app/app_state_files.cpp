@@ -4,6 +4,7 @@
 
 #include "app/app_state.h"
 #include "planning/export_plates.h"
+#include "planning/plan_frame.h"
 
 namespace platefit {
 Plan AppState::toPlan() const
@@ -63,8 +64,12 @@ Status AppState::openPlan(const std::filesystem::path& path,
         }
         bone = std::move(*loaded);
     }
-    if (warning != nullptr && !boneOverride) {
-        *warning = boneChangedWarning(*plan, bone).value_or("");
+    if (!boneOverride) {
+        const auto changed = boneChangedWarning(*plan, bone);
+        const auto moved = movePlanIntoLps(*plan, bone);
+        if (warning != nullptr) {
+            *warning = changed && moved ? *changed + "; " + *moved : changed.value_or(moved.value_or(""));
+        }
     }
     m_bone = std::move(bone);
     return applyPlan(*plan);

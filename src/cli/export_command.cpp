@@ -8,6 +8,7 @@
 #include "cli/input_surface.h"
 #include "planning/export_plates.h"
 #include "planning/plan.h"
+#include "planning/plan_frame.h"
 
 namespace platefit {
 
@@ -52,7 +53,7 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     if (!planPath || !out) {
         return usageError(io, kName, !planPath ? planPath.error() : out.error());
     }
-    const auto plan = loadPlan(*planPath);
+    auto plan = loadPlan(*planPath);
     if (!plan) {
         return commandError(io, kName, ExitBadInput, plan.error());
     }
@@ -70,6 +71,9 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     printLoadWarnings(bone->report, io.err);
     if (const auto changed = boneChangedWarning(*plan, *bone)) {
         io.err << "warning: " << *changed << '\n';
+    }
+    if (const auto moved = movePlanIntoLps(*plan, *bone)) {
+        io.err << "warning: " << *moved << '\n';
     }
     std::vector<ExportPlate> plates;
     for (const PlannedPlate& planned : plan->plates) {

@@ -20,6 +20,7 @@ glm::mat3 Volume::linear() const
 void flipWorldAxes(VolumeHeader& header, glm::vec3 signs)
 {
     header.origin *= signs;
+    header.lpsFromFile *= signs;
     for (int a = 0; a < 3; ++a) {
         header.direction[a] *= signs;
     }
@@ -126,6 +127,7 @@ Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const Volume
     volume.notes = header.notes;
     volume.orientationAssumed = header.orientationAssumed;
     volume.warnings = header.warnings;
+    volume.lpsFromFile = header.lpsFromFile;
     const std::size_t count = volume.voxelCount();
     const std::size_t needed = count * voxelBytes(header.type);
     if (available < needed) {

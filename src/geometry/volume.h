@@ -37,6 +37,10 @@ struct Volume {
     std::vector<std::string> notes;
     bool orientationAssumed = false;
     std::vector<std::string> warnings;
+    // The signs the reader applied to go from the file's own world frame to LPS
+    // (NIfTI's RAS: -1, -1, 1): plans saved before platefit read every frame as
+    // LPS hold positions in the file's frame, and are moved by these.
+    glm::vec3 lpsFromFile{1.0f};
 
     std::size_t voxelCount() const { return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z); }
     float at(int i, int j, int k) const
@@ -73,6 +77,7 @@ struct VolumeHeader {
     std::vector<std::string> notes;
     bool orientationAssumed = false;
     std::vector<std::string> warnings;
+    glm::vec3 lpsFromFile{1.0f};
 };
 
 // Moves a header's world frame into LPS by flipping world axes: signs (-1, -1, 1)

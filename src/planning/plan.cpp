@@ -243,6 +243,7 @@ Expected<Plan> readPlan(const Reader& reader, const json& document, const std::f
     plan.meshStep = *step;
     plan.meshAllPieces = *allPieces;
     plan.meshSpace = *parsedSpace;
+    plan.frameRecorded = (*mesh)->contains("space");
     for (std::size_t i = 0; i < (*plates)->size(); ++i) {
         auto plate = readPlate(reader, (**plates)[i], "plates[" + std::to_string(i) + "]");
         if (!plate) {

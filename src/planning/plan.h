@@ -38,6 +38,9 @@ struct Plan {
     // The frame the surface file was declared in (a RAS surface is mirrored to
     // LPS when read), so the plan reopens it the same way.
     SurfaceSpace meshSpace = SurfaceSpace::Lps;
+    // False for a plan saved before the frame was recorded: its positions are in
+    // the frame its volume's file gives (see movePlanIntoLps).
+    bool frameRecorded = true;
     std::vector<PlannedPlate> plates;
 };
 

@@ -327,3 +327,34 @@ TEST_CASE("the CLI's --ras mirrors a surface file, and a plan records its frame"
         {"place", "--mesh", (dir / "ras.stl").string(), "--plate", "M-4138", "--center", at});
     CHECK(undeclared.code == ExitPlacementFailed);
 }
+
+TEST_CASE("a plan saved before volumes were read in LPS is moved into LPS once, with a warning")
+{
+    const std::filesystem::path dir = test::scratchDir("volume/orientation/old_plan");
+    test::writeNrrd(dir / "phantom.nrrd", phantomGrid(rasAxes), int16, false, false,
+                    "right-anterior-superior");
+    // The left bump's tip where platefit used to put it: in the file's own RAS numbers.
+    const glm::vec3 tip = phantom.head.centre + glm::vec3(22, 0, 0);
+    const glm::vec3 tipInRas(-tip.x, -tip.y, tip.z);
+    const auto planText = [&](const std::string& extra) {
+        return R"({"version": 1, "mesh": {"path": "phantom.nrrd", "iso": 0)" + extra +
+               R"(}, "plates": [{"article": "M-4138", "center": [)" + std::to_string(tipInRas.x) + ", " +
+               std::to_string(tipInRas.y) + ", " + std::to_string(tipInRas.z) +
+               R"(], "direction": [0, 0, 1], "kept": true}]})";
+    };
+    test::writeBytes(dir / "old.json", planText(""));
+    const auto exported = test::runPlatefit(
+        {"export", "--plan", (dir / "old.json").string(), "--out", (dir / "old.stl").string()});
+    REQUIRE_MESSAGE(exported.code == ExitOk, exported.err);
+    CHECK(exported.err.find("its plates were moved from the file's frame into LPS") != std::string::npos);
+    const Expected<TriMesh> plate = readStl(dir / "old.stl");
+    REQUIRE(plate.ok());
+    CHECK(glm::distance(boundingBox(*plate).center(), tip) < 4.0f); // on the left bump, where it was planned
+
+    // A plan that records its frame is taken as it is: there, those numbers are off the bone.
+    test::writeBytes(dir / "new.json", planText(R"(, "space": "LPS")"));
+    const auto taken = test::runPlatefit(
+        {"export", "--plan", (dir / "new.json").string(), "--out", (dir / "new.stl").string()});
+    CHECK(taken.code == ExitPlacementFailed);
+    CHECK(taken.err.find("moved") == std::string::npos);
+}

@@ -29,8 +29,9 @@ platefit_embed(platefit_planning rings ${ring_files})
 # render: OpenGL 3.3 core into whatever context is current; no window, no UI.
 platefit_layer(platefit_render render)
 target_link_libraries(platefit_render PUBLIC platefit_planning platefit_glad)
-# Debian's libstb.so already holds stb_image_write's implementation.
-target_link_libraries(platefit_render PRIVATE stb)
+# Debian's libstb.so already holds stb_image_write's implementation; meshoptimizer
+# prepares meshes for drawing (vertex-cache order, the moving view's proxy).
+target_link_libraries(platefit_render PRIVATE stb meshoptimizer::meshoptimizer)
 file(GLOB shader_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
      ${CMAKE_SOURCE_DIR}/shaders/*.frag)
 platefit_embed(platefit_render shaders ${shader_files})

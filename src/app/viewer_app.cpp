@@ -114,6 +114,7 @@ int ViewerApp::run(const ViewerOptions& options)
             // The final frame (and its screenshot) shows every plate built.
             m_threshold.waitIdle();
             collectSurfaces();
+            m_boneView.waitIdle();
             submitJobs();
             m_worker.waitIdle();
         }
@@ -148,7 +149,7 @@ void ViewerApp::layout(glm::ivec2 framebuffer, glm::ivec2 window)
 
 void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bool interactive)
 {
-    if (interactive && !m_worker.busy() && !m_threshold.busy()) {
+    if (interactive && !m_worker.busy() && !m_threshold.busy() && !m_boneView.preparing()) {
         glfwWaitEventsTimeout(0.1); // nothing moves by itself: sleep until the user acts
     } else {
         glfwPollEvents();
@@ -165,6 +166,9 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     }
     collectResults();
     collectSurfaces();
+    if (Status s = m_boneView.poll(); !s) {
+        report(s.error(), true);
+    }
 
     glm::ivec2 framebuffer, window;
     glfwGetFramebufferSize(m_window, &framebuffer.x, &framebuffer.y);
@@ -243,7 +247,7 @@ Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float
 
 void ViewerApp::boneSurfaceChanged()
 {
-    showBoneMesh(m_state.bone().mesh());
+    showBoneMesh(m_state.bone().surface->sharedMesh());
     m_boneMeshIsPreview = false;
     m_threshold.boneShown(m_state.bone());
 }

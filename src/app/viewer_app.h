@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/app_state.h"
+#include "app/bone_view.h"
 #include "app/file_browser.h"
 #include "app/frame_stats.h"
 #include "app/implant_worker.h"
@@ -99,8 +100,8 @@ private:
     void renderScene(bool finalFrame);
     // The scene drawn into an offscreen target only when its key changed; false when
     // there is no offscreen target (then the scene is drawn straight to the window).
-    bool renderCachedScene(const SceneContent& content, const SceneKey& key, bool finalFrame);
-    void showBoneMesh(const TriMesh& mesh);
+    bool renderCachedScene(const SceneContent& content, const SceneKey& key, bool moving);
+    void showBoneMesh(std::shared_ptr<const TriMesh> mesh);
     void applyView(StartView view);
 
     // viewer_volume.cpp: a CT volume's threshold, chosen and changed with a live preview.
@@ -149,7 +150,7 @@ private:
     AppState m_state;
     ImplantWorker m_worker;
     Camera m_camera;
-    GpuMesh m_boneMesh;
+    BoneView m_boneView;
     std::map<int, PlateMesh> m_plateMeshes;
     std::optional<OffscreenTarget> m_viewTarget;   // multisampled: the still scene
     std::optional<OffscreenTarget> m_movingTarget; // single-sampled: while the scene changes
@@ -180,8 +181,7 @@ private:
 
     // CT volumes: a volume's threshold, chosen with a live preview or changed from the panel.
     VolumeThreshold m_threshold;
-    bool m_boneMeshIsPreview = false; // m_boneMesh shows a surface that is not m_state's bone
-    std::uint64_t m_boneMeshVersion = 0;
+    bool m_boneMeshIsPreview = false; // m_boneView shows a surface that is not m_state's bone
 
     // Closing the window with unsaved plates asks first.
     bool m_askingToQuit = false;

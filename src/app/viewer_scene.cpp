@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "app/viewer_app.h"
+#include "render/display_mesh.h"
 #include "render/png_writer.h"
 
 namespace platefit {
@@ -29,6 +30,19 @@ Status ViewerApp::writeScreenshot(const std::filesystem::path& path, glm::ivec2 
     return writePng(path, size.x, size.y, pixels);
 }
 
+namespace {
+
+// A plate's shell is closed and outward by construction (the implant builder's
+// tests check it); a few thousand triangles, put in vertex-cache order here.
+Status uploadPlate(GpuMesh& gpu, const TriMesh& shell)
+{
+    TriMesh ordered = shell;
+    optimizeVertexCache(ordered);
+    return gpu.upload(ordered, Faces::ClosedOutward);
+}
+
+} // namespace
+
 void ViewerApp::syncPlateMeshes()
 {
     std::map<int, PlateMesh> meshes;
@@ -40,7 +54,7 @@ void ViewerApp::syncPlateMeshes()
         PlateMesh entry;
         if (cached != m_plateMeshes.end() && cached->second.revision == slot->builtRevision) {
             entry = std::move(cached->second);
-        } else if (Status s = entry.mesh.upload(slot->implant->shell); !s) {
+        } else if (Status s = uploadPlate(entry.mesh, slot->implant->shell); !s) {
             report(s.error(), true);
             continue;
         }
@@ -56,10 +70,7 @@ void ViewerApp::renderScene(bool finalFrame)
     SceneKey key;
     key.view = m_camera.view();
     key.viewport = m_view;
-    if (!m_boneMesh.empty()) {
-        content.bone = &m_boneMesh;
-        key.bone = m_boneMeshVersion;
-    }
+    key.bone = m_boneView.version();
     // A new volume's preview is shown alone; the plates belong to the bone it may replace.
     if (m_state.hasBone() && !(m_boneMeshIsPreview && m_threshold.forNewBone())) {
         const auto& kept = m_state.kept();
@@ -92,7 +103,14 @@ void ViewerApp::renderScene(bool finalFrame)
     key.markers = content.markers;
     key.hovered = content.hoveredMarker;
     key.center = content.center;
-    if (renderCachedScene(content, key, finalFrame)) {
+    // While the scene changes from frame to frame (orbit, pan, zoom, spin, a
+    // dragged marker) a large bone is drawn as its proxy, and without
+    // multisampling (which costs llvmpipe about twice the time); the first still
+    // frame draws the full bone, multisampled.
+    const bool moving = !finalFrame && !(key == m_previousKey);
+    m_previousKey = key;
+    content.bone = m_boneView.forFrame(moving);
+    if (renderCachedScene(content, key, moving)) {
         return;
     }
     glm::ivec2 framebuffer;
@@ -100,13 +118,8 @@ void ViewerApp::renderScene(bool finalFrame)
     m_renderer->render(content, m_camera, framebuffer, m_view);
 }
 
-bool ViewerApp::renderCachedScene(const SceneContent& content, const SceneKey& key, bool finalFrame)
+bool ViewerApp::renderCachedScene(const SceneContent& content, const SceneKey& key, bool moving)
 {
-    // While the scene changes from frame to frame (orbit, pan, zoom, spin, a
-    // dragged marker) it is drawn without multisampling, which costs llvmpipe
-    // about twice the time; the first still frame draws it again multisampled.
-    bool moving = !finalFrame && !(key == m_previousKey);
-    m_previousKey = key;
     bool fast = moving && m_samples > 1;
     std::optional<OffscreenTarget>& target = fast ? m_movingTarget : m_viewTarget;
     glm::ivec2 size(m_view.z, m_view.w);
@@ -132,7 +145,7 @@ bool ViewerApp::renderCachedScene(const SceneContent& content, const SceneKey& k
         m_renderer->render(content, m_camera, size, glm::ivec4(0, 0, size));
         target->resolve();
         OffscreenTarget::bindDefault();
-        m_drawnKey = fast ? SceneKey{} : key; // a fast image is redrawn once the scene is still
+        m_drawnKey = moving ? SceneKey{} : key; // a moving image is redrawn once the scene is still
     }
     float scale = 1.0f / m_pixelScale;
     ImVec2 from(m_view.x * scale, m_view.y * scale);
@@ -142,12 +155,11 @@ bool ViewerApp::renderCachedScene(const SceneContent& content, const SceneKey& k
     return true;
 }
 
-void ViewerApp::showBoneMesh(const TriMesh& mesh)
+void ViewerApp::showBoneMesh(std::shared_ptr<const TriMesh> mesh)
 {
-    if (Status s = m_boneMesh.upload(mesh); !s) {
+    if (Status s = m_boneView.show(std::move(mesh)); !s) {
         report(s.error(), true);
     }
-    ++m_boneMeshVersion;
 }
 
 void ViewerApp::applyView(StartView view)
@@ -165,8 +177,8 @@ void ViewerApp::applyView(StartView view)
     if (view == StartView::Posterior || view == StartView::Right || view == StartView::Inferior) {
         m_camera.opposite();
     }
-    if (!m_boneMesh.empty()) {
-        m_camera.frame(m_boneMesh.bounds(), aspect);
+    if (const auto& bounds = m_boneView.bounds()) {
+        m_camera.frame(*bounds, aspect);
         m_frameDistance = m_camera.distance();
     }
 }

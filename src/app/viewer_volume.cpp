@@ -27,11 +27,10 @@ void ViewerApp::dropSurfaceRequest()
     if (m_boneMeshIsPreview) {
         m_boneMeshIsPreview = false;
         if (m_state.hasBone()) {
-            showBoneMesh(m_state.bone().mesh());
+            showBoneMesh(m_state.bone().surface->sharedMesh());
             applyView(StartView::Anterior);
         } else {
-            m_boneMesh = GpuMesh();
-            ++m_boneMeshVersion;
+            m_boneView.clear();
         }
     }
 }
@@ -50,7 +49,7 @@ void ViewerApp::collectSurfaces()
         }
         // The first preview of a new volume frames the camera on it.
         bool frame = update.kind == Kind::Preview && m_threshold.forNewBone() && !m_boneMeshIsPreview;
-        showBoneMesh(update.bone->mesh());
+        showBoneMesh(update.bone->surface->sharedMesh());
         m_boneMeshIsPreview = true;
         if (frame) {
             applyView(StartView::Anterior);

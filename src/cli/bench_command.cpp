@@ -8,7 +8,10 @@
 #include <map>
 
 #include "cli/arguments.h"
+#include "cli/bench_export.h"
+#include "cli/bench_loading.h"
 #include "cli/bench_points.h"
+#include "cli/bench_support.h"
 #include "cli/brute_force_baseline.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
@@ -21,7 +24,8 @@ namespace platefit {
 
 std::string_view benchUsage()
 {
-    return R"(usage: platefit bench --mesh FILE [--scale S] [--ras] [--subdivide N] [--runs K]
+    return R"(usage: platefit bench --mesh FILE [--scale S] [--ras] [--subdivide N [--keep-subdivided OUT.stl]]
+                      [--runs K]
 
 Times each step of the planning job on the bone surface in FILE and prints the
 median of each, in ms:
@@ -29,7 +33,9 @@ median of each, in ms:
   baseline walk and cascade (longest plate), the original tool's brute-force
   cascade (every ray against every triangle near the centre, Möller–Trumbore,
   no BVH), implant build for each plate, export of the longest plate to a
-  temporary binary STL; and the brute-force / BVH ratios.
+  temporary binary STL, a read of the file's bytes (as cat does), and the
+  whole `platefit export` of a plan of 1 plate and of 1000; and the ratios:
+  brute force / BVH, load / cat, export of 1000 plates / of 1.
 Baselines and implants are measured at up to 8 fixed points of the surface
 (rays from outside toward the centre of the bounding box along the 26 cube
 directions; a point is used when the longest plate fits there).
@@ -40,6 +46,8 @@ directions; a point is used when the longest plate fits there).
   --subdivide N   split every triangle into 4, N times (4^N as many triangles:
                   N = 2 makes the 100k-triangle skull 1.6 M), write the result to a
                   temporary STL and time loading and the BVH on that
+  --keep-subdivided OUT.stl  write the subdivided surface there and keep it (for
+                  the viewer's frame-time benchmark, bench/viewer_frames.sh)
   --runs K        repetitions of each measurement, default 10
 
 exit codes: 0 ok, 2 usage, 3 unreadable input, 4 no point of the surface fits a plate
@@ -50,134 +58,6 @@ namespace {
 
 constexpr std::string_view kName = "bench";
 constexpr std::size_t kMaxPoints = 8;
-
-double median(std::vector<double> values)
-{
-    if (values.empty()) {
-        return 0.0;
-    }
-    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-    std::nth_element(values.begin(), middle, values.end());
-    return *middle;
-}
-
-// Named series of timings, printed in the order they were first recorded.
-class Timings {
-public:
-    void add(const std::string& row, double ms)
-    {
-        if (!m_series.count(row)) {
-            m_order.push_back(row);
-        }
-        m_series[row].push_back(ms);
-    }
-    double median(const std::string& row) const
-    {
-        const auto it = m_series.find(row);
-        return it == m_series.end() ? 0.0 : platefit::median(it->second);
-    }
-    void print(std::ostream& out) const
-    {
-        char line[128];
-        std::snprintf(line, sizeof line, "%-34s %12s %8s\n", "step", "median ms", "samples");
-        out << line;
-        for (const std::string& row : m_order) {
-            std::snprintf(line, sizeof line, "%-34s %12.4f %8zu\n", row.c_str(), median(row),
-                          m_series.at(row).size());
-            out << line;
-        }
-    }
-
-private:
-    std::vector<std::string> m_order;
-    std::map<std::string, std::vector<double>> m_series;
-};
-
-// Raw triangles as the file has them, to time welding on its own (surface files only).
-Expected<TriMesh> readRaw(const SurfaceSource& source)
-{
-    std::string extension = source.path.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return extension == ".obj" ? readObj(source.path) : readStl(source.path);
-}
-
-// A file in the temporary folder, removed when this goes out of scope.
-class TemporaryFile {
-public:
-    explicit TemporaryFile(const std::string& name)
-        : m_path(std::filesystem::temp_directory_path() /
-                 ("platefit_bench_" +
-                  std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + "_" + name))
-    {
-    }
-    ~TemporaryFile()
-    {
-        std::error_code ignored;
-        std::filesystem::remove(m_path, ignored);
-    }
-    TemporaryFile(const TemporaryFile&) = delete;
-    TemporaryFile& operator=(const TemporaryFile&) = delete;
-    const std::filesystem::path& path() const { return m_path; }
-
-private:
-    std::filesystem::path m_path;
-};
-
-// The subdivided surface is written to a file so that loading is measured on a
-// file of that size, as a user's would be.
-Expected<SurfaceSource> subdividedSource(const SurfaceSource& source, int subdivisions,
-                                         const TemporaryFile& file, Timings& timings, CliStreams& io)
-{
-    auto mesh = loadBoneMesh(source);
-    if (!mesh) {
-        return Error{mesh.error()};
-    }
-    printLoadWarnings(mesh->report, io.err);
-    const Stopwatch subdivide;
-    const TriMesh fine = subdivideMidpoint(mesh->mesh, subdivisions);
-    timings.add("subdivide x" + std::to_string(subdivisions) + " (once)", subdivide.elapsedMs());
-    if (Status written = writeStl(file.path(), fine); !written) {
-        return Error{written.error()};
-    }
-    SurfaceSource subdivided;
-    subdivided.path = file.path();
-    return subdivided;
-}
-
-Expected<std::shared_ptr<const Surface>> benchLoading(const SurfaceSource& source, int runs, Timings& timings,
-                                                      CliStreams& io)
-{
-    std::shared_ptr<const Surface> surface;
-    for (int run = 0; run < runs; ++run) {
-        const Stopwatch load;
-        auto mesh = loadBoneMesh(source);
-        if (!mesh) {
-            return Error{mesh.error()};
-        }
-        const double loadMs = load.elapsedMs();
-        if (run == 0) {
-            printLoadWarnings(mesh->report, io.err); // once
-        }
-        timings.add("load (read+clean+weld+normals)", loadMs);
-        if (!source.iso) {
-            if (auto raw = readRaw(source)) {
-                const Stopwatch weld;
-                weldIdenticalPositions(*raw);
-                timings.add("  weld alone", weld.elapsedMs());
-            }
-        }
-        const Stopwatch bvh;
-        auto built = Surface::build(std::make_shared<const TriMesh>(std::move(mesh->mesh)));
-        if (!built) {
-            return Error{built.error()};
-        }
-        timings.add("BVH build", bvh.elapsedMs());
-        timings.add("load + BVH", loadMs + bvh.elapsedMs());
-        surface = std::move(*built);
-    }
-    return surface;
-}
 
 struct PlateBenchFacts {
     double regionTriangles = 0.0;    // median, in the brute force's region of interest
@@ -243,7 +123,8 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog,
 
 int runBench(std::span<const std::string> words, CliStreams& io)
 {
-    const auto arguments = Arguments::parse(words, withSurfaceOptions({{"subdivide", true}, {"runs", true}}));
+    const auto arguments = Arguments::parse(
+        words, withSurfaceOptions({{"subdivide", true}, {"keep-subdivided", true}, {"runs", true}}));
     if (!arguments) {
         return usageError(io, kName, arguments.error());
     }
@@ -259,6 +140,9 @@ int runBench(std::span<const std::string> words, CliStreams& io)
     if (*subdivisions < 0 || *subdivisions > 6) {
         return usageError(io, kName, "--subdivide must be between 0 and 6");
     }
+    if (arguments->value("keep-subdivided") && *subdivisions == 0) {
+        return usageError(io, kName, "--keep-subdivided needs --subdivide N");
+    }
     if (*runs < 1) {
         return usageError(io, kName, "--runs must be at least 1");
     }
@@ -268,8 +152,10 @@ int runBench(std::span<const std::string> words, CliStreams& io)
     }
     Timings timings;
     const TemporaryFile subdividedFile("subdivided.stl");
+    const std::string* keep = arguments->value("keep-subdivided");
     auto loadSource = *subdivisions > 0
-                          ? subdividedSource(*source, *subdivisions, subdividedFile, timings, io)
+                          ? subdividedSource(*source, *subdivisions,
+                                             keep ? *keep : subdividedFile.path().string(), timings, io)
                           : Expected<SurfaceSource>(*source);
     if (!loadSource) {
         return commandError(io, kName, ExitBadInput, loadSource.error());
@@ -285,6 +171,12 @@ int runBench(std::span<const std::string> words, CliStreams& io)
                                 longestPlate(*catalog).article);
     }
     const PlateBenchFacts facts = benchPlates(**surface, *catalog, placements, *runs, timings);
+    // A whole export of 1000 plates takes a second: a few runs are enough.
+    if (Status exported =
+            benchExport(*loadSource, longestPlate(*catalog), placements, std::min(*runs, 3), timings);
+        !exported) {
+        return commandError(io, kName, ExitBadInput, exported.error());
+    }
 
     const PlateSpec& longest = longestPlate(*catalog);
     io.out << "surface " << source->path.string() << ": " << (*surface)->mesh().triangles.size()
@@ -299,6 +191,16 @@ int runBench(std::span<const std::string> words, CliStreams& io)
     std::snprintf(line, sizeof line, "brute force / BVH cascade: %.0fx   brute force / walk: %.0fx\n",
                   brute / std::max(timings.median("baseline cascade " + longest.article), 1e-9),
                   brute / std::max(timings.median("baseline walk " + longest.article), 1e-9));
+    io.out << line;
+    const auto ratio = [&timings](const char* over, const char* under) {
+        return timings.median(over) / std::max(timings.median(under), 1e-9);
+    };
+    if (timings.has(catRow)) {
+        std::snprintf(line, sizeof line, "load / cat of the file: %.1fx\n", ratio(loadRow, catRow));
+        io.out << line;
+    }
+    std::snprintf(line, sizeof line, "export of %d plates / of 1: %.2fx\n", manyPlates,
+                  ratio(exportManyRow, exportOneRow));
     io.out << line;
     io.out << "brute force tests each ray against the " << static_cast<long>(facts.regionTriangles)
            << " triangles (median) with a corner within " << 2.0f * baselineHalfLength(longest)

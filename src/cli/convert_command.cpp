@@ -16,10 +16,11 @@ namespace platefit {
 std::string_view convertUsage()
 {
     return R"(usage: platefit convert VOLUME --iso VALUE|bone|dense-bone -o SURFACE.stl
-                        [--step K] [--all-pieces] [--scale S] [--ascii]
+                        [--step K] [--all-pieces] [--scale S] [--ascii] [--check]
 
 Reads a CT volume and writes the isosurface at the threshold as STL, in mm in
-the volume's world frame (so it lines up with other surfaces of the same scan).
+LPS (+x the patient's left, +y posterior, +z superior), so it lines up with other
+surfaces of the same scan.
 
   VOLUME            .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha, .inr, .inr.gz, or a
                     folder holding one DICOM series
@@ -31,6 +32,8 @@ the volume's world frame (so it lines up with other surfaces of the same scan).
                     which drops speckle and loose fragments)
   --scale S         multiply positions by S
   --ascii           write ASCII STL instead of binary
+  --check           also count the surface's pieces and say whether it is closed
+                    (a pass over every edge: seconds on a whole-head CT)
 
 exit codes: 0 ok, 2 usage, 3 unreadable volume or unwritable output
 )";
@@ -53,7 +56,8 @@ int runConvert(std::span<const std::string> words, CliStreams& io)
         word = word == "-o" ? "--out" : word;
     }
     const std::vector<OptionSpec> options{{"iso", true},         {"out", true},   {"step", true},
-                                          {"all-pieces", false}, {"scale", true}, {"ascii", false}};
+                                          {"all-pieces", false}, {"scale", true}, {"ascii", false},
+                                          {"check", false}};
     const auto arguments = Arguments::parse(rest, options);
     if (!arguments) {
         return usageError(io, kName, arguments.error());
@@ -91,14 +95,18 @@ int runConvert(std::span<const std::string> words, CliStreams& io)
     if (!written) {
         return commandError(io, kName, ExitBadInput, written.error());
     }
-    const ShellCheck shell = checkShell(loaded->mesh);
     const glm::vec3 size = boundingBox(loaded->mesh).size();
     std::ostringstream line;
     line << std::fixed << std::setprecision(1) << "wrote " << *out << ": " << loaded->mesh.triangles.size()
-         << " triangles, " << shell.components << (shell.components == 1 ? " piece" : " pieces")
-         << (shell.closedManifold() ? ", closed" : ", NOT closed") << ", " << size.x << " x " << size.y
-         << " x " << size.z << " mm, volume " << std::setprecision(0) << shell.volume
-         << " mm3 (read + surface " << surfaceMs << " ms)\n";
+         << " triangles";
+    if (arguments->flag("check")) {
+        const ShellCheck shell = checkShell(loaded->mesh);
+        line << ", " << shell.components << (shell.components == 1 ? " piece" : " pieces")
+             << (shell.closedManifold() ? ", closed" : ", NOT closed") << ", volume " << std::setprecision(0)
+             << shell.volume << " mm3" << std::setprecision(1);
+    }
+    line << ", " << size.x << " x " << size.y << " x " << size.z << " mm (read + surface "
+         << std::setprecision(0) << surfaceMs << " ms)\n";
     io.out << line.str();
     return ExitOk;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/arguments.h"
+#include "cli/bench_support.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "geometry/isosurface.h"
@@ -21,12 +22,6 @@ namespace platefit {
 namespace {
 
 constexpr float boneIso = 300.0f;
-
-double median(std::vector<double> values)
-{
-    std::sort(values.begin(), values.end());
-    return values[values.size() / 2];
-}
 
 // Hounsfield units of a head: air outside, soft tissue inside, a skull shell of
 // 7 mm whose middle layer is porous (a gyroid), so the surface has the many small
@@ -96,16 +91,22 @@ Status runVolumeBenchmark(const VolumeBenchOptions& options, std::ostream& out)
     const glm::vec3 spacing(0.5f, 0.5f, 0.8f);
     const std::filesystem::path folder =
         options.scratch.empty() ? std::filesystem::temp_directory_path() : options.scratch;
-    const std::filesystem::path path = folder / "platefit_bench_volume.nrrd";
+    const std::filesystem::path path =
+        options.keep.empty() ? folder / "platefit_bench_volume.nrrd" : options.keep;
     out << "synthetic head CT " << options.dims.x << " x " << options.dims.y << " x " << options.dims.z
         << " int16, written to " << path.string() << '\n';
-    {
-        const Status written = writeNrrd16(path, options.dims, spacing, syntheticHead(options.dims, spacing));
-        if (!written) {
-            return written;
-        }
+    if (Status written = writeNrrd16(path, options.dims, spacing, syntheticHead(options.dims, spacing));
+        !written) {
+        return written;
     }
-    std::vector<double> readMs, surfaceMs, totalMs;
+    // The isosurface on one thread and on every hardware thread (or as --threads says).
+    const int hardware = int(std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<int> threadCounts{options.threads > 0 ? options.threads : hardware};
+    if (options.threads == 0 && hardware > 1) {
+        threadCounts.insert(threadCounts.begin(), 1);
+    }
+    std::vector<double> readMs;
+    std::vector<std::vector<double>> surfaceMs(threadCounts.size());
     std::size_t triangles = 0, kept = 0, pieces = 0;
     for (int run = 0; run < std::max(options.runs, 1); ++run) {
         const Stopwatch clock;
@@ -114,44 +115,60 @@ Status runVolumeBenchmark(const VolumeBenchOptions& options, std::ostream& out)
             std::filesystem::remove(path);
             return fail(volume.error());
         }
-        const double readDone = clock.elapsedMs();
-        readMs.push_back(readDone);
-        const Isosurface surface = extractIsosurface(*volume, {boneIso, options.step, true, options.threads});
-        totalMs.push_back(clock.elapsedMs());
-        surfaceMs.push_back(totalMs.back() - readDone);
-        triangles = surface.trianglesExtracted;
-        kept = surface.mesh.triangles.size();
-        pieces = surface.pieces;
+        readMs.push_back(clock.elapsedMs());
+        for (std::size_t t = 0; t < threadCounts.size(); ++t) {
+            const Stopwatch extraction;
+            const Isosurface surface =
+                extractIsosurface(*volume, {boneIso, options.step, true, threadCounts[t]});
+            surfaceMs[t].push_back(extraction.elapsedMs());
+            triangles = surface.trianglesExtracted;
+            kept = surface.mesh.triangles.size();
+            pieces = surface.pieces;
+        }
     }
-    std::filesystem::remove(path);
+    if (options.keep.empty()) {
+        std::filesystem::remove(path);
+    }
     const double voxels = double(options.dims.x) * options.dims.y * options.dims.z;
-    const double surface = median(surfaceMs), total = median(totalMs);
-    out << std::fixed << std::setprecision(1) << "  read NRRD          " << std::setw(8) << median(readMs)
-        << " ms\n"
-        << "  isosurface         " << std::setw(8) << surface << " ms   (" << triangles << " triangles in "
-        << pieces << " pieces; the largest, kept, has " << kept << "; step " << options.step << ")\n"
-        << "  read + isosurface  " << std::setw(8) << total << " ms   (median of " << totalMs.size() << ")\n"
-        << std::setprecision(0) << "  voxels/s           " << std::setw(8)
+    const double surface = median(surfaceMs.back()), total = median(readMs) + surface;
+    out << std::fixed << std::setprecision(1) << "  read NRRD            " << std::setw(8) << median(readMs)
+        << " ms\n";
+    for (std::size_t t = 0; t < threadCounts.size(); ++t) {
+        out << "  isosurface, " << threadCounts[t] << (threadCounts[t] == 1 ? " thread " : " threads")
+            << std::setw(8) << median(surfaceMs[t]) << " ms   (" << triangles << " triangles in " << pieces
+            << " pieces; the largest, kept, has " << kept << "; step " << options.step << ")\n";
+    }
+    out << "  read + isosurface    " << std::setw(8) << total << " ms   (medians of " << readMs.size()
+        << ")\n"
+        << std::setprecision(0) << "  voxels/s             " << std::setw(8)
         << voxels / (surface / 1000.0) / 1e6 << " M (isosurface), " << voxels / (total / 1000.0) / 1e6
         << " M (with reading)\n"
-        << "  triangles/s        " << std::setw(8) << double(triangles) / (surface / 1000.0) / 1e6
+        << "  triangles/s          " << std::setw(8) << double(triangles) / (surface / 1000.0) / 1e6
         << " M (published flying edges: about 60 M triangles/s serial)\n";
+    if (threadCounts.size() == 2) {
+        out << std::setprecision(2) << "  isosurface " << threadCounts[1]
+            << " threads / 1 thread: " << median(surfaceMs[1]) / std::max(median(surfaceMs[0]), 1e-9)
+            << "x\n";
+    }
     return Done{};
 }
 
 std::string_view benchVolumeUsage()
 {
     return R"(usage: platefit bench-volume [--size X,Y,Z] [--runs K] [--step K] [--threads N] [--scratch DIR]
+                            [--keep-volume OUT.nrrd]
 
 Writes a synthetic 16-bit head CT (default 512 x 512 x 300 voxels of
 0.5 x 0.5 x 0.8 mm: skull with porous bone) to a temporary NRRD, then times
 reading it and extracting the bone surface at 300 HU, as medians of K runs
-(default 3). Prints voxels/s and triangles/s.
+(default 3), on one thread and on every hardware thread, with their ratio.
+Prints voxels/s and triangles/s.
 
   --size X,Y,Z   voxels along each axis
   --step K       voxel step of the isosurface (default 1)
-  --threads N    isosurface threads (default: one per hardware thread)
+  --threads N    isosurface threads (default: 1, then one per hardware thread)
   --scratch DIR  where the temporary NRRD goes (default: the system's temp folder)
+  --keep-volume OUT.nrrd  write the NRRD there and keep it (for bench/convert_vs_vtk.sh)
 
 exit codes: 0 ok, 2 usage, 3 the temporary file cannot be written or read
 )";
@@ -160,8 +177,8 @@ exit codes: 0 ok, 2 usage, 3 the temporary file cannot be written or read
 int runBenchVolume(std::span<const std::string> words, CliStreams& io)
 {
     constexpr std::string_view name = "bench-volume";
-    const std::vector<OptionSpec> specs{
-        {"size", true}, {"runs", true}, {"step", true}, {"threads", true}, {"scratch", true}};
+    const std::vector<OptionSpec> specs{{"size", true},    {"runs", true},    {"step", true},
+                                        {"threads", true}, {"scratch", true}, {"keep-volume", true}};
     const auto arguments = Arguments::parse(words, specs);
     if (!arguments) {
         return usageError(io, name, arguments.error());
@@ -191,6 +208,9 @@ int runBenchVolume(std::span<const std::string> words, CliStreams& io)
     options.threads = *threads;
     if (const std::string* scratch = arguments->value("scratch")) {
         options.scratch = *scratch;
+    }
+    if (const std::string* keep = arguments->value("keep-volume")) {
+        options.keep = *keep;
     }
     const Status done = runVolumeBenchmark(options, io.out);
     return done ? ExitOk : commandError(io, name, ExitBadInput, done.error());

@@ -18,6 +18,7 @@ struct VolumeBenchOptions {
     int step = 1;
     int threads = 0;               // 0: one per hardware thread
     std::filesystem::path scratch; // where the temporary NRRD goes; empty: the system temp folder
+    std::filesystem::path keep;    // write the NRRD here and keep it; empty: a temporary file
 };
 
 // Prints a table of medians to out. Fails when the temporary file cannot be written.

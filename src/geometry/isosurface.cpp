@@ -1,5 +1,5 @@
 // Marching cubes over the volume, layer by layer of cells, in slabs that run on
-// separate threads and are stitched where they meet. Edge vertices are cached per
+// separate threads, each into its own buffers (joined in isosurface_join.cpp). Edge vertices are cached per
 // slice so each is made once; a cache entry is trusted only when its vertex id was
 // made since the slice came into use, which spares clearing the caches.
 #include "geometry/isosurface.h"
@@ -12,13 +12,12 @@
 #include <thread>
 
 #include "geometry/isosurface_cases.h"
+#include "geometry/isosurface_slabs.h"
 #include "geometry/volume_io.h"
 
 namespace platefit {
 
 namespace {
-
-constexpr std::uint32_t noVertex = 0xffffffffu;
 
 // The volume as the extraction sees it: every step-th voxel, index units of one step.
 struct Grid {
@@ -55,45 +54,11 @@ struct Grid {
     }
 };
 
-// Edge vertex ids of one slice of grid points, indexed like the padded masks.
-struct SliceCache {
-    std::vector<std::uint32_t> x, y;
-    std::uint32_t validFrom = 0;
-
-    void keepOnlyValid()
-    {
-        for (std::vector<std::uint32_t>* v : {&x, &y}) {
-            for (std::uint32_t& id : *v) {
-                id = id >= validFrom ? id : noVertex;
-            }
-        }
-        validFrom = 0;
-    }
-};
-
-struct Slab {
-    TriMesh mesh;
-    SliceCache first, last; // the slices where this slab meets its neighbours
-};
-
-// Room for the output without regrowing, in huge pages (see adviseHugePages).
-void reserveMesh(TriMesh& mesh, std::size_t triangles, std::size_t vertices)
-{
-    mesh.triangles.reserve(triangles);
-    mesh.positions.reserve(vertices);
-    mesh.normals.reserve(vertices);
-    adviseHugePages(mesh.triangles.data(), triangles * sizeof(glm::uvec3));
-    adviseHugePages(mesh.positions.data(), vertices * sizeof(glm::vec3));
-    adviseHugePages(mesh.normals.data(), vertices * sizeof(glm::vec3));
-}
-
 class SlabExtractor {
 public:
-    // reserveShare: how many slabs' worth of output to reserve room for (the first
-    // slab's vectors become the stitched mesh, so it reserves for all of them).
-    SlabExtractor(const Grid& grid, const CaseTable& table, bool flip, int reserveShare)
-        : m_grid(grid), m_table(table), m_flip(flip), m_reserveShare(std::size_t(reserveShare)),
-          m_px(grid.n.x + 2), m_sliceSize(std::size_t(grid.n.x + 2) * std::size_t(grid.n.y + 2))
+    SlabExtractor(const Grid& grid, const CaseTable& table, bool flip)
+        : m_grid(grid), m_table(table), m_flip(flip), m_px(grid.n.x + 2),
+          m_sliceSize(std::size_t(grid.n.x + 2) * std::size_t(grid.n.y + 2))
     {
     }
 
@@ -155,8 +120,7 @@ private:
                 triangles += m_table[cellCode(low.data(), high.data(), idx)].triangles.size();
             }
         }
-        const std::size_t estimate =
-            m_reserveShare * triangles * std::size_t(end - begin) / std::size_t(std::max(sampled, 1));
+        const std::size_t estimate = triangles * std::size_t(end - begin) / std::size_t(std::max(sampled, 1));
         const std::size_t reserveTriangles = estimate + estimate / 4 + 1024;
         const std::size_t reserveVertices = reserveTriangles * 6 / 10 + 1024;
         reserveMesh(m_mesh, reserveTriangles, reserveVertices);
@@ -291,7 +255,6 @@ private:
     const Grid& m_grid;
     const CaseTable& m_table;
     bool m_flip;
-    std::size_t m_reserveShare;
     std::size_t m_px;
     std::size_t m_sliceSize;
     TriMesh m_mesh;
@@ -299,39 +262,17 @@ private:
     std::uint32_t m_zValidFrom = 0;
 };
 
-// Appends slab b to the stitched mesh; b's first slice is the same grid slice as
-// the previous slab's last one, so its vertices there are the ones already made.
-void stitch(Slab& into, Slab& b)
-{
-    std::vector<std::uint32_t> remap(b.mesh.positions.size(), noVertex);
-    for (const auto& [mine, theirs] :
-         {std::pair{&b.first.x, &into.last.x}, std::pair{&b.first.y, &into.last.y}}) {
-        for (std::size_t q = 0; q < mine->size(); ++q) {
-            if ((*mine)[q] != noVertex && (*theirs)[q] != noVertex) {
-                remap[(*mine)[q]] = (*theirs)[q];
-            }
-        }
-    }
-    std::uint32_t next = std::uint32_t(into.mesh.positions.size());
-    for (std::size_t v = 0; v < remap.size(); ++v) {
-        if (remap[v] == noVertex) {
-            remap[v] = next++;
-            into.mesh.positions.push_back(b.mesh.positions[v]);
-            into.mesh.normals.push_back(b.mesh.normals[v]);
-        }
-    }
-    for (const glm::uvec3& t : b.mesh.triangles) {
-        into.mesh.triangles.push_back(glm::uvec3(remap[t.x], remap[t.y], remap[t.z]));
-    }
-    for (std::vector<std::uint32_t>* v : {&b.last.x, &b.last.y}) {
-        for (std::uint32_t& id : *v) {
-            id = id == noVertex ? noVertex : remap[id];
-        }
-    }
-    into.last = std::move(b.last);
-}
-
 } // namespace
+
+void reserveMesh(TriMesh& mesh, std::size_t triangles, std::size_t vertices)
+{
+    mesh.triangles.reserve(triangles);
+    mesh.positions.reserve(vertices);
+    mesh.normals.reserve(vertices);
+    adviseHugePages(mesh.triangles.data(), triangles * sizeof(glm::uvec3));
+    adviseHugePages(mesh.positions.data(), vertices * sizeof(glm::vec3));
+    adviseHugePages(mesh.normals.data(), vertices * sizeof(glm::vec3));
+}
 
 Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& options)
 {
@@ -354,41 +295,17 @@ Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& opti
     const int slabCount =
         std::clamp(options.threads > 0 ? options.threads : int(hardware), 1, std::max(1, layers / 4));
     std::vector<Slab> slabs(static_cast<std::size_t>(slabCount));
-    {
-        std::vector<std::jthread> workers;
-        for (int s = 0; s < slabCount; ++s) {
-            const int begin = -1 + layers * s / slabCount;
-            const int end = -1 + layers * (s + 1) / slabCount;
-            const auto work = [&grid, &table, &slabs, flip, s, begin, end, slabCount] {
-                slabs[std::size_t(s)] =
-                    SlabExtractor(grid, table, flip, s == 0 ? slabCount : 1).run(begin, end);
-            };
-            if (s + 1 < slabCount) {
-                workers.emplace_back(work);
-            } else {
-                work();
-            }
-        }
-    }
-    if (slabs.size() > 1) {
-        std::size_t triangles = 0, vertices = 0;
-        for (const Slab& slab : slabs) {
-            triangles += slab.mesh.triangles.size();
-            vertices += slab.mesh.positions.size();
-        }
-        reserveMesh(slabs[0].mesh, triangles, vertices);
-    }
-    for (std::size_t s = 1; s < slabs.size(); ++s) {
-        stitch(slabs[0], slabs[s]);
-        slabs[s] = Slab{};
-    }
+    forEachSlab(slabs.size(), [&](std::size_t s) {
+        const int begin = -1 + layers * int(s) / slabCount;
+        const int end = -1 + layers * (int(s) + 1) / slabCount;
+        slabs[s] = SlabExtractor(grid, table, flip).run(begin, end);
+    });
+    JoinedSurface joined = joinSlabs(slabs, options.keepLargestPiece);
     Isosurface result;
-    result.mesh = std::move(slabs[0].mesh);
-    result.trianglesExtracted = result.mesh.triangles.size();
-    if (options.keepLargestPiece) {
-        result.pieces = keepLargestPiece(result.mesh);
-        result.piecesDropped = result.pieces > 1 ? result.pieces - 1 : 0;
-    }
+    result.mesh = std::move(joined.mesh);
+    result.trianglesExtracted = joined.trianglesExtracted;
+    result.pieces = joined.pieces;
+    result.piecesDropped = joined.pieces > 1 ? joined.pieces - 1 : 0;
     return result;
 }
 

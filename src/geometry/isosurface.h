@@ -28,8 +28,4 @@ struct Isosurface {
 
 Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& options);
 
-// Keeps the connected piece with the most triangles and drops unused vertices.
-// Returns the number of pieces there were.
-std::size_t keepLargestPiece(TriMesh& mesh);
-
 } // namespace platefit

@@ -1,9 +1,7 @@
-// TriMesh basics: bounds, normals, welding and clean-up.
+// TriMesh basics: bounds, normals and clean-up (welding: weld.cpp).
 #include "geometry/tri_mesh.h"
 
 #include <algorithm>
-#include <bit>
-#include <cstring>
 #include <limits>
 
 #include "geometry/page_prefault.h"
@@ -56,119 +54,6 @@ void computeVertexNormals(TriMesh& mesh)
         n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
     }
     mesh.normals = std::move(sum);
-}
-
-namespace {
-
-struct PositionBits {
-    std::uint32_t x, y, z;
-    bool operator==(const PositionBits&) const = default;
-};
-
-PositionBits bitsOf(glm::vec3 p)
-{
-    // -0 and +0 are the same point.
-    p += glm::vec3(0.0f);
-    PositionBits bits;
-    std::memcpy(&bits.x, &p.x, 4);
-    std::memcpy(&bits.y, &p.y, 4);
-    std::memcpy(&bits.z, &p.z, 4);
-    return bits;
-}
-
-// The distinct positions of a mesh in order of first insertion, found through an
-// open-addressing table (linear probing, power-of-two size, at most half full).
-// std::unordered_map allocated a node per vertex and took most of the weld's time.
-class PositionSet {
-public:
-    explicit PositionSet(std::size_t expected)
-    {
-        reservePrefaulted(m_positions, expected);
-        resizeTable(std::bit_ceil(std::max<std::size_t>(2 * expected, 64)));
-    }
-
-    // The index of p, added if it is new.
-    std::uint32_t insert(const glm::vec3& p)
-    {
-        if (2 * (m_positions.size() + 1) > m_slots.size()) {
-            resizeTable(2 * m_slots.size());
-        }
-        const PositionBits bits = bitsOf(p);
-        for (std::size_t slot = slotOf(bits);; slot = (slot + 1) & m_mask) {
-            const std::uint32_t entry = m_slots[slot];
-            if (entry == kEmpty) {
-                const auto index = static_cast<std::uint32_t>(m_positions.size());
-                m_slots[slot] = index;
-                m_positions.push_back(p);
-                return index;
-            }
-            if (bitsOf(m_positions[entry]) == bits) {
-                return entry;
-            }
-        }
-    }
-
-    std::vector<glm::vec3> release() { return std::move(m_positions); }
-
-private:
-    static constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
-
-    std::size_t slotOf(const PositionBits& bits) const
-    {
-        // Mix all 96 bits; the top bits of the product index the table.
-        std::uint64_t h = (std::uint64_t{bits.x} | std::uint64_t{bits.y} << 32) * 0x9E3779B97F4A7C15ull;
-        h ^= (h >> 29) ^ (std::uint64_t{bits.z} * 0xC2B2AE3D27D4EB4Full);
-        h *= 0x165667B19E3779F9ull;
-        return static_cast<std::size_t>(h >> m_shift);
-    }
-
-    void resizeTable(std::size_t size)
-    {
-        m_slots.clear();
-        reservePrefaulted(m_slots, size);
-        m_slots.assign(size, kEmpty);
-        m_mask = size - 1;
-        m_shift = 64 - std::countr_zero(size);
-        for (std::uint32_t index = 0; index < m_positions.size(); ++index) {
-            std::size_t slot = slotOf(bitsOf(m_positions[index]));
-            while (m_slots[slot] != kEmpty) {
-                slot = (slot + 1) & m_mask;
-            }
-            m_slots[slot] = index;
-        }
-    }
-
-    std::vector<glm::vec3> m_positions;
-    std::vector<std::uint32_t> m_slots;
-    std::size_t m_mask = 0;
-    int m_shift = 0;
-};
-
-} // namespace
-
-std::size_t weldIdenticalPositions(TriMesh& mesh)
-{
-    // An STL soup repeats each vertex about six times (three per triangle, six
-    // triangles a vertex); the table grows if there are more distinct positions.
-    PositionSet welded(mesh.positions.size() / 4 + 16);
-    constexpr std::uint32_t kUnmapped = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> remap;
-    reservePrefaulted(remap, mesh.positions.size());
-    remap.assign(mesh.positions.size(), kUnmapped);
-    for (glm::uvec3& tri : mesh.triangles) {
-        for (int k = 0; k < 3; ++k) {
-            std::uint32_t& target = remap[tri[k]];
-            if (target == kUnmapped) {
-                target = welded.insert(mesh.positions[tri[k]]);
-            }
-            tri[k] = target;
-        }
-    }
-    std::vector<glm::vec3> positions = welded.release();
-    const std::size_t removed = mesh.positions.size() - positions.size();
-    mesh.positions = std::move(positions);
-    mesh.normals.clear();
-    return removed;
 }
 
 std::size_t removeDegenerateTriangles(TriMesh& mesh)

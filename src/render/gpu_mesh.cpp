@@ -5,8 +5,6 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/mesh_topology.h"
-
 namespace platefit {
 
 GpuMesh::~GpuMesh() { release(); }
@@ -45,7 +43,7 @@ void GpuMesh::release()
     m_closedOutward = false;
 }
 
-Status GpuMesh::upload(const TriMesh& mesh)
+Status GpuMesh::upload(const TriMesh& mesh, Faces faces)
 {
     TriMesh withNormals;
     const TriMesh* source = &mesh;
@@ -92,7 +90,7 @@ Status GpuMesh::upload(const TriMesh& mesh)
                         : "cannot upload the mesh: OpenGL error " + std::to_string(error));
     }
     m_indexCount = static_cast<GLsizei>(3 * source->triangles.size());
-    m_closedOutward = checkShell(*source).closedOutward();
+    m_closedOutward = faces == Faces::ClosedOutward;
     m_bounds = boundingBox(*source);
     return Done{};
 }

@@ -11,6 +11,12 @@
 
 namespace platefit {
 
+// Which faces of a mesh can be seen: a closed, outward-oriented shell's back
+// faces only from inside, so the renderer culls them (the bone's and the
+// plates' fill cost under llvmpipe drops by a third); an open mesh shows both
+// sides. The caller knows (see facesOf for a mesh of unknown shape).
+enum class Faces { ClosedOutward, TwoSided };
+
 class GpuMesh {
 public:
     GpuMesh() = default;
@@ -20,15 +26,14 @@ public:
     GpuMesh(const GpuMesh&) = delete;
     GpuMesh& operator=(const GpuMesh&) = delete;
 
-    // Replaces the contents; vertex normals are computed when the mesh has none.
-    Status upload(const TriMesh& mesh);
+    // Replaces the contents with the mesh as it is given (its triangle order
+    // too); vertex normals are computed when it has none.
+    Status upload(const TriMesh& mesh, Faces faces);
     // Draws the triangles with attribute 0 = position, 1 = normal.
     void draw() const;
 
     bool empty() const { return m_indexCount == 0; }
-    // A closed, outward-oriented shell: its back faces can only be seen from
-    // inside, so the renderer culls them (the bone's and the plates' fill cost
-    // under llvmpipe drops by a third).
+    // Uploaded as a closed, outward-oriented shell: the renderer culls its back faces.
     bool closedOutward() const { return m_closedOutward; }
     std::size_t triangleCount() const { return m_indexCount / 3; }
     const Box& bounds() const { return m_bounds; }

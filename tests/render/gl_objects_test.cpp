@@ -7,6 +7,7 @@
 
 #include <stb/stb_image.h>
 
+#include "render/display_mesh.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_target.h"
 #include "render/png_writer.h"
@@ -57,7 +58,7 @@ TEST_CASE("a GPU mesh uploads, counts its triangles and moves")
     GpuMesh mesh;
     CHECK(mesh.empty());
     const TriMesh box = test::boxMesh({-1, -2, -3}, {1, 2, 3});
-    REQUIRE(mesh.upload(box).ok()); // no normals: they are computed
+    REQUIRE(mesh.upload(box, Faces::ClosedOutward).ok()); // no normals: they are computed
     CHECK(mesh.triangleCount() == 12);
     CHECK(mesh.bounds().max == glm::vec3(1, 2, 3));
     CHECK(mesh.closedOutward());
@@ -65,18 +66,22 @@ TEST_CASE("a GPU mesh uploads, counts its triangles and moves")
     CHECK(moved.triangleCount() == 12);
     CHECK(mesh.empty()); // NOLINT(bugprone-use-after-move): a moved-from mesh is empty
     CHECK(glGetError() == GL_NO_ERROR);
+    GpuMesh twoSided;
+    REQUIRE(twoSided.upload(box, Faces::TwoSided).ok()); // as it is told: nothing is culled
+    CHECK_FALSE(twoSided.closedOutward());
+}
 
+TEST_CASE("only a closed, outward shell may have its back faces culled")
+{
+    const TriMesh box = test::boxMesh({-1, -2, -3}, {1, 2, 3});
+    CHECK(facesOf(box) == Faces::ClosedOutward);
     // Open, or turned inside out: nothing may be culled.
-    GpuMesh plane;
-    REQUIRE(plane.upload(test::planeMesh(10.0f, 1.0f)).ok());
-    CHECK_FALSE(plane.closedOutward());
+    CHECK(facesOf(test::planeMesh(10.0f, 1.0f)) == Faces::TwoSided);
     TriMesh insideOut = box;
     for (glm::uvec3& t : insideOut.triangles) {
         std::swap(t.y, t.z);
     }
-    GpuMesh inverted;
-    REQUIRE(inverted.upload(insideOut).ok());
-    CHECK_FALSE(inverted.closedOutward());
+    CHECK(facesOf(insideOut) == Faces::TwoSided);
 }
 
 TEST_CASE("writePng writes the pixels it is given and reports bad input")

@@ -11,6 +11,7 @@
 #include "planning/catalog.h"
 #include "planning/implant.h"
 #include "planning/surface.h"
+#include "render/display_mesh.h"
 #include "render/offscreen_target.h"
 #include "render/render_test_support.h"
 #include "render/scene_renderer.h"
@@ -109,9 +110,9 @@ struct Fixture {
         auto made = OffscreenTarget::create(imageSize, 4);
         REQUIRE_MESSAGE(made.ok(), (made.ok() ? "" : made.error()));
         target.emplace(std::move(*made));
-        REQUIRE(bone.upload(boneMesh).ok());
-        REQUIRE(currentPlate.upload(current.shell).ok());
-        REQUIRE(keptPlate.upload(kept.shell).ok());
+        REQUIRE(bone.upload(boneMesh, facesOf(boneMesh)).ok());
+        REQUIRE(currentPlate.upload(current.shell, Faces::ClosedOutward).ok());
+        REQUIRE(keptPlate.upload(kept.shell, Faces::ClosedOutward).ok());
     }
 
     static Catalog loadCatalog()
@@ -375,7 +376,8 @@ TEST_CASE("an open surface shows from both sides")
 {
     Fixture f;
     GpuMesh plane;
-    REQUIRE(plane.upload(test::planeMesh(60.0f, 2.0f)).ok()); // z = 0, normal +Z
+    const TriMesh planeMesh = test::planeMesh(60.0f, 2.0f); // z = 0, normal +Z
+    REQUIRE(plane.upload(planeMesh, facesOf(planeMesh)).ok());
     Camera camera;
     camera.setPreset(ViewPreset::Axial);
     camera.frame(Box{{-30, -30, -30}, {30, 30, 30}}, static_cast<float>(imageSize.x) / imageSize.y);

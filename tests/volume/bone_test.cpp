@@ -183,7 +183,7 @@ TEST_CASE("platefit convert writes the bone surface as STL")
     const std::filesystem::path dir = test::scratchDir("volume/convert");
     const std::string volume = writeCtShell(dir).string();
     const std::string out = (dir / "bone.stl").string();
-    const auto run = runPlatefit({"convert", volume, "--iso", "bone", "-o", out});
+    const auto run = runPlatefit({"convert", volume, "--iso", "bone", "-o", out, "--check"});
     REQUIRE_MESSAGE(run.code == ExitOk, run.err);
     CHECK(contains(run.out, "1 piece, closed"));
     CHECK(contains(run.err, "largest of 2 pieces"));
@@ -192,10 +192,15 @@ TEST_CASE("platefit convert writes the bone surface as STL")
     CHECK(checkShell(written->mesh).closedOutward());
     CHECK(test::worstSphereDistance(written->mesh, centre, {20.0f}) < 0.5f);
 
-    const auto all =
-        runPlatefit({"convert", volume, "--iso", "300", "--all-pieces", "--step", "2", "--out", out});
+    const auto all = runPlatefit(
+        {"convert", volume, "--iso", "300", "--all-pieces", "--step", "2", "--out", out, "--check"});
     REQUIRE_MESSAGE(all.code == ExitOk, all.err);
     CHECK(contains(all.out, "2 pieces, closed"));
+    // Without --check the edges are not counted: the line says nothing of pieces.
+    const auto unchecked = runPlatefit({"convert", volume, "--iso", "300", "--out", out});
+    REQUIRE_MESSAGE(unchecked.code == ExitOk, unchecked.err);
+    CHECK(contains(unchecked.out, " triangles, "));
+    CHECK_FALSE(contains(unchecked.out, "piece"));
 
     CHECK(runPlatefit({"convert", volume, "-o", out}).code == ExitUsage);
     CHECK(runPlatefit({"convert", volume, "--iso", "bone"}).code == ExitUsage);
@@ -323,7 +328,7 @@ TEST_CASE("platefit convert opens the sample skull")
         return;
     }
     const std::string out = (test::scratchDir("volume/convert_sample") / "skull.stl").string();
-    const auto run = runPlatefit({"convert", sample.string(), "--iso", "2.9", "-o", out});
+    const auto run = runPlatefit({"convert", sample.string(), "--iso", "2.9", "-o", out, "--check"});
     REQUIRE_MESSAGE(run.code == ExitOk, run.err);
     CHECK(contains(run.out, "1 piece, closed"));
 }

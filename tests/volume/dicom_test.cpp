@@ -87,7 +87,7 @@ TEST_CASE("a hollow sphere as a DICOM series: both walls, closed, with --all-pie
     test::writeDicomSeries(folder / "series", written, "1.2.826.0.1.3680043.2.1125.1.2", 0.5f, -1024.0f);
     const std::string out = (folder / "shell.stl").string();
     const auto run = test::runPlatefit(
-        {"convert", (folder / "series").string(), "--iso", "bone", "--all-pieces", "-o", out});
+        {"convert", (folder / "series").string(), "--iso", "bone", "--all-pieces", "-o", out, "--check"});
     REQUIRE_MESSAGE(run.code == ExitOk, run.err);
     CHECK(test::contains(run.out, "2 pieces, closed"));
 

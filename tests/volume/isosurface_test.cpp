@@ -2,10 +2,15 @@
 // frames, voxel steps, threads, and random noise that exercises every case.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
 #include <random>
+#include <tuple>
+#include <vector>
 
 #include "geometry/isosurface.h"
 #include "geometry/mesh_topology.h"
+#include "support/synthetic_volumes.h"
 #include "support/volume_writers.h"
 #include "surface_checks.h"
 
@@ -99,15 +104,58 @@ TEST_CASE("a voxel step of 2 gives a coarser closed surface of about the same vo
     CHECK(test::worstSphereDistance(coarse.mesh, centre, {18.0f}) < 1.0f);
 }
 
-TEST_CASE("slabs on several threads stitch into the same surface as one thread")
+namespace {
+
+// The triangles as their corners' positions, each starting at its smallest
+// corner (a rotation keeps the winding), sorted: the same surface whatever the
+// vertices' numbering.
+std::vector<std::array<glm::vec3, 3>> trianglesByPosition(const TriMesh& mesh)
 {
-    const Volume v = ball(18.0f);
-    const Isosurface one = extractIsosurface(v, {0.0f, 1, true, 1});
-    for (int threads : {2, 3, 7}) {
-        const Isosurface many = extractIsosurface(v, {0.0f, 1, true, threads});
-        CHECK(many.mesh.triangles.size() == one.mesh.triangles.size());
-        CHECK(many.mesh.positions.size() == one.mesh.positions.size());
-        CHECK(checkShell(many.mesh).closedOutward());
+    const auto less = [](const glm::vec3& a, const glm::vec3& b) {
+        return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    };
+    std::vector<std::array<glm::vec3, 3>> out;
+    for (const glm::uvec3& t : mesh.triangles) {
+        std::array<glm::vec3, 3> c{mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]};
+        while (less(c[1], c[0]) || less(c[2], c[0])) {
+            c = {c[1], c[2], c[0]};
+        }
+        out.push_back(c);
+    }
+    std::sort(out.begin(), out.end(), [&](const auto& a, const auto& b) {
+        return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), less);
+    });
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("slabs on several threads join into the same surface as one thread")
+{
+    // A hollow shell (two pieces: the outer and the inner wall) and a separate ball
+    // below it: pieces meet across every slab boundary.
+    const glm::vec3 centre(30.0f, 30.0f, 40.0f);
+    const auto shell = test::shellField(centre, 10.0f, 18.0f);
+    const auto speck = test::ballField(glm::vec3(30.0f, 30.0f, 10.0f), 5.0f);
+    const Volume v =
+        test::sampleVolume(glm::ivec3(61, 61, 64), glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                           [&](glm::vec3 p) { return std::max(shell(p), speck(p)); });
+    for (bool largest : {true, false}) {
+        INFO("keep the largest piece: " << largest);
+        const Isosurface one = extractIsosurface(v, {0.0f, 1, largest, 1});
+        CHECK(one.pieces == (largest ? 3u : 0u));
+        for (int threads : {2, 3, 7}) {
+            INFO(threads << " threads");
+            const Isosurface many = extractIsosurface(v, {0.0f, 1, largest, threads});
+            CHECK(many.pieces == one.pieces);
+            CHECK(many.piecesDropped == one.piecesDropped);
+            CHECK(many.trianglesExtracted == one.trianglesExtracted);
+            CHECK(many.mesh.positions.size() == one.mesh.positions.size());
+            CHECK(trianglesByPosition(many.mesh) == trianglesByPosition(one.mesh));
+            const ShellCheck check = checkShell(many.mesh);
+            CHECK(check.closedOutward());
+            CHECK(check.components == (largest ? 1u : 3u));
+        }
     }
 }
 

@@ -1,0 +1,23 @@
+// The export rows of `platefit bench`: the whole `platefit export` of a plan
+// with one plate and of one with 1000 (loading the bone, building and writing
+// every plate), so their ratio says what a plate costs beyond the fixed work.
+#pragma once
+
+#include <vector>
+
+#include "cli/bench_support.h"
+#include "planning/baseline.h"
+#include "planning/bone.h"
+#include "planning/catalog.h"
+
+namespace platefit {
+
+inline constexpr int manyPlates = 1000;
+inline constexpr const char* exportOneRow = "export, plan of 1 plate (whole command)";
+inline constexpr const char* exportManyRow = "export, plan of 1000 plates (whole command)";
+
+// Fails when a plan or an export cannot be written.
+Status benchExport(const SurfaceSource& source, const PlateSpec& plate,
+                   const std::vector<Placement>& placements, int runs, Timings& timings);
+
+} // namespace platefit

@@ -11,6 +11,9 @@
 namespace platefit {
 namespace {
 
+// The nearest the near clip plane comes to the eye, in scene radii.
+constexpr float nearestClip = 0.005f;
+
 // Normalized device coordinates of a pixel position (y up).
 glm::vec2 toNdc(glm::vec2 pixel, glm::ivec2 viewport)
 {
@@ -60,7 +63,7 @@ glm::mat4 Camera::projection(float aspect) const
     // moved off centre) so the depth buffer's precision goes where the bone is.
     const float toScene = glm::length(eye() - m_sceneCenter);
     const float farPlane = toScene + 1.5f * m_sceneRadius;
-    const float nearPlane = std::max(toScene - 1.5f * m_sceneRadius, 0.005f * m_sceneRadius);
+    const float nearPlane = std::max(toScene - 1.5f * m_sceneRadius, nearestClip * m_sceneRadius);
     return glm::perspective(glm::radians(m_fovyDegrees), std::max(aspect, 1e-3f), nearPlane,
                             std::max(farPlane, nearPlane * 2.0f));
 }
@@ -114,6 +117,32 @@ void Camera::zoom(float factor)
     }
 }
 
+void Camera::zoomToward(glm::vec3 point, float factor)
+{
+    if (factor <= 0.0f) {
+        return;
+    }
+    // Scaling the eye and the pivot about the point by 1 / factor keeps the
+    // orientation, so the point's direction from the eye (its pixel) is the
+    // same. The eye stops at twice the nearest clip plane from the point, or
+    // the point would vanish behind the near plane.
+    const float minimum = 1e-3f * m_sceneRadius; // setDistance's limits
+    const float distance = std::max(m_distance, minimum);
+    float scale = std::min(std::max(1.0f / factor, minimum / distance), 100.0f * m_sceneRadius / distance);
+    if (const float toPoint = glm::length(eye() - point); toPoint > 0.0f) {
+        scale = std::max(scale, std::min(1.0f, 2.0f * nearestClip * m_sceneRadius / toPoint));
+    }
+    m_pivot = point + (m_pivot - point) * scale;
+    m_distance *= scale;
+}
+
+glm::vec3 Camera::pointAtPivotDepth(glm::vec2 pixel, glm::ivec2 viewport) const
+{
+    const Ray ray = rayThroughPixel(pixel, viewport);
+    const float along = glm::dot(ray.direction, forward()); // > 0: the ray goes into the view
+    return ray.origin + ray.direction * (m_distance / std::max(along, 1e-6f));
+}
+
 void Camera::setDistance(float distance)
 {
     m_distance = std::clamp(distance, 1e-3f * m_sceneRadius, 100.0f * m_sceneRadius);
@@ -131,14 +160,25 @@ void Camera::rotateY(float degrees)
     setOrientation(m_orientation * glm::angleAxis(glm::radians(degrees), glm::vec3(0, 1, 0)));
 }
 
+float Camera::fittingDistance(float radius, float aspect) const
+{
+    const float halfFovy = glm::radians(m_fovyDegrees) * 0.5f;
+    const float halfFovx = std::atan(std::tan(halfFovy) * std::max(aspect, 1e-3f));
+    return 1.05f * radius / std::sin(std::min(halfFovy, halfFovx));
+}
+
 void Camera::frame(const Box& box, float aspect)
 {
     m_sceneCenter = box.center();
     m_sceneRadius = std::max(0.5f * box.diagonal(), 1e-3f);
     m_pivot = m_sceneCenter;
-    const float halfFovy = glm::radians(m_fovyDegrees) * 0.5f;
-    const float halfFovx = std::atan(std::tan(halfFovy) * std::max(aspect, 1e-3f));
-    setDistance(1.05f * m_sceneRadius / std::sin(std::min(halfFovy, halfFovx)));
+    setDistance(fittingDistance(m_sceneRadius, aspect));
+}
+
+void Camera::focus(const Box& box, float aspect)
+{
+    m_pivot = box.center();
+    setDistance(fittingDistance(std::max(0.5f * box.diagonal(), 1e-3f), aspect));
 }
 
 void Camera::setPreset(ViewPreset preset)

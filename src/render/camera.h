@@ -39,6 +39,12 @@ public:
     void pan(glm::vec2 fromPixel, glm::vec2 toPixel, glm::ivec2 viewport);
     // factor > 1 moves closer (distance / factor).
     void zoom(float factor);
+    // Zooms toward a world point: it stays at the same pixel (the view scales
+    // about it), so whatever is under the cursor stays under it.
+    void zoomToward(glm::vec3 point, float factor);
+    // The point under a pixel at the pivot's depth, for zooming toward the
+    // cursor where no surface is hit.
+    glm::vec3 pointAtPivotDepth(glm::vec2 pixel, glm::ivec2 viewport) const;
     // Turns the camera about the pivot, about the screen's horizontal (rotateX:
     // positive tilts the view up) or vertical (rotateY: positive swings it left) axis.
     void rotateX(float degrees);
@@ -47,6 +53,10 @@ public:
     // View all: pivot at the box centre, distance so its bounding sphere fits
     // (aspect = width / height of the view), and clip planes for that scene size.
     void frame(const Box& box, float aspect = 1.0f);
+    // Looks at a part of the scene (a plate): the pivot at the box's centre and
+    // the distance that fits it, the orientation and the clip planes (the
+    // scene's size, set by frame()) kept, so the rest of the bone stays drawn.
+    void focus(const Box& box, float aspect = 1.0f);
     void setPreset(ViewPreset preset);
     // The same view from the other side (half a turn about the screen's vertical).
     void opposite();
@@ -68,6 +78,9 @@ public:
     float sceneRadius() const { return m_sceneRadius; }
 
 private:
+    // The distance at which a bounding sphere of this radius fills the view.
+    float fittingDistance(float radius, float aspect) const;
+
     glm::vec3 m_pivot{0.0f};
     float m_distance = 100.0f;
     glm::quat m_orientation{1.0f, 0.0f, 0.0f, 0.0f};

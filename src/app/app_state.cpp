@@ -16,16 +16,23 @@ PlateSlot AppState::newSlot(const std::string& article)
 {
     PlateSlot slot;
     slot.id = m_nextId++;
+    slot.revision = ++m_lastRevision;
     bool known = m_catalog->find(article) != nullptr;
     slot.planned.article =
         known || m_catalog->plates().empty() ? article : m_catalog->plates().front().article;
     return slot;
 }
 
-void AppState::edited(PlateSlot& slot)
+void AppState::planChanged()
 {
     m_unsaved = true;
-    ++slot.revision;
+    ++m_edits;
+}
+
+void AppState::edited(PlateSlot& slot)
+{
+    planChanged();
+    slot.revision = ++m_lastRevision;
     if (slot.placed && hasBone()) {
         slot.geometry = computePlate(*m_bone.surface, *m_catalog, slot.planned, false);
     } else {
@@ -50,12 +57,14 @@ void AppState::openBone(Bone bone)
     m_selected.reset();
     m_current = newSlot(m_current.planned.article);
     m_unsaved = false;
+    ++m_edits;
 }
 
 void AppState::replaceBone(Bone bone)
 {
     bone.hash = m_bone.hash; // the same input, hashed when it was first read
     m_bone = std::move(bone);
+    planChanged(); // the plan records the threshold, with or without plates
     auto resnap = [this](PlateSlot& slot) {
         if (!slot.placed) {
             return;
@@ -231,7 +240,7 @@ bool AppState::keep()
     m_kept.push_back(std::move(m_current));
     m_current = std::move(next);
     m_selected.reset();
-    m_unsaved = true;
+    planChanged();
     return true;
 }
 
@@ -241,7 +250,7 @@ void AppState::removeKept(std::size_t index)
         return;
     }
     m_kept.erase(m_kept.begin() + static_cast<std::ptrdiff_t>(index));
-    m_unsaved = true;
+    planChanged();
     if (m_selected && *m_selected == index) {
         m_selected.reset();
     } else if (m_selected && *m_selected > index) {
@@ -263,7 +272,24 @@ void AppState::makeCurrent(std::size_t index)
     chosen.planned.kept = false;
     m_current = std::move(chosen);
     m_selected.reset();
-    m_unsaved = true;
+    planChanged();
+}
+
+PlanSnapshot AppState::snapshot() const { return {m_bone, m_current, m_kept, m_selected}; }
+
+void AppState::restore(PlanSnapshot snapshot)
+{
+    m_bone = std::move(snapshot.bone);
+    m_current = std::move(snapshot.current);
+    m_kept = std::move(snapshot.kept);
+    m_selected = snapshot.selected;
+    // A build handed out for a slot may have been dropped as stale while the
+    // plan moved on: whatever is not built is handed out again.
+    m_current.submittedRevision = m_current.builtRevision;
+    for (PlateSlot& slot : m_kept) {
+        slot.submittedRevision = slot.builtRevision;
+    }
+    planChanged();
 }
 
 std::vector<PlateJobTicket> AppState::takeJobs(bool withCurrent)

@@ -33,6 +33,16 @@ struct PlateSlot {
     std::string buildProblem;            // why the worker could not build it
 };
 
+// The plan being edited as an undo step keeps it: the bone (its surface shared,
+// so a step at another threshold holds the old surface without a copy) and
+// every plate with its baseline and built shell, so going back rebuilds nothing.
+struct PlanSnapshot {
+    Bone bone;
+    PlateSlot current;
+    std::vector<PlateSlot> kept;
+    std::optional<std::size_t> selected;
+};
+
 // A plate's build handed to the worker: which plate (its id) at which revision.
 struct PlateJobTicket {
     int id = 0;
@@ -103,11 +113,21 @@ public:
     // True when a wanted shell is not built yet.
     bool building(bool withCurrent) const;
 
+    // --- undo
+    // Counts every change of the plan (an edit, an undo, opening one), so a
+    // caller can tell whether an action changed it.
+    std::uint64_t editCount() const { return m_edits; }
+    PlanSnapshot snapshot() const;
+    // The plan as a snapshot holds it (an undo or a redo); it counts as unsaved.
+    void restore(PlanSnapshot snapshot);
+
     // --- files
     Plan toPlan() const;
     Status savePlan(const std::filesystem::path& path);
     // True when a placed plate would be lost: the plan changed since it was opened or saved.
     bool hasUnsavedChanges() const { return m_unsaved && !placedPlates().empty(); }
+    // A plan opened from an autosave differs from its own file.
+    void markUnsaved() { m_unsaved = true; }
     // Loads a plan and its bone (or the given bone instead of the plan's). A
     // warning (a bone that changed since the plan was saved) lands in *warning.
     Status openPlan(const std::filesystem::path& path,
@@ -121,6 +141,7 @@ public:
 private:
     PlateSlot newSlot(const std::string& article);
     void edited(PlateSlot& slot);
+    void planChanged();
     PlateSlot* findSlot(int id);
     Status applyPlan(const Plan& plan);
 
@@ -130,6 +151,10 @@ private:
     std::vector<PlateSlot> m_kept;
     std::optional<std::size_t> m_selected;
     int m_nextId = 1;
+    // Revisions are never reused, not even by a slot an undo brings back, so a
+    // worker result for (id, revision) always belongs to the plate it is matched to.
+    std::uint64_t m_lastRevision = 0;
+    std::uint64_t m_edits = 0;
     bool m_unsaved = false; // an edit since the plan was opened or saved
 };
 

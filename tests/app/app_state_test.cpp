@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "app/app_state.h"
+#include "app_fixtures.h"
 #include "geometry/mesh_io.h"
 #include "planning/bone_hash.h"
 #include "support/synthetic_surfaces.h"
@@ -14,28 +15,9 @@
 namespace platefit {
 namespace {
 
-std::shared_ptr<const Catalog> builtinCatalog()
-{
-    auto catalog = Catalog::builtin();
-    REQUIRE(catalog.ok());
-    return std::make_shared<const Catalog>(std::move(*catalog));
-}
-
-// A flat 100 mm plate of bone in z = 0 saved as STL.
-std::filesystem::path writePlane(const std::filesystem::path& folder)
-{
-    std::filesystem::path path = folder / "plane.stl";
-    REQUIRE(writeStl(path, test::planeMesh(100.0f, 1.0f)).ok());
-    return path;
-}
-
-// Builds what the worker would build and hands it back as the worker would.
-void buildAll(AppState& state, bool withCurrent)
-{
-    for (PlateJobTicket& ticket : state.takeJobs(withCurrent)) {
-        CHECK(state.acceptResult(ticket.id, ticket.revision, buildPlateJob(ticket.job)));
-    }
-}
+using test::buildAll;
+using test::builtinCatalog;
+using test::writePlane;
 
 float angleDifference(float a, float b)
 {

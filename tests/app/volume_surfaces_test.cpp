@@ -7,6 +7,7 @@
 
 #include "app/app_state.h"
 #include "app/volume_surfaces.h"
+#include "app_fixtures.h"
 #include "geometry/mesh_topology.h"
 #include "support/synthetic_volumes.h"
 #include "support/test_files.h"
@@ -14,16 +15,12 @@
 namespace platefit {
 namespace {
 
+using test::boneVolume;
+using test::builtinCatalog;
+
 // A ball of bone: the value is 30 - distance from the origin (mm), so the
 // surface at threshold t is the sphere of radius 30 - t.
 constexpr float ballRadius = 30.0f;
-
-// A volume as the viewer holds it once read.
-BoneVolume boneVolume(Volume volume)
-{
-    const IsoRange range = isoRange(volume);
-    return {std::make_shared<const Volume>(std::move(volume)), range, ""};
-}
 
 BoneVolume ballVolume()
 {
@@ -52,13 +49,6 @@ float degreesBetween(glm::vec3 a, glm::vec3 b)
 {
     float cosine = glm::dot(glm::normalize(a), glm::normalize(b));
     return glm::degrees(std::acos(std::clamp(cosine, -1.0f, 1.0f)));
-}
-
-std::shared_ptr<const Catalog> builtinCatalog()
-{
-    auto catalog = Catalog::builtin();
-    REQUIRE(catalog.ok());
-    return std::make_shared<const Catalog>(std::move(*catalog));
 }
 
 } // namespace
@@ -226,8 +216,9 @@ TEST_CASE("a plan's volume is rebuilt at the plan's step and pieces, and saved s
 TEST_CASE("a new threshold keeps the bone's step and pieces")
 {
     const glm::vec3 centre(30.0f);
-    const BoneVolume shell = boneVolume(test::sampleVolume({61, 61, 61}, glm::vec3(1.0f), glm::vec3(0.0f),
-                                                           glm::mat3(1.0f), test::shellField(centre, 14.0f, 24.0f)));
+    const BoneVolume shell =
+        boneVolume(test::sampleVolume({61, 61, 61}, glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                                      test::shellField(centre, 14.0f, 24.0f)));
     VolumeSurfaces surfaces;
     surfaces.request(shell, SurfaceSource{"shell.inr", 1.0f, 0.0f, 2, true}, 1.0f);
     surfaces.waitIdle();

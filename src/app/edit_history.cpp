@@ -88,33 +88,24 @@ void EditHistory::push(Step step, const AppState& state)
     }
 }
 
-bool EditHistory::undo(AppState& state)
+bool EditHistory::travel(std::deque<Step>& from, std::deque<Step>& to, AppState& state)
 {
     end(state);
-    if (m_undo.empty()) {
+    if (from.empty()) {
         return false;
     }
-    Step step = std::move(m_undo.back());
-    m_undo.pop_back();
-    m_redo.push_back({step.kind, state.current().id, state.snapshot(), step.last});
+    Step step = std::move(from.back());
+    from.pop_back();
+    // The plan as it is now is where going the other way leads back to.
+    to.push_back({step.kind, state.current().id, state.snapshot(), step.last});
     state.restore(std::move(step.plan));
     m_mayJoin = false;
     return true;
 }
 
-bool EditHistory::redo(AppState& state)
-{
-    end(state);
-    if (m_redo.empty()) {
-        return false;
-    }
-    Step step = std::move(m_redo.back());
-    m_redo.pop_back();
-    m_undo.push_back({step.kind, step.plate, state.snapshot(), step.last});
-    state.restore(std::move(step.plan));
-    m_mayJoin = false;
-    return true;
-}
+bool EditHistory::undo(AppState& state) { return travel(m_undo, m_redo, state); }
+
+bool EditHistory::redo(AppState& state) { return travel(m_redo, m_undo, state); }
 
 void EditHistory::clear()
 {

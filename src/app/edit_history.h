@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
-#include <vector>
 
 #include "app/app_state.h"
 
@@ -87,11 +86,13 @@ private:
 
     bool joins(const Step& step) const;
     void push(Step step, const AppState& state);
+    // Undo or redo: the last step of from is restored, the plan as it was goes to to.
+    bool travel(std::deque<Step>& from, std::deque<Step>& to, AppState& state);
 
     std::size_t m_steps;
     std::size_t m_surfaces;
     std::deque<Step> m_undo; // oldest first
-    std::vector<Step> m_redo;
+    std::deque<Step> m_redo; // the next redo last
     std::optional<Open> m_open;
     bool m_mayJoin = false; // false after an undo or redo: the next edit is a step of its own
 };

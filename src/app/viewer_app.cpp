@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 
 #include <GLFW/glfw3.h>
@@ -17,7 +18,8 @@ namespace platefit {
 ViewerApp::ViewerApp(GLFWwindow* window, std::shared_ptr<const Catalog> catalog,
                      std::unique_ptr<SceneRenderer> renderer)
     : m_window(window), m_catalog(catalog), m_renderer(std::move(renderer)), m_state(catalog),
-      m_worker(buildPlateJob), m_crossCursor(glfwCreateStandardCursor(GLFW_CROSSHAIR_CURSOR))
+      m_worker(buildPlateJob), m_crossCursor(glfwCreateStandardCursor(GLFW_CROSSHAIR_CURSOR)),
+      m_autosave(stateFolder(std::getenv("XDG_STATE_HOME"), std::getenv("HOME")))
 {
 }
 
@@ -71,8 +73,7 @@ bool ViewerApp::start(const ViewerOptions& options)
         if (Status s = m_state.openPlan(*options.plan, options.mesh, &warning); !s) {
             failed(s.error());
         } else {
-            boneChanged();
-            m_planPath = options.plan->string();
+            planOpened(*options.plan);
             reportOpened("opened plan " + options.plan->filename().string(), warning);
         }
     } else if (options.mesh) {
@@ -102,6 +103,9 @@ bool ViewerApp::start(const ViewerOptions& options)
         }
     }
     applyView(options.view);
+    if (options.plan) {
+        framePlates(m_state.placedPlates()); // from the direction asked for
+    }
     return ok || options.frames == 0; // interactively the message is enough
 }
 
@@ -128,6 +132,9 @@ int ViewerApp::run(const ViewerOptions& options)
         if (last) {
             break;
         }
+    }
+    if (options.frames == 0 && m_wroteAutosave && !m_state.hasUnsavedChanges()) {
+        m_autosave.remove(); // closed with nothing to lose: the autosave holds nothing of value
     }
     if (options.frames > 0) {
         std::printf("frame time %s\ncpu time   %s\n", m_stats.summary().c_str(),
@@ -182,8 +189,10 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     drawVolumeChoice();
     drawBrowser();
     drawQuitPrompt();
+    drawRestorePrompt();
     handleKeys();
     handleViewInput(); // after the panel, so a wheel notch turns the baseline drawn this frame
+    tickAutosave();
     submitJobs();
     syncPlateMeshes();
 
@@ -218,6 +227,10 @@ void ViewerApp::collectResults()
 
 Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float> iso)
 {
+    if (m_state.hasUnsavedChanges() && !std::exchange(m_openAnyway, false)) {
+        m_pendingOpen = PendingOpen{path, iso}; // drawQuitPrompt asks, then opens it or not
+        return Done{};
+    }
     dropSurfaceRequest(); // whatever is opened now supersedes a surface still being built
     if (isVolumePath(path) && !iso) {
         return chooseVolumeThreshold(path);
@@ -227,15 +240,14 @@ Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float
         std::string warning;
         status = m_state.openPlan(path, std::nullopt, &warning);
         if (status) {
-            boneChanged();
-            m_planPath = path.string();
+            planOpened(path);
             reportOpened("opened plan " + path.filename().string(), warning);
         }
         return status;
     }
     status = m_state.openBone(path, iso, m_rasSurface ? SurfaceSpace::Ras : SurfaceSpace::Lps);
     if (status) {
-        boneChanged();
+        planOpened(std::nullopt);
         reportOpened("opened " + path.filename().string());
     }
     return status;
@@ -248,17 +260,27 @@ void ViewerApp::boneSurfaceChanged()
     m_threshold.boneShown(m_state.bone());
 }
 
-void ViewerApp::boneChanged(bool frameView)
+void ViewerApp::planOpened(const std::optional<std::filesystem::path>& planFile, bool frameView)
 {
     boneSurfaceChanged();
     m_plateMeshes.clear();
     const auto& bonePath = m_state.bone().source.path;
     m_openPath = bonePath.string();
     m_exportPath = m_state.defaultExportPath().string();
-    m_planPath = (bonePath.parent_path() / (bonePath.stem().string() + "_plan.json")).string();
+    const std::filesystem::path plan = planFile.value_or(defaultPlanPath(bonePath));
+    m_planPath = plan.string();
+    m_planFile = planFile;
     if (frameView) {
         applyView(StartView::Anterior);
+        framePlates(m_state.placedPlates());
     }
+    m_history.clear();
+    if (std::exchange(m_discardAutosave, false)) {
+        m_autosave.remove(); // the plan it held was given up for this one
+    }
+    m_autosave.follow(plan);
+    autosaveSettled();
+    m_restoreOffer = autosaveToRestore(m_autosave.places(), plan);
 }
 
 void ViewerApp::exportPlates()
@@ -284,8 +306,11 @@ void ViewerApp::exportPlates()
 
 void ViewerApp::keepPlate()
 {
-    if (m_state.keep()) {
+    bool kept = false;
+    recordEdit(EditKind::Keep, [&] { kept = m_state.keep(); });
+    if (kept) {
         report("plate kept; place the next one (Alt+click)");
+        writeAutosave(); // a kept plate is work worth keeping at once
     }
 }
 
@@ -295,6 +320,11 @@ void ViewerApp::savePlan()
         report(s.error(), true);
     } else {
         report("saved plan " + m_planPath);
+        m_autosave.remove(); // the old plan's (or the bone's) autosave: the plan on disk holds it all
+        m_planFile = m_planPath;
+        m_autosave.follow(*m_planFile);
+        m_autosave.remove(); // an older autosave of the file saved over
+        autosaveSettled();
     }
 }
 

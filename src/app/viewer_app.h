@@ -3,9 +3,11 @@
 // concern: viewer_app.cpp (window, frame loop, files), viewer_scene.cpp (the 3D
 // view), viewer_volume.cpp (a CT volume's threshold: VolumeThreshold's glue), viewer_panel.cpp (the
 // Controls panel), viewer_overlays.cpp (status line, welcome, file browser),
-// viewer_input.cpp (mouse and keys in the 3D view).
+// viewer_input.cpp (mouse and keys in the 3D view), viewer_recovery.cpp (undo,
+// redo, autosave and restore).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -13,9 +15,12 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "app/app_state.h"
+#include "app/autosave.h"
+#include "app/edit_history.h"
 #include "app/file_browser.h"
 #include "app/frame_stats.h"
 #include "app/implant_worker.h"
@@ -46,7 +51,8 @@ public:
 
     // A file dropped onto the window (called from GLFW's drop callback).
     void dropped(const std::filesystem::path& path) { m_dropped = path; }
-    // A key went down (called from GLFW's key callback): Ctrl shortcuts, Enter and Esc run next frame.
+    // A key went down (called from GLFW's key callback): Ctrl shortcuts, Enter, Esc, F and Home run next
+    // frame.
     void keyPressed(int key, int mods);
 
 private:
@@ -77,9 +83,11 @@ private:
     void collectResults();
     // A CT volume without a threshold asks for one first.
     Status openAny(const std::filesystem::path& path, std::optional<float> iso = std::nullopt);
-    // m_state has a new bone (a new plan): its mesh shown, the file fields
-    // follow; frameView also frames the camera on it.
-    void boneChanged(bool frameView = true);
+    // m_state has a new plan (planFile: the file it was opened from; none for
+    // a bone): its mesh shown, the file fields and the autosave follow, the
+    // history starts afresh and a newer autosave is offered; frameView also
+    // frames the camera on the bone, and on the plan's plates when it has some.
+    void planOpened(const std::optional<std::filesystem::path>& planFile, bool frameView = true);
     // The bone's surface changed (a new bone, or the same at a new threshold).
     void boneSurfaceChanged();
     void exportPlates();
@@ -91,6 +99,10 @@ private:
     void reportOpened(const std::string& message, const std::string& planWarning = "");
     std::string withLoadingNotes(const std::string& message, const std::string& planWarning = "") const;
     bool withCurrent() const { return m_showPlate; }
+    float viewAspect() const
+    {
+        return static_cast<float>(std::max(1, m_view.z)) / static_cast<float>(std::max(1, m_view.w));
+    }
 
     // viewer_scene.cpp
     Status writeScreenshot(const std::filesystem::path& path, glm::ivec2 size) const;
@@ -102,6 +114,10 @@ private:
     bool renderCachedScene(const SceneContent& content, const SceneKey& key, bool finalFrame);
     void showBoneMesh(const TriMesh& mesh);
     void applyView(StartView view);
+    void viewAll();
+    // Centres and fits these plates in the view (the orientation stays); false when none is placed.
+    bool framePlates(const std::vector<const PlateSlot*>& plates);
+    void frameCurrentPlate();
 
     // viewer_volume.cpp: a CT volume's threshold, chosen and changed with a live preview.
     // Reads the volume and asks for its threshold; the preview is shown meanwhile.
@@ -128,8 +144,26 @@ private:
     void drawBrowser();
     // The file browser for Open, with the RAS surface checkbox.
     void browseToOpen();
-    // Asks before a close would lose a plan that changed since it was saved.
+    // Asks before a close, or opening another file, would lose a plan that changed since it was saved.
     void drawQuitPrompt();
+    void drawUndoButtons();
+
+    // viewer_recovery.cpp
+    // An edit of the plan as one undo step (see EditHistory::edit).
+    template <class Change> void recordEdit(EditKind kind, Change&& change)
+    {
+        m_history.edit(kind, m_state, EditHistory::Clock::now(), [&](AppState&) { change(); });
+    }
+    void undo();
+    void redo();
+    // An undo (back) or a redo; the view shows the plan as it is then.
+    void travel(bool back);
+    // Once a frame: the autosave timer sees the plan's changes and writes when due.
+    void tickAutosave();
+    void writeAutosave();
+    void autosaveSettled(); // the plan is as on disk: nothing to autosave
+    void drawRestorePrompt();
+    void restoreAutosave();
 
     // viewer_input.cpp
     void handleViewInput();
@@ -199,7 +233,25 @@ private:
     int m_hoveredMarker = -1;
     GLFWcursor* m_crossCursor = nullptr;
     std::optional<std::filesystem::path> m_dropped;
-    std::vector<int> m_shortcuts; // keys pressed with Ctrl, and Enter and Esc, since the last frame
+    std::vector<std::pair<int, int>> m_shortcuts; // shortcut keys (and their modifiers) since the last frame
+
+    // Undo, autosave and restore.
+    EditHistory m_history;
+    Autosave m_autosave;
+    std::uint64_t m_autosaveSeen = 0;                    // the state's edit count the autosave timer has seen
+    bool m_wroteAutosave = false;                        // this session wrote the autosave now in its place
+    std::optional<std::filesystem::path> m_planFile;     // the plan's file: opened from or last saved to
+    std::optional<std::filesystem::path> m_restoreOffer; // an autosave newer than the plan just opened
+
+    // Opening another file with unsaved plates asks first.
+    struct PendingOpen {
+        std::filesystem::path path;
+        std::optional<float> iso;
+    };
+    std::optional<PendingOpen> m_pendingOpen;
+    bool m_openAnyway = false; // the prompt was answered: the next openAny goes ahead
+    bool m_discardAutosave =
+        false; // Open without saving: the old plan's autosave goes once the new one opens
 };
 
 } // namespace platefit

@@ -1,6 +1,7 @@
 // The mouse in the 3D view. Pick mode (Alt held or the Pick toggle): a click
 // sets the centre, the wheel turns the plate, a green marker can be dragged
-// over the bone. View mode: orbit, pan, zoom, double-click to centre the orbit.
+// over the bone. View mode: orbit, pan, zoom toward the cursor, double-click to
+// centre the orbit. Every edit of the plan is one undo step.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -109,24 +110,45 @@ void ViewerApp::updateCursor(bool overView)
 
 void ViewerApp::keyPressed(int key, int mods)
 {
-    if ((mods & GLFW_MOD_CONTROL) || key == GLFW_KEY_ENTER || key == GLFW_KEY_ESCAPE) {
-        m_shortcuts.push_back(key);
+    if ((mods & GLFW_MOD_CONTROL) || key == GLFW_KEY_ENTER || key == GLFW_KEY_ESCAPE || key == GLFW_KEY_F ||
+        key == GLFW_KEY_HOME) {
+        m_shortcuts.emplace_back(key, mods);
     }
 }
 
 void ViewerApp::handleKeys()
 {
-    std::vector<int> keys = std::exchange(m_shortcuts, {});
-    if (ImGui::GetIO().WantTextInput) {
-        return; // Ctrl+E, Ctrl+S, Enter... belong to the text field being edited
+    std::vector<std::pair<int, int>> keys = std::exchange(m_shortcuts, {});
+    // Ctrl+E, Ctrl+S, Enter, F... belong to the text field being edited; a prompt's buttons answer it.
+    if (ImGui::GetIO().WantTextInput || m_askingToQuit || m_pendingOpen || m_restoreOffer) {
+        return;
     }
-    for (int key : keys) {
+    for (auto [key, mods] : keys) {
+        const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+        switch (key) {
+        case GLFW_KEY_ENTER: acceptVolumeChoice(); break; // a CT volume's threshold window
+        case GLFW_KEY_ESCAPE: cancelVolumeChoice(); break;
+        case GLFW_KEY_F:
+            if (!ctrl) {
+                frameCurrentPlate();
+            }
+            break;
+        case GLFW_KEY_HOME:
+            if (!ctrl) {
+                viewAll();
+            }
+            break;
+        default: break;
+        }
+        if (!ctrl) {
+            continue;
+        }
         switch (key) {
         case GLFW_KEY_E: exportPlates(); break; // quick export: the path in the Export field, no questions
         case GLFW_KEY_S: savePlan(); break;
         case GLFW_KEY_K: keepPlate(); break;
-        case GLFW_KEY_ENTER: acceptVolumeChoice(); break; // a CT volume's threshold window
-        case GLFW_KEY_ESCAPE: cancelVolumeChoice(); break;
+        case GLFW_KEY_Z: (mods & GLFW_MOD_SHIFT) ? redo() : undo(); break;
+        case GLFW_KEY_Y: redo(); break;
         default: break;
         }
     }
@@ -160,9 +182,13 @@ void ViewerApp::handleViewInput()
                 m_drag = Drag::Marker;
                 m_dragButton = 0;
                 m_dragS = m_state.markerKey(static_cast<std::size_t>(m_hoveredMarker));
+                m_history.begin(EditKind::MarkerDrag, m_state,
+                                EditHistory::Clock::now()); // one step per drag
             } else if (auto hit = pickAt(pixel)) {
-                if (Status s = m_state.placeAt(hit->point); !s) {
-                    report(s.error(), true);
+                Status placed = Done{};
+                recordEdit(EditKind::Place, [&] { placed = m_state.placeAt(hit->point); });
+                if (!placed) {
+                    report(placed.error(), true);
                 }
             }
         } else if (ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(2)) {
@@ -174,6 +200,9 @@ void ViewerApp::handleViewInput()
 
     if (m_drag != Drag::None) {
         if (!ImGui::IsMouseDown(m_dragButton)) {
+            if (m_drag == Drag::Marker) {
+                m_history.end(m_state);
+            }
             m_drag = Drag::None;
         } else if (pixel != m_lastMouse) {
             switch (m_drag) {
@@ -193,9 +222,13 @@ void ViewerApp::handleViewInput()
     if (over && io.MouseWheel != 0.0f) {
         bool aiming = pickMode() || markerUnder(pixel) >= 0;
         if (!io.KeyCtrl && aiming && m_state.current().placed) {
-            m_state.turn(io.MouseWheel * m_wheelStep); // the baseline follows in this frame
+            // A burst of notches is one undo step (EditHistory::burst); the baseline follows in this frame.
+            recordEdit(EditKind::Turn, [&] { m_state.turn(io.MouseWheel * m_wheelStep); });
         } else {
-            m_camera.zoom(std::pow(1.15f, io.MouseWheel));
+            // Toward the bone under the cursor (or the point at the pivot's depth beside it): it stays put.
+            auto hit = pickAt(pixel);
+            m_camera.zoomToward(hit ? hit->point : m_camera.pointAtPivotDepth(pixel, viewport),
+                                std::pow(1.15f, io.MouseWheel));
         }
     }
 }

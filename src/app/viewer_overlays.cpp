@@ -1,5 +1,8 @@
 // What the viewer shows besides the Controls panel: the status line at the
-// bottom, the welcome screen, the file browser and the unsaved-plan prompt.
+// bottom, the welcome screen, the file browser and the unsaved-plan prompt
+// (before quitting or opening another file).
+#include <utility>
+
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -104,38 +107,55 @@ void ViewerApp::drawWelcome()
 
 void ViewerApp::drawQuitPrompt()
 {
-    if (!m_askingToQuit) {
+    if (!m_askingToQuit && !m_pendingOpen) {
         return;
     }
     ImGui::OpenPopup("Unsaved plan");
     if (!ImGui::BeginPopupModal("Unsaved plan", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         return;
     }
+    const bool quitting = m_askingToQuit; // else another file is to be opened in its place
     ImGui::TextUnformatted("The plan has changed since it was saved.");
     ImGui::TextDisabled("Save plan writes %s", m_planPath.c_str());
-    auto quit = [this] {
+    auto close = [this] {
         m_askingToQuit = false;
-        m_quitAnyway = true;
-        glfwSetWindowShouldClose(m_window, GLFW_TRUE);
         ImGui::CloseCurrentPopup();
     };
-    if (ImGui::Button("Save plan and quit", ImVec2(170, 0))) {
+    auto goOn = [&] {
+        close();
+        if (quitting) {
+            m_quitAnyway = true;
+            glfwSetWindowShouldClose(m_window, GLFW_TRUE);
+        } else if (m_pendingOpen) {
+            const PendingOpen open = *std::exchange(m_pendingOpen, std::nullopt);
+            m_openAnyway = true;
+            if (Status s = openAny(open.path, open.iso); !s) {
+                report(s.error(), true);
+            }
+        }
+    };
+    if (ImGui::Button(quitting ? "Save plan and quit" : "Save plan and open", ImVec2(170, 0))) {
         savePlan();
         if (!m_state.hasUnsavedChanges()) {
-            quit();
+            goOn();
         } else { // the message says why; the window stays
-            m_askingToQuit = false;
-            ImGui::CloseCurrentPopup();
+            close();
+            m_pendingOpen.reset();
         }
     }
     ImGui::SameLine();
-    if (ImGui::Button("Quit without saving", ImVec2(170, 0))) {
-        quit();
+    if (ImGui::Button(quitting ? "Quit without saving" : "Open without saving", ImVec2(170, 0))) {
+        if (quitting) {
+            m_autosave.remove(); // the plan is given up
+        } else {
+            m_discardAutosave = true; // given up once the other file has opened
+        }
+        goOn();
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(100, 0))) {
-        m_askingToQuit = false;
-        ImGui::CloseCurrentPopup();
+        close();
+        m_pendingOpen.reset();
     }
     ImGui::EndPopup();
 }

@@ -1,5 +1,5 @@
 // The Controls panel on the left. Every button calls into AppState or the
-// camera; nothing here holds plan data of its own.
+// camera; nothing here holds plan data of its own. Each edit is one undo step.
 #include <algorithm>
 #include <cstdio>
 
@@ -77,6 +77,7 @@ void ViewerApp::drawControls()
     ImGui::TextColored(goldColour, "platefit");
     ImGui::SameLine();
     ImGui::TextDisabled("miniplate planning");
+    drawUndoButtons();
     drawPlateModels();
     drawPlacement();
     drawKeptList();
@@ -99,7 +100,7 @@ void ViewerApp::drawPlateModels()
     for (const PlateSpec& plate : m_catalog->plates()) {
         bool chosen = m_state.current().planned.article == plate.article;
         if (ImGui::RadioButton(plate.article.c_str(), chosen)) {
-            m_state.setArticle(plate.article);
+            recordEdit(EditKind::PlateModel, [&] { m_state.setArticle(plate.article); });
         }
         ImGui::SameLine(92.0f);
         ImVec2 at = ImGui::GetCursorScreenPos();
@@ -134,8 +135,16 @@ void ViewerApp::drawPlacement()
     if (current.placed) {
         float angle = m_state.angle();
         ImGui::SetNextItemWidth(half);
-        if (ImGui::DragFloat("Angle", &angle, 0.5f, 0.0f, 0.0f, "%.1f deg")) {
+        const bool changed = ImGui::DragFloat("Angle", &angle, 0.5f, 0.0f, 0.0f, "%.1f deg");
+        // One undo step per drag of the field: it begins before the plan changes.
+        if (ImGui::IsItemActivated() || (changed && !m_history.open())) {
+            m_history.begin(EditKind::Turn, m_state, EditHistory::Clock::now());
+        }
+        if (changed) {
             m_state.setAngle(angle);
+        }
+        if (ImGui::IsItemDeactivated()) {
+            m_history.end(m_state);
         }
     }
     ImGui::Checkbox("Show plate", &m_showPlate);
@@ -154,7 +163,7 @@ void ViewerApp::drawPlacement()
     ImGui::SameLine();
     ImGui::BeginDisabled(current.planned.markers.empty());
     if (ImGui::Button("Reset markers", ImVec2(half, 0))) {
-        m_state.resetMarkers();
+        recordEdit(EditKind::ResetMarkers, [&] { m_state.resetMarkers(); });
     }
     ImGui::EndDisabled();
 
@@ -204,6 +213,9 @@ void ViewerApp::drawKeptList()
         bool selected = m_state.selected() == i;
         if (ImGui::Selectable(label, selected, 0, ImVec2(ImGui::GetContentRegionAvail().x - buttons, 0))) {
             m_state.select(selected ? std::nullopt : std::optional<std::size_t>(i));
+            if (!selected) {
+                framePlates({&slot}); // the plate chosen is brought into view
+            }
         }
         if (failed) {
             ImGui::PopStyleColor();
@@ -223,11 +235,11 @@ void ViewerApp::drawKeptList()
     }
     ImGui::EndChild();
     if (makeCurrent) {
-        m_state.makeCurrent(*makeCurrent);
+        recordEdit(EditKind::Edit, [&] { m_state.makeCurrent(*makeCurrent); });
         report("plate " + std::to_string(*makeCurrent + 1) + " is the current plate again");
     } else if (remove) {
-        m_state.removeKept(*remove);
-        report("plate " + std::to_string(*remove + 1) + " deleted");
+        recordEdit(EditKind::Delete, [&] { m_state.removeKept(*remove); });
+        report("plate " + std::to_string(*remove + 1) + " deleted (Ctrl+Z brings it back)");
     }
 }
 
@@ -238,13 +250,23 @@ void ViewerApp::drawViewButtons()
     float width = ImGui::GetContentRegionAvail().x;
     float third = (width - 2.0f * style.ItemSpacing.x) / 3.0f;
     float half = (width - style.ItemSpacing.x) * 0.5f;
-    if (ImGui::Button("View all", ImVec2(half, 0)) && m_state.hasBone()) {
-        float aspect = static_cast<float>(m_view.z) / static_cast<float>(std::max(1, m_view.w));
-        m_camera.frame(m_state.bone().surface->bounds(), aspect);
-        m_frameDistance = m_camera.distance();
+    if (ImGui::Button("View all", ImVec2(third, 0))) {
+        viewAll();
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Home");
     }
     ImGui::SameLine();
-    if (ImGui::Button("Opposite", ImVec2(half, 0))) {
+    ImGui::BeginDisabled(!m_state.current().placed);
+    if (ImGui::Button("Frame plate", ImVec2(third, 0))) {
+        frameCurrentPlate();
+    }
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+        ImGui::SetTooltip("F: the current plate fills the view (click a kept plate to frame it)");
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Opposite", ImVec2(third, 0))) {
         m_camera.opposite();
     }
     if (ImGui::Button("Axial", ImVec2(third, 0))) {

@@ -1,6 +1,6 @@
 // The 3D view: the bone and plate meshes on the GPU, the scene drawn into an
 // offscreen image only when something in it changed (fast while it moves,
-// multisampled once still), the view presets, and screenshots.
+// multisampled once still), the view presets, framing the plates, and screenshots.
 #include <algorithm>
 #include <cstdint>
 #include <map>
@@ -152,7 +152,6 @@ void ViewerApp::showBoneMesh(const TriMesh& mesh)
 
 void ViewerApp::applyView(StartView view)
 {
-    float aspect = static_cast<float>(std::max(1, m_view.z)) / static_cast<float>(std::max(1, m_view.w));
     switch (view) {
     case StartView::All:
     case StartView::Anterior:
@@ -165,9 +164,51 @@ void ViewerApp::applyView(StartView view)
     if (view == StartView::Posterior || view == StartView::Right || view == StartView::Inferior) {
         m_camera.opposite();
     }
+    viewAll();
+}
+
+void ViewerApp::viewAll()
+{
     if (!m_boneMesh.empty()) {
-        m_camera.frame(m_boneMesh.bounds(), aspect);
+        m_camera.frame(m_boneMesh.bounds(), viewAspect());
         m_frameDistance = m_camera.distance();
+    }
+}
+
+bool ViewerApp::framePlates(const std::vector<const PlateSlot*>& plates)
+{
+    std::optional<Box> box;
+    auto add = [&box](const glm::vec3& p) {
+        box = box ? Box{glm::min(box->min, p), glm::max(box->max, p)} : Box{p, p};
+    };
+    for (const PlateSlot* slot : plates) {
+        if (!slot->placed) {
+            continue;
+        }
+        for (const BaselineSample& sample : slot->geometry.baseline.samples) {
+            add(sample.p);
+        }
+        if (slot->implant) {
+            for (const glm::vec3& p : slot->implant->shell.positions) {
+                add(p);
+            }
+        }
+    }
+    if (!box) {
+        return false;
+    }
+    // Some bone around it: a plate's fit is judged against what surrounds it.
+    const float margin = std::max(10.0f, 0.25f * box->diagonal());
+    box->min -= glm::vec3(margin);
+    box->max += glm::vec3(margin);
+    m_camera.focus(*box, viewAspect());
+    return true;
+}
+
+void ViewerApp::frameCurrentPlate()
+{
+    if (!framePlates({&m_state.current()})) {
+        report("no plate to frame: Alt+click on the bone to place one");
     }
 }
 

@@ -65,11 +65,11 @@ void ViewerApp::applySurface(Bone bone)
     if (m_threshold.forNewBone()) {
         bool framed = m_boneMeshIsPreview;
         m_state.openBone(std::move(bone));
-        boneChanged(!framed);
+        planOpened(std::nullopt, !framed);
         reportOpened("opened " + name + " at threshold " + iso);
         return;
     }
-    m_state.replaceBone(std::move(bone));
+    recordEdit(EditKind::Threshold, [&] { m_state.replaceBone(std::move(bone)); });
     boneSurfaceChanged(); // the plan, its files and the view stay
     std::size_t plates = m_state.placedPlates().size();
     report("bone surface at threshold " + iso +

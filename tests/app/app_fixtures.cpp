@@ -23,6 +23,17 @@ std::filesystem::path writePlane(const std::filesystem::path& folder)
     return path;
 }
 
+void planOnPlane(AppState& state, const std::filesystem::path& folder)
+{
+    REQUIRE(state.openBone(writePlane(folder)).ok());
+    REQUIRE(state.placeAt({-20.0f, 0.0f, 0.0f}).ok());
+    REQUIRE(state.keep());
+    REQUIRE(state.placeAt({15.0f, 10.0f, 0.0f}).ok());
+    state.setAngle(30.0f);
+    state.moveMarker(6.0f, state.current().planned.center + glm::vec3(6.0f, 5.0f, 0.0f));
+    REQUIRE(state.current().planned.markers.size() == 1);
+}
+
 void buildAll(AppState& state, bool withCurrent)
 {
     for (PlateJobTicket& ticket : state.takeJobs(withCurrent)) {

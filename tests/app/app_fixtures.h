@@ -16,6 +16,10 @@ std::shared_ptr<const Catalog> builtinCatalog();
 // A flat 100 mm plate of bone in z = 0 saved as folder/plane.stl.
 std::filesystem::path writePlane(const std::filesystem::path& folder);
 
+// A plan on the flat bone (writePlane): one kept plate, and a current one
+// turned to 30 deg with a dragged marker.
+void planOnPlane(AppState& state, const std::filesystem::path& folder);
+
 // Builds what the worker would build and hands it back as the worker would.
 void buildAll(AppState& state, bool withCurrent);
 

@@ -16,17 +16,8 @@ namespace platefit {
 namespace {
 
 using namespace std::chrono_literals;
+using test::planOnPlane;
 using test::planText;
-
-// A plan on the flat bone with one kept plate and a current one.
-void planOnPlane(AppState& state, const std::filesystem::path& folder)
-{
-    REQUIRE(state.openBone(test::writePlane(folder)).ok());
-    REQUIRE(state.placeAt({-20.0f, 0.0f, 0.0f}).ok());
-    REQUIRE(state.keep());
-    REQUIRE(state.placeAt({15.0f, 10.0f, 0.0f}).ok());
-    state.setAngle(40.0f);
-}
 
 void touch(const std::filesystem::path& path, std::filesystem::file_time_type time)
 {

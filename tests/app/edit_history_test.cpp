@@ -16,6 +16,7 @@
 namespace platefit {
 namespace {
 
+using test::planOnPlane;
 using test::planText;
 using Clock = EditHistory::Clock;
 
@@ -23,19 +24,6 @@ Clock::time_point at(double seconds)
 {
     return Clock::time_point{} +
            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-}
-
-// A plan on the flat bone: one kept plate, and a current one turned to 30 deg
-// with a dragged marker.
-void planOnPlane(AppState& state, const std::filesystem::path& folder)
-{
-    REQUIRE(state.openBone(test::writePlane(folder)).ok());
-    REQUIRE(state.placeAt({-20.0f, 0.0f, 0.0f}).ok());
-    REQUIRE(state.keep());
-    REQUIRE(state.placeAt({15.0f, 10.0f, 0.0f}).ok());
-    state.setAngle(30.0f);
-    state.moveMarker(6.0f, state.current().planned.center + glm::vec3(6.0f, 5.0f, 0.0f));
-    REQUIRE(state.current().planned.markers.size() == 1);
 }
 
 // The current plate's baseline is the one its plan traces (the view shows what is planned).

@@ -20,9 +20,9 @@
 
 #include <glm/glm.hpp>
 
-#include "planning/bone.h"
 #include "geometry/mesh_io.h"
 #include "geometry/mesh_topology.h"
+#include "planning/bone.h"
 #include "planning/catalog.h"
 #include "planning/plan.h"
 #include "planning/plate_pipeline.h"
@@ -31,62 +31,19 @@
 #include "support/synthetic_surfaces.h"
 #include "support/synthetic_volumes.h"
 #include "support/test_files.h"
-#include "viewer_layout.h"
+#include "viewer_drive.h"
 
 namespace platefit {
 namespace {
 
-constexpr int width = 1000;
-constexpr int height = 700;
-using test::panelWidth;
-using test::statusHeight;
-constexpr float wheelStepDegrees = 5.0f; // the viewer's default Wheel step
-
-bool canDriveX()
-{
-    if (std::string(PLATEFIT_XDOTOOL).empty() || std::string(PLATEFIT_XVFB).empty()) {
-        MESSAGE("skipped: xdotool or Xvfb is not installed (Debian packages xdotool, xvfb)");
-        return false;
-    }
-    return true;
-}
-
-// Runs a drive_*.sh script under a fresh virtual display.
-int drive(const std::string& script, const std::string& arguments)
-{
-    std::string command = "timeout 60 '" + std::string(PLATEFIT_XVFB_RUN) +
-                          "' -a -s '-screen 0 1280x900x24' bash '" + PLATEFIT_SOURCE_DIR +
-                          "/tests/app/program/" + script + "' '" + PLATEFIT_VIEWER + "' " + arguments;
-    return std::system(command.c_str());
-}
-
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
-
-// An 80 x 40 x 60 mm box saved as folder/box.stl, and where the viewer's
-// coronal view shows a point of it: the camera the viewer sets up for its view
-// rectangle. The front face (y = -20) faces that camera.
-struct CoronalBox {
-    std::filesystem::path file;
-    TriMesh mesh;
-    Camera camera;
-
-    explicit CoronalBox(const std::filesystem::path& folder)
-        : file(folder / "box.stl"),
-          mesh(test::gridBoxMesh({-40.0f, -20.0f, -30.0f}, {40.0f, 20.0f, 30.0f}, 2.0f))
-    {
-        REQUIRE(writeStl(file, mesh).ok());
-        camera.setPreset(ViewPreset::Coronal);
-        camera.frame(boundingBox(mesh), static_cast<float>(view().x) / static_cast<float>(view().y));
-    }
-    static glm::ivec2 view() { return {width - panelWidth, height - statusHeight}; }
-    // The window pixel showing p.
-    glm::ivec2 pixel(glm::vec3 p) const
-    {
-        glm::vec3 projected = camera.project(p, view());
-        return {panelWidth + static_cast<int>(std::lround(projected.x)),
-                static_cast<int>(std::lround(projected.y))};
-    }
-};
+using test::canDriveX;
+using test::CoronalBox;
+using test::degreesBetween;
+using test::drive;
+using test::quoted;
+using test::wheelStepDegrees;
+constexpr int width = test::driveWidth;
+constexpr int height = test::driveHeight;
 
 // A ball of bone in a 48^3 volume of 1 mm voxels: the value is radius - the
 // distance from ballCentre, so the surface at threshold t has radius radius - t.
@@ -120,12 +77,6 @@ std::filesystem::path saveBallPlan(const std::filesystem::path& volume)
     std::filesystem::path path = volume.parent_path() / "plan.json";
     REQUIRE(savePlan(plan, path).ok());
     return path;
-}
-
-float degreesBetween(glm::vec3 a, glm::vec3 b)
-{
-    float cosine = glm::dot(glm::normalize(a), glm::normalize(b));
-    return glm::degrees(std::acos(std::clamp(cosine, -1.0f, 1.0f)));
 }
 
 } // namespace

@@ -1,7 +1,7 @@
 # Sourced by the drive_*.sh scripts: starts the viewer (arguments: its command
 # line) in the background, stops it on exit, and waits for its window.
-# Defines $pid, $window and wait_until (a bounded wait for a condition); the
-# caller sets $out, the folder for the viewer's log.
+# Defines $pid, $window, wait_until (a bounded wait for a condition), press,
+# alt_click and turn_plate; the caller sets $out, the folder for the viewer's log.
 start_viewer() {
   "$@" > "$out/viewer.log" 2>&1 &
   pid=$!
@@ -34,4 +34,27 @@ press() {
   for key in "$@"; do xdotool keydown "$key"; done
   sleep 0.25
   for ((i = $#; i >= 1; i--)); do xdotool keyup "${!i}"; done
+}
+
+# alt_click: a click with Alt held (pick mode) where the pointer is.
+alt_click() {
+  xdotool keydown alt
+  sleep 0.3
+  xdotool click 1
+  sleep 0.3
+  xdotool keyup alt
+  sleep 0.3
+}
+
+# turn_plate N: N wheel notches with Alt held where the pointer is, 0.3 s
+# apart (one burst: one undo step); the current plate turns N wheel steps.
+turn_plate() {
+  xdotool keydown alt
+  sleep 0.3
+  for _ in $(seq "$1"); do
+    xdotool click 4
+    sleep 0.3
+  done
+  xdotool keyup alt
+  sleep 0.3
 }

@@ -1,0 +1,123 @@
+// Taking work back and not losing it, under real X events (xdotool): three
+// edits undone (Ctrl+Z twice and the Undo button) give back, byte for byte,
+// the plan JSON saved before each, and redone (Ctrl+Shift+Z, Ctrl+Y, the Redo
+// button) the JSON after each; a viewer killed with SIGKILL after Keep is
+// started again, restores the autosave and finds the plates as they were.
+// Skips when xdotool or Xvfb is missing.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "geometry/file_io.h"
+#include "planning/plan.h"
+#include "support/test_files.h"
+#include "viewer_drive.h"
+
+namespace platefit {
+namespace {
+
+using test::canDriveX;
+using test::CoronalBox;
+using test::degreesBetween;
+using test::drive;
+using test::quoted;
+
+// The Undo and Redo buttons at the top right of the panel, and the restore
+// prompt's Restore button, at 1000x700 (re-measure them on a screenshot when
+// the panel or the prompt changes).
+const glm::ivec2 undoButton(249, 17), redoButton(304, 17), restoreButton(398, 335);
+
+std::string text(const std::filesystem::path& path)
+{
+    auto bytes = readWholeFile(path);
+    REQUIRE(bytes.ok());
+    return *bytes;
+}
+
+std::string size() { return std::to_string(test::driveWidth) + "x" + std::to_string(test::driveHeight); }
+
+std::string pixelArguments(glm::ivec2 p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
+
+} // namespace
+
+TEST_CASE("three edits undone give back the plan before each; redone, the plan after each")
+{
+    if (!canDriveX()) {
+        return;
+    }
+    auto folder = test::scratchDir("viewer_undo");
+    const CoronalBox box(folder);
+    const glm::vec3 target{20.0f, -20.0f, 10.0f}; // where the next plate is placed, on the front face
+    const std::filesystem::path plan = folder / "box_plan.json"; // the viewer's default path
+    REQUIRE(drive("drive_undo.sh", quoted(box.file) + " 0,-20,0 " + size() + " " +
+                                       pixelArguments(box.pixel(target)) + " " + pixelArguments(undoButton) +
+                                       " " + pixelArguments(redoButton) + " " + quoted(plan) + " " +
+                                       quoted(folder)) == 0);
+
+    // The edits did what they say, from the geometry of the box.
+    auto start = loadPlan(folder / "start.json");
+    auto turned = loadPlan(folder / "turned.json");
+    auto kept = loadPlan(folder / "kept.json");
+    auto placed = loadPlan(folder / "placed.json");
+    REQUIRE(start.ok());
+    REQUIRE(turned.ok());
+    REQUIRE(kept.ok());
+    REQUIRE(placed.ok());
+    REQUIRE(start->plates.size() == 1);
+    REQUIRE(turned->plates.size() == 1);
+    CHECK(std::abs(degreesBetween(turned->plates[0].direction, start->plates[0].direction) -
+                   2.0f * test::wheelStepDegrees) < 0.2f);
+    REQUIRE(kept->plates.size() == 1); // the new current plate has no centre yet
+    CHECK(kept->plates[0].kept);
+    REQUIRE(placed->plates.size() == 2);
+    CHECK(glm::distance(placed->plates[1].center, target) < 1.0f);
+
+    // Each undo gives back the plan before the edit, byte for byte: the two
+    // notches were one step (a burst), so the third undo reaches the start.
+    CHECK(text(folder / "undo1.json") == text(folder / "kept.json"));
+    CHECK(text(folder / "undo2.json") == text(folder / "turned.json"));
+    CHECK(text(folder / "undo3.json") == text(folder / "start.json"));
+    CHECK(text(folder / "redo1.json") == text(folder / "turned.json"));
+    CHECK(text(folder / "redo2.json") == text(folder / "kept.json"));
+    CHECK(text(folder / "redo3.json") == text(folder / "placed.json"));
+}
+
+TEST_CASE(
+    "a viewer killed after an edit is started again, restores its autosave and finds the plates as they were")
+{
+    if (!canDriveX()) {
+        return;
+    }
+    auto folder = test::scratchDir("viewer_crash_restore");
+    const CoronalBox box(folder);
+    const glm::vec3 target{-12.0f, -20.0f, 8.0f};                             // on the front face
+    const std::filesystem::path plan = folder / "box_plan.json";              // the viewer's default path
+    const std::filesystem::path autosave = folder / "box_plan.autosave.json"; // before a first save
+    REQUIRE(drive("drive_crash_restore.sh", quoted(box.file) + " " + size() + " " +
+                                                pixelArguments(box.pixel(target)) + " " + quoted(autosave) +
+                                                " " + pixelArguments(restoreButton) + " " + quoted(plan) +
+                                                " " + quoted(folder)) == 0);
+
+    // The plate as the killed viewer had it: kept, where it was clicked, turned by two wheel steps in the
+    // face.
+    auto restored = loadPlan(plan);
+    REQUIRE(restored.ok());
+    REQUIRE(restored->plates.size() == 1); // the new current plate after Keep has no centre
+    const PlannedPlate& plate = restored->plates[0];
+    CHECK(plate.kept);
+    CHECK(glm::distance(plate.center, target) < 1.0f);
+    CHECK(std::abs(glm::dot(plate.direction, glm::vec3(0.0f, 1.0f, 0.0f))) < 1e-3f);
+    // From a new plate's direction, +x, kept when it is placed on the face.
+    const float turnedBy = degreesBetween(plate.direction, glm::vec3(1.0f, 0.0f, 0.0f));
+    CHECK(std::abs(turnedBy - 2.0f * test::wheelStepDegrees) < 0.2f);
+    // The same plan, byte for byte, as the autosave the viewer wrote before it was killed...
+    CHECK(text(plan) == text(folder / "autosave.json"));
+    // ...and the save that followed removed the autosave.
+    CHECK_FALSE(std::filesystem::exists(autosave));
+}
+
+} // namespace platefit

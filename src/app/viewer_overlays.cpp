@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "app/ui_colours.h"
+#include "app/ui_prompt.h"
 #include "app/viewer_app.h"
 
 namespace platefit {
@@ -110,13 +111,11 @@ void ViewerApp::drawQuitPrompt()
     if (!m_askingToQuit && !m_pendingOpen) {
         return;
     }
-    ImGui::OpenPopup("Unsaved plan");
-    if (!ImGui::BeginPopupModal("Unsaved plan", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (!beginPrompt("Unsaved plan", 480.0f)) {
         return;
     }
     const bool quitting = m_askingToQuit; // else another file is to be opened in its place
     ImGui::TextUnformatted("The plan has changed since it was saved.");
-    ImGui::TextDisabled("Save plan writes %s", m_planPath.c_str());
     auto close = [this] {
         m_askingToQuit = false;
         ImGui::CloseCurrentPopup();
@@ -157,6 +156,7 @@ void ViewerApp::drawQuitPrompt()
         close();
         m_pendingOpen.reset();
     }
+    promptNote(("Save plan writes " + m_planPath).c_str());
     ImGui::EndPopup();
 }
 

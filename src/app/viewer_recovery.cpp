@@ -9,6 +9,7 @@
 
 #include <imgui.h>
 
+#include "app/ui_prompt.h"
 #include "app/viewer_app.h"
 
 namespace platefit {
@@ -136,14 +137,7 @@ void ViewerApp::drawRestorePrompt()
     if (!m_restoreOffer) {
         return;
     }
-    ImGui::OpenPopup("Unsaved work");
-    // Its top and width fixed and the file's line last: the buttons stay where they are whatever its name.
-    const ImVec2 display = ImGui::GetIO().DisplaySize;
-    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.35f), ImGuiCond_Always,
-                            ImVec2(0.5f, 0.0f));
-    ImGui::SetNextWindowSize(ImVec2(420, 0));
-    if (!ImGui::BeginPopupModal("Unsaved work", nullptr,
-                                ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove)) {
+    if (!beginPrompt("Unsaved work", 420.0f)) {
         return;
     }
     ImGui::TextWrapped("This plan has changes that were saved automatically after the plan itself: "
@@ -162,13 +156,7 @@ void ViewerApp::drawRestorePrompt()
         report("the autosaved changes were discarded");
     }
     if (m_restoreOffer) {
-        ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("%s, written %s", m_restoreOffer->filename().string().c_str(),
-                            writtenAgo(*m_restoreOffer).c_str());
-        ImGui::PopTextWrapPos();
-        if (ImGui::IsItemHovered()) {
-            ImGui::SetTooltip("%s", m_restoreOffer->string().c_str());
-        }
+        promptNote((m_restoreOffer->string() + ", written " + writtenAgo(*m_restoreOffer)).c_str());
     }
     ImGui::EndPopup();
 }

@@ -290,18 +290,19 @@ TEST_CASE("closing the window with an unsaved plate asks: save and quit, or quit
     auto folder = test::scratchDir("viewer_close");
     const CoronalBox box(folder);
     const std::filesystem::path plan = folder / "box_plan.json"; // the viewer's default path
-    // The prompt's buttons at 1000x700 (re-measure them on a screenshot when it changes).
+    // The prompt's buttons at 1000x700: its top is at 35% of the window (re-measure them on a
+    // screenshot when it changes).
     const std::string common =
         "'" + std::string(PLATEFIT_WM_CLOSE) + "' " + quoted(box.file) + " 0,-20,0 1000x700 ";
 
-    REQUIRE(drive("drive_close.sh", common + "357 379 " + quoted(folder)) == 0); // Save plan and quit
+    REQUIRE(drive("drive_close.sh", common + "357 305 " + quoted(folder)) == 0); // Save plan and quit
     auto saved = loadPlan(plan);
     REQUIRE(saved.ok());
     REQUIRE(saved->plates.size() == 1);
     CHECK(glm::distance(saved->plates[0].center, glm::vec3(0.0f, -20.0f, 0.0f)) < 1e-3f);
 
     std::filesystem::remove(plan);
-    REQUIRE(drive("drive_close.sh", common + "535 379 " + quoted(folder)) == 0); // Quit without saving
+    REQUIRE(drive("drive_close.sh", common + "535 305 " + quoted(folder)) == 0); // Quit without saving
     CHECK_FALSE(std::filesystem::exists(plan));
 }
 

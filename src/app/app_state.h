@@ -36,6 +36,8 @@ struct PlateSlot {
 // The plan being edited as an undo step keeps it: the bone (its surface shared,
 // so a step at another threshold holds the old surface without a copy) and
 // every plate with its baseline and built shell, so going back rebuilds nothing.
+// A new part of the plan (fracture lines) goes here too, and into snapshot()
+// and restore(); its edits are then undone like any other (EditKind::FractureLine).
 struct PlanSnapshot {
     Bone bone;
     PlateSlot current;

@@ -2,6 +2,7 @@
 #include "app/autosave.h"
 
 #include <cstdio>
+#include <exception>
 #include <functional>
 #include <string>
 #include <system_error>
@@ -31,7 +32,8 @@ AutosavePlaces autosavePlaces(const std::filesystem::path& plan, const std::file
     if (!stateFolder.empty()) {
         // The state folder holds the autosaves of every folder that cannot be
         // written: the name carries a hash of the plan's whole path.
-        const std::string whole = std::filesystem::absolute(places.beside).lexically_normal().string();
+        std::error_code ec;
+        const std::string whole = std::filesystem::absolute(places.beside, ec).lexically_normal().string();
         char hash[17];
         std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(whole));
         places.fallback = stateFolder / (plan.stem().string() + "-" + hash + suffix);
@@ -82,10 +84,21 @@ void Autosave::changed(Clock::time_point now)
     }
 }
 
+// savePlan, whatever goes wrong: the autosave runs unasked, so it must never
+// take the plan down with it (a file name JSON cannot hold, memory running out).
+Status Autosave::writeTo(const Plan& plan, const std::filesystem::path& path)
+{
+    try {
+        return savePlan(plan, path);
+    } catch (const std::exception& error) {
+        return fail("cannot write " + path.string() + ": " + error.what());
+    }
+}
+
 Expected<std::filesystem::path> Autosave::write(const Plan& plan)
 {
     m_due.reset();
-    Status beside = savePlan(plan, m_places.beside);
+    Status beside = writeTo(plan, m_places.beside);
     if (beside) {
         return m_places.beside;
     }
@@ -94,7 +107,7 @@ Expected<std::filesystem::path> Autosave::write(const Plan& plan)
     }
     std::error_code ec;
     std::filesystem::create_directories(m_places.fallback.parent_path(), ec);
-    if (Status inState = savePlan(plan, m_places.fallback); !inState) {
+    if (Status inState = writeTo(plan, m_places.fallback); !inState) {
         return fail("cannot autosave the plan: " + beside.error() + "; " + inState.error());
     }
     return m_places.fallback;

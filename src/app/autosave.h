@@ -62,6 +62,8 @@ public:
     void remove();
 
 private:
+    static Status writeTo(const Plan& plan, const std::filesystem::path& path);
+
     std::filesystem::path m_stateFolder;
     AutosavePlaces m_places;
     std::optional<Clock::time_point> m_due;

@@ -2,8 +2,9 @@
 // edits undone (Ctrl+Z twice and the Undo button) give back, byte for byte,
 // the plan JSON saved before each, and redone (Ctrl+Shift+Z, Ctrl+Y, the Redo
 // button) the JSON after each; a viewer killed with SIGKILL after Keep is
-// started again, restores the autosave and finds the plates as they were.
-// Skips when xdotool or Xvfb is missing.
+// started again, restores the autosave and finds the plates as they were;
+// opening another plan with an unsaved plate asks first (Cancel keeps the
+// plate, Open without saving opens the other). Skips when xdotool or Xvfb is missing.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <glm/glm.hpp>
 
 #include "geometry/file_io.h"
+#include "geometry/mesh_io.h"
 #include "planning/plan.h"
 #include "support/test_files.h"
 #include "viewer_drive.h"
@@ -26,10 +28,11 @@ using test::degreesBetween;
 using test::drive;
 using test::quoted;
 
-// The Undo and Redo buttons at the top right of the panel, and the restore
-// prompt's Restore button, at 1000x700 (re-measure them on a screenshot when
-// the panel or the prompt changes).
-const glm::ivec2 undoButton(249, 17), redoButton(304, 17), restoreButton(398, 335);
+// The Undo and Redo buttons at the top right of the panel (where they are with
+// the panel's scroll bar and without), and the restore prompt's Restore
+// button, at 1000x700 (re-measure them on a screenshot when the panel or the
+// prompt changes).
+const glm::ivec2 undoButton(242, 17), redoButton(298, 17), restoreButton(398, 335);
 
 std::string text(const std::filesystem::path& path)
 {
@@ -118,6 +121,47 @@ TEST_CASE(
     CHECK(text(plan) == text(folder / "autosave.json"));
     // ...and the save that followed removed the autosave.
     CHECK_FALSE(std::filesystem::exists(autosave));
+}
+
+TEST_CASE("opening another plan with an unsaved plate asks first: Cancel keeps it, Open without saving opens")
+{
+    if (!canDriveX()) {
+        return;
+    }
+    auto folder = test::scratchDir("viewer_open_prompt");
+    const CoronalBox box(folder);
+    // The plan the Open plan button opens (the plan field's default path): another plate on the box.
+    Plan other;
+    other.meshPath = box.file;
+    PlannedPlate plate;
+    plate.article = "M-4322";
+    plate.center = {10.0f, -20.0f, -10.0f};
+    plate.kept = true;
+    other.plates = {plate};
+    const std::filesystem::path plan = folder / "box_plan.json";
+    REQUIRE(savePlan(other, plan).ok());
+    const std::filesystem::path exported = folder / "box_plates.stl";
+
+    // At 1000x800 (no panel scrolling): the panel's Open plan button and the
+    // prompt's Cancel and Open without saving (re-measure them on a screenshot
+    // when the panel or the prompt changes).
+    REQUIRE(drive("drive_open_prompt.sh", quoted(box.file) + " 0,-20,0 1000x800 250 662 677 340 535 340 " +
+                                              quoted(plan) + " " + quoted(exported) + " " + quoted(folder)) ==
+            0);
+
+    // Cancelled: the unsaved M-4138 at (0, -20, 0) was still the plan that was exported.
+    auto plates = loadMesh(exported);
+    REQUIRE(plates.ok());
+    REQUIRE_FALSE(plates->mesh.positions.empty());
+    for (const glm::vec3& p : plates->mesh.positions) {
+        REQUIRE(glm::distance(p, glm::vec3(0.0f, -20.0f, 0.0f)) < 15.0f); // 23 mm long: not the 35 mm one
+    }
+    // Opened without saving: the other plan, as it was.
+    auto opened = loadPlan(plan);
+    REQUIRE(opened.ok());
+    REQUIRE(opened->plates.size() == 1);
+    CHECK(opened->plates[0].article == "M-4322");
+    CHECK(glm::distance(opened->plates[0].center, plate.center) < 1e-3f);
 }
 
 } // namespace platefit

@@ -1,7 +1,8 @@
 // The whole program under a virtual display: the viewer opens a plan, renders
 // three frames and writes a screenshot; the plates must be there in gold, a run
-// with the bone alone must show none, and a CT volume opened without a threshold
-// must show its surface while the threshold is asked for.
+// with the bone alone must show none, a plan opens framed on its plates, and a
+// CT volume opened without a threshold must show its surface while the
+// threshold is asked for.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -96,6 +97,30 @@ TEST_CASE("the viewer shows a plan's plates in its screenshot")
     INFO("gold pixels with plates: " << plates << ", bone alone: " << none);
     CHECK(plates > 400);
     CHECK(none < 20);
+}
+
+TEST_CASE("a plan that opens frames its plates")
+{
+    auto folder = test::scratchDir("viewer_program_framed");
+    std::filesystem::path bone = folder / "wave.stl";
+    REQUIRE(writeStl(bone, test::sineWaveMesh(4.0f, 60.0f, 100.0f, 1.0f)).ok());
+    Plan plan;
+    plan.meshPath = bone;
+    PlannedPlate plate;
+    plate.article = "M-4138"; // 23 mm on a 100 mm bone
+    plate.center = {30.0f, 25.0f, 0.0f};
+    plate.kept = true;
+    plan.plates = {plate};
+    REQUIRE(savePlan(plan, folder / "plan.json").ok());
+    std::filesystem::path png = folder / "framed.png";
+    REQUIRE(runViewer("'" + (folder / "plan.json").string() + "' --view axial --screenshot '" + png.string() +
+                      "'") == 0);
+    // Framed with some bone around it, the plate is drawn at about 10 pixels per
+    // mm (23 x 5 mm of gold less its holes); the whole bone in view would give
+    // it about 3 pixels per mm, some 1,000 pixels.
+    int gold = goldPixels(png);
+    INFO("gold pixels: " << gold);
+    CHECK(gold > 4000);
 }
 
 TEST_CASE("a CT volume opened without a threshold is previewed while the threshold is asked for")

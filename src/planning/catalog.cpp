@@ -17,6 +17,18 @@ float PlateSpec::overallLength() const
     return std::accumulate(pitches.begin(), pitches.end(), 0.0f) + ringOuterDiameter;
 }
 
+float PlateSpec::middleOffset() const
+{
+    const std::vector<float> offsets = holeOffsets();
+    // The first bridge that ends past the centre holds it (or starts at it, when a
+    // hole sits at the centre).
+    std::size_t k = 0;
+    while (k + 2 < offsets.size() && !(offsets[k + 1] > 1e-4f)) {
+        ++k;
+    }
+    return 0.5f * (offsets[k] + offsets[k + 1]);
+}
+
 std::vector<float> PlateSpec::holeOffsets() const
 {
     std::vector<float> offsets{0.0f};
@@ -51,32 +63,32 @@ Expected<RingSet> builtinRings()
 }
 
 struct Contents {
-    std::vector<PlateSpec> plates;
+    ParsedCatalog parsed;
     RingSet rings;
 };
 
 Expected<Contents> readCatalog(std::string_view json, const std::string& source)
 {
-    Expected<std::vector<PlateSpec>> plates = parsePlates(json, source);
-    if (!plates) {
-        return fail(plates.error());
+    Expected<ParsedCatalog> parsed = parseCatalog(json, source);
+    if (!parsed) {
+        return fail(parsed.error());
     }
     Expected<RingSet> rings = builtinRings();
     if (!rings) {
         return fail(rings.error());
     }
-    for (const PlateSpec& plate : *plates) {
+    for (const PlateSpec& plate : parsed->plates) {
         if (Status fits = checkRingsFit(plate, *rings); !fits) {
             return fail("plate catalog '" + source + "': " + fits.error());
         }
     }
-    return Contents{std::move(*plates), std::move(*rings)};
+    return Contents{std::move(*parsed), std::move(*rings)};
 }
 
 } // namespace
 
-Catalog::Catalog(std::vector<PlateSpec> plates, RingSet rings)
-    : m_plates(std::move(plates)), m_rings(std::move(rings))
+Catalog::Catalog(std::vector<PlateSpec> plates, CatalogSettings settings, RingSet rings)
+    : m_plates(std::move(plates)), m_settings(settings), m_rings(std::move(rings))
 {
 }
 
@@ -86,7 +98,7 @@ Expected<Catalog> Catalog::builtin()
     if (!contents) {
         return fail(contents.error());
     }
-    return Catalog(std::move(contents->plates), std::move(contents->rings));
+    return Catalog(std::move(contents->parsed.plates), contents->parsed.settings, std::move(contents->rings));
 }
 
 Expected<Catalog> Catalog::fromFile(const std::filesystem::path& path)
@@ -100,7 +112,7 @@ Expected<Catalog> Catalog::fromFile(const std::filesystem::path& path)
     if (!contents) {
         return fail(contents.error());
     }
-    return Catalog(std::move(contents->plates), std::move(contents->rings));
+    return Catalog(std::move(contents->parsed.plates), contents->parsed.settings, std::move(contents->rings));
 }
 
 const PlateSpec* Catalog::find(const std::string& article) const

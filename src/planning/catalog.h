@@ -13,6 +13,41 @@
 
 namespace platefit {
 
+// What the plates of one system share: their screws and how tightly they bend.
+// A screw's length is measured from the plate's underside to its tip (the head
+// sits in the countersink).
+struct PlateSystem {
+    std::string name = "default";
+    float screwDiameter = 2.0f;
+    std::vector<float> screwLengths{4.0f, 5.0f, 6.0f, 7.0f, 8.0f}; // ascending, mm
+    float minBendRadius = 3.0f; // the smallest radius the plate is bent to, mm
+};
+
+// How far the path crosses a gap in the bone (a fracture, a hole) before it
+// gives up: a plate spans no more than this.
+struct PathLimits {
+    float maxSpan = 10.0f; // mm
+};
+
+// The thresholds of the fit's verdict, a surgeon's to change. `fits` needs all
+// of the fits* limits met and every hole on bone; `does not fit` is any fail*
+// limit exceeded or a hole with no bone; anything between is `check`.
+struct FitThresholds {
+    float fitsMaxGap = 1.5f;          // largest plate-bone gap, mm
+    float fitsMaxBendDeg = 15.0f;     // largest bend of one bridge
+    float fitsMaxPenetration = 0.05f; // deepest point of the plate inside the bone, mm
+    float failBendDeg = 45.0f;
+    float failPenetration = 0.3f;
+    float holeMaxGap = 2.0f;      // a hole farther than this from bone along its screw axis is not on bone
+    float screwBoneMargin = 0.5f; // a screw's tip stays this far inside the bone, mm
+};
+
+// The catalog-wide settings of plates.json, beside its plates.
+struct CatalogSettings {
+    PathLimits path;
+    FitThresholds fit;
+};
+
 struct PlateSpec {
     std::string article;        // "M-4322"
     std::string description;    // "Modus 2.0 straight plate, 6 holes"
@@ -22,6 +57,7 @@ struct PlateSpec {
     float holeDiameter = 2.1f;
     float countersinkDiameter = 3.6f;
     float barWidth = 2.0f;
+    PlateSystem system;
 
     int holes() const { return static_cast<int>(pitches.size()) + 1; }
     // Sum of pitches + ring outer diameter.
@@ -29,6 +65,10 @@ struct PlateSpec {
     // Signed arc length of each hole from the plate's centre (the middle of the
     // hole pattern), ascending.
     std::vector<float> holeOffsets() const;
+    // Where the plate's middle is, as an offset like holeOffsets(): the middle of
+    // the bridge at the centre (0 for an even number of holes; M-4320's long
+    // bridge), or of the bridge after the middle hole of an odd plate.
+    float middleOffset() const;
 };
 
 // An open rectangular loop of four vertices where a bridge joins a ring.
@@ -61,11 +101,14 @@ public:
     const std::vector<PlateSpec>& plates() const { return m_plates; }
     const PlateSpec* find(const std::string& article) const;
     const RingSet& rings() const { return m_rings; }
+    const PathLimits& path() const { return m_settings.path; }
+    const FitThresholds& fit() const { return m_settings.fit; }
 
 private:
-    Catalog(std::vector<PlateSpec> plates, RingSet rings);
+    Catalog(std::vector<PlateSpec> plates, CatalogSettings settings, RingSet rings);
 
     std::vector<PlateSpec> m_plates;
+    CatalogSettings m_settings;
     RingSet m_rings;
 };
 

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <tiny_obj_loader.h>
 
+#include "planning/catalog_settings.h"
+
 namespace platefit {
 
 namespace {
@@ -28,7 +30,8 @@ Expected<float> positiveField(const json& plate, const char* key, const std::str
     return value.get<float>();
 }
 
-Expected<PlateSpec> parsePlate(const json& plate, const std::string& where)
+Expected<PlateSpec> parsePlate(const json& plate, const std::vector<PlateSystem>& systems,
+                               const std::string& where)
 {
     if (!plate.is_object()) {
         return fail(where + ": must be an object");
@@ -72,12 +75,17 @@ Expected<PlateSpec> parsePlate(const json& plate, const std::string& where)
         return fail(named +
                     ": needs hole < countersink < ring outer diameter and bar width < ring outer diameter");
     }
+    Expected<PlateSystem> system = systemOfPlate(plate, systems, named);
+    if (!system) {
+        return fail(system.error());
+    }
+    spec.system = std::move(*system);
     return spec;
 }
 
 } // namespace
 
-Expected<std::vector<PlateSpec>> parsePlates(std::string_view text, const std::string& source)
+Expected<ParsedCatalog> parseCatalog(std::string_view text, const std::string& source)
 {
     json document;
     try {
@@ -99,10 +107,18 @@ Expected<std::vector<PlateSpec>> parsePlates(std::string_view text, const std::s
     if (!document.contains("plates") || !document["plates"].is_array() || document["plates"].empty()) {
         return fail(where + ": field 'plates' must be a non-empty list");
     }
+    Expected<CatalogSettings> settings = parseCatalogSettings(document, where);
+    if (!settings) {
+        return fail(settings.error());
+    }
+    Expected<std::vector<PlateSystem>> systems = parsePlateSystems(document, where);
+    if (!systems) {
+        return fail(systems.error());
+    }
     std::vector<PlateSpec> plates;
     for (std::size_t i = 0; i < document["plates"].size(); ++i) {
         Expected<PlateSpec> plate =
-            parsePlate(document["plates"][i], where + ": plate " + std::to_string(i + 1));
+            parsePlate(document["plates"][i], *systems, where + ": plate " + std::to_string(i + 1));
         if (!plate) {
             return fail(plate.error());
         }
@@ -113,7 +129,16 @@ Expected<std::vector<PlateSpec>> parsePlates(std::string_view text, const std::s
         }
         plates.push_back(std::move(*plate));
     }
-    return plates;
+    return ParsedCatalog{std::move(plates), *settings};
+}
+
+Expected<std::vector<PlateSpec>> parsePlates(std::string_view text, const std::string& source)
+{
+    Expected<ParsedCatalog> parsed = parseCatalog(text, source);
+    if (!parsed) {
+        return fail(parsed.error());
+    }
+    return std::move(parsed->plates);
 }
 
 std::string portName(const glm::vec3& axis)

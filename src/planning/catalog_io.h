@@ -13,7 +13,14 @@ namespace platefit {
 
 inline constexpr int plateCatalogFormatVersion = 1;
 
+struct ParsedCatalog {
+    std::vector<PlateSpec> plates;
+    CatalogSettings settings;
+};
+
 // Parses and validates a plates.json text; `source` names it in messages.
+Expected<ParsedCatalog> parseCatalog(std::string_view json, const std::string& source);
+// The same, its plates only.
 Expected<std::vector<PlateSpec>> parsePlates(std::string_view json, const std::string& source);
 
 // "port_-z" for the local axis -Z; ports run along the axes of the ring's frame.

@@ -47,6 +47,20 @@ Baseline centreOnly(const Placement& placement, std::string problem)
     return baseline;
 }
 
+// Joins one side's points (s >= 0, ordered outward) to the centre-out list
+// `joined`: the -D side reversed and negated in front, the +D side behind.
+void appendSide(std::vector<BaselineSample>& joined, std::vector<BaselineSample> side, int direction)
+{
+    if (direction > 0) {
+        joined.insert(joined.end(), side.begin(), side.end());
+        return;
+    }
+    for (auto& sample : side) {
+        sample.s = -sample.s;
+    }
+    joined.insert(joined.begin(), side.rbegin(), side.rend());
+}
+
 } // namespace
 
 namespace baseline_detail {
@@ -130,8 +144,11 @@ Baseline computeBaseline(const Surface& surface, const BaselineRequest& request)
     }
 
     Baseline baseline = centreOnly(placement, {});
+    baseline.trace = baseline.samples;
     for (const int side : {-1, 1}) {
-        SideRequest sideRequest{placement, side, halfLength, accuracy, {}};
+        // The stretch to cover, shift +- halfLength, seen from this side.
+        const float sideLength = std::max(0.0f, halfLength + float(side) * request.shift);
+        SideRequest sideRequest{placement, side, sideLength, accuracy, {}, std::max(0.0f, request.maxSpan)};
         for (const auto& marker : request.markers) {
             if (float(side) * marker.s > 1e-6f) {
                 sideRequest.markers.push_back(marker);
@@ -142,23 +159,31 @@ Baseline computeBaseline(const Surface& surface, const BaselineRequest& request)
         const SidePath path = request.method == BaselineMethod::Walk
                                   ? baseline_detail::walkSide(surface, sideRequest)
                                   : baseline_detail::cascadeSide(surface, sideRequest);
-        std::vector<BaselineSample> samples = baseline_detail::resampleSide(path, accuracy, halfLength);
+        std::vector<BaselineSample> samples = baseline_detail::resampleSide(path, accuracy, sideLength);
         const float reached = path.points.back().s;
-        if (!path.problem.empty() && reached < halfLength - 1e-3f) {
+        if (!path.problem.empty() && reached < sideLength - 1e-3f) {
             baseline.problem += (baseline.problem.empty() ? "" : "; ") + path.problem;
             if (!baseline.end || reached < baseline.end->distance) {
                 baseline.end = SurfaceEnd{side, reached};
             }
         }
-        if (side < 0) {
-            for (auto& sample : samples) {
-                sample.s = -sample.s;
+        appendSide(baseline.samples, std::move(samples), side);
+        std::vector<BaselineSample> trace;
+        float traced = 0.0f;
+        for (std::size_t i = 1; i < path.points.size(); ++i) {
+            // A step pulled back to the rim it stood on adds no length: one point there.
+            if (path.points[i].s > traced + 1e-5f) {
+                trace.push_back({path.points[i].p, path.points[i].n, path.points[i].s});
+                traced = path.points[i].s;
             }
-            baseline.samples.insert(baseline.samples.begin(), samples.rbegin(), samples.rend());
-        } else {
-            baseline.samples.insert(baseline.samples.end(), samples.begin(), samples.end());
+        }
+        appendSide(baseline.trace, std::move(trace), side);
+        for (const Span& span : path.spans) {
+            baseline.spans.push_back(side > 0 ? span : Span{-span.toS, -span.fromS});
         }
     }
+    std::sort(baseline.spans.begin(), baseline.spans.end(),
+              [](const Span& a, const Span& b) { return a.fromS < b.fromS; });
     return baseline;
 }
 

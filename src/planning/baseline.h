@@ -1,6 +1,7 @@
 // The baseline: the polyline on the bone along which a plate lies, sampled every
 // `accuracy` mm, each sample with its surface normal and signed arc length from
-// the centre (negative toward -D, positive toward +D).
+// the centre (negative toward -D, positive toward +D). Where the bone has a gap
+// (a fracture, a hole) the path runs straight across it: a span.
 #pragma once
 
 #include <optional>
@@ -37,16 +38,32 @@ struct EditedMarker {
 
 struct BaselineRequest {
     Placement placement;
-    float halfLength = 0.0f; // arc length to cover on each side of the centre, mm
+    float halfLength = 0.0f; // arc length to cover on each side of the middle, mm
     float accuracy = 1.0f;   // sample spacing, mm
     BaselineMethod method = BaselineMethod::Walk;
     std::vector<EditedMarker> markers;
+    // Arc length from the centre to the middle of the stretch to cover (a plate
+    // slid along its path): the baseline covers shift +- halfLength.
+    float shift = 0.0f;
+    // The widest gap the path crosses, mm; 0 ends the path at the first gap.
+    float maxSpan = 0.0f;
 };
 
 struct BaselineSample {
     glm::vec3 p{0.0f};
     glm::vec3 n{0.0f, 0.0f, 1.0f};
     float s = 0.0f;
+};
+
+// A stretch of the path over no bone: it left the surface at fromS and met it
+// again at toS (fromS < toS, both signed arc lengths).
+struct Span {
+    float fromS = 0.0f;
+    float toS = 0.0f;
+
+    float middle() const { return 0.5f * (fromS + toS); }
+    float width() const { return toS - fromS; }
+    bool contains(float s) const { return s > fromS && s < toS; }
 };
 
 // Where the surface gave out (a hole, the edge of the mesh, a grazing ray).
@@ -57,6 +74,8 @@ struct SurfaceEnd {
 
 struct Baseline {
     std::vector<BaselineSample> samples; // ordered by s, always contains s = 0
+    std::vector<BaselineSample> trace;   // the fine path the samples were taken from, ordered by s
+    std::vector<Span> spans;             // ordered by s
     std::optional<SurfaceEnd> end;       // set when the surface ended before halfLength
     std::string problem;                 // human message, empty when complete:
                                          // "surface ends 8.4 mm from the centre toward +D"

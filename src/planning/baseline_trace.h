@@ -24,10 +24,12 @@ struct SideRequest {
     float halfLength = 0.0f;
     float accuracy = 1.0f;
     std::vector<EditedMarker> markers; // this side's only, nearest the centre first
+    float maxSpan = 0.0f;
 };
 
 struct SidePath {
     std::vector<PathPoint> points; // points[0] is the centre
+    std::vector<Span> spans;       // gaps crossed, in this side's arc length (s >= 0)
     std::string problem;           // why tracing stopped early; empty when it did not
 };
 

@@ -1,7 +1,8 @@
 // The walk: march along the surface in steps shorter than the sample spacing,
 // pull each step back onto the surface with a closest-point query of a radius
 // just over the step (so it can never reach another sheet), and carry the
-// direction along by projecting it onto the new tangent plane.
+// direction along by projecting it onto the new tangent plane. Where the
+// surface ends ahead, go on straight and look for bone again (a span).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,10 @@ const float kMinPullAlongNormal = std::cos(glm::radians(70.0f));
 constexpr float kMeasurablePull = 0.2f;
 
 enum class StepResult { Moved, SurfaceEnds, FoldsAway };
+
+// Across a gap the straight line may miss the bone beyond by this much (its
+// curve, a fragment that sits a little higher or lower) and still meet it.
+constexpr float kSpanSearchRadius = 1.0f;
 
 // A chord whose midpoint is off both end facets' planes by more than this, on
 // the same side, cuts across a crease of the mesh.
@@ -66,12 +71,42 @@ std::optional<glm::vec3> creaseBetween(const glm::vec3& a, const glm::vec3& face
 
 class Walker {
 public:
-    Walker(const Surface& surface, float step, std::vector<PathPoint>& points)
-        : m_surface(surface), m_step(step), m_points(points)
+    Walker(const Surface& surface, float step, float maxSpan, SidePath& path)
+        : m_surface(surface), m_step(step), m_maxSpan(maxSpan), m_points(path.points), m_spans(path.spans)
     {
     }
 
     float step() const { return m_step; }
+
+    // Straight on from the state along its tangent, a step at a time, until bone
+    // lies under (or over) the line again within the largest span; the state then
+    // stands on it and the stretch is a span. False when there is none.
+    bool crossGap(WalkState& state)
+    {
+        for (int k = 1; float(k) * m_step <= m_maxSpan + 1e-4f; ++k) {
+            const glm::vec3 q = state.p + float(k) * m_step * state.d;
+            const auto hit = m_surface.closestPoint(q, kSpanSearchRadius);
+            // Bone behind (the rim just left) or ahead (a wall) is not under the
+            // line; bone facing another way is another sheet.
+            if (!hit || std::abs(glm::dot(q - hit->point, state.d)) > 0.5f * m_step ||
+                glm::dot(hit->normal, state.n) < kMinNormalAgreement) {
+                continue;
+            }
+            const float from = state.s;
+            state.s += glm::distance(hit->point, state.p);
+            state.p = hit->point;
+            state.n = hit->normal;
+            state.facet = m_surface.faceNormal(hit->triangle);
+            const glm::vec3 d = tangential(state.d, state.n);
+            if (glm::length(d) > 1e-6f) {
+                state.d = glm::normalize(d);
+            }
+            m_points.push_back({state.p, state.n, state.s, false});
+            m_spans.push_back({from, state.s});
+            return true;
+        }
+        return false;
+    }
 
     // One step of `length` from the state along the unit tangent `heading`.
     StepResult advance(WalkState& state, const glm::vec3& heading, float length)
@@ -112,7 +147,9 @@ public:
 private:
     const Surface& m_surface;
     float m_step;
+    float m_maxSpan;
     std::vector<PathPoint>& m_points;
+    std::vector<Span>& m_spans;
 };
 
 std::string stepProblem(StepResult result, float distance, int side)
@@ -134,7 +171,7 @@ std::optional<std::string> walkOn(Walker& walker, WalkState& state, float target
             return endMessage("the walk stalls", state.s, side);
         }
         const StepResult result = walker.advance(state, state.d, walker.step());
-        if (result != StepResult::Moved) {
+        if (result != StepResult::Moved && !walker.crossGap(state)) {
             return stepProblem(result, state.s, side);
         }
     }
@@ -171,7 +208,7 @@ std::optional<std::string> walkTo(Walker& walker, WalkState& state, const Edited
             return std::string(label) + " cannot be reached along the surface";
         }
         const StepResult result = walker.advance(state, glm::normalize(heading), walker.step());
-        if (result != StepResult::Moved) {
+        if (result != StepResult::Moved && !walker.crossGap(state)) {
             return stepProblem(result, state.s, side);
         }
     }
@@ -184,7 +221,7 @@ SidePath walkSide(const Surface& surface, const SideRequest& request)
     SidePath path;
     const Placement& placement = request.placement;
     path.points.push_back({placement.center, placement.normal, 0.0f, true});
-    Walker walker(surface, std::min(0.25f, 0.25f * request.accuracy), path.points);
+    Walker walker(surface, std::min(0.25f, 0.25f * request.accuracy), request.maxSpan, path);
     const auto onSurface = surface.closestPoint(placement.center, 0.01f);
     const glm::vec3 facet = onSurface ? surface.faceNormal(onSurface->triangle) : placement.normal;
     WalkState state{placement.center, placement.normal, facet, float(request.side) * placement.direction,

@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace platefit::test {
@@ -38,9 +39,14 @@ void checkWellFormed(const Surface& surface, const Baseline& baseline, float spa
     for (std::size_t i = 0; i < baseline.samples.size(); ++i) {
         const BaselineSample& sample = baseline.samples[i];
         centres += sample.s == 0.0f;
-        const auto onMesh = surface.closestPoint(sample.p, 1.0f);
+        // Across a span the path runs straight over the gap, off the mesh.
+        const bool overSpan =
+            std::any_of(baseline.spans.begin(), baseline.spans.end(), [&](const Span& span) {
+                return sample.s > span.fromS + 1e-4f && sample.s < span.toS - 1e-4f;
+            });
+        const auto onMesh = surface.closestPoint(sample.p, overSpan ? 100.0f : 1.0f);
         REQUIRE(onMesh);
-        CHECK(onMesh->distance < 0.01f);
+        CHECK((overSpan || onMesh->distance < 0.01f));
         CHECK(glm::length(sample.n) == doctest::Approx(1.0f));
         if (i > 0) {
             const BaselineSample& previous = baseline.samples[i - 1];

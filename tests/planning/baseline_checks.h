@@ -16,9 +16,10 @@ float degreesBetween(const glm::vec3& a, const glm::vec3& b);
 Baseline trace(const Surface& surface, glm::vec3 centre, glm::vec3 normal, glm::vec3 direction,
                BaselineMethod method = BaselineMethod::Walk, float halfLength = kHalfLength);
 
-// Ordered by s with one s = 0; each sample on the mesh (< 0.01 mm) with a unit
-// normal; no two consecutive samples more than spacing + tolerance apart; and
-// when complete, all spacing (+- tolerance) apart, covering +-halfLength.
+// Ordered by s with one s = 0; each sample on the mesh (< 0.01 mm; a sample over
+// a span anywhere) with a unit normal; no two consecutive samples more than
+// spacing + tolerance apart; and when complete, all spacing (+- tolerance)
+// apart, covering +-halfLength.
 void checkWellFormed(const Surface& surface, const Baseline& baseline, float spacing = 1.0f,
                      float tolerance = 0.05f, float halfLength = kHalfLength);
 

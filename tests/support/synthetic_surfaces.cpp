@@ -111,6 +111,17 @@ TriMesh planeWithHoleMesh(float size, float holeHalfWidth, float cellSize)
         size, cellSize, [](float, float) { return 0.0f; }, keep);
 }
 
+TriMesh slotPlaneMesh(float size, float slotHalfWidth, float cellSize)
+{
+    const int n = cellCount(size, cellSize);
+    const float cell = size / float(n);
+    const auto keep = [&](int i, int) {
+        return std::abs(-0.5f * size + (float(i) + 0.5f) * cell) > slotHalfWidth;
+    };
+    return heightField(
+        size, cellSize, [](float, float) { return 0.0f; }, keep);
+}
+
 TriMesh sineWaveMesh(float amplitude, float wavelength, float size, float cellSize)
 {
     return heightField(

@@ -17,6 +17,10 @@ TriMesh planeMesh(float size = 100.0f, float cellSize = 1.0f);
 // is made of whole cells). Open, with an inner boundary at the hole's rim.
 TriMesh planeWithHoleMesh(float size = 100.0f, float holeHalfWidth = 5.0f, float cellSize = 1.0f);
 
+// The plane above with a slot |x| < slotHalfWidth cut across it (two half
+// planes; whole cells, so slotHalfWidth should be a multiple of cellSize). Open.
+TriMesh slotPlaneMesh(float size = 100.0f, float slotHalfWidth = 1.5f, float cellSize = 0.5f);
+
 // Icosphere centred at the origin; vertices on the sphere, facets inside it.
 // At 6 subdivisions (81,920 triangles) of r = 50 no point of the mesh is more
 // than 0.005 mm inside the sphere. Closed.

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "planning/baseline_trace.h"
+#include "planning/plate_centreline.h"
 
 namespace platefit {
 
@@ -47,6 +48,25 @@ Baseline centreOnly(const Placement& placement, std::string problem)
     return baseline;
 }
 
+// A groove takes the path down and up again; this many retraces cover any the
+// plate can span.
+constexpr int kCoveringRounds = 4;
+
+SidePath traceSide(const Surface& surface, const BaselineRequest& request, const Placement& placement,
+                   int side, float length)
+{
+    SideRequest sideRequest{placement, side, length, request.accuracy, {}, std::max(0.0f, request.maxSpan)};
+    for (const auto& marker : request.markers) {
+        if (float(side) * marker.s > 1e-6f) {
+            sideRequest.markers.push_back(marker);
+        }
+    }
+    std::sort(sideRequest.markers.begin(), sideRequest.markers.end(),
+              [](const EditedMarker& a, const EditedMarker& b) { return std::abs(a.s) < std::abs(b.s); });
+    return request.method == BaselineMethod::Walk ? baseline_detail::walkSide(surface, sideRequest)
+                                                  : baseline_detail::cascadeSide(surface, sideRequest);
+}
+
 // Joins one side's points (s >= 0, ordered outward) to the centre-out list
 // `joined`: the -D side reversed and negated in front, the +D side behind.
 void appendSide(std::vector<BaselineSample>& joined, std::vector<BaselineSample> side, int direction)
@@ -59,6 +79,34 @@ void appendSide(std::vector<BaselineSample>& joined, std::vector<BaselineSample>
         sample.s = -sample.s;
     }
     joined.insert(joined.begin(), side.rbegin(), side.rend());
+}
+
+// Adds a traced side to the baseline: its samples, trace, spans and problem.
+void addSide(Baseline& baseline, const SidePath& path, int side, float length, float accuracy)
+{
+    const float reached = path.points.back().s;
+    if (!path.problem.empty() && reached < length - 1e-3f) {
+        baseline.problem += (baseline.problem.empty() ? "" : "; ") + path.problem;
+        if (!baseline.end || reached < baseline.end->distance) {
+            baseline.end = SurfaceEnd{side, reached};
+        }
+    }
+    appendSide(baseline.samples, baseline_detail::resampleSide(path, accuracy, length), side);
+    std::vector<BaselineSample> trace;
+    float traced = 0.0f;
+    for (std::size_t i = 1; i < path.points.size(); ++i) {
+        // A step pulled back to the rim it stood on adds no length: one point there.
+        if (path.points[i].s > traced + 1e-5f) {
+            trace.push_back({path.points[i].p, path.points[i].n, path.points[i].s});
+            traced = path.points[i].s;
+        }
+    }
+    appendSide(baseline.trace, std::move(trace), side);
+    for (const Span& span : path.spans) {
+        baseline.spans.push_back(side > 0 ? span : Span{-span.toS, -span.fromS});
+    }
+    std::sort(baseline.spans.begin(), baseline.spans.end(),
+              [](const Span& a, const Span& b) { return a.fromS < b.fromS; });
 }
 
 } // namespace
@@ -143,48 +191,37 @@ Baseline computeBaseline(const Surface& surface, const BaselineRequest& request)
         return centreOnly(placement, "the baseline length must be a non-negative number of mm");
     }
 
-    Baseline baseline = centreOnly(placement, {});
-    baseline.trace = baseline.samples;
-    for (const int side : {-1, 1}) {
-        // The stretch to cover, shift +- halfLength, seen from this side.
-        const float sideLength = std::max(0.0f, halfLength + float(side) * request.shift);
-        SideRequest sideRequest{placement, side, sideLength, accuracy, {}, std::max(0.0f, request.maxSpan)};
-        for (const auto& marker : request.markers) {
-            if (float(side) * marker.s > 1e-6f) {
-                sideRequest.markers.push_back(marker);
+    // Each side traced once, and again further when the plate's centreline
+    // (shorter than the path over a groove) does not yet cover it.
+    float lengths[2] = {std::max(0.0f, halfLength - request.shift),
+                        std::max(0.0f, halfLength + request.shift)};
+    SidePath paths[2] = {traceSide(surface, request, placement, -1, lengths[0]),
+                         traceSide(surface, request, placement, 1, lengths[1])};
+    for (int round = 0;; ++round) {
+        Baseline baseline = centreOnly(placement, {});
+        baseline.trace = baseline.samples;
+        addSide(baseline, paths[0], -1, lengths[0], accuracy);
+        addSide(baseline, paths[1], 1, lengths[1], accuracy);
+        if (!(request.closingRadius > 0.0f)) {
+            return baseline;
+        }
+        baseline.centreline = closePath(baseline, request.closingRadius);
+        const float middle = sigmaOfS(baseline.centreline, request.shift);
+        const float shortBy[2] = {baseline.centreline.front().sigma - (middle - halfLength),
+                                  middle + halfLength - baseline.centreline.back().sigma};
+        bool extended = false;
+        for (const int k : {0, 1}) {
+            // A side that ended early stays as it is: its problem says why.
+            if (shortBy[k] > 1e-3f && paths[k].problem.empty() && round < kCoveringRounds) {
+                lengths[k] += shortBy[k] + accuracy;
+                paths[k] = traceSide(surface, request, placement, 2 * k - 1, lengths[k]);
+                extended = true;
             }
         }
-        std::sort(sideRequest.markers.begin(), sideRequest.markers.end(),
-                  [](const EditedMarker& a, const EditedMarker& b) { return std::abs(a.s) < std::abs(b.s); });
-        const SidePath path = request.method == BaselineMethod::Walk
-                                  ? baseline_detail::walkSide(surface, sideRequest)
-                                  : baseline_detail::cascadeSide(surface, sideRequest);
-        std::vector<BaselineSample> samples = baseline_detail::resampleSide(path, accuracy, sideLength);
-        const float reached = path.points.back().s;
-        if (!path.problem.empty() && reached < sideLength - 1e-3f) {
-            baseline.problem += (baseline.problem.empty() ? "" : "; ") + path.problem;
-            if (!baseline.end || reached < baseline.end->distance) {
-                baseline.end = SurfaceEnd{side, reached};
-            }
-        }
-        appendSide(baseline.samples, std::move(samples), side);
-        std::vector<BaselineSample> trace;
-        float traced = 0.0f;
-        for (std::size_t i = 1; i < path.points.size(); ++i) {
-            // A step pulled back to the rim it stood on adds no length: one point there.
-            if (path.points[i].s > traced + 1e-5f) {
-                trace.push_back({path.points[i].p, path.points[i].n, path.points[i].s});
-                traced = path.points[i].s;
-            }
-        }
-        appendSide(baseline.trace, std::move(trace), side);
-        for (const Span& span : path.spans) {
-            baseline.spans.push_back(side > 0 ? span : Span{-span.toS, -span.fromS});
+        if (!extended) {
+            return baseline;
         }
     }
-    std::sort(baseline.spans.begin(), baseline.spans.end(),
-              [](const Span& a, const Span& b) { return a.fromS < b.fromS; });
-    return baseline;
 }
 
 } // namespace platefit

@@ -47,6 +47,10 @@ struct BaselineRequest {
     float shift = 0.0f;
     // The widest gap the path crosses, mm; 0 ends the path at the first gap.
     float maxSpan = 0.0f;
+    // The plate's smallest bend radius, mm: with it the baseline also holds the
+    // plate's centreline (the path closed by a circle of this radius) and covers
+    // shift +- halfLength along that centreline; 0: neither.
+    float closingRadius = 0.0f;
 };
 
 struct BaselineSample {
@@ -66,6 +70,19 @@ struct Span {
     bool contains(float s) const { return s > fromS && s < toS; }
 };
 
+// A point of the plate's centreline: the bone path closed by a rolling circle
+// (see plate_centreline.h). It follows convex bone, lies across grooves, gaps
+// and concave corners the circle cannot enter, and is where the plate's
+// underside runs.
+struct CentrelinePoint {
+    glm::vec3 p{0.0f};
+    glm::vec3 n{0.0f, 0.0f, 1.0f}; // unit, away from the bone, perpendicular to t
+    glm::vec3 t{1.0f, 0.0f, 0.0f}; // unit, toward +s
+    float sigma = 0.0f;            // arc length along the centreline; 0 over s = 0
+    float s = 0.0f;                // arc length of the bone path under it
+    bool onPath = true;            // on the bone path itself (false: lifted across a groove or corner)
+};
+
 // Where the surface gave out (a hole, the edge of the mesh, a grazing ray).
 struct SurfaceEnd {
     int side = 1;          // +1 toward +D, -1 toward -D
@@ -73,12 +90,13 @@ struct SurfaceEnd {
 };
 
 struct Baseline {
-    std::vector<BaselineSample> samples; // ordered by s, always contains s = 0
-    std::vector<BaselineSample> trace;   // the fine path the samples were taken from, ordered by s
-    std::vector<Span> spans;             // ordered by s
-    std::optional<SurfaceEnd> end;       // set when the surface ended before halfLength
-    std::string problem;                 // human message, empty when complete:
-                                         // "surface ends 8.4 mm from the centre toward +D"
+    std::vector<BaselineSample> samples;     // ordered by s, always contains s = 0
+    std::vector<BaselineSample> trace;       // the fine path the samples were taken from, ordered by s
+    std::vector<Span> spans;                 // ordered by s
+    std::vector<CentrelinePoint> centreline; // empty unless the request gave a closing radius
+    std::optional<SurfaceEnd> end;           // set when the surface ended before halfLength
+    std::string problem;                     // human message, empty when complete:
+                                             // "surface ends 8.4 mm from the centre toward +D"
 
     bool complete() const { return problem.empty(); }
 };

@@ -233,4 +233,24 @@ TriMesh concaveCornerMesh(float cellSize)
     return finish(std::move(mesh));
 }
 
+TriMesh grooveMesh(float width, float depth, float size, float cellSize)
+{
+    const float h = 0.5f * size, w = 0.5f * width;
+    const int ny = cellCount(size, cellSize), nPlane = cellCount(h - w, cellSize),
+              nWall = cellCount(depth, cellSize), nFloor = cellCount(width, cellSize);
+    const auto Y = [&](int j) { return lattice(-h, h, ny, j); };
+    TriMesh mesh;
+    appendGrid(mesh, nPlane, ny, false,
+               [&](int i, int j) { return glm::vec3(lattice(-h, -w, nPlane, i), Y(j), 0.0f); });
+    appendGrid(mesh, nWall, ny, false,
+               [&](int i, int j) { return glm::vec3(-w, Y(j), lattice(0.0f, -depth, nWall, i)); });
+    appendGrid(mesh, nFloor, ny, false,
+               [&](int i, int j) { return glm::vec3(lattice(-w, w, nFloor, i), Y(j), -depth); });
+    appendGrid(mesh, nWall, ny, false,
+               [&](int i, int j) { return glm::vec3(w, Y(j), lattice(-depth, 0.0f, nWall, i)); });
+    appendGrid(mesh, nPlane, ny, false,
+               [&](int i, int j) { return glm::vec3(lattice(w, h, nPlane, i), Y(j), 0.0f); });
+    return finish(std::move(mesh));
+}
+
 } // namespace platefit::test

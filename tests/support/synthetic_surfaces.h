@@ -49,4 +49,9 @@ TriMesh boxEdgeMesh(float cellSize = 1.0f);
 // the wall x = 0 for z in [0, 60] (normal -X); y in [-30, 30]. One open sheet.
 TriMesh concaveCornerMesh(float cellSize = 1.0f);
 
+// The plane z = 0 (|x|, |y| <= size / 2) with a straight groove along Y: walls
+// x = -+width/2 down to the floor z = -depth. One open sheet, normal +Z on the
+// plane, toward the groove's inside on its walls.
+TriMesh grooveMesh(float width = 1.5f, float depth = 2.0f, float size = 100.0f, float cellSize = 0.5f);
+
 } // namespace platefit::test

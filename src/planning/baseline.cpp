@@ -200,6 +200,7 @@ Baseline computeBaseline(const Surface& surface, const BaselineRequest& request)
     for (int round = 0;; ++round) {
         Baseline baseline = centreOnly(placement, {});
         baseline.trace = baseline.samples;
+        baseline.shift = request.shift;
         addSide(baseline, paths[0], -1, lengths[0], accuracy);
         addSide(baseline, paths[1], 1, lengths[1], accuracy);
         if (!(request.closingRadius > 0.0f)) {

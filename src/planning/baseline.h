@@ -94,6 +94,7 @@ struct Baseline {
     std::vector<BaselineSample> trace;       // the fine path the samples were taken from, ordered by s
     std::vector<Span> spans;                 // ordered by s
     std::vector<CentrelinePoint> centreline; // empty unless the request gave a closing radius
+    float shift = 0.0f;                      // the middle of the stretch it covers (the request's)
     std::optional<SurfaceEnd> end;           // set when the surface ended before halfLength
     std::string problem;                     // human message, empty when complete:
                                              // "surface ends 8.4 mm from the centre toward +D"

@@ -1,30 +1,59 @@
-// The implant builder: ring elements placed at the hole positions along the
-// baseline, joined by bridges that follow the baseline samples. The output is one
-// closed, outward-oriented 2-manifold shell per plate.
+// The implant builder: rigid ring elements placed by arc length along the
+// plate's centreline and rested on the bone, joined by bridges that bend from
+// port to port and clear the bone. The output is one closed, outward-oriented
+// 2-manifold shell per plate, and what the fit measures it by.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "geometry/expected.h"
 #include "geometry/tri_mesh.h"
 #include "planning/baseline.h"
+#include "planning/bridge_bar.h"
 #include "planning/catalog.h"
 
 namespace platefit {
 
 struct ImplantRing {
-    glm::vec3 center{0.0f};    // where the ring's bone-facing side touches the bone
-    glm::vec3 normal{0.0f};    // plate normal there (away from the bone)
-    glm::vec3 screwAxis{0.0f}; // unit, into the bone (-normal for a plate on a flat spot)
-    float s = 0.0f;            // arc length along the baseline
+    glm::vec3 center{0.0f};    // centre of the ring's underside: the bottom of the hole
+    glm::vec3 normal{0.0f};    // its resting normal, away from the bone
+    glm::vec3 direction{0.0f}; // along the plate toward +s, perpendicular to normal
+    glm::vec3 screwAxis{0.0f}; // unit, into the bone (-normal)
+    float s = 0.0f;            // arc length of the bone path under the hole
+    float sigma = 0.0f;        // arc length along the plate's centreline
+    float lift = 0.0f;         // how far resting moved it off the centreline along its normal, mm
+    bool boneUnder = true;     // some bone under its footprint (always, without a surface)
+};
+
+struct ImplantBridge {
+    std::vector<BarFrame> frames; // its underside's middle line, port to port (both included)
+    float raised = 0.0f;          // the most it was raised to clear the bone, mm
+};
+
+// A shell vertex on the plate's underside: where the gap to the bone is measured.
+struct UndersideVertex {
+    std::uint32_t vertex = 0;
+    glm::vec3 normal{0.0f}; // the underside's normal there, toward the bone
+    float sigma = 0.0f;     // where it is along the centreline
 };
 
 struct Implant {
     TriMesh shell;
     std::vector<ImplantRing> rings;
+    std::vector<ImplantBridge> bridges; // bridges[i] joins rings[i] and rings[i + 1]
+    std::vector<UndersideVertex> underside;
+    std::vector<CentrelinePoint> centreline; // the one the plate is laid along
 };
 
-// Fails (with the reason) when the baseline is incomplete or too short for the plate.
+// Fails (with the reason) when the baseline is incomplete or too short for the
+// plate. The plate lies along the baseline's centreline (closed with the plate
+// system's bend radius when the baseline has none) with its middle over the
+// baseline's shift. Without a surface the baseline is all there is of the bone:
+// rings sit on the centreline and bridges follow it.
 Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline);
+// On the bone: rings rest on the surface and bridges are raised clear of it.
+Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline,
+                               const Surface& surface);
 
 } // namespace platefit

@@ -1,14 +1,18 @@
 // The one path from a planned plate to its geometry, shared by the CLI, the
-// viewer and its worker: snap the centre, trace the baseline, build the shell.
+// viewer and its worker: snap the centre, trace the baseline (slid along it to
+// centre a gap when asked), build the shell and measure its fit.
 #include "planning/plate_pipeline.h"
 
+#include <algorithm>
+
 #include "geometry/stopwatch.h"
+#include "planning/plate_centreline.h"
 
 namespace platefit {
 
 float baselineHalfLength(const PlateSpec& plate) { return 0.5f * plate.overallLength() + 1.0f; }
 
-BaselineRequest baselineRequestFor(const PlateSpec& plate, const Placement& placement,
+BaselineRequest baselineRequestFor(const Catalog& catalog, const PlateSpec& plate, const Placement& placement,
                                    const PlannedPlate& planned)
 {
     BaselineRequest request;
@@ -17,11 +21,31 @@ BaselineRequest baselineRequestFor(const PlateSpec& plate, const Placement& plac
     request.accuracy = planned.accuracy;
     request.method = planned.method;
     request.markers = planned.markers;
+    request.maxSpan = catalog.path().maxSpan;
+    request.closingRadius = plate.system.minBendRadius;
     return request;
 }
 
+std::optional<float> gapCentringShift(const PlateSpec& plate, const Baseline& baseline)
+{
+    if (baseline.spans.empty() || baseline.centreline.size() < 2) {
+        return std::nullopt;
+    }
+    const Span widest = *std::max_element(baseline.spans.begin(), baseline.spans.end(),
+                                          [](const Span& a, const Span& b) { return a.width() < b.width(); });
+    // The plate's centre lies middleOffset before its middle, along the centreline.
+    const float centre = sigmaOfS(baseline.centreline, widest.middle()) - plate.middleOffset();
+    return sOfSigma(baseline.centreline, centre);
+}
+
+Fit measurePlateFit(const Surface& surface, const Catalog& catalog, const PlateSpec& plate,
+                    const Implant& implant, const Baseline& baseline)
+{
+    return measureFit({surface, plate, catalog.fit(), implant, baseline});
+}
+
 PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const PlannedPlate& planned,
-                           bool buildShell)
+                           const PlateRequest& request)
 {
     PlateGeometry geometry;
     const PlateSpec* plate = catalog.find(planned.article);
@@ -38,24 +62,43 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
     }
     geometry.placement = *placement;
     const Stopwatch baselineClock;
-    geometry.baseline = computeBaseline(surface, baselineRequestFor(*plate, geometry.placement, planned));
+    BaselineRequest baselineRequest = baselineRequestFor(catalog, *plate, geometry.placement, planned);
+    geometry.baseline = computeBaseline(surface, baselineRequest);
+    if (request.centreOnGap && geometry.baseline.complete()) {
+        if (const std::optional<float> shift = gapCentringShift(*plate, geometry.baseline)) {
+            baselineRequest.shift = *shift;
+            geometry.shift = *shift;
+            geometry.baseline = computeBaseline(surface, baselineRequest);
+        } else {
+            geometry.warning = "no gap under the plate";
+        }
+    }
     geometry.timings.baseline = baselineClock.elapsedMs();
     if (!geometry.baseline.complete()) {
         geometry.problem = geometry.baseline.problem;
         return geometry;
     }
-    if (!buildShell) {
+    if (!request.buildShell) {
         return geometry;
     }
     const Stopwatch implantClock;
-    auto implant = buildImplant(*plate, catalog.rings(), geometry.baseline);
+    auto implant = buildImplant(*plate, catalog.rings(), geometry.baseline, surface);
     geometry.timings.implant = implantClock.elapsedMs();
     if (!implant) {
         geometry.problem = implant.error();
         return geometry;
     }
     geometry.implant = std::move(*implant);
+    const Stopwatch fitClock;
+    geometry.fit = measurePlateFit(surface, catalog, *plate, *geometry.implant, geometry.baseline);
+    geometry.timings.fit = fitClock.elapsedMs();
     return geometry;
+}
+
+PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const PlannedPlate& planned,
+                           bool buildShell)
+{
+    return computePlate(surface, catalog, planned, PlateRequest{buildShell, false});
 }
 
 } // namespace platefit

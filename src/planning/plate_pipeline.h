@@ -1,5 +1,6 @@
 // From a planned plate to its geometry: snap the centre, trace the baseline,
-// build the implant. The one path the CLI, the viewer and its worker all use.
+// build the implant and measure its fit. The one path the CLI, the viewer and
+// its worker all use.
 #pragma once
 
 #include <optional>
@@ -9,13 +10,16 @@
 #include "planning/catalog.h"
 #include "planning/implant.h"
 #include "planning/plan.h"
+#include "planning/plate_fit.h"
 
 namespace platefit {
 
 // Arc length the baseline covers on each side: half the plate's length + 1 mm.
 float baselineHalfLength(const PlateSpec& plate);
 
-BaselineRequest baselineRequestFor(const PlateSpec& plate, const Placement& placement,
+// The plate's baseline: its length, the planned accuracy, method and markers,
+// the catalog's largest span and the plate system's bend radius.
+BaselineRequest baselineRequestFor(const Catalog& catalog, const PlateSpec& plate, const Placement& placement,
                                    const PlannedPlate& planned);
 
 // Wall-clock time of each step, ms (0 for a step that did not run).
@@ -23,18 +27,43 @@ struct PlateTimings {
     double snap = 0.0;
     double baseline = 0.0;
     double implant = 0.0;
+    double fit = 0.0;
+};
+
+// What to make of a planned plate.
+struct PlateRequest {
+    // The implant and its fit (the worker's job); false stops after the baseline
+    // (what the UI thread does each frame).
+    bool buildShell = false;
+    // Slide the plate along its path so that the middle of the widest span under
+    // it lies at the plate's middle (PlateSpec::middleOffset).
+    bool centreOnGap = false;
 };
 
 struct PlateGeometry {
     Placement placement;
     Baseline baseline;
     std::optional<Implant> implant; // empty when not asked for or when it failed
+    std::optional<Fit> fit;         // with the implant
     std::string problem;            // why the plate could not be built; empty when fine
+    std::string warning;            // what was asked but could not be done: "no gap under the plate"
+    float shift = 0.0f;             // arc length from the centre to the plate's middle along the path
     PlateTimings timings;
 };
 
-// buildShell = false stops after the baseline (what the UI thread does each frame).
+PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const PlannedPlate& planned,
+                           const PlateRequest& request);
+// The same with only buildShell chosen.
 PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const PlannedPlate& planned,
                            bool buildShell);
+
+// The shift (arc length along the path from the centre to the plate's centre)
+// that puts the middle of the widest span on the baseline at the plate's
+// middle; empty when the baseline crosses no span.
+std::optional<float> gapCentringShift(const PlateSpec& plate, const Baseline& baseline);
+
+// The fit of a built plate, as computePlate measures it (for timing it alone).
+Fit measurePlateFit(const Surface& surface, const Catalog& catalog, const PlateSpec& plate,
+                    const Implant& implant, const Baseline& baseline);
 
 } // namespace platefit

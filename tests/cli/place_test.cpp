@@ -191,12 +191,14 @@ TEST_CASE("a centre far from the surface is not snapped: exit 4")
 TEST_CASE("a plate that runs into a hole fails with exit 4 and says where")
 {
     const auto folder = test::cliFolder("place_hole");
+    // 16 mm across: wider than the catalog's largest span (10 mm), so the path
+    // cannot cross it; the rim is 3 mm from the centre.
     const std::string mesh =
-        test::writeMeshFile(test::planeWithHoleMesh(100.0f, 5.0f, 1.0f), folder / "hole.stl");
+        test::writeMeshFile(test::planeWithHoleMesh(100.0f, 8.0f, 1.0f), folder / "hole.stl");
     const auto report = folder / "report.json";
     const auto out = folder / "plate.stl";
-    const auto run = runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "8,0,0", "--json",
-                                  report.string(), "--out", out.string()});
+    const auto run = runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "11,0,0",
+                                  "--json", report.string(), "--out", out.string()});
     CHECK(run.code == ExitPlacementFailed);
     CHECK(contains(run.err, "M-4322"));
     CHECK(contains(run.err, "surface ends"));
@@ -210,7 +212,7 @@ TEST_CASE("a plate that runs into a hole fails with exit 4 and says where")
     CHECK(json["closed"] == false);
     CHECK(json["volume_mm3"] == 0.0);
 
-    // The same plate turned by 90 degrees clears the hole (it passes 8 mm beside it).
-    CHECK(runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "8,0,0", "--angle", "90"})
+    // The same plate turned by 90 degrees clears the hole (it passes 3 mm beside it).
+    CHECK(runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--center", "11,0,0", "--angle", "90"})
               .code == ExitOk);
 }

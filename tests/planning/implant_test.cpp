@@ -1,18 +1,16 @@
 // The implant builder on hand-made baselines (a plane, a convex and a concave
-// circle), on traced baselines over a sphere and a cylinder, and on the skull.
-// Plates must be one closed outward shell with rings one pitch apart.
+// circle) and on traced baselines over a sphere and a cylinder (the skull's are
+// in plate_skull_test.cpp). Plates must be one closed outward shell with rings
+// one pitch apart.
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <filesystem>
 
-#include "geometry/mesh_io.h"
 #include "geometry/mesh_topology.h"
 #include "planning/baseline_checks.h"
 #include "planning/catalog.h"
 #include "planning/implant.h"
 #include "support/synthetic_surfaces.h"
-#include "support/test_files.h"
 
 using namespace platefit;
 using test::degreesBetween;
@@ -143,7 +141,9 @@ Implant placeAndCheck(const Catalog& catalog, const Surface& surface, const Plat
     const Baseline baseline =
         test::trace(surface, centre, normal, direction, BaselineMethod::Walk, halfLengthOf(plate));
     REQUIRE_MESSAGE(baseline.complete(), baseline.problem);
-    Implant implant = build(catalog, plate, baseline);
+    Expected<Implant> built = buildImplant(plate, catalog.rings(), baseline, surface);
+    REQUIRE_MESSAGE(built.ok(), built.error());
+    Implant implant = std::move(*built);
     checkClosed(implant);
     checkOnSurface(surface, plate, baseline, implant);
     return implant;
@@ -179,17 +179,24 @@ TEST_CASE("on a plane every plate is a closed shell of the analytic volume")
             }
         }
 
-        // Rings plus eight triangles per bridge segment; a segment ends at each
-        // baseline sample (every mm) strictly between two ports' end planes.
+        // Rings plus eight triangles per bridge segment, one segment between each
+        // two of the bridge's frames (ports included): the shell is the bridges
+        // the implant describes. Each bridge runs flat from port to port, its
+        // frames no farther apart than the centreline's points (0.25 mm).
         std::size_t expected = 2 * catalog.rings().end.mesh.triangles.size() +
                                (plate.holes() - 2) * catalog.rings().middle.mesh.triangles.size();
         const float radius = 0.5f * plate.ringOuterDiameter;
+        REQUIRE(implant.bridges.size() == offsets.size() - 1);
         for (std::size_t i = 0; i + 1 < offsets.size(); ++i) {
-            std::size_t segments = 1;
-            for (const BaselineSample& sample : baseline.samples) {
-                segments += sample.s > offsets[i] + radius && sample.s < offsets[i + 1] - radius ? 1 : 0;
+            const ImplantBridge& bridge = implant.bridges[i];
+            expected += 8 * (bridge.frames.size() - 1);
+            CHECK(bridge.frames.front().p.x == doctest::Approx(offsets[i] + radius));
+            CHECK(bridge.frames.back().p.x == doctest::Approx(offsets[i + 1] - radius));
+            for (std::size_t k = 1; k < bridge.frames.size(); ++k) {
+                CHECK(glm::distance(bridge.frames[k].p, bridge.frames[k - 1].p) < 0.3f);
+                CHECK(std::abs(bridge.frames[k].p.z) < 1e-5f);
+                CHECK(degreesBetween(bridge.frames[k].n, {0, 0, 1}) < 1e-3f);
             }
-            expected += 8 * segments;
         }
         CHECK(implant.shell.triangles.size() == expected);
 
@@ -234,14 +241,16 @@ TEST_CASE("on a circle of r = 50 mm the rings sit on the arc one pitch apart")
             }
         }
         // Taking the circle as the section of a cylinder about Y, the plate lies
-        // on it, not in it and not above it: bridges sit on the samples, flat
-        // rings touch at their centres and rise a little toward their rims.
+        // on it, not in it and not above it: bridges sit on the baseline (the
+        // chords of its 1 mm samples, which sag 1/(8 r)), flat rings touch at
+        // their centres and rise a little toward their rims.
         float nearest = 1e9f, farthest = 0.0f;
         for (const glm::vec3& p : implant.shell.positions) {
             nearest = std::min(nearest, std::hypot(p.x, p.z));
             farthest = std::max(farthest, std::hypot(p.x, p.z));
         }
-        CHECK(nearest == doctest::Approx(r).epsilon(1e-5));
+        CHECK(nearest > r - 1.0f / (8.0f * r) - 1e-4f);
+        CHECK(nearest < r + 1e-4f);
         CHECK(farthest < r + plate.thickness + 0.1f);
     }
 }
@@ -336,53 +345,4 @@ TEST_CASE("on a traced cylinder of r = 30 mm: a straight plate along the axis, a
             CHECK(std::abs(arc - plate.pitches[i - 1]) < 0.05f);
         }
     }
-}
-
-TEST_CASE("skull: every plate placed at a dozen points is closed with rings one pitch apart")
-{
-    const auto path = test::sharedDataDir() / "skull_yahoo.stl";
-    if (!std::filesystem::exists(path)) {
-        MESSAGE("skipped: " << path.string() << " is absent");
-        return;
-    }
-    Expected<LoadedMesh> loaded = loadMesh(path);
-    REQUIRE_MESSAGE(loaded.ok(), loaded.error());
-    const auto skull = test::surfaceOf(std::move(loaded->mesh));
-    const Catalog catalog = builtinCatalog();
-    const glm::vec3 middle = skull->bounds().center();
-    // Twelve directions around the skull (an icosahedron's corners); a ray from
-    // outside toward the middle picks where each plate goes.
-    const float g = 1.618034f;
-    const glm::vec3 corners[12] = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
-                                   {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
-    int built = 0, tried = 0;
-    for (const glm::vec3& corner : corners) {
-        const glm::vec3 toward = -glm::normalize(corner);
-        const auto hit = skull->pick({middle - 400.0f * toward, toward});
-        if (!hit) {
-            continue;
-        }
-        for (const PlateSpec& plate : catalog.plates()) {
-            ++tried;
-            const float angle = 45.0f * static_cast<float>(tried);
-            const Baseline baseline =
-                test::trace(*skull, hit->point, hit->normal, directionFromAngle(hit->normal, angle),
-                            BaselineMethod::Walk, halfLengthOf(plate));
-            CAPTURE(plate.article);
-            CAPTURE(hit->point.x);
-            CAPTURE(hit->point.y);
-            CAPTURE(hit->point.z);
-            Expected<Implant> implant = buildImplant(plate, catalog.rings(), baseline);
-            CHECK(implant.ok() == baseline.complete());
-            if (!implant) {
-                continue;
-            }
-            ++built;
-            checkClosed(*implant);
-            checkOnSurface(*skull, plate, baseline, *implant);
-        }
-    }
-    CHECK(tried >= 30);
-    CHECK(built >= tried - 6); // a plate may honestly run off a thin edge
-    MESSAGE(built << " of " << tried << " skull plates built");
 }

@@ -111,10 +111,10 @@ TEST_CASE("groove 1.5 mm wide and 2 mm deep: the centreline lies across it, sagg
         const float extra =
             point.p.x > 0.0f ? 2.0f * kRadius * std::asin(0.5f * width / kRadius) - width : 0.0f;
         if (std::abs(point.p.x) > 0.5f * width) {
-            CHECK(point.sigma - (point.p.x + 6.0f) == doctest::Approx(extra).epsilon(0.003));
+            CHECK(std::abs(point.sigma - (point.p.x + 6.0f) - extra) < 0.003f);
         }
     }
-    CHECK(lowest == doctest::Approx(-sagitta).epsilon(0.01 / sagitta));
+    CHECK(std::abs(lowest + sagitta) < 0.005f);
     // The baseline was traced on until the centreline covers the half length on
     // both sides, though the path lost 4 mm going down and up the groove.
     CHECK(centreline.front().sigma <= -kHalfLength + 1e-3f);
@@ -133,7 +133,7 @@ TEST_CASE("concave 90 degree corner: the centreline is the fillet of the circle'
         // The fillet's centre is r from both the floor and the wall.
         const glm::vec2 xz(point.p.x, point.p.z), centre(-kRadius, kRadius);
         if (xz.x > -kRadius && xz.y < kRadius) {
-            CHECK(glm::distance(xz, centre) == doctest::Approx(kRadius).epsilon(0.01 / kRadius));
+            CHECK(std::abs(glm::distance(xz, centre) - kRadius) < 0.01f);
         } else {
             CHECK((std::abs(xz.y) < 1e-3f || std::abs(xz.x) < 1e-3f));
         }

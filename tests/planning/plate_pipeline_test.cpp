@@ -30,7 +30,8 @@ TEST_CASE("the baseline covers half the plate's length plus 1 mm")
     const Placement placement{{1, 2, 3}, {0, 0, 1}, {0, 1, 0}};
     PlannedPlate planned{"M-4322", {1, 2, 3}, {0, 1, 0}, {{2.0f, {1, 4, 3}}}, BaselineMethod::Cascade,
                          0.5f,     true};
-    const BaselineRequest request = baselineRequestFor(plate, placement, planned);
+    const Catalog catalog = Catalog::builtin().value();
+    const BaselineRequest request = baselineRequestFor(catalog, plate, placement, planned);
     CHECK(request.halfLength == doctest::Approx(18.5f));
     CHECK(request.accuracy == 0.5f);
     CHECK(request.method == BaselineMethod::Cascade);
@@ -75,14 +76,15 @@ TEST_CASE("without the shell only the baseline is traced")
 TEST_CASE("an unknown plate and a plate over a hole are explained, not built")
 {
     const Catalog catalog = Catalog::builtin().value();
-    const auto plane = surfaceOf(test::planeWithHoleMesh(100.0f, 5.0f, 1.0f));
-    const PlannedPlate unknown{"M-0000", {20, 20, 0}, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, true};
+    // A hole 16 mm across: wider than the catalog's largest span (10 mm).
+    const auto plane = surfaceOf(test::planeWithHoleMesh(100.0f, 8.0f, 1.0f));
+    const PlannedPlate unknown{"M-0000", {25, 25, 0}, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, true};
     const PlateGeometry noPlate = computePlate(*plane, catalog, unknown, true);
     CHECK(noPlate.problem.find("M-0000") != std::string::npos);
     CHECK_FALSE(noPlate.implant.has_value());
 
-    // 8 mm from the hole's centre along X: the hole's rim is 3 mm away toward -D.
-    const PlannedPlate overHole{"M-4322", {8, 0, 0}, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, true};
+    // 11 mm from the hole's centre along X: the hole's rim is 3 mm away toward -D.
+    const PlannedPlate overHole{"M-4322", {11, 0, 0}, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, true};
     const PlateGeometry geometry = computePlate(*plane, catalog, overHole, true);
     CHECK_FALSE(geometry.implant.has_value());
     CHECK(geometry.problem.find("surface ends") != std::string::npos);

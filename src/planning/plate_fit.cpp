@@ -1,0 +1,193 @@
+// Measuring a built plate against its bone: rays along the underside's normal
+// from every underside vertex (the gap map), rays along each screw axis (the
+// bone under each hole), and the rings' frames (each bridge's bend, twist and
+// in-plane turn). The verdict is plate_verdict's.
+#include "planning/plate_fit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planning/plate_centreline.h"
+#include "planning/plate_verdict.h"
+
+namespace platefit {
+
+namespace {
+
+// Gaps are looked for from this far above the underside: a plate that has
+// sunk into the bone shows as a negative gap rather than none.
+constexpr float kLookAbove = 1.0f;
+// Measures named by their threshold (area_within_0_5mm, area_within_1_5mm).
+constexpr float kCloseGap = 0.5f;
+constexpr float kNearGap = 1.5f;
+
+bool overSpan(const std::vector<Span>& spans, float s)
+{
+    return std::any_of(spans.begin(), spans.end(), [&](const Span& span) { return span.contains(s); });
+}
+
+// Along `direction` (unit) from `point`: how far to the bone's surface where
+// the ray enters it (negative when the point is already inside, down to
+// -kLookAbove), or empty when there is no bone within `reach`.
+std::optional<float> distanceToBone(const Surface& surface, const glm::vec3& point,
+                                    const glm::vec3& direction, float reach)
+{
+    const auto hit = surface.pick({point - kLookAbove * direction, direction, 0.0f, kLookAbove + reach});
+    if (!hit) {
+        return std::nullopt;
+    }
+    // Struck from inside: the point is deeper in the bone than we look from.
+    return glm::dot(hit->normal, direction) > 0.0f ? -kLookAbove : hit->distance - kLookAbove;
+}
+
+void measureGaps(const FitInputs& in, Fit& fit)
+{
+    const TriMesh& shell = in.implant.shell;
+    std::vector<int> sampleOf(shell.positions.size(), -1);
+    for (const UndersideVertex& vertex : in.implant.underside) {
+        const float s = sOfSigma(in.implant.centreline, vertex.sigma);
+        const bool spanned = overSpan(fit.spans, s);
+        const float gap =
+            spanned ? 0.0f
+                    : distanceToBone(in.surface, shell.positions[vertex.vertex], vertex.normal, kGapReach)
+                          .value_or(kGapReach);
+        sampleOf[vertex.vertex] = int(fit.gapMap.size());
+        fit.gapMap.push_back({vertex.vertex, gap, 0.0f, spanned});
+    }
+    // Each underside triangle's area shared among its corners.
+    for (std::size_t t = 0; t < shell.triangles.size(); ++t) {
+        const glm::uvec3& tri = shell.triangles[t];
+        if (sampleOf[tri.x] < 0 || sampleOf[tri.y] < 0 || sampleOf[tri.z] < 0) {
+            continue;
+        }
+        const float third = glm::length(triangleAreaNormal(shell, t)) / 6.0f;
+        for (const std::uint32_t v : {tri.x, tri.y, tri.z}) {
+            fit.gapMap[std::size_t(sampleOf[v])].areaMm2 += third;
+        }
+    }
+    float area = 0.0f, weighted = 0.0f, close = 0.0f, near = 0.0f;
+    for (const GapSample& sample : fit.gapMap) {
+        if (sample.overSpan) {
+            continue;
+        }
+        fit.maxGapMm = std::max(fit.maxGapMm, sample.gapMm);
+        fit.maxPenetrationMm = std::max(fit.maxPenetrationMm, -sample.gapMm);
+        area += sample.areaMm2;
+        weighted += sample.areaMm2 * std::max(0.0f, sample.gapMm);
+        close += sample.gapMm <= kCloseGap ? sample.areaMm2 : 0.0f;
+        near += sample.gapMm <= kNearGap ? sample.areaMm2 : 0.0f;
+    }
+    if (area > 0.0f) {
+        fit.meanGapMm = weighted / area;
+        fit.areaWithin05 = close / area;
+        fit.areaWithin15 = near / area;
+    }
+}
+
+// The rest of the shell (its top and sides) is in the bone where a ray out along
+// its normal leaves the bone (meets the bone's surface from inside) first.
+float deepestElsewhere(const FitInputs& in, const std::vector<GapSample>& gapMap)
+{
+    const TriMesh& shell = in.implant.shell;
+    std::vector<char> underside(shell.positions.size(), 0);
+    for (const GapSample& sample : gapMap) {
+        underside[sample.vertex] = 1;
+    }
+    float deepest = 0.0f;
+    for (std::size_t v = 0; v < shell.positions.size(); ++v) {
+        if (underside[v] || v >= shell.normals.size()) {
+            continue;
+        }
+        const glm::vec3 out = shell.normals[v];
+        const auto hit = in.surface.pick({shell.positions[v], out, 0.0f, kGapReach});
+        if (hit && glm::dot(hit->normal, out) > 0.0f) {
+            deepest = std::max(deepest, hit->distance);
+        }
+    }
+    return deepest;
+}
+
+RingFit measureHole(const FitInputs& in, const ImplantRing& ring, const std::vector<Span>& spans)
+{
+    RingFit hole;
+    const auto entry = distanceToBone(in.surface, ring.center, ring.screwAxis, kBoneThicknessCap);
+    if (!entry) {
+        return hole;
+    }
+    hole.gapMm = std::max(0.0f, *entry);
+    // From where the screw enters, on through the bone to where it leaves.
+    const glm::vec3 start = ring.center + std::max(0.0f, *entry) * ring.screwAxis;
+    constexpr float step = 1e-3f; // past the entry's own triangle
+    const auto exit = in.surface.pick({start, ring.screwAxis, step, kBoneThicknessCap});
+    hole.boneThicknessMm = exit ? exit->distance : kBoneThicknessCap;
+    hole.onBone = hole.gapMm <= in.thresholds.holeMaxGap && !overSpan(spans, ring.s);
+    if (!hole.onBone) {
+        return hole;
+    }
+    const float margin = in.thresholds.screwBoneMargin;
+    for (const float length : in.plate.system.screwLengths) {
+        if (length >= hole.gapMm + margin && length <= hole.gapMm + hole.boneThicknessMm - margin) {
+            hole.screwMm = length;
+        }
+    }
+    return hole;
+}
+
+float degreesBetween(const glm::vec3& a, const glm::vec3& b)
+{
+    return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
+}
+
+glm::vec3 without(const glm::vec3& v, const glm::vec3& axis) { return v - glm::dot(v, axis) * axis; }
+
+BridgeFit measureBridge(const ImplantRing& a, const ImplantRing& b)
+{
+    const glm::vec3 normal = glm::normalize(a.normal + b.normal);
+    const glm::vec3 along = glm::normalize(a.direction + b.direction);
+    return {degreesBetween(a.normal, b.normal),
+            degreesBetween(without(a.direction, normal), without(b.direction, normal)),
+            degreesBetween(without(glm::cross(a.direction, a.normal), along),
+                           without(glm::cross(b.direction, b.normal), along))};
+}
+
+} // namespace
+
+const char* verdictName(Verdict verdict)
+{
+    switch (verdict) {
+    case Verdict::Fits: return "fits";
+    case Verdict::Check: return "check";
+    case Verdict::DoesNotFit: return "does not fit";
+    }
+    return "check";
+}
+
+Fit measureFit(const FitInputs& in)
+{
+    Fit fit;
+    const Implant& implant = in.implant;
+    if (implant.rings.empty() || implant.centreline.empty()) {
+        return fit;
+    }
+    // The spans the plate lies over, from its first ring's rim to its last one's.
+    const float reach = 0.5f * in.plate.ringOuterDiameter;
+    const float from = sOfSigma(implant.centreline, implant.rings.front().sigma - reach);
+    const float to = sOfSigma(implant.centreline, implant.rings.back().sigma + reach);
+    for (const Span& span : in.baseline.spans) {
+        if (span.toS > from && span.fromS < to) {
+            fit.spans.push_back(span);
+        }
+    }
+    measureGaps(in, fit);
+    fit.maxPenetrationMm = std::max(fit.maxPenetrationMm, deepestElsewhere(in, fit.gapMap));
+    for (const ImplantRing& ring : implant.rings) {
+        fit.rings.push_back(measureHole(in, ring, fit.spans));
+    }
+    for (std::size_t i = 0; i + 1 < implant.rings.size(); ++i) {
+        fit.bridges.push_back(measureBridge(implant.rings[i], implant.rings[i + 1]));
+    }
+    applyVerdict(fit, in.thresholds);
+    return fit;
+}
+
+} // namespace platefit

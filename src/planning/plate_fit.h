@@ -1,0 +1,78 @@
+// How well a built plate fits its bone, measured on the worker with the implant
+// (never per frame): the gap map of its underside, every bridge's bend, twist
+// and in-plane turn, every hole's bone and screw, and a verdict from the
+// catalog's thresholds (plate_verdict.h).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planning/baseline.h"
+#include "planning/catalog.h"
+#include "planning/implant.h"
+#include "planning/surface.h"
+
+namespace platefit {
+
+enum class Verdict { Fits, Check, DoesNotFit };
+
+// "fits", "check", "does not fit".
+const char* verdictName(Verdict verdict);
+
+// The gap at one underside vertex: along the underside's normal to the bone;
+// negative inside the bone. Over a span there is no bone to measure to.
+struct GapSample {
+    std::uint32_t vertex = 0;
+    float gapMm = 0.0f;
+    float areaMm2 = 0.0f; // the share of the underside's area this vertex stands for
+    bool overSpan = false;
+};
+
+struct RingFit {
+    bool onBone = false;
+    float gapMm = 0.0f;           // from the hole's centre on the underside to the bone along the screw axis
+    float boneThicknessMm = 0.0f; // entry to exit along the screw axis, capped at kBoneThicknessCap
+    std::optional<float> screwMm; // the longest catalog screw that stays inside the bone by the margin
+};
+
+struct BridgeFit {
+    float bendDeg = 0.0f;    // the angle between its two rings' normals
+    float inplaneDeg = 0.0f; // its rings' directions turned about the normal (markers dragged sideways)
+    float twistDeg = 0.0f;   // its rings turned about the plate's axis
+};
+
+// Bone is measured along a screw axis to this depth.
+inline constexpr float kBoneThicknessCap = 20.0f;
+// Gaps are looked for to this distance; an underside farther from the bone counts as this far.
+inline constexpr float kGapReach = 5.0f;
+
+struct Fit {
+    std::vector<GapSample> gapMap;
+    // Over the underside over bone (spans left out):
+    float maxGapMm = 0.0f;
+    float meanGapMm = 0.0f;
+    float maxPenetrationMm = 0.0f; // of the whole shell, its top and sides included
+    float areaWithin05 = 0.0f;     // fraction of the area within 0.5 mm of the bone
+    float areaWithin15 = 0.0f;     // and within 1.5 mm
+    std::vector<RingFit> rings;
+    std::vector<BridgeFit> bridges;
+    std::vector<Span> spans; // those under the plate
+    Verdict verdict = Verdict::Fits;
+    std::vector<std::string> reasons; // why it is not `fits`, worst first
+};
+
+// What the fit is measured from. (Fracture lines, for screws on each side of
+// them, join here.)
+struct FitInputs {
+    const Surface& surface;
+    const PlateSpec& plate;
+    const FitThresholds& thresholds;
+    const Implant& implant;
+    const Baseline& baseline;
+};
+
+Fit measureFit(const FitInputs& inputs);
+
+} // namespace platefit

@@ -1,0 +1,102 @@
+// Resting a ring on the bone: rays along the ring's normal through its
+// footprint find the bone under each point; the highest one is where the
+// underside comes to lie. Rays start high enough to clear any bone over the
+// footprint (a wall beside the path): one struck from inside starts again higher.
+#include "planning/ring_rest.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace platefit {
+
+namespace {
+
+// Resting looks from this far above the centreline first: bone beside the path
+// (a ridge the plate runs along) may rise this much under a ring's edge.
+constexpr float kRestAbove = 3.0f;
+// and from up to this far when that is inside the bone.
+constexpr float kRestHighest = 24.0f;
+// It sinks at most this far below it: bone deeper under the footprint (the
+// floor of a wide groove, a gap) is not where the bars hold the ring.
+constexpr float kRestBelow = 1.0f;
+// Points on each circle inside the outline: between the hole and the rim, and
+// inside the hole.
+constexpr int kInnerCirclePoints = 24;
+// boneRise from `above`, or from higher up until the ray starts outside the bone.
+std::optional<float> riseOver(const Surface& surface, const glm::vec3& point, const glm::vec3& up,
+                              float above, float below)
+{
+    for (;; above *= 2.0f) {
+        const auto rise = boneRise(surface, point, up, above, below);
+        if (!rise || *rise < above || 2.0f * above > kRestHighest) {
+            return rise;
+        }
+    }
+}
+
+} // namespace
+
+RingPose ringPose(const CentrelinePoint& at, const glm::vec3& forward)
+{
+    RingPose pose;
+    pose.center = at.p;
+    pose.normal = at.n;
+    pose.forward = glm::normalize(forward - glm::dot(forward, at.n) * at.n);
+    const glm::quat alignNormal(glm::vec3(0.0f, 1.0f, 0.0f), pose.normal);
+    const glm::vec3 z = alignNormal * glm::vec3(0.0f, 0.0f, 1.0f);
+    const float angle =
+        std::atan2(glm::dot(glm::cross(z, pose.forward), pose.normal), glm::dot(z, pose.forward));
+    pose.rotation = glm::angleAxis(angle, pose.normal) * alignNormal;
+    return pose;
+}
+
+std::vector<glm::vec3> footprintPoints(const RingElement& element, const PlateSpec& plate)
+{
+    std::vector<glm::vec3> points;
+    for (const glm::vec3& p : element.mesh.positions) {
+        if (std::abs(p.y) < 1e-5f) {
+            points.push_back(p);
+        }
+    }
+    // The hole counts: bone rising into it would hold the ring up at the screw's head.
+    points.push_back(glm::vec3(0.0f));
+    for (const float radius :
+         {0.25f * plate.holeDiameter, 0.25f * (plate.holeDiameter + plate.ringOuterDiameter)}) {
+        for (int k = 0; k < kInnerCirclePoints; ++k) {
+            const float angle = 6.2831853f * (float(k) + 0.5f) / float(kInnerCirclePoints);
+            points.push_back({radius * std::cos(angle), 0.0f, radius * std::sin(angle)});
+        }
+    }
+    return points;
+}
+
+std::optional<float> boneRise(const Surface& surface, const glm::vec3& point, const glm::vec3& up,
+                              float above, float below)
+{
+    const auto hit = surface.pick({point + above * up, -up, 0.0f, above + below});
+    if (!hit) {
+        return std::nullopt;
+    }
+    return glm::dot(hit->normal, up) < 0.0f ? above : above - hit->distance;
+}
+
+RingPose restOnBone(const Surface& surface, const PlateSpec& plate, const std::vector<glm::vec3>& footprint,
+                    RingPose pose)
+{
+    std::optional<float> highest;
+    for (const glm::vec3& local : footprint) {
+        const glm::vec3 point = pose.center + pose.rotation * local;
+        if (const auto rise =
+                riseOver(surface, point, pose.normal, kRestAbove + plate.thickness, kRestBelow)) {
+            highest = std::max(highest.value_or(*rise), *rise);
+        }
+    }
+    pose.boneUnder = highest.has_value();
+    if (highest) {
+        pose.lift = *highest;
+        pose.center += *highest * pose.normal;
+    }
+    return pose;
+}
+
+} // namespace platefit

@@ -1,0 +1,111 @@
+// Plates across gaps and grooves: over a 3 mm slot the plate spans it and,
+// centred on the gap, has one middle hole on each side; over a groove narrower
+// than a ring it lies across, rings a pitch apart, nothing in the bone.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "geometry/mesh_topology.h"
+#include "planning/baseline_checks.h"
+#include "planning/plate_pipeline.h"
+#include "support/bone_depth.h"
+#include "support/synthetic_surfaces.h"
+
+using namespace platefit;
+
+namespace {
+
+const Catalog& catalog()
+{
+    static const Catalog builtin = Catalog::builtin().value();
+    return builtin;
+}
+
+PlateGeometry place(const Surface& surface, const std::string& article, glm::vec3 centre,
+                    BaselineMethod method, bool centreOnGap)
+{
+    const PlannedPlate planned{article, centre, {1, 0, 0}, {}, method, 1.0f, true};
+    PlateGeometry geometry = computePlate(surface, catalog(), planned, PlateRequest{true, centreOnGap});
+    REQUIRE_MESSAGE(geometry.problem.empty(), geometry.problem);
+    REQUIRE(geometry.implant);
+    REQUIRE(geometry.fit);
+    CHECK(checkShell(geometry.implant->shell).closedOutward());
+    CHECK(test::deepestInside(surface, geometry.implant->shell) <= 0.05f);
+    return geometry;
+}
+
+// Consecutive rings one pitch apart, their centres on the plane z = 0.
+void checkRingsOnPlane(const PlateSpec& plate, const Implant& implant)
+{
+    for (std::size_t i = 0; i < implant.rings.size(); ++i) {
+        CHECK(std::abs(implant.rings[i].center.z) < 0.01f);
+        if (i > 0) {
+            const float apart = glm::distance(implant.rings[i].center, implant.rings[i - 1].center);
+            CHECK(std::abs(apart - plate.pitches[i - 1]) < 0.4f);
+        }
+    }
+}
+
+} // namespace
+
+TEST_CASE("slot: every plate spans a 3 mm slot, and centred on it has a middle hole on each side")
+{
+    const auto slot = test::surfaceOf(test::slotPlaneMesh(100.0f, 1.5f, 0.5f));
+    for (const BaselineMethod method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
+        for (const PlateSpec& plate : catalog().plates()) {
+            CAPTURE(std::string(methodName(method)));
+            CAPTURE(plate.article);
+            // Placed 5 mm beside the slot's middle, the plate crosses it off centre.
+            const PlateGeometry asPlaced = place(*slot, plate.article, {5.0f, 0.0f, 0.0f}, method, false);
+            REQUIRE(asPlaced.fit->spans.size() == 1);
+            CHECK(asPlaced.shift == 0.0f);
+
+            const PlateGeometry centred = place(*slot, plate.article, {5.0f, 0.0f, 0.0f}, method, true);
+            CHECK(centred.warning.empty());
+            REQUIRE(centred.fit->spans.size() == 1);
+            // The plate slid 5 mm toward -D (the cascade's span ends at its rays, 1 mm apart).
+            CHECK(std::abs(centred.shift + 5.0f) < (method == BaselineMethod::Walk ? 0.05f : 0.5f));
+            const std::vector<float> offsets = plate.holeOffsets();
+            int left = 0, right = 0;
+            for (std::size_t i = 0; i < offsets.size(); ++i) {
+                const float x = centred.implant->rings[i].center.x;
+                CHECK(std::abs(x - (5.0f + centred.shift + offsets[i])) < 0.1f);
+                // No hole over the slot: each hole's rim clear of it, on bone.
+                CHECK(std::abs(x) - 0.5f * plate.holeDiameter > 1.5f);
+                CHECK(centred.fit->rings[i].onBone);
+                left += x < 0.0f;
+                right += x > 0.0f;
+            }
+            CHECK(left == right); // the middle of the plate over the middle of the slot
+            checkRingsOnPlane(plate, *centred.implant);
+            CHECK(centred.fit->verdict == Verdict::Fits);
+        }
+    }
+}
+
+TEST_CASE("centring on a gap with no gap under the plate warns and places it as given")
+{
+    const auto plane = test::surfaceOf(test::planeMesh(100.0f, 1.0f));
+    const PlateGeometry geometry = place(*plane, "M-4320", {5.0f, 0.0f, 0.0f}, BaselineMethod::Walk, true);
+    CHECK(geometry.warning == "no gap under the plate");
+    CHECK(geometry.shift == 0.0f);
+    CHECK(std::abs(geometry.implant->rings[0].center.x - (5.0f - 12.0f)) < 1e-3f);
+}
+
+TEST_CASE("groove 1.5 mm wide and 2 mm deep: the plate lies across it, rings a pitch apart")
+{
+    const auto groove = test::surfaceOf(test::grooveMesh(1.5f, 2.0f, 100.0f, 0.5f));
+    // M-4322 with a ring over the groove; M-4320 with its long bridge over it.
+    for (const auto& [article, centreX] : {std::pair{"M-4322", -3.0f}, std::pair{"M-4320", -2.0f}}) {
+        CAPTURE(article);
+        const PlateSpec& plate = *catalog().find(article);
+        const PlateGeometry geometry =
+            place(*groove, article, {centreX, 0.0f, 0.0f}, BaselineMethod::Walk, false);
+        CHECK(geometry.baseline.spans.empty()); // a groove is bone, not a gap
+        checkRingsOnPlane(plate, *geometry.implant);
+        // Flat on the plane, not bent into the groove.
+        for (const BridgeFit& bridge : geometry.fit->bridges) {
+            CHECK(bridge.bendDeg < 1.0f);
+        }
+    }
+}

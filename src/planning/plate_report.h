@@ -1,0 +1,20 @@
+// One home for a plate's report: its placement, baseline, rings, bridges,
+// spans and fit as the JSON object `place --json`, `export --json` and
+// `report` write, with the names of the issue (rings[].screw_mm,
+// fit.area_within_1_5mm, ...). The caller adds what only it knows (load and
+// write times, the surface's size).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "planning/plan.h"
+#include "planning/plate_pipeline.h"
+
+namespace platefit {
+
+// The report of a planned plate and what computePlate made of it. A plate that
+// could not be built keeps every field, empty (no rings, fit null, 0 triangles)
+// and says why in "problem".
+nlohmann::json plateReport(const PlannedPlate& planned, const PlateGeometry& geometry);
+
+} // namespace platefit

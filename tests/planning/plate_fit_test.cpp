@@ -7,10 +7,9 @@
 
 #include <cmath>
 
-#include "geometry/mesh_topology.h"
 #include "planning/baseline_checks.h"
+#include "planning/plate_checks.h"
 #include "planning/plate_pipeline.h"
-#include "support/bone_depth.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;
@@ -18,22 +17,9 @@ using test::degreesBetween;
 
 namespace {
 
-const Catalog& catalog()
-{
-    static const Catalog builtin = Catalog::builtin().value();
-    return builtin;
-}
-
 PlateGeometry place(const Surface& surface, const std::string& article, glm::vec3 centre, glm::vec3 direction)
 {
-    const PlannedPlate planned{article, centre, direction, {}, BaselineMethod::Walk, 1.0f, true};
-    PlateGeometry geometry = computePlate(surface, catalog(), planned, PlateRequest{true, false});
-    REQUIRE_MESSAGE(geometry.problem.empty(), geometry.problem);
-    REQUIRE(geometry.implant);
-    REQUIRE(geometry.fit);
-    CHECK(checkShell(geometry.implant->shell).closedOutward());
-    CHECK(test::deepestInside(surface, geometry.implant->shell) <= 0.05f);
-    return geometry;
+    return test::buildAndCheck(surface, {article, centre, direction, {}, BaselineMethod::Walk, 1.0f, true});
 }
 
 // The gap of the ring's underside vertices on its outer rim, from the fit's gap map.
@@ -60,7 +46,7 @@ TEST_CASE("sphere: a ring's rim stands off the bone by the sagitta r^2 / 2R, and
         const auto sphere = test::surfaceOf(test::sphereMesh(R, 6));
         const glm::vec3 centre = R * glm::normalize(glm::vec3(1.0f, 2.0f, 3.0f));
         const PlateGeometry geometry = place(*sphere, "M-4322", centre, directionFromAngle(centre, 30.0f));
-        const float r = 0.5f * catalog().find("M-4322")->ringOuterDiameter;
+        const float r = 0.5f * test::builtinCatalog().find("M-4322")->ringOuterDiameter;
         for (std::size_t i = 0; i < geometry.implant->rings.size(); ++i) {
             CAPTURE(i);
             const std::vector<float> gaps = rimGaps(geometry, i, r);
@@ -89,7 +75,7 @@ TEST_CASE("sphere: a ring's rim stands off the bone by the sagitta r^2 / 2R, and
         CHECK(geometry.fit->areaWithin15 == doctest::Approx(1.0f));
         CHECK(geometry.fit->spans.empty());
         // Bent by 6 / R between rings: 17 degrees at R = 20 is over the 15 degrees that fit.
-        const bool bentTooFar = glm::degrees(6.0f / R) > catalog().fit().fitsMaxBendDeg;
+        const bool bentTooFar = glm::degrees(6.0f / R) > test::builtinCatalog().fit().fitsMaxBendDeg;
         CHECK(geometry.fit->verdict == (bentTooFar ? Verdict::Check : Verdict::Fits));
         CHECK(geometry.fit->reasons.size() == (bentTooFar ? 5u : 0u)); // one per bridge
         if (bentTooFar) {
@@ -102,7 +88,7 @@ TEST_CASE("cylinder: across it each bridge bends pitch / R, along it none does")
 {
     const float R = 30.0f;
     const auto cylinder = test::surfaceOf(test::cylinderMesh({0.0f, 0.0f, 1.0f}, R, 120.0f));
-    for (const PlateSpec& plate : catalog().plates()) {
+    for (const PlateSpec& plate : test::builtinCatalog().plates()) {
         CAPTURE(plate.article);
         const PlateGeometry across = place(*cylinder, plate.article, {R, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f});
         REQUIRE(across.fit->bridges.size() == plate.pitches.size());
@@ -122,7 +108,7 @@ TEST_CASE("cylinder: across it each bridge bends pitch / R, along it none does")
 
 TEST_CASE("slab: every hole sees the slab's thickness and gets the longest screw that stays inside")
 {
-    const FitThresholds& thresholds = catalog().fit();
+    const FitThresholds& thresholds = test::builtinCatalog().fit();
     for (const float t : {4.2f, 6.0f, 8.7f, 30.0f}) {
         CAPTURE(t);
         const auto slab =
@@ -131,7 +117,7 @@ TEST_CASE("slab: every hole sees the slab's thickness and gets the longest screw
         const float bone = std::min(t, kBoneThicknessCap);
         // Lengths from the underside: the tip at least the margin inside both faces.
         std::optional<float> expected;
-        for (const float length : catalog().find("M-4322")->system.screwLengths) {
+        for (const float length : test::builtinCatalog().find("M-4322")->system.screwLengths) {
             if (length >= thresholds.screwBoneMargin && length <= bone - thresholds.screwBoneMargin) {
                 expected = length;
             }
@@ -167,4 +153,23 @@ TEST_CASE("90 degree box edge: the largest bend is near 90 degrees and the plate
                   geometry.fit->reasons.front());
     CHECK_MESSAGE(geometry.fit->reasons.front().find("over 45") != std::string::npos,
                   geometry.fit->reasons.front());
+}
+
+TEST_CASE("a marker dragged sideways turns the plate in its plane: that bridge's in-plane angle")
+{
+    const auto plane = test::surfaceOf(test::planeMesh(100.0f, 1.0f));
+    // The marker 6 mm along is dragged 1 mm aside: from the centre the path heads
+    // for it, atan(1/6) off its old line, and runs on straight.
+    PlannedPlate planned{"M-4322", {0, 0, 0}, {1, 0, 0}, {{6.0f, {6.0f, 1.0f, 0.0f}}}, BaselineMethod::Walk,
+                         1.0f,     true};
+    const PlateGeometry geometry = test::buildAndCheck(*plane, planned);
+    const float turn = glm::degrees(std::atan(1.0f / 6.0f));
+    REQUIRE(geometry.fit->bridges.size() == 5);
+    for (std::size_t i = 0; i < 5; ++i) {
+        CAPTURE(i);
+        // The middle bridge (rings at -3 and +3) holds the turn at the centre.
+        CHECK(std::abs(geometry.fit->bridges[i].inplaneDeg - (i == 2 ? turn : 0.0f)) < 0.5f);
+        CHECK(geometry.fit->bridges[i].bendDeg < 0.1f);
+        CHECK(geometry.fit->bridges[i].twistDeg < 0.1f);
+    }
 }

@@ -5,33 +5,19 @@
 
 #include <cmath>
 
-#include "geometry/mesh_topology.h"
 #include "planning/baseline_checks.h"
+#include "planning/plate_checks.h"
 #include "planning/plate_pipeline.h"
-#include "support/bone_depth.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;
 
 namespace {
 
-const Catalog& catalog()
-{
-    static const Catalog builtin = Catalog::builtin().value();
-    return builtin;
-}
-
 PlateGeometry place(const Surface& surface, const std::string& article, glm::vec3 centre,
                     BaselineMethod method, bool centreOnGap)
 {
-    const PlannedPlate planned{article, centre, {1, 0, 0}, {}, method, 1.0f, true};
-    PlateGeometry geometry = computePlate(surface, catalog(), planned, PlateRequest{true, centreOnGap});
-    REQUIRE_MESSAGE(geometry.problem.empty(), geometry.problem);
-    REQUIRE(geometry.implant);
-    REQUIRE(geometry.fit);
-    CHECK(checkShell(geometry.implant->shell).closedOutward());
-    CHECK(test::deepestInside(surface, geometry.implant->shell) <= 0.05f);
-    return geometry;
+    return test::buildAndCheck(surface, {article, centre, {1, 0, 0}, {}, method, 1.0f, true}, centreOnGap);
 }
 
 // Consecutive rings one pitch apart, their centres on the plane z = 0.
@@ -52,7 +38,7 @@ TEST_CASE("slot: every plate spans a 3 mm slot, and centred on it has a middle h
 {
     const auto slot = test::surfaceOf(test::slotPlaneMesh(100.0f, 1.5f, 0.5f));
     for (const BaselineMethod method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
-        for (const PlateSpec& plate : catalog().plates()) {
+        for (const PlateSpec& plate : test::builtinCatalog().plates()) {
             CAPTURE(std::string(methodName(method)));
             CAPTURE(plate.article);
             // Placed 5 mm beside the slot's middle, the plate crosses it off centre.
@@ -98,7 +84,7 @@ TEST_CASE("groove 1.5 mm wide and 2 mm deep: the plate lies across it, rings a p
     // M-4322 with a ring over the groove; M-4320 with its long bridge over it.
     for (const auto& [article, centreX] : {std::pair{"M-4322", -3.0f}, std::pair{"M-4320", -2.0f}}) {
         CAPTURE(article);
-        const PlateSpec& plate = *catalog().find(article);
+        const PlateSpec& plate = *test::builtinCatalog().find(article);
         const PlateGeometry geometry =
             place(*groove, article, {centreX, 0.0f, 0.0f}, BaselineMethod::Walk, false);
         CHECK(geometry.baseline.spans.empty()); // a groove is bone, not a gap

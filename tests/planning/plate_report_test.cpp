@@ -5,18 +5,13 @@
 #include <set>
 
 #include "planning/baseline_checks.h"
+#include "planning/plate_checks.h"
 #include "planning/plate_report.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;
 
 namespace {
-
-const Catalog& catalog()
-{
-    static const Catalog builtin = Catalog::builtin().value();
-    return builtin;
-}
 
 std::set<std::string> keysOf(const nlohmann::json& object)
 {
@@ -37,7 +32,8 @@ TEST_CASE("a plate's report names every measure as the issue does")
 {
     const auto slot = test::surfaceOf(test::slotPlaneMesh(100.0f, 1.5f, 0.5f));
     const PlannedPlate planned{"M-4320", {5.0f, 0.0f, 0.0f}, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, true};
-    const PlateGeometry geometry = computePlate(*slot, catalog(), planned, PlateRequest{true, true});
+    const PlateGeometry geometry =
+        computePlate(*slot, test::builtinCatalog(), planned, PlateRequest{true, true});
     REQUIRE_MESSAGE(geometry.problem.empty(), geometry.problem);
     const nlohmann::json report = plateReport(planned, geometry);
 
@@ -76,7 +72,7 @@ TEST_CASE("a plate's report names every measure as the issue does")
     // Centred on a plane with no gap: a warning, and the plate as placed.
     const auto plane = test::surfaceOf(test::planeMesh(100.0f, 1.0f));
     const nlohmann::json warned =
-        plateReport(planned, computePlate(*plane, catalog(), planned, PlateRequest{true, true}));
+        plateReport(planned, computePlate(*plane, test::builtinCatalog(), planned, PlateRequest{true, true}));
     CHECK(warned["warning"] == "no gap under the plate");
 }
 
@@ -85,7 +81,8 @@ TEST_CASE("a plate that could not be built keeps every field, empty, and says wh
     const auto holed = test::surfaceOf(test::planeWithHoleMesh(100.0f, 8.0f, 1.0f));
     const PlannedPlate planned{"M-4322", {11.0f, 0.0f, 0.0f}, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f,
                                true};
-    const nlohmann::json report = plateReport(planned, computePlate(*holed, catalog(), planned, true));
+    const nlohmann::json report =
+        plateReport(planned, computePlate(*holed, test::builtinCatalog(), planned, true));
     std::set<std::string> keys = kPlateKeys;
     keys.insert("problem");
     CHECK(keysOf(report) == keys);

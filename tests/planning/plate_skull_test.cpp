@@ -12,6 +12,7 @@
 #include "geometry/mesh_topology.h"
 #include "planning/baseline_checks.h"
 #include "planning/plate_centreline.h"
+#include "planning/plate_checks.h"
 #include "planning/plate_pipeline.h"
 #include "support/bone_depth.h"
 #include "support/synthetic_surfaces.h"
@@ -20,12 +21,6 @@
 using namespace platefit;
 
 namespace {
-
-const Catalog& catalog()
-{
-    static const Catalog builtin = Catalog::builtin().value();
-    return builtin;
-}
 
 std::optional<TriMesh> skullMesh()
 {
@@ -96,11 +91,11 @@ TEST_CASE("skull: at ten sites no vertex of any plate lies inside the bone by mo
     REQUIRE(all.size() >= 10);
     int built = 0, tried = 0;
     for (std::size_t k = 0; k < 10; ++k) {
-        for (const PlateSpec& plate : catalog().plates()) {
+        for (const PlateSpec& plate : test::builtinCatalog().plates()) {
             ++tried;
             const glm::vec3 direction = directionFromAngle(all[k].normal, 40.0f * float(tried));
             const PlateGeometry geometry =
-                computePlate(*skull, catalog(),
+                computePlate(*skull, test::builtinCatalog(),
                              planned(plate.article, all[k].point, direction, BaselineMethod::Walk), true);
             CAPTURE(plate.article);
             CAPTURE(all[k].point.x);
@@ -146,9 +141,9 @@ TEST_CASE("skull with a 3 mm fracture gap: every plate centred on the gap spans 
         // Sites where both methods lay the longest plate on the whole skull.
         bool clear = true;
         for (const BaselineMethod method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
-            clear = clear &&
-                    computePlate(*whole, catalog(), planned("M-4322", site.point, direction, method), false)
-                        .problem.empty();
+            clear = clear && computePlate(*whole, test::builtinCatalog(),
+                                          planned("M-4322", site.point, direction, method), false)
+                                 .problem.empty();
         }
         if (!clear) {
             continue;
@@ -158,7 +153,7 @@ TEST_CASE("skull with a 3 mm fracture gap: every plate centred on the gap spans 
         // Parity rays across the plate, parallel to the cut: from outside the gap they never pass through it.
         const glm::vec3 parity = glm::normalize(glm::cross(direction, glm::vec3(0.0123f, 0.0456f, 1.0f)));
         for (const BaselineMethod method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
-            for (const PlateSpec& plate : catalog().plates()) {
+            for (const PlateSpec& plate : test::builtinCatalog().plates()) {
                 CAPTURE(std::string(methodName(method)));
                 CAPTURE(plate.article);
                 CAPTURE(site.point.x);
@@ -168,7 +163,7 @@ TEST_CASE("skull with a 3 mm fracture gap: every plate centred on the gap spans 
                 const PlannedPlate beside =
                     planned(plate.article, site.point + 4.0f * direction, direction, method);
                 const PlateGeometry geometry =
-                    computePlate(*fractured, catalog(), beside, PlateRequest{true, true});
+                    computePlate(*fractured, test::builtinCatalog(), beside, PlateRequest{true, true});
                 REQUIRE_MESSAGE(geometry.problem.empty(), geometry.problem);
                 CHECK(geometry.warning.empty());
                 REQUIRE(geometry.implant);
@@ -220,7 +215,7 @@ TEST_CASE("skull: the fit of an M-4322 takes under 10 ms")
         const PlannedPlate plate =
             planned("M-4322", site.point, directionFromAngle(site.normal, 0.0f), BaselineMethod::Walk);
         for (int run = 0; run < 5; ++run) {
-            const PlateGeometry geometry = computePlate(*skull, catalog(), plate, true);
+            const PlateGeometry geometry = computePlate(*skull, test::builtinCatalog(), plate, true);
             if (geometry.fit) {
                 fitMs.push_back(geometry.timings.fit);
                 baselineMs.push_back(geometry.timings.baseline);

@@ -9,11 +9,24 @@ namespace platefit {
 
 namespace {
 
-std::string number(float value, const char* unit)
+std::string number(float value, const char* unit, int decimals)
 {
     char text[32];
-    std::snprintf(text, sizeof text, "%.*f%s", value < 10.0f ? 1 : 0, double(value), unit);
+    std::snprintf(text, sizeof text, "%.*f%s", decimals, double(value), unit);
     return text;
+}
+
+// "23°, over 15°": as few decimals as tell the measure from its limit (one
+// below 10), so a bend just over the limit does not read "15°, over 15°".
+std::string overLimit(float value, float limit, const char* unit)
+{
+    int decimals = value < 10.0f ? 1 : 0;
+    while (decimals < 3 && number(value, unit, decimals) == number(limit, unit, decimals)) {
+        ++decimals;
+    }
+    char limitText[32];
+    std::snprintf(limitText, sizeof limitText, "%g%s", double(limit), unit);
+    return number(value, unit, decimals) + ", over " + limitText;
 }
 
 using Rule = void (*)(const Fit&, const FitThresholds&, std::vector<FitFinding>&);
@@ -21,8 +34,8 @@ using Rule = void (*)(const Fit&, const FitThresholds&, std::vector<FitFinding>&
 void gapRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>& findings)
 {
     if (fit.maxGapMm > t.fitsMaxGap) {
-        findings.push_back({Verdict::Check, "the largest gap is " + number(fit.maxGapMm, " mm") + ", over " +
-                                                number(t.fitsMaxGap, " mm")});
+        findings.push_back(
+            {Verdict::Check, "the largest gap is " + overLimit(fit.maxGapMm, t.fitsMaxGap, " mm")});
     }
 }
 
@@ -33,8 +46,8 @@ void bendRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>& f
         const bool fails = bend > t.failBendDeg;
         if (fails || bend > t.fitsMaxBendDeg) {
             findings.push_back({fails ? Verdict::DoesNotFit : Verdict::Check,
-                                "bridge " + std::to_string(i + 1) + " bends " + number(bend, "°") +
-                                    ", over " + number(fails ? t.failBendDeg : t.fitsMaxBendDeg, "°")});
+                                "bridge " + std::to_string(i + 1) + " bends " +
+                                    overLimit(bend, fails ? t.failBendDeg : t.fitsMaxBendDeg, "°")});
         }
     }
 }
@@ -48,7 +61,7 @@ void holeRule(const Fit& fit, const FitThresholds&, std::vector<FitFinding>& fin
             findings.push_back({Verdict::DoesNotFit, name + " has no bone under it"});
         } else if (!hole.screwMm) {
             findings.push_back({Verdict::Check, name + ": no screw fits in " +
-                                                    number(hole.boneThicknessMm, " mm") + " of bone"});
+                                                    number(hole.boneThicknessMm, " mm", 1) + " of bone"});
         }
     }
 }
@@ -57,10 +70,10 @@ void penetrationRule(const Fit& fit, const FitThresholds& t, std::vector<FitFind
 {
     const bool fails = fit.maxPenetrationMm > t.failPenetration;
     if (fails || fit.maxPenetrationMm > t.fitsMaxPenetration) {
-        findings.push_back({fails ? Verdict::DoesNotFit : Verdict::Check,
-                            "the plate is " + number(fit.maxPenetrationMm, " mm") +
-                                " inside the bone, over " +
-                                number(fails ? t.failPenetration : t.fitsMaxPenetration, " mm")});
+        findings.push_back(
+            {fails ? Verdict::DoesNotFit : Verdict::Check,
+             "the plate is inside the bone by " +
+                 overLimit(fit.maxPenetrationMm, fails ? t.failPenetration : t.fitsMaxPenetration, " mm")});
     }
 }
 

@@ -1,0 +1,83 @@
+// The verdict's rules on hand-made fits: each threshold of the catalog decides
+// its measure, the worst finding is the verdict, and each reason says the
+// measure and its limit.
+#include <doctest/doctest.h>
+
+#include "planning/plate_verdict.h"
+
+using namespace platefit;
+
+namespace {
+
+// Four rings on bone with screws, three gentle bridges, small gaps: a plate that fits.
+Fit goodFit()
+{
+    Fit fit;
+    fit.maxGapMm = 0.4f;
+    fit.rings.assign(4, RingFit{true, 0.0f, 6.0f, 5.0f});
+    fit.bridges.assign(3, BridgeFit{5.0f, 0.0f, 0.0f});
+    return fit;
+}
+
+Fit judged(Fit fit, const FitThresholds& thresholds = {})
+{
+    applyVerdict(fit, thresholds);
+    return fit;
+}
+
+} // namespace
+
+TEST_CASE("a plate within every limit fits, with no reasons")
+{
+    const Fit fit = judged(goodFit());
+    CHECK(fit.verdict == Verdict::Fits);
+    CHECK(fit.reasons.empty());
+    CHECK(std::string(verdictName(Verdict::DoesNotFit)) == "does not fit");
+}
+
+TEST_CASE("each measure against its threshold, worst first")
+{
+    Fit bent = goodFit();
+    bent.bridges[1].bendDeg = 23.0f;
+    CHECK(judged(bent).verdict == Verdict::Check);
+    CHECK(judged(bent).reasons == std::vector<std::string>{"bridge 2 bends 23°, over 15°"});
+    // The surgeon's catalog may allow more.
+    FitThresholds lenient;
+    lenient.fitsMaxBendDeg = 25.0f;
+    CHECK(judged(bent, lenient).verdict == Verdict::Fits);
+
+    Fit justOver = goodFit();
+    justOver.bridges[0].bendDeg = 15.04f;
+    CHECK(judged(justOver).reasons == std::vector<std::string>{"bridge 1 bends 15.04°, over 15°"});
+
+    Fit folded = goodFit();
+    folded.bridges[2].bendDeg = 90.0f;
+    folded.bridges[0].bendDeg = 20.0f;
+    const Fit foldedJudged = judged(folded);
+    CHECK(foldedJudged.verdict == Verdict::DoesNotFit);
+    CHECK(foldedJudged.reasons ==
+          std::vector<std::string>{"bridge 3 bends 90°, over 45°", "bridge 1 bends 20°, over 15°"});
+
+    Fit apart = goodFit();
+    apart.maxGapMm = 2.04f;
+    CHECK(judged(apart).verdict == Verdict::Check);
+    CHECK(judged(apart).reasons == std::vector<std::string>{"the largest gap is 2.0 mm, over 1.5 mm"});
+
+    Fit off = goodFit();
+    off.rings[2] = RingFit{false, 0.0f, 0.0f, std::nullopt};
+    CHECK(judged(off).verdict == Verdict::DoesNotFit);
+    CHECK(judged(off).reasons == std::vector<std::string>{"hole 3 has no bone under it"});
+
+    Fit thin = goodFit();
+    thin.rings[0] = RingFit{true, 0.0f, 3.0f, std::nullopt};
+    CHECK(judged(thin).verdict == Verdict::Check);
+    CHECK(judged(thin).reasons == std::vector<std::string>{"hole 1: no screw fits in 3.0 mm of bone"});
+
+    Fit inside = goodFit();
+    inside.maxPenetrationMm = 0.1f;
+    CHECK(judged(inside).verdict == Verdict::Check);
+    CHECK(judged(inside).reasons ==
+          std::vector<std::string>{"the plate is inside the bone by 0.10 mm, over 0.05 mm"});
+    inside.maxPenetrationMm = 0.4f;
+    CHECK(judged(inside).verdict == Verdict::DoesNotFit);
+}

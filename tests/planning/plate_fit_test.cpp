@@ -106,6 +106,22 @@ TEST_CASE("cylinder: across it each bridge bends pitch / R, along it none does")
     }
 }
 
+TEST_CASE("cylinder, 45 degrees to its axis: each bridge bends and twists as the helix does")
+{
+    // Along a helix at angle a to the circumference the normal turns by p cos(a) / R
+    // between rings p apart: by p cos^2(a) / R about the plate's lateral axis (its
+    // normal curvature) and by p sin(a) cos(a) / R about its axis (geodesic torsion).
+    const float R = 30.0f, a = glm::radians(45.0f);
+    const auto cylinder = test::surfaceOf(test::cylinderMesh({0.0f, 0.0f, 1.0f}, R, 120.0f));
+    const glm::vec3 direction(0.0f, std::cos(a), std::sin(a));
+    const PlateGeometry geometry = place(*cylinder, "M-4322", {R, 0.0f, 0.0f}, direction);
+    for (const BridgeFit& bridge : geometry.fit->bridges) {
+        CHECK(std::abs(bridge.bendDeg - glm::degrees(6.0f * std::cos(a) / R)) < 0.5f);
+        CHECK(std::abs(bridge.twistDeg - glm::degrees(6.0f * std::sin(a) * std::cos(a) / R)) < 0.5f);
+        CHECK(bridge.inplaneDeg < 0.5f);
+    }
+}
+
 TEST_CASE("slab: every hole sees the slab's thickness and gets the longest screw that stays inside")
 {
     const FitThresholds& thresholds = test::builtinCatalog().fit();

@@ -1,7 +1,8 @@
 // Resting a ring on the bone: rays along the ring's normal through its
 // footprint find the bone under each point; the highest one is where the
 // underside comes to lie. Rays start high enough to clear any bone over the
-// footprint (a wall beside the path): one struck from inside starts again higher.
+// footprint (a wall beside the path): one that starts inside the bone starts
+// again higher.
 #include "planning/ring_rest.h"
 
 #include <algorithm>
@@ -14,25 +15,14 @@ namespace {
 // Resting looks from this far above the centreline first: bone beside the path
 // (a ridge the plate runs along) may rise this much under a ring's edge.
 constexpr float kRestAbove = 3.0f;
-// and from up to this far when that is inside the bone.
-constexpr float kRestHighest = 24.0f;
-// It sinks at most this far below it: bone deeper under the footprint (the
-// floor of a wide groove, a gap) is not where the bars hold the ring.
+// Bone is looked for from up to this far above a point when nearer is inside it.
+constexpr float kLookHighest = 24.0f;
+// A ring sinks at most this far below the centreline: bone deeper under its
+// footprint (the floor of a wide groove, a gap) is not where the bars hold it.
 constexpr float kRestBelow = 1.0f;
 // Points on each circle inside the outline: between the hole and the rim, and
 // inside the hole.
 constexpr int kInnerCirclePoints = 24;
-// boneRise from `above`, or from higher up until the ray starts outside the bone.
-std::optional<float> riseOver(const Surface& surface, const glm::vec3& point, const glm::vec3& up,
-                              float above, float below)
-{
-    for (;; above *= 2.0f) {
-        const auto rise = boneRise(surface, point, up, above, below);
-        if (!rise || *rise < above || 2.0f * above > kRestHighest) {
-            return rise;
-        }
-    }
-}
 
 } // namespace
 
@@ -87,7 +77,7 @@ RingPose restOnBone(const Surface& surface, const PlateSpec& plate, const std::v
     for (const glm::vec3& local : footprint) {
         const glm::vec3 point = pose.center + pose.rotation * local;
         if (const auto rise =
-                riseOver(surface, point, pose.normal, kRestAbove + plate.thickness, kRestBelow)) {
+                boneRise(surface, point, pose.normal, kRestAbove + plate.thickness, kRestBelow)) {
             highest = std::max(highest.value_or(*rise), *rise);
         }
     }

@@ -69,6 +69,24 @@ TEST_CASE("slot: every plate spans a 3 mm slot, and centred on it has a middle h
     }
 }
 
+TEST_CASE("a hole over the slot has no bone under it, and the plate does not fit")
+{
+    const auto slot = test::surfaceOf(test::slotPlaneMesh(100.0f, 1.5f, 0.5f));
+    // Centred 3 mm beside the slot, the M-4322's third hole (at -3 mm) is over its middle.
+    const PlateGeometry geometry = place(*slot, "M-4322", {3.0f, 0.0f, 0.0f}, BaselineMethod::Walk, false);
+    for (std::size_t i = 0; i < geometry.fit->rings.size(); ++i) {
+        CAPTURE(i);
+        const float x = geometry.implant->rings[i].center.x;
+        CHECK(geometry.fit->rings[i].onBone == (std::abs(x) > 1.5f));
+        CHECK(geometry.fit->rings[i].screwMm.has_value() == (std::abs(x) > 1.5f));
+    }
+    CHECK(std::abs(geometry.implant->rings[2].center.x) < 0.05f);
+    // The ring still rests on the slot's rims either side.
+    CHECK(std::abs(geometry.implant->rings[2].center.z) < 0.01f);
+    CHECK(geometry.fit->verdict == Verdict::DoesNotFit);
+    CHECK(geometry.fit->reasons.front() == "hole 3 has no bone under it");
+}
+
 TEST_CASE("centring on a gap with no gap under the plate warns and places it as given")
 {
     const auto plane = test::surfaceOf(test::planeMesh(100.0f, 1.0f));

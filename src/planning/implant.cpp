@@ -119,6 +119,8 @@ Expected<PlacedRing> placeRing(const PlateSpec& plate, const RingElement& elemen
     RingPose pose = ringPose(at, first ? -at.t : at.t);
     if (surface) {
         pose = restOnBone(*surface, plate, footprintPoints(element, plate), pose);
+    } else {
+        pose.boneUnder = true; // the baseline is all the bone there is, and the ring is on it
     }
     const glm::vec3 along = first ? -pose.forward : pose.forward;
     PlacedRing ring{pose, {pose.center, pose.normal, along, sigma}, std::nullopt, std::nullopt};

@@ -111,6 +111,17 @@ TriMesh planeWithHoleMesh(float size, float holeHalfWidth, float cellSize)
         size, cellSize, [](float, float) { return 0.0f; }, keep);
 }
 
+TriMesh slotPlaneMesh(float size, float slotHalfWidth, float cellSize)
+{
+    const int n = cellCount(size, cellSize);
+    const float cell = size / float(n);
+    const auto keep = [&](int i, int) {
+        return std::abs(-0.5f * size + (float(i) + 0.5f) * cell) > slotHalfWidth;
+    };
+    return heightField(
+        size, cellSize, [](float, float) { return 0.0f; }, keep);
+}
+
 TriMesh sineWaveMesh(float amplitude, float wavelength, float size, float cellSize)
 {
     return heightField(
@@ -219,6 +230,26 @@ TriMesh concaveCornerMesh(float cellSize)
     TriMesh mesh;
     appendGrid(mesh, nx, ny, false, [&](int i, int j) { return glm::vec3(X(i), Y(j), 0.0f); });
     appendGrid(mesh, ny, nx, true, [&](int i, int j) { return glm::vec3(0.0f, Y(i), Z(j)); });
+    return finish(std::move(mesh));
+}
+
+TriMesh grooveMesh(float width, float depth, float size, float cellSize)
+{
+    const float h = 0.5f * size, w = 0.5f * width;
+    const int ny = cellCount(size, cellSize), nPlane = cellCount(h - w, cellSize),
+              nWall = cellCount(depth, cellSize), nFloor = cellCount(width, cellSize);
+    const auto Y = [&](int j) { return lattice(-h, h, ny, j); };
+    TriMesh mesh;
+    appendGrid(mesh, nPlane, ny, false,
+               [&](int i, int j) { return glm::vec3(lattice(-h, -w, nPlane, i), Y(j), 0.0f); });
+    appendGrid(mesh, nWall, ny, false,
+               [&](int i, int j) { return glm::vec3(-w, Y(j), lattice(0.0f, -depth, nWall, i)); });
+    appendGrid(mesh, nFloor, ny, false,
+               [&](int i, int j) { return glm::vec3(lattice(-w, w, nFloor, i), Y(j), -depth); });
+    appendGrid(mesh, nWall, ny, false,
+               [&](int i, int j) { return glm::vec3(w, Y(j), lattice(-depth, 0.0f, nWall, i)); });
+    appendGrid(mesh, nPlane, ny, false,
+               [&](int i, int j) { return glm::vec3(lattice(w, h, nPlane, i), Y(j), 0.0f); });
     return finish(std::move(mesh));
 }
 

@@ -17,6 +17,10 @@ TriMesh planeMesh(float size = 100.0f, float cellSize = 1.0f);
 // is made of whole cells). Open, with an inner boundary at the hole's rim.
 TriMesh planeWithHoleMesh(float size = 100.0f, float holeHalfWidth = 5.0f, float cellSize = 1.0f);
 
+// The plane above with a slot |x| < slotHalfWidth cut across it (two half
+// planes; whole cells, so slotHalfWidth should be a multiple of cellSize). Open.
+TriMesh slotPlaneMesh(float size = 100.0f, float slotHalfWidth = 1.5f, float cellSize = 0.5f);
+
 // Icosphere centred at the origin; vertices on the sphere, facets inside it.
 // At 6 subdivisions (81,920 triangles) of r = 50 no point of the mesh is more
 // than 0.005 mm inside the sphere. Closed.
@@ -44,5 +48,10 @@ TriMesh boxEdgeMesh(float cellSize = 1.0f);
 // A concave 90 deg corner: the floor z = 0 for x in [-60, 0] (normal +Z) meets
 // the wall x = 0 for z in [0, 60] (normal -X); y in [-30, 30]. One open sheet.
 TriMesh concaveCornerMesh(float cellSize = 1.0f);
+
+// The plane z = 0 (|x|, |y| <= size / 2) with a straight groove along Y: walls
+// x = -+width/2 down to the floor z = -depth. One open sheet, normal +Z on the
+// plane, toward the groove's inside on its walls.
+TriMesh grooveMesh(float width = 1.5f, float depth = 2.0f, float size = 100.0f, float cellSize = 0.5f);
 
 } // namespace platefit::test

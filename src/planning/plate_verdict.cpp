@@ -1,0 +1,104 @@
+// The verdict's rules: each turns one measure of the fit and its thresholds
+// into findings with a sentence a surgeon can read.
+#include "planning/plate_verdict.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace platefit {
+
+namespace {
+
+std::string number(float value, const char* unit, int decimals)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*f%s", decimals, double(value), unit);
+    return text;
+}
+
+// "23°, over 15°": as few decimals as tell the measure from its limit (one
+// below 10), so a bend just over the limit does not read "15°, over 15°".
+std::string overLimit(float value, float limit, const char* unit)
+{
+    int decimals = value < 10.0f ? 1 : 0;
+    while (decimals < 3 && number(value, unit, decimals) == number(limit, unit, decimals)) {
+        ++decimals;
+    }
+    char limitText[32];
+    std::snprintf(limitText, sizeof limitText, "%g%s", double(limit), unit);
+    return number(value, unit, decimals) + ", over " + limitText;
+}
+
+using Rule = void (*)(const Fit&, const FitThresholds&, std::vector<FitFinding>&);
+
+void gapRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>& findings)
+{
+    if (fit.maxGapMm > t.fitsMaxGap) {
+        findings.push_back(
+            {Verdict::Check, "the largest gap is " + overLimit(fit.maxGapMm, t.fitsMaxGap, " mm")});
+    }
+}
+
+void bendRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>& findings)
+{
+    for (std::size_t i = 0; i < fit.bridges.size(); ++i) {
+        const float bend = fit.bridges[i].bendDeg;
+        const bool fails = bend > t.failBendDeg;
+        if (fails || bend > t.fitsMaxBendDeg) {
+            findings.push_back({fails ? Verdict::DoesNotFit : Verdict::Check,
+                                "bridge " + std::to_string(i + 1) + " bends " +
+                                    overLimit(bend, fails ? t.failBendDeg : t.fitsMaxBendDeg, "°")});
+        }
+    }
+}
+
+void holeRule(const Fit& fit, const FitThresholds&, std::vector<FitFinding>& findings)
+{
+    for (std::size_t i = 0; i < fit.rings.size(); ++i) {
+        const RingFit& hole = fit.rings[i];
+        const std::string name = "hole " + std::to_string(i + 1);
+        if (!hole.onBone) {
+            findings.push_back({Verdict::DoesNotFit, name + " has no bone under it"});
+        } else if (!hole.screwMm) {
+            findings.push_back({Verdict::Check, name + ": no screw fits in " +
+                                                    number(hole.boneThicknessMm, " mm", 1) + " of bone"});
+        }
+    }
+}
+
+void penetrationRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>& findings)
+{
+    const bool fails = fit.maxPenetrationMm > t.failPenetration;
+    if (fails || fit.maxPenetrationMm > t.fitsMaxPenetration) {
+        findings.push_back(
+            {fails ? Verdict::DoesNotFit : Verdict::Check,
+             "the plate is inside the bone by " +
+                 overLimit(fit.maxPenetrationMm, fails ? t.failPenetration : t.fitsMaxPenetration, " mm")});
+    }
+}
+
+} // namespace
+
+std::vector<FitFinding> judgeFit(const Fit& fit, const FitThresholds& thresholds)
+{
+    const Rule rules[] = {bendRule, holeRule, penetrationRule, gapRule};
+    std::vector<FitFinding> findings;
+    for (const Rule& rule : rules) {
+        rule(fit, thresholds, findings);
+    }
+    std::stable_sort(findings.begin(), findings.end(),
+                     [](const FitFinding& a, const FitFinding& b) { return a.level > b.level; });
+    return findings;
+}
+
+void applyVerdict(Fit& fit, const FitThresholds& thresholds)
+{
+    fit.verdict = Verdict::Fits;
+    fit.reasons.clear();
+    for (const FitFinding& finding : judgeFit(fit, thresholds)) {
+        fit.verdict = std::max(fit.verdict, finding.level);
+        fit.reasons.push_back(finding.reason);
+    }
+}
+
+} // namespace platefit

@@ -21,9 +21,11 @@ constexpr float kLookAbove = 1.0f;
 constexpr float kCloseGap = 0.5f;
 constexpr float kNearGap = 1.5f;
 
+// Its ends included: there the bone ends, and a ray along its very edge may miss it.
 bool overSpan(const std::vector<Span>& spans, float s)
 {
-    return std::any_of(spans.begin(), spans.end(), [&](const Span& span) { return span.contains(s); });
+    return std::any_of(spans.begin(), spans.end(),
+                       [&](const Span& span) { return s >= span.fromS && s <= span.toS; });
 }
 
 // Along `direction` (unit) from `point`: how far to the bone's surface where

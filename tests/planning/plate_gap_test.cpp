@@ -87,6 +87,19 @@ TEST_CASE("a hole over the slot has no bone under it, and the plate does not fit
     CHECK(geometry.fit->reasons.front() == "hole 3 has no bone under it");
 }
 
+TEST_CASE("a plate clicked in the middle of a slot has no gap measured at the slot's rim")
+{
+    const auto slot = test::surfaceOf(test::slotPlaneMesh(100.0f, 1.5f, 0.5f));
+    // The centre snaps to the slot's rim, the span starts (or ends) at s = 0, and
+    // M-4320's middle bar has a section there: a ray along the rim's very edge
+    // finds no bone, but the rim is where the span begins, not a 5 mm gap.
+    const PlateGeometry geometry = place(*slot, "M-4320", {0.0f, 0.0f, 0.0f}, BaselineMethod::Walk, false);
+    REQUIRE(geometry.fit->spans.size() == 1);
+    CHECK(std::abs(std::abs(geometry.placement.center.x) - 1.5f) < 1e-3f);
+    CHECK(geometry.fit->maxGapMm < 0.05f);
+    CHECK(geometry.fit->verdict == Verdict::Fits);
+}
+
 TEST_CASE("centring on a gap with no gap under the plate warns and places it as given")
 {
     const auto plane = test::surfaceOf(test::planeMesh(100.0f, 1.0f));

@@ -1,6 +1,7 @@
 // Uploading a TriMesh as interleaved position/normal vertices and drawing it.
 #include "render/gpu_mesh.h"
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,7 +14,8 @@ GpuMesh::GpuMesh(GpuMesh&& other) noexcept
     : m_vao(std::exchange(other.m_vao, 0)), m_vertexBuffer(std::exchange(other.m_vertexBuffer, 0)),
       m_indexBuffer(std::exchange(other.m_indexBuffer, 0)),
       m_indexCount(std::exchange(other.m_indexCount, 0)),
-      m_closedOutward(std::exchange(other.m_closedOutward, false)), m_bounds(other.m_bounds)
+      m_closedOutward(std::exchange(other.m_closedOutward, false)),
+      m_hasGaps(std::exchange(other.m_hasGaps, false)), m_bounds(other.m_bounds)
 {
 }
 
@@ -26,6 +28,7 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept
         m_indexBuffer = std::exchange(other.m_indexBuffer, 0);
         m_indexCount = std::exchange(other.m_indexCount, 0);
         m_closedOutward = std::exchange(other.m_closedOutward, false);
+        m_hasGaps = std::exchange(other.m_hasGaps, false);
         m_bounds = other.m_bounds;
     }
     return *this;
@@ -41,10 +44,17 @@ void GpuMesh::release()
     m_vao = m_vertexBuffer = m_indexBuffer = 0;
     m_indexCount = 0;
     m_closedOutward = false;
+    m_hasGaps = false;
 }
 
-Status GpuMesh::upload(const TriMesh& mesh, Faces faces)
+Status GpuMesh::upload(const TriMesh& mesh, Faces faces) { return upload(mesh, faces, {}); }
+
+Status GpuMesh::upload(const TriMesh& mesh, Faces faces, std::span<const float> gaps)
 {
+    if (!gaps.empty() && gaps.size() != mesh.positions.size()) {
+        return fail("cannot upload the mesh: " + std::to_string(gaps.size()) + " gaps for " +
+                    std::to_string(mesh.positions.size()) + " vertices");
+    }
     TriMesh withNormals;
     const TriMesh* source = &mesh;
     if (mesh.normals.size() != mesh.positions.size()) {
@@ -52,11 +62,18 @@ Status GpuMesh::upload(const TriMesh& mesh, Faces faces)
         computeVertexNormals(withNormals);
         source = &withNormals;
     }
-    std::vector<glm::vec3> vertices;
-    vertices.reserve(2 * source->positions.size());
+    const bool withGaps = !gaps.empty();
+    const int stride = withGaps ? 8 : 6; // floats: position, normal (, gap, measured)
+    std::vector<float> vertices;
+    vertices.reserve(static_cast<std::size_t>(stride) * source->positions.size());
     for (std::size_t i = 0; i < source->positions.size(); ++i) {
-        vertices.push_back(source->positions[i]);
-        vertices.push_back(source->normals[i]);
+        const glm::vec3& p = source->positions[i];
+        const glm::vec3& n = source->normals[i];
+        vertices.insert(vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+        if (withGaps) {
+            const bool measured = !std::isnan(gaps[i]);
+            vertices.insert(vertices.end(), {measured ? gaps[i] : 0.0f, measured ? 1.0f : 0.0f});
+        }
     }
 
     if (m_vao == 0) {
@@ -69,17 +86,25 @@ Status GpuMesh::upload(const TriMesh& mesh, Faces faces)
     }
     glBindVertexArray(m_vao);
     glBindBuffer(GL_ARRAY_BUFFER, m_vertexBuffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)),
-                 vertices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
+                 GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_indexBuffer);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(source->triangles.size() * sizeof(glm::uvec3)),
                  source->triangles.data(), GL_STATIC_DRAW);
-    constexpr GLsizei stride = 2 * sizeof(glm::vec3);
+    const GLsizei strideBytes = stride * static_cast<GLsizei>(sizeof(float));
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, strideBytes, nullptr);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(sizeof(glm::vec3)));
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, strideBytes,
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    if (withGaps) {
+        glEnableVertexAttribArray(2);
+        glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, strideBytes,
+                              reinterpret_cast<const void*>(6 * sizeof(float)));
+    } else {
+        glDisableVertexAttribArray(2); // a mesh uploaded again without gaps
+    }
     glBindVertexArray(0);
 
     const GLenum error = glGetError();
@@ -91,6 +116,7 @@ Status GpuMesh::upload(const TriMesh& mesh, Faces faces)
     }
     m_indexCount = static_cast<GLsizei>(3 * source->triangles.size());
     m_closedOutward = faces == Faces::ClosedOutward;
+    m_hasGaps = withGaps;
     m_bounds = boundingBox(*source);
     return Done{};
 }

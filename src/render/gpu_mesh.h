@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 
 #include <glad/gl.h>
 
@@ -29,12 +30,17 @@ public:
     // Replaces the contents with the mesh as it is given (its triangle order
     // too); vertex normals are computed when it has none.
     Status upload(const TriMesh& mesh, Faces faces);
-    // Draws the triangles with attribute 0 = position, 1 = normal.
+    // The same with a gap to the bone (mm) for every vertex, to colour a plate by
+    // (shellVertexGaps; NaN: not measured). Fails when the counts differ.
+    Status upload(const TriMesh& mesh, Faces faces, std::span<const float> gaps);
+    // Draws the triangles with attribute 0 = position, 1 = normal and, when
+    // uploaded with gaps, 2 = (gap in mm, 1) or (0, 0) where not measured.
     void draw() const;
 
     bool empty() const { return m_indexCount == 0; }
     // Uploaded as a closed, outward-oriented shell: the renderer culls its back faces.
     bool closedOutward() const { return m_closedOutward; }
+    bool hasGaps() const { return m_hasGaps; }
     std::size_t triangleCount() const { return m_indexCount / 3; }
     const Box& bounds() const { return m_bounds; }
 
@@ -46,6 +52,7 @@ private:
     GLuint m_indexBuffer = 0;
     GLsizei m_indexCount = 0;
     bool m_closedOutward = false;
+    bool m_hasGaps = false;
     Box m_bounds;
 };
 

@@ -1,23 +1,15 @@
-// Draws the scene: bone and plates with headlight shading, markers and the
-// centre as sprites lifted over the bone, then the orientation inset.
+// Draws the scene: bone and plates with headlight shading (a plate in gold or
+// by its gap), the guides, markers and the centre as sprites lifted over the
+// bone, then the orientation inset.
 #include "render/scene_renderer.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "render/orientation_inset.h"
-#include "render/shader_program.h"
-#include "render/stream_buffer.h"
+#include "render/scene_programs.h"
 
 namespace platefit {
-
-struct SceneRenderer::Programs {
-    ShaderProgram mesh;
-    ShaderProgram marker;
-    ShaderProgram overlay;
-    StreamBuffer points{3};
-    StreamBuffer inset{2, 4};
-};
 
 namespace {
 
@@ -71,6 +63,20 @@ void applyMaterial(const ShaderProgram& program, const Material& material)
     program.set("uRim", material.rim);
 }
 
+void applyGapColours(const ShaderProgram& program, const SceneStyle& style, const PlateDrawItem& plate)
+{
+    const bool byGap = plate.gap && plate.mesh->hasGaps();
+    program.set("uGapMode", byGap ? 1 : 0);
+    if (!byGap) {
+        return;
+    }
+    const float shade = plate.look == PlateLook::Current ? 1.0f : style.keptShade;
+    program.set("uGapRedAt", std::max(plate.gap->redAtMm, 1e-3f));
+    program.set("uGapTouch", shade * style.gapTouch);
+    program.set("uGapFar", shade * style.gapFar);
+    program.set("uGapNotMeasured", shade * style.gapNotMeasured);
+}
+
 // Markers a baseline samples every millimetre merge into a blob that hides the
 // plate when zoomed out: no wider than their typical spacing on screen.
 float crowdedDiameter(const std::vector<glm::vec3>& markers, const Camera& camera, glm::ivec2 viewSize,
@@ -107,8 +113,12 @@ Expected<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const SceneStyle&
     if (!overlay) {
         return fail(overlay.error());
     }
-    auto programs =
-        std::unique_ptr<Programs>(new Programs{std::move(*mesh), std::move(*marker), std::move(*overlay)});
+    auto guide = ShaderProgram::fromEmbedded("guide.vert", "overlay.frag");
+    if (!guide) {
+        return fail(guide.error());
+    }
+    auto programs = std::unique_ptr<Programs>(
+        new Programs{std::move(*mesh), std::move(*marker), std::move(*overlay), std::move(*guide)});
     return std::unique_ptr<SceneRenderer>(new SceneRenderer(style, std::move(programs)));
 }
 
@@ -148,6 +158,7 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera, gl
     mesh.use();
     mesh.set("uView", view);
     mesh.set("uProjection", projection);
+    mesh.set("uGapMode", 0);
     if (content.bone != nullptr) {
         applyMaterial(mesh, boneMaterial(m_style));
         drawMesh(*content.bone);
@@ -155,11 +166,13 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera, gl
     for (const PlateDrawItem& plate : content.plates) {
         if (plate.mesh != nullptr) {
             applyMaterial(mesh, plateMaterial(m_style, plate.look));
+            applyGapColours(mesh, m_style, plate);
             drawMesh(*plate.mesh);
         }
     }
     glDisable(GL_CULL_FACE);
 
+    drawGuides(content, camera, view, projection, viewSize);
     drawMarkers(content, camera, view, projection, viewSize);
     if (content.showInset) {
         drawInset(camera, glm::ivec4(viewport.x, bottom, viewport.z, viewport.w));

@@ -1,6 +1,8 @@
-// Draws the viewer's scene into the current framebuffer: the bone, plates,
-// baseline markers, the plate centre and the orientation inset. OpenGL 3.3 core;
-// no window, no UI. Create, render and destroy with the context current.
+// Draws the viewer's scene into the current framebuffer: the bone, plates
+// (plain, or coloured by their gap to the bone), the spans they lie over, the
+// axes of their screws, baseline markers, the plate centre and the orientation
+// inset. OpenGL 3.3 core; no window, no UI. Create, render and destroy with the
+// context current.
 #pragma once
 
 #include <memory>
@@ -12,19 +14,34 @@
 #include "geometry/expected.h"
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
+#include "render/plate_display.h"
 
 namespace platefit {
 
 enum class PlateLook { Current, Kept, Selected };
 
+// Colouring a plate by its gap to the bone. Its mesh carries a gap per vertex
+// (GpuMesh::upload(shell, faces, shellVertexGaps(implant, fit))): gold
+// (SceneStyle::gapTouch) where the gap is 0 or less, shading linearly to red
+// (gapFar) at redAtMm and beyond, gapNotMeasured where the fit measured none
+// (over a span). A kept plate's colours are dimmed by SceneStyle::keptShade, as
+// its plain gold is.
+struct GapScale {
+    float redAtMm = 1.5f; // the catalog's fits_max_gap_mm (FitThresholds::fitsMaxGap)
+};
+
 struct PlateDrawItem {
     const GpuMesh* mesh = nullptr;
     PlateLook look = PlateLook::Current;
+    // Coloured by gap when set and the mesh has gaps; otherwise the look's plain colour.
+    std::optional<GapScale> gap = std::nullopt;
 };
 
 struct SceneContent {
     const GpuMesh* bone = nullptr;
     std::vector<PlateDrawItem> plates;
+    std::vector<SpanStrip> spans;    // outlined and hatched where the plates cross no bone (spanStrips)
+    std::vector<ScrewAxis> screws;   // drawn through the holes, dimmer where bone hides them (screwAxes)
     std::vector<glm::vec3> markers;  // baseline markers, drawn over the bone
     int hoveredMarker = -1;          // index into markers, -1: none
     std::optional<glm::vec3> center; // the current plate's centre
@@ -42,6 +59,15 @@ struct SceneStyle {
     glm::vec3 marker{0.15f, 0.85f, 0.25f};
     glm::vec3 markerHovered{0.65f, 1.0f, 0.35f};
     glm::vec3 center{0.95f, 0.20f, 0.15f};
+    glm::vec3 gapTouch{0.96f, 0.74f, 0.22f}; // the plate's gold
+    glm::vec3 gapFar{0.90f, 0.10f, 0.08f};
+    glm::vec3 gapNotMeasured{0.58f, 0.62f, 0.68f}; // titanium grey: over a span
+    float keptShade = 0.75f;                       // kept plates' gap colours, times this
+    glm::vec3 span{0.10f, 0.88f, 0.92f};
+    glm::vec3 screw{0.30f, 0.42f, 1.0f};
+    glm::vec3 screwHidden{0.22f, 0.30f, 0.70f}; // the part inside the bone, seen through it
+    float spanLineWidth = 2.0f;
+    float screwLineWidth = 3.0f;
     float markerDiameter = 9.0f; // shrinks (to 4) where markers crowd, so they read as a dotted line
     float hoveredMarkerDiameter = 15.0f;
     float centerDiameter = 13.0f;
@@ -72,6 +98,9 @@ private:
     SceneRenderer(const SceneStyle& style, std::unique_ptr<Programs> programs);
     void drawMarkers(const SceneContent& content, const Camera& camera, const glm::mat4& view,
                      const glm::mat4& projection, glm::ivec2 viewSize);
+    // Span strips and screw axes (scene_guides.cpp).
+    void drawGuides(const SceneContent& content, const Camera& camera, const glm::mat4& view,
+                    const glm::mat4& projection, glm::ivec2 viewSize);
     void drawInset(const Camera& camera, glm::ivec4 glViewportRect);
 
     SceneStyle m_style;

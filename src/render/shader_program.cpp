@@ -103,6 +103,11 @@ void ShaderProgram::set(const char* name, float value) const
     glUniform1f(glGetUniformLocation(m_id, name), value);
 }
 
+void ShaderProgram::set(const char* name, int value) const
+{
+    glUniform1i(glGetUniformLocation(m_id, name), value);
+}
+
 void ShaderProgram::set(const char* name, glm::vec3 value) const
 {
     glUniform3fv(glGetUniformLocation(m_id, name), 1, glm::value_ptr(value));

@@ -25,6 +25,7 @@ public:
     void use() const;
     // Setters act on the program in use; an unknown name is ignored by GL.
     void set(const char* name, float value) const;
+    void set(const char* name, int value) const;
     void set(const char* name, glm::vec3 value) const;
     void set(const char* name, const glm::mat4& value) const;
 

@@ -111,6 +111,26 @@ bool near(glm::vec3 a, glm::vec3 b, float tolerance)
     return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(tolerance)));
 }
 
+SceneHarness::SceneHarness(glm::ivec2 size) : m_size(size)
+{
+    REQUIRE_MESSAGE(m_context.ok(), m_context.problem());
+    auto created = SceneRenderer::create();
+    REQUIRE_MESSAGE(created.ok(), (created.ok() ? "" : created.error()));
+    m_renderer = std::move(*created);
+    auto made = OffscreenTarget::create(size, 4);
+    REQUIRE_MESSAGE(made.ok(), (made.ok() ? "" : made.error()));
+    m_target.emplace(std::move(*made));
+}
+
+Image SceneHarness::render(const SceneContent& content, const Camera& camera, glm::ivec4 viewport)
+{
+    m_target->bind();
+    glClearColor(untouched.r, untouched.g, untouched.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    m_renderer->render(content, camera, m_size, viewport);
+    return {m_size.x, m_size.y, m_target->readPixels()};
+}
+
 void ImageChecks::check(bool condition, const std::string& what)
 {
     CHECK_MESSAGE(condition, (what + " (image " + m_name + ".png)"));

@@ -4,12 +4,16 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "geometry/tri_mesh.h"
+#include "render/offscreen_target.h"
+#include "render/scene_renderer.h"
 #include "support/pixel_colours.h"
 
 struct osmesa_context; // GL/osmesa.h's OSMesaContext points to one
@@ -54,6 +58,29 @@ struct Image {
 };
 
 bool near(glm::vec3 a, glm::vec3 b, float tolerance = 3.0f / 255.0f);
+
+// An OSMesa context with a SceneRenderer drawing into a 4-sample offscreen
+// target of `size`; fails the test when any of them cannot be made.
+class SceneHarness {
+public:
+    // What the target holds outside the viewport rendered into.
+    static constexpr glm::vec3 untouched{1, 0, 1};
+
+    explicit SceneHarness(glm::ivec2 size);
+    Image render(const SceneContent& content, const Camera& camera, glm::ivec4 viewport);
+    Image render(const SceneContent& content, const Camera& camera)
+    {
+        return render(content, camera, {0, 0, m_size.x, m_size.y});
+    }
+    SceneRenderer& renderer() { return *m_renderer; }
+    glm::ivec2 size() const { return m_size; }
+
+private:
+    OsMesaContext m_context;
+    glm::ivec2 m_size;
+    std::unique_ptr<SceneRenderer> m_renderer;
+    std::optional<OffscreenTarget> m_target;
+};
 
 // Collects the outcome of checks on one image and writes it as
 // PLATEFIT_TEST_OUTPUT_DIR/<name>.png if any failed.

@@ -25,7 +25,7 @@ namespace {
 // An ellipsoid long in y (anterior-posterior), as a stand-in for a skull.
 const glm::vec3 radii{20, 45, 25};
 const glm::ivec2 imageSize{480, 360};
-const glm::vec3 untouched{1, 0, 1}; // what the target holds outside the viewport
+const glm::vec3 untouched = test::SceneHarness::untouched;
 
 // The lateral (+x) surface point at (y, z).
 glm::vec3 lateralPoint(float y, float z)
@@ -89,9 +89,8 @@ std::vector<glm::vec3> ringRimPoints(const ImplantRing& ring, const PlateSpec& p
 }
 
 struct Fixture {
-    test::OsMesaContext context;
-    std::unique_ptr<SceneRenderer> renderer;
-    std::optional<OffscreenTarget> target;
+    test::SceneHarness harness{imageSize};
+    SceneRenderer* renderer = &harness.renderer();
     TriMesh boneMesh = test::ellipsoidMesh(radii);
     GpuMesh bone;
     Catalog catalog = loadCatalog();
@@ -103,13 +102,6 @@ struct Fixture {
 
     Fixture()
     {
-        REQUIRE_MESSAGE(context.ok(), context.problem());
-        auto created = SceneRenderer::create();
-        REQUIRE_MESSAGE(created.ok(), (created.ok() ? "" : created.error()));
-        renderer = std::move(*created);
-        auto made = OffscreenTarget::create(imageSize, 4);
-        REQUIRE_MESSAGE(made.ok(), (made.ok() ? "" : made.error()));
-        target.emplace(std::move(*made));
         REQUIRE(bone.upload(boneMesh, facesOf(boneMesh)).ok());
         REQUIRE(currentPlate.upload(current.shell, Faces::ClosedOutward).ok());
         REQUIRE(keptPlate.upload(kept.shell, Faces::ClosedOutward).ok());
@@ -124,11 +116,7 @@ struct Fixture {
 
     test::Image render(const SceneContent& content, const Camera& camera, glm::ivec4 viewport)
     {
-        target->bind();
-        glClearColor(untouched.r, untouched.g, untouched.b, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        renderer->render(content, camera, imageSize, viewport);
-        return {imageSize.x, imageSize.y, target->readPixels()};
+        return harness.render(content, camera, viewport);
     }
 };
 

@@ -129,9 +129,27 @@ Status AppState::placeAt(const glm::vec3& point)
     m_current.planned.center = placement->center;
     m_current.planned.direction = placement->direction;
     m_current.planned.markers.clear(); // edits belong to the old position
+    m_current.planned.shift = 0.0f;    // the plate's centre is where it was put
     m_current.placed = true;
     edited(m_current);
     return Done{};
+}
+
+std::string AppState::centreOnGap()
+{
+    if (!m_current.placed || !hasBone()) {
+        return "no plate to centre: Alt+click on the bone to place one";
+    }
+    const PlateGeometry centred =
+        computePlate(*m_bone.surface, *m_catalog, m_current.planned, PlateRequest{false, true});
+    if (!centred.problem.empty() || !centred.warning.empty()) {
+        return !centred.warning.empty() ? centred.warning : centred.problem;
+    }
+    if (centred.shift != m_current.planned.shift) {
+        m_current.planned.shift = centred.shift;
+        edited(m_current);
+    }
+    return "";
 }
 
 float AppState::angle() const
@@ -325,10 +343,11 @@ bool AppState::acceptResult(int id, std::uint64_t revision, PlateGeometry geomet
     if (slot == nullptr || slot->revision != revision) {
         return false;
     }
-    slot->implant =
-        geometry.implant ? std::make_shared<const Implant>(std::move(*geometry.implant)) : nullptr;
-    slot->builtRevision = revision;
     slot->buildProblem = geometry.problem;
+    slot->built = std::make_shared<const PlateGeometry>(std::move(geometry));
+    slot->implant =
+        slot->built->implant ? std::shared_ptr<const Implant>(slot->built, &*slot->built->implant) : nullptr;
+    slot->builtRevision = revision;
     return true;
 }
 

@@ -24,10 +24,11 @@ namespace platefit {
 struct PlateSlot {
     int id = 0; // stable key for the worker and the GPU meshes
     PlannedPlate planned;
-    bool placed = false;                    // has a centre on the bone
-    std::uint64_t revision = 1;             // bumped by every edit
-    PlateGeometry geometry;                 // baseline (UI thread) for the current revision
-    std::shared_ptr<const Implant> implant; // shell built for builtRevision
+    bool placed = false;                        // has a centre on the bone
+    std::uint64_t revision = 1;                 // bumped by every edit
+    PlateGeometry geometry;                     // baseline (UI thread) for the current revision
+    std::shared_ptr<const PlateGeometry> built; // the worker's: shell and fit, for builtRevision
+    std::shared_ptr<const Implant> implant;     // built's shell (null when none), shared with it
     std::uint64_t builtRevision = 0;
     std::uint64_t submittedRevision = 0; // last revision handed to the worker
     std::string buildProblem;            // why the worker could not build it
@@ -82,8 +83,14 @@ public:
     std::vector<const PlateSlot*> placedPlates() const;
 
     void setArticle(const std::string& article);
-    // Moves the current plate's centre to (near) point; keeps its aim.
+    // Moves the current plate's centre to (near) point; keeps its aim. The
+    // plate is no longer slid along its path: its centre is where it was put.
     Status placeAt(const glm::vec3& point);
+    // Slides the current plate along its path until the middle of the widest
+    // span under it lies at the plate's middle (PlannedPlate::shift; turning it
+    // later turns it about its centre, as placed). Empty when done or already so;
+    // otherwise why not: "no gap under the plate".
+    std::string centreOnGap();
     // Sets the aim as an angle about the centre normal (see directionFromAngle).
     void setAngle(float degrees);
     void turn(float degrees);

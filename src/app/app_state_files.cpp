@@ -112,8 +112,8 @@ Expected<ExportResult> AppState::exportPlates(const std::filesystem::path& path,
 {
     std::vector<ExportPlate> plates;
     for (const PlateSlot* slot : placedPlates()) {
-        const bool built = slot->implant && slot->builtRevision == slot->revision;
-        plates.push_back({slot->planned, built ? slot->implant : nullptr});
+        const bool built = slot->built && slot->builtRevision == slot->revision;
+        plates.push_back({slot->planned, built ? slot->built : nullptr});
     }
     if (plates.empty()) {
         return fail("no plates to export: place a plate first");

@@ -20,6 +20,7 @@ const char* editName(EditKind kind)
     case EditKind::Edit: return "edit";
     case EditKind::Delete: return "delete";
     case EditKind::Threshold: return "threshold";
+    case EditKind::CentreOnGap: return "centre on gap";
     case EditKind::FractureLine: return "fracture line";
     }
     return "edit";

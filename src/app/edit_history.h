@@ -24,6 +24,7 @@ enum class EditKind {
     Edit,         // a kept plate made current again
     Delete,       // a kept plate deleted
     Threshold,    // the bone's surface at another threshold
+    CentreOnGap,  // the current plate slid along its path onto the widest gap under it
     FractureLine, // a fracture line drawn, changed or deleted
 };
 

@@ -32,7 +32,9 @@ median of each, in ms:
   load (read, clean, weld, normals), weld alone, subdivide, BVH build,
   baseline walk and cascade (longest plate), the original tool's brute-force
   cascade (every ray against every triangle near the centre, Möller–Trumbore,
-  no BVH), implant build for each plate, export of the longest plate to a
+  no BVH), implant build for each plate (rings rested on the bone, bridges
+  raised clear of it), the fit of the longest plate (gap map, bends, the bone
+  under each hole and its screw), export of the longest plate to a
   temporary binary STL, a read of the file's bytes (as cat does), and the
   whole `platefit export` of a plan of 1 plate and of 1000; and the ratios:
   brute force / BVH, load / cat, export of 1000 plates / of 1.
@@ -98,15 +100,19 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog,
             regionTriangles.push_back(static_cast<double>(result.regionTriangles));
         }
         for (const PlateSpec& plate : catalog.plates()) {
-            BaselineRequest plateRequest;
-            plateRequest.placement = placement;
-            plateRequest.halfLength = baselineHalfLength(plate);
-            const Baseline baseline = computeBaseline(surface, plateRequest);
+            // The plate's own baseline, as the pipeline traces it (spans, centreline).
+            PlannedPlate planned;
+            planned.article = plate.article;
+            const Baseline baseline =
+                computeBaseline(surface, baselineRequestFor(catalog, plate, placement, planned));
             for (int run = 0; run < runs && baseline.complete(); ++run) {
                 const Stopwatch implant;
-                const auto built = buildImplant(plate, catalog.rings(), baseline);
+                const auto built = buildImplant(plate, catalog.rings(), baseline, surface);
                 timings.add("implant " + plate.article, implant.elapsedMs());
                 if (built && &plate == &longest) {
+                    const Stopwatch fit;
+                    measurePlateFit(surface, catalog, plate, *built, baseline);
+                    timings.add("fit " + plate.article, fit.elapsedMs());
                     const Stopwatch exporting;
                     if (writeStl(exportFile.path(), built->shell)) {
                         timings.add("export " + plate.article + " (binary STL)", exporting.elapsedMs());

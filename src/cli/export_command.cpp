@@ -6,18 +6,21 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/input_surface.h"
+#include "cli/json_output.h"
 #include "planning/export_plates.h"
 #include "planning/plan.h"
 #include "planning/plan_frame.h"
+#include "planning/plate_report.h"
 
 namespace platefit {
 
 std::string_view exportUsage()
 {
-    return R"(usage: platefit export --plan PLAN.json --out PLATES.stl [--ascii] [--separate]
+    return R"(usage: platefit export --plan PLAN.json [--out PLATES.stl [--ascii] [--separate]]
+                       [--json REPORT.json]
 
 Builds every plate of the plan (kept or not) on the plan's bone surface and
-writes them as STL.
+writes them as STL, and its fit report as JSON; at least one of --out and --json.
 
   --plan PLAN.json  the plan; its surface path is taken relative to the plan's folder
   --out FILE.stl    all plates in one file
@@ -25,9 +28,13 @@ writes them as STL.
   --separate        one file per plate instead, named after --out with the plate's
                     number in the plan (from 1) and article:
                     --out PLATES.stl gives PLATES_1_M-4322.stl, PLATES_2_M-4138.stl, ...
+  --json REPORT.json  {"plates": [...]}: one report per plate in plan order, as
+                    'platefit place --json' writes it (rings with their screws,
+                    bridges, spans, fit with its verdict and reasons, timings_ms);
+                    '-' for standard output
 
-A plate that cannot be built is reported by number and article and left out;
-the others are still written, and the exit code is 4.
+A plate that cannot be built is reported by number and article and left out of
+the STL (its report says why); the others are still written, and the exit code is 4.
 
 exit codes: 0 ok, 2 usage, 3 unreadable plan or surface, or unwritable output,
             4 some plate could not be built
@@ -43,15 +50,24 @@ constexpr std::string_view kName = "export";
 int runExport(std::span<const std::string> words, CliStreams& io)
 {
     const std::vector<OptionSpec> options{
-        {"plan", true}, {"out", true}, {"ascii", false}, {"separate", false}};
+        {"plan", true}, {"out", true}, {"ascii", false}, {"separate", false}, {"json", true}};
     const auto arguments = Arguments::parse(words, options);
     if (!arguments) {
         return usageError(io, kName, arguments.error());
     }
     const auto planPath = arguments->required("plan");
-    const auto out = arguments->required("out");
-    if (!planPath || !out) {
-        return usageError(io, kName, !planPath ? planPath.error() : out.error());
+    if (!planPath) {
+        return usageError(io, kName, planPath.error());
+    }
+    const std::string* out = arguments->value("out");
+    const std::string* json = arguments->value("json");
+    if (!out && !json) {
+        return usageError(io, kName, "--out or --json is required");
+    }
+    if (!out && (arguments->flag("ascii") || arguments->flag("separate"))) {
+        return usageError(io, kName,
+                          std::string("--") + (arguments->flag("ascii") ? "ascii" : "separate") +
+                              " needs --out");
     }
     auto plan = loadPlan(*planPath);
     if (!plan) {
@@ -79,27 +95,43 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     for (const PlannedPlate& planned : plan->plates) {
         plates.push_back({planned, nullptr});
     }
-    const ExportOptions exportOptions{*out, arguments->flag("separate"),
-                                      arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary};
-    const auto exported = exportPlates(*bone->surface, *catalog, plates, exportOptions);
-    if (!exported) {
-        return commandError(io, kName, ExitBadInput, exported.error());
+    const std::vector<BuiltPlate> built = buildPlates(*bone->surface, *catalog, plates);
+    ExportResult exported;
+    if (out) {
+        const ExportOptions exportOptions{*out, arguments->flag("separate"),
+                                          arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary};
+        auto written = writePlates(built, exportOptions);
+        if (!written) {
+            return commandError(io, kName, ExitBadInput, written.error());
+        }
+        exported = std::move(*written);
+        if (exportOptions.separate) {
+            for (const auto& path : exported.written) {
+                io.out << "wrote " << path.string() << '\n';
+            }
+        } else if (!exported.written.empty()) {
+            io.out << "wrote " << *out << " (" << exported.platesWritten
+                   << (exported.platesWritten == 1 ? " plate, " : " plates, ") << exported.triangles
+                   << " triangles)\n";
+        }
+    } else {
+        for (const BuiltPlate& plate : built) {
+            if (!plate.ok()) {
+                exported.failed.push_back({plate.number, plate.planned.article, plate.geometry->problem});
+            }
+        }
     }
-    for (const PlateExportFailure& failure : exported->failed) {
+    for (const PlateExportFailure& failure : exported.failed) {
         io.err << "platefit export: " << failure.describe() << '\n';
     }
-    if (exportOptions.separate) {
-        for (const auto& path : exported->written) {
-            io.out << "wrote " << path.string() << '\n';
+    if (json) {
+        if (Status status = writeJsonOutput(*json, platesReport(built), io); !status) {
+            return commandError(io, kName, ExitBadInput, status.error());
         }
-    } else if (!exported->written.empty()) {
-        io.out << "wrote " << *out << " (" << exported->platesWritten
-               << (exported->platesWritten == 1 ? " plate, " : " plates, ") << exported->triangles
-               << " triangles)\n";
     }
-    if (!exported->failed.empty()) {
+    if (!exported.failed.empty()) {
         return commandError(io, kName, ExitPlacementFailed,
-                            std::to_string(exported->failed.size()) + " of " + std::to_string(plates.size()) +
+                            std::to_string(exported.failed.size()) + " of " + std::to_string(plates.size()) +
                                 " plates could not be built");
     }
     return ExitOk;

@@ -6,17 +6,18 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/input_surface.h"
+#include "cli/json_output.h"
 #include "geometry/file_io.h"
-#include "geometry/mesh_topology.h"
 #include "geometry/stopwatch.h"
 #include "planning/plan.h"
 #include "planning/plate_pipeline.h"
+#include "planning/plate_report.h"
 
 namespace platefit {
 
 std::string_view placeUsage()
 {
-    return R"(usage: platefit place --mesh FILE --plate ARTICLE --center X,Y,Z [options]
+    return R"(usage: platefit place --mesh FILE --plate ARTICLE --center X,Y,Z [--center-on-gap] [options]
 
 Places one plate on the bone surface in FILE (.stl or .obj, mm) and builds it.
 The centre is snapped to the nearest surface point.
@@ -33,12 +34,24 @@ The centre is snapped to the nearest surface point.
                       normal from normalize(N x Z) (X when N is along Z); default 0
   --method M          baseline method: walk (default) or cascade
   --accuracy MM       baseline sample spacing, default 1.0
+  --center-on-gap     slide the plate along its path until the middle of the
+                      widest gap (span) under it lies at the plate's middle
+                      (between its middle holes); with no gap it warns "no gap
+                      under the plate" and places the plate as given
   --out PLATE.stl     write the plate (binary STL)
   --json REPORT.json  write a report ('-' for standard output): article, center,
-                      normal, direction, baseline [{p, n, s}], rings [{center,
-                      normal, screw_axis, s}], triangles, closed, volume_mm3,
-                      timings_ms; and problem when the plate could not be built
-  --save-plan PLAN    write a plan holding the surface and this plate (kept)
+                      normal, direction, angle_deg, method, accuracy, shift_mm,
+                      baseline [{p, n, s}], rings [{center, normal, screw_axis, s,
+                      on_bone, gap_mm, bone_thickness_mm, screw_mm}], bridges
+                      [{bend_deg, inplane_deg, twist_deg}], spans [{from_s, to_s}],
+                      fit {max_gap_mm, mean_gap_mm, max_penetration_mm,
+                      area_within_0_5mm, area_within_1_5mm, verdict, reasons},
+                      triangles, closed, volume_mm3, surface_triangles,
+                      timings_ms {load, bvh, snap, baseline, implant, fit, write,
+                      total}; problem when the plate could not be built, warning
+                      when a gap to centre on was asked for and there is none
+  --save-plan PLAN    write a plan holding the surface and this plate (kept; a
+                      plate centred on a gap keeps its shift along the path)
 
 exit codes: 0 ok, 2 usage, 3 unreadable input or unwritable output,
             4 placement failed (surface ends, hole, centre far from the surface)
@@ -48,8 +61,6 @@ exit codes: 0 ok, 2 usage, 3 unreadable input or unwritable output,
 namespace {
 
 constexpr std::string_view kName = "place";
-
-nlohmann::json vec3Json(const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 
 struct PlaceRequest {
     SurfaceSource source;
@@ -106,58 +117,6 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     return request;
 }
 
-nlohmann::json reportJson(const PlannedPlate& plate, const PlateGeometry& geometry, const Bone& bone,
-                          const nlohmann::json& timings)
-{
-    nlohmann::json baseline = nlohmann::json::array();
-    for (const BaselineSample& sample : geometry.baseline.samples) {
-        baseline.push_back({{"p", vec3Json(sample.p)}, {"n", vec3Json(sample.n)}, {"s", sample.s}});
-    }
-    nlohmann::json report = {
-        {"article", plate.article},
-        {"center", vec3Json(geometry.placement.center)},
-        {"normal", vec3Json(geometry.placement.normal)},
-        {"direction", vec3Json(geometry.placement.direction)},
-        {"angle_deg", angleOfDirection(geometry.placement.normal, geometry.placement.direction)},
-        {"method", methodName(plate.method)},
-        {"accuracy", plate.accuracy},
-        {"baseline", baseline},
-        {"surface_triangles", bone.mesh().triangles.size()},
-        {"timings_ms", timings},
-    };
-    if (!geometry.problem.empty()) {
-        report["problem"] = geometry.problem;
-    }
-    // The plate's fields are there even when it could not be built (no rings, no shell).
-    nlohmann::json rings = nlohmann::json::array();
-    report["triangles"] = 0;
-    report["closed"] = false;
-    report["volume_mm3"] = 0.0;
-    if (geometry.implant) {
-        for (const ImplantRing& ring : geometry.implant->rings) {
-            rings.push_back({{"center", vec3Json(ring.center)},
-                             {"normal", vec3Json(ring.normal)},
-                             {"screw_axis", vec3Json(ring.screwAxis)},
-                             {"s", ring.s}});
-        }
-        const ShellCheck check = checkShell(geometry.implant->shell);
-        report["triangles"] = geometry.implant->shell.triangles.size();
-        report["closed"] = check.closedOutward();
-        report["volume_mm3"] = check.volume;
-    }
-    report["rings"] = rings;
-    return report;
-}
-
-Status writeReport(const std::string& path, const nlohmann::json& report, CliStreams& io)
-{
-    if (path == "-") {
-        io.out << report.dump(2) << '\n';
-        return Done{};
-    }
-    return writeFileAtomically(path, report.dump(2) + "\n");
-}
-
 Status savePlatePlan(const std::string& path, const Bone& bone, const PlaceRequest& request,
                      const PlateGeometry& geometry)
 {
@@ -166,6 +125,7 @@ Status savePlatePlan(const std::string& path, const Bone& bone, const PlaceReque
     PlannedPlate plate = request.plate;
     plate.center = geometry.placement.center;
     plate.direction = geometry.placement.direction;
+    plate.shift = geometry.shift;
     plan.plates.push_back(plate);
     return savePlan(plan, path);
 }
@@ -180,6 +140,7 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
                                                                        {"angle", true},
                                                                        {"method", true},
                                                                        {"accuracy", true},
+                                                                       {"center-on-gap", false},
                                                                        {"out", true},
                                                                        {"json", true},
                                                                        {"save-plan", true}}));
@@ -206,7 +167,11 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     }
     request->plate.center = snapped->center;
     request->plate.direction = directionFromAngle(snapped->normal, request->angle);
-    const PlateGeometry geometry = computePlate(*bone->surface, *catalog, request->plate, true);
+    const PlateGeometry geometry = computePlate(*bone->surface, *catalog, request->plate,
+                                                PlateRequest{true, arguments->flag("center-on-gap")});
+    if (!geometry.warning.empty()) {
+        io.err << "platefit " << kName << ": warning: " << geometry.warning << '\n';
+    }
 
     const Stopwatch writing;
     Status written = Done{};
@@ -218,15 +183,14 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     }
     const double writeMs = writing.elapsedMs();
     if (const std::string* json = arguments->value("json")) {
-        const nlohmann::json timings = {{"load", bone->readMs},
-                                        {"bvh", bone->bvhMs},
-                                        {"snap", geometry.timings.snap},
-                                        {"baseline", geometry.timings.baseline},
-                                        {"implant", geometry.timings.implant},
-                                        {"write", writeMs},
-                                        {"total", total.elapsedMs()}};
-        if (Status status = writeReport(*json, reportJson(request->plate, geometry, *bone, timings), io);
-            !status && written) {
+        nlohmann::json report = plateReport(request->plate, geometry);
+        report["surface_triangles"] = bone->mesh().triangles.size();
+        nlohmann::json& timings = report["timings_ms"];
+        timings["load"] = bone->readMs;
+        timings["bvh"] = bone->bvhMs;
+        timings["write"] = writeMs;
+        timings["total"] = total.elapsedMs();
+        if (Status status = writeJsonOutput(*json, report, io); !status && written) {
             written = status;
         }
     }
@@ -237,8 +201,9 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
         return commandError(io, kName, ExitBadInput, written.error());
     }
     io.err << request->plate.article << ": " << geometry.implant->shell.triangles.size() << " triangles, "
-           << geometry.implant->rings.size() << " rings, baseline " << geometry.timings.baseline
-           << " ms, implant " << geometry.timings.implant << " ms\n";
+           << geometry.implant->rings.size() << " rings, " << verdictName(geometry.fit->verdict)
+           << ", baseline " << geometry.timings.baseline << " ms, implant " << geometry.timings.implant
+           << " ms, fit " << geometry.timings.fit << " ms\n";
     return ExitOk;
 }
 

@@ -20,66 +20,73 @@ std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::s
     return path;
 }
 
-namespace {
-
-struct BuiltPlate {
-    std::size_t number = 0;
-    std::string article;
-    std::shared_ptr<const Implant> implant;
-};
-
-} // namespace
-
-Expected<ExportResult> exportPlates(const Surface& bone, const Catalog& catalog,
-                                    const std::vector<ExportPlate>& plates, const ExportOptions& options)
+std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
+                                    const std::vector<ExportPlate>& plates)
 {
-    ExportResult result;
     std::vector<BuiltPlate> built;
+    built.reserve(plates.size());
     for (std::size_t i = 0; i < plates.size(); ++i) {
         const ExportPlate& plate = plates[i];
-        std::shared_ptr<const Implant> implant = plate.built;
-        if (!implant) {
-            PlateGeometry geometry = computePlate(bone, catalog, plate.planned, true);
-            if (!geometry.implant) {
-                result.failed.push_back({i + 1, plate.planned.article, geometry.problem});
-                continue;
-            }
-            implant = std::make_shared<const Implant>(std::move(*geometry.implant));
+        std::shared_ptr<const PlateGeometry> geometry = plate.built;
+        if (!geometry) {
+            geometry =
+                std::make_shared<const PlateGeometry>(computePlate(bone, catalog, plate.planned, true));
         }
-        built.push_back({i + 1, plate.planned.article, std::move(implant)});
+        built.push_back({i + 1, plate.planned, std::move(geometry)});
     }
-    if (built.empty()) {
+    return built;
+}
+
+Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const ExportOptions& options)
+{
+    ExportResult result;
+    std::vector<const BuiltPlate*> written;
+    for (const BuiltPlate& plate : plates) {
+        if (plate.ok()) {
+            written.push_back(&plate);
+        } else {
+            result.failed.push_back({plate.number, plate.planned.article, plate.geometry->problem});
+        }
+    }
+    if (written.empty()) {
         return result;
     }
     if (options.separate) {
-        for (const BuiltPlate& plate : built) {
-            const auto path = separatePlatePath(options.out, plate.number, plate.article);
-            if (Status written = writeStl(path, plate.implant->shell, options.format); !written) {
-                return Error{written.error()};
+        for (const BuiltPlate* plate : written) {
+            const TriMesh& shell = plate->geometry->implant->shell;
+            const auto path = separatePlatePath(options.out, plate->number, plate->planned.article);
+            if (Status status = writeStl(path, shell, options.format); !status) {
+                return Error{status.error()};
             }
             result.written.push_back(path);
-            result.triangles += plate.implant->shell.triangles.size();
+            result.triangles += shell.triangles.size();
         }
-        result.platesWritten = built.size();
+        result.platesWritten = written.size();
         return result;
     }
     TriMesh combined;
     std::size_t positions = 0;
-    for (const BuiltPlate& plate : built) {
-        positions += plate.implant->shell.positions.size();
-        result.triangles += plate.implant->shell.triangles.size();
+    for (const BuiltPlate* plate : written) {
+        positions += plate->geometry->implant->shell.positions.size();
+        result.triangles += plate->geometry->implant->shell.triangles.size();
     }
     combined.positions.reserve(positions);
     combined.triangles.reserve(result.triangles);
-    for (const BuiltPlate& plate : built) {
-        appendMesh(combined, plate.implant->shell);
+    for (const BuiltPlate* plate : written) {
+        appendMesh(combined, plate->geometry->implant->shell);
     }
-    if (Status written = writeStl(options.out, combined, options.format); !written) {
-        return Error{written.error()};
+    if (Status status = writeStl(options.out, combined, options.format); !status) {
+        return Error{status.error()};
     }
     result.written.push_back(options.out);
-    result.platesWritten = built.size();
+    result.platesWritten = written.size();
     return result;
+}
+
+Expected<ExportResult> exportPlates(const Surface& bone, const Catalog& catalog,
+                                    const std::vector<ExportPlate>& plates, const ExportOptions& options)
+{
+    return writePlates(buildPlates(bone, catalog, plates), options);
 }
 
 std::optional<std::string> boneChangedWarning(const Plan& plan, const Bone& bone)

@@ -1,7 +1,8 @@
-// The one way plates leave platefit: the plates of a plan built on its bone and
-// written as STL, all in one file or one file per plate, named one way; and the
-// check that the bone has not changed since the plan was saved. The CLI's
-// export, the viewer's and the report all use it.
+// The one way plates leave platefit: the plates of a plan built on its bone
+// (each once: its shell and fit, for the STL, the JSON report and the report's
+// pictures alike) and written as STL, all in one file or one file per plate,
+// named one way; and the check that the bone has not changed since the plan was
+// saved. The CLI's export, the viewer's and the report all use it.
 #pragma once
 
 #include <cstddef>
@@ -16,14 +17,26 @@
 #include "planning/catalog.h"
 #include "planning/implant.h"
 #include "planning/plan.h"
+#include "planning/plate_pipeline.h"
 
 namespace platefit {
 
 struct ExportPlate {
     PlannedPlate planned;
-    // A shell already built for exactly this plate (the viewer's worker), or
-    // null: it is built here.
-    std::shared_ptr<const Implant> built;
+    // The plate already built for exactly this plan entry (the viewer's worker:
+    // its shell and fit), or null: it is built here.
+    std::shared_ptr<const PlateGeometry> built;
+};
+
+// A plate of the plan as it was built: its number from 1 in plan order and its
+// geometry (never null), with the implant and fit or, when it could not be
+// built, the problem.
+struct BuiltPlate {
+    std::size_t number = 0;
+    PlannedPlate planned;
+    std::shared_ptr<const PlateGeometry> geometry;
+
+    bool ok() const { return geometry->implant.has_value(); }
 };
 
 struct ExportOptions {
@@ -53,8 +66,16 @@ struct ExportResult {
 std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::size_t number,
                                         const std::string& article);
 
-// Builds every plate that is not built yet and writes those that could be
-// built. Fails only when a file cannot be written.
+// Every plate in plan order: those already built as they are, the others built
+// here (shell and fit).
+std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
+                                    const std::vector<ExportPlate>& plates);
+
+// Writes the plates that could be built; those that could not are listed in
+// failed. Fails only when a file cannot be written.
+Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const ExportOptions& options);
+
+// buildPlates, then writePlates.
 Expected<ExportResult> exportPlates(const Surface& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates, const ExportOptions& options);
 

@@ -4,6 +4,7 @@
 #include "planning/plan.h"
 
 #include <charconv>
+#include <cmath>
 #include <optional>
 #include <type_traits>
 
@@ -165,9 +166,11 @@ Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const 
         reader.get<std::string>(value, prefix, "method", std::string(methodName(defaults.method)));
     const auto accuracy = reader.get<float>(value, prefix, "accuracy", defaults.accuracy);
     const auto kept = reader.get<bool>(value, prefix, "kept", defaults.kept);
+    const auto shift = reader.get<float>(value, prefix, "shift_mm", defaults.shift);
     // Absent markers read as nullptr: the plate has none.
     const auto markers = reader.get<const json*>(value, prefix, "markers", nullptr);
-    if (Status status = firstProblem(article, center, direction, method, accuracy, kept, markers); !status) {
+    if (Status status = firstProblem(article, center, direction, method, accuracy, kept, shift, markers);
+        !status) {
         return Error{status.error()};
     }
     const auto parsedMethod = parseMethod(*method);
@@ -177,10 +180,15 @@ Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const 
     if (!(*accuracy > 0.0f)) {
         return reader.problem(prefix + "accuracy", "must be positive");
     }
+    if (!(std::abs(*shift) <= PlannedPlate::maxShift)) {
+        const std::string limit = json(PlannedPlate::maxShift).dump();
+        return reader.problem(prefix + "shift_mm", "must be between -" + limit + " and " + limit +
+                                                       " mm, not " + value["shift_mm"].dump());
+    }
     if (*markers && !(*markers)->is_array()) {
         return reader.problem(prefix + "markers", "must be an array");
     }
-    PlannedPlate plate{*article, *center, *direction, {}, *parsedMethod, *accuracy, *kept};
+    PlannedPlate plate{*article, *center, *direction, {}, *parsedMethod, *accuracy, *kept, *shift};
     for (std::size_t i = 0; *markers && i < (*markers)->size(); ++i) {
         auto marker = readMarker(reader, (**markers)[i], prefix + "markers[" + std::to_string(i) + "]");
         if (!marker) {
@@ -278,13 +286,18 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
         for (const EditedMarker& marker : plate.markers) {
             markers.push_back({{"s", marker.s}, {"position", vec3Json(marker.position)}});
         }
-        plates.push_back({{"article", plate.article},
-                          {"center", vec3Json(plate.center)},
-                          {"direction", vec3Json(plate.direction)},
-                          {"markers", markers},
-                          {"method", methodName(plate.method)},
-                          {"accuracy", typedNumber(plate.accuracy)},
-                          {"kept", plate.kept}});
+        json entry = {{"article", plate.article},
+                      {"center", vec3Json(plate.center)},
+                      {"direction", vec3Json(plate.direction)},
+                      {"markers", markers},
+                      {"method", methodName(plate.method)},
+                      {"accuracy", typedNumber(plate.accuracy)},
+                      {"kept", plate.kept}};
+        // Optional, so a plan with no plate slid reads as before (format 1).
+        if (plate.shift != 0.0f) {
+            entry["shift_mm"] = typedNumber(plate.shift);
+        }
+        plates.push_back(std::move(entry));
     }
     json document = {{"format", kFormatName},
                      {"version", Plan::formatVersion},

@@ -23,6 +23,13 @@ struct PlannedPlate {
     BaselineMethod method = BaselineMethod::Walk;
     float accuracy = 1.0f;
     bool kept = false; // false: the current plate being placed
+    // Arc length along the plate's path from `center` to the plate's centre (it
+    // was slid along its path: Centre on gap); 0 puts the plate's centre on
+    // `center`. The centre stays where it was clicked, on bone, since the plate's
+    // own centre may lie over the gap; saved as "shift_mm" when not 0.
+    float shift = 0.0f;
+    // The farthest a plan may slide a plate, either way, mm.
+    static constexpr float maxShift = 100.0f;
 };
 
 struct Plan {

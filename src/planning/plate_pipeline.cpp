@@ -21,6 +21,7 @@ BaselineRequest baselineRequestFor(const Catalog& catalog, const PlateSpec& plat
     request.accuracy = planned.accuracy;
     request.method = planned.method;
     request.markers = planned.markers;
+    request.shift = planned.shift;
     request.maxSpan = catalog.path().maxSpan;
     request.closingRadius = plate.system.minBendRadius;
     return request;
@@ -64,6 +65,7 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
     const Stopwatch baselineClock;
     BaselineRequest baselineRequest = baselineRequestFor(catalog, *plate, geometry.placement, planned);
     geometry.baseline = computeBaseline(surface, baselineRequest);
+    geometry.shift = baselineRequest.shift;
     if (request.centreOnGap && geometry.baseline.complete()) {
         if (const std::optional<float> shift = gapCentringShift(*plate, geometry.baseline)) {
             baselineRequest.shift = *shift;

@@ -17,8 +17,8 @@ namespace platefit {
 // Arc length the baseline covers on each side: half the plate's length + 1 mm.
 float baselineHalfLength(const PlateSpec& plate);
 
-// The plate's baseline: its length, the planned accuracy, method and markers,
-// the catalog's largest span and the plate system's bend radius.
+// The plate's baseline: its length, the planned accuracy, method, markers and
+// shift, the catalog's largest span and the plate system's bend radius.
 BaselineRequest baselineRequestFor(const Catalog& catalog, const PlateSpec& plate, const Placement& placement,
                                    const PlannedPlate& planned);
 
@@ -35,8 +35,9 @@ struct PlateRequest {
     // The implant and its fit (the worker's job); false stops after the baseline
     // (what the UI thread does each frame).
     bool buildShell = false;
-    // Slide the plate along its path so that the middle of the widest span under
-    // it lies at the plate's middle (PlateSpec::middleOffset).
+    // Slide the plate along its path (from where its planned shift put it) so
+    // that the middle of the widest span under it lies at the plate's middle
+    // (PlateSpec::middleOffset); PlateGeometry::shift is then the shift to plan.
     bool centreOnGap = false;
 };
 
@@ -47,7 +48,8 @@ struct PlateGeometry {
     std::optional<Fit> fit;         // with the implant
     std::string problem;            // why the plate could not be built; empty when fine
     std::string warning;            // what was asked but could not be done: "no gap under the plate"
-    float shift = 0.0f;             // arc length from the centre to the plate's middle along the path
+    float shift = 0.0f; // arc length from the centre to the plate's centre along the path (the planned one,
+                        // or the one centring on the gap found)
     PlateTimings timings;
 };
 

@@ -116,4 +116,13 @@ nlohmann::json plateReport(const PlannedPlate& planned, const PlateGeometry& geo
     return report;
 }
 
+nlohmann::json platesReport(const std::vector<BuiltPlate>& plates)
+{
+    json list = json::array();
+    for (const BuiltPlate& plate : plates) {
+        list.push_back(plateReport(plate.planned, *plate.geometry));
+    }
+    return {{"plates", list}};
+}
+
 } // namespace platefit

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planning/export_plates.h"
 #include "planning/plan.h"
 #include "planning/plate_pipeline.h"
 
@@ -16,5 +17,8 @@ namespace platefit {
 // could not be built keeps every field, empty (no rings, fit null, 0 triangles)
 // and says why in "problem".
 nlohmann::json plateReport(const PlannedPlate& planned, const PlateGeometry& geometry);
+
+// {"plates": [...]}: the report of every plate, in plan order (`export --json`).
+nlohmann::json platesReport(const std::vector<BuiltPlate>& plates);
 
 } // namespace platefit

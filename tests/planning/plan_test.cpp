@@ -46,6 +46,7 @@ Plan samplePlan(const std::filesystem::path& meshPath)
     PlannedPlate first{"M-4322", {1.5f, -2.25f, 3.0f}, {0.0f, 1.0f, 0.0f}, {}, BaselineMethod::Walk, 1.0f,
                        true};
     first.markers = {{-6.0f, {1.0f, 2.0f, 3.0f}}, {12.5f, {-4.0f, 5.0f, 6.125f}}};
+    first.shift = -4.7f; // slid along its path onto a gap
     const PlannedPlate second{"M-4138", {10, 20, 30}, {0.6f, 0.8f, 0.0f}, {}, BaselineMethod::Cascade,
                               0.5f,     false};
     plan.plates = {first, second};
@@ -107,6 +108,10 @@ TEST_CASE("a plan survives saving and loading, with the surface beside it writte
     CHECK(loaded->meshAllPieces);
     CHECK(loaded->meshSpace == SurfaceSpace::Ras);
     CHECK(readText(path).find(R"("space": "RAS")") != std::string::npos);
+    // The slid plate's shift as typed; the other plate has none to write.
+    CHECK(readText(path).find(R"("shift_mm": -4.7)") != std::string::npos);
+    CHECK(readText(path).find("shift_mm") == readText(path).rfind("shift_mm"));
+    CHECK(readText(path).find(R"("version": 1)") != std::string::npos);
     REQUIRE(loaded->plates.size() == 2);
     for (std::size_t i = 0; i < 2; ++i) {
         const PlannedPlate& a = plan.plates[i];
@@ -117,6 +122,7 @@ TEST_CASE("a plan survives saving and loading, with the surface beside it writte
         CHECK(a.method == b.method);
         CHECK(a.accuracy == b.accuracy);
         CHECK(a.kept == b.kept);
+        CHECK(a.shift == b.shift);
         REQUIRE(a.markers.size() == b.markers.size());
         for (std::size_t m = 0; m < a.markers.size(); ++m) {
             CHECK(a.markers[m].s == b.markers[m].s);
@@ -192,6 +198,7 @@ TEST_CASE("optional fields take their defaults")
     CHECK(plan->plates[0].accuracy == 1.0f);
     CHECK_FALSE(plan->plates[0].kept);
     CHECK(plan->plates[0].markers.empty());
+    CHECK(plan->plates[0].shift == 0.0f); // a plan from before plates were slid onto gaps
 }
 
 TEST_CASE("bad plan files say what is wrong and where")
@@ -228,6 +235,12 @@ TEST_CASE("bad plan files say what is wrong and where")
          "plates[0].kept must be true or false"},
         {"bad_marker.json", planText("1", "{" + plate + R"(, "markers": [{"s": 1}]})"),
          "plates[0].markers[0].position is missing"},
+        {"text_shift.json", planText("1", "{" + plate + R"(, "shift_mm": "5"})"),
+         "plates[0].shift_mm must be a number"},
+        {"far_shift.json", planText("1", "{" + plate + R"(, "shift_mm": -150})"),
+         "plates[0].shift_mm must be between -100.0 and 100.0 mm, not -150"},
+        {"huge_shift.json", planText("1", "{" + plate + R"(, "shift_mm": 1e300})"),
+         "plates[0].shift_mm must be between -100.0 and 100.0 mm, not 1e+300"},
         {"bad_scale.json", R"({"version": 1, "mesh": {"path": "a.stl", "scale": -1}, "plates": []})",
          "mesh.scale must be positive"},
         {"bad_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 0}, "plates": []})",

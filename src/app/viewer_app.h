@@ -2,9 +2,9 @@
 // renderer, the plan being edited and the workers. Its methods are split by
 // concern: viewer_app.cpp (window, frame loop, files), viewer_scene.cpp (the 3D
 // view), viewer_volume.cpp (a CT volume's threshold: VolumeThreshold's glue), viewer_panel.cpp (the
-// Controls panel), viewer_overlays.cpp (status line, welcome, file browser),
-// viewer_input.cpp (mouse and keys in the 3D view), viewer_recovery.cpp (undo,
-// redo, autosave and restore).
+// Controls panel), viewer_fit_panel.cpp (its FIT section), viewer_overlays.cpp (status line, welcome, file
+// browser), viewer_input.cpp (mouse and keys in the 3D view), viewer_recovery.cpp (undo, redo, autosave and
+// restore).
 #pragma once
 
 #include <algorithm>
@@ -37,6 +37,14 @@ struct GLFWcursor;
 
 namespace platefit {
 
+// A built plate on the GPU with its gaps, and what is drawn with it.
+struct PlateMesh {
+    std::uint64_t revision = 0;
+    GpuMesh mesh;
+    std::vector<SpanStrip> spans;
+    std::vector<ScrewAxis> screws;
+};
+
 class ViewerApp {
 public:
     ViewerApp(GLFWwindow* window, std::shared_ptr<const Catalog> catalog,
@@ -59,10 +67,6 @@ public:
 private:
     enum class Drag { None, Orbit, Pan, Marker };
     enum class Browse { Open, SavePlan, Export };
-    struct PlateMesh {
-        std::uint64_t revision = 0;
-        GpuMesh mesh;
-    };
     // Everything the 3D view's pixels depend on: when it is unchanged the last
     // image is shown again instead of drawing 100,000 triangles in software.
     struct SceneKey {
@@ -73,6 +77,7 @@ private:
         std::vector<glm::vec3> markers;
         int hovered = -1;
         std::optional<glm::vec3> center;
+        bool byGap = false;
         bool operator==(const SceneKey&) const = default;
     };
 
@@ -137,6 +142,14 @@ private:
     void drawPlateModels();
     void drawPlacement();
     void drawKeptList();
+    // viewer_fit_panel.cpp: the current plate's fit and its screws, and the gap colours'
+    // legend (drawn over the 3D view's lower-left corner while a plate is coloured by gap).
+    void drawFit();
+    void drawGapLegend();
+    // A dot in the colour of the plate's verdict (a ring while it is not measured).
+    void drawVerdictDot(const PlateSlot& slot);
+    // The Centre on gap button (and G): one undo step; the status line says when there is no gap.
+    void centreOnGap();
     void drawViewButtons();
     void drawThreshold();
     void drawFiles();
@@ -204,6 +217,7 @@ private:
     float m_frameDistance = 100.0f; // camera distance of View all: Zoom 1x
     float m_wheelStep = 5.0f;
     bool m_showPlate = true;
+    bool m_colourByGap = true; // plates gold to red by their gap to the bone, or plain gold
     bool m_pickToggle = false;
     bool m_separateFiles = false;
     bool m_rasSurface = false; // surface files opened are in RAS (--ras, the Open dialog's checkbox)

@@ -111,7 +111,7 @@ void ViewerApp::updateCursor(bool overView)
 void ViewerApp::keyPressed(int key, int mods)
 {
     if ((mods & GLFW_MOD_CONTROL) || key == GLFW_KEY_ENTER || key == GLFW_KEY_ESCAPE || key == GLFW_KEY_F ||
-        key == GLFW_KEY_HOME) {
+        key == GLFW_KEY_G || key == GLFW_KEY_HOME) {
         m_shortcuts.emplace_back(key, mods);
     }
 }
@@ -131,6 +131,11 @@ void ViewerApp::handleKeys()
         case GLFW_KEY_F:
             if (!ctrl) {
                 frameCurrentPlate();
+            }
+            break;
+        case GLFW_KEY_G:
+            if (!ctrl) {
+                centreOnGap();
             }
             break;
         case GLFW_KEY_HOME:

@@ -8,17 +8,11 @@
 
 #include "app/plate_icon.h"
 #include "app/ui_colours.h"
+#include "app/ui_section.h"
 #include "app/viewer_app.h"
 
 namespace platefit {
 namespace {
-
-void section(const char* title)
-{
-    ImGui::Spacing();
-    ImGui::TextColored(ImVec4(0.62f, 0.66f, 0.72f, 1.0f), "%s", title);
-    ImGui::Separator();
-}
 
 // A button drawn as pressed when active (for the Pick/View toggle).
 bool toggleButton(const char* label, bool active, ImVec2 size)
@@ -80,6 +74,7 @@ void ViewerApp::drawControls()
     drawUndoButtons();
     drawPlateModels();
     drawPlacement();
+    drawFit();
     drawKeptList();
     drawViewButtons();
     drawThreshold();
@@ -148,6 +143,8 @@ void ViewerApp::drawPlacement()
         }
     }
     ImGui::Checkbox("Show plate", &m_showPlate);
+    ImGui::SameLine();
+    ImGui::Checkbox("Colour by gap", &m_colourByGap);
     if (m_showPlate && current.placed && current.builtRevision != current.revision) {
         ImGui::SameLine();
         ImGui::TextColored(goldColour, "building...");
@@ -209,6 +206,8 @@ void ViewerApp::drawKeptList()
         if (failed) {
             ImGui::PushStyleColor(ImGuiCol_Text, errorColour);
         }
+        drawVerdictDot(slot);
+        ImGui::SameLine();
         float buttons = 110.0f;
         bool selected = m_state.selected() == i;
         if (ImGui::Selectable(label, selected, 0, ImVec2(ImGui::GetContentRegionAvail().x - buttons, 0))) {

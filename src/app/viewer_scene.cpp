@@ -11,6 +11,7 @@
 
 #include "app/viewer_app.h"
 #include "render/display_mesh.h"
+#include "render/plate_display.h"
 #include "render/png_writer.h"
 
 namespace platefit {
@@ -33,12 +34,22 @@ Status ViewerApp::writeScreenshot(const std::filesystem::path& path, glm::ivec2 
 namespace {
 
 // A plate's shell is closed and outward by construction (the implant builder's
-// tests check it); a few thousand triangles, put in vertex-cache order here.
-Status uploadPlate(GpuMesh& gpu, const TriMesh& shell)
+// tests check it); a few thousand triangles, put in vertex-cache order here
+// (the vertices stay: the gaps are per vertex), with its fit's guides.
+Status uploadPlate(PlateMesh& entry, const PlateGeometry& built, const PlateSpec* plate)
 {
-    TriMesh ordered = shell;
+    const Implant& implant = *built.implant;
+    TriMesh ordered = implant.shell;
     optimizeVertexCache(ordered);
-    return gpu.upload(ordered, Faces::ClosedOutward);
+    if (!built.fit) {
+        return entry.mesh.upload(ordered, Faces::ClosedOutward);
+    }
+    const Fit& fit = *built.fit;
+    // The strip a little wider than a ring, so it shows beside the rings and bars over it.
+    const float ring = plate ? plate->ringOuterDiameter : 5.0f;
+    entry.spans = spanStrips(implant, fit, ring + 2.0f);
+    entry.screws = screwAxes(implant, fit, plate ? plate->thickness : 1.0f);
+    return entry.mesh.upload(ordered, Faces::ClosedOutward, shellVertexGaps(implant, fit));
 }
 
 } // namespace
@@ -54,7 +65,7 @@ void ViewerApp::syncPlateMeshes()
         PlateMesh entry;
         if (cached != m_plateMeshes.end() && cached->second.revision == slot->builtRevision) {
             entry = std::move(cached->second);
-        } else if (Status s = uploadPlate(entry.mesh, slot->implant->shell); !s) {
+        } else if (Status s = uploadPlate(entry, *slot->built, m_catalog->find(slot->planned.article)); !s) {
             report(s.error(), true);
             continue;
         }
@@ -71,24 +82,31 @@ void ViewerApp::renderScene(bool finalFrame)
     key.view = m_camera.view();
     key.viewport = m_view;
     key.bone = m_boneView.version();
+    key.byGap = m_colourByGap;
+    const std::optional<GapScale> gap =
+        m_colourByGap ? std::optional<GapScale>(GapScale{m_catalog->fit().fitsMaxGap}) : std::nullopt;
+    // A plate, its spans and its screws; the key knows it by id, built revision and look.
+    const auto addPlate = [&](const PlateSlot& slot, PlateLook look) {
+        auto mesh = m_plateMeshes.find(slot.id);
+        if (mesh == m_plateMeshes.end()) {
+            return;
+        }
+        const PlateMesh& entry = mesh->second;
+        content.plates.push_back({&entry.mesh, look, gap});
+        content.spans.insert(content.spans.end(), entry.spans.begin(), entry.spans.end());
+        content.screws.insert(content.screws.end(), entry.screws.begin(), entry.screws.end());
+        key.plates.emplace_back(slot.id, entry.revision, static_cast<int>(look));
+    };
     // A new volume's preview is shown alone; the plates belong to the bone it may replace.
     if (m_state.hasBone() && !(m_boneMeshIsPreview && m_threshold.forNewBone())) {
         const auto& kept = m_state.kept();
         for (std::size_t i = 0; i < kept.size(); ++i) {
-            auto mesh = m_plateMeshes.find(kept[i].id);
-            if (mesh != m_plateMeshes.end()) {
-                PlateLook look = m_state.selected() == i ? PlateLook::Selected : PlateLook::Kept;
-                content.plates.push_back({&mesh->second.mesh, look});
-                key.plates.emplace_back(kept[i].id, mesh->second.revision, static_cast<int>(look));
-            }
+            addPlate(kept[i], m_state.selected() == i ? PlateLook::Selected : PlateLook::Kept);
         }
         const PlateSlot& current = m_state.current();
         if (current.placed) {
-            auto mesh = m_plateMeshes.find(current.id);
-            if (m_showPlate && mesh != m_plateMeshes.end()) {
-                content.plates.push_back({&mesh->second.mesh, PlateLook::Current});
-                key.plates.emplace_back(current.id, mesh->second.revision,
-                                        static_cast<int>(PlateLook::Current));
+            if (m_showPlate) {
+                addPlate(current, PlateLook::Current);
             }
             const auto& samples = current.geometry.baseline.samples;
             for (std::size_t i : visibleMarkers()) {
@@ -99,6 +117,9 @@ void ViewerApp::renderScene(bool finalFrame)
             }
             content.center = current.geometry.placement.center;
         }
+    }
+    if (gap && !content.plates.empty()) {
+        drawGapLegend();
     }
     key.markers = content.markers;
     key.hovered = content.hoveredMarker;

@@ -2,7 +2,8 @@
 // three frames and writes a screenshot; the plates must be there in gold, a run
 // with the bone alone must show none, a plan opens framed on its plates, and a
 // CT volume opened without a threshold must show its surface while the
-// threshold is asked for.
+// threshold is asked for; the Centre on gap key slides a plate onto a slot and
+// the panel shows the plate's verdict in its colour before and after.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -19,6 +20,7 @@
 #include "support/synthetic_surfaces.h"
 #include "support/synthetic_volumes.h"
 #include "support/test_files.h"
+#include "viewer_drive.h"
 #include "viewer_layout.h"
 
 namespace platefit {
@@ -64,6 +66,27 @@ int goldPixels(const std::filesystem::path& png)
         return c.r > 0.35f && c.r - c.b > 0.22f && c.g > 0.45f * c.r && c.g < 0.9f * c.r;
     });
 }
+
+// Pixels of the Controls panel of a colour class.
+int panelPixels(const std::filesystem::path& png, const std::function<bool(glm::vec3)>& colour)
+{
+    int w = 0, h = 0, channels = 0;
+    unsigned char* pixels = stbi_load(png.string().c_str(), &w, &h, &channels, 3);
+    REQUIRE(pixels != nullptr);
+    int count = 0;
+    for (int y = 0; y < h - statusHeight; ++y) {
+        for (int x = 0; x < panelWidth; ++x) {
+            const unsigned char* p = pixels + 3 * (y * w + x);
+            count += colour(glm::vec3(p[0], p[1], p[2]) / 255.0f) ? 1 : 0;
+        }
+    }
+    stbi_image_free(pixels);
+    return count;
+}
+
+// The panel's green of a plate that fits (its verdict), and the red of one that does not.
+bool isVerdictGreen(glm::vec3 c) { return c.g > 0.7f && c.g - c.r > 0.3f && c.g - c.b > 0.25f; }
+bool isVerdictRed(glm::vec3 c) { return c.r > 0.8f && c.r - c.g > 0.45f && c.r - c.b > 0.45f; }
 
 } // namespace
 
@@ -153,6 +176,54 @@ TEST_CASE("a bad file on the viewer's command line fails with a message, not a c
     std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
     INFO("stderr: " << message);
     CHECK(message.find("broken.stl") != std::string::npos); // the message names the file
+}
+
+} // namespace platefit
+
+namespace platefit {
+
+TEST_CASE(
+    "Centre on gap (G) slides the current plate onto a slot; the panel shows its verdict, red then green")
+{
+    if (!test::canDriveX()) {
+        return;
+    }
+    auto folder = test::scratchDir("viewer_centre_on_gap");
+    std::filesystem::path bone = folder / "slot.stl";
+    // A 3 mm slot along y at |x| < 1.5; M-4320 along +x clicked 5 mm beside it
+    // has its second hole (x = -1) over the slot: no bone, does not fit.
+    REQUIRE(writeStl(bone, test::slotPlaneMesh(100.0f, 1.5f, 0.5f)).ok());
+    const std::filesystem::path plan = folder / "slot_plan.json"; // the viewer's default path
+    REQUIRE(test::drive("drive_centre_on_gap.sh", test::quoted(bone) + " M-4320 5,0,0 " +
+                                                      std::to_string(test::driveWidth) + "x" +
+                                                      std::to_string(test::driveHeight) + " " +
+                                                      test::quoted(plan) + " " + test::quoted(folder)) == 0);
+    auto before = loadPlan(folder / "before.json");
+    auto centred = loadPlan(folder / "centred.json");
+    auto undone = loadPlan(folder / "undone.json");
+    REQUIRE(before.ok());
+    REQUIRE(centred.ok());
+    REQUIRE(undone.ok());
+    REQUIRE(centred->plates.size() == 1);
+    CHECK(before->plates[0].shift == 0.0f);
+    // The plate's middle (between its middle holes, 12 mm apart) moves from x = 5 onto the slot's middle.
+    CHECK(centred->plates[0].shift == doctest::Approx(-5.0f).epsilon(0.02));
+    CHECK(glm::distance(centred->plates[0].center, before->plates[0].center) < 1e-4f); // clicked centre stays
+    CHECK(undone->plates[0].shift == 0.0f);
+
+    // The panel's verdict: red ("does not fit") before, green ("fits") once centred.
+    const std::filesystem::path red = folder / "before.png", green = folder / "centred.png";
+    REQUIRE(runViewer(test::quoted(folder / "before.json") + " --view axial --screenshot " +
+                      test::quoted(red)) == 0);
+    REQUIRE(runViewer(test::quoted(folder / "centred.json") + " --view axial --screenshot " +
+                      test::quoted(green)) == 0);
+    const int redBefore = panelPixels(red, isVerdictRed), greenBefore = panelPixels(red, isVerdictGreen);
+    const int greenAfter = panelPixels(green, isVerdictGreen);
+    INFO("verdict pixels: red before " << redBefore << ", green before " << greenBefore << ", green after "
+                                       << greenAfter);
+    CHECK(redBefore > 20);
+    CHECK(greenBefore == 0);
+    CHECK(greenAfter > 20);
 }
 
 } // namespace platefit

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Drives the viewer with real X events (run under a virtual display): with the
+# current plate placed from the command line, the plan is saved (Ctrl+S) as
+# OUT_DIR/before.json, G (Centre on gap) slides the plate, the plan is saved as
+# OUT_DIR/centred.json, Ctrl+Z undoes the slide and the plan is saved as
+# OUT_DIR/undone.json; every wait is bounded.
+# usage: drive_centre_on_gap.sh VIEWER MESH PLATE CENTER WIDTHxHEIGHT PLAN OUT_DIR
+set -u
+viewer=$1 mesh=$2 plate=$3 center=$4 size=$5 plan=$6 out=$7
+
+source "$(dirname "$0")/viewer_session.sh"
+start_viewer "$viewer" "$mesh" --plate "$plate" --center "$center" --angle 0 --size "$size" --view axial
+
+# save_as NAME: Ctrl+S, and the plan kept as OUT_DIR/NAME.json.
+save_as() {
+  sleep 0.3
+  xdotool key ctrl+s
+  wait_until "$plan" test -s "$plan" || exit 1
+  mv "$plan" "$out/$1.json"
+}
+
+rm -f "$plan"
+save_as before
+press g
+save_as centred
+xdotool key ctrl+z
+save_as undone
+exit 0

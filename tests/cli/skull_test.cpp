@@ -1,7 +1,11 @@
-// A place on the real skull (../shared/data/skull_yahoo.stl), when it exists.
+// A place on the real skull (../shared/data/skull_yahoo.stl), when it exists, and
+// the fit's time there as bench reports it.
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <optional>
+#include <sstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -36,4 +40,28 @@ TEST_CASE("placing each plate on the skull succeeds with a closed shell")
             CHECK(report["rings"].size() == static_cast<std::size_t>(plate.holes()));
         }
     }
+}
+
+TEST_CASE("bench reports the fit of an M-4322 on the skull, under 10 ms")
+{
+    const std::filesystem::path skull = std::filesystem::path(PLATEFIT_SHARED_DATA_DIR) / "skull_yahoo.stl";
+    if (!std::filesystem::exists(skull)) {
+        MESSAGE("skipped: " << skull.string() << " is not there");
+        return;
+    }
+    const auto run = test::runPlatefit({"bench", "--mesh", skull.string(), "--runs", "3"});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    // The row: "fit M-4322   <median ms>   <samples>".
+    std::istringstream lines(run.out);
+    std::string line;
+    std::optional<double> median;
+    while (std::getline(lines, line)) {
+        if (line.rfind("fit M-4322 ", 0) == 0) {
+            median = std::stod(line.substr(std::string("fit M-4322 ").size()));
+        }
+    }
+    REQUIRE_MESSAGE(median.has_value(), run.out);
+    MESSAGE("fit M-4322 on the skull: " << *median << " ms (median)");
+    CHECK(*median > 0.0);
+    CHECK(*median < 10.0);
 }

@@ -194,9 +194,12 @@ TEST_CASE(
     // has its second hole (x = -1) over the slot: no bone, does not fit.
     REQUIRE(writeStl(bone, test::slotPlaneMesh(100.0f, 1.5f, 0.5f)).ok());
     const std::filesystem::path plan = folder / "slot_plan.json"; // the viewer's default path
+    // The FIT section's Centre on gap button at 1000x700 (re-measure it on a
+    // screenshot when the panel above it changes).
+    const std::string button = "64 339";
     REQUIRE(test::drive("drive_centre_on_gap.sh", test::quoted(bone) + " M-4320 5,0,0 " +
                                                       std::to_string(test::driveWidth) + "x" +
-                                                      std::to_string(test::driveHeight) + " " +
+                                                      std::to_string(test::driveHeight) + " " + button + " " +
                                                       test::quoted(plan) + " " + test::quoted(folder)) == 0);
     auto before = loadPlan(folder / "before.json");
     auto centred = loadPlan(folder / "centred.json");
@@ -210,6 +213,9 @@ TEST_CASE(
     CHECK(centred->plates[0].shift == doctest::Approx(-5.0f).epsilon(0.02));
     CHECK(glm::distance(centred->plates[0].center, before->plates[0].center) < 1e-4f); // clicked centre stays
     CHECK(undone->plates[0].shift == 0.0f);
+    auto clicked = loadPlan(folder / "clicked.json");
+    REQUIRE(clicked.ok());
+    CHECK(clicked->plates[0].shift == centred->plates[0].shift); // the button does what G does
 
     // The panel's verdict: red ("does not fit") before, green ("fits") once centred.
     const std::filesystem::path red = folder / "before.png", green = folder / "centred.png";

@@ -115,11 +115,7 @@ int runExport(std::span<const std::string> words, CliStreams& io)
                    << " triangles)\n";
         }
     } else {
-        for (const BuiltPlate& plate : built) {
-            if (!plate.ok()) {
-                exported.failed.push_back({plate.number, plate.planned.article, plate.geometry->problem});
-            }
-        }
+        exported.failed = failedPlates(built);
     }
     for (const PlateExportFailure& failure : exported.failed) {
         io.err << "platefit export: " << failure.describe() << '\n';

@@ -37,15 +37,25 @@ std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
     return built;
 }
 
+std::vector<PlateExportFailure> failedPlates(const std::vector<BuiltPlate>& plates)
+{
+    std::vector<PlateExportFailure> failed;
+    for (const BuiltPlate& plate : plates) {
+        if (!plate.ok()) {
+            failed.push_back({plate.number, plate.planned.article, plate.geometry->problem});
+        }
+    }
+    return failed;
+}
+
 Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const ExportOptions& options)
 {
     ExportResult result;
+    result.failed = failedPlates(plates);
     std::vector<const BuiltPlate*> written;
     for (const BuiltPlate& plate : plates) {
         if (plate.ok()) {
             written.push_back(&plate);
-        } else {
-            result.failed.push_back({plate.number, plate.planned.article, plate.geometry->problem});
         }
     }
     if (written.empty()) {

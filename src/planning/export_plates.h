@@ -71,6 +71,9 @@ std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::s
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates);
 
+// The plates that could not be built, in plan order.
+std::vector<PlateExportFailure> failedPlates(const std::vector<BuiltPlate>& plates);
+
 // Writes the plates that could be built; those that could not are listed in
 // failed. Fails only when a file cannot be written.
 Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const ExportOptions& options);

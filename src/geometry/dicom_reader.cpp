@@ -97,13 +97,20 @@ Expected<Volume> readDicomSeries(const std::filesystem::path& input)
     const gdcm::Tag seriesTag(0x0020, 0x000e);
     const gdcm::Tag positionTag(0x0020, 0x0032);
     const gdcm::Tag orientationTag(0x0020, 0x0037);
-    gdcm::Directory directory;
-    directory.Load(folder.string(), false);
+    // Only the folder's regular files: a FIFO among them would block the scan.
+    const Expected<std::vector<std::filesystem::path>> paths = dicomSeriesFiles(folder);
+    if (!paths) {
+        return Error{paths.error()};
+    }
+    gdcm::Directory::FilenamesType files;
+    for (const std::filesystem::path& file : *paths) {
+        files.push_back(file.string());
+    }
     gdcm::Scanner scanner;
     scanner.AddTag(seriesTag);
     scanner.AddTag(positionTag);
     scanner.AddTag(orientationTag);
-    if (!scanner.Scan(directory.GetFilenames())) {
+    if (!scanner.Scan(files)) {
         return fail(name + "scanning the folder failed");
     }
     std::map<std::string, std::vector<Slice>> series;
@@ -193,6 +200,15 @@ Expected<Volume> readDicomSeries(const std::filesystem::path& input)
             volume.dims = dims;
             volume.spacing =
                 glm::vec3(float(image.GetSpacing(0)), float(image.GetSpacing(1)), float(spacing));
+            VolumeHeader header;
+            header.dims = dims;
+            header.spacing = volume.spacing;
+            header.origin = volume.origin;
+            header.direction = volume.direction;
+            // Before the allocation: Rows and Columns are a claim until the pixels are read.
+            if (const Expected<std::size_t> needed = voxelDataBytes(folder, header); !needed) {
+                return Error{needed.error()};
+            }
             volume.values.resize(volume.voxelCount());
         } else if (dims != volume.dims) {
             return fail(name + fileName(slices[s].file) + " has a different image size from " +

@@ -1,24 +1,20 @@
-// Whole-file reads and crash-safe (temporary file + rename) writes.
+// Regular-file reads and crash-safe (mkstemp + fsync + rename) writes.
 #include "geometry/file_io.h"
 
-#include <algorithm>
 #include <cerrno>
-#include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <memory>
+#include <fstream>
 #include <system_error>
+#include <utility>
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace platefit {
 
 namespace {
-
-struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-};
-using FileHandle = std::unique_ptr<std::FILE, FileCloser>;
 
 Error readError(const std::filesystem::path& path, const std::string& reason)
 {
@@ -30,77 +26,232 @@ Error writeError(const std::filesystem::path& path, const std::string& reason)
     return fail("cannot write " + quotedPath(path) + ": " + reason);
 }
 
+std::string fileKind(mode_t mode)
+{
+    return S_ISDIR(mode)                    ? "it is a directory, not a file"
+           : S_ISFIFO(mode)                 ? "it is a FIFO (named pipe), not a regular file"
+           : S_ISCHR(mode) || S_ISBLK(mode) ? "it is a device, not a regular file"
+           : S_ISSOCK(mode)                 ? "it is a socket, not a regular file"
+                                            : "it is not a regular file";
+}
+
+std::string tooLarge(std::uint64_t size, std::uint64_t maxBytes)
+{
+    return "the file has " + std::to_string(size) + " bytes, more than the " + std::to_string(maxBytes) +
+           " platefit reads";
+}
+
+// The permissions a new file gets from open(): 0666 less the umask. The umask
+// is read from /proc rather than set and restored, which would race with
+// other threads creating files.
+mode_t newFileMode()
+{
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line)) {
+        if (line.rfind("Umask:", 0) == 0) {
+            return mode_t(0666) & ~mode_t(std::strtoul(line.c_str() + 6, nullptr, 8));
+        }
+    }
+    return 0644;
+}
+
 } // namespace
 
 std::string quotedPath(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 std::string cannotRead(const std::filesystem::path& path) { return "cannot read " + quotedPath(path) + ": "; }
 
-Expected<std::string> readWholeFile(const std::filesystem::path& path)
+Expected<InputFile> InputFile::open(const std::filesystem::path& path, std::uint64_t maxBytes)
 {
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (!std::filesystem::exists(status)) {
-        return readError(path, "no such file");
+    struct stat info {};
+    if (::stat(path.c_str(), &info) != 0) {
+        return readError(path, errno == ENOENT ? "no such file" : std::strerror(errno));
     }
-    if (std::filesystem::is_directory(status)) {
-        return readError(path, "it is a directory, not a file");
+    if (!S_ISREG(info.st_mode)) {
+        return readError(path, fileKind(info.st_mode));
     }
-    FileHandle file(std::fopen(path.c_str(), "rb"));
-    if (!file) {
+    // O_NONBLOCK: should the path become a FIFO after the stat, open returns at once.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
         return readError(path, std::strerror(errno));
     }
-    std::string bytes;
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (!ec) {
-        bytes.resize(static_cast<std::size_t>(size));
+    InputFile file(fd, 0);
+    if (::fstat(fd, &info) != 0) {
+        return readError(path, std::strerror(errno));
     }
-    // Read in one go; grow only if the file holds more than its reported size
-    // (it grew, or is not a regular file: a pipe reports no size).
-    std::size_t used = std::fread(bytes.data(), 1, bytes.size(), file.get());
-    while (used == bytes.size()) {
-        const int more = std::fgetc(file.get());
-        if (more == EOF) {
-            break;
+    if (!S_ISREG(info.st_mode)) {
+        return readError(path, fileKind(info.st_mode));
+    }
+    file.m_size = std::uint64_t(info.st_size);
+    if (file.m_size > maxBytes) {
+        return readError(path, tooLarge(file.m_size, maxBytes));
+    }
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    return file;
+}
+
+InputFile::InputFile(InputFile&& other) noexcept : m_fd(std::exchange(other.m_fd, -1)), m_size(other.m_size)
+{
+}
+
+InputFile& InputFile::operator=(InputFile&& other) noexcept
+{
+    if (this != &other) {
+        if (m_fd >= 0) {
+            ::close(m_fd);
         }
-        bytes.resize(std::max<std::size_t>(bytes.size() * 2, 4096));
-        bytes[used++] = static_cast<char>(more);
-        used += std::fread(bytes.data() + used, 1, bytes.size() - used, file.get());
+        m_fd = std::exchange(other.m_fd, -1);
+        m_size = other.m_size;
     }
-    if (std::ferror(file.get())) {
-        return readError(path, std::strerror(errno));
+    return *this;
+}
+
+InputFile::~InputFile()
+{
+    if (m_fd >= 0) {
+        ::close(m_fd);
     }
-    bytes.resize(used);
+}
+
+bool InputFile::read(char* out, std::size_t bytes)
+{
+    while (bytes > 0) {
+        const ssize_t got = ::read(m_fd, out, bytes);
+        if (got < 0 && errno == EINTR) {
+            continue;
+        }
+        if (got <= 0) {
+            return false;
+        }
+        out += got;
+        bytes -= std::size_t(got);
+    }
+    return true;
+}
+
+Expected<std::string> readWholeFile(const std::filesystem::path& path, std::uint64_t maxBytes)
+{
+    Expected<InputFile> file = InputFile::open(path, maxBytes);
+    if (!file) {
+        return Error{file.error()};
+    }
+    // The size fstat gave: bytes the file gains while it is read are not read.
+    std::string bytes(std::size_t(file->size()), '\0');
+    errno = 0;
+    if (!file->read(bytes.data(), bytes.size())) {
+        return readError(path, errno != 0 ? std::strerror(errno) : "the file shrank while it was read");
+    }
     return bytes;
 }
 
-Status writeFileAtomically(const std::filesystem::path& path, std::string_view bytes)
+Expected<AtomicFileWriter> AtomicFileWriter::create(const std::filesystem::path& path)
 {
     if (path.filename().empty()) {
         return writeError(path, "the path names no file");
     }
+    struct stat info {};
+    mode_t mode = 0;
+    if (::stat(path.c_str(), &info) == 0) {
+        if (!S_ISREG(info.st_mode)) {
+            return writeError(path, fileKind(info.st_mode) + "; platefit replaces only regular files");
+        }
+        mode = info.st_mode & 07777;
+    } else {
+        mode = newFileMode();
+    }
+    // In the target's folder, so that the rename stays on one file system.
     std::filesystem::path temporary = path;
-    temporary += ".partial";
-    FileHandle file(std::fopen(temporary.c_str(), "wb"));
-    if (!file) {
+    temporary += ".partial-XXXXXX";
+    std::string name = temporary.string();
+    const int fd = ::mkostemp(name.data(), O_CLOEXEC);
+    if (fd < 0) {
         return writeError(path, std::strerror(errno));
     }
-    const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file.get()) == bytes.size() &&
-                         std::fflush(file.get()) == 0 && ::fsync(::fileno(file.get())) == 0;
-    const int writeErrno = errno;
-    const bool closed = std::fclose(file.release()) == 0;
-    std::error_code ec;
-    if (!written || !closed) {
-        std::filesystem::remove(temporary, ec);
-        return writeError(path, std::strerror(written ? errno : writeErrno));
+    AtomicFileWriter writer(path, name, fd);
+    if (::fchmod(fd, mode) != 0) {
+        return writeError(path, std::strerror(errno));
     }
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) {
-        const std::string reason = ec.message();
-        std::filesystem::remove(temporary, ec);
-        return writeError(path, reason);
+    return writer;
+}
+
+AtomicFileWriter::AtomicFileWriter(std::filesystem::path path, std::filesystem::path temporary, int fd)
+    : m_path(std::move(path)), m_temporary(std::move(temporary)), m_fd(fd)
+{
+}
+
+AtomicFileWriter::AtomicFileWriter(AtomicFileWriter&& other) noexcept
+    : m_path(std::move(other.m_path)), m_temporary(std::move(other.m_temporary)),
+      m_fd(std::exchange(other.m_fd, -1))
+{
+}
+
+AtomicFileWriter::~AtomicFileWriter() { discard(); }
+
+void AtomicFileWriter::discard()
+{
+    if (m_fd >= 0) {
+        ::close(m_fd);
+        ::unlink(m_temporary.c_str());
+        m_fd = -1;
+    }
+}
+
+Status AtomicFileWriter::write(std::string_view bytes)
+{
+    if (m_fd < 0) {
+        return writeError(m_path, "the file is already closed");
+    }
+    while (!bytes.empty()) {
+        const ssize_t written = ::write(m_fd, bytes.data(), bytes.size());
+        if (written < 0 && errno == EINTR) {
+            continue;
+        }
+        if (written <= 0) {
+            const std::string reason = written < 0 ? std::strerror(errno) : "nothing could be written";
+            discard();
+            return writeError(m_path, reason);
+        }
+        bytes.remove_prefix(std::size_t(written));
     }
     return Done{};
+}
+
+Status AtomicFileWriter::commit()
+{
+    if (m_fd < 0) {
+        return writeError(m_path, "the file is already closed");
+    }
+    if (::fsync(m_fd) != 0) {
+        const std::string reason = std::strerror(errno);
+        discard();
+        return writeError(m_path, reason);
+    }
+    const int fd = std::exchange(m_fd, -1);
+    if (::close(fd) != 0 || ::rename(m_temporary.c_str(), m_path.c_str()) != 0) {
+        const std::string reason = std::strerror(errno);
+        ::unlink(m_temporary.c_str());
+        return writeError(m_path, reason);
+    }
+    // The rename itself reaches the disk with the folder's entry.
+    const std::filesystem::path folder = m_path.has_parent_path() ? m_path.parent_path() : ".";
+    if (const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dir >= 0) {
+        ::fsync(dir);
+        ::close(dir);
+    }
+    return Done{};
+}
+
+Status writeFileAtomically(const std::filesystem::path& path, std::string_view bytes)
+{
+    Expected<AtomicFileWriter> writer = AtomicFileWriter::create(path);
+    if (!writer) {
+        return Error{writer.error()};
+    }
+    if (Status written = writer->write(bytes); !written) {
+        return written;
+    }
+    return writer->commit();
 }
 
 } // namespace platefit

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "geometry/file_io.h"
+#include "geometry/limits.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
 
@@ -31,23 +32,22 @@ std::optional<VoxelType> inrType(const std::string& type, int bits)
     }
 }
 
-} // namespace
+struct InrHeader {
+    VolumeHeader header;
+    std::size_t headerBytes = 0; // where the voxels start
+};
 
-Expected<Volume> readInr(const std::filesystem::path& path)
+// The header at the start of text (the file, or the start of its inflated bytes).
+Expected<InrHeader> parseInrHeader(const std::filesystem::path& path, std::string_view text)
 {
-    Expected<FileBytes> file = readFileBytes(path);
-    if (!file) {
-        return fail(file.error());
-    }
     const std::string name = cannotRead(path);
-    const FileBytes& bytes = *file;
-    const std::string_view text(bytes.data(), bytes.size());
     if (!text.starts_with("#INRIMAGE-4#{")) {
         return fail(name + "not an INRIMAGE-4 file (it does not start with \"#INRIMAGE-4#{\")");
     }
-    const std::size_t close = text.find("##}");
+    const std::size_t close = text.substr(0, limits::kMaxVolumeHeaderBytes).find("##}");
     if (close == std::string_view::npos) {
-        return fail(name + "the header never ends (no \"##}\")");
+        return fail(name + "the header never ends (no \"##}\" in its first " +
+                    std::to_string(limits::kMaxVolumeHeaderBytes) + " bytes)");
     }
     // The header is padded to a whole number of 256-byte blocks.
     const std::size_t headerBytes = (close + 4 + 255) / 256 * 256;
@@ -67,7 +67,11 @@ Expected<Volume> readInr(const std::filesystem::path& path)
         if (!dim) {
             return fail(name + "the header has no '" + key + "' field");
         }
-        header.dims[a] = int(*dim);
+        const Expected<int> size = volumeAxis(path, "'" + key + "'", *dim);
+        if (!size) {
+            return Error{size.error()};
+        }
+        header.dims[a] = *size;
         header.spacing[a] = float(number(std::string("V") + char('X' + a)).value_or(1.0));
         header.origin[a] = float(number(std::string(1, char('X' + a)) + "O")
                                      .value_or(number(std::string("T") + char('X' + a)).value_or(0.0)));
@@ -83,9 +87,10 @@ Expected<Volume> readInr(const std::filesystem::path& path)
     if (!bits) {
         return fail(name + "the header has no 'PIXSIZE' field");
     }
-    const std::optional<VoxelType> voxelType = inrType(*type, int(*bits));
+    const std::optional<VoxelType> voxelType =
+        *bits >= 1.0 && *bits <= 64.0 ? inrType(*type, int(*bits)) : std::nullopt;
     if (!voxelType) {
-        return fail(name + "unsupported voxel type '" + *type + "' of " + std::to_string(int(*bits)) +
+        return fail(name + "unsupported voxel type '" + *type + "' of " + limits::numberText(*bits) +
                     " bits");
     }
     header.type = *voxelType;
@@ -97,8 +102,49 @@ Expected<Volume> readInr(const std::filesystem::path& path)
     } else if (cpu != "decm" && cpu != "alpha" && cpu != "pc") {
         return fail(name + "unknown CPU '" + cpu + "' (byte order)");
     }
-    const std::size_t start = std::min(headerBytes, bytes.size());
-    return volumeFromBytes(path, header, bytes.data() + start, bytes.size() - start);
+    return InrHeader{header, headerBytes};
+}
+
+} // namespace
+
+// A compressed file's header is inflated first, on its own, so that the data
+// is inflated to exactly the size the header gives.
+Expected<Volume> readInr(const std::filesystem::path& path)
+{
+    Expected<FileBytes> file = readFileBytes(path);
+    if (!file) {
+        return fail(file.error());
+    }
+    const bool compressed = isGzip(file->data(), file->size());
+    Expected<std::vector<char>> head =
+        compressed ? inflateBytes(path, file->data(), file->size(), limits::kMaxVolumeHeaderBytes, false)
+                   : std::vector<char>();
+    if (!head) {
+        return Error{head.error()};
+    }
+    const std::string_view text = compressed ? std::string_view(head->data(), head->size())
+                                             : std::string_view(file->data(), file->size());
+    const Expected<InrHeader> parsed = parseInrHeader(path, text);
+    if (!parsed) {
+        return Error{parsed.error()};
+    }
+    const Expected<std::size_t> needed = voxelDataBytes(path, parsed->header);
+    if (!needed) {
+        return Error{needed.error()};
+    }
+    FileBytes inflated;
+    const FileBytes* bytes = &*file;
+    if (compressed) {
+        Expected<FileBytes> data =
+            inflatedPayload(path, file->data(), file->size(), parsed->headerBytes + *needed);
+        if (!data) {
+            return Error{data.error()};
+        }
+        inflated = std::move(*data);
+        bytes = &inflated;
+    }
+    const std::size_t start = std::min(parsed->headerBytes, bytes->size());
+    return volumeFromBytes(path, parsed->header, bytes->data() + start, bytes->size() - start);
 }
 
 } // namespace platefit

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "geometry/file_io.h"
+#include "geometry/limits.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
 
@@ -205,7 +206,13 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
     if (!dims || dims->size() != 3) {
         return fail(name + "'DimSize' must give three numbers");
     }
-    header.dims = {int((*dims)[0]), int((*dims)[1]), int((*dims)[2])};
+    for (int a = 0; a < 3; ++a) {
+        const Expected<int> size = volumeAxis(path, "'DimSize'", (*dims)[std::size_t(a)]);
+        if (!size) {
+            return Error{size.error()};
+        }
+        header.dims[a] = *size;
+    }
     const auto vec3Field = [&](std::initializer_list<std::string_view> keys,
                                int count) -> std::optional<std::vector<double>> {
         for (std::string_view key : keys) {
@@ -239,6 +246,21 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
     header.bigEndian = isTrue(field("ElementByteOrderMSB")) || isTrue(field("BinaryDataByteOrderMSB"));
     const bool compressed = isTrue(field("CompressedData"));
 
+    const Expected<std::size_t> needed = voxelDataBytes(path, header);
+    if (!needed) {
+        return Error{needed.error()};
+    }
+    // HeaderSize: bytes to skip before the voxels; -1 puts them at the end of the data.
+    std::optional<double> headerSize;
+    if (const auto skip = vec3Field({"HeaderSize"}, 1)) {
+        headerSize = (*skip)[0];
+        if (!(*headerSize >= -1.0 && *headerSize <= double(limits::kMaxFileBytes)) ||
+            *headerSize != std::floor(*headerSize)) {
+            return fail(name + "'HeaderSize' must be -1 or a whole number of at most " +
+                        std::to_string(limits::kMaxFileBytes));
+        }
+    }
+
     FileBytes detached;
     const char* data = file->bytes.data() + file->dataStart;
     std::size_t available = file->bytes.size() - file->dataStart;
@@ -253,22 +275,21 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
         data = detached.data();
         available = detached.size();
     }
-    const std::size_t needed = std::size_t(std::max(header.dims.x, 0)) * std::max(header.dims.y, 0) *
-                               std::max(header.dims.z, 0) * voxelBytes(header.type);
-    // A gzip data file was inflated on reading; a zlib stream still needs it.
-    std::vector<char> inflated;
-    if (compressed && available != needed) {
-        Expected<std::vector<char>> out = inflateBytes(dataPath, data, available, needed);
+    // Compressed data is zlib (or a gzip data file): inflated to just what is needed.
+    FileBytes inflated;
+    if (compressed || (file->dataFile && isGzip(data, available))) {
+        const std::size_t skipped = headerSize && *headerSize > 0 ? std::size_t(*headerSize) : 0;
+        Expected<FileBytes> out = inflatedPayload(dataPath, data, available, skipped + *needed);
         if (!out) {
-            return fail(out.error());
+            return Error{out.error()};
         }
         inflated = std::move(*out);
         data = inflated.data();
         available = inflated.size();
     }
-    if (const auto skip = vec3Field({"HeaderSize"}, 1)) {
-        const std::size_t offset = (*skip)[0] < 0 ? (available >= needed ? available - needed : 0)
-                                                  : std::min(available, std::size_t((*skip)[0]));
+    if (headerSize) {
+        const std::size_t offset = *headerSize < 0 ? (available >= *needed ? available - *needed : 0)
+                                                   : std::min(available, std::size_t(*headerSize));
         data += offset;
         available -= offset;
     }

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include "geometry/file_io.h"
+#include "geometry/limits.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
 
@@ -70,27 +72,23 @@ void setLinear(VolumeHeader& header, const glm::mat3& linear)
     }
 }
 
-} // namespace
+struct NiftiHeader {
+    VolumeHeader header;
+    std::size_t dataStart = 0; // vox_offset
+};
 
-Expected<Volume> readNifti(const std::filesystem::path& path)
+// The 348 header bytes at `bytes`.
+Expected<NiftiHeader> parseNiftiHeader(const std::filesystem::path& path, const char* bytes)
 {
-    Expected<FileBytes> file = readFileBytes(path);
-    if (!file) {
-        return fail(file.error());
-    }
     const std::string name = cannotRead(path);
-    const FileBytes& bytes = *file;
-    if (bytes.size() < headerSize) {
-        return fail(name + "the file ends inside the 348-byte NIfTI header");
-    }
     std::int32_t sizeofHdr;
-    std::memcpy(&sizeofHdr, bytes.data(), 4);
+    std::memcpy(&sizeofHdr, bytes, 4);
     const bool swap = sizeofHdr != 348;
-    const HeaderView h(bytes.data(), swap);
+    const HeaderView h(bytes, swap);
     if (h.i32(0) != 348) {
         return fail(name + "not a NIfTI-1 file (sizeof_hdr is not 348)");
     }
-    const std::string_view magic(bytes.data() + 344, 4);
+    const std::string_view magic(bytes + 344, 4);
     if (magic == std::string_view("ni1\0", 4)) {
         return fail(name + "NIfTI header/image pairs (.hdr/.img) are not supported; use a .nii file");
     }
@@ -115,13 +113,13 @@ Expected<Volume> readNifti(const std::filesystem::path& path)
     VolumeHeader header;
     header.type = *type;
     header.bigEndian = (std::endian::native == std::endian::big) != swap;
-    header.dims = {h.i16(42), h.i16(44), h.i16(46)};
+    header.dims = {h.i16(42), h.i16(44), h.i16(46)}; // int16: within limits::kMaxVolumeAxis
     const float slope = h.f32(112);
     if (slope != 0.0f && std::isfinite(slope)) {
         header.slope = slope;
         header.intercept = h.f32(116);
     }
-    const int units = bytes.data()[123] & 7;
+    const int units = bytes[123] & 7;
     const float toMm = units == 1 ? 1000.0f : units == 3 ? 0.001f : 1.0f;
     const glm::vec3 pixdim(std::fabs(h.f32(80)), std::fabs(h.f32(84)), std::fabs(h.f32(88)));
     const int qformCode = h.i16(252);
@@ -158,14 +156,58 @@ Expected<Volume> readNifti(const std::filesystem::path& path)
         flipWorldAxes(header, glm::vec3(-1.0f, -1.0f, 1.0f));
     }
     const float voxOffset = h.f32(108);
-    const std::size_t start = std::size_t(std::max(float(headerSize), voxOffset));
-    if (start > bytes.size()) {
-        return fail(name + "data ends after 0 of " +
-                    std::to_string(header.dims.x * std::size_t(header.dims.y) * header.dims.z *
-                                   voxelBytes(header.type)) +
+    if (!(voxOffset <= float(limits::kMaxFileBytes))) {
+        return fail(name + "vox_offset " + limits::numberText(voxOffset) + " is not a position in a file");
+    }
+    return NiftiHeader{header, std::size_t(std::max(float(headerSize), voxOffset))};
+}
+
+} // namespace
+
+// A compressed file's header is inflated first, on its own, so that the data
+// is inflated to exactly the size the header gives.
+Expected<Volume> readNifti(const std::filesystem::path& path)
+{
+    Expected<FileBytes> file = readFileBytes(path);
+    if (!file) {
+        return fail(file.error());
+    }
+    const std::string name = cannotRead(path);
+    const bool compressed = isGzip(file->data(), file->size());
+    Expected<std::vector<char>> head =
+        compressed ? inflateBytes(path, file->data(), file->size(), headerSize, false) : std::vector<char>();
+    if (!head) {
+        return Error{head.error()};
+    }
+    const std::size_t headBytes = compressed ? head->size() : file->size();
+    if (headBytes < headerSize) {
+        return fail(name + "the file ends inside the 348-byte NIfTI header");
+    }
+    const Expected<NiftiHeader> parsed = parseNiftiHeader(path, compressed ? head->data() : file->data());
+    if (!parsed) {
+        return Error{parsed.error()};
+    }
+    const Expected<std::size_t> needed = voxelDataBytes(path, parsed->header);
+    if (!needed) {
+        return Error{needed.error()};
+    }
+    FileBytes inflated;
+    const FileBytes* bytes = &*file;
+    if (compressed) {
+        Expected<FileBytes> data =
+            inflatedPayload(path, file->data(), file->size(), parsed->dataStart + *needed);
+        if (!data) {
+            return Error{data.error()};
+        }
+        inflated = std::move(*data);
+        bytes = &inflated;
+    }
+    const std::size_t start = parsed->dataStart;
+    if (start > bytes->size()) {
+        return fail(name + "data ends after 0 of " + std::to_string(*needed) +
                     " bytes (vox_offset is past the end of the file)");
     }
-    return volumeFromBytes(path, header, bytes.data() + start, bytes.size() - start);
+    return volumeFromBytes(path, parsed->header, bytes->data() + start, bytes->size() - start);
 }
 
 } // namespace platefit

@@ -1,9 +1,12 @@
 // NRRD (.nrrd with attached data, .nhdr with a detached data file): raw and
 // gzip encodings, space directions and origin (or plain spacings), and the
 // `space` they are given in, turned to LPS.
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "geometry/file_io.h"
+#include "geometry/limits.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
 
@@ -152,6 +155,10 @@ Expected<HeaderedFile> openNrrd(const std::filesystem::path& path)
         headerEnd = crlf;
         nrrd.dataStart = crlf + 4;
     }
+    if (headerEnd > limits::kMaxVolumeHeaderBytes) {
+        return fail(cannotRead(path) + "the header does not end (with an empty line) within its first " +
+                    std::to_string(limits::kMaxVolumeHeaderBytes) + " bytes");
+    }
     nrrd.fields = parseHeaderFields(text.substr(0, headerEnd), ':');
     Expected<std::optional<std::filesystem::path>> dataFile = detachedData(path, nrrd.fields);
     if (!dataFile) {
@@ -169,9 +176,15 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
     }
     const std::string name = cannotRead(path);
     const auto field = [&](std::string_view key) { return findField(file->fields, key); };
-    const auto integer = [&](std::string_view key) {
+    // A skip count: absent is 0; -1 (data at the end) and up to the largest file read.
+    const auto skip = [&](std::string_view key) -> Expected<long long> {
         const std::optional<std::vector<double>> n = parseNumbers(field(key).value_or("0"));
-        return n && n->size() == 1 ? long((*n)[0]) : 0L;
+        const double value = n && n->size() == 1 ? (*n)[0] : 0.5;
+        if (!(value >= -1.0 && value <= double(limits::kMaxFileBytes)) || value != std::floor(value)) {
+            return fail(name + "'" + std::string(key) + "' must be -1 or a whole number of at most " +
+                        std::to_string(limits::kMaxFileBytes));
+        }
+        return static_cast<long long>(value);
     };
 
     VolumeHeader header;
@@ -197,7 +210,13 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
     if (!sizes || sizes->size() != 3) {
         return fail(name + "'sizes' must give three numbers");
     }
-    header.dims = {int((*sizes)[0]), int((*sizes)[1]), int((*sizes)[2])};
+    for (int a = 0; a < 3; ++a) {
+        const Expected<int> size = volumeAxis(path, "'sizes'", (*sizes)[std::size_t(a)]);
+        if (!size) {
+            return Error{size.error()};
+        }
+        header.dims[a] = *size;
+    }
     const std::string encoding = lowercase(*encodingText);
     const bool gzip = encoding == "gzip" || encoding == "gz";
     if (!gzip && encoding != "raw") {
@@ -233,6 +252,13 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
         return fail(placed.error());
     }
 
+    const Expected<std::size_t> needed = voxelDataBytes(path, header);
+    const Expected<long long> lineSkip = skip("line skip");
+    const Expected<long long> byteSkip = skip("byte skip");
+    if (!needed || !lineSkip || !byteSkip) {
+        return Error{!needed ? needed.error() : !lineSkip ? lineSkip.error() : byteSkip.error()};
+    }
+
     FileBytes detached;
     const FileBytes* payload = &file->bytes;
     std::size_t start = file->dataStart;
@@ -245,29 +271,26 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
         }
         detached = std::move(*data);
         payload = &detached;
-        start = skipLines(detached, integer("line skip"));
+        start = skipLines(detached, long(std::max(0LL, *lineSkip)));
     }
     FileBytes inflated;
-    // readFileBytes has already inflated a gzip data file.
-    const bool inflatedOnReading =
-        payload == &detached && !isGzip(payload->data() + start, payload->size() - start);
-    if (gzip && !inflatedOnReading) {
-        Expected<std::vector<char>> data =
-            inflateBytes(dataPath, payload->data() + start, payload->size() - start, 0);
+    // A detached data file may be gzip-compressed whatever the encoding says.
+    if (gzip || (payload == &detached && isGzip(payload->data() + start, payload->size() - start))) {
+        // The byte skip counts inflated bytes: inflate just the skip and the voxels.
+        const std::size_t wanted = std::size_t(std::max(0LL, *byteSkip)) + *needed;
+        Expected<FileBytes> data =
+            inflatedPayload(dataPath, payload->data() + start, payload->size() - start, wanted);
         if (!data) {
-            return fail(data.error());
+            return Error{data.error()};
         }
-        inflated = FileBytes(std::move(*data));
+        inflated = std::move(*data);
         payload = &inflated;
         start = 0;
     }
-    const long byteSkip = integer("byte skip");
-    const std::size_t needed =
-        header.dims.x * std::size_t(header.dims.y) * header.dims.z * voxelBytes(header.type);
-    if (byteSkip == -1) {
-        start = payload->size() >= needed ? payload->size() - needed : start;
+    if (*byteSkip == -1) {
+        start = payload->size() >= *needed ? payload->size() - *needed : start;
     } else {
-        start = std::min(payload->size(), start + std::size_t(std::max(0L, byteSkip)));
+        start = std::min(payload->size(), start + std::size_t(*byteSkip));
     }
     return volumeFromBytes(path, header, payload->data() + start, payload->size() - start);
 }

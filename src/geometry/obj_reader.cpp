@@ -1,7 +1,9 @@
 // Reading Wavefront OBJ surfaces through tinyobjloader. Faces are parsed
 // untriangulated so every index can be checked before it is used (the
 // library's own triangulation reads out-of-range indices unchecked), then
-// polygons are split by ear clipping, which also handles concave ones.
+// polygons are split by ear clipping, which also handles concave ones. The
+// library stores a face's corner count in a byte, so the counts are taken
+// from a scan of the text of our own (see scanFaceLines).
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -12,6 +14,7 @@
 #include <tiny_obj_loader.h>
 
 #include "geometry/file_io.h"
+#include "geometry/limits.h"
 #include "geometry/mesh_io.h"
 
 namespace platefit {
@@ -58,7 +61,8 @@ void triangulatePolygon(const std::vector<glm::vec3>& positions, std::span<const
     for (std::size_t i = 0; i < n; ++i) {
         ring[i] = i;
     }
-    while (ring.size() > 3) {
+    std::uint64_t work = 0; // point-in-triangle tests, against limits::kEarClippingBudget
+    while (ring.size() > 3 && work < limits::kEarClippingBudget) {
         const std::size_t m = ring.size();
         bool clipped = false;
         for (std::size_t i = 0; i < m && !clipped; ++i) {
@@ -67,6 +71,7 @@ void triangulatePolygon(const std::vector<glm::vec3>& positions, std::span<const
                 continue; // reflex or straight corner: not an ear
             }
             bool empty = true;
+            work += m;
             for (std::size_t j : ring) {
                 if (j != a && j != b && j != c && insideOrOn(flat[j], flat[a], flat[b], flat[c])) {
                     empty = false;
@@ -80,7 +85,7 @@ void triangulatePolygon(const std::vector<glm::vec3>& positions, std::span<const
             }
         }
         if (!clipped) {
-            break; // self-intersecting: no ear left, fan the rest
+            break; // self-intersecting: no ear left, fan the rest (as past the work budget)
         }
     }
     std::vector<std::uint32_t> rest;
@@ -106,10 +111,74 @@ std::string joinLines(const std::string& text)
     return joined;
 }
 
+// The corner count of every face line, in file order, counted as
+// tinyobjloader reads the file (lines end at \n, \r\n or \r; a face is "f"
+// and a blank, then corners separated by blanks, up to the line's end or a
+// NUL): the library keeps each count in a byte, so a face of 256 corners would
+// read as 0 and one of 300 as 44. Faces of fewer than 3 corners are left out,
+// as the library leaves them out.
+struct FaceLines {
+    std::vector<std::size_t> corners;
+    std::vector<std::size_t> lines; // the line number of each
+};
+
+Expected<FaceLines> scanFaceLines(std::string_view text, const std::string& prefix)
+{
+    FaceLines faces;
+    std::size_t lineNumber = 0;
+    const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+    const auto ends = [](char c) { return c == '\r' || c == '\n' || c == '\0'; };
+    for (std::size_t at = 0; at < text.size();) {
+        ++lineNumber;
+        std::size_t end = at;
+        while (end < text.size() && text[end] != '\n' && text[end] != '\r') {
+            ++end;
+        }
+        std::string_view line = text.substr(at, end - at);
+        at = end + (end < text.size() && text[end] == '\r' && end + 1 < text.size() && text[end + 1] == '\n'
+                        ? 2
+                        : 1);
+        while (!line.empty() && blank(line.front())) {
+            line.remove_prefix(1);
+        }
+        if (line.size() < 2 || line[0] != 'f' || !blank(line[1])) {
+            continue;
+        }
+        std::size_t corners = 0;
+        std::size_t k = 2;
+        while (k < line.size() && blank(line[k])) {
+            ++k;
+        }
+        while (k < line.size() && !ends(line[k])) {
+            ++corners;
+            while (k < line.size() && !ends(line[k]) && !blank(line[k])) {
+                ++k;
+            }
+            while (k < line.size() && blank(line[k])) {
+                ++k;
+            }
+        }
+        if (corners > limits::kMaxFaceVertices) {
+            return fail(prefix + "line " + std::to_string(lineNumber) + ": a face of " +
+                        std::to_string(corners) + " corners; platefit reads faces of at most " +
+                        std::to_string(limits::kMaxFaceVertices));
+        }
+        if (corners >= 3) {
+            faces.corners.push_back(corners);
+            faces.lines.push_back(lineNumber);
+        }
+    }
+    return faces;
+}
+
 } // namespace
 
 Expected<ObjContent> parseObj(std::string_view text, const std::string& prefix)
 {
+    const Expected<FaceLines> scanned = scanFaceLines(text, prefix);
+    if (!scanned) {
+        return Error{scanned.error()};
+    }
     tinyobj::ObjReaderConfig config;
     config.triangulate = false;
     config.vertex_color = false;
@@ -138,11 +207,26 @@ Expected<ObjContent> parseObj(std::string_view text, const std::string& prefix)
         }
         return static_cast<std::uint32_t>(index);
     };
+    // The library's face sizes are bytes: each face takes its size from the
+    // scan, which must agree with them modulo 256 and add up to the indices
+    // the library kept, or the file is refused (never read shifted).
+    const auto mismatch = [&](std::size_t face) {
+        const std::string line = face < scanned->lines.size()
+                                     ? " (line " + std::to_string(scanned->lines[face]) + ")"
+                                     : std::string();
+        return fail(prefix + "the faces could not be read consistently at face " + std::to_string(face + 1) +
+                    line);
+    };
     std::size_t faceNumber = 0;
     std::vector<std::uint32_t> corners;
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         std::size_t offset = 0;
-        for (const unsigned int faceSize : shape.mesh.num_face_vertices) {
+        for (const unsigned char storedSize : shape.mesh.num_face_vertices) {
+            if (faceNumber >= scanned->corners.size() || scanned->corners[faceNumber] % 256 != storedSize ||
+                offset + scanned->corners[faceNumber] > shape.mesh.indices.size()) {
+                return mismatch(faceNumber);
+            }
+            const std::size_t faceSize = scanned->corners[faceNumber];
             const std::string face = "face " + std::to_string(++faceNumber);
             corners.clear();
             bool usable = true;
@@ -162,6 +246,9 @@ Expected<ObjContent> parseObj(std::string_view text, const std::string& prefix)
                 mesh.triangles.resize(before);
             }
         }
+        if (offset != shape.mesh.indices.size()) {
+            return mismatch(faceNumber);
+        }
         if (shape.lines.indices.empty()) {
             continue;
         }
@@ -174,6 +261,9 @@ Expected<ObjContent> parseObj(std::string_view text, const std::string& prefix)
             polyline.vertices.push_back(*index);
         }
         content.polylines.push_back(std::move(polyline));
+    }
+    if (faceNumber != scanned->corners.size()) {
+        return mismatch(faceNumber);
     }
     return content;
 }

@@ -8,11 +8,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <string_view>
 #include <vector>
+
+#include <unistd.h>
 
 #include "geometry/file_io.h"
 #include "geometry/mesh_io.h"
@@ -277,39 +278,23 @@ void addBinaryTriangles(SoupBuilder& soup, const char* triangle, std::size_t cou
     }
 }
 
-TriMesh parseBinaryStl(std::string_view bytes, std::uint32_t count, std::size_t* nonFiniteDropped)
+// The triangles of a binary STL, read block by block from just after the
+// preamble so the file is never held whole (80 MB at 1.6 M triangles, all of
+// it fresh memory to fault in). Bytes after the last triangle are padding
+// some exporters add, and are not read.
+Expected<TriMesh> readBinaryTriangles(InputFile& file, const std::filesystem::path& path, std::uint32_t count,
+                                      std::size_t* nonFiniteDropped)
 {
-    SoupBuilder soup(count);
-    addBinaryTriangles(soup, bytes.data() + kPreambleBytes, count);
-    return soup.finish(nonFiniteDropped);
-}
-
-// A binary STL of exactly the size its count declares, read block by block so
-// the file is never held whole (80 MB at 1.6 M triangles, all of it fresh
-// memory to fault in). Anything else, a missing file included, is left to the
-// whole-file reader, which says what is wrong.
-std::optional<TriMesh> readExactBinaryStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped)
-{
-    std::error_code ec;
-    const std::uintmax_t size =
-        std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
-    std::ifstream file(path, std::ios::binary);
-    char preamble[kPreambleBytes];
-    if (ec || size < kPreambleBytes || !file.read(preamble, kPreambleBytes)) {
-        return std::nullopt;
-    }
-    std::uint32_t count = 0;
-    std::memcpy(&count, preamble + kHeaderBytes, sizeof count);
-    if (size != kPreambleBytes + std::uint64_t{kTriangleBytes} * count) {
-        return std::nullopt;
+    if (::lseek(file.fd(), off_t(kPreambleBytes), SEEK_SET) != off_t(kPreambleBytes)) {
+        return fail(cannotRead(path) + "cannot seek to the triangles");
     }
     constexpr std::size_t kBlockTriangles = 8192;
     std::vector<char> block(kBlockTriangles * kTriangleBytes);
     SoupBuilder soup(count);
     for (std::size_t left = count; left > 0;) {
         const std::size_t triangles = std::min(left, kBlockTriangles);
-        if (!file.read(block.data(), static_cast<std::streamsize>(triangles * kTriangleBytes))) {
-            return std::nullopt; // it changed while being read
+        if (!file.read(block.data(), triangles * kTriangleBytes)) {
+            return fail(cannotRead(path) + "the file shrank or failed while it was read");
         }
         addBinaryTriangles(soup, block.data(), triangles);
         left -= triangles;
@@ -319,47 +304,55 @@ std::optional<TriMesh> readExactBinaryStl(const std::filesystem::path& path, std
 
 } // namespace
 
+// The format is decided from the first bytes and the size alone: a binary
+// STL's preamble says how long it is, so a file of any size (a sparse 2 GB one
+// whose count is 0) is judged without reading it all. Only ASCII is read whole.
 Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped)
 {
-    if (auto binary = readExactBinaryStl(path, nonFiniteDropped)) {
-        return std::move(*binary);
+    Expected<InputFile> file = InputFile::open(path);
+    if (!file) {
+        return Error{file.error()};
     }
-    auto read = readWholeFile(path);
-    if (!read) {
-        return fail(read.error());
-    }
-    const std::string_view bytes = *read;
     const std::string prefix = cannotRead(path);
-    if (bytes.empty()) {
+    const std::uint64_t size = file->size();
+    if (size == 0) {
         return fail(prefix + "the file is empty");
+    }
+    // As much as looksLikeText looks at.
+    std::string head(std::size_t(std::min<std::uint64_t>(size, 1024)), '\0');
+    if (!file->read(head.data(), head.size())) {
+        return fail(prefix + "the file shrank or failed while it was read");
     }
     std::uint32_t count = 0;
     std::uint64_t expectedSize = 0;
-    if (bytes.size() >= kPreambleBytes) {
-        std::memcpy(&count, bytes.data() + kHeaderBytes, sizeof count);
+    if (size >= kPreambleBytes) {
+        std::memcpy(&count, head.data() + kHeaderBytes, sizeof count);
         expectedSize = kPreambleBytes + std::uint64_t{kTriangleBytes} * count;
-        if (bytes.size() == expectedSize) {
-            return parseBinaryStl(bytes, count, nonFiniteDropped);
+        if (size == expectedSize) {
+            return readBinaryTriangles(*file, path, count, nonFiniteDropped);
         }
     }
-    if (looksLikeText(bytes)) {
-        if (startsWithSolid(bytes)) {
-            return AsciiStlParser(bytes, path).parse(nonFiniteDropped);
+    if (looksLikeText(head)) {
+        auto text = readWholeFile(path);
+        if (!text) {
+            return Error{text.error()};
+        }
+        if (startsWithSolid(*text)) {
+            return AsciiStlParser(*text, path).parse(nonFiniteDropped);
         }
         return fail(prefix + "not an STL file: text that does not start with 'solid'");
     }
-    if (bytes.size() < kPreambleBytes) {
-        return fail(prefix + "the file is too short for a binary STL (" + std::to_string(bytes.size()) +
+    if (size < kPreambleBytes) {
+        return fail(prefix + "the file is too short for a binary STL (" + std::to_string(size) +
                     " bytes; the header alone has 84)");
     }
-    if (bytes.size() < expectedSize) {
-        const std::size_t complete = (bytes.size() - kPreambleBytes) / kTriangleBytes;
+    if (size < expectedSize) {
+        const std::uint64_t complete = (size - kPreambleBytes) / kTriangleBytes;
         return fail(prefix + "file ends after " + std::to_string(complete) + " of " + std::to_string(count) +
-                    " triangles (binary STL of " + std::to_string(bytes.size()) + " bytes, " +
+                    " triangles (binary STL of " + std::to_string(size) + " bytes, " +
                     std::to_string(expectedSize) + " expected)");
     }
-    // Extra bytes after the last triangle are padding some exporters add.
-    return parseBinaryStl(bytes, count, nonFiniteDropped);
+    return readBinaryTriangles(*file, path, count, nonFiniteDropped);
 }
 
 } // namespace platefit

@@ -1,5 +1,7 @@
 // Writing STL files (binary by default, ASCII on request) for printing plates.
-// The file appears whole or not at all (see writeFileAtomically).
+// The bytes are streamed in fixed blocks into a temporary file that replaces
+// the target once it is whole (see AtomicFileWriter): a crash never leaves half
+// a file, and the file is never built whole in memory.
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -32,13 +34,39 @@ void appendBytes(std::string& out, const void* data, std::size_t size)
     out.append(static_cast<const char*>(data), size);
 }
 
-std::string binaryStl(const TriMesh& mesh)
+// Collects a file's bytes in blocks of limits::kWriteBlockBytes and hands each
+// full block to the writer, so a file of any size costs one block of memory.
+class BlockWriter {
+public:
+    explicit BlockWriter(AtomicFileWriter& file) : m_file(file)
+    {
+        m_block.reserve(2 * limits::kWriteBlockBytes);
+    }
+
+    std::string& block() { return m_block; }
+
+    // After each record: passes the block on once it is full.
+    Status flushIfFull() { return m_block.size() >= limits::kWriteBlockBytes ? flush() : Status(Done{}); }
+
+    Status flush()
+    {
+        Status written = m_file.write(m_block);
+        m_block.clear();
+        return written;
+    }
+
+private:
+    AtomicFileWriter& m_file;
+    std::string m_block;
+};
+
+Status writeBinaryStl(BlockWriter& writer, const TriMesh& mesh)
 {
     static_assert(std::endian::native == std::endian::little, "binary STL is little-endian");
-    std::string out(80, ' ');
+    std::string& out = writer.block();
+    out.assign(80, ' ');
     out.replace(0, kBinaryHeader.size(), kBinaryHeader);
     const auto count = static_cast<std::uint32_t>(mesh.triangles.size());
-    out.reserve(84 + 50 * mesh.triangles.size());
     appendBytes(out, &count, 4);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const glm::vec3 normal = facetNormal(mesh, t);
@@ -47,8 +75,11 @@ std::string binaryStl(const TriMesh& mesh)
             appendBytes(out, &mesh.positions[mesh.triangles[t][k]], 12);
         }
         out.append(2, '\0'); // attribute byte count, unused
+        if (Status flushed = writer.flushIfFull(); !flushed) {
+            return flushed;
+        }
     }
-    return out;
+    return writer.flush();
 }
 
 // Shortest text that reads back as the same float, so ASCII round trips are exact.
@@ -64,10 +95,10 @@ void appendVector(std::string& out, const char* keyword, const glm::vec3& v)
     out += '\n';
 }
 
-std::string asciiStl(const TriMesh& mesh)
+Status writeAsciiStl(BlockWriter& writer, const TriMesh& mesh)
 {
-    std::string out = "solid platefit\n";
-    out.reserve(250 * mesh.triangles.size() + 64);
+    std::string& out = writer.block();
+    out = "solid platefit\n";
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         appendVector(out, "  facet normal", facetNormal(mesh, t));
         out += "    outer loop\n";
@@ -75,9 +106,12 @@ std::string asciiStl(const TriMesh& mesh)
             appendVector(out, "      vertex", mesh.positions[mesh.triangles[t][k]]);
         }
         out += "    endloop\n  endfacet\n";
+        if (Status flushed = writer.flushIfFull(); !flushed) {
+            return flushed;
+        }
     }
     out += "endsolid platefit\n";
-    return out;
+    return writer.flush();
 }
 
 } // namespace
@@ -93,7 +127,16 @@ Status writeStl(const std::filesystem::path& path, const TriMesh& mesh, StlForma
         return fail("cannot write " + quotedPath(path) + ": " + std::to_string(mesh.triangles.size()) +
                     " triangles are too many for STL");
     }
-    return writeFileAtomically(path, format == StlFormat::Binary ? binaryStl(mesh) : asciiStl(mesh));
+    Expected<AtomicFileWriter> file = AtomicFileWriter::create(path);
+    if (!file) {
+        return Error{file.error()};
+    }
+    BlockWriter writer(*file);
+    Status written = format == StlFormat::Binary ? writeBinaryStl(writer, mesh) : writeAsciiStl(writer, mesh);
+    if (!written) {
+        return written; // the temporary file goes with the writer
+    }
+    return file->commit();
 }
 
 } // namespace platefit

@@ -1,6 +1,7 @@
 // Voxel type conversion, the choice of reader by file name and the files it reads.
 #include "geometry/volume.h"
 #include "geometry/file_io.h"
+#include "geometry/limits.h"
 #include "geometry/volume_io.h"
 
 #include <algorithm>
@@ -103,20 +104,60 @@ void convertVoxels(const char* bytes, std::size_t count, VoxelType type, bool bi
     }
 }
 
-Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const VolumeHeader& header,
-                                 const char* bytes, std::size_t available)
+Expected<int> volumeAxis(const std::filesystem::path& path, std::string_view what, double value)
+{
+    if (!(value <= double(limits::kMaxVolumeAxis)) || value != std::floor(value)) {
+        return fail(cannotRead(path) + std::string(what) + " must be a whole number of voxels up to " +
+                    std::to_string(limits::kMaxVolumeAxis) + ", not " + limits::numberText(value));
+    }
+    // Zero and below stand for "no size": voxelDataBytes says so.
+    return value < 1.0 ? 0 : int(value);
+}
+
+Expected<std::size_t> voxelDataBytes(const std::filesystem::path& path, const VolumeHeader& header)
 {
     const std::string name = cannotRead(path);
-    if (header.dims.x < 1 || header.dims.y < 1 || header.dims.z < 1) {
+    const glm::ivec3 d = header.dims;
+    if (d.x < 1 || d.y < 1 || d.z < 1) {
         return fail(name + "the header gives no positive size for all three dimensions");
     }
-    if (header.dims.x < 2 || header.dims.y < 2 || header.dims.z < 2) {
+    if (d.x < 2 || d.y < 2 || d.z < 2) {
         return fail(name + "a volume needs at least 2 voxels along each axis");
+    }
+    if (std::max({d.x, d.y, d.z}) > limits::kMaxVolumeAxis) {
+        return fail(name + "a volume has at most " + std::to_string(limits::kMaxVolumeAxis) +
+                    " voxels along an axis");
+    }
+    // Each factor is at most 65535, so the product of three fits 64 bits.
+    const std::uint64_t count = std::uint64_t(d.x) * std::uint64_t(d.y) * std::uint64_t(d.z);
+    if (count > limits::kMaxVoxels) {
+        return fail(name + "the header claims " + std::to_string(d.x) + " x " + std::to_string(d.y) + " x " +
+                    std::to_string(d.z) + " = " + std::to_string(count) + " voxels, more than the " +
+                    std::to_string(limits::kMaxVoxels) + " platefit reads");
     }
     for (int a = 0; a < 3; ++a) {
         if (!(header.spacing[a] > 0.0f) || !std::isfinite(header.spacing[a])) {
             return fail(name + "voxel spacing must be positive and finite");
         }
+        const glm::vec3 axis = header.direction[a];
+        if (!std::isfinite(header.origin[a]) || !std::isfinite(axis.x) || !std::isfinite(axis.y) ||
+            !std::isfinite(axis.z)) {
+            return fail(name + "the origin and axis directions must be finite numbers");
+        }
+    }
+    return std::size_t(count) * voxelBytes(header.type);
+}
+
+Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const VolumeHeader& header,
+                                 const char* bytes, std::size_t available)
+{
+    const Expected<std::size_t> needed = voxelDataBytes(path, header);
+    if (!needed) {
+        return Error{needed.error()};
+    }
+    if (available < *needed) {
+        return fail(cannotRead(path) + "data ends after " + std::to_string(available) + " of " +
+                    std::to_string(*needed) + " bytes");
     }
     Volume volume;
     volume.dims = header.dims;
@@ -127,11 +168,6 @@ Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const Volume
     volume.orientationAssumed = header.orientationAssumed;
     volume.warnings = header.warnings;
     const std::size_t count = volume.voxelCount();
-    const std::size_t needed = count * voxelBytes(header.type);
-    if (available < needed) {
-        return fail(name + "data ends after " + std::to_string(available) + " of " + std::to_string(needed) +
-                    " bytes");
-    }
     volume.values.reserve(count);
     adviseHugePages(volume.values.data(), count * sizeof(float));
     volume.values.resize(count);

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -81,8 +82,20 @@ struct VolumeHeader {
 // the isosurface sees the negative determinant and turns its triangles to stay outward.
 void flipWorldAxes(VolumeHeader& header, glm::vec3 signs);
 
-// Fills a Volume from a header and the voxel bytes that follow it; fails with
-// "data ends after N of M bytes" when the bytes are too few.
+// A size the header gives along one axis, as a dimension: a whole number up to
+// limits::kMaxVolumeAxis (a double far out of int's range is refused, not
+// converted; zero and below give 0). `what` names the field in the message.
+Expected<int> volumeAxis(const std::filesystem::path& path, std::string_view what, double value);
+
+// The bytes of voxel data a header needs, once its dimensions pass the limits
+// (each at least 2, at most limits::kMaxVolumeAxis, at most limits::kMaxVoxels
+// in all) and its spacing, origin and axes are finite. Readers call it before
+// reading or inflating any data, so a header's claim never allocates.
+Expected<std::size_t> voxelDataBytes(const std::filesystem::path& path, const VolumeHeader& header);
+
+// Fills a Volume from a header and the voxel bytes that follow it (checked by
+// voxelDataBytes); fails with "data ends after N of M bytes" when the bytes are
+// too few.
 Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const VolumeHeader& header,
                                  const char* bytes, std::size_t available);
 

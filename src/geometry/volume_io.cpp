@@ -9,10 +9,7 @@
 #include <limits>
 #include <utility>
 
-#include <fcntl.h>
 #include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <zlib.h>
 
@@ -25,7 +22,7 @@ bool isGzip(const char* data, std::size_t size)
 }
 
 Expected<std::vector<char>> inflateBytes(const std::filesystem::path& path, const char* data,
-                                         std::size_t size, std::size_t expectedSize)
+                                         std::size_t size, std::size_t wanted, bool exact)
 {
     const std::string name = cannotRead(path);
     z_stream stream{};
@@ -33,34 +30,56 @@ Expected<std::vector<char>> inflateBytes(const std::filesystem::path& path, cons
     if (inflateInit2(&stream, 15 + 32) != Z_OK) {
         return fail(name + "cannot start zlib");
     }
-    std::vector<char> out(expectedSize > 0 ? expectedSize : std::max<std::size_t>(size * 4, 1024));
+    // Memory grows as the data arrives: a header's size is only a claim.
+    std::vector<char> out(std::min(wanted, std::max<std::size_t>(size * 4, std::size_t{1} << 20)));
     std::size_t written = 0;
     std::size_t consumed = 0;
     int status = Z_OK;
     constexpr std::size_t chunk = std::numeric_limits<uInt>::max() / 2;
-    while (status != Z_STREAM_END) {
-        if (written == out.size()) {
-            out.resize(out.size() * 2);
-        }
+    const auto feed = [&] {
         if (stream.avail_in == 0 && consumed < size) {
             const std::size_t n = std::min(chunk, size - consumed);
             stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data + consumed));
             stream.avail_in = uInt(n);
             consumed += n;
         }
+    };
+    const auto failure = [&](const std::string& why) -> Error {
+        inflateEnd(&stream);
+        return fail(name + why);
+    };
+    while (status != Z_STREAM_END && written < wanted) {
+        if (written == out.size()) {
+            out.resize(std::min(wanted, out.size() * 2));
+        }
+        feed();
         const std::size_t room = std::min(chunk, out.size() - written);
         stream.next_out = reinterpret_cast<Bytef*>(out.data() + written);
         stream.avail_out = uInt(room);
         status = inflate(&stream, Z_NO_FLUSH);
         written += room - stream.avail_out;
         if (status == Z_BUF_ERROR && stream.avail_in == 0 && consumed == size) {
-            inflateEnd(&stream);
-            return fail(name + "gzip data ends early (after " + std::to_string(written) + " inflated bytes)");
+            return failure("gzip data ends early (after " + std::to_string(written) + " inflated bytes)");
         }
         if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR) {
-            const std::string why = stream.msg ? stream.msg : "unknown error";
-            inflateEnd(&stream);
-            return fail(name + "gzip data is corrupt (" + why + ")");
+            return failure("gzip data is corrupt (" + std::string(stream.msg ? stream.msg : "unknown error") +
+                           ")");
+        }
+    }
+    if (exact && status != Z_STREAM_END) {
+        // Whatever follows the wanted bytes must be the stream's end, not more data.
+        char extra = 0;
+        feed();
+        stream.next_out = reinterpret_cast<Bytef*>(&extra);
+        stream.avail_out = 1;
+        status = inflate(&stream, Z_NO_FLUSH);
+        if (stream.avail_out == 0) {
+            return failure("gzip data inflates to more than the " + std::to_string(wanted) +
+                           " bytes the header gives");
+        }
+        if (status != Z_STREAM_END && status != Z_OK && status != Z_BUF_ERROR) {
+            return failure("gzip data is corrupt (" + std::string(stream.msg ? stream.msg : "unknown error") +
+                           ")");
         }
     }
     inflateEnd(&stream);
@@ -98,35 +117,29 @@ void FileBytes::unmap()
 
 Expected<FileBytes> readFileBytes(const std::filesystem::path& path)
 {
-    const std::string name = cannotRead(path);
-    const int fd = open(path.c_str(), O_RDONLY);
-    if (fd < 0) {
-        return fail(name + "no such file or not readable");
+    Expected<InputFile> file = InputFile::open(path);
+    if (!file) {
+        return Error{file.error()};
     }
-    struct stat info {};
-    if (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
-        close(fd);
-        return fail(name + "not a regular file");
-    }
-    const std::size_t size = std::size_t(info.st_size);
+    const std::size_t size = std::size_t(file->size());
     if (size == 0) {
-        close(fd);
-        return fail(name + "the file is empty");
+        return fail(cannotRead(path) + "the file is empty");
     }
-    void* mapped = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-    close(fd);
+    void* mapped = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file->fd(), 0);
     if (mapped == MAP_FAILED) {
-        return fail(name + "cannot map the file into memory");
+        return fail(cannotRead(path) + "cannot map the file into memory");
     }
-    FileBytes bytes(static_cast<const char*>(mapped), size);
-    if (isGzip(bytes.data(), bytes.size())) {
-        Expected<std::vector<char>> inflated = inflateBytes(path, bytes.data(), bytes.size(), 0);
-        if (!inflated) {
-            return fail(inflated.error());
-        }
-        return FileBytes(std::move(*inflated));
+    return FileBytes(static_cast<const char*>(mapped), size);
+}
+
+Expected<FileBytes> inflatedPayload(const std::filesystem::path& path, const char* data, std::size_t size,
+                                    std::size_t wanted)
+{
+    Expected<std::vector<char>> inflated = inflateBytes(path, data, size, wanted, true);
+    if (!inflated) {
+        return Error{inflated.error()};
     }
-    return bytes;
+    return FileBytes(std::move(*inflated));
 }
 
 void adviseHugePages(const void* data, std::size_t bytes)

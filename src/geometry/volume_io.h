@@ -39,16 +39,25 @@ private:
     std::size_t m_mappedSize = 0;
 };
 
-// The file's bytes; when they start with the gzip magic they are inflated first.
+// The bytes of a regular file of at most limits::kMaxFileBytes, as stored
+// (a compressed file is inflated by its reader, which knows how much it needs).
 Expected<FileBytes> readFileBytes(const std::filesystem::path& path);
+
+// A gzip or zlib payload inflated to exactly `wanted` bytes (see inflateBytes).
+Expected<FileBytes> inflatedPayload(const std::filesystem::path& path, const char* data, std::size_t size,
+                                    std::size_t wanted);
 
 // Asks the kernel to back a large buffer with huge pages: filling a 300 MB volume
 // page by page costs more than converting it (the call is a hint; it may do nothing).
 void adviseHugePages(const void* data, std::size_t bytes);
 
-// Inflates a gzip or zlib stream. expectedSize is a hint (0: unknown).
+// Inflates a gzip or zlib stream up to `wanted` bytes, allocating as the data
+// arrives (so a header's claim costs nothing until the data is there). Fails
+// when the stream is cut off or corrupt, and, when `exact`, when it holds more
+// than `wanted` bytes (a bomb): a reader asks for exactly what its header needs.
+// A stream that ends before `wanted` gives what it holds.
 Expected<std::vector<char>> inflateBytes(const std::filesystem::path& path, const char* data,
-                                         std::size_t size, std::size_t expectedSize);
+                                         std::size_t size, std::size_t wanted, bool exact);
 
 bool isGzip(const char* data, std::size_t size);
 

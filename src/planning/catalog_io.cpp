@@ -83,7 +83,8 @@ Expected<std::vector<PlateSpec>> parsePlates(std::string_view text, const std::s
     json document;
     try {
         document = json::parse(text);
-    } catch (const json::parse_error& error) {
+    } catch (const json::exception& error) {
+        // parse_error, and out_of_range for a number no double holds (1e400).
         return fail("cannot read plate catalog '" + source + "': not valid JSON (" + error.what() + ")");
     }
     const std::string where = "plate catalog '" + source + "'";

@@ -5,11 +5,12 @@
 
 #include <charconv>
 #include <optional>
-#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
 #include "geometry/file_io.h"
+#include "geometry/limits.h"
+#include "planning/json_fields.h"
 
 namespace platefit {
 
@@ -32,102 +33,30 @@ double typedNumber(float value)
     return shortest;
 }
 
-// Reads fields checking their types; each message names the file and where in
-// it the field sits ("plates[1].center").
-class Reader {
-public:
-    explicit Reader(std::string file) : m_file(std::move(file)) {}
-
-    Error problem(const std::string& where, const std::string& what) const
-    {
-        return fail("plan " + m_file + ": " + where + " " + what);
+// A bone threshold: a number, or absent for a surface file. Plans written
+// before it was a number hold it as text ("2.9", "bone"; "" for none).
+Expected<std::optional<float>> readThreshold(const JsonFieldReader& reader, const json& object,
+                                             const std::string& where)
+{
+    const auto it = object.find("iso");
+    if (it == object.end() || (it->is_string() && it->get_ref<const std::string&>().empty())) {
+        return std::optional<float>();
     }
-
-    // A required field (fallback empty) or an optional one with its default.
-    template <class T>
-    Expected<T> get(const json& object, const std::string& prefix, const char* name,
-                    std::optional<T> fallback = std::nullopt) const
-    {
-        const auto it = object.find(name);
-        if (it == object.end()) {
-            if (fallback) {
-                return *fallback;
-            }
-            return problem(prefix + name, "is missing");
+    Expected<float> number = 0.0f;
+    if (it->is_string()) {
+        auto parsed = parseThreshold(it->get_ref<const std::string&>());
+        if (!parsed) {
+            return reader.problem(where, parsed.error());
         }
-        return read<T>(*it, prefix + name);
+        number = reader.inRange(*parsed, where, limits::kThreshold);
+    } else {
+        number = reader.inRange(reader.read<float>(*it, where), where, limits::kThreshold);
     }
-
-    template <class T> Expected<T> read(const json& value, const std::string& where) const
-    {
-        if constexpr (std::is_same_v<T, float>) {
-            if (value.is_number()) {
-                return value.get<float>();
-            }
-            return problem(where, "must be a number, not " + value.dump());
-        } else if constexpr (std::is_same_v<T, int>) {
-            if (value.is_number_integer()) {
-                return value.get<int>();
-            }
-            return problem(where, "must be an integer, not " + value.dump());
-        } else if constexpr (std::is_same_v<T, bool>) {
-            if (value.is_boolean()) {
-                return value.get<bool>();
-            }
-            return problem(where, "must be true or false, not " + value.dump());
-        } else if constexpr (std::is_same_v<T, std::string>) {
-            if (value.is_string()) {
-                return value.get<std::string>();
-            }
-            return problem(where, "must be a string, not " + value.dump());
-        } else if constexpr (std::is_same_v<T, glm::vec3>) {
-            if (value.is_array() && value.size() == 3 && value[0].is_number() && value[1].is_number() &&
-                value[2].is_number()) {
-                return glm::vec3(value[0].get<float>(), value[1].get<float>(), value[2].get<float>());
-            }
-            return problem(where, "must be an array of 3 numbers, not " + value.dump());
-        } else {
-            static_assert(std::is_same_v<T, const json*>, "no reader for this type");
-            return &value;
-        }
+    if (!number) {
+        return Error{number.error()};
     }
-
-    // A bone threshold: a number, or absent for a surface file. Plans written
-    // before it was a number hold it as text ("2.9", "bone"; "" for none).
-    Expected<std::optional<float>> threshold(const json& object, const std::string& prefix, const char* name) const
-    {
-        const auto it = object.find(name);
-        if (it == object.end() || (it->is_string() && it->get_ref<const std::string&>().empty())) {
-            return std::optional<float>();
-        }
-        if (it->is_string()) {
-            auto parsed = parseThreshold(it->get_ref<const std::string&>());
-            if (!parsed) {
-                return problem(prefix + name, parsed.error());
-            }
-            return std::optional<float>(*parsed);
-        }
-        auto number = read<float>(*it, prefix + name);
-        if (!number) {
-            return Error{number.error()};
-        }
-        return std::optional<float>(*number);
-    }
-
-    // An object or array field: the json itself, checked for its kind.
-    Expected<const json*> container(const json& object, const std::string& prefix, const char* name,
-                                    bool array) const
-    {
-        auto value = get<const json*>(object, prefix, name);
-        if (value && (array ? !(*value)->is_array() : !(*value)->is_object())) {
-            return problem(prefix + name, array ? "must be an array" : "must be an object");
-        }
-        return value;
-    }
-
-private:
-    std::string m_file;
-};
+    return std::optional<float>(*number);
+}
 
 // The first failure of several reads, or Done.
 template <class... T> Status firstProblem(const Expected<T>&... results)
@@ -137,20 +66,22 @@ template <class... T> Status firstProblem(const Expected<T>&... results)
     return status;
 }
 
-Expected<EditedMarker> readMarker(const Reader& reader, const json& value, const std::string& where)
+Expected<EditedMarker> readMarker(const JsonFieldReader& reader, const json& value, const std::string& where)
 {
     if (!value.is_object()) {
         return reader.problem(where, "must be an object {s, position}");
     }
-    const auto s = reader.get<float>(value, where + ".", "s");
-    const auto position = reader.get<glm::vec3>(value, where + ".", "position");
+    const auto s =
+        reader.inRange(reader.get<float>(value, where + ".", "s"), where + ".s", limits::kMarkerArcMm);
+    const auto position = reader.inRange(reader.get<glm::vec3>(value, where + ".", "position"),
+                                         where + ".position", limits::kCoordinateMm);
     if (Status status = firstProblem(s, position); !status) {
         return Error{status.error()};
     }
     return EditedMarker{*s, *position};
 }
 
-Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const std::string& where)
+Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& value, const std::string& where)
 {
     if (!value.is_object()) {
         return reader.problem(where, "must be an object");
@@ -158,11 +89,13 @@ Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const 
     const std::string prefix = where + ".";
     const PlannedPlate defaults;
     const auto article = reader.get<std::string>(value, prefix, "article");
-    const auto center = reader.get<glm::vec3>(value, prefix, "center");
+    const auto center = reader.inRange(reader.get<glm::vec3>(value, prefix, "center"), prefix + "center",
+                                       limits::kCoordinateMm);
     const auto direction = reader.get<glm::vec3>(value, prefix, "direction");
     const auto method =
         reader.get<std::string>(value, prefix, "method", std::string(methodName(defaults.method)));
-    const auto accuracy = reader.get<float>(value, prefix, "accuracy", defaults.accuracy);
+    const auto accuracy = reader.inRange(reader.get<float>(value, prefix, "accuracy", defaults.accuracy),
+                                         prefix + "accuracy", limits::kAccuracyMm);
     const auto kept = reader.get<bool>(value, prefix, "kept", defaults.kept);
     // Absent markers read as nullptr: the plate has none.
     const auto markers = reader.get<const json*>(value, prefix, "markers", nullptr);
@@ -173,8 +106,8 @@ Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const 
     if (!parsedMethod) {
         return reader.problem(prefix + "method", "must be \"walk\" or \"cascade\", not \"" + *method + "\"");
     }
-    if (!(*accuracy > 0.0f)) {
-        return reader.problem(prefix + "accuracy", "must be positive");
+    if (!(glm::length(*direction) > 1e-6f)) {
+        return reader.problem(prefix + "direction", "must not be zero");
     }
     if (*markers && !(*markers)->is_array()) {
         return reader.problem(prefix + "markers", "must be an array");
@@ -190,7 +123,8 @@ Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const 
     return plate;
 }
 
-Expected<Plan> readPlan(const Reader& reader, const json& document, const std::filesystem::path& folder)
+Expected<Plan> readPlan(const JsonFieldReader& reader, const json& document,
+                        const std::filesystem::path& folder)
 {
     if (!document.is_object()) {
         return reader.problem("the document", "must be a JSON object");
@@ -212,20 +146,17 @@ Expected<Plan> readPlan(const Reader& reader, const json& document, const std::f
     }
     const auto path = reader.get<std::string>(**mesh, "mesh.", "path");
     const auto hash = reader.get<std::string>(**mesh, "mesh.", "hash", std::string());
-    const auto iso = reader.threshold(**mesh, "mesh.", "iso");
-    const auto scale = reader.get<float>(**mesh, "mesh.", "scale", 1.0f);
+    const auto iso = readThreshold(reader, **mesh, "mesh.iso");
+    const auto scale =
+        reader.inRange(reader.get<float>(**mesh, "mesh.", "scale", 1.0f), "mesh.scale", limits::kScale);
     // Plans written before these fields were built at full resolution, largest piece.
-    const auto step = reader.get<int>(**mesh, "mesh.", "step", 1);
+    const auto stepRead = reader.get<int>(**mesh, "mesh.", "step", 1);
+    const auto step = stepRead ? reader.inRange(float(*stepRead), "mesh.step", limits::kVoxelStep)
+                               : Expected<float>(Error{stepRead.error()});
     const auto allPieces = reader.get<bool>(**mesh, "mesh.", "all_pieces", false);
     const auto plates = reader.container(document, "", "plates", true);
     if (Status status = firstProblem(path, hash, iso, scale, step, allPieces, plates); !status) {
         return Error{status.error()};
-    }
-    if (!(*scale > 0.0f)) {
-        return reader.problem("mesh.scale", "must be positive");
-    }
-    if (*step < 1) {
-        return reader.problem("mesh.step", "must be 1 or more");
     }
     Plan plan;
     const std::filesystem::path meshPath(*path);
@@ -233,7 +164,7 @@ Expected<Plan> readPlan(const Reader& reader, const json& document, const std::f
     plan.meshHash = *hash;
     plan.meshIso = *iso;
     plan.meshScale = *scale;
-    plan.meshStep = *step;
+    plan.meshStep = int(*step);
     plan.meshAllPieces = *allPieces;
     for (std::size_t i = 0; i < (*plates)->size(); ++i) {
         auto plate = readPlate(reader, (**plates)[i], "plates[" + std::to_string(i) + "]");
@@ -278,14 +209,14 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
                           {"kept", plate.kept}});
     }
     json document = {{"format", kFormatName},
-            {"version", Plan::formatVersion},
-            {"mesh",
-             {{"path", storedMeshPath(plan.meshPath, path)},
-              {"hash", plan.meshHash},
-              {"scale", typedNumber(plan.meshScale)},
-              {"step", plan.meshStep},
-              {"all_pieces", plan.meshAllPieces}}},
-            {"plates", plates}};
+                     {"version", Plan::formatVersion},
+                     {"mesh",
+                      {{"path", storedMeshPath(plan.meshPath, path)},
+                       {"hash", plan.meshHash},
+                       {"scale", typedNumber(plan.meshScale)},
+                       {"step", plan.meshStep},
+                       {"all_pieces", plan.meshAllPieces}}},
+                     {"plates", plates}};
     if (plan.meshIso) {
         document["mesh"]["iso"] = typedNumber(*plan.meshIso);
     }
@@ -313,26 +244,32 @@ void recordBone(Plan& plan, const Bone& bone) { recordSurfaceSource(plan, bone.s
 
 Status savePlan(const Plan& plan, const std::filesystem::path& path)
 {
-    return writeFileAtomically(path, planJson(plan, path).dump(2) + "\n");
+    std::string text;
+    try {
+        text = planJson(plan, path).dump(2) + "\n";
+    } catch (const json::type_error&) {
+        // JSON holds only UTF-8, and a file name may be any bytes: refused, not
+        // stored changed (the plan would name another file).
+        return fail("cannot write " + quotedPath(path) + ": the bone's path " + quotedPath(plan.meshPath) +
+                    " is not valid UTF-8, which a plan cannot hold; rename the file (or its folder) and save "
+                    "again");
+    }
+    return writeFileAtomically(path, text);
 }
 
 Expected<Plan> loadPlan(const std::filesystem::path& path)
 {
-    const auto text = readWholeFile(path);
+    const auto text = readWholeFile(path, limits::kMaxJsonBytes);
     if (!text) {
         return Error{text.error()};
     }
-    json document;
-    try {
-        document = json::parse(*text);
-    } catch (const json::parse_error& error) {
-        // The library reports bad input by exception; here it becomes a message.
-        return fail("cannot read plan " + quotedPath(path) + ": not valid JSON (at byte " +
-                    std::to_string(error.byte) + ")");
+    Expected<nlohmann::json> document = parseJsonText(*text, "plan " + quotedPath(path));
+    if (!document) {
+        return Error{document.error()};
     }
-    const Reader reader(quotedPath(path));
+    const JsonFieldReader reader("plan " + quotedPath(path));
     const auto folder = std::filesystem::absolute(path).lexically_normal().parent_path();
-    return readPlan(reader, document, folder);
+    return readPlan(reader, *document, folder);
 }
 
 } // namespace platefit

@@ -225,9 +225,9 @@ TEST_CASE("bad plan files say what is wrong and where")
         {"bad_marker.json", planText("1", "{" + plate + R"(, "markers": [{"s": 1}]})"),
          "plates[0].markers[0].position is missing"},
         {"bad_scale.json", R"({"version": 1, "mesh": {"path": "a.stl", "scale": -1}, "plates": []})",
-         "mesh.scale must be positive"},
+         "mesh.scale must be between 0.001 and 1000, not -1"},
         {"bad_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 0}, "plates": []})",
-         "mesh.step must be 1 or more"},
+         "mesh.step must be between 1 and 8, not 0"},
         {"half_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 1.5}, "plates": []})",
          "mesh.step must be an integer"},
         {"bad_pieces.json",
@@ -255,10 +255,17 @@ TEST_CASE("a plan that cannot be written says so and leaves no temporary file")
     const Status saved = savePlan(samplePlan(folder / "bone.stl"), path);
     REQUIRE_FALSE(saved.ok());
     CHECK(saved.error().find("plan.json") != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(path.string() + ".partial"));
+    CHECK(std::filesystem::is_empty(folder));
+    // A target that is a folder is refused, and nothing is left beside it.
+    std::filesystem::create_directory(folder / "taken.json");
+    REQUIRE_FALSE(savePlan(samplePlan(folder / "bone.stl"), folder / "taken.json").ok());
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+        CHECK(entry.path().filename() == "taken.json");
+    }
 }
 
-TEST_CASE("a threshold is a number in the plan: 'bone' and 300 give the same file, older text thresholds still read")
+TEST_CASE("a threshold is a number in the plan: 'bone' and 300 give the same file, older text thresholds "
+          "still read")
 {
     const auto folder = freshFolder("threshold");
     // As the CLI and the viewer read the user's input: the words become numbers there.

@@ -1,12 +1,16 @@
 // Entry point: a subcommand runs the headless CLI, anything else opens the viewer.
+// Running out of memory ends either with a message, never with abort().
 #include <cstdio>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "app/viewer.h"
 #include "cli/cli.h"
 
-int main(int argc, char** argv)
+namespace {
+
+int run(int argc, char** argv)
 {
     if (argc > 1 && platefit::isSubcommand(argv[1])) {
         return platefit::runCli(argc, argv);
@@ -21,4 +25,19 @@ int main(int argc, char** argv)
         return platefit::ExitOk;
     }
     return platefit::runViewer(*options);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    // A file that needs more memory than there is ends the program with a
+    // message and the exit code of an unreadable input, never with abort();
+    // outputs are written through temporary files, so none is left half written.
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::fputs("platefit: not enough memory to open the input; nothing was written\n", stderr);
+        return platefit::ExitBadInput;
+    }
 }

@@ -113,7 +113,7 @@ Expected<ExportResult> AppState::exportPlates(const std::filesystem::path& path,
     if (plates.empty()) {
         return fail("no plates to export: place a plate first");
     }
-    return platefit::exportPlates(*m_bone.surface, *m_catalog, plates, {path, separate});
+    return platefit::exportPlates(m_bone, *m_catalog, plates, {path, separate});
 }
 
 } // namespace platefit

@@ -2,16 +2,17 @@
 // the controls, apply the mouse, draw the scene. Files are opened here so a bad
 // one only ever produces a message.
 #include "app/viewer_app.h"
+#include "geometry/file_io.h"
 
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <new>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
-
 
 namespace platefit {
 
@@ -210,27 +211,36 @@ void ViewerApp::collectResults()
 
 Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float> iso)
 {
-    dropSurfaceRequest(); // whatever is opened now supersedes a surface still being built
-    if (isVolumePath(path) && !iso) {
-        return chooseVolumeThreshold(path);
-    }
-    Status status = Done{};
-    if (path.extension() == ".json") {
-        std::string warning;
-        status = m_state.openPlan(path, std::nullopt, &warning);
+    const auto open = [&]() -> Status {
+        dropSurfaceRequest(); // whatever is opened now supersedes a surface still being built
+        if (isVolumePath(path) && !iso) {
+            return chooseVolumeThreshold(path);
+        }
+        Status status = Done{};
+        if (path.extension() == ".json") {
+            std::string warning;
+            status = m_state.openPlan(path, std::nullopt, &warning);
+            if (status) {
+                boneChanged();
+                m_planPath = path.string();
+                reportOpened("opened plan " + path.filename().string(), warning);
+            }
+            return status;
+        }
+        status = m_state.openBone(path, iso);
         if (status) {
             boneChanged();
-            m_planPath = path.string();
-            reportOpened("opened plan " + path.filename().string(), warning);
+            reportOpened("opened " + path.filename().string());
         }
         return status;
+    };
+    // A file too large for the memory there is fails like any bad file: the
+    // state changes only once a file is read whole, so the open plan stays.
+    try {
+        return open();
+    } catch (const std::bad_alloc&) {
+        return fail("not enough memory to open " + quotedPath(path));
     }
-    status = m_state.openBone(path, iso);
-    if (status) {
-        boneChanged();
-        reportOpened("opened " + path.filename().string());
-    }
-    return status;
 }
 
 void ViewerApp::boneSurfaceChanged()
@@ -255,7 +265,12 @@ void ViewerApp::boneChanged(bool frameView)
 
 void ViewerApp::exportPlates()
 {
-    auto exported = m_state.exportPlates(m_exportPath, m_separateFiles);
+    Expected<ExportResult> exported = fail("not enough memory to export to " + quotedPath(m_exportPath));
+    try {
+        exported = m_state.exportPlates(m_exportPath, m_separateFiles);
+    } catch (const std::bad_alloc&) {
+        // exported keeps its message; the old file is untouched (see AtomicFileWriter).
+    }
     if (!exported) {
         report(exported.error(), true);
         return;
@@ -263,10 +278,11 @@ void ViewerApp::exportPlates()
     const std::size_t count = exported->platesWritten;
     const auto& written = exported->written;
     std::string message =
-        count == 0 ? std::string("no plate could be built")
-                   : "exported " + std::to_string(count) + (count == 1 ? " plate to " : " plates to ") +
-                         (written.size() == 1 ? written.front().string()
-                                              : std::to_string(written.size()) + " files beside " + m_exportPath);
+        count == 0
+            ? std::string("no plate could be built")
+            : "exported " + std::to_string(count) + (count == 1 ? " plate to " : " plates to ") +
+                  (written.size() == 1 ? written.front().string()
+                                       : std::to_string(written.size()) + " files beside " + m_exportPath);
     for (const PlateExportFailure& failure : exported->failed) {
         message += "; " + failure.describe();
     }
@@ -282,7 +298,13 @@ void ViewerApp::keepPlate()
 
 void ViewerApp::savePlan()
 {
-    if (Status s = m_state.savePlan(m_planPath); !s) {
+    Status saved = fail("not enough memory to save " + quotedPath(m_planPath));
+    try {
+        saved = m_state.savePlan(m_planPath);
+    } catch (const std::bad_alloc&) {
+        // saved keeps its message; the plates stay in the viewer.
+    }
+    if (Status s = saved; !s) {
         report(s.error(), true);
     } else {
         report("saved plan " + m_planPath);

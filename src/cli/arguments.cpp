@@ -79,7 +79,7 @@ Expected<std::string> Arguments::required(std::string_view name) const
     return *text;
 }
 
-Expected<float> Arguments::number(std::string_view name, float fallback) const
+Expected<float> Arguments::number(std::string_view name, float fallback, const limits::Range& range) const
 {
     const std::string* text = value(name);
     if (!text) {
@@ -89,10 +89,13 @@ Expected<float> Arguments::number(std::string_view name, float fallback) const
     if (!parsed) {
         return fail("--" + std::string(name) + ": expected a number, got '" + *text + "'");
     }
+    if (Status checked = limits::checkRange("--" + std::string(name), *parsed, range); !checked) {
+        return Error{checked.error()};
+    }
     return *parsed;
 }
 
-Expected<int> Arguments::integer(std::string_view name, int fallback) const
+Expected<int> Arguments::integer(std::string_view name, int fallback, const limits::Range& range) const
 {
     const std::string* text = value(name);
     if (!text) {
@@ -104,10 +107,13 @@ Expected<int> Arguments::integer(std::string_view name, int fallback) const
     if (error != std::errc() || ptr != end || text->empty()) {
         return fail("--" + std::string(name) + ": expected a whole number, got '" + *text + "'");
     }
+    if (Status checked = limits::checkRange("--" + std::string(name), parsed, range); !checked) {
+        return Error{checked.error()};
+    }
     return parsed;
 }
 
-Expected<glm::vec3> Arguments::vec3(std::string_view name) const
+Expected<glm::vec3> Arguments::vec3(std::string_view name, const limits::Range& range) const
 {
     auto text = required(name);
     if (!text) {
@@ -122,6 +128,10 @@ Expected<glm::vec3> Arguments::vec3(std::string_view name) const
             (axis == 2 && rest.find(',') != std::string_view::npos)) {
             return fail("--" + std::string(name) + ": expected X,Y,Z (three numbers in mm), got '" + *text +
                         "'");
+        }
+        if (Status checked = limits::checkRange("--" + std::string(name) + " " + "XYZ"[axis], *parsed, range);
+            !checked) {
+            return Error{checked.error()};
         }
         result[axis] = *parsed;
         rest = axis < 2 ? rest.substr(comma + 1) : std::string_view();

@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "geometry/expected.h"
+#include "geometry/limits.h"
 
 namespace platefit {
 
@@ -31,11 +32,12 @@ public:
     const std::string* value(std::string_view name) const;
 
     Expected<std::string> required(std::string_view name) const;
-    // Absent options give the fallback; malformed ones an error naming the option.
-    Expected<float> number(std::string_view name, float fallback) const;
-    Expected<int> integer(std::string_view name, int fallback) const;
-    // "X,Y,Z"
-    Expected<glm::vec3> vec3(std::string_view name) const;
+    // Absent options give the fallback; malformed ones, and numbers outside
+    // their documented range (limits.h), an error naming the option.
+    Expected<float> number(std::string_view name, float fallback, const limits::Range& range) const;
+    Expected<int> integer(std::string_view name, int fallback, const limits::Range& range) const;
+    // "X,Y,Z", each number inside range.
+    Expected<glm::vec3> vec3(std::string_view name, const limits::Range& range) const;
 
 private:
     std::map<std::string, std::string> m_values; // flags map to ""

@@ -247,19 +247,13 @@ int runBench(std::span<const std::string> words, CliStreams& io)
         return usageError(io, kName, arguments.error());
     }
     const auto source = surfaceSourceFrom(*arguments);
-    const auto subdivisions = arguments->integer("subdivide", 0);
-    const auto runs = arguments->integer("runs", 10);
+    const auto subdivisions = arguments->integer("subdivide", 0, limits::kSubdivisions);
+    const auto runs = arguments->integer("runs", 10, limits::kRuns);
     if (!source || !subdivisions || !runs) {
         return usageError(io, kName,
                           !source         ? source.error()
                           : !subdivisions ? subdivisions.error()
                                           : runs.error());
-    }
-    if (*subdivisions < 0 || *subdivisions > 6) {
-        return usageError(io, kName, "--subdivide must be between 0 and 6");
-    }
-    if (*runs < 1) {
-        return usageError(io, kName, "--runs must be at least 1");
     }
     const auto catalog = Catalog::builtin();
     if (!catalog) {

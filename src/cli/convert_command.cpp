@@ -60,19 +60,19 @@ int runConvert(std::span<const std::string> words, CliStreams& io)
     }
     const auto iso = isoOption(*arguments);
     const auto out = arguments->required("out");
-    const auto step = arguments->integer("step", 1);
-    const auto scale = arguments->number("scale", 1.0f);
+    const auto step = arguments->integer("step", 1, limits::kVoxelStep);
+    const auto scale = arguments->number("scale", 1.0f, limits::kScale);
     if (!iso) {
         return usageError(io, kName, iso.error());
     }
     if (!out) {
         return usageError(io, kName, out.error());
     }
-    if (!step || *step < 1) {
-        return usageError(io, kName, step ? "--step must be 1 or more" : step.error());
+    if (!step) {
+        return usageError(io, kName, step.error());
     }
-    if (!scale || !(*scale > 0.0f)) {
-        return usageError(io, kName, scale ? "--scale must be positive" : scale.error());
+    if (!scale) {
+        return usageError(io, kName, scale.error());
     }
     const std::filesystem::path volume = words[0];
     if (!isVolumePath(volume)) {

@@ -77,7 +77,7 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     }
     const ExportOptions exportOptions{*out, arguments->flag("separate"),
                                       arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary};
-    const auto exported = exportPlates(*bone->surface, *catalog, plates, exportOptions);
+    const auto exported = exportPlates(*bone, *catalog, plates, exportOptions);
     if (!exported) {
         return commandError(io, kName, ExitBadInput, exported.error());
     }

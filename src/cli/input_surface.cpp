@@ -37,6 +37,9 @@ Expected<float> isoOption(const Arguments& arguments)
     if (!iso) {
         return fail("--iso: " + iso.error());
     }
+    if (Status checked = limits::checkRange("--iso", *iso, limits::kThreshold); !checked) {
+        return Error{checked.error()};
+    }
     return iso;
 }
 
@@ -46,14 +49,11 @@ Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments)
     if (!path) {
         return Error{path.error()};
     }
-    auto scale = arguments.number("scale", 1.0f);
+    auto scale = arguments.number("scale", 1.0f, limits::kScale);
     if (!scale) {
         return Error{scale.error()};
     }
-    if (!(*scale > 0.0f) || !std::isfinite(*scale)) {
-        return fail("--scale must be positive, got '" + *arguments.value("scale") + "'");
-    }
-    auto step = arguments.integer("step", 1);
+    auto step = arguments.integer("step", 1, limits::kVoxelStep);
     if (!step) {
         return Error{step.error()};
     }
@@ -70,9 +70,6 @@ Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments)
             return fail("'" + source.path.string() +
                         "' is a CT volume: pass --iso VALUE (or --iso bone for 300 HU) to choose the bone "
                         "threshold");
-        }
-        if (source.step < 1) {
-            return fail("--step must be 1 or more");
         }
     }
     return source;

@@ -64,15 +64,15 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     if (!article) {
         return Error{article.error()};
     }
-    auto center = arguments.vec3("center");
+    auto center = arguments.vec3("center", limits::kCoordinateMm);
     if (!center) {
         return Error{center.error()};
     }
-    auto angle = arguments.number("angle", 0.0f);
+    auto angle = arguments.number("angle", 0.0f, limits::kAngleDeg);
     if (!angle) {
         return Error{angle.error()};
     }
-    auto accuracy = arguments.number("accuracy", request.plate.accuracy);
+    auto accuracy = arguments.number("accuracy", request.plate.accuracy, limits::kAccuracyMm);
     if (!accuracy) {
         return Error{accuracy.error()};
     }
@@ -82,9 +82,6 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
             known += (known.empty() ? "" : ", ") + plate.article;
         }
         return fail("--plate: unknown plate '" + *article + "' (the catalog has " + known + ")");
-    }
-    if (!(*accuracy > 0.0f)) {
-        return fail("--accuracy must be positive, got '" + *arguments.value("accuracy") + "'");
     }
     if (const std::string* method = arguments.value("method")) {
         const auto parsed = parseMethod(*method);

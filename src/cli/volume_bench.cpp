@@ -168,23 +168,19 @@ int runBenchVolume(std::span<const std::string> words, CliStreams& io)
     }
     VolumeBenchOptions options;
     if (arguments->value("size")) {
-        const auto size = arguments->vec3("size");
-        if (!size || glm::any(glm::lessThan(*size, glm::vec3(2.0f)))) {
-            return usageError(io, name,
-                              size ? "--size needs at least 2 voxels along each axis" : size.error());
+        const auto size = arguments->vec3("size", limits::kBenchVolumeAxis);
+        if (!size) {
+            return usageError(io, name, size.error());
         }
         options.dims = glm::ivec3(*size);
     }
-    const auto runs = arguments->integer("runs", options.runs);
-    const auto step = arguments->integer("step", options.step);
-    const auto threads = arguments->integer("threads", options.threads);
+    const auto runs = arguments->integer("runs", options.runs, limits::kRuns);
+    const auto step = arguments->integer("step", options.step, limits::kVoxelStep);
+    const auto threads = arguments->integer("threads", options.threads, limits::kThreads);
     for (const auto* value : {&runs, &step, &threads}) {
         if (!*value) {
             return usageError(io, name, value->error());
         }
-    }
-    if (*runs < 1 || *step < 1 || *threads < 0) {
-        return usageError(io, name, "--runs and --step must be 1 or more, --threads 0 or more");
     }
     options.runs = *runs;
     options.step = *step;

@@ -2,6 +2,8 @@
 // triangles reserved once) or one file per plate.
 #include "planning/export_plates.h"
 
+#include "geometry/file_io.h"
+#include "geometry/volume.h"
 #include "planning/plate_pipeline.h"
 
 namespace platefit {
@@ -28,18 +30,53 @@ struct BuiltPlate {
     std::shared_ptr<const Implant> implant;
 };
 
+// Refuses an output that is one of the files the bone is read from (the same
+// file by another name, a link, a relative path, included).
+Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const SurfaceSource& bone)
+{
+    const auto files = isVolumePath(bone.path) ? volumeFiles(bone.path)
+                                               : Expected(std::vector<std::filesystem::path>{bone.path});
+    if (!files) {
+        return Done{}; // the bone was read, so its files are there; nothing to compare when they are not
+    }
+    for (const std::filesystem::path& out : outputs) {
+        for (const std::filesystem::path& file : *files) {
+            std::error_code ec;
+            if (std::filesystem::equivalent(out, file, ec)) {
+                const std::string what =
+                    isVolumePath(bone.path)
+                        ? quotedPath(file) + ", a file of the bone volume " + quotedPath(bone.path)
+                        : "the bone surface " + quotedPath(bone.path);
+                return fail("cannot write " + quotedPath(out) + ": it is " + what +
+                            " the plates are placed on; choose another output file");
+            }
+        }
+    }
+    return Done{};
+}
+
 } // namespace
 
-Expected<ExportResult> exportPlates(const Surface& bone, const Catalog& catalog,
+Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates, const ExportOptions& options)
 {
+    std::vector<std::filesystem::path> outputs;
+    for (std::size_t i = 0; i < plates.size() && options.separate; ++i) {
+        outputs.push_back(separatePlatePath(options.out, i + 1, plates[i].planned.article));
+    }
+    if (!options.separate) {
+        outputs.push_back(options.out);
+    }
+    if (Status checked = checkNotBone(outputs, bone.source); !checked) {
+        return Error{checked.error()};
+    }
     ExportResult result;
     std::vector<BuiltPlate> built;
     for (std::size_t i = 0; i < plates.size(); ++i) {
         const ExportPlate& plate = plates[i];
         std::shared_ptr<const Implant> implant = plate.built;
         if (!implant) {
-            PlateGeometry geometry = computePlate(bone, catalog, plate.planned, true);
+            PlateGeometry geometry = computePlate(*bone.surface, catalog, plate.planned, true);
             if (!geometry.implant) {
                 result.failed.push_back({i + 1, plate.planned.article, geometry.problem});
                 continue;

@@ -53,9 +53,12 @@ struct ExportResult {
 std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::size_t number,
                                         const std::string& article);
 
-// Builds every plate that is not built yet and writes those that could be
-// built. Fails only when a file cannot be written.
-Expected<ExportResult> exportPlates(const Surface& bone, const Catalog& catalog,
+// Builds every plate that is not built yet on the bone and writes those that
+// could be built. Fails when a file cannot be written, and before anything is
+// built or written when a file it would write is one the bone is read from
+// (its surface file, or any file of its volume): that would replace the
+// patient's bone with plates.
+Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates, const ExportOptions& options);
 
 // "'x.stl' has changed since the plan was saved (its hash differs)" when the

@@ -281,7 +281,7 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
         const std::size_t skipped = headerSize && *headerSize > 0 ? std::size_t(*headerSize) : 0;
         Expected<FileBytes> out = inflatedPayload(dataPath, data, available, skipped + *needed);
         if (!out) {
-            return Error{out.error()};
+            return fail(dataPath == path ? out.error() : name + "its data file: " + out.error());
         }
         inflated = std::move(*out);
         data = inflated.data();

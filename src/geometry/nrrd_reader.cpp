@@ -281,7 +281,7 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
         Expected<FileBytes> data =
             inflatedPayload(dataPath, payload->data() + start, payload->size() - start, wanted);
         if (!data) {
-            return Error{data.error()};
+            return fail(dataPath == path ? data.error() : name + "its data file: " + data.error());
         }
         inflated = std::move(*data);
         payload = &inflated;

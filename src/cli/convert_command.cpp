@@ -26,10 +26,11 @@ the volume's world frame (so it lines up with other surfaces of the same scan).
   --iso VALUE       voxels at or above VALUE are bone; 'bone' is 300 HU and
                     'dense-bone' 700 HU (for CT in Hounsfield units)
   -o, --out FILE    the STL to write
-  --step K          use every K-th voxel along each axis (quick previews; default 1)
+  --step K          use every K-th voxel along each axis (quick previews; 1 to 8,
+                    default 1)
   --all-pieces      keep every piece of the surface (default: only the largest,
                     which drops speckle and loose fragments)
-  --scale S         multiply positions by S
+  --scale S         multiply positions by S (0.001 to 1000)
   --ascii           write ASCII STL instead of binary
 
 exit codes: 0 ok, 2 usage, 3 unreadable volume or unwritable output

@@ -22,13 +22,14 @@ Places one plate on the bone surface in FILE (.stl or .obj, mm) and builds it.
 The centre is snapped to the nearest surface point.
 
   --mesh FILE         the bone surface
-  --scale S           multiply the surface's coordinates by S (e.g. 1000 for metres)
+  --scale S           multiply the surface's coordinates by S (e.g. 1000 for metres;
+                      0.001 to 1000)
   --plate ARTICLE     a plate of the catalog (see 'platefit plates')
-  --center X,Y,Z      where the plate's centre should sit, mm
+  --center X,Y,Z      where the plate's centre should sit, mm (each within 10 m)
   --angle DEG         the plate's axis, degrees counter-clockwise about the surface
                       normal from normalize(N x Z) (X when N is along Z); default 0
   --method M          baseline method: walk (default) or cascade
-  --accuracy MM       baseline sample spacing, default 1.0
+  --accuracy MM       baseline sample spacing, 0.1 to 5, default 1.0
   --out PLATE.stl     write the plate (binary STL)
   --json REPORT.json  write a report ('-' for standard output): article, center,
                       normal, direction, baseline [{p, n, s}], rings [{center,

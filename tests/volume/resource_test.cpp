@@ -1,7 +1,8 @@
 // Every reader, given an input that claims a huge number of elements (10^12
 // voxels, 2^32 - 1 triangles, a vertex index of 10^12, counts of 10^12 in
 // JSON), fails with a message in well under a second of CPU and with less
-// than 100 MB of memory resident. Each read runs in a child process, so that
+// than 100 MB of memory resident; and the STL writer streams, holding a block
+// and never the whole file. Each read runs in a child process, so that
 // its peak resident memory (getrusage) is its own; a read that hangs is
 // killed after a generous 30 s of wall time and fails the test.
 #include <doctest/doctest.h>
@@ -42,8 +43,8 @@ long peakResidentKb()
     return usage.ru_maxrss;
 }
 
-// Runs read() in a child process; read returns true when it failed with a message.
-ChildResult inChild(const std::function<bool()>& read)
+// Runs call() in a child process and measures it; see ChildResult.
+ChildResult inChild(const std::function<bool()>& call)
 {
     int pipeFds[2];
     REQUIRE(::pipe(pipeFds) == 0);
@@ -52,7 +53,7 @@ ChildResult inChild(const std::function<bool()>& read)
     if (pid == 0) {
         ::close(pipeFds[0]);
         const long before = peakResidentKb();
-        const bool refused = read();
+        const bool refused = call();
         const long growth = peakResidentKb() - before;
         [[maybe_unused]] const auto written = ::write(pipeFds[1], &growth, sizeof growth);
         ::_exit(refused ? 0 : 1);
@@ -200,5 +201,33 @@ TEST_CASE("every reader refuses a claim of 10^12 elements in under a second and 
         CHECK(result.residentGrowthKb < 100 * 1024);
         MESSAGE(name << ": " << result.cpuSeconds * 1000.0 << " ms CPU, +" << result.residentGrowthKb / 1024
                      << " MB resident");
+    }
+}
+
+TEST_CASE("writing a 100 MB STL holds one block of it in memory, not the file")
+{
+    const auto dir = test::scratchDir("volume/resource_write");
+    // 2 million triangles: 100 MB of binary STL, 250 MB of ASCII.
+    TriMesh mesh;
+    const std::size_t count = 2'000'000;
+    for (std::size_t t = 0; t < count; ++t) {
+        const float x = float(t % 2000);
+        const float y = float(t / 2000);
+        const auto base = std::uint32_t(mesh.positions.size());
+        mesh.positions.insert(mesh.positions.end(), {{x, y, 0.0f}, {x + 1.0f, y, 0.0f}, {x, y + 1.0f, 0.5f}});
+        mesh.triangles.push_back({base, base + 1, base + 2});
+    }
+    for (const StlFormat format : {StlFormat::Binary, StlFormat::Ascii}) {
+        const auto path = dir / (format == StlFormat::Binary ? "binary.stl" : "ascii.stl");
+        const ChildResult result = inChild([&] { return writeStl(path, mesh, format).ok(); });
+        REQUIRE(result.finished);
+        CHECK(result.refused); // here: the write succeeded
+        CHECK(result.residentGrowthKb < 16 * 1024);
+        MESSAGE(path.filename().string()
+                << ": +" << result.residentGrowthKb / 1024 << " MB resident while writing "
+                << std::filesystem::file_size(path) / 1000000 << " MB");
+        const auto read = readStl(path);
+        REQUIRE(read.ok());
+        CHECK(read->triangles.size() == count);
     }
 }

@@ -107,24 +107,13 @@ Expected<InrHeader> parseInrHeader(const std::filesystem::path& path, std::strin
 
 } // namespace
 
-// A compressed file's header is inflated first, on its own, so that the data
-// is inflated to exactly the size the header gives.
 Expected<Volume> readInr(const std::filesystem::path& path)
 {
-    Expected<FileBytes> file = readFileBytes(path);
+    Expected<WholeVolumeFile> file = WholeVolumeFile::open(path, limits::kMaxVolumeHeaderBytes);
     if (!file) {
-        return fail(file.error());
+        return Error{file.error()};
     }
-    const bool compressed = isGzip(file->data(), file->size());
-    Expected<std::vector<char>> head =
-        compressed ? inflateBytes(path, file->data(), file->size(), limits::kMaxVolumeHeaderBytes, false)
-                   : std::vector<char>();
-    if (!head) {
-        return Error{head.error()};
-    }
-    const std::string_view text = compressed ? std::string_view(head->data(), head->size())
-                                             : std::string_view(file->data(), file->size());
-    const Expected<InrHeader> parsed = parseInrHeader(path, text);
+    const Expected<InrHeader> parsed = parseInrHeader(path, file->head());
     if (!parsed) {
         return Error{parsed.error()};
     }
@@ -132,16 +121,9 @@ Expected<Volume> readInr(const std::filesystem::path& path)
     if (!needed) {
         return Error{needed.error()};
     }
-    FileBytes inflated;
-    const FileBytes* bytes = &*file;
-    if (compressed) {
-        Expected<FileBytes> data =
-            inflatedPayload(path, file->data(), file->size(), parsed->headerBytes + *needed);
-        if (!data) {
-            return Error{data.error()};
-        }
-        inflated = std::move(*data);
-        bytes = &inflated;
+    const Expected<std::string_view> bytes = file->upTo(parsed->headerBytes + *needed);
+    if (!bytes) {
+        return Error{bytes.error()};
     }
     const std::size_t start = std::min(parsed->headerBytes, bytes->size());
     return volumeFromBytes(path, parsed->header, bytes->data() + start, bytes->size() - start);

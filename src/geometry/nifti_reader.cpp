@@ -164,26 +164,17 @@ Expected<NiftiHeader> parseNiftiHeader(const std::filesystem::path& path, const 
 
 } // namespace
 
-// A compressed file's header is inflated first, on its own, so that the data
-// is inflated to exactly the size the header gives.
 Expected<Volume> readNifti(const std::filesystem::path& path)
 {
-    Expected<FileBytes> file = readFileBytes(path);
+    Expected<WholeVolumeFile> file = WholeVolumeFile::open(path, headerSize);
     if (!file) {
-        return fail(file.error());
+        return Error{file.error()};
     }
     const std::string name = cannotRead(path);
-    const bool compressed = isGzip(file->data(), file->size());
-    Expected<std::vector<char>> head =
-        compressed ? inflateBytes(path, file->data(), file->size(), headerSize, false) : std::vector<char>();
-    if (!head) {
-        return Error{head.error()};
-    }
-    const std::size_t headBytes = compressed ? head->size() : file->size();
-    if (headBytes < headerSize) {
+    if (file->head().size() < headerSize) {
         return fail(name + "the file ends inside the 348-byte NIfTI header");
     }
-    const Expected<NiftiHeader> parsed = parseNiftiHeader(path, compressed ? head->data() : file->data());
+    const Expected<NiftiHeader> parsed = parseNiftiHeader(path, file->head().data());
     if (!parsed) {
         return Error{parsed.error()};
     }
@@ -191,16 +182,9 @@ Expected<Volume> readNifti(const std::filesystem::path& path)
     if (!needed) {
         return Error{needed.error()};
     }
-    FileBytes inflated;
-    const FileBytes* bytes = &*file;
-    if (compressed) {
-        Expected<FileBytes> data =
-            inflatedPayload(path, file->data(), file->size(), parsed->dataStart + *needed);
-        if (!data) {
-            return Error{data.error()};
-        }
-        inflated = std::move(*data);
-        bytes = &inflated;
+    const Expected<std::string_view> bytes = file->upTo(parsed->dataStart + *needed);
+    if (!bytes) {
+        return Error{bytes.error()};
     }
     const std::size_t start = parsed->dataStart;
     if (start > bytes->size()) {

@@ -142,6 +142,44 @@ Expected<FileBytes> inflatedPayload(const std::filesystem::path& path, const cha
     return FileBytes(std::move(*inflated));
 }
 
+Expected<WholeVolumeFile> WholeVolumeFile::open(const std::filesystem::path& path, std::size_t headerLimit)
+{
+    Expected<FileBytes> raw = readFileBytes(path);
+    if (!raw) {
+        return Error{raw.error()};
+    }
+    WholeVolumeFile file(path, std::move(*raw));
+    file.m_compressed = isGzip(file.m_raw.data(), file.m_raw.size());
+    if (file.m_compressed) {
+        Expected<std::vector<char>> head =
+            inflateBytes(path, file.m_raw.data(), file.m_raw.size(), headerLimit, false);
+        if (!head) {
+            return Error{head.error()};
+        }
+        file.m_head = std::move(*head);
+    }
+    return file;
+}
+
+std::string_view WholeVolumeFile::head() const
+{
+    return m_compressed ? std::string_view(m_head.data(), m_head.size())
+                        : std::string_view(m_raw.data(), m_raw.size());
+}
+
+Expected<std::string_view> WholeVolumeFile::upTo(std::size_t end)
+{
+    if (!m_compressed) {
+        return std::string_view(m_raw.data(), m_raw.size());
+    }
+    Expected<FileBytes> inflated = inflatedPayload(m_path, m_raw.data(), m_raw.size(), end);
+    if (!inflated) {
+        return Error{inflated.error()};
+    }
+    m_inflated = std::move(*inflated);
+    return std::string_view(m_inflated.data(), m_inflated.size());
+}
+
 void adviseHugePages(const void* data, std::size_t bytes)
 {
     constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;

@@ -1,5 +1,5 @@
-// What the volume readers share: reading a file whole (inflating it when it is
-// gzip-compressed), inflating a compressed payload, and picking apart the
+// What the volume readers share: mapping a file, inflating a compressed payload
+// to exactly the size a header needs, and picking apart the
 // "key: value" / "key = value" text headers of NRRD, MetaImage and INRIMAGE;
 // and the readers' header parsing that volumeFiles uses to find their data files.
 #pragma once
@@ -46,6 +46,33 @@ Expected<FileBytes> readFileBytes(const std::filesystem::path& path);
 // A gzip or zlib payload inflated to exactly `wanted` bytes (see inflateBytes).
 Expected<FileBytes> inflatedPayload(const std::filesystem::path& path, const char* data, std::size_t size,
                                     std::size_t wanted);
+
+// A volume file that may be gzip-compressed as a whole (NIfTI, INR): its
+// header is inflated first, on its own, and the rest only once the header has
+// said how much there is, to exactly that size (more is an error: a bomb).
+class WholeVolumeFile {
+public:
+    // Reads the file and the first headerLimit bytes of its content.
+    static Expected<WholeVolumeFile> open(const std::filesystem::path& path, std::size_t headerLimit);
+
+    // The start of the content (inflated when compressed), at most headerLimit bytes.
+    std::string_view head() const;
+    // The content up to `end` bytes, the end of its voxels: a plain file as it
+    // is (all of it), a compressed one inflated to exactly `end` bytes.
+    Expected<std::string_view> upTo(std::size_t end);
+
+private:
+    WholeVolumeFile(std::filesystem::path path, FileBytes raw)
+        : m_path(std::move(path)), m_raw(std::move(raw))
+    {
+    }
+
+    std::filesystem::path m_path;
+    FileBytes m_raw;
+    bool m_compressed = false;
+    std::vector<char> m_head;
+    FileBytes m_inflated;
+};
 
 // Asks the kernel to back a large buffer with huge pages: filling a 300 MB volume
 // page by page costs more than converting it (the call is a hint; it may do nothing).

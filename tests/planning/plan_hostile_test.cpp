@@ -10,18 +10,11 @@
 
 #include "geometry/limits.h"
 #include "planning/plan.h"
+#include "support/test_files.h"
 
 using namespace platefit;
 
 namespace {
-
-std::filesystem::path folderFor(const std::string& name)
-{
-    const auto folder = std::filesystem::path(PLATEFIT_TEST_OUTPUT_DIR) / "plan_hostile" / name;
-    std::filesystem::remove_all(folder);
-    std::filesystem::create_directories(folder);
-    return folder;
-}
 
 // A plan whose one plate has `field` set to `value` (text as in the file).
 std::string planWithPlateField(const std::string& field, const std::string& value)
@@ -42,7 +35,7 @@ std::string planWithMesh(const std::string& meshFields, const std::string& versi
 // The message of loading text as a plan; the load must fail and name the file.
 std::string errorOf(const std::string& text)
 {
-    const auto path = folderFor("case") / "plan.json";
+    const auto path = test::scratchDir("plan_hostile/case") / "plan.json";
     std::ofstream(path, std::ios::binary) << text;
     const auto plan = loadPlan(path);
     REQUIRE_FALSE(plan.ok());
@@ -113,7 +106,7 @@ TEST_CASE("defect 3: plan numbers outside their documented ranges are refused, t
         CHECK(has(errorOf(bad.text), bad.says));
     }
     // The bounds themselves are inside.
-    const auto path = folderFor("bounds") / "plan.json";
+    const auto path = test::scratchDir("plan_hostile/bounds") / "plan.json";
     std::ofstream(path)
         << R"({"version": 1, "mesh": {"path": "bone.nrrd", "scale": 0.001, "step": 8, "iso": 300},
         "plates": [{"article": "M-4322", "center": [-10000, 0, 10000], "direction": [0, 0, 1], "accuracy": 0.1},
@@ -137,7 +130,7 @@ TEST_CASE("defect 10: integers past int are refused, never wrapped")
 
 TEST_CASE("defect 11: a bone path that is not UTF-8 is refused when saving, with a message and no file")
 {
-    const auto folder = folderFor("utf8");
+    const auto folder = test::scratchDir("plan_hostile/utf8");
     Plan plan;
     plan.meshPath = folder / "sch\xe4"
                              "del.stl"; // Latin-1 "ä": not UTF-8

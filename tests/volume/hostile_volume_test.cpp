@@ -7,7 +7,6 @@
 #include <string>
 
 #include <sys/stat.h>
-#include <zlib.h>
 
 #include "geometry/limits.h"
 #include "support/test_files.h"
@@ -16,12 +15,6 @@
 using namespace platefit;
 
 namespace {
-
-Volume small()
-{
-    return test::sampleVolume(glm::ivec3(8, 7, 6), glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
-                              test::ballField(glm::vec3(3.5f), 2.5f));
-}
 
 std::string errorOf(const std::filesystem::path& path)
 {
@@ -50,16 +43,6 @@ std::string gzipped(const std::filesystem::path& scratch, const std::string& byt
     return test::readAll(scratch);
 }
 
-std::string zlibbed(const std::string& bytes)
-{
-    uLongf size = compressBound(uLong(bytes.size()));
-    std::string out(size, '\0');
-    compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(bytes.data()),
-              uLong(bytes.size()), 9);
-    out.resize(size);
-    return out;
-}
-
 // Ten million zero bytes: they deflate to about 10 KB.
 const std::string kBomb(10'000'000, '\0');
 
@@ -73,19 +56,19 @@ TEST_CASE("defect 4: a FIFO as a volume, or as the data file its header names, i
         REQUIRE(::mkfifo((dir / name).c_str(), 0600) == 0);
         CHECK(has(errorOf(dir / name), "it is a FIFO"));
     }
-    test::writeNrrd(dir / "d.nhdr", small(), {}, false, true);
+    test::writeNrrd(dir / "d.nhdr", test::smallBallVolume(), {}, false, true);
     std::filesystem::remove(dir / "d.raw");
     REQUIRE(::mkfifo((dir / "d.raw").c_str(), 0600) == 0);
     const std::string detached = errorOf(dir / "d.nhdr");
     CHECK(has(detached, "its data file"));
     CHECK(has(detached, "it is a FIFO"));
-    test::writeMetaImage(dir / "m.mhd", small(), {});
+    test::writeMetaImage(dir / "m.mhd", test::smallBallVolume(), {});
     std::filesystem::remove(dir / "m.raw");
     REQUIRE(::mkfifo((dir / "m.raw").c_str(), 0600) == 0);
     CHECK(has(errorOf(dir / "m.mhd"), "it is a FIFO"));
     // A FIFO in a DICOM folder is not scanned (the scan would block on it).
     const auto series = dir / "series";
-    test::writeDicomSeries(series, small(), "1.2.3");
+    test::writeDicomSeries(series, test::smallBallVolume(), "1.2.3");
     REQUIRE(::mkfifo((series / "zz_pipe").c_str(), 0600) == 0);
     CHECK(readVolume(series).ok());
 }
@@ -93,7 +76,7 @@ TEST_CASE("defect 4: a FIFO as a volume, or as the data file its header names, i
 TEST_CASE("defect 6: sizes that overflow or pass the voxel limit are refused before any data is read")
 {
     const auto dir = test::scratchDir("volume/hostile_sizes");
-    test::writeNrrd(dir / "a.nrrd", small(), {});
+    test::writeNrrd(dir / "a.nrrd", test::smallBallVolume(), {});
     const std::string nrrd = test::readAll(dir / "a.nrrd");
     const struct {
         const char* sizes;
@@ -112,17 +95,17 @@ TEST_CASE("defect 6: sizes that overflow or pass the voxel limit are refused bef
         test::writeBytes(dir / "b.nrrd", replaced(nrrd, "sizes: 8 7 6", c.sizes));
         CHECK(has(errorOf(dir / "b.nrrd"), c.says));
     }
-    test::writeMetaImage(dir / "a.mha", small(), {});
+    test::writeMetaImage(dir / "a.mha", test::smallBallVolume(), {});
     const std::string mha = test::readAll(dir / "a.mha");
     test::writeBytes(dir / "b.mha", replaced(mha, "DimSize = 8 7 6", "DimSize = 65536 65536 1"));
     CHECK(has(errorOf(dir / "b.mha"), "'DimSize' must be a whole number of voxels up to 65535"));
     test::writeBytes(dir / "c.mha", replaced(mha, "DimSize = 8 7 6", "DimSize = 60000 60000 60000"));
     CHECK(has(errorOf(dir / "c.mha"), "voxels, more than the 2147483648"));
-    test::writeInr(dir / "a.inr", small(), {});
+    test::writeInr(dir / "a.inr", test::smallBallVolume(), {});
     const std::string inr = test::readAll(dir / "a.inr");
     test::writeBytes(dir / "b.inr", replaced(inr, "XDIM=8", "XDIM=4294967296"));
     CHECK(has(errorOf(dir / "b.inr"), "'XDIM' must be a whole number of voxels up to 65535"));
-    test::writeNifti(dir / "a.nii", small(), {});
+    test::writeNifti(dir / "a.nii", test::smallBallVolume(), {});
     std::string nii = test::readAll(dir / "a.nii");
     for (int d = 1; d <= 3; ++d) {
         nii[std::size_t(40 + 2 * d)] = '\xff'; // dim[d] = 32767
@@ -137,25 +120,25 @@ TEST_CASE("defect 7: gzip and zlib data that inflates past the header's size is 
     const auto dir = test::scratchDir("volume/hostile_bombs");
     const std::string more = "inflates to more than the ";
     // NRRD, data attached: the header as written, then a bomb.
-    test::writeNrrd(dir / "a.nrrd", small(), {}, true);
+    test::writeNrrd(dir / "a.nrrd", test::smallBallVolume(), {}, true);
     const std::string nrrd = test::readAll(dir / "a.nrrd");
     const std::string header = nrrd.substr(0, nrrd.find("\n\n") + 2);
     test::writeBytes(dir / "b.nrrd", header + gzipped(dir / "scratch.gz", kBomb));
     CHECK(has(errorOf(dir / "b.nrrd"), more + std::to_string(8 * 7 * 6 * 2) + " bytes the header gives"));
     // NRRD, a detached gzip data file.
-    test::writeNrrd(dir / "d.nhdr", small(), {}, true, true);
+    test::writeNrrd(dir / "d.nhdr", test::smallBallVolume(), {}, true, true);
     test::writeGzip(dir / "d.raw.gz", kBomb);
     CHECK(has(errorOf(dir / "d.nhdr"), more));
     // NIfTI and INR: the whole file is compressed; a valid file with a bomb after it.
-    test::writeNifti(dir / "a.nii", small(), {});
+    test::writeNifti(dir / "a.nii", test::smallBallVolume(), {});
     test::writeGzip(dir / "b.nii.gz", test::readAll(dir / "a.nii") + kBomb);
     CHECK(has(errorOf(dir / "b.nii.gz"), more));
-    test::writeInr(dir / "a.inr", small(), {});
+    test::writeInr(dir / "a.inr", test::smallBallVolume(), {});
     test::writeGzip(dir / "b.inr.gz", test::readAll(dir / "a.inr") + kBomb);
     CHECK(has(errorOf(dir / "b.inr.gz"), more));
     // MetaImage: zlib data in its .zraw file.
-    test::writeMetaImage(dir / "m.mhd", small(), {}, true);
-    test::writeBytes(dir / "m.zraw", zlibbed(kBomb));
+    test::writeMetaImage(dir / "m.mhd", test::smallBallVolume(), {}, true);
+    test::writeBytes(dir / "m.zraw", test::zlibCompress(kBomb));
     CHECK(has(errorOf(dir / "m.mhd"), more));
     // The same files without the bomb still read.
     for (const char* name : {"a.nrrd", "a.nii", "a.inr"}) {

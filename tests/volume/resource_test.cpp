@@ -108,12 +108,6 @@ std::string withDicomUs(std::string bytes, char element, std::uint16_t value)
     return bytes;
 }
 
-Volume small()
-{
-    return test::sampleVolume(glm::ivec3(8, 7, 6), glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
-                              test::ballField(glm::vec3(3.5f), 2.5f));
-}
-
 } // namespace
 
 TEST_CASE("every reader refuses a claim of 10^12 elements in under a second and 100 MB")
@@ -143,15 +137,15 @@ TEST_CASE("every reader refuses a claim of 10^12 elements in under a second and 
          [] { return !parsePlates(R"({"format_version": 1000000000000, "plates": []})", "claim").ok(); }});
 
     const std::string claim = "10000 10000 10000";
-    test::writeNrrd(dir / "a.nrrd", small(), {});
+    test::writeNrrd(dir / "a.nrrd", test::smallBallVolume(), {});
     test::writeBytes(dir / "claim.nrrd",
                      replaced(test::readAll(dir / "a.nrrd"), "sizes: 8 7 6", "sizes: " + claim));
     readers.push_back({"NRRD", volume(dir / "claim.nrrd")});
-    test::writeNrrd(dir / "g.nrrd", small(), {}, true);
+    test::writeNrrd(dir / "g.nrrd", test::smallBallVolume(), {}, true);
     test::writeBytes(dir / "claimgz.nrrd",
                      replaced(test::readAll(dir / "g.nrrd"), "sizes: 8 7 6", "sizes: " + claim));
     readers.push_back({"NRRD gzip", volume(dir / "claimgz.nrrd")});
-    test::writeNifti(dir / "a.nii", small(), {});
+    test::writeNifti(dir / "a.nii", test::smallBallVolume(), {});
     std::string nii = test::readAll(dir / "a.nii");
     for (int d = 1; d <= 3; ++d) {
         nii[std::size_t(40 + 2 * d)] = char(10000 & 0xff);
@@ -163,18 +157,18 @@ TEST_CASE("every reader refuses a claim of 10^12 elements in under a second and 
     readers.push_back({"NIfTI gzip", volume(dir / "claim.nii.gz")});
     for (const bool compressed : {false, true}) {
         const std::string name = compressed ? "z" : "r";
-        test::writeMetaImage(dir / (name + ".mha"), small(), {}, compressed);
+        test::writeMetaImage(dir / (name + ".mha"), test::smallBallVolume(), {}, compressed);
         test::writeBytes(dir / (name + "claim.mha"), replaced(test::readAll(dir / (name + ".mha")),
                                                               "DimSize = 8 7 6", "DimSize = " + claim));
         readers.push_back({compressed ? "MetaImage zlib" : "MetaImage", volume(dir / (name + "claim.mha"))});
     }
     // 1024 x 1024 x 800 floats (3.4 GB) passes the voxel limit: a compressed
     // file claiming it must not allocate it before the data is there (defect 8).
-    test::writeMetaImage(dir / "f.mha", small(), {VoxelType::Float32, 1.0f, 0.0f}, true);
+    test::writeMetaImage(dir / "f.mha", test::smallBallVolume(), {VoxelType::Float32, 1.0f, 0.0f}, true);
     test::writeBytes(dir / "big.mha",
                      replaced(test::readAll(dir / "f.mha"), "DimSize = 8 7 6", "DimSize = 1024 1024 800"));
     readers.push_back({"MetaImage zlib, 3.4 GB", volume(dir / "big.mha")});
-    test::writeInr(dir / "a.inr", small(), {});
+    test::writeInr(dir / "a.inr", test::smallBallVolume(), {});
     const std::string inr = replaced(
         replaced(replaced(test::readAll(dir / "a.inr"), "XDIM=8", "XDIM=10000"), "YDIM=7", "YDIM=10000"),
         "ZDIM=6", "ZDIM=10000");
@@ -184,7 +178,7 @@ TEST_CASE("every reader refuses a claim of 10^12 elements in under a second and 
     readers.push_back({"INR gzip", volume(dir / "claim.inr.gz")});
     // DICOM: 65535 x 65535 pixels per slice (its largest) in slices that hold 8 x 7.
     const auto series = dir / "series";
-    test::writeDicomSeries(series, small(), "1.2.3");
+    test::writeDicomSeries(series, test::smallBallVolume(), "1.2.3");
     for (const auto& entry : std::filesystem::directory_iterator(series)) {
         test::writeBytes(entry.path(),
                          withDicomUs(withDicomUs(test::readAll(entry.path()), '\x10', 65535), '\x11', 65535));

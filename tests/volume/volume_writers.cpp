@@ -69,16 +69,6 @@ std::string vectorText(glm::vec3 v)
     return s.str();
 }
 
-std::string zlibCompress(const std::vector<char>& data)
-{
-    uLongf size = compressBound(uLong(data.size()));
-    std::string out(size, '\0');
-    compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(data.data()),
-              uLong(data.size()), 6);
-    out.resize(size);
-    return out;
-}
-
 } // namespace
 
 std::vector<char> encodeVoxels(const Volume& volume, const Encoding& e)
@@ -108,6 +98,22 @@ void writeGzip(const std::filesystem::path& path, const std::string& bytes)
         gzclose(file) != Z_OK) {
         throw std::runtime_error("test could not write gzip " + path.string());
     }
+}
+
+std::string zlibCompress(std::string_view data)
+{
+    uLongf size = compressBound(uLong(data.size()));
+    std::string out(size, '\0');
+    compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(data.data()),
+              uLong(data.size()), 6);
+    out.resize(size);
+    return out;
+}
+
+Volume smallBallVolume()
+{
+    return sampleVolume(glm::ivec3(8, 7, 6), glm::vec3(1.0f), glm::vec3(0.0f), glm::mat3(1.0f),
+                        ballField(glm::vec3(3.5f), 2.5f));
 }
 
 std::string readAll(const std::filesystem::path& path)
@@ -226,7 +232,7 @@ void writeMetaImage(const std::filesystem::path& path, const Volume& volume, con
                     bool compressed, const std::string& anatomicalOrientation)
 {
     const std::vector<char> raw = encodeVoxels(volume, encoding);
-    const std::string data = compressed ? zlibCompress(raw) : asText(raw);
+    const std::string data = compressed ? zlibCompress(asText(raw)) : asText(raw);
     const bool inlineData = path.extension() == ".mha";
     std::ostringstream h;
     h.precision(9);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "geometry/volume.h"
@@ -52,6 +53,9 @@ void writeDicomSeries(const std::filesystem::path& folder, const Volume& volume,
                       float slope = 1.0f, float intercept = -1024.0f, const std::string& prefix = "slice");
 
 void writeGzip(const std::filesystem::path& path, const std::string& bytes);
+std::string zlibCompress(std::string_view bytes);
+// An 8 x 7 x 6 volume holding a ball, for the tests of bad files.
+Volume smallBallVolume();
 std::string readAll(const std::filesystem::path& path);
 
 } // namespace platefit::test

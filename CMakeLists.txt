@@ -17,6 +17,30 @@ if(PLATEFIT_WERROR)
   list(APPEND PLATEFIT_WARNINGS -Werror)
 endif()
 
+# Guard rails (README, "Fuzzing and sanitizers"): PLATEFIT_SANITIZE builds
+# everything with the listed sanitizers, so the whole ctest suite runs under
+# them; PLATEFIT_FUZZ (clang) adds a libFuzzer target per reader, built with
+# ASan and UBSan, and ctest fuzzes each for PLATEFIT_FUZZ_SECONDS.
+set(PLATEFIT_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. address,undefined")
+option(PLATEFIT_FUZZ "Build libFuzzer targets for every reader (needs clang)" OFF)
+set(PLATEFIT_FUZZ_SECONDS 20 CACHE STRING "How long ctest runs each fuzz target")
+set(platefit_sanitizers ${PLATEFIT_SANITIZE})
+if(PLATEFIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PLATEFIT_FUZZ needs clang: configure with -DCMAKE_C_COMPILER=clang-14 "
+                        "-DCMAKE_CXX_COMPILER=clang++-14 (bash third_party/setup.sh --fuzz installs it)")
+  endif()
+  set(platefit_sanitizers "address,undefined")
+  # Coverage instrumentation for libFuzzer in all our code; only the targets link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(platefit_sanitizers)
+  add_compile_options(-fsanitize=${platefit_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${platefit_sanitizers})
+  # ThreadSanitizer cannot run together with the others.
+  set(PLATEFIT_TSAN_TESTS OFF CACHE BOOL "" FORCE)
+endif()
+
 # Outside code, all Debian's: libraries, the generated GL loader, the sample volume.
 include(third_party/dependencies.cmake)
 include(third_party/glad.cmake)

@@ -75,3 +75,20 @@ if(XVFB_RUN)
 else()
   message(STATUS "xvfb-run not found: the whole-program viewer test is not built")
 endif()
+
+# libFuzzer targets, one per reader (PLATEFIT_FUZZ=ON).
+if(PLATEFIT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# Under sanitizers every test (and every program a test runs) stops at the
+# first report; the only leaks forgiven are third-party ones (sanitizer/lsan.supp).
+if(platefit_sanitizers)
+  get_property(platefit_tests DIRECTORY PROPERTY TESTS)
+  foreach(test IN LISTS platefit_tests)
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
+      "ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1"
+      "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0")
+  endforeach()
+endif()

@@ -16,6 +16,14 @@ set(PLATEFIT_WARNINGS -Wall -Wextra)
 if(PLATEFIT_WERROR)
   list(APPEND PLATEFIT_WARNINGS -Werror)
 endif()
+# GCC 12 at -O3 (Release) warns -Wrestrict inside libstdc++'s own
+# std::string operator+ ("'" + text + "'"), a false positive (GCC bug 105329):
+# every message-building line would trip it. Other builds and compilers keep
+# the warning.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND PLATEFIT_WARNINGS $<$<CONFIG:Release>:-Wno-restrict>)
+endif()
 
 # Guard rails (README, "Fuzzing and sanitizers"): PLATEFIT_SANITIZE builds
 # everything with the listed sanitizers, so the whole ctest suite runs under

@@ -24,6 +24,7 @@
 #endif
 
 namespace platefit {
+#ifndef PLATEFIT_ASAN
 namespace {
 
 // 1024^3 voxels of uint8 (a sparse 1 GB file): 4 GB of floats once read.
@@ -54,6 +55,7 @@ int runLimited(const std::string& prefix, const std::string& arguments, const st
 }
 
 } // namespace
+#endif
 
 TEST_CASE("defect 5: a volume larger than the memory there is: 'not enough memory', an exit code, no abort")
 {

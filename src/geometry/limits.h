@@ -102,6 +102,12 @@ inline constexpr Range kMarkerArcMm{-1000.0, 1000.0, "mm"};
 // A plan's format version, and any other count in a plan.
 inline constexpr Range kSmallInteger{-1e9, 1e9, ""};
 
+// Points of one traced side of a baseline, and the steps or rays that trace
+// it: a 100 mm plate at the finest accuracy (0.1 mm) needs under 20 000, so
+// a count past this comes only from a number checked nowhere else; the loops
+// stop there instead of overflowing an int or growing without end.
+inline constexpr int kMaxTraceSteps = 1 << 16;
+
 // Benchmarks (platefit bench, bench-volume): each subdivision quadruples the
 // triangles (6 makes 4096 times as many); runs and threads beyond these only
 // wait; a synthetic volume past 2048 along an axis needs 32 GB.

@@ -51,8 +51,8 @@ SidePath cascadeSide(const Surface& surface, const SideRequest& request)
     };
     // On a steep surface the projected rays fall behind the arc length; give up
     // after covering the arc twice over in projection.
-    const int rayCount = 2 * int(std::ceil(target / request.accuracy)) + 2;
-    const int spanRays = int(std::floor(request.maxSpan / request.accuracy + 1e-4f));
+    const int rayCount = boundedCount(2.0 * std::ceil(double(target) / request.accuracy) + 2.0);
+    const int spanRays = boundedCount(std::floor(double(request.maxSpan) / request.accuracy + 1e-4));
     for (int k = 1; k <= rayCount && path.points.back().s < target - 1e-3f; ++k) {
         const PathPoint previous = path.points.back();
         const auto hit = cast(k);

@@ -5,6 +5,8 @@
 
 #include "planning/baseline_trace.h"
 
+#include "geometry/limits.h"
+
 namespace platefit::baseline_detail {
 
 namespace {
@@ -45,6 +47,11 @@ float coveringLength(float lastKnot, float halfLength, float accuracy)
     return lastKnot + std::ceil((halfLength - lastKnot) / accuracy - 1e-4f) * accuracy;
 }
 
+int boundedCount(double ratio)
+{
+    return ratio >= double(limits::kMaxTraceSteps) ? limits::kMaxTraceSteps : ratio > 0.0 ? int(ratio) : 0;
+}
+
 std::vector<BaselineSample> resampleSide(const SidePath& path, float accuracy, float halfLength)
 {
     std::vector<BaselineSample> samples;
@@ -58,7 +65,7 @@ std::vector<BaselineSample> resampleSide(const SidePath& path, float accuracy, f
             continue;
         }
         const float gap = path.points[i].s - knotS;
-        const int steps = std::max(1, int(std::lround(gap / accuracy)));
+        const int steps = std::max(1, boundedCount(std::round(double(gap) / accuracy)));
         for (int k = 1; k < steps; ++k) {
             samples.push_back(cursor.at(knotS + gap * float(k) / float(steps)));
         }
@@ -67,7 +74,8 @@ std::vector<BaselineSample> resampleSide(const SidePath& path, float accuracy, f
     }
     const float reached = path.points.back().s;
     const float wanted = std::min(reached, coveringLength(knotS, halfLength, accuracy));
-    for (int k = 1; knotS + float(k) * accuracy <= wanted + 1e-3f; ++k) {
+    const int beyond = boundedCount(std::floor((double(wanted) + 1e-3 - knotS) / accuracy));
+    for (int k = 1; k <= beyond; ++k) {
         samples.push_back(cursor.at(std::min(knotS + float(k) * accuracy, reached)));
     }
     const float last = samples.empty() ? 0.0f : samples.back().s;

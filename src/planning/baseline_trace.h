@@ -33,6 +33,10 @@ struct SidePath {
     std::string problem;           // why tracing stopped early; empty when it did not
 };
 
+// A loop's count from a ratio of lengths, at most limits::kMaxTraceSteps (0 for
+// NaN or a negative ratio): no product of it overflows an int.
+int boundedCount(double ratio);
+
 // Arc length a side must reach so that samples `accuracy` apart beyond the
 // last knot (at lastKnot) cover halfLength.
 float coveringLength(float lastKnot, float halfLength, float accuracy);

@@ -83,7 +83,8 @@ public:
     // stands on it and the stretch is a span. False when there is none.
     bool crossGap(WalkState& state)
     {
-        for (int k = 1; float(k) * m_step <= m_maxSpan + 1e-4f; ++k) {
+        const int steps = boundedCount(std::floor((double(m_maxSpan) + 1e-4) / m_step));
+        for (int k = 1; k <= steps; ++k) {
             const glm::vec3 q = state.p + float(k) * m_step * state.d;
             const auto hit = m_surface.closestPoint(q, kSpanSearchRadius);
             // Bone behind (the rim just left) or ahead (a wall) is not under the
@@ -161,7 +162,7 @@ std::string stepProblem(StepResult result, float distance, int side)
 
 // Every loop is bounded: a walk that makes no headway (a degenerate mesh)
 // stops instead of spinning.
-int stepBudget(float length, float step) { return int(4.0f * length / step) + 64; }
+int stepBudget(float length, float step) { return boundedCount(4.0 * length / step) + 64; }
 
 // Walks straight on (parallel transport) until the arc length reaches `target`.
 std::optional<std::string> walkOn(Walker& walker, WalkState& state, float target, int side)

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "geometry/limits.h"
 #include "planning/baseline_checks.h"
 #include "support/synthetic_surfaces.h"
 
@@ -331,4 +332,23 @@ TEST_CASE("baselines traced from several threads at once equal the single-thread
         thread.join();
     }
     CHECK(differing == std::vector<int>(4, 0));
+}
+
+TEST_CASE("an accuracy no check let through still ends: every loop of the trace is bounded")
+{
+    // computeBaseline is called here without the plan's and the CLI's range
+    // checks (0.1 to 5 mm): its loops must end on their own, and no count may
+    // wrap (1e-9 mm over 19 mm is 1.9e10 steps, past an int).
+    const auto plane = surfaceOf(planeMesh());
+    for (const auto method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
+        CAPTURE(methodName(method));
+        BaselineRequest request;
+        request.placement = {{2.3f, -1.7f, 0.0f}, {0, 0, 1}, {1, 0, 0}};
+        request.halfLength = 19.0f;
+        request.accuracy = 1e-9f;
+        request.method = method;
+        const Baseline baseline = computeBaseline(*plane, request);
+        CHECK_FALSE(baseline.complete());
+        CHECK(baseline.samples.size() <= std::size_t(4 * limits::kMaxTraceSteps));
+    }
 }

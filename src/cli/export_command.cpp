@@ -1,6 +1,7 @@
 // `platefit export`: every plate of a plan built on the plan's bone surface and
 // written as STL, together or one file per plate.
 #include <filesystem>
+#include <optional>
 
 #include "cli/arguments.h"
 #include "cli/cli.h"
@@ -44,6 +45,19 @@ exit codes: 0 ok, 2 usage, 3 unreadable plan or surface, or unwritable output,
 namespace {
 
 constexpr std::string_view kName = "export";
+
+void printWritten(const ExportResult& exported, const ExportOptions& options, CliStreams& io)
+{
+    if (options.separate) {
+        for (const auto& path : exported.written) {
+            io.out << "wrote " << path.string() << '\n';
+        }
+    } else if (!exported.written.empty()) {
+        io.out << "wrote " << options.out.string() << " (" << exported.platesWritten
+               << (exported.platesWritten == 1 ? " plate, " : " plates, ") << exported.triangles
+               << " triangles)\n";
+    }
+}
 
 } // namespace
 
@@ -95,25 +109,28 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     for (const PlannedPlate& planned : plan->plates) {
         plates.push_back({planned, nullptr});
     }
+    std::optional<ExportOptions> stl;
+    std::vector<std::filesystem::path> outputs;
+    if (out) {
+        stl = ExportOptions{*out, arguments->flag("separate"),
+                            arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary};
+        outputs = exportPaths(plates, *stl);
+    }
+    if (json && *json != "-") {
+        outputs.push_back(*json);
+    }
+    if (Status checked = checkNotBone(outputs, bone->source); !checked) {
+        return commandError(io, kName, ExitBadInput, checked.error());
+    }
     const std::vector<BuiltPlate> built = buildPlates(*bone->surface, *catalog, plates);
     ExportResult exported;
-    if (out) {
-        const ExportOptions exportOptions{*out, arguments->flag("separate"),
-                                          arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary};
-        auto written = writePlates(built, exportOptions);
+    if (stl) {
+        auto written = writePlates(built, *stl);
         if (!written) {
             return commandError(io, kName, ExitBadInput, written.error());
         }
         exported = std::move(*written);
-        if (exportOptions.separate) {
-            for (const auto& path : exported.written) {
-                io.out << "wrote " << path.string() << '\n';
-            }
-        } else if (!exported.written.empty()) {
-            io.out << "wrote " << *out << " (" << exported.platesWritten
-                   << (exported.platesWritten == 1 ? " plate, " : " plates, ") << exported.triangles
-                   << " triangles)\n";
-        }
+        printWritten(exported, *stl, io);
     } else {
         exported.failed = failedPlates(built);
     }

@@ -2,6 +2,8 @@
 // triangles reserved once) or one file per plate.
 #include "planning/export_plates.h"
 
+#include "geometry/file_io.h"
+#include "geometry/volume.h"
 #include "planning/plate_pipeline.h"
 
 namespace platefit {
@@ -18,6 +20,42 @@ std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::s
     std::filesystem::path path = out;
     path.replace_filename(out.stem().string() + "_" + std::to_string(number) + "_" + article + extension);
     return path;
+}
+
+std::vector<std::filesystem::path> exportPaths(const std::vector<ExportPlate>& plates,
+                                               const ExportOptions& options)
+{
+    if (!options.separate) {
+        return {options.out};
+    }
+    std::vector<std::filesystem::path> paths;
+    for (std::size_t i = 0; i < plates.size(); ++i) {
+        paths.push_back(separatePlatePath(options.out, i + 1, plates[i].planned.article));
+    }
+    return paths;
+}
+
+Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const SurfaceSource& bone)
+{
+    const auto files = isVolumePath(bone.path) ? volumeFiles(bone.path)
+                                               : Expected(std::vector<std::filesystem::path>{bone.path});
+    if (!files) {
+        return Done{}; // the bone was read, so its files are there; nothing to compare when they are not
+    }
+    for (const std::filesystem::path& out : outputs) {
+        for (const std::filesystem::path& file : *files) {
+            std::error_code ec;
+            if (std::filesystem::equivalent(out, file, ec)) {
+                const std::string what =
+                    isVolumePath(bone.path)
+                        ? quotedPath(file) + ", a file of the bone volume " + quotedPath(bone.path)
+                        : "the bone surface " + quotedPath(bone.path);
+                return fail("cannot write " + quotedPath(out) + ": it is " + what +
+                            " the plates are placed on; choose another output file");
+            }
+        }
+    }
+    return Done{};
 }
 
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
@@ -93,10 +131,13 @@ Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const 
     return result;
 }
 
-Expected<ExportResult> exportPlates(const Surface& bone, const Catalog& catalog,
+Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates, const ExportOptions& options)
 {
-    return writePlates(buildPlates(bone, catalog, plates), options);
+    if (Status checked = checkNotBone(exportPaths(plates, options), bone.source); !checked) {
+        return Error{checked.error()};
+    }
+    return writePlates(buildPlates(*bone.surface, catalog, plates), options);
 }
 
 std::optional<std::string> boneChangedWarning(const Plan& plan, const Bone& bone)

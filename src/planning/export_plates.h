@@ -1,8 +1,9 @@
 // The one way plates leave platefit: the plates of a plan built on its bone
 // (each once: its shell and fit, for the STL, the JSON report and the report's
 // pictures alike) and written as STL, all in one file or one file per plate,
-// named one way; and the check that the bone has not changed since the plan was
-// saved. The CLI's export, the viewer's and the report all use it.
+// named one way, never over a file of the bone; and the check that the bone has
+// not changed since the plan was saved. The CLI's export, the viewer's and the
+// report all use it.
 #pragma once
 
 #include <cstddef>
@@ -66,6 +67,16 @@ struct ExportResult {
 std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::size_t number,
                                         const std::string& article);
 
+// The files an export writes: options.out, or one file per plate (separatePlatePath).
+std::vector<std::filesystem::path> exportPaths(const std::vector<ExportPlate>& plates,
+                                               const ExportOptions& options);
+
+// Refuses to write any of outputs when it is one of the files the bone is read
+// from (its surface file, or any file of its volume; the same file by another
+// name, a link or a relative path included): that would replace the patient's
+// bone with plates. Checked before anything is built or written.
+Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const SurfaceSource& bone);
+
 // Every plate in plan order: those already built as they are, the others built
 // here (shell and fit).
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
@@ -78,8 +89,8 @@ std::vector<PlateExportFailure> failedPlates(const std::vector<BuiltPlate>& plat
 // failed. Fails only when a file cannot be written.
 Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const ExportOptions& options);
 
-// buildPlates, then writePlates.
-Expected<ExportResult> exportPlates(const Surface& bone, const Catalog& catalog,
+// checkNotBone on exportPaths, then buildPlates and writePlates.
+Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates, const ExportOptions& options);
 
 // "'x.stl' has changed since the plan was saved (its hash differs)" when the

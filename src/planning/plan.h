@@ -27,9 +27,7 @@ struct PlannedPlate {
     // was slid along its path: Centre on gap); 0 puts the plate's centre on
     // `center`. The centre stays where it was clicked, on bone, since the plate's
     // own centre may lie over the gap; saved as "shift_mm" when not 0.
-    float shift = 0.0f;
-    // The farthest a plan may slide a plate, either way, mm.
-    static constexpr float maxShift = 100.0f;
+    float shift = 0.0f; // within limits::kPlateShiftMm
 };
 
 struct Plan {

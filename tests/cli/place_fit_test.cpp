@@ -11,6 +11,7 @@
 
 #include "cli/cli.h"
 #include "cli_runner.h"
+#include "geometry/mesh_io.h"
 #include "planning/bone_hash.h"
 #include "planning/plan.h"
 #include "support/synthetic_surfaces.h"
@@ -236,6 +237,13 @@ TEST_CASE("bad input to the fit's options: a clear message naming the problem, a
     CHECK(exportBlocked.code == ExitBadInput);
     CHECK(contains(exportBlocked.err, blocked));
     CHECK_FALSE(std::filesystem::exists(blocked));
+    // A report written over the plan's own bone would lose it: refused, the bone unchanged.
+    const auto boneSize = std::filesystem::file_size(folder / "plane.stl");
+    const auto overBone = runPlatefit({"export", "--plan", (folder / "plan.json").string(), "--json", mesh});
+    CHECK(overBone.code == ExitBadInput);
+    CHECK(contains(overBone.err, "cannot write '" + mesh + "': it is the bone surface"));
+    CHECK(std::filesystem::file_size(folder / "plane.stl") == boneSize);
+    CHECK(loadMesh(folder / "plane.stl").ok());
 
     // A plan whose plate was slid farther than a plan may slide it names the file and the field.
     std::ofstream(folder / "far.json")

@@ -238,13 +238,13 @@ TEST_CASE("bad plan files say what is wrong and where")
         {"text_shift.json", planText("1", "{" + plate + R"(, "shift_mm": "5"})"),
          "plates[0].shift_mm must be a number"},
         {"far_shift.json", planText("1", "{" + plate + R"(, "shift_mm": -150})"),
-         "plates[0].shift_mm must be between -100.0 and 100.0 mm, not -150"},
+         "plates[0].shift_mm must be between -100 and 100 mm, not -150"},
         {"huge_shift.json", planText("1", "{" + plate + R"(, "shift_mm": 1e300})"),
-         "plates[0].shift_mm must be between -100.0 and 100.0 mm, not 1e+300"},
+         "plates[0].shift_mm must be a number"}, // past float
         {"bad_scale.json", R"({"version": 1, "mesh": {"path": "a.stl", "scale": -1}, "plates": []})",
-         "mesh.scale must be positive"},
+         "mesh.scale must be between 0.001 and 1000, not -1"},
         {"bad_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 0}, "plates": []})",
-         "mesh.step must be 1 or more"},
+         "mesh.step must be between 1 and 8, not 0"},
         {"half_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 1.5}, "plates": []})",
          "mesh.step must be an integer"},
         {"bad_pieces.json",
@@ -274,7 +274,13 @@ TEST_CASE("a plan that cannot be written says so and leaves no temporary file")
     const Status saved = savePlan(samplePlan(folder / "bone.stl"), path);
     REQUIRE_FALSE(saved.ok());
     CHECK(saved.error().find("plan.json") != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(path.string() + ".partial"));
+    CHECK(std::filesystem::is_empty(folder));
+    // A target that is a folder is refused, and nothing is left beside it.
+    std::filesystem::create_directory(folder / "taken.json");
+    REQUIRE_FALSE(savePlan(samplePlan(folder / "bone.stl"), folder / "taken.json").ok());
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+        CHECK(entry.path().filename() == "taken.json");
+    }
 }
 
 TEST_CASE("a threshold is a number in the plan: 'bone' and 300 give the same file, older text thresholds "

@@ -1,5 +1,7 @@
 // Subcommand dispatch and the top-level help. Adding a subcommand is one line in
-// the table below (and its run function and usage text in its own file).
+// the table below (and its run function and usage text in its own file); a
+// subcommand of a layer the CLI may not use (`report` draws with render/) is
+// added to the table by main, which may use both.
 #include "cli/cli.h"
 
 #include <algorithm>
@@ -28,9 +30,9 @@ constexpr std::array kSubcommands{
 
 bool isHelpWord(std::string_view word) { return word == "help" || word == "--help" || word == "-h"; }
 
-const Subcommand* findSubcommand(std::string_view name)
+const Subcommand* findSubcommand(std::string_view name, std::span<const Subcommand> table)
 {
-    for (const Subcommand& command : kSubcommands) {
+    for (const Subcommand& command : table) {
         if (command.name == name) {
             return &command;
         }
@@ -38,12 +40,12 @@ const Subcommand* findSubcommand(std::string_view name)
     return nullptr;
 }
 
-void printHelp(std::ostream& out)
+void printHelp(std::ostream& out, std::span<const Subcommand> table)
 {
     out << "usage: platefit <subcommand> [options]\n"
            "       platefit <subcommand> --help\n\n"
            "subcommands:\n";
-    for (const Subcommand& command : kSubcommands) {
+    for (const Subcommand& command : table) {
         out << "  " << command.name << std::string(14 - std::min<std::size_t>(command.name.size(), 13), ' ')
             << command.summary << '\n';
     }
@@ -56,7 +58,10 @@ void printHelp(std::ostream& out)
 
 std::span<const Subcommand> subcommands() { return kSubcommands; }
 
-bool isSubcommand(std::string_view name) { return isHelpWord(name) || findSubcommand(name) != nullptr; }
+bool isSubcommand(std::string_view name, std::span<const Subcommand> table)
+{
+    return isHelpWord(name) || findSubcommand(name, table) != nullptr;
+}
 
 int usageError(CliStreams& io, std::string_view command, const std::string& message)
 {
@@ -70,29 +75,29 @@ int commandError(CliStreams& io, std::string_view command, int code, const std::
     return code;
 }
 
-int runCommand(std::span<const std::string> words, CliStreams& io)
+int runCommand(std::span<const std::string> words, CliStreams& io, std::span<const Subcommand> table)
 {
     if (words.empty()) {
-        printHelp(io.err);
+        printHelp(io.err, table);
         return ExitUsage;
     }
     if (isHelpWord(words[0])) {
         if (words.size() > 1) {
-            if (const Subcommand* command = findSubcommand(words[1])) {
+            if (const Subcommand* command = findSubcommand(words[1], table)) {
                 io.out << command->usage();
                 return ExitOk;
             }
             io.err << "platefit: no subcommand '" << words[1] << "'\n";
-            printHelp(io.err);
+            printHelp(io.err, table);
             return ExitUsage;
         }
-        printHelp(io.out);
+        printHelp(io.out, table);
         return ExitOk;
     }
-    const Subcommand* command = findSubcommand(words[0]);
+    const Subcommand* command = findSubcommand(words[0], table);
     if (!command) {
         io.err << "platefit: no subcommand '" << words[0] << "'\n";
-        printHelp(io.err);
+        printHelp(io.err, table);
         return ExitUsage;
     }
     const auto arguments = words.subspan(1);
@@ -105,11 +110,11 @@ int runCommand(std::span<const std::string> words, CliStreams& io)
     return command->run(arguments, io);
 }
 
-int runCli(int argc, char** argv)
+int runCli(int argc, char** argv, std::span<const Subcommand> table)
 {
     const std::vector<std::string> words(argv + std::min(argc, 1), argv + argc);
     CliStreams io{std::cout, std::cerr};
-    return runCommand(words, io);
+    return runCommand(words, io, table);
 }
 
 } // namespace platefit

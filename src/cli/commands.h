@@ -25,8 +25,9 @@ struct Subcommand {
 // Every subcommand, in the order help lists them.
 std::span<const Subcommand> subcommands();
 
-// words[0] is the subcommand; the rest are its arguments. Returns the exit code.
-int runCommand(std::span<const std::string> words, CliStreams& io);
+// words[0] is the subcommand of table; the rest are its arguments. Returns the exit code.
+int runCommand(std::span<const std::string> words, CliStreams& io,
+               std::span<const Subcommand> table = subcommands());
 
 // Prints "platefit <command>: <message>" and a hint; returns ExitUsage.
 int usageError(CliStreams& io, std::string_view command, const std::string& message);

@@ -18,12 +18,14 @@ struct CliRun {
     std::string err;
 };
 
-inline CliRun runPlatefit(const std::vector<std::string>& words)
+// table: the CLI's own subcommands, or those and the ones main adds (report).
+inline CliRun runPlatefit(const std::vector<std::string>& words,
+                          std::span<const Subcommand> table = subcommands())
 {
     std::ostringstream out;
     std::ostringstream err;
     CliStreams io{out, err};
-    const int code = runCommand(words, io);
+    const int code = runCommand(words, io, table);
     return {code, out.str(), err.str()};
 }
 

@@ -5,10 +5,8 @@
 #include "cli/arguments.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
-#include "cli/input_surface.h"
+#include "cli/plan_input.h"
 #include "planning/export_plates.h"
-#include "planning/plan.h"
-#include "planning/plan_frame.h"
 
 namespace platefit {
 
@@ -42,46 +40,22 @@ constexpr std::string_view kName = "export";
 
 int runExport(std::span<const std::string> words, CliStreams& io)
 {
-    const std::vector<OptionSpec> options{
-        {"plan", true}, {"out", true}, {"ascii", false}, {"separate", false}};
-    const auto arguments = Arguments::parse(words, options);
-    if (!arguments) {
-        return usageError(io, kName, arguments.error());
+    const auto parsed = parsePlanAndOut(words, {{"ascii", false}, {"separate", false}});
+    if (!parsed) {
+        return usageError(io, kName, parsed.error());
     }
-    const auto planPath = arguments->required("plan");
-    const auto out = arguments->required("out");
-    if (!planPath || !out) {
-        return usageError(io, kName, !planPath ? planPath.error() : out.error());
-    }
-    auto plan = loadPlan(*planPath);
-    if (!plan) {
-        return commandError(io, kName, ExitBadInput, plan.error());
-    }
-    if (plan->plates.empty()) {
-        return commandError(io, kName, ExitBadInput, "plan '" + *planPath + "' has no plates");
-    }
-    const auto catalog = Catalog::builtin();
-    if (!catalog) {
-        return commandError(io, kName, ExitBadInput, catalog.error());
-    }
-    const auto bone = loadBone(surfaceSourceOf(*plan));
-    if (!bone) {
-        return commandError(io, kName, ExitBadInput, bone.error());
-    }
-    printLoadWarnings(bone->report, io.err);
-    if (const auto changed = boneChangedWarning(*plan, *bone)) {
-        io.err << "warning: " << *changed << '\n';
-    }
-    if (const auto moved = movePlanIntoLps(*plan, *bone)) {
-        io.err << "warning: " << *moved << '\n';
+    const std::string& out = parsed->out;
+    auto input = loadPlanInput(parsed->plan, io.err);
+    if (!input) {
+        return commandError(io, kName, ExitBadInput, input.error());
     }
     std::vector<ExportPlate> plates;
-    for (const PlannedPlate& planned : plan->plates) {
+    for (const PlannedPlate& planned : input->plan.plates) {
         plates.push_back({planned, nullptr});
     }
-    const ExportOptions exportOptions{*out, arguments->flag("separate"),
-                                      arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary};
-    const auto exported = exportPlates(*bone->surface, *catalog, plates, exportOptions);
+    const ExportOptions exportOptions{out, parsed->arguments.flag("separate"),
+                                      parsed->arguments.flag("ascii") ? StlFormat::Ascii : StlFormat::Binary};
+    const auto exported = exportPlates(*input->bone.surface, input->catalog, plates, exportOptions);
     if (!exported) {
         return commandError(io, kName, ExitBadInput, exported.error());
     }
@@ -93,7 +67,7 @@ int runExport(std::span<const std::string> words, CliStreams& io)
             io.out << "wrote " << path.string() << '\n';
         }
     } else if (!exported->written.empty()) {
-        io.out << "wrote " << *out << " (" << exported->platesWritten
+        io.out << "wrote " << out << " (" << exported->platesWritten
                << (exported->platesWritten == 1 ? " plate, " : " plates, ") << exported->triangles
                << " triangles)\n";
     }

@@ -1,0 +1,55 @@
+// Loading a plan with its catalog and bone (see plan_input.h).
+#include "cli/plan_input.h"
+
+#include "cli/input_surface.h"
+#include "planning/export_plates.h"
+#include "planning/plan_frame.h"
+
+namespace platefit {
+
+Expected<PlanAndOut> parsePlanAndOut(std::span<const std::string> words, std::vector<OptionSpec> others)
+{
+    others.push_back({"plan", true});
+    others.push_back({"out", true});
+    auto arguments = Arguments::parse(words, others);
+    if (!arguments) {
+        return Error{arguments.error()};
+    }
+    auto plan = arguments->required("plan");
+    auto out = arguments->required("out");
+    if (!plan || !out) {
+        return Error{!plan ? plan.error() : out.error()};
+    }
+    return PlanAndOut{std::move(*arguments), std::move(*plan), std::move(*out)};
+}
+
+Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err)
+{
+    auto plan = loadPlan(planPath);
+    if (!plan) {
+        return Error{plan.error()};
+    }
+    if (plan->plates.empty()) {
+        return fail("plan '" + planPath + "' has no plates");
+    }
+    auto catalog = Catalog::builtin();
+    if (!catalog) {
+        return Error{catalog.error()};
+    }
+    auto bone = loadBone(surfaceSourceOf(*plan));
+    if (!bone) {
+        return Error{bone.error()};
+    }
+    printLoadWarnings(bone->report, err);
+    PlanInput input{std::move(*plan), std::move(*catalog), std::move(*bone), {}};
+    for (auto warning :
+         {boneChangedWarning(input.plan, input.bone), movePlanIntoLps(input.plan, input.bone)}) {
+        if (warning) {
+            err << "warning: " << *warning << '\n';
+            input.warnings.push_back(std::move(*warning));
+        }
+    }
+    return input;
+}
+
+} // namespace platefit

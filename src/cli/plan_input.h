@@ -1,0 +1,43 @@
+// What the subcommands that turn a plan into files start from (export, report):
+// their --plan and --out options, then the plan, the catalog and the plan's
+// bone, loaded one way, with what loading noted printed, and the plan moved
+// into LPS when it is older than that.
+#pragma once
+
+#include <ostream>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "cli/arguments.h"
+#include "geometry/expected.h"
+#include "planning/bone.h"
+#include "planning/catalog.h"
+#include "planning/plan.h"
+
+namespace platefit {
+
+struct PlanAndOut {
+    Arguments arguments; // the subcommand's other options too
+    std::string plan;
+    std::string out;
+};
+
+// --plan and --out, both required, beside the subcommand's other options;
+// fails with a usage error's message.
+Expected<PlanAndOut> parsePlanAndOut(std::span<const std::string> words, std::vector<OptionSpec> others);
+
+struct PlanInput {
+    Plan plan;
+    Catalog catalog;
+    Bone bone;
+    // Printed already as "warning: ..."; kept for a report to show: the bone
+    // changed since the plan was saved, the plan was moved into LPS.
+    std::vector<std::string> warnings;
+};
+
+// Fails (an unreadable input: ExitBadInput) when the plan, the catalog or the
+// bone cannot be read, or the plan has no plates.
+Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err);
+
+} // namespace platefit

@@ -46,6 +46,13 @@ target_link_libraries(platefit_app PUBLIC platefit_render platefit_imgui glfw Th
 # GL comes from glad; GLFW must not include the system's gl.h.
 target_compile_definitions(platefit_app PRIVATE GLFW_INCLUDE_NONE)
 
+# report: the surgeon's report of a plan (Markdown, a picture of each plate). A
+# headless subcommand that draws: it uses cli (options, messages) and render,
+# with an EGL context of its own; main adds it to the CLI's subcommand table.
+platefit_layer(platefit_report report)
+target_link_libraries(platefit_report PUBLIC platefit_cli platefit_render PRIVATE PkgConfig::EGL)
+target_compile_definitions(platefit_report PRIVATE PLATEFIT_VERSION="${PROJECT_VERSION}")
+
 add_executable(platefit main.cpp)
 target_compile_options(platefit PRIVATE ${PLATEFIT_WARNINGS})
-target_link_libraries(platefit PRIVATE platefit_cli platefit_app)
+target_link_libraries(platefit PRIVATE platefit_cli platefit_report platefit_app)

@@ -1,15 +1,20 @@
 // Entry point: a subcommand runs the headless CLI, anything else opens the viewer.
+// The CLI's table gets the subcommands of the layers it may not use (report,
+// which draws) here, where every layer may be used.
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "app/viewer.h"
 #include "cli/cli.h"
+#include "report/report_command.h"
 
 int main(int argc, char** argv)
 {
-    if (argc > 1 && platefit::isSubcommand(argv[1])) {
-        return platefit::runCli(argc, argv);
+    std::vector<platefit::Subcommand> table(platefit::subcommands().begin(), platefit::subcommands().end());
+    table.push_back(platefit::reportSubcommand());
+    if (argc > 1 && platefit::isSubcommand(argv[1], table)) {
+        return platefit::runCli(argc, argv, table);
     }
     auto options = platefit::parseViewerOptions(std::vector<std::string>(argv + 1, argv + argc));
     if (!options) {

@@ -31,6 +31,12 @@ platefit_test_suite(cli platefit_cli)
 platefit_test_suite(volume platefit_cli)
 platefit_test_suite(render platefit_render PkgConfig::OSMESA)
 platefit_test_suite(app platefit_app)
+# stb_image reads back the PNGs the program writes (the report's, the viewer's screenshots).
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# The report, in this process and as the whole program (no EGL, --help); PNGs read back with stb.
+platefit_test_suite(report platefit_report PkgConfig::STB)
+target_compile_definitions(platefit_report_tests PRIVATE PLATEFIT_PROGRAM="$<TARGET_FILE:platefit>")
+add_dependencies(platefit_report_tests platefit)
 
 # The worker's tests again under ThreadSanitizer. The worker is a header-only
 # template, so only the test itself is built with -fsanitize=thread.
@@ -48,7 +54,6 @@ endif()
 # The whole viewer under a virtual display, when xvfb-run is installed.
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
-  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
   # The input test drives the viewer with X events; it skips itself without these.
   find_program(XDOTOOL xdotool)
   find_program(XVFB Xvfb)

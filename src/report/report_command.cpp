@@ -1,0 +1,174 @@
+// `platefit report`: the plan's plates built once each on the plan's bone
+// (planning/plate_pipeline.h, as export builds them), their numbers from the
+// plate report (planning/plate_report.h) written as Markdown, and a picture of
+// each beside it.
+#include "report/report_command.h"
+
+#include <chrono>
+#include <ctime>
+
+#include "cli/plan_input.h"
+#include "geometry/file_io.h"
+#include "planning/exit_codes.h"
+#include "planning/export_plates.h"
+#include "planning/plate_report.h"
+#include "report/report_document.h"
+#include "report/report_pictures.h"
+
+namespace platefit {
+
+std::string_view reportUsage()
+{
+    return R"(usage: platefit report --plan PLAN.json --out REPORT.md
+
+Builds every plate of the plan on the plan's bone, as export does, and writes a
+report a surgeon can read: per plate its article, position, angle, verdict
+with its reasons, gaps, bends per bridge and holes with their screws; the bone
+and how it was read; the date and platefit's version. Beside it, one picture
+per plate, the plate on its bone: REPORT.md gives REPORT_1_M-4322.png, ...
+
+Pictures are drawn with no display (EGL on Mesa's surfaceless platform). When
+no such context can be made, the report is written without them, says why,
+and the exit code is still 0 (a warning on stderr).
+
+  --plan PLAN.json  the plan; its surface path is taken relative to the plan's folder
+  --out REPORT.md   the report (Markdown); the pictures go beside it
+
+A plate that cannot be built is named in the report with why; the others are
+still reported, and the exit code is 4.
+
+exit codes: 0 ok, 2 usage, 3 unreadable plan or surface, or unwritable output,
+            4 some plate could not be built
+)";
+}
+
+Subcommand reportSubcommand()
+{
+    return {"report", "write a surgeon's report of a plan (Markdown, a picture per plate)", reportUsage,
+            runReport};
+}
+
+namespace {
+
+constexpr std::string_view kName = "report";
+
+std::string localTimeNow()
+{
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm local{};
+    localtime_r(&now, &local);
+    char text[64];
+    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M %Z", &local);
+    return text;
+}
+
+ReportBone describeBone(const Plan& plan, const Bone& bone)
+{
+    ReportBone described;
+    described.source = bone.source;
+    described.triangles = bone.mesh().triangles.size();
+    described.notes = bone.report.notes;
+    described.warnings = bone.report.warnings;
+    described.hashKnown = !plan.meshHash.empty() && !bone.hash.empty();
+    described.changed = boneChangedWarning(plan, bone).has_value();
+    return described;
+}
+
+// Each plate built once, with its fit; its report's numbers; a failure named.
+struct BuiltPlates {
+    std::vector<PlateGeometry> geometries;
+    std::vector<PlateExportFailure> failed;
+};
+
+BuiltPlates buildPlates(const Plan& plan, const Bone& bone, const Catalog& catalog, ReportDocument& document)
+{
+    BuiltPlates built;
+    for (std::size_t i = 0; i < plan.plates.size(); ++i) {
+        const PlannedPlate& planned = plan.plates[i];
+        PlateGeometry geometry =
+            computePlate(*bone.surface, catalog, planned, PlateRequest{.buildShell = true});
+        if (!geometry.implant) {
+            built.failed.push_back({i + 1, planned.article, geometry.problem});
+        }
+        document.plates.push_back(
+            {i + 1, planned, plateReport(planned, geometry), catalog.find(planned.article), std::nullopt});
+        built.geometries.push_back(std::move(geometry));
+    }
+    return built;
+}
+
+// The pictures of the plates that were built, named in the document.
+Status addPictures(const Bone& bone, const BuiltPlates& built, const std::filesystem::path& out,
+                   ReportDocument& document, CliStreams& io)
+{
+    std::vector<PictureJob> jobs;
+    std::vector<std::size_t> plateOf;
+    for (std::size_t i = 0; i < built.geometries.size(); ++i) {
+        if (built.geometries[i].implant) {
+            jobs.push_back({i + 1, document.plates[i].planned.article, &built.geometries[i]});
+            plateOf.push_back(i);
+        }
+    }
+    auto written = writePictures(bone.mesh(), jobs, out);
+    if (!written) {
+        return Error{written.error()};
+    }
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        if (written->files[j]) {
+            document.plates[plateOf[j]].picture = written->files[j]->filename().string();
+        }
+    }
+    for (const std::string& warning : written->warnings) {
+        io.err << "warning: " << warning << '\n';
+        document.warnings.push_back(warning);
+    }
+    return Done{};
+}
+
+} // namespace
+
+int runReport(std::span<const std::string> words, CliStreams& io)
+{
+    const auto parsed = parsePlanAndOut(words, {});
+    if (!parsed) {
+        return usageError(io, kName, parsed.error());
+    }
+    const std::filesystem::path out = parsed->out;
+    auto input = loadPlanInput(parsed->plan, io.err);
+    if (!input) {
+        return commandError(io, kName, ExitBadInput, input.error());
+    }
+    const Plan& plan = input->plan;
+    ReportDocument document{parsed->plan,
+                            localTimeNow(),
+                            PLATEFIT_VERSION,
+                            describeBone(plan, input->bone),
+                            input->warnings,
+                            {},
+                            std::string(PlatePictures::legend())};
+    const BuiltPlates built = buildPlates(plan, input->bone, input->catalog, document);
+    for (const PlateExportFailure& failure : built.failed) {
+        io.err << "platefit report: " << failure.describe() << '\n';
+    }
+    if (Status pictures = addPictures(input->bone, built, out, document, io); !pictures) {
+        return commandError(io, kName, ExitBadInput, pictures.error());
+    }
+    if (Status written = writeFileAtomically(out, reportMarkdown(document)); !written) {
+        return commandError(io, kName, ExitBadInput, written.error());
+    }
+    std::size_t pictures = 0;
+    for (const ReportPlate& plate : document.plates) {
+        pictures += plate.picture.has_value();
+    }
+    io.out << "wrote " << out.string() << " (" << plan.plates.size()
+           << (plan.plates.size() == 1 ? " plate, " : " plates, ") << pictures
+           << (pictures == 1 ? " picture" : " pictures") << ")\n";
+    if (!built.failed.empty()) {
+        return commandError(io, kName, ExitPlacementFailed,
+                            std::to_string(built.failed.size()) + " of " +
+                                std::to_string(plan.plates.size()) + " plates could not be built");
+    }
+    return ExitOk;
+}
+
+} // namespace platefit

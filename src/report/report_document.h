@@ -1,0 +1,58 @@
+// The report as a surgeon reads it: Markdown with the plan, the bone and how it
+// was read, the date and platefit's version, warnings first, then one section
+// per plate in plan order (its picture, a table of its placement and fit, its
+// bridges and its holes), a plate that could not be built named with why. The
+// numbers are the plate report's JSON (planning/plate_report.h), only written
+// here, never computed again.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "planning/bone.h"
+#include "planning/catalog.h"
+#include "planning/plan.h"
+
+namespace platefit {
+
+struct ReportPlate {
+    std::size_t number = 0; // from 1, in plan order
+    PlannedPlate planned;
+    nlohmann::json report;              // plateReport(planned, geometry)
+    const PlateSpec* spec = nullptr;    // the catalog's; null for an article it does not list
+    std::optional<std::string> picture; // the PNG's file name, beside the report
+};
+
+// The bone as the report describes it.
+struct ReportBone {
+    SurfaceSource source;
+    std::size_t triangles = 0;
+    std::vector<std::string> notes;    // how it was read: its orientation
+    std::vector<std::string> warnings; // what loading found odd
+    bool hashKnown = false;            // the plan and the bone both have a hash
+    bool changed = false;              // ... and they differ
+};
+
+struct ReportDocument {
+    std::filesystem::path plan;
+    std::string date;    // when the report was written
+    std::string version; // platefit's
+    ReportBone bone;
+    // Worth reading before the numbers: the bone changed since the plan was
+    // saved, the plan was moved into LPS, the pictures could not be made.
+    std::vector<std::string> warnings;
+    std::vector<ReportPlate> plates;
+    std::string pictureLegend; // the caption under every picture
+};
+
+std::string reportMarkdown(const ReportDocument& document);
+
+// One plate's section (reportMarkdown's part for it).
+std::string plateSection(const ReportPlate& plate, const std::string& pictureLegend);
+
+} // namespace platefit

@@ -1,0 +1,56 @@
+// The report's number and cell formats (see report_format.h).
+#include "report/report_format.h"
+
+#include <cstdio>
+
+namespace platefit {
+
+std::string fixedText(double value, int decimals)
+{
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    // "-0.00" says nothing "0.00" does not.
+    std::string result = text;
+    if (result.starts_with('-') && result.find_first_not_of("-0.") == std::string::npos) {
+        result.erase(0, 1);
+    }
+    return result;
+}
+
+std::string mmText(double value) { return fixedText(value, 2) + " mm"; }
+
+std::string degreesText(double value) { return fixedText(value, 1) + "°"; }
+
+std::string percentText(double share) { return fixedText(100.0 * share, 1) + " %"; }
+
+std::string pointText(const nlohmann::json& xyz)
+{
+    if (!xyz.is_array() || xyz.size() != 3) {
+        return "—";
+    }
+    return fixedText(xyz[0].get<double>(), 2) + ", " + fixedText(xyz[1].get<double>(), 2) + ", " +
+           fixedText(xyz[2].get<double>(), 2);
+}
+
+std::string cellText(std::string text)
+{
+    std::string cell;
+    for (const char c : text) {
+        if (c == '|') {
+            cell += "\\|";
+        } else if (c == '\n' || c == '\r') {
+            cell += ' ';
+        } else {
+            cell += c;
+        }
+    }
+    return cell;
+}
+
+std::string codeText(const std::string& text)
+{
+    const std::string fence = text.find('`') == std::string::npos ? "`" : "``";
+    return fence + (fence.size() > 1 ? " " : "") + cellText(text) + (fence.size() > 1 ? " " : "") + fence;
+}
+
+} // namespace platefit

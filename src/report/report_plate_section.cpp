@@ -1,0 +1,151 @@
+// One plate's section of the report: its picture, its placement and fit, its
+// bridges and its holes, all read from the plate report's JSON.
+#include <sstream>
+
+#include "planning/plate_fit.h"
+#include "report/report_document.h"
+#include "report/report_format.h"
+
+namespace platefit {
+
+namespace {
+
+using nlohmann::json;
+
+std::string articleText(const ReportPlate& plate)
+{
+    std::string text = plate.planned.article;
+    if (plate.spec != nullptr) {
+        text += ": " + plate.spec->description + ", " + fixedText(plate.spec->overallLength(), 0) + " mm";
+    } else {
+        text += " (not in the catalog)";
+    }
+    return text;
+}
+
+std::string verdictText(const json& fit)
+{
+    std::string text = "**" + fit["verdict"].get<std::string>() + "**";
+    const json& reasons = fit["reasons"];
+    for (std::size_t i = 0; i < reasons.size(); ++i) {
+        text += (i == 0 ? ": " : "; ") + reasons[i].get<std::string>();
+    }
+    return text;
+}
+
+std::string spansText(const json& spans)
+{
+    if (spans.empty()) {
+        return "none";
+    }
+    std::string text;
+    for (const json& span : spans) {
+        const double from = span["from_s"].get<double>();
+        const double to = span["to_s"].get<double>();
+        text += (text.empty() ? "" : "; ") + mmText(to - from) + " wide, from " + fixedText(from, 2) +
+                " to " + fixedText(to, 2) + " mm along the plate from its centre";
+    }
+    return text;
+}
+
+void placementRows(std::ostream& out, const ReportPlate& plate)
+{
+    const json& report = plate.report;
+    out << "| Article | " << cellText(articleText(plate)) << " |\n"
+        << "| Centre | " << pointText(report["center"]) << " (mm, LPS) |\n"
+        << "| Angle | " << degreesText(report["angle_deg"].get<double>()) << " (direction "
+        << pointText(report["direction"]) << ") |\n"
+        << "| Baseline | " << report["method"].get<std::string>() << ", every "
+        << mmText(report["accuracy"].get<double>()) << " |\n"
+        << "| Kept | " << (plate.planned.kept ? "yes" : "no: the plate being placed when the plan was saved")
+        << " |\n";
+}
+
+void fitRows(std::ostream& out, const json& report)
+{
+    const json& fit = report["fit"];
+    out << "| Verdict | " << cellText(verdictText(fit)) << " |\n"
+        << "| Gap, largest | " << mmText(fit["max_gap_mm"].get<double>()) << " |\n"
+        << "| Gap, mean | " << mmText(fit["mean_gap_mm"].get<double>()) << " |\n"
+        << "| Underside within 0.5 mm of the bone | " << percentText(fit["area_within_0_5mm"].get<double>())
+        << " |\n"
+        << "| Underside within 1.5 mm of the bone | " << percentText(fit["area_within_1_5mm"].get<double>())
+        << " |\n"
+        << "| Deepest into the bone | " << mmText(fit["max_penetration_mm"].get<double>()) << " |\n"
+        << "| Spans (no bone under the plate) | " << spansText(report["spans"]) << " |\n";
+}
+
+void bridgeTable(std::ostream& out, const json& bridges)
+{
+    out << "\n| Bridge | Between holes | Bend | Twist | In-plane |\n|---:|:---:|---:|---:|---:|\n";
+    for (std::size_t i = 0; i < bridges.size(); ++i) {
+        const json& bridge = bridges[i];
+        out << "| " << i + 1 << " | " << i + 1 << "–" << i + 2 << " | "
+            << degreesText(bridge["bend_deg"].get<double>()) << " | "
+            << degreesText(bridge["twist_deg"].get<double>()) << " | "
+            << degreesText(bridge["inplane_deg"].get<double>()) << " |\n";
+    }
+}
+
+std::string boneDepthText(double thickness)
+{
+    return thickness >= kBoneThicknessCap ? fixedText(kBoneThicknessCap, 0) + " mm or more"
+                                          : mmText(thickness);
+}
+
+void holeTable(std::ostream& out, const json& rings)
+{
+    out << "\n| Hole | Centre (mm, LPS) | Gap | Bone along the screw | Screw |\n|---:|---|---:|---:|---|\n";
+    for (std::size_t i = 0; i < rings.size(); ++i) {
+        const json& ring = rings[i];
+        out << "| " << i + 1 << " | " << pointText(ring["center"]) << " | ";
+        if (!ring.value("on_bone", false)) {
+            out << "— | — | no bone |\n";
+            continue;
+        }
+        out << mmText(ring["gap_mm"].get<double>()) << " | "
+            << boneDepthText(ring["bone_thickness_mm"].get<double>()) << " | ";
+        const json& screw = ring["screw_mm"];
+        out << (screw.is_null() ? std::string("none fits") : fixedText(screw.get<double>(), 0) + " mm")
+            << " |\n";
+    }
+}
+
+} // namespace
+
+std::string plateSection(const ReportPlate& plate, const std::string& pictureLegend)
+{
+    std::ostringstream out;
+    const json& report = plate.report;
+    const bool built = report["fit"].is_object();
+    out << "## Plate " << plate.number << ": " << plate.planned.article << ", "
+        << (built ? report["fit"]["verdict"].get<std::string>() : std::string("could not be built"))
+        << "\n\n";
+    if (!built) {
+        out << "**Not built:** " << report.value("problem", std::string("unknown problem")) << "\n\n"
+            << "| Plate " << plate.number << " | |\n|---|---|\n"
+            << "| Article | " << cellText(articleText(plate)) << " |\n"
+            << "| Centre as planned | "
+            << pointText(
+                   json::array({plate.planned.center.x, plate.planned.center.y, plate.planned.center.z}))
+            << " (mm, LPS) |\n";
+        return out.str();
+    }
+    if (plate.picture) {
+        // A link with spaces or brackets in it is only a link between < and >.
+        const bool plain = plate.picture->find_first_of(" ()<>") == std::string::npos;
+        out << "![Plate " << plate.number << ", " << plate.planned.article << "]("
+            << (plain ? *plate.picture : "<" + *plate.picture + ">") << ")\n\n*" << pictureLegend << "*\n\n";
+    }
+    out << "| Plate " << plate.number << " | |\n|---|---|\n";
+    placementRows(out, plate);
+    fitRows(out, report);
+    if (report.contains("warning")) {
+        out << "| Note | " << cellText(report["warning"].get<std::string>()) << " |\n";
+    }
+    bridgeTable(out, report["bridges"]);
+    holeTable(out, report["rings"]);
+    return out.str();
+}
+
+} // namespace platefit

@@ -75,14 +75,15 @@ ReportBone describeBone(const Plan& plan, const Bone& bone)
 }
 
 // Each plate built once, with its fit; its report's numbers; a failure named.
-struct BuiltPlates {
+struct ReportPlates {
     std::vector<PlateGeometry> geometries;
     std::vector<PlateExportFailure> failed;
 };
 
-BuiltPlates buildPlates(const Plan& plan, const Bone& bone, const Catalog& catalog, ReportDocument& document)
+ReportPlates buildReportPlates(const Plan& plan, const Bone& bone, const Catalog& catalog,
+                               ReportDocument& document)
 {
-    BuiltPlates built;
+    ReportPlates built;
     for (std::size_t i = 0; i < plan.plates.size(); ++i) {
         const PlannedPlate& planned = plan.plates[i];
         PlateGeometry geometry =
@@ -98,7 +99,7 @@ BuiltPlates buildPlates(const Plan& plan, const Bone& bone, const Catalog& catal
 }
 
 // The pictures of the plates that were built, named in the document.
-Status addPictures(const Bone& bone, const BuiltPlates& built, const std::filesystem::path& out,
+Status addPictures(const Bone& bone, const ReportPlates& built, const std::filesystem::path& out,
                    ReportDocument& document, CliStreams& io)
 {
     std::vector<PictureJob> jobs;
@@ -146,7 +147,7 @@ int runReport(std::span<const std::string> words, CliStreams& io)
                             input->warnings,
                             {},
                             std::string(PlatePictures::legend())};
-    const BuiltPlates built = buildPlates(plan, input->bone, input->catalog, document);
+    const ReportPlates built = buildReportPlates(plan, input->bone, input->catalog, document);
     for (const PlateExportFailure& failure : built.failed) {
         io.err << "platefit report: " << failure.describe() << '\n';
     }

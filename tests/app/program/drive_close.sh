@@ -15,5 +15,5 @@ start_viewer "$viewer" "$mesh" --plate M-4138 --center "$center" --size "$size"
 sleep 1
 kill -0 "$pid" 2>/dev/null || { echo "the viewer closed without asking" >&2; exit 1; }
 xdotool mousemove --window "$window" "$x" "$y" click 1
-wait_until "the viewer to exit" bash -c "! kill -0 $pid 2>/dev/null" || exit 1
+wait_for_exit || exit 1
 exit 0

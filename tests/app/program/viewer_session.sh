@@ -1,6 +1,6 @@
 # Sourced by the drive_*.sh scripts: starts the viewer (arguments: its command
 # line) in the background, stops it on exit, and waits for its window.
-# Defines $pid, $window, wait_until (a bounded wait for a condition), press,
+# Defines $pid, $window, wait_until (a bounded wait for a condition), wait_for_exit, press,
 # alt_click and turn_plate; the caller sets $out, the folder for the viewer's log.
 start_viewer() {
   "$@" > "$out/viewer.log" 2>&1 &
@@ -23,6 +23,17 @@ wait_until() {
     sleep 0.1
   done
   echo "timed out waiting for $what" >&2
+  return 1
+}
+
+# wait_for_exit: up to 10 s for the viewer to end (here, ending is the point:
+# wait_until would take it for a failure when it ends between two looks).
+wait_for_exit() {
+  for _ in $(seq 100); do
+    kill -0 "$pid" 2>/dev/null || return 0
+    sleep 0.1
+  done
+  echo "timed out waiting for the viewer to exit" >&2
   return 1
 }
 

@@ -2,6 +2,7 @@
 #include "geometry/tri_mesh.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 
 #include "geometry/page_prefault.h"
@@ -21,11 +22,18 @@ Box boundingBox(const TriMesh& mesh)
     };
     if (mesh.triangles.empty()) {
         std::for_each(mesh.positions.begin(), mesh.positions.end(), include);
-    } else {
-        for (const glm::uvec3& t : mesh.triangles) {
-            for (int k = 0; k < 3; ++k) {
-                include(mesh.positions[t[k]]);
-            }
+        return any ? box : Box{};
+    }
+    // Only positions a triangle uses count. They are marked first (a byte per
+    // position, small enough to stay in cache) and then read in order: reading
+    // them through the triangles instead is a cache miss a corner on a large mesh.
+    std::vector<std::uint8_t> used(mesh.positions.size(), 0);
+    for (const glm::uvec3& t : mesh.triangles) {
+        used[t.x] = used[t.y] = used[t.z] = 1;
+    }
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        if (used[i]) {
+            include(mesh.positions[i]);
         }
     }
     return any ? box : Box{};

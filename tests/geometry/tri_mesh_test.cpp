@@ -69,3 +69,17 @@ TEST_CASE("vertex normals of a box corner point outward along the diagonal")
         CHECK(glm::length(box.normals[i]) == doctest::Approx(1.0f));
     }
 }
+
+TEST_CASE("the bounding box holds the positions triangles use, or all of them when there are none")
+{
+    TriMesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {500, 500, 500}, {0, 2, 3}};
+    mesh.triangles = {{0, 1, 3}};
+    const Box used = boundingBox(mesh);
+    CHECK(used.min == glm::vec3(0, 0, 0));
+    CHECK(used.max == glm::vec3(1, 2, 3));
+    mesh.triangles.clear();
+    const Box all = boundingBox(mesh);
+    CHECK(all.max == glm::vec3(500, 500, 500));
+    CHECK(boundingBox(TriMesh{}).diagonal() == 0.0f);
+}

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <future>
 
 #include "geometry/isosurface.h"
 #include "geometry/stopwatch.h"
@@ -182,10 +183,31 @@ Expected<Bone> boneFromMesh(LoadedMesh loaded, const SurfaceSource& source, doub
     return bone;
 }
 
+// The bone's files hashed on a thread of their own while they are read and
+// turned into a surface (on a 6.4 M-triangle STL the hash is a quarter of the
+// reading); run when asked for instead when no thread can be started, and for a
+// DICOM folder, whose files are listed by GDCM, which the reader uses too.
+std::future<Expected<std::string>> hashWhileReading(const std::filesystem::path& path)
+{
+    std::error_code ec;
+    const bool dicomFolder = std::filesystem::is_directory(path, ec);
+    return std::async(dicomFolder ? std::launch::deferred : std::launch::async | std::launch::deferred,
+                      hashBoneSource, path);
+}
+
+// The hash, or "" when the files could not be hashed: the bone is still worth
+// planning on, and a plan saved on it just cannot tell later whether it changed.
+std::string hashText(std::future<Expected<std::string>>& pending)
+{
+    const Expected<std::string> hash = pending.get();
+    return hash ? *hash : "";
+}
+
 } // namespace
 
 Expected<BoneVolume> readBoneVolume(const std::filesystem::path& path)
 {
+    auto hash = hashWhileReading(path);
     auto volume = readVolume(path);
     if (!volume) {
         return Error{volume.error()};
@@ -193,8 +215,7 @@ Expected<BoneVolume> readBoneVolume(const std::filesystem::path& path)
     BoneVolume read;
     read.range = isoRange(*volume); // a pass over every voxel: once per volume, not per threshold
     read.voxels = std::make_shared<const Volume>(std::move(*volume));
-    const auto hash = hashBoneSource(path);
-    read.hash = hash ? *hash : ""; // unknown: the bone is still worth planning on
+    read.hash = hashText(hash);
     return read;
 }
 
@@ -235,6 +256,7 @@ Expected<Bone> loadBone(const SurfaceSource& source)
         }
         return bone;
     }
+    auto hash = hashWhileReading(source.path);
     auto loaded = loadSurfaceFile(source);
     if (!loaded) {
         return Error{loaded.error()};
@@ -242,8 +264,7 @@ Expected<Bone> loadBone(const SurfaceSource& source)
     const SurfaceSource kept = withoutThreshold(source, loaded->report);
     auto bone = boneFromMesh(std::move(*loaded), kept, clock.elapsedMs());
     if (bone) {
-        const auto hash = hashBoneSource(source.path);
-        bone->hash = hash ? *hash : "";
+        bone->hash = hashText(hash);
     }
     return bone;
 }

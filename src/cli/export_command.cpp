@@ -6,11 +6,9 @@
 #include "cli/arguments.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
-#include "cli/input_surface.h"
 #include "cli/json_output.h"
+#include "cli/plan_input.h"
 #include "planning/export_plates.h"
-#include "planning/plan.h"
-#include "planning/plan_frame.h"
 #include "planning/plate_report.h"
 
 namespace platefit {
@@ -83,30 +81,12 @@ int runExport(std::span<const std::string> words, CliStreams& io)
                           std::string("--") + (arguments->flag("ascii") ? "ascii" : "separate") +
                               " needs --out");
     }
-    auto plan = loadPlan(*planPath);
-    if (!plan) {
-        return commandError(io, kName, ExitBadInput, plan.error());
-    }
-    if (plan->plates.empty()) {
-        return commandError(io, kName, ExitBadInput, "plan '" + *planPath + "' has no plates");
-    }
-    const auto catalog = Catalog::builtin();
-    if (!catalog) {
-        return commandError(io, kName, ExitBadInput, catalog.error());
-    }
-    const auto bone = loadBone(surfaceSourceOf(*plan));
-    if (!bone) {
-        return commandError(io, kName, ExitBadInput, bone.error());
-    }
-    printLoadWarnings(bone->report, io.err);
-    if (const auto changed = boneChangedWarning(*plan, *bone)) {
-        io.err << "warning: " << *changed << '\n';
-    }
-    if (const auto moved = movePlanIntoLps(*plan, *bone)) {
-        io.err << "warning: " << *moved << '\n';
+    auto input = loadPlanInput(*planPath, io.err);
+    if (!input) {
+        return commandError(io, kName, ExitBadInput, input.error());
     }
     std::vector<ExportPlate> plates;
-    for (const PlannedPlate& planned : plan->plates) {
+    for (const PlannedPlate& planned : input->plan.plates) {
         plates.push_back({planned, nullptr});
     }
     std::optional<ExportOptions> stl;
@@ -119,10 +99,10 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     if (json && *json != "-") {
         outputs.push_back(*json);
     }
-    if (Status checked = checkNotBone(outputs, bone->source); !checked) {
+    if (Status checked = checkNotBone(outputs, input->bone.source); !checked) {
         return commandError(io, kName, ExitBadInput, checked.error());
     }
-    const std::vector<BuiltPlate> built = buildPlates(*bone->surface, *catalog, plates);
+    const std::vector<BuiltPlate> built = buildPlates(*input->bone.surface, input->catalog, plates);
     ExportResult exported;
     if (stl) {
         auto written = writePlates(built, *stl);

@@ -22,16 +22,19 @@ std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::s
     return path;
 }
 
-namespace {
+std::vector<std::filesystem::path> exportPaths(const std::vector<ExportPlate>& plates,
+                                               const ExportOptions& options)
+{
+    if (!options.separate) {
+        return {options.out};
+    }
+    std::vector<std::filesystem::path> paths;
+    for (std::size_t i = 0; i < plates.size(); ++i) {
+        paths.push_back(separatePlatePath(options.out, i + 1, plates[i].planned.article));
+    }
+    return paths;
+}
 
-struct BuiltPlate {
-    std::size_t number = 0;
-    std::string article;
-    std::shared_ptr<const Implant> implant;
-};
-
-// Refuses an output that is one of the files the bone is read from (the same
-// file by another name, a link, a relative path, included).
 Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const SurfaceSource& bone)
 {
     const auto files = isVolumePath(bone.path) ? volumeFiles(bone.path)
@@ -55,68 +58,86 @@ Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const Sur
     return Done{};
 }
 
-} // namespace
-
-Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
-                                    const std::vector<ExportPlate>& plates, const ExportOptions& options)
+std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
+                                    const std::vector<ExportPlate>& plates)
 {
-    std::vector<std::filesystem::path> outputs;
-    for (std::size_t i = 0; i < plates.size() && options.separate; ++i) {
-        outputs.push_back(separatePlatePath(options.out, i + 1, plates[i].planned.article));
-    }
-    if (!options.separate) {
-        outputs.push_back(options.out);
-    }
-    if (Status checked = checkNotBone(outputs, bone.source); !checked) {
-        return Error{checked.error()};
-    }
-    ExportResult result;
     std::vector<BuiltPlate> built;
+    built.reserve(plates.size());
     for (std::size_t i = 0; i < plates.size(); ++i) {
         const ExportPlate& plate = plates[i];
-        std::shared_ptr<const Implant> implant = plate.built;
-        if (!implant) {
-            PlateGeometry geometry = computePlate(*bone.surface, catalog, plate.planned, true);
-            if (!geometry.implant) {
-                result.failed.push_back({i + 1, plate.planned.article, geometry.problem});
-                continue;
-            }
-            implant = std::make_shared<const Implant>(std::move(*geometry.implant));
+        std::shared_ptr<const PlateGeometry> geometry = plate.built;
+        if (!geometry) {
+            geometry =
+                std::make_shared<const PlateGeometry>(computePlate(bone, catalog, plate.planned, true));
         }
-        built.push_back({i + 1, plate.planned.article, std::move(implant)});
+        built.push_back({i + 1, plate.planned, std::move(geometry)});
     }
-    if (built.empty()) {
+    return built;
+}
+
+std::vector<PlateExportFailure> failedPlates(const std::vector<BuiltPlate>& plates)
+{
+    std::vector<PlateExportFailure> failed;
+    for (const BuiltPlate& plate : plates) {
+        if (!plate.ok()) {
+            failed.push_back({plate.number, plate.planned.article, plate.geometry->problem});
+        }
+    }
+    return failed;
+}
+
+Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const ExportOptions& options)
+{
+    ExportResult result;
+    result.failed = failedPlates(plates);
+    std::vector<const BuiltPlate*> written;
+    for (const BuiltPlate& plate : plates) {
+        if (plate.ok()) {
+            written.push_back(&plate);
+        }
+    }
+    if (written.empty()) {
         return result;
     }
     if (options.separate) {
-        for (const BuiltPlate& plate : built) {
-            const auto path = separatePlatePath(options.out, plate.number, plate.article);
-            if (Status written = writeStl(path, plate.implant->shell, options.format); !written) {
-                return Error{written.error()};
+        for (const BuiltPlate* plate : written) {
+            const TriMesh& shell = plate->geometry->implant->shell;
+            const auto path = separatePlatePath(options.out, plate->number, plate->planned.article);
+            if (Status status = writeStl(path, shell, options.format); !status) {
+                return Error{status.error()};
             }
             result.written.push_back(path);
-            result.triangles += plate.implant->shell.triangles.size();
+            result.triangles += shell.triangles.size();
         }
-        result.platesWritten = built.size();
+        result.platesWritten = written.size();
         return result;
     }
     TriMesh combined;
     std::size_t positions = 0;
-    for (const BuiltPlate& plate : built) {
-        positions += plate.implant->shell.positions.size();
-        result.triangles += plate.implant->shell.triangles.size();
+    for (const BuiltPlate* plate : written) {
+        positions += plate->geometry->implant->shell.positions.size();
+        result.triangles += plate->geometry->implant->shell.triangles.size();
     }
     combined.positions.reserve(positions);
     combined.triangles.reserve(result.triangles);
-    for (const BuiltPlate& plate : built) {
-        appendMesh(combined, plate.implant->shell);
+    for (const BuiltPlate* plate : written) {
+        appendMesh(combined, plate->geometry->implant->shell);
     }
-    if (Status written = writeStl(options.out, combined, options.format); !written) {
-        return Error{written.error()};
+    if (Status status = writeStl(options.out, combined, options.format); !status) {
+        return Error{status.error()};
     }
     result.written.push_back(options.out);
-    result.platesWritten = built.size();
+    result.platesWritten = written.size();
     return result;
+}
+
+Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
+                                    const std::vector<ExportPlate>& plates, const ExportOptions& options)
+{
+    if (Status checked = checkNotBone(exportPaths(plates, options), bone.source); !checked) {
+        return Error{checked.error()};
+    }
+    return writePlates(buildPlates(*bone.surface, catalog, plates), options);
 }
 
 std::optional<std::string> boneChangedWarning(const Plan& plan, const Bone& bone)

@@ -97,9 +97,12 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
     const auto accuracy = reader.inRange(reader.get<float>(value, prefix, "accuracy", defaults.accuracy),
                                          prefix + "accuracy", limits::kAccuracyMm);
     const auto kept = reader.get<bool>(value, prefix, "kept", defaults.kept);
+    const auto shift = reader.inRange(reader.get<float>(value, prefix, "shift_mm", defaults.shift),
+                                      prefix + "shift_mm", limits::kPlateShiftMm);
     // Absent markers read as nullptr: the plate has none.
     const auto markers = reader.get<const json*>(value, prefix, "markers", nullptr);
-    if (Status status = firstProblem(article, center, direction, method, accuracy, kept, markers); !status) {
+    if (Status status = firstProblem(article, center, direction, method, accuracy, kept, shift, markers);
+        !status) {
         return Error{status.error()};
     }
     const auto parsedMethod = parseMethod(*method);
@@ -112,7 +115,7 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
     if (*markers && !(*markers)->is_array()) {
         return reader.problem(prefix + "markers", "must be an array");
     }
-    PlannedPlate plate{*article, *center, *direction, {}, *parsedMethod, *accuracy, *kept};
+    PlannedPlate plate{*article, *center, *direction, {}, *parsedMethod, *accuracy, *kept, *shift};
     for (std::size_t i = 0; *markers && i < (*markers)->size(); ++i) {
         auto marker = readMarker(reader, (**markers)[i], prefix + "markers[" + std::to_string(i) + "]");
         if (!marker) {
@@ -208,13 +211,18 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
         for (const EditedMarker& marker : plate.markers) {
             markers.push_back({{"s", marker.s}, {"position", vec3Json(marker.position)}});
         }
-        plates.push_back({{"article", plate.article},
-                          {"center", vec3Json(plate.center)},
-                          {"direction", vec3Json(plate.direction)},
-                          {"markers", markers},
-                          {"method", methodName(plate.method)},
-                          {"accuracy", typedNumber(plate.accuracy)},
-                          {"kept", plate.kept}});
+        json entry = {{"article", plate.article},
+                      {"center", vec3Json(plate.center)},
+                      {"direction", vec3Json(plate.direction)},
+                      {"markers", markers},
+                      {"method", methodName(plate.method)},
+                      {"accuracy", typedNumber(plate.accuracy)},
+                      {"kept", plate.kept}};
+        // Optional, so a plan with no plate slid reads as before (format 1).
+        if (plate.shift != 0.0f) {
+            entry["shift_mm"] = typedNumber(plate.shift);
+        }
+        plates.push_back(std::move(entry));
     }
     json document = {{"format", kFormatName},
                      {"version", Plan::formatVersion},

@@ -295,7 +295,7 @@ Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& opti
     const int slabCount =
         std::clamp(options.threads > 0 ? options.threads : int(hardware), 1, std::max(1, layers / 4));
     std::vector<Slab> slabs(static_cast<std::size_t>(slabCount));
-    forEachSlab(slabs.size(), [&](std::size_t s) {
+    runShares(slabs.size(), [&](std::size_t s) {
         const int begin = -1 + layers * int(s) / slabCount;
         const int end = -1 + layers * (int(s) + 1) / slabCount;
         slabs[s] = SlabExtractor(grid, table, flip).run(begin, end);

@@ -145,7 +145,7 @@ JoinedSurface joinSlabs(std::vector<Slab>& slabs, bool keepLargestPiece)
         joined.trianglesExtracted += slab.mesh.triangles.size();
     }
     std::vector<SlabJoin> joins(slabs.size());
-    forEachSlab(slabs.size(), [&](std::size_t s) {
+    runShares(slabs.size(), [&](std::size_t s) {
         if (s > 0) {
             findShared(slabs[s], slabs[s - 1], joins[s]);
         }
@@ -160,7 +160,7 @@ JoinedSurface joinSlabs(std::vector<Slab>& slabs, bool keepLargestPiece)
         joined.mesh = std::move(slabs[0].mesh); // nothing to join or drop
         return joined;
     }
-    forEachSlab(slabs.size(), [&](std::size_t s) { rankKept(slabs[s], joins[s]); });
+    runShares(slabs.size(), [&](std::size_t s) { rankKept(slabs[s], joins[s]); });
     std::size_t vertices = 0, triangles = 0;
     for (SlabJoin& join : joins) {
         join.vertexOffset = vertices;
@@ -172,7 +172,7 @@ JoinedSurface joinSlabs(std::vector<Slab>& slabs, bool keepLargestPiece)
     joined.mesh.positions.resize(vertices);
     joined.mesh.normals.resize(vertices);
     joined.mesh.triangles.resize(triangles);
-    forEachSlab(slabs.size(), [&](std::size_t s) {
+    runShares(slabs.size(), [&](std::size_t s) {
         copyKept(slabs[s], joins[s], s > 0 ? &joins[s - 1] : nullptr, joined.mesh);
     });
     for (Slab& slab : slabs) {

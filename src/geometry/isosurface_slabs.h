@@ -5,9 +5,9 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <thread>
 #include <vector>
 
+#include "geometry/parallel_shares.h"
 #include "geometry/tri_mesh.h"
 
 namespace platefit {
@@ -40,16 +40,6 @@ struct Slab {
 
 // Room for the output without regrowing, in huge pages (see adviseHugePages).
 void reserveMesh(TriMesh& mesh, std::size_t triangles, std::size_t vertices);
-
-// Runs job(s) for every slab at once, the last on this thread.
-template <class Job> void forEachSlab(std::size_t slabs, const Job& job)
-{
-    std::vector<std::jthread> workers;
-    for (std::size_t s = 0; s + 1 < slabs; ++s) {
-        workers.emplace_back([&job, s] { job(s); });
-    }
-    job(slabs - 1);
-}
 
 struct JoinedSurface {
     TriMesh mesh;

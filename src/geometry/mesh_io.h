@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -80,5 +81,9 @@ struct ObjContent {
 Expected<ObjContent> parseObj(std::string_view text, const std::string& prefix);
 
 Status writeStl(const std::filesystem::path& path, const TriMesh& mesh, StlFormat format = StlFormat::Binary);
+// The meshes one after another in one file, as one STL of all their triangles
+// (nothing is copied into a combined mesh first).
+Status writeStl(const std::filesystem::path& path, std::span<const TriMesh* const> meshes,
+                StlFormat format = StlFormat::Binary);
 
 } // namespace platefit

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -60,23 +61,24 @@ private:
     std::string m_block;
 };
 
-Status writeBinaryStl(BlockWriter& writer, const TriMesh& mesh)
+Status writeBinaryStl(BlockWriter& writer, std::span<const TriMesh* const> meshes, std::uint32_t count)
 {
     static_assert(std::endian::native == std::endian::little, "binary STL is little-endian");
     std::string& out = writer.block();
     out.assign(80, ' ');
     out.replace(0, kBinaryHeader.size(), kBinaryHeader);
-    const auto count = static_cast<std::uint32_t>(mesh.triangles.size());
     appendBytes(out, &count, 4);
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const glm::vec3 normal = facetNormal(mesh, t);
-        appendBytes(out, &normal, 12);
-        for (int k = 0; k < 3; ++k) {
-            appendBytes(out, &mesh.positions[mesh.triangles[t][k]], 12);
-        }
-        out.append(2, '\0'); // attribute byte count, unused
-        if (Status flushed = writer.flushIfFull(); !flushed) {
-            return flushed;
+    for (const TriMesh* mesh : meshes) {
+        for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
+            const glm::vec3 normal = facetNormal(*mesh, t);
+            appendBytes(out, &normal, 12);
+            for (int k = 0; k < 3; ++k) {
+                appendBytes(out, &mesh->positions[mesh->triangles[t][k]], 12);
+            }
+            out.append(2, '\0'); // attribute byte count, unused
+            if (Status flushed = writer.flushIfFull(); !flushed) {
+                return flushed;
+            }
         }
     }
     return writer.flush();
@@ -95,19 +97,21 @@ void appendVector(std::string& out, const char* keyword, const glm::vec3& v)
     out += '\n';
 }
 
-Status writeAsciiStl(BlockWriter& writer, const TriMesh& mesh)
+Status writeAsciiStl(BlockWriter& writer, std::span<const TriMesh* const> meshes)
 {
     std::string& out = writer.block();
     out = "solid platefit\n";
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        appendVector(out, "  facet normal", facetNormal(mesh, t));
-        out += "    outer loop\n";
-        for (int k = 0; k < 3; ++k) {
-            appendVector(out, "      vertex", mesh.positions[mesh.triangles[t][k]]);
-        }
-        out += "    endloop\n  endfacet\n";
-        if (Status flushed = writer.flushIfFull(); !flushed) {
-            return flushed;
+    for (const TriMesh* mesh : meshes) {
+        for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
+            appendVector(out, "  facet normal", facetNormal(*mesh, t));
+            out += "    outer loop\n";
+            for (int k = 0; k < 3; ++k) {
+                appendVector(out, "      vertex", mesh->positions[mesh->triangles[t][k]]);
+            }
+            out += "    endloop\n  endfacet\n";
+            if (Status flushed = writer.flushIfFull(); !flushed) {
+                return flushed;
+            }
         }
     }
     out += "endsolid platefit\n";
@@ -116,15 +120,19 @@ Status writeAsciiStl(BlockWriter& writer, const TriMesh& mesh)
 
 } // namespace
 
-Status writeStl(const std::filesystem::path& path, const TriMesh& mesh, StlFormat format)
+Status writeStl(const std::filesystem::path& path, std::span<const TriMesh* const> meshes, StlFormat format)
 {
-    for (const glm::uvec3& tri : mesh.triangles) {
-        if (std::max({tri.x, tri.y, tri.z}) >= mesh.positions.size()) {
-            throw std::invalid_argument("writeStl: a triangle refers to a missing vertex");
+    std::size_t count = 0;
+    for (const TriMesh* mesh : meshes) {
+        for (const glm::uvec3& tri : mesh->triangles) {
+            if (std::max({tri.x, tri.y, tri.z}) >= mesh->positions.size()) {
+                throw std::invalid_argument("writeStl: a triangle refers to a missing vertex");
+            }
         }
+        count += mesh->triangles.size();
     }
-    if (mesh.triangles.size() > std::numeric_limits<std::uint32_t>::max()) {
-        return fail("cannot write " + quotedPath(path) + ": " + std::to_string(mesh.triangles.size()) +
+    if (count > std::numeric_limits<std::uint32_t>::max()) {
+        return fail("cannot write " + quotedPath(path) + ": " + std::to_string(count) +
                     " triangles are too many for STL");
     }
     Expected<AtomicFileWriter> file = AtomicFileWriter::create(path);
@@ -132,11 +140,18 @@ Status writeStl(const std::filesystem::path& path, const TriMesh& mesh, StlForma
         return Error{file.error()};
     }
     BlockWriter writer(*file);
-    Status written = format == StlFormat::Binary ? writeBinaryStl(writer, mesh) : writeAsciiStl(writer, mesh);
+    Status written = format == StlFormat::Binary ? writeBinaryStl(writer, meshes, std::uint32_t(count))
+                                                 : writeAsciiStl(writer, meshes);
     if (!written) {
         return written; // the temporary file goes with the writer
     }
     return file->commit();
+}
+
+Status writeStl(const std::filesystem::path& path, const TriMesh& mesh, StlFormat format)
+{
+    const TriMesh* const one[] = {&mesh};
+    return writeStl(path, one, format);
 }
 
 } // namespace platefit

@@ -1,8 +1,9 @@
-// Exporting plates: build what is not built, then one combined STL (its
-// triangles reserved once) or one file per plate.
+// Exporting plates: build what is not built (on every hardware thread), then
+// one STL of all the shells (streamed one after another) or one file per plate.
 #include "planning/export_plates.h"
 
 #include "geometry/file_io.h"
+#include "geometry/parallel_shares.h"
 #include "geometry/volume.h"
 #include "planning/plate_pipeline.h"
 
@@ -61,16 +62,26 @@ Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const Sur
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates)
 {
+    std::vector<std::shared_ptr<const PlateGeometry>> geometries(plates.size());
+    for (std::size_t i = 0; i < plates.size(); ++i) {
+        geometries[i] = plates[i].built;
+    }
+    // The plates still to build are independent (the bone is read-only and
+    // thread-safe): each share of threads takes every shares-th of them.
+    constexpr std::size_t kMinPlatesPerThread = 4;
+    const std::size_t shares = sharesFor(plates.size(), kMinPlatesPerThread);
+    runShares(shares, [&](std::size_t share) {
+        for (std::size_t i = share; i < plates.size(); i += shares) {
+            if (!geometries[i]) {
+                geometries[i] =
+                    std::make_shared<const PlateGeometry>(computePlate(bone, catalog, plates[i].planned, true));
+            }
+        }
+    });
     std::vector<BuiltPlate> built;
     built.reserve(plates.size());
     for (std::size_t i = 0; i < plates.size(); ++i) {
-        const ExportPlate& plate = plates[i];
-        std::shared_ptr<const PlateGeometry> geometry = plate.built;
-        if (!geometry) {
-            geometry =
-                std::make_shared<const PlateGeometry>(computePlate(bone, catalog, plate.planned, true));
-        }
-        built.push_back({i + 1, plate.planned, std::move(geometry)});
+        built.push_back({i + 1, plates[i].planned, std::move(geometries[i])});
     }
     return built;
 }
@@ -112,18 +123,12 @@ Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const 
         result.platesWritten = written.size();
         return result;
     }
-    TriMesh combined;
-    std::size_t positions = 0;
+    std::vector<const TriMesh*> shells;
     for (const BuiltPlate* plate : written) {
-        positions += plate->geometry->implant->shell.positions.size();
+        shells.push_back(&plate->geometry->implant->shell);
         result.triangles += plate->geometry->implant->shell.triangles.size();
     }
-    combined.positions.reserve(positions);
-    combined.triangles.reserve(result.triangles);
-    for (const BuiltPlate* plate : written) {
-        appendMesh(combined, plate->geometry->implant->shell);
-    }
-    if (Status status = writeStl(options.out, combined, options.format); !status) {
+    if (Status status = writeStl(options.out, shells, options.format); !status) {
         return Error{status.error()};
     }
     result.written.push_back(options.out);

@@ -98,6 +98,27 @@ TEST_CASE("ASCII STL: write then read gives bit-identical coordinates")
     CHECK(cornersOf(*read) == cornersOf(soup));
 }
 
+TEST_CASE("several meshes written as one STL: their triangles one after another, binary and ASCII")
+{
+    const auto dir = test::scratchDir("stl_several_meshes");
+    const TriMesh box = test::boxMesh({0.0f, 0.0f, 0.0f}, {1.0f, 2.0f, 3.0f});
+    const TriMesh soup = randomSoup(30);
+    const TriMesh empty;
+    const TriMesh* const meshes[] = {&box, &empty, &soup};
+    std::vector<Corners> expected = cornersOf(box);
+    const std::vector<Corners> soupCorners = cornersOf(soup);
+    expected.insert(expected.end(), soupCorners.begin(), soupCorners.end());
+    for (const StlFormat format : {StlFormat::Binary, StlFormat::Ascii}) {
+        const auto path = dir / (format == StlFormat::Binary ? "binary.stl" : "ascii.stl");
+        REQUIRE(writeStl(path, meshes, format).ok());
+        const auto read = readStl(path);
+        REQUIRE(read.ok());
+        CHECK(read->triangles.size() == 12 + 30);
+        CHECK(cornersOf(*read) == expected);
+    }
+    CHECK(std::filesystem::file_size(dir / "binary.stl") == 84 + 50 * (12 + 30));
+}
+
 TEST_CASE("writing replaces an existing file and fails cleanly into a missing folder")
 {
     const auto dir = test::scratchDir("stl_write_errors");

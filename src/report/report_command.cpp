@@ -74,39 +74,32 @@ ReportBone describeBone(const Plan& plan, const Bone& bone)
     return described;
 }
 
-// Each plate built once, with its fit; its report's numbers; a failure named.
-struct ReportPlates {
-    std::vector<PlateGeometry> geometries;
-    std::vector<PlateExportFailure> failed;
-};
-
-ReportPlates buildReportPlates(const Plan& plan, const Bone& bone, const Catalog& catalog,
-                               ReportDocument& document)
+// Each plate built once with its fit, as export builds them, and its report's
+// numbers in the document.
+std::vector<BuiltPlate> buildReportPlates(const Plan& plan, const Bone& bone, const Catalog& catalog,
+                                          ReportDocument& document)
 {
-    ReportPlates built;
-    for (std::size_t i = 0; i < plan.plates.size(); ++i) {
-        const PlannedPlate& planned = plan.plates[i];
-        PlateGeometry geometry =
-            computePlate(*bone.surface, catalog, planned, PlateRequest{.buildShell = true});
-        if (!geometry.implant) {
-            built.failed.push_back({i + 1, planned.article, geometry.problem});
-        }
-        document.plates.push_back(
-            {i + 1, planned, plateReport(planned, geometry), catalog.find(planned.article), std::nullopt});
-        built.geometries.push_back(std::move(geometry));
+    std::vector<ExportPlate> plates;
+    for (const PlannedPlate& planned : plan.plates) {
+        plates.push_back({planned, nullptr});
+    }
+    std::vector<BuiltPlate> built = buildPlates(*bone.surface, catalog, plates);
+    for (const BuiltPlate& plate : built) {
+        document.plates.push_back({plate.number, plate.planned, plateReport(plate.planned, *plate.geometry),
+                                   catalog.find(plate.planned.article), std::nullopt});
     }
     return built;
 }
 
 // The pictures of the plates that were built, named in the document.
-Status addPictures(const Bone& bone, const ReportPlates& built, const std::filesystem::path& out,
+Status addPictures(const Bone& bone, const std::vector<BuiltPlate>& built, const std::filesystem::path& out,
                    ReportDocument& document, CliStreams& io)
 {
     std::vector<PictureJob> jobs;
     std::vector<std::size_t> plateOf;
-    for (std::size_t i = 0; i < built.geometries.size(); ++i) {
-        if (built.geometries[i].implant) {
-            jobs.push_back({i + 1, document.plates[i].planned.article, &built.geometries[i]});
+    for (std::size_t i = 0; i < built.size(); ++i) {
+        if (built[i].ok()) {
+            jobs.push_back({built[i].number, built[i].planned.article, built[i].geometry.get()});
             plateOf.push_back(i);
         }
     }
@@ -147,8 +140,9 @@ int runReport(std::span<const std::string> words, CliStreams& io)
                             input->warnings,
                             {},
                             std::string(PlatePictures::legend())};
-    const ReportPlates built = buildReportPlates(plan, input->bone, input->catalog, document);
-    for (const PlateExportFailure& failure : built.failed) {
+    const std::vector<BuiltPlate> built = buildReportPlates(plan, input->bone, input->catalog, document);
+    const std::vector<PlateExportFailure> failed = failedPlates(built);
+    for (const PlateExportFailure& failure : failed) {
         io.err << "platefit report: " << failure.describe() << '\n';
     }
     if (Status pictures = addPictures(input->bone, built, out, document, io); !pictures) {
@@ -164,9 +158,9 @@ int runReport(std::span<const std::string> words, CliStreams& io)
     io.out << "wrote " << out.string() << " (" << plan.plates.size()
            << (plan.plates.size() == 1 ? " plate, " : " plates, ") << pictures
            << (pictures == 1 ? " picture" : " pictures") << ")\n";
-    if (!built.failed.empty()) {
+    if (!failed.empty()) {
         return commandError(io, kName, ExitPlacementFailed,
-                            std::to_string(built.failed.size()) + " of " +
+                            std::to_string(failed.size()) + " of " +
                                 std::to_string(plan.plates.size()) + " plates could not be built");
     }
     return ExitOk;

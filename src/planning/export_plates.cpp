@@ -73,8 +73,8 @@ std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
     runShares(shares, [&](std::size_t share) {
         for (std::size_t i = share; i < plates.size(); i += shares) {
             if (!geometries[i]) {
-                geometries[i] =
-                    std::make_shared<const PlateGeometry>(computePlate(bone, catalog, plates[i].planned, true));
+                geometries[i] = std::make_shared<const PlateGeometry>(
+                    computePlate(bone, catalog, plates[i].planned, true));
             }
         }
     });

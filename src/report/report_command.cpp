@@ -160,8 +160,8 @@ int runReport(std::span<const std::string> words, CliStreams& io)
            << (pictures == 1 ? " picture" : " pictures") << ")\n";
     if (!failed.empty()) {
         return commandError(io, kName, ExitPlacementFailed,
-                            std::to_string(failed.size()) + " of " +
-                                std::to_string(plan.plates.size()) + " plates could not be built");
+                            std::to_string(failed.size()) + " of " + std::to_string(plan.plates.size()) +
+                                " plates could not be built");
     }
     return ExitOk;
 }

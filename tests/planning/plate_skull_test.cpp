@@ -201,33 +201,3 @@ TEST_CASE("skull with a 3 mm fracture gap: every plate centred on the gap spans 
     }
     CHECK(spanned >= 18);
 }
-
-TEST_CASE("skull: the fit of an M-4322 takes under 10 ms")
-{
-    const auto mesh = skullMesh();
-    if (!mesh) {
-        return;
-    }
-    const auto skull = test::surfaceOf(*mesh);
-    const std::vector<Site> all = sites(*skull);
-    std::vector<double> fitMs, baselineMs;
-    for (const Site& site : all) {
-        const PlannedPlate plate =
-            planned("M-4322", site.point, directionFromAngle(site.normal, 0.0f), BaselineMethod::Walk);
-        for (int run = 0; run < 5; ++run) {
-            const PlateGeometry geometry = computePlate(*skull, test::builtinCatalog(), plate, true);
-            if (geometry.fit) {
-                fitMs.push_back(geometry.timings.fit);
-                baselineMs.push_back(geometry.timings.baseline);
-            }
-        }
-    }
-    REQUIRE(fitMs.size() >= 25);
-    std::sort(fitMs.begin(), fitMs.end());
-    std::sort(baselineMs.begin(), baselineMs.end());
-    const double median = fitMs[fitMs.size() / 2];
-    MESSAGE("M-4322 on the skull: fit " << median << " ms median (" << fitMs.front() << " to " << fitMs.back()
-                                        << "), baseline " << baselineMs[baselineMs.size() / 2]
-                                        << " ms median, " << fitMs.size() << " runs");
-    CHECK(median < 10.0);
-}

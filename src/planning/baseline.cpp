@@ -166,14 +166,22 @@ glm::vec3 reprojectDirection(const glm::vec3& direction, const glm::vec3& newNor
     return glm::normalize(tangent);
 }
 
-Expected<Placement> placeOnSurface(const Surface& surface, const glm::vec3& point, const glm::vec3& direction)
+Expected<SurfaceHit> snapToSurface(const Surface& surface, const glm::vec3& point, const std::string& what)
 {
-    // A centre typed in by hand may be off the bone by a little, not by a part of the skull.
     const float reach = std::max(5.0f, 0.05f * surface.bounds().diagonal());
     const auto hit = surface.closestPoint(point, reach);
     if (!hit) {
-        return fail("no surface within " + formatMm(reach) + " mm of the centre (" + formatMm(point.x) +
+        return fail("no surface within " + formatMm(reach) + " mm of " + what + " (" + formatMm(point.x) +
                     ", " + formatMm(point.y) + ", " + formatMm(point.z) + ")");
+    }
+    return *hit;
+}
+
+Expected<Placement> placeOnSurface(const Surface& surface, const glm::vec3& point, const glm::vec3& direction)
+{
+    const auto hit = snapToSurface(surface, point, "the centre");
+    if (!hit) {
+        return Error{hit.error()};
     }
     return Placement{hit->point, hit->normal, reprojectDirection(direction, hit->normal)};
 }

@@ -31,7 +31,9 @@ struct PathLimits {
 
 // The thresholds of the fit's verdict, a surgeon's to change. `fits` needs all
 // of the fits* limits met and every hole on bone; `does not fit` is any fail*
-// limit exceeded or a hole with no bone; anything between is `check`.
+// limit exceeded or a hole with no bone; anything between is `check`. A plate
+// across a fracture line is `check` at best with too few screws on a side of
+// it or a hole too close to it.
 struct FitThresholds {
     float fitsMaxGap = 1.5f;          // largest plate-bone gap, mm
     float fitsMaxBendDeg = 15.0f;     // largest bend of one bridge
@@ -40,6 +42,10 @@ struct FitThresholds {
     float failPenetration = 0.3f;
     float holeMaxGap = 2.0f;      // a hole farther than this from bone along its screw axis is not on bone
     float screwBoneMargin = 0.5f; // a screw's tip stays this far inside the bone, mm
+    // Across a fracture line: at least this many screws in each fragment, and
+    // no hole's rim closer to the line than this (mm).
+    int minScrewsPerSide = 2;
+    float minHoleToFracture = 2.0f;
 };
 
 // The catalog-wide settings of plates.json, beside its plates.

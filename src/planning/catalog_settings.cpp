@@ -36,6 +36,18 @@ Status readRanged(const json& object, const char* key, float lo, float hi, float
     return Done{};
 }
 
+// A whole number in [lo, hi]; a missing field keeps `value` as it is.
+Status readCount(const json& object, const char* key, int lo, int hi, int& value, const std::string& where)
+{
+    float read = float(value);
+    Status ok = readRanged(object, key, float(lo), float(hi), read, where);
+    if (ok && read != std::floor(read)) {
+        return fail(where + ": field '" + key + "' must be a whole number, got " + object[key].dump());
+    }
+    value = int(read);
+    return ok;
+}
+
 struct Field {
     const char* key;
     float lo;
@@ -132,8 +144,13 @@ Expected<CatalogSettings> parseCatalogSettings(const json& document, const std::
                                     {"fail_bend_deg", 0.0f, 180.0f, &t.failBendDeg},
                                     {"fail_penetration_mm", 0.0f, 5.0f, &t.failPenetration},
                                     {"hole_max_gap_mm", 0.0f, 20.0f, &t.holeMaxGap},
-                                    {"screw_bone_margin_mm", 0.0f, 5.0f, &t.screwBoneMargin}},
+                                    {"screw_bone_margin_mm", 0.0f, 5.0f, &t.screwBoneMargin},
+                                    {"min_hole_to_fracture_mm", 0.0f, 20.0f, &t.minHoleToFracture}},
                                    where + ": fit");
+            !ok) {
+            return fail(ok.error());
+        }
+        if (Status ok = readCount(**fit, "min_screws_per_side", 0, 10, t.minScrewsPerSide, where + ": fit");
             !ok) {
             return fail(ok.error());
         }

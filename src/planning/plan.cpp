@@ -1,6 +1,7 @@
 // Plans on disk: JSON with a format version, the bone surface's path (relative
 // to the plan's folder when the surface lies in or below it) and hash, and the
-// plates. Reading checks every field so a damaged file says what is wrong.
+// plates, and the fracture lines they cross (version 2). Reading checks every
+// field so a damaged file says what is wrong.
 #include "planning/plan.h"
 
 #include <charconv>
@@ -167,7 +168,10 @@ Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const 
     const auto kept = reader.get<bool>(value, prefix, "kept", defaults.kept);
     // Absent markers read as nullptr: the plate has none.
     const auto markers = reader.get<const json*>(value, prefix, "markers", nullptr);
-    if (Status status = firstProblem(article, center, direction, method, accuracy, kept, markers); !status) {
+    // Absent: the plate crosses no fracture line (and every version-1 plate).
+    const auto across = reader.get<int>(value, prefix, "across", -1);
+    if (Status status = firstProblem(article, center, direction, method, accuracy, kept, markers, across);
+        !status) {
         return Error{status.error()};
     }
     const auto parsedMethod = parseMethod(*method);
@@ -180,7 +184,14 @@ Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const 
     if (*markers && !(*markers)->is_array()) {
         return reader.problem(prefix + "markers", "must be an array");
     }
+    if (value.contains("across") && *across < 0) {
+        return reader.problem(prefix + "across",
+                              "must be a fracture's index (0 or more), not " + std::to_string(*across));
+    }
     PlannedPlate plate{*article, *center, *direction, {}, *parsedMethod, *accuracy, *kept};
+    if (*across >= 0) {
+        plate.across = *across;
+    }
     for (std::size_t i = 0; *markers && i < (*markers)->size(); ++i) {
         auto marker = readMarker(reader, (**markers)[i], prefix + "markers[" + std::to_string(i) + "]");
         if (!marker) {
@@ -189,6 +200,53 @@ Expected<PlannedPlate> readPlate(const Reader& reader, const json& value, const 
         plate.markers.push_back(*marker);
     }
     return plate;
+}
+
+Expected<PlannedFracture> readFracture(const Reader& reader, const json& value, const std::string& where)
+{
+    if (!value.is_object()) {
+        return reader.problem(where, "must be an object {points}");
+    }
+    const auto points = reader.container(value, where + ".", "points", true);
+    if (!points) {
+        return Error{points.error()};
+    }
+    PlannedFracture fracture;
+    for (std::size_t i = 0; i < (*points)->size(); ++i) {
+        auto point = reader.read<glm::vec3>((**points)[i], where + ".points[" + std::to_string(i) + "]");
+        if (!point) {
+            return Error{point.error()};
+        }
+        fracture.points.push_back(*point);
+    }
+    return fracture;
+}
+
+// The fracture lines (version 2; none before) and the plates' lines among them.
+Status readFractures(const Reader& reader, const json& document, Plan& plan)
+{
+    const json none = json::array();
+    const auto fractures = document.contains("fractures") ? reader.container(document, "", "fractures", true)
+                                                          : Expected<const json*>(&none);
+    if (!fractures) {
+        return Error{fractures.error()};
+    }
+    for (std::size_t i = 0; i < (*fractures)->size(); ++i) {
+        auto fracture = readFracture(reader, (**fractures)[i], "fractures[" + std::to_string(i) + "]");
+        if (!fracture) {
+            return Error{fracture.error()};
+        }
+        plan.fractures.push_back(std::move(*fracture));
+    }
+    for (std::size_t i = 0; i < plan.plates.size(); ++i) {
+        const std::optional<int>& across = plan.plates[i].across;
+        if (across && std::size_t(*across) >= plan.fractures.size()) {
+            return reader.problem("plates[" + std::to_string(i) + "].across",
+                                  std::to_string(*across) + " names no fracture (the plan has " +
+                                      std::to_string(plan.fractures.size()) + ")");
+        }
+    }
+    return Done{};
 }
 
 Expected<Plan> readPlan(const Reader& reader, const json& document, const std::filesystem::path& folder)
@@ -251,6 +309,9 @@ Expected<Plan> readPlan(const Reader& reader, const json& document, const std::f
         }
         plan.plates.push_back(*plate);
     }
+    if (Status fractures = readFractures(reader, document, plan); !fractures) {
+        return Error{fractures.error()};
+    }
     return plan;
 }
 
@@ -285,6 +346,17 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
                           {"method", methodName(plate.method)},
                           {"accuracy", typedNumber(plate.accuracy)},
                           {"kept", plate.kept}});
+        if (plate.across) {
+            plates.back()["across"] = *plate.across;
+        }
+    }
+    json fractures = json::array();
+    for (const PlannedFracture& fracture : plan.fractures) {
+        json points = json::array();
+        for (const glm::vec3& point : fracture.points) {
+            points.push_back(vec3Json(point));
+        }
+        fractures.push_back({{"points", points}});
     }
     json document = {{"format", kFormatName},
                      {"version", Plan::formatVersion},
@@ -295,7 +367,8 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
                        {"step", plan.meshStep},
                        {"all_pieces", plan.meshAllPieces},
                        {"space", spaceName(plan.meshSpace)}}},
-                     {"plates", plates}};
+                     {"plates", plates},
+                     {"fractures", fractures}};
     if (plan.meshIso) {
         document["mesh"]["iso"] = typedNumber(*plan.meshIso);
     }

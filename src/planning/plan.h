@@ -23,10 +23,19 @@ struct PlannedPlate {
     BaselineMethod method = BaselineMethod::Walk;
     float accuracy = 1.0f;
     bool kept = false; // false: the current plate being placed
+    // The fracture line the plate crosses (an index into Plan::fractures): its
+    // holes are counted on each side of it. Empty: none.
+    std::optional<int> across = std::nullopt;
+};
+
+// A fracture line as drawn: its points on the bone, in order (fracture.h traces it).
+struct PlannedFracture {
+    std::vector<glm::vec3> points;
 };
 
 struct Plan {
-    static constexpr int formatVersion = 1;
+    // 2: fracture lines and the line each plate crosses; version-1 plans read with none.
+    static constexpr int formatVersion = 2;
     std::filesystem::path meshPath;
     std::string meshHash; // hashBoneSource of the surface's input; empty when unknown
     float meshScale = 1.0f;
@@ -42,6 +51,7 @@ struct Plan {
     // the frame its volume's file gives (see movePlanIntoLps).
     bool frameRecorded = true;
     std::vector<PlannedPlate> plates;
+    std::vector<PlannedFracture> fractures;
 };
 
 // The bone surface a plan's plates were placed on, as the loaders take it.

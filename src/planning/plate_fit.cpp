@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/fracture_plates.h"
 #include "planning/plate_centreline.h"
 #include "planning/plate_verdict.h"
 
@@ -185,6 +186,10 @@ Fit measureFit(const FitInputs& in)
     }
     for (std::size_t i = 0; i + 1 < implant.rings.size(); ++i) {
         fit.bridges.push_back(measureBridge(implant.rings[i], implant.rings[i + 1]));
+    }
+    if (in.fracture && in.fracture->hasDirection()) {
+        fit.fracture =
+            holesAroundLine(*in.fracture, in.fractureIndex, implant, fit.rings, in.plate.holeDiameter);
     }
     applyVerdict(fit, in.thresholds);
     return fit;

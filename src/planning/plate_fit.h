@@ -48,6 +48,17 @@ inline constexpr float kBoneThicknessCap = 20.0f;
 // Gaps are looked for to this distance; an underside farther from the bone counts as this far.
 inline constexpr float kGapReach = 5.0f;
 
+// The holes of a plate that crosses a fracture line, on each side of it
+// (fracture.h: left is N x T, looking along the line with the bone's normal up).
+struct FractureSides {
+    int line = 0;                   // the line's index in the plan; reasons name it "fracture <line + 1>"
+    int left = 0;                   // holes on bone left of the line
+    int right = 0;                  // and right of it
+    std::vector<int> side;          // per hole: +1 left, -1 right, 0 not on bone
+    std::vector<float> clearanceMm; // per hole: from its rim to the line, in the bone's tangent
+                                    // plane; negative when the line runs through the hole
+};
+
 struct Fit {
     std::vector<GapSample> gapMap;
     // Over the underside over bone (spans left out):
@@ -58,19 +69,25 @@ struct Fit {
     float areaWithin15 = 0.0f;     // and within 1.5 mm
     std::vector<RingFit> rings;
     std::vector<BridgeFit> bridges;
-    std::vector<Span> spans; // those under the plate
+    std::vector<Span> spans;               // those under the plate
+    std::optional<FractureSides> fracture; // for a plate across a fracture line
     Verdict verdict = Verdict::Fits;
     std::vector<std::string> reasons; // why it is not `fits`, worst first
 };
 
-// What the fit is measured from. (Fracture lines, for screws on each side of
-// them, join here.)
+struct FractureLine;
+
+// What the fit is measured from.
 struct FitInputs {
     const Surface& surface;
     const PlateSpec& plate;
     const FitThresholds& thresholds;
     const Implant& implant;
     const Baseline& baseline;
+    // The fracture line the plate crosses and its index in the plan: its holes
+    // are counted on each side. None (or a line of one point): no count.
+    const FractureLine* fracture = nullptr;
+    int fractureIndex = 0;
 };
 
 Fit measureFit(const FitInputs& inputs);

@@ -10,6 +10,27 @@
 
 namespace platefit {
 
+namespace {
+
+// The line the plate crosses among the request's; a line it names that is not
+// there is a warning (its screws go uncounted).
+const FractureLine* crossedLine(const PlannedPlate& planned, const PlateRequest& request,
+                                std::string& warning)
+{
+    if (!planned.across) {
+        return nullptr;
+    }
+    const int index = *planned.across;
+    if (request.fractures && index >= 0 && std::size_t(index) < request.fractures->size()) {
+        return &(*request.fractures)[std::size_t(index)];
+    }
+    warning += (warning.empty() ? "" : "; ") + std::string("fracture ") + std::to_string(index + 1) +
+               " is not among the plan's lines: the screws on each side of it are not counted";
+    return nullptr;
+}
+
+} // namespace
+
 float baselineHalfLength(const PlateSpec& plate) { return 0.5f * plate.overallLength() + 1.0f; }
 
 BaselineRequest baselineRequestFor(const Catalog& catalog, const PlateSpec& plate, const Placement& placement,
@@ -39,9 +60,10 @@ std::optional<float> gapCentringShift(const PlateSpec& plate, const Baseline& ba
 }
 
 Fit measurePlateFit(const Surface& surface, const Catalog& catalog, const PlateSpec& plate,
-                    const Implant& implant, const Baseline& baseline)
+                    const Implant& implant, const Baseline& baseline, const FractureLine* fracture,
+                    int fractureIndex)
 {
-    return measureFit({surface, plate, catalog.fit(), implant, baseline});
+    return measureFit({surface, plate, catalog.fit(), implant, baseline, fracture, fractureIndex});
 }
 
 PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const PlannedPlate& planned,
@@ -89,8 +111,10 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
         return geometry;
     }
     geometry.implant = std::move(*implant);
+    const FractureLine* fracture = crossedLine(planned, request, geometry.warning);
     const Stopwatch fitClock;
-    geometry.fit = measurePlateFit(surface, catalog, *plate, *geometry.implant, geometry.baseline);
+    geometry.fit = measurePlateFit(surface, catalog, *plate, *geometry.implant, geometry.baseline, fracture,
+                                   planned.across.value_or(0));
     geometry.timings.fit = fitClock.elapsedMs();
     return geometry;
 }

@@ -8,6 +8,7 @@
 
 #include "planning/baseline.h"
 #include "planning/catalog.h"
+#include "planning/fracture.h"
 #include "planning/implant.h"
 #include "planning/plan.h"
 #include "planning/plate_fit.h"
@@ -38,6 +39,9 @@ struct PlateRequest {
     // Slide the plate along its path so that the middle of the widest span under
     // it lies at the plate's middle (PlateSpec::middleOffset).
     bool centreOnGap = false;
+    // The plan's fracture lines, traced (traceFractures): a plate `across` one
+    // has its holes counted on each side of it. Read only during the call.
+    const std::vector<FractureLine>* fractures = nullptr;
 };
 
 struct PlateGeometry {
@@ -62,8 +66,10 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
 // middle; empty when the baseline crosses no span.
 std::optional<float> gapCentringShift(const PlateSpec& plate, const Baseline& baseline);
 
-// The fit of a built plate, as computePlate measures it (for timing it alone).
+// The fit of a built plate, as computePlate measures it (for timing it alone);
+// with a fracture line (and its index in the plan), its holes on each side.
 Fit measurePlateFit(const Surface& surface, const Catalog& catalog, const PlateSpec& plate,
-                    const Implant& implant, const Baseline& baseline);
+                    const Implant& implant, const Baseline& baseline, const FractureLine* fracture = nullptr,
+                    int fractureIndex = 0);
 
 } // namespace platefit

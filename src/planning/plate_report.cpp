@@ -63,13 +63,18 @@ json bridgesJson(const Fit& fit)
 
 json fitJson(const Fit& fit)
 {
-    return {{"max_gap_mm", fit.maxGapMm},
-            {"mean_gap_mm", fit.meanGapMm},
-            {"max_penetration_mm", fit.maxPenetrationMm},
-            {"area_within_0_5mm", fit.areaWithin05},
-            {"area_within_1_5mm", fit.areaWithin15},
-            {"verdict", verdictName(fit.verdict)},
-            {"reasons", fit.reasons}};
+    json entry = {{"max_gap_mm", fit.maxGapMm},
+                  {"mean_gap_mm", fit.meanGapMm},
+                  {"max_penetration_mm", fit.maxPenetrationMm},
+                  {"area_within_0_5mm", fit.areaWithin05},
+                  {"area_within_1_5mm", fit.areaWithin15},
+                  {"verdict", verdictName(fit.verdict)},
+                  {"reasons", fit.reasons}};
+    // Only a plate across a fracture line has sides: [left, right] (fracture.h).
+    if (fit.fracture) {
+        entry["holes_per_side"] = json::array({fit.fracture->left, fit.fracture->right});
+    }
+    return entry;
 }
 
 } // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 namespace platefit {
 
@@ -16,17 +17,23 @@ std::string number(float value, const char* unit, int decimals)
     return text;
 }
 
-// "23°, over 15°": as few decimals as tell the measure from its limit (one
-// below 10), so a bend just over the limit does not read "15°, over 15°".
-std::string overLimit(float value, float limit, const char* unit)
+// "23°": as few decimals as tell the measure from its limit (one below 10), so
+// a bend just over the limit does not read "15°, over 15°".
+std::string apartFrom(float value, float limit, const char* unit)
 {
     int decimals = value < 10.0f ? 1 : 0;
     while (decimals < 3 && number(value, unit, decimals) == number(limit, unit, decimals)) {
         ++decimals;
     }
+    return number(value, unit, decimals);
+}
+
+// "23°, over 15°".
+std::string overLimit(float value, float limit, const char* unit)
+{
     char limitText[32];
     std::snprintf(limitText, sizeof limitText, "%g%s", double(limit), unit);
-    return number(value, unit, decimals) + ", over " + limitText;
+    return apartFrom(value, limit, unit) + ", over " + limitText;
 }
 
 using Rule = void (*)(const Fit&, const FitThresholds&, std::vector<FitFinding>&);
@@ -77,11 +84,40 @@ void penetrationRule(const Fit& fit, const FitThresholds& t, std::vector<FitFind
     }
 }
 
+// Screws in each fragment, and holes kept clear of the line.
+void fractureRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>& findings)
+{
+    if (!fit.fracture) {
+        return;
+    }
+    const FractureSides& sides = *fit.fracture;
+    const std::string fracture = "fracture " + std::to_string(sides.line + 1);
+    for (const auto& [count, side] : {std::pair{sides.left, "left"}, std::pair{sides.right, "right"}}) {
+        if (count < t.minScrewsPerSide) {
+            findings.push_back(
+                {Verdict::Check, std::to_string(count) + (count == 1 ? " screw " : " screws ") + side +
+                                     " of " + fracture + ", needs " + std::to_string(t.minScrewsPerSide)});
+        }
+    }
+    for (std::size_t i = 0; i < sides.side.size() && i < sides.clearanceMm.size(); ++i) {
+        const float clearance = sides.clearanceMm[i];
+        if (sides.side[i] == 0 || !(clearance < t.minHoleToFracture)) {
+            continue;
+        }
+        const std::string hole = "hole " + std::to_string(i + 1);
+        findings.push_back(
+            {Verdict::Check,
+             clearance <= 0.0f
+                 ? fracture + " runs through " + hole
+                 : hole + " is " + apartFrom(clearance, t.minHoleToFracture, " mm") + " from " + fracture});
+    }
+}
+
 } // namespace
 
 std::vector<FitFinding> judgeFit(const Fit& fit, const FitThresholds& thresholds)
 {
-    const Rule rules[] = {bendRule, holeRule, penetrationRule, gapRule};
+    const Rule rules[] = {bendRule, holeRule, penetrationRule, gapRule, fractureRule};
     std::vector<FitFinding> findings;
     for (const Rule& rule : rules) {
         rule(fit, thresholds, findings);

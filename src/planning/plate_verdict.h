@@ -1,7 +1,7 @@
 // The fit's verdict: a list of rules, each comparing one measure of the fit
 // with the catalog's thresholds and saying how bad it is and why. The worst
-// finding is the verdict; the sentences are its reasons. A new measure (screws
-// on each side of a fracture line) is one more rule.
+// finding is the verdict; the sentences are its reasons. Screws on each side
+// of a fracture line are one rule among them.
 #pragma once
 
 #include <string>

@@ -44,6 +44,9 @@ TEST_CASE("the built-in catalog states the path, fit and screw settings of the d
     CHECK(fit.failBendDeg == doctest::Approx(45.0f));
     CHECK(fit.failPenetration == doctest::Approx(0.3f));
     CHECK(fit.screwBoneMargin == doctest::Approx(0.5f));
+    // Miniplates take two screws in each fragment, none within 2 mm of the fracture.
+    CHECK(fit.minScrewsPerSide == 2);
+    CHECK(fit.minHoleToFracture == doctest::Approx(2.0f));
     for (const PlateSpec& plate : catalog.plates()) {
         CAPTURE(plate.article);
         CHECK(plate.system.name == "Modus 2.0");
@@ -55,9 +58,9 @@ TEST_CASE("the built-in catalog states the path, fit and screw settings of the d
     // them rather than leaving them to the code's fallbacks.
     const nlohmann::json shipped = shippedCatalogJson();
     CHECK(shipped["path"].contains("max_span_mm"));
-    for (const char* key :
-         {"fits_max_gap_mm", "fits_max_bend_deg", "fits_max_penetration_mm", "fail_bend_deg",
-          "fail_penetration_mm", "hole_max_gap_mm", "screw_bone_margin_mm"}) {
+    for (const char* key : {"fits_max_gap_mm", "fits_max_bend_deg", "fits_max_penetration_mm",
+                            "fail_bend_deg", "fail_penetration_mm", "hole_max_gap_mm", "screw_bone_margin_mm",
+                            "min_screws_per_side", "min_hole_to_fracture_mm"}) {
         CAPTURE(key);
         CHECK(shipped["fit"].contains(key));
     }
@@ -90,6 +93,8 @@ TEST_CASE("a catalog without the settings reads with the defaults; every number 
     REQUIRE_MESSAGE(plain.ok(), plain.error());
     CHECK(plain->settings.path.maxSpan == doctest::Approx(10.0f));
     CHECK(plain->settings.fit.fitsMaxGap == doctest::Approx(1.5f));
+    CHECK(plain->settings.fit.minScrewsPerSide == 2);
+    CHECK(plain->settings.fit.minHoleToFracture == doctest::Approx(2.0f));
     CHECK(plain->plates[0].system.screwLengths.size() == 5);
 
     Expected<ParsedCatalog> custom =
@@ -101,6 +106,14 @@ TEST_CASE("a catalog without the settings reads with the defaults; every number 
     CHECK(custom->settings.path.maxSpan == doctest::Approx(4.0f));
     CHECK(custom->settings.fit.fitsMaxGap == doctest::Approx(1.0f));
     CHECK(custom->settings.fit.failBendDeg == doctest::Approx(45.0f));
+    CHECK(custom->settings.fit.minScrewsPerSide == 2);
+
+    Expected<ParsedCatalog> fracture =
+        parseCatalog(catalogText(R"(, "fit": {"min_screws_per_side": 3, "min_hole_to_fracture_mm": 1.5})"),
+                     "fracture.json");
+    REQUIRE(fracture.ok());
+    CHECK(fracture->settings.fit.minScrewsPerSide == 3);
+    CHECK(fracture->settings.fit.minHoleToFracture == doctest::Approx(1.5f));
     CHECK(custom->plates[0].system.name == "S");
     CHECK(custom->plates[0].system.screwLengths == std::vector<float>{3.0f, 9.0f});
     CHECK(custom->plates[0].system.minBendRadius == doctest::Approx(5.0f));
@@ -117,6 +130,13 @@ TEST_CASE("a catalog without the settings reads with the defaults; every number 
          "'fits_max_bend_deg' must be a number from 0 to 180"},
         {catalogText(R"(, "fit": {"fits_max_bend_deg": 50})"), "at least its fits_* limit"},
         {catalogText(R"(, "fit": {"fail_penetration_mm": 0.01})"), "at least its fits_* limit"},
+        {catalogText(R"(, "fit": {"min_screws_per_side": 2.5})"),
+         "'min_screws_per_side' must be a whole number, got 2.5"},
+        {catalogText(R"(, "fit": {"min_screws_per_side": 11})"),
+         "'min_screws_per_side' must be a number from 0 to 10, got 11"},
+        {catalogText(R"(, "fit": {"min_screws_per_side": "two"})"), "'min_screws_per_side' must be a number"},
+        {catalogText(R"(, "fit": {"min_hole_to_fracture_mm": -1})"),
+         "'min_hole_to_fracture_mm' must be a number from 0 to 20, got -1"},
         {catalogText(R"(, "systems": [{"name": "S", "min_bend_radius_mm": 0.1}])"),
          "'min_bend_radius_mm' must be a number from 0.5 to 50"},
         {catalogText(R"(, "systems": [{"name": "S", "screw_lengths_mm": [6, 4]}])"), "ascending order"},

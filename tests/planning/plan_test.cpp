@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "planning/bone_hash.h"
 #include "planning/plan.h"
 
@@ -59,6 +61,14 @@ std::string planText(const std::string& version, const std::string& plate)
 }
 
 const std::string goodPlate = R"({"article": "M-4322", "center": [0, 0, 50], "direction": [1, 0, 0]})";
+
+// A version-2 plan with these fracture lines and one plate with these extra fields.
+std::string fracturePlan(const std::string& fractures, const std::string& plateFields)
+{
+    return R"({"version": 2, "mesh": {"path": "bone.stl"}, "plates": [{"article": "M-4322", )"
+           R"("center": [0, 0, 50], "direction": [1, 0, 0])" +
+           plateFields + R"(}], "fractures": )" + fractures + "}";
+}
 
 std::string loadError(const std::string& name, const std::string& text)
 {
@@ -194,12 +204,74 @@ TEST_CASE("optional fields take their defaults")
     CHECK(plan->plates[0].markers.empty());
 }
 
+TEST_CASE("fracture lines and the line each plate crosses survive saving and loading")
+{
+    const auto folder = freshFolder("fractures");
+    Plan plan = samplePlan(folder / "bone.stl");
+    plan.fractures = {{{{0.5f, -20.25f, 3.0f}, {1.0f, 0.0f, 3.125f}, {2.0f, 20.0f, 2.75f}}},
+                      {{{-7.0f, 1.0f, 0.0f}}}};
+    plan.plates[0].across = 1;
+    const auto path = folder / "plan.json";
+    REQUIRE(savePlan(plan, path).ok());
+    const nlohmann::json written = nlohmann::json::parse(readText(path));
+    CHECK(written["version"] == 2);
+    CHECK(written["fractures"][0]["points"][1] == nlohmann::json::array({1.0, 0.0, 3.125}));
+    CHECK(written["plates"][0]["across"] == 1);
+    CHECK_FALSE(written["plates"][1].contains("across")); // a plate across no line has no field
+
+    const auto loaded = loadPlan(path);
+    REQUIRE_MESSAGE(loaded.ok(), (loaded.ok() ? "" : loaded.error()));
+    REQUIRE(loaded->fractures.size() == 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+        CHECK(loaded->fractures[i].points == plan.fractures[i].points);
+    }
+    CHECK(loaded->plates[0].across == std::optional<int>(1));
+    CHECK_FALSE(loaded->plates[1].across);
+
+    // A plan with no lines still says so: an empty list.
+    plan.fractures.clear();
+    plan.plates[0].across.reset();
+    REQUIRE(savePlan(plan, path).ok());
+    CHECK(nlohmann::json::parse(readText(path))["fractures"] == nlohmann::json::array());
+    CHECK(loadPlan(path)->fractures.empty());
+}
+
+TEST_CASE("a version-1 plan, written before fracture lines, reads with none")
+{
+    const auto path = freshFolder("version_1") / "plan.json";
+    // As platefit wrote them before version 2: no fractures, no across.
+    writeText(path, R"({"format": "platefit-plan", "version": 1,
+        "mesh": {"path": "bone.stl", "hash": "0123456789abcdef", "scale": 1.0, "step": 1,
+                 "all_pieces": false, "space": "LPS"},
+        "plates": [{"article": "M-4322", "center": [1.5, -2.25, 3.0], "direction": [0.0, 1.0, 0.0],
+                    "markers": [{"s": -6.0, "position": [1.0, 2.0, 3.0]}], "method": "walk",
+                    "accuracy": 1.0, "kept": true},
+                   {"article": "M-4138", "center": [10, 20, 30], "direction": [0.6, 0.8, 0.0],
+                    "markers": [], "method": "cascade", "accuracy": 0.5, "kept": false}]})");
+    const auto plan = loadPlan(path);
+    REQUIRE_MESSAGE(plan.ok(), (plan.ok() ? "" : plan.error()));
+    CHECK(plan->fractures.empty());
+    REQUIRE(plan->plates.size() == 2);
+    CHECK(plan->plates[0].center == glm::vec3(1.5f, -2.25f, 3.0f));
+    CHECK(plan->plates[0].markers.size() == 1);
+    CHECK(plan->plates[1].method == BaselineMethod::Cascade);
+    CHECK_FALSE(plan->plates[0].across);
+    CHECK_FALSE(plan->plates[1].across);
+
+    // Saved again, it is a version-2 plan with the same plates.
+    REQUIRE(savePlan(*plan, path).ok());
+    const auto again = loadPlan(path);
+    REQUIRE(again.ok());
+    CHECK(readText(path).find(R"("version": 2)") != std::string::npos);
+    CHECK(again->plates[1].direction == plan->plates[1].direction);
+}
+
 TEST_CASE("bad plan files say what is wrong and where")
 {
     CHECK(loadError("not_json.json", "{\"version\": 1,").find("not valid JSON") != std::string::npos);
     CHECK(loadError("array.json", "[1, 2]").find("must be a JSON object") != std::string::npos);
-    const std::string newer = loadError("newer.json", planText("2", goodPlate));
-    CHECK(newer.find("version 2 is newer") != std::string::npos);
+    const std::string newer = loadError("newer.json", planText("3", goodPlate));
+    CHECK(newer.find("version 3 is newer than this platefit reads (2)") != std::string::npos);
     CHECK(newer.find("update platefit") != std::string::npos);
     // Each bad file and what its message must say (besides naming the file).
     const std::string plate = R"("article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0])";
@@ -243,6 +315,18 @@ TEST_CASE("bad plan files say what is wrong and where")
          "mesh.space must be \"LPS\" or \"RAS\", not \"RAI\""},
         {"bool_iso.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "iso": true}, "plates": []})",
          "mesh.iso must be a number"},
+        {"fractures_object.json", fracturePlan("{}", ""), "fractures must be an array"},
+        {"no_points.json", fracturePlan(R"([{"line": []}])", ""), "fractures[0].points is missing"},
+        {"short_point.json", fracturePlan(R"([{"points": [[0, 0, 0]]}, {"points": [[1, 2]]}])", ""),
+         "fractures[1].points[0] must be an array of 3 numbers"},
+        {"text_across.json", fracturePlan(R"([{"points": [[0, 0, 0]]}])", R"(, "across": "first")"),
+         "plates[0].across must be an integer"},
+        {"negative_across.json", fracturePlan(R"([{"points": [[0, 0, 0]]}])", R"(, "across": -1)"),
+         "plates[0].across must be a fracture's index (0 or more), not -1"},
+        {"across_past.json", fracturePlan(R"([{"points": [[0, 0, 0]]}])", R"(, "across": 1)"),
+         "plates[0].across 1 names no fracture (the plan has 1)"},
+        {"across_none.json", planText("1", "{" + plate + R"(, "across": 0})"),
+         "plates[0].across 0 names no fracture (the plan has 0)"},
     };
     for (const auto& bad : cases) {
         INFO(bad.name);

@@ -15,10 +15,11 @@ const Catalog& builtinCatalog()
     return catalog;
 }
 
-PlateGeometry buildAndCheck(const Surface& surface, const PlannedPlate& planned, bool centreOnGap)
+PlateGeometry buildAndCheck(const Surface& surface, const PlannedPlate& planned, bool centreOnGap,
+                            const std::vector<FractureLine>* fractures)
 {
     PlateGeometry geometry =
-        computePlate(surface, builtinCatalog(), planned, PlateRequest{true, centreOnGap});
+        computePlate(surface, builtinCatalog(), planned, PlateRequest{true, centreOnGap, fractures});
     REQUIRE_MESSAGE(geometry.problem.empty(), geometry.problem);
     REQUIRE(geometry.implant);
     REQUIRE(geometry.fit);

@@ -9,7 +9,9 @@ namespace platefit::test {
 
 const Catalog& builtinCatalog();
 
-// Builds the plate (shell and fit) and checks it; fails the test when it cannot be built.
-PlateGeometry buildAndCheck(const Surface& surface, const PlannedPlate& planned, bool centreOnGap = false);
+// Builds the plate (shell and fit, with the plan's fracture lines when given)
+// and checks it; fails the test when it cannot be built.
+PlateGeometry buildAndCheck(const Surface& surface, const PlannedPlate& planned, bool centreOnGap = false,
+                            const std::vector<FractureLine>* fractures = nullptr);
 
 } // namespace platefit::test

@@ -81,3 +81,35 @@ TEST_CASE("each measure against its threshold, worst first")
     inside.maxPenetrationMm = 0.4f;
     CHECK(judged(inside).verdict == Verdict::DoesNotFit);
 }
+
+TEST_CASE("across a fracture line: screws in each fragment, and holes clear of the line")
+{
+    Fit across = goodFit();
+    // Fracture 2 (index 1): holes 1-3 left of it, hole 4 right; hole 3's rim
+    // 1.96 mm from it, which must not read as the 2 mm limit.
+    across.fracture = FractureSides{1, 3, 1, {1, 1, 1, -1}, {9.0f, 3.0f, 1.96f, 2.5f}};
+    const Fit judgedAcross = judged(across);
+    CHECK(judgedAcross.verdict == Verdict::Check);
+    CHECK(judgedAcross.reasons == std::vector<std::string>{"1 screw right of fracture 2, needs 2",
+                                                           "hole 3 is 1.96 mm from fracture 2"});
+
+    // A hole with no bone is neither counted nor measured, and is the worse finding.
+    across.rings[3] = RingFit{false, 0.0f, 0.0f, std::nullopt};
+    across.fracture = FractureSides{0, 3, 0, {1, 1, 1, 0}, {9.0f, 3.0f, 2.5f, -1.0f}};
+    CHECK(judged(across).verdict == Verdict::DoesNotFit);
+    CHECK(judged(across).reasons ==
+          std::vector<std::string>{"hole 4 has no bone under it", "0 screws right of fracture 1, needs 2"});
+
+    Fit through = goodFit();
+    through.fracture = FractureSides{0, 2, 2, {1, 1, -1, -1}, {8.0f, -0.3f, 4.0f, 10.0f}};
+    CHECK(judged(through).reasons == std::vector<std::string>{"fracture 1 runs through hole 2"});
+
+    // The catalog's limits decide: one screw a side and no distance asked.
+    FitThresholds lenient;
+    lenient.minScrewsPerSide = 1;
+    lenient.minHoleToFracture = 0.0f;
+    Fit fine = goodFit();
+    fine.fracture = FractureSides{0, 3, 1, {1, 1, 1, -1}, {9.0f, 3.0f, 0.2f, 2.5f}};
+    CHECK(judged(fine, lenient).verdict == Verdict::Fits);
+    CHECK(judged(fine).reasons.size() == 2);
+}

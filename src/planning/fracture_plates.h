@@ -1,0 +1,42 @@
+// Plates and fracture lines: a plate placed across a line, the second plate of
+// a pair beside it, and a built plate's holes counted on each side of its line.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "planning/fracture.h"
+#include "planning/plan.h"
+#include "planning/plate_fit.h"
+
+namespace platefit {
+
+// The plan's lines traced on the bone, in plan order; fails when a point of one
+// has no bone near it ("fracture 2: no surface within ...").
+Expected<std::vector<FractureLine>>
+traceFractures(const Surface& surface, const std::vector<PlannedFracture>& fractures, float maxSpan);
+
+// The plate moved onto line `index` (of the plan's lines) at the line's point
+// nearest `near` (its middle when none is given), aimed across the line there
+// (of the two ways across, the one nearer the plate's old direction). Its
+// markers are dropped: they belonged to the old place. Build it with
+// PlateRequest::centreOnGap so that a gap under it lies at its middle. Fails
+// for a line with no direction (one point).
+Expected<PlannedPlate> plateAcross(PlannedPlate plate, const FractureLine& line, int index,
+                                   const std::optional<glm::vec3>& near);
+
+// The second plate of a pair: the same model, kept false, `offset` mm along
+// the line from where `first` crosses it (positive toward the line's last
+// point, negative toward its first), across the line there and turned the way
+// `first` is. Fails when that is past an end of the line.
+Expected<PlannedPlate> parallelPlate(const PlannedPlate& first, const FractureLine& line, int index,
+                                     float offset = kParallelOffsetMm);
+
+// Each hole on bone counted left or right of the line, and every hole's rim
+// distance to it (the hole's centre on the plate's underside, its rim
+// holeDiameter / 2 from there). A line with no direction has no sides: no
+// hole is counted and every one is infinitely far.
+FractureSides holesAroundLine(const FractureLine& line, int index, const Implant& implant,
+                              const std::vector<RingFit>& holes, float holeDiameter);
+
+} // namespace platefit

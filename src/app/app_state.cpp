@@ -54,6 +54,7 @@ void AppState::openBone(Bone bone)
 {
     m_bone = std::move(bone);
     m_kept.clear();
+    m_fractures.clear();
     m_selected.reset();
     m_current = newSlot(m_current.planned.article);
     m_unsaved = false;
@@ -275,7 +276,7 @@ void AppState::makeCurrent(std::size_t index)
     planChanged();
 }
 
-PlanSnapshot AppState::snapshot() const { return {m_bone, m_current, m_kept, m_selected}; }
+PlanSnapshot AppState::snapshot() const { return {m_bone, m_current, m_kept, m_selected, m_fractures}; }
 
 void AppState::restore(PlanSnapshot snapshot)
 {
@@ -283,6 +284,7 @@ void AppState::restore(PlanSnapshot snapshot)
     m_current = std::move(snapshot.current);
     m_kept = std::move(snapshot.kept);
     m_selected = snapshot.selected;
+    m_fractures = std::move(snapshot.fractures);
     // A build handed out for a slot may have been dropped as stale while the
     // plan moved on: whatever is not built is handed out again.
     m_current.submittedRevision = m_current.builtRevision;

@@ -36,13 +36,14 @@ struct PlateSlot {
 // The plan being edited as an undo step keeps it: the bone (its surface shared,
 // so a step at another threshold holds the old surface without a copy) and
 // every plate with its baseline and built shell, so going back rebuilds nothing.
-// A new part of the plan (fracture lines) goes here too, and into snapshot()
-// and restore(); its edits are then undone like any other (EditKind::FractureLine).
+// The plan's fracture lines are here too; their edits (when the viewer draws
+// them) are then undone like any other (EditKind::FractureLine).
 struct PlanSnapshot {
     Bone bone;
     PlateSlot current;
     std::vector<PlateSlot> kept;
     std::optional<std::size_t> selected;
+    std::vector<PlannedFracture> fractures;
 };
 
 // A plate's build handed to the worker: which plate (its id) at which revision.
@@ -152,6 +153,9 @@ private:
     PlateSlot m_current;
     std::vector<PlateSlot> m_kept;
     std::optional<std::size_t> m_selected;
+    // The plan's fracture lines, kept as opened so that saving keeps them (and
+    // the plates' `across` indices into them).
+    std::vector<PlannedFracture> m_fractures;
     int m_nextId = 1;
     // Revisions are never reused, not even by a slot an undo brings back, so a
     // worker result for (id, revision) always belongs to the plate it is matched to.

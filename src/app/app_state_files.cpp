@@ -17,6 +17,7 @@ Plan AppState::toPlan() const
     for (const PlateSlot* slot : placedPlates()) {
         plan.plates.push_back(slot->planned);
     }
+    plan.fractures = m_fractures;
     return plan;
 }
 
@@ -79,6 +80,7 @@ Status AppState::applyPlan(const Plan& plan)
 {
     m_kept.clear();
     m_selected.reset();
+    m_fractures = plan.fractures;
     m_current = newSlot(m_current.planned.article);
     bool haveCurrent = false;
     for (const PlannedPlate& planned : plan.plates) {

@@ -20,6 +20,24 @@ std::optional<float> parseFloat(std::string_view text)
     return value;
 }
 
+// "X,Y,Z": exactly three finite numbers.
+std::optional<glm::vec3> parseVec3(std::string_view text)
+{
+    glm::vec3 result(0.0f);
+    std::string_view rest = text;
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::size_t comma = axis < 2 ? rest.find(',') : std::string_view::npos;
+        const auto parsed = parseFloat(rest.substr(0, comma));
+        if (!parsed || (axis < 2 && comma == std::string_view::npos) ||
+            (axis == 2 && rest.find(',') != std::string_view::npos)) {
+            return std::nullopt;
+        }
+        result[axis] = *parsed;
+        rest = axis < 2 ? rest.substr(comma + 1) : std::string_view();
+    }
+    return result;
+}
+
 } // namespace
 
 Expected<Arguments> Arguments::parse(std::span<const std::string> words, std::span<const OptionSpec> options)
@@ -113,20 +131,35 @@ Expected<glm::vec3> Arguments::vec3(std::string_view name) const
     if (!text) {
         return Error{text.error()};
     }
-    glm::vec3 result(0.0f);
-    std::string_view rest = *text;
-    for (int axis = 0; axis < 3; ++axis) {
-        const std::size_t comma = axis < 2 ? rest.find(',') : std::string_view::npos;
-        const auto parsed = parseFloat(rest.substr(0, comma));
-        if (!parsed || (axis < 2 && comma == std::string_view::npos) ||
-            (axis == 2 && rest.find(',') != std::string_view::npos)) {
-            return fail("--" + std::string(name) + ": expected X,Y,Z (three numbers in mm), got '" + *text +
-                        "'");
-        }
-        result[axis] = *parsed;
-        rest = axis < 2 ? rest.substr(comma + 1) : std::string_view();
+    const auto parsed = parseVec3(*text);
+    if (!parsed) {
+        return fail("--" + std::string(name) + ": expected X,Y,Z (three numbers in mm), got '" + *text + "'");
     }
-    return result;
+    return *parsed;
+}
+
+Expected<std::vector<glm::vec3>> Arguments::points(std::string_view name) const
+{
+    auto text = required(name);
+    if (!text) {
+        return Error{text.error()};
+    }
+    std::vector<glm::vec3> result;
+    std::string_view rest = *text;
+    for (std::size_t index = 1;; ++index) {
+        const std::size_t colon = rest.find(':');
+        const auto parsed = parseVec3(rest.substr(0, colon));
+        if (!parsed) {
+            return fail("--" + std::string(name) + ": point " + std::to_string(index) + " '" +
+                        std::string(rest.substr(0, colon)) +
+                        "' is not X,Y,Z (three numbers in mm); points are separated by ':'");
+        }
+        result.push_back(*parsed);
+        if (colon == std::string_view::npos) {
+            return result;
+        }
+        rest = rest.substr(colon + 1);
+    }
 }
 
 } // namespace platefit

@@ -36,6 +36,8 @@ public:
     Expected<int> integer(std::string_view name, int fallback) const;
     // "X,Y,Z"
     Expected<glm::vec3> vec3(std::string_view name) const;
+    // "X,Y,Z:X,Y,Z[:...]", a polyline of one or more points.
+    Expected<std::vector<glm::vec3>> points(std::string_view name) const;
 
 private:
     std::map<std::string, std::string> m_values; // flags map to ""

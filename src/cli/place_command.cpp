@@ -1,16 +1,21 @@
-// `platefit place`: one plate on a bone surface, with its STL, a JSON report of
-// the geometry and timings, and optionally a plan holding it.
+// `platefit place`: one plate on a bone surface (or, with a fracture line, the
+// plate across it and its parallel partner; place_fracture.h), with its STL, a
+// JSON report of the geometry, fit and timings, and optionally a plan holding it.
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "cli/arguments.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/input_surface.h"
+#include "cli/place_fracture.h"
 #include "geometry/file_io.h"
-#include "geometry/mesh_topology.h"
 #include "geometry/stopwatch.h"
+#include "geometry/tri_mesh.h"
 #include "planning/plan.h"
 #include "planning/plate_pipeline.h"
+#include "planning/plate_report.h"
 
 namespace platefit {
 
@@ -36,9 +41,23 @@ The centre is snapped to the nearest surface point.
   --out PLATE.stl     write the plate (binary STL)
   --json REPORT.json  write a report ('-' for standard output): article, center,
                       normal, direction, baseline [{p, n, s}], rings [{center,
-                      normal, screw_axis, s}], triangles, closed, volume_mm3,
-                      timings_ms; and problem when the plate could not be built
-  --save-plan PLAN    write a plan holding the surface and this plate (kept)
+                      normal, screw_axis, s, ...}], bridges, spans, fit (with
+                      holes_per_side [left, right] across a fracture line),
+                      triangles, closed, volume_mm3, timings_ms; problem when the
+                      plate could not be built
+  --save-plan PLAN    write a plan holding the surface and this plate (kept), and
+                      the fracture line with the plates that cross it
+  --across X,Y,Z:X,Y,Z[:...]
+                      a fracture line (points snapped to the bone, traced on it);
+                      the plate is centred on it where it passes nearest --center
+                      (at its middle without --center), aimed perpendicular to it,
+                      and centred on the gap under it; no --angle
+  --fracture X,Y,Z:X,Y,Z[:...]
+                      a fracture line only recorded: the plate is placed as given
+                      and its holes are counted on each side of the line
+  --parallel MM       a second plate of the same model across the line, MM (5 to
+                      100, negative: toward the line's first point) along it;
+                      --out holds both, the report's "parallel" the second's
 
 exit codes: 0 ok, 2 usage, 3 unreadable input or unwritable output,
             4 placement failed (surface ends, hole, centre far from the surface)
@@ -49,12 +68,12 @@ namespace {
 
 constexpr std::string_view kName = "place";
 
-nlohmann::json vec3Json(const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
-
 struct PlaceRequest {
     SurfaceSource source;
     PlannedPlate plate;
     float angle = 0.0f;
+    bool centreGiven = true; // --center is optional with --across
+    std::optional<FractureRequest> fracture;
 };
 
 Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& catalog)
@@ -68,7 +87,12 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     if (!article) {
         return Error{article.error()};
     }
-    auto center = arguments.vec3("center");
+    auto fracture = readFractureRequest(arguments);
+    if (!fracture) {
+        return Error{fracture.error()};
+    }
+    request.centreGiven = arguments.value("center") || !(*fracture && (*fracture)->placeAcross);
+    auto center = request.centreGiven ? arguments.vec3("center") : Expected<glm::vec3>(glm::vec3(0.0f));
     if (!center) {
         return Error{center.error()};
     }
@@ -103,49 +127,17 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     request.plate.accuracy = *accuracy;
     request.plate.kept = true;
     request.angle = *angle;
+    request.fracture = std::move(*fracture);
     return request;
 }
 
+// One plate's report (plate_report.h) with what only the command knows.
 nlohmann::json reportJson(const PlannedPlate& plate, const PlateGeometry& geometry, const Bone& bone,
                           const nlohmann::json& timings)
 {
-    nlohmann::json baseline = nlohmann::json::array();
-    for (const BaselineSample& sample : geometry.baseline.samples) {
-        baseline.push_back({{"p", vec3Json(sample.p)}, {"n", vec3Json(sample.n)}, {"s", sample.s}});
-    }
-    nlohmann::json report = {
-        {"article", plate.article},
-        {"center", vec3Json(geometry.placement.center)},
-        {"normal", vec3Json(geometry.placement.normal)},
-        {"direction", vec3Json(geometry.placement.direction)},
-        {"angle_deg", angleOfDirection(geometry.placement.normal, geometry.placement.direction)},
-        {"method", methodName(plate.method)},
-        {"accuracy", plate.accuracy},
-        {"baseline", baseline},
-        {"surface_triangles", bone.mesh().triangles.size()},
-        {"timings_ms", timings},
-    };
-    if (!geometry.problem.empty()) {
-        report["problem"] = geometry.problem;
-    }
-    // The plate's fields are there even when it could not be built (no rings, no shell).
-    nlohmann::json rings = nlohmann::json::array();
-    report["triangles"] = 0;
-    report["closed"] = false;
-    report["volume_mm3"] = 0.0;
-    if (geometry.implant) {
-        for (const ImplantRing& ring : geometry.implant->rings) {
-            rings.push_back({{"center", vec3Json(ring.center)},
-                             {"normal", vec3Json(ring.normal)},
-                             {"screw_axis", vec3Json(ring.screwAxis)},
-                             {"s", ring.s}});
-        }
-        const ShellCheck check = checkShell(geometry.implant->shell);
-        report["triangles"] = geometry.implant->shell.triangles.size();
-        report["closed"] = check.closedOutward();
-        report["volume_mm3"] = check.volume;
-    }
-    report["rings"] = rings;
+    nlohmann::json report = plateReport(plate, geometry);
+    report["surface_triangles"] = bone.mesh().triangles.size();
+    report["timings_ms"].update(timings);
     return report;
 }
 
@@ -158,16 +150,44 @@ Status writeReport(const std::string& path, const nlohmann::json& report, CliStr
     return writeFileAtomically(path, report.dump(2) + "\n");
 }
 
-Status savePlatePlan(const std::string& path, const Bone& bone, const PlaceRequest& request,
-                     const PlateGeometry& geometry)
+// The plates to build: the one asked for, or those its fracture line places.
+Expected<FracturePlacement> platesToBuild(const Surface& surface, const Catalog& catalog,
+                                          const PlaceRequest& request)
+{
+    if (!request.fracture) {
+        return FracturePlacement{{}, {}, {{request.plate, false}}};
+    }
+    return placeWithFracture(surface, catalog.path().maxSpan, *request.fracture, request.plate,
+                             request.centreGiven);
+}
+
+// The plates where they were built (snapped, aimed), with the line they cross.
+Status savePlatePlan(const std::string& path, const Bone& bone, const FracturePlacement& placement,
+                     const std::vector<PlateGeometry>& built)
 {
     Plan plan;
     recordBone(plan, bone);
-    PlannedPlate plate = request.plate;
-    plate.center = geometry.placement.center;
-    plate.direction = geometry.placement.direction;
-    plan.plates.push_back(plate);
+    for (std::size_t i = 0; i < built.size(); ++i) {
+        PlannedPlate plate = placement.plates[i].plate;
+        plate.center = built[i].placement.center;
+        plate.direction = built[i].placement.direction;
+        plan.plates.push_back(plate);
+    }
+    if (!placement.lines.empty()) {
+        plan.fractures.push_back(placement.fracture);
+    }
     return savePlan(plan, path);
+}
+
+// ", 2 holes on bone left of fracture 1, 2 right" for a plate across a line.
+std::string sidesNote(const PlateGeometry& geometry)
+{
+    if (!geometry.fit || !geometry.fit->fracture) {
+        return "";
+    }
+    const FractureSides& sides = *geometry.fit->fracture;
+    return ", " + std::to_string(sides.left) + " holes on bone left of fracture " +
+           std::to_string(sides.line + 1) + ", " + std::to_string(sides.right) + " right";
 }
 
 } // namespace
@@ -175,14 +195,11 @@ Status savePlatePlan(const std::string& path, const Bone& bone, const PlaceReque
 int runPlace(std::span<const std::string> words, CliStreams& io)
 {
     const Stopwatch total;
-    const auto arguments = Arguments::parse(words, withSurfaceOptions({{"plate", true},
-                                                                       {"center", true},
-                                                                       {"angle", true},
-                                                                       {"method", true},
-                                                                       {"accuracy", true},
-                                                                       {"out", true},
-                                                                       {"json", true},
-                                                                       {"save-plan", true}}));
+    std::vector<OptionSpec> options{{"plate", true},  {"center", true},   {"angle", true},
+                                    {"method", true}, {"accuracy", true}, {"out", true},
+                                    {"json", true},   {"save-plan", true}};
+    options.insert(options.end(), kFractureOptions.begin(), kFractureOptions.end());
+    const auto arguments = Arguments::parse(words, withSurfaceOptions(options));
     if (!arguments) {
         return usageError(io, kName, arguments.error());
     }
@@ -200,45 +217,73 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     }
     printLoadWarnings(bone->report, io.err);
     // The angle is measured about the normal where the centre lands, so snap first.
-    const auto snapped = placeOnSurface(*bone->surface, request->plate.center, {1.0f, 0.0f, 0.0f});
-    if (!snapped) {
-        return commandError(io, kName, ExitPlacementFailed, snapped.error());
+    if (request->centreGiven) {
+        const auto snapped = placeOnSurface(*bone->surface, request->plate.center, {1.0f, 0.0f, 0.0f});
+        if (!snapped) {
+            return commandError(io, kName, ExitPlacementFailed, snapped.error());
+        }
+        request->plate.center = snapped->center;
+        request->plate.direction = directionFromAngle(snapped->normal, request->angle);
     }
-    request->plate.center = snapped->center;
-    request->plate.direction = directionFromAngle(snapped->normal, request->angle);
-    const PlateGeometry geometry = computePlate(*bone->surface, *catalog, request->plate, true);
+    const auto placement = platesToBuild(*bone->surface, *catalog, *request);
+    if (!placement) {
+        return commandError(io, kName, ExitPlacementFailed, placement.error());
+    }
+    for (const FractureLine& line : placement->lines) {
+        for (const std::string& warning : line.warnings) {
+            io.err << "warning: " << warning << '\n';
+        }
+    }
+    std::vector<PlateGeometry> built;
+    TriMesh shells;
+    for (const PlacePlate& plate : placement->plates) {
+        built.push_back(computePlate(*bone->surface, *catalog, plate.plate,
+                                     PlateRequest{true, plate.centreOnGap, &placement->lines}));
+        if (built.back().implant) {
+            appendMesh(shells, built.back().implant->shell);
+        }
+    }
+    const bool allBuilt =
+        std::all_of(built.begin(), built.end(), [](const PlateGeometry& g) { return g.implant.has_value(); });
+    const PlateGeometry& geometry = built.front();
 
     const Stopwatch writing;
     Status written = Done{};
-    if (const std::string* out = arguments->value("out"); out && geometry.implant) {
-        written = writeStl(*out, geometry.implant->shell);
+    if (const std::string* out = arguments->value("out"); out && allBuilt) {
+        written = writeStl(*out, shells);
     }
-    if (const std::string* plan = arguments->value("save-plan"); plan && written && geometry.implant) {
-        written = savePlatePlan(*plan, *bone, *request, geometry);
+    if (const std::string* plan = arguments->value("save-plan"); plan && written && allBuilt) {
+        written = savePlatePlan(*plan, *bone, *placement, built);
     }
     const double writeMs = writing.elapsedMs();
     if (const std::string* json = arguments->value("json")) {
-        const nlohmann::json timings = {{"load", bone->readMs},
-                                        {"bvh", bone->bvhMs},
-                                        {"snap", geometry.timings.snap},
-                                        {"baseline", geometry.timings.baseline},
-                                        {"implant", geometry.timings.implant},
-                                        {"write", writeMs},
-                                        {"total", total.elapsedMs()}};
-        if (Status status = writeReport(*json, reportJson(request->plate, geometry, *bone, timings), io);
-            !status && written) {
+        const nlohmann::json timings = {
+            {"load", bone->readMs}, {"bvh", bone->bvhMs}, {"write", writeMs}, {"total", total.elapsedMs()}};
+        nlohmann::json report = reportJson(placement->plates[0].plate, geometry, *bone, timings);
+        addFractureReport(report, *placement, built);
+        if (Status status = writeReport(*json, report, io); !status && written) {
             written = status;
         }
     }
-    if (!geometry.problem.empty()) {
-        return commandError(io, kName, ExitPlacementFailed, request->plate.article + ": " + geometry.problem);
+    for (std::size_t i = 0; i < built.size(); ++i) {
+        const std::string name = (i == 0 ? "" : "parallel plate ") + placement->plates[i].plate.article;
+        if (!built[i].problem.empty()) {
+            return commandError(io, kName, ExitPlacementFailed, name + ": " + built[i].problem);
+        }
     }
     if (!written) {
         return commandError(io, kName, ExitBadInput, written.error());
     }
-    io.err << request->plate.article << ": " << geometry.implant->shell.triangles.size() << " triangles, "
-           << geometry.implant->rings.size() << " rings, baseline " << geometry.timings.baseline
-           << " ms, implant " << geometry.timings.implant << " ms\n";
+    for (std::size_t i = 0; i < built.size(); ++i) {
+        const PlateGeometry& plate = built[i];
+        io.err << (i == 0 ? "" : "parallel plate ") << placement->plates[i].plate.article << ": "
+               << plate.implant->shell.triangles.size() << " triangles, " << plate.implant->rings.size()
+               << " rings, baseline " << plate.timings.baseline << " ms, implant " << plate.timings.implant
+               << " ms" << sidesNote(plate) << '\n';
+        if (!plate.warning.empty()) {
+            io.err << "warning: " << plate.warning << '\n';
+        }
+    }
     return ExitOk;
 }
 

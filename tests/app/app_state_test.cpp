@@ -359,4 +359,34 @@ TEST_CASE("a plan records the hash of its bone as it was read, and warns when th
     CHECK(state.toPlan().meshHash == *asRead);
 }
 
+TEST_CASE("a plan's fracture lines stay with it through opening, saving and undo; another bone drops them")
+{
+    auto folder = test::scratchDir("app_state_fractures");
+    Plan plan;
+    recordSurfaceSource(plan, {writePlane(folder), 1.0f, std::nullopt, 1, false}, "");
+    plan.fractures = {{{{0, -20, 0}, {0, 20, 0}}}};
+    PlannedPlate across{"M-4138", {0, 3, 0}, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, true};
+    across.across = 0;
+    plan.plates = {across};
+    REQUIRE(savePlan(plan, folder / "fracture.json").ok());
+
+    AppState state(builtinCatalog());
+    std::string warning;
+    REQUIRE(state.openPlan(folder / "fracture.json", std::nullopt, &warning).ok());
+    REQUIRE(state.savePlan(folder / "saved.json").ok());
+    const auto saved = loadPlan(folder / "saved.json");
+    REQUIRE_MESSAGE(saved.ok(), (saved.ok() ? "" : saved.error()));
+    REQUIRE(saved->fractures.size() == 1);
+    CHECK(saved->fractures[0].points == plan.fractures[0].points);
+    REQUIRE(saved->plates.size() == 1);
+    CHECK(saved->plates[0].across == std::optional<int>(0));
+
+    const PlanSnapshot before = state.snapshot();
+    std::filesystem::create_directories(folder / "other");
+    REQUIRE(state.openBone(writePlane(folder / "other")).ok());
+    CHECK(state.toPlan().fractures.empty());
+    state.restore(before);
+    CHECK(state.toPlan().fractures.size() == 1);
+}
+
 } // namespace platefit

@@ -1,0 +1,140 @@
+// Reading place's fracture options and placing its plates on the line.
+#include "cli/place_fracture.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "planning/fracture_plates.h"
+#include "planning/plate_report.h"
+
+namespace platefit {
+
+namespace {
+
+std::string numberText(float value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", double(value));
+    return text;
+}
+
+Expected<std::vector<glm::vec3>> readPoints(const Arguments& arguments, const char* name)
+{
+    auto points = arguments.points(name);
+    if (!points) {
+        return points;
+    }
+    if (points->size() > kMaxFracturePoints) {
+        return fail("--" + std::string(name) + ": a line of at most " + std::to_string(kMaxFracturePoints) +
+                    " points, got " + std::to_string(points->size()));
+    }
+    for (std::size_t i = 0; i < points->size(); ++i) {
+        for (int axis = 0; axis < 3; ++axis) {
+            if (std::abs((*points)[i][axis]) > kMaxCoordinateMm) {
+                return fail("--" + std::string(name) + ": point " + std::to_string(i + 1) +
+                            ": coordinates must be between -" + numberText(kMaxCoordinateMm) + " and " +
+                            numberText(kMaxCoordinateMm) + " mm, got " + numberText((*points)[i][axis]));
+            }
+        }
+    }
+    if (points->size() < 2) {
+        return fail("--" + std::string(name) + ": a fracture line needs two or more points X,Y,Z:X,Y,Z");
+    }
+    return points;
+}
+
+} // namespace
+
+Expected<std::optional<FractureRequest>> readFractureRequest(const Arguments& arguments)
+{
+    const bool across = arguments.value("across") != nullptr;
+    const bool recorded = arguments.value("fracture") != nullptr;
+    if (across && recorded) {
+        return fail("--across and --fracture both give a fracture line: use one");
+    }
+    if (!across && !recorded) {
+        if (arguments.value("parallel")) {
+            return fail("--parallel places a second plate along a fracture line: give the line with --across "
+                        "or --fracture");
+        }
+        return std::optional<FractureRequest>();
+    }
+    if (across && arguments.value("angle")) {
+        return fail("--angle cannot be used with --across: the plate is aimed across the line");
+    }
+    FractureRequest request;
+    request.placeAcross = across;
+    auto points = readPoints(arguments, across ? "across" : "fracture");
+    if (!points) {
+        return Error{points.error()};
+    }
+    request.points = std::move(*points);
+    if (arguments.value("parallel")) {
+        auto parallel = arguments.number("parallel", 0.0f);
+        if (!parallel) {
+            return Error{parallel.error()};
+        }
+        if (!(std::abs(*parallel) >= kMinParallelMm && std::abs(*parallel) <= kMaxParallelMm)) {
+            return fail("--parallel: the second plate's distance along the line must be " +
+                        numberText(kMinParallelMm) + " to " + numberText(kMaxParallelMm) +
+                        " mm either way (negative: toward the line's first point), got '" +
+                        *arguments.value("parallel") + "'");
+        }
+        request.parallel = *parallel;
+    }
+    return std::optional<FractureRequest>(std::move(request));
+}
+
+Expected<FracturePlacement> placeWithFracture(const Surface& surface, float maxSpan,
+                                              const FractureRequest& request, const PlannedPlate& plate,
+                                              bool centreGiven)
+{
+    auto lines = traceFractures(surface, {PlannedFracture{request.points}}, maxSpan);
+    if (!lines) {
+        return Error{lines.error()};
+    }
+    const FractureLine& line = lines->front();
+    if (!line.hasDirection()) {
+        return fail("fracture 1: its points snap to one point on the bone: give two or more apart");
+    }
+    FracturePlacement placement{PlannedFracture{line.points}, std::move(*lines), {}};
+    PlannedPlate first = plate;
+    first.across = 0;
+    if (request.placeAcross) {
+        const std::optional<glm::vec3> near = centreGiven ? std::optional(plate.center) : std::nullopt;
+        auto placed = plateAcross(plate, placement.lines.front(), 0, near);
+        if (!placed) {
+            return Error{placed.error()};
+        }
+        first = *placed;
+    }
+    placement.plates.push_back({first, request.placeAcross});
+    if (request.parallel) {
+        auto second = parallelPlate(first, placement.lines.front(), 0, *request.parallel);
+        if (!second) {
+            return Error{second.error()};
+        }
+        second->kept = first.kept;
+        placement.plates.push_back({*second, true});
+    }
+    return placement;
+}
+
+void addFractureReport(nlohmann::json& report, const FracturePlacement& placement,
+                       const std::vector<PlateGeometry>& built)
+{
+    if (placement.lines.empty()) {
+        return;
+    }
+    const FractureLine& line = placement.lines.front();
+    nlohmann::json points = nlohmann::json::array();
+    for (const glm::vec3& p : line.points) {
+        points.push_back({p.x, p.y, p.z});
+    }
+    report["fracture"] = {{"points", points}, {"length_mm", line.length()}, {"warnings", line.warnings}};
+    if (built.size() > 1) {
+        report["parallel"] = plateReport(placement.plates[1].plate, built[1]);
+    }
+}
+
+} // namespace platefit

@@ -1,6 +1,7 @@
 // A place on the real skull (../shared/data/skull_yahoo.stl), when it exists.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -36,4 +37,40 @@ TEST_CASE("placing each plate on the skull succeeds with a closed shell")
             CHECK(report["rings"].size() == static_cast<std::size_t>(plate.holes()));
         }
     }
+}
+
+TEST_CASE("a mandibular midline fracture on the skull: the pair of plates across it, two screws a side")
+{
+    const std::filesystem::path skull = std::filesystem::path(PLATEFIT_SHARED_DATA_DIR) / "skull_yahoo.stl";
+    if (!std::filesystem::exists(skull)) {
+        MESSAGE("skipped: " << skull.string() << " is not there");
+        return;
+    }
+    // The skull is mirror-symmetric about x = 0, so a line drawn on the chin in
+    // that plane has its tangent in it and the bone's normal there too: a plate
+    // perpendicular to it runs along x, with its holes two and two either side.
+    const auto run = test::runPlatefit({"place", "--mesh", skull.string(), "--plate", "M-4138", "--across",
+                                        "0,-74,-102:0,-77,-90:0,-78,-80", "--center", "0,-77,-86",
+                                        "--parallel", "-10", "--json", "-"});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    const auto report = nlohmann::json::parse(run.out);
+    const auto centreOf = [](const nlohmann::json& plate) {
+        return glm::vec3(plate["center"][0].get<float>(), plate["center"][1].get<float>(),
+                         plate["center"][2].get<float>());
+    };
+    for (const nlohmann::json* plate : {&report, &report["parallel"]}) {
+        CHECK(std::abs((*plate)["direction"][0].get<float>()) > std::cos(glm::radians(2.0f)));
+        CHECK(std::abs((*plate)["center"][0].get<float>()) < 0.5f);
+        CHECK((*plate)["fit"]["holes_per_side"] == nlohmann::json::array({2, 2}));
+        int negative = 0;
+        for (const auto& ring : (*plate)["rings"]) {
+            negative += ring["center"][0].get<float>() < 0.0f ? 1 : 0;
+        }
+        CHECK(negative == 2);
+    }
+    // 10 mm along the line, toward its first (lower) point: a chord a little shorter.
+    const glm::vec3 apart = centreOf(report["parallel"]) - centreOf(report);
+    CHECK(glm::length(apart) > 9.0f);
+    CHECK(glm::length(apart) <= 10.01f);
+    CHECK(apart.z < -8.0f);
 }

@@ -2,11 +2,13 @@
 // the controls, apply the mouse, draw the scene. Files are opened here so a bad
 // one only ever produces a message.
 #include "app/viewer_app.h"
+#include "geometry/file_io.h"
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <new>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -235,26 +237,35 @@ Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float
         m_pendingOpen = PendingOpen{path, iso}; // drawQuitPrompt asks, then opens it or not
         return Done{};
     }
-    dropSurfaceRequest(); // whatever is opened now supersedes a surface still being built
-    if (isVolumePath(path) && !iso) {
-        return chooseVolumeThreshold(path);
-    }
-    Status status = Done{};
-    if (path.extension() == ".json") {
-        std::string warning;
-        status = m_state.openPlan(path, std::nullopt, &warning);
+    const auto open = [&]() -> Status {
+        dropSurfaceRequest(); // whatever is opened now supersedes a surface still being built
+        if (isVolumePath(path) && !iso) {
+            return chooseVolumeThreshold(path);
+        }
+        Status status = Done{};
+        if (path.extension() == ".json") {
+            std::string warning;
+            status = m_state.openPlan(path, std::nullopt, &warning);
+            if (status) {
+                planOpened(path);
+                reportOpened("opened plan " + path.filename().string(), warning);
+            }
+            return status;
+        }
+        status = m_state.openBone(path, iso, m_rasSurface ? SurfaceSpace::Ras : SurfaceSpace::Lps);
         if (status) {
-            planOpened(path);
-            reportOpened("opened plan " + path.filename().string(), warning);
+            planOpened(std::nullopt);
+            reportOpened("opened " + path.filename().string());
         }
         return status;
+    };
+    // A file too large for the memory there is fails like any bad file: the
+    // state changes only once a file is read whole, so the open plan stays.
+    try {
+        return open();
+    } catch (const std::bad_alloc&) {
+        return fail("not enough memory to open " + quotedPath(path));
     }
-    status = m_state.openBone(path, iso, m_rasSurface ? SurfaceSpace::Ras : SurfaceSpace::Lps);
-    if (status) {
-        planOpened(std::nullopt);
-        reportOpened("opened " + path.filename().string());
-    }
-    return status;
 }
 
 void ViewerApp::boneSurfaceChanged()
@@ -289,7 +300,12 @@ void ViewerApp::planOpened(const std::optional<std::filesystem::path>& planFile,
 
 void ViewerApp::exportPlates()
 {
-    auto exported = m_state.exportPlates(m_exportPath, m_separateFiles);
+    Expected<ExportResult> exported = fail("not enough memory to export to " + quotedPath(m_exportPath));
+    try {
+        exported = m_state.exportPlates(m_exportPath, m_separateFiles);
+    } catch (const std::bad_alloc&) {
+        // exported keeps its message; the old file is untouched (see AtomicFileWriter).
+    }
     if (!exported) {
         report(exported.error(), true);
         return;
@@ -320,7 +336,13 @@ void ViewerApp::keepPlate()
 
 void ViewerApp::savePlan()
 {
-    if (Status s = m_state.savePlan(m_planPath); !s) {
+    Status saved = fail("not enough memory to save " + quotedPath(m_planPath));
+    try {
+        saved = m_state.savePlan(m_planPath);
+    } catch (const std::bad_alloc&) {
+        // saved keeps its message; the plates stay in the viewer.
+    }
+    if (Status s = saved; !s) {
         report(s.error(), true);
     } else {
         report("saved plan " + m_planPath);

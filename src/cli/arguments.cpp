@@ -38,6 +38,17 @@ std::optional<glm::vec3> parseVec3(std::string_view text)
     return result;
 }
 
+// Each of a point's numbers inside range; `what` names the point ("--center").
+Status checkPoint(const std::string& what, const glm::vec3& point, const limits::Range& range)
+{
+    for (int axis = 0; axis < 3; ++axis) {
+        if (Status checked = limits::checkRange(what + " " + "XYZ"[axis], point[axis], range); !checked) {
+            return checked;
+        }
+    }
+    return Done{};
+}
+
 } // namespace
 
 Expected<Arguments> Arguments::parse(std::span<const std::string> words, std::span<const OptionSpec> options)
@@ -97,7 +108,7 @@ Expected<std::string> Arguments::required(std::string_view name) const
     return *text;
 }
 
-Expected<float> Arguments::number(std::string_view name, float fallback) const
+Expected<float> Arguments::number(std::string_view name, float fallback, const limits::Range& range) const
 {
     const std::string* text = value(name);
     if (!text) {
@@ -107,10 +118,13 @@ Expected<float> Arguments::number(std::string_view name, float fallback) const
     if (!parsed) {
         return fail("--" + std::string(name) + ": expected a number, got '" + *text + "'");
     }
+    if (Status checked = limits::checkRange("--" + std::string(name), *parsed, range); !checked) {
+        return Error{checked.error()};
+    }
     return *parsed;
 }
 
-Expected<int> Arguments::integer(std::string_view name, int fallback) const
+Expected<int> Arguments::integer(std::string_view name, int fallback, const limits::Range& range) const
 {
     const std::string* text = value(name);
     if (!text) {
@@ -122,10 +136,13 @@ Expected<int> Arguments::integer(std::string_view name, int fallback) const
     if (error != std::errc() || ptr != end || text->empty()) {
         return fail("--" + std::string(name) + ": expected a whole number, got '" + *text + "'");
     }
+    if (Status checked = limits::checkRange("--" + std::string(name), parsed, range); !checked) {
+        return Error{checked.error()};
+    }
     return parsed;
 }
 
-Expected<glm::vec3> Arguments::vec3(std::string_view name) const
+Expected<glm::vec3> Arguments::vec3(std::string_view name, const limits::Range& range) const
 {
     auto text = required(name);
     if (!text) {
@@ -135,10 +152,13 @@ Expected<glm::vec3> Arguments::vec3(std::string_view name) const
     if (!parsed) {
         return fail("--" + std::string(name) + ": expected X,Y,Z (three numbers in mm), got '" + *text + "'");
     }
+    if (Status checked = checkPoint("--" + std::string(name), *parsed, range); !checked) {
+        return Error{checked.error()};
+    }
     return *parsed;
 }
 
-Expected<std::vector<glm::vec3>> Arguments::points(std::string_view name) const
+Expected<std::vector<glm::vec3>> Arguments::points(std::string_view name, const limits::Range& range) const
 {
     auto text = required(name);
     if (!text) {
@@ -148,11 +168,14 @@ Expected<std::vector<glm::vec3>> Arguments::points(std::string_view name) const
     std::string_view rest = *text;
     for (std::size_t index = 1;; ++index) {
         const std::size_t colon = rest.find(':');
+        const std::string point = "--" + std::string(name) + " point " + std::to_string(index);
         const auto parsed = parseVec3(rest.substr(0, colon));
         if (!parsed) {
-            return fail("--" + std::string(name) + ": point " + std::to_string(index) + " '" +
-                        std::string(rest.substr(0, colon)) +
+            return fail(point + " '" + std::string(rest.substr(0, colon)) +
                         "' is not X,Y,Z (three numbers in mm); points are separated by ':'");
+        }
+        if (Status checked = checkPoint(point, *parsed, range); !checked) {
+            return Error{checked.error()};
         }
         result.push_back(*parsed);
         if (colon == std::string_view::npos) {

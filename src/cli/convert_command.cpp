@@ -27,10 +27,11 @@ surfaces of the same scan.
   --iso VALUE       voxels at or above VALUE are bone; 'bone' is 300 HU and
                     'dense-bone' 700 HU (for CT in Hounsfield units)
   -o, --out FILE    the STL to write
-  --step K          use every K-th voxel along each axis (quick previews; default 1)
+  --step K          use every K-th voxel along each axis (quick previews; 1 to 8,
+                    default 1)
   --all-pieces      keep every piece of the surface (default: only the largest,
                     which drops speckle and loose fragments)
-  --scale S         multiply positions by S
+  --scale S         multiply positions by S (0.001 to 1000)
   --ascii           write ASCII STL instead of binary
   --check           also count the surface's pieces and say whether it is closed
                     (a pass over every edge: seconds on a whole-head CT)
@@ -64,19 +65,19 @@ int runConvert(std::span<const std::string> words, CliStreams& io)
     }
     const auto iso = isoOption(*arguments);
     const auto out = arguments->required("out");
-    const auto step = arguments->integer("step", 1);
-    const auto scale = arguments->number("scale", 1.0f);
+    const auto step = arguments->integer("step", 1, limits::kVoxelStep);
+    const auto scale = arguments->number("scale", 1.0f, limits::kScale);
     if (!iso) {
         return usageError(io, kName, iso.error());
     }
     if (!out) {
         return usageError(io, kName, out.error());
     }
-    if (!step || *step < 1) {
-        return usageError(io, kName, step ? "--step must be 1 or more" : step.error());
+    if (!step) {
+        return usageError(io, kName, step.error());
     }
-    if (!scale || !(*scale > 0.0f)) {
-        return usageError(io, kName, scale ? "--scale must be positive" : scale.error());
+    if (!scale) {
+        return usageError(io, kName, scale.error());
     }
     const std::filesystem::path volume = words[0];
     if (!isVolumePath(volume)) {

@@ -27,17 +27,18 @@ Places one plate on the bone surface in FILE (.stl or .obj, mm) and builds it.
 The centre is snapped to the nearest surface point.
 
   --mesh FILE         the bone surface, or a CT volume (with --iso)
-  --scale S           multiply the surface's coordinates by S (e.g. 1000 for metres)
+  --scale S           multiply the surface's coordinates by S (e.g. 1000 for metres;
+                      0.001 to 1000)
   --ras               the surface file is in RAS (+x right, +y anterior): mirrored in
                       x and y into platefit's LPS (+x the patient's left, +y posterior)
   --iso VALUE         a CT volume's bone threshold: a number, bone (300 HU) or dense-bone
-  --step K            a CT volume's voxel step (default 1)  --all-pieces  keep every piece
+  --step K            a CT volume's voxel step (1 to 8, default 1)  --all-pieces  keep every piece
   --plate ARTICLE     a plate of the catalog (see 'platefit plates')
-  --center X,Y,Z      where the plate's centre should sit, mm
+  --center X,Y,Z      where the plate's centre should sit, mm (each within 10 m)
   --angle DEG         the plate's axis, degrees counter-clockwise about the surface
                       normal from normalize(N x Z) (X when N is along Z); default 0
   --method M          baseline method: walk (default) or cascade
-  --accuracy MM       baseline sample spacing, default 1.0
+  --accuracy MM       baseline sample spacing, 0.1 to 5, default 1.0
   --out PLATE.stl     write the plate (binary STL)
   --json REPORT.json  write a report ('-' for standard output): article, center,
                       normal, direction, baseline [{p, n, s}], rings [{center,
@@ -48,7 +49,8 @@ The centre is snapped to the nearest surface point.
   --save-plan PLAN    write a plan holding the surface and this plate (kept), and
                       the fracture line with the plates that cross it
   --across X,Y,Z:X,Y,Z[:...]
-                      a fracture line (points snapped to the bone, traced on it);
+                      a fracture line (at most 1000 points, each within 10 m;
+                      snapped to the bone and traced on it);
                       the plate is centred on it where it passes nearest --center
                       (at its middle without --center), aimed perpendicular to it,
                       and centred on the gap under it; no --angle
@@ -92,15 +94,16 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
         return Error{fracture.error()};
     }
     request.centreGiven = arguments.value("center") || !(*fracture && (*fracture)->placeAcross);
-    auto center = request.centreGiven ? arguments.vec3("center") : Expected<glm::vec3>(glm::vec3(0.0f));
+    auto center = request.centreGiven ? arguments.vec3("center", limits::kCoordinateMm)
+                                      : Expected<glm::vec3>(glm::vec3(0.0f));
     if (!center) {
         return Error{center.error()};
     }
-    auto angle = arguments.number("angle", 0.0f);
+    auto angle = arguments.number("angle", 0.0f, limits::kAngleDeg);
     if (!angle) {
         return Error{angle.error()};
     }
-    auto accuracy = arguments.number("accuracy", request.plate.accuracy);
+    auto accuracy = arguments.number("accuracy", request.plate.accuracy, limits::kAccuracyMm);
     if (!accuracy) {
         return Error{accuracy.error()};
     }
@@ -110,9 +113,6 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
             known += (known.empty() ? "" : ", ") + plate.article;
         }
         return fail("--plate: unknown plate '" + *article + "' (the catalog has " + known + ")");
-    }
-    if (!(*accuracy > 0.0f)) {
-        return fail("--accuracy must be positive, got '" + *arguments.value("accuracy") + "'");
     }
     if (const std::string* method = arguments.value("method")) {
         const auto parsed = parseMethod(*method);

@@ -2,7 +2,6 @@
 #include "cli/place_fracture.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "planning/fracture_plates.h"
 #include "planning/plate_report.h"
@@ -11,31 +10,16 @@ namespace platefit {
 
 namespace {
 
-std::string numberText(float value)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", double(value));
-    return text;
-}
-
 Expected<std::vector<glm::vec3>> readPoints(const Arguments& arguments, const char* name)
 {
-    auto points = arguments.points(name);
+    auto points = arguments.points(name, limits::kCoordinateMm);
     if (!points) {
         return points;
     }
-    if (points->size() > kMaxFracturePoints) {
-        return fail("--" + std::string(name) + ": a line of at most " + std::to_string(kMaxFracturePoints) +
-                    " points, got " + std::to_string(points->size()));
-    }
-    for (std::size_t i = 0; i < points->size(); ++i) {
-        for (int axis = 0; axis < 3; ++axis) {
-            if (std::abs((*points)[i][axis]) > kMaxCoordinateMm) {
-                return fail("--" + std::string(name) + ": point " + std::to_string(i + 1) +
-                            ": coordinates must be between -" + numberText(kMaxCoordinateMm) + " and " +
-                            numberText(kMaxCoordinateMm) + " mm, got " + numberText((*points)[i][axis]));
-            }
-        }
+    if (points->size() > limits::kMaxFracturePoints) {
+        return fail("--" + std::string(name) + ": a line of at most " +
+                    std::to_string(limits::kMaxFracturePoints) + " points, got " +
+                    std::to_string(points->size()));
     }
     if (points->size() < 2) {
         return fail("--" + std::string(name) + ": a fracture line needs two or more points X,Y,Z:X,Y,Z");
@@ -70,15 +54,16 @@ Expected<std::optional<FractureRequest>> readFractureRequest(const Arguments& ar
     }
     request.points = std::move(*points);
     if (arguments.value("parallel")) {
-        auto parallel = arguments.number("parallel", 0.0f);
+        const limits::Range& range = limits::kParallelMm;
+        auto parallel = arguments.number("parallel", 0.0f, {-range.max, range.max, range.unit});
         if (!parallel) {
             return Error{parallel.error()};
         }
-        if (!(std::abs(*parallel) >= kMinParallelMm && std::abs(*parallel) <= kMaxParallelMm)) {
+        if (!(std::abs(*parallel) >= range.min)) {
             return fail("--parallel: the second plate's distance along the line must be " +
-                        numberText(kMinParallelMm) + " to " + numberText(kMaxParallelMm) +
-                        " mm either way (negative: toward the line's first point), got '" +
-                        *arguments.value("parallel") + "'");
+                        limits::numberText(range.min) + " to " + limits::numberText(range.max) +
+                        " mm either way (negative: toward the line's first point), not " +
+                        limits::numberText(*parallel));
         }
         request.parallel = *parallel;
     }

@@ -21,16 +21,6 @@ namespace platefit {
 inline constexpr std::array<OptionSpec, 3> kFractureOptions{
     {{"across", true}, {"fracture", true}, {"parallel", true}}};
 
-// --parallel: closer than a ring's width the two plates would overlap; farther
-// than this they are not a pair (a mandible's body is about 100 mm long).
-inline constexpr float kMinParallelMm = 5.0f;
-inline constexpr float kMaxParallelMm = 100.0f;
-// Coordinates of a line's points: a skeleton fits in 10 m; past it a number is
-// a unit mistake.
-inline constexpr float kMaxCoordinateMm = 10000.0f;
-// Points of one line: a line drawn a point a millimetre across a whole skull.
-inline constexpr std::size_t kMaxFracturePoints = 1000;
-
 struct FractureRequest {
     std::vector<glm::vec3> points; // as typed
     bool placeAcross = false;      // --across; false for --fracture, which only records the line
@@ -38,7 +28,7 @@ struct FractureRequest {
 };
 
 // Empty when none of the options is given. Fails, naming the option, on a bad
-// point, a number out of range, --across with --fracture, or --parallel
+// point, a number out of range (limits.h), --across with --fracture, or --parallel
 // without a line.
 Expected<std::optional<FractureRequest>> readFractureRequest(const Arguments& arguments);
 

@@ -273,6 +273,10 @@ TEST_CASE("bad plan files say what is wrong and where")
     const std::string newer = loadError("newer.json", planText("3", goodPlate));
     CHECK(newer.find("version 3 is newer than this platefit reads (2)") != std::string::npos);
     CHECK(newer.find("update platefit") != std::string::npos);
+    std::string manyPoints = "[0, 0, 0]";
+    for (int i = 1; i <= 1000; ++i) {
+        manyPoints += ", [" + std::to_string(i % 20) + ", 0, 0]";
+    }
     // Each bad file and what its message must say (besides naming the file).
     const std::string plate = R"("article": "M-4322", "center": [0, 0, 0], "direction": [1, 0, 0])";
     const struct {
@@ -301,9 +305,9 @@ TEST_CASE("bad plan files say what is wrong and where")
         {"bad_marker.json", planText("1", "{" + plate + R"(, "markers": [{"s": 1}]})"),
          "plates[0].markers[0].position is missing"},
         {"bad_scale.json", R"({"version": 1, "mesh": {"path": "a.stl", "scale": -1}, "plates": []})",
-         "mesh.scale must be positive"},
+         "mesh.scale must be between 0.001 and 1000, not -1"},
         {"bad_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 0}, "plates": []})",
-         "mesh.step must be 1 or more"},
+         "mesh.step must be between 1 and 8, not 0"},
         {"half_step.json", R"({"version": 1, "mesh": {"path": "a.nrrd", "step": 1.5}, "plates": []})",
          "mesh.step must be an integer"},
         {"bad_pieces.json",
@@ -325,6 +329,10 @@ TEST_CASE("bad plan files say what is wrong and where")
          "plates[0].across must be a fracture's index (0 or more), not -1"},
         {"across_past.json", fracturePlan(R"([{"points": [[0, 0, 0]]}])", R"(, "across": 1)"),
          "plates[0].across 1 names no fracture (the plan has 1)"},
+        {"far_point.json", fracturePlan(R"([{"points": [[0, 0, 0], [0, 0, 1e6]]}])", ""),
+         "fractures[0].points[1][2] must be between -10000 and 10000 mm, not 1e+06"},
+        {"many_points.json", fracturePlan(R"([{"points": [)" + manyPoints + "]}]", ""),
+         "fractures[0].points has 1001 points, more than a line may have (1000)"},
         {"across_none.json", planText("1", "{" + plate + R"(, "across": 0})"),
          "plates[0].across 0 names no fracture (the plan has 0)"},
     };
@@ -345,7 +353,13 @@ TEST_CASE("a plan that cannot be written says so and leaves no temporary file")
     const Status saved = savePlan(samplePlan(folder / "bone.stl"), path);
     REQUIRE_FALSE(saved.ok());
     CHECK(saved.error().find("plan.json") != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(path.string() + ".partial"));
+    CHECK(std::filesystem::is_empty(folder));
+    // A target that is a folder is refused, and nothing is left beside it.
+    std::filesystem::create_directory(folder / "taken.json");
+    REQUIRE_FALSE(savePlan(samplePlan(folder / "bone.stl"), folder / "taken.json").ok());
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+        CHECK(entry.path().filename() == "taken.json");
+    }
 }
 
 TEST_CASE("a threshold is a number in the plan: 'bone' and 300 give the same file, older text thresholds "

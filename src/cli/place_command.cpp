@@ -9,6 +9,7 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/input_surface.h"
+#include "cli/json_output.h"
 #include "cli/place_fracture.h"
 #include "geometry/file_io.h"
 #include "geometry/stopwatch.h"
@@ -21,7 +22,7 @@ namespace platefit {
 
 std::string_view placeUsage()
 {
-    return R"(usage: platefit place --mesh FILE --plate ARTICLE --center X,Y,Z [options]
+    return R"(usage: platefit place --mesh FILE --plate ARTICLE --center X,Y,Z [--center-on-gap] [options]
 
 Places one plate on the bone surface in FILE (.stl or .obj, mm) and builds it.
 The centre is snapped to the nearest surface point.
@@ -39,14 +40,27 @@ The centre is snapped to the nearest surface point.
                       normal from normalize(N x Z) (X when N is along Z); default 0
   --method M          baseline method: walk (default) or cascade
   --accuracy MM       baseline sample spacing, 0.1 to 5, default 1.0
+  --center-on-gap     slide the plate along its path until the middle of the
+                      widest gap (span) under it lies at the plate's middle
+                      (between its middle holes); with no gap it warns "no gap
+                      under the plate" and places the plate as given
   --out PLATE.stl     write the plate (binary STL)
   --json REPORT.json  write a report ('-' for standard output): article, center,
-                      normal, direction, baseline [{p, n, s}], rings [{center,
-                      normal, screw_axis, s, ...}], bridges, spans, fit (with
-                      holes_per_side [left, right] across a fracture line),
-                      triangles, closed, volume_mm3, timings_ms; problem when the
-                      plate could not be built
-  --save-plan PLAN    write a plan holding the surface and this plate (kept), and
+                      normal, direction, angle_deg, method, accuracy, shift_mm,
+                      baseline [{p, n, s}], rings [{center, normal, screw_axis, s,
+                      on_bone, gap_mm, bone_thickness_mm, screw_mm}], bridges
+                      [{bend_deg, inplane_deg, twist_deg}], spans [{from_s, to_s}],
+                      fit {max_gap_mm, mean_gap_mm, max_penetration_mm,
+                      area_within_0_5mm, area_within_1_5mm, verdict, reasons,
+                      holes_per_side [left, right] across a fracture line},
+                      triangles, closed, volume_mm3, surface_triangles,
+                      timings_ms {load, bvh, snap, baseline, implant, fit, write,
+                      total}; problem when the plate could not be built, warning
+                      when a gap to centre on was asked for and there is none;
+                      with a fracture line, fracture {points, length_mm, warnings}
+                      and parallel (the second plate's report)
+  --save-plan PLAN    write a plan holding the surface and this plate (kept; a
+                      plate centred on a gap keeps its shift along the path), and
                       the fracture line with the plates that cross it
   --across X,Y,Z:X,Y,Z[:...]
                       a fracture line (at most 1000 points, each within 10 m;
@@ -141,15 +155,6 @@ nlohmann::json reportJson(const PlannedPlate& plate, const PlateGeometry& geomet
     return report;
 }
 
-Status writeReport(const std::string& path, const nlohmann::json& report, CliStreams& io)
-{
-    if (path == "-") {
-        io.out << report.dump(2) << '\n';
-        return Done{};
-    }
-    return writeFileAtomically(path, report.dump(2) + "\n");
-}
-
 // The plates to build: the one asked for, or those its fracture line places.
 Expected<FracturePlacement> platesToBuild(const Surface& surface, const Catalog& catalog,
                                           const PlaceRequest& request)
@@ -171,6 +176,7 @@ Status savePlatePlan(const std::string& path, const Bone& bone, const FracturePl
         PlannedPlate plate = placement.plates[i].plate;
         plate.center = built[i].placement.center;
         plate.direction = built[i].placement.direction;
+        plate.shift = built[i].shift;
         plan.plates.push_back(plate);
     }
     if (!placement.lines.empty()) {
@@ -196,8 +202,8 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
 {
     const Stopwatch total;
     std::vector<OptionSpec> options{{"plate", true},  {"center", true},   {"angle", true},
-                                    {"method", true}, {"accuracy", true}, {"out", true},
-                                    {"json", true},   {"save-plan", true}};
+                                    {"method", true}, {"accuracy", true}, {"center-on-gap", false},
+                                    {"out", true},    {"json", true},     {"save-plan", true}};
     options.insert(options.end(), kFractureOptions.begin(), kFractureOptions.end());
     const auto arguments = Arguments::parse(words, withSurfaceOptions(options));
     if (!arguments) {
@@ -231,16 +237,21 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     }
     for (const FractureLine& line : placement->lines) {
         for (const std::string& warning : line.warnings) {
-            io.err << "warning: " << warning << '\n';
+            io.err << "platefit " << kName << ": warning: " << warning << '\n';
         }
     }
     std::vector<PlateGeometry> built;
     TriMesh shells;
     for (const PlacePlate& plate : placement->plates) {
+        const bool centreOnGap = plate.centreOnGap || arguments->flag("center-on-gap");
         built.push_back(computePlate(*bone->surface, *catalog, plate.plate,
-                                     PlateRequest{true, plate.centreOnGap, &placement->lines}));
+                                     PlateRequest{true, centreOnGap, &placement->lines}));
         if (built.back().implant) {
             appendMesh(shells, built.back().implant->shell);
+        }
+        if (!built.back().warning.empty()) {
+            io.err << "platefit " << kName << ": warning: " << (built.size() > 1 ? "parallel plate: " : "")
+                   << built.back().warning << '\n';
         }
     }
     const bool allBuilt =
@@ -261,7 +272,7 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
             {"load", bone->readMs}, {"bvh", bone->bvhMs}, {"write", writeMs}, {"total", total.elapsedMs()}};
         nlohmann::json report = reportJson(placement->plates[0].plate, geometry, *bone, timings);
         addFractureReport(report, *placement, built);
-        if (Status status = writeReport(*json, report, io); !status && written) {
+        if (Status status = writeJsonOutput(*json, report, io); !status && written) {
             written = status;
         }
     }
@@ -278,11 +289,9 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
         const PlateGeometry& plate = built[i];
         io.err << (i == 0 ? "" : "parallel plate ") << placement->plates[i].plate.article << ": "
                << plate.implant->shell.triangles.size() << " triangles, " << plate.implant->rings.size()
-               << " rings, baseline " << plate.timings.baseline << " ms, implant " << plate.timings.implant
-               << " ms" << sidesNote(plate) << '\n';
-        if (!plate.warning.empty()) {
-            io.err << "warning: " << plate.warning << '\n';
-        }
+               << " rings, " << verdictName(plate.fit->verdict) << ", baseline " << plate.timings.baseline
+               << " ms, implant " << plate.timings.implant << " ms, fit " << plate.timings.fit << " ms"
+               << sidesNote(plate) << '\n';
     }
     return ExitOk;
 }

@@ -99,6 +99,10 @@ inline constexpr Range kThreshold{-1e9, 1e9, ""};
 // Arc length of an edited marker along the baseline, mm.
 inline constexpr Range kMarkerArcMm{-1000.0, 1000.0, "mm"};
 
+// How far a plate is slid along its path (Centre on gap), mm: the longest
+// plate is 35 mm and a span at most 10 mm, so a real slide is well within it.
+inline constexpr Range kPlateShiftMm{-100.0, 100.0, "mm"};
+
 // Points of one fracture line (a plan's or --across/--fracture): a point a
 // millimetre across a whole skull is a few hundred.
 inline constexpr std::size_t kMaxFracturePoints = 1000;

@@ -98,11 +98,14 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
     const auto accuracy = reader.inRange(reader.get<float>(value, prefix, "accuracy", defaults.accuracy),
                                          prefix + "accuracy", limits::kAccuracyMm);
     const auto kept = reader.get<bool>(value, prefix, "kept", defaults.kept);
+    const auto shift = reader.inRange(reader.get<float>(value, prefix, "shift_mm", defaults.shift),
+                                      prefix + "shift_mm", limits::kPlateShiftMm);
     // Absent markers read as nullptr: the plate has none.
     const auto markers = reader.get<const json*>(value, prefix, "markers", nullptr);
     // Absent: the plate crosses no fracture line (and every version-1 plate).
     const auto across = reader.get<int>(value, prefix, "across", -1);
-    if (Status status = firstProblem(article, center, direction, method, accuracy, kept, markers, across);
+    if (Status status =
+            firstProblem(article, center, direction, method, accuracy, kept, shift, markers, across);
         !status) {
         return Error{status.error()};
     }
@@ -120,7 +123,7 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
         return reader.problem(prefix + "across",
                               "must be a fracture's index (0 or more), not " + std::to_string(*across));
     }
-    PlannedPlate plate{*article, *center, *direction, {}, *parsedMethod, *accuracy, *kept};
+    PlannedPlate plate{*article, *center, *direction, {}, *parsedMethod, *accuracy, *kept, *shift};
     if (*across >= 0) {
         plate.across = *across;
     }
@@ -276,16 +279,21 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
         for (const EditedMarker& marker : plate.markers) {
             markers.push_back({{"s", marker.s}, {"position", vec3Json(marker.position)}});
         }
-        plates.push_back({{"article", plate.article},
-                          {"center", vec3Json(plate.center)},
-                          {"direction", vec3Json(plate.direction)},
-                          {"markers", markers},
-                          {"method", methodName(plate.method)},
-                          {"accuracy", typedNumber(plate.accuracy)},
-                          {"kept", plate.kept}});
-        if (plate.across) {
-            plates.back()["across"] = *plate.across;
+        json entry = {{"article", plate.article},
+                      {"center", vec3Json(plate.center)},
+                      {"direction", vec3Json(plate.direction)},
+                      {"markers", markers},
+                      {"method", methodName(plate.method)},
+                      {"accuracy", typedNumber(plate.accuracy)},
+                      {"kept", plate.kept}};
+        // Optional, so a plan with no plate slid reads as it did before the field.
+        if (plate.shift != 0.0f) {
+            entry["shift_mm"] = typedNumber(plate.shift);
         }
+        if (plate.across) {
+            entry["across"] = *plate.across;
+        }
+        plates.push_back(std::move(entry));
     }
     json fractures = json::array();
     for (const PlannedFracture& fracture : plan.fractures) {

@@ -20,6 +20,35 @@ std::optional<float> parseFloat(std::string_view text)
     return value;
 }
 
+// "X,Y,Z": exactly three finite numbers.
+std::optional<glm::vec3> parseVec3(std::string_view text)
+{
+    glm::vec3 result(0.0f);
+    std::string_view rest = text;
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::size_t comma = axis < 2 ? rest.find(',') : std::string_view::npos;
+        const auto parsed = parseFloat(rest.substr(0, comma));
+        if (!parsed || (axis < 2 && comma == std::string_view::npos) ||
+            (axis == 2 && rest.find(',') != std::string_view::npos)) {
+            return std::nullopt;
+        }
+        result[axis] = *parsed;
+        rest = axis < 2 ? rest.substr(comma + 1) : std::string_view();
+    }
+    return result;
+}
+
+// Each of a point's numbers inside range; `what` names the point ("--center").
+Status checkPoint(const std::string& what, const glm::vec3& point, const limits::Range& range)
+{
+    for (int axis = 0; axis < 3; ++axis) {
+        if (Status checked = limits::checkRange(what + " " + "XYZ"[axis], point[axis], range); !checked) {
+            return checked;
+        }
+    }
+    return Done{};
+}
+
 } // namespace
 
 Expected<Arguments> Arguments::parse(std::span<const std::string> words, std::span<const OptionSpec> options)
@@ -119,24 +148,41 @@ Expected<glm::vec3> Arguments::vec3(std::string_view name, const limits::Range& 
     if (!text) {
         return Error{text.error()};
     }
-    glm::vec3 result(0.0f);
+    const auto parsed = parseVec3(*text);
+    if (!parsed) {
+        return fail("--" + std::string(name) + ": expected X,Y,Z (three numbers in mm), got '" + *text + "'");
+    }
+    if (Status checked = checkPoint("--" + std::string(name), *parsed, range); !checked) {
+        return Error{checked.error()};
+    }
+    return *parsed;
+}
+
+Expected<std::vector<glm::vec3>> Arguments::points(std::string_view name, const limits::Range& range) const
+{
+    auto text = required(name);
+    if (!text) {
+        return Error{text.error()};
+    }
+    std::vector<glm::vec3> result;
     std::string_view rest = *text;
-    for (int axis = 0; axis < 3; ++axis) {
-        const std::size_t comma = axis < 2 ? rest.find(',') : std::string_view::npos;
-        const auto parsed = parseFloat(rest.substr(0, comma));
-        if (!parsed || (axis < 2 && comma == std::string_view::npos) ||
-            (axis == 2 && rest.find(',') != std::string_view::npos)) {
-            return fail("--" + std::string(name) + ": expected X,Y,Z (three numbers in mm), got '" + *text +
-                        "'");
+    for (std::size_t index = 1;; ++index) {
+        const std::size_t colon = rest.find(':');
+        const std::string point = "--" + std::string(name) + " point " + std::to_string(index);
+        const auto parsed = parseVec3(rest.substr(0, colon));
+        if (!parsed) {
+            return fail(point + " '" + std::string(rest.substr(0, colon)) +
+                        "' is not X,Y,Z (three numbers in mm); points are separated by ':'");
         }
-        if (Status checked = limits::checkRange("--" + std::string(name) + " " + "XYZ"[axis], *parsed, range);
-            !checked) {
+        if (Status checked = checkPoint(point, *parsed, range); !checked) {
             return Error{checked.error()};
         }
-        result[axis] = *parsed;
-        rest = axis < 2 ? rest.substr(comma + 1) : std::string_view();
+        result.push_back(*parsed);
+        if (colon == std::string_view::npos) {
+            return result;
+        }
+        rest = rest.substr(colon + 1);
     }
-    return result;
 }
 
 } // namespace platefit

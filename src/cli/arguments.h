@@ -38,6 +38,8 @@ public:
     Expected<int> integer(std::string_view name, int fallback, const limits::Range& range) const;
     // "X,Y,Z", each number inside range.
     Expected<glm::vec3> vec3(std::string_view name, const limits::Range& range) const;
+    // "X,Y,Z:X,Y,Z[:...]", a polyline of one or more points, each number inside range.
+    Expected<std::vector<glm::vec3>> points(std::string_view name, const limits::Range& range) const;
 
 private:
     std::map<std::string, std::string> m_values; // flags map to ""

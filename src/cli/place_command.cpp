@@ -1,5 +1,8 @@
-// `platefit place`: one plate on a bone surface, with its STL, a JSON report of
-// the geometry and timings, and optionally a plan holding it.
+// `platefit place`: one plate on a bone surface (or, with a fracture line, the
+// plate across it and its parallel partner; place_fracture.h), with its STL, a
+// JSON report of the geometry, fit and timings, and optionally a plan holding it.
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "cli/arguments.h"
@@ -7,8 +10,10 @@
 #include "cli/commands.h"
 #include "cli/input_surface.h"
 #include "cli/json_output.h"
+#include "cli/place_fracture.h"
 #include "geometry/file_io.h"
 #include "geometry/stopwatch.h"
+#include "geometry/tri_mesh.h"
 #include "planning/plan.h"
 #include "planning/plate_pipeline.h"
 #include "planning/plate_report.h"
@@ -46,13 +51,29 @@ The centre is snapped to the nearest surface point.
                       on_bone, gap_mm, bone_thickness_mm, screw_mm}], bridges
                       [{bend_deg, inplane_deg, twist_deg}], spans [{from_s, to_s}],
                       fit {max_gap_mm, mean_gap_mm, max_penetration_mm,
-                      area_within_0_5mm, area_within_1_5mm, verdict, reasons},
+                      area_within_0_5mm, area_within_1_5mm, verdict, reasons,
+                      holes_per_side [left, right] across a fracture line},
                       triangles, closed, volume_mm3, surface_triangles,
                       timings_ms {load, bvh, snap, baseline, implant, fit, write,
                       total}; problem when the plate could not be built, warning
-                      when a gap to centre on was asked for and there is none
+                      when a gap to centre on was asked for and there is none;
+                      with a fracture line, fracture {points, length_mm, warnings}
+                      and parallel (the second plate's report)
   --save-plan PLAN    write a plan holding the surface and this plate (kept; a
-                      plate centred on a gap keeps its shift along the path)
+                      plate centred on a gap keeps its shift along the path), and
+                      the fracture line with the plates that cross it
+  --across X,Y,Z:X,Y,Z[:...]
+                      a fracture line (at most 1000 points, each within 10 m;
+                      snapped to the bone and traced on it);
+                      the plate is centred on it where it passes nearest --center
+                      (at its middle without --center), aimed perpendicular to it,
+                      and centred on the gap under it; no --angle
+  --fracture X,Y,Z:X,Y,Z[:...]
+                      a fracture line only recorded: the plate is placed as given
+                      and its holes are counted on each side of the line
+  --parallel MM       a second plate of the same model across the line, MM (5 to
+                      100, negative: toward the line's first point) along it;
+                      --out holds both, the report's "parallel" the second's
 
 exit codes: 0 ok, 2 usage, 3 unreadable input or unwritable output,
             4 placement failed (surface ends, hole, centre far from the surface)
@@ -67,6 +88,8 @@ struct PlaceRequest {
     SurfaceSource source;
     PlannedPlate plate;
     float angle = 0.0f;
+    bool centreGiven = true; // --center is optional with --across
+    std::optional<FractureRequest> fracture;
 };
 
 Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& catalog)
@@ -80,7 +103,13 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     if (!article) {
         return Error{article.error()};
     }
-    auto center = arguments.vec3("center", limits::kCoordinateMm);
+    auto fracture = readFractureRequest(arguments);
+    if (!fracture) {
+        return Error{fracture.error()};
+    }
+    request.centreGiven = arguments.value("center") || !(*fracture && (*fracture)->placeAcross);
+    auto center = request.centreGiven ? arguments.vec3("center", limits::kCoordinateMm)
+                                      : Expected<glm::vec3>(glm::vec3(0.0f));
     if (!center) {
         return Error{center.error()};
     }
@@ -112,20 +141,59 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     request.plate.accuracy = *accuracy;
     request.plate.kept = true;
     request.angle = *angle;
+    request.fracture = std::move(*fracture);
     return request;
 }
 
-Status savePlatePlan(const std::string& path, const Bone& bone, const PlaceRequest& request,
-                     const PlateGeometry& geometry)
+// One plate's report (plate_report.h) with what only the command knows.
+nlohmann::json reportJson(const PlannedPlate& plate, const PlateGeometry& geometry, const Bone& bone,
+                          const nlohmann::json& timings)
+{
+    nlohmann::json report = plateReport(plate, geometry);
+    report["surface_triangles"] = bone.mesh().triangles.size();
+    report["timings_ms"].update(timings);
+    return report;
+}
+
+// The plates to build: the one asked for, or those its fracture line places.
+Expected<FracturePlacement> platesToBuild(const Surface& surface, const Catalog& catalog,
+                                          const PlaceRequest& request)
+{
+    if (!request.fracture) {
+        return FracturePlacement{{}, {}, {{request.plate, false}}};
+    }
+    return placeWithFracture(surface, catalog.path().maxSpan, *request.fracture, request.plate,
+                             request.centreGiven);
+}
+
+// The plates where they were built (snapped, aimed), with the line they cross.
+Status savePlatePlan(const std::string& path, const Bone& bone, const FracturePlacement& placement,
+                     const std::vector<PlateGeometry>& built)
 {
     Plan plan;
     recordBone(plan, bone);
-    PlannedPlate plate = request.plate;
-    plate.center = geometry.placement.center;
-    plate.direction = geometry.placement.direction;
-    plate.shift = geometry.shift;
-    plan.plates.push_back(plate);
+    for (std::size_t i = 0; i < built.size(); ++i) {
+        PlannedPlate plate = placement.plates[i].plate;
+        plate.center = built[i].placement.center;
+        plate.direction = built[i].placement.direction;
+        plate.shift = built[i].shift;
+        plan.plates.push_back(plate);
+    }
+    if (!placement.lines.empty()) {
+        plan.fractures.push_back(placement.fracture);
+    }
     return savePlan(plan, path);
+}
+
+// ", 2 holes on bone left of fracture 1, 2 right" for a plate across a line.
+std::string sidesNote(const PlateGeometry& geometry)
+{
+    if (!geometry.fit || !geometry.fit->fracture) {
+        return "";
+    }
+    const FractureSides& sides = *geometry.fit->fracture;
+    return ", " + std::to_string(sides.left) + " holes on bone left of fracture " +
+           std::to_string(sides.line + 1) + ", " + std::to_string(sides.right) + " right";
 }
 
 } // namespace
@@ -133,15 +201,11 @@ Status savePlatePlan(const std::string& path, const Bone& bone, const PlaceReque
 int runPlace(std::span<const std::string> words, CliStreams& io)
 {
     const Stopwatch total;
-    const auto arguments = Arguments::parse(words, withSurfaceOptions({{"plate", true},
-                                                                       {"center", true},
-                                                                       {"angle", true},
-                                                                       {"method", true},
-                                                                       {"accuracy", true},
-                                                                       {"center-on-gap", false},
-                                                                       {"out", true},
-                                                                       {"json", true},
-                                                                       {"save-plan", true}}));
+    std::vector<OptionSpec> options{{"plate", true},  {"center", true},   {"angle", true},
+                                    {"method", true}, {"accuracy", true}, {"center-on-gap", false},
+                                    {"out", true},    {"json", true},     {"save-plan", true}};
+    options.insert(options.end(), kFractureOptions.begin(), kFractureOptions.end());
+    const auto arguments = Arguments::parse(words, withSurfaceOptions(options));
     if (!arguments) {
         return usageError(io, kName, arguments.error());
     }
@@ -159,49 +223,76 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     }
     printLoadWarnings(bone->report, io.err);
     // The angle is measured about the normal where the centre lands, so snap first.
-    const auto snapped = placeOnSurface(*bone->surface, request->plate.center, {1.0f, 0.0f, 0.0f});
-    if (!snapped) {
-        return commandError(io, kName, ExitPlacementFailed, snapped.error());
+    if (request->centreGiven) {
+        const auto snapped = placeOnSurface(*bone->surface, request->plate.center, {1.0f, 0.0f, 0.0f});
+        if (!snapped) {
+            return commandError(io, kName, ExitPlacementFailed, snapped.error());
+        }
+        request->plate.center = snapped->center;
+        request->plate.direction = directionFromAngle(snapped->normal, request->angle);
     }
-    request->plate.center = snapped->center;
-    request->plate.direction = directionFromAngle(snapped->normal, request->angle);
-    const PlateGeometry geometry = computePlate(*bone->surface, *catalog, request->plate,
-                                                PlateRequest{true, arguments->flag("center-on-gap")});
-    if (!geometry.warning.empty()) {
-        io.err << "platefit " << kName << ": warning: " << geometry.warning << '\n';
+    const auto placement = platesToBuild(*bone->surface, *catalog, *request);
+    if (!placement) {
+        return commandError(io, kName, ExitPlacementFailed, placement.error());
     }
+    for (const FractureLine& line : placement->lines) {
+        for (const std::string& warning : line.warnings) {
+            io.err << "platefit " << kName << ": warning: " << warning << '\n';
+        }
+    }
+    std::vector<PlateGeometry> built;
+    TriMesh shells;
+    for (const PlacePlate& plate : placement->plates) {
+        const bool centreOnGap = plate.centreOnGap || arguments->flag("center-on-gap");
+        built.push_back(computePlate(*bone->surface, *catalog, plate.plate,
+                                     PlateRequest{true, centreOnGap, &placement->lines}));
+        if (built.back().implant) {
+            appendMesh(shells, built.back().implant->shell);
+        }
+        if (!built.back().warning.empty()) {
+            io.err << "platefit " << kName << ": warning: " << (built.size() > 1 ? "parallel plate: " : "")
+                   << built.back().warning << '\n';
+        }
+    }
+    const bool allBuilt =
+        std::all_of(built.begin(), built.end(), [](const PlateGeometry& g) { return g.implant.has_value(); });
+    const PlateGeometry& geometry = built.front();
 
     const Stopwatch writing;
     Status written = Done{};
-    if (const std::string* out = arguments->value("out"); out && geometry.implant) {
-        written = writeStl(*out, geometry.implant->shell);
+    if (const std::string* out = arguments->value("out"); out && allBuilt) {
+        written = writeStl(*out, shells);
     }
-    if (const std::string* plan = arguments->value("save-plan"); plan && written && geometry.implant) {
-        written = savePlatePlan(*plan, *bone, *request, geometry);
+    if (const std::string* plan = arguments->value("save-plan"); plan && written && allBuilt) {
+        written = savePlatePlan(*plan, *bone, *placement, built);
     }
     const double writeMs = writing.elapsedMs();
     if (const std::string* json = arguments->value("json")) {
-        nlohmann::json report = plateReport(request->plate, geometry);
-        report["surface_triangles"] = bone->mesh().triangles.size();
-        nlohmann::json& timings = report["timings_ms"];
-        timings["load"] = bone->readMs;
-        timings["bvh"] = bone->bvhMs;
-        timings["write"] = writeMs;
-        timings["total"] = total.elapsedMs();
+        const nlohmann::json timings = {
+            {"load", bone->readMs}, {"bvh", bone->bvhMs}, {"write", writeMs}, {"total", total.elapsedMs()}};
+        nlohmann::json report = reportJson(placement->plates[0].plate, geometry, *bone, timings);
+        addFractureReport(report, *placement, built);
         if (Status status = writeJsonOutput(*json, report, io); !status && written) {
             written = status;
         }
     }
-    if (!geometry.problem.empty()) {
-        return commandError(io, kName, ExitPlacementFailed, request->plate.article + ": " + geometry.problem);
+    for (std::size_t i = 0; i < built.size(); ++i) {
+        const std::string name = (i == 0 ? "" : "parallel plate ") + placement->plates[i].plate.article;
+        if (!built[i].problem.empty()) {
+            return commandError(io, kName, ExitPlacementFailed, name + ": " + built[i].problem);
+        }
     }
     if (!written) {
         return commandError(io, kName, ExitBadInput, written.error());
     }
-    io.err << request->plate.article << ": " << geometry.implant->shell.triangles.size() << " triangles, "
-           << geometry.implant->rings.size() << " rings, " << verdictName(geometry.fit->verdict)
-           << ", baseline " << geometry.timings.baseline << " ms, implant " << geometry.timings.implant
-           << " ms, fit " << geometry.timings.fit << " ms\n";
+    for (std::size_t i = 0; i < built.size(); ++i) {
+        const PlateGeometry& plate = built[i];
+        io.err << (i == 0 ? "" : "parallel plate ") << placement->plates[i].plate.article << ": "
+               << plate.implant->shell.triangles.size() << " triangles, " << plate.implant->rings.size()
+               << " rings, " << verdictName(plate.fit->verdict) << ", baseline " << plate.timings.baseline
+               << " ms, implant " << plate.timings.implant << " ms, fit " << plate.timings.fit << " ms"
+               << sidesNote(plate) << '\n';
+    }
     return ExitOk;
 }
 

@@ -103,6 +103,15 @@ inline constexpr Range kMarkerArcMm{-1000.0, 1000.0, "mm"};
 // plate is 35 mm and a span at most 10 mm, so a real slide is well within it.
 inline constexpr Range kPlateShiftMm{-100.0, 100.0, "mm"};
 
+// Points of one fracture line (a plan's or --across/--fracture): a point a
+// millimetre across a whole skull is a few hundred.
+inline constexpr std::size_t kMaxFracturePoints = 1000;
+
+// The parallel plate's distance along the fracture line, either way (--parallel):
+// closer than a ring's width the two plates overlap; farther they are not a pair
+// (a mandible's body is about 100 mm long).
+inline constexpr Range kParallelMm{5.0, 100.0, "mm"};
+
 // A plan's format version, and any other count in a plan.
 inline constexpr Range kSmallInteger{-1e9, 1e9, ""};
 

@@ -1,6 +1,7 @@
 // Plans on disk: JSON with a format version, the bone surface's path (relative
 // to the plan's folder when the surface lies in or below it) and hash, and the
-// plates. Reading checks every field so a damaged file says what is wrong.
+// plates, and the fracture lines they cross (version 2). Reading checks every
+// field so a damaged file says what is wrong.
 #include "planning/plan.h"
 
 #include <charconv>
@@ -101,7 +102,10 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
                                       prefix + "shift_mm", limits::kPlateShiftMm);
     // Absent markers read as nullptr: the plate has none.
     const auto markers = reader.get<const json*>(value, prefix, "markers", nullptr);
-    if (Status status = firstProblem(article, center, direction, method, accuracy, kept, shift, markers);
+    // Absent: the plate crosses no fracture line (and every version-1 plate).
+    const auto across = reader.get<int>(value, prefix, "across", -1);
+    if (Status status =
+            firstProblem(article, center, direction, method, accuracy, kept, shift, markers, across);
         !status) {
         return Error{status.error()};
     }
@@ -115,7 +119,14 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
     if (*markers && !(*markers)->is_array()) {
         return reader.problem(prefix + "markers", "must be an array");
     }
+    if (value.contains("across") && *across < 0) {
+        return reader.problem(prefix + "across",
+                              "must be a fracture's index (0 or more), not " + std::to_string(*across));
+    }
     PlannedPlate plate{*article, *center, *direction, {}, *parsedMethod, *accuracy, *kept, *shift};
+    if (*across >= 0) {
+        plate.across = *across;
+    }
     for (std::size_t i = 0; *markers && i < (*markers)->size(); ++i) {
         auto marker = readMarker(reader, (**markers)[i], prefix + "markers[" + std::to_string(i) + "]");
         if (!marker) {
@@ -124,6 +135,60 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
         plate.markers.push_back(*marker);
     }
     return plate;
+}
+
+Expected<PlannedFracture> readFracture(const JsonFieldReader& reader, const json& value,
+                                       const std::string& where)
+{
+    if (!value.is_object()) {
+        return reader.problem(where, "must be an object {points}");
+    }
+    const auto points = reader.container(value, where + ".", "points", true);
+    if (!points) {
+        return Error{points.error()};
+    }
+    if ((*points)->size() > limits::kMaxFracturePoints) {
+        return reader.problem(where + ".points", "has " + std::to_string((*points)->size()) +
+                                                     " points, more than a line may have (" +
+                                                     std::to_string(limits::kMaxFracturePoints) + ")");
+    }
+    PlannedFracture fracture;
+    for (std::size_t i = 0; i < (*points)->size(); ++i) {
+        const std::string at = where + ".points[" + std::to_string(i) + "]";
+        auto point = reader.inRange(reader.read<glm::vec3>((**points)[i], at), at, limits::kCoordinateMm);
+        if (!point) {
+            return Error{point.error()};
+        }
+        fracture.points.push_back(*point);
+    }
+    return fracture;
+}
+
+// The fracture lines (version 2; none before) and the plates' lines among them.
+Status readFractures(const JsonFieldReader& reader, const json& document, Plan& plan)
+{
+    const json none = json::array();
+    const auto fractures = document.contains("fractures") ? reader.container(document, "", "fractures", true)
+                                                          : Expected<const json*>(&none);
+    if (!fractures) {
+        return Error{fractures.error()};
+    }
+    for (std::size_t i = 0; i < (*fractures)->size(); ++i) {
+        auto fracture = readFracture(reader, (**fractures)[i], "fractures[" + std::to_string(i) + "]");
+        if (!fracture) {
+            return Error{fracture.error()};
+        }
+        plan.fractures.push_back(std::move(*fracture));
+    }
+    for (std::size_t i = 0; i < plan.plates.size(); ++i) {
+        const std::optional<int>& across = plan.plates[i].across;
+        if (across && std::size_t(*across) >= plan.fractures.size()) {
+            return reader.problem("plates[" + std::to_string(i) + "].across",
+                                  std::to_string(*across) + " names no fracture (the plan has " +
+                                      std::to_string(plan.fractures.size()) + ")");
+        }
+    }
+    return Done{};
 }
 
 Expected<Plan> readPlan(const JsonFieldReader& reader, const json& document,
@@ -184,6 +249,9 @@ Expected<Plan> readPlan(const JsonFieldReader& reader, const json& document,
         }
         plan.plates.push_back(*plate);
     }
+    if (Status fractures = readFractures(reader, document, plan); !fractures) {
+        return Error{fractures.error()};
+    }
     return plan;
 }
 
@@ -218,11 +286,22 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
                       {"method", methodName(plate.method)},
                       {"accuracy", typedNumber(plate.accuracy)},
                       {"kept", plate.kept}};
-        // Optional, so a plan with no plate slid reads as before (format 1).
+        // Optional, so a plan with no plate slid reads as it did before the field.
         if (plate.shift != 0.0f) {
             entry["shift_mm"] = typedNumber(plate.shift);
         }
+        if (plate.across) {
+            entry["across"] = *plate.across;
+        }
         plates.push_back(std::move(entry));
+    }
+    json fractures = json::array();
+    for (const PlannedFracture& fracture : plan.fractures) {
+        json points = json::array();
+        for (const glm::vec3& point : fracture.points) {
+            points.push_back(vec3Json(point));
+        }
+        fractures.push_back({{"points", points}});
     }
     json document = {{"format", kFormatName},
                      {"version", Plan::formatVersion},
@@ -233,7 +312,8 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
                        {"step", plan.meshStep},
                        {"all_pieces", plan.meshAllPieces},
                        {"space", spaceName(plan.meshSpace)}}},
-                     {"plates", plates}};
+                     {"plates", plates},
+                     {"fractures", fractures}};
     if (plan.meshIso) {
         document["mesh"]["iso"] = typedNumber(*plan.meshIso);
     }

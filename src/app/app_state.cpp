@@ -318,7 +318,8 @@ std::vector<PlateJobTicket> AppState::takeJobs(bool withCurrent)
     auto want = [&](PlateSlot& slot) {
         if (slot.placed && slot.submittedRevision != slot.revision && hasBone()) {
             slot.submittedRevision = slot.revision;
-            jobs.push_back({slot.id, slot.revision, PlateJob{m_bone.surface, m_catalog, slot.planned}});
+            jobs.push_back(
+                {slot.id, slot.revision, PlateJob{m_bone.surface, m_catalog, slot.planned, tracedFractures()}});
         }
     };
     for (PlateSlot& slot : m_kept) {

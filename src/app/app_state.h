@@ -163,6 +163,15 @@ private:
     // The plan's fracture lines, kept as opened so that saving keeps them (and
     // the plates' `across` indices into them).
     std::vector<PlannedFracture> m_fractures;
+    // Those lines traced on the bone, for the plates' fits: traced again when
+    // the lines or the bone's surface change.
+    struct TracedFractures {
+        const Surface* surface = nullptr;
+        std::vector<PlannedFracture> lines;
+        std::shared_ptr<const std::vector<FractureLine>> traced;
+    };
+    mutable TracedFractures m_traced;
+    const std::shared_ptr<const std::vector<FractureLine>>& tracedFractures() const;
     int m_nextId = 1;
     // Revisions are never reused, not even by a slot an undo brings back, so a
     // worker result for (id, revision) always belongs to the plate it is matched to.

@@ -3,7 +3,9 @@
 #include <utility>
 
 #include "app/app_state.h"
+
 #include "planning/export_plates.h"
+#include "planning/fracture_plates.h"
 #include "planning/plan_frame.h"
 
 namespace platefit {
@@ -110,6 +112,20 @@ std::filesystem::path AppState::defaultExportPath() const
     return bone.parent_path() / (bone.stem().string() + "_plates.stl");
 }
 
+const std::shared_ptr<const std::vector<FractureLine>>& AppState::tracedFractures() const
+{
+    if (!m_traced.traced || m_traced.surface != m_bone.surface.get() || m_traced.lines != m_fractures) {
+        // A line with no bone near a point (a plan opened on another bone) is
+        // left out: its plates then say their screws per side are not counted.
+        auto traced = m_bone.surface ? traceFractures(*m_bone.surface, m_fractures, m_catalog->path().maxSpan)
+                                     : Expected<std::vector<FractureLine>>(std::vector<FractureLine>{});
+        m_traced = {m_bone.surface.get(), m_fractures,
+                    std::make_shared<const std::vector<FractureLine>>(
+                        traced ? std::move(*traced) : std::vector<FractureLine>{})};
+    }
+    return m_traced.traced;
+}
+
 Expected<ExportResult> AppState::exportPlates(const std::filesystem::path& path, bool separate) const
 {
     std::vector<ExportPlate> plates;
@@ -120,7 +136,7 @@ Expected<ExportResult> AppState::exportPlates(const std::filesystem::path& path,
     if (plates.empty()) {
         return fail("no plates to export: place a plate first");
     }
-    return platefit::exportPlates(m_bone, *m_catalog, plates, {path, separate});
+    return platefit::exportPlates(m_bone, *m_catalog, plates, {path, separate}, *tracedFractures());
 }
 
 } // namespace platefit

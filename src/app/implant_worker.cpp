@@ -5,7 +5,8 @@ namespace platefit {
 
 PlateGeometry buildPlateJob(const PlateJob& job)
 {
-    return computePlate(*job.surface, *job.catalog, job.plate, true);
+    return computePlate(*job.surface, *job.catalog, job.plate,
+                        PlateRequest{.buildShell = true, .fractures = job.fractures.get()});
 }
 
 } // namespace platefit

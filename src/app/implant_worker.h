@@ -16,6 +16,9 @@ struct PlateJob {
     std::shared_ptr<const Surface> surface;
     std::shared_ptr<const Catalog> catalog;
     PlannedPlate plate;
+    // The plan's lines traced on the bone: a plate across one counts its holes
+    // on each side of it.
+    std::shared_ptr<const std::vector<FractureLine>> fractures;
 };
 
 PlateGeometry buildPlateJob(const PlateJob& job);

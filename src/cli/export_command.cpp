@@ -102,7 +102,7 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     if (Status checked = checkNotBone(outputs, input->bone.source); !checked) {
         return commandError(io, kName, ExitBadInput, checked.error());
     }
-    const std::vector<BuiltPlate> built = buildPlates(*input->bone.surface, input->catalog, plates);
+    const std::vector<BuiltPlate> built = buildPlates(*input->bone.surface, input->catalog, plates, input->fractures);
     ExportResult exported;
     if (stl) {
         auto written = writePlates(built, *stl);

@@ -3,6 +3,7 @@
 
 #include "cli/input_surface.h"
 #include "planning/export_plates.h"
+#include "planning/fracture_plates.h"
 #include "planning/plan_frame.h"
 
 namespace platefit {
@@ -41,7 +42,11 @@ Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err
         return Error{bone.error()};
     }
     printLoadWarnings(bone->report, err);
-    PlanInput input{std::move(*plan), std::move(*catalog), std::move(*bone), {}};
+    auto fractures = traceFractures(*bone->surface, plan->fractures, catalog->path().maxSpan);
+    if (!fractures) {
+        return fail("plan '" + planPath + "': " + fractures.error());
+    }
+    PlanInput input{std::move(*plan), std::move(*catalog), std::move(*bone), std::move(*fractures), {}};
     for (auto warning :
          {boneChangedWarning(input.plan, input.bone), movePlanIntoLps(input.plan, input.bone)}) {
         if (warning) {

@@ -13,6 +13,7 @@
 #include "geometry/expected.h"
 #include "planning/bone.h"
 #include "planning/catalog.h"
+#include "planning/fracture.h"
 #include "planning/plan.h"
 
 namespace platefit {
@@ -31,6 +32,7 @@ struct PlanInput {
     Plan plan;
     Catalog catalog;
     Bone bone;
+    std::vector<FractureLine> fractures; // the plan's lines traced on the bone, in plan order
     // Printed already as "warning: ..."; kept for a report to show: the bone
     // changed since the plan was saved, the plan was moved into LPS.
     std::vector<std::string> warnings;

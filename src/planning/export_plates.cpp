@@ -60,8 +60,10 @@ Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const Sur
 }
 
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
-                                    const std::vector<ExportPlate>& plates)
+                                    const std::vector<ExportPlate>& plates,
+                                    const std::vector<FractureLine>& fractures)
 {
+    const PlateRequest request{.buildShell = true, .fractures = &fractures};
     std::vector<std::shared_ptr<const PlateGeometry>> geometries(plates.size());
     for (std::size_t i = 0; i < plates.size(); ++i) {
         geometries[i] = plates[i].built;
@@ -74,7 +76,7 @@ std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
         for (std::size_t i = share; i < plates.size(); i += shares) {
             if (!geometries[i]) {
                 geometries[i] = std::make_shared<const PlateGeometry>(
-                    computePlate(bone, catalog, plates[i].planned, true));
+                    computePlate(bone, catalog, plates[i].planned, request));
             }
         }
     });
@@ -137,12 +139,13 @@ Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const 
 }
 
 Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
-                                    const std::vector<ExportPlate>& plates, const ExportOptions& options)
+                                    const std::vector<ExportPlate>& plates, const ExportOptions& options,
+                                    const std::vector<FractureLine>& fractures)
 {
     if (Status checked = checkNotBone(exportPaths(plates, options), bone.source); !checked) {
         return Error{checked.error()};
     }
-    return writePlates(buildPlates(*bone.surface, catalog, plates), options);
+    return writePlates(buildPlates(*bone.surface, catalog, plates, fractures), options);
 }
 
 std::optional<std::string> boneChangedWarning(const Plan& plan, const Bone& bone)

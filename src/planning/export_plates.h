@@ -78,9 +78,11 @@ std::vector<std::filesystem::path> exportPaths(const std::vector<ExportPlate>& p
 Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const SurfaceSource& bone);
 
 // Every plate in plan order: those already built as they are, the others built
-// here (shell and fit).
+// here (shell and fit; a plate across one of the plan's lines, traced by
+// traceFractures, with its holes counted on each side of it).
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
-                                    const std::vector<ExportPlate>& plates);
+                                    const std::vector<ExportPlate>& plates,
+                                    const std::vector<FractureLine>& fractures = {});
 
 // The plates that could not be built, in plan order.
 std::vector<PlateExportFailure> failedPlates(const std::vector<BuiltPlate>& plates);
@@ -91,7 +93,8 @@ Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const 
 
 // checkNotBone on exportPaths, then buildPlates and writePlates.
 Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
-                                    const std::vector<ExportPlate>& plates, const ExportOptions& options);
+                                    const std::vector<ExportPlate>& plates, const ExportOptions& options,
+                                    const std::vector<FractureLine>& fractures = {});
 
 // "'x.stl' has changed since the plan was saved (its hash differs)" when the
 // bone read now is not what the plan was placed on; empty when it is, or when

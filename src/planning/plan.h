@@ -36,6 +36,8 @@ struct PlannedPlate {
 // A fracture line as drawn: its points on the bone, in order (fracture.h traces it).
 struct PlannedFracture {
     std::vector<glm::vec3> points;
+
+    bool operator==(const PlannedFracture&) const = default;
 };
 
 struct Plan {

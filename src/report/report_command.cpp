@@ -76,14 +76,14 @@ ReportBone describeBone(const Plan& plan, const Bone& bone)
 
 // Each plate built once with its fit, as export builds them, and its report's
 // numbers in the document.
-std::vector<BuiltPlate> buildReportPlates(const Plan& plan, const Bone& bone, const Catalog& catalog,
-                                          ReportDocument& document)
+std::vector<BuiltPlate> buildReportPlates(const PlanInput& input, ReportDocument& document)
 {
     std::vector<ExportPlate> plates;
-    for (const PlannedPlate& planned : plan.plates) {
+    for (const PlannedPlate& planned : input.plan.plates) {
         plates.push_back({planned, nullptr});
     }
-    std::vector<BuiltPlate> built = buildPlates(*bone.surface, catalog, plates);
+    const Catalog& catalog = input.catalog;
+    std::vector<BuiltPlate> built = buildPlates(*input.bone.surface, catalog, plates, input.fractures);
     for (const BuiltPlate& plate : built) {
         document.plates.push_back({plate.number, plate.planned, plateReport(plate.planned, *plate.geometry),
                                    catalog.find(plate.planned.article), std::nullopt});
@@ -140,7 +140,7 @@ int runReport(std::span<const std::string> words, CliStreams& io)
                             input->warnings,
                             {},
                             std::string(PlatePictures::legend())};
-    const std::vector<BuiltPlate> built = buildReportPlates(plan, input->bone, input->catalog, document);
+    const std::vector<BuiltPlate> built = buildReportPlates(*input, document);
     const std::vector<PlateExportFailure> failed = failedPlates(built);
     for (const PlateExportFailure& failure : failed) {
         io.err << "platefit report: " << failure.describe() << '\n';

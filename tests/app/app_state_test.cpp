@@ -380,6 +380,15 @@ TEST_CASE("a plan's fracture lines stay with it through opening, saving and undo
     CHECK(saved->fractures[0].points == plan.fractures[0].points);
     REQUIRE(saved->plates.size() == 1);
     CHECK(saved->plates[0].across == std::optional<int>(0));
+    // The worker's build counts the plate's holes against its line: M-4138's
+    // four holes, two either side of x = 0.
+    buildAll(state, true);
+    REQUIRE(state.kept().size() == 1);
+    REQUIRE(state.kept()[0].built);
+    REQUIRE(state.kept()[0].built->fit);
+    REQUIRE(state.kept()[0].built->fit->fracture);
+    CHECK(state.kept()[0].built->fit->fracture->left == 2);
+    CHECK(state.kept()[0].built->fit->fracture->right == 2);
 
     const PlanSnapshot before = state.snapshot();
     std::filesystem::create_directories(folder / "other");

@@ -96,6 +96,17 @@ TEST_CASE("--across on a slot: centred on the line and the gap, perpendicular, t
     CHECK(plan->plates[0].across == std::optional<int>(0));
     CHECK(plan->plates[0].kept);
     CHECK(loadMesh(folder / "plates.stl").ok());
+
+    // The saved plan exported and reported: the plate is counted against its
+    // line there too (the plan's lines are traced again on the bone).
+    const auto exported = runPlatefit({"export", "--plan", (folder / "plan.json").string(), "--json",
+                                       (folder / "export.json").string()});
+    REQUIRE_MESSAGE(exported.code == ExitOk, exported.err);
+    CHECK_FALSE(contains(exported.err, "not among the plan's lines"));
+    const nlohmann::json plates = readJson(folder / "export.json")["plates"];
+    REQUIRE(plates.size() == 1);
+    CHECK(plates[0]["fit"]["holes_per_side"] == nlohmann::json::array({2, 2}));
+    CHECK(plates[0]["fit"]["verdict"] == "fits");
 }
 
 TEST_CASE("--across without --center: the line's middle; a diagonal line gives a diagonal plate")

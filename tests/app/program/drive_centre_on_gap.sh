@@ -12,14 +12,6 @@ viewer=$1 mesh=$2 plate=$3 center=$4 size=$5 button_x=$6 button_y=$7 plan=$8 out
 source "$(dirname "$0")/viewer_session.sh"
 start_viewer "$viewer" "$mesh" --plate "$plate" --center "$center" --angle 0 --size "$size" --view axial
 
-# save_as NAME: Ctrl+S, and the plan kept as OUT_DIR/NAME.json.
-save_as() {
-  sleep 0.3
-  xdotool key ctrl+s
-  wait_until "$plan" test -s "$plan" || exit 1
-  mv "$plan" "$out/$1.json"
-}
-
 rm -f "$plan"
 save_as before
 press g

@@ -12,14 +12,6 @@ viewer=$1 mesh=$2 center=$3 size=$4 x=$5 y=$6 undo_x=$7 undo_y=$8 redo_x=$9 redo
 source "$(dirname "$0")/viewer_session.sh"
 start_viewer "$viewer" "$mesh" --plate M-4138 --center "$center" --angle 0 --size "$size" --view coronal
 
-# save_as NAME: Ctrl+S, and the plan kept as OUT_DIR/NAME.json.
-save_as() {
-  sleep 0.3
-  xdotool key ctrl+s
-  wait_until "$plan" test -s "$plan" || exit 1
-  mv "$plan" "$out/$1.json"
-}
-
 rm -f "$plan"
 save_as start
 

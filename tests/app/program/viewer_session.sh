@@ -1,6 +1,6 @@
 # Sourced by the drive_*.sh scripts: starts the viewer (arguments: its command
 # line) in the background, stops it on exit, and waits for its window.
-# Defines $pid, $window, wait_until (a bounded wait for a condition), wait_for_exit, press,
+# Defines $pid, $window, wait_until (a bounded wait for a condition), wait_for_exit, save_as, press,
 # alt_click and turn_plate; the caller sets $out, the folder for the viewer's log.
 start_viewer() {
   "$@" > "$out/viewer.log" 2>&1 &
@@ -35,6 +35,15 @@ wait_for_exit() {
   done
   echo "timed out waiting for the viewer to exit" >&2
   return 1
+}
+
+# save_as NAME: Ctrl+S, and the plan (the caller's $plan, where the viewer
+# saves) kept as $out/NAME.json.
+save_as() {
+  sleep 0.3
+  xdotool key ctrl+s
+  wait_until "$plan" test -s "$plan" || exit 1
+  mv "$plan" "$out/$1.json"
 }
 
 # press [MODIFIER...] KEY: the keys held down for a few frames. ImGui 1.86 (Debian 12)

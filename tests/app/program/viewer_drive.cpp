@@ -31,6 +31,8 @@ int drive(const std::string& script, const std::string& arguments)
 
 std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
+std::string driveSize() { return std::to_string(driveWidth) + "x" + std::to_string(driveHeight); }
+
 float degreesBetween(glm::vec3 a, glm::vec3 b)
 {
     float cosine = glm::dot(glm::normalize(a), glm::normalize(b));

@@ -27,6 +27,9 @@ int drive(const std::string& script, const std::string& arguments);
 
 std::string quoted(const std::filesystem::path& path);
 
+// The scripts' window size as --size takes it: "1000x700".
+std::string driveSize();
+
 // The angle between two directions, in degrees.
 float degreesBetween(glm::vec3 a, glm::vec3 b);
 

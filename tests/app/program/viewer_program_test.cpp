@@ -197,10 +197,9 @@ TEST_CASE(
     // The FIT section's Centre on gap button at 1000x700 (re-measure it on a
     // screenshot when the panel above it changes).
     const std::string button = "64 339";
-    REQUIRE(test::drive("drive_centre_on_gap.sh", test::quoted(bone) + " M-4320 5,0,0 " +
-                                                      std::to_string(test::driveWidth) + "x" +
-                                                      std::to_string(test::driveHeight) + " " + button + " " +
-                                                      test::quoted(plan) + " " + test::quoted(folder)) == 0);
+    REQUIRE(test::drive("drive_centre_on_gap.sh", test::quoted(bone) + " M-4320 5,0,0 " + test::driveSize() +
+                                                      " " + button + " " + test::quoted(plan) + " " +
+                                                      test::quoted(folder)) == 0);
     auto before = loadPlan(folder / "before.json");
     auto centred = loadPlan(folder / "centred.json");
     auto undone = loadPlan(folder / "undone.json");

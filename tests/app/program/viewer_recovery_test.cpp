@@ -41,8 +41,6 @@ std::string text(const std::filesystem::path& path)
     return *bytes;
 }
 
-std::string size() { return std::to_string(test::driveWidth) + "x" + std::to_string(test::driveHeight); }
-
 std::string pixelArguments(glm::ivec2 p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
 
 } // namespace
@@ -56,7 +54,7 @@ TEST_CASE("three edits undone give back the plan before each; redone, the plan a
     const CoronalBox box(folder);
     const glm::vec3 target{20.0f, -20.0f, 10.0f}; // where the next plate is placed, on the front face
     const std::filesystem::path plan = folder / "box_plan.json"; // the viewer's default path
-    REQUIRE(drive("drive_undo.sh", quoted(box.file) + " 0,-20,0 " + size() + " " +
+    REQUIRE(drive("drive_undo.sh", quoted(box.file) + " 0,-20,0 " + test::driveSize() + " " +
                                        pixelArguments(box.pixel(target)) + " " + pixelArguments(undoButton) +
                                        " " + pixelArguments(redoButton) + " " + quoted(plan) + " " +
                                        quoted(folder)) == 0);
@@ -100,7 +98,7 @@ TEST_CASE(
     const glm::vec3 target{-12.0f, -20.0f, 8.0f};                             // on the front face
     const std::filesystem::path plan = folder / "box_plan.json";              // the viewer's default path
     const std::filesystem::path autosave = folder / "box_plan.autosave.json"; // before a first save
-    REQUIRE(drive("drive_crash_restore.sh", quoted(box.file) + " " + size() + " " +
+    REQUIRE(drive("drive_crash_restore.sh", quoted(box.file) + " " + test::driveSize() + " " +
                                                 pixelArguments(box.pixel(target)) + " " + quoted(autosave) +
                                                 " " + pixelArguments(restoreButton) + " " + quoted(plan) +
                                                 " " + quoted(folder)) == 0);

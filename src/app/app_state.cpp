@@ -55,6 +55,7 @@ void AppState::openBone(Bone bone)
     m_bone = std::move(bone);
     m_kept.clear();
     m_fractures.clear();
+    m_drawnLine.reset();
     m_selected.reset();
     m_current = newSlot(m_current.planned.article);
     m_unsaved = false;
@@ -90,6 +91,14 @@ void AppState::replaceBone(Bone bone)
         resnap(slot);
     }
     resnap(m_current);
+    // The lines follow too, or a point off the new surface would leave every line untraced.
+    for (PlannedFracture& line : m_fractures) {
+        for (glm::vec3& point : line.points) {
+            if (auto hit = m_bone.surface->closestPoint(point)) {
+                point = hit->point;
+            }
+        }
+    }
 }
 
 void AppState::select(std::optional<std::size_t> index)
@@ -131,6 +140,7 @@ Status AppState::placeAt(const glm::vec3& point)
     m_current.planned.direction = placement->direction;
     m_current.planned.markers.clear(); // edits belong to the old position
     m_current.planned.shift = 0.0f;    // the plate's centre is where it was put
+    m_current.planned.across.reset();  // placed here, it crosses no line (placeAcross puts it on one)
     m_current.placed = true;
     edited(m_current);
     return Done{};
@@ -294,7 +304,10 @@ void AppState::makeCurrent(std::size_t index)
     planChanged();
 }
 
-PlanSnapshot AppState::snapshot() const { return {m_bone, m_current, m_kept, m_selected, m_fractures}; }
+PlanSnapshot AppState::snapshot() const
+{
+    return {m_bone, m_current, m_kept, m_selected, m_fractures, m_drawnLine};
+}
 
 void AppState::restore(PlanSnapshot snapshot)
 {
@@ -303,6 +316,7 @@ void AppState::restore(PlanSnapshot snapshot)
     m_kept = std::move(snapshot.kept);
     m_selected = snapshot.selected;
     m_fractures = std::move(snapshot.fractures);
+    m_drawnLine = snapshot.drawnLine;
     // A build handed out for a slot may have been dropped as stale while the
     // plan moved on: whatever is not built is handed out again.
     m_current.submittedRevision = m_current.builtRevision;
@@ -318,8 +332,8 @@ std::vector<PlateJobTicket> AppState::takeJobs(bool withCurrent)
     auto want = [&](PlateSlot& slot) {
         if (slot.placed && slot.submittedRevision != slot.revision && hasBone()) {
             slot.submittedRevision = slot.revision;
-            jobs.push_back(
-                {slot.id, slot.revision, PlateJob{m_bone.surface, m_catalog, slot.planned, tracedFractures()}});
+            jobs.push_back({slot.id, slot.revision,
+                            PlateJob{m_bone.surface, m_catalog, slot.planned, tracedFractures()}});
         }
     };
     for (PlateSlot& slot : m_kept) {

@@ -16,6 +16,7 @@
 #include "geometry/expected.h"
 #include "planning/bone.h"
 #include "planning/export_plates.h"
+#include "planning/fracture.h"
 #include "planning/plan.h"
 #include "planning/plate_pipeline.h"
 
@@ -37,14 +38,15 @@ struct PlateSlot {
 // The plan being edited as an undo step keeps it: the bone (its surface shared,
 // so a step at another threshold holds the old surface without a copy) and
 // every plate with its baseline and built shell, so going back rebuilds nothing.
-// The plan's fracture lines are here too; their edits (when the viewer draws
-// them) are then undone like any other (EditKind::FractureLine).
+// The plan's fracture lines are here too, and the one being drawn, so their
+// edits are undone like any other (EditKind::FractureLine).
 struct PlanSnapshot {
     Bone bone;
     PlateSlot current;
     std::vector<PlateSlot> kept;
     std::optional<std::size_t> selected;
     std::vector<PlannedFracture> fractures;
+    std::optional<std::size_t> drawnLine;
 };
 
 // A plate's build handed to the worker: which plate (its id) at which revision.
@@ -114,6 +116,34 @@ public:
     // A kept plate becomes the current one again; a placed current plate is kept in its stead.
     void makeCurrent(std::size_t index);
 
+    // --- fracture lines (app_state_fractures.cpp)
+    const std::vector<PlannedFracture>& fractures() const { return m_fractures; }
+    // The lines traced on the bone, in plan order; none at all when a point of
+    // one has no bone near it (a plan opened on another bone).
+    const std::vector<FractureLine>& tracedLines() const { return *tracedFractures(); }
+    // The line points are being added to; empty when none is (the next point starts one).
+    std::optional<std::size_t> drawnLine() const { return m_drawnLine; }
+    // Adds a point on the bone to the line being drawn, or starts a new line
+    // with it. Fails, changing nothing, when it has no bone near it, is the
+    // line's last point again, or the line is full (limits::kMaxFracturePoints).
+    Status addFracturePoint(const glm::vec3& point);
+    // The drawn line loses its last point; a line left with none is gone. False when none is drawn.
+    bool removeFracturePoint();
+    // The drawn line is finished (the next point starts another). Fails for a line of one point.
+    Status endFractureLine();
+    // A plate across the line deleted crosses none; those across later lines keep theirs.
+    void removeFracture(std::size_t index);
+    // The nearest line that passes within kFractureReachMm of point; empty when none does.
+    std::optional<std::size_t> fractureNear(const glm::vec3& point) const;
+    // The current plate onto the line at its point nearest `near`, aimed across
+    // it and centred on a gap under it when there is one (see plateAcross).
+    Status placeAcross(std::size_t line, const glm::vec3& near);
+    // The current plate (which crosses a line) is kept and a second one of the
+    // same model placed `offset` mm along the line from it (negative: toward the
+    // line's first point), across the line there. Fails, changing nothing, past
+    // an end of the line.
+    Status addParallelPlate(float offset);
+
     // --- the worker
     // Plates whose shell is wanted and out of date, marked as submitted.
     // The current plate is wanted only when withCurrent (Show plate on).
@@ -154,6 +184,11 @@ private:
     void planChanged();
     PlateSlot* findSlot(int id);
     Status applyPlan(const Plan& plan);
+    // Every plate across one of the lines (an index; all of them when empty) is
+    // measured again: its holes are counted against what the line is now.
+    void linesChanged(std::optional<std::size_t> line);
+    // A line of these points traced on the bone (fails when one has no bone near it).
+    Expected<FractureLine> traceLine(const std::vector<glm::vec3>& points) const;
 
     std::shared_ptr<const Catalog> m_catalog;
     Bone m_bone;
@@ -163,6 +198,7 @@ private:
     // The plan's fracture lines, kept as opened so that saving keeps them (and
     // the plates' `across` indices into them).
     std::vector<PlannedFracture> m_fractures;
+    std::optional<std::size_t> m_drawnLine;
     // Those lines traced on the bone, for the plates' fits: traced again when
     // the lines or the bone's surface change.
     struct TracedFractures {

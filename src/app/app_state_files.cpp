@@ -83,6 +83,7 @@ Status AppState::applyPlan(const Plan& plan)
     m_kept.clear();
     m_selected.reset();
     m_fractures = plan.fractures;
+    m_drawnLine.reset();
     m_current = newSlot(m_current.planned.article);
     bool haveCurrent = false;
     for (const PlannedPlate& planned : plan.plates) {
@@ -120,8 +121,8 @@ const std::shared_ptr<const std::vector<FractureLine>>& AppState::tracedFracture
         auto traced = m_bone.surface ? traceFractures(*m_bone.surface, m_fractures, m_catalog->path().maxSpan)
                                      : Expected<std::vector<FractureLine>>(std::vector<FractureLine>{});
         m_traced = {m_bone.surface.get(), m_fractures,
-                    std::make_shared<const std::vector<FractureLine>>(
-                        traced ? std::move(*traced) : std::vector<FractureLine>{})};
+                    std::make_shared<const std::vector<FractureLine>>(traced ? std::move(*traced)
+                                                                             : std::vector<FractureLine>{})};
     }
     return m_traced.traced;
 }

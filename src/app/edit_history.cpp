@@ -22,6 +22,7 @@ const char* editName(EditKind kind)
     case EditKind::Threshold: return "threshold";
     case EditKind::CentreOnGap: return "centre on gap";
     case EditKind::FractureLine: return "fracture line";
+    case EditKind::Parallel: return "parallel plate";
     }
     return "edit";
 }

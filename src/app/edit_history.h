@@ -26,6 +26,7 @@ enum class EditKind {
     Threshold,    // the bone's surface at another threshold
     CentreOnGap,  // the current plate slid along its path onto the widest gap under it
     FractureLine, // a fracture line drawn, changed or deleted
+    Parallel,     // the current plate kept and the second plate of its pair placed along its line
 };
 
 // How the Undo and Redo buttons name a step: "turn", "marker drag".

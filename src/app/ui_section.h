@@ -1,4 +1,5 @@
-// A titled section of the Controls panel: a grey title over a rule.
+// What the Controls panel's rooms share: a titled section (a grey title over a
+// rule) and a toggle button.
 #pragma once
 
 #include <imgui.h>
@@ -10,6 +11,20 @@ inline void section(const char* title)
     ImGui::Spacing();
     ImGui::TextColored(ImVec4(0.62f, 0.66f, 0.72f, 1.0f), "%s", title);
     ImGui::Separator();
+}
+
+// A button drawn as pressed when active (the Pick/View toggle, the Fracture tool).
+inline bool toggleButton(const char* label, bool active, ImVec2 size)
+{
+    if (active) {
+        ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.72f, 0.55f, 0.20f, 1.0f));
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.08f, 0.08f, 0.08f, 1.0f));
+    }
+    bool pressed = ImGui::Button(label, size);
+    if (active) {
+        ImGui::PopStyleColor(2);
+    }
+    return pressed;
 }
 
 } // namespace platefit

@@ -205,6 +205,7 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     // No clear of the whole window: the renderer clears the 3D view and the
     // opaque panel and status line cover the rest (a software renderer pays per pixel).
     renderScene(screenshot.has_value());
+    drawFractureLines();
     glViewport(0, 0, framebuffer.x, framebuffer.y);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -4,7 +4,7 @@
 // view), viewer_volume.cpp (a CT volume's threshold: VolumeThreshold's glue), viewer_panel.cpp (the
 // Controls panel), viewer_fit_panel.cpp (its FIT section), viewer_overlays.cpp (status line, welcome, file
 // browser), viewer_input.cpp (mouse and keys in the 3D view), viewer_recovery.cpp (undo, redo, autosave and
-// restore).
+// restore), viewer_fractures.cpp (the Fracture tool, plates across a line, the lines drawn over the view).
 #pragma once
 
 #include <algorithm>
@@ -60,8 +60,8 @@ public:
 
     // A file dropped onto the window (called from GLFW's drop callback).
     void dropped(const std::filesystem::path& path) { m_dropped = path; }
-    // A key went down (called from GLFW's key callback): Ctrl shortcuts, Enter, Esc, F and Home run next
-    // frame.
+    // A key went down (called from GLFW's key callback): Ctrl shortcuts, Enter, Esc, Backspace, F and Home
+    // run next frame.
     void keyPressed(int key, int mods);
 
 private:
@@ -162,6 +162,18 @@ private:
     void drawQuitPrompt();
     void drawUndoButtons();
 
+    // viewer_fractures.cpp: fracture lines drawn on the bone and plates placed across them.
+    // The Fracture tool's rows in PLACEMENT: the toggle, the lines' list, Add parallel plate.
+    void drawFractureTool();
+    // The lines in red over the 3D view (no depth test: seen through the bone, as markers are).
+    void drawFractureLines();
+    // An Alt+click on the bone: a point of the line being drawn while the tool is
+    // on; otherwise the plate across a line within reach, or placed where clicked.
+    void pickPoint(const glm::vec3& point);
+    void endFractureLine();     // Enter or a double-click
+    void removeFracturePoint(); // Backspace
+    void addParallelPlate();
+
     // viewer_recovery.cpp
     // An edit of the plan as one undo step (see EditHistory::edit).
     template <class Change> void recordEdit(EditKind kind, Change&& change)
@@ -219,6 +231,10 @@ private:
     bool m_showPlate = true;
     bool m_colourByGap = true; // plates gold to red by their gap to the bone, or plain gold
     bool m_pickToggle = false;
+    bool m_fractureTool = false; // Alt+click adds points to a fracture line
+    std::optional<std::size_t> m_selectedFracture;
+    float m_parallelOffset = kParallelOffsetMm; // Add parallel plate: how far along the line
+    bool m_parallelTowardFirst = false;         // ... and toward which of its ends
     bool m_separateFiles = false;
     bool m_rasSurface = false; // surface files opened are in RAS (--ras, the Open dialog's checkbox)
     std::string m_openPath;

@@ -1,5 +1,6 @@
 // The mouse in the 3D view. Pick mode (Alt held or the Pick toggle): a click
-// sets the centre, the wheel turns the plate, a green marker can be dragged
+// sets the centre (across a fracture line near it), or adds a point to a line
+// with the Fracture tool on; the wheel turns the plate, a green marker can be dragged
 // over the bone. View mode: orbit, pan, zoom toward the cursor, double-click to
 // centre the orbit. Every edit of the plan is one undo step.
 #include <algorithm>
@@ -86,6 +87,10 @@ std::string ViewerApp::mouseHint() const
     if (m_drag == Drag::Marker) {
         return "Dragging a baseline marker over the bone";
     }
+    if (pickMode() && m_fractureTool) {
+        return "Fracture: click the bone to add a point, Enter or double-click ends the line, Backspace "
+               "removes a point";
+    }
     if (pickMode()) {
         char text[160];
         std::snprintf(text, sizeof text,
@@ -110,8 +115,9 @@ void ViewerApp::updateCursor(bool overView)
 
 void ViewerApp::keyPressed(int key, int mods)
 {
-    if ((mods & GLFW_MOD_CONTROL) || key == GLFW_KEY_ENTER || key == GLFW_KEY_ESCAPE || key == GLFW_KEY_F ||
-        key == GLFW_KEY_G || key == GLFW_KEY_HOME) {
+    if ((mods & GLFW_MOD_CONTROL) || key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER ||
+        key == GLFW_KEY_ESCAPE || key == GLFW_KEY_BACKSPACE || key == GLFW_KEY_F || key == GLFW_KEY_G ||
+        key == GLFW_KEY_HOME) {
         m_shortcuts.emplace_back(key, mods);
     }
 }
@@ -126,7 +132,19 @@ void ViewerApp::handleKeys()
     for (auto [key, mods] : keys) {
         const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
         switch (key) {
-        case GLFW_KEY_ENTER: acceptVolumeChoice(); break; // a CT volume's threshold window
+        case GLFW_KEY_ENTER:
+        case GLFW_KEY_KP_ENTER:
+            if (m_threshold.choice()) {
+                acceptVolumeChoice(); // a CT volume's threshold window
+            } else if (m_state.drawnLine()) {
+                endFractureLine();
+            }
+            break;
+        case GLFW_KEY_BACKSPACE:
+            if (!ctrl && m_state.drawnLine()) {
+                removeFracturePoint();
+            }
+            break;
         case GLFW_KEY_ESCAPE: cancelVolumeChoice(); break;
         case GLFW_KEY_F:
             if (!ctrl) {
@@ -173,7 +191,7 @@ void ViewerApp::handleViewInput()
     if (m_drag == Drag::Marker) {
         m_hoveredMarker = m_state.markerSample(m_dragS);
     } else {
-        m_hoveredMarker = over && pickMode() ? markerUnder(pixel) : -1;
+        m_hoveredMarker = over && pickMode() && !m_fractureTool ? markerUnder(pixel) : -1;
     }
 
     if (over && m_drag == Drag::None) {
@@ -182,6 +200,8 @@ void ViewerApp::handleViewInput()
                 m_camera.setPivot(hit->point);
                 report("orbit centred on the bone under the mouse");
             }
+        } else if (ImGui::IsMouseDoubleClicked(0) && m_fractureTool && m_state.drawnLine()) {
+            endFractureLine(); // its first click added the line's last point
         } else if (ImGui::IsMouseClicked(0) && pickMode()) {
             if (m_hoveredMarker >= 0) {
                 m_drag = Drag::Marker;
@@ -190,11 +210,7 @@ void ViewerApp::handleViewInput()
                 m_history.begin(EditKind::MarkerDrag, m_state,
                                 EditHistory::Clock::now()); // one step per drag
             } else if (auto hit = pickAt(pixel)) {
-                Status placed = Done{};
-                recordEdit(EditKind::Place, [&] { placed = m_state.placeAt(hit->point); });
-                if (!placed) {
-                    report(placed.error(), true);
-                }
+                pickPoint(hit->point);
             }
         } else if (ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(2)) {
             m_dragButton = ImGui::IsMouseClicked(0) ? 0 : 2;

@@ -14,20 +14,6 @@
 namespace platefit {
 namespace {
 
-// A button drawn as pressed when active (for the Pick/View toggle).
-bool toggleButton(const char* label, bool active, ImVec2 size)
-{
-    if (active) {
-        ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.72f, 0.55f, 0.20f, 1.0f));
-        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.08f, 0.08f, 0.08f, 1.0f));
-    }
-    bool pressed = ImGui::Button(label, size);
-    if (active) {
-        ImGui::PopStyleColor(2);
-    }
-    return pressed;
-}
-
 enum class PathAction { None, Browse, Act };
 
 // A path field, a browse button ("...") and an optional action button on one row.
@@ -74,6 +60,7 @@ void ViewerApp::drawControls()
     drawUndoButtons();
     drawPlateModels();
     drawPlacement();
+    drawFractureTool();
     drawFit();
     drawKeptList();
     drawViewButtons();
@@ -113,14 +100,24 @@ void ViewerApp::drawPlateModels()
 void ViewerApp::drawPlacement()
 {
     section("PLACEMENT");
-    float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+    const float spacing = ImGui::GetStyle().ItemSpacing.x;
+    float half = (ImGui::GetContentRegionAvail().x - spacing) * 0.5f;
+    float third = (ImGui::GetContentRegionAvail().x - 2.0f * spacing) / 3.0f;
     bool altHeld = ImGui::GetIO().KeyAlt;
-    if (toggleButton("Pick", m_pickToggle || altHeld, ImVec2(half, 0))) {
+    if (toggleButton("Pick", m_pickToggle || altHeld, ImVec2(third, 0))) {
         m_pickToggle = true;
     }
     ImGui::SameLine();
-    if (toggleButton("View", !m_pickToggle && !altHeld, ImVec2(half, 0))) {
+    if (toggleButton("View", !m_pickToggle && !altHeld, ImVec2(third, 0))) {
         m_pickToggle = false;
+    }
+    ImGui::SameLine();
+    if (toggleButton("Fracture", m_fractureTool, ImVec2(third, 0))) {
+        m_fractureTool = !m_fractureTool;
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Fracture tool: Alt+click draws a fracture line on the bone.\n"
+                          "Off, an Alt+click near a line places the plate across it.");
     }
     ImGui::SetNextItemWidth(half);
     ImGui::InputFloat("Wheel step", &m_wheelStep, 1.0f, 5.0f, "%.1f deg");

@@ -1,7 +1,7 @@
 # Sourced by the drive_*.sh scripts: starts the viewer (arguments: its command
 # line) in the background, stops it on exit, and waits for its window.
 # Defines $pid, $window, wait_until (a bounded wait for a condition), wait_for_exit, save_as, press,
-# alt_click and turn_plate; the caller sets $out, the folder for the viewer's log.
+# alt_click, turn_plate, draw_line and click_at; the caller sets $out, the folder for the viewer's log.
 start_viewer() {
   "$@" > "$out/viewer.log" 2>&1 &
   pid=$!
@@ -76,5 +76,23 @@ turn_plate() {
     sleep 0.3
   done
   xdotool keyup alt
+  sleep 0.3
+}
+
+# draw_line X Y [X Y ...]: with the Fracture tool on, an Alt+click at each
+# window pixel in turn (a point of the line each), then Enter ends the line.
+draw_line() {
+  while [ $# -ge 2 ]; do
+    xdotool mousemove --window "$window" "$1" "$2"
+    sleep 0.2
+    alt_click
+    shift 2
+  done
+  press Return
+}
+
+# click_at X Y: a plain click at a window pixel (a panel button).
+click_at() {
+  xdotool mousemove --window "$window" "$1" "$2" click 1
   sleep 0.3
 }

@@ -139,7 +139,8 @@ int runReport(std::span<const std::string> words, CliStreams& io)
                             describeBone(plan, input->bone),
                             input->warnings,
                             {},
-                            std::string(PlatePictures::legend())};
+                            std::string(PlatePictures::legend()),
+                            input->fractures};
     const std::vector<BuiltPlate> built = buildReportPlates(*input, document);
     const std::vector<PlateExportFailure> failed = failedPlates(built);
     for (const PlateExportFailure& failure : failed) {

@@ -1,5 +1,5 @@
 // The report's Markdown: its head (plan, date, version), warnings, the bone,
-// a summary line per plate, then each plate's section (report_plate_section.cpp).
+// the fracture lines, a summary line per plate, then each plate's section (report_plate_section.cpp).
 #include "report/report_document.h"
 
 #include <sstream>
@@ -50,6 +50,34 @@ void boneSection(std::ostream& out, const ReportBone& bone)
         << "| Contents | " << hashText(bone) << " |\n\n";
 }
 
+std::string pointOf(const glm::vec3& p) { return pointText(nlohmann::json::array({p.x, p.y, p.z})); }
+
+void fractureSection(std::ostream& out, const std::vector<FractureLine>& lines)
+{
+    if (lines.empty()) {
+        return;
+    }
+    out << "## Fracture lines\n\nLeft of a line is the left hand of someone standing on the bone and looking "
+           "along it, from its first point toward its last.\n\n"
+        << "| Line | Points | From (mm, LPS) | To (mm, LPS) | Length on the bone | Note |\n"
+        << "|---:|---:|---|---|---:|---|\n";
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const FractureLine& line = lines[i];
+        out << "| " << i + 1 << " | " << line.points.size() << " | ";
+        if (line.points.empty()) {
+            out << "— | — | — | |\n";
+            continue;
+        }
+        std::string notes;
+        for (const std::string& warning : line.warnings) {
+            notes += (notes.empty() ? "" : "; ") + warning;
+        }
+        out << pointOf(line.points.front()) << " | " << pointOf(line.points.back()) << " | "
+            << mmText(line.length()) << " | " << cellText(notes) << " |\n";
+    }
+    out << '\n';
+}
+
 std::string summaryText(const ReportPlate& plate)
 {
     const nlohmann::json& fit = plate.report["fit"];
@@ -80,6 +108,7 @@ std::string reportMarkdown(const ReportDocument& document)
         out << "> **Warning:** " << cellText(warning) << "\n\n";
     }
     boneSection(out, document.bone);
+    fractureSection(out, document.fractures);
     summaryTable(out, document.plates);
     for (const ReportPlate& plate : document.plates) {
         out << plateSection(plate, document.pictureLegend) << '\n';

@@ -1,9 +1,9 @@
 // The report as a surgeon reads it: Markdown with the plan, the bone and how it
 // was read, the date and platefit's version, warnings first, then one section
-// per plate in plan order (its picture, a table of its placement and fit, its
-// bridges and its holes), a plate that could not be built named with why. The
-// numbers are the plate report's JSON (planning/plate_report.h), only written
-// here, never computed again.
+// per plate in plan order (its picture, a table of its placement and fit with
+// its holes on each side of the fracture line it crosses, its bridges and its
+// holes), after the plan's fracture lines when it has some; a plate that could not be built named with why.
+// The numbers are the plate report's JSON (planning/plate_report.h), only written here, never computed again.
 #pragma once
 
 #include <cstddef>
@@ -16,6 +16,7 @@
 
 #include "planning/bone.h"
 #include "planning/catalog.h"
+#include "planning/fracture.h"
 #include "planning/plan.h"
 
 namespace platefit {
@@ -47,7 +48,8 @@ struct ReportDocument {
     // saved, the plan was moved into LPS, the pictures could not be made.
     std::vector<std::string> warnings;
     std::vector<ReportPlate> plates;
-    std::string pictureLegend; // the caption under every picture
+    std::string pictureLegend;           // the caption under every picture
+    std::vector<FractureLine> fractures; // the plan's lines traced on the bone, in plan order
 };
 
 std::string reportMarkdown(const ReportDocument& document);

@@ -61,11 +61,24 @@ void placementRows(std::ostream& out, const ReportPlate& plate)
         << " |\n";
 }
 
-void fitRows(std::ostream& out, const json& report)
+// The holes on bone left and right of the line the plate crosses (fit.holes_per_side).
+void sidesRow(std::ostream& out, const ReportPlate& plate)
 {
+    const json& sides = plate.report["fit"]["holes_per_side"];
+    if (!sides.is_array() || sides.size() != 2 || !plate.planned.across) {
+        return;
+    }
+    out << "| Holes on bone each side of fracture " << *plate.planned.across + 1 << " | "
+        << sides[0].get<int>() << " left, " << sides[1].get<int>() << " right |\n";
+}
+
+void fitRows(std::ostream& out, const ReportPlate& plate)
+{
+    const json& report = plate.report;
     const json& fit = report["fit"];
-    out << "| Verdict | " << cellText(verdictText(fit)) << " |\n"
-        << "| Gap, largest | " << mmText(fit["max_gap_mm"].get<double>()) << " |\n"
+    out << "| Verdict | " << cellText(verdictText(fit)) << " |\n";
+    sidesRow(out, plate);
+    out << "| Gap, largest | " << mmText(fit["max_gap_mm"].get<double>()) << " |\n"
         << "| Gap, mean | " << mmText(fit["mean_gap_mm"].get<double>()) << " |\n"
         << "| Underside within 0.5 mm of the bone | " << percentText(fit["area_within_0_5mm"].get<double>())
         << " |\n"
@@ -139,7 +152,7 @@ std::string plateSection(const ReportPlate& plate, const std::string& pictureLeg
     }
     out << "| Plate " << plate.number << " | |\n|---|---|\n";
     placementRows(out, plate);
-    fitRows(out, report);
+    fitRows(out, plate);
     if (report.contains("warning")) {
         out << "| Note | " << cellText(report["warning"].get<std::string>()) << " |\n";
     }

@@ -1,7 +1,8 @@
 // The report's numbers are the geometry's: on a sphere, a slab and a slotted
 // plane, what the Markdown says of each plate (verdict, gaps, bends, hole
-// positions, bone and screws, spans) is checked against what the shape gives
-// analytically, never against what the report code computed.
+// positions, bone and screws, spans; a fracture line and the holes on each
+// side of it) is checked against what the shape gives analytically, never
+// against what the report code computed.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -132,4 +133,30 @@ TEST_CASE("slot: the hole over a 3 mm slot has no bone, the span is reported, an
         CAPTURE(i);
         CHECK((holes[i][4] == "no bone") == (i == 2));
     }
+}
+
+TEST_CASE("fracture: the report lists the plan's line, and the plate's holes on bone each side of it")
+{
+    // A straight line along +y on a slab's top (normal +z): its left, N x T, is -x.
+    const auto folder = test::scratchDir("report/fracture");
+    const auto path = test::writePlan(folder, test::gridBoxMesh({-40, -20, -6}, {40, 20, 0}, 0.5f),
+                                      {test::plannedPlate("M-4138", {-4, 0, 0}, {1, 0, 0})});
+    auto plan = loadPlan(path);
+    REQUIRE(plan.ok());
+    plan->fractures = {PlannedFracture{{{0, -15, 0}, {0, 15, 0}}}};
+    plan->plates[0].across = 0;
+    REQUIRE(savePlan(*plan, path).ok());
+    const auto run = test::runReport(path, folder / "report.md");
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    const std::string markdown = test::readText(folder / "report.md");
+
+    const auto lines = test::tableRows(markdown, "Line");
+    REQUIRE(lines.size() == 1);
+    CHECK(lines[0][1] == "2");
+    CHECK(test::pointIn(lines[0][2]) == glm::vec3(0, -15, 0));
+    CHECK(test::pointIn(lines[0][3]) == glm::vec3(0, 15, 0));
+    CHECK(test::leadingNumber(lines[0][4]) == doctest::Approx(30.0f).epsilon(0.01));
+    // Holes 6 mm apart about x = -4: at -13, -7 and -1 left of the line, at 5 right of it.
+    const std::string section = test::plateSection(markdown, 1);
+    CHECK(test::rowValue(section, "Holes on bone each side of fracture 1") == "3 left, 1 right");
 }

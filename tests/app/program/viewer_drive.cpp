@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "geometry/file_io.h"
 #include "geometry/mesh_io.h"
 #include "support/synthetic_surfaces.h"
 
@@ -47,11 +48,22 @@ CoronalBox::CoronalBox(const std::filesystem::path& folder)
     camera.frame(boundingBox(mesh), static_cast<float>(view().x) / static_cast<float>(view().y));
 }
 
-glm::ivec2 CoronalBox::pixel(glm::vec3 p) const
+std::string fileText(const std::filesystem::path& path)
 {
-    glm::vec3 projected = camera.project(p, view());
+    auto bytes = readWholeFile(path);
+    REQUIRE(bytes.ok());
+    return *bytes;
+}
+
+std::string pixelArguments(glm::ivec2 p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
+
+glm::ivec2 windowPixel(const Camera& camera, glm::vec3 p)
+{
+    glm::vec3 projected = camera.project(p, CoronalBox::view());
     return {panelWidth + static_cast<int>(std::lround(projected.x)),
             static_cast<int>(std::lround(projected.y))};
 }
+
+glm::ivec2 CoronalBox::pixel(glm::vec3 p) const { return windowPixel(camera, p); }
 
 } // namespace platefit::test

@@ -1,6 +1,6 @@
 // What the X-event tests share: whether they can run, how a drive_*.sh script
-// is run under a fresh virtual display, and a box whose pixels in the viewer's
-// coronal view are known.
+// is run under a fresh virtual display, window pixels as the scripts take them,
+// and a box whose pixels in the viewer's coronal view are known.
 #pragma once
 
 #include <filesystem>
@@ -32,6 +32,15 @@ std::string driveSize();
 
 // The angle between two directions, in degrees.
 float degreesBetween(glm::vec3 a, glm::vec3 b);
+
+// A file's whole text (a saved plan, to compare byte for byte).
+std::string fileText(const std::filesystem::path& path);
+
+// A window pixel as the scripts take it: "x y".
+std::string pixelArguments(glm::ivec2 p);
+
+// The window pixel showing p, for the camera the viewer sets up for its 3D view.
+glm::ivec2 windowPixel(const Camera& camera, glm::vec3 p);
 
 // An 80 x 40 x 60 mm box saved as folder/box.stl, and where the viewer's
 // coronal view shows a point of it: the camera the viewer sets up for its view

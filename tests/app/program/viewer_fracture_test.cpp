@@ -12,7 +12,6 @@
 #include <limits>
 #include <string>
 
-#include "geometry/file_io.h"
 #include "geometry/mesh_io.h"
 #include "geometry/mesh_topology.h"
 #include "planning/bone.h"
@@ -53,12 +52,7 @@ struct SampleView {
         const glm::ivec2 view = test::CoronalBox::view();
         camera.frame(boundingBox(bone->mesh()), float(view.x) / float(view.y));
     }
-    std::string pixel(const glm::vec3& p) const
-    {
-        const glm::vec3 at = camera.project(p, test::CoronalBox::view());
-        return std::to_string(test::panelWidth + int(std::lround(at.x))) + " " +
-               std::to_string(int(std::lround(at.y)));
-    }
+    std::string pixel(const glm::vec3& p) const { return test::pixelArguments(test::windowPixel(camera, p)); }
     // The script's arguments from the tool's button to the parallel plate's.
     std::string arguments() const
     {
@@ -94,13 +88,6 @@ OnPolyline nearestOnPolyline(const std::vector<glm::vec3>& points, const glm::ve
 
 // The plate's own centre: its clicked centre slid along its direction by its shift (Centre on gap).
 glm::vec3 plateCentre(const PlannedPlate& plate) { return plate.center + plate.shift * plate.direction; }
-
-std::string planFile(const std::filesystem::path& path)
-{
-    auto text = readWholeFile(path);
-    REQUIRE(text.ok());
-    return *text;
-}
 
 bool canRun()
 {
@@ -168,12 +155,12 @@ TEST_CASE("a fracture line drawn across the sample's chin: the plate across it a
 
     // Undone: the parallel plate, the plate across, the line's end (the plan as
     // drawn; a point would have gone had the end not been a step). Redone: back again.
-    CHECK(planFile(folder / "undo1.json") == planFile(folder / "across.json"));
-    CHECK(planFile(folder / "undo2.json") == planFile(folder / "drawn.json"));
-    CHECK(planFile(folder / "undo3.json") == planFile(folder / "drawn.json"));
-    CHECK(planFile(folder / "redo1.json") == planFile(folder / "drawn.json"));
-    CHECK(planFile(folder / "redo2.json") == planFile(folder / "across.json"));
-    CHECK(planFile(folder / "redo3.json") == planFile(folder / "parallel.json"));
+    CHECK(test::fileText(folder / "undo1.json") == test::fileText(folder / "across.json"));
+    CHECK(test::fileText(folder / "undo2.json") == test::fileText(folder / "drawn.json"));
+    CHECK(test::fileText(folder / "undo3.json") == test::fileText(folder / "drawn.json"));
+    CHECK(test::fileText(folder / "redo1.json") == test::fileText(folder / "drawn.json"));
+    CHECK(test::fileText(folder / "redo2.json") == test::fileText(folder / "across.json"));
+    CHECK(test::fileText(folder / "redo3.json") == test::fileText(folder / "parallel.json"));
 }
 
 TEST_CASE("the timed scenario plans and exports the mandibular pair on the sample skull")

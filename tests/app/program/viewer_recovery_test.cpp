@@ -13,7 +13,6 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/file_io.h"
 #include "geometry/mesh_io.h"
 #include "planning/plan.h"
 #include "support/test_files.h"
@@ -26,6 +25,8 @@ using test::canDriveX;
 using test::CoronalBox;
 using test::degreesBetween;
 using test::drive;
+using test::fileText;
+using test::pixelArguments;
 using test::quoted;
 
 // The Undo and Redo buttons at the top right of the panel (where they are with
@@ -33,15 +34,6 @@ using test::quoted;
 // button, at 1000x700 (re-measure them on a screenshot when the panel or the
 // prompt changes).
 const glm::ivec2 undoButton(242, 17), redoButton(298, 17), restoreButton(398, 335);
-
-std::string text(const std::filesystem::path& path)
-{
-    auto bytes = readWholeFile(path);
-    REQUIRE(bytes.ok());
-    return *bytes;
-}
-
-std::string pixelArguments(glm::ivec2 p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
 
 } // namespace
 
@@ -79,12 +71,12 @@ TEST_CASE("three edits undone give back the plan before each; redone, the plan a
 
     // Each undo gives back the plan before the edit, byte for byte: the two
     // notches were one step (a burst), so the third undo reaches the start.
-    CHECK(text(folder / "undo1.json") == text(folder / "kept.json"));
-    CHECK(text(folder / "undo2.json") == text(folder / "turned.json"));
-    CHECK(text(folder / "undo3.json") == text(folder / "start.json"));
-    CHECK(text(folder / "redo1.json") == text(folder / "turned.json"));
-    CHECK(text(folder / "redo2.json") == text(folder / "kept.json"));
-    CHECK(text(folder / "redo3.json") == text(folder / "placed.json"));
+    CHECK(fileText(folder / "undo1.json") == fileText(folder / "kept.json"));
+    CHECK(fileText(folder / "undo2.json") == fileText(folder / "turned.json"));
+    CHECK(fileText(folder / "undo3.json") == fileText(folder / "start.json"));
+    CHECK(fileText(folder / "redo1.json") == fileText(folder / "turned.json"));
+    CHECK(fileText(folder / "redo2.json") == fileText(folder / "kept.json"));
+    CHECK(fileText(folder / "redo3.json") == fileText(folder / "placed.json"));
 }
 
 TEST_CASE(
@@ -116,7 +108,7 @@ TEST_CASE(
     const float turnedBy = degreesBetween(plate.direction, glm::vec3(1.0f, 0.0f, 0.0f));
     CHECK(std::abs(turnedBy - 2.0f * test::wheelStepDegrees) < 0.2f);
     // The same plan, byte for byte, as the autosave the viewer wrote before it was killed...
-    CHECK(text(plan) == text(folder / "autosave.json"));
+    CHECK(fileText(plan) == fileText(folder / "autosave.json"));
     // ...and the save that followed removed the autosave.
     CHECK_FALSE(std::filesystem::exists(autosave));
 }

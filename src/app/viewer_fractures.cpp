@@ -91,9 +91,9 @@ void ViewerApp::drawFractureTool()
         ImGui::PopTextWrapPos();
     }
     std::optional<std::size_t> remove;
+    const std::vector<FractureLine>& traced = m_state.tracedLines();
     for (std::size_t i = 0; i < lines.size(); ++i) {
         ImGui::PushID(static_cast<int>(i));
-        const std::vector<FractureLine>& traced = m_state.tracedLines();
         const float length = i < traced.size() ? traced[i].length() : 0.0f;
         char label[96];
         std::snprintf(label, sizeof label, "Fracture %zu   %zu points   %.0f mm%s", i + 1,

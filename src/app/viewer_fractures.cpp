@@ -85,8 +85,8 @@ void ViewerApp::drawFractureTool()
     }
     if (m_fractureTool) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled(m_state.drawnLine() ? "Alt+click adds a point; Enter or a double-click ends the "
-                                                  "line, Backspace removes its last point"
+        ImGui::TextDisabled(m_state.drawnLine() ? "Alt+click adds a point, Enter ends the line, Backspace "
+                                                  "removes a point"
                                                 : "Alt+click on the bone starts a fracture line");
         ImGui::PopTextWrapPos();
     }
@@ -96,12 +96,22 @@ void ViewerApp::drawFractureTool()
         ImGui::PushID(static_cast<int>(i));
         const float length = i < traced.size() ? traced[i].length() : 0.0f;
         char label[96];
-        std::snprintf(label, sizeof label, "Fracture %zu   %zu points   %.0f mm%s", i + 1,
-                      lines[i].points.size(), double(length), m_state.drawnLine() == i ? "  (drawing)" : "");
+        std::snprintf(label, sizeof label, "Fracture %zu   %zu points   %.0f mm", i + 1,
+                      lines[i].points.size(), double(length));
         const bool selected = m_selectedFracture == i;
+        const bool drawing = m_state.drawnLine() == i;
         const float button = 60.0f;
+        if (drawing) { // in the lighter red it is drawn in
+            ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(drawnLineRed));
+        }
         if (ImGui::Selectable(label, selected, 0, ImVec2(ImGui::GetContentRegionAvail().x - button, 0))) {
             m_selectedFracture = selected ? std::nullopt : std::optional<std::size_t>(i);
+        }
+        if (drawing) {
+            ImGui::PopStyleColor();
+            if (ImGui::IsItemHovered()) {
+                ImGui::SetTooltip("Being drawn: Enter or a double-click ends it");
+            }
         }
         ImGui::SameLine();
         if (ImGui::SmallButton("Delete")) {

@@ -1,24 +1,34 @@
 #!/usr/bin/env bash
 # Drives the viewer with real X events (run under a virtual display) on a CT
 # volume: the Fracture tool (its button at TOOL_X, TOOL_Y) on, a fracture line
-# drawn through the window pixels LINE ("x y x y ..."), ended with Enter, the
-# tool off; an Alt+click at NEAR places the plate across the line, the Add
+# drawn through the three window pixels LINE ("x y x y x y"): two Alt+clicks, one
+# at STRAY taken back with Backspace, and an Alt+double-click on the third that
+# adds it and ends the line; the tool off; an Alt+click at NEAR places the plate across the line, the Add
 # parallel plate button (at PARALLEL) places the second one; then three undos
 # (Ctrl+Z) and three redos (Ctrl+Y). The plan is saved (Ctrl+S) after the line,
 # after each placement and after every undo and redo, as OUT_DIR/<step>.json;
 # every wait is bounded.
-# usage: drive_fracture.sh VIEWER VOLUME ISO WIDTHxHEIGHT TOOL_X TOOL_Y LINE NEAR_X NEAR_Y PARALLEL_X PARALLEL_Y PLAN OUT_DIR
+# usage: drive_fracture.sh VIEWER VOLUME ISO WIDTHxHEIGHT TOOL_X TOOL_Y LINE STRAY_X STRAY_Y NEAR_X NEAR_Y PARALLEL_X PARALLEL_Y PLAN OUT_DIR
 set -u
-viewer=$1 volume=$2 iso=$3 size=$4 tool_x=$5 tool_y=$6 line=$7 near_x=$8 near_y=$9
-parallel_x=${10} parallel_y=${11} plan=${12} out=${13}
+viewer=$1 volume=$2 iso=$3 size=$4 tool_x=$5 tool_y=$6 line=$7 stray_x=$8 stray_y=$9 near_x=${10} near_y=${11}
+parallel_x=${12} parallel_y=${13} plan=${14} out=${15}
+read -r x1 y1 x2 y2 x3 y3 <<< "$line"
 
 source "$(dirname "$0")/viewer_session.sh"
 start_viewer "$viewer" "$volume" --iso "$iso" --plate M-4138 --size "$size" --view coronal
 
 rm -f "$plan"
 click_at "$tool_x" "$tool_y"
-# shellcheck disable=SC2086 # the pixels, two numbers a point
-draw_line $line
+for point in "$x1 $y1" "$x2 $y2" "$stray_x $stray_y"; do
+  # shellcheck disable=SC2086 # two numbers
+  xdotool mousemove --window "$window" $point
+  sleep 0.2
+  alt_click
+done
+press BackSpace
+xdotool mousemove --window "$window" "$x3" "$y3"
+sleep 0.2
+alt_double_click
 save_as drawn
 click_at "$tool_x" "$tool_y"
 

@@ -1,6 +1,7 @@
 // A mandibular midline fracture on the bundled sample skull, planned in the
 // whole viewer under a virtual display with real X events: a fracture line
-// drawn down the front of the chin with the Fracture tool, an Alt+click beside
+// drawn down the front of the chin with the Fracture tool (a stray point taken
+// back with Backspace, the line ended by a double-click), an Alt+click beside
 // it places the plate across it and Add parallel plate the second one; the
 // plates are checked against the line's saved points (perpendicular to it, on
 // it, 10 mm apart along it), three undos and redos against the plans saved
@@ -39,6 +40,8 @@ const glm::vec3 lineTop{120.0f, 45.7f, 42.0f}, lineMiddle{120.0f, 45.4f, 30.0f},
     lineBottom{120.0f, 44.1f, 18.0f};
 // 3.5 mm to the patient's left of the line: within reach of it.
 const glm::vec3 besideLine{123.5f, 45.5f, 34.0f};
+// A point clicked by mistake while drawing (taken back with Backspace): the chin 16 mm to the left.
+const glm::vec3 strayPoint{136.0f, 51.0f, 30.0f};
 
 // Where the viewer's coronal view of the sample shows points.
 struct SampleView {
@@ -53,12 +56,8 @@ struct SampleView {
         camera.frame(boundingBox(bone->mesh()), float(view.x) / float(view.y));
     }
     std::string pixel(const glm::vec3& p) const { return test::pixelArguments(test::windowPixel(camera, p)); }
-    // The script's arguments from the tool's button to the parallel plate's.
-    std::string arguments() const
-    {
-        return toolButton + " '" + pixel(lineTop) + " " + pixel(lineMiddle) + " " + pixel(lineBottom) + "' " +
-               pixel(besideLine) + " " + parallelButton;
-    }
+    // The line's pixels in the scripts' order: "x y x y x y".
+    std::string line() const { return pixel(lineTop) + " " + pixel(lineMiddle) + " " + pixel(lineBottom); }
 };
 
 // The point of a polyline (the line's saved points) nearest q: its arc length
@@ -111,9 +110,10 @@ TEST_CASE("a fracture line drawn across the sample's chin: the plate across it a
     std::filesystem::copy_file(PLATEFIT_SAMPLE_VOLUME, volume);
     const std::filesystem::path plan = folder / "skull_plan.json";
     const SampleView view;
-    REQUIRE(test::drive("drive_fracture.sh", quoted(volume) + " 2.9 " + test::driveSize() + " " +
-                                                 view.arguments() + " " + quoted(plan) + " " +
-                                                 quoted(folder)) == 0);
+    REQUIRE(test::drive("drive_fracture.sh", quoted(volume) + " 2.9 " + test::driveSize() + " " + toolButton +
+                                                 " '" + view.line() + "' " + view.pixel(strayPoint) + " " +
+                                                 view.pixel(besideLine) + " " + parallelButton + " " +
+                                                 quoted(plan) + " " + quoted(folder)) == 0);
 
     auto drawn = loadPlan(folder / "drawn.json");
     REQUIRE(drawn.ok());
@@ -121,7 +121,9 @@ TEST_CASE("a fracture line drawn across the sample's chin: the plate across it a
     CHECK(drawn->plates.empty());
     const std::vector<glm::vec3>& line = drawn->fractures[0].points;
     REQUIRE(line.size() == 3);
-    CHECK(glm::distance(line[0], lineTop) < 2.0f); // the clicks landed on the chin
+    // The clicks landed on the chin; the stray point is gone, the double-click added the last one.
+    CHECK(glm::distance(line[0], lineTop) < 2.0f);
+    CHECK(glm::distance(line[1], lineMiddle) < 2.0f);
     CHECK(glm::distance(line[2], lineBottom) < 2.0f);
 
     auto across = loadPlan(folder / "across.json");
@@ -174,8 +176,9 @@ TEST_CASE("the timed scenario plans and exports the mandibular pair on the sampl
     const std::filesystem::path exported = folder / "skull_plates.stl"; // the viewer's default export
     const SampleView view;
     REQUIRE(test::drive("drive_fracture_pair.sh", quoted(volume) + " 2.9 " + test::driveSize() + " " +
-                                                      view.arguments() + " " + quoted(exported) + " " +
-                                                      quoted(folder)) == 0);
+                                                      toolButton + " '" + view.line() + "' " +
+                                                      view.pixel(besideLine) + " " + parallelButton + " " +
+                                                      quoted(exported) + " " + quoted(folder)) == 0);
     auto plates = loadMesh(exported);
     REQUIRE(plates.ok());
     const ShellCheck shell = checkShell(plates->mesh);

@@ -1,7 +1,7 @@
 # Sourced by the drive_*.sh scripts: starts the viewer (arguments: its command
 # line) in the background, stops it on exit, and waits for its window.
 # Defines $pid, $window, wait_until (a bounded wait for a condition), wait_for_exit, save_as, press,
-# alt_click, turn_plate, draw_line and click_at; the caller sets $out, the folder for the viewer's log.
+# alt_click, alt_double_click, turn_plate, draw_line and click_at; the caller sets $out, the folder for the viewer's log.
 start_viewer() {
   "$@" > "$out/viewer.log" 2>&1 &
   pid=$!
@@ -61,6 +61,16 @@ alt_click() {
   xdotool keydown alt
   sleep 0.3
   xdotool click 1
+  sleep 0.3
+  xdotool keyup alt
+  sleep 0.3
+}
+
+# alt_double_click: a double-click with Alt held where the pointer is.
+alt_double_click() {
+  xdotool keydown alt
+  sleep 0.3
+  xdotool click --repeat 2 --delay 80 1
   sleep 0.3
   xdotool keyup alt
   sleep 0.3

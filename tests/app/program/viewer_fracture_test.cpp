@@ -6,18 +6,23 @@
 // plates are checked against the line's saved points (perpendicular to it, on
 // it, 10 mm apart along it), three undos and redos against the plans saved
 // between the steps; and the timed scenario (drive_fracture_pair.sh) exports
-// the pair. Skips without xdotool, Xvfb or the sample.
+// the pair. Skips without xdotool, Xvfb or the sample. And a plan's lines are
+// drawn red over a box, the one on its hidden back face too.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <string>
+
+#include <stb_image.h>
 
 #include "geometry/mesh_io.h"
 #include "geometry/mesh_topology.h"
 #include "planning/bone.h"
 #include "planning/plan.h"
 #include "render/camera.h"
+#include "support/pixel_colours.h"
 #include "support/test_files.h"
 #include "viewer_drive.h"
 #include "viewer_layout.h"
@@ -184,6 +189,54 @@ TEST_CASE("the timed scenario plans and exports the mandibular pair on the sampl
     const ShellCheck shell = checkShell(plates->mesh);
     CHECK(shell.closedOutward());
     CHECK(shell.components == 2); // the two plates of the pair
+}
+
+} // namespace platefit
+
+namespace platefit {
+
+TEST_CASE("a plan's fracture lines are drawn red over the bone, a line on its far side too")
+{
+    auto folder = test::scratchDir("viewer_fracture_drawn");
+    const test::CoronalBox box(folder);
+    Plan plan;
+    plan.meshPath = box.file;
+    const glm::vec3 frontFrom{-25, -20, -15}, frontTo{25, -20, 15}; // on the face toward the camera
+    const glm::vec3 backFrom{-25, 20, 15}, backTo{25, 20, -15};     // on the face away from it
+    plan.fractures = {PlannedFracture{{frontFrom, frontTo}}, PlannedFracture{{backFrom, backTo}}};
+    REQUIRE(savePlan(plan, folder / "plan.json").ok());
+    const std::filesystem::path png = folder / "lines.png";
+    const std::string command = std::string(PLATEFIT_XVFB_RUN) + " -a -s '-screen 0 1280x900x24' '" +
+                                PLATEFIT_VIEWER + "' " + quoted(folder / "plan.json") +
+                                " --view coronal --size " + test::driveSize() + " --frames 3 --screenshot " +
+                                quoted(png);
+    REQUIRE(std::system(command.c_str()) == 0);
+
+    int width = 0, height = 0, channels = 0;
+    unsigned char* pixels = stbi_load(png.string().c_str(), &width, &height, &channels, 3);
+    REQUIRE(pixels != nullptr);
+    // Red within 2 pixels of where the view shows p.
+    auto redNear = [&](const glm::vec3& p) {
+        const glm::ivec2 at = box.pixel(p);
+        for (int dy = -2; dy <= 2; ++dy) {
+            for (int dx = -2; dx <= 2; ++dx) {
+                const int x = at.x + dx, y = at.y + dy;
+                const unsigned char* c = pixels + 3 * (y * width + x);
+                if (x >= 0 && y >= 0 && x < width && y < height &&
+                    test::isRed(glm::vec3(c[0], c[1], c[2]) / 255.0f)) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    };
+    for (const float t : {0.25f, 0.5f, 0.75f}) {
+        CAPTURE(t);
+        CHECK(redNear(glm::mix(frontFrom, frontTo, t)));
+        CHECK(redNear(glm::mix(backFrom, backTo, t)));
+    }
+    CHECK_FALSE(redNear({0.0f, -20.0f, 20.0f})); // the bone beside the lines is not
+    stbi_image_free(pixels);
 }
 
 } // namespace platefit

@@ -1,8 +1,8 @@
 // What the viewer is working on, without any window: the bone surface, the
-// current plate being placed, the kept plates and the selection. Every edit
-// recomputes the current baseline at once (it is cheap) and bumps the plate's
-// revision so the worker rebuilds its shell. A file that cannot be opened
-// leaves everything as it was.
+// current plate being placed, the kept plates, the selection and the fracture
+// lines. Every edit recomputes the current baseline at once (it is cheap) and
+// bumps the plate's revision so the worker rebuilds its shell. A file that
+// cannot be opened leaves everything as it was.
 #pragma once
 
 #include <cstdint>
@@ -199,8 +199,10 @@ private:
     // the plates' `across` indices into them).
     std::vector<PlannedFracture> m_fractures;
     std::optional<std::size_t> m_drawnLine;
-    // Those lines traced on the bone, for the plates' fits: traced again when
-    // the lines or the bone's surface change.
+    // Those lines traced on the bone, for the plates' fits and the view: traced
+    // again when the lines or the bone's surface change, on this thread (about
+    // 0.1 ms a line of a few points on the sample skull, as cheap as a baseline,
+    // and the view and a click near a line need them at once).
     struct TracedFractures {
         const Surface* surface = nullptr;
         std::vector<PlannedFracture> lines;

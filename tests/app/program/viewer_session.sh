@@ -70,7 +70,7 @@ alt_click() {
 alt_double_click() {
   xdotool keydown alt
   sleep 0.3
-  xdotool click --repeat 2 --delay 80 1
+  xdotool click --repeat 2 --delay 150 1
   sleep 0.3
   xdotool keyup alt
   sleep 0.3

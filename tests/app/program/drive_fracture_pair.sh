@@ -8,12 +8,18 @@
 # default export path). Prints the wall time from the viewer's launch to the
 # export written.
 # usage: drive_fracture_pair.sh VIEWER VOLUME ISO WIDTHxHEIGHT TOOL_X TOOL_Y LINE NEAR_X NEAR_Y PARALLEL_X PARALLEL_Y EXPORT OUT_DIR
+# app_viewer_program runs it on a copy of the bundled sample (viewer_fracture_test.cpp
+# computes the chin's pixels); by hand, with the sample copied to /tmp/pair/skull.inr:
+#   xvfb-run -a -s '-screen 0 1280x900x24' bash tests/app/program/drive_fracture_pair.sh build/platefit \
+#     /tmp/pair/skull.inr 2.9 1000x700 265 168 '669 497 669 523 669 549' 677 514 85 331 \
+#     /tmp/pair/skull_plates.stl /tmp/pair
 set -u
 viewer=$1 volume=$2 iso=$3 size=$4 tool_x=$5 tool_y=$6 line=$7 near_x=$8 near_y=$9
 parallel_x=${10} parallel_y=${11} exported=${12} out=${13}
 
 source "$(dirname "$0")/viewer_session.sh"
-rm -f "$exported"
+# A run before this one left its autosave beside the volume: the viewer would offer to restore it.
+rm -f "$exported" "${volume%.*}_plan.autosave.json"
 started=$EPOCHREALTIME
 start_viewer "$viewer" "$volume" --iso "$iso" --plate M-4138 --size "$size" --view coronal
 

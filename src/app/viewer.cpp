@@ -76,6 +76,19 @@ void onKey(GLFWwindow* window, int key, int scancode, int action, int mods)
     }
 }
 
+// The same for clicks: two presses within one frame are one click to ImGui,
+// and a double-click needs a frame that sees the button up between them, so the
+// viewer tells a double-click from the presses themselves.
+void onMouseButton(GLFWwindow* window, int button, int action, int mods)
+{
+    ImGui_ImplGlfw_MouseButtonCallback(window, button, action, mods);
+    if (action == GLFW_PRESS && button == GLFW_MOUSE_BUTTON_LEFT) {
+        glm::dvec2 at;
+        glfwGetCursorPos(window, &at.x, &at.y);
+        static_cast<ViewerApp*>(glfwGetWindowUserPointer(window))->leftPressed(glm::vec2(at), glfwGetTime());
+    }
+}
+
 } // namespace
 
 int runViewer(const ViewerOptions& options)
@@ -135,7 +148,9 @@ int runViewer(const ViewerOptions& options)
                 glfwSetWindowUserPointer(window, &app);
                 glfwSetDropCallback(window, onDrop);
                 glfwSetKeyCallback(window, onKey);
+                glfwSetMouseButtonCallback(window, onMouseButton);
                 code = app.start(options) ? app.run(options) : ExitBadInput;
+                glfwSetMouseButtonCallback(window, ImGui_ImplGlfw_MouseButtonCallback);
                 glfwSetKeyCallback(window, ImGui_ImplGlfw_KeyCallback);
                 glfwSetDropCallback(window, nullptr);
             }

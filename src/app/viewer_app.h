@@ -63,6 +63,10 @@ public:
     // A key went down (called from GLFW's key callback): Ctrl shortcuts, Enter, Esc, Backspace, F and Home
     // run next frame.
     void keyPressed(int key, int mods);
+    // The left button went down (called from GLFW's mouse button callback), at
+    // window coordinates and glfwGetTime seconds: a second press soon after and
+    // close to the first is a double-click, however the frames fall between them.
+    void leftPressed(glm::vec2 position, double seconds);
 
 private:
     enum class Drag { None, Orbit, Pan, Marker };
@@ -264,6 +268,16 @@ private:
     GLFWcursor* m_crossCursor = nullptr;
     std::optional<std::filesystem::path> m_dropped;
     std::vector<std::pair<int, int>> m_shortcuts; // shortcut keys (and their modifiers) since the last frame
+    struct Press {
+        glm::vec2 at{0.0f};
+        double seconds = -1e9;
+    };
+    Press m_lastPress; // the press a next one would make a double-click with
+    struct Presses {
+        int count = 0;        // left presses since the last frame
+        bool doubled = false; // one of them was the second of a double-click
+    };
+    Presses m_presses;
 
     // Undo, autosave and restore.
     EditHistory m_history;

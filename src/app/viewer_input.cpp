@@ -122,6 +122,18 @@ void ViewerApp::keyPressed(int key, int mods)
     }
 }
 
+void ViewerApp::leftPressed(glm::vec2 position, double seconds)
+{
+    // GNOME's double-click time (ImGui's 0.3 s is measured between frames), and ImGui's 6 px.
+    constexpr double doubleClickSeconds = 0.4;
+    constexpr float doubleClickPixels = 6.0f;
+    const bool second = seconds - m_lastPress.seconds < doubleClickSeconds &&
+                        glm::distance(position, m_lastPress.at) < doubleClickPixels;
+    m_lastPress = second ? Press{} : Press{position, seconds}; // a third press starts anew
+    ++m_presses.count;
+    m_presses.doubled = m_presses.doubled || second;
+}
+
 void ViewerApp::handleKeys()
 {
     std::vector<std::pair<int, int>> keys = std::exchange(m_shortcuts, {});
@@ -179,6 +191,7 @@ void ViewerApp::handleKeys()
 
 void ViewerApp::handleViewInput()
 {
+    const Presses presses = std::exchange(m_presses, {});
     ImGuiIO& io = ImGui::GetIO();
     glm::ivec2 viewport(m_view.z, m_view.w);
     glm::vec2 pixel = glm::vec2(io.MousePos.x, io.MousePos.y) * m_pixelScale - glm::vec2(m_view.x, m_view.y);
@@ -200,8 +213,14 @@ void ViewerApp::handleViewInput()
                 m_camera.setPivot(hit->point);
                 report("orbit centred on the bone under the mouse");
             }
-        } else if (ImGui::IsMouseDoubleClicked(0) && m_fractureTool && m_state.drawnLine()) {
-            endFractureLine(); // its first click added the line's last point
+        } else if (presses.doubled && m_fractureTool && pickMode()) {
+            // Its first press added the line's last point, in an earlier frame or in this one.
+            if (presses.count > 1) {
+                if (auto hit = pickAt(pixel)) {
+                    pickPoint(hit->point);
+                }
+            }
+            endFractureLine();
         } else if (ImGui::IsMouseClicked(0) && pickMode()) {
             if (m_hoveredMarker >= 0) {
                 m_drag = Drag::Marker;

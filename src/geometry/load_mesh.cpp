@@ -48,7 +48,8 @@ void noteImplausibleSize(const std::filesystem::path& path, float diagonal, Load
         const float scaled = diagonal * unit.toMm;
         if (scaled >= kMinPlausibleDiagonal && scaled <= kMaxPlausibleDiagonal) {
             report.likelyScale = unit.toMm;
-            warning += std::string("; it may be in ") + unit.name + " (x" + formatNumber(unit.toMm) + " to mm)";
+            warning +=
+                std::string("; it may be in ") + unit.name + " (x" + formatNumber(unit.toMm) + " to mm)";
             break;
         }
     }
@@ -81,7 +82,8 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
     }
     const std::string extension = lowerCase(path.extension().string());
     std::size_t nonFinite = 0;
-    auto read = extension == ".stl"   ? readStl(path, &nonFinite)
+    const bool stl = extension == ".stl";
+    auto read = stl                   ? readStl(path, &nonFinite, StlCorners::Welded)
                 : extension == ".obj" ? readObj(path, &nonFinite)
                                       : Expected<TriMesh>(fail(prefix + "unknown file type '" + extension +
                                                                "' (expected .stl or .obj)"));
@@ -105,11 +107,16 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
                                   std::to_string(report.trianglesRead) +
                                   " triangles with NaN or infinite coordinates");
     }
-    // Degenerate triangles before the weld, so that it also drops the vertices only they used.
+    // The positions as the file has them: an STL repeats each corner (it is welded as it is read).
+    const std::size_t filePositions = stl ? 3 * mesh.triangles.size() : mesh.positions.size();
     if (Status checked = checkBoneSurface(path, options.scale, loaded); !checked) {
         return fail(checked.error());
     }
-    report.verticesWelded = weldIdenticalPositions(mesh);
+    // After the degenerate triangles are gone, so that it also drops the vertices only they used.
+    if (!stl || report.degenerateRemoved > 0) {
+        weldIdenticalPositions(mesh);
+    }
+    report.verticesWelded = filePositions - mesh.positions.size();
     if (options.scale != 1.0f) {
         scaleMesh(mesh, options.scale);
     }

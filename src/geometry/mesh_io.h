@@ -57,9 +57,14 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
 // warning and the likely unit's scale. Fails when no triangle is left.
 Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMesh& loaded);
 
-// The raw readers, as the file has it (no welding). nonFiniteDropped counts
-// triangles skipped for NaN/Inf coordinates.
-Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);
+// The raw readers, as the file has it (no welding; for an STL, unless asked).
+// nonFiniteDropped counts triangles skipped for NaN/Inf coordinates.
+enum class StlCorners {
+    AsInFile, // three fresh positions a triangle
+    Welded,   // welded as they are read (weldIdenticalPositions, without the soup)
+};
+Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr,
+                          StlCorners corners = StlCorners::AsInFile);
 Expected<TriMesh> readObj(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);
 
 // An OBJ's polylines (`l` elements), by the object or group that holds them:

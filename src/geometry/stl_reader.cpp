@@ -18,6 +18,7 @@
 #include "geometry/file_io.h"
 #include "geometry/mesh_io.h"
 #include "geometry/page_prefault.h"
+#include "geometry/welder.h"
 
 namespace platefit {
 
@@ -30,14 +31,19 @@ constexpr std::size_t kHeaderBytes = 80;
 constexpr std::size_t kPreambleBytes = kHeaderBytes + 4;
 constexpr std::size_t kTriangleBytes = 50;
 
-// Collects the file's triangles as a soup (three fresh positions each),
-// skipping those with a NaN or infinite coordinate.
-class SoupBuilder {
+// Collects the file's triangles, skipping those with a NaN or infinite
+// coordinate: as a soup (three fresh positions each), or welded as they arrive.
+class TriangleCollector {
 public:
-    explicit SoupBuilder(std::size_t expectedTriangles)
+    TriangleCollector(std::size_t expectedTriangles, StlCorners corners)
     {
-        reservePrefaulted(m_mesh.positions, 3 * expectedTriangles);
-        reservePrefaulted(m_mesh.triangles, expectedTriangles);
+        if (corners == StlCorners::Welded) {
+            // A closed surface has about half as many vertices as triangles.
+            m_welder.emplace(expectedTriangles, expectedTriangles / 2 + 16);
+        } else {
+            reservePrefaulted(m_soup.positions, 3 * expectedTriangles);
+            reservePrefaulted(m_soup.triangles, expectedTriangles);
+        }
     }
 
     void add(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
@@ -48,9 +54,13 @@ public:
                 return;
             }
         }
-        const auto base = static_cast<std::uint32_t>(m_mesh.positions.size());
-        m_mesh.positions.insert(m_mesh.positions.end(), {a, b, c});
-        m_mesh.triangles.push_back({base, base + 1, base + 2});
+        if (m_welder) {
+            m_welder->add(a, b, c);
+            return;
+        }
+        const auto base = static_cast<std::uint32_t>(m_soup.positions.size());
+        m_soup.positions.insert(m_soup.positions.end(), {a, b, c});
+        m_soup.triangles.push_back({base, base + 1, base + 2});
     }
 
     TriMesh finish(std::size_t* nonFiniteDropped)
@@ -58,11 +68,12 @@ public:
         if (nonFiniteDropped) {
             *nonFiniteDropped = m_nonFinite;
         }
-        return std::move(m_mesh);
+        return m_welder ? m_welder->finish() : std::move(m_soup);
     }
 
 private:
-    TriMesh m_mesh;
+    std::optional<Welder> m_welder;
+    TriMesh m_soup;
     std::size_t m_nonFinite = 0;
 };
 
@@ -99,8 +110,8 @@ bool looksLikeText(std::string_view bytes)
 // 3 x vertex x y z, endloop, endfacet }, endsolid name; possibly several solids.
 class AsciiStlParser {
 public:
-    AsciiStlParser(std::string_view text, const std::filesystem::path& path)
-        : m_text(text), m_path(path), m_soup(text.size() / 250)
+    AsciiStlParser(std::string_view text, const std::filesystem::path& path, StlCorners corners)
+        : m_text(text), m_path(path), m_triangles(text.size() / 250, corners)
     {
     }
 
@@ -119,7 +130,7 @@ public:
                 return fail(status.error());
             }
         }
-        return m_soup.finish(nonFiniteDropped);
+        return m_triangles.finish(nonFiniteDropped);
     }
 
 private:
@@ -172,7 +183,7 @@ private:
             status = expect("endfacet");
         }
         if (status) {
-            m_soup.add(corners[0], corners[1], corners[2]);
+            m_triangles.add(corners[0], corners[1], corners[2]);
         }
         return status;
     }
@@ -257,7 +268,7 @@ private:
 
     std::string_view m_text;
     const std::filesystem::path& m_path;
-    SoupBuilder m_soup;
+    TriangleCollector m_triangles;
     std::size_t m_pos = 0;
     std::size_t m_line = 1;
     std::size_t m_tokenLine = 1;
@@ -270,11 +281,11 @@ glm::vec3 readVec3(const char* bytes)
     return v;
 }
 
-void addBinaryTriangles(SoupBuilder& soup, const char* triangle, std::size_t count)
+void addBinaryTriangles(TriangleCollector& triangles, const char* triangle, std::size_t count)
 {
     for (std::size_t t = 0; t < count; ++t, triangle += kTriangleBytes) {
         // Skip the stored facet normal: it is often wrong or zero, and recomputed anyway.
-        soup.add(readVec3(triangle + 12), readVec3(triangle + 24), readVec3(triangle + 36));
+        triangles.add(readVec3(triangle + 12), readVec3(triangle + 24), readVec3(triangle + 36));
     }
 }
 
@@ -283,23 +294,23 @@ void addBinaryTriangles(SoupBuilder& soup, const char* triangle, std::size_t cou
 // it fresh memory to fault in). Bytes after the last triangle are padding
 // some exporters add, and are not read.
 Expected<TriMesh> readBinaryTriangles(InputFile& file, const std::filesystem::path& path, std::uint32_t count,
-                                      std::size_t* nonFiniteDropped)
+                                      std::size_t* nonFiniteDropped, StlCorners corners)
 {
     if (::lseek(file.fd(), off_t(kPreambleBytes), SEEK_SET) != off_t(kPreambleBytes)) {
         return fail(cannotRead(path) + "cannot seek to the triangles");
     }
     constexpr std::size_t kBlockTriangles = 8192;
     std::vector<char> block(kBlockTriangles * kTriangleBytes);
-    SoupBuilder soup(count);
+    TriangleCollector collected(count, corners);
     for (std::size_t left = count; left > 0;) {
         const std::size_t triangles = std::min(left, kBlockTriangles);
         if (!file.read(block.data(), triangles * kTriangleBytes)) {
             return fail(cannotRead(path) + "the file shrank or failed while it was read");
         }
-        addBinaryTriangles(soup, block.data(), triangles);
+        addBinaryTriangles(collected, block.data(), triangles);
         left -= triangles;
     }
-    return soup.finish(nonFiniteDropped);
+    return collected.finish(nonFiniteDropped);
 }
 
 } // namespace
@@ -307,7 +318,8 @@ Expected<TriMesh> readBinaryTriangles(InputFile& file, const std::filesystem::pa
 // The format is decided from the first bytes and the size alone: a binary
 // STL's preamble says how long it is, so a file of any size (a sparse 2 GB one
 // whose count is 0) is judged without reading it all. Only ASCII is read whole.
-Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped)
+Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped,
+                          StlCorners corners)
 {
     Expected<InputFile> file = InputFile::open(path);
     if (!file) {
@@ -329,7 +341,7 @@ Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFin
         std::memcpy(&count, head.data() + kHeaderBytes, sizeof count);
         expectedSize = kPreambleBytes + std::uint64_t{kTriangleBytes} * count;
         if (size == expectedSize) {
-            return readBinaryTriangles(*file, path, count, nonFiniteDropped);
+            return readBinaryTriangles(*file, path, count, nonFiniteDropped, corners);
         }
     }
     if (looksLikeText(head)) {
@@ -338,7 +350,7 @@ Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFin
             return Error{text.error()};
         }
         if (startsWithSolid(*text)) {
-            return AsciiStlParser(*text, path).parse(nonFiniteDropped);
+            return AsciiStlParser(*text, path, corners).parse(nonFiniteDropped);
         }
         return fail(prefix + "not an STL file: text that does not start with 'solid'");
     }
@@ -352,7 +364,7 @@ Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFin
                     " triangles (binary STL of " + std::to_string(size) + " bytes, " +
                     std::to_string(expectedSize) + " expected)");
     }
-    return readBinaryTriangles(*file, path, count, nonFiniteDropped);
+    return readBinaryTriangles(*file, path, count, nonFiniteDropped, corners);
 }
 
 } // namespace platefit

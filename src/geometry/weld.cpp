@@ -1,26 +1,30 @@
-// Welding a triangle soup: one vertex per distinct position (by its bits, -0
-// as +0), numbered by first use. An STL soup repeats each position about six
-// times; a 6.4 M-triangle file has 19 M corners to look up in a table too large
-// for any cache. So each table slot holds the position's bits beside its index
-// (one cache miss a lookup, not two), and the slots of the next corners are
-// fetched while the current one is resolved (the misses overlap instead of
-// adding up).
+// Welding (welder.h). An STL soup repeats each position about six times; a
+// 6.4 M-triangle file has 19 M corners to look up in a table far too large for
+// any cache. Three things keep that fast:
+// - a position's earlier corners are nearly always a few triangles back (9 in
+//   10 within the last 128 corners of a subdivided or isosurface mesh), so a
+//   small table of recent positions answers most corners from the cache;
+// - each slot of the large table holds the position's bits beside its index
+//   (one cache miss a lookup, not two);
+// - the slots of the corners ahead are fetched while the current one is
+//   resolved (the misses overlap instead of adding up).
+#include "geometry/welder.h"
+
 #include <algorithm>
-#include <array>
 #include <bit>
-#include <cstdint>
 #include <cstring>
 #include <limits>
-#include <vector>
 
 #include "geometry/page_prefault.h"
-#include "geometry/tri_mesh.h"
 
 namespace platefit {
 
 namespace {
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+// A block's corner whose vertex the large table is still to give (the low bits
+// number the block's misses); vertex indices stay below it (limits.h).
+constexpr std::uint32_t kPending = 0x80000000u;
 
 struct Slot {
     std::uint32_t x = 0, y = 0, z = 0;
@@ -31,6 +35,8 @@ static_assert(sizeof(Slot) == 16, "four slots to a cache line");
 struct Key {
     std::uint32_t x, y, z;
     std::uint64_t hash;
+
+    bool matches(const Slot& slot) const { return slot.x == x && slot.y == y && slot.z == z; }
 };
 
 Key keyOf(glm::vec3 p)
@@ -72,7 +78,7 @@ public:
                 m_positions.push_back(p);
                 return slot.index;
             }
-            if (slot.x == key.x && slot.y == key.y && slot.z == key.z) {
+            if (key.matches(slot)) {
                 return slot.index;
             }
         }
@@ -104,45 +110,124 @@ private:
     int m_shift = 0;
 };
 
+// The positions seen last, one per slot (a newer one with the same slot
+// replaces it): 64 KB, within the core's cache.
+class RecentPositions {
+public:
+    std::uint32_t find(const Key& key) const
+    {
+        const Slot& slot = m_slots[slotOf(key)];
+        return key.matches(slot) ? slot.index : kNone;
+    }
+    void remember(const Key& key, std::uint32_t index)
+    {
+        m_slots[slotOf(key)] = {key.x, key.y, key.z, index};
+    }
+
+private:
+    static constexpr std::size_t kSlots = 4096;
+    // Bits the large table's index (the top ones) does not use on meshes of any likely size.
+    static std::size_t slotOf(const Key& key) { return (key.hash >> 20) & (kSlots - 1); }
+    std::vector<Slot> m_slots = std::vector<Slot>(kSlots);
+};
+
 } // namespace
+
+class Welder::Impl {
+public:
+    Impl(std::size_t expectedTriangles, std::size_t expectedVertices) : table(expectedVertices)
+    {
+        reservePrefaulted(triangles, expectedTriangles);
+    }
+
+    // The corners' vertices, appended to the triangles three by three. First
+    // each corner is looked up among the recent positions; the first corner of
+    // a position not there stands for the others in the block (a pending
+    // entry). Then only those first corners go to the large table, their slots
+    // fetched ahead, in corner order (so vertices stay numbered by first use).
+    void weld(const glm::vec3* corners, std::size_t count)
+    {
+        found.resize(count);
+        misses.clear();
+        for (std::size_t c = 0; c < count; ++c) {
+            const Key key = keyOf(corners[c]);
+            const std::uint32_t known = recent.find(key);
+            if (known != kNone) {
+                found[c] = known;
+                continue;
+            }
+            found[c] = kPending | std::uint32_t(misses.size());
+            recent.remember(key, found[c]);
+            misses.push_back(key);
+        }
+        constexpr std::size_t kAhead = 16;
+        for (std::size_t m = 0; m < std::min(kAhead, misses.size()); ++m) {
+            table.prefetch(misses[m]);
+        }
+        missVertices.resize(misses.size());
+        for (std::size_t m = 0, c = 0; m < misses.size(); ++m, ++c) {
+            if (m + kAhead < misses.size()) {
+                table.prefetch(misses[m + kAhead]);
+            }
+            while (found[c] != (kPending | std::uint32_t(m))) {
+                ++c; // the miss's own corner (the position to add)
+            }
+            missVertices[m] = table.insert(misses[m], corners[c]);
+            recent.remember(misses[m], missVertices[m]);
+        }
+        for (std::size_t c = 0; c < count; ++c) {
+            if (found[c] & kPending) {
+                found[c] = missVertices[found[c] & ~kPending];
+            }
+        }
+        for (std::size_t c = 0; c + 2 < count; c += 3) {
+            triangles.push_back({found[c], found[c + 1], found[c + 2]});
+        }
+    }
+
+    PositionTable table;
+    RecentPositions recent;
+    std::vector<glm::uvec3> triangles;
+    std::vector<std::uint32_t> found;        // the block's corners' vertices, or kPending | their miss
+    std::vector<Key> misses;                 // the block's positions not among the recent ones
+    std::vector<std::uint32_t> missVertices; // their vertices
+};
+
+Welder::Welder(std::size_t expectedTriangles, std::size_t expectedVertices)
+    : m_block(kBlockCorners), m_impl(std::make_unique<Impl>(expectedTriangles, expectedVertices))
+{
+}
+
+Welder::Welder(Welder&&) noexcept = default;
+Welder& Welder::operator=(Welder&&) noexcept = default;
+Welder::~Welder() = default;
+
+void Welder::flush()
+{
+    m_impl->weld(m_block.data(), m_filled);
+    m_corners += m_filled;
+    m_filled = 0;
+}
+
+TriMesh Welder::finish()
+{
+    flush();
+    TriMesh mesh;
+    mesh.positions = m_impl->table.release();
+    mesh.triangles = std::move(m_impl->triangles);
+    return mesh;
+}
 
 std::size_t weldIdenticalPositions(TriMesh& mesh)
 {
-    // About six corners to a position in a soup; the table grows if there are more.
-    PositionTable table(mesh.positions.size() / 4 + 16);
-    std::vector<std::uint32_t> remap; // position -> welded vertex (a shared index is looked up once)
-    reservePrefaulted(remap, mesh.positions.size());
-    remap.assign(mesh.positions.size(), kNone);
-    const std::size_t count = 3 * mesh.triangles.size();
-    const auto corner = [&mesh](std::size_t c) -> std::uint32_t& {
-        return mesh.triangles[c / 3][int(c % 3)];
-    };
-    // Keys of the corners ahead, their slots already on their way to the cache.
-    constexpr std::size_t kAhead = 16;
-    std::array<Key, kAhead> ahead{};
-    const auto fetch = [&](std::size_t c) {
-        ahead[c % kAhead] = keyOf(mesh.positions[corner(c)]);
-        table.prefetch(ahead[c % kAhead]);
-    };
-    for (std::size_t c = 0; c < std::min(kAhead, count); ++c) {
-        fetch(c);
+    const std::size_t before = mesh.positions.size();
+    // A closed surface has about half as many vertices as triangles.
+    Welder welder(mesh.triangles.size(), std::min(before, mesh.triangles.size() / 2 + 16));
+    for (const glm::uvec3& t : mesh.triangles) {
+        welder.add(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
     }
-    for (std::size_t c = 0; c < count; ++c) {
-        const Key key = ahead[c % kAhead];
-        if (c + kAhead < count) {
-            fetch(c + kAhead);
-        }
-        std::uint32_t& target = remap[corner(c)];
-        if (target == kNone) {
-            target = table.insert(key, mesh.positions[corner(c)]);
-        }
-        corner(c) = target;
-    }
-    std::vector<glm::vec3> positions = table.release();
-    const std::size_t removed = mesh.positions.size() - positions.size();
-    mesh.positions = std::move(positions);
-    mesh.normals.clear();
-    return removed;
+    mesh = welder.finish();
+    return before - mesh.positions.size();
 }
 
 } // namespace platefit

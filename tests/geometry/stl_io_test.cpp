@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -338,5 +339,57 @@ TEST_CASE("a file cut anywhere gives a message naming it, never a crash or a sil
                 CHECK(cornersOf(*read) == cornersOf(pair));
             }
         }
+    }
+}
+
+TEST_CASE("an STL read welded holds the file's corners on shared vertices, binary and ASCII")
+{
+    const auto dir = test::scratchDir("stl_welded");
+    // A 100 x 100 grid of quads as a soup (20 000 triangles: several read and
+    // weld blocks), a NaN triangle in the middle, and each quad's corners far
+    // from where the quad two rows back used them.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<Corners> soup;
+    constexpr int kCells = 100;
+    for (int i = 0; i < kCells; ++i) {
+        for (int j = 0; j < kCells; ++j) {
+            const glm::vec3 a(0.5f * i, 0.25f * j, 0.01f * (i ^ j)), b(0.5f * (i + 1), 0.25f * j, 0.0f),
+                c(0.5f * (i + 1), 0.25f * (j + 1), 0.0f), d(0.5f * i, 0.25f * (j + 1), 0.0f);
+            soup.push_back({a, b, c});
+            soup.push_back({a, c, d});
+        }
+        if (i == kCells / 2) {
+            soup.push_back({glm::vec3(nan, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)});
+        }
+    }
+    const auto binary = dir / "grid.stl";
+    test::writeBytes(binary, test::binaryStlBytes("grid", std::uint32_t(soup.size()), soup));
+    std::string text = "solid grid\n";
+    for (const Corners& t : soup) {
+        text += "facet normal 0 0 0 outer loop";
+        for (const glm::vec3& p : t) {
+            char vertex[128];
+            std::snprintf(vertex, sizeof vertex, " vertex %.9g %.9g %.9g", p.x, p.y, p.z);
+            text += vertex;
+        }
+        text += " endloop endfacet\n";
+    }
+    const auto ascii = dir / "grid_ascii.stl";
+    test::writeBytes(ascii, text + "endsolid grid\n");
+    for (const auto& path : {binary, ascii}) {
+        INFO(path.string());
+        std::size_t nonFinite = 0;
+        const auto welded = readStl(path, &nonFinite, StlCorners::Welded);
+        REQUIRE(welded.ok());
+        CHECK(nonFinite == 1);
+        auto expected = readStl(path);
+        REQUIRE(expected.ok());
+        CHECK(cornersOf(*welded) == cornersOf(*expected));
+        CHECK(weldIdenticalPositions(*expected) > 0);
+        // The (kCells + 1)^2 grid points, and the corners a raised off the grid
+        // (all but those with i == j) as points of their own.
+        CHECK(welded->positions.size() == (kCells + 1) * (kCells + 1) + kCells * (kCells - 1));
+        CHECK(welded->triangles == expected->triangles);
+        CHECK(welded->positions == expected->positions);
     }
 }

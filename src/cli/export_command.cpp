@@ -102,7 +102,10 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     if (Status checked = checkNotBone(outputs, input->bone.source); !checked) {
         return commandError(io, kName, ExitBadInput, checked.error());
     }
-    const std::vector<BuiltPlate> built = buildPlates(*input->bone.surface, input->catalog, plates, input->fractures);
+    // The fit is reported only in the JSON.
+    const std::vector<BuiltPlate> built =
+        buildPlates(*input->bone.surface, input->catalog, plates, input->fractures,
+                    json ? PlateParts::ShellAndFit : PlateParts::ShellOnly);
     ExportResult exported;
     if (stl) {
         auto written = writePlates(built, *stl);

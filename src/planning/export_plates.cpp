@@ -61,9 +61,10 @@ Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const Sur
 
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates,
-                                    const std::vector<FractureLine>& fractures)
+                                    const std::vector<FractureLine>& fractures, PlateParts parts)
 {
-    const PlateRequest request{.buildShell = true, .fractures = &fractures};
+    const PlateRequest request{
+        .buildShell = true, .fractures = &fractures, .measureFit = parts == PlateParts::ShellAndFit};
     std::vector<std::shared_ptr<const PlateGeometry>> geometries(plates.size());
     for (std::size_t i = 0; i < plates.size(); ++i) {
         geometries[i] = plates[i].built;

@@ -77,12 +77,20 @@ std::vector<std::filesystem::path> exportPaths(const std::vector<ExportPlate>& p
 // bone with plates. Checked before anything is built or written.
 Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const SurfaceSource& bone);
 
+// What buildPlates makes of the plates still to build.
+enum class PlateParts {
+    ShellAndFit, // for a report of the fit
+    ShellOnly,   // for the STL alone
+};
+
 // Every plate in plan order: those already built as they are, the others built
-// here (shell and fit; a plate across one of the plan's lines, traced by
-// traceFractures, with its holes counted on each side of it).
+// here (the shell and, unless only it is asked for, the fit; a plate across
+// one of the plan's lines, traced by traceFractures, with its holes counted on
+// each side of it).
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates,
-                                    const std::vector<FractureLine>& fractures = {});
+                                    const std::vector<FractureLine>& fractures = {},
+                                    PlateParts parts = PlateParts::ShellAndFit);
 
 // The plates that could not be built, in plan order.
 std::vector<PlateExportFailure> failedPlates(const std::vector<BuiltPlate>& plates);

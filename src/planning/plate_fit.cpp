@@ -29,33 +29,52 @@ bool overSpan(const std::vector<Span>& spans, float s)
                        [&](const Span& span) { return s >= span.fromS && s <= span.toS; });
 }
 
+// The ray that looks for the bone from kLookAbove before `point` on to `reach` after it.
+Ray rayToBone(const glm::vec3& point, const glm::vec3& direction, float reach)
+{
+    return {point - kLookAbove * direction, direction, 0.0f, kLookAbove + reach};
+}
+
+// The distance along the ray of rayToBone that its hit says.
+float distanceOf(const SurfaceHit& hit, const glm::vec3& direction)
+{
+    // Struck from inside: the point is deeper in the bone than we look from.
+    return glm::dot(hit.normal, direction) > 0.0f ? -kLookAbove : hit.distance - kLookAbove;
+}
+
 // Along `direction` (unit) from `point`: how far to the bone's surface where
 // the ray enters it (negative when the point is already inside, down to
 // -kLookAbove), or empty when there is no bone within `reach`.
 std::optional<float> distanceToBone(const Surface& surface, const glm::vec3& point,
                                     const glm::vec3& direction, float reach)
 {
-    const auto hit = surface.pick({point - kLookAbove * direction, direction, 0.0f, kLookAbove + reach});
+    const auto hit = surface.pick(rayToBone(point, direction, reach));
     if (!hit) {
         return std::nullopt;
     }
-    // Struck from inside: the point is deeper in the bone than we look from.
-    return glm::dot(hit->normal, direction) > 0.0f ? -kLookAbove : hit->distance - kLookAbove;
+    return distanceOf(*hit, direction);
 }
 
 void measureGaps(const FitInputs& in, Fit& fit)
 {
     const TriMesh& shell = in.implant.shell;
     std::vector<int> sampleOf(shell.positions.size(), -1);
+    // The underside's vertices away from the spans look for the bone all at once.
+    std::vector<Ray> rays;
+    std::vector<std::size_t> rayOf;
     for (const UndersideVertex& vertex : in.implant.underside) {
-        const float s = sOfSigma(in.implant.centreline, vertex.sigma);
-        const bool spanned = overSpan(fit.spans, s);
-        const float gap =
-            spanned ? 0.0f
-                    : distanceToBone(in.surface, shell.positions[vertex.vertex], vertex.normal, kGapReach)
-                          .value_or(kGapReach);
+        const bool spanned = overSpan(fit.spans, sOfSigma(in.implant.centreline, vertex.sigma));
         sampleOf[vertex.vertex] = int(fit.gapMap.size());
-        fit.gapMap.push_back({vertex.vertex, gap, 0.0f, spanned});
+        fit.gapMap.push_back({vertex.vertex, 0.0f, 0.0f, spanned});
+        if (!spanned) {
+            rays.push_back(rayToBone(shell.positions[vertex.vertex], vertex.normal, kGapReach));
+            rayOf.push_back(fit.gapMap.size() - 1);
+        }
+    }
+    std::vector<std::optional<SurfaceHit>> hits(rays.size());
+    in.surface.pickMany(rays, hits);
+    for (std::size_t r = 0; r < rays.size(); ++r) {
+        fit.gapMap[rayOf[r]].gapMm = hits[r] ? distanceOf(*hits[r], rays[r].direction) : kGapReach;
     }
     // Each underside triangle's area shared among its corners.
     for (std::size_t t = 0; t < shell.triangles.size(); ++t) {

@@ -113,6 +113,9 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
         return geometry;
     }
     geometry.implant = std::move(*implant);
+    if (!request.measureFit) {
+        return geometry;
+    }
     const FractureLine* fracture = crossedLine(planned, request, geometry.warning);
     const Stopwatch fitClock;
     geometry.fit = measurePlateFit(surface, catalog, *plate, *geometry.implant, geometry.baseline, fracture,

@@ -43,6 +43,8 @@ struct PlateRequest {
     // The plan's fracture lines, traced (traceFractures): a plate `across` one
     // has its holes counted on each side of it. Read only during the call.
     const std::vector<FractureLine>* fractures = nullptr;
+    // With the shell, its fit too (an export of the shells alone needs none).
+    bool measureFit = true;
 };
 
 struct PlateGeometry {

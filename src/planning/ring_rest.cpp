@@ -60,25 +60,46 @@ std::vector<glm::vec3> footprintPoints(const RingElement& element, const PlateSp
     return points;
 }
 
+namespace {
+
+Ray riseRay(const glm::vec3& point, const glm::vec3& up, float above, float below)
+{
+    return {point + above * up, -up, 0.0f, above + below};
+}
+
+float riseOf(const SurfaceHit& hit, const glm::vec3& up, float above)
+{
+    return glm::dot(hit.normal, up) < 0.0f ? above : above - hit.distance;
+}
+
+} // namespace
+
 std::optional<float> boneRise(const Surface& surface, const glm::vec3& point, const glm::vec3& up,
                               float above, float below)
 {
-    const auto hit = surface.pick({point + above * up, -up, 0.0f, above + below});
+    const auto hit = surface.pick(riseRay(point, up, above, below));
     if (!hit) {
         return std::nullopt;
     }
-    return glm::dot(hit->normal, up) < 0.0f ? above : above - hit->distance;
+    return riseOf(*hit, up, above);
 }
 
 RingPose restOnBone(const Surface& surface, const PlateSpec& plate, const std::vector<glm::vec3>& footprint,
                     RingPose pose)
 {
-    std::optional<float> highest;
+    const float above = kRestAbove + plate.thickness;
+    std::vector<Ray> rays;
+    rays.reserve(footprint.size());
     for (const glm::vec3& local : footprint) {
-        const glm::vec3 point = pose.center + pose.rotation * local;
-        if (const auto rise =
-                boneRise(surface, point, pose.normal, kRestAbove + plate.thickness, kRestBelow)) {
-            highest = std::max(highest.value_or(*rise), *rise);
+        rays.push_back(riseRay(pose.center + pose.rotation * local, pose.normal, above, kRestBelow));
+    }
+    std::vector<std::optional<SurfaceHit>> hits(rays.size());
+    surface.pickMany(rays, hits);
+    std::optional<float> highest;
+    for (const std::optional<SurfaceHit>& hit : hits) {
+        if (hit) {
+            const float rise = riseOf(*hit, pose.normal, above);
+            highest = std::max(highest.value_or(rise), rise);
         }
     }
     pose.boneUnder = highest.has_value();

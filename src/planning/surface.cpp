@@ -260,14 +260,56 @@ std::optional<SurfaceHit> Surface::pick(const Ray& ray) const
     if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
         return std::nullopt;
     }
-    const glm::uvec3& t = m_mesh->triangles[query.hit.primID];
+    return hitOn(query.hit.primID, query.hit.u, query.hit.v, query.ray.tfar);
+}
+
+void Surface::pickMany(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits) const
+{
+    constexpr std::size_t kPacket = 16;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (std::size_t first = 0; first < rays.size(); first += kPacket) {
+        const std::size_t count = std::min(kPacket, rays.size() - first);
+        alignas(64) int valid[kPacket];
+        alignas(64) RTCRayHit16 packet{};
+        for (std::size_t i = 0; i < kPacket; ++i) {
+            valid[i] = i < count ? -1 : 0;
+            if (i >= count) {
+                continue;
+            }
+            const Ray& ray = rays[first + i];
+            packet.ray.org_x[i] = ray.origin.x;
+            packet.ray.org_y[i] = ray.origin.y;
+            packet.ray.org_z[i] = ray.origin.z;
+            packet.ray.dir_x[i] = ray.direction.x;
+            packet.ray.dir_y[i] = ray.direction.y;
+            packet.ray.dir_z[i] = ray.direction.z;
+            packet.ray.tnear[i] = ray.tNear;
+            packet.ray.tfar[i] = ray.tFar;
+            packet.ray.mask[i] = ~0u;
+            packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+            packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect16(valid, m_impl->scene, &context, &packet);
+        for (std::size_t i = 0; i < count; ++i) {
+            hits[first + i] = packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID
+                                  ? std::nullopt
+                                  : std::optional(hitOn(packet.hit.primID[i], packet.hit.u[i],
+                                                        packet.hit.v[i], packet.ray.tfar[i]));
+        }
+    }
+}
+
+SurfaceHit Surface::hitOn(std::uint32_t triangle, float u, float v, float distance) const
+{
+    const glm::uvec3& t = m_mesh->triangles[triangle];
     const auto& pos = m_mesh->positions;
-    const float u = query.hit.u, v = query.hit.v;
     SurfaceHit hit;
     hit.point = (1.0f - u - v) * pos[t.x] + u * pos[t.y] + v * pos[t.z];
-    hit.normal = interpolatedNormal(query.hit.primID, u, v);
-    hit.triangle = query.hit.primID;
-    hit.distance = query.ray.tfar;
+    hit.normal = interpolatedNormal(triangle, u, v);
+    hit.triangle = triangle;
+    hit.distance = distance;
     return hit;
 }
 

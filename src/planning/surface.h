@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include "geometry/expected.h"
 #include "geometry/ray.h"
@@ -36,6 +37,10 @@ public:
 
     // The first hit along the ray, with the interpolated normal.
     std::optional<SurfaceHit> pick(const Ray& ray) const;
+    // pick of each ray: hits[i] for rays[i] (hits as long as rays). Rays cast
+    // side by side (under a ring, under a plate) are traced sixteen at a time,
+    // several times faster than one by one.
+    void pickMany(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits) const;
 
     // The surface point nearest to p within maxDistance (mm).
     std::optional<SurfaceHit> closestPoint(const glm::vec3& p,
@@ -50,6 +55,7 @@ public:
     struct Impl;
 
 private:
+    SurfaceHit hitOn(std::uint32_t triangle, float u, float v, float distance) const;
     explicit Surface(std::shared_ptr<const TriMesh> mesh, std::unique_ptr<Impl> impl);
 
     std::shared_ptr<const TriMesh> m_mesh;

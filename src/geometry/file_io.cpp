@@ -130,6 +130,23 @@ bool InputFile::read(char* out, std::size_t bytes)
     return true;
 }
 
+bool InputFile::readAt(char* out, std::size_t bytes, std::uint64_t offset) const
+{
+    while (bytes > 0) {
+        const ssize_t got = ::pread(m_fd, out, bytes, off_t(offset));
+        if (got < 0 && errno == EINTR) {
+            continue;
+        }
+        if (got <= 0) {
+            return false;
+        }
+        out += got;
+        bytes -= std::size_t(got);
+        offset += std::uint64_t(got);
+    }
+    return true;
+}
+
 Expected<std::string> readWholeFile(const std::filesystem::path& path, std::uint64_t maxBytes)
 {
     Expected<InputFile> file = InputFile::open(path, maxBytes);

@@ -40,6 +40,9 @@ public:
     // Reads exactly `bytes` bytes from the current position; false when the
     // file ends first or reading fails.
     bool read(char* out, std::size_t bytes);
+    // Reads exactly `bytes` bytes from `offset` on, leaving the current
+    // position alone (so several threads may read one file at once).
+    bool readAt(char* out, std::size_t bytes, std::uint64_t offset) const;
 
 private:
     InputFile(int fd, std::uint64_t size) : m_fd(fd), m_size(size) {}

@@ -13,11 +13,10 @@
 #include <string_view>
 #include <vector>
 
-#include <unistd.h>
-
 #include "geometry/file_io.h"
 #include "geometry/mesh_io.h"
 #include "geometry/page_prefault.h"
+#include "geometry/parallel_shares.h"
 #include "geometry/welder.h"
 
 namespace platefit {
@@ -61,6 +60,13 @@ public:
         const auto base = static_cast<std::uint32_t>(m_soup.positions.size());
         m_soup.positions.insert(m_soup.positions.end(), {a, b, c});
         m_soup.triangles.push_back({base, base + 1, base + 2});
+    }
+
+    // The triangles `later` collected, after these; both welded.
+    void append(TriangleCollector&& later)
+    {
+        m_nonFinite += later.m_nonFinite;
+        m_welder->append(std::move(*later.m_welder));
     }
 
     TriMesh finish(std::size_t* nonFiniteDropped)
@@ -292,25 +298,43 @@ void addBinaryTriangles(TriangleCollector& triangles, const char* triangle, std:
 // The triangles of a binary STL, read block by block from just after the
 // preamble so the file is never held whole (80 MB at 1.6 M triangles, all of
 // it fresh memory to fault in). Bytes after the last triangle are padding
-// some exporters add, and are not read.
-Expected<TriMesh> readBinaryTriangles(InputFile& file, const std::filesystem::path& path, std::uint32_t count,
-                                      std::size_t* nonFiniteDropped, StlCorners corners)
+// some exporters add, and are not read. Welded, a large file is read in a
+// share of its triangles per hardware thread, each share welded on its own
+// and then joined to those before it (Welder::append): the same mesh as one
+// weld of the whole, in about half the time on two cores.
+Expected<TriMesh> readBinaryTriangles(const InputFile& file, const std::filesystem::path& path,
+                                      std::uint32_t count, std::size_t* nonFiniteDropped, StlCorners corners)
 {
-    if (::lseek(file.fd(), off_t(kPreambleBytes), SEEK_SET) != off_t(kPreambleBytes)) {
-        return fail(cannotRead(path) + "cannot seek to the triangles");
+    constexpr std::size_t kMinTrianglesPerShare = 50000;
+    const std::size_t shares = corners == StlCorners::Welded ? sharesFor(count, kMinTrianglesPerShare) : 1;
+    const auto shareStart = [&](std::size_t share) { return std::uint64_t{count} * share / shares; };
+    std::vector<TriangleCollector> collected;
+    collected.reserve(shares);
+    for (std::size_t share = 0; share < shares; ++share) {
+        // The first share ends up holding them all.
+        collected.emplace_back(share == 0 ? count : shareStart(share + 1) - shareStart(share), corners);
     }
-    constexpr std::size_t kBlockTriangles = 8192;
-    std::vector<char> block(kBlockTriangles * kTriangleBytes);
-    TriangleCollector collected(count, corners);
-    for (std::size_t left = count; left > 0;) {
-        const std::size_t triangles = std::min(left, kBlockTriangles);
-        if (!file.read(block.data(), triangles * kTriangleBytes)) {
-            return fail(cannotRead(path) + "the file shrank or failed while it was read");
+    std::vector<char> failed(shares, 0);
+    runShares(shares, [&](std::size_t share) {
+        constexpr std::uint64_t kBlockTriangles = 8192;
+        std::vector<char> block(kBlockTriangles * kTriangleBytes);
+        for (std::uint64_t t = shareStart(share); t < shareStart(share + 1);) {
+            const std::uint64_t triangles = std::min(shareStart(share + 1) - t, kBlockTriangles);
+            if (!file.readAt(block.data(), triangles * kTriangleBytes, kPreambleBytes + t * kTriangleBytes)) {
+                failed[share] = 1;
+                return;
+            }
+            addBinaryTriangles(collected[share], block.data(), triangles);
+            t += triangles;
         }
-        addBinaryTriangles(collected, block.data(), triangles);
-        left -= triangles;
+    });
+    if (std::find(failed.begin(), failed.end(), 1) != failed.end()) {
+        return fail(cannotRead(path) + "the file shrank or failed while it was read");
     }
-    return collected.finish(nonFiniteDropped);
+    for (std::size_t share = 1; share < shares; ++share) {
+        collected.front().append(std::move(collected[share]));
+    }
+    return collected.front().finish(nonFiniteDropped);
 }
 
 } // namespace

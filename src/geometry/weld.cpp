@@ -11,6 +11,7 @@
 #include "geometry/welder.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstring>
 #include <limits>
@@ -185,6 +186,30 @@ public:
         }
     }
 
+    // The vertices of another weld's positions here, added when new, the slots
+    // of the positions ahead fetched while the current one is resolved.
+    std::vector<std::uint32_t> insertAll(const std::vector<glm::vec3>& positions)
+    {
+        std::vector<std::uint32_t> vertices(positions.size());
+        constexpr std::size_t kAhead = 16;
+        std::array<Key, kAhead> ahead{};
+        const auto fetch = [&](std::size_t i) {
+            ahead[i % kAhead] = keyOf(positions[i]);
+            table.prefetch(ahead[i % kAhead]);
+        };
+        for (std::size_t i = 0; i < std::min(kAhead, positions.size()); ++i) {
+            fetch(i);
+        }
+        for (std::size_t i = 0; i < positions.size(); ++i) {
+            const Key key = ahead[i % kAhead];
+            if (i + kAhead < positions.size()) {
+                fetch(i + kAhead);
+            }
+            vertices[i] = table.insert(key, positions[i]);
+        }
+        return vertices;
+    }
+
     PositionTable table;
     RecentPositions recent;
     std::vector<glm::uvec3> triangles;
@@ -205,8 +230,18 @@ Welder::~Welder() = default;
 void Welder::flush()
 {
     m_impl->weld(m_block.data(), m_filled);
-    m_corners += m_filled;
     m_filled = 0;
+}
+
+void Welder::append(Welder&& later)
+{
+    flush();
+    const TriMesh welded = later.finish();
+    const std::vector<std::uint32_t> vertices = m_impl->insertAll(welded.positions);
+    m_impl->triangles.reserve(m_impl->triangles.size() + welded.triangles.size());
+    for (const glm::uvec3& t : welded.triangles) {
+        m_impl->triangles.push_back({vertices[t.x], vertices[t.y], vertices[t.z]});
+    }
 }
 
 TriMesh Welder::finish()

@@ -32,8 +32,11 @@ public:
         }
     }
 
-    // How many corners were added.
-    std::size_t corners() const { return m_corners + m_filled; }
+    // The corners `later` was given, welded after these (as if they had been
+    // added here): its vertices that these corners have too are shared, the
+    // others numbered on in the order `later` first used them. Two halves of
+    // a soup welded at once on two threads, then joined, weld as the whole.
+    void append(Welder&& later);
 
     // The welded mesh (no normals).
     TriMesh finish();
@@ -47,7 +50,6 @@ private:
     static constexpr std::size_t kBlockCorners = 3 * 1024;
     std::vector<glm::vec3> m_block;
     std::size_t m_filled = 0;
-    std::size_t m_corners = 0;
     std::unique_ptr<Impl> m_impl;
 };
 

@@ -1,9 +1,10 @@
-// Fuzz target: readStl on text that starts with "solid" (the ASCII grammar).
+// Fuzz target: loading an STL (read welded, then cleaned) from text that
+// starts with "solid" (the ASCII grammar).
 #include "fuzz_input.h"
 #include "geometry/mesh_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-    (void)platefit::readStl(platefit::fuzz::inputFile(data, size, ".stl", "solid fuzz\n"));
+    (void)platefit::loadMesh(platefit::fuzz::inputFile(data, size, ".stl", "solid fuzz\n"));
     return 0;
 }

@@ -1,9 +1,10 @@
-// Fuzz target: readStl on arbitrary bytes (the seeds are binary STLs).
+// Fuzz target: loading an STL (read welded, then cleaned) from arbitrary
+// bytes (the seeds are binary STLs).
 #include "fuzz_input.h"
 #include "geometry/mesh_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-    (void)platefit::readStl(platefit::fuzz::inputFile(data, size, ".stl"));
+    (void)platefit::loadMesh(platefit::fuzz::inputFile(data, size, ".stl"));
     return 0;
 }

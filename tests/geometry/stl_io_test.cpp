@@ -345,12 +345,13 @@ TEST_CASE("a file cut anywhere gives a message naming it, never a crash or a sil
 TEST_CASE("an STL read welded holds the file's corners on shared vertices, binary and ASCII")
 {
     const auto dir = test::scratchDir("stl_welded");
-    // A 100 x 100 grid of quads as a soup (20 000 triangles: several read and
-    // weld blocks), a NaN triangle in the middle, and each quad's corners far
-    // from where the quad two rows back used them.
+    // A 230 x 230 grid of quads as a soup (105 800 triangles: several read and
+    // weld blocks, and on two cores two shares welded at once and joined), a
+    // NaN triangle in the middle, and the corners a quad shares with the row
+    // before far from where that row used them.
     const float nan = std::numeric_limits<float>::quiet_NaN();
     std::vector<Corners> soup;
-    constexpr int kCells = 100;
+    constexpr int kCells = 230;
     for (int i = 0; i < kCells; ++i) {
         for (int j = 0; j < kCells; ++j) {
             const glm::vec3 a(0.5f * i, 0.25f * j, 0.01f * (i ^ j)), b(0.5f * (i + 1), 0.25f * j, 0.0f),

@@ -67,9 +67,24 @@ Ray riseRay(const glm::vec3& point, const glm::vec3& up, float above, float belo
     return {point + above * up, -up, 0.0f, above + below};
 }
 
-float riseOf(const SurfaceHit& hit, const glm::vec3& up, float above)
+// The rise a first look from `above` found (hit), looked at again from twice
+// as high while the look started inside the bone (it struck the bone's far
+// side first). Inside the bone as high as kLookHighest, the bone rises at
+// least to where the last look started.
+std::optional<float> riseSeen(const Surface& surface, const glm::vec3& point, const glm::vec3& up,
+                              float above, float below, std::optional<SurfaceHit> hit)
 {
-    return glm::dot(hit.normal, up) < 0.0f ? above : above - hit.distance;
+    while (hit && glm::dot(hit->normal, up) < 0.0f) {
+        if (2.0f * above > kLookHighest) {
+            return above;
+        }
+        above *= 2.0f;
+        hit = surface.pick(riseRay(point, up, above, below));
+    }
+    if (!hit) {
+        return std::nullopt;
+    }
+    return above - hit->distance;
 }
 
 } // namespace
@@ -77,29 +92,28 @@ float riseOf(const SurfaceHit& hit, const glm::vec3& up, float above)
 std::optional<float> boneRise(const Surface& surface, const glm::vec3& point, const glm::vec3& up,
                               float above, float below)
 {
-    const auto hit = surface.pick(riseRay(point, up, above, below));
-    if (!hit) {
-        return std::nullopt;
-    }
-    return riseOf(*hit, up, above);
+    return riseSeen(surface, point, up, above, below, surface.pick(riseRay(point, up, above, below)));
 }
 
 RingPose restOnBone(const Surface& surface, const PlateSpec& plate, const std::vector<glm::vec3>& footprint,
                     RingPose pose)
 {
     const float above = kRestAbove + plate.thickness;
+    std::vector<glm::vec3> points;
     std::vector<Ray> rays;
+    points.reserve(footprint.size());
     rays.reserve(footprint.size());
     for (const glm::vec3& local : footprint) {
-        rays.push_back(riseRay(pose.center + pose.rotation * local, pose.normal, above, kRestBelow));
+        points.push_back(pose.center + pose.rotation * local);
+        rays.push_back(riseRay(points.back(), pose.normal, above, kRestBelow));
     }
+    // The first looks all at once; the few that start inside the bone again one by one.
     std::vector<std::optional<SurfaceHit>> hits(rays.size());
     surface.pickMany(rays, hits);
     std::optional<float> highest;
-    for (const std::optional<SurfaceHit>& hit : hits) {
-        if (hit) {
-            const float rise = riseOf(*hit, pose.normal, above);
-            highest = std::max(highest.value_or(rise), rise);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (const auto rise = riseSeen(surface, points[i], pose.normal, above, kRestBelow, hits[i])) {
+            highest = std::max(highest.value_or(*rise), *rise);
         }
     }
     pose.boneUnder = highest.has_value();

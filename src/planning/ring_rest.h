@@ -38,8 +38,8 @@ RingPose restOnBone(const Surface& surface, const PlateSpec& plate, const std::v
 
 // How far the bone rises above the plane through `point` with unit normal
 // `up`, looked for from `above` mm over the plane down to `below` mm under it
-// (from higher up, to 24 mm, when that starts inside the bone); empty when
-// there is no bone there.
+// (from twice, four times... as high, to 24 mm, while the look starts inside
+// the bone: a wall beside the path); empty when there is no bone there.
 std::optional<float> boneRise(const Surface& surface, const glm::vec3& point, const glm::vec3& up,
                               float above, float below);
 

@@ -114,10 +114,14 @@ InputFile::~InputFile()
     }
 }
 
-bool InputFile::read(char* out, std::size_t bytes)
+namespace {
+
+// readSome(to, n) until `bytes` have come (again when a signal interrupts it);
+// false when the file ends first or reading fails.
+template <class ReadSome> bool readFully(char* out, std::size_t bytes, const ReadSome& readSome)
 {
     while (bytes > 0) {
-        const ssize_t got = ::read(m_fd, out, bytes);
+        const ssize_t got = readSome(out, bytes);
         if (got < 0 && errno == EINTR) {
             continue;
         }
@@ -130,21 +134,20 @@ bool InputFile::read(char* out, std::size_t bytes)
     return true;
 }
 
+} // namespace
+
+bool InputFile::read(char* out, std::size_t bytes)
+{
+    return readFully(out, bytes, [this](char* to, std::size_t count) { return ::read(m_fd, to, count); });
+}
+
 bool InputFile::readAt(char* out, std::size_t bytes, std::uint64_t offset) const
 {
-    while (bytes > 0) {
-        const ssize_t got = ::pread(m_fd, out, bytes, off_t(offset));
-        if (got < 0 && errno == EINTR) {
-            continue;
-        }
-        if (got <= 0) {
-            return false;
-        }
-        out += got;
-        bytes -= std::size_t(got);
-        offset += std::uint64_t(got);
-    }
-    return true;
+    return readFully(out, bytes, [this, &offset](char* to, std::size_t count) {
+        const ssize_t got = ::pread(m_fd, to, count, off_t(offset));
+        offset += got > 0 ? std::uint64_t(got) : 0;
+        return got;
+    });
 }
 
 Expected<std::string> readWholeFile(const std::filesystem::path& path, std::uint64_t maxBytes)

@@ -64,12 +64,14 @@ void placementRows(std::ostream& out, const ReportPlate& plate)
 // The holes on bone left and right of the line the plate crosses (fit.holes_per_side).
 void sidesRow(std::ostream& out, const ReportPlate& plate)
 {
-    const json& sides = plate.report["fit"]["holes_per_side"];
-    if (!sides.is_array() || sides.size() != 2 || !plate.planned.across) {
+    // A plate that crosses no line has no such field (and [] of a const json must not look for one).
+    const json& fit = plate.report["fit"];
+    const auto sides = fit.find("holes_per_side");
+    if (!plate.planned.across || sides == fit.end() || !sides->is_array() || sides->size() != 2) {
         return;
     }
     out << "| Holes on bone each side of fracture " << *plate.planned.across + 1 << " | "
-        << sides[0].get<int>() << " left, " << sides[1].get<int>() << " right |\n";
+        << (*sides)[0].get<int>() << " left, " << (*sides)[1].get<int>() << " right |\n";
 }
 
 void fitRows(std::ostream& out, const ReportPlate& plate)

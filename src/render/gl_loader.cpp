@@ -1,9 +1,47 @@
 // Loads the OpenGL functions through the loader the caller injects.
 #include "render/gl_loader.h"
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <string>
+#include <vector>
 
 namespace platefit {
+
+namespace {
+
+// Mesa's drivers are the libraries it loads from a "dri" folder (swrast_dri.so
+// for llvmpipe).
+bool isGlDriver(const std::string& path)
+{
+    return path.find("/dri/") != std::string::npos && path.ends_with("_dri.so");
+}
+
+// Mesa unloads its driver when a display is closed (eglTerminate, XCloseDisplay),
+// and loads it again for the next one. Kept loaded instead: a second context
+// (another report picture) does not pay for loading it again, and
+// LeakSanitizer can name the driver as the owner of the memory it keeps for the
+// life of the process; from an unloaded library it is "<unknown module>", which
+// no suppression can name.
+void keepGlDriversLoaded()
+{
+    std::vector<std::string> drivers;
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void* found) {
+            if (info->dlpi_name != nullptr && isGlDriver(info->dlpi_name)) {
+                static_cast<std::vector<std::string>*>(found)->emplace_back(info->dlpi_name);
+            }
+            return 0;
+        },
+        &drivers);
+    // Outside dl_iterate_phdr, which holds the loader's lock.
+    for (const std::string& driver : drivers) {
+        dlopen(driver.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE); // only marks it; never closed
+    }
+}
+
+} // namespace
 
 Status loadGl(GLADloadfunc getProc)
 {
@@ -20,6 +58,7 @@ Status loadGl(GLADloadfunc getProc)
         return fail("OpenGL 3.3 core is needed, but the context offers only " + std::to_string(major) + "." +
                     std::to_string(minor));
     }
+    keepGlDriversLoaded();
     return Done{};
 }
 

@@ -150,6 +150,7 @@ public:
     {
         found.resize(count);
         misses.clear();
+        missCorners.clear();
         for (std::size_t c = 0; c < count; ++c) {
             const Key key = keyOf(corners[c]);
             const std::uint32_t known = recent.find(key);
@@ -160,20 +161,13 @@ public:
             found[c] = kPending | std::uint32_t(misses.size());
             recent.remember(key, found[c]);
             misses.push_back(key);
-        }
-        constexpr std::size_t kAhead = 16;
-        for (std::size_t m = 0; m < std::min(kAhead, misses.size()); ++m) {
-            table.prefetch(misses[m]);
+            missCorners.push_back(std::uint32_t(c)); // the corner whose position is added
         }
         missVertices.resize(misses.size());
-        for (std::size_t m = 0, c = 0; m < misses.size(); ++m, ++c) {
-            if (m + kAhead < misses.size()) {
-                table.prefetch(misses[m + kAhead]);
-            }
-            while (found[c] != (kPending | std::uint32_t(m))) {
-                ++c; // the miss's own corner (the position to add)
-            }
-            missVertices[m] = table.insert(misses[m], corners[c]);
+        insertInOrder(
+            misses.size(), [&](std::size_t m) { return misses[m]; },
+            [&](std::size_t m) { return corners[missCorners[m]]; }, missVertices.data());
+        for (std::size_t m = 0; m < misses.size(); ++m) {
             recent.remember(misses[m], missVertices[m]);
         }
         for (std::size_t c = 0; c < count; ++c) {
@@ -186,28 +180,39 @@ public:
         }
     }
 
-    // The vertices of another weld's positions here, added when new, the slots
-    // of the positions ahead fetched while the current one is resolved.
+    // The vertices of another weld's positions here, added when new.
     std::vector<std::uint32_t> insertAll(const std::vector<glm::vec3>& positions)
     {
         std::vector<std::uint32_t> vertices(positions.size());
+        insertInOrder(
+            positions.size(), [&](std::size_t i) { return keyOf(positions[i]); },
+            [&](std::size_t i) { return positions[i]; }, vertices.data());
+        return vertices;
+    }
+
+    // vertices[i] = the table's vertex of keyAt(i) (added as positionAt(i) if
+    // new), in order of i, the slots of the keys ahead fetched while the
+    // current one is resolved (the cache misses overlap instead of adding up).
+    template <class KeyAt, class PositionAt>
+    void insertInOrder(std::size_t count, const KeyAt& keyAt, const PositionAt& positionAt,
+                       std::uint32_t* vertices)
+    {
         constexpr std::size_t kAhead = 16;
         std::array<Key, kAhead> ahead{};
         const auto fetch = [&](std::size_t i) {
-            ahead[i % kAhead] = keyOf(positions[i]);
+            ahead[i % kAhead] = keyAt(i);
             table.prefetch(ahead[i % kAhead]);
         };
-        for (std::size_t i = 0; i < std::min(kAhead, positions.size()); ++i) {
+        for (std::size_t i = 0; i < std::min(kAhead, count); ++i) {
             fetch(i);
         }
-        for (std::size_t i = 0; i < positions.size(); ++i) {
+        for (std::size_t i = 0; i < count; ++i) {
             const Key key = ahead[i % kAhead];
-            if (i + kAhead < positions.size()) {
+            if (i + kAhead < count) {
                 fetch(i + kAhead);
             }
-            vertices[i] = table.insert(key, positions[i]);
+            vertices[i] = table.insert(key, positionAt(i));
         }
-        return vertices;
     }
 
     PositionTable table;
@@ -215,6 +220,7 @@ public:
     std::vector<glm::uvec3> triangles;
     std::vector<std::uint32_t> found;        // the block's corners' vertices, or kPending | their miss
     std::vector<Key> misses;                 // the block's positions not among the recent ones
+    std::vector<std::uint32_t> missCorners;  // the first corner of each
     std::vector<std::uint32_t> missVertices; // their vertices
 };
 

@@ -61,13 +61,17 @@ void noteImplausibleSize(const std::filesystem::path& path, float diagonal, Load
 Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMesh& loaded)
 {
     LoadReport& report = loaded.report;
-    report.degenerateRemoved = removeDegenerateTriangles(loaded.mesh);
+    Box bounds = boundingBox(loaded.mesh);
+    report.degenerateRemoved = removeDegenerateTriangles(loaded.mesh, bounds);
     if (loaded.mesh.empty()) {
         return fail(cannotRead(path) + "no usable triangles: all " + std::to_string(report.trianglesRead) +
                     " are degenerate (zero area)" +
                     (report.nonFiniteDropped > 0 ? " or have NaN or infinite coordinates" : ""));
     }
-    const float diagonal = boundingBox(loaded.mesh).diagonal() * scale;
+    if (report.degenerateRemoved > 0) {
+        bounds = boundingBox(loaded.mesh); // a removed needle may have reached farther
+    }
+    const float diagonal = bounds.diagonal() * scale;
     if (diagonal < kMinPlausibleDiagonal || diagonal > kMaxPlausibleDiagonal) {
         noteImplausibleSize(path, diagonal, report);
     }

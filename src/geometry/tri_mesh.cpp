@@ -4,39 +4,90 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 
 #include "geometry/page_prefault.h"
+#include "geometry/parallel_shares.h"
 
 namespace platefit {
 
-Box boundingBox(const TriMesh& mesh)
+namespace {
+
+// Below this many triangles a pass is not worth a thread of its own.
+constexpr std::size_t kMinTrianglesPerShare = 100000;
+
+// The shares of a pass over the mesh, each owning a run of vertex indices
+// [begin, end): job(begin, end) reads every triangle and writes only what
+// belongs to its own vertices, so the shares never write the same place and
+// each vertex sees its triangles in order (the same sums as one pass). A
+// welded mesh numbers its vertices by first use, so each share does the
+// triangles of one part of the file, and skips the rest at little cost.
+template <class Job> void forVertexShares(const TriMesh& mesh, const Job& job)
+{
+    const std::size_t vertices = mesh.positions.size();
+    const std::size_t shares = sharesFor(mesh.triangles.size(), kMinTrianglesPerShare);
+    runShares(shares, [&](std::size_t k) {
+        job(static_cast<std::uint32_t>(vertices * k / shares),
+            static_cast<std::uint32_t>(vertices * (k + 1) / shares));
+    });
+}
+
+// Whether v is in [begin, end), in one comparison.
+bool owns(std::uint32_t begin, std::uint32_t end, std::uint32_t v) { return v - begin < end - begin; }
+
+Box emptyBox()
 {
     Box box;
     box.min = glm::vec3(std::numeric_limits<float>::max());
     box.max = glm::vec3(std::numeric_limits<float>::lowest());
-    bool any = false;
-    auto include = [&](const glm::vec3& p) {
-        box.min = glm::min(box.min, p);
-        box.max = glm::max(box.max, p);
-        any = true;
-    };
+    return box;
+}
+
+void include(Box& box, const glm::vec3& p)
+{
+    box.min = glm::min(box.min, p);
+    box.max = glm::max(box.max, p);
+}
+
+} // namespace
+
+Box boundingBox(const TriMesh& mesh)
+{
+    Box box = emptyBox();
     if (mesh.triangles.empty()) {
-        std::for_each(mesh.positions.begin(), mesh.positions.end(), include);
-        return any ? box : Box{};
+        for (const glm::vec3& p : mesh.positions) {
+            include(box, p);
+        }
+        return mesh.positions.empty() ? Box{} : box;
     }
     // Only positions a triangle uses count. They are marked first (a byte per
     // position, small enough to stay in cache) and then read in order: reading
     // them through the triangles instead is a cache miss a corner on a large mesh.
     std::vector<std::uint8_t> used(mesh.positions.size(), 0);
-    for (const glm::uvec3& t : mesh.triangles) {
-        used[t.x] = used[t.y] = used[t.z] = 1;
-    }
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-        if (used[i]) {
-            include(mesh.positions[i]);
+    std::mutex joining;
+    forVertexShares(mesh, [&](std::uint32_t begin, std::uint32_t end) {
+        for (const glm::uvec3& t : mesh.triangles) {
+            for (int k = 0; k < 3; ++k) {
+                if (owns(begin, end, t[k])) {
+                    used[t[k]] = 1;
+                }
+            }
         }
-    }
-    return any ? box : Box{};
+        Box share = emptyBox();
+        bool any = false;
+        for (std::uint32_t i = begin; i < end; ++i) {
+            if (used[i]) {
+                include(share, mesh.positions[i]);
+                any = true;
+            }
+        }
+        if (any) {
+            const std::lock_guard lock(joining);
+            include(box, share.min);
+            include(box, share.max);
+        }
+    });
+    return box;
 }
 
 glm::vec3 triangleAreaNormal(const TriMesh& mesh, std::size_t t)
@@ -50,36 +101,77 @@ void computeVertexNormals(TriMesh& mesh)
 {
     std::vector<glm::vec3> sum;
     reservePrefaulted(sum, mesh.positions.size());
-    sum.assign(mesh.positions.size(), glm::vec3(0.0f));
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const glm::vec3 n = triangleAreaNormal(mesh, t);
-        for (int k = 0; k < 3; ++k) {
-            sum[mesh.triangles[t][k]] += n;
+    sum.resize(mesh.positions.size());
+    forVertexShares(mesh, [&](std::uint32_t begin, std::uint32_t end) {
+        std::fill(sum.begin() + begin, sum.begin() + end, glm::vec3(0.0f));
+        const std::size_t count = mesh.triangles.size();
+        for (std::size_t t = 0; t < count; ++t) {
+            // A corner can be far from the vertices just used (one in five on a
+            // subdivided skull): its position and sum are fetched ahead.
+            constexpr std::size_t kAhead = 16;
+            if (t + kAhead < count && owns(begin, end, mesh.triangles[t + kAhead].x)) {
+                for (int k = 0; k < 3; ++k) {
+                    const std::uint32_t v = mesh.triangles[t + kAhead][k];
+                    __builtin_prefetch(&mesh.positions[v]);
+                    __builtin_prefetch(&sum[v], 1);
+                }
+            }
+            const glm::uvec3& tri = mesh.triangles[t];
+            const bool x = owns(begin, end, tri.x), y = owns(begin, end, tri.y), z = owns(begin, end, tri.z);
+            if (!(x || y || z)) {
+                continue;
+            }
+            const glm::vec3 n = triangleAreaNormal(mesh, t);
+            if (x) {
+                sum[tri.x] += n;
+            }
+            if (y) {
+                sum[tri.y] += n;
+            }
+            if (z) {
+                sum[tri.z] += n;
+            }
         }
-    }
-    for (glm::vec3& n : sum) {
-        const float length = glm::length(n);
-        n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
-    }
+        for (std::uint32_t v = begin; v < end; ++v) {
+            const float length = glm::length(sum[v]);
+            sum[v] = length > 0.0f ? sum[v] / length : glm::vec3(0.0f, 0.0f, 1.0f);
+        }
+    });
     mesh.normals = std::move(sum);
 }
 
-std::size_t removeDegenerateTriangles(TriMesh& mesh)
+std::size_t removeDegenerateTriangles(TriMesh& mesh, const Box& bounds)
 {
-    const Box box = boundingBox(mesh);
     // Relative to the mesh's size so the test means the same in any unit.
-    const float scale = std::max(box.diagonal(), 1e-30f);
+    const float scale = std::max(bounds.diagonal(), 1e-30f);
     const float minDoubleArea = 1e-12f * scale * scale;
-    std::size_t kept = 0;
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const glm::uvec3 tri = mesh.triangles[t];
-        const bool repeats = tri.x == tri.y || tri.y == tri.z || tri.x == tri.z;
-        if (!repeats && glm::length(triangleAreaNormal(mesh, t)) > minDoubleArea) {
-            mesh.triangles[kept++] = tri;
+    // Each share keeps its triangles at the front of its own run of them; the
+    // runs are then closed up in order.
+    std::vector<glm::uvec3>& triangles = mesh.triangles;
+    const std::size_t count = triangles.size();
+    const std::size_t shares = sharesFor(count, kMinTrianglesPerShare);
+    std::vector<std::size_t> kept(shares);
+    runShares(shares, [&](std::size_t k) {
+        const std::size_t begin = count * k / shares;
+        std::size_t next = begin;
+        for (std::size_t t = begin; t < count * (k + 1) / shares; ++t) {
+            const glm::uvec3 tri = triangles[t];
+            const bool repeats = tri.x == tri.y || tri.y == tri.z || tri.x == tri.z;
+            if (!repeats && glm::length(triangleAreaNormal(mesh, t)) > minDoubleArea) {
+                triangles[next++] = tri;
+            }
         }
+        kept[k] = next - begin;
+    });
+    std::size_t end = 0;
+    for (std::size_t k = 0; k < shares; ++k) {
+        const auto run = triangles.begin() + static_cast<std::ptrdiff_t>(count * k / shares);
+        end = static_cast<std::size_t>(std::copy(run, run + static_cast<std::ptrdiff_t>(kept[k]),
+                                                 triangles.begin() + static_cast<std::ptrdiff_t>(end)) -
+                                       triangles.begin());
     }
-    const std::size_t removed = mesh.triangles.size() - kept;
-    mesh.triangles.resize(kept);
+    const std::size_t removed = count - end;
+    triangles.resize(end);
     return removed;
 }
 

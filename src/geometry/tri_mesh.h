@@ -42,9 +42,10 @@ void computeVertexNormals(TriMesh& mesh);
 // and drops unused ones. Returns how many vertices were removed. Normals are cleared.
 std::size_t weldIdenticalPositions(TriMesh& mesh);
 
-// Removes triangles that repeat a vertex index or have (near) zero area.
-// Returns the number removed.
-std::size_t removeDegenerateTriangles(TriMesh& mesh);
+// Removes triangles that repeat a vertex index or have (near) zero area,
+// relative to the size of the mesh's bounds (boundingBox). Returns the number
+// removed; the others keep their order.
+std::size_t removeDegenerateTriangles(TriMesh& mesh, const Box& bounds);
 
 // Appends b to a (indices of b shifted).
 void appendMesh(TriMesh& a, const TriMesh& b);

@@ -1,8 +1,13 @@
 // TriMesh basics and the shell checks, on meshes whose answers are known.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 #include "geometry/mesh_topology.h"
 #include "geometry/tri_mesh.h"
+#include "support/synthetic_surfaces.h"
 #include "support/test_meshes.h"
 
 using namespace platefit;
@@ -54,7 +59,7 @@ TEST_CASE("welding merges repeated corners, and degenerate triangles go")
     soup.triangles.push_back({0, 0, 1});
     CHECK(weldIdenticalPositions(soup) == 36 - 8);
     CHECK(soup.positions.size() == 8);
-    CHECK(removeDegenerateTriangles(soup) == 1);
+    CHECK(removeDegenerateTriangles(soup, boundingBox(soup)) == 1);
     CHECK(checkShell(soup).closedOutward());
 }
 
@@ -82,4 +87,59 @@ TEST_CASE("the bounding box holds the positions triangles use, or all of them wh
     const Box all = boundingBox(mesh);
     CHECK(all.max == glm::vec3(500, 500, 500));
     CHECK(boundingBox(TriMesh{}).diagonal() == 0.0f);
+}
+
+TEST_CASE(
+    "on a mesh large enough to be split between threads, bounds, normals and clean-up agree with one pass")
+{
+    // 327,680 triangles, in an order that sends every share's triangles to
+    // every share's vertices, and one far position no triangle uses.
+    TriMesh sphere = test::sphereMesh(50.0f, 7);
+    std::shuffle(sphere.triangles.begin(), sphere.triangles.end(), std::mt19937(7));
+    sphere.positions.push_back({900.0f, 0.0f, 0.0f});
+
+    const Box bounds = boundingBox(sphere);
+    CHECK(bounds.min.x == doctest::Approx(-50.0f));
+    CHECK(bounds.max.x == doctest::Approx(50.0f)); // not 900
+    CHECK(bounds.diagonal() == doctest::Approx(std::sqrt(3.0f) * 100.0f).epsilon(0.01));
+
+    // The expected normals: each vertex's sum of its triangles' area vectors.
+    std::vector<glm::dvec3> expected(sphere.positions.size(), glm::dvec3(0.0));
+    for (const glm::uvec3& t : sphere.triangles) {
+        const glm::dvec3 a(sphere.positions[t.x]), b(sphere.positions[t.y]), c(sphere.positions[t.z]);
+        const glm::dvec3 n = glm::cross(b - a, c - a);
+        expected[t.x] += n;
+        expected[t.y] += n;
+        expected[t.z] += n;
+    }
+    computeVertexNormals(sphere);
+    REQUIRE(sphere.normals.size() == sphere.positions.size());
+    std::size_t wrong = 0;
+    for (std::size_t v = 0; v + 1 < sphere.positions.size(); ++v) {
+        const glm::vec3 want(glm::normalize(expected[v]));
+        if (glm::distance(sphere.normals[v], want) > 1e-5f ||
+            glm::dot(sphere.normals[v], glm::normalize(sphere.positions[v])) < 0.999f) {
+            ++wrong;
+        }
+    }
+    CHECK(wrong == 0);
+    CHECK(sphere.normals.back() == glm::vec3(0.0f, 0.0f, 1.0f)); // the unused position
+
+    // Every 1000th triangle gets a repeated corner and a needle (three points on a line) after it.
+    TriMesh dirty = sphere;
+    dirty.triangles.clear();
+    const auto needleBase = static_cast<std::uint32_t>(dirty.positions.size());
+    dirty.positions.insert(dirty.positions.end(), {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}});
+    std::size_t added = 0;
+    for (std::size_t t = 0; t < sphere.triangles.size(); ++t) {
+        dirty.triangles.push_back(sphere.triangles[t]);
+        if (t % 1000 == 0) {
+            const glm::uvec3 tri = sphere.triangles[t];
+            dirty.triangles.push_back({tri.x, tri.y, tri.x});
+            dirty.triangles.push_back({needleBase, needleBase + 1, needleBase + 2});
+            added += 2;
+        }
+    }
+    CHECK(removeDegenerateTriangles(dirty, boundingBox(dirty)) == added);
+    CHECK(dirty.triangles == sphere.triangles); // the others kept, in their order
 }

@@ -38,6 +38,8 @@ constexpr float sampleIso = 2.9f;
 // the Fracture tool's button, and Add parallel plate once a plate crosses a line.
 const std::string toolButton = "265 168";
 const std::string parallelButton = "85 331";
+// A text field the line's drawing goes past: the wheel step, under PLACEMENT.
+const std::string wheelStepField = "60 193";
 
 // The chin's front on the sample (LPS: the face toward -y, superior +z): the
 // midline x = 120 from the lower incisors' roots down to the chin's lower edge.
@@ -117,8 +119,8 @@ TEST_CASE("a fracture line drawn across the sample's chin: the plate across it a
     const SampleView view;
     REQUIRE(test::drive("drive_fracture.sh", quoted(volume) + " 2.9 " + test::driveSize() + " " + toolButton +
                                                  " '" + view.line() + "' " + view.pixel(strayPoint) + " " +
-                                                 view.pixel(besideLine) + " " + parallelButton + " " +
-                                                 quoted(plan) + " " + quoted(folder)) == 0);
+                                                 wheelStepField + " " + view.pixel(besideLine) + " " +
+                                                 parallelButton + " " + quoted(plan) + " " + quoted(folder)) == 0);
 
     auto drawn = loadPlan(folder / "drawn.json");
     REQUIRE(drawn.ok());
@@ -126,7 +128,9 @@ TEST_CASE("a fracture line drawn across the sample's chin: the plate across it a
     CHECK(drawn->plates.empty());
     const std::vector<glm::vec3>& line = drawn->fractures[0].points;
     REQUIRE(line.size() == 3);
-    // The clicks landed on the chin; the stray point is gone, the double-click added the last one.
+    // The clicks landed on the chin; the stray point is gone, the Enter typed
+    // into the wheel step's field did not end the line, the double-click added
+    // the last point and ended it.
     CHECK(glm::distance(line[0], lineTop) < 2.0f);
     CHECK(glm::distance(line[1], lineMiddle) < 2.0f);
     CHECK(glm::distance(line[2], lineBottom) < 2.0f);

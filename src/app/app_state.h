@@ -131,6 +131,11 @@ public:
     bool removeFracturePoint();
     // The drawn line is finished (the next point starts another). Fails for a line of one point.
     Status endFractureLine();
+    // Drawing stops (the Fracture tool is turned off): a drawn line of two
+    // points or more is ended, one of a single point is removed. Says which,
+    // or nothing when no line is drawn.
+    enum class StoppedLine { None, Ended, Removed };
+    StoppedLine stopDrawingLine();
     // A plate across the line deleted crosses none; those across later lines keep theirs.
     void removeFracture(std::size_t index);
     // The nearest line that passes within kFractureReachMm of point; empty when none does.

@@ -95,6 +95,18 @@ Status AppState::endFractureLine()
     return Done{};
 }
 
+AppState::StoppedLine AppState::stopDrawingLine()
+{
+    if (!m_drawnLine) {
+        return StoppedLine::None;
+    }
+    if (endFractureLine()) {
+        return StoppedLine::Ended;
+    }
+    removeFracturePoint(); // its only point, and with it the line
+    return StoppedLine::Removed;
+}
+
 void AppState::removeFracture(std::size_t index)
 {
     if (index >= m_fractures.size()) {

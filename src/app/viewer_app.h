@@ -176,6 +176,7 @@ private:
     void pickPoint(const glm::vec3& point);
     void endFractureLine();     // Enter or a double-click
     void removeFracturePoint(); // Backspace
+    void stopDrawingLine();     // the Fracture tool turned off
     void addParallelPlate();
 
     // viewer_recovery.cpp

@@ -54,6 +54,18 @@ void ViewerApp::endFractureLine()
     }
 }
 
+void ViewerApp::stopDrawingLine()
+{
+    const std::optional<std::size_t> line = m_state.drawnLine();
+    AppState::StoppedLine stopped = AppState::StoppedLine::None;
+    recordEdit(EditKind::FractureLine, [&] { stopped = m_state.stopDrawingLine(); });
+    if (stopped == AppState::StoppedLine::Ended) {
+        report(lineLabel(*line) + " ended; Alt+click near it to place a plate across it");
+    } else if (stopped == AppState::StoppedLine::Removed) {
+        report(lineLabel(*line) + " had one point only, and is removed (a line needs two)");
+    }
+}
+
 void ViewerApp::removeFracturePoint()
 {
     bool removed = false;

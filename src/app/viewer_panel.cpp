@@ -113,6 +113,9 @@ void ViewerApp::drawPlacement()
     }
     ImGui::SameLine();
     if (toggleButton("Fracture", m_fractureTool, ImVec2(third, 0))) {
+        if (m_fractureTool) {
+            stopDrawingLine();
+        }
         m_fractureTool = !m_fractureTool;
     }
     if (ImGui::IsItemHovered()) {

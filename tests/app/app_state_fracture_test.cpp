@@ -89,6 +89,32 @@ TEST_CASE("a fracture line is drawn a point at a time, a point taken back, ended
     CHECK(state.hasBone());
 }
 
+TEST_CASE("turning the Fracture tool off ends a drawn line of two points, and removes one of a single point")
+{
+    auto folder = test::scratchDir("app_state_fracture_stop");
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(test::writePlane(folder)).ok());
+    CHECK(state.stopDrawingLine() == AppState::StoppedLine::None);
+
+    REQUIRE(state.addFracturePoint({0.0f, -30.0f, 0.0f}).ok());
+    REQUIRE(state.addFracturePoint({0.0f, 30.0f, 0.0f}).ok());
+    CHECK(state.stopDrawingLine() == AppState::StoppedLine::Ended);
+    CHECK_FALSE(state.drawnLine());
+    REQUIRE(state.fractures().size() == 1);
+    CHECK(state.fractures()[0].points.size() == 2);
+    REQUIRE(state.tracedLines().size() == 1);
+    CHECK(state.tracedLines()[0].length() == doctest::Approx(60.0f).epsilon(0.01));
+
+    // The next point starts a second line; stopped at one point, it is gone and the first stays.
+    REQUIRE(state.addFracturePoint({20.0f, 0.0f, 0.0f}).ok());
+    REQUIRE(state.fractures().size() == 2);
+    CHECK(state.stopDrawingLine() == AppState::StoppedLine::Removed);
+    CHECK_FALSE(state.drawnLine());
+    REQUIRE(state.fractures().size() == 1);
+    CHECK(state.fractures()[0].points.size() == 2);
+    CHECK(state.stopDrawingLine() == AppState::StoppedLine::None);
+}
+
 TEST_CASE("an Alt+click near a line places the plate across it, perpendicular and on it")
 {
     auto folder = test::scratchDir("app_state_fracture_across");

@@ -55,4 +55,11 @@ inline std::size_t sharesFor(std::size_t items, std::size_t minimumPerThread)
     return std::max<std::size_t>(1, std::min(hardware, items / std::max<std::size_t>(1, minimumPerThread)));
 }
 
+// Where share `share` of `shares` begins when `items` are split into runs as
+// even as can be (the share after the last begins at `items`).
+inline std::size_t shareStart(std::size_t items, std::size_t share, std::size_t shares)
+{
+    return items * share / shares;
+}
+
 } // namespace platefit

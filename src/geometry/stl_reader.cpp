@@ -307,19 +307,19 @@ Expected<TriMesh> readBinaryTriangles(const InputFile& file, const std::filesyst
 {
     constexpr std::size_t kMinTrianglesPerShare = 50000;
     const std::size_t shares = corners == StlCorners::Welded ? sharesFor(count, kMinTrianglesPerShare) : 1;
-    const auto shareStart = [&](std::size_t share) { return std::uint64_t{count} * share / shares; };
+    const auto start = [&](std::size_t share) { return std::uint64_t{shareStart(count, share, shares)}; };
     std::vector<TriangleCollector> collected;
     collected.reserve(shares);
     for (std::size_t share = 0; share < shares; ++share) {
         // The first share ends up holding them all.
-        collected.emplace_back(share == 0 ? count : shareStart(share + 1) - shareStart(share), corners);
+        collected.emplace_back(share == 0 ? count : start(share + 1) - start(share), corners);
     }
     std::vector<char> failed(shares, 0);
     runShares(shares, [&](std::size_t share) {
         constexpr std::uint64_t kBlockTriangles = 8192;
         std::vector<char> block(kBlockTriangles * kTriangleBytes);
-        for (std::uint64_t t = shareStart(share); t < shareStart(share + 1);) {
-            const std::uint64_t triangles = std::min(shareStart(share + 1) - t, kBlockTriangles);
+        for (std::uint64_t t = start(share); t < start(share + 1);) {
+            const std::uint64_t triangles = std::min(start(share + 1) - t, kBlockTriangles);
             if (!file.readAt(block.data(), triangles * kTriangleBytes, kPreambleBytes + t * kTriangleBytes)) {
                 failed[share] = 1;
                 return;

@@ -27,8 +27,8 @@ template <class Job> void forVertexShares(const TriMesh& mesh, const Job& job)
     const std::size_t vertices = mesh.positions.size();
     const std::size_t shares = sharesFor(mesh.triangles.size(), kMinTrianglesPerShare);
     runShares(shares, [&](std::size_t k) {
-        job(static_cast<std::uint32_t>(vertices * k / shares),
-            static_cast<std::uint32_t>(vertices * (k + 1) / shares));
+        job(static_cast<std::uint32_t>(shareStart(vertices, k, shares)),
+            static_cast<std::uint32_t>(shareStart(vertices, k + 1, shares)));
     });
 }
 
@@ -152,9 +152,9 @@ std::size_t removeDegenerateTriangles(TriMesh& mesh, const Box& bounds)
     const std::size_t shares = sharesFor(count, kMinTrianglesPerShare);
     std::vector<std::size_t> kept(shares);
     runShares(shares, [&](std::size_t k) {
-        const std::size_t begin = count * k / shares;
+        const std::size_t begin = shareStart(count, k, shares);
         std::size_t next = begin;
-        for (std::size_t t = begin; t < count * (k + 1) / shares; ++t) {
+        for (std::size_t t = begin; t < shareStart(count, k + 1, shares); ++t) {
             const glm::uvec3 tri = triangles[t];
             const bool repeats = tri.x == tri.y || tri.y == tri.z || tri.x == tri.z;
             if (!repeats && glm::length(triangleAreaNormal(mesh, t)) > minDoubleArea) {
@@ -165,10 +165,10 @@ std::size_t removeDegenerateTriangles(TriMesh& mesh, const Box& bounds)
     });
     std::size_t end = 0;
     for (std::size_t k = 0; k < shares; ++k) {
-        const auto run = triangles.begin() + static_cast<std::ptrdiff_t>(count * k / shares);
-        end = static_cast<std::size_t>(std::copy(run, run + static_cast<std::ptrdiff_t>(kept[k]),
-                                                 triangles.begin() + static_cast<std::ptrdiff_t>(end)) -
-                                       triangles.begin());
+        const auto run = triangles.begin() + static_cast<std::ptrdiff_t>(shareStart(count, k, shares));
+        std::copy(run, run + static_cast<std::ptrdiff_t>(kept[k]),
+                  triangles.begin() + static_cast<std::ptrdiff_t>(end));
+        end += kept[k];
     }
     const std::size_t removed = count - end;
     triangles.resize(end);

@@ -56,22 +56,45 @@ void noteImplausibleSize(const std::filesystem::path& path, float diagonal, Load
     report.warnings.push_back(warning);
 }
 
+// The file's triangles, welded, with normals; filePositions is how many
+// positions the file has (an STL repeats each corner).
+Expected<WeldedMesh> readWelded(const std::filesystem::path& path, bool stl, std::size_t& nonFinite,
+                                std::size_t& filePositions)
+{
+    if (stl) {
+        Expected<WeldedMesh> read = readStlWelded(path, &nonFinite);
+        if (read) {
+            filePositions = 3 * read->mesh.triangles.size();
+        }
+        return read;
+    }
+    Expected<TriMesh> obj = readObj(path, &nonFinite);
+    if (!obj) {
+        return Error{obj.error()};
+    }
+    filePositions = obj->positions.size();
+    return weld(*obj);
+}
+
 } // namespace
 
-Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMesh& loaded)
+Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMesh& loaded,
+                        std::optional<MeshExtent> extent)
 {
     LoadReport& report = loaded.report;
-    Box bounds = boundingBox(loaded.mesh);
-    report.degenerateRemoved = removeDegenerateTriangles(loaded.mesh, bounds);
+    if (!extent) {
+        extent = MeshExtent{boundingBox(loaded.mesh)};
+    }
+    report.degenerateRemoved = removeDegenerateTriangles(loaded.mesh, *extent);
     if (loaded.mesh.empty()) {
         return fail(cannotRead(path) + "no usable triangles: all " + std::to_string(report.trianglesRead) +
                     " are degenerate (zero area)" +
                     (report.nonFiniteDropped > 0 ? " or have NaN or infinite coordinates" : ""));
     }
     if (report.degenerateRemoved > 0) {
-        bounds = boundingBox(loaded.mesh); // a removed needle may have reached farther
+        extent->bounds = boundingBox(loaded.mesh); // a removed needle may have reached farther
     }
-    const float diagonal = bounds.diagonal() * scale;
+    const float diagonal = extent->bounds.diagonal() * scale;
     if (diagonal < kMinPlausibleDiagonal || diagonal > kMaxPlausibleDiagonal) {
         noteImplausibleSize(path, diagonal, report);
     }
@@ -85,16 +108,16 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
         return fail(prefix + "the scale " + formatNumber(options.scale) + " is not a positive number");
     }
     const std::string extension = lowerCase(path.extension().string());
+    if (extension != ".stl" && extension != ".obj") {
+        return fail(prefix + "unknown file type '" + extension + "' (expected .stl or .obj)");
+    }
     std::size_t nonFinite = 0;
-    const bool stl = extension == ".stl";
-    auto read = stl                   ? readStl(path, &nonFinite, StlCorners::Welded)
-                : extension == ".obj" ? readObj(path, &nonFinite)
-                                      : Expected<TriMesh>(fail(prefix + "unknown file type '" + extension +
-                                                               "' (expected .stl or .obj)"));
+    std::size_t filePositions = 0;
+    Expected<WeldedMesh> read = readWelded(path, extension == ".stl", nonFinite, filePositions);
     if (!read) {
         return fail(read.error());
     }
-    LoadedMesh loaded{std::move(*read), {}};
+    LoadedMesh loaded{std::move(read->mesh), {}};
     TriMesh& mesh = loaded.mesh;
     LoadReport& report = loaded.report;
     report.nonFiniteDropped = nonFinite;
@@ -111,20 +134,18 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
                                   std::to_string(report.trianglesRead) +
                                   " triangles with NaN or infinite coordinates");
     }
-    // The positions as the file has them: an STL repeats each corner (it is welded as it is read).
-    const std::size_t filePositions = stl ? 3 * mesh.triangles.size() : mesh.positions.size();
-    if (Status checked = checkBoneSurface(path, options.scale, loaded); !checked) {
+    if (Status checked = checkBoneSurface(path, options.scale, loaded, read->extent); !checked) {
         return fail(checked.error());
     }
-    // After the degenerate triangles are gone, so that it also drops the vertices only they used.
-    if (!stl || report.degenerateRemoved > 0) {
+    // Again once degenerate triangles are gone: it drops the vertices only
+    // they used, and their share of the normals.
+    if (report.degenerateRemoved > 0) {
         weldIdenticalPositions(mesh);
     }
     report.verticesWelded = filePositions - mesh.positions.size();
     if (options.scale != 1.0f) {
-        scaleMesh(mesh, options.scale);
+        scaleMesh(mesh, options.scale); // the normals keep their directions
     }
-    computeVertexNormals(mesh);
     return loaded;
 }
 

@@ -55,16 +55,17 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
 // degenerate triangles are removed (counted in the report), and a size that
 // suggests units other than mm (the diagonal once multiplied by scale) adds a
 // warning and the likely unit's scale. Fails when no triangle is left.
-Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMesh& loaded);
+// The extent, when known, saves a pass over the mesh.
+Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMesh& loaded,
+                        std::optional<MeshExtent> extent = std::nullopt);
 
-// The raw readers, as the file has it (no welding; for an STL, unless asked).
+// The raw readers, as the file has it (no welding).
 // nonFiniteDropped counts triangles skipped for NaN/Inf coordinates.
-enum class StlCorners {
-    AsInFile, // three fresh positions a triangle
-    Welded,   // welded as they are read (weldIdenticalPositions, without the soup)
-};
-Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr,
-                          StlCorners corners = StlCorners::AsInFile);
+Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);
+// An STL welded as it is read (as weldIdenticalPositions would, without the
+// soup), with its normals and extent.
+Expected<WeldedMesh> readStlWelded(const std::filesystem::path& path,
+                                   std::size_t* nonFiniteDropped = nullptr);
 Expected<TriMesh> readObj(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);
 
 // An OBJ's polylines (`l` elements), by the object or group that holds them:

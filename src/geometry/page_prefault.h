@@ -5,6 +5,7 @@
 // range (on huge pages where it allows) costs ~0.3 ms per 1 MB instead.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -19,6 +20,15 @@ template <class T> void reservePrefaulted(std::vector<T>& values, std::size_t co
 {
     values.reserve(count);
     prefaultPages(values.data(), values.capacity() * sizeof(T));
+}
+
+// Room for `more` values after the present ones: when there is not, the
+// capacity at least doubles and the new storage is faulted in at once.
+template <class T> void growPrefaulted(std::vector<T>& values, std::size_t more)
+{
+    if (values.size() + more > values.capacity()) {
+        reservePrefaulted(values, std::max(2 * values.capacity(), values.size() + more));
+    }
 }
 
 } // namespace platefit

@@ -93,8 +93,7 @@ Box boundingBox(const TriMesh& mesh)
 glm::vec3 triangleAreaNormal(const TriMesh& mesh, std::size_t t)
 {
     const glm::uvec3& tri = mesh.triangles[t];
-    const glm::vec3& a = mesh.positions[tri.x];
-    return glm::cross(mesh.positions[tri.y] - a, mesh.positions[tri.z] - a);
+    return doubleAreaVector(mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
 }
 
 void computeVertexNormals(TriMesh& mesh)
@@ -133,18 +132,20 @@ void computeVertexNormals(TriMesh& mesh)
             }
         }
         for (std::uint32_t v = begin; v < end; ++v) {
-            const float length = glm::length(sum[v]);
-            sum[v] = length > 0.0f ? sum[v] / length : glm::vec3(0.0f, 0.0f, 1.0f);
+            sum[v] = unitOrUp(sum[v]);
         }
     });
     mesh.normals = std::move(sum);
 }
 
-std::size_t removeDegenerateTriangles(TriMesh& mesh, const Box& bounds)
+std::size_t removeDegenerateTriangles(TriMesh& mesh, const MeshExtent& extent)
 {
     // Relative to the mesh's size so the test means the same in any unit.
-    const float scale = std::max(bounds.diagonal(), 1e-30f);
+    const float scale = std::max(extent.bounds.diagonal(), 1e-30f);
     const float minDoubleArea = 1e-12f * scale * scale;
+    if (extent.smallestDoubleArea > minDoubleArea) {
+        return 0;
+    }
     // Each share keeps its triangles at the front of its own run of them; the
     // runs are then closed up in order.
     std::vector<glm::uvec3>& triangles = mesh.triangles;

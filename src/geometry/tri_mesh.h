@@ -28,24 +28,56 @@ struct TriMesh {
     bool empty() const { return triangles.empty(); }
 };
 
+// What cleaning needs to know of a mesh: the bounds of the positions its
+// triangles use, and the smallest length of a triangle's area vector (0 when
+// not known). The welder finds both as it goes (welder.h).
+struct MeshExtent {
+    Box bounds;
+    float smallestDoubleArea = 0.0f;
+};
+
+// A welded mesh, with vertex normals (as computeVertexNormals makes them),
+// and its extent (every position is used).
+struct WeldedMesh {
+    TriMesh mesh;
+    MeshExtent extent;
+};
+
 // Bounding box of the positions used by triangles (all positions when there are none).
 Box boundingBox(const TriMesh& mesh);
 
-// Twice the area times the unit normal of triangle t (counter-clockwise is front).
+// Twice the area times the unit normal of the triangle a, b, c (counter-clockwise is front).
+inline glm::vec3 doubleAreaVector(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
+{
+    return glm::cross(b - a, c - a);
+}
+
+// doubleAreaVector of triangle t.
 glm::vec3 triangleAreaNormal(const TriMesh& mesh, std::size_t t);
+
+// A vertex normal from the sum of its triangles' area vectors: +Z when they
+// add up to nothing, so the normal is always unit length.
+inline glm::vec3 unitOrUp(const glm::vec3& sum)
+{
+    const float length = glm::length(sum);
+    return length > 0.0f ? sum / length : glm::vec3(0.0f, 0.0f, 1.0f);
+}
 
 // Fills mesh.normals with area-weighted vertex normals; a vertex of no
 // (non-degenerate) triangle gets +Z so the normal is always unit length.
 void computeVertexNormals(TriMesh& mesh);
 
 // Merges vertices with bit-identical positions (an STL file repeats every corner)
-// and drops unused ones. Returns how many vertices were removed. Normals are cleared.
+// and drops unused ones. Returns how many vertices were removed. The normals
+// are computed again (as computeVertexNormals does).
 std::size_t weldIdenticalPositions(TriMesh& mesh);
+WeldedMesh weld(const TriMesh& mesh);
 
 // Removes triangles that repeat a vertex index or have (near) zero area,
-// relative to the size of the mesh's bounds (boundingBox). Returns the number
-// removed; the others keep their order.
-std::size_t removeDegenerateTriangles(TriMesh& mesh, const Box& bounds);
+// relative to the size of the bounds. Returns the number removed; the others
+// keep their order. Nothing is looked at when the extent's smallest area
+// vector is already longer than that.
+std::size_t removeDegenerateTriangles(TriMesh& mesh, const MeshExtent& extent);
 
 // Appends b to a (indices of b shifted).
 void appendMesh(TriMesh& a, const TriMesh& b);

@@ -1,144 +1,56 @@
-// Welding (welder.h). An STL soup repeats each position about six times; a
-// 6.4 M-triangle file has 19 M corners to look up in a table far too large for
-// any cache. Three things keep that fast:
-// - a position's earlier corners are nearly always a few triangles back (9 in
-//   10 within the last 128 corners of a subdivided or isosurface mesh), so a
-//   small table of recent positions answers most corners from the cache;
-// - each slot of the large table holds the position's bits beside its index
-//   (one cache miss a lookup, not two);
-// - the slots of the corners ahead are fetched while the current one is
-//   resolved (the misses overlap instead of adding up).
+// Welding (welder.h); the tables and why they are fast: weld_tables.h.
 #include "geometry/welder.h"
 
 #include <algorithm>
-#include <array>
-#include <bit>
-#include <cstring>
 #include <limits>
+#include <numeric>
+#include <utility>
 
 #include "geometry/page_prefault.h"
+#include "geometry/parallel_shares.h"
+#include "geometry/weld_tables.h"
 
 namespace platefit {
 
+using weld_tables::Key;
+using weld_tables::keyOf;
+using weld_tables::kNone;
+using weld_tables::lookUpAhead;
+using weld_tables::PositionTable;
+using weld_tables::RecentPositions;
+
 namespace {
 
-constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 // A block's corner whose vertex the large table is still to give (the low bits
 // number the block's misses); vertex indices stay below it (limits.h).
 constexpr std::uint32_t kPending = 0x80000000u;
 
-struct Slot {
-    std::uint32_t x = 0, y = 0, z = 0;
-    std::uint32_t index = kNone; // kNone: empty
-};
-static_assert(sizeof(Slot) == 16, "four slots to a cache line");
+// Below this many items a step of the join is not worth a thread of its own.
+constexpr std::size_t kMinItemsPerShare = 50000;
 
-struct Key {
-    std::uint32_t x, y, z;
-    std::uint64_t hash;
+// A closed surface has about half as many vertices as triangles.
+std::size_t likelyVertices(std::size_t triangles) { return triangles / 2 + 16; }
 
-    bool matches(const Slot& slot) const { return slot.x == x && slot.y == y && slot.z == z; }
-};
-
-Key keyOf(glm::vec3 p)
+// f(i) for every i in [0, count), split between the cores.
+template <class Job> void forAllSplit(std::size_t count, const Job& f)
 {
-    p += glm::vec3(0.0f); // -0 and +0 are the same point
-    Key key;
-    std::memcpy(&key.x, &p.x, 4);
-    std::memcpy(&key.y, &p.y, 4);
-    std::memcpy(&key.z, &p.z, 4);
-    // Mix all 96 bits; the top bits of the product index the table.
-    std::uint64_t h = (std::uint64_t{key.x} | std::uint64_t{key.y} << 32) * 0x9E3779B97F4A7C15ull;
-    h ^= (h >> 29) ^ (std::uint64_t{key.z} * 0xC2B2AE3D27D4EB4Full);
-    key.hash = h * 0x165667B19E3779F9ull;
-    return key;
+    const std::size_t shares = sharesFor(count, kMinItemsPerShare);
+    runShares(shares, [&](std::size_t k) {
+        for (std::size_t i = shareStart(count, k, shares); i < shareStart(count, k + 1, shares); ++i) {
+            f(i);
+        }
+    });
 }
-
-// The distinct positions in order of first insertion, found through an
-// open-addressing table (linear probing, power-of-two size, at most half full).
-class PositionTable {
-public:
-    explicit PositionTable(std::size_t expected)
-    {
-        reservePrefaulted(m_positions, expected);
-        resize(std::bit_ceil(std::max<std::size_t>(2 * expected, 64)));
-    }
-
-    void prefetch(const Key& key) const { __builtin_prefetch(&m_slots[key.hash >> m_shift], 1); }
-
-    // The index of the position with this key, added (as p) if it is new.
-    std::uint32_t insert(const Key& key, const glm::vec3& p)
-    {
-        if (2 * (m_positions.size() + 1) > m_slots.size()) {
-            resize(2 * m_slots.size());
-        }
-        for (std::size_t at = key.hash >> m_shift;; at = (at + 1) & m_mask) {
-            Slot& slot = m_slots[at];
-            if (slot.index == kNone) {
-                slot = {key.x, key.y, key.z, static_cast<std::uint32_t>(m_positions.size())};
-                m_positions.push_back(p);
-                return slot.index;
-            }
-            if (key.matches(slot)) {
-                return slot.index;
-            }
-        }
-    }
-
-    std::vector<glm::vec3> release() { return std::move(m_positions); }
-
-private:
-    void resize(std::size_t size)
-    {
-        m_slots.clear();
-        reservePrefaulted(m_slots, size);
-        m_slots.assign(size, Slot{});
-        m_mask = size - 1;
-        m_shift = 64 - std::countr_zero(size);
-        for (std::uint32_t index = 0; index < m_positions.size(); ++index) {
-            const Key key = keyOf(m_positions[index]);
-            std::size_t at = key.hash >> m_shift;
-            while (m_slots[at].index != kNone) {
-                at = (at + 1) & m_mask;
-            }
-            m_slots[at] = {key.x, key.y, key.z, index};
-        }
-    }
-
-    std::vector<glm::vec3> m_positions;
-    std::vector<Slot> m_slots;
-    std::size_t m_mask = 0;
-    int m_shift = 0;
-};
-
-// The positions seen last, one per slot (a newer one with the same slot
-// replaces it): 64 KB, within the core's cache.
-class RecentPositions {
-public:
-    std::uint32_t find(const Key& key) const
-    {
-        const Slot& slot = m_slots[slotOf(key)];
-        return key.matches(slot) ? slot.index : kNone;
-    }
-    void remember(const Key& key, std::uint32_t index)
-    {
-        m_slots[slotOf(key)] = {key.x, key.y, key.z, index};
-    }
-
-private:
-    static constexpr std::size_t kSlots = 4096;
-    // Bits the large table's index (the top ones) does not use on meshes of any likely size.
-    static std::size_t slotOf(const Key& key) { return (key.hash >> 20) & (kSlots - 1); }
-    std::vector<Slot> m_slots = std::vector<Slot>(kSlots);
-};
 
 } // namespace
 
 class Welder::Impl {
 public:
-    Impl(std::size_t expectedTriangles, std::size_t expectedVertices) : table(expectedVertices)
+    Impl(std::size_t expectedTriangles, std::size_t joinedTriangles)
+        : table(likelyVertices(expectedTriangles), likelyVertices(expectedTriangles + joinedTriangles))
     {
-        reservePrefaulted(triangles, expectedTriangles);
+        reservePrefaulted(triangles, expectedTriangles + joinedTriangles);
+        reservePrefaulted(normalSums, likelyVertices(expectedTriangles + joinedTriangles));
     }
 
     // The corners' vertices, appended to the triangles three by three. First
@@ -164,68 +76,50 @@ public:
             missCorners.push_back(std::uint32_t(c)); // the corner whose position is added
         }
         missVertices.resize(misses.size());
-        insertInOrder(
-            misses.size(), [&](std::size_t m) { return misses[m]; },
-            [&](std::size_t m) { return corners[missCorners[m]]; }, missVertices.data());
-        for (std::size_t m = 0; m < misses.size(); ++m) {
-            recent.remember(misses[m], missVertices[m]);
-        }
+        // The estimate of the vertices can be short (a share of a file has
+        // those of its edge too): the arrays grow, but never a page at a time.
+        table.makeRoom(misses.size());
+        growPrefaulted(normalSums, misses.size());
+        growPrefaulted(triangles, count / 3);
+        lookUpAhead(
+            table, misses.size(), [&](std::size_t m) { return misses[m]; },
+            [&](std::size_t m, const Key& key) {
+                missVertices[m] = table.insert(key, corners[missCorners[m]]);
+                recent.remember(key, missVertices[m]);
+            });
         for (std::size_t c = 0; c < count; ++c) {
             if (found[c] & kPending) {
                 found[c] = missVertices[found[c] & ~kPending];
             }
         }
+        // The corners' positions are at hand here, and the sums of vertices just
+        // used are in the cache: the normals cost little now, and a pass of
+        // their own afterwards (a cache miss a corner on a large mesh).
+        normalSums.resize(table.size());
         for (std::size_t c = 0; c + 2 < count; c += 3) {
-            triangles.push_back({found[c], found[c + 1], found[c + 2]});
-        }
-    }
-
-    // The vertices of another weld's positions here, added when new.
-    std::vector<std::uint32_t> insertAll(const std::vector<glm::vec3>& positions)
-    {
-        std::vector<std::uint32_t> vertices(positions.size());
-        insertInOrder(
-            positions.size(), [&](std::size_t i) { return keyOf(positions[i]); },
-            [&](std::size_t i) { return positions[i]; }, vertices.data());
-        return vertices;
-    }
-
-    // vertices[i] = the table's vertex of keyAt(i) (added as positionAt(i) if
-    // new), in order of i, the slots of the keys ahead fetched while the
-    // current one is resolved (the cache misses overlap instead of adding up).
-    template <class KeyAt, class PositionAt>
-    void insertInOrder(std::size_t count, const KeyAt& keyAt, const PositionAt& positionAt,
-                       std::uint32_t* vertices)
-    {
-        constexpr std::size_t kAhead = 16;
-        std::array<Key, kAhead> ahead{};
-        const auto fetch = [&](std::size_t i) {
-            ahead[i % kAhead] = keyAt(i);
-            table.prefetch(ahead[i % kAhead]);
-        };
-        for (std::size_t i = 0; i < std::min(kAhead, count); ++i) {
-            fetch(i);
-        }
-        for (std::size_t i = 0; i < count; ++i) {
-            const Key key = ahead[i % kAhead];
-            if (i + kAhead < count) {
-                fetch(i + kAhead);
+            const glm::uvec3 triangle{found[c], found[c + 1], found[c + 2]};
+            triangles.push_back(triangle);
+            const glm::vec3 n = doubleAreaVector(corners[c], corners[c + 1], corners[c + 2]);
+            smallestDoubleArea = std::min(smallestDoubleArea, glm::length(n));
+            for (int k = 0; k < 3; ++k) {
+                normalSums[triangle[k]] += n;
             }
-            vertices[i] = table.insert(key, positionAt(i));
         }
     }
 
     PositionTable table;
     RecentPositions recent;
     std::vector<glm::uvec3> triangles;
+    std::vector<glm::vec3> normalSums; // a vertex's triangles' area vectors, added in triangle order
+    float smallestDoubleArea = std::numeric_limits<float>::infinity();
     std::vector<std::uint32_t> found;        // the block's corners' vertices, or kPending | their miss
     std::vector<Key> misses;                 // the block's positions not among the recent ones
     std::vector<std::uint32_t> missCorners;  // the first corner of each
     std::vector<std::uint32_t> missVertices; // their vertices
 };
 
-Welder::Welder(std::size_t expectedTriangles, std::size_t expectedVertices)
-    : m_block(kBlockCorners), m_impl(std::make_unique<Impl>(expectedTriangles, expectedVertices))
+Welder::Welder(std::size_t expectedTriangles, std::size_t joinedTriangles)
+    : m_block(kBlockCorners), m_impl(std::make_unique<Impl>(expectedTriangles, joinedTriangles))
 {
 }
 
@@ -239,35 +133,152 @@ void Welder::flush()
     m_filled = 0;
 }
 
-void Welder::append(Welder&& later)
+WeldedMesh Welder::finish()
 {
-    flush();
-    const TriMesh welded = later.finish();
-    const std::vector<std::uint32_t> vertices = m_impl->insertAll(welded.positions);
-    m_impl->triangles.reserve(m_impl->triangles.size() + welded.triangles.size());
-    for (const glm::uvec3& t : welded.triangles) {
-        m_impl->triangles.push_back({vertices[t.x], vertices[t.y], vertices[t.z]});
-    }
+    std::vector<Welder> one;
+    one.push_back(std::move(*this));
+    return finishInOrder(std::move(one));
 }
 
-TriMesh Welder::finish()
+namespace {
+
+// Where a later share's positions were first used, when by an earlier share:
+// their vertices in the joined mesh, kNone for the share's new positions.
+// Looked up on every core at once (the tables are only read).
+std::vector<std::uint32_t> earlierUses(const std::vector<glm::vec3>& own,
+                                       const std::vector<const PositionTable*>& earlierTables,
+                                       const std::vector<std::vector<std::uint32_t>>& joinedVertex)
 {
-    flush();
-    TriMesh mesh;
-    mesh.positions = m_impl->table.release();
-    mesh.triangles = std::move(m_impl->triangles);
-    return mesh;
+    std::vector<std::uint32_t> vertex(own.size(), kNone);
+    const std::size_t count = own.size();
+    const std::size_t shares = sharesFor(count, kMinItemsPerShare);
+    for (std::size_t earlier = 0; earlier < earlierTables.size(); ++earlier) {
+        const PositionTable& table = *earlierTables[earlier];
+        runShares(shares, [&](std::size_t k) {
+            const std::size_t begin = shareStart(count, k, shares);
+            lookUpAhead(
+                table, shareStart(count, k + 1, shares) - begin,
+                [&](std::size_t i) { return keyOf(own[begin + i]); },
+                [&](std::size_t i, const Key& key) {
+                    std::uint32_t& v = vertex[begin + i];
+                    if (v == kNone) {
+                        const std::uint32_t there = table.find(key);
+                        // The first share's vertices keep their numbers.
+                        v = there == kNone || earlier == 0 ? there : joinedVertex[earlier][there];
+                    }
+                });
+        });
+    }
+    return vertex;
+}
+
+// The share's new positions appended (numbered in its order), and each of its
+// vertices' normal sums added to the joined vertex's; vertex becomes the
+// joined vertex of each. Every core takes a run, its new positions numbered on
+// from where those of the runs before end.
+void addShareVertices(std::vector<std::uint32_t>& vertex, const std::vector<glm::vec3>& own,
+                      const std::vector<glm::vec3>& ownSums, std::vector<glm::vec3>& positions,
+                      std::vector<glm::vec3>& normalSums)
+{
+    const std::size_t count = own.size();
+    const std::size_t shares = sharesFor(count, kMinItemsPerShare);
+    const auto run = [&](std::size_t k) {
+        return std::pair(vertex.begin() + std::ptrdiff_t(shareStart(count, k, shares)),
+                         vertex.begin() + std::ptrdiff_t(shareStart(count, k + 1, shares)));
+    };
+    std::vector<std::size_t> firstNew(shares + 1, 0);
+    firstNew[0] = positions.size();
+    runShares(shares, [&](std::size_t k) {
+        const auto [begin, end] = run(k);
+        firstNew[k + 1] = static_cast<std::size_t>(std::count(begin, end, kNone));
+    });
+    std::partial_sum(firstNew.begin(), firstNew.end(), firstNew.begin());
+    positions.resize(firstNew.back());
+    normalSums.resize(firstNew.back());
+    runShares(shares, [&](std::size_t k) {
+        std::size_t next = firstNew[k];
+        const std::size_t end = shareStart(count, k + 1, shares);
+        for (std::size_t i = shareStart(count, k, shares); i < end; ++i) {
+            constexpr std::size_t kAhead = 16; // the sums of the vertices shared are far apart
+            if (i + kAhead < end && vertex[i + kAhead] != kNone) {
+                __builtin_prefetch(&normalSums[vertex[i + kAhead]], 1);
+            }
+            if (vertex[i] == kNone) {
+                vertex[i] = static_cast<std::uint32_t>(next);
+                positions[next] = own[i];
+                normalSums[next++] = ownSums[i];
+            } else {
+                normalSums[vertex[i]] += ownSums[i];
+            }
+        }
+    });
+}
+
+void include(Box& box, const Box& other)
+{
+    box.min = glm::min(box.min, other.min);
+    box.max = glm::max(box.max, other.max);
+}
+
+} // namespace
+
+// The later shares join the first one by one: their positions first used by
+// an earlier share take that vertex, the others are numbered on in the
+// share's order; then its triangles are renumbered (on every core).
+WeldedMesh Welder::finishInOrder(std::vector<Welder>&& welders)
+{
+    for (Welder& welder : welders) {
+        welder.flush();
+    }
+    Impl& first = *welders.front().m_impl;
+    WeldedMesh welded;
+    welded.extent.bounds = first.table.bounds();
+    welded.extent.smallestDoubleArea = first.smallestDoubleArea;
+    std::vector<glm::vec3> positions = first.table.release();
+    std::vector<glm::vec3>& normals = first.normalSums;
+    std::vector<glm::uvec3>& triangles = first.triangles;
+    std::vector<const PositionTable*> earlierTables{&first.table};
+    // Each later share's vertices in the joined mesh (the first share's are its own).
+    std::vector<std::vector<std::uint32_t>> joinedVertex(welders.size());
+    for (std::size_t share = 1; share < welders.size(); ++share) {
+        const Impl& later = *welders[share].m_impl;
+        std::vector<std::uint32_t>& vertex = joinedVertex[share];
+        vertex = earlierUses(later.table.positions(), earlierTables, joinedVertex);
+        addShareVertices(vertex, later.table.positions(), later.normalSums, positions, normals);
+        const std::size_t before = triangles.size();
+        triangles.resize(before + later.triangles.size());
+        forAllSplit(later.triangles.size(), [&](std::size_t t) {
+            const glm::uvec3& local = later.triangles[t];
+            triangles[before + t] = {vertex[local.x], vertex[local.y], vertex[local.z]};
+        });
+        include(welded.extent.bounds, later.table.bounds());
+        welded.extent.smallestDoubleArea =
+            std::min(welded.extent.smallestDoubleArea, later.smallestDoubleArea);
+        earlierTables.push_back(&later.table);
+    }
+    if (positions.empty()) {
+        welded.extent.bounds = Box{};
+    }
+    forAllSplit(normals.size(), [&](std::size_t v) { normals[v] = unitOrUp(normals[v]); });
+    welded.mesh.positions = std::move(positions);
+    welded.mesh.triangles = std::move(triangles);
+    welded.mesh.normals = std::move(normals);
+    return welded;
+}
+
+WeldedMesh weld(const TriMesh& mesh)
+{
+    Welder welder(mesh.triangles.size());
+    for (const glm::uvec3& t : mesh.triangles) {
+        welder.add(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
+    }
+    return welder.finish();
 }
 
 std::size_t weldIdenticalPositions(TriMesh& mesh)
 {
     const std::size_t before = mesh.positions.size();
-    // A closed surface has about half as many vertices as triangles.
-    Welder welder(mesh.triangles.size(), std::min(before, mesh.triangles.size() / 2 + 16));
-    for (const glm::uvec3& t : mesh.triangles) {
-        welder.add(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
-    }
-    mesh = welder.finish();
+    mesh = weld(mesh).mesh;
     return before - mesh.positions.size();
 }
 

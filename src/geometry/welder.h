@@ -1,8 +1,9 @@
 // Welding while triangles arrive: each corner becomes the index of the one
 // vertex with its position (by its bits, -0 as +0), vertices numbered by first
-// use. A reader feeds its triangles straight in, so a 6.4 M-triangle STL never
-// exists as a soup of 19 M positions (230 MB of fresh memory) before it is
-// welded; weldIdenticalPositions (tri_mesh.h) feeds a mesh's triangles the same way.
+// use; each vertex's normal is summed as its triangles arrive. A reader feeds
+// its triangles straight in, so a 6.4 M-triangle STL never exists as a soup
+// of 19 M positions (230 MB of fresh memory) before it is welded; weld
+// (tri_mesh.h) feeds a mesh's triangles the same way.
 #pragma once
 
 #include <cstddef>
@@ -16,8 +17,10 @@ namespace platefit {
 
 class Welder {
 public:
-    // expectedVertices sizes the tables (they grow when there are more).
-    explicit Welder(std::size_t expectedTriangles, std::size_t expectedVertices);
+    // expectedTriangles sizes the tables (they grow when there are more);
+    // joinedTriangles makes room for those of the welders joined to this one
+    // (finishInOrder), so that the join does not move the arrays.
+    explicit Welder(std::size_t expectedTriangles, std::size_t joinedTriangles = 0);
     Welder(Welder&&) noexcept;
     Welder& operator=(Welder&&) noexcept;
     ~Welder();
@@ -32,14 +35,15 @@ public:
         }
     }
 
-    // The corners `later` was given, welded after these (as if they had been
-    // added here): its vertices that these corners have too are shared, the
-    // others numbered on in the order `later` first used them. Two halves of
-    // a soup welded at once on two threads, then joined, weld as the whole.
-    void append(Welder&& later);
+    // The welded mesh (the welder is used up).
+    WeldedMesh finish();
 
-    // The welded mesh (no normals).
-    TriMesh finish();
+    // The corners the welders were given, one welder after another, welded as
+    // one welder given them all would (vertices numbered by first use; a
+    // vertex's normal sums the sums of the welders that used it, the same to
+    // rounding). So the shares of a soup are welded at once on several
+    // threads, then joined; the joining is split between the threads too.
+    static WeldedMesh finishInOrder(std::vector<Welder>&& welders);
 
 private:
     class Impl;

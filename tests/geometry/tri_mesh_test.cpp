@@ -59,7 +59,7 @@ TEST_CASE("welding merges repeated corners, and degenerate triangles go")
     soup.triangles.push_back({0, 0, 1});
     CHECK(weldIdenticalPositions(soup) == 36 - 8);
     CHECK(soup.positions.size() == 8);
-    CHECK(removeDegenerateTriangles(soup, boundingBox(soup)) == 1);
+    CHECK(removeDegenerateTriangles(soup, {boundingBox(soup)}) == 1);
     CHECK(checkShell(soup).closedOutward());
 }
 
@@ -140,6 +140,13 @@ TEST_CASE(
             added += 2;
         }
     }
-    CHECK(removeDegenerateTriangles(dirty, boundingBox(dirty)) == added);
+    TriMesh trusted = dirty;
+    // An extent whose shortest area vector is above the limit says there is
+    // nothing to remove, and is believed; the welded dirty mesh's is not above.
+    const float limit = 1e-12f * bounds.diagonal() * bounds.diagonal();
+    CHECK(removeDegenerateTriangles(trusted, {bounds, 2.0f * limit}) == 0);
+    CHECK(trusted.triangles == dirty.triangles);
+    CHECK(weld(dirty).extent.smallestDoubleArea <= limit);
+    CHECK(removeDegenerateTriangles(dirty, {boundingBox(dirty)}) == added);
     CHECK(dirty.triangles == sphere.triangles); // the others kept, in their order
 }

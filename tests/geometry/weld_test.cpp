@@ -2,13 +2,17 @@
 // ordered map from position bits to the first index), bit for bit.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <random>
 
 #include "geometry/tri_mesh.h"
+#include "geometry/welder.h"
 
 using namespace platefit;
 
@@ -98,7 +102,13 @@ TEST_CASE("welding many positions equals the reference weld")
         CHECK(removed == c.count - expected.positions.size());
         CHECK(mesh.triangles == expected.triangles);
         CHECK(sameBits(mesh.positions, expected.positions));
-        CHECK(mesh.normals.empty());
+        // Random triangles: the normals are only checked to be unit length.
+        REQUIRE(mesh.normals.size() == mesh.positions.size());
+        std::size_t notUnit = 0;
+        for (const glm::vec3& n : mesh.normals) {
+            notUnit += std::abs(glm::length(n) - 1.0f) > 1e-5f;
+        }
+        CHECK(notUnit == 0);
     }
 }
 
@@ -124,4 +134,78 @@ TEST_CASE("welding an STL-like soup keeps one position per distinct corner")
     CHECK(removed == 6 * kCells * kCells - (kCells + 1) * (kCells + 1));
     CHECK(soup.triangles == expected.triangles);
     CHECK(sameBits(soup.positions, expected.positions));
+    // A flat grid, counter-clockwise seen from +Z: every normal is +Z.
+    REQUIRE(soup.normals.size() == soup.positions.size());
+    CHECK(std::all_of(soup.normals.begin(), soup.normals.end(),
+                      [](const glm::vec3& n) { return n == glm::vec3(0.0f, 0.0f, 1.0f); }));
+}
+
+TEST_CASE("three welders joined in order weld as one welder given all their corners")
+{
+    // A bumpy 400 x 400 grid as a soup, its triangles shuffled: each third
+    // uses most vertices, some first used by the second third and used again
+    // by the last (found in a later share's table, not the first's).
+    constexpr int kCells = 400;
+    const auto height = [](int i, int j) { return 3.0f * std::sin(0.05f * i) * std::cos(0.07f * j); };
+    std::vector<std::array<glm::vec3, 3>> triangles;
+    for (int i = 0; i < kCells; ++i) {
+        for (int j = 0; j < kCells; ++j) {
+            const glm::vec3 a(i, j, height(i, j)), b(i + 1, j, height(i + 1, j)),
+                c(i + 1, j + 1, height(i + 1, j + 1)), d(i, j + 1, height(i, j + 1));
+            triangles.push_back({a, b, c});
+            triangles.push_back({a, c, d});
+        }
+    }
+    std::shuffle(triangles.begin(), triangles.end(), std::mt19937(11));
+    TriMesh soup;
+    for (const auto& corners : triangles) {
+        const auto base = static_cast<std::uint32_t>(soup.positions.size());
+        soup.positions.insert(soup.positions.end(), corners.begin(), corners.end());
+        soup.triangles.push_back({base, base + 1, base + 2});
+    }
+    const std::size_t third = triangles.size() / 3;
+    const std::size_t starts[] = {0, third, 2 * third, triangles.size()};
+    std::vector<Welder> welders;
+    welders.emplace_back(third, triangles.size() - third);
+    welders.emplace_back(third);
+    welders.emplace_back(triangles.size() - 2 * third);
+    for (std::size_t share = 0; share < 3; ++share) {
+        for (std::size_t t = starts[share]; t < starts[share + 1]; ++t) {
+            welders[share].add(triangles[t][0], triangles[t][1], triangles[t][2]);
+        }
+    }
+    const WeldedMesh joined = Welder::finishInOrder(std::move(welders));
+    const TriMesh expected = referenceWeld(soup);
+    CHECK(joined.mesh.positions.size() == (kCells + 1) * (kCells + 1));
+    CHECK(joined.mesh.triangles == expected.triangles);
+    CHECK(sameBits(joined.mesh.positions, expected.positions));
+
+    // The normals: each vertex's normalized sum of its triangles' area vectors (in double here).
+    const TriMesh& mesh = joined.mesh;
+    std::vector<glm::dvec3> sums(mesh.positions.size(), glm::dvec3(0.0));
+    float smallest = std::numeric_limits<float>::infinity();
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::vec3 a = mesh.positions[t.x], b = mesh.positions[t.y], c = mesh.positions[t.z];
+        smallest = std::min(smallest, glm::length(glm::cross(b - a, c - a)));
+        for (int k = 0; k < 3; ++k) {
+            sums[t[k]] += glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
+        }
+    }
+    REQUIRE(mesh.normals.size() == mesh.positions.size());
+    std::size_t wrong = 0;
+    for (std::size_t v = 0; v < sums.size(); ++v) {
+        wrong += glm::distance(mesh.normals[v], glm::vec3(glm::normalize(sums[v]))) > 1e-5f;
+    }
+    CHECK(wrong == 0);
+    CHECK(joined.extent.smallestDoubleArea == smallest);
+    CHECK(joined.extent.bounds.min.x == 0.0f);
+    CHECK(joined.extent.bounds.max.x == float(kCells));
+    CHECK(joined.extent.bounds.max.y == float(kCells));
+    float low = 0.0f, high = 0.0f;
+    for (const glm::vec3& p : soup.positions) {
+        low = std::min(low, p.z);
+        high = std::max(high, p.z);
+    }
+    CHECK(joined.extent.bounds.min.z == low);
+    CHECK(joined.extent.bounds.max.z == high);
 }

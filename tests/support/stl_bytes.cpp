@@ -26,4 +26,13 @@ std::string binaryStlBytes(std::string_view header, std::uint32_t declaredCount,
     return bytes;
 }
 
+std::vector<Corners> cornersOf(const TriMesh& mesh)
+{
+    std::vector<Corners> corners;
+    for (const glm::uvec3& t : mesh.triangles) {
+        corners.push_back({mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]});
+    }
+    return corners;
+}
+
 } // namespace platefit::test

@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "geometry/tri_mesh.h"
+
 namespace platefit::test {
 
 using Corners = std::array<glm::vec3, 3>;
@@ -18,5 +20,8 @@ using Corners = std::array<glm::vec3, 3>;
 // triangle with a zero normal and attribute.
 std::string binaryStlBytes(std::string_view header, std::uint32_t declaredCount,
                            const std::vector<Corners>& triangles);
+
+// The corners of every triangle, in file order: what an STL file holds.
+std::vector<Corners> cornersOf(const TriMesh& mesh);
 
 } // namespace platefit::test

@@ -186,20 +186,7 @@ TEST_CASE("the shared skull loads welded, closed and of plausible size")
     // A closed triangle mesh has 3F = 2E, and welding leaves V = E - F + chi vertices.
     CHECK(2 * shell.edges == 3 * mesh.triangles.size());
     CHECK(mesh.positions.size() == shell.edges - mesh.triangles.size() + shell.eulerCharacteristic);
-    // The normals: each vertex's normalized sum of its triangles' area vectors, summed here in double.
-    std::vector<glm::dvec3> sums(mesh.positions.size(), glm::dvec3(0.0));
-    for (const glm::uvec3& t : mesh.triangles) {
-        const glm::dvec3 a(mesh.positions[t.x]), b(mesh.positions[t.y]), c(mesh.positions[t.z]);
-        for (int k = 0; k < 3; ++k) {
-            sums[t[k]] += glm::cross(b - a, c - a);
-        }
-    }
-    REQUIRE(mesh.normals.size() == mesh.positions.size());
-    std::size_t wrong = 0;
-    for (std::size_t v = 0; v < sums.size(); ++v) {
-        wrong += glm::distance(mesh.normals[v], glm::vec3(glm::normalize(sums[v]))) > 1e-5f;
-    }
-    CHECK(wrong == 0);
+    CHECK(test::normalsNotAreaWeighted(mesh) == 0);
     const glm::vec3 size = boundingBox(mesh).size();
     CHECK(size.x == doctest::Approx(135.0).epsilon(0.01));
     CHECK(size.y == doctest::Approx(188.0).epsilon(0.01));

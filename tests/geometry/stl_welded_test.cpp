@@ -10,6 +10,7 @@
 #include "geometry/mesh_io.h"
 #include "support/stl_bytes.h"
 #include "support/test_files.h"
+#include "support/test_meshes.h"
 
 using namespace platefit;
 using test::Corners;
@@ -18,28 +19,12 @@ using test::cornersOf;
 namespace {
 
 // The welded normals are each vertex's normalized sum of its triangles' area
-// vectors (summed here in double); the extent is the box of the finite corners
-// and the shortest area vector of a triangle.
+// vectors; the extent is the box of the finite corners and the shortest area
+// vector of a triangle.
 void checkNormalsAndExtent(const WeldedMesh& read, const std::vector<Corners>& soup)
 {
-    const TriMesh& welded = read.mesh;
-    std::vector<glm::dvec3> sums(welded.positions.size(), glm::dvec3(0.0));
-    float smallest = std::numeric_limits<float>::infinity();
-    for (const glm::uvec3& t : welded.triangles) {
-        const glm::vec3 a = welded.positions[t.x], b = welded.positions[t.y], c = welded.positions[t.z];
-        smallest = std::min(smallest, glm::length(glm::cross(b - a, c - a)));
-        const glm::dvec3 n = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
-        for (int k = 0; k < 3; ++k) {
-            sums[t[k]] += n;
-        }
-    }
-    REQUIRE(welded.normals.size() == welded.positions.size());
-    std::size_t wrong = 0;
-    for (std::size_t v = 0; v < sums.size(); ++v) {
-        wrong += glm::distance(welded.normals[v], glm::vec3(glm::normalize(sums[v]))) > 1e-5f;
-    }
-    CHECK(wrong == 0);
-    CHECK(read.extent.smallestDoubleArea == smallest);
+    CHECK(test::normalsNotAreaWeighted(read.mesh) == 0);
+    CHECK(read.extent.smallestDoubleArea == test::smallestDoubleArea(read.mesh));
     glm::vec3 low(std::numeric_limits<float>::max()), high(std::numeric_limits<float>::lowest());
     for (const Corners& t : soup) {
         if (std::isfinite(t[0].x)) {

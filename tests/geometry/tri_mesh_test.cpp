@@ -103,26 +103,13 @@ TEST_CASE(
     CHECK(bounds.max.x == doctest::Approx(50.0f)); // not 900
     CHECK(bounds.diagonal() == doctest::Approx(std::sqrt(3.0f) * 100.0f).epsilon(0.01));
 
-    // The expected normals: each vertex's sum of its triangles' area vectors.
-    std::vector<glm::dvec3> expected(sphere.positions.size(), glm::dvec3(0.0));
-    for (const glm::uvec3& t : sphere.triangles) {
-        const glm::dvec3 a(sphere.positions[t.x]), b(sphere.positions[t.y]), c(sphere.positions[t.z]);
-        const glm::dvec3 n = glm::cross(b - a, c - a);
-        expected[t.x] += n;
-        expected[t.y] += n;
-        expected[t.z] += n;
-    }
     computeVertexNormals(sphere);
-    REQUIRE(sphere.normals.size() == sphere.positions.size());
-    std::size_t wrong = 0;
+    CHECK(test::normalsNotAreaWeighted(sphere) == 0);
+    std::size_t inward = 0;
     for (std::size_t v = 0; v + 1 < sphere.positions.size(); ++v) {
-        const glm::vec3 want(glm::normalize(expected[v]));
-        if (glm::distance(sphere.normals[v], want) > 1e-5f ||
-            glm::dot(sphere.normals[v], glm::normalize(sphere.positions[v])) < 0.999f) {
-            ++wrong;
-        }
+        inward += glm::dot(sphere.normals[v], glm::normalize(sphere.positions[v])) < 0.999f;
     }
-    CHECK(wrong == 0);
+    CHECK(inward == 0);
     CHECK(sphere.normals.back() == glm::vec3(0.0f, 0.0f, 1.0f)); // the unused position
 
     // Every 1000th triangle gets a repeated corner and a needle (three points on a line) after it.

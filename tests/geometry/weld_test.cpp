@@ -13,6 +13,7 @@
 
 #include "geometry/tri_mesh.h"
 #include "geometry/welder.h"
+#include "support/test_meshes.h"
 
 using namespace platefit;
 
@@ -180,24 +181,8 @@ TEST_CASE("three welders joined in order weld as one welder given all their corn
     CHECK(joined.mesh.triangles == expected.triangles);
     CHECK(sameBits(joined.mesh.positions, expected.positions));
 
-    // The normals: each vertex's normalized sum of its triangles' area vectors (in double here).
-    const TriMesh& mesh = joined.mesh;
-    std::vector<glm::dvec3> sums(mesh.positions.size(), glm::dvec3(0.0));
-    float smallest = std::numeric_limits<float>::infinity();
-    for (const glm::uvec3& t : mesh.triangles) {
-        const glm::vec3 a = mesh.positions[t.x], b = mesh.positions[t.y], c = mesh.positions[t.z];
-        smallest = std::min(smallest, glm::length(glm::cross(b - a, c - a)));
-        for (int k = 0; k < 3; ++k) {
-            sums[t[k]] += glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
-        }
-    }
-    REQUIRE(mesh.normals.size() == mesh.positions.size());
-    std::size_t wrong = 0;
-    for (std::size_t v = 0; v < sums.size(); ++v) {
-        wrong += glm::distance(mesh.normals[v], glm::vec3(glm::normalize(sums[v]))) > 1e-5f;
-    }
-    CHECK(wrong == 0);
-    CHECK(joined.extent.smallestDoubleArea == smallest);
+    CHECK(test::normalsNotAreaWeighted(joined.mesh) == 0);
+    CHECK(joined.extent.smallestDoubleArea == test::smallestDoubleArea(joined.mesh));
     CHECK(joined.extent.bounds.min.x == 0.0f);
     CHECK(joined.extent.bounds.max.x == float(kCells));
     CHECK(joined.extent.bounds.max.y == float(kCells));

@@ -1,5 +1,11 @@
 #include "support/test_meshes.h"
 
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
 namespace platefit::test {
 
 TriMesh boxMesh(glm::vec3 lo, glm::vec3 hi)
@@ -16,6 +22,35 @@ TriMesh boxMesh(glm::vec3 lo, glm::vec3 hi)
         mesh.triangles.push_back({f[0], f[2], f[3]});
     }
     return mesh;
+}
+
+std::size_t normalsNotAreaWeighted(const TriMesh& mesh)
+{
+    REQUIRE(mesh.normals.size() == mesh.positions.size());
+    std::vector<glm::dvec3> sums(mesh.positions.size(), glm::dvec3(0.0));
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::dvec3 a(mesh.positions[t.x]), b(mesh.positions[t.y]), c(mesh.positions[t.z]);
+        for (int k = 0; k < 3; ++k) {
+            sums[t[k]] += glm::cross(b - a, c - a);
+        }
+    }
+    std::size_t wrong = 0;
+    for (std::size_t v = 0; v < sums.size(); ++v) {
+        const double length = glm::length(sums[v]);
+        const glm::vec3 expected = length > 0.0 ? glm::vec3(sums[v] / length) : glm::vec3(0.0f, 0.0f, 1.0f);
+        wrong += !(glm::distance(mesh.normals[v], expected) <= 1e-5f);
+    }
+    return wrong;
+}
+
+float smallestDoubleArea(const TriMesh& mesh)
+{
+    float smallest = std::numeric_limits<float>::infinity();
+    for (const glm::uvec3& t : mesh.triangles) {
+        const glm::vec3 a = mesh.positions[t.x], b = mesh.positions[t.y], c = mesh.positions[t.z];
+        smallest = std::min(smallest, glm::length(glm::cross(b - a, c - a)));
+    }
+    return smallest;
 }
 
 } // namespace platefit::test

@@ -85,6 +85,7 @@ TEST_CASE("degenerate triangles are removed and counted")
     CHECK(loaded->mesh.triangles.size() == 12);
     CHECK(loaded->mesh.positions.size() == 8); // (20, 0, 0) was used by a removed triangle only
     CHECK(checkShell(loaded->mesh).closedOutward());
+    CHECK(test::normalsNotAreaWeighted(loaded->mesh) == 0); // those of the triangles kept
 }
 
 TEST_CASE("the scale option converts units, and a mesh of the wrong size warns")
@@ -107,6 +108,7 @@ TEST_CASE("the scale option converts units, and a mesh of the wrong size warns")
     CHECK(box.max.x == doctest::Approx(40.0f));
     CHECK(box.max.y == doctest::Approx(30.0f));
     CHECK(checkShell(scaled->mesh).volume == doctest::Approx(24000.0).epsilon(1e-4));
+    CHECK(test::normalsNotAreaWeighted(scaled->mesh) == 0); // summed before the scaling, the same directions
 
     const auto microns = loadMesh(writeSoup(dir / "microns.stl", boxSoup({0, 0, 0}, {40000, 30000, 20000})));
     REQUIRE(microns.ok());

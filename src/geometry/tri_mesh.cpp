@@ -35,28 +35,14 @@ template <class Job> void forVertexShares(const TriMesh& mesh, const Job& job)
 // Whether v is in [begin, end), in one comparison.
 bool owns(std::uint32_t begin, std::uint32_t end, std::uint32_t v) { return v - begin < end - begin; }
 
-Box emptyBox()
-{
-    Box box;
-    box.min = glm::vec3(std::numeric_limits<float>::max());
-    box.max = glm::vec3(std::numeric_limits<float>::lowest());
-    return box;
-}
-
-void include(Box& box, const glm::vec3& p)
-{
-    box.min = glm::min(box.min, p);
-    box.max = glm::max(box.max, p);
-}
-
 } // namespace
 
 Box boundingBox(const TriMesh& mesh)
 {
-    Box box = emptyBox();
+    Box box = Box::none();
     if (mesh.triangles.empty()) {
         for (const glm::vec3& p : mesh.positions) {
-            include(box, p);
+            box.include(p);
         }
         return mesh.positions.empty() ? Box{} : box;
     }
@@ -73,18 +59,17 @@ Box boundingBox(const TriMesh& mesh)
                 }
             }
         }
-        Box share = emptyBox();
+        Box share = Box::none();
         bool any = false;
         for (std::uint32_t i = begin; i < end; ++i) {
             if (used[i]) {
-                include(share, mesh.positions[i]);
+                share.include(mesh.positions[i]);
                 any = true;
             }
         }
         if (any) {
             const std::lock_guard lock(joining);
-            include(box, share.min);
-            include(box, share.max);
+            box.include(share);
         }
     });
     return box;

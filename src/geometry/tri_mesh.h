@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -17,6 +18,24 @@ struct Box {
     glm::vec3 center() const { return 0.5f * (min + max); }
     glm::vec3 size() const { return max - min; }
     float diagonal() const { return glm::length(max - min); }
+
+    // The box of nothing (inverted): the first point included makes it.
+    static Box none()
+    {
+        return {glm::vec3(std::numeric_limits<float>::max()),
+                glm::vec3(std::numeric_limits<float>::lowest())};
+    }
+    void include(const glm::vec3& p)
+    {
+        min = glm::min(min, p);
+        max = glm::max(max, p);
+    }
+    // Also for a box of nothing, which adds nothing.
+    void include(const Box& other)
+    {
+        min = glm::min(min, other.min);
+        max = glm::max(max, other.max);
+    }
 };
 
 struct TriMesh {

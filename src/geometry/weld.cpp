@@ -214,12 +214,6 @@ void addShareVertices(std::vector<std::uint32_t>& vertex, const std::vector<glm:
     });
 }
 
-void include(Box& box, const Box& other)
-{
-    box.min = glm::min(box.min, other.min);
-    box.max = glm::max(box.max, other.max);
-}
-
 } // namespace
 
 // The later shares join the first one by one: their positions first used by
@@ -251,7 +245,7 @@ WeldedMesh Welder::finishInOrder(std::vector<Welder>&& welders)
             const glm::uvec3& local = later.triangles[t];
             triangles[before + t] = {vertex[local.x], vertex[local.y], vertex[local.z]};
         });
-        include(welded.extent.bounds, later.table.bounds());
+        welded.extent.bounds.include(later.table.bounds());
         welded.extent.smallestDoubleArea =
             std::min(welded.extent.smallestDoubleArea, later.smallestDoubleArea);
         earlierTables.push_back(&later.table);

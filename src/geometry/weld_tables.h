@@ -62,8 +62,6 @@ public:
     PositionTable(std::size_t expected, std::size_t room)
     {
         reservePrefaulted(m_positions, std::max(expected, room));
-        m_bounds.min = glm::vec3(std::numeric_limits<float>::max());
-        m_bounds.max = glm::vec3(std::numeric_limits<float>::lowest());
         resize(std::bit_ceil(std::max<std::size_t>(2 * expected, 64)));
     }
 
@@ -80,8 +78,7 @@ public:
             if (slot.index == kNone) {
                 slot = {key.x, key.y, key.z, static_cast<std::uint32_t>(m_positions.size())};
                 m_positions.push_back(p);
-                m_bounds.min = glm::min(m_bounds.min, p);
-                m_bounds.max = glm::max(m_bounds.max, p);
+                m_bounds.include(p);
                 return slot.index;
             }
             if (key.matches(slot)) {
@@ -130,7 +127,7 @@ private:
     }
 
     std::vector<glm::vec3> m_positions;
-    Box m_bounds;
+    Box m_bounds = Box::none();
     std::vector<Slot> m_slots;
     std::size_t m_mask = 0;
     int m_shift = 0;

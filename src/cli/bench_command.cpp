@@ -36,8 +36,9 @@ median of each, in ms:
   raised clear of it), the fit of the longest plate (gap map, bends, the bone
   under each hole and its screw), export of the longest plate to a
   temporary binary STL, a read of the file's bytes (as cat does), and the
-  whole `platefit export` of a plan of 1 plate and of 1000; and the ratios:
-  brute force / BVH, load / cat, export of 1000 plates / of 1.
+  whole `platefit export` of a plan of 1 plate and of 1000, and the shells of
+  those 1000 built alone (no loading, no file); and the ratios: brute force /
+  BVH, load / cat, export of 1000 plates / of 1 and / their shells alone.
 Baselines and implants are measured at up to 8 fixed points of the surface
 (rays from outside toward the centre of the bounding box along the 26 cube
 directions; a point is used when the longest plate fits there).
@@ -172,8 +173,8 @@ int runBench(std::span<const std::string> words, CliStreams& io)
     }
     const PlateBenchFacts facts = benchPlates(**surface, *catalog, placements, *runs, timings);
     // A whole export of 1000 plates takes a second: a few runs are enough.
-    if (Status exported =
-            benchExport(*loadSource, longestPlate(*catalog), placements, std::min(*runs, 3), timings);
+    if (Status exported = benchExport(*loadSource, **surface, *catalog, longestPlate(*catalog), placements,
+                                      std::min(*runs, 3), timings);
         !exported) {
         return commandError(io, kName, ExitBadInput, exported.error());
     }
@@ -199,8 +200,8 @@ int runBench(std::span<const std::string> words, CliStreams& io)
         std::snprintf(line, sizeof line, "load / cat of the file: %.1fx\n", ratio(loadRow, catRow));
         io.out << line;
     }
-    std::snprintf(line, sizeof line, "export of %d plates / of 1: %.2fx\n", manyPlates,
-                  ratio(exportManyRow, exportOneRow));
+    std::snprintf(line, sizeof line, "export of %d plates / of 1: %.2fx   / their shells alone: %.2fx\n",
+                  manyPlates, ratio(exportManyRow, exportOneRow), ratio(exportManyRow, shellsManyRow));
     io.out << line;
     io.out << "brute force tests each ray against the " << static_cast<long>(facts.regionTriangles)
            << " triangles (median) with a corner within " << 2.0f * baselineHalfLength(longest)

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "geometry/stopwatch.h"
 #include "planning/exit_codes.h"
+#include "planning/export_plates.h"
 #include "planning/plan.h"
 
 namespace platefit {
@@ -34,9 +35,23 @@ Plan planOf(const SurfaceSource& source, const PlateSpec& plate, const std::vect
 
 } // namespace
 
-Status benchExport(const SurfaceSource& source, const PlateSpec& plate,
-                   const std::vector<Placement>& placements, int runs, Timings& timings)
+Status benchExport(const SurfaceSource& source, const Surface& surface, const Catalog& catalog,
+                   const PlateSpec& plate, const std::vector<Placement>& placements, int runs,
+                   Timings& timings)
 {
+    std::vector<ExportPlate> shells;
+    for (const PlannedPlate& planned : planOf(source, plate, placements, manyPlates).plates) {
+        shells.push_back({planned, nullptr});
+    }
+    for (int run = 0; run < runs; ++run) {
+        const Stopwatch clock;
+        const std::vector<BuiltPlate> built =
+            buildPlates(surface, catalog, shells, {}, PlateParts::ShellOnly);
+        timings.add(shellsManyRow, clock.elapsedMs());
+        if (const auto failed = failedPlates(built); !failed.empty()) {
+            return fail("the benchmark's " + failed.front().describe());
+        }
+    }
     const TemporaryFile out("plates.stl");
     for (const auto& [count, row] : {std::pair{1, exportOneRow}, std::pair{manyPlates, exportManyRow}}) {
         const TemporaryFile planFile("plan_" + std::to_string(count) + ".json");

@@ -102,13 +102,32 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     if (Status checked = checkNotBone(outputs, input->bone.source); !checked) {
         return commandError(io, kName, ExitBadInput, checked.error());
     }
-    // The fit is reported only in the JSON.
-    const std::vector<BuiltPlate> built =
-        buildPlates(*input->bone.surface, input->catalog, plates, input->fractures,
-                    json ? PlateParts::ShellAndFit : PlateParts::ShellOnly);
-    ExportResult exported;
+    // Each plate is written as soon as it is built, while the next ones are
+    // built; the plates are kept only for the JSON report, which has the fit.
+    std::optional<PlatesWriter> writer;
     if (stl) {
-        auto written = writePlates(built, *stl);
+        writer.emplace(*stl);
+    }
+    std::vector<BuiltPlate> built;
+    const Status streamed =
+        buildPlatesInOrder(*input->bone.surface, input->catalog, plates, input->fractures,
+                           json ? PlateParts::ShellAndFit : PlateParts::ShellOnly, [&](BuiltPlate&& plate) {
+                               if (writer) {
+                                   if (Status status = writer->add(plate); !status) {
+                                       return status;
+                                   }
+                               }
+                               if (json) {
+                                   built.push_back(std::move(plate));
+                               }
+                               return Status(Done{});
+                           });
+    if (!streamed) {
+        return commandError(io, kName, ExitBadInput, streamed.error());
+    }
+    ExportResult exported;
+    if (writer) {
+        auto written = writer->finish();
         if (!written) {
             return commandError(io, kName, ExitBadInput, written.error());
         }

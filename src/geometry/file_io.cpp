@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <system_error>
 #include <utility>
 
@@ -15,6 +16,9 @@
 namespace platefit {
 
 namespace {
+
+// A file shorter than this is flushed only by commit().
+constexpr std::uint64_t kBackgroundFlushBytes = std::uint64_t{8} << 20;
 
 Error readError(const std::filesystem::path& path, const std::string& reason)
 {
@@ -202,7 +206,7 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path path, std::filesystem::
 
 AtomicFileWriter::AtomicFileWriter(AtomicFileWriter&& other) noexcept
     : m_path(std::move(other.m_path)), m_temporary(std::move(other.m_temporary)),
-      m_fd(std::exchange(other.m_fd, -1))
+      m_fd(std::exchange(other.m_fd, -1)), m_size(other.m_size), m_flush(std::move(other.m_flush))
 {
 }
 
@@ -210,6 +214,7 @@ AtomicFileWriter::~AtomicFileWriter() { discard(); }
 
 void AtomicFileWriter::discard()
 {
+    m_flush.reset();
     if (m_fd >= 0) {
         ::close(m_fd);
         ::unlink(m_temporary.c_str());
@@ -217,24 +222,51 @@ void AtomicFileWriter::discard()
     }
 }
 
-Status AtomicFileWriter::write(std::string_view bytes)
+Status AtomicFileWriter::failWith(const std::string& reason)
+{
+    discard();
+    return writeError(m_path, reason);
+}
+
+Status AtomicFileWriter::writeAll(std::string_view bytes, std::optional<std::uint64_t> offset)
 {
     if (m_fd < 0) {
         return writeError(m_path, "the file is already closed");
     }
     while (!bytes.empty()) {
-        const ssize_t written = ::write(m_fd, bytes.data(), bytes.size());
+        const ssize_t written = offset ? ::pwrite(m_fd, bytes.data(), bytes.size(), off_t(*offset))
+                                       : ::write(m_fd, bytes.data(), bytes.size());
         if (written < 0 && errno == EINTR) {
             continue;
         }
         if (written <= 0) {
-            const std::string reason = written < 0 ? std::strerror(errno) : "nothing could be written";
-            discard();
-            return writeError(m_path, reason);
+            return failWith(written < 0 ? std::strerror(errno) : "nothing could be written");
+        }
+        if (offset) {
+            *offset += std::uint64_t(written);
+        } else {
+#if defined(__linux__)
+            // Only a hint that writing may start: commit() still waits for all of it.
+            ::sync_file_range(m_fd, off_t(m_size), off_t(written), SYNC_FILE_RANGE_WRITE);
+#endif
+            m_size += std::uint64_t(written);
+            if (!m_flush && m_size >= kBackgroundFlushBytes) {
+                m_flush = std::make_unique<BackgroundFlush>(m_fd);
+            }
         }
         bytes.remove_prefix(std::size_t(written));
     }
     return Done{};
+}
+
+Status AtomicFileWriter::write(std::string_view bytes) { return writeAll(bytes, std::nullopt); }
+
+Status AtomicFileWriter::writeAt(std::uint64_t offset, std::string_view bytes)
+{
+    if (offset > m_size || bytes.size() > m_size - offset) {
+        return failWith("bytes at " + std::to_string(offset) + " were replaced past the end of the file");
+    }
+    return writeAll(bytes, offset);
 }
 
 Status AtomicFileWriter::commit()
@@ -242,10 +274,15 @@ Status AtomicFileWriter::commit()
     if (m_fd < 0) {
         return writeError(m_path, "the file is already closed");
     }
+    if (m_flush) {
+        const std::optional<int> failed = m_flush->stop();
+        m_flush.reset();
+        if (failed) {
+            return failWith(std::strerror(*failed));
+        }
+    }
     if (::fsync(m_fd) != 0) {
-        const std::string reason = std::strerror(errno);
-        discard();
-        return writeError(m_path, reason);
+        return failWith(std::strerror(errno));
     }
     const int fd = std::exchange(m_fd, -1);
     if (::close(fd) != 0 || ::rename(m_temporary.c_str(), m_path.c_str()) != 0) {

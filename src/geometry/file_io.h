@@ -7,9 +7,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "geometry/background_flush.h"
 #include "geometry/expected.h"
 #include "geometry/limits.h"
 
@@ -61,7 +64,9 @@ Expected<std::string> readWholeFile(const std::filesystem::path& path,
 // target's folder (a unique name, O_EXCL, so nothing planted there is followed
 // and two writers never share it), and commit() flushes it to disk and renames
 // it over the target. Until then the old file is untouched; a writer destroyed
-// without commit() removes its temporary file.
+// without commit() removes its temporary file. The disk starts writing each
+// block as it is written, and a long file is flushed as it grows (see
+// BackgroundFlush), so commit() has little left to wait for.
 class AtomicFileWriter {
 public:
     // Refuses a target that exists and is not a regular file (a device, a FIFO,
@@ -74,16 +79,25 @@ public:
     AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
     ~AtomicFileWriter();
 
+    // Appends bytes at the end.
     Status write(std::string_view bytes);
+    // Replaces bytes already written, from offset on (a header whose counts are
+    // known only at the end); the end stays where it is.
+    Status writeAt(std::uint64_t offset, std::string_view bytes);
     Status commit();
 
 private:
     AtomicFileWriter(std::filesystem::path path, std::filesystem::path temporary, int fd);
     void discard();
+    Status failWith(const std::string& reason); // the temporary file goes
+    // All of bytes at offset, or at the end when there is none.
+    Status writeAll(std::string_view bytes, std::optional<std::uint64_t> offset);
 
     std::filesystem::path m_path;
     std::filesystem::path m_temporary;
     int m_fd = -1;
+    std::uint64_t m_size = 0;                 // bytes written so far
+    std::unique_ptr<BackgroundFlush> m_flush; // once the file is long enough to need it
 };
 
 // Writes bytes through an AtomicFileWriter: the file appears whole or not at

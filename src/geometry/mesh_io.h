@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "geometry/expected.h"
+#include "geometry/file_io.h"
 #include "geometry/tri_mesh.h"
 
 namespace platefit {
@@ -86,9 +87,37 @@ struct ObjContent {
 // ("cannot read 'x.obj': ").
 Expected<ObjContent> parseObj(std::string_view text, const std::string& prefix);
 
+// An STL written one mesh after another, as one STL of all their triangles
+// (nothing is copied into a combined mesh first), in blocks of
+// limits::kWriteBlockBytes through an AtomicFileWriter: the file appears whole
+// at commit() or, when the writer is dropped first, not at all.
+class StlFileWriter {
+public:
+    static Expected<StlFileWriter> create(const std::filesystem::path& path, StlFormat format);
+
+    // Throws std::invalid_argument when a triangle refers to a missing vertex;
+    // fails when the file cannot be written, or when a binary STL would hold
+    // more triangles than its count can say.
+    Status add(const TriMesh& mesh);
+    // The binary header's triangle count is written now that it is known.
+    Status commit();
+
+    std::size_t triangles() const { return m_triangles; }
+
+private:
+    StlFileWriter(const std::filesystem::path& path, AtomicFileWriter file, StlFormat format);
+    Status flushIfFull();
+    Status flush();
+
+    std::filesystem::path m_path;
+    AtomicFileWriter m_file;
+    StlFormat m_format;
+    std::string m_block; // bytes not yet handed to m_file
+    std::size_t m_triangles = 0;
+};
+
 Status writeStl(const std::filesystem::path& path, const TriMesh& mesh, StlFormat format = StlFormat::Binary);
-// The meshes one after another in one file, as one STL of all their triangles
-// (nothing is copied into a combined mesh first).
+// The meshes one after another in one file (StlFileWriter).
 Status writeStl(const std::filesystem::path& path, std::span<const TriMesh* const> meshes,
                 StlFormat format = StlFormat::Binary);
 

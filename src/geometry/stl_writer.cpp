@@ -1,7 +1,8 @@
 // Writing STL files (binary by default, ASCII on request) for printing plates.
 // The bytes are streamed in fixed blocks into a temporary file that replaces
 // the target once it is whole (see AtomicFileWriter): a crash never leaves half
-// a file, and the file is never built whole in memory.
+// a file, and the file is never built whole in memory. Meshes can be added as
+// they are made, so a file can be written while its later meshes are built.
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -30,58 +31,17 @@ glm::vec3 facetNormal(const TriMesh& mesh, std::size_t t)
     return length > 0.0f ? n / length : glm::vec3(0.0f);
 }
 
-void appendBytes(std::string& out, const void* data, std::size_t size)
-{
-    out.append(static_cast<const char*>(data), size);
-}
-
-// Collects a file's bytes in blocks of limits::kWriteBlockBytes and hands each
-// full block to the writer, so a file of any size costs one block of memory.
-class BlockWriter {
-public:
-    explicit BlockWriter(AtomicFileWriter& file) : m_file(file)
-    {
-        m_block.reserve(2 * limits::kWriteBlockBytes);
-    }
-
-    std::string& block() { return m_block; }
-
-    // After each record: passes the block on once it is full.
-    Status flushIfFull() { return m_block.size() >= limits::kWriteBlockBytes ? flush() : Status(Done{}); }
-
-    Status flush()
-    {
-        Status written = m_file.write(m_block);
-        m_block.clear();
-        return written;
-    }
-
-private:
-    AtomicFileWriter& m_file;
-    std::string m_block;
-};
-
-Status writeBinaryStl(BlockWriter& writer, std::span<const TriMesh* const> meshes, std::uint32_t count)
+void appendBinaryTriangle(std::string& out, const TriMesh& mesh, std::size_t t)
 {
     static_assert(std::endian::native == std::endian::little, "binary STL is little-endian");
-    std::string& out = writer.block();
-    out.assign(80, ' ');
-    out.replace(0, kBinaryHeader.size(), kBinaryHeader);
-    appendBytes(out, &count, 4);
-    for (const TriMesh* mesh : meshes) {
-        for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
-            const glm::vec3 normal = facetNormal(*mesh, t);
-            appendBytes(out, &normal, 12);
-            for (int k = 0; k < 3; ++k) {
-                appendBytes(out, &mesh->positions[mesh->triangles[t][k]], 12);
-            }
-            out.append(2, '\0'); // attribute byte count, unused
-            if (Status flushed = writer.flushIfFull(); !flushed) {
-                return flushed;
-            }
-        }
+    // The normal, the three corners, and an unused attribute byte count of 0.
+    std::array<char, 50> record{};
+    const glm::vec3 normal = facetNormal(mesh, t);
+    std::memcpy(record.data(), &normal, 12);
+    for (int k = 0; k < 3; ++k) {
+        std::memcpy(record.data() + 12 * (k + 1), &mesh.positions[mesh.triangles[t][k]], 12);
     }
-    return writer.flush();
+    out.append(record.data(), record.size());
 }
 
 // Shortest text that reads back as the same float, so ASCII round trips are exact.
@@ -97,55 +57,111 @@ void appendVector(std::string& out, const char* keyword, const glm::vec3& v)
     out += '\n';
 }
 
-Status writeAsciiStl(BlockWriter& writer, std::span<const TriMesh* const> meshes)
+void appendAsciiTriangle(std::string& out, const TriMesh& mesh, std::size_t t)
 {
-    std::string& out = writer.block();
-    out = "solid platefit\n";
-    for (const TriMesh* mesh : meshes) {
-        for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
-            appendVector(out, "  facet normal", facetNormal(*mesh, t));
-            out += "    outer loop\n";
-            for (int k = 0; k < 3; ++k) {
-                appendVector(out, "      vertex", mesh->positions[mesh->triangles[t][k]]);
-            }
-            out += "    endloop\n  endfacet\n";
-            if (Status flushed = writer.flushIfFull(); !flushed) {
-                return flushed;
-            }
-        }
+    appendVector(out, "  facet normal", facetNormal(mesh, t));
+    out += "    outer loop\n";
+    for (int k = 0; k < 3; ++k) {
+        appendVector(out, "      vertex", mesh.positions[mesh.triangles[t][k]]);
     }
-    out += "endsolid platefit\n";
-    return writer.flush();
+    out += "    endloop\n  endfacet\n";
 }
+
+constexpr std::size_t kCountOffset = 80; // the binary header's triangle count
 
 } // namespace
 
-Status writeStl(const std::filesystem::path& path, std::span<const TriMesh* const> meshes, StlFormat format)
+Expected<StlFileWriter> StlFileWriter::create(const std::filesystem::path& path, StlFormat format)
 {
-    std::size_t count = 0;
-    for (const TriMesh* mesh : meshes) {
-        for (const glm::uvec3& tri : mesh->triangles) {
-            if (std::max({tri.x, tri.y, tri.z}) >= mesh->positions.size()) {
-                throw std::invalid_argument("writeStl: a triangle refers to a missing vertex");
-            }
-        }
-        count += mesh->triangles.size();
-    }
-    if (count > std::numeric_limits<std::uint32_t>::max()) {
-        return fail("cannot write " + quotedPath(path) + ": " + std::to_string(count) +
-                    " triangles are too many for STL");
-    }
     Expected<AtomicFileWriter> file = AtomicFileWriter::create(path);
     if (!file) {
         return Error{file.error()};
     }
-    BlockWriter writer(*file);
-    Status written = format == StlFormat::Binary ? writeBinaryStl(writer, meshes, std::uint32_t(count))
-                                                 : writeAsciiStl(writer, meshes);
-    if (!written) {
-        return written; // the temporary file goes with the writer
+    return StlFileWriter(path, std::move(*file), format);
+}
+
+StlFileWriter::StlFileWriter(const std::filesystem::path& path, AtomicFileWriter file, StlFormat format)
+    : m_path(path), m_file(std::move(file)), m_format(format)
+{
+    m_block.reserve(2 * limits::kWriteBlockBytes);
+    if (format == StlFormat::Binary) {
+        m_block.assign(kCountOffset, ' ');
+        m_block.replace(0, kBinaryHeader.size(), kBinaryHeader);
+        m_block.append(4, '\0'); // the count, written by commit()
+    } else {
+        m_block = "solid platefit\n";
     }
-    return file->commit();
+}
+
+Status StlFileWriter::add(const TriMesh& mesh)
+{
+    for (const glm::uvec3& tri : mesh.triangles) {
+        if (std::max({tri.x, tri.y, tri.z}) >= mesh.positions.size()) {
+            throw std::invalid_argument("writeStl: a triangle refers to a missing vertex");
+        }
+    }
+    if (m_format == StlFormat::Binary &&
+        mesh.triangles.size() > std::numeric_limits<std::uint32_t>::max() - m_triangles) {
+        return fail("cannot write " + quotedPath(m_path) + ": " +
+                    std::to_string(m_triangles + mesh.triangles.size()) + " triangles are too many for STL");
+    }
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        if (m_format == StlFormat::Binary) {
+            appendBinaryTriangle(m_block, mesh, t);
+        } else {
+            appendAsciiTriangle(m_block, mesh, t);
+        }
+        if (Status flushed = flushIfFull(); !flushed) {
+            return flushed;
+        }
+    }
+    m_triangles += mesh.triangles.size();
+    return Done{};
+}
+
+Status StlFileWriter::flushIfFull()
+{
+    return m_block.size() >= limits::kWriteBlockBytes ? flush() : Status(Done{});
+}
+
+Status StlFileWriter::flush()
+{
+    Status written = m_file.write(m_block);
+    m_block.clear();
+    return written;
+}
+
+Status StlFileWriter::commit()
+{
+    if (m_format == StlFormat::Ascii) {
+        m_block += "endsolid platefit\n";
+    }
+    if (Status flushed = flush(); !flushed) {
+        return flushed; // the temporary file goes with the writer
+    }
+    if (m_format == StlFormat::Binary) {
+        const auto count = std::uint32_t(m_triangles);
+        char bytes[4];
+        std::memcpy(bytes, &count, 4);
+        if (Status counted = m_file.writeAt(kCountOffset, {bytes, 4}); !counted) {
+            return counted;
+        }
+    }
+    return m_file.commit();
+}
+
+Status writeStl(const std::filesystem::path& path, std::span<const TriMesh* const> meshes, StlFormat format)
+{
+    Expected<StlFileWriter> writer = StlFileWriter::create(path, format);
+    if (!writer) {
+        return Error{writer.error()};
+    }
+    for (const TriMesh* mesh : meshes) {
+        if (Status added = writer->add(*mesh); !added) {
+            return added;
+        }
+    }
+    return writer->commit();
 }
 
 Status writeStl(const std::filesystem::path& path, const TriMesh& mesh, StlFormat format)

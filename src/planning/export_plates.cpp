@@ -1,11 +1,9 @@
-// Exporting plates: build what is not built (on every hardware thread), then
-// one STL of all the shells (streamed one after another) or one file per plate.
+// Exporting plates: one STL of all the shells (streamed one after another) or
+// one file per plate, each plate written as it comes.
 #include "planning/export_plates.h"
 
 #include "geometry/file_io.h"
-#include "geometry/parallel_shares.h"
 #include "geometry/volume.h"
-#include "planning/plate_pipeline.h"
 
 namespace platefit {
 
@@ -59,84 +57,67 @@ Status checkNotBone(const std::vector<std::filesystem::path>& outputs, const Sur
     return Done{};
 }
 
-std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
-                                    const std::vector<ExportPlate>& plates,
-                                    const std::vector<FractureLine>& fractures, PlateParts parts)
+namespace {
+
+PlateExportFailure failureOf(const BuiltPlate& plate)
 {
-    const PlateRequest request{
-        .buildShell = true, .fractures = &fractures, .measureFit = parts == PlateParts::ShellAndFit};
-    std::vector<std::shared_ptr<const PlateGeometry>> geometries(plates.size());
-    for (std::size_t i = 0; i < plates.size(); ++i) {
-        geometries[i] = plates[i].built;
-    }
-    // The plates still to build are independent (the bone is read-only and
-    // thread-safe): each share of threads takes every shares-th of them.
-    constexpr std::size_t kMinPlatesPerThread = 4;
-    const std::size_t shares = sharesFor(plates.size(), kMinPlatesPerThread);
-    runShares(shares, [&](std::size_t share) {
-        for (std::size_t i = share; i < plates.size(); i += shares) {
-            if (!geometries[i]) {
-                geometries[i] = std::make_shared<const PlateGeometry>(
-                    computePlate(bone, catalog, plates[i].planned, request));
-            }
-        }
-    });
-    std::vector<BuiltPlate> built;
-    built.reserve(plates.size());
-    for (std::size_t i = 0; i < plates.size(); ++i) {
-        built.push_back({i + 1, plates[i].planned, std::move(geometries[i])});
-    }
-    return built;
+    return {plate.number, plate.planned.article, plate.geometry->problem};
 }
+
+} // namespace
 
 std::vector<PlateExportFailure> failedPlates(const std::vector<BuiltPlate>& plates)
 {
     std::vector<PlateExportFailure> failed;
     for (const BuiltPlate& plate : plates) {
         if (!plate.ok()) {
-            failed.push_back({plate.number, plate.planned.article, plate.geometry->problem});
+            failed.push_back(failureOf(plate));
         }
     }
     return failed;
 }
 
-Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const ExportOptions& options)
+Status PlatesWriter::add(const BuiltPlate& plate)
 {
-    ExportResult result;
-    result.failed = failedPlates(plates);
-    std::vector<const BuiltPlate*> written;
-    for (const BuiltPlate& plate : plates) {
-        if (plate.ok()) {
-            written.push_back(&plate);
+    if (!plate.ok()) {
+        m_result.failed.push_back(failureOf(plate));
+        return Done{};
+    }
+    const TriMesh& shell = plate.geometry->implant->shell;
+    if (m_options.separate) {
+        const auto path = separatePlatePath(m_options.out, plate.number, plate.planned.article);
+        if (Status status = writeStl(path, shell, m_options.format); !status) {
+            return status;
         }
-    }
-    if (written.empty()) {
-        return result;
-    }
-    if (options.separate) {
-        for (const BuiltPlate* plate : written) {
-            const TriMesh& shell = plate->geometry->implant->shell;
-            const auto path = separatePlatePath(options.out, plate->number, plate->planned.article);
-            if (Status status = writeStl(path, shell, options.format); !status) {
-                return Error{status.error()};
+        m_result.written.push_back(path);
+    } else {
+        if (!m_combined) {
+            Expected<StlFileWriter> file = StlFileWriter::create(m_options.out, m_options.format);
+            if (!file) {
+                return Error{file.error()};
             }
-            result.written.push_back(path);
-            result.triangles += shell.triangles.size();
+            m_combined.emplace(std::move(*file));
         }
-        result.platesWritten = written.size();
-        return result;
+        if (Status status = m_combined->add(shell); !status) {
+            return status;
+        }
     }
-    std::vector<const TriMesh*> shells;
-    for (const BuiltPlate* plate : written) {
-        shells.push_back(&plate->geometry->implant->shell);
-        result.triangles += plate->geometry->implant->shell.triangles.size();
+    m_result.triangles += shell.triangles.size();
+    ++m_result.platesWritten;
+    return Done{};
+}
+
+Expected<ExportResult> PlatesWriter::finish()
+{
+    if (m_combined) {
+        Status committed = m_combined->commit();
+        m_combined.reset();
+        if (!committed) {
+            return Error{committed.error()};
+        }
+        m_result.written.push_back(m_options.out);
     }
-    if (Status status = writeStl(options.out, shells, options.format); !status) {
-        return Error{status.error()};
-    }
-    result.written.push_back(options.out);
-    result.platesWritten = written.size();
-    return result;
+    return std::move(m_result);
 }
 
 Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
@@ -146,7 +127,13 @@ Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
     if (Status checked = checkNotBone(exportPaths(plates, options), bone.source); !checked) {
         return Error{checked.error()};
     }
-    return writePlates(buildPlates(*bone.surface, catalog, plates, fractures), options);
+    PlatesWriter writer(options);
+    if (Status written = buildPlatesInOrder(*bone.surface, catalog, plates, fractures, PlateParts::ShellOnly,
+                                            [&](BuiltPlate&& plate) { return writer.add(plate); });
+        !written) {
+        return Error{written.error()};
+    }
+    return writer.finish();
 }
 
 std::optional<std::string> boneChangedWarning(const Plan& plan, const Bone& bone)

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -92,14 +93,39 @@ std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
                                     const std::vector<FractureLine>& fractures = {},
                                     PlateParts parts = PlateParts::ShellAndFit);
 
+// The plates as buildPlates makes them, each handed to take in plan order as
+// soon as it and those before it are built, while the later ones are built on
+// every hardware thread (at most a few per thread ahead of take, so a plan of
+// any length holds a few plates in memory, not all). Returns take's first
+// failure, and then builds no more. An exception thrown by take or by a build
+// is thrown here once every thread has stopped.
+Status buildPlatesInOrder(const Surface& bone, const Catalog& catalog, const std::vector<ExportPlate>& plates,
+                          const std::vector<FractureLine>& fractures, PlateParts parts,
+                          const std::function<Status(BuiltPlate&&)>& take);
+
 // The plates that could not be built, in plan order.
 std::vector<PlateExportFailure> failedPlates(const std::vector<BuiltPlate>& plates);
 
-// Writes the plates that could be built; those that could not are listed in
-// failed. Fails only when a file cannot be written.
-Expected<ExportResult> writePlates(const std::vector<BuiltPlate>& plates, const ExportOptions& options);
+// Writes plates as they are added: into one STL, made with the first plate that
+// could be built and written whole by finish(), or each into a file of its own.
+// Those that could not be built are listed in the result's failed; when none
+// could, no file is written.
+class PlatesWriter {
+public:
+    explicit PlatesWriter(ExportOptions options) : m_options(std::move(options)) {}
 
-// checkNotBone on exportPaths, then buildPlates and writePlates.
+    // Fails only when a file cannot be written.
+    Status add(const BuiltPlate& plate);
+    Expected<ExportResult> finish();
+
+private:
+    ExportOptions m_options;
+    std::optional<StlFileWriter> m_combined;
+    ExportResult m_result;
+};
+
+// checkNotBone on exportPaths, then buildPlatesInOrder into a PlatesWriter:
+// each plate is written while the next ones are built.
 Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates, const ExportOptions& options,
                                     const std::vector<FractureLine>& fractures = {});

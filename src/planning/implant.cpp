@@ -156,18 +156,30 @@ BarEnd portEnd(const TriMesh& shell, const Section& section, const PlacedRing& r
     return {bottomMiddle, ring.frame.n, ring.frame.t, sigma};
 }
 
-// The bridge from one ring's +s port to the next one's -s port.
-void addBridge(const PlateSpec& plate, const Surface* surface, const std::vector<CentrelinePoint>& centreline,
-               const PlacedRing& from, const PlacedRing& to, Implant& implant)
+// The bridge from one ring's +s port to the next one's -s port, bent to the bone.
+struct PlannedBridge {
+    BarEnd start, end;
+    Bar bar;
+};
+
+PlannedBridge planBridge(const PlateSpec& plate, const Surface* surface,
+                         const std::vector<CentrelinePoint>& centreline, const TriMesh& shell,
+                         const PlacedRing& from, const PlacedRing& to)
 {
-    TriMesh& shell = implant.shell;
     const float reach = 0.5f * plate.ringOuterDiameter; // a port's distance from its ring's centre
     const BarEnd start = portEnd(shell, *from.towardPlus, from, from.frame.sigma + reach);
     const BarEnd end = portEnd(shell, *to.towardMinus, to, to.frame.sigma - reach);
-    const Bar bar = bendBar(surface, plate, centreline, start, end);
-    ImplantBridge bridge{{start}, bar.raised};
+    return {start, end, bendBar(surface, plate, centreline, start, end)};
+}
+
+// The bridge's sections into the shell, joined to the two rings' ports.
+void addBridge(const PlateSpec& plate, const PlannedBridge& planned, const PlacedRing& from,
+               const PlacedRing& to, Implant& implant)
+{
+    TriMesh& shell = implant.shell;
+    ImplantBridge bridge{{planned.start}, planned.bar.raised};
     Section previous = *from.towardPlus;
-    for (const BarFrame& frame : bar.frames) {
+    for (const BarFrame& frame : planned.bar.frames) {
         const Section section = addSection(shell, frame, 0.5f * plate.barWidth, plate.thickness);
         joinSections(shell, previous, section);
         for (const std::uint32_t bottom : {section[0], section[1]}) {
@@ -177,7 +189,7 @@ void addBridge(const PlateSpec& plate, const Surface* surface, const std::vector
         bridge.frames.push_back(frame);
     }
     joinSections(shell, previous, *to.towardMinus);
-    bridge.frames.push_back(end);
+    bridge.frames.push_back(planned.end);
     implant.bridges.push_back(std::move(bridge));
 }
 
@@ -195,6 +207,14 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
         return fail(fits.error());
     }
     const std::vector<float> offsets = plate.holeOffsets();
+    std::size_t ringVertices = 0, ringTriangles = 0;
+    for (std::size_t i = 0; i < offsets.size(); ++i) {
+        const bool end = i == 0 || i + 1 == offsets.size();
+        ringVertices += (end ? rings.end : rings.middle).mesh.positions.size();
+        ringTriangles += (end ? rings.end : rings.middle).mesh.triangles.size();
+    }
+    implant.shell.positions.reserve(ringVertices);
+    implant.shell.triangles.reserve(ringTriangles);
     std::vector<PlacedRing> placed;
     for (std::size_t i = 0; i < offsets.size(); ++i) {
         const bool end = i == 0 || i + 1 == offsets.size();
@@ -205,11 +225,22 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
         }
         placed.push_back(*ring);
     }
+    // The bridges are bent first, so that the shell grows once for all of them.
+    std::vector<PlannedBridge> bridges;
+    std::size_t frames = 0;
     for (std::size_t i = 0; i + 1 < placed.size(); ++i) {
         if (!placed[i].towardPlus || !placed[i + 1].towardMinus) {
             return fail("the ring elements have no ports facing each other along the plate");
         }
-        addBridge(plate, surface, implant.centreline, placed[i], placed[i + 1], implant);
+        bridges.push_back(
+            planBridge(plate, surface, implant.centreline, implant.shell, placed[i], placed[i + 1]));
+        frames += bridges.back().bar.frames.size();
+    }
+    // Four vertices a section; eight triangles between two.
+    implant.shell.positions.reserve(ringVertices + 4 * frames);
+    implant.shell.triangles.reserve(ringTriangles + 8 * (frames + bridges.size()));
+    for (std::size_t i = 0; i < bridges.size(); ++i) {
+        addBridge(plate, bridges[i], placed[i], placed[i + 1], implant);
     }
     computeVertexNormals(implant.shell);
     return implant;

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
-#include <random>
 
 #include "geometry/file_io.h"
 #include "geometry/mesh_io.h"
@@ -19,25 +18,6 @@ using test::Corners;
 using test::cornersOf;
 
 namespace {
-
-// Triangles with awkward coordinates (tiny, huge, many digits) for exact round trips.
-TriMesh randomSoup(std::size_t count)
-{
-    std::mt19937 random(42);
-    std::uniform_real_distribution<float> mantissa(-1.0f, 1.0f);
-    std::uniform_int_distribution<int> exponent(-8, 8);
-    TriMesh mesh;
-    for (std::size_t t = 0; t < count; ++t) {
-        for (int k = 0; k < 3; ++k) {
-            mesh.positions.push_back({std::ldexp(mantissa(random), exponent(random)),
-                                      std::ldexp(mantissa(random), exponent(random)),
-                                      std::ldexp(mantissa(random), exponent(random))});
-        }
-        const auto base = static_cast<unsigned>(3 * t);
-        mesh.triangles.push_back({base, base + 1, base + 2});
-    }
-    return mesh;
-}
 
 std::string errorOf(const Expected<TriMesh>& result)
 {
@@ -79,7 +59,7 @@ TEST_CASE("binary STL: write then read gives the same triangles and unit facet n
 TEST_CASE("ASCII STL: write then read gives bit-identical coordinates")
 {
     const auto dir = test::scratchDir("stl_ascii_round_trip");
-    const TriMesh soup = randomSoup(200);
+    const TriMesh soup = test::randomSoup(200);
     const auto path = dir / "soup.stl";
     REQUIRE(writeStl(path, soup, StlFormat::Ascii).ok());
     const auto bytes = readWholeFile(path);
@@ -94,7 +74,7 @@ TEST_CASE("several meshes written as one STL: their triangles one after another,
 {
     const auto dir = test::scratchDir("stl_several_meshes");
     const TriMesh box = test::boxMesh({0.0f, 0.0f, 0.0f}, {1.0f, 2.0f, 3.0f});
-    const TriMesh soup = randomSoup(30);
+    const TriMesh soup = test::randomSoup(30);
     const TriMesh empty;
     const TriMesh* const meshes[] = {&box, &empty, &soup};
     std::vector<Corners> expected = cornersOf(box);
@@ -209,7 +189,7 @@ TEST_CASE("a large binary STL reads whole, read in blocks or (padded) at once")
 {
     // More triangles than one read block, with NaN triangles on both sides of a block edge.
     const auto dir = test::scratchDir("stl_large_binary");
-    const TriMesh soup = randomSoup(20000);
+    const TriMesh soup = test::randomSoup(20000);
     std::vector<Corners> triangles = cornersOf(soup);
     const float nan = std::numeric_limits<float>::quiet_NaN();
     triangles[8191][1].z = nan;

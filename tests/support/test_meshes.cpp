@@ -3,10 +3,30 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 namespace platefit::test {
+
+TriMesh randomSoup(std::size_t count)
+{
+    std::mt19937 random(42);
+    std::uniform_real_distribution<float> mantissa(-1.0f, 1.0f);
+    std::uniform_int_distribution<int> exponent(-8, 8);
+    TriMesh mesh;
+    for (std::size_t t = 0; t < count; ++t) {
+        for (int k = 0; k < 3; ++k) {
+            mesh.positions.push_back({std::ldexp(mantissa(random), exponent(random)),
+                                      std::ldexp(mantissa(random), exponent(random)),
+                                      std::ldexp(mantissa(random), exponent(random))});
+        }
+        const auto base = static_cast<unsigned>(3 * t);
+        mesh.triangles.push_back({base, base + 1, base + 2});
+    }
+    return mesh;
+}
 
 TriMesh boxMesh(glm::vec3 lo, glm::vec3 hi)
 {

@@ -8,6 +8,10 @@ namespace platefit::test {
 // An axis-aligned box from lo to hi, 12 triangles, outward oriented.
 TriMesh boxMesh(glm::vec3 lo, glm::vec3 hi);
 
+// count separate triangles with awkward coordinates (tiny, huge, many digits)
+// for exact round trips; the same ones every time.
+TriMesh randomSoup(std::size_t count);
+
 // How many of the mesh's normals are farther than 1e-5 from the expected one:
 // the normalized sum of the vertex's triangles' area vectors, summed here in
 // double (+Z for a vertex of no triangle of any area). Fails when the mesh has

@@ -90,6 +90,8 @@ void computeVertexNormals(TriMesh& mesh);
 // and drops unused ones. Returns how many vertices were removed. The normals
 // are computed again (as computeVertexNormals does).
 std::size_t weldIdenticalPositions(TriMesh& mesh);
+// The same weld of a copy, with the extent of its positions and triangles
+// found on the way (so removeDegenerateTriangles can skip a clean mesh).
 WeldedMesh weld(const TriMesh& mesh);
 
 // Removes triangles that repeat a vertex index or have (near) zero area,

@@ -24,13 +24,19 @@ std::size_t filesIn(const std::filesystem::path& dir)
     return count;
 }
 
+// out.bin, holding "old", alone in a fresh folder of that name.
+std::filesystem::path oldTarget(const std::string& folder)
+{
+    const auto path = test::scratchDir(folder) / "out.bin";
+    test::writeBytes(path, "old");
+    return path;
+}
+
 } // namespace
 
 TEST_CASE("an atomic write replaces the target only at commit, and bytes can be replaced in place")
 {
-    const auto dir = test::scratchDir("atomic_writer");
-    const auto path = dir / "out.bin";
-    test::writeBytes(path, "old");
+    const auto path = oldTarget("atomic_writer");
     auto writer = AtomicFileWriter::create(path);
     REQUIRE(writer.ok());
     REQUIRE(writer->write("0123456789").ok());
@@ -40,14 +46,12 @@ TEST_CASE("an atomic write replaces the target only at commit, and bytes can be 
     REQUIRE(writer->writeAt(11, "ZZ").ok()); // up to the end exactly
     REQUIRE(writer->commit().ok());
     CHECK(contentsOf(path) == "01XY456789aZZ");
-    CHECK(filesIn(dir) == 1);
+    CHECK(filesIn(path.parent_path()) == 1);
 }
 
 TEST_CASE("bytes replaced past the end fail, and the old file stays with no temporary file left")
 {
-    const auto dir = test::scratchDir("atomic_writer_past_end");
-    const auto path = dir / "out.bin";
-    test::writeBytes(path, "old");
+    const auto path = oldTarget("atomic_writer_past_end");
     auto writer = AtomicFileWriter::create(path);
     REQUIRE(writer.ok());
     REQUIRE(writer->write("0123").ok());
@@ -57,14 +61,12 @@ TEST_CASE("bytes replaced past the end fail, and the old file stays with no temp
     CHECK(past.error().find("past the end") != std::string::npos);
     CHECK_FALSE(writer->commit().ok());
     CHECK(contentsOf(path) == "old");
-    CHECK(filesIn(dir) == 1);
+    CHECK(filesIn(path.parent_path()) == 1);
 }
 
 TEST_CASE("a writer dropped before commit leaves the old file and no temporary file")
 {
-    const auto dir = test::scratchDir("atomic_writer_dropped");
-    const auto path = dir / "out.bin";
-    test::writeBytes(path, "old");
+    const auto path = oldTarget("atomic_writer_dropped");
     {
         auto writer = AtomicFileWriter::create(path);
         REQUIRE(writer.ok());
@@ -75,7 +77,7 @@ TEST_CASE("a writer dropped before commit leaves the old file and no temporary f
         }
     }
     CHECK(contentsOf(path) == "old");
-    CHECK(filesIn(dir) == 1);
+    CHECK(filesIn(path.parent_path()) == 1);
 }
 
 TEST_CASE("a long file, flushed while it is written, arrives byte for byte")

@@ -249,9 +249,15 @@ Status AtomicFileWriter::writeAll(std::string_view bytes, std::optional<std::uin
             // Only a hint that writing may start: commit() still waits for all of it.
             ::sync_file_range(m_fd, off_t(m_size), off_t(written), SYNC_FILE_RANGE_WRITE);
 #endif
+            const bool flushFromNowOn =
+                m_size < kBackgroundFlushBytes && m_size + std::uint64_t(written) >= kBackgroundFlushBytes;
             m_size += std::uint64_t(written);
-            if (!m_flush && m_size >= kBackgroundFlushBytes) {
-                m_flush = std::make_unique<BackgroundFlush>(m_fd);
+            if (flushFromNowOn) {
+                try {
+                    m_flush = std::make_unique<BackgroundFlush>(m_fd);
+                } catch (const std::system_error&) {
+                    // No thread to be had: commit() flushes it all, as for a short file.
+                }
             }
         }
         bytes.remove_prefix(std::size_t(written));

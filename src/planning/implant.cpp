@@ -207,19 +207,21 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
         return fail(fits.error());
     }
     const std::vector<float> offsets = plate.holeOffsets();
+    // An end ring at each end, middle rings between.
+    const auto elementAt = [&](std::size_t i) -> const RingElement& {
+        return i == 0 || i + 1 == offsets.size() ? rings.end : rings.middle;
+    };
     std::size_t ringVertices = 0, ringTriangles = 0;
     for (std::size_t i = 0; i < offsets.size(); ++i) {
-        const bool end = i == 0 || i + 1 == offsets.size();
-        ringVertices += (end ? rings.end : rings.middle).mesh.positions.size();
-        ringTriangles += (end ? rings.end : rings.middle).mesh.triangles.size();
+        ringVertices += elementAt(i).mesh.positions.size();
+        ringTriangles += elementAt(i).mesh.triangles.size();
     }
     implant.shell.positions.reserve(ringVertices);
     implant.shell.triangles.reserve(ringTriangles);
     std::vector<PlacedRing> placed;
     for (std::size_t i = 0; i < offsets.size(); ++i) {
-        const bool end = i == 0 || i + 1 == offsets.size();
-        Expected<PlacedRing> ring = placeRing(plate, end ? rings.end : rings.middle, surface,
-                                              implant.centreline, *middle + offsets[i], i == 0, implant);
+        Expected<PlacedRing> ring = placeRing(plate, elementAt(i), surface, implant.centreline,
+                                              *middle + offsets[i], i == 0, implant);
         if (!ring) {
             return fail(ring.error());
         }

@@ -244,6 +244,7 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
     for (std::size_t i = 0; i < bridges.size(); ++i) {
         addBridge(plate, bridges[i], placed[i], placed[i + 1], implant);
     }
+    implant.middle = centrelineAt(implant.centreline, *middle).p;
     computeVertexNormals(implant.shell);
     return implant;
 }

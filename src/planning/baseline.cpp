@@ -214,7 +214,7 @@ Baseline computeBaseline(const Surface& surface, const BaselineRequest& request)
         if (!(request.closingRadius > 0.0f)) {
             return baseline;
         }
-        baseline.centreline = closePath(baseline, request.closingRadius);
+        baseline.centreline = closePath(baseline, request.closingRadius, &surface, request.closingHalfWidth);
         const float middle = sigmaOfS(baseline.centreline, request.shift);
         const float shortBy[2] = {baseline.centreline.front().sigma - (middle - halfLength),
                                   middle + halfLength - baseline.centreline.back().sigma};

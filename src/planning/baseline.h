@@ -51,6 +51,9 @@ struct BaselineRequest {
     // plate's centreline (the path closed by a circle of this radius) and covers
     // shift +- halfLength along that centreline; 0: neither.
     float closingRadius = 0.0f;
+    // Half the plate's width, mm: the centreline is closed over the bone's
+    // rise within it beside the path (bone_envelope.h); 0: over the path alone.
+    float closingHalfWidth = 0.0f;
 };
 
 struct BaselineSample {

@@ -1,7 +1,9 @@
-// The implant builder: ring elements placed by arc length along the plate's
-// centreline, turned with quaternions (normal first, then the port direction)
-// and rested on the bone, joined by bent bars whose rectangular sections share
-// the rings' port vertices, so each plate is one closed shell.
+// The implant builder: the plate's chain is laid in the centreline's section
+// plane, each of its rings carried back onto the bone by the frame of the
+// centreline where it stands, its element mesh turned there with quaternions
+// (normal first, then the port direction), and joined by bent bars whose
+// rectangular sections share the rings' port vertices, so each plate is one
+// closed shell.
 #include "planning/implant.h"
 
 #include <algorithm>
@@ -11,9 +13,12 @@
 #include <optional>
 #include <string>
 
+#include <glm/gtc/quaternion.hpp>
+
+#include "geometry/unit_vector.h"
 #include "planning/catalog_rings.h"
 #include "planning/plate_centreline.h"
-#include "planning/ring_rest.h"
+#include "planning/chain_on_bone.h"
 
 namespace platefit {
 
@@ -63,14 +68,6 @@ void joinSections(TriMesh& shell, const Section& a, const Section& b)
     }
 }
 
-// A placed ring: its pose and the sections of its ports toward -s and +s.
-struct PlacedRing {
-    RingPose pose;
-    BarFrame frame; // at the underside's centre, along the plate
-    std::optional<Section> towardMinus;
-    std::optional<Section> towardPlus;
-};
-
 std::string millimetres(float value)
 {
     char text[32];
@@ -107,27 +104,43 @@ Expected<float> checkBaseline(const PlateSpec& plate, const Baseline& baseline,
     return middle;
 }
 
-// Places ring `index` of the plate at centreline arc length sigma: its mesh into
-// the shell, its underside vertices, its ports.
-Expected<PlacedRing> placeRing(const PlateSpec& plate, const RingElement& element, const Surface* surface,
-                               const std::vector<CentrelinePoint>& centreline, float sigma, bool first,
-                               Implant& implant)
+// A ring where it stands on the bone: its underside's centre, its normal and
+// where its local +Z points (perpendicular to the normal).
+struct RingPose {
+    glm::vec3 center{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec3 forward{0.0f, 0.0f, 1.0f};
+};
+
+// Local +Y onto the normal, then local +Z turned about it onto forward.
+glm::quat ringRotation(const RingPose& pose)
 {
-    const CentrelinePoint at = centrelineAt(centreline, sigma);
-    // An end ring's one port (-Z) faces the plate's centre: at the first ring
-    // that is +s, so its local +Z turns to -s.
-    RingPose pose = ringPose(at, first ? -at.t : at.t);
-    if (surface) {
-        pose = restOnBone(*surface, plate, footprintPoints(element, plate), pose);
-    } else {
-        pose.boneUnder = true; // the baseline is all the bone there is, and the ring is on it
-    }
-    const glm::vec3 along = first ? -pose.forward : pose.forward;
+    const glm::quat alignNormal(glm::vec3(0.0f, 1.0f, 0.0f), pose.normal);
+    const glm::vec3 z = alignNormal * glm::vec3(0.0f, 0.0f, 1.0f);
+    const float angle =
+        std::atan2(glm::dot(glm::cross(z, pose.forward), pose.normal), glm::dot(z, pose.forward));
+    return glm::angleAxis(angle, pose.normal) * alignNormal;
+}
+
+// A placed ring: its pose, its frame at the underside's centre along the
+// plate, and the sections of its ports toward -s and +s.
+struct PlacedRing {
+    RingPose pose;
+    BarFrame frame;
+    std::optional<Section> towardMinus;
+    std::optional<Section> towardPlus;
+};
+
+// The ring's mesh into the shell at its pose, its underside vertices, its ports.
+Expected<PlacedRing> placeRing(const PlateSpec& plate, const RingElement& element, const RingPose& pose,
+                               const glm::vec3& along, float sigma, Implant& implant)
+{
     PlacedRing ring{pose, {pose.center, pose.normal, along, sigma}, std::nullopt, std::nullopt};
+    const glm::quat rotation = ringRotation(pose);
     TriMesh& shell = implant.shell;
     const auto base = static_cast<std::uint32_t>(shell.positions.size());
     for (std::size_t v = 0; v < element.mesh.positions.size(); ++v) {
-        const glm::vec3 p = pose.center + pose.rotation * element.mesh.positions[v];
+        const glm::vec3 p = pose.center + rotation * element.mesh.positions[v];
         shell.positions.push_back(p);
         if (std::abs(element.mesh.positions[v].y) < 1e-5f) {
             implant.underside.push_back(
@@ -142,63 +155,59 @@ Expected<PlacedRing> placeRing(const PlateSpec& plate, const RingElement& elemen
         if (!section) {
             return fail(section.error());
         }
-        const bool plus = glm::dot(pose.rotation * port.direction, along) > 0.0f;
+        const bool plus = glm::dot(rotation * port.direction, along) > 0.0f;
         (plus ? ring.towardPlus : ring.towardMinus) = *section;
     }
-    implant.rings.push_back(
-        {pose.center, pose.normal, along, -pose.normal, at.s, sigma, pose.lift, pose.boneUnder});
     return ring;
 }
 
-BarEnd portEnd(const TriMesh& shell, const Section& section, const PlacedRing& ring, float sigma)
+// A ring's port as a bar's end: its bottom middle, its ring's normal and
+// direction, and where along the centreline it is.
+BarFrame portEnd(const TriMesh& shell, const Section& section, const PlacedRing& ring, float sigma)
 {
     const glm::vec3 bottomMiddle = 0.5f * (shell.positions[section[0]] + shell.positions[section[1]]);
     return {bottomMiddle, ring.frame.n, ring.frame.t, sigma};
 }
 
-// The bridge from one ring's +s port to the next one's -s port, bent to the bone.
-struct PlannedBridge {
-    BarEnd start, end;
-    Bar bar;
-};
-
-PlannedBridge planBridge(const PlateSpec& plate, const Surface* surface,
-                         const std::vector<CentrelinePoint>& centreline, const TriMesh& shell,
-                         const PlacedRing& from, const PlacedRing& to)
+// The bridge from one ring's +s port to the next one's -s port, along the bar
+// its chain laid.
+ImplantBridge planBridge(const PlateSpec& plate, const TriMesh& shell, const PlacedRing& from, const PlacedRing& to,
+                         const BarOnBone& bar)
 {
     const float reach = 0.5f * plate.ringOuterDiameter; // a port's distance from its ring's centre
-    const BarEnd start = portEnd(shell, *from.towardPlus, from, from.frame.sigma + reach);
-    const BarEnd end = portEnd(shell, *to.towardMinus, to, to.frame.sigma - reach);
-    return {start, end, bendBar(surface, plate, centreline, start, end)};
+    ImplantBridge bridge{{portEnd(shell, *from.towardPlus, from, from.frame.sigma + reach)}, bar.atLimit,
+                         bar.boneTurnDeg};
+    bridge.frames.insert(bridge.frames.end(), bar.frames.begin(), bar.frames.end());
+    bridge.frames.push_back(portEnd(shell, *to.towardMinus, to, to.frame.sigma - reach));
+    return bridge;
 }
 
 // The bridge's sections into the shell, joined to the two rings' ports.
-void addBridge(const PlateSpec& plate, const PlannedBridge& planned, const PlacedRing& from,
-               const PlacedRing& to, Implant& implant)
+void addBridge(const PlateSpec& plate, const ImplantBridge& bridge, const PlacedRing& from, const PlacedRing& to,
+               Implant& implant)
 {
     TriMesh& shell = implant.shell;
-    ImplantBridge bridge{{planned.start}, planned.bar.raised};
     Section previous = *from.towardPlus;
-    for (const BarFrame& frame : planned.bar.frames) {
+    for (std::size_t k = 1; k + 1 < bridge.frames.size(); ++k) {
+        const BarFrame& frame = bridge.frames[k];
         const Section section = addSection(shell, frame, 0.5f * plate.barWidth, plate.thickness);
         joinSections(shell, previous, section);
         for (const std::uint32_t bottom : {section[0], section[1]}) {
             implant.underside.push_back({bottom, -frame.n, frame.sigma});
         }
         previous = section;
-        bridge.frames.push_back(frame);
     }
     joinSections(shell, previous, *to.towardMinus);
-    bridge.frames.push_back(planned.end);
-    implant.bridges.push_back(std::move(bridge));
 }
 
 Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline,
                         const Surface* surface)
 {
     Implant implant;
-    implant.centreline =
-        baseline.centreline.empty() ? closePath(baseline, plate.system.minBendRadius) : baseline.centreline;
+    implant.centreline = baseline.centreline.empty()
+                             ? closePath(baseline, plate.system.minBendRadius, surface,
+                                         0.5f * plate.ringOuterDiameter)
+                             : baseline.centreline;
     const Expected<float> middle = checkBaseline(plate, baseline, implant.centreline);
     if (!middle) {
         return fail(middle.error());
@@ -206,45 +215,51 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
     if (Status fits = checkRingsFit(plate, rings); !fits) {
         return fail(fits.error());
     }
-    const std::vector<float> offsets = plate.holeOffsets();
+    const std::size_t holes = std::size_t(plate.holes());
     // An end ring at each end, middle rings between.
     const auto elementAt = [&](std::size_t i) -> const RingElement& {
-        return i == 0 || i + 1 == offsets.size() ? rings.end : rings.middle;
+        return i == 0 || i + 1 == holes ? rings.end : rings.middle;
     };
     std::size_t ringVertices = 0, ringTriangles = 0;
-    for (std::size_t i = 0; i < offsets.size(); ++i) {
+    for (std::size_t i = 0; i < holes; ++i) {
         ringVertices += elementAt(i).mesh.positions.size();
         ringTriangles += elementAt(i).mesh.triangles.size();
     }
     implant.shell.positions.reserve(ringVertices);
     implant.shell.triangles.reserve(ringTriangles);
+
+    const ChainOnBone chain = layOnBone(plate, implant.centreline, *middle, surface);
     std::vector<PlacedRing> placed;
-    for (std::size_t i = 0; i < offsets.size(); ++i) {
-        Expected<PlacedRing> ring = placeRing(plate, elementAt(i), surface, implant.centreline,
-                                              *middle + offsets[i], i == 0, implant);
+    for (std::size_t i = 0; i < holes; ++i) {
+        const RingOnBone& at = chain.rings[i];
+        // An end ring's one port (-Z) faces the plate's centre: at the first ring that is +s.
+        const RingPose pose{at.center, at.normal, i == 0 ? -at.direction : at.direction};
+        Expected<PlacedRing> ring = placeRing(plate, elementAt(i), pose, at.direction, at.sigma, implant);
         if (!ring) {
             return fail(ring.error());
         }
+        implant.rings.push_back({at.center, at.normal, at.direction, -at.normal,
+                                 sOfSigma(implant.centreline, at.sigma), at.sigma, at.lift});
         placed.push_back(*ring);
     }
-    // The bridges are bent first, so that the shell grows once for all of them.
-    std::vector<PlannedBridge> bridges;
+    // The bridges are planned first, so that the shell grows once for all of them.
     std::size_t frames = 0;
     for (std::size_t i = 0; i + 1 < placed.size(); ++i) {
         if (!placed[i].towardPlus || !placed[i + 1].towardMinus) {
             return fail("the ring elements have no ports facing each other along the plate");
         }
-        bridges.push_back(
-            planBridge(plate, surface, implant.centreline, implant.shell, placed[i], placed[i + 1]));
-        frames += bridges.back().bar.frames.size();
+        implant.bridges.push_back(planBridge(plate, implant.shell, placed[i], placed[i + 1], chain.bars[i]));
+        frames += implant.bridges.back().frames.size();
     }
     // Four vertices a section; eight triangles between two.
     implant.shell.positions.reserve(ringVertices + 4 * frames);
-    implant.shell.triangles.reserve(ringTriangles + 8 * (frames + bridges.size()));
-    for (std::size_t i = 0; i < bridges.size(); ++i) {
-        addBridge(plate, bridges[i], placed[i], placed[i + 1], implant);
+    implant.shell.triangles.reserve(ringTriangles + 8 * frames);
+    for (std::size_t i = 0; i < implant.bridges.size(); ++i) {
+        addBridge(plate, implant.bridges[i], placed[i], placed[i + 1], implant);
     }
-    implant.middle = centrelineAt(implant.centreline, *middle).p;
+    // The hole pattern's middle: the middle ring, or the middle of the bridge between the middle two.
+    implant.middle = holes % 2 == 1 ? implant.rings[holes / 2].center
+                                    : implant.bridges[holes / 2 - 1].frames[implant.bridges[holes / 2 - 1].frames.size() / 2].p;
     computeVertexNormals(implant.shell);
     return implant;
 }

@@ -1,7 +1,8 @@
-// The implant builder: rigid ring elements placed by arc length along the
-// plate's centreline and rested on the bone, joined by bridges that bend from
-// port to port and clear the bone. The output is one closed, outward-oriented
-// 2-manifold shell per plate, and what the fit measures it by.
+// The implant builder: the plate's chain (rigid rings, bars bent within the
+// plate system's limits) laid onto its centreline, turned into ring element
+// meshes posed with quaternions and bent bars between their ports. The output
+// is one closed, outward-oriented 2-manifold shell per plate, and what the fit
+// measures it by.
 #pragma once
 
 #include <cstdint>
@@ -10,25 +11,25 @@
 #include "geometry/expected.h"
 #include "geometry/tri_mesh.h"
 #include "planning/baseline.h"
-#include "planning/bridge_bar.h"
+#include "planning/chain_on_bone.h"
 #include "planning/catalog.h"
 
 namespace platefit {
 
 struct ImplantRing {
     glm::vec3 center{0.0f};    // centre of the ring's underside: the bottom of the hole
-    glm::vec3 normal{0.0f};    // its resting normal, away from the bone
+    glm::vec3 normal{0.0f};    // its normal, away from the bone
     glm::vec3 direction{0.0f}; // along the plate toward +s, perpendicular to normal
     glm::vec3 screwAxis{0.0f}; // unit, into the bone (-normal)
     float s = 0.0f;            // arc length of the bone path under the hole
     float sigma = 0.0f;        // arc length along the plate's centreline
-    float lift = 0.0f;         // how far resting moved it off the centreline along its normal, mm
-    bool boneUnder = true;     // some bone under its footprint (always, without a surface)
+    float lift = 0.0f;         // how far its centre stands off the centreline, mm
 };
 
 struct ImplantBridge {
     std::vector<BarFrame> frames; // its underside's middle line, port to port (both included)
-    float raised = 0.0f;          // the most it was raised to clear the bone, mm
+    bool atLimit = false;         // bent as far as the plate system allows: the bone bends more
+    float boneTurnDeg = 0.0f;     // how far the centreline turns between its two rings (+ concave)
 };
 
 // A shell vertex on the plate's underside: where the gap to the bone is measured.
@@ -48,12 +49,12 @@ struct Implant {
 };
 
 // Fails (with the reason) when the baseline is incomplete or too short for the
-// plate. The plate lies along the baseline's centreline (closed with the plate
-// system's bend radius when the baseline has none) with its middle over the
-// baseline's shift. Without a surface the baseline is all there is of the bone:
-// rings sit on the centreline and bridges follow it.
+// plate. The plate is laid as a chain (plate_chain.h) onto the baseline's
+// centreline with its middle over the baseline's shift. A baseline with no
+// centreline is closed here with the plate system's bend radius: over the path
+// alone (the baseline is all there is of the bone), or, given the surface,
+// over the bone's rise beside it across the plate's width.
 Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline);
-// On the bone: rings rest on the surface and bridges are raised clear of it.
 Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline,
                                const Surface& surface);
 

@@ -14,10 +14,13 @@ namespace platefit {
 
 // The closing of the baseline's trace (its samples when it has none) by a
 // circle of `radius` rolled on the outside of the bone. The path is first
-// developed into its section plane (its bending about the plate's lateral axis
-// kept, its twist and in-plane turns taken out), closed there, and mapped back
-// onto the path. A span counts as bone along its straight line.
-std::vector<CentrelinePoint> closePath(const Baseline& baseline, float radius);
+// developed into its section plane (section_plane.h), closed there, and mapped
+// back onto the path. A span counts as bone along its straight line. With a
+// surface, the path is first lifted by the bone's rise beside it within
+// `halfWidth` (bone_envelope.h): the closing is of what the plate's underside
+// rests on across its width.
+std::vector<CentrelinePoint> closePath(const Baseline& baseline, float radius, const Surface* surface = nullptr,
+                                       float halfWidth = 0.0f);
 
 // The centreline at arc length sigma, interpolated (clamped to its ends).
 CentrelinePoint centrelineAt(const std::vector<CentrelinePoint>& centreline, float sigma);

@@ -45,6 +45,7 @@ BaselineRequest baselineRequestFor(const Catalog& catalog, const PlateSpec& plat
     request.shift = planned.shift;
     request.maxSpan = catalog.path().maxSpan;
     request.closingRadius = plate.system.minBendRadius;
+    request.closingHalfWidth = 0.5f * plate.ringOuterDiameter;
     return request;
 }
 

@@ -93,9 +93,8 @@ TEST_CASE("a plate over a groove is red over it and gold where it lies on the bo
     const Implant& implant = *scene.plate.implant;
     const std::vector<float> gaps = shellVertexGaps(implant, *scene.plate.fit);
     REQUIRE(gaps.size() == implant.shell.positions.size());
-    // The bar dips into the groove as far as a circle of the bend radius does.
-    const float radius = catalog().find("M-4320")->system.minBendRadius;
-    const float dip = radius - std::sqrt(radius * radius - 1.0f);
+    // The bar runs straight over the groove: its rings lie flat on the plane
+    // either side, and nothing presses the bar between them into it.
     int overGroove = 0;
     for (std::size_t v = 0; v < gaps.size(); ++v) {
         const glm::vec3& p = implant.shell.positions[v];
@@ -104,7 +103,7 @@ TEST_CASE("a plate over a groove is red over it and gold where it lies on the bo
         }
         CAPTURE(p);
         if (std::abs(p.x) < 0.45f) {
-            CHECK(std::abs(gaps[v] - (2.5f - dip)) < 0.05f); // from the bar down to the groove's floor
+            CHECK(std::abs(gaps[v] - 2.5f) < 0.05f); // from the bar down to the groove's floor
             ++overGroove;
         } else if (std::abs(p.x) > 1.6f) {
             CHECK(std::abs(gaps[v]) < 0.05f); // on the plane

@@ -304,14 +304,21 @@ TEST_CASE("a plan placed at step 2 on every piece exports the plate on that same
         worst = std::max(worst, glm::distance(before->positions[v], after->positions[v]));
     }
     CHECK(worst < 1e-3f);
-    // The place report's rings sit on the inner sphere, where the exported plate is.
+    // The place report's rings are on the inner sphere's side, where the exported
+    // plate is. A plate 23 mm long cannot lie on a cavity wall of 12 mm radius
+    // (each of its bars bends at most 19 degrees): it spans the cavity, and the
+    // screw through each hole would enter the inner sphere's wall.
     std::ifstream reportFile(dir / "report.json");
     const nlohmann::json report = nlohmann::json::parse(reportFile);
     REQUIRE(report["rings"].size() == 4);
+    const auto vec3 = [](const nlohmann::json& v) {
+        return glm::vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+    };
     for (const auto& ring : report["rings"]) {
-        const glm::vec3 ringCentre(ring["center"][0].get<float>(), ring["center"][1].get<float>(),
-                                   ring["center"][2].get<float>());
-        CHECK(glm::distance(ringCentre, centre) == doctest::Approx(12.0f).epsilon(0.05));
+        const glm::vec3 ringCentre = vec3(ring["center"]);
+        CHECK(glm::distance(ringCentre, centre) < 12.0f);
+        const glm::vec3 entry = ringCentre + ring["gap_mm"].get<float>() * vec3(ring["screw_axis"]);
+        CHECK(glm::distance(entry, centre) == doctest::Approx(12.0f).epsilon(0.05));
         float nearest = std::numeric_limits<float>::infinity();
         for (const glm::vec3& p : after->positions) {
             nearest = std::min(nearest, glm::distance(p, ringCentre));

@@ -18,6 +18,13 @@ namespace {
 // Gaps are looked for from this far above the underside: a plate that has
 // sunk into the bone shows as a negative gap rather than none.
 constexpr float kLookAbove = 1.0f;
+// Bone facing the underside's look less than this (the cosine of 60 degrees)
+// is a wall beside it, not bone under it.
+constexpr float kFacingBone = 0.5f;
+// Stations with no bone under them this close together are one stretch, mm.
+constexpr float kSpanJoin = 0.5f;
+// The shell's top and sides are looked at this far out for the bone's inside.
+constexpr float kInsideReach = 5.0f;
 // Measures named by their threshold (area_within_0_5mm, area_within_1_5mm).
 constexpr float kCloseGap = 0.5f;
 constexpr float kNearGap = 1.5f;
@@ -35,35 +42,70 @@ Ray rayToBone(const glm::vec3& point, const glm::vec3& direction, float reach)
     return {point - kLookAbove * direction, direction, 0.0f, kLookAbove + reach};
 }
 
-// The distance along the ray of rayToBone that its hit says.
-float distanceOf(const SurfaceHit& hit, const glm::vec3& direction)
+// The distance from the looked-from point to the bone that a hit of rayToBone
+// says (negative when the point is already inside), or none: bone met facing
+// away (a gap's wall, bone seen edge-on) or from inside past the point (the
+// inside of the bone, through a hole or a gap) is not bone under the point.
+std::optional<float> gapOf(const SurfaceHit& hit, const glm::vec3& direction)
 {
-    // Struck from inside: the point is deeper in the bone than we look from.
-    return glm::dot(hit.normal, direction) > 0.0f ? -kLookAbove : hit.distance - kLookAbove;
+    const float facing = -glm::dot(hit.normal, direction);
+    if (facing < 0.0f) {
+        // Struck from inside before the point: it is deeper in the bone than we look from.
+        return hit.distance <= kLookAbove ? std::optional<float>(-kLookAbove) : std::nullopt;
+    }
+    if (facing < kFacingBone) {
+        return std::nullopt;
+    }
+    return hit.distance - kLookAbove;
 }
 
-// Along `direction` (unit) from `point`: how far to the bone's surface where
-// the ray enters it (negative when the point is already inside, down to
-// -kLookAbove), or empty when there is no bone within `reach`.
+// Along `direction` (unit) from `point`: how far to the bone under it (negative
+// when the point is already inside, down to -kLookAbove), or none within `reach`.
 std::optional<float> distanceToBone(const Surface& surface, const glm::vec3& point,
                                     const glm::vec3& direction, float reach)
 {
     const auto hit = surface.pick(rayToBone(point, direction, reach));
-    if (!hit) {
-        return std::nullopt;
+    return hit ? gapOf(*hit, direction) : std::nullopt;
+}
+
+// The stretches of path arc length where no bone is under some of the
+// underside: the baseline's spans under the plate, and the stations of the
+// underside's vertices with no bone under them, joined where they touch.
+std::vector<Span> noBoneStretches(std::vector<Span> spans, std::vector<float> stations)
+{
+    std::sort(stations.begin(), stations.end());
+    for (std::size_t k = 0; k < stations.size();) {
+        std::size_t last = k;
+        while (last + 1 < stations.size() && stations[last + 1] - stations[last] <= kSpanJoin) {
+            ++last;
+        }
+        spans.push_back({stations[k], stations[last]});
+        k = last + 1;
     }
-    return distanceOf(*hit, direction);
+    std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.fromS < b.fromS; });
+    std::vector<Span> joined;
+    for (const Span& span : spans) {
+        if (!joined.empty() && span.fromS <= joined.back().toS + kSpanJoin) {
+            joined.back().toS = std::max(joined.back().toS, span.toS);
+        } else {
+            joined.push_back(span);
+        }
+    }
+    return joined;
 }
 
 void measureGaps(const FitInputs& in, Fit& fit)
 {
     const TriMesh& shell = in.implant.shell;
     std::vector<int> sampleOf(shell.positions.size(), -1);
-    // The underside's vertices away from the spans look for the bone all at once.
+    std::vector<float> stations;
+    // The underside's vertices away from the path's spans look for the bone all at once.
     std::vector<Ray> rays;
     std::vector<std::size_t> rayOf;
     for (const UndersideVertex& vertex : in.implant.underside) {
-        const bool spanned = overSpan(fit.spans, sOfSigma(in.implant.centreline, vertex.sigma));
+        const float s = sOfSigma(in.implant.centreline, vertex.sigma);
+        stations.push_back(s);
+        const bool spanned = overSpan(fit.spans, s);
         sampleOf[vertex.vertex] = int(fit.gapMap.size());
         fit.gapMap.push_back({vertex.vertex, 0.0f, 0.0f, spanned});
         if (!spanned) {
@@ -73,9 +115,17 @@ void measureGaps(const FitInputs& in, Fit& fit)
     }
     std::vector<std::optional<SurfaceHit>> hits(rays.size());
     in.surface.pickMany(rays, hits);
+    std::vector<float> noBone;
     for (std::size_t r = 0; r < rays.size(); ++r) {
-        fit.gapMap[rayOf[r]].gapMm = hits[r] ? distanceOf(*hits[r], rays[r].direction) : kGapReach;
+        GapSample& sample = fit.gapMap[rayOf[r]];
+        const std::optional<float> gap = hits[r] ? gapOf(*hits[r], rays[r].direction) : std::nullopt;
+        sample.gapMm = gap.value_or(0.0f);
+        sample.overSpan = !gap;
+        if (!gap) {
+            noBone.push_back(stations[rayOf[r]]);
+        }
     }
+    fit.spans = noBoneStretches(std::move(fit.spans), std::move(noBone));
     // Each underside triangle's area shared among its corners.
     for (std::size_t t = 0; t < shell.triangles.size(); ++t) {
         const glm::uvec3& tri = shell.triangles[t];
@@ -121,7 +171,7 @@ float deepestElsewhere(const FitInputs& in, const std::vector<GapSample>& gapMap
             continue;
         }
         const glm::vec3 out = shell.normals[v];
-        const auto hit = in.surface.pick({shell.positions[v], out, 0.0f, kGapReach});
+        const auto hit = in.surface.pick({shell.positions[v], out, 0.0f, kInsideReach});
         if (hit && glm::dot(hit->normal, out) > 0.0f) {
             deepest = std::max(deepest, hit->distance);
         }
@@ -129,20 +179,21 @@ float deepestElsewhere(const FitInputs& in, const std::vector<GapSample>& gapMap
     return deepest;
 }
 
-RingFit measureHole(const FitInputs& in, const ImplantRing& ring, const std::vector<Span>& spans)
+RingFit measureHole(const FitInputs& in, const ImplantRing& ring)
 {
     RingFit hole;
     const auto entry = distanceToBone(in.surface, ring.center, ring.screwAxis, kBoneThicknessCap);
     if (!entry) {
         return hole;
     }
+    hole.boneBelow = true;
     hole.gapMm = std::max(0.0f, *entry);
     // From where the screw enters, on through the bone to where it leaves.
-    const glm::vec3 start = ring.center + std::max(0.0f, *entry) * ring.screwAxis;
+    const glm::vec3 start = ring.center + hole.gapMm * ring.screwAxis;
     constexpr float step = 1e-3f; // past the entry's own triangle
     const auto exit = in.surface.pick({start, ring.screwAxis, step, kBoneThicknessCap});
     hole.boneThicknessMm = exit ? exit->distance : kBoneThicknessCap;
-    hole.onBone = hole.gapMm <= in.thresholds.holeMaxGap && !overSpan(spans, ring.s);
+    hole.onBone = hole.gapMm <= in.thresholds.holeMaxGap;
     if (!hole.onBone) {
         return hole;
     }
@@ -203,10 +254,15 @@ Fit measureFit(const FitInputs& in)
     measureGaps(in, fit);
     fit.maxPenetrationMm = std::max(fit.maxPenetrationMm, deepestElsewhere(in, fit.gapMap));
     for (const ImplantRing& ring : implant.rings) {
-        fit.rings.push_back(measureHole(in, ring, fit.spans));
+        fit.rings.push_back(measureHole(in, ring));
     }
     for (std::size_t i = 0; i + 1 < implant.rings.size(); ++i) {
-        fit.bridges.push_back(measureBridge(implant.rings[i], implant.rings[i + 1]));
+        BridgeFit bridge = measureBridge(implant.rings[i], implant.rings[i + 1]);
+        if (i < implant.bridges.size()) {
+            bridge.atLimit = implant.bridges[i].atLimit;
+            bridge.boneTurnDeg = implant.bridges[i].boneTurnDeg;
+        }
+        fit.bridges.push_back(bridge);
     }
     if (in.fracture && in.fracture->hasDirection()) {
         fit.fracture =

@@ -22,7 +22,9 @@ enum class Verdict { Fits, Check, DoesNotFit };
 const char* verdictName(Verdict verdict);
 
 // The gap at one underside vertex: along the underside's normal to the bone;
-// negative inside the bone. Over a span there is no bone to measure to.
+// negative inside the bone. Over a span (the path crossed a gap there, or no
+// bone faces this part of the underside within kGapReach) there is no bone to
+// measure to.
 struct GapSample {
     std::uint32_t vertex = 0;
     float gapMm = 0.0f;
@@ -31,22 +33,26 @@ struct GapSample {
 };
 
 struct RingFit {
-    bool onBone = false;
+    bool onBone = false;          // bone along the screw axis within the catalog's hole_max_gap_mm
     float gapMm = 0.0f;           // from the hole's centre on the underside to the bone along the screw axis
     float boneThicknessMm = 0.0f; // entry to exit along the screw axis, capped at kBoneThicknessCap
     std::optional<float> screwMm; // the longest catalog screw that stays inside the bone by the margin
+    bool boneBelow = false;       // bone along the screw axis at all (within kBoneThicknessCap)
 };
 
 struct BridgeFit {
     float bendDeg = 0.0f;    // the angle between its two rings' normals
     float inplaneDeg = 0.0f; // its rings' directions turned about the normal (markers dragged sideways)
     float twistDeg = 0.0f;   // its rings turned about the plate's axis
+    bool atLimit = false;    // bent as far as the plate system allows: the bone bends more
+    float boneTurnDeg = 0.0f; // how far the bone turns between its rings (+ concave)
 };
 
 // Bone is measured along a screw axis to this depth.
 inline constexpr float kBoneThicknessCap = 20.0f;
-// Gaps are looked for to this distance; an underside farther from the bone counts as this far.
-inline constexpr float kGapReach = 5.0f;
+// Gaps are looked for to this distance: bone farther from the underside (seen
+// through a gap, behind the bone the plate is on) is not under it.
+inline constexpr float kGapReach = 10.0f;
 
 // The holes of a plate that crosses a fracture line, on each side of it
 // (fracture.h: left is N x T, looking along the line with the bone's normal up).
@@ -69,7 +75,7 @@ struct Fit {
     float areaWithin15 = 0.0f;     // and within 1.5 mm
     std::vector<RingFit> rings;
     std::vector<BridgeFit> bridges;
-    std::vector<Span> spans;               // those under the plate
+    std::vector<Span> spans;               // where no bone is under the plate, across its width (path arc length)
     std::optional<FractureSides> fracture; // for a plate across a fracture line
     Verdict verdict = Verdict::Fits;
     std::vector<std::string> reasons; // why it is not `fits`, worst first

@@ -3,7 +3,9 @@
 #include "planning/plate_verdict.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 namespace platefit {
@@ -26,6 +28,15 @@ std::string apartFrom(float value, float limit, const char* unit)
         ++decimals;
     }
     return number(value, unit, decimals);
+}
+
+// "an" before a number read aloud with a vowel first ("an 80° corner", "an 18°
+// edge", "an 11° edge"), "a" otherwise.
+std::string article(float value)
+{
+    const int whole = int(std::lround(value));
+    const bool vowel = whole == 8 || whole == 11 || whole == 18 || (whole >= 80 && whole <= 89);
+    return vowel ? "an " : "a ";
 }
 
 // "23°, over 15°".
@@ -65,11 +76,49 @@ void holeRule(const Fit& fit, const FitThresholds&, std::vector<FitFinding>& fin
         const RingFit& hole = fit.rings[i];
         const std::string name = "hole " + std::to_string(i + 1);
         if (!hole.onBone) {
-            findings.push_back({Verdict::DoesNotFit, name + " has no bone under it"});
+            findings.push_back({Verdict::DoesNotFit, hole.boneBelow ? name + " stands " + number(hole.gapMm, " mm", 1) +
+                                                                          " off the bone"
+                                                                    : name + " has no bone under it"});
         } else if (!hole.screwMm) {
             findings.push_back({Verdict::Check, name + ": no screw fits in " +
                                                     number(hole.boneThicknessMm, " mm", 1) + " of bone"});
         }
+    }
+}
+
+// Where bars are bent as far as the plate allows and a hole among their rings
+// still stands off the bone: the bone turns more than the plate can there.
+void followRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>& findings)
+{
+    for (std::size_t first = 0; first < fit.bridges.size();) {
+        if (!fit.bridges[first].atLimit) {
+            ++first;
+            continue;
+        }
+        std::size_t last = first;
+        float turn = fit.bridges[first].boneTurnDeg;
+        while (last + 1 < fit.bridges.size() && fit.bridges[last + 1].atLimit) {
+            turn += fit.bridges[++last].boneTurnDeg;
+        }
+        // The hole of the run's rings that stands farthest off the bone under it.
+        std::optional<std::size_t> worst;
+        for (std::size_t h = first; h <= last + 1 && h < fit.rings.size(); ++h) {
+            if (fit.rings[h].boneBelow && (!worst || fit.rings[h].gapMm > fit.rings[*worst].gapMm)) {
+                worst = h;
+            }
+        }
+        if (worst && fit.rings[*worst].gapMm > t.fitsMaxGap) {
+            const float gap = fit.rings[*worst].gapMm;
+            const float angle = 180.0f - std::min(180.0f, std::abs(turn));
+            const std::string bars = first == last ? "bar " + std::to_string(first + 1)
+                                                   : "bars " + std::to_string(first + 1) + "–" +
+                                                         std::to_string(last + 1);
+            findings.push_back({gap > t.holeMaxGap ? Verdict::DoesNotFit : Verdict::Check,
+                                bars + " cannot follow " + article(angle) + number(angle, "°", 0) +
+                                    (turn > 0.0f ? " corner" : " edge") + ": " + number(gap, " mm", 1) +
+                                    " gap under hole " + std::to_string(*worst + 1)});
+        }
+        first = last + 1;
     }
 }
 
@@ -117,7 +166,7 @@ void fractureRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding
 
 std::vector<FitFinding> judgeFit(const Fit& fit, const FitThresholds& thresholds)
 {
-    const Rule rules[] = {bendRule, holeRule, penetrationRule, gapRule, fractureRule};
+    const Rule rules[] = {bendRule, holeRule, followRule, penetrationRule, gapRule, fractureRule};
     std::vector<FitFinding> findings;
     for (const Rule& rule : rules) {
         rule(fit, thresholds, findings);

@@ -1,10 +1,12 @@
 // The fit on shapes with known answers: a sphere (a flat ring's rim stands off
 // by the sagitta r^2 / 2R), a cylinder (each bridge bends pitch / R), a slab
 // (every hole sees its thickness and gets the longest screw that stays inside),
-// a 90 degree edge (a bend of 90 degrees does not fit). Nothing of the plate is
+// a 90 degree edge (the bars bend as far as they may and the plate stands off:
+// it does not fit, and the verdict says which bars cannot follow). Nothing of the plate is
 // inside the bone, measured by ray parity.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "planning/baseline_checks.h"
@@ -154,21 +156,28 @@ TEST_CASE("slab: every hole sees the slab's thickness and gets the longest screw
     }
 }
 
-TEST_CASE("90 degree box edge: the largest bend is near 90 degrees and the plate does not fit")
+TEST_CASE("90 degree box edge: the bars bend as far as they may, the plate stands off the side and does not fit")
 {
     const auto box = test::surfaceOf(test::boxEdgeMesh(0.5f));
     const PlateGeometry geometry = place(*box, "M-4322", {-5.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f});
+    const PlateSpec& plate = *test::builtinCatalog().find("M-4322");
+    // A bar L long bent no tighter than the system's radius r turns at most L / r:
+    // far less than the edge's 90 degrees, and more than the 15 that fit.
+    const float mostBend =
+        glm::degrees((plate.pitches[0] - plate.ringOuterDiameter) / plate.system.minBendRadius);
     float largest = 0.0f;
     for (const BridgeFit& bridge : geometry.fit->bridges) {
         largest = std::max(largest, bridge.bendDeg);
     }
-    CHECK(std::abs(largest - 90.0f) < 5.0f);
+    CHECK(largest <= mostBend + 0.5f);
+    CHECK(largest > test::builtinCatalog().fit().fitsMaxBendDeg);
+    // The rings beyond the edge stand off its side: no screw there finds bone near.
+    CHECK_FALSE(geometry.fit->rings.back().onBone);
     CHECK(geometry.fit->verdict == Verdict::DoesNotFit);
-    REQUIRE_FALSE(geometry.fit->reasons.empty());
-    CHECK_MESSAGE(geometry.fit->reasons.front().find("bends") != std::string::npos,
-                  geometry.fit->reasons.front());
-    CHECK_MESSAGE(geometry.fit->reasons.front().find("over 45") != std::string::npos,
-                  geometry.fit->reasons.front());
+    const auto& reasons = geometry.fit->reasons;
+    CHECK_MESSAGE(std::any_of(reasons.begin(), reasons.end(),
+                              [](const std::string& r) { return r.find("cannot follow a 90° edge") != std::string::npos; }),
+                  reasons.front());
 }
 
 TEST_CASE("a marker dragged sideways turns the plate in its plane: that bridge's in-plane angle")

@@ -6,14 +6,20 @@
 
 namespace platefit::test {
 
-std::filesystem::path scratchDir(const std::string& name)
+std::filesystem::path outputDir()
 {
 #ifdef PLATEFIT_TEST_OUTPUT_DIR
     const std::filesystem::path root = PLATEFIT_TEST_OUTPUT_DIR;
 #else
     const std::filesystem::path root = std::filesystem::temp_directory_path() / "platefit-tests";
 #endif
-    const std::filesystem::path dir = root / name;
+    std::filesystem::create_directories(root);
+    return root;
+}
+
+std::filesystem::path scratchDir(const std::string& name)
+{
+    const std::filesystem::path dir = outputDir() / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

@@ -12,6 +12,11 @@ namespace platefit::test {
 // temporary folder), emptied first if it exists.
 std::filesystem::path scratchDir(const std::string& name);
 
+// The folder under PLATEFIT_TEST_OUTPUT_DIR (or the system's temporary folder)
+// where tests leave what a person may want to look at after a run (reports,
+// meshes, command lines); created when missing, never emptied.
+std::filesystem::path outputDir();
+
 // Writes bytes to path as they are (binary), replacing what was there.
 void writeBytes(const std::filesystem::path& path, std::string_view bytes);
 

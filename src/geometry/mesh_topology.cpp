@@ -23,9 +23,11 @@ double signedVolume(const TriMesh& mesh)
 
 namespace {
 
+// A triangle's edge as seen from its lower vertex: the other vertex, whether the
+// triangle walks it upward, and the triangle.
 struct HalfEdge {
-    std::uint32_t low, high; // vertex indices, low < high
-    bool forward;            // the triangle walks low -> high
+    std::uint32_t high;
+    bool forward; // the triangle walks low -> high
     std::uint32_t triangle;
 };
 
@@ -36,52 +38,80 @@ ShellCheck checkShell(const TriMesh& mesh)
     ShellCheck check;
     check.volume = signedVolume(mesh);
 
-    std::vector<HalfEdge> halfEdges;
-    halfEdges.reserve(mesh.triangles.size() * 3);
+    // The half-edges grouped by their lower vertex (a counting sort: a shell
+    // checked on every plate built cannot wait for a comparison sort), each
+    // group then in order of the upper vertex; so edges come ordered by
+    // (low, high) and an edge's half-edges are neighbours.
+    const std::size_t vertices = mesh.positions.size();
+    std::vector<std::uint32_t> groupStart(vertices + 1, 0);
+    for (const glm::uvec3& tri : mesh.triangles) {
+        for (int k = 0; k < 3; ++k) {
+            ++groupStart[std::min(tri[k], tri[(k + 1) % 3]) + 1];
+        }
+    }
+    for (std::size_t v = 0; v < vertices; ++v) {
+        groupStart[v + 1] += groupStart[v];
+    }
+    std::vector<HalfEdge> halfEdges(mesh.triangles.size() * 3);
+    std::vector<std::uint32_t> fill(groupStart.begin(), groupStart.end() - 1);
     for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
         const glm::uvec3& tri = mesh.triangles[t];
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t a = tri[k];
             const std::uint32_t b = tri[(k + 1) % 3];
-            halfEdges.push_back({std::min(a, b), std::max(a, b), a < b, t});
+            halfEdges[fill[std::min(a, b)]++] = {std::max(a, b), a < b, t};
         }
     }
-    std::sort(halfEdges.begin(), halfEdges.end(), [](const HalfEdge& x, const HalfEdge& y) {
-        return x.low != y.low ? x.low < y.low : x.high < y.high;
-    });
 
     DisjointSets pieces(mesh.triangles.size());
-    for (std::size_t i = 0; i < halfEdges.size();) {
-        std::size_t j = i + 1;
-        while (j < halfEdges.size() && halfEdges[j].low == halfEdges[i].low &&
-               halfEdges[j].high == halfEdges[i].high) {
-            ++j;
+    for (std::uint32_t low = 0; low < vertices; ++low) {
+        const auto first = halfEdges.begin() + groupStart[low],
+                   last = halfEdges.begin() + groupStart[low + 1];
+        // A vertex has a handful of edges: an insertion sort is the quickest.
+        for (auto i = first; i != last; ++i) {
+            for (auto j = i; j != first && (j - 1)->high > j->high; --j) {
+                std::iter_swap(j - 1, j);
+            }
         }
-        const std::size_t count = j - i;
-        ++check.edges;
-        if (count == 1) {
-            ++check.boundaryEdges;
-        } else if (count > 2) {
-            ++check.nonManifoldEdges;
-        } else if (halfEdges[i].forward == halfEdges[i + 1].forward) {
-            ++check.misorientedEdges;
+        for (auto i = first; i != last;) {
+            auto j = i + 1;
+            while (j != last && j->high == i->high) {
+                ++j;
+            }
+            const auto count = j - i;
+            ++check.edges;
+            const std::size_t bad = check.boundaryEdges + check.nonManifoldEdges + check.misorientedEdges;
+            if (count == 1) {
+                ++check.boundaryEdges;
+            } else if (count > 2) {
+                ++check.nonManifoldEdges;
+            } else if (i->forward == (i + 1)->forward) {
+                ++check.misorientedEdges;
+            }
+            if (bad == 0 && check.boundaryEdges + check.nonManifoldEdges + check.misorientedEdges == 1) {
+                check.badEdgeFrom = low;
+                check.badEdgeTo = i->high;
+            }
+            for (auto k = i + 1; k != j; ++k) {
+                pieces.unite(k->triangle, i->triangle);
+            }
+            i = j;
         }
-        for (std::size_t k = i + 1; k < j; ++k) {
-            pieces.unite(halfEdges[k].triangle, halfEdges[i].triangle);
-        }
-        i = j;
     }
 
     std::vector<bool> used(mesh.positions.size(), false);
     for (const glm::uvec3& t : mesh.triangles) {
         used[t.x] = used[t.y] = used[t.z] = true;
     }
-    const auto vertices = static_cast<long>(std::count(used.begin(), used.end(), true));
+    const auto usedVertices = static_cast<long>(std::count(used.begin(), used.end(), true));
     check.eulerCharacteristic =
-        vertices - static_cast<long>(check.edges) + static_cast<long>(mesh.triangles.size());
+        usedVertices - static_cast<long>(check.edges) + static_cast<long>(mesh.triangles.size());
     for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
         if (pieces.find(t) == t) {
             ++check.components;
+        }
+        if (check.strayTriangle == 0 && pieces.find(t) != pieces.find(0)) {
+            check.strayTriangle = t;
         }
     }
     return check;

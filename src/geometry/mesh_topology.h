@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "geometry/tri_mesh.h"
 
@@ -16,6 +17,11 @@ struct ShellCheck {
     std::size_t components = 0;       // connected through shared edges
     long eulerCharacteristic = 0;     // V - E + F over used vertices
     double volume = 0.0;              // signed, mm^3; positive when outward oriented
+    // Where to look: the vertices of the first edge that is not in exactly two
+    // triangles walked opposite ways (both 0 when every edge is), and a triangle
+    // of another piece than the first triangle's (0 when there is one piece).
+    std::uint32_t badEdgeFrom = 0, badEdgeTo = 0;
+    std::uint32_t strayTriangle = 0;
 
     // Every edge in exactly two triangles, walked in opposite directions.
     bool closedManifold() const

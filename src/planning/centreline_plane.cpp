@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "geometry/unit_vector.h"
+#include "planning/plane_closing.h"
 
 namespace platefit {
 
@@ -14,6 +15,8 @@ namespace {
 
 // A heading is read off a chord of the centreline this far either side.
 constexpr float kHeadingHalfChord = 0.5f; // mm
+// The curve places are carried back by has points this far apart on its arcs.
+constexpr float kMapSpacing = 0.25f; // mm
 
 // The normals of the centreline's frame carried from the point nearest
 // `middle` without twist: each lateral axis is the previous one made
@@ -58,42 +61,74 @@ template <class T> std::vector<T> field(const std::vector<CentrelinePoint>& poin
 
 } // namespace
 
-CentrelinePlane::CentrelinePlane(const std::vector<CentrelinePoint>& centreline, float middle)
+CentrelinePlane::CentrelinePlane(const std::vector<CentrelinePoint>& centreline, float middle, float mapRadius)
     : m_centreline(centreline), m_normals(untwistedNormals(centreline, middle)),
       m_sigma(field(centreline, &CentrelinePoint::sigma)),
-      m_curve(developCurve(field(centreline, &CentrelinePoint::p), m_normals)), m_plane(m_curve.q, m_curve.nu, m_sigma)
+      m_curve(developCurve(field(centreline, &CentrelinePoint::p), m_normals)), m_plane(m_curve.q, m_curve.nu, m_sigma),
+      m_map(mapCurve(mapRadius))
 {
+}
+
+CentrelinePlane::MapPoint CentrelinePlane::onCurve(std::size_t k) const
+{
+    return {m_curve.q[k], m_curve.p[k], m_curve.t[k], m_curve.m[k], m_centreline[k].n, m_sigma[k]};
+}
+
+std::vector<CentrelinePlane::MapPoint> CentrelinePlane::mapCurve(float radius) const
+{
+    std::vector<MapPoint> map{onCurve(0)};
+    for (const ClosingPiece& piece : closeCurve(m_curve.q, m_curve.nu, m_sigma, radius)) {
+        if (piece.a == piece.b) {
+            map.push_back(onCurve(piece.b));
+            continue;
+        }
+        const MapPoint a = onCurve(piece.a), b = onCurve(piece.b);
+        for (const ClosingPoint& point : innerPoints(m_curve.q, piece, radius, kMapSpacing)) {
+            const float w = point.w;
+            const glm::vec2 along(point.normal.y, -point.normal.x);
+            const auto blend = [&](const glm::vec3& fromA, const glm::vec3& fromB) {
+                return (1.0f - w) * fromA + w * fromB;
+            };
+            map.push_back({point.x,
+                           blend(mapPoint(m_curve, piece.a, point.x), mapPoint(m_curve, piece.b, point.x)),
+                           unitOr(blend(mapVector(m_curve, piece.a, along), mapVector(m_curve, piece.b, along)), a.t),
+                           unitOr(blend(mapVector(m_curve, piece.a, point.normal),
+                                        mapVector(m_curve, piece.b, point.normal)),
+                                  a.n),
+                           unitOr(blend(a.boneNormal, b.boneNormal), a.boneNormal), glm::mix(a.sigma, b.sigma, w)});
+        }
+    }
+    return map;
 }
 
 CentrelineFrame CentrelinePlane::frameNear(const glm::vec2& y) const
 {
-    const std::vector<glm::vec2>& q = m_curve.q;
     std::size_t j = 0;
     float u = 0.0f, nearest = std::numeric_limits<float>::max();
-    for (std::size_t k = 0; k + 1 < q.size(); ++k) {
-        const glm::vec2 ab = q[k + 1] - q[k];
+    for (std::size_t k = 0; k + 1 < m_map.size(); ++k) {
+        const glm::vec2 ab = m_map[k + 1].q - m_map[k].q;
         const float length2 = glm::dot(ab, ab);
-        const float w = length2 > 0.0f ? std::clamp(glm::dot(y - q[k], ab) / length2, 0.0f, 1.0f) : 0.0f;
-        const float distance = glm::distance(y, q[k] + w * ab);
+        const float w = length2 > 0.0f ? std::clamp(glm::dot(y - m_map[k].q, ab) / length2, 0.0f, 1.0f) : 0.0f;
+        const float distance = glm::distance(y, m_map[k].q + w * ab);
         if (distance < nearest) {
             j = k;
             u = w;
             nearest = distance;
         }
     }
-    const CentrelinePoint &a = m_centreline[j], &b = m_centreline[j + 1];
+    const MapPoint &a = m_map[j], &b = m_map[j + 1];
     CentrelineFrame frame;
-    const glm::vec2 ab = q[j + 1] - q[j];
+    const glm::vec2 ab = b.q - a.q;
     frame.along = glm::length(ab) > 0.0f ? glm::normalize(ab) : glm::vec2(1.0f, 0.0f);
-    frame.foot = q[j] + u * ab;
+    frame.foot = a.q + u * ab;
     frame.footPoint = glm::mix(a.p, b.p, u);
     frame.tangent = unitOr(b.p - a.p, a.t);
     const auto across = [&](const glm::vec3& v) {
         return unitOr(v - glm::dot(v, frame.tangent) * frame.tangent, v);
     };
-    frame.normal = across(glm::mix(m_normals[j], m_normals[j + 1], u));
-    frame.boneNormal = across(glm::mix(a.n, b.n, u));
-    frame.sigma = glm::mix(m_sigma[j], m_sigma[j + 1], u) + glm::dot(y - frame.foot, frame.along);
+    frame.normal = across(glm::mix(a.n, b.n, u));
+    frame.boneNormal = across(glm::mix(a.boneNormal, b.boneNormal, u));
+    frame.sigma = glm::mix(a.sigma, b.sigma, u) + glm::dot(y - frame.foot, frame.along);
     return frame;
 }
 

@@ -31,8 +31,11 @@ struct CentrelineFrame {
 
 class CentrelinePlane {
 public:
-    // The centreline must outlive the plane.
-    CentrelinePlane(const std::vector<CentrelinePoint>& centreline, float middle);
+    // Places are carried back by the centreline closed again by a circle of
+    // `mapRadius` (the curve the plate's chain follows): across a notch in the
+    // centreline they take the frames of its rims, blended, not those of its
+    // walls, so a plate standing over it keeps its shape.
+    CentrelinePlane(const std::vector<CentrelinePoint>& centreline, float middle, float mapRadius);
 
     const DevelopedCurve& curve() const { return m_curve; }
     const std::vector<float>& sigma() const { return m_sigma; }
@@ -42,11 +45,22 @@ public:
     float headingAt(float sigma) const;
 
 private:
+    // A point of the curve places are carried back by, with its 3D frame.
+    struct MapPoint {
+        glm::vec2 q{0.0f};
+        glm::vec3 p{0.0f}, t{1.0f, 0.0f, 0.0f}, n{0.0f, 0.0f, 1.0f};
+        glm::vec3 boneNormal{0.0f, 0.0f, 1.0f};
+        float sigma = 0.0f;
+    };
+    MapPoint onCurve(std::size_t k) const;
+    std::vector<MapPoint> mapCurve(float radius) const;
+
     const std::vector<CentrelinePoint>& m_centreline;
     std::vector<glm::vec3> m_normals;
     std::vector<float> m_sigma;
     DevelopedCurve m_curve;
     PlaneCurve m_plane;
+    std::vector<MapPoint> m_map;
 };
 
 } // namespace platefit

@@ -14,6 +14,7 @@
 #include "geometry/unit_vector.h"
 #include "planning/bone_clearance.h"
 #include "planning/centreline_plane.h"
+#include "planning/chain_walk.h"
 #include "planning/plate_chain.h"
 #include "planning/plate_invariants.h"
 
@@ -39,8 +40,6 @@ constexpr int kClearingRounds = 3;
 constexpr float kDipTolerance = 0.01f; // mm
 constexpr float kDipSpread = 0.5f;     // mm
 constexpr float kDipMargin = 0.005f;   // mm
-// A bar is carried onto the bone in pieces no longer than this.
-constexpr float kBarPieceLength = 0.25f; // mm
 
 ChainLayout chainLayout(const PlateSpec& plate, float middle)
 {
@@ -65,87 +64,105 @@ float signedAngle(const glm::vec3& from, const glm::vec3& to, const glm::vec3& a
     return std::atan2(glm::dot(glm::cross(from, to), axis), glm::dot(from, to));
 }
 
-// The bar carried onto the bone by the frames of its two rings, blended
-// smoothly from one to the other so that it leaves and meets each along its
-// ring (where the frames agree, as over a section without twist, both carry it
-// alike); its normal twists with its rings.
-BarOnBone barOnBone(const ChainBar& bar, const CentrelineFrame& from, const CentrelineFrame& to, float fromTwist,
-                    float toTwist, float fromSigma, float toSigma)
+// What a ring laid in the plane would be by its own place on the bone: its
+// heading, and its normal turned about it to lie flat on the bone there when it
+// rests on it.
+struct RingTarget {
+    CentrelineFrame frame;
+    glm::vec3 direction{1.0f, 0.0f, 0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    float lift = 0.0f;
+};
+
+RingTarget targetOf(const CentrelinePlane& plane, const ChainRing& link)
 {
-    BarOnBone carried;
-    const int pieces = 2 * std::max(2, int(std::ceil(0.5f * bar.length / kBarPieceLength)));
-    for (int k = 1; k < pieces; ++k) {
-        const float u = float(k) / float(pieces);
-        const float w = u * u * (3.0f - 2.0f * u);
-        const glm::vec2 x = bar.pointAt(u * bar.length);
-        const float heading = bar.headingAt(u * bar.length);
-        const auto normalBy = [&](const CentrelineFrame& frame, float twist) {
-            const glm::vec3 along = unitOr(frame.mapVector(unit2(heading)), frame.tangent);
-            return glm::angleAxis(twist, along) * frame.mapVector(leftOf(unit2(heading)));
-        };
-        const glm::vec3 p = (1.0f - w) * from.mapPoint(x) + w * to.mapPoint(x);
-        const glm::vec3 n = unitOr((1.0f - w) * normalBy(from, fromTwist) + w * normalBy(to, toTwist), from.normal);
-        carried.frames.push_back({p, n, glm::vec3(0.0f), glm::mix(fromSigma, toSigma, u)});
-    }
-    // Tangents from the neighbours (the ports at the ends), normals made perpendicular.
-    const glm::vec3 start = from.mapPoint(bar.pivot), end = to.mapPoint(bar.pointAt(bar.length));
-    for (std::size_t k = 0; k < carried.frames.size(); ++k) {
-        BarFrame& frame = carried.frames[k];
-        const glm::vec3 before = k == 0 ? start : carried.frames[k - 1].p;
-        const glm::vec3 after = k + 1 == carried.frames.size() ? end : carried.frames[k + 1].p;
-        frame.t = unitOr(after - before, from.tangent);
-        frame.n = unitOr(frame.n - glm::dot(frame.n, frame.t) * frame.t, frame.n);
-    }
-    carried.bendDeg = glm::degrees(bar.bend());
-    return carried;
+    RingTarget target{plane.frameNear(link.centre)};
+    const CentrelineFrame& frame = target.frame;
+    target.direction = unitOr(frame.mapVector(unit2(link.heading)), frame.tangent);
+    const glm::vec3 flat = unitOr(frame.mapVector(leftOf(unit2(link.heading))), frame.normal);
+    target.lift = glm::dot(link.centre - frame.foot, frame.up());
+    const glm::vec3 bone = frame.boneNormal - glm::dot(frame.boneNormal, target.direction) * target.direction;
+    const float resting = std::clamp(1.0f - std::abs(target.lift) / kRestingLift, 0.0f, 1.0f);
+    target.normal =
+        glm::angleAxis(resting * signedAngle(flat, unitOr(bone, flat), target.direction), target.direction) * flat;
+    return target;
 }
 
+glm::vec3 across(const glm::vec3& v, const glm::vec3& axis) { return v - glm::dot(v, axis) * axis; }
+
+// Walks bar `bar` (seen toward +sigma) from ring `from` toward ring `to`, turned
+// in its plane toward `to`'s heading on the bone and twisted toward its normal
+// there as far as the bar may: the frames, from the port of `from` to that of `to`.
+std::vector<PlateFrame> walkToward(const ChainLayout& layout, const ChainBar& bar, std::size_t index,
+                                   const RingOnBone& from, const RingTarget& to, int side)
+{
+    const float s = float(side), R = layout.ringHalfLength;
+    const PlateFrame start{from.center + s * R * from.direction, s * from.direction, from.normal};
+    const ChainBar walked = side > 0 ? bar : bar.reversed();
+    const glm::vec3 heading = s * to.direction;
+    const PlateFrame bent = walkBar(start, walked, s, 0.0f, 0.0f).back();
+    // Bent and turned, the bar's whole turn stays within its limit.
+    const float most = layout.maxBends[index], bend = std::abs(walked.bend());
+    const float room = std::min(inplaneRoom(walked, layout.bendRadius),
+                                std::sqrt(std::max(0.0f, most * most - bend * bend)));
+    const float inplane =
+        std::clamp(signedAngle(across(bent.d, bent.n), across(heading, bent.n), bent.n), -room, room);
+    const PlateFrame turned = walkBar(start, walked, s, inplane, 0.0f).back();
+    const float twist =
+        std::clamp(signedAngle(across(turned.n, turned.d), across(to.normal, turned.d), turned.d), -most, most);
+    return walkBar(start, walked, s, inplane, twist);
+}
+
+// The chain carried onto the bone: its first ring by its own place, each next
+// one where its bar, walked from the one before, puts it.
 ChainOnBone carry(const Chain& chain, const CentrelinePlane& plane, const ChainLayout& layout)
 {
     const std::size_t n = chain.rings.size();
+    const float R = layout.ringHalfLength;
     ChainOnBone placed;
     placed.rings.resize(n);
-    std::vector<CentrelineFrame> frames;
-    std::vector<float> twist(n, 0.0f);
-    std::vector<glm::vec3> flat(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const ChainRing& link = chain.rings[i];
-        const CentrelineFrame& frame = frames.emplace_back(plane.frameNear(link.centre));
-        RingOnBone& ring = placed.rings[i];
-        ring.center = frame.mapPoint(link.centre);
-        ring.direction = unitOr(frame.mapVector(unit2(link.heading)), frame.tangent);
-        flat[i] = unitOr(frame.mapVector(leftOf(unit2(link.heading))), frame.normal);
-        ring.sigma = frame.sigma;
-        ring.lift = glm::dot(link.centre - frame.foot, frame.up());
-        // Resting on the bone, a ring lies flat on it across the plate too.
-        const glm::vec3 bone = frame.boneNormal - glm::dot(frame.boneNormal, ring.direction) * ring.direction;
-        const float resting = std::clamp(1.0f - std::abs(ring.lift) / kRestingLift, 0.0f, 1.0f);
-        twist[i] = resting * signedAngle(flat[i], unitOr(bone, flat[i]), ring.direction);
+    placed.bars.resize(n - 1);
+    std::vector<RingTarget> targets;
+    for (const ChainRing& link : chain.rings) {
+        targets.push_back(targetOf(plane, link));
     }
-    // Laid outward from the chain's first ring, each ring twists from the one
-    // before by no more than its bar may bend.
     const std::size_t first = (n - 1) / 2;
-    const auto limit = [&](std::size_t i, std::size_t before, std::size_t bar) {
-        const float most = layout.maxBends[bar];
-        twist[i] = std::clamp(twist[i], twist[before] - most, twist[before] + most);
+    placed.rings[first] = {targets[first].frame.mapPoint(chain.rings[first].centre), targets[first].normal,
+                           targets[first].direction, 0.0f, 0.0f};
+    const auto lay = [&](std::size_t bar, std::size_t from, std::size_t to, int side) {
+        std::vector<PlateFrame> walk = walkToward(layout, chain.bars[bar], bar, placed.rings[from], targets[to], side);
+        const PlateFrame& end = walk.back();
+        placed.rings[to] = {end.p + R * end.d, end.n, float(side) * end.d, 0.0f, 0.0f};
+        if (side < 0) {
+            std::reverse(walk.begin(), walk.end());
+        }
+        BarOnBone& carried = placed.bars[bar];
+        for (std::size_t k = 1; k + 1 < walk.size(); ++k) {
+            const float u = float(k) / float(walk.size() - 1);
+            carried.frames.push_back({walk[k].p, walk[k].n, float(side) * walk[k].d, u});
+        }
     };
-    for (std::size_t i = first + 1; i < n; ++i) {
-        limit(i, i - 1, i - 1);
+    for (std::size_t i = first; i + 1 < n; ++i) {
+        lay(i, i, i + 1, 1);
     }
     for (std::size_t i = first; i > 0; --i) {
-        limit(i - 1, i, i - 1);
+        lay(i - 1, i, i - 1, -1);
     }
     for (std::size_t i = 0; i < n; ++i) {
-        RingOnBone& ring = placed.rings[i];
-        ring.normal = glm::angleAxis(twist[i], ring.direction) * flat[i];
+        placed.rings[i].sigma = targets[i].frame.sigma;
+        placed.rings[i].lift = targets[i].lift;
     }
     for (std::size_t i = 0; i + 1 < n; ++i) {
-        placed.bars.push_back(barOnBone(chain.bars[i], frames[i], frames[i + 1], twist[i], twist[i + 1],
-                                        placed.rings[i].sigma + layout.ringHalfLength,
-                                        placed.rings[i + 1].sigma - layout.ringHalfLength));
-        placed.bars.back().atLimit = chain.atLimit[i] != 0;
-        const float from = layout.middleSigma + layout.holeOffsets[i], to = layout.middleSigma + layout.holeOffsets[i + 1];
-        placed.bars.back().boneTurnDeg =
+        BarOnBone& bar = placed.bars[i];
+        const float fromSigma = placed.rings[i].sigma + R, toSigma = placed.rings[i + 1].sigma - R;
+        for (BarFrame& frame : bar.frames) {
+            frame.sigma = glm::mix(fromSigma, toSigma, frame.sigma);
+        }
+        bar.bendDeg = glm::degrees(chain.bars[i].bend());
+        bar.atLimit = chain.atLimit[i] != 0;
+        const float from = layout.middleSigma + layout.holeOffsets[i];
+        const float to = layout.middleSigma + layout.holeOffsets[i + 1];
+        bar.boneTurnDeg =
             glm::degrees(std::remainder(plane.headingAt(to) - plane.headingAt(from), 2.0f * glm::pi<float>()));
     }
     return placed;
@@ -156,8 +173,8 @@ ChainOnBone carry(const Chain& chain, const CentrelinePlane& plane, const ChainL
 ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline, float middleSigma,
                       const Surface* surface)
 {
-    const CentrelinePlane plane(centreline, middleSigma);
     const ChainLayout layout = chainLayout(plate, middleSigma);
+    const CentrelinePlane plane(centreline, middleSigma, layout.followRadius);
     // What the chain is laid on, raised wherever the laid plate still dipped into the bone.
     DevelopedCurve ground = plane.curve();
     ChainOnBone placed = carry(layChain(ground, plane.sigma(), layout), plane, layout);

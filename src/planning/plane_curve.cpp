@@ -12,7 +12,7 @@ namespace platefit {
 
 namespace {
 
-constexpr float kCell = 1.0f; // mm
+constexpr float kCell = 0.5f; // mm
 
 std::vector<glm::vec2> midpoints(const std::vector<glm::vec2>& q)
 {

@@ -27,6 +27,9 @@ constexpr float kRingSpacing = 0.5f;   // mm
 // Through the curve by this little is touching it: a bar leaving a flat ring
 // that rests on its ends in a concave bend dips this far (the fit allows 0.05).
 constexpr float kTouching = 0.02f; // mm
+// A bar raised to clear the curve is raised until this clear, so that it is
+// clear by kTouching whatever the float rounding of the bends.
+constexpr float kRaisedClear = 0.5f * kTouching;
 // The curve is looked for this far around a point of the chain; farther points
 // keep the side of the one before.
 constexpr float kNearCurve = 1.0f; // mm
@@ -37,8 +40,16 @@ constexpr float kFarReach = 12.0f; // mm
 // How precisely a bend is found, how many looks a bar's bend range gets, and
 // how often a ring is turned flush with the curve.
 constexpr int kBendHalvings = 14;
+// A ring's centre is put on the curve to within kRootHeight (mm), in at most
+// kRootSteps looks, or a bend found to within kRootWidth (radians).
+constexpr int kRootSteps = 24;
+constexpr float kRootHeight = 1e-5f;
+constexpr float kRootWidth = 1e-7f;
 constexpr int kBendScan = 8;
 constexpr int kFlushRounds = 2;
+// A chain laid from its first ring steps back this often, on each side, to
+// aim a ring higher (and lifts the first ring this often).
+constexpr int kBackSteps = 3;
 // A bar's end arcs are a quarter of it, or this long on a long bar: they take
 // the turn a bar makes to leave and meet its flush rings.
 constexpr float kEndArc = 0.5f; // mm
@@ -135,9 +146,14 @@ float stepDepth(const PlaneCurve& curve, const Step& step, float enough = std::n
     return depth.deepest();
 }
 
-bool clears(const PlaneCurve& curve, const Step& step) { return stepDepth(curve, step, kTouching) <= kTouching; }
+// Clear of the curve to within `touching`.
+bool clears(const PlaneCurve& curve, const Step& step, float touching = kTouching)
+{
+    return stepDepth(curve, step, touching) <= touching;
+}
 
-// Where f, rising from lo to hi, is 0 (lo or hi when it is all above or below 0).
+// Where f, rising from lo to hi, is 0 (lo or hi when it is all above or below
+// 0): false position, the end that stays halving its value (Illinois).
 template <class F> float rootOf(F f, float lo, float hi)
 {
     float below = f(lo);
@@ -148,13 +164,26 @@ template <class F> float rootOf(F f, float lo, float hi)
     if (above <= 0.0f) {
         return hi;
     }
-    for (int k = 0; k < kBendHalvings; ++k) {
-        const float mid = 0.5f * (lo + hi), value = f(mid);
-        (value < 0.0f ? lo : hi) = mid;
-        (value < 0.0f ? below : above) = value;
+    float x = hi;
+    for (int k = 0, kept = 0; k < kRootSteps; ++k) {
+        x = (lo * above - hi * below) / (above - below);
+        const float value = f(x);
+        if (std::abs(value) <= kRootHeight || hi - lo <= kRootWidth) {
+            return x;
+        }
+        if (value < 0.0f) {
+            lo = x;
+            below = value;
+            above *= kept < 0 ? 0.5f : 1.0f;
+            kept = -1;
+        } else {
+            hi = x;
+            above = value;
+            below *= kept > 0 ? 0.5f : 1.0f;
+            kept = 1;
+        }
     }
-    // f is all but straight over so small an interval.
-    return above > below ? lo + (hi - lo) * (-below / (above - below)) : hi;
+    return x;
 }
 
 // Bends bar `bar` laid from ring `from` (toward +sigma when side is +1, toward
@@ -165,8 +194,9 @@ template <class F> float rootOf(F f, float lo, float hi)
 // plate system allows, and the whole bar no more than its limit.
 class BarLayer {
 public:
-    BarLayer(const Ground& ground, const ChainLayout& layout, std::size_t bar, int side, const ChainRing& from)
-        : m_ground(ground), m_side(side), m_from(from), m_most(layout.maxBends[bar]),
+    BarLayer(const Ground& ground, const ChainLayout& layout, std::size_t bar, int side, const ChainRing& from,
+             float above)
+        : m_ground(ground), m_side(side), m_from(from), m_above(above), m_most(layout.maxBends[bar]),
           m_length(layout.barLengths[bar]), m_ends(std::min(0.25f * m_length, kEndArc)),
           m_bendRadius(layout.bendRadius), m_ringHalfLength(layout.ringHalfLength)
     {
@@ -231,7 +261,7 @@ private:
                 float lo = below, hi = w;
                 for (int h = 0; h < kBendHalvings; ++h) {
                     const float mid = 0.5f * (lo + hi);
-                    (clears(m_ground.bone, steps(mid)) ? hi : lo) = mid;
+                    (clears(m_ground.bone, steps(mid), kRaisedClear) ? hi : lo) = mid;
                 }
                 const Step cleared = steps(hi);
                 return Choice{cleared, bendOf(cleared), stepDepth(m_ground.bone, cleared)};
@@ -289,61 +319,82 @@ private:
         return {bar, m_ringHalfLength};
     }
 
-    // Where the ring's centre is over or under the curve it follows; far from
-    // it, on the side its underside is of the bone.
+    // Where the ring's centre is over or under where it is aimed, above the
+    // curve it follows; far from it, on the side its underside is of the bone.
     float height(const Step& step) const
     {
-        const float far = clears(m_ground.bone, step) ? kNearReach : -kNearReach;
-        return m_ground.follow.signedDistance(step.ringCentre(), kNearReach).value_or(far);
+        if (const std::optional<float> distance = m_ground.follow.signedDistance(step.ringCentre(), kNearReach)) {
+            return *distance - m_above;
+        }
+        return clears(m_ground.bone, step) ? kNearReach : -kNearReach;
     }
 
     const Ground& m_ground;
     int m_side;
     ChainRing m_from;
+    float m_above;
     float m_most, m_length, m_ends, m_bendRadius, m_ringHalfLength;
     float m_boneMiddle = 0.0f;
 };
 
 // The chain laid from ring `first`, put `lift` off the curve it follows at its
-// place and tilted by `tilt`. Its penetration is looked at only until past `enough`.
+// place and tilted by `tilt`. Where a bar cannot clear the bone from the ring it
+// leaves (that ring lies too low to leave it clear), the ring is aimed higher
+// and the bar that laid it is laid again; the first ring is lifted instead.
+// Its penetration is looked at only until past `enough`.
 Chain drape(const Ground& ground, const ChainLayout& layout, std::size_t first, float lift, float tilt,
             float enough = std::numeric_limits<float>::max())
 {
     const std::size_t n = layout.holeOffsets.size();
     const float R = layout.ringHalfLength;
-    Chain chain;
-    chain.rings.resize(n);
-    chain.bars.resize(n - 1);
-    chain.atLimit.assign(n - 1, 0);
-    chain.lift = lift;
     const float at = layout.middleSigma + layout.holeOffsets[first];
     const float heading = ground.follow.chordHeading(at, R);
-    ChainRing& start = chain.rings[first];
-    start = {ground.follow.pointAt(at) + lift * leftOf(unit2(heading)), heading + tilt};
-    const ChainBar flat{start.centre - R * unit2(start.heading), start.heading, {}, 0.0f, 0.0f};
-    chain.penetration = stepDepth(ground.bone, Step{flat, R});
-    const auto place = [&](std::size_t bar, std::size_t from, std::size_t to, int side) {
-        const BarLayer layer(ground, layout, bar, side, chain.rings[from]);
-        const BarLayer::Choice choice = layer.lay();
-        const ChainBar& laid = choice.step.bar;
-        chain.atLimit[bar] = std::abs(choice.bend) >= layer.most() * (1.0f - 1e-3f);
-        chain.penetration = std::max(chain.penetration, choice.depth);
-        if (side > 0) {
-            chain.bars[bar] = laid;
-            chain.rings[to] = {choice.step.ringCentre(), laid.endHeading()};
-            return;
+    std::vector<float> above(n, 0.0f); // how far each ring is aimed above the curve it follows
+    Chain chain;
+    for (int restart = 0;; ++restart) {
+        chain = Chain{std::vector<ChainRing>(n), std::vector<ChainBar>(n - 1), std::vector<char>(n - 1, 0), 0.0f, lift};
+        ChainRing& start = chain.rings[first];
+        start = {ground.follow.pointAt(at) + lift * leftOf(unit2(heading)), heading + tilt};
+        const ChainBar flat{start.centre - R * unit2(start.heading), start.heading, {}, 0.0f, 0.0f};
+        chain.penetration = stepDepth(ground.bone, Step{flat, R});
+        if (chain.penetration > kTouching && restart < kBackSteps) {
+            lift += chain.penetration + kRaisedClear;
+            continue;
         }
-        // Laid toward -sigma: the same bar seen from its other end.
-        chain.bars[bar] = laid.reversed();
-        chain.rings[to] = {choice.step.ringCentre(), laid.endHeading() - kPi};
-    };
-    for (std::size_t i = first; i + 1 < n && chain.penetration <= enough; ++i) {
-        place(i, i, i + 1, 1);
+        // Lays one side outward; false when the first ring must be lifted first.
+        const auto laySide = [&](int side) {
+            int backSteps = 0;
+            for (std::size_t i = first; side > 0 ? i + 1 < n : i > 0;) {
+                const std::size_t bar = side > 0 ? i : i - 1, to = side > 0 ? i + 1 : i - 1;
+                const BarLayer layer(ground, layout, bar, side, chain.rings[i], above[to]);
+                const BarLayer::Choice choice = layer.lay();
+                if (choice.depth > kTouching && backSteps < kBackSteps && restart < kBackSteps) {
+                    ++backSteps;
+                    if (i == first) {
+                        lift += choice.depth + kRaisedClear;
+                        return false;
+                    }
+                    above[i] += choice.depth + kRaisedClear;
+                    i = side > 0 ? i - 1 : i + 1;
+                    continue;
+                }
+                const ChainBar& laid = choice.step.bar;
+                chain.atLimit[bar] = std::abs(choice.bend) >= layer.most() * (1.0f - 1e-3f);
+                chain.penetration = std::max(chain.penetration, choice.depth);
+                // Laid toward -sigma: the same bar seen from its other end.
+                chain.bars[bar] = side > 0 ? laid : laid.reversed();
+                chain.rings[to] = {choice.step.ringCentre(), side > 0 ? laid.endHeading() : laid.endHeading() - kPi};
+                if (chain.penetration > enough) {
+                    return true;
+                }
+                i = to;
+            }
+            return true;
+        };
+        if (laySide(1) && laySide(-1)) {
+            return chain;
+        }
     }
-    for (std::size_t i = first; i > 0 && chain.penetration <= enough; --i) {
-        place(i - 1, i, i - 1, -1);
-    }
-    return chain;
 }
 
 // How far the rings' centres stand off the bone, as one number to make small.
@@ -424,22 +475,11 @@ ChainBar ChainBar::reversed() const
 
 float maxBarBend(float length, float minRadius, float radiusMargin, float ringHalfLength, float shortestPitch)
 {
-    float most = length / (minRadius * (1.0f + radiusMargin));
-    // Ring centres an evenly bent bar apart: 2 R cos(b / 2) + 2 (L / b) sin(b / 2), falling with b.
-    const auto centres = [&](float bend) {
-        const float half = 0.5f * bend;
-        return 2.0f * ringHalfLength * std::cos(half) +
-               (bend > 1e-6f ? 2.0f * length / bend * std::sin(half) : length);
-    };
-    if (centres(most) < shortestPitch) {
-        float lo = 0.0f, hi = most;
-        for (int k = 0; k < 30; ++k) {
-            const float mid = 0.5f * (lo + hi);
-            (centres(mid) >= shortestPitch ? lo : hi) = mid;
-        }
-        most = lo;
-    }
-    return most;
+    // However the bar's turn b is spread, its rings' centres stay at least as
+    // far apart as when it all turns at its middle: 2 (R + L / 2) cos(b / 2).
+    const float reach = 2.0f * ringHalfLength + length;
+    const float byPitch = shortestPitch < reach ? 2.0f * std::acos(shortestPitch / reach) : 0.0f;
+    return std::min(length / (minRadius * (1.0f + radiusMargin)), byPitch);
 }
 
 Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout)

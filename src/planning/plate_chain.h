@@ -63,7 +63,9 @@ struct Chain {
 
 // The most a bar of `length` may bend: no tighter than `minRadius` (with
 // `radiusMargin`, a fraction, to spare), and no more than keeps the centres of
-// its rings (each `ringHalfLength` from its port) at least `shortestPitch` apart.
+// its rings (each `ringHalfLength` from its port) at least `shortestPitch`
+// apart, however its bend is spread along it (and however it turns in its
+// plane as well: a bar's turns all count toward it).
 float maxBarBend(float length, float minRadius, float radiusMargin, float ringHalfLength, float shortestPitch);
 
 // Lays the chain onto `curve` (a developed centreline: q its points, nu its

@@ -9,6 +9,7 @@
 
 #include "planning/fracture_plates.h"
 #include "planning/plate_centreline.h"
+#include "planning/plate_spans.h"
 #include "planning/plate_verdict.h"
 
 namespace platefit {
@@ -68,32 +69,6 @@ std::optional<float> distanceToBone(const Surface& surface, const glm::vec3& poi
     return hit ? gapOf(*hit, direction) : std::nullopt;
 }
 
-// The stretches of path arc length where no bone is under some of the
-// underside: the baseline's spans under the plate, and the stations of the
-// underside's vertices with no bone under them, joined where they touch.
-std::vector<Span> noBoneStretches(std::vector<Span> spans, std::vector<float> stations)
-{
-    std::sort(stations.begin(), stations.end());
-    for (std::size_t k = 0; k < stations.size();) {
-        std::size_t last = k;
-        while (last + 1 < stations.size() && stations[last + 1] - stations[last] <= kSpanJoin) {
-            ++last;
-        }
-        spans.push_back({stations[k], stations[last]});
-        k = last + 1;
-    }
-    std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.fromS < b.fromS; });
-    std::vector<Span> joined;
-    for (const Span& span : spans) {
-        if (!joined.empty() && span.fromS <= joined.back().toS + kSpanJoin) {
-            joined.back().toS = std::max(joined.back().toS, span.toS);
-        } else {
-            joined.push_back(span);
-        }
-    }
-    return joined;
-}
-
 void measureGaps(const FitInputs& in, Fit& fit)
 {
     const TriMesh& shell = in.implant.shell;
@@ -125,7 +100,7 @@ void measureGaps(const FitInputs& in, Fit& fit)
             noBone.push_back(stations[rayOf[r]]);
         }
     }
-    fit.spans = noBoneStretches(std::move(fit.spans), std::move(noBone));
+    fit.spans = withStations(std::move(fit.spans), std::move(noBone), kSpanJoin);
     // Each underside triangle's area shared among its corners.
     for (std::size_t t = 0; t < shell.triangles.size(); ++t) {
         const glm::uvec3& tri = shell.triangles[t];
@@ -242,15 +217,12 @@ Fit measureFit(const FitInputs& in)
     if (implant.rings.empty() || implant.centreline.empty()) {
         return fit;
     }
-    // The spans the plate lies over, from its first ring's rim to its last one's.
+    // Where no bone is under the plate, from its first ring's rim to its last
+    // one's: the path's gaps and the crevices deeper than a screw's reach.
     const float reach = 0.5f * in.plate.ringOuterDiameter;
     const float from = sOfSigma(implant.centreline, implant.rings.front().sigma - reach);
     const float to = sOfSigma(implant.centreline, implant.rings.back().sigma + reach);
-    for (const Span& span : in.baseline.spans) {
-        if (span.toS > from && span.fromS < to) {
-            fit.spans.push_back(span);
-        }
-    }
+    fit.spans = spansUnder(in.baseline, implant.centreline, from, to, in.thresholds.holeMaxGap);
     measureGaps(in, fit);
     fit.maxPenetrationMm = std::max(fit.maxPenetrationMm, deepestElsewhere(in, fit.gapMap));
     for (const ImplantRing& ring : implant.rings) {

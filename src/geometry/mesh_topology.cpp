@@ -80,17 +80,15 @@ ShellCheck checkShell(const TriMesh& mesh)
             }
             const auto count = j - i;
             ++check.edges;
-            const std::size_t bad = check.boundaryEdges + check.nonManifoldEdges + check.misorientedEdges;
-            if (count == 1) {
-                ++check.boundaryEdges;
-            } else if (count > 2) {
-                ++check.nonManifoldEdges;
-            } else if (i->forward == (i + 1)->forward) {
-                ++check.misorientedEdges;
-            }
-            if (bad == 0 && check.boundaryEdges + check.nonManifoldEdges + check.misorientedEdges == 1) {
-                check.badEdgeFrom = low;
-                check.badEdgeTo = i->high;
+            // The edge of a good shell first: two triangles walking it opposite ways.
+            if (count != 2 || i->forward == (i + 1)->forward) {
+                if (check.boundaryEdges + check.nonManifoldEdges + check.misorientedEdges == 0) {
+                    check.badEdgeFrom = low;
+                    check.badEdgeTo = i->high;
+                }
+                ++(count == 1  ? check.boundaryEdges
+                   : count > 2 ? check.nonManifoldEdges
+                               : check.misorientedEdges);
             }
             for (auto k = i + 1; k != j; ++k) {
                 pieces.unite(k->triangle, i->triangle);
@@ -106,11 +104,11 @@ ShellCheck checkShell(const TriMesh& mesh)
     const auto usedVertices = static_cast<long>(std::count(used.begin(), used.end(), true));
     check.eulerCharacteristic =
         usedVertices - static_cast<long>(check.edges) + static_cast<long>(mesh.triangles.size());
+    const std::uint32_t firstPiece = mesh.triangles.empty() ? 0 : pieces.find(0);
     for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
-        if (pieces.find(t) == t) {
-            ++check.components;
-        }
-        if (check.strayTriangle == 0 && pieces.find(t) != pieces.find(0)) {
+        const std::uint32_t piece = pieces.find(t);
+        check.components += piece == t;
+        if (check.strayTriangle == 0 && piece != firstPiece) {
             check.strayTriangle = t;
         }
     }

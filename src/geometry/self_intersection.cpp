@@ -119,101 +119,33 @@ bool boxesMeet(const Box& a, const Box& b)
 // Triangles a leaf of the hierarchy holds at most.
 constexpr std::uint32_t kLeafSize = 4;
 
-// A plane a node's triangles all lie in (within the tolerance), if they do:
-// two coplanar triangles never cross, nor does a triangle that stays on one
-// side of the other's plane, so a flat piece of the shell (a ring's faces)
-// is tested against what reaches through its plane only.
-struct NodePlane {
-    glm::vec3 normal{0.0f}; // zero: the node's triangles are not in one plane
-    float offset = 0.0f;    // dot(normal, p) of its points
-
-    bool flat() const { return normal != glm::vec3(0.0f); }
-    // Every point of the box within tolerance of one side of the plane.
-    bool keepsToOneSide(const Box& box, float tolerance) const
-    {
-        const float centre = glm::dot(normal, box.center()) - offset;
-        const float reach = glm::dot(glm::abs(normal), 0.5f * box.size());
-        return centre - reach >= -tolerance || centre + reach <= tolerance;
-    }
-};
-
-// A bounding-box hierarchy over the triangles in the shell's own order: a
-// builder writes a part's triangles one after another, so each run of that
-// order is a compact piece (any order is correct, only slower). Each node is a
-// run, split in halves, so the hierarchy is built in one pass and each pair of
-// triangles is met once.
-struct Hierarchy {
-    struct Node {
-        Box box;
-        NodePlane plane;
-        std::uint32_t first = 0, count = 0; // a run of the kept triangles
-        std::uint32_t left = 0, right = 0;  // children; none for a leaf (count <= kLeafSize)
-        bool leaf() const { return count <= kLeafSize; }
-    };
-    std::vector<Node> nodes; // nodes[0] is the root
-};
-
 // The triangles that can be tested, in the shell's order: their mesh index,
-// corners, box (grown by the tolerance) and plane.
+// corners' indices, box (grown by the tolerance), the known run each is in
+// (-1: none), and their planes, found when first needed (few pairs get so far).
 struct Prepared {
     std::vector<std::uint32_t> index;
     std::vector<glm::uvec3> vertices;
-    std::vector<Triangle> corners;
     std::vector<Box> boxes;
+    std::vector<std::int32_t> known;
     std::vector<glm::vec3> normals;
+    std::vector<bool> hasNormal;
 };
 
-// The plane of two nodes (or triangles) when it is one: the same normal, and
-// the other's corners on it.
-NodePlane commonPlane(const NodePlane& a, const NodePlane& b, const Box& bBox, float tolerance)
-{
-    if (!a.flat() || !b.flat() || glm::dot(a.normal, b.normal) < 1.0f - 1e-6f) {
-        return {};
-    }
-    const float centre = glm::dot(a.normal, bBox.center()) - a.offset;
-    const float reach = glm::dot(glm::abs(a.normal), 0.5f * bBox.size());
-    return std::abs(centre) + reach <= 2.0f * tolerance ? a : NodePlane{};
-}
-
-std::uint32_t buildNode(Hierarchy& hierarchy, const Prepared& p, std::uint32_t first, std::uint32_t count,
-                        float tolerance)
-{
-    const auto index = static_cast<std::uint32_t>(hierarchy.nodes.size());
-    hierarchy.nodes.push_back({Box::none(), {}, first, count, 0, 0});
-    Box box = p.boxes[first];
-    NodePlane plane{p.normals[first], glm::dot(p.normals[first], p.corners[first][0])};
-    if (count <= kLeafSize) {
-        for (std::uint32_t k = first + 1; k < first + count; ++k) {
-            box.include(p.boxes[k]);
-            plane = commonPlane(plane, {p.normals[k], glm::dot(p.normals[k], p.corners[k][0])}, p.boxes[k],
-                                tolerance);
-        }
-    } else {
-        const std::uint32_t half = count / 2;
-        const std::uint32_t left = buildNode(hierarchy, p, first, half, tolerance);
-        const std::uint32_t right = buildNode(hierarchy, p, first + half, count - half, tolerance);
-        const Hierarchy::Node& l = hierarchy.nodes[left];
-        const Hierarchy::Node& r = hierarchy.nodes[right];
-        box = l.box;
-        box.include(r.box);
-        plane = commonPlane(l.plane, r.plane, r.box, tolerance);
-        hierarchy.nodes[index].left = left;
-        hierarchy.nodes[index].right = right;
-    }
-    hierarchy.nodes[index].box = box;
-    hierarchy.nodes[index].plane = plane;
-    return index;
-}
-
-Prepared prepare(const TriMesh& mesh, float tolerance)
+Prepared prepare(const TriMesh& mesh, float tolerance, const std::vector<TriangleRun>& known)
 {
     Prepared prepared;
     const std::size_t count = mesh.triangles.size();
+    std::vector<std::int32_t> runOf(count, -1);
+    for (std::size_t r = 0; r < known.size(); ++r) {
+        const std::size_t end = std::min<std::size_t>(count, std::size_t(known[r].first) + known[r].count);
+        for (std::size_t t = known[r].first; t < end; ++t) {
+            runOf[t] = std::int32_t(r);
+        }
+    }
     prepared.index.reserve(count);
     prepared.vertices.reserve(count);
-    prepared.corners.reserve(count);
     prepared.boxes.reserve(count);
-    prepared.normals.reserve(count);
+    prepared.known.reserve(count);
     for (std::uint32_t t = 0; t < count; ++t) {
         const Triangle c = corners(mesh, t);
         Box box{glm::min(glm::min(c[0], c[1]), c[2]), glm::max(glm::max(c[0], c[1]), c[2])};
@@ -225,12 +157,62 @@ Prepared prepare(const TriMesh& mesh, float tolerance)
         box.max += tolerance;
         prepared.index.push_back(t);
         prepared.vertices.push_back(mesh.triangles[t]);
-        prepared.corners.push_back(c);
         prepared.boxes.push_back(box);
-        prepared.normals.push_back(planeNormal(c));
+        prepared.known.push_back(runOf[t]);
     }
+    prepared.normals.resize(prepared.index.size());
+    prepared.hasNormal.assign(prepared.index.size(), false);
     return prepared;
 }
+
+// A bounding-box hierarchy over the triangles in the shell's own order: a
+// builder writes a part's triangles one after another, so each run of that
+// order is a compact piece (any order is correct, only slower). Each node is a
+// run, split in halves (at the edge of a known run near the middle, when there
+// is one, so that a known run is whole in few nodes), so the hierarchy is
+// built in one pass and each pair of triangles is met once.
+struct Hierarchy {
+    struct Node {
+        Box box;
+        std::int32_t known = -1;            // the known run all its triangles are in, or -1
+        std::uint32_t first = 0, count = 0; // a run of the prepared triangles
+        std::uint32_t left = 0, right = 0;  // children; none for a leaf (count <= kLeafSize)
+        bool leaf() const { return count <= kLeafSize; }
+    };
+    std::vector<Node> nodes; // nodes[0] is the root
+
+    // `edges`: where known runs begin and end among the prepared triangles, ascending.
+    std::uint32_t build(const Prepared& p, const std::vector<std::uint32_t>& edges, std::uint32_t first,
+                        std::uint32_t count)
+    {
+        const auto index = static_cast<std::uint32_t>(nodes.size());
+        nodes.push_back({p.boxes[first], p.known[first], first, count, 0, 0});
+        if (count <= kLeafSize) {
+            for (std::uint32_t k = first + 1; k < first + count; ++k) {
+                nodes[index].box.include(p.boxes[k]);
+                nodes[index].known = p.known[k] == nodes[index].known ? p.known[k] : -1;
+            }
+            return index;
+        }
+        std::uint32_t half = count / 2;
+        const auto edge = std::lower_bound(edges.begin(), edges.end(), first + half);
+        const auto inside = [&](auto e) { return e != edges.end() && *e > first && *e < first + count; };
+        if (inside(edge) || (edge != edges.begin() && inside(edge - 1))) {
+            const bool before =
+                !inside(edge) || (inside(edge - 1) && first + half - *(edge - 1) < *edge - first - half);
+            half = (before ? *(edge - 1) : *edge) - first;
+        }
+        const std::uint32_t left = build(p, edges, first, half);
+        const std::uint32_t right = build(p, edges, first + half, count - half);
+        Node& node = nodes[index];
+        node.left = left;
+        node.right = right;
+        node.box = nodes[left].box;
+        node.box.include(nodes[right].box);
+        node.known = nodes[left].known == nodes[right].known ? nodes[left].known : -1;
+        return index;
+    }
+};
 
 } // namespace
 
@@ -239,17 +221,31 @@ std::optional<glm::vec3> trianglesCross(const Triangle& a, const Triangle& b, fl
     return crossWithNormals(a, planeNormal(a), b, planeNormal(b), tolerance);
 }
 
-std::optional<SelfCrossing> findSelfCrossing(const TriMesh& mesh, float tolerance)
+std::optional<SelfCrossing> findSelfCrossing(const TriMesh& mesh, float tolerance,
+                                             const std::vector<TriangleRun>& known)
 {
-    const Prepared p = prepare(mesh, tolerance);
+    Prepared p = prepare(mesh, tolerance, known);
     const auto count = static_cast<std::uint32_t>(p.index.size());
     if (count < 2) {
         return std::nullopt;
     }
     Hierarchy hierarchy;
     hierarchy.nodes.reserve(2 * count / kLeafSize + 2);
-    buildNode(hierarchy, p, 0, count, tolerance);
+    std::vector<std::uint32_t> edges;
+    for (std::uint32_t i = 0; i < count; ++i) {
+        if (i > 0 && p.known[i] != p.known[i - 1]) {
+            edges.push_back(i);
+        }
+    }
+    hierarchy.build(p, edges, 0, count);
     const std::vector<Hierarchy::Node>& nodes = hierarchy.nodes;
+    const auto normal = [&](std::uint32_t i) -> const glm::vec3& {
+        if (!p.hasNormal[i]) {
+            p.normals[i] = planeNormal(corners(mesh, p.index[i]));
+            p.hasNormal[i] = true;
+        }
+        return p.normals[i];
+    };
     // Triangle i of leaf a against each j of leaf b (j after i when they are one leaf):
     // first the boxes and shared corners of all (no branch), then the few left.
     const auto testLeaves = [&](const Hierarchy::Node& a, const Hierarchy::Node& b,
@@ -263,8 +259,9 @@ std::optional<SelfCrossing> findSelfCrossing(const TriMesh& mesh, float toleranc
             }
             for (std::uint32_t k = 0; k < nearCount; ++k) {
                 const std::uint32_t j = near[k];
-                if (const auto point =
-                        crossWithNormals(p.corners[i], p.normals[i], p.corners[j], p.normals[j], tolerance)) {
+                const glm::vec3 ni = normal(i), nj = normal(j);
+                if (const auto point = crossWithNormals(corners(mesh, p.index[i]), ni,
+                                                        corners(mesh, p.index[j]), nj, tolerance)) {
                     return SelfCrossing{std::min(p.index[i], p.index[j]), std::max(p.index[i], p.index[j]),
                                         *point};
                 }
@@ -272,8 +269,8 @@ std::optional<SelfCrossing> findSelfCrossing(const TriMesh& mesh, float toleranc
         }
         return std::nullopt;
     };
-    // Pairs of nodes whose triangles may cross: a node with itself (unless it
-    // is flat), or two whose boxes meet and reach through each other's plane.
+    // Pairs of nodes whose triangles may cross: a node with itself, or two whose
+    // boxes meet; never two within one known run.
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pending;
     pending.reserve(128);
     pending.emplace_back(0, 0);
@@ -282,10 +279,10 @@ std::optional<SelfCrossing> findSelfCrossing(const TriMesh& mesh, float toleranc
         pending.pop_back();
         const Hierarchy::Node& na = nodes[a];
         const Hierarchy::Node& nb = nodes[b];
+        if (na.known >= 0 && na.known == nb.known) {
+            continue;
+        }
         if (a == b) {
-            if (na.plane.flat()) {
-                continue;
-            }
             if (na.leaf()) {
                 if (auto found = testLeaves(na, na, true)) {
                     return found;
@@ -297,8 +294,7 @@ std::optional<SelfCrossing> findSelfCrossing(const TriMesh& mesh, float toleranc
             }
             continue;
         }
-        if (!boxesMeet(na.box, nb.box) || (na.plane.flat() && na.plane.keepsToOneSide(nb.box, tolerance)) ||
-            (nb.plane.flat() && nb.plane.keepsToOneSide(na.box, tolerance))) {
+        if (!boxesMeet(na.box, nb.box)) {
             continue;
         }
         if (na.leaf() && nb.leaf()) {

@@ -7,7 +7,9 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
+#include "geometry/rigid_copies.h"
 #include "geometry/tri_mesh.h"
 
 namespace platefit {
@@ -28,6 +30,9 @@ struct SelfCrossing {
 // The first crossing of two triangles of `mesh` that share no vertex index, in
 // the hierarchy's order (the same mesh gives the same answer); empty when
 // there is none. Triangles with a position that is not finite are left out.
-std::optional<SelfCrossing> findSelfCrossing(const TriMesh& mesh, float tolerance);
+// Two triangles of one of the `known` runs are not tested: the caller knows
+// they do not cross (a rigid copy of a part that does not cross itself).
+std::optional<SelfCrossing> findSelfCrossing(const TriMesh& mesh, float tolerance,
+                                             const std::vector<TriangleRun>& known = {});
 
 } // namespace platefit

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/mesh_topology.h"
+#include "geometry/rigid_copies.h"
 #include "geometry/self_intersection.h"
 
 namespace platefit {
@@ -18,6 +19,11 @@ namespace {
 // Two triangles cross when each passes through the other's plane by more than
 // this: float noise on a shell 100 mm from the origin is about 1e-5 mm.
 constexpr float kCrossingTolerance = 1e-4f; // mm
+// A ring is a copy of its element when no vertex is farther than this from the
+// element moved rigidly: the float rounding of placing it 100 mm from the
+// origin, far below the width of a triangle, which keeps any two of the
+// element's triangles that share no corner apart.
+constexpr float kCopyTolerance = 5e-5f; // mm
 // A bar's tangent is taken from chords at least this long: over a chord of
 // 0.1 mm the noise of float positions turns it by 1e-4 rad at most, however
 // close to a port the bar has a frame.
@@ -123,9 +129,14 @@ std::optional<InvariantBreak> checkClosed(const Implant& implant)
     return std::nullopt;
 }
 
-std::optional<InvariantBreak> checkCrossing(const Implant& implant)
+std::optional<InvariantBreak> checkCrossing(const Implant& implant, const RingSet* elements)
 {
-    if (const auto crossing = findSelfCrossing(implant.shell, kCrossingTolerance)) {
+    const std::vector<TriangleRun> rigid =
+        elements ? findRigidCopies(implant.shell,
+                                   {&elements->end.mesh, &elements->middle.mesh, &elements->angle.mesh},
+                                   kCopyTolerance)
+                 : std::vector<TriangleRun>{};
+    if (const auto crossing = findSelfCrossing(implant.shell, kCrossingTolerance, rigid)) {
         const int ring = nearestRing(implant, crossing->point);
         return broken(PlateInvariant::NoSelfIntersection, "triangles near hole " + std::to_string(ring) +
                                                               " intersect at " + pointText(crossing->point));
@@ -165,9 +176,10 @@ std::optional<InvariantBreak> checkReach(const PlateSpec& plate, const Implant& 
 {
     const float reach = 0.5f * plate.overallLength() + kReachBeyondHalfLength;
     const glm::vec3* farthest = nullptr;
-    float most = 0.0f;
+    float most = 0.0f; // squared, then not
     for (const glm::vec3& p : implant.shell.positions) {
-        const float d = glm::distance(p, implant.middle);
+        const glm::vec3 off = p - implant.middle;
+        const float d = glm::dot(off, off);
         if (!std::isfinite(d)) {
             return broken(PlateInvariant::Reach, "a vertex at " + pointText(p) + " is not a finite point");
         }
@@ -176,6 +188,7 @@ std::optional<InvariantBreak> checkReach(const PlateSpec& plate, const Implant& 
             farthest = &p;
         }
     }
+    most = std::sqrt(most);
     if (farthest && most > reach) {
         return broken(PlateInvariant::Reach,
                       "a vertex at " + pointText(*farthest) + " is " + measureText(most, reach) +
@@ -320,12 +333,13 @@ const char* invariantName(PlateInvariant invariant)
     return "unknown";
 }
 
-std::optional<InvariantBreak> checkPlateInvariants(const PlateSpec& plate, const Implant& implant)
+std::optional<InvariantBreak> checkPlateInvariants(const PlateSpec& plate, const Implant& implant,
+                                                   const RingSet* elements)
 {
     if (auto closed = checkClosed(implant)) {
         return closed;
     }
-    if (auto crossing = checkCrossing(implant)) {
+    if (auto crossing = checkCrossing(implant, elements)) {
         return crossing;
     }
     if (auto pitch = checkPitch(plate, implant)) {

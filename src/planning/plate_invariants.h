@@ -42,7 +42,12 @@ struct InvariantBreak {
 };
 
 // Checks every invariant of `implant` as built for `plate`: the first one
-// broken (in the order of PlateInvariant), or none.
-std::optional<InvariantBreak> checkPlateInvariants(const PlateSpec& plate, const Implant& implant);
+// broken (in the order of PlateInvariant), or none. Given the ring elements the
+// plate is built of, a ring that is a rigid copy of its element, vertex for
+// vertex, is not tested against itself for crossings (an element does not
+// cross itself: rings_test checks each), only against the rest of the shell:
+// several times quicker. Without them every pair of triangles is tested.
+std::optional<InvariantBreak> checkPlateInvariants(const PlateSpec& plate, const Implant& implant,
+                                                   const RingSet* elements = nullptr);
 
 } // namespace platefit

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "geometry/mesh_topology.h"
+#include "geometry/rigid_copies.h"
 #include "planning/plate_checks.h"
 #include "planning/plate_invariants.h"
 #include "support/synthetic_surfaces.h"
@@ -249,6 +250,40 @@ TEST_CASE("a plate folded so that its end passes through another ring intersects
         }
     }
     CHECK(hole == nearest + 1);
+}
+
+TEST_CASE("with the ring elements, a ring placed rigidly is not tested against itself; a distorted one is")
+{
+    const PlateSpec& plate = spec("M-4322");
+    const RingSet& elements = builtinCatalog().rings();
+    const Implant good = planePlate();
+    // Six rings: two end rings and four middle ones, each a rigid copy.
+    CHECK(findRigidCopies(good.shell, {&elements.end.mesh}, 5e-5f).size() == 2);
+    CHECK(findRigidCopies(good.shell, {&elements.middle.mesh}, 5e-5f).size() == 4);
+    CHECK_FALSE(checkPlateInvariants(plate, good, &elements));
+
+    // A vertex of ring 3's underside at its rim pulled up 1.5 mm: its triangles
+    // now pass through the ring's top face, and the ring is no copy of its element.
+    Implant distorted = good;
+    const ImplantRing& third = distorted.rings[2];
+    const glm::vec3 rim = third.center + 2.5f * glm::normalize(glm::cross(third.normal, third.direction));
+    std::size_t moved = 0;
+    for (std::size_t v = 0; v < distorted.shell.positions.size(); ++v) {
+        if (glm::distance(distorted.shell.positions[v], rim) <
+            glm::distance(distorted.shell.positions[moved], rim)) {
+            moved = v;
+        }
+    }
+    REQUIRE(glm::distance(distorted.shell.positions[moved], rim) < 0.01f);
+    distorted.shell.positions[moved] += 1.5f * third.normal;
+    CHECK(findRigidCopies(distorted.shell, {&elements.middle.mesh}, 5e-5f).size() == 3);
+    for (const RingSet* given : {static_cast<const RingSet*>(nullptr), &elements}) {
+        const auto found = checkPlateInvariants(plate, distorted, given);
+        REQUIRE(found.has_value());
+        INFO(found->message);
+        CHECK(found->invariant == PlateInvariant::NoSelfIntersection);
+        CHECK(contains(found->message, "triangles near hole 3 intersect"));
+    }
 }
 
 TEST_CASE("a ring moved along the plate breaks the pitch")

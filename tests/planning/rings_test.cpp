@@ -1,5 +1,6 @@
-// The ring elements: the committed rings/*.obj are the generator's output, and
-// each ring is a shell open exactly at its four-vertex port loops.
+// The ring elements: the committed rings/*.obj are the generator's output, each
+// ring is a shell open exactly at its four-vertex port loops, and no ring
+// crosses itself (the plate check relies on it for rings placed rigidly).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <utility>
 
 #include "geometry/mesh_topology.h"
+#include "geometry/self_intersection.h"
 #include "planning/catalog.h"
 #include "planning/catalog_rings.h"
 
@@ -177,4 +179,13 @@ TEST_CASE("rings follow the catalog's dimensions, not constants")
     CHECK_FALSE(
         generateRing({0.5f, 5.0f, 2.1f, 3.6f, 2.0f}, {{0, 0, -1}}).ok()); // countersink deeper than plate
     CHECK_FALSE(generateRing(wide, {{0, 1, 0}}).ok());                    // a port out of the plane
+}
+
+TEST_CASE("no ring element crosses itself")
+{
+    const Catalog catalog = Catalog::builtin().value();
+    for (const RingElement* ring : {&catalog.rings().end, &catalog.rings().middle, &catalog.rings().angle}) {
+        const auto crossing = findSelfCrossing(ring->mesh, 1e-4f);
+        CHECK_MESSAGE(!crossing, (crossing ? crossing->first : 0));
+    }
 }

@@ -18,6 +18,7 @@
 #include "cli/input_surface.h"
 #include "geometry/stopwatch.h"
 #include "geometry/subdivide.h"
+#include "planning/plate_invariants.h"
 #include "planning/plate_pipeline.h"
 
 namespace platefit {
@@ -33,7 +34,9 @@ median of each, in ms:
   baseline walk and cascade (longest plate), the original tool's brute-force
   cascade (every ray against every triangle near the centre, Möller–Trumbore,
   no BVH), implant build for each plate (rings rested on the bone, bridges
-  raised clear of it), the fit of the longest plate (gap map, bends, the bone
+  raised clear of it), the check of the longest plate's invariants (one closed
+  shell without self-intersection, pitch, reach, bends and bar lengths), the
+  fit of the longest plate (gap map, bends, the bone
   under each hole and its screw), export of the longest plate to a
   temporary binary STL, a read of the file's bytes (as cat does), and the
   whole `platefit export` of a plan of 1 plate and of 1000, and the shells of
@@ -111,6 +114,9 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog,
                 const auto built = buildImplant(plate, catalog.rings(), baseline, surface);
                 timings.add("implant " + plate.article, implant.elapsedMs());
                 if (built && &plate == &longest) {
+                    const Stopwatch invariants;
+                    checkPlateInvariants(plate, *built, &catalog.rings());
+                    timings.add("invariants " + plate.article, invariants.elapsedMs());
                     const Stopwatch fit;
                     measurePlateFit(surface, catalog, plate, *built, baseline);
                     timings.add("fit " + plate.article, fit.elapsedMs());

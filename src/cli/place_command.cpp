@@ -54,8 +54,10 @@ The centre is snapped to the nearest surface point.
                       area_within_0_5mm, area_within_1_5mm, verdict, reasons,
                       holes_per_side [left, right] across a fracture line},
                       triangles, closed, volume_mm3, surface_triangles,
-                      timings_ms {load, bvh, snap, baseline, implant, fit, write,
-                      total}; problem when the plate could not be built, warning
+                      timings_ms {load, bvh, snap, baseline, implant, invariants,
+                      fit, write, total}; problem when the plate could not be
+                      built, and defect (the invariant it broke) when it was
+                      built but is not a physical plate; warning
                       when a gap to centre on was asked for and there is none;
                       with a fracture line, fracture {points, length_mm, warnings}
                       and parallel (the second plate's report)
@@ -76,7 +78,8 @@ The centre is snapped to the nearest surface point.
                       --out holds both, the report's "parallel" the second's
 
 exit codes: 0 ok, 2 usage, 3 unreadable input or unwritable output,
-            4 placement failed (surface ends, hole, centre far from the surface)
+            4 placement failed (surface ends, hole, centre far from the surface,
+              or the plate built is not a physical plate: a defect of the builder)
 )";
 }
 
@@ -279,7 +282,11 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     for (std::size_t i = 0; i < built.size(); ++i) {
         const std::string name = (i == 0 ? "" : "parallel plate ") + placement->plates[i].plate.article;
         if (!built[i].problem.empty()) {
-            return commandError(io, kName, ExitPlacementFailed, name + ": " + built[i].problem);
+            // A plate that is not physical is named by its problem already.
+            const std::string said = !built[i].defect ? name + ": " + built[i].problem
+                                     : i == 0         ? built[i].problem
+                                                      : "parallel plate: " + built[i].problem;
+            return commandError(io, kName, ExitPlacementFailed, said);
         }
     }
     if (!written) {
@@ -290,8 +297,8 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
         io.err << (i == 0 ? "" : "parallel plate ") << placement->plates[i].plate.article << ": "
                << plate.implant->shell.triangles.size() << " triangles, " << plate.implant->rings.size()
                << " rings, " << verdictName(plate.fit->verdict) << ", baseline " << plate.timings.baseline
-               << " ms, implant " << plate.timings.implant << " ms, fit " << plate.timings.fit << " ms"
-               << sidesNote(plate) << '\n';
+               << " ms, implant " << plate.timings.implant << " ms, invariants " << plate.timings.invariants
+               << " ms, fit " << plate.timings.fit << " ms" << sidesNote(plate) << '\n';
     }
     return ExitOk;
 }

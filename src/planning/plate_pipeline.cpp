@@ -1,6 +1,7 @@
 // The one path from a planned plate to its geometry, shared by the CLI, the
 // viewer and its worker: snap the centre, trace the baseline (slid along it to
-// centre a gap when asked), build the shell and measure its fit.
+// centre a gap when asked), build the shell, check that it is a physical plate
+// and measure its fit.
 #include "planning/plate_pipeline.h"
 
 #include <algorithm>
@@ -67,6 +68,26 @@ Fit measurePlateFit(const Surface& surface, const Catalog& catalog, const PlateS
     return measureFit({surface, plate, catalog.fit(), implant, baseline, fracture, fractureIndex});
 }
 
+bool keepIfPhysical(const PlateSpec& plate, PlateGeometry& geometry, const RingSet* elements)
+{
+    if (!geometry.implant) {
+        return true;
+    }
+    const Stopwatch clock;
+    const std::optional<InvariantBreak> broken = checkPlateInvariants(plate, *geometry.implant, elements);
+    geometry.timings.invariants = clock.elapsedMs();
+    if (!broken) {
+        return true;
+    }
+    geometry.problem =
+        plate.article +
+        " is not a physical plate (a defect of the builder, please report it): " + broken->message;
+    geometry.defect = broken->invariant;
+    geometry.implant.reset();
+    geometry.fit.reset();
+    return false;
+}
+
 PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const PlannedPlate& planned,
                            const PlateRequest& request)
 {
@@ -113,7 +134,7 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
         return geometry;
     }
     geometry.implant = std::move(*implant);
-    if (!request.measureFit) {
+    if (!keepIfPhysical(*plate, geometry, &catalog.rings()) || !request.measureFit) {
         return geometry;
     }
     const FractureLine* fracture = crossedLine(planned, request, geometry.warning);

@@ -1,6 +1,6 @@
 // From a planned plate to its geometry: snap the centre, trace the baseline,
-// build the implant and measure its fit. The one path the CLI, the viewer and
-// its worker all use.
+// build the implant, check that it is a physical plate and measure its fit.
+// The one path the CLI, the viewer and its worker all use.
 #pragma once
 
 #include <optional>
@@ -12,6 +12,7 @@
 #include "planning/implant.h"
 #include "planning/plan.h"
 #include "planning/plate_fit.h"
+#include "planning/plate_invariants.h"
 
 namespace platefit {
 
@@ -28,6 +29,7 @@ struct PlateTimings {
     double snap = 0.0;
     double baseline = 0.0;
     double implant = 0.0;
+    double invariants = 0.0; // checkPlateInvariants on the built implant
     double fit = 0.0;
 };
 
@@ -53,9 +55,13 @@ struct PlateGeometry {
     std::optional<Implant> implant; // empty when not asked for or when it failed
     std::optional<Fit> fit;         // with the implant
     std::string problem;            // why the plate could not be built; empty when fine
-    std::string warning;            // what was asked but could not be done: "no gap under the plate"
-    float shift = 0.0f; // arc length from the centre to the plate's centre along the path (the planned one,
-                        // or the one centring on the gap found)
+    // Set when the builder made a plate that is not physical (the problem says
+    // which invariant broke and where): a defect of the builder, not a refusal
+    // for a reason of the bone such as the surface ending under it.
+    std::optional<PlateInvariant> defect;
+    std::string warning; // what was asked but could not be done: "no gap under the plate"
+    float shift = 0.0f;  // arc length from the centre to the plate's centre along the path (the planned one,
+                         // or the one centring on the gap found)
     PlateTimings timings;
 };
 
@@ -64,6 +70,16 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
 // The same with only buildShell chosen.
 PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const PlannedPlate& planned,
                            bool buildShell);
+
+// The check every built plate passes before it is kept: a plate that breaks an
+// invariant of a physical plate (plate_invariants.h) loses its implant and fit,
+// so it is never shown, fitted, exported or reported; its problem says so
+// ("M-4138 is not a physical plate (a defect of the builder, please report
+// it): rings 2 and 3 are ...") and defect names the invariant. Timed as
+// timings.invariants. Returns false when the plate was refused. computePlate
+// runs it on every plate it builds, right after building it, with the ring
+// elements the plate was built of (see checkPlateInvariants).
+bool keepIfPhysical(const PlateSpec& plate, PlateGeometry& geometry, const RingSet* elements = nullptr);
 
 // The shift (arc length along the path from the centre to the plate's centre)
 // that puts the middle of the widest span on the baseline at the plate's

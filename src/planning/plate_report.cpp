@@ -104,6 +104,7 @@ nlohmann::json plateReport(const PlannedPlate& planned, const PlateGeometry& geo
          {{"snap", geometry.timings.snap},
           {"baseline", geometry.timings.baseline},
           {"implant", geometry.timings.implant},
+          {"invariants", geometry.timings.invariants},
           {"fit", geometry.timings.fit}}},
     };
     if (geometry.implant) {
@@ -114,6 +115,9 @@ nlohmann::json plateReport(const PlannedPlate& planned, const PlateGeometry& geo
     }
     if (!geometry.problem.empty()) {
         report["problem"] = geometry.problem;
+    }
+    if (geometry.defect) {
+        report["defect"] = invariantName(*geometry.defect);
     }
     if (!geometry.warning.empty()) {
         report["warning"] = geometry.warning;

@@ -15,7 +15,8 @@ namespace platefit {
 
 // The report of a planned plate and what computePlate made of it. A plate that
 // could not be built keeps every field, empty (no rings, fit null, 0 triangles)
-// and says why in "problem".
+// and says why in "problem"; one that was built but is not a physical plate
+// also names the invariant it broke in "defect" ("pitch").
 nlohmann::json plateReport(const PlannedPlate& planned, const PlateGeometry& geometry);
 
 // {"plates": [...]}: the report of every plate, in plan order (`export --json`).

@@ -107,6 +107,32 @@ TEST_CASE("a dragged marker bends the baseline; Reset markers undoes it")
     }
 }
 
+TEST_CASE("a plate the worker found not physical is kept as a problem, with no shell to draw")
+{
+    auto folder = test::scratchDir("app_state_defect");
+    AppState state(builtinCatalog());
+    REQUIRE(state.openBone(writePlane(folder)).ok());
+    REQUIRE(state.placeAt({0, 0, 0}).ok());
+    auto jobs = state.takeJobs(true);
+    REQUIRE(jobs.size() == 1);
+    // What the worker hands back for a plate its builder made unphysical: the
+    // pipeline's refusal of a good plate with its third ring moved.
+    PlateGeometry result = buildPlateJob(jobs[0].job);
+    REQUIRE(result.implant.has_value());
+    result.implant->rings[2].center += 2.0f * result.implant->rings[2].direction;
+    REQUIRE_FALSE(keepIfPhysical(*builtinCatalog()->find(jobs[0].job.plate.article), result));
+    REQUIRE(state.acceptResult(jobs[0].id, jobs[0].revision, std::move(result)));
+    const PlateSlot& current = state.current();
+    // The panel shows buildProblem in red for the current plate (and a kept
+    // plate without a shell as "(not built)" in red); the scene draws no shell.
+    CHECK(current.buildProblem.find(
+              " is not a physical plate (a defect of the builder, please report it): rings 2 "
+              "and 3 are 8.0 mm apart") != std::string::npos);
+    CHECK(current.implant == nullptr);
+    CHECK(current.builtRevision == current.revision);
+    CHECK_FALSE(state.building(true));
+}
+
 TEST_CASE("results for an older revision are dropped")
 {
     auto folder = test::scratchDir("app_state_stale");

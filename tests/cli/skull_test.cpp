@@ -103,3 +103,37 @@ TEST_CASE("a mandibular midline fracture on the skull: the pair of plates across
     CHECK(glm::length(apart) <= 10.01f);
     CHECK(apart.z < -8.0f);
 }
+
+// The temporal fossa behind the zygomatic arch (issue 20): a concave corner of
+// about 80 deg within one bar, where the builder of 3b65807 folded an M-4138
+// (rings 16.0 and 15.2 mm apart). Whatever the builder does there, place never
+// hands out a plate that is not physical: it is refused (exit 4, the plate and
+// the broken invariant named, nothing written) or it passed the check.
+TEST_CASE("on the skull's temporal fossa, place writes a physical plate or refuses it as a defect")
+{
+    const std::filesystem::path skull = std::filesystem::path(PLATEFIT_SHARED_DATA_DIR) / "skull_yahoo.stl";
+    if (!std::filesystem::exists(skull)) {
+        MESSAGE("skipped: " << skull.string() << " is not there");
+        return;
+    }
+    const auto folder = test::cliFolder("place_fossa");
+    const auto out = folder / "plate.stl";
+    std::filesystem::remove(out);
+    const auto run =
+        test::runPlatefit({"place", "--mesh", skull.string(), "--plate", "M-4138", "--center",
+                           "57.86,0.79,-3.09", "--angle", "261.6", "--out", out.string(), "--json", "-"});
+    const auto report = nlohmann::json::parse(run.out);
+    if (run.code == ExitOk) {
+        CHECK_FALSE(report.contains("defect"));
+        CHECK(report["closed"] == true);
+        CHECK(std::filesystem::exists(out));
+        return;
+    }
+    CHECK(run.code == ExitPlacementFailed);
+    CHECK(test::contains(run.err,
+                         "M-4138 is not a physical plate (a defect of the builder, please report it): "));
+    REQUIRE(report.contains("defect"));
+    CHECK(test::contains(report["problem"].get<std::string>(), "not a physical plate"));
+    CHECK(report["rings"].empty());
+    CHECK_FALSE(std::filesystem::exists(out));
+}

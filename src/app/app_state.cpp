@@ -132,7 +132,8 @@ Status AppState::placeAt(const glm::vec3& point)
     if (!hasBone()) {
         return fail("open a bone surface first");
     }
-    auto placement = placeOnSurface(*m_bone.surface, point, m_current.planned.direction);
+    auto placement =
+        placeOnSurface(*m_bone.surface, point, m_current.planned.direction, 0.5f * m_catalog->path().maxSpan);
     if (!placement) {
         return fail(placement.error());
     }

@@ -27,6 +27,7 @@
 #include "app/implant_worker.h"
 #include "app/viewer_options.h"
 #include "app/volume_threshold.h"
+#include "planning/outer_pick.h"
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_target.h"
@@ -200,7 +201,14 @@ private:
     void handleViewInput();
     void handleKeys();
     bool pickMode() const;
+    // The first bone under the pixel (the orbit's centre, the zoom's target).
     std::optional<SurfaceHit> pickAt(glm::vec2 pixel) const;
+    // The outer surface under the pixel (pickOuterSurface): where a click places
+    // or drags; in a gap, at the level of the bone around it. Empty, with the
+    // reason, where there is none (or no bone planned on: nothing to say).
+    Expected<OuterHit> pickOuterAt(glm::vec2 pixel) const;
+    // pickOuterAt for a click: the point, or the reason in red on the status line.
+    std::optional<glm::vec3> clickedPoint(glm::vec2 pixel);
     // Indices of the baseline samples drawn as markers: every sample when zoomed
     // in, every n-th (always the centre) when they would crowd each other.
     std::vector<std::size_t> visibleMarkers() const;

@@ -1,8 +1,10 @@
 // The mouse in the 3D view. Pick mode (Alt held or the Pick toggle): a click
 // sets the centre (across a fracture line near it), or adds a point to a line
 // with the Fracture tool on; the wheel turns the plate, a green marker can be dragged
-// over the bone. View mode: orbit, pan, zoom toward the cursor, double-click to
-// centre the orbit. Every edit of the plan is one undo step.
+// over the bone. Those land on the outer surface (pickOuterAt: in a gap, at the
+// level of the bone around it, never on bone seen through it). View mode:
+// orbit, pan, zoom toward the cursor, double-click to centre the orbit on the
+// first bone under the mouse. Every edit of the plan is one undo step.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -23,6 +25,28 @@ std::optional<SurfaceHit> ViewerApp::pickAt(glm::vec2 pixel) const
         return std::nullopt;
     }
     return m_state.bone().surface->pick(m_camera.rayThroughPixel(pixel, glm::ivec2(m_view.z, m_view.w)));
+}
+
+Expected<OuterHit> ViewerApp::pickOuterAt(glm::vec2 pixel) const
+{
+    if (!m_state.hasBone() || m_boneMeshIsPreview) {
+        return fail("");
+    }
+    return pickOuterSurface(*m_state.bone().surface,
+                            m_camera.rayThroughPixel(pixel, glm::ivec2(m_view.z, m_view.w)),
+                            0.5f * m_catalog->path().maxSpan);
+}
+
+std::optional<glm::vec3> ViewerApp::clickedPoint(glm::vec2 pixel)
+{
+    auto hit = pickOuterAt(pixel);
+    if (!hit) {
+        if (!hit.error().empty()) {
+            report(hit.error() + ": nothing changed", true);
+        }
+        return std::nullopt;
+    }
+    return hit->point;
 }
 
 std::vector<std::size_t> ViewerApp::visibleMarkers() const
@@ -216,8 +240,8 @@ void ViewerApp::handleViewInput()
         } else if (presses.doubled && m_fractureTool && pickMode()) {
             // Its first press added the line's last point, in an earlier frame or in this one.
             if (presses.count > 1) {
-                if (auto hit = pickAt(pixel)) {
-                    pickPoint(hit->point);
+                if (auto point = clickedPoint(pixel)) {
+                    pickPoint(*point);
                 }
             }
             endFractureLine();
@@ -228,8 +252,8 @@ void ViewerApp::handleViewInput()
                 m_dragS = m_state.markerKey(static_cast<std::size_t>(m_hoveredMarker));
                 m_history.begin(EditKind::MarkerDrag, m_state,
                                 EditHistory::Clock::now()); // one step per drag
-            } else if (auto hit = pickAt(pixel)) {
-                pickPoint(hit->point);
+            } else if (auto point = clickedPoint(pixel)) {
+                pickPoint(*point);
             }
         } else if (ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(2)) {
             m_dragButton = ImGui::IsMouseClicked(0) ? 0 : 2;
@@ -249,7 +273,9 @@ void ViewerApp::handleViewInput()
             case Drag::Orbit: m_camera.orbit(m_lastMouse, pixel, viewport); break;
             case Drag::Pan: m_camera.pan(m_lastMouse, pixel, viewport); break;
             case Drag::Marker:
-                if (auto hit = pickAt(pixel)) {
+                // A marker slides on the bone: over a gap, or where no outer surface is, it waits
+                // where it was (the path spans the gap; bone seen through it is not under the plate).
+                if (auto hit = pickOuterAt(pixel); hit && !hit->inGap) {
                     m_state.moveMarker(m_dragS, hit->point); // the baseline re-forms this frame
                 }
                 break;

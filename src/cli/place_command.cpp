@@ -224,7 +224,8 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     printLoadWarnings(bone->report, io.err);
     // The angle is measured about the normal where the centre lands, so snap first.
     if (request->centreGiven) {
-        const auto snapped = placeOnSurface(*bone->surface, request->plate.center, {1.0f, 0.0f, 0.0f});
+        const auto snapped = placeOnSurface(*bone->surface, request->plate.center, {1.0f, 0.0f, 0.0f},
+                                            0.5f * catalog->path().maxSpan);
         if (!snapped) {
             return commandError(io, kName, ExitPlacementFailed, snapped.error());
         }

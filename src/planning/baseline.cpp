@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 
 #include "planning/baseline_trace.h"
@@ -109,6 +110,18 @@ void addSide(Baseline& baseline, const SidePath& path, int side, float length, f
               [](const Span& a, const Span& b) { return a.fromS < b.fromS; });
 }
 
+// A centre in a gap (a pick there) starts a span on each side: they are one gap.
+void joinSpansAtCentre(std::vector<Span>& spans)
+{
+    for (std::size_t i = 1; i < spans.size(); ++i) {
+        if (spans[i - 1].toS == 0.0f && spans[i].fromS == 0.0f) {
+            spans[i - 1].toS = spans[i].toS;
+            spans.erase(spans.begin() + std::ptrdiff_t(i));
+            return;
+        }
+    }
+}
+
 } // namespace
 
 namespace baseline_detail {
@@ -166,9 +179,11 @@ glm::vec3 reprojectDirection(const glm::vec3& direction, const glm::vec3& newNor
     return glm::normalize(tangent);
 }
 
+float snapReach(const Surface& surface) { return std::max(5.0f, 0.05f * surface.bounds().diagonal()); }
+
 Expected<SurfaceHit> snapToSurface(const Surface& surface, const glm::vec3& point, const std::string& what)
 {
-    const float reach = std::max(5.0f, 0.05f * surface.bounds().diagonal());
+    const float reach = snapReach(surface);
     const auto hit = surface.closestPoint(point, reach);
     if (!hit) {
         return fail("no surface within " + formatMm(reach) + " mm of " + what + " (" + formatMm(point.x) +
@@ -177,9 +192,10 @@ Expected<SurfaceHit> snapToSurface(const Surface& surface, const glm::vec3& poin
     return *hit;
 }
 
-Expected<Placement> placeOnSurface(const Surface& surface, const glm::vec3& point, const glm::vec3& direction)
+Expected<Placement> placeOnSurface(const Surface& surface, const glm::vec3& point, const glm::vec3& direction,
+                                   float gapReach)
 {
-    const auto hit = snapToSurface(surface, point, "the centre");
+    const auto hit = snapToOuterSurface(surface, point, "the centre", gapReach);
     if (!hit) {
         return Error{hit.error()};
     }
@@ -211,6 +227,7 @@ Baseline computeBaseline(const Surface& surface, const BaselineRequest& request)
         baseline.shift = request.shift;
         addSide(baseline, paths[0], -1, lengths[0], accuracy);
         addSide(baseline, paths[1], 1, lengths[1], accuracy);
+        joinSpansAtCentre(baseline.spans);
         if (!(request.closingRadius > 0.0f)) {
             return baseline;
         }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planning/outer_pick.h"
 #include "planning/surface.h"
 
 namespace platefit {
@@ -111,16 +112,21 @@ float angleOfDirection(const glm::vec3& normal, const glm::vec3& direction);
 // The old direction re-projected onto a new tangent plane (moving a plate keeps its aim).
 glm::vec3 reprojectDirection(const glm::vec3& direction, const glm::vec3& newNormal);
 
-// The surface point nearest a point typed in by hand, which may be off the bone
-// by a little (5 mm, or 5% of the surface's diagonal), not by a part of the
-// skull. `what` names the point in the message: "no surface within 5.0 mm of
-// the centre (1.0, 2.0, 3.0)".
+// How far a point typed in by hand may be off the bone: a little (5 mm, or 5%
+// of the surface's diagonal), not a part of the skull.
+float snapReach(const Surface& surface);
+
+// The surface point nearest a point typed in by hand, within snapReach. `what`
+// names the point in the message: "no surface within 5.0 mm of the centre
+// (1.0, 2.0, 3.0)".
 Expected<SurfaceHit> snapToSurface(const Surface& surface, const glm::vec3& point, const std::string& what);
 
-// Snaps a point to the nearest surface point; keeps `direction` re-projected
-// onto the new tangent plane. Fails when the surface has no point near enough.
-Expected<Placement> placeOnSurface(const Surface& surface, const glm::vec3& point,
-                                   const glm::vec3& direction);
+// Snaps a point to the outer surface (snapToOuterSurface: the nearest surface
+// point, or in a gap its outer level, looked for gapReach mm around); keeps
+// `direction` re-projected onto the new tangent plane. Fails when the surface
+// has no point near enough.
+Expected<Placement> placeOnSurface(const Surface& surface, const glm::vec3& point, const glm::vec3& direction,
+                                   float gapReach = kDefaultGapReachMm);
 
 Baseline computeBaseline(const Surface& surface, const BaselineRequest& request);
 

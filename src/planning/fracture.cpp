@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "planning/baseline_trace.h"
+#include "planning/outer_pick.h"
 
 namespace platefit {
 
@@ -26,8 +27,8 @@ glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
 
 // The walk from one drawn point to the next, as it heads for an edited
 // marker; empty when it cannot get there.
-std::optional<std::vector<PathPoint>> walkStretch(const Surface& surface, const SurfaceHit& from,
-                                                  const SurfaceHit& to, float maxSpan)
+std::optional<std::vector<PathPoint>> walkStretch(const Surface& surface, const OuterHit& from,
+                                                  const OuterHit& to, float maxSpan)
 {
     const Placement start{from.point, from.normal, reprojectDirection(to.point - from.point, from.normal)};
     const EditedMarker target{glm::distance(from.point, to.point), to.point};
@@ -37,6 +38,33 @@ std::optional<std::vector<PathPoint>> walkStretch(const Surface& surface, const 
         return std::nullopt;
     }
     return std::move(walked.points);
+}
+
+// A stretch with an end in a gap. Between two such ends the line runs straight
+// across the air at the outer level, along the gap. From one in a gap to one
+// on bone it is walked from the gap's end (the walk crosses the gap to the
+// bone; toward a point in the air it would stop on the rim nearest it), and
+// turned to run from `from` to `to`.
+std::optional<std::vector<PathPoint>> gapStretch(const Surface& surface, const OuterHit& from,
+                                                 const OuterHit& to, float maxSpan)
+{
+    if (from.inGap && to.inGap) {
+        return std::vector<PathPoint>{{from.point, from.normal, 0.0f, true},
+                                      {to.point, to.normal, glm::distance(from.point, to.point), true}};
+    }
+    if (from.inGap) {
+        return walkStretch(surface, from, to, maxSpan);
+    }
+    auto back = walkStretch(surface, to, from, maxSpan);
+    if (!back) {
+        return std::nullopt;
+    }
+    const float length = back->back().s;
+    std::vector<PathPoint> stretch(back->rbegin(), back->rend());
+    for (PathPoint& point : stretch) {
+        point.s = length - point.s;
+    }
+    return stretch;
 }
 
 // Appends a stretch (its s from 0 at its start) to the line's path; the
@@ -105,9 +133,10 @@ Expected<FractureLine> traceFracture(const Surface& surface, const std::vector<g
                                      float maxSpan)
 {
     FractureLine line;
-    std::vector<SurfaceHit> hits;
+    std::vector<OuterHit> hits;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        auto hit = snapToSurface(surface, points[i], "fracture point " + std::to_string(i + 1));
+        auto hit =
+            snapToOuterSurface(surface, points[i], "fracture point " + std::to_string(i + 1), 0.5f * maxSpan);
         if (!hit) {
             return Error{hit.error()};
         }
@@ -122,7 +151,9 @@ Expected<FractureLine> traceFracture(const Surface& surface, const std::vector<g
     line.path.push_back({hits.front().point, hits.front().normal, 0.0f});
     line.pointS.push_back(0.0f);
     for (std::size_t i = 0; i + 1 < hits.size(); ++i) {
-        if (auto stretch = walkStretch(surface, hits[i], hits[i + 1], maxSpan)) {
+        const bool inGap = hits[i].inGap || hits[i + 1].inGap;
+        if (auto stretch = inGap ? gapStretch(surface, hits[i], hits[i + 1], maxSpan)
+                                 : walkStretch(surface, hits[i], hits[i + 1], maxSpan)) {
             appendStretch(line, *stretch);
             continue;
         }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -126,6 +127,25 @@ bool onPointQuery(RTCPointQueryFunctionArguments* args)
     query.distance = distance;
     args->query->radius = distance;
     return true;
+}
+
+// Collects the triangles within the query's radius; the radius stays, so every one is visited.
+struct NearQuery {
+    const TriMesh* mesh;
+    glm::vec3 point;
+    std::vector<std::uint32_t>* triangles;
+};
+
+bool onNearQuery(RTCPointQueryFunctionArguments* args)
+{
+    auto& query = *static_cast<NearQuery*>(args->userPtr);
+    const glm::uvec3& t = query.mesh->triangles[args->primID];
+    const auto& pos = query.mesh->positions;
+    const TrianglePoint candidate = closestOnTriangle(query.point, pos[t.x], pos[t.y], pos[t.z]);
+    if (glm::length(candidate.point - query.point) <= args->query->radius) {
+        query.triangles->push_back(args->primID);
+    }
+    return false;
 }
 
 Error buildError(const std::string& what) { return fail("cannot build the surface: " + what); }
@@ -334,6 +354,27 @@ std::optional<SurfaceHit> Surface::closestPoint(const glm::vec3& p, float maxDis
     hit.triangle = closest.triangle;
     hit.distance = closest.distance;
     return hit;
+}
+
+void Surface::trianglesNear(const glm::vec3& p, float radius, std::vector<std::uint32_t>& triangles) const
+{
+    if (!(radius >= 0.0f) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        return;
+    }
+    RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    RTCPointQuery query{};
+    query.x = p.x;
+    query.y = p.y;
+    query.z = p.z;
+    query.radius = radius;
+    query.time = 0.0f;
+    const std::size_t first = triangles.size();
+    NearQuery near{m_mesh.get(), p, &triangles};
+    rtcPointQuery(m_impl->scene, &query, &context, &onNearQuery, &near);
+    // A high-quality BVH splits large triangles between leaves: one may be met twice.
+    std::sort(triangles.begin() + std::ptrdiff_t(first), triangles.end());
+    triangles.erase(std::unique(triangles.begin() + std::ptrdiff_t(first), triangles.end()), triangles.end());
 }
 
 glm::vec3 Surface::faceNormal(std::uint32_t triangle) const

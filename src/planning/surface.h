@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "geometry/expected.h"
 #include "geometry/ray.h"
@@ -45,6 +46,10 @@ public:
     // The surface point nearest to p within maxDistance (mm).
     std::optional<SurfaceHit> closestPoint(const glm::vec3& p,
                                            float maxDistance = std::numeric_limits<float>::infinity()) const;
+
+    // Every triangle with a point within radius (mm) of p, each once, in no
+    // particular order (appended to `triangles`).
+    void trianglesNear(const glm::vec3& p, float radius, std::vector<std::uint32_t>& triangles) const;
 
     // Unit geometric normal of a triangle.
     glm::vec3 faceNormal(std::uint32_t triangle) const;

@@ -90,12 +90,17 @@ TEST_CASE("a hole over the slot has no bone under it, and the plate does not fit
 TEST_CASE("a plate clicked in the middle of a slot has no gap measured at the slot's rim")
 {
     const auto slot = test::surfaceOf(test::slotPlaneMesh(100.0f, 1.5f, 0.5f));
-    // The centre snaps to the slot's rim, the span starts (or ends) at s = 0, and
-    // M-4320's middle bar has a section there: a ray along the rim's very edge
-    // finds no bone, but the rim is where the span begins, not a 5 mm gap.
+    // The centre lies in the slot, at the plane's level (a point in a gap stays
+    // in it); the path crosses the slot from it to the rims on both sides, one
+    // span, and M-4320's middle bar has a section at each rim: a ray along the
+    // rim's very edge finds no bone, but the rim is where the span ends, not a
+    // 5 mm gap.
     const PlateGeometry geometry = place(*slot, "M-4320", {0.0f, 0.0f, 0.0f}, BaselineMethod::Walk, false);
     REQUIRE(geometry.fit->spans.size() == 1);
-    CHECK(std::abs(std::abs(geometry.placement.center.x) - 1.5f) < 1e-3f);
+    CHECK(glm::length(geometry.placement.center) < 1e-3f);
+    REQUIRE(geometry.baseline.spans.size() == 1);
+    CHECK(geometry.baseline.spans[0].fromS == doctest::Approx(-1.5f).epsilon(0.1));
+    CHECK(geometry.baseline.spans[0].toS == doctest::Approx(1.5f).epsilon(0.1));
     CHECK(geometry.fit->maxGapMm < 0.05f);
     CHECK(geometry.fit->verdict == Verdict::Fits);
 }

@@ -253,4 +253,25 @@ TriMesh grooveMesh(float width, float depth, float size, float cellSize)
     return finish(std::move(mesh));
 }
 
+TriMesh bowlMesh(float radius, float size, float cellSize)
+{
+    return heightField(
+        size, cellSize,
+        [&](float x, float y) { return radius - std::sqrt(std::max(0.0f, radius * radius - x * x - y * y)); },
+        [](int, int) { return true; });
+}
+
+TriMesh gappedSlabMesh(float halfGap, float thickness, float farWall, float size, float cellSize)
+{
+    const float h = 0.5f * size;
+    TriMesh mesh = gridBoxMesh({-h, -h, -thickness}, {-halfGap, h, 0.0f}, cellSize);
+    appendMesh(mesh, gridBoxMesh({halfGap, -h, -thickness}, {h, h, 0.0f}, cellSize));
+    TriMesh wall = planeMesh(size, 2.0f * cellSize);
+    for (glm::vec3& p : wall.positions) {
+        p.z = -farWall;
+    }
+    appendMesh(mesh, wall);
+    return mesh;
+}
+
 } // namespace platefit::test

@@ -54,4 +54,17 @@ TriMesh concaveCornerMesh(float cellSize = 1.0f);
 // plane, toward the groove's inside on its walls.
 TriMesh grooveMesh(float width = 1.5f, float depth = 2.0f, float size = 100.0f, float cellSize = 0.5f);
 
+// A bowl: the spherical cap z = radius - sqrt(radius^2 - x^2 - y^2) over
+// |x|, |y| <= size / 2 (size / 2 under radius / sqrt 2), its floor at the
+// origin, normal roughly +Z (toward the bowl's inside). Open.
+TriMesh bowlMesh(float radius = 30.0f, float size = 40.0f, float cellSize = 0.5f);
+
+// A thick slab with a gap through it and a far wall seen through the gap: two
+// closed boxes x in [-size/2, -halfGap] and [halfGap, size/2], y in [-size/2,
+// size/2], z in [-thickness, 0] (the front surface z = 0, normal +Z; the gap's
+// walls x = -+halfGap), and the plane z = -farWall (normal +Z) behind them.
+// halfGap and size/2 should be multiples of cellSize.
+TriMesh gappedSlabMesh(float halfGap = 1.5f, float thickness = 10.0f, float farWall = 60.0f,
+                       float size = 60.0f, float cellSize = 0.5f);
+
 } // namespace platefit::test

@@ -33,7 +33,8 @@ float deepestInside(const Surface& surface, const TriMesh& mesh)
     return deepest;
 }
 
-CutMesh withoutSlab(const TriMesh& mesh, const glm::vec3& point, const glm::vec3& normal, float width)
+CutMesh withoutSlab(const TriMesh& mesh, const glm::vec3& point, const glm::vec3& normal, float width,
+                    float reach)
 {
     CutMesh result;
     TriMesh& cut = result.mesh;
@@ -42,8 +43,11 @@ CutMesh withoutSlab(const TriMesh& mesh, const glm::vec3& point, const glm::vec3
         const float a = glm::dot(mesh.positions[t.x] - point, normal),
                     b = glm::dot(mesh.positions[t.y] - point, normal),
                     c = glm::dot(mesh.positions[t.z] - point, normal);
+        const bool near = glm::distance(mesh.positions[t.x], point) <= reach ||
+                          glm::distance(mesh.positions[t.y], point) <= reach ||
+                          glm::distance(mesh.positions[t.z], point) <= reach;
         // Kept only when wholly on one side of the slab: the gap is nowhere narrower than its width.
-        if (std::min({a, b, c}) >= 0.5f * width || std::max({a, b, c}) <= -0.5f * width) {
+        if (!near || std::min({a, b, c}) >= 0.5f * width || std::max({a, b, c}) <= -0.5f * width) {
             cut.triangles.push_back(t);
         } else {
             result.halfGap = std::max({result.halfGap, std::abs(a), std::abs(b), std::abs(c)});

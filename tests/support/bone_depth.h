@@ -4,6 +4,8 @@
 // and the distance to the nearest surface point.
 #pragma once
 
+#include <limits>
+
 #include "geometry/tri_mesh.h"
 #include "planning/surface.h"
 
@@ -23,12 +25,15 @@ float deepestInside(const Surface& surface, const TriMesh& mesh);
 // A mesh with a fracture gap cut across it: the triangles that reach within
 // width / 2 of the plane through `point` with unit normal `normal` removed, so
 // the gap is at least `width` wide; halfGap is how far from the plane the
-// removed triangles reach. The result is open: a parity ray must stay out of
-// the gap (run parallel to the plane from a point outside it).
+// removed triangles reach. Only triangles within `reach` of `point` are
+// removed (a gap across the chin, with the bone behind it kept). The result is
+// open: a parity ray must stay out of the gap (run parallel to the plane from
+// a point outside it).
 struct CutMesh {
     TriMesh mesh;
     float halfGap = 0.0f;
 };
-CutMesh withoutSlab(const TriMesh& mesh, const glm::vec3& point, const glm::vec3& normal, float width);
+CutMesh withoutSlab(const TriMesh& mesh, const glm::vec3& point, const glm::vec3& normal, float width,
+                    float reach = std::numeric_limits<float>::infinity());
 
 } // namespace platefit::test

@@ -4,15 +4,20 @@
 // gap places the plate's centre in the gap at the front's level, not on the
 // wall behind; a fracture line drawn in the gap lies along it at that level, a
 // plate placed across it is centred in it; a click where no bone is changes
-// nothing and says so. Skips without xdotool or Xvfb.
+// nothing and says so. The same on the sample CT with a gap cut through its
+// chin: the centre and the line's points land on the chin's front, in the gap,
+// not on the skull's base seen 100 mm behind it. Skips without xdotool or Xvfb
+// (and the second without the sample).
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <string>
 
 #include "geometry/mesh_io.h"
+#include "planning/fracture.h"
 #include "planning/plan.h"
 #include "render/camera.h"
+#include "support/sample_chin.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"
 #include "viewer_drive.h"
@@ -45,6 +50,9 @@ struct CoronalSlab {
     std::string pixel(glm::vec3 p) const { return test::pixelArguments(test::windowPixel(camera, p)); }
 };
 
+// The Fracture tool at 1000x700 (as in viewer_fracture_test).
+const std::string toolButton = "265 168";
+
 // In the gap, within 0.5 mm of the front plane y = 0 (the far wall is at y = 60).
 void checkInGap(const glm::vec3& p)
 {
@@ -72,7 +80,6 @@ TEST_CASE("an Alt+click in a gap lands in it at the front's level; a line drawn 
     const glm::ivec2 emptyPixel = test::windowPixel(slab.camera, empty);
     REQUIRE(emptyPixel.x > test::panelWidth);
     REQUIRE(emptyPixel.y > 0);
-    const std::string toolButton = "265 168"; // the Fracture tool at 1000x700 (as in viewer_fracture_test)
     REQUIRE(test::drive("drive_gap_pick.sh", test::quoted(slab.file) + " " + test::driveSize() + " " +
                                                  slab.pixel(clicked) + " " + toolButton + " '" + line + "' " +
                                                  slab.pixel(beside) + " " + test::pixelArguments(emptyPixel) +
@@ -109,6 +116,76 @@ TEST_CASE("an Alt+click in a gap lands in it at the front's level; a line drawn 
     CHECK(unchanged->plates[0].center == plate.center);
     CHECK(unchanged->plates[0].direction == plate.direction);
     CHECK(unchanged->fractures.size() == 1);
+    const std::string log = test::fileText(folder / "viewer.log");
+    CHECK(log.find("no bone there: nothing changed") != std::string::npos);
+}
+
+} // namespace platefit
+
+namespace platefit {
+
+TEST_CASE("Alt+clicks in a gap cut through the sample CT's chin land on the chin's front, in the gap")
+{
+    if (!test::canDriveX()) {
+        return;
+    }
+    const std::optional<test::ChinGap> chin = test::sampleChinGap();
+    if (!chin) {
+        return;
+    }
+    auto folder = test::scratchDir("viewer_gap_chin");
+    const std::filesystem::path bone = folder / "chin.stl";
+    REQUIRE(writeStl(bone, chin->cut).ok());
+    Camera camera;
+    camera.setPreset(ViewPreset::Coronal);
+    const glm::ivec2 view = test::CoronalBox::view();
+    camera.frame(boundingBox(chin->cut), float(view.x) / float(view.y));
+    const auto pixel = [&](glm::vec3 p) { return test::pixelArguments(test::windowPixel(camera, p)); };
+    const std::string line = pixel(chin->line[0]) + " " + pixel(chin->line[1]) + " " + pixel(chin->line[2]);
+    const glm::vec3 beside =
+        test::chinFront(*chin->whole, 125.0f, 34.0f); // on the chin, 5 mm left of the gap
+    const Box bounds = boundingBox(chin->cut);
+    const glm::ivec2 empty = test::windowPixel(camera, {bounds.min.x - 15.0f, 0.0f, bounds.min.z + 20.0f});
+    REQUIRE(empty.x > test::panelWidth);
+    const std::filesystem::path plan = folder / "chin_plan.json";
+    REQUIRE(test::drive("drive_gap_pick.sh", test::quoted(bone) + " " + test::driveSize() + " " +
+                                                 pixel(chin->line[1]) + " " + toolButton + " '" + line +
+                                                 "' " + pixel(beside) + " " + test::pixelArguments(empty) +
+                                                 " " + test::quoted(plan) + " " + test::quoted(folder)) == 0);
+
+    // On the chin's front (the uncut surface's), in the gap.
+    const auto onFront = [&](const glm::vec3& p) {
+        CAPTURE(p);
+        CHECK(std::abs(p.x - 120.0f) < chin->halfGap);
+        CHECK(std::abs(p.y - test::chinFront(*chin->whole, p.x, p.z).y) < 1.0f);
+    };
+    auto placed = loadPlan(folder / "placed.json");
+    REQUIRE(placed.ok());
+    REQUIRE(placed->plates.size() == 1);
+    onFront(placed->plates[0].center);
+    CHECK(std::abs(placed->plates[0].center.z - chin->line[1].z) < 1.5f);
+
+    auto drawn = loadPlan(folder / "drawn.json");
+    REQUIRE(drawn.ok());
+    REQUIRE(drawn->fractures.size() == 1);
+    const std::vector<glm::vec3>& points = drawn->fractures[0].points;
+    REQUIRE(points.size() == 3);
+    for (const glm::vec3& point : points) {
+        onFront(point);
+    }
+    // As long as the gap down the chin: the uncut chin's line through the same points.
+    const Expected<FractureLine> uncut = traceFracture(*chin->whole, points, 10.0f);
+    REQUIRE(uncut.ok());
+    const float drawnLength = glm::distance(points[0], points[1]) + glm::distance(points[1], points[2]);
+    CHECK(drawnLength < uncut->length() + 0.5f);
+    CHECK(drawnLength > uncut->length() - 1.5f);
+
+    auto across = loadPlan(folder / "across.json");
+    REQUIRE(across.ok());
+    REQUIRE(across->plates.size() == 1);
+    CHECK(across->plates[0].across == 0);
+    onFront(across->plates[0].center);
+    CHECK(std::abs(across->plates[0].direction.x) > 0.95f);
     const std::string log = test::fileText(folder / "viewer.log");
     CHECK(log.find("no bone there: nothing changed") != std::string::npos);
 }

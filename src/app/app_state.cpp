@@ -67,14 +67,23 @@ void AppState::replaceBone(Bone bone)
     bone.hash = m_bone.hash; // the same input, hashed when it was first read
     m_bone = std::move(bone);
     planChanged(); // the plan records the threshold, with or without plates
-    auto resnap = [this](PlateSlot& slot) {
+    const float gapReach = 0.5f * m_catalog->path().maxSpan;
+    // A point in a gap stays in it, at the new surface's level around it.
+    auto inGap = [&](const glm::vec3& point) -> std::optional<OuterHit> {
+        auto outer = snapToOuterSurface(*m_bone.surface, point, "", gapReach);
+        return outer && outer->inGap ? std::optional(*outer) : std::nullopt;
+    };
+    auto resnap = [&](PlateSlot& slot) {
         if (!slot.placed) {
             return;
         }
         PlannedPlate& planned = slot.planned;
         // The nearest point however far: a new threshold can move the surface by
         // more than the reach of a centre typed in by hand.
-        if (auto nearest = m_bone.surface->closestPoint(planned.center)) {
+        if (auto gap = inGap(planned.center)) {
+            planned.center = gap->point;
+            planned.direction = reprojectDirection(planned.direction, gap->normal);
+        } else if (auto nearest = m_bone.surface->closestPoint(planned.center)) {
             if (auto placement = placeOnSurface(*m_bone.surface, nearest->point, planned.direction)) {
                 planned.center = placement->center;
                 planned.direction = placement->direction;
@@ -94,7 +103,9 @@ void AppState::replaceBone(Bone bone)
     // The lines follow too, or a point off the new surface would leave every line untraced.
     for (PlannedFracture& line : m_fractures) {
         for (glm::vec3& point : line.points) {
-            if (auto hit = m_bone.surface->closestPoint(point)) {
+            if (auto gap = inGap(point)) {
+                point = gap->point;
+            } else if (auto hit = m_bone.surface->closestPoint(point)) {
                 point = hit->point;
             }
         }

@@ -48,6 +48,11 @@ constexpr float kOnBoneMm = 1e-3f;
 // the bone there is too thin or folded to say which way is out.
 constexpr float kAroundMm = 5.0f;
 constexpr float kMinAgreement = 0.1f;
+// A typed point faces the facet nearest it when it lies along its normal
+// (within 8 deg: the foot is inside the facet, not on its edge), and that
+// facet faces out when within 60 deg of the outward normal around.
+const float kFacingCosine = std::cos(glm::radians(8.0f));
+const float kOutwardCosine = 0.5f;
 
 enum class Seen { Nothing, Front, Back };
 
@@ -323,11 +328,20 @@ Expected<OuterHit> snapToOuterSurface(const Surface& surface, const glm::vec3& p
     if (!outward) {
         return onBone;
     }
-    // From above the point, as far as a point is let be off the bone.
+    // Straight above or below a facet that faces out, the point is near that bone (a
+    // groove's floor, the front beside a gap); beside a gap's wall or off its rim it is not.
+    const glm::vec3 facet = surface.faceNormal(nearest->triangle);
+    const glm::vec3 offset = (point - nearest->point) / nearest->distance;
+    if (std::abs(glm::dot(offset, facet)) > kFacingCosine && glm::dot(facet, *outward) > kOutwardCosine) {
+        return onBone;
+    }
+    // From above the point, as far as a point is let be off the bone; the gap's
+    // level no farther from the point than its walls or rim and a gap's depth.
     const float reach = snapReach(surface);
     const Ray down{point + (reach + kAroundMm) * *outward, -*outward};
     const auto outer = pickOuterSurface(surface, down, gapReach);
-    if (!outer || !outer->inGap || glm::distance(outer->point, point) > reach) {
+    if (!outer || !outer->inGap ||
+        glm::distance(outer->point, point) > std::min(reach, nearest->distance + kMinGapDepthMm)) {
         return onBone;
     }
     OuterHit inGap = *outer;

@@ -148,6 +148,21 @@ bool onNearQuery(RTCPointQueryFunctionArguments* args)
     return false;
 }
 
+// One Embree point query: `visit` sees each triangle the sphere of radius around p reaches
+// (the radius it leaves in the query shrinks the sphere for the rest).
+void queryAround(RTCScene scene, const glm::vec3& p, float radius, RTCPointQueryFunction visit, void* user)
+{
+    RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    RTCPointQuery query{};
+    query.x = p.x;
+    query.y = p.y;
+    query.z = p.z;
+    query.radius = radius;
+    query.time = 0.0f;
+    rtcPointQuery(scene, &query, &context, visit, user);
+}
+
 Error buildError(const std::string& what) { return fail("cannot build the surface: " + what); }
 
 } // namespace
@@ -335,16 +350,8 @@ SurfaceHit Surface::hitOn(std::uint32_t triangle, float u, float v, float distan
 
 std::optional<SurfaceHit> Surface::closestPoint(const glm::vec3& p, float maxDistance) const
 {
-    RTCPointQueryContext context;
-    rtcInitPointQueryContext(&context);
-    RTCPointQuery query{};
-    query.x = p.x;
-    query.y = p.y;
-    query.z = p.z;
-    query.radius = maxDistance;
-    query.time = 0.0f;
     ClosestQuery closest{m_mesh.get(), p};
-    rtcPointQuery(m_impl->scene, &query, &context, &onPointQuery, &closest);
+    queryAround(m_impl->scene, p, maxDistance, &onPointQuery, &closest);
     if (!closest.found) {
         return std::nullopt;
     }
@@ -361,17 +368,9 @@ void Surface::trianglesNear(const glm::vec3& p, float radius, std::vector<std::u
     if (!(radius >= 0.0f) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
         return;
     }
-    RTCPointQueryContext context;
-    rtcInitPointQueryContext(&context);
-    RTCPointQuery query{};
-    query.x = p.x;
-    query.y = p.y;
-    query.z = p.z;
-    query.radius = radius;
-    query.time = 0.0f;
     const std::size_t first = triangles.size();
     NearQuery near{m_mesh.get(), p, &triangles};
-    rtcPointQuery(m_impl->scene, &query, &context, &onNearQuery, &near);
+    queryAround(m_impl->scene, p, radius, &onNearQuery, &near);
     // A high-quality BVH splits large triangles between leaves: one may be met twice.
     std::sort(triangles.begin() + std::ptrdiff_t(first), triangles.end());
     triangles.erase(std::unique(triangles.begin() + std::ptrdiff_t(first), triangles.end()), triangles.end());

@@ -1,11 +1,14 @@
 // Runs platefit subcommands in-process for the tests, capturing what they print,
-// and writes synthetic surfaces to files for them to read.
+// writes synthetic surfaces to files for them to read, and reads positions
+// back from their JSON reports.
 #pragma once
 
 #include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "geometry/mesh_io.h"
@@ -44,6 +47,12 @@ inline std::string writeMeshFile(const TriMesh& mesh, const std::filesystem::pat
         throw std::runtime_error("test set-up: cannot write " + path.string());
     }
     return path.string();
+}
+
+// A position of a report: [x, y, z].
+inline glm::vec3 vec3Of(const nlohmann::json& value)
+{
+    return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
 }
 
 inline bool contains(const std::string& text, const std::string& part)

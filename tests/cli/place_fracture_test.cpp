@@ -18,16 +18,12 @@
 using namespace platefit;
 using test::contains;
 using test::runPlatefit;
+using test::vec3Of;
 
 namespace {
 
 constexpr float kSlotHalfWidth = 1.5f;
 constexpr float kRightAngleCosine = 0.0175f; // cos(89 degrees)
-
-glm::vec3 vec3Of(const nlohmann::json& value)
-{
-    return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
-}
 
 nlohmann::json readJson(const std::filesystem::path& path)
 {

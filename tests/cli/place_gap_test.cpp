@@ -21,15 +21,11 @@
 using namespace platefit;
 using test::contains;
 using test::runPlatefit;
+using test::vec3Of;
 
 namespace {
 
 constexpr float kHalfGap = 1.5f;
-
-glm::vec3 vec3Of(const nlohmann::json& value)
-{
-    return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
-}
 
 nlohmann::json placed(const std::vector<std::string>& words)
 {

@@ -147,13 +147,10 @@ void checkBuiltPlates(const Surface& surface, const glm::vec3& centre)
 
 TEST_CASE("every plate built on a plane holds every invariant") { checkBuiltPlates(plane(), {0, 0, 0}); }
 
-// The builder of 3b65807 bends each bar within 0.5 mm of its ports from the
-// ring's direction onto the centreline and back (its rings are flat and stand
-// 0.06 mm off the sphere at their ports): radii of 0.9-1.0 mm, a third of the
-// smallest the plate takes. The builder's rewrite (issue 20, part 2) makes
-// these plates physical; until then this case reports what it finds and does
-// not fail the suite.
-TEST_CASE("every plate built on a sphere of r = 50 holds every invariant" * doctest::may_fail())
+// Flat rings on a curved bone: each bar bends from one ring's direction to
+// the next's (the builder of 3b65807 did it within 0.5 mm of the ports, at
+// radii of 0.9-1.0 mm, a third of the smallest the plate takes).
+TEST_CASE("every plate built on a sphere of r = 50 holds every invariant")
 {
     const auto sphere = surfaceOf(test::sphereMesh(50.0f, 6));
     checkBuiltPlates(*sphere, {0, 0, 50});

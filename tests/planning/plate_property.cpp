@@ -16,12 +16,8 @@ namespace platefit::test {
 
 namespace {
 
-// Until the pipeline says so with a flag of its own, a plate it refused for
-// breaking an invariant is told apart by its message.
-bool flaggedByPipeline(const PlateGeometry& geometry)
-{
-    return geometry.problem.find("not a physical plate") != std::string::npos;
-}
+// The pipeline refused the plate for breaking an invariant (it says which).
+bool flaggedByPipeline(const PlateGeometry& geometry) { return geometry.defect.has_value(); }
 
 std::string number(float value)
 {
@@ -181,7 +177,7 @@ Placed placePlate(const PropertyBone& bone, const std::string& article, const Si
         placed.ownCategory = own->first;
         placed.ownMessage = own->second;
     }
-    if (const auto broken = checkPlateInvariants(plate, *geometry.implant)) {
+    if (const auto broken = checkPlateInvariants(plate, *geometry.implant, &builtinCatalog().rings())) {
         placed.outcome = Outcome::Breaking;
         placed.category = invariantName(broken->invariant);
         placed.message = broken->message;

@@ -78,7 +78,7 @@ TEST_CASE("place --center in the slab's gap: the centre is at the front's level 
             placed({"place", "--mesh", mesh, "--plate", "M-4320", "--center", centre, "--json", "-"});
         checkInGap(vec3Of(report["center"]));
         checkRingsOnFront(report);
-        CHECK(report["fit"]["spans"].size() == 1);
+        CHECK(report.at("spans").size() == 1);
     }
     // Beside the gap on the bone, as it always was: the nearest point of the front.
     const nlohmann::json beside =

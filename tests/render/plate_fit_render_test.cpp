@@ -88,8 +88,11 @@ TEST_CASE("a plate over a groove is red over it and gold where it lies on the bo
     test::SceneHarness harness(imageSize);
     Scene scene;
     // M-4320's long middle bar (its rings at x = +-6) crosses a groove 2 mm wide
-    // and 2.5 mm deep, too narrow for the plate's 3 mm bend radius to enter.
-    build(scene, test::grooveMesh(2.0f, 2.5f, 100.0f, 0.5f), "M-4320", {0, 0, 0});
+    // and 1.8 mm deep, too narrow for the plate's 3 mm bend radius to enter; its
+    // floor is within the catalog's hole_max_gap_mm (2 mm), so it is a gap under
+    // the bar (a crevice deeper than that would be a span, no bone to measure).
+    constexpr float kDepth = 1.8f;
+    build(scene, test::grooveMesh(2.0f, kDepth, 100.0f, 0.5f), "M-4320", {0, 0, 0});
     const Implant& implant = *scene.plate.implant;
     const std::vector<float> gaps = shellVertexGaps(implant, *scene.plate.fit);
     REQUIRE(gaps.size() == implant.shell.positions.size());
@@ -103,7 +106,7 @@ TEST_CASE("a plate over a groove is red over it and gold where it lies on the bo
         }
         CAPTURE(p);
         if (std::abs(p.x) < 0.45f) {
-            CHECK(std::abs(gaps[v] - 2.5f) < 0.05f); // from the bar down to the groove's floor
+            CHECK(std::abs(gaps[v] - kDepth) < 0.05f); // from the bar down to the groove's floor
             ++overGroove;
         } else if (std::abs(p.x) > 1.6f) {
             CHECK(std::abs(gaps[v]) < 0.05f); // on the plane
@@ -128,7 +131,7 @@ TEST_CASE("a plate over a groove is red over it and gold where it lies on the bo
                      "gold on the ring at x = " + std::to_string(ring.center.x));
     }
 
-    // The same gap against a limit of 10 mm is a quarter of the way to red: still gold.
+    // The same gap against a limit of 10 mm is under a fifth of the way to red: still gold.
     content.plates[0].gap = GapScale{10.0f};
     const test::Image lenient = harness.render(content, camera);
     test::ImageChecks lenientChecks(lenient, "plate_gap_groove_lenient");

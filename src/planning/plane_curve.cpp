@@ -1,5 +1,7 @@
-// A plane curve as an obstacle: its segments' midpoints bucketed in a grid of
-// 1 mm cells, so the segments near a point are found among a few cells.
+// A plane curve as an obstacle: its segments, cut into pieces no longer than
+// a grid cell, bucketed by their pieces' middles, so the segments near a point
+// are found among the few cells around it however long a segment is (a run-on
+// end, a chord across a gap).
 #include "planning/plane_curve.h"
 
 #include <algorithm>
@@ -14,38 +16,55 @@ namespace {
 
 constexpr float kCell = 0.5f; // mm
 
-std::vector<glm::vec2> midpoints(const std::vector<glm::vec2>& q)
+// The middles of the segments' pieces (each segment cut into pieces no longer
+// than `cell`), and the segment of each.
+struct SegmentPieces {
+    std::vector<glm::vec2> middles;
+    std::vector<std::uint32_t> segment;
+};
+
+SegmentPieces piecesOf(const std::vector<glm::vec2>& q, float cell)
 {
-    std::vector<glm::vec2> mid;
+    SegmentPieces pieces;
     for (std::size_t j = 0; j + 1 < q.size(); ++j) {
-        mid.push_back(0.5f * (q[j] + q[j + 1]));
+        const int count = std::max(1, int(std::ceil(glm::distance(q[j], q[j + 1]) / cell)));
+        for (int k = 0; k < count; ++k) {
+            pieces.middles.push_back(glm::mix(q[j], q[j + 1], (float(k) + 0.5f) / float(count)));
+            pieces.segment.push_back(std::uint32_t(j));
+        }
     }
-    return mid;
+    return pieces;
 }
 
 } // namespace
 
 PlaneCurve::PlaneCurve(std::vector<glm::vec2> q, std::vector<glm::vec2> nu, std::vector<float> sigma)
-    : m_q(std::move(q)), m_nu(std::move(nu)), m_sigma(std::move(sigma)), m_grid(midpoints(m_q), kCell)
+    : m_q(std::move(q)), m_nu(std::move(nu)), m_sigma(std::move(sigma)), m_grid([&] {
+          SegmentPieces pieces = piecesOf(m_q, kCell);
+          m_segmentOf = std::move(pieces.segment); // declared before m_grid: already constructed
+          return PlaneGrid(pieces.middles, kCell);
+      }())
 {
-    for (std::size_t j = 0; j + 1 < m_q.size(); ++j) {
-        m_halfSegment = std::max(m_halfSegment, 0.5f * glm::distance(m_q[j], m_q[j + 1]));
-    }
 }
 
 std::optional<PlaneCurve::Nearest> PlaneCurve::nearest(const glm::vec2& y, float reach) const
 {
     Nearest best{0, 0.0f, std::numeric_limits<float>::max()};
-    m_grid.any(y, reach + m_halfSegment, [&](std::uint32_t j) {
-        const glm::vec2 a = m_q[j], ab = m_q[j + 1] - a;
-        const float length2 = glm::dot(ab, ab);
-        const float u = length2 > 0.0f ? std::clamp(glm::dot(y - a, ab) / length2, 0.0f, 1.0f) : 0.0f;
-        const float distance = glm::distance(y, a + u * ab);
-        if (distance < best.distance) {
-            best = {j, u, distance};
-        }
-        return false;
-    });
+    // Every point of a piece is within half a cell of its middle: once the
+    // rings have covered the best distance and half a cell, none is nearer.
+    m_grid.outward(
+        y, reach + 0.5f * kCell,
+        [&](std::uint32_t piece) {
+            const std::uint32_t j = m_segmentOf[piece];
+            const glm::vec2 a = m_q[j], ab = m_q[j + 1] - a;
+            const float length2 = glm::dot(ab, ab);
+            const float u = length2 > 0.0f ? std::clamp(glm::dot(y - a, ab) / length2, 0.0f, 1.0f) : 0.0f;
+            const float distance = glm::distance(y, a + u * ab);
+            if (distance < best.distance) {
+                best = {j, u, distance};
+            }
+        },
+        [&](float reached) { return best.distance + 0.5f * kCell <= reached; });
     if (best.distance > reach) {
         return std::nullopt;
     }

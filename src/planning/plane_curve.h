@@ -43,8 +43,8 @@ private:
     std::vector<glm::vec2> m_q;
     std::vector<glm::vec2> m_nu;
     std::vector<float> m_sigma;
-    PlaneGrid m_grid; // of the segments' midpoints
-    float m_halfSegment = 0.0f;
+    std::vector<std::uint32_t> m_segmentOf; // each piece's segment (before m_grid, which fills it)
+    PlaneGrid m_grid;                       // of the middles of the segments' pieces
 };
 
 // Where the middle of a flat piece of half-length `half`, pressed onto the curve

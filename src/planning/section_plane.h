@@ -60,6 +60,40 @@ public:
         return false;
     }
 
+    // Calls visit(index) for the points of the cells around `centre`, square
+    // ring by ring of cells outward, until the rings reach past `radius` or
+    // done(reached) is true: every point within `reached` of the centre has
+    // been visited by then.
+    template <class Visit, class Done>
+    void outward(const glm::vec2& centre, float radius, Visit visit, Done done) const
+    {
+        const glm::vec2 at = (centre - m_origin) / m_cell;
+        const int cx = int(std::floor(at.x)), cy = int(std::floor(at.y));
+        const auto cell = [&](int x, int y) {
+            if (x < 0 || y < 0 || x >= m_nx || y >= m_ny) {
+                return;
+            }
+            const std::size_t c = std::size_t(y * m_nx + x);
+            for (std::uint32_t k = m_start[c]; k < m_start[c + 1]; ++k) {
+                visit(m_items[k]);
+            }
+        };
+        for (int ring = 0; float(ring - 1) * m_cell <= radius; ++ring) {
+            if (ring == 0) {
+                cell(cx, cy);
+            }
+            for (int d = -ring; d < ring; ++d) { // the ring's four sides, each corner once
+                cell(cx + d, cy - ring);
+                cell(cx + ring, cy + d);
+                cell(cx - d, cy + ring);
+                cell(cx - ring, cy - d);
+            }
+            if (done(float(ring) * m_cell)) {
+                return;
+            }
+        }
+    }
+
 private:
     std::size_t cellOf(const glm::vec2& p) const;
 

@@ -96,9 +96,14 @@ void followRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>&
             continue;
         }
         std::size_t last = first;
-        float turn = fit.bridges[first].boneTurnDeg;
+        float turn = fit.bridges[first].boneTurnDeg, bent = fit.bridges[first].bendDeg;
         while (last + 1 < fit.bridges.size() && fit.bridges[last + 1].atLimit) {
             turn += fit.bridges[++last].boneTurnDeg;
+            bent += fit.bridges[last].bendDeg;
+        }
+        if (std::abs(turn) <= bent) {
+            first = last + 1; // the bone turns no more than the bars do: not what holds them off
+            continue;
         }
         // The hole of the run's rings that stands farthest off the bone under it.
         std::optional<std::size_t> worst;

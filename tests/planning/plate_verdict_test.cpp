@@ -3,6 +3,8 @@
 // measure and its limit.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include "planning/plate_verdict.h"
 
 using namespace platefit;
@@ -112,4 +114,40 @@ TEST_CASE("across a fracture line: screws in each fragment, and holes clear of t
     fine.fracture = FractureSides{0, 3, 1, {1, 1, 1, -1}, {9.0f, 3.0f, 0.2f, 2.5f}};
     CHECK(judged(fine, lenient).verdict == Verdict::Fits);
     CHECK(judged(fine).reasons.size() == 2);
+}
+
+TEST_CASE("bars at their limit name the corner they cannot follow, only where the bone turns more than they bend")
+{
+    // Bars 2 and 3 bent as far as they may (18° each), the bone turning 40° and
+    // 30° concave under them, hole 3 standing 2.6 mm off it: they cannot follow
+    // a 110° corner (180° less the bone's 70°).
+    Fit corner = goodFit();
+    for (const std::size_t bar : {1u, 2u}) {
+        corner.bridges[bar].bendDeg = 18.0f;
+        corner.bridges[bar].atLimit = true;
+    }
+    corner.bridges[1].boneTurnDeg = 40.0f;
+    corner.bridges[2].boneTurnDeg = 30.0f;
+    corner.rings[2] = RingFit{false, 2.6f, 6.0f, 5.0f, true}; // over hole_max_gap_mm: not on bone
+    corner.maxGapMm = 2.6f;
+    const Fit cornerJudged = judged(corner);
+    CHECK(std::count(cornerJudged.reasons.begin(), cornerJudged.reasons.end(),
+                     "bars 2–3 cannot follow a 110° corner: 2.6 mm gap under hole 3") == 1);
+    // A convex edge is named an edge.
+    corner.bridges[1].boneTurnDeg = -40.0f;
+    corner.bridges[2].boneTurnDeg = -30.0f;
+    const Fit edgeJudged = judged(corner);
+    CHECK(std::count(edgeJudged.reasons.begin(), edgeJudged.reasons.end(),
+                     "bars 2–3 cannot follow a 110° edge: 2.6 mm gap under hole 3") == 1);
+    // The same bars over bone that turns less than they bend (10° in all): the
+    // bone's turn is not what holds the hole off, and no corner is named; the
+    // hole's gap and the bends still are.
+    corner.bridges[1].boneTurnDeg = 6.0f;
+    corner.bridges[2].boneTurnDeg = 4.0f;
+    const Fit gentleJudged = judged(corner);
+    for (const std::string& reason : gentleJudged.reasons) {
+        CAPTURE(reason);
+        CHECK(reason.find("cannot follow") == std::string::npos);
+    }
+    CHECK(gentleJudged.verdict == Verdict::DoesNotFit); // hole 3 stands 2.6 mm off: over hole_max_gap_mm
 }

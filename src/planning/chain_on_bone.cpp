@@ -177,7 +177,8 @@ ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>
     const CentrelinePlane plane(centreline, middleSigma, layout.followRadius);
     // What the chain is laid on, raised wherever the laid plate still dipped into the bone.
     DevelopedCurve ground = plane.curve();
-    ChainOnBone placed = carry(layChain(ground, plane.sigma(), layout), plane, layout);
+    Chain laid = layChain(ground, plane.sigma(), layout);
+    ChainOnBone placed = carry(laid, plane, layout);
     for (int round = 0; surface && round < kClearingRounds; ++round) {
         const std::vector<Dip> dips = dipsIntoBone(*surface, plate, placed, kDipTolerance);
         if (dips.empty()) {
@@ -194,7 +195,9 @@ ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>
         for (std::size_t j = 0; j < raise.size(); ++j) {
             ground.q[j] += raise[j] * ground.nu[j];
         }
-        placed = carry(layChain(ground, plane.sigma(), layout), plane, layout);
+        // Raised a little where it dipped: a tilt that cleared before is tried again first.
+        laid = layChain(ground, plane.sigma(), layout, laid.tilt);
+        placed = carry(laid, plane, layout);
     }
     return placed;
 }

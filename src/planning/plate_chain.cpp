@@ -256,7 +256,8 @@ private:
         for (int k = 1; k <= kBendScan; ++k) {
             const float w = float(k) / float(kBendScan);
             const Step step = steps(w);
-            const float depth = stepDepth(m_ground.bone, step);
+            // Looked at only as deep as the least deep so far: deeper, it is of no use.
+            const float depth = stepDepth(m_ground.bone, step, best.depth);
             if (depth <= kTouching) {
                 float lo = below, hi = w;
                 for (int h = 0; h < kBendHalvings; ++h) {
@@ -352,7 +353,7 @@ Chain drape(const Ground& ground, const ChainLayout& layout, std::size_t first, 
     std::vector<float> above(n, 0.0f); // how far each ring is aimed above the curve it follows
     Chain chain;
     for (int restart = 0;; ++restart) {
-        chain = Chain{std::vector<ChainRing>(n), std::vector<ChainBar>(n - 1), std::vector<char>(n - 1, 0), 0.0f, lift};
+        chain = Chain{std::vector<ChainRing>(n), std::vector<ChainBar>(n - 1), std::vector<char>(n - 1, 0), 0.0f, lift, std::nullopt};
         ChainRing& start = chain.rings[first];
         start = {ground.follow.pointAt(at) + lift * leftOf(unit2(heading)), heading + tilt};
         const ChainBar flat{start.centre - R * unit2(start.heading), start.heading, {}, 0.0f, 0.0f};
@@ -482,7 +483,8 @@ float maxBarBend(float length, float minRadius, float radiusMargin, float ringHa
     return std::min(length / (minRadius * (1.0f + radiusMargin)), byPitch);
 }
 
-Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout)
+Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout,
+               std::optional<float> tilt)
 {
     PlaneCurve bone = runOn(PlaneCurve(curve.q, curve.nu, sigma), kRunOn, kShapeSpacing);
     PlaneCurve follow = flatPieceMiddles(closedWith(bone, layout.followRadius, kShapeSpacing), layout.ringHalfLength);
@@ -508,6 +510,13 @@ Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, con
             }
         }
     };
+    if (tilt) {
+        consider(*tilt);
+        if (best) {
+            best->tilt = bestTilt;
+            return *best;
+        }
+    }
     const float step = 2.0f * kMostTilt / float(kTiltScan - 1);
     for (int k = 0; k < kTiltScan; ++k) {
         consider(-kMostTilt + step * float(k));
@@ -518,7 +527,11 @@ Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, con
         consider(around + width);
     }
     // None clears: laid as it was, through the bone where it cannot follow.
-    return best ? *best : laid;
+    if (!best) {
+        return laid;
+    }
+    best->tilt = bestTilt;
+    return *best;
 }
 
 } // namespace platefit

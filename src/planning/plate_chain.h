@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "planning/section_plane.h"
@@ -59,6 +60,9 @@ struct Chain {
     std::vector<char> atLimit;  // the bar is bent as far as it may be
     float penetration = 0.0f;   // how far the chain goes through the curve (0 when clear of it)
     float lift = 0.0f;          // how far the first ring laid stands off the curve it follows
+    // How far the first ring was tilted to clear a bone the chain cannot
+    // follow (empty: it follows it untilted).
+    std::optional<float> tilt;
 };
 
 // The most a bar of `length` may bend: no tighter than `minRadius` (with
@@ -70,6 +74,11 @@ float maxBarBend(float length, float minRadius, float radiusMargin, float ringHa
 
 // Lays the chain onto `curve` (a developed centreline: q its points, nu its
 // outward normals, to the left of +sigma), whose arc lengths are `sigma`.
-Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout);
+// Where it cannot follow the curve, the first ring's tilts are searched for
+// the one whose lowest clear lift leaves the rings nearest the bone; given
+// `tilt` (that of a chain laid before on much the same curve), that tilt is
+// tried alone first, and searched around only when no lift clears there.
+Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout,
+               std::optional<float> tilt = std::nullopt);
 
 } // namespace platefit

@@ -218,11 +218,14 @@ Fit measureFit(const FitInputs& in)
         return fit;
     }
     // Where no bone is under the plate, from its first ring's rim to its last
-    // one's: the path's gaps and the crevices deeper than a screw's reach.
+    // one's: the path's gaps and the crevices deeper than a screw's reach, a
+    // crack's whole mouth when it is narrower than two bend radii (as narrow as
+    // the plate cannot enter).
     const float reach = 0.5f * in.plate.ringOuterDiameter;
     const float from = sOfSigma(implant.centreline, implant.rings.front().sigma - reach);
     const float to = sOfSigma(implant.centreline, implant.rings.back().sigma + reach);
-    fit.spans = spansUnder(in.baseline, implant.centreline, from, to, in.thresholds.holeMaxGap);
+    fit.spans = spansUnder(in.baseline, implant.centreline, from, to, in.thresholds.holeMaxGap,
+                           2.0f * in.plate.system.minBendRadius);
     measureGaps(in, fit);
     fit.maxPenetrationMm = std::max(fit.maxPenetrationMm, deepestElsewhere(in, fit.gapMap));
     for (const ImplantRing& ring : implant.rings) {

@@ -1,6 +1,6 @@
-// The stretches with no bone under a plate: the path's spans, the runs of
-// centreline points lifted far off the path (read from the path at the same
-// arc length), and runs of stations, sorted and joined.
+// The stretches with no bone under a plate: the path's spans, the crevices
+// the centreline is lifted across (read from the path at the same arc
+// length), and runs of stations, sorted and joined.
 #include "planning/plate_spans.h"
 
 #include <algorithm>
@@ -9,6 +9,9 @@
 namespace platefit {
 
 namespace {
+
+// A crack's span reaches this far (mm along the path) beyond its rims.
+constexpr float kRimMargin = 0.25f;
 
 // The bone path's point at arc length s (linear between its points).
 glm::vec3 pathAt(const std::vector<BaselineSample>& path, float s)
@@ -43,7 +46,7 @@ std::vector<Span> joined(std::vector<Span> spans, float join)
 } // namespace
 
 std::vector<Span> spansUnder(const Baseline& baseline, const std::vector<CentrelinePoint>& centreline, float from,
-                             float to, float depth)
+                             float to, float depth, float widestMouth)
 {
     std::vector<Span> spans;
     for (const Span& span : baseline.spans) {
@@ -55,18 +58,39 @@ std::vector<Span> spansUnder(const Baseline& baseline, const std::vector<Centrel
     if (path.empty()) {
         return spans;
     }
-    std::optional<Span> crevice;
-    for (const CentrelinePoint& point : centreline) {
-        const bool deep = !point.onPath && glm::distance(point.p, pathAt(path, point.s)) > depth;
-        if (deep) {
-            crevice = crevice ? Span{crevice->fromS, point.s} : Span{point.s, point.s};
-        } else if (crevice) {
-            spans.push_back(*crevice);
-            crevice.reset();
+    // Each run of centreline points lifted off the path: a crevice across its
+    // whole mouth when the mouth is narrow and the run deep somewhere (a crack:
+    // its walls too steep for the plate), else only where it is deep (a broad
+    // concavity bridged: what is not deep is bone under the plate, a gap).
+    const auto depthAt = [&](const CentrelinePoint& point) { return glm::distance(point.p, pathAt(path, point.s)); };
+    for (std::size_t first = 0; first < centreline.size();) {
+        if (centreline[first].onPath) {
+            ++first;
+            continue;
         }
-    }
-    if (crevice) {
-        spans.push_back(*crevice);
+        std::size_t end = first;
+        float deepest = 0.0f;
+        while (end < centreline.size() && !centreline[end].onPath) {
+            deepest = std::max(deepest, depthAt(centreline[end++]));
+        }
+        if (deepest > depth && glm::distance(centreline[first].p, centreline[end - 1].p) <= widestMouth) {
+            // From rim to rim (the points on the path either side), and a little
+            // beyond: the underside right at a rim looks past its edge.
+            const float fromS = centreline[first > 0 ? first - 1 : first].s;
+            const float toS = centreline[end < centreline.size() ? end : end - 1].s;
+            spans.push_back({fromS - kRimMargin, toS + kRimMargin});
+        } else {
+            std::optional<Span> deep;
+            for (std::size_t k = first; k <= end; ++k) {
+                if (k < end && depthAt(centreline[k]) > depth) {
+                    deep = deep ? Span{deep->fromS, centreline[k].s} : Span{centreline[k].s, centreline[k].s};
+                } else if (deep) {
+                    spans.push_back(*deep);
+                    deep.reset();
+                }
+            }
+        }
+        first = end;
     }
     std::erase_if(spans, [&](const Span& span) { return !(span.toS > from && span.fromS < to); });
     return joined(std::move(spans), 0.0f);

@@ -11,10 +11,15 @@
 
 namespace platefit {
 
-// The baseline's spans, and the stretches where its centreline lies more than
-// `depth` above the bone path under it, that reach into [from, to].
+// The baseline's spans and the crevices the centreline lies across, that
+// reach into [from, to]. A crevice is a run of centreline points lifted off
+// the path, more than `depth` above it somewhere: the whole run when its mouth
+// (from its first point to its last) is at most `widestMouth` across (a crack,
+// an open suture, too narrow for the plate to enter), else the stretches of it
+// deeper than `depth` (a broad concavity the plate bridges: the bone beside
+// them is under the plate).
 std::vector<Span> spansUnder(const Baseline& baseline, const std::vector<CentrelinePoint>& centreline, float from,
-                             float to, float depth);
+                             float to, float depth, float widestMouth);
 
 // `spans` with the `stations` of points with no bone under them added: each run
 // of stations no farther apart than `join` is a stretch; touching stretches join.

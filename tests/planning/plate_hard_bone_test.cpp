@@ -95,7 +95,7 @@ glm::vec3 pathPoint(const Baseline& baseline, float s)
 } // namespace
 
 TEST_CASE("crack: a plate across a 2 mm crack 5 mm deep with overhanging walls spans it, its rings at the "
-          "pitch and nothing of it inside the bone")
+          "pitch and nothing of it inside the bone, the crack a span and not a gap")
 {
     const test::PropertyBone bone = hardBone("crack_2mm");
     test::CrackedSphere crack;
@@ -123,6 +123,19 @@ TEST_CASE("crack: a plate across a 2 mm crack 5 mm deep with overhanging walls s
                 return from * to < 0.0f && std::abs(from) <= reach && std::abs(to) <= reach;
             });
             CHECK_MESSAGE(spanned, fit.spans.size() << " spans under the plate, none across the crack");
+            // The crack is no bone under the plate, its floor 5 mm down no gap:
+            // beside it the plate lies on the sphere, so the largest gap is small.
+            CHECK(fit.maxGapMm < 0.5f);
+            // A hole over the crack has no bone to hold its screw; one beside it does.
+            for (std::size_t h = 0; h < fit.rings.size(); ++h) {
+                const glm::vec3 hole = built.geometry.implant->rings[h].center;
+                CAPTURE(hole);
+                if (std::abs(hole.z) < 0.5f * crack.width) {
+                    CHECK_FALSE(fit.rings[h].onBone);
+                } else if (std::abs(hole.z) > 0.5f * (crack.width + plate.ringOuterDiameter)) {
+                    CHECK(fit.rings[h].onBone);
+                }
+            }
         }
     }
 }

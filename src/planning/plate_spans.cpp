@@ -13,20 +13,9 @@ namespace {
 // A crack's span reaches this far (mm along the path) beyond its rims.
 constexpr float kRimMargin = 0.25f;
 
-// The bone path's point at arc length s (linear between its points).
-glm::vec3 pathAt(const std::vector<BaselineSample>& path, float s)
+const std::vector<BaselineSample>& bonePath(const Baseline& baseline)
 {
-    const auto after = std::lower_bound(path.begin(), path.end(), s,
-                                        [](const BaselineSample& sample, float at) { return sample.s < at; });
-    if (after == path.begin()) {
-        return path.front().p;
-    }
-    if (after == path.end()) {
-        return path.back().p;
-    }
-    const BaselineSample& before = *(after - 1);
-    const float u = after->s > before.s ? (s - before.s) / (after->s - before.s) : 0.0f;
-    return glm::mix(before.p, after->p, u);
+    return baseline.trace.size() >= 2 ? baseline.trace : baseline.samples;
 }
 
 std::vector<Span> joined(std::vector<Span> spans, float join)
@@ -45,6 +34,22 @@ std::vector<Span> joined(std::vector<Span> spans, float join)
 
 } // namespace
 
+glm::vec3 bonePathPoint(const Baseline& baseline, float s)
+{
+    const std::vector<BaselineSample>& path = bonePath(baseline);
+    const auto after = std::lower_bound(path.begin(), path.end(), s,
+                                        [](const BaselineSample& sample, float at) { return sample.s < at; });
+    if (after == path.begin()) {
+        return path.front().p;
+    }
+    if (after == path.end()) {
+        return path.back().p;
+    }
+    const BaselineSample& before = *(after - 1);
+    const float u = after->s > before.s ? (s - before.s) / (after->s - before.s) : 0.0f;
+    return glm::mix(before.p, after->p, u);
+}
+
 std::vector<Span> spansUnder(const Baseline& baseline, const std::vector<CentrelinePoint>& centreline, float from,
                              float to, float depth, float widestMouth)
 {
@@ -54,15 +59,14 @@ std::vector<Span> spansUnder(const Baseline& baseline, const std::vector<Centrel
             spans.push_back(span);
         }
     }
-    const std::vector<BaselineSample>& path = baseline.trace.size() >= 2 ? baseline.trace : baseline.samples;
-    if (path.empty()) {
+    if (bonePath(baseline).empty()) {
         return spans;
     }
     // Each run of centreline points lifted off the path: a crevice across its
     // whole mouth when the mouth is narrow and the run deep somewhere (a crack:
     // its walls too steep for the plate), else only where it is deep (a broad
     // concavity bridged: what is not deep is bone under the plate, a gap).
-    const auto depthAt = [&](const CentrelinePoint& point) { return glm::distance(point.p, pathAt(path, point.s)); };
+    const auto depthAt = [&](const CentrelinePoint& point) { return glm::distance(point.p, bonePathPoint(baseline, point.s)); };
     for (std::size_t first = 0; first < centreline.size();) {
         if (centreline[first].onPath) {
             ++first;

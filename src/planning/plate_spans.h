@@ -11,6 +11,11 @@
 
 namespace platefit {
 
+// The point of the bone path under a plate (the baseline's trace, or its
+// samples when it has no trace) at arc length s, linear between its points;
+// the path's ends beyond them. The path has a point.
+glm::vec3 bonePathPoint(const Baseline& baseline, float s);
+
 // The baseline's spans and the crevices the centreline lies across, that
 // reach into [from, to]. A crevice is a run of centreline points lifted off
 // the path, more than `depth` above it somewhere: the whole run when its mouth

@@ -16,6 +16,7 @@
 #include "planning/plate_checks.h"
 #include "planning/plate_invariants.h"
 #include "planning/plate_property.h"
+#include "planning/plate_spans.h"
 #include "support/bone_depth.h"
 #include "support/hard_bones.h"
 
@@ -75,23 +76,6 @@ void checkPhysical(const PlateSpec& plate, const PlateGeometry& geometry)
     CHECK_MESSAGE(!own, (own ? own->first + ": " + own->second : ""));
 }
 
-// The bone path's point at arc length s (linear between its trace's points).
-glm::vec3 pathPoint(const Baseline& baseline, float s)
-{
-    const std::vector<BaselineSample>& path = baseline.trace.empty() ? baseline.samples : baseline.trace;
-    const auto after = std::lower_bound(path.begin(), path.end(), s,
-                                        [](const BaselineSample& sample, float at) { return sample.s < at; });
-    if (after == path.begin()) {
-        return path.front().p;
-    }
-    if (after == path.end()) {
-        return path.back().p;
-    }
-    const BaselineSample& before = *(after - 1);
-    const float t = after->s > before.s ? (s - before.s) / (after->s - before.s) : 0.0f;
-    return glm::mix(before.p, after->p, t);
-}
-
 } // namespace
 
 TEST_CASE("crack: a plate across a 2 mm crack 5 mm deep with overhanging walls spans it, its rings at the "
@@ -117,8 +101,8 @@ TEST_CASE("crack: a plate across a 2 mm crack 5 mm deep with overhanging walls s
             // crack's mouth and meets it again on the other, within 1.5 mm of the edges.
             const Fit& fit = *built.geometry.fit;
             const bool spanned = std::any_of(fit.spans.begin(), fit.spans.end(), [&](const Span& span) {
-                const float from = pathPoint(built.geometry.baseline, span.fromS).z,
-                            to = pathPoint(built.geometry.baseline, span.toS).z;
+                const float from = bonePathPoint(built.geometry.baseline, span.fromS).z,
+                            to = bonePathPoint(built.geometry.baseline, span.toS).z;
                 const float reach = 0.5f * crack.width + 1.5f;
                 return from * to < 0.0f && std::abs(from) <= reach && std::abs(to) <= reach;
             });

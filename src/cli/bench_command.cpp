@@ -33,8 +33,8 @@ median of each, in ms:
   load (read, clean, weld, normals), weld alone, subdivide, BVH build,
   baseline walk and cascade (longest plate), the original tool's brute-force
   cascade (every ray against every triangle near the centre, Möller–Trumbore,
-  no BVH), implant build for each plate (rings rested on the bone, bridges
-  raised clear of it), the check of the longest plate's invariants (one closed
+  no BVH), implant build for each plate (the chain of rings and bent bars
+  laid onto the bone), the check of the longest plate's invariants (one closed
   shell without self-intersection, pitch, reach, bends and bar lengths), the
   fit of the longest plate (gap map, bends, the bone
   under each hole and its screw), export of the longest plate to a

@@ -31,7 +31,8 @@ std::vector<UndersidePoint> undersidePoints(const PlateSpec& plate, const ChainO
         for (const float fraction : kFootprintRadii) {
             for (int k = 0; k < kFootprintPoints; ++k) {
                 const float angle = 6.2831853f * float(k) / float(kFootprintPoints);
-                const float along = fraction * radius * std::cos(angle), across = fraction * radius * std::sin(angle);
+                const float along = fraction * radius * std::cos(angle),
+                            across = fraction * radius * std::sin(angle);
                 points.push_back({ring.center + along * ring.direction + across * lateral, ring.normal,
                                   ring.sigma + along});
             }

@@ -71,7 +71,8 @@ float heightAcross(const Surface& surface, const Ray& ray, std::optional<Surface
         if (travelled >= kHighestRise) {
             return kHighestRise;
         }
-        hit = surface.pick({ray.origin + travelled * ray.direction, ray.direction, kStepPast, ray.tFar - travelled});
+        hit = surface.pick(
+            {ray.origin + travelled * ray.direction, ray.direction, kStepPast, ray.tFar - travelled});
     }
     return hit ? kHighestRise - (travelled + hit->distance) : -kHighestRise;
 }

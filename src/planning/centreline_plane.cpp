@@ -49,7 +49,8 @@ std::vector<glm::vec3> untwistedNormals(const std::vector<CentrelinePoint>& cent
     return normals;
 }
 
-template <class T> std::vector<T> field(const std::vector<CentrelinePoint>& points, T CentrelinePoint::*member)
+template <class T>
+std::vector<T> field(const std::vector<CentrelinePoint>& points, T CentrelinePoint::*member)
 {
     std::vector<T> values;
     values.reserve(points.size());
@@ -61,11 +62,12 @@ template <class T> std::vector<T> field(const std::vector<CentrelinePoint>& poin
 
 } // namespace
 
-CentrelinePlane::CentrelinePlane(const std::vector<CentrelinePoint>& centreline, float middle, float mapRadius)
+CentrelinePlane::CentrelinePlane(const std::vector<CentrelinePoint>& centreline, float middle,
+                                 float mapRadius)
     : m_centreline(centreline), m_normals(untwistedNormals(centreline, middle)),
       m_sigma(field(centreline, &CentrelinePoint::sigma)),
-      m_curve(developCurve(field(centreline, &CentrelinePoint::p), m_normals)), m_plane(m_curve.q, m_curve.nu, m_sigma),
-      m_map(mapCurve(mapRadius))
+      m_curve(developCurve(field(centreline, &CentrelinePoint::p), m_normals)),
+      m_plane(m_curve.q, m_curve.nu, m_sigma), m_map(mapCurve(mapRadius))
 {
 }
 
@@ -89,13 +91,13 @@ std::vector<CentrelinePlane::MapPoint> CentrelinePlane::mapCurve(float radius) c
             const auto blend = [&](const glm::vec3& fromA, const glm::vec3& fromB) {
                 return (1.0f - w) * fromA + w * fromB;
             };
-            map.push_back({point.x,
-                           blend(mapPoint(m_curve, piece.a, point.x), mapPoint(m_curve, piece.b, point.x)),
-                           unitOr(blend(mapVector(m_curve, piece.a, along), mapVector(m_curve, piece.b, along)), a.t),
-                           unitOr(blend(mapVector(m_curve, piece.a, point.normal),
-                                        mapVector(m_curve, piece.b, point.normal)),
-                                  a.n),
-                           unitOr(blend(a.boneNormal, b.boneNormal), a.boneNormal), glm::mix(a.sigma, b.sigma, w)});
+            map.push_back(
+                {point.x, blend(mapPoint(m_curve, piece.a, point.x), mapPoint(m_curve, piece.b, point.x)),
+                 unitOr(blend(mapVector(m_curve, piece.a, along), mapVector(m_curve, piece.b, along)), a.t),
+                 unitOr(blend(mapVector(m_curve, piece.a, point.normal),
+                              mapVector(m_curve, piece.b, point.normal)),
+                        a.n),
+                 unitOr(blend(a.boneNormal, b.boneNormal), a.boneNormal), glm::mix(a.sigma, b.sigma, w)});
         }
     }
     return map;
@@ -108,7 +110,8 @@ CentrelineFrame CentrelinePlane::frameNear(const glm::vec2& y) const
     for (std::size_t k = 0; k + 1 < m_map.size(); ++k) {
         const glm::vec2 ab = m_map[k + 1].q - m_map[k].q;
         const float length2 = glm::dot(ab, ab);
-        const float w = length2 > 0.0f ? std::clamp(glm::dot(y - m_map[k].q, ab) / length2, 0.0f, 1.0f) : 0.0f;
+        const float w =
+            length2 > 0.0f ? std::clamp(glm::dot(y - m_map[k].q, ab) / length2, 0.0f, 1.0f) : 0.0f;
         const float distance = glm::distance(y, m_map[k].q + w * ab);
         if (distance < nearest) {
             j = k;

@@ -84,7 +84,8 @@ RingTarget targetOf(const CentrelinePlane& plane, const ChainRing& link)
     const glm::vec3 bone = frame.boneNormal - glm::dot(frame.boneNormal, target.direction) * target.direction;
     const float resting = std::clamp(1.0f - std::abs(target.lift) / kRestingLift, 0.0f, 1.0f);
     target.normal =
-        glm::angleAxis(resting * signedAngle(flat, unitOr(bone, flat), target.direction), target.direction) * flat;
+        glm::angleAxis(resting * signedAngle(flat, unitOr(bone, flat), target.direction), target.direction) *
+        flat;
     return target;
 }
 
@@ -108,8 +109,8 @@ std::vector<PlateFrame> walkToward(const ChainLayout& layout, const ChainBar& ba
     const float inplane =
         std::clamp(signedAngle(across(bent.d, bent.n), across(heading, bent.n), bent.n), -room, room);
     const PlateFrame turned = walkBar(start, walked, s, inplane, 0.0f).back();
-    const float twist =
-        std::clamp(signedAngle(across(turned.n, turned.d), across(to.normal, turned.d), turned.d), -most, most);
+    const float twist = std::clamp(
+        signedAngle(across(turned.n, turned.d), across(to.normal, turned.d), turned.d), -most, most);
     return walkBar(start, walked, s, inplane, twist);
 }
 
@@ -130,7 +131,8 @@ ChainOnBone carry(const Chain& chain, const CentrelinePlane& plane, const ChainL
     placed.rings[first] = {targets[first].frame.mapPoint(chain.rings[first].centre), targets[first].normal,
                            targets[first].direction, 0.0f, 0.0f};
     const auto lay = [&](std::size_t bar, std::size_t from, std::size_t to, int side) {
-        std::vector<PlateFrame> walk = walkToward(layout, chain.bars[bar], bar, placed.rings[from], targets[to], side);
+        std::vector<PlateFrame> walk =
+            walkToward(layout, chain.bars[bar], bar, placed.rings[from], targets[to], side);
         const PlateFrame& end = walk.back();
         placed.rings[to] = {end.p + R * end.d, end.n, float(side) * end.d, 0.0f, 0.0f};
         if (side < 0) {
@@ -162,16 +164,16 @@ ChainOnBone carry(const Chain& chain, const CentrelinePlane& plane, const ChainL
         bar.atLimit = chain.atLimit[i] != 0;
         const float from = layout.middleSigma + layout.holeOffsets[i];
         const float to = layout.middleSigma + layout.holeOffsets[i + 1];
-        bar.boneTurnDeg =
-            glm::degrees(std::remainder(plane.headingAt(to) - plane.headingAt(from), 2.0f * glm::pi<float>()));
+        bar.boneTurnDeg = glm::degrees(
+            std::remainder(plane.headingAt(to) - plane.headingAt(from), 2.0f * glm::pi<float>()));
     }
     return placed;
 }
 
 } // namespace
 
-ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline, float middleSigma,
-                      const Surface* surface)
+ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline,
+                      float middleSigma, const Surface* surface)
 {
     const ChainLayout layout = chainLayout(plate, middleSigma);
     const CentrelinePlane plane(centreline, middleSigma, layout.followRadius);

@@ -34,10 +34,11 @@ struct BarFrame {
 };
 
 struct BarOnBone {
-    std::vector<BarFrame> frames; // strictly between its ports, an even number of pieces (its middle is a frame)
-    float bendDeg = 0.0f;         // how far it bends in the section plane (+ concave)
-    bool atLimit = false;         // bent as far as it may be
-    float boneTurnDeg = 0.0f;     // how far the centreline turns between where its rings belong (+ concave)
+    std::vector<BarFrame>
+        frames;               // strictly between its ports, an even number of pieces (its middle is a frame)
+    float bendDeg = 0.0f;     // how far it bends in the section plane (+ concave)
+    bool atLimit = false;     // bent as far as it may be
+    float boneTurnDeg = 0.0f; // how far the centreline turns between where its rings belong (+ concave)
 };
 
 struct ChainOnBone {
@@ -47,7 +48,7 @@ struct ChainOnBone {
 
 // The chain of `plate`, its hole pattern's centre at `middleSigma`, laid on the
 // centreline; given the bone, laid again where it still dips into it.
-ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline, float middleSigma,
-                      const Surface* surface);
+ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline,
+                      float middleSigma, const Surface* surface);
 
 } // namespace platefit

@@ -17,8 +17,8 @@
 
 #include "geometry/unit_vector.h"
 #include "planning/catalog_rings.h"
-#include "planning/plate_centreline.h"
 #include "planning/chain_on_bone.h"
+#include "planning/plate_centreline.h"
 
 namespace platefit {
 
@@ -171,20 +171,20 @@ BarFrame portEnd(const TriMesh& shell, const Section& section, const PlacedRing&
 
 // The bridge from one ring's +s port to the next one's -s port, along the bar
 // its chain laid.
-ImplantBridge planBridge(const PlateSpec& plate, const TriMesh& shell, const PlacedRing& from, const PlacedRing& to,
-                         const BarOnBone& bar)
+ImplantBridge planBridge(const PlateSpec& plate, const TriMesh& shell, const PlacedRing& from,
+                         const PlacedRing& to, const BarOnBone& bar)
 {
     const float reach = 0.5f * plate.ringOuterDiameter; // a port's distance from its ring's centre
-    ImplantBridge bridge{{portEnd(shell, *from.towardPlus, from, from.frame.sigma + reach)}, bar.atLimit,
-                         bar.boneTurnDeg};
+    ImplantBridge bridge{
+        {portEnd(shell, *from.towardPlus, from, from.frame.sigma + reach)}, bar.atLimit, bar.boneTurnDeg};
     bridge.frames.insert(bridge.frames.end(), bar.frames.begin(), bar.frames.end());
     bridge.frames.push_back(portEnd(shell, *to.towardMinus, to, to.frame.sigma - reach));
     return bridge;
 }
 
 // The bridge's sections into the shell, joined to the two rings' ports.
-void addBridge(const PlateSpec& plate, const ImplantBridge& bridge, const PlacedRing& from, const PlacedRing& to,
-               Implant& implant)
+void addBridge(const PlateSpec& plate, const ImplantBridge& bridge, const PlacedRing& from,
+               const PlacedRing& to, Implant& implant)
 {
     TriMesh& shell = implant.shell;
     Section previous = *from.towardPlus;
@@ -204,10 +204,9 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
                         const Surface* surface)
 {
     Implant implant;
-    implant.centreline = baseline.centreline.empty()
-                             ? closePath(baseline, plate.system.minBendRadius, surface,
-                                         0.5f * plate.ringOuterDiameter)
-                             : baseline.centreline;
+    implant.centreline = baseline.centreline.empty() ? closePath(baseline, plate.system.minBendRadius,
+                                                                 surface, 0.5f * plate.ringOuterDiameter)
+                                                     : baseline.centreline;
     const Expected<float> middle = checkBaseline(plate, baseline, implant.centreline);
     if (!middle) {
         return fail(middle.error());
@@ -258,8 +257,10 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
         addBridge(plate, implant.bridges[i], placed[i], placed[i + 1], implant);
     }
     // The hole pattern's middle: the middle ring, or the middle of the bridge between the middle two.
-    implant.middle = holes % 2 == 1 ? implant.rings[holes / 2].center
-                                    : implant.bridges[holes / 2 - 1].frames[implant.bridges[holes / 2 - 1].frames.size() / 2].p;
+    implant.middle =
+        holes % 2 == 1
+            ? implant.rings[holes / 2].center
+            : implant.bridges[holes / 2 - 1].frames[implant.bridges[holes / 2 - 1].frames.size() / 2].p;
     computeVertexNormals(implant.shell);
     return implant;
 }

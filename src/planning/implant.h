@@ -11,8 +11,8 @@
 #include "geometry/expected.h"
 #include "geometry/tri_mesh.h"
 #include "planning/baseline.h"
-#include "planning/chain_on_bone.h"
 #include "planning/catalog.h"
+#include "planning/chain_on_bone.h"
 
 namespace platefit {
 
@@ -45,7 +45,8 @@ struct Implant {
     std::vector<ImplantBridge> bridges; // bridges[i] joins rings[i] and rings[i + 1]
     std::vector<UndersideVertex> underside;
     std::vector<CentrelinePoint> centreline; // the one the plate is laid along
-    glm::vec3 middle{0.0f}; // the middle of the hole pattern on the underside: the plate's reach is measured from it
+    glm::vec3 middle{
+        0.0f}; // the middle of the hole pattern on the underside: the plate's reach is measured from it
 };
 
 // Fails (with the reason) when the baseline is incomplete or too short for the

@@ -80,8 +80,8 @@ std::vector<ClosingPiece> closeCurve(const std::vector<glm::vec2>& q, const std:
     return pieces;
 }
 
-std::vector<ClosingPoint> innerPoints(const std::vector<glm::vec2>& q, const ClosingPiece& piece, float radius,
-                                      float spacing)
+std::vector<ClosingPoint> innerPoints(const std::vector<glm::vec2>& q, const ClosingPiece& piece,
+                                      float radius, float spacing)
 {
     std::vector<ClosingPoint> points;
     const glm::vec2 qa = q[piece.a], qb = q[piece.b];

@@ -40,7 +40,7 @@ struct ClosingPoint {
     glm::vec2 normal{0.0f, 1.0f};
     float w = 0.0f;
 };
-std::vector<ClosingPoint> innerPoints(const std::vector<glm::vec2>& q, const ClosingPiece& piece, float radius,
-                                      float spacing);
+std::vector<ClosingPoint> innerPoints(const std::vector<glm::vec2>& q, const ClosingPiece& piece,
+                                      float radius, float spacing);
 
 } // namespace platefit

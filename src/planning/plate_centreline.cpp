@@ -67,21 +67,24 @@ glm::vec3 restingTurn(const Developed& d, std::size_t k, const glm::vec3& v)
 {
     const float tilt = d.rest[k].tilt;
     const glm::vec3 t = d.curve.t[k];
-    return std::cos(tilt) * v + std::sin(tilt) * glm::cross(t, v) + (1.0f - std::cos(tilt)) * glm::dot(t, v) * t;
+    return std::cos(tilt) * v + std::sin(tilt) * glm::cross(t, v) +
+           (1.0f - std::cos(tilt)) * glm::dot(t, v) * t;
 }
 
 CentrelinePoint onPath(const Developed& d, std::size_t k)
 {
-    return {d.points[k].p, restingTurn(d, k, d.curve.m[k]), d.curve.t[k], 0.0f, d.points[k].s,
-            d.rest[k].rise == 0.0f};
+    return {d.points[k].p, restingTurn(d, k, d.curve.m[k]), d.curve.t[k], 0.0f,
+            d.points[k].s, d.rest[k].rise == 0.0f};
 }
 
 // The piece's inner points, blended between the frames of its two ends.
-void appendPiece(const Developed& d, const ClosingPiece& piece, float radius, std::vector<CentrelinePoint>& out)
+void appendPiece(const Developed& d, const ClosingPiece& piece, float radius,
+                 std::vector<CentrelinePoint>& out)
 {
     for (const ClosingPoint& point : innerPoints(d.curve.q, piece, radius, kSpacing)) {
         const float w = point.w;
-        const glm::vec3 p = (1.0f - w) * mapPoint(d.curve, piece.a, point.x) + w * mapPoint(d.curve, piece.b, point.x);
+        const glm::vec3 p =
+            (1.0f - w) * mapPoint(d.curve, piece.a, point.x) + w * mapPoint(d.curve, piece.b, point.x);
         const glm::vec3 n =
             unitOr((1.0f - w) * restingTurn(d, piece.a, mapVector(d.curve, piece.a, point.normal)) +
                        w * restingTurn(d, piece.b, mapVector(d.curve, piece.b, point.normal)),

@@ -19,8 +19,8 @@ namespace platefit {
 // surface, the path is first lifted by the bone's rise beside it within
 // `halfWidth` (bone_envelope.h): the closing is of what the plate's underside
 // rests on across its width.
-std::vector<CentrelinePoint> closePath(const Baseline& baseline, float radius, const Surface* surface = nullptr,
-                                       float halfWidth = 0.0f);
+std::vector<CentrelinePoint> closePath(const Baseline& baseline, float radius,
+                                       const Surface* surface = nullptr, float halfWidth = 0.0f);
 
 // The centreline at arc length sigma, interpolated (clamped to its ends).
 CentrelinePoint centrelineAt(const std::vector<CentrelinePoint>& centreline, float sigma);

@@ -84,13 +84,17 @@ struct Step {
     ChainBar bar;
     float ringHalfLength = 0.0f;
 
-    glm::vec2 ringCentre() const { return bar.pointAt(bar.length) + ringHalfLength * unit2(bar.endHeading()); }
+    glm::vec2 ringCentre() const
+    {
+        return bar.pointAt(bar.length) + ringHalfLength * unit2(bar.endHeading());
+    }
 
     // The underside's points, kShapeSpacing apart on the bar and kRingSpacing on
     // the ring, until visit returns true.
     template <class Visit> void forEachPoint(Visit visit) const
     {
-        const int barPieces = bar.length > 0.0f ? std::max(2, 2 * int(std::ceil(0.5f * bar.length / kShapeSpacing))) : 0;
+        const int barPieces =
+            bar.length > 0.0f ? std::max(2, 2 * int(std::ceil(0.5f * bar.length / kShapeSpacing))) : 0;
         for (int k = 1; k <= barPieces; ++k) {
             if (visit(bar.pointAt(bar.length * float(k) / float(barPieces)))) {
                 return;
@@ -99,7 +103,8 @@ struct Step {
         const glm::vec2 end = bar.pointAt(bar.length);
         const int ringPieces = std::max(1, int(std::ceil(2.0f * ringHalfLength / kRingSpacing)));
         for (int k = 1; k <= ringPieces; ++k) {
-            if (visit(end + (2.0f * ringHalfLength * float(k) / float(ringPieces)) * unit2(bar.endHeading()))) {
+            if (visit(end +
+                      (2.0f * ringHalfLength * float(k) / float(ringPieces)) * unit2(bar.endHeading()))) {
                 return;
             }
         }
@@ -194,8 +199,8 @@ template <class F> float rootOf(F f, float lo, float hi)
 // plate system allows, and the whole bar no more than its limit.
 class BarLayer {
 public:
-    BarLayer(const Ground& ground, const ChainLayout& layout, std::size_t bar, int side, const ChainRing& from,
-             float above)
+    BarLayer(const Ground& ground, const ChainLayout& layout, std::size_t bar, int side,
+             const ChainRing& from, float above)
         : m_ground(ground), m_side(side), m_from(from), m_above(above), m_most(layout.maxBends[bar]),
           m_length(layout.barLengths[bar]), m_ends(std::min(0.25f * m_length, kEndArc)),
           m_bendRadius(layout.bendRadius), m_ringHalfLength(layout.ringHalfLength)
@@ -215,7 +220,8 @@ public:
         float b = rootOf([&](float x) { return height(at(x, 0.0f)); }, -m_most, m_most), d = 0.0f;
         // ...then the ring turned flush with the curve there, its centre kept on it.
         for (int round = 0; round < kFlushRounds; ++round) {
-            const std::optional<float> station = m_ground.follow.stationNear(at(b, d).ringCentre(), kNearReach);
+            const std::optional<float> station =
+                m_ground.follow.stationNear(at(b, d).ringCentre(), kNearReach);
             if (!station) {
                 break;
             }
@@ -280,7 +286,8 @@ private:
     // The most each arc turns.
     float arcMost(std::size_t k) const { return (k == 1 ? m_length - 2.0f * m_ends : m_ends) / m_bendRadius; }
 
-    // The middle arc's turn at total bend b: the bone's, within what leaves the ends able to make up the rest.
+    // The middle arc's turn at total bend b: the bone's, within what leaves the ends able to make up the
+    // rest.
     float middleTurn(float bend) const
     {
         const float ends = arcMost(0) + arcMost(2);
@@ -302,7 +309,8 @@ private:
         if (!station) {
             return 0.0f;
         }
-        const float middle = *station + float(m_side) * 0.5f * m_length, half = 0.5f * (m_length - 2.0f * m_ends);
+        const float middle = *station + float(m_side) * 0.5f * m_length,
+                    half = 0.5f * (m_length - 2.0f * m_ends);
         const float look = 0.5f * std::max(m_ends, 0.1f * m_length);
         const float turn = wrapped(m_ground.follow.chordHeading(middle + half, look) -
                                    m_ground.follow.chordHeading(middle - half, look));
@@ -315,8 +323,11 @@ private:
         const float middle = middleTurn(bend), rest = bend - middle;
         const float s = std::clamp(sPart, -sLimit(bend), sLimit(bend));
         const float side = float(m_side);
-        ChainBar bar{m_from.centre + m_ringHalfLength * unit2(out), out,
-                     {side * 0.5f * (rest + s), side * middle, side * 0.5f * (rest - s)}, m_length, m_ends};
+        ChainBar bar{m_from.centre + m_ringHalfLength * unit2(out),
+                     out,
+                     {side * 0.5f * (rest + s), side * middle, side * 0.5f * (rest - s)},
+                     m_length,
+                     m_ends};
         return {bar, m_ringHalfLength};
     }
 
@@ -324,7 +335,8 @@ private:
     // curve it follows; far from it, on the side its underside is of the bone.
     float height(const Step& step) const
     {
-        if (const std::optional<float> distance = m_ground.follow.signedDistance(step.ringCentre(), kNearReach)) {
+        if (const std::optional<float> distance =
+                m_ground.follow.signedDistance(step.ringCentre(), kNearReach)) {
             return *distance - m_above;
         }
         return clears(m_ground.bone, step) ? kNearReach : -kNearReach;
@@ -353,7 +365,12 @@ Chain drape(const Ground& ground, const ChainLayout& layout, std::size_t first, 
     std::vector<float> above(n, 0.0f); // how far each ring is aimed above the curve it follows
     Chain chain;
     for (int restart = 0;; ++restart) {
-        chain = Chain{std::vector<ChainRing>(n), std::vector<ChainBar>(n - 1), std::vector<char>(n - 1, 0), 0.0f, lift, std::nullopt};
+        chain = Chain{std::vector<ChainRing>(n),
+                      std::vector<ChainBar>(n - 1),
+                      std::vector<char>(n - 1, 0),
+                      0.0f,
+                      lift,
+                      std::nullopt};
         ChainRing& start = chain.rings[first];
         start = {ground.follow.pointAt(at) + lift * leftOf(unit2(heading)), heading + tilt};
         const ChainBar flat{start.centre - R * unit2(start.heading), start.heading, {}, 0.0f, 0.0f};
@@ -384,7 +401,8 @@ Chain drape(const Ground& ground, const ChainLayout& layout, std::size_t first, 
                 chain.penetration = std::max(chain.penetration, choice.depth);
                 // Laid toward -sigma: the same bar seen from its other end.
                 chain.bars[bar] = side > 0 ? laid : laid.reversed();
-                chain.rings[to] = {choice.step.ringCentre(), side > 0 ? laid.endHeading() : laid.endHeading() - kPi};
+                chain.rings[to] = {choice.step.ringCentre(),
+                                   side > 0 ? laid.endHeading() : laid.endHeading() - kPi};
                 if (chain.penetration > enough) {
                     return true;
                 }
@@ -413,7 +431,8 @@ float standOff(const PlaneCurve& bone, const Chain& chain)
 // kMostLift does. Clearing need not grow with the lift (lifted far, the chain
 // bends back down to the bone and meets the corner again), so lifts are tried
 // from the least, doubling, before the first that clears is narrowed down.
-std::optional<Chain> lowestClear(const Ground& ground, const ChainLayout& layout, std::size_t first, float tilt)
+std::optional<Chain> lowestClear(const Ground& ground, const ChainLayout& layout, std::size_t first,
+                                 float tilt)
 {
     float below = 0.0f;
     for (float lift = kLeastLift; lift <= kMostLift; lift *= 2.0f) {
@@ -487,7 +506,8 @@ Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, con
                std::optional<float> tilt)
 {
     PlaneCurve bone = runOn(PlaneCurve(curve.q, curve.nu, sigma), kRunOn, kShapeSpacing);
-    PlaneCurve follow = flatPieceMiddles(closedWith(bone, layout.followRadius, kShapeSpacing), layout.ringHalfLength);
+    PlaneCurve follow =
+        flatPieceMiddles(closedWith(bone, layout.followRadius, kShapeSpacing), layout.ringHalfLength);
     const Ground ground{std::move(bone), std::move(follow)};
     const std::size_t n = layout.holeOffsets.size();
     // The ring at the middle, or the one before the middle of an even plate.

@@ -70,7 +70,8 @@ struct Chain {
 // its rings (each `ringHalfLength` from its port) at least `shortestPitch`
 // apart, however its bend is spread along it (and however it turns in its
 // plane as well: a bar's turns all count toward it).
-float maxBarBend(float length, float minRadius, float radiusMargin, float ringHalfLength, float shortestPitch);
+float maxBarBend(float length, float minRadius, float radiusMargin, float ringHalfLength,
+                 float shortestPitch);
 
 // Lays the chain onto `curve` (a developed centreline: q its points, nu its
 // outward normals, to the left of +sigma), whose arc lengths are `sigma`.

@@ -41,10 +41,10 @@ struct RingFit {
 };
 
 struct BridgeFit {
-    float bendDeg = 0.0f;    // the angle between its two rings' normals
-    float inplaneDeg = 0.0f; // its rings' directions turned about the normal (markers dragged sideways)
-    float twistDeg = 0.0f;   // its rings turned about the plate's axis
-    bool atLimit = false;    // bent as far as the plate system allows: the bone bends more
+    float bendDeg = 0.0f;     // the angle between its two rings' normals
+    float inplaneDeg = 0.0f;  // its rings' directions turned about the normal (markers dragged sideways)
+    float twistDeg = 0.0f;    // its rings turned about the plate's axis
+    bool atLimit = false;     // bent as far as the plate system allows: the bone bends more
     float boneTurnDeg = 0.0f; // how far the bone turns between its rings (+ concave)
 };
 
@@ -75,7 +75,7 @@ struct Fit {
     float areaWithin15 = 0.0f;     // and within 1.5 mm
     std::vector<RingFit> rings;
     std::vector<BridgeFit> bridges;
-    std::vector<Span> spans;               // where no bone is under the plate, across its width (path arc length)
+    std::vector<Span> spans; // where no bone is under the plate, across its width (path arc length)
     std::optional<FractureSides> fracture; // for a plate across a fracture line
     Verdict verdict = Verdict::Fits;
     std::vector<std::string> reasons; // why it is not `fits`, worst first

@@ -50,8 +50,8 @@ glm::vec3 bonePathPoint(const Baseline& baseline, float s)
     return glm::mix(before.p, after->p, u);
 }
 
-std::vector<Span> spansUnder(const Baseline& baseline, const std::vector<CentrelinePoint>& centreline, float from,
-                             float to, float depth, float widestMouth)
+std::vector<Span> spansUnder(const Baseline& baseline, const std::vector<CentrelinePoint>& centreline,
+                             float from, float to, float depth, float widestMouth)
 {
     std::vector<Span> spans;
     for (const Span& span : baseline.spans) {
@@ -66,7 +66,9 @@ std::vector<Span> spansUnder(const Baseline& baseline, const std::vector<Centrel
     // whole mouth when the mouth is narrow and the run deep somewhere (a crack:
     // its walls too steep for the plate), else only where it is deep (a broad
     // concavity bridged: what is not deep is bone under the plate, a gap).
-    const auto depthAt = [&](const CentrelinePoint& point) { return glm::distance(point.p, bonePathPoint(baseline, point.s)); };
+    const auto depthAt = [&](const CentrelinePoint& point) {
+        return glm::distance(point.p, bonePathPoint(baseline, point.s));
+    };
     for (std::size_t first = 0; first < centreline.size();) {
         if (centreline[first].onPath) {
             ++first;

@@ -23,8 +23,8 @@ glm::vec3 bonePathPoint(const Baseline& baseline, float s);
 // an open suture, too narrow for the plate to enter), else the stretches of it
 // deeper than `depth` (a broad concavity the plate bridges: the bone beside
 // them is under the plate).
-std::vector<Span> spansUnder(const Baseline& baseline, const std::vector<CentrelinePoint>& centreline, float from,
-                             float to, float depth, float widestMouth);
+std::vector<Span> spansUnder(const Baseline& baseline, const std::vector<CentrelinePoint>& centreline,
+                             float from, float to, float depth, float widestMouth);
 
 // `spans` with the `stations` of points with no bone under them added: each run
 // of stations no farther apart than `join` is a stretch; touching stretches join.

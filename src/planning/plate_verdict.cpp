@@ -76,9 +76,10 @@ void holeRule(const Fit& fit, const FitThresholds&, std::vector<FitFinding>& fin
         const RingFit& hole = fit.rings[i];
         const std::string name = "hole " + std::to_string(i + 1);
         if (!hole.onBone) {
-            findings.push_back({Verdict::DoesNotFit, hole.boneBelow ? name + " stands " + number(hole.gapMm, " mm", 1) +
-                                                                          " off the bone"
-                                                                    : name + " has no bone under it"});
+            findings.push_back(
+                {Verdict::DoesNotFit, hole.boneBelow
+                                          ? name + " stands " + number(hole.gapMm, " mm", 1) + " off the bone"
+                                          : name + " has no bone under it"});
         } else if (!hole.screwMm) {
             findings.push_back({Verdict::Check, name + ": no screw fits in " +
                                                     number(hole.boneThicknessMm, " mm", 1) + " of bone"});
@@ -115,9 +116,9 @@ void followRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>&
         if (worst && fit.rings[*worst].gapMm > t.fitsMaxGap) {
             const float gap = fit.rings[*worst].gapMm;
             const float angle = 180.0f - std::min(180.0f, std::abs(turn));
-            const std::string bars = first == last ? "bar " + std::to_string(first + 1)
-                                                   : "bars " + std::to_string(first + 1) + "–" +
-                                                         std::to_string(last + 1);
+            const std::string bars =
+                first == last ? "bar " + std::to_string(first + 1)
+                              : "bars " + std::to_string(first + 1) + "–" + std::to_string(last + 1);
             findings.push_back({gap > t.holeMaxGap ? Verdict::DoesNotFit : Verdict::Check,
                                 bars + " cannot follow " + article(angle) + number(angle, "°", 0) +
                                     (turn > 0.0f ? " corner" : " edge") + ": " + number(gap, " mm", 1) +

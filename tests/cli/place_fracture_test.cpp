@@ -95,8 +95,8 @@ TEST_CASE("--across on a slot: centred on the line and the gap, perpendicular, t
 
     // The saved plan exported and reported: the plate is counted against its
     // line there too (the plan's lines are traced again on the bone).
-    const auto exported = runPlatefit({"export", "--plan", (folder / "plan.json").string(), "--json",
-                                       (folder / "export.json").string()});
+    const auto exported = runPlatefit(
+        {"export", "--plan", (folder / "plan.json").string(), "--json", (folder / "export.json").string()});
     REQUIRE_MESSAGE(exported.code == ExitOk, exported.err);
     CHECK_FALSE(contains(exported.err, "not among the plan's lines"));
     const nlohmann::json plates = readJson(folder / "export.json")["plates"];

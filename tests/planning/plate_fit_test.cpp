@@ -156,7 +156,8 @@ TEST_CASE("slab: every hole sees the slab's thickness and gets the longest screw
     }
 }
 
-TEST_CASE("90 degree box edge: the bars bend as far as they may, the plate stands off the side and does not fit")
+TEST_CASE(
+    "90 degree box edge: the bars bend as far as they may, the plate stands off the side and does not fit")
 {
     const auto box = test::surfaceOf(test::boxEdgeMesh(0.5f));
     const PlateGeometry geometry = place(*box, "M-4322", {-5.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f});
@@ -176,7 +177,9 @@ TEST_CASE("90 degree box edge: the bars bend as far as they may, the plate stand
     CHECK(geometry.fit->verdict == Verdict::DoesNotFit);
     const auto& reasons = geometry.fit->reasons;
     CHECK_MESSAGE(std::any_of(reasons.begin(), reasons.end(),
-                              [](const std::string& r) { return r.find("cannot follow a 90° edge") != std::string::npos; }),
+                              [](const std::string& r) {
+                                  return r.find("cannot follow a 90° edge") != std::string::npos;
+                              }),
                   reasons.front());
 }
 

@@ -42,7 +42,8 @@ TEST_CASE("a plate's report names every measure as the issue does")
     CHECK(report["method"] == "walk");
     CHECK(report["shift_mm"].get<float>() == doctest::Approx(geometry.shift));
     CHECK(report["baseline"].size() == geometry.baseline.samples.size());
-    CHECK(keysOf(report["timings_ms"]) == std::set<std::string>{"snap", "baseline", "implant", "invariants", "fit"});
+    CHECK(keysOf(report["timings_ms"]) ==
+          std::set<std::string>{"snap", "baseline", "implant", "invariants", "fit"});
     CHECK(report["timings_ms"]["fit"].get<double>() > 0.0);
 
     REQUIRE(report["rings"].size() == 4);

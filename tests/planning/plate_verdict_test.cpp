@@ -116,7 +116,8 @@ TEST_CASE("across a fracture line: screws in each fragment, and holes clear of t
     CHECK(judged(fine).reasons.size() == 2);
 }
 
-TEST_CASE("bars at their limit name the corner they cannot follow, only where the bone turns more than they bend")
+TEST_CASE(
+    "bars at their limit name the corner they cannot follow, only where the bone turns more than they bend")
 {
     // Bars 2 and 3 bent as far as they may (18° each), the bone turning 40° and
     // 30° concave under them, hole 3 standing 2.6 mm off it: they cannot follow

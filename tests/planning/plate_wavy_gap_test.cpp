@@ -47,7 +47,8 @@ Fit checkSpannedAcross(const TriMesh& bone, const test::ZigzagBand& band)
 {
     const auto cut = test::surfaceOf(test::withoutZigzag(bone, band, kRefineRadius, kFinestEdge));
     const PlannedPlate planned{"M-4320", band.centre, band.along, {}, BaselineMethod::Walk, 1.0f, true};
-    const PlateGeometry geometry = computePlate(*cut, test::builtinCatalog(), planned, PlateRequest{true, false});
+    const PlateGeometry geometry =
+        computePlate(*cut, test::builtinCatalog(), planned, PlateRequest{true, false});
     REQUIRE_MESSAGE(geometry.problem.empty(), geometry.problem);
     REQUIRE(geometry.implant);
     REQUIRE(geometry.fit);
@@ -134,7 +135,8 @@ TEST_CASE("an M-4320 across a zigzag gap through the sample CT's forehead fits, 
     checkFitsAcross(whole.mesh(), bandOnSampleFront(whole, 120.0f, 160.0f, {0.0f, 0.0f, 1.0f}));
 }
 
-TEST_CASE("across a zigzag gap through the sample CT's chin, the plate is 'check' for its bend alone, never a gap")
+TEST_CASE(
+    "across a zigzag gap through the sample CT's chin, the plate is 'check' for its bend alone, never a gap")
 {
     const auto bone = sampleBone();
     if (!bone) {
@@ -142,7 +144,8 @@ TEST_CASE("across a zigzag gap through the sample CT's chin, the plate is 'check
     }
     // The chin's front at the midline; the fracture runs down it, the plate across.
     const Surface& whole = *bone->surface;
-    const Fit fit = checkSpannedAcross(whole.mesh(), bandOnSampleFront(whole, 120.0f, 30.0f, {1.0f, 0.0f, 0.0f}));
+    const Fit fit =
+        checkSpannedAcross(whole.mesh(), bandOnSampleFront(whole, 120.0f, 30.0f, {1.0f, 0.0f, 0.0f}));
     CHECK(fit.verdict == Verdict::Check);
     REQUIRE_FALSE(fit.reasons.empty());
     for (const std::string& reason : fit.reasons) {

@@ -89,9 +89,11 @@ float longestEdge(const TriMesh& mesh, const glm::uvec3& t)
 // nothing was split.
 bool refineOnce(TriMesh& mesh, const glm::vec3& centre, float radius, float finest)
 {
-    std::map<std::uint64_t, std::uint32_t> split; // edge -> its midpoint (a std::map: the same mesh every run)
+    std::map<std::uint64_t, std::uint32_t>
+        split; // edge -> its midpoint (a std::map: the same mesh every run)
     const auto near = [&](const glm::uvec3& t) {
-        return std::min({glm::distance(mesh.positions[t.x], centre), glm::distance(mesh.positions[t.y], centre),
+        return std::min({glm::distance(mesh.positions[t.x], centre),
+                         glm::distance(mesh.positions[t.y], centre),
                          glm::distance(mesh.positions[t.z], centre)}) <= radius;
     };
     for (const glm::uvec3& t : mesh.triangles) {
@@ -163,7 +165,8 @@ float ZigzagBand::middleAt(float v) const { return amplitude * triangleWave(v / 
 
 float ZigzagBand::widthAt(float v) const
 {
-    return 0.5f * (narrowest + widest) + 0.5f * (widest - narrowest) * triangleWave((v - widthPhase) / widthPeriod);
+    return 0.5f * (narrowest + widest) +
+           0.5f * (widest - narrowest) * triangleWave((v - widthPhase) / widthPeriod);
 }
 
 bool ZigzagBand::contains(const glm::vec3& p, float inset) const
@@ -213,7 +216,8 @@ TriMesh withoutZigzag(const TriMesh& mesh, const ZigzagBand& band, float refineR
     for (const glm::uvec3& t : refined.triangles) {
         const glm::vec3 a = band.local(refined.positions[t.x]), b = band.local(refined.positions[t.y]),
                         c = band.local(refined.positions[t.z]);
-        const bool inDepth = std::min({a.z, b.z, c.z}) <= band.depth && std::max({a.z, b.z, c.z}) >= -band.depth;
+        const bool inDepth =
+            std::min({a.z, b.z, c.z}) <= band.depth && std::max({a.z, b.z, c.z}) >= -band.depth;
         const Polygon seen{{a.x, a.y}, {b.x, b.y}, {c.x, c.y}};
         const bool meets = inDepth && std::any_of(pieces.begin(), pieces.end(),
                                                   [&](const Polygon& piece) { return overlap(seen, piece); });

@@ -16,10 +16,11 @@ namespace platefit::test {
 struct ZigzagBand {
     glm::vec3 centre{0.0f}; // on the bone: the gap's middle under the plate's path
     glm::vec3 normal{0.0f, 0.0f, 1.0f};
-    glm::vec3 along{1.0f, 0.0f, 0.0f}; // unit, perpendicular to normal: the path runs across the band along it
-    float amplitude = 1.0f;            // the middle line swings u = +-amplitude
-    float period = 4.0f;               // and repeats every `period` mm of v
-    float narrowest = 2.0f;            // the width swings between these (mm)
+    glm::vec3 along{1.0f, 0.0f,
+                    0.0f};  // unit, perpendicular to normal: the path runs across the band along it
+    float amplitude = 1.0f; // the middle line swings u = +-amplitude
+    float period = 4.0f;    // and repeats every `period` mm of v
+    float narrowest = 2.0f; // the width swings between these (mm)
     float widest = 4.0f;
     float widthPeriod = 7.0f;
     float widthPhase = 0.0f;  // v of a mean width where it widens

@@ -1,13 +1,14 @@
 // FNV-1a 64 over a file, or over the names and bytes of the files a volume is read from.
 #include "planning/bone_hash.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <string_view>
 #include <vector>
 
+#include "geometry/file_io.h"
 #include "geometry/volume.h"
 
 namespace platefit {
@@ -24,19 +25,21 @@ public:
         }
     }
 
+    // Through the guarded reader: a FIFO or a device (/dev/zero) is refused, never read for ever.
     Status addFile(const std::filesystem::path& path)
     {
-        std::ifstream in(path, std::ios::binary);
+        Expected<InputFile> in = InputFile::open(path);
         if (!in) {
-            return fail("cannot hash '" + path.string() + "': the file cannot be opened");
+            return fail(in.error()); // "cannot read 'x': it is a device"
         }
         std::array<char, 1 << 16> buffer;
-        while (in) {
-            in.read(buffer.data(), buffer.size());
-            add(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
-        }
-        if (in.bad()) {
-            return fail("cannot hash '" + path.string() + "': reading failed");
+        for (std::uint64_t left = in->size(); left > 0;) {
+            const auto bytes = static_cast<std::size_t>(std::min<std::uint64_t>(left, buffer.size()));
+            if (!in->read(buffer.data(), bytes)) {
+                return fail("cannot hash " + quotedPath(path) + ": reading failed");
+            }
+            add(std::string_view(buffer.data(), bytes));
+            left -= bytes;
         }
         return Done{};
     }

@@ -204,3 +204,32 @@ TEST_CASE("defect 15: --out naming the plan's own bone is refused, both paths na
     CHECK(contains(run.err, "it is the bone surface"));
     CHECK(readAll(named) == before);
 }
+
+TEST_CASE("a bone that is a device or a FIFO is refused with exit 3, never read for ever (its hash too)")
+{
+    // The bone's hash is read beside the bone itself; both go through the
+    // guarded reader, so neither waits on /dev/zero's endless bytes or on a
+    // FIFO no one writes to.
+    const auto zero = runPlatefit(placeWords("/dev/zero", {}));
+    CHECK(zero.code == ExitBadInput);
+    CHECK(contains(zero.err, "cannot read '/dev/zero'"));
+
+    const auto folder = test::cliFolder("hostile_bone_fifo");
+    const auto fifo = folder / "bone.stl";
+    std::filesystem::remove(fifo);
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    const auto placed = runPlatefit(placeWords(fifo.string(), {}));
+    CHECK(placed.code == ExitBadInput);
+    CHECK(contains(placed.err, "cannot read '" + fifo.string() + "': it is a FIFO"));
+
+    // A plan whose bone is that FIFO.
+    Plan plan = loadPlan(spherePlan(folder)).value();
+    plan.meshPath = fifo;
+    const auto planPath = folder / "fifo_plan.json";
+    REQUIRE(savePlan(plan, planPath).ok());
+    const auto exported =
+        runPlatefit({"export", "--plan", planPath.string(), "--out", (folder / "out.stl").string()});
+    CHECK(exported.code == ExitBadInput);
+    CHECK(contains(exported.err, "it is a FIFO"));
+    CHECK(std::filesystem::is_fifo(fifo));
+}

@@ -2,10 +2,10 @@
 // program, or a user's plates.json used with the built-in rings.
 #include "planning/catalog.h"
 
-#include <fstream>
-#include <iterator>
 #include <numeric>
 
+#include "geometry/file_io.h"
+#include "geometry/limits.h"
 #include "planning/catalog_embedded.h"
 #include "planning/catalog_io.h"
 #include "planning/catalog_rings.h"
@@ -103,12 +103,12 @@ Expected<Catalog> Catalog::builtin()
 
 Expected<Catalog> Catalog::fromFile(const std::filesystem::path& path)
 {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-        return fail("cannot read plate catalog '" + path.string() + "': no such file or not readable");
+    // Through the guarded reader: a device or a FIFO is refused, a file past the JSON limit unread.
+    const Expected<std::string> text = readWholeFile(path, limits::kMaxJsonBytes);
+    if (!text) {
+        return fail("plate catalog: " + text.error());
     }
-    const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-    Expected<Contents> contents = readCatalog(text, path.string());
+    Expected<Contents> contents = readCatalog(*text, path.string());
     if (!contents) {
         return fail(contents.error());
     }

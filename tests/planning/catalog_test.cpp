@@ -177,3 +177,12 @@ TEST_CASE("broken ring OBJs are reported, not crashed on")
         CHECK_MESSAGE(ring.error().find(c.problem) != std::string::npos, ring.error());
     }
 }
+
+TEST_CASE("a catalog that is a device is refused unread, naming the file")
+{
+    // Read through the guarded reader: /dev/zero's bytes never end.
+    Expected<Catalog> device = Catalog::fromFile("/dev/zero");
+    REQUIRE_FALSE(device.ok());
+    CHECK_MESSAGE(device.error().find("plate catalog: cannot read '/dev/zero'") != std::string::npos,
+                  device.error());
+}

@@ -9,13 +9,14 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "geometry/text_case.h"
+
 namespace platefit {
 namespace {
 
 bool openable(const std::filesystem::path& path)
 {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    const std::string ext = lowercase(path.extension().string());
     for (const char* known :
          {".stl", ".obj", ".json", ".inr", ".dcm", ".nii", ".mhd", ".mha", ".nrrd", ".nhdr", ".gz"}) {
         if (ext == known) {

@@ -7,6 +7,7 @@
 
 #include "geometry/file_io.h"
 #include "geometry/mesh_io.h"
+#include "geometry/text_case.h"
 
 namespace platefit {
 
@@ -16,13 +17,6 @@ namespace {
 // range the file is most likely in other units.
 constexpr float kMinPlausibleDiagonal = 20.0f;
 constexpr float kMaxPlausibleDiagonal = 2000.0f;
-
-std::string lowerCase(std::string text)
-{
-    std::transform(text.begin(), text.end(), text.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return text;
-}
 
 std::string formatNumber(float value)
 {
@@ -107,7 +101,7 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
     if (!std::isfinite(options.scale) || options.scale <= 0.0f) {
         return fail(prefix + "the scale " + formatNumber(options.scale) + " is not a positive number");
     }
-    const std::string extension = lowerCase(path.extension().string());
+    const std::string extension = lowercase(path.extension().string());
     if (extension != ".stl" && extension != ".obj") {
         return fail(prefix + "unknown file type '" + extension + "' (expected .stl or .obj)");
     }

@@ -7,6 +7,7 @@
 
 #include "geometry/file_io.h"
 #include "geometry/limits.h"
+#include "geometry/text_case.h"
 #include "geometry/volume.h"
 #include "geometry/volume_io.h"
 

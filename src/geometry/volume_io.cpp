@@ -1,6 +1,7 @@
 // File reading, zlib inflation and text header parsing for the volume readers.
 #include "geometry/volume_io.h"
 #include "geometry/file_io.h"
+#include "geometry/text_case.h"
 
 #include <algorithm>
 #include <cctype>
@@ -205,14 +206,6 @@ std::string_view trim(std::string_view s)
 }
 
 } // namespace
-
-std::string lowercase(std::string_view text)
-{
-    std::string out(text);
-    std::transform(out.begin(), out.end(), out.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return out;
-}
 
 std::vector<HeaderField> parseHeaderFields(std::string_view text, char separator)
 {

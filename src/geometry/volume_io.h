@@ -104,8 +104,6 @@ std::optional<std::string> findField(const std::vector<HeaderField>& fields, std
 // Returns nothing when a word is not a number.
 std::optional<std::vector<double>> parseNumbers(std::string_view text);
 
-std::string lowercase(std::string_view text);
-
 // A volume file with a text header (NRRD, MetaImage), as its reader splits it:
 // the bytes, the header's fields, where data inside the file starts, and the
 // detached data file the header names instead (beside the header unless absolute).

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdio>
 
+#include "geometry/unit_vector.h"
 #include "planning/baseline_trace.h"
 #include "planning/plate_centreline.h"
 
@@ -26,12 +27,6 @@ glm::vec3 zeroAngleDirection(const glm::vec3& n)
         return across / length;
     }
     return glm::vec3(1.0f, 0.0f, 0.0f); // N is parallel to Z, so X is tangent
-}
-
-glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
-{
-    const float length = glm::length(v);
-    return length > 1e-12f && std::isfinite(length) ? v / length : fallback;
 }
 
 std::string formatMm(float value)

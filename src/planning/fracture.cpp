@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/unit_vector.h"
 #include "planning/baseline_trace.h"
 #include "planning/outer_pick.h"
 
@@ -18,12 +19,6 @@ using baseline_detail::PathPoint;
 
 // Drawn points closer than this are one (a double click ending the line).
 constexpr float kSamePoint = 1e-3f;
-
-glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
-{
-    const float length = glm::length(v);
-    return length > 1e-9f ? v / length : fallback;
-}
 
 // The walk from one drawn point to the next, as it heads for an edited
 // marker; empty when it cannot get there.

@@ -1,4 +1,5 @@
-// A direction from a vector that may be too short to have one.
+// Directions: from a vector that may be too short to have one, the part of a
+// vector across an axis, and the angle between two.
 #pragma once
 
 #include <cmath>
@@ -12,6 +13,18 @@ inline glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
 {
     const float length = glm::length(v);
     return length > 1e-9f && std::isfinite(length) ? v / length : fallback;
+}
+
+// The part of v perpendicular to the unit vector `axis`.
+inline glm::vec3 perpendicularTo(const glm::vec3& v, const glm::vec3& axis)
+{
+    return v - glm::dot(v, axis) * axis;
+}
+
+// The angle between a and b (radians, 0 to pi), accurate near 0 and pi alike.
+inline float angleBetween(const glm::vec3& a, const glm::vec3& b)
+{
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
 } // namespace platefit

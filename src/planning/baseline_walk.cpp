@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "geometry/unit_vector.h"
 #include "planning/baseline_trace.h"
 
 namespace platefit::baseline_detail {
@@ -40,8 +41,6 @@ struct WalkState {
     glm::vec3 d{0.0f};     // unit, tangent at p
     float s = 0.0f;
 };
-
-glm::vec3 tangential(const glm::vec3& v, const glm::vec3& n) { return v - glm::dot(v, n) * n; }
 
 // Where the chord a -> b crosses the crease between a's facet plane and b's:
 // the meeting point of the two planes and the plane through the chord along
@@ -98,7 +97,7 @@ public:
             state.p = hit->point;
             state.n = hit->normal;
             state.facet = m_surface.faceNormal(hit->triangle);
-            const glm::vec3 d = tangential(state.d, state.n);
+            const glm::vec3 d = perpendicularTo(state.d, state.n);
             if (glm::length(d) > 1e-6f) {
                 state.d = glm::normalize(d);
             }
@@ -121,7 +120,7 @@ public:
         const float pullLength = glm::length(pull);
         const bool atBoundary = pullLength > kMeasurablePull * length &&
                                 std::abs(glm::dot(pull, hit->normal)) < kMinPullAlongNormal * pullLength;
-        const glm::vec3 d = tangential(heading, hit->normal);
+        const glm::vec3 d = perpendicularTo(heading, hit->normal);
         if (!atBoundary && glm::length(d) < 1e-6f) {
             return StepResult::FoldsAway;
         }
@@ -197,14 +196,14 @@ std::optional<std::string> walkTo(Walker& walker, WalkState& state, const Edited
             state.p = target->point;
             state.n = target->normal;
             state.facet = surface.faceNormal(target->triangle);
-            const glm::vec3 d = tangential(distance > 0.0f ? toTarget / distance : state.d, state.n);
+            const glm::vec3 d = perpendicularTo(distance > 0.0f ? toTarget / distance : state.d, state.n);
             if (glm::length(d) > 1e-6f) {
                 state.d = glm::normalize(d);
             }
             points.push_back({state.p, state.n, state.s, true});
             return std::nullopt;
         }
-        const glm::vec3 heading = tangential(toTarget, state.n);
+        const glm::vec3 heading = perpendicularTo(toTarget, state.n);
         if (budget == 0 || glm::length(heading) < 1e-6f) {
             return std::string(label) + " cannot be reached along the surface";
         }

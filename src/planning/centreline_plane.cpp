@@ -34,7 +34,7 @@ std::vector<glm::vec3> untwistedNormals(const std::vector<CentrelinePoint>& cent
     lateral[start] = unitOr(glm::cross(centreline[start].t, centreline[start].n), glm::vec3(0, 1, 0));
     const auto carry = [&](std::size_t from, std::size_t to) {
         const glm::vec3 t = centreline[to].t, l = lateral[from];
-        lateral[to] = unitOr(l - glm::dot(l, t) * t, l);
+        lateral[to] = unitOr(perpendicularTo(l, t), l);
     };
     for (std::size_t j = start; j + 1 < n; ++j) {
         carry(j, j + 1);
@@ -126,9 +126,7 @@ CentrelineFrame CentrelinePlane::frameNear(const glm::vec2& y) const
     frame.foot = a.q + u * ab;
     frame.footPoint = glm::mix(a.p, b.p, u);
     frame.tangent = unitOr(b.p - a.p, a.t);
-    const auto across = [&](const glm::vec3& v) {
-        return unitOr(v - glm::dot(v, frame.tangent) * frame.tangent, v);
-    };
+    const auto across = [&](const glm::vec3& v) { return unitOr(perpendicularTo(v, frame.tangent), v); };
     frame.normal = across(glm::mix(a.n, b.n, u));
     frame.boneNormal = across(glm::mix(a.boneNormal, b.boneNormal, u));
     frame.sigma = glm::mix(a.sigma, b.sigma, u) + glm::dot(y - frame.foot, frame.along);

@@ -81,15 +81,13 @@ RingTarget targetOf(const CentrelinePlane& plane, const ChainRing& link)
     target.direction = unitOr(frame.mapVector(unit2(link.heading)), frame.tangent);
     const glm::vec3 flat = unitOr(frame.mapVector(leftOf(unit2(link.heading))), frame.normal);
     target.lift = glm::dot(link.centre - frame.foot, frame.up());
-    const glm::vec3 bone = frame.boneNormal - glm::dot(frame.boneNormal, target.direction) * target.direction;
+    const glm::vec3 bone = perpendicularTo(frame.boneNormal, target.direction);
     const float resting = std::clamp(1.0f - std::abs(target.lift) / kRestingLift, 0.0f, 1.0f);
     target.normal =
         glm::angleAxis(resting * signedAngle(flat, unitOr(bone, flat), target.direction), target.direction) *
         flat;
     return target;
 }
-
-glm::vec3 across(const glm::vec3& v, const glm::vec3& axis) { return v - glm::dot(v, axis) * axis; }
 
 // Walks bar `bar` (seen toward +sigma) from ring `from` toward ring `to`, turned
 // in its plane toward `to`'s heading on the bone and twisted toward its normal
@@ -106,11 +104,12 @@ std::vector<PlateFrame> walkToward(const ChainLayout& layout, const ChainBar& ba
     const float most = layout.maxBends[index], bend = std::abs(walked.bend());
     const float room = std::min(inplaneRoom(walked, layout.bendRadius),
                                 std::sqrt(std::max(0.0f, most * most - bend * bend)));
-    const float inplane =
-        std::clamp(signedAngle(across(bent.d, bent.n), across(heading, bent.n), bent.n), -room, room);
+    const float inplane = std::clamp(
+        signedAngle(perpendicularTo(bent.d, bent.n), perpendicularTo(heading, bent.n), bent.n), -room, room);
     const PlateFrame turned = walkBar(start, walked, s, inplane, 0.0f).back();
     const float twist = std::clamp(
-        signedAngle(across(turned.n, turned.d), across(to.normal, turned.d), turned.d), -most, most);
+        signedAngle(perpendicularTo(turned.n, turned.d), perpendicularTo(to.normal, turned.d), turned.d),
+        -most, most);
     return walkBar(start, walked, s, inplane, twist);
 }
 
@@ -127,7 +126,7 @@ ChainOnBone carry(const Chain& chain, const CentrelinePlane& plane, const ChainL
     for (const ChainRing& link : chain.rings) {
         targets.push_back(targetOf(plane, link));
     }
-    const std::size_t first = (n - 1) / 2;
+    const std::size_t first = firstLaidRing(n);
     placed.rings[first] = {targets[first].frame.mapPoint(chain.rings[first].centre), targets[first].normal,
                            targets[first].direction, 0.0f, 0.0f};
     const auto lay = [&](std::size_t bar, std::size_t from, std::size_t to, int side) {

@@ -9,6 +9,8 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "geometry/unit_vector.h"
+
 namespace platefit {
 
 namespace {
@@ -41,7 +43,7 @@ std::vector<PlateFrame> walkBar(const PlateFrame& start, const ChainBar& bar, fl
             const glm::vec3 n = glm::normalize(turn * at.n);
             at.p += step * glm::normalize(at.d + d);
             at.d = d;
-            at.n = glm::normalize(n - glm::dot(n, d) * d);
+            at.n = glm::normalize(perpendicularTo(n, d));
             frames.push_back(at);
         }
     }

@@ -102,9 +102,8 @@ void finish(std::vector<CentrelinePoint>& points)
     for (std::size_t j = 0; j < n; ++j) {
         const glm::vec3 chord = points[std::min(j + 1, n - 1)].p - points[j == 0 ? 0 : j - 1].p;
         const glm::vec3 normal = points[j].n;
-        points[j].t =
-            unitOr(chord - glm::dot(chord, normal) * normal, j > 0 ? points[j - 1].t : glm::vec3(1, 0, 0));
-        points[j].n = unitOr(normal - glm::dot(normal, points[j].t) * points[j].t, normal);
+        points[j].t = unitOr(perpendicularTo(chord, normal), j > 0 ? points[j - 1].t : glm::vec3(1, 0, 0));
+        points[j].n = unitOr(perpendicularTo(normal, points[j].t), normal);
         points[j].sigma = j == 0 ? 0.0f : points[j - 1].sigma + glm::distance(points[j - 1].p, points[j].p);
     }
     const float zero = sigmaOfS(points, 0.0f);
@@ -178,7 +177,7 @@ CentrelinePoint centrelineAt(const std::vector<CentrelinePoint>& centreline, flo
     point.p = glm::mix(a.p, b.p, u);
     point.t = unitOr(glm::mix(a.t, b.t, u), a.t);
     point.n = glm::mix(a.n, b.n, u);
-    point.n = unitOr(point.n - glm::dot(point.n, point.t) * point.t, a.n);
+    point.n = unitOr(perpendicularTo(point.n, point.t), a.n);
     point.sigma = glm::mix(a.sigma, b.sigma, u);
     point.s = glm::mix(a.s, b.s, u);
     point.onPath = a.onPath && b.onPath;

@@ -509,9 +509,7 @@ Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, con
     PlaneCurve follow =
         flatPieceMiddles(closedWith(bone, layout.followRadius, kShapeSpacing), layout.ringHalfLength);
     const Ground ground{std::move(bone), std::move(follow)};
-    const std::size_t n = layout.holeOffsets.size();
-    // The ring at the middle, or the one before the middle of an even plate.
-    const std::size_t first = (n - 1) / 2;
+    const std::size_t first = firstLaidRing(layout.holeOffsets.size());
     Chain laid = drape(ground, layout, first, 0.0f, 0.0f);
     if (laid.penetration <= kTouching) {
         return laid;

@@ -73,6 +73,10 @@ struct Chain {
 float maxBarBend(float length, float minRadius, float radiusMargin, float ringHalfLength,
                  float shortestPitch);
 
+// The ring the chain is laid from, the others from it outward: the middle one,
+// or the one before the middle of an even plate (of `rings`, at least one).
+inline std::size_t firstLaidRing(std::size_t rings) { return (rings - 1) / 2; }
+
 // Lays the chain onto `curve` (a developed centreline: q its points, nu its
 // outward normals, to the left of +sigma), whose arc lengths are `sigma`.
 // Where it cannot follow the curve, the first ring's tilts are searched for

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/unit_vector.h"
 #include "planning/fracture_plates.h"
 #include "planning/plate_centreline.h"
 #include "planning/plate_spans.h"
@@ -181,21 +182,16 @@ RingFit measureHole(const FitInputs& in, const ImplantRing& ring)
     return hole;
 }
 
-float degreesBetween(const glm::vec3& a, const glm::vec3& b)
-{
-    return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
-}
-
-glm::vec3 without(const glm::vec3& v, const glm::vec3& axis) { return v - glm::dot(v, axis) * axis; }
+float degreesBetween(const glm::vec3& a, const glm::vec3& b) { return glm::degrees(angleBetween(a, b)); }
 
 BridgeFit measureBridge(const ImplantRing& a, const ImplantRing& b)
 {
     const glm::vec3 normal = glm::normalize(a.normal + b.normal);
     const glm::vec3 along = glm::normalize(a.direction + b.direction);
     return {degreesBetween(a.normal, b.normal),
-            degreesBetween(without(a.direction, normal), without(b.direction, normal)),
-            degreesBetween(without(glm::cross(a.direction, a.normal), along),
-                           without(glm::cross(b.direction, b.normal), along))};
+            degreesBetween(perpendicularTo(a.direction, normal), perpendicularTo(b.direction, normal)),
+            degreesBetween(perpendicularTo(glm::cross(a.direction, a.normal), along),
+                           perpendicularTo(glm::cross(b.direction, b.normal), along))};
 }
 
 } // namespace

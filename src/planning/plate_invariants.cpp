@@ -11,6 +11,7 @@
 #include "geometry/mesh_topology.h"
 #include "geometry/rigid_copies.h"
 #include "geometry/self_intersection.h"
+#include "geometry/unit_vector.h"
 
 namespace platefit {
 
@@ -246,11 +247,6 @@ std::vector<Tangent> barTangents(const std::vector<BarFrame>& frames, const std:
     }
     tangents.push_back({length, glm::normalize(frames.back().t)});
     return tangents;
-}
-
-float angleBetween(const glm::vec3& a, const glm::vec3& b)
-{
-    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
 std::optional<InvariantBreak> checkBend(const PlateSpec& plate, const Implant& implant)

@@ -22,7 +22,7 @@ DevelopedCurve developCurve(const std::vector<glm::vec3>& points, const std::vec
     for (std::size_t j = 0; j < n; ++j) {
         const glm::vec3 nj = normals[j];
         const glm::vec3 chord = points[std::min(j + 1, n - 1)] - points[j == 0 ? 0 : j - 1];
-        d.t[j] = unitOr(chord - glm::dot(chord, nj) * nj, j > 0 ? d.t[j - 1] : glm::vec3(1, 0, 0));
+        d.t[j] = unitOr(perpendicularTo(chord, nj), j > 0 ? d.t[j - 1] : glm::vec3(1, 0, 0));
         lateral[j] = unitOr(glm::cross(d.t[j], nj), glm::vec3(0, 1, 0));
         d.m[j] = glm::cross(lateral[j], d.t[j]);
     }
@@ -31,8 +31,8 @@ DevelopedCurve developCurve(const std::vector<glm::vec3>& points, const std::vec
     for (std::size_t j = 1; j + 1 < n; ++j) {
         const glm::vec3 L = lateral[j];
         glm::vec3 a = points[j] - points[j - 1], b = points[j + 1] - points[j];
-        a -= glm::dot(a, L) * L;
-        b -= glm::dot(b, L) * L;
+        a = perpendicularTo(a, L);
+        b = perpendicularTo(b, L);
         const float turn = glm::length(a) > 1e-9f && glm::length(b) > 1e-9f
                                ? std::atan2(glm::dot(glm::cross(a, b), L), glm::dot(a, b))
                                : 0.0f;

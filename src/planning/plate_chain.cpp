@@ -365,12 +365,8 @@ Chain drape(const Ground& ground, const ChainLayout& layout, std::size_t first, 
     std::vector<float> above(n, 0.0f); // how far each ring is aimed above the curve it follows
     Chain chain;
     for (int restart = 0;; ++restart) {
-        chain = Chain{std::vector<ChainRing>(n),
-                      std::vector<ChainBar>(n - 1),
-                      std::vector<char>(n - 1, 0),
-                      0.0f,
-                      lift,
-                      std::nullopt};
+        chain = Chain{std::vector<ChainRing>(n), std::vector<ChainBar>(n - 1), std::vector<char>(n - 1, 0),
+                      0.0f, std::nullopt};
         ChainRing& start = chain.rings[first];
         start = {ground.follow.pointAt(at) + lift * leftOf(unit2(heading)), heading + tilt};
         const ChainBar flat{start.centre - R * unit2(start.heading), start.heading, {}, 0.0f, 0.0f};

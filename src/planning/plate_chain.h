@@ -59,7 +59,6 @@ struct Chain {
     std::vector<ChainBar> bars; // bars[i] from rings[i]'s port toward +sigma to rings[i + 1]'s
     std::vector<char> atLimit;  // the bar is bent as far as it may be
     float penetration = 0.0f;   // how far the chain goes through the curve (0 when clear of it)
-    float lift = 0.0f;          // how far the first ring laid stands off the curve it follows
     // How far the first ring was tilted to clear a bone the chain cannot
     // follow (empty: it follows it untilted).
     std::optional<float> tilt;

@@ -56,16 +56,6 @@ include(third_party/sample_data.cmake)
 # Our own build step: shaders and ring meshes embedded into the binary.
 include(cmake/embed_files.cmake)
 
-# Every room's sources are picked up by folder so adding a file needs no edit here.
-function(platefit_sources out_var)
-  set(files)
-  foreach(dir IN LISTS ARGN)
-    file(GLOB found CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
-    list(APPEND files ${found})
-  endforeach()
-  set(${out_var} ${files} PARENT_SCOPE)
-endfunction()
-
 add_subdirectory(src)
 add_subdirectory(rings/generator)
 

@@ -1,33 +1,94 @@
-# One library per layer (DESIGN.md, "Layers"). Each sees the headers of, and
-# links, only its own layer and the layers above it: a layer's include root
-# (build/layers/<layer>) holds just a link to its own folder, so an #include
-# across a forbidden boundary fails to build.
-function(platefit_layer target layer)
-  set(root ${CMAKE_BINARY_DIR}/layers/${layer})
-  if(NOT EXISTS ${root}/${layer})
-    file(MAKE_DIRECTORY ${root})
-    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${layer} ${root}/${layer} SYMBOLIC)
+# One library per room (docs/architecture.md). A room sees the public headers
+# of the rooms it links, and its own internal ones:
+# - its public include root (build/rooms/<room>/) holds a link to each header
+#   directly in its folder, so an #include of a room it does not link, or of
+#   another room's detail/ header, fails to build;
+# - its private include root (build/rooms-private/<room>/) links its whole
+#   folder, detail/ included, for its own sources (and the tests).
+# platefit_room(<target> <folder> [PARTS <sub-folder>...]): PARTS are
+# sub-folders of the same library (each with public headers and detail/).
+function(platefit_room target folder)
+  cmake_parse_arguments(PARSE_ARGV 2 room "" "" "PARTS")
+  string(REPLACE "/" "_" key ${folder})
+  set(public_root ${CMAKE_BINARY_DIR}/rooms/${key})
+  set(private_root ${CMAKE_BINARY_DIR}/rooms-private/${key})
+  file(REMOVE_RECURSE ${public_root})
+  get_filename_component(parent ${folder} DIRECTORY)
+  if(NOT EXISTS ${private_root}/${folder})
+    file(MAKE_DIRECTORY ${private_root}/${parent})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${private_root}/${folder} SYMBOLIC)
   endif()
-  platefit_sources(sources src/${layer})
+  set(sources)
+  foreach(part IN ITEMS . ${room_PARTS})
+    set(dir ${folder}/${part})
+    file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.h)
+    file(MAKE_DIRECTORY ${public_root}/${dir})
+    foreach(header IN LISTS headers)
+      get_filename_component(name ${header} NAME)
+      file(CREATE_LINK ${header} ${public_root}/${dir}/${name} SYMBOLIC)
+    endforeach()
+    file(GLOB found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
   add_library(${target} STATIC ${sources})
-  target_include_directories(${target} PUBLIC ${root})
+  target_include_directories(${target} PUBLIC ${public_root} PRIVATE ${private_root})
   target_compile_options(${target} PRIVATE ${PLATEFIT_WARNINGS})
+  set_property(GLOBAL APPEND PROPERTY platefit_private_roots ${private_root})
 endfunction()
 
-# geometry: meshes, mesh and volume files, isosurfaces (GLM, tinyobjloader, zlib, GDCM).
-platefit_layer(platefit_geometry geometry)
-target_include_directories(platefit_geometry SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
-target_link_libraries(platefit_geometry PUBLIC glm::glm Threads::Threads
-                      PRIVATE tinyobjloader::tinyobjloader ZLIB::ZLIB gdcmMSFF)
+# core: errors as values, limits, guarded file reads and atomic writes, thread
+# helpers, the stopwatch, text helpers. No geometry.
+platefit_room(platefit_core core)
+target_link_libraries(platefit_core PUBLIC Threads::Threads)
 
-# planning: the bone, the catalog, baselines, implants, plans (Embree, nlohmann-json).
-platefit_layer(platefit_planning planning)
-target_link_libraries(platefit_planning PUBLIC platefit_geometry embree nlohmann_json::nlohmann_json)
+# mesh: TriMesh, welding, topology, subdivision, STL and OBJ (GLM, tinyobjloader).
+platefit_room(platefit_mesh mesh)
+target_link_libraries(platefit_mesh PUBLIC platefit_core glm::glm PRIVATE tinyobjloader::tinyobjloader)
+
+# volume: CT volumes, their five readers, the isosurface (zlib, GDCM).
+platefit_room(platefit_volume volume)
+target_include_directories(platefit_volume SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
+target_link_libraries(platefit_volume PUBLIC platefit_mesh PRIVATE ZLIB::ZLIB gdcmMSFF)
+
+# planning's rooms, in their order (each links only those before it):
+# bone, catalog < plate < fit < plan < fracture < pipeline.
+# bone: the surface and its BVH (the only user of Embree), the bone's hash, picks.
+platefit_room(platefit_bone planning/bone)
+target_link_libraries(platefit_bone PUBLIC platefit_volume PRIVATE embree)
+
+# catalog: plates, rings and system settings (nlohmann-json; rings/ embedded).
+platefit_room(platefit_catalog planning/catalog)
+target_link_libraries(platefit_catalog PUBLIC platefit_mesh PRIVATE nlohmann_json::nlohmann_json)
 file(GLOB ring_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rings/*.obj ${CMAKE_SOURCE_DIR}/rings/*.json)
-platefit_embed(platefit_planning rings ${ring_files})
+platefit_embed(platefit_catalog rings ${ring_files})
+
+# plate: the path on the bone, the centreline, the chain of rings and bars, the
+# implant and its invariants; lines traced on the bone.
+platefit_room(platefit_plate planning/plate)
+target_link_libraries(platefit_plate PUBLIC platefit_bone platefit_catalog)
+
+# fit: gaps, spans, bends, screws, the verdict; holes on each side of a line.
+platefit_room(platefit_fit planning/fit)
+target_link_libraries(platefit_fit PUBLIC platefit_plate)
+
+# plan: the plan file and its frame (nlohmann-json).
+platefit_room(platefit_plan planning/plan)
+target_link_libraries(platefit_plan PUBLIC platefit_plate nlohmann_json::nlohmann_json)
+
+# fracture: the plan's lines on the bone, plates across them.
+platefit_room(platefit_fracture planning/fracture)
+target_link_libraries(platefit_fracture PUBLIC platefit_plan platefit_fit)
+
+# pipeline: building plates (in order, in parallel), export, report data.
+platefit_room(platefit_pipeline planning/pipeline)
+target_link_libraries(platefit_pipeline PUBLIC platefit_fracture)
+
+# What the layers above planning link: all of planning.
+add_library(platefit_planning INTERFACE)
+target_link_libraries(platefit_planning INTERFACE platefit_pipeline)
 
 # render: OpenGL 3.3 core into whatever context is current; no window, no UI.
-platefit_layer(platefit_render render)
+platefit_room(platefit_render render)
 target_link_libraries(platefit_render PUBLIC platefit_planning platefit_glad)
 # Debian's libstb.so already holds stb_image_write's implementation; meshoptimizer
 # prepares meshes for drawing (vertex-cache order, the moving view's proxy).
@@ -36,12 +97,12 @@ file(GLOB shader_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
      ${CMAKE_SOURCE_DIR}/shaders/*.frag)
 platefit_embed(platefit_render shaders ${shader_files})
 
-# cli: the headless subcommands.
-platefit_layer(platefit_cli cli)
+# cli: the headless subcommands; bench/ holds the benchmarks.
+platefit_room(platefit_cli cli PARTS bench)
 target_link_libraries(platefit_cli PUBLIC platefit_planning)
 
 # app: the viewer window (GLFW + Dear ImGui), its input and its workers.
-platefit_layer(platefit_app app)
+platefit_room(platefit_app app)
 target_link_libraries(platefit_app PUBLIC platefit_render platefit_imgui glfw Threads::Threads)
 # GL comes from glad; GLFW must not include the system's gl.h.
 target_compile_definitions(platefit_app PRIVATE GLFW_INCLUDE_NONE)
@@ -49,7 +110,7 @@ target_compile_definitions(platefit_app PRIVATE GLFW_INCLUDE_NONE)
 # report: the surgeon's report of a plan (Markdown, a picture of each plate). A
 # headless subcommand that draws: it uses cli (options, messages) and render,
 # with an EGL context of its own; main adds it to the CLI's subcommand table.
-platefit_layer(platefit_report report)
+platefit_room(platefit_report report)
 target_link_libraries(platefit_report PUBLIC platefit_cli platefit_render PRIVATE PkgConfig::EGL)
 target_compile_definitions(platefit_report PRIVATE PLATEFIT_VERSION="${PROJECT_VERSION}")
 

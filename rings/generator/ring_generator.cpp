@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "planning/catalog_rings.h"
+#include "planning/catalog/catalog_rings.h"
 
 using namespace platefit;
 

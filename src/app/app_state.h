@@ -13,12 +13,12 @@
 #include <vector>
 
 #include "app/implant_worker.h"
-#include "geometry/expected.h"
-#include "planning/bone.h"
-#include "planning/export_plates.h"
-#include "planning/fracture.h"
-#include "planning/plan.h"
-#include "planning/plate_pipeline.h"
+#include "core/expected.h"
+#include "planning/bone/bone.h"
+#include "planning/pipeline/export_plates.h"
+#include "planning/pipeline/plate_pipeline.h"
+#include "planning/plan/plan.h"
+#include "planning/plate/fracture.h"
 
 namespace platefit {
 

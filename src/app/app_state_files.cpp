@@ -4,9 +4,9 @@
 
 #include "app/app_state.h"
 
-#include "planning/export_plates.h"
-#include "planning/fracture_plates.h"
-#include "planning/plan_frame.h"
+#include "planning/fracture/fracture_plates.h"
+#include "planning/pipeline/export_plates.h"
+#include "planning/plan/plan_frame.h"
 
 namespace platefit {
 Plan AppState::toPlan() const

@@ -6,8 +6,8 @@
 
 #include "app/app_state.h"
 
-#include "geometry/limits.h"
-#include "planning/fracture_plates.h"
+#include "core/limits.h"
+#include "planning/fracture/fracture_plates.h"
 
 namespace platefit {
 

@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <optional>
 
-#include "geometry/expected.h"
-#include "planning/plan.h"
+#include "core/expected.h"
+#include "planning/plan/plan.h"
 
 namespace platefit {
 

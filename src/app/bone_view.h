@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "app/revision_worker.h"
-#include "geometry/expected.h"
+#include "core/expected.h"
 #include "render/display_mesh.h"
 #include "render/gpu_mesh.h"
 

@@ -9,7 +9,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "geometry/text_case.h"
+#include "core/text_case.h"
 
 namespace platefit {
 namespace {

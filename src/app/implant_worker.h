@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "app/revision_worker.h"
-#include "planning/catalog.h"
-#include "planning/plate_pipeline.h"
-#include "planning/surface.h"
+#include "planning/bone/surface.h"
+#include "planning/catalog/catalog.h"
+#include "planning/pipeline/plate_pipeline.h"
 
 namespace platefit {
 

@@ -4,7 +4,7 @@
 
 #include <imgui.h>
 
-#include "planning/catalog.h"
+#include "planning/catalog/catalog.h"
 
 namespace platefit {
 

@@ -3,7 +3,7 @@
 
 #include <imgui.h>
 
-#include "planning/plate_fit.h"
+#include "planning/fit/plate_fit.h"
 
 namespace platefit {
 

@@ -14,7 +14,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/viewer_app.h"
-#include "planning/exit_codes.h"
+#include "planning/pipeline/exit_codes.h"
 #include "render/gl_loader.h"
 
 namespace platefit {

@@ -2,7 +2,7 @@
 // the controls, apply the mouse, draw the scene. Files are opened here so a bad
 // one only ever produces a message.
 #include "app/viewer_app.h"
-#include "geometry/file_io.h"
+#include "core/file_io.h"
 
 #include <chrono>
 #include <cstdio>

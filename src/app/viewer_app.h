@@ -27,7 +27,7 @@
 #include "app/implant_worker.h"
 #include "app/viewer_options.h"
 #include "app/volume_threshold.h"
-#include "planning/outer_pick.h"
+#include "planning/bone/outer_pick.h"
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_target.h"

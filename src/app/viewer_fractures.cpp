@@ -10,7 +10,7 @@
 
 #include "app/ui_section.h"
 #include "app/viewer_app.h"
-#include "geometry/limits.h"
+#include "core/limits.h"
 
 namespace platefit {
 namespace {

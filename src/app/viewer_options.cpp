@@ -1,7 +1,7 @@
 // Parsing the viewer's command line; every mistake gets a message naming the option.
 #include "app/viewer_options.h"
 
-#include "planning/bone.h"
+#include "planning/bone/bone.h"
 
 #include <charconv>
 #include <cmath>

@@ -10,8 +10,8 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/expected.h"
-#include "planning/bone.h"
+#include "core/expected.h"
+#include "planning/bone/bone.h"
 
 namespace platefit {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/revision_worker.h"
-#include "planning/bone.h"
+#include "planning/bone/bone.h"
 
 namespace platefit {
 

@@ -13,7 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "app/volume_surfaces.h"
-#include "planning/bone.h"
+#include "planning/bone/bone.h"
 
 namespace platefit {
 

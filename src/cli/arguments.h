@@ -12,8 +12,8 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/expected.h"
-#include "geometry/limits.h"
+#include "core/expected.h"
+#include "core/limits.h"
 
 namespace platefit {
 

@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "cli/commands.h"
-#include "planning/exit_codes.h"
+#include "planning/pipeline/exit_codes.h"
 
 namespace platefit {
 

@@ -8,8 +8,8 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/input_surface.h"
-#include "geometry/mesh_topology.h"
-#include "geometry/stopwatch.h"
+#include "core/stopwatch.h"
+#include "mesh/mesh_topology.h"
 
 namespace platefit {
 

@@ -8,8 +8,8 @@
 #include "cli/commands.h"
 #include "cli/json_output.h"
 #include "cli/plan_input.h"
-#include "planning/export_plates.h"
-#include "planning/plate_report.h"
+#include "planning/pipeline/export_plates.h"
+#include "planning/pipeline/plate_report.h"
 
 namespace platefit {
 

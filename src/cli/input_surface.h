@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cli/arguments.h"
-#include "planning/bone.h"
+#include "planning/bone/bone.h"
 
 namespace platefit {
 

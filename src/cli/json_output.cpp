@@ -1,7 +1,7 @@
 // Writing a subcommand's JSON, indented by two spaces.
 #include "cli/json_output.h"
 
-#include "geometry/file_io.h"
+#include "core/file_io.h"
 
 namespace platefit {
 

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "geometry/expected.h"
+#include "core/expected.h"
 
 namespace platefit {
 

@@ -11,12 +11,12 @@
 #include "cli/input_surface.h"
 #include "cli/json_output.h"
 #include "cli/place_fracture.h"
-#include "geometry/file_io.h"
-#include "geometry/stopwatch.h"
-#include "geometry/tri_mesh.h"
-#include "planning/plan.h"
-#include "planning/plate_pipeline.h"
-#include "planning/plate_report.h"
+#include "core/file_io.h"
+#include "core/stopwatch.h"
+#include "mesh/tri_mesh.h"
+#include "planning/pipeline/plate_pipeline.h"
+#include "planning/pipeline/plate_report.h"
+#include "planning/plan/plan.h"
 
 namespace platefit {
 

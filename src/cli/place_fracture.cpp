@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "planning/fracture_plates.h"
-#include "planning/plate_report.h"
+#include "planning/fracture/fracture_plates.h"
+#include "planning/pipeline/plate_report.h"
 
 namespace platefit {
 

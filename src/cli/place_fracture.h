@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/arguments.h"
-#include "planning/fracture.h"
-#include "planning/plan.h"
-#include "planning/plate_pipeline.h"
+#include "planning/pipeline/plate_pipeline.h"
+#include "planning/plan/plan.h"
+#include "planning/plate/fracture.h"
 
 namespace platefit {
 

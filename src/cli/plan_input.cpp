@@ -2,9 +2,9 @@
 #include "cli/plan_input.h"
 
 #include "cli/input_surface.h"
-#include "planning/export_plates.h"
-#include "planning/fracture_plates.h"
-#include "planning/plan_frame.h"
+#include "planning/fracture/fracture_plates.h"
+#include "planning/pipeline/export_plates.h"
+#include "planning/plan/plan_frame.h"
 
 namespace platefit {
 

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "cli/arguments.h"
-#include "geometry/expected.h"
-#include "planning/bone.h"
-#include "planning/catalog.h"
-#include "planning/fracture.h"
-#include "planning/plan.h"
+#include "core/expected.h"
+#include "planning/bone/bone.h"
+#include "planning/catalog/catalog.h"
+#include "planning/plan/plan.h"
+#include "planning/plate/fracture.h"
 
 namespace platefit {
 

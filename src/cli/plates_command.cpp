@@ -4,7 +4,7 @@
 #include "cli/arguments.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
-#include "planning/catalog.h"
+#include "planning/catalog/catalog.h"
 
 namespace platefit {
 

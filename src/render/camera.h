@@ -7,8 +7,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "geometry/ray.h"
-#include "geometry/tri_mesh.h"
+#include "mesh/ray.h"
+#include "mesh/tri_mesh.h"
 
 namespace platefit {
 

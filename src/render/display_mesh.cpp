@@ -7,7 +7,7 @@
 
 #include <meshoptimizer.h>
 
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_topology.h"
 
 namespace platefit {
 

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <optional>
 
-#include "geometry/tri_mesh.h"
+#include "mesh/tri_mesh.h"
 #include "render/gpu_mesh.h"
 
 namespace platefit {

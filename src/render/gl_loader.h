@@ -4,7 +4,7 @@
 
 #include <glad/gl.h>
 
-#include "geometry/expected.h"
+#include "core/expected.h"
 
 namespace platefit {
 

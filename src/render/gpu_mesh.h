@@ -7,8 +7,8 @@
 
 #include <glad/gl.h>
 
-#include "geometry/expected.h"
-#include "geometry/tri_mesh.h"
+#include "core/expected.h"
+#include "mesh/tri_mesh.h"
 
 namespace platefit {
 

@@ -10,7 +10,7 @@
 #include <optional>
 #include <unordered_map>
 
-#include "planning/plate_centreline.h"
+#include "planning/plate/plate_centreline.h"
 
 namespace platefit {
 

@@ -9,8 +9,8 @@
 
 #include <glm/glm.hpp>
 
-#include "planning/implant.h"
-#include "planning/plate_fit.h"
+#include "planning/fit/plate_fit.h"
+#include "planning/plate/implant.h"
 
 namespace platefit {
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <span>
 
-#include "geometry/expected.h"
+#include "core/expected.h"
 
 namespace platefit {
 

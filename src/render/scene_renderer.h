@@ -11,7 +11,7 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/expected.h"
+#include "core/expected.h"
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
 #include "render/plate_display.h"

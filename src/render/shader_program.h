@@ -7,7 +7,7 @@
 #include <glad/gl.h>
 #include <glm/glm.hpp>
 
-#include "geometry/expected.h"
+#include "core/expected.h"
 
 namespace platefit {
 

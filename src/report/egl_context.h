@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "geometry/expected.h"
+#include "core/expected.h"
 
 namespace platefit {
 

@@ -11,8 +11,8 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/expected.h"
-#include "planning/plate_pipeline.h"
+#include "core/expected.h"
+#include "planning/pipeline/plate_pipeline.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_target.h"
 #include "render/scene_renderer.h"

@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/tri_mesh.h"
+#include "mesh/tri_mesh.h"
 #include "render/camera.h"
 
 namespace platefit {

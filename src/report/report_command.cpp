@@ -8,10 +8,10 @@
 #include <ctime>
 
 #include "cli/plan_input.h"
-#include "geometry/file_io.h"
-#include "planning/exit_codes.h"
-#include "planning/export_plates.h"
-#include "planning/plate_report.h"
+#include "core/file_io.h"
+#include "planning/pipeline/exit_codes.h"
+#include "planning/pipeline/export_plates.h"
+#include "planning/pipeline/plate_report.h"
 #include "report/report_document.h"
 #include "report/report_pictures.h"
 

@@ -14,10 +14,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planning/bone.h"
-#include "planning/catalog.h"
-#include "planning/fracture.h"
-#include "planning/plan.h"
+#include "planning/bone/bone.h"
+#include "planning/catalog/catalog.h"
+#include "planning/plan/plan.h"
+#include "planning/plate/fracture.h"
 
 namespace platefit {
 

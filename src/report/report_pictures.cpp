@@ -1,7 +1,7 @@
 // Writing the report's pictures (see report_pictures.h).
 #include "report/report_pictures.h"
 
-#include "planning/export_plates.h"
+#include "planning/pipeline/export_plates.h"
 #include "render/png_writer.h"
 #include "report/egl_context.h"
 

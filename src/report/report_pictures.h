@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/expected.h"
-#include "planning/plate_pipeline.h"
+#include "core/expected.h"
+#include "planning/pipeline/plate_pipeline.h"
 #include "report/plate_pictures.h"
 
 namespace platefit {

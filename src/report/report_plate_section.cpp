@@ -2,7 +2,7 @@
 // bridges and its holes, all read from the plate report's JSON.
 #include <sstream>
 
-#include "planning/plate_fit.h"
+#include "planning/fit/plate_fit.h"
 #include "report/report_document.h"
 #include "report/report_format.h"
 

@@ -3,8 +3,8 @@
 
 #include <doctest/doctest.h>
 
-#include "geometry/file_io.h"
-#include "geometry/mesh_io.h"
+#include "core/file_io.h"
+#include "mesh/mesh_io.h"
 #include "support/synthetic_surfaces.h"
 
 namespace platefit::test {

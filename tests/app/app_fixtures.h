@@ -7,7 +7,7 @@
 #include <string>
 
 #include "app/app_state.h"
-#include "geometry/volume.h"
+#include "volume/volume.h"
 
 namespace platefit::test {
 

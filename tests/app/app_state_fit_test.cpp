@@ -7,7 +7,7 @@
 #include "app/app_state.h"
 #include "app/edit_history.h"
 #include "app_fixtures.h"
-#include "geometry/mesh_io.h"
+#include "mesh/mesh_io.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"
 

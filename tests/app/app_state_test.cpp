@@ -7,8 +7,8 @@
 
 #include "app/app_state.h"
 #include "app_fixtures.h"
-#include "geometry/mesh_io.h"
-#include "planning/bone_hash.h"
+#include "mesh/mesh_io.h"
+#include "planning/bone/bone_hash.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"
 

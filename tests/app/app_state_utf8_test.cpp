@@ -4,7 +4,7 @@
 #include <doctest/doctest.h>
 
 #include "app/app_state.h"
-#include "geometry/mesh_io.h"
+#include "mesh/mesh_io.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"
 

@@ -8,7 +8,7 @@
 #include "app/app_state.h"
 #include "app/volume_surfaces.h"
 #include "app_fixtures.h"
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_topology.h"
 #include "support/synthetic_volumes.h"
 #include "support/test_files.h"
 

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "geometry/mesh_io.h"
+#include "mesh/mesh_io.h"
 
 namespace platefit::test {
 

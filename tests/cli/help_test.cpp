@@ -3,7 +3,7 @@
 
 #include "cli/cli.h"
 #include "cli_runner.h"
-#include "planning/catalog.h"
+#include "planning/catalog/catalog.h"
 
 using namespace platefit;
 using test::contains;

@@ -14,8 +14,8 @@
 
 #include "cli/cli.h"
 #include "cli_runner.h"
-#include "planning/bone_hash.h"
-#include "planning/plan.h"
+#include "planning/bone/bone_hash.h"
+#include "planning/plan/plan.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -11,9 +11,9 @@
 
 #include "cli/cli.h"
 #include "cli_runner.h"
-#include "geometry/mesh_io.h"
-#include "planning/bone_hash.h"
-#include "planning/plan.h"
+#include "mesh/mesh_io.h"
+#include "planning/bone/bone_hash.h"
+#include "planning/plan/plan.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -12,7 +12,7 @@
 
 #include "cli/cli.h"
 #include "cli_runner.h"
-#include "planning/plan.h"
+#include "planning/plan/plan.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -13,8 +13,8 @@
 
 #include "cli/cli.h"
 #include "cli_runner.h"
-#include "planning/fracture.h"
-#include "planning/plan.h"
+#include "planning/plan/plan.h"
+#include "planning/plate/fracture.h"
 #include "support/sample_chin.h"
 #include "support/synthetic_surfaces.h"
 

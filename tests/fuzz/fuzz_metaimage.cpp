@@ -1,6 +1,6 @@
 // Fuzz target: MetaImage (.mha inline, or the data file ElementDataFile names).
 #include "fuzz_input.h"
-#include "geometry/volume.h"
+#include "volume/volume.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

@@ -1,6 +1,6 @@
 // Fuzz target: NRRD/NHDR (attached, or a detached data file the header names).
 #include "fuzz_input.h"
-#include "geometry/volume.h"
+#include "volume/volume.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

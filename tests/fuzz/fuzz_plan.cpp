@@ -1,6 +1,6 @@
 // Fuzz target: reading a plan (JSON).
 #include "fuzz_input.h"
-#include "planning/plan.h"
+#include "planning/plan/plan.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

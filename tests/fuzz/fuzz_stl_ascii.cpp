@@ -1,7 +1,7 @@
 // Fuzz target: loading an STL (read welded, then cleaned) from text that
 // starts with "solid" (the ASCII grammar).
 #include "fuzz_input.h"
-#include "geometry/mesh_io.h"
+#include "mesh/mesh_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

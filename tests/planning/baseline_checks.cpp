@@ -1,5 +1,6 @@
 // Shared checks of the baseline tests (see baseline_checks.h).
 #include "planning/baseline_checks.h"
+#include "planning/plate/plate_path.h"
 
 #include <doctest/doctest.h>
 

@@ -2,7 +2,7 @@
 // and the properties every baseline must have whatever the shape.
 #pragma once
 
-#include "planning/baseline.h"
+#include "planning/plate/baseline.h"
 
 namespace platefit::test {
 

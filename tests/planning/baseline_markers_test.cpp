@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "planning/baseline_checks.h"
+#include "planning/plate/plate_path.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

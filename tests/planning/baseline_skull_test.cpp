@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "geometry/mesh_io.h"
+#include "mesh/mesh_io.h"
 #include "planning/baseline_checks.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"

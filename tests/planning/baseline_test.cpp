@@ -9,8 +9,9 @@
 #include <thread>
 #include <vector>
 
-#include "geometry/limits.h"
+#include "core/limits.h"
 #include "planning/baseline_checks.h"
+#include "planning/plate/plate_path.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planning/catalog.h"
-#include "planning/catalog_io.h"
+#include "planning/catalog/catalog.h"
+#include "planning/catalog/catalog_io.h"
 
 using namespace platefit;
 

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "planning/catalog.h"
-#include "planning/catalog_io.h"
+#include "planning/catalog/catalog.h"
+#include "planning/catalog/catalog_io.h"
 #include "support/test_files.h"
 
 using namespace platefit;

@@ -6,8 +6,8 @@
 
 #include <stdexcept>
 
-#include "geometry/mesh_io.h"
-#include "planning/export_plates.h"
+#include "mesh/mesh_io.h"
+#include "planning/pipeline/export_plates.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"
 

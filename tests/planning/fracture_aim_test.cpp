@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "planning/baseline_checks.h"
-#include "planning/fracture_plates.h"
+#include "planning/fracture/fracture_plates.h"
 #include "planning/plate_checks.h"
 #include "support/synthetic_surfaces.h"
 

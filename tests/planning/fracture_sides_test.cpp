@@ -7,10 +7,10 @@
 #include <cmath>
 
 #include "planning/baseline_checks.h"
-#include "planning/fracture_plates.h"
+#include "planning/fit/plate_verdict.h"
+#include "planning/fracture/fracture_plates.h"
+#include "planning/pipeline/plate_report.h"
 #include "planning/plate_checks.h"
-#include "planning/plate_report.h"
-#include "planning/plate_verdict.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "planning/baseline_checks.h"
-#include "planning/fracture.h"
+#include "planning/plate/fracture.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

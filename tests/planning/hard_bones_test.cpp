@@ -6,9 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_topology.h"
 #include "planning/baseline_checks.h"
-#include "planning/bone.h"
+#include "planning/bone/bone.h"
 #include "support/hard_bones.h"
 
 using namespace platefit;

@@ -6,10 +6,10 @@
 
 #include <cmath>
 
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_topology.h"
 #include "planning/baseline_checks.h"
-#include "planning/catalog.h"
-#include "planning/implant.h"
+#include "planning/catalog/catalog.h"
+#include "planning/plate/implant.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "planning/baseline_checks.h"
-#include "planning/outer_pick.h"
+#include "planning/bone/outer_pick.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

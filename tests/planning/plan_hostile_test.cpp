@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "geometry/limits.h"
-#include "planning/plan.h"
+#include "core/limits.h"
+#include "planning/plan/plan.h"
 #include "support/test_files.h"
 
 using namespace platefit;

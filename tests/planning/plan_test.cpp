@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planning/bone_hash.h"
-#include "planning/plan.h"
+#include "planning/bone/bone_hash.h"
+#include "planning/plan/plan.h"
 
 using namespace platefit;
 

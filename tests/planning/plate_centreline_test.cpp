@@ -9,7 +9,8 @@
 #include <cmath>
 
 #include "planning/baseline_checks.h"
-#include "planning/plate_centreline.h"
+#include "planning/plate/plate_centreline.h"
+#include "planning/plate/plate_path.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -3,7 +3,7 @@
 
 #include <doctest/doctest.h>
 
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_topology.h"
 #include "support/bone_depth.h"
 
 namespace platefit::test {

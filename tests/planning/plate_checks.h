@@ -3,7 +3,7 @@
 // outward shell, nothing of it inside the bone by ray parity, a fit).
 #pragma once
 
-#include "planning/plate_pipeline.h"
+#include "planning/pipeline/plate_pipeline.h"
 
 namespace platefit::test {
 

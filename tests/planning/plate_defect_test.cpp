@@ -6,10 +6,10 @@
 // the viewer's worker would hand one over: the builder is not asked to fail.
 #include <doctest/doctest.h>
 
-#include "geometry/mesh_io.h"
-#include "planning/export_plates.h"
+#include "mesh/mesh_io.h"
+#include "planning/pipeline/export_plates.h"
+#include "planning/pipeline/plate_report.h"
 #include "planning/plate_checks.h"
-#include "planning/plate_report.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"
 

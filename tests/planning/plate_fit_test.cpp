@@ -10,8 +10,8 @@
 #include <cmath>
 
 #include "planning/baseline_checks.h"
+#include "planning/pipeline/plate_pipeline.h"
 #include "planning/plate_checks.h"
-#include "planning/plate_pipeline.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -12,11 +12,11 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "planning/bone.h"
+#include "planning/bone/bone.h"
+#include "planning/fit/plate_spans.h"
+#include "planning/plate/plate_invariants.h"
 #include "planning/plate_checks.h"
-#include "planning/plate_invariants.h"
 #include "planning/plate_property.h"
-#include "planning/plate_spans.h"
 #include "support/bone_depth.h"
 #include "support/hard_bones.h"
 

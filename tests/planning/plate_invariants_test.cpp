@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "geometry/mesh_topology.h"
-#include "geometry/rigid_copies.h"
+#include "mesh/mesh_topology.h"
+#include "mesh/rigid_copies.h"
+#include "planning/plate/plate_invariants.h"
 #include "planning/plate_checks.h"
-#include "planning/plate_invariants.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

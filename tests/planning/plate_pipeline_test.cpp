@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "geometry/mesh_topology.h"
-#include "planning/plate_pipeline.h"
+#include "mesh/mesh_topology.h"
+#include "planning/pipeline/plate_pipeline.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

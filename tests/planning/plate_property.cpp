@@ -8,9 +8,9 @@
 #include <regex>
 #include <sstream>
 
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_topology.h"
+#include "planning/plate/plate_invariants.h"
 #include "planning/plate_checks.h"
-#include "planning/plate_invariants.h"
 
 namespace platefit::test {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "planning/plate_pipeline.h"
+#include "planning/pipeline/plate_pipeline.h"
 
 namespace platefit::test {
 

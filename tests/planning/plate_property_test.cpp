@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "geometry/stopwatch.h"
-#include "planning/bone.h"
+#include "core/stopwatch.h"
+#include "planning/bone/bone.h"
 #include "planning/plate_property.h"
 #include "support/hard_bones.h"
 #include "support/test_files.h"

@@ -5,8 +5,8 @@
 #include <set>
 
 #include "planning/baseline_checks.h"
+#include "planning/pipeline/plate_report.h"
 #include "planning/plate_checks.h"
-#include "planning/plate_report.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -8,12 +8,12 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "geometry/mesh_io.h"
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_io.h"
+#include "mesh/mesh_topology.h"
 #include "planning/baseline_checks.h"
-#include "planning/plate_centreline.h"
+#include "planning/pipeline/plate_pipeline.h"
+#include "planning/plate/plate_centreline.h"
 #include "planning/plate_checks.h"
-#include "planning/plate_pipeline.h"
 #include "support/bone_depth.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"

@@ -13,9 +13,9 @@
 #include <filesystem>
 #include <optional>
 
-#include "geometry/mesh_io.h"
+#include "mesh/mesh_io.h"
 #include "planning/baseline_checks.h"
-#include "planning/bone.h"
+#include "planning/bone/bone.h"
 #include "planning/plate_checks.h"
 #include "support/test_files.h"
 #include "support/zigzag_gap.h"

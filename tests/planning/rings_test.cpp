@@ -10,10 +10,10 @@
 #include <set>
 #include <utility>
 
-#include "geometry/mesh_topology.h"
-#include "geometry/self_intersection.h"
-#include "planning/catalog.h"
-#include "planning/catalog_rings.h"
+#include "mesh/mesh_topology.h"
+#include "mesh/self_intersection.h"
+#include "planning/catalog/catalog.h"
+#include "planning/catalog/catalog_rings.h"
 
 using namespace platefit;
 

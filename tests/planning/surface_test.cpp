@@ -9,8 +9,8 @@
 #include <thread>
 #include <vector>
 
-#include "geometry/mesh_topology.h"
-#include "planning/surface.h"
+#include "mesh/mesh_topology.h"
+#include "planning/bone/surface.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <memory>
 
-#include "planning/surface.h"
+#include "planning/bone/surface.h"
 #include "render/camera.h"
 #include "support/synthetic_surfaces.h"
 

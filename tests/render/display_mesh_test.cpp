@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "geometry/mesh_io.h"
-#include "geometry/mesh_topology.h"
-#include "geometry/subdivide.h"
-#include "planning/surface.h"
+#include "mesh/mesh_io.h"
+#include "mesh/mesh_topology.h"
+#include "mesh/subdivide.h"
+#include "planning/bone/surface.h"
 #include "render/camera.h"
 #include "render/display_mesh.h"
 #include "render/offscreen_target.h"

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "planning/plate_pipeline.h"
+#include "planning/pipeline/plate_pipeline.h"
 #include "render/display_mesh.h"
 #include "render/plate_display.h"
 #include "render/render_test_support.h"

@@ -11,7 +11,7 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/tri_mesh.h"
+#include "mesh/tri_mesh.h"
 #include "render/offscreen_target.h"
 #include "render/scene_renderer.h"
 #include "support/pixel_colours.h"

@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "planning/catalog.h"
-#include "planning/implant.h"
-#include "planning/surface.h"
+#include "planning/bone/surface.h"
+#include "planning/catalog/catalog.h"
+#include "planning/plate/implant.h"
 #include "render/display_mesh.h"
 #include "render/offscreen_target.h"
 #include "render/render_test_support.h"

@@ -12,8 +12,8 @@
 #include <glm/glm.hpp>
 
 #include "cli/cli_runner.h"
-#include "geometry/tri_mesh.h"
-#include "planning/plan.h"
+#include "mesh/tri_mesh.h"
+#include "planning/plan/plan.h"
 
 namespace platefit::test {
 

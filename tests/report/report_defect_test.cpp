@@ -3,8 +3,8 @@
 // that plate's section names it with why, the others are reported whole.
 #include <doctest/doctest.h>
 
-#include "planning/plate_pipeline.h"
-#include "planning/plate_report.h"
+#include "planning/pipeline/plate_pipeline.h"
+#include "planning/pipeline/plate_report.h"
 #include "report/report_checks.h"
 #include "report/report_document.h"
 #include "support/synthetic_surfaces.h"

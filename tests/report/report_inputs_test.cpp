@@ -6,7 +6,7 @@
 
 #include <array>
 
-#include "planning/exit_codes.h"
+#include "planning/pipeline/exit_codes.h"
 #include "report/report_checks.h"
 #include "report/report_command.h"
 #include "support/synthetic_surfaces.h"

@@ -7,9 +7,9 @@
 
 #include <cmath>
 
-#include "planning/catalog.h"
-#include "planning/exit_codes.h"
-#include "planning/plate_fit.h"
+#include "planning/catalog/catalog.h"
+#include "planning/fit/plate_fit.h"
+#include "planning/pipeline/exit_codes.h"
 #include "report/report_checks.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "planning/exit_codes.h"
+#include "planning/pipeline/exit_codes.h"
 #include "report/egl_context.h"
 #include "report/plate_view.h"
 #include "report/report_checks.h"

@@ -6,8 +6,8 @@
 
 #include <limits>
 
-#include "geometry/tri_mesh.h"
-#include "planning/surface.h"
+#include "mesh/tri_mesh.h"
+#include "planning/bone/surface.h"
 
 namespace platefit::test {
 

@@ -9,10 +9,10 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "geometry/isosurface.h"
-#include "geometry/mesh_io.h"
+#include "mesh/mesh_io.h"
 #include "support/synthetic_volumes.h"
 #include "support/test_files.h"
+#include "volume/isosurface.h"
 
 namespace platefit::test {
 

@@ -14,7 +14,7 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/tri_mesh.h"
+#include "mesh/tri_mesh.h"
 
 namespace platefit::test {
 

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "planning/bone.h"
+#include "planning/bone/bone.h"
 #include "support/bone_depth.h"
 
 namespace platefit::test {

@@ -10,7 +10,7 @@
 #include <memory>
 #include <optional>
 
-#include "planning/surface.h"
+#include "planning/bone/surface.h"
 
 namespace platefit::test {
 

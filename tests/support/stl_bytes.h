@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/tri_mesh.h"
+#include "mesh/tri_mesh.h"
 
 namespace platefit::test {
 

@@ -5,7 +5,7 @@
 // tell how far the facets may stray from the analytic shape.
 #pragma once
 
-#include "geometry/tri_mesh.h"
+#include "mesh/tri_mesh.h"
 
 namespace platefit::test {
 

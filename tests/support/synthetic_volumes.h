@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/volume.h"
+#include "volume/volume.h"
 
 namespace platefit::test {
 

@@ -1,7 +1,7 @@
 // Small meshes with known answers, built in code for the tests.
 #pragma once
 
-#include "geometry/tri_mesh.h"
+#include "mesh/tri_mesh.h"
 
 namespace platefit::test {
 

@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "geometry/volume.h"
 #include "support/synthetic_volumes.h"
+#include "volume/volume.h"
 
 namespace platefit::test {
 

@@ -7,7 +7,7 @@
 
 #include <utility>
 
-#include "geometry/tri_mesh.h"
+#include "mesh/tri_mesh.h"
 
 namespace platefit::test {
 

@@ -8,11 +8,11 @@
 
 #include "cli/cli.h"
 #include "cli/cli_runner.h"
-#include "geometry/isosurface.h"
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_topology.h"
 #include "support/test_files.h"
 #include "support/volume_writers.h"
 #include "surface_checks.h"
+#include "volume/isosurface.h"
 
 using namespace platefit;
 

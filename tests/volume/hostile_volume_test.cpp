@@ -8,7 +8,7 @@
 
 #include <sys/stat.h>
 
-#include "geometry/limits.h"
+#include "core/limits.h"
 #include "support/test_files.h"
 #include "support/volume_writers.h"
 

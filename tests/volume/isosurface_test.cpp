@@ -8,11 +8,11 @@
 #include <tuple>
 #include <vector>
 
-#include "geometry/isosurface.h"
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_topology.h"
 #include "support/synthetic_volumes.h"
 #include "support/volume_writers.h"
 #include "surface_checks.h"
+#include "volume/isosurface.h"
 
 using namespace platefit;
 

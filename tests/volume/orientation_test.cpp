@@ -14,13 +14,13 @@
 
 #include "cli/cli.h"
 #include "cli/cli_runner.h"
-#include "geometry/isosurface.h"
-#include "geometry/mesh_io.h"
-#include "geometry/mesh_topology.h"
-#include "planning/bone.h"
-#include "planning/plan.h"
+#include "mesh/mesh_io.h"
+#include "mesh/mesh_topology.h"
+#include "planning/bone/bone.h"
+#include "planning/plan/plan.h"
 #include "support/test_files.h"
 #include "support/volume_writers.h"
+#include "volume/isosurface.h"
 
 using namespace platefit;
 

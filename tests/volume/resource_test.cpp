@@ -18,10 +18,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "geometry/limits.h"
-#include "geometry/mesh_io.h"
-#include "planning/catalog_io.h"
-#include "planning/plan.h"
+#include "core/limits.h"
+#include "mesh/mesh_io.h"
+#include "planning/catalog/catalog_io.h"
+#include "planning/plan/plan.h"
 #include "support/test_files.h"
 #include "support/volume_writers.h"
 

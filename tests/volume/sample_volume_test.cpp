@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "geometry/isosurface.h"
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_topology.h"
+#include "volume/isosurface.h"
 
 using namespace platefit;
 

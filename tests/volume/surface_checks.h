@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "geometry/tri_mesh.h"
+#include "mesh/tri_mesh.h"
 
 namespace platefit::test {
 

@@ -6,11 +6,11 @@
 #include <cstring>
 #include <numbers>
 
-#include "geometry/isosurface.h"
-#include "geometry/mesh_topology.h"
+#include "mesh/mesh_topology.h"
 #include "support/test_files.h"
 #include "support/volume_writers.h"
 #include "surface_checks.h"
+#include "volume/isosurface.h"
 
 using namespace platefit;
 

@@ -14,13 +14,13 @@
 
 #include <stb_image.h>
 
-#include "geometry/isosurface.h"
-#include "geometry/mesh_io.h"
+#include "mesh/mesh_io.h"
 #include "support/pixel_colours.h"
 #include "support/synthetic_volumes.h"
 #include "support/test_files.h"
 #include "support/volume_writers.h"
 #include "viewer_layout.h"
+#include "volume/isosurface.h"
 
 namespace platefit {
 namespace {

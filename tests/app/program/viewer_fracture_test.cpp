@@ -17,10 +17,10 @@
 
 #include <stb_image.h>
 
-#include "geometry/mesh_io.h"
-#include "geometry/mesh_topology.h"
-#include "planning/bone.h"
-#include "planning/plan.h"
+#include "mesh/mesh_io.h"
+#include "mesh/mesh_topology.h"
+#include "planning/bone/bone.h"
+#include "planning/plan/plan.h"
 #include "render/camera.h"
 #include "support/pixel_colours.h"
 #include "support/test_files.h"
@@ -120,7 +120,8 @@ TEST_CASE("a fracture line drawn across the sample's chin: the plate across it a
     REQUIRE(test::drive("drive_fracture.sh", quoted(volume) + " 2.9 " + test::driveSize() + " " + toolButton +
                                                  " '" + view.line() + "' " + view.pixel(strayPoint) + " " +
                                                  wheelStepField + " " + view.pixel(besideLine) + " " +
-                                                 parallelButton + " " + quoted(plan) + " " + quoted(folder)) == 0);
+                                                 parallelButton + " " + quoted(plan) + " " +
+                                                 quoted(folder)) == 0);
 
     auto drawn = loadPlan(folder / "drawn.json");
     REQUIRE(drawn.ok());

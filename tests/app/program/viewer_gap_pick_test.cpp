@@ -13,9 +13,9 @@
 #include <cmath>
 #include <string>
 
-#include "geometry/mesh_io.h"
-#include "planning/fracture.h"
-#include "planning/plan.h"
+#include "mesh/mesh_io.h"
+#include "planning/plan/plan.h"
+#include "planning/plate/fracture.h"
 #include "render/camera.h"
 #include "support/sample_chin.h"
 #include "support/synthetic_surfaces.h"

@@ -20,13 +20,13 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/mesh_io.h"
-#include "geometry/mesh_topology.h"
-#include "planning/bone.h"
-#include "planning/catalog.h"
-#include "planning/plan.h"
-#include "planning/plate_pipeline.h"
-#include "planning/surface.h"
+#include "mesh/mesh_io.h"
+#include "mesh/mesh_topology.h"
+#include "planning/bone/bone.h"
+#include "planning/bone/surface.h"
+#include "planning/catalog/catalog.h"
+#include "planning/pipeline/plate_pipeline.h"
+#include "planning/plan/plan.h"
 #include "render/camera.h"
 #include "support/synthetic_surfaces.h"
 #include "support/synthetic_volumes.h"

@@ -14,8 +14,8 @@
 
 #include <stb_image.h>
 
-#include "geometry/mesh_io.h"
-#include "planning/plan.h"
+#include "mesh/mesh_io.h"
+#include "planning/plan/plan.h"
 #include "support/pixel_colours.h"
 #include "support/synthetic_surfaces.h"
 #include "support/synthetic_volumes.h"

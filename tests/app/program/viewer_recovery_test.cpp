@@ -13,8 +13,8 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/mesh_io.h"
-#include "planning/plan.h"
+#include "mesh/mesh_io.h"
+#include "planning/plan/plan.h"
 #include "support/test_files.h"
 #include "viewer_drive.h"
 

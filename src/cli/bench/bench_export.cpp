@@ -1,0 +1,78 @@
+// Export rows of the benchmark (see bench_export.h).
+#include "cli/bench/bench_export.h"
+
+#include <sstream>
+#include <string>
+
+#include "cli/commands.h"
+#include "core/stopwatch.h"
+#include "planning/pipeline/exit_codes.h"
+#include "planning/pipeline/export_plates.h"
+#include "planning/plan/plan.h"
+
+namespace platefit {
+
+namespace {
+
+// count plates at the placements in turn, each aimed a little further round.
+Plan planOf(const SurfaceSource& source, const PlateSpec& plate, const std::vector<Placement>& placements,
+            int count)
+{
+    Plan plan;
+    recordSurfaceSource(plan, source, "");
+    plan.meshPath = std::filesystem::absolute(source.path);
+    for (int i = 0; i < count; ++i) {
+        const Placement& at = placements[std::size_t(i) % placements.size()];
+        PlannedPlate planned;
+        planned.article = plate.article;
+        planned.center = at.center;
+        planned.direction = directionFromAngle(at.normal, float(i % 7) * 2.0f);
+        planned.kept = true;
+        plan.plates.push_back(planned);
+    }
+    return plan;
+}
+
+} // namespace
+
+Status benchExport(const SurfaceSource& source, const Surface& surface, const Catalog& catalog,
+                   const PlateSpec& plate, const std::vector<Placement>& placements, int runs,
+                   Timings& timings)
+{
+    std::vector<ExportPlate> shells;
+    for (const PlannedPlate& planned : planOf(source, plate, placements, manyPlates).plates) {
+        shells.push_back({planned, nullptr});
+    }
+    for (int run = 0; run < runs; ++run) {
+        const Stopwatch clock;
+        const std::vector<BuiltPlate> built =
+            buildPlates(surface, catalog, shells, {}, PlateParts::ShellOnly);
+        timings.add(shellsManyRow, clock.elapsedMs());
+        if (const auto failed = failedPlates(built); !failed.empty()) {
+            return fail("the benchmark's " + failed.front().describe());
+        }
+    }
+    const TemporaryFile out("plates.stl");
+    for (const auto& [count, row] : {std::pair{1, exportOneRow}, std::pair{manyPlates, exportManyRow}}) {
+        const TemporaryFile planFile("plan_" + std::to_string(count) + ".json");
+        if (Status saved = savePlan(planOf(source, plate, placements, count), planFile.path()); !saved) {
+            return saved;
+        }
+        const std::vector<std::string> words{"--plan", planFile.path().string(), "--out",
+                                             out.path().string()};
+        for (int run = 0; run < runs; ++run) {
+            std::ostringstream said, complained;
+            CliStreams io{said, complained};
+            const Stopwatch clock;
+            const int code = runExport(words, io);
+            timings.add(row, clock.elapsedMs());
+            if (code != ExitOk) {
+                return fail("the benchmark's export of " + std::to_string(count) +
+                            " plates failed: " + complained.str());
+            }
+        }
+    }
+    return Done{};
+}
+
+} // namespace platefit

@@ -1,0 +1,21 @@
+#include "core/number_text.h"
+
+#include <cstdio>
+
+namespace platefit {
+
+std::string formatFixed(double value, int decimals)
+{
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
+}
+
+std::string formatShort(double value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+} // namespace platefit

@@ -1,0 +1,137 @@
+// Building the plate report's JSON from a plate's geometry and fit.
+#include "planning/pipeline/plate_report.h"
+
+#include "mesh/mesh_topology.h"
+
+namespace platefit {
+
+namespace {
+
+using nlohmann::json;
+
+json vec3Json(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+json baselineJson(const Baseline& baseline)
+{
+    json samples = json::array();
+    for (const BaselineSample& sample : baseline.samples) {
+        samples.push_back({{"p", vec3Json(sample.p)}, {"n", vec3Json(sample.n)}, {"s", sample.s}});
+    }
+    return samples;
+}
+
+json spansJson(const std::vector<Span>& spans)
+{
+    json list = json::array();
+    for (const Span& span : spans) {
+        list.push_back({{"from_s", span.fromS}, {"to_s", span.toS}});
+    }
+    return list;
+}
+
+json ringsJson(const Implant& implant, const Fit* fit)
+{
+    json rings = json::array();
+    for (std::size_t i = 0; i < implant.rings.size(); ++i) {
+        const ImplantRing& ring = implant.rings[i];
+        json entry = {{"center", vec3Json(ring.center)},
+                      {"normal", vec3Json(ring.normal)},
+                      {"screw_axis", vec3Json(ring.screwAxis)},
+                      {"s", ring.s}};
+        if (fit && i < fit->rings.size()) {
+            const RingFit& hole = fit->rings[i];
+            entry["on_bone"] = hole.onBone;
+            entry["gap_mm"] = hole.gapMm;
+            entry["bone_thickness_mm"] = hole.boneThicknessMm;
+            entry["screw_mm"] = hole.screwMm ? json(*hole.screwMm) : json(nullptr);
+        }
+        rings.push_back(std::move(entry));
+    }
+    return rings;
+}
+
+json bridgesJson(const Fit& fit)
+{
+    json bridges = json::array();
+    for (const BridgeFit& bridge : fit.bridges) {
+        bridges.push_back({{"bend_deg", bridge.bendDeg},
+                           {"inplane_deg", bridge.inplaneDeg},
+                           {"twist_deg", bridge.twistDeg}});
+    }
+    return bridges;
+}
+
+json fitJson(const Fit& fit)
+{
+    json entry = {{"max_gap_mm", fit.maxGapMm},
+                  {"mean_gap_mm", fit.meanGapMm},
+                  {"max_penetration_mm", fit.maxPenetrationMm},
+                  {"area_within_0_5mm", fit.areaWithin05},
+                  {"area_within_1_5mm", fit.areaWithin15},
+                  {"verdict", verdictName(fit.verdict)},
+                  {"reasons", fit.reasons}};
+    // Only a plate across a fracture line has sides: [left, right] (fracture.h).
+    if (fit.fracture) {
+        entry["holes_per_side"] = json::array({fit.fracture->left, fit.fracture->right});
+    }
+    return entry;
+}
+
+} // namespace
+
+nlohmann::json plateReport(const PlannedPlate& planned, const PlateGeometry& geometry)
+{
+    const Placement& placement = geometry.placement;
+    const Fit* fit = geometry.fit ? &*geometry.fit : nullptr;
+    json report = {
+        {"article", planned.article},
+        {"center", vec3Json(placement.center)},
+        {"normal", vec3Json(placement.normal)},
+        {"direction", vec3Json(placement.direction)},
+        {"angle_deg", angleOfDirection(placement.normal, placement.direction)},
+        {"method", methodName(planned.method)},
+        {"accuracy", planned.accuracy},
+        {"shift_mm", geometry.shift},
+        {"baseline", baselineJson(geometry.baseline)},
+        {"rings", geometry.implant ? ringsJson(*geometry.implant, fit) : json::array()},
+        {"bridges", fit ? bridgesJson(*fit) : json::array()},
+        {"spans", spansJson(fit ? fit->spans : geometry.baseline.spans)},
+        {"fit", fit ? fitJson(*fit) : json(nullptr)},
+        {"triangles", 0},
+        {"closed", false},
+        {"volume_mm3", 0.0},
+        {"timings_ms",
+         {{"snap", geometry.timings.snap},
+          {"baseline", geometry.timings.baseline},
+          {"implant", geometry.timings.implant},
+          {"invariants", geometry.timings.invariants},
+          {"fit", geometry.timings.fit}}},
+    };
+    if (geometry.implant) {
+        const ShellCheck check = checkShell(geometry.implant->shell);
+        report["triangles"] = geometry.implant->shell.triangles.size();
+        report["closed"] = check.closedOutward();
+        report["volume_mm3"] = check.volume;
+    }
+    if (!geometry.problem.empty()) {
+        report["problem"] = geometry.problem;
+    }
+    if (geometry.defect) {
+        report["defect"] = invariantName(*geometry.defect);
+    }
+    if (!geometry.warning.empty()) {
+        report["warning"] = geometry.warning;
+    }
+    return report;
+}
+
+nlohmann::json platesReport(const std::vector<BuiltPlate>& plates)
+{
+    json list = json::array();
+    for (const BuiltPlate& plate : plates) {
+        list.push_back(plateReport(plate.planned, *plate.geometry));
+    }
+    return {{"plates", list}};
+}
+
+} // namespace platefit

@@ -1,0 +1,206 @@
+// From the centreline to the chain and back: the centreline's lateral axis is
+// carried along it from the plate's middle by projection (a frame that turns
+// with the centreline's bending only), the centreline is developed with it,
+// the chain is laid in that plane, and each ring is mapped back by the frame
+// of the centreline point nearest it.
+#include "planning/plate/chain_on_bone.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "mesh/unit_vector.h"
+#include "planning/plate/bone_clearance.h"
+#include "planning/plate/centreline_plane.h"
+#include "planning/plate/chain_walk.h"
+#include "planning/plate/plate_chain.h"
+#include "planning/plate/plate_invariants.h"
+
+namespace platefit {
+
+namespace {
+
+// The chain's bars bend this much less than the system's minimum radius allows
+// (a fraction), and keep their rings' centres this much farther apart than the
+// pitch invariant's least (mm): the bar in 3D is the plane one carried onto
+// the bone, a little twisted.
+constexpr float kBendRadiusMargin = 0.05f;
+constexpr float kPitchMargin = 0.1f;
+// The chain is laid on a closing a little wider than it can just follow.
+constexpr float kFollowMargin = 1.1f;
+// A ring whose centre stands this far off the centreline no longer rests on
+// the bone there: it keeps the plate's own frame instead of the bone's twist.
+constexpr float kRestingLift = 1.0f; // mm
+// The chain is laid again at most this often, clear of where it dipped into
+// the bone by more than kDipTolerance: over each dip's station, kDipSpread
+// either side, what it is laid on is raised by the dip and kDipMargin.
+constexpr int kClearingRounds = 3;
+constexpr float kDipTolerance = 0.01f; // mm
+constexpr float kDipSpread = 0.5f;     // mm
+constexpr float kDipMargin = 0.005f;   // mm
+
+ChainLayout chainLayout(const PlateSpec& plate, float middle)
+{
+    ChainLayout layout;
+    layout.bendRadius = plate.system.minBendRadius * (1.0f + kBendRadiusMargin);
+    layout.followRadius = plate.system.minBendRadius;
+    layout.middleSigma = middle;
+    layout.holeOffsets = plate.holeOffsets();
+    layout.ringHalfLength = 0.5f * plate.ringOuterDiameter;
+    for (const float pitch : plate.pitches) {
+        const float length = pitch - plate.ringOuterDiameter;
+        layout.barLengths.push_back(length);
+        layout.maxBends.push_back(maxBarBend(length, plate.system.minBendRadius, kBendRadiusMargin,
+                                             layout.ringHalfLength, pitch - kPitchShorterBy + kPitchMargin));
+        layout.followRadius = std::max(layout.followRadius, kFollowMargin * pitch / layout.maxBends.back());
+    }
+    return layout;
+}
+
+float signedAngle(const glm::vec3& from, const glm::vec3& to, const glm::vec3& axis)
+{
+    return std::atan2(glm::dot(glm::cross(from, to), axis), glm::dot(from, to));
+}
+
+// What a ring laid in the plane would be by its own place on the bone: its
+// heading, and its normal turned about it to lie flat on the bone there when it
+// rests on it.
+struct RingTarget {
+    CentrelineFrame frame;
+    glm::vec3 direction{1.0f, 0.0f, 0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    float lift = 0.0f;
+};
+
+RingTarget targetOf(const CentrelinePlane& plane, const ChainRing& link)
+{
+    RingTarget target{plane.frameNear(link.centre)};
+    const CentrelineFrame& frame = target.frame;
+    target.direction = unitOr(frame.mapVector(unit2(link.heading)), frame.tangent);
+    const glm::vec3 flat = unitOr(frame.mapVector(leftOf(unit2(link.heading))), frame.normal);
+    target.lift = glm::dot(link.centre - frame.foot, frame.up());
+    const glm::vec3 bone = perpendicularTo(frame.boneNormal, target.direction);
+    const float resting = std::clamp(1.0f - std::abs(target.lift) / kRestingLift, 0.0f, 1.0f);
+    target.normal =
+        glm::angleAxis(resting * signedAngle(flat, unitOr(bone, flat), target.direction), target.direction) *
+        flat;
+    return target;
+}
+
+// Walks bar `bar` (seen toward +sigma) from ring `from` toward ring `to`, turned
+// in its plane toward `to`'s heading on the bone and twisted toward its normal
+// there as far as the bar may: the frames, from the port of `from` to that of `to`.
+std::vector<PlateFrame> walkToward(const ChainLayout& layout, const ChainBar& bar, std::size_t index,
+                                   const RingOnBone& from, const RingTarget& to, int side)
+{
+    const float s = float(side), R = layout.ringHalfLength;
+    const PlateFrame start{from.center + s * R * from.direction, s * from.direction, from.normal};
+    const ChainBar walked = side > 0 ? bar : bar.reversed();
+    const glm::vec3 heading = s * to.direction;
+    const PlateFrame bent = walkBar(start, walked, s, 0.0f, 0.0f).back();
+    // Bent and turned, the bar's whole turn stays within its limit.
+    const float most = layout.maxBends[index], bend = std::abs(walked.bend());
+    const float room = std::min(inplaneRoom(walked, layout.bendRadius),
+                                std::sqrt(std::max(0.0f, most * most - bend * bend)));
+    const float inplane = std::clamp(
+        signedAngle(perpendicularTo(bent.d, bent.n), perpendicularTo(heading, bent.n), bent.n), -room, room);
+    const PlateFrame turned = walkBar(start, walked, s, inplane, 0.0f).back();
+    const float twist = std::clamp(
+        signedAngle(perpendicularTo(turned.n, turned.d), perpendicularTo(to.normal, turned.d), turned.d),
+        -most, most);
+    return walkBar(start, walked, s, inplane, twist);
+}
+
+// The chain carried onto the bone: its first ring by its own place, each next
+// one where its bar, walked from the one before, puts it.
+ChainOnBone carry(const Chain& chain, const CentrelinePlane& plane, const ChainLayout& layout)
+{
+    const std::size_t n = chain.rings.size();
+    const float R = layout.ringHalfLength;
+    ChainOnBone placed;
+    placed.rings.resize(n);
+    placed.bars.resize(n - 1);
+    std::vector<RingTarget> targets;
+    for (const ChainRing& link : chain.rings) {
+        targets.push_back(targetOf(plane, link));
+    }
+    const std::size_t first = firstLaidRing(n);
+    placed.rings[first] = {targets[first].frame.mapPoint(chain.rings[first].centre), targets[first].normal,
+                           targets[first].direction, 0.0f, 0.0f};
+    const auto lay = [&](std::size_t bar, std::size_t from, std::size_t to, int side) {
+        std::vector<PlateFrame> walk =
+            walkToward(layout, chain.bars[bar], bar, placed.rings[from], targets[to], side);
+        const PlateFrame& end = walk.back();
+        placed.rings[to] = {end.p + R * end.d, end.n, float(side) * end.d, 0.0f, 0.0f};
+        if (side < 0) {
+            std::reverse(walk.begin(), walk.end());
+        }
+        BarOnBone& carried = placed.bars[bar];
+        for (std::size_t k = 1; k + 1 < walk.size(); ++k) {
+            const float u = float(k) / float(walk.size() - 1);
+            carried.frames.push_back({walk[k].p, walk[k].n, float(side) * walk[k].d, u});
+        }
+    };
+    for (std::size_t i = first; i + 1 < n; ++i) {
+        lay(i, i, i + 1, 1);
+    }
+    for (std::size_t i = first; i > 0; --i) {
+        lay(i - 1, i, i - 1, -1);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        placed.rings[i].sigma = targets[i].frame.sigma;
+        placed.rings[i].lift = targets[i].lift;
+    }
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        BarOnBone& bar = placed.bars[i];
+        const float fromSigma = placed.rings[i].sigma + R, toSigma = placed.rings[i + 1].sigma - R;
+        for (BarFrame& frame : bar.frames) {
+            frame.sigma = glm::mix(fromSigma, toSigma, frame.sigma);
+        }
+        bar.bendDeg = glm::degrees(chain.bars[i].bend());
+        bar.atLimit = chain.atLimit[i] != 0;
+        const float from = layout.middleSigma + layout.holeOffsets[i];
+        const float to = layout.middleSigma + layout.holeOffsets[i + 1];
+        bar.boneTurnDeg = glm::degrees(
+            std::remainder(plane.headingAt(to) - plane.headingAt(from), 2.0f * glm::pi<float>()));
+    }
+    return placed;
+}
+
+} // namespace
+
+ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline,
+                      float middleSigma, const Surface* surface)
+{
+    const ChainLayout layout = chainLayout(plate, middleSigma);
+    const CentrelinePlane plane(centreline, middleSigma, layout.followRadius);
+    // What the chain is laid on, raised wherever the laid plate still dipped into the bone.
+    DevelopedCurve ground = plane.curve();
+    Chain laid = layChain(ground, plane.sigma(), layout);
+    ChainOnBone placed = carry(laid, plane, layout);
+    for (int round = 0; surface && round < kClearingRounds; ++round) {
+        const std::vector<Dip> dips = dipsIntoBone(*surface, plate, placed, kDipTolerance);
+        if (dips.empty()) {
+            break;
+        }
+        std::vector<float> raise(ground.q.size(), 0.0f);
+        for (const Dip& dip : dips) {
+            for (std::size_t j = 0; j < raise.size(); ++j) {
+                if (std::abs(plane.sigma()[j] - dip.sigma) <= kDipSpread) {
+                    raise[j] = std::max(raise[j], dip.depth + kDipMargin);
+                }
+            }
+        }
+        for (std::size_t j = 0; j < raise.size(); ++j) {
+            ground.q[j] += raise[j] * ground.nu[j];
+        }
+        // Raised a little where it dipped: a tilt that cleared before is tried again first.
+        laid = layChain(ground, plane.sigma(), layout, laid.tilt);
+        placed = carry(laid, plane, layout);
+    }
+    return placed;
+}
+
+} // namespace platefit

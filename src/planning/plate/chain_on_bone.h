@@ -1,0 +1,54 @@
+// The plate's chain laid on its centreline and carried from the section plane
+// back onto the bone: each ring placed by the frame of the centreline nearest
+// it, that frame carried along the centreline without the bone's twist, so a
+// plate standing off the bone keeps its shape; a ring resting on the bone is
+// then turned about its axis to lie flat on it, no more than its bars can
+// twist. Each bar is carried by its two rings' frames, blended.
+#pragma once
+
+#include <vector>
+
+#include "planning/bone/surface.h"
+#include "planning/catalog/catalog.h"
+#include "planning/plate/baseline.h"
+
+namespace platefit {
+
+struct RingOnBone {
+    glm::vec3 center{0.0f};    // the middle of its underside
+    glm::vec3 normal{0.0f};    // away from the bone
+    glm::vec3 direction{0.0f}; // along the plate toward +sigma
+    float sigma = 0.0f;        // where it stands along the centreline
+    float lift = 0.0f;         // how far its centre stands off the centreline, mm
+};
+
+// A frame of a bar's underside: the middle of its bottom face, the normal
+// away from the bone and the tangent toward +sigma.
+struct BarFrame {
+    glm::vec3 p{0.0f};
+    glm::vec3 n{0.0f, 0.0f, 1.0f};
+    glm::vec3 t{1.0f, 0.0f, 0.0f};
+    float sigma = 0.0f; // where it is along the plate's centreline
+
+    glm::vec3 lateral() const { return glm::cross(t, n); }
+};
+
+struct BarOnBone {
+    std::vector<BarFrame>
+        frames;               // strictly between its ports, an even number of pieces (its middle is a frame)
+    float bendDeg = 0.0f;     // how far it bends in the section plane (+ concave)
+    bool atLimit = false;     // bent as far as it may be
+    float boneTurnDeg = 0.0f; // how far the centreline turns between where its rings belong (+ concave)
+};
+
+struct ChainOnBone {
+    std::vector<RingOnBone> rings;
+    std::vector<BarOnBone> bars; // bars[i] joins rings[i] and rings[i + 1]
+};
+
+// The chain of `plate`, its hole pattern's centre at `middleSigma`, laid on the
+// centreline; given the bone, laid again where it still dips into it.
+ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline,
+                      float middleSigma, const Surface* surface);
+
+} // namespace platefit

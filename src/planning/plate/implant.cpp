@@ -1,0 +1,281 @@
+// The implant builder: the plate's chain is laid in the centreline's section
+// plane, each of its rings carried back onto the bone by the frame of the
+// centreline where it stands, its element mesh turned there with quaternions
+// (normal first, then the port direction), and joined by bent bars whose
+// rectangular sections share the rings' port vertices, so each plate is one
+// closed shell.
+#include "planning/plate/implant.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "mesh/unit_vector.h"
+#include "planning/catalog/catalog_rings.h"
+#include "planning/plate/chain_on_bone.h"
+#include "planning/plate/plate_centreline.h"
+
+namespace platefit {
+
+namespace {
+
+// A bridge's cross-section as four shell vertices: bottom -L, bottom +L, top +L,
+// top -L, with L = t x n. Joining two in this order faces the tube outward.
+using Section = std::array<std::uint32_t, 4>;
+
+// Sorts a placed port's four vertices into the Section order of the bridge
+// running along frame.t.
+Expected<Section> portSection(const TriMesh& shell, const RingPort& port, std::uint32_t base,
+                              const BarFrame& frame, float thickness)
+{
+    Section section{};
+    std::array<bool, 4> filled{};
+    for (std::uint32_t v : port.loop) {
+        const glm::vec3 offset = shell.positions[base + v] - frame.p;
+        const bool top = glm::dot(offset, frame.n) > 0.5f * thickness;
+        const bool plus = glm::dot(offset, frame.lateral()) > 0.0f;
+        const int slot = top ? (plus ? 2 : 3) : (plus ? 1 : 0);
+        if (filled[slot]) {
+            return fail("ring port '" + port.name + "' is not a bar-width x thickness rectangle");
+        }
+        filled[slot] = true;
+        section[slot] = base + v;
+    }
+    return section;
+}
+
+Section addSection(TriMesh& shell, const BarFrame& frame, float halfWidth, float thickness)
+{
+    const auto first = static_cast<std::uint32_t>(shell.positions.size());
+    const glm::vec3 side = halfWidth * frame.lateral();
+    const glm::vec3 up = thickness * frame.n;
+    shell.positions.insert(shell.positions.end(),
+                           {frame.p - side, frame.p + side, frame.p + side + up, frame.p - side + up});
+    return {first, first + 1, first + 2, first + 3};
+}
+
+void joinSections(TriMesh& shell, const Section& a, const Section& b)
+{
+    for (int m = 0; m < 4; ++m) {
+        const int next = (m + 1) % 4;
+        shell.triangles.push_back({a[m], b[m], b[next]});
+        shell.triangles.push_back({a[m], b[next], a[next]});
+    }
+}
+
+std::string millimetres(float value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", value);
+    return text;
+}
+
+// The centreline's arc length of the plate's middle, or why the plate cannot be built.
+Expected<float> checkBaseline(const PlateSpec& plate, const Baseline& baseline,
+                              const std::vector<CentrelinePoint>& centreline)
+{
+    const std::string cannot = "cannot build " + plate.article + ": ";
+    if (!baseline.complete()) {
+        return fail(cannot + baseline.problem);
+    }
+    const std::vector<BaselineSample>& samples = baseline.samples;
+    if (samples.size() < 2 || centreline.size() < 2) {
+        return fail(cannot + "the baseline has fewer than two samples");
+    }
+    for (std::size_t k = 1; k < samples.size(); ++k) {
+        if (!(samples[k].s > samples[k - 1].s)) {
+            return fail(cannot + "baseline samples are not ordered by arc length");
+        }
+    }
+    const float middle = sigmaOfS(centreline, baseline.shift);
+    const float half = 0.5f * plate.overallLength();
+    constexpr float slack = 1e-3f; // mm; arc lengths are summed in float
+    const float from = centreline.front().sigma - middle, to = centreline.back().sigma - middle;
+    if (from > -half + slack || to < half - slack) {
+        return fail(cannot + "the baseline covers " + millimetres(from) + " to " + millimetres(to) +
+                    " mm but the plate is shorter than needed: it spans " + millimetres(-half) + " to " +
+                    millimetres(half) + " mm");
+    }
+    return middle;
+}
+
+// A ring where it stands on the bone: its underside's centre, its normal and
+// where its local +Z points (perpendicular to the normal).
+struct RingPose {
+    glm::vec3 center{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec3 forward{0.0f, 0.0f, 1.0f};
+};
+
+// Local +Y onto the normal, then local +Z turned about it onto forward.
+glm::quat ringRotation(const RingPose& pose)
+{
+    const glm::quat alignNormal(glm::vec3(0.0f, 1.0f, 0.0f), pose.normal);
+    const glm::vec3 z = alignNormal * glm::vec3(0.0f, 0.0f, 1.0f);
+    const float angle =
+        std::atan2(glm::dot(glm::cross(z, pose.forward), pose.normal), glm::dot(z, pose.forward));
+    return glm::angleAxis(angle, pose.normal) * alignNormal;
+}
+
+// A placed ring: its pose, its frame at the underside's centre along the
+// plate, and the sections of its ports toward -s and +s.
+struct PlacedRing {
+    RingPose pose;
+    BarFrame frame;
+    std::optional<Section> towardMinus;
+    std::optional<Section> towardPlus;
+};
+
+// The ring's mesh into the shell at its pose, its underside vertices, its ports.
+Expected<PlacedRing> placeRing(const PlateSpec& plate, const RingElement& element, const RingPose& pose,
+                               const glm::vec3& along, float sigma, Implant& implant)
+{
+    PlacedRing ring{pose, {pose.center, pose.normal, along, sigma}, std::nullopt, std::nullopt};
+    const glm::quat rotation = ringRotation(pose);
+    TriMesh& shell = implant.shell;
+    const auto base = static_cast<std::uint32_t>(shell.positions.size());
+    for (std::size_t v = 0; v < element.mesh.positions.size(); ++v) {
+        const glm::vec3 p = pose.center + rotation * element.mesh.positions[v];
+        shell.positions.push_back(p);
+        if (std::abs(element.mesh.positions[v].y) < 1e-5f) {
+            implant.underside.push_back(
+                {base + std::uint32_t(v), -pose.normal, sigma + glm::dot(p - pose.center, along)});
+        }
+    }
+    for (const glm::uvec3& t : element.mesh.triangles) {
+        shell.triangles.push_back(t + glm::uvec3(base));
+    }
+    for (const RingPort& port : element.ports) {
+        Expected<Section> section = portSection(shell, port, base, ring.frame, plate.thickness);
+        if (!section) {
+            return fail(section.error());
+        }
+        const bool plus = glm::dot(rotation * port.direction, along) > 0.0f;
+        (plus ? ring.towardPlus : ring.towardMinus) = *section;
+    }
+    return ring;
+}
+
+// A ring's port as a bar's end: its bottom middle, its ring's normal and
+// direction, and where along the centreline it is.
+BarFrame portEnd(const TriMesh& shell, const Section& section, const PlacedRing& ring, float sigma)
+{
+    const glm::vec3 bottomMiddle = 0.5f * (shell.positions[section[0]] + shell.positions[section[1]]);
+    return {bottomMiddle, ring.frame.n, ring.frame.t, sigma};
+}
+
+// The bridge from one ring's +s port to the next one's -s port, along the bar
+// its chain laid.
+ImplantBridge planBridge(const PlateSpec& plate, const TriMesh& shell, const PlacedRing& from,
+                         const PlacedRing& to, const BarOnBone& bar)
+{
+    const float reach = 0.5f * plate.ringOuterDiameter; // a port's distance from its ring's centre
+    ImplantBridge bridge{
+        {portEnd(shell, *from.towardPlus, from, from.frame.sigma + reach)}, bar.atLimit, bar.boneTurnDeg};
+    bridge.frames.insert(bridge.frames.end(), bar.frames.begin(), bar.frames.end());
+    bridge.frames.push_back(portEnd(shell, *to.towardMinus, to, to.frame.sigma - reach));
+    return bridge;
+}
+
+// The bridge's sections into the shell, joined to the two rings' ports.
+void addBridge(const PlateSpec& plate, const ImplantBridge& bridge, const PlacedRing& from,
+               const PlacedRing& to, Implant& implant)
+{
+    TriMesh& shell = implant.shell;
+    Section previous = *from.towardPlus;
+    for (std::size_t k = 1; k + 1 < bridge.frames.size(); ++k) {
+        const BarFrame& frame = bridge.frames[k];
+        const Section section = addSection(shell, frame, 0.5f * plate.barWidth, plate.thickness);
+        joinSections(shell, previous, section);
+        for (const std::uint32_t bottom : {section[0], section[1]}) {
+            implant.underside.push_back({bottom, -frame.n, frame.sigma});
+        }
+        previous = section;
+    }
+    joinSections(shell, previous, *to.towardMinus);
+}
+
+Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline,
+                        const Surface* surface)
+{
+    Implant implant;
+    implant.centreline = baseline.centreline.empty() ? closePath(baseline, plate.system.minBendRadius,
+                                                                 surface, 0.5f * plate.ringOuterDiameter)
+                                                     : baseline.centreline;
+    const Expected<float> middle = checkBaseline(plate, baseline, implant.centreline);
+    if (!middle) {
+        return fail(middle.error());
+    }
+    if (Status fits = checkRingsFit(plate, rings); !fits) {
+        return fail(fits.error());
+    }
+    const std::size_t holes = std::size_t(plate.holes());
+    // An end ring at each end, middle rings between.
+    const auto elementAt = [&](std::size_t i) -> const RingElement& {
+        return i == 0 || i + 1 == holes ? rings.end : rings.middle;
+    };
+    std::size_t ringVertices = 0, ringTriangles = 0;
+    for (std::size_t i = 0; i < holes; ++i) {
+        ringVertices += elementAt(i).mesh.positions.size();
+        ringTriangles += elementAt(i).mesh.triangles.size();
+    }
+    implant.shell.positions.reserve(ringVertices);
+    implant.shell.triangles.reserve(ringTriangles);
+
+    const ChainOnBone chain = layOnBone(plate, implant.centreline, *middle, surface);
+    std::vector<PlacedRing> placed;
+    for (std::size_t i = 0; i < holes; ++i) {
+        const RingOnBone& at = chain.rings[i];
+        // An end ring's one port (-Z) faces the plate's centre: at the first ring that is +s.
+        const RingPose pose{at.center, at.normal, i == 0 ? -at.direction : at.direction};
+        Expected<PlacedRing> ring = placeRing(plate, elementAt(i), pose, at.direction, at.sigma, implant);
+        if (!ring) {
+            return fail(ring.error());
+        }
+        implant.rings.push_back({at.center, at.normal, at.direction, -at.normal,
+                                 sOfSigma(implant.centreline, at.sigma), at.sigma, at.lift});
+        placed.push_back(*ring);
+    }
+    // The bridges are planned first, so that the shell grows once for all of them.
+    std::size_t frames = 0;
+    for (std::size_t i = 0; i + 1 < placed.size(); ++i) {
+        if (!placed[i].towardPlus || !placed[i + 1].towardMinus) {
+            return fail("the ring elements have no ports facing each other along the plate");
+        }
+        implant.bridges.push_back(planBridge(plate, implant.shell, placed[i], placed[i + 1], chain.bars[i]));
+        frames += implant.bridges.back().frames.size();
+    }
+    // Four vertices a section; eight triangles between two.
+    implant.shell.positions.reserve(ringVertices + 4 * frames);
+    implant.shell.triangles.reserve(ringTriangles + 8 * frames);
+    for (std::size_t i = 0; i < implant.bridges.size(); ++i) {
+        addBridge(plate, implant.bridges[i], placed[i], placed[i + 1], implant);
+    }
+    // The hole pattern's middle: the middle ring, or the middle of the bridge between the middle two.
+    implant.middle =
+        holes % 2 == 1
+            ? implant.rings[holes / 2].center
+            : implant.bridges[holes / 2 - 1].frames[implant.bridges[holes / 2 - 1].frames.size() / 2].p;
+    computeVertexNormals(implant.shell);
+    return implant;
+}
+
+} // namespace
+
+Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline)
+{
+    return build(plate, rings, baseline, nullptr);
+}
+
+Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline,
+                               const Surface& surface)
+{
+    return build(plate, rings, baseline, &surface);
+}
+
+} // namespace platefit

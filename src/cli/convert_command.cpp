@@ -7,7 +7,8 @@
 #include "cli/arguments.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
-#include "cli/input_surface.h"
+#include "cli/detail/input_surface.h"
+#include "core/file_formats.h"
 #include "core/stopwatch.h"
 #include "mesh/mesh_topology.h"
 
@@ -15,14 +16,16 @@ namespace platefit {
 
 std::string_view convertUsage()
 {
-    return R"(usage: platefit convert VOLUME --iso VALUE|bone|dense-bone -o SURFACE.stl
+    static const std::string usage =
+        R"(usage: platefit convert VOLUME --iso VALUE|bone|dense-bone -o SURFACE.stl
                         [--step K] [--all-pieces] [--scale S] [--ascii] [--check]
 
 Reads a CT volume and writes the isosurface at the threshold as STL, in mm in
 LPS (+x the patient's left, +y posterior, +z superior), so it lines up with other
 surfaces of the same scan.
 
-  VOLUME            .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha, .inr, .inr.gz, or a
+  VOLUME            )" +
+        endingsOf(FileKind::Volume) + R"(, or a
                     folder holding one DICOM series
   --iso VALUE       voxels at or above VALUE are bone; 'bone' is 300 HU and
                     'dense-bone' 700 HU (for CT in Hounsfield units)
@@ -38,6 +41,7 @@ surfaces of the same scan.
 
 exit codes: 0 ok, 2 usage, 3 unreadable volume or unwritable output
 )";
+    return usage;
 }
 
 namespace {

@@ -6,7 +6,7 @@
 #include "cli/arguments.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
-#include "cli/json_output.h"
+#include "cli/detail/json_output.h"
 #include "cli/plan_input.h"
 #include "planning/pipeline/export_plates.h"
 #include "planning/pipeline/plate_report.h"

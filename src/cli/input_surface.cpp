@@ -1,19 +1,12 @@
 // Parsing the surface options and printing what loading noted (see input_surface.h).
-#include "cli/input_surface.h"
+#include "cli/detail/input_surface.h"
+#include "core/number_text.h"
 
 #include <cmath>
-#include <cstdio>
 
 namespace platefit {
 
 namespace {
-
-std::string numberText(float value)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", value);
-    return text;
-}
 
 } // namespace
 

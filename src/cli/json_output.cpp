@@ -1,5 +1,5 @@
 // Writing a subcommand's JSON, indented by two spaces.
-#include "cli/json_output.h"
+#include "cli/detail/json_output.h"
 
 #include "core/file_io.h"
 

@@ -8,9 +8,10 @@
 #include "cli/arguments.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
-#include "cli/input_surface.h"
-#include "cli/json_output.h"
-#include "cli/place_fracture.h"
+#include "cli/detail/input_surface.h"
+#include "cli/detail/json_output.h"
+#include "cli/detail/place_fracture.h"
+#include "core/file_formats.h"
 #include "core/file_io.h"
 #include "core/stopwatch.h"
 #include "mesh/tri_mesh.h"
@@ -22,9 +23,11 @@ namespace platefit {
 
 std::string_view placeUsage()
 {
-    return R"(usage: platefit place --mesh FILE --plate ARTICLE --center X,Y,Z [--center-on-gap] [options]
+    static const std::string usage =
+        R"(usage: platefit place --mesh FILE --plate ARTICLE --center X,Y,Z [--center-on-gap] [options]
 
-Places one plate on the bone surface in FILE (.stl or .obj, mm) and builds it.
+Places one plate on the bone surface in FILE ()" +
+        endingsOf(FileKind::Mesh, ", ", " or ") + R"(, mm) and builds it.
 The centre is snapped to the nearest surface point.
 
   --mesh FILE         the bone surface, or a CT volume (with --iso)
@@ -81,6 +84,7 @@ exit codes: 0 ok, 2 usage, 3 unreadable input or unwritable output,
             4 placement failed (surface ends, hole, centre far from the surface,
               or the plate built is not a physical plate: a defect of the builder)
 )";
+    return usage;
 }
 
 namespace {

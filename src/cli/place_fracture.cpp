@@ -1,8 +1,9 @@
 // Reading place's fracture options and placing its plates on the line.
-#include "cli/place_fracture.h"
+#include "cli/detail/place_fracture.h"
 
 #include <cmath>
 
+#include "core/number_text.h"
 #include "planning/fracture/fracture_plates.h"
 #include "planning/pipeline/plate_report.h"
 
@@ -61,9 +62,9 @@ Expected<std::optional<FractureRequest>> readFractureRequest(const Arguments& ar
         }
         if (!(std::abs(*parallel) >= range.min)) {
             return fail("--parallel: the second plate's distance along the line must be " +
-                        limits::numberText(range.min) + " to " + limits::numberText(range.max) +
+                        numberText(range.min) + " to " + numberText(range.max) +
                         " mm either way (negative: toward the line's first point), not " +
-                        limits::numberText(*parallel));
+                        numberText(*parallel));
         }
         request.parallel = *parallel;
     }

@@ -1,7 +1,7 @@
 // Loading a plan with its catalog and bone (see plan_input.h).
 #include "cli/plan_input.h"
 
-#include "cli/input_surface.h"
+#include "cli/detail/input_surface.h"
 #include "planning/fracture/fracture_plates.h"
 #include "planning/pipeline/export_plates.h"
 #include "planning/plan/plan_frame.h"

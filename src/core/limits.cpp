@@ -2,18 +2,10 @@
 #include "core/limits.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "core/number_text.h"
 
 namespace platefit::limits {
-
-std::string numberText(double value)
-{
-    // Six significant digits: a float read from "1e-9" shows as 1e-09, not as
-    // the double nearest to it.
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", value);
-    return text;
-}
 
 Status checkRange(std::string_view what, double value, const Range& range)
 {

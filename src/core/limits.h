@@ -133,7 +133,4 @@ inline constexpr Range kBenchVolumeAxis{2.0, 2048.0, "voxels"};
 // finite number inside range; Done otherwise. `what` names the field or option.
 Status checkRange(std::string_view what, double value, const Range& range);
 
-// The same text of a number messages use ("0.1", "1e+400" as "inf").
-std::string numberText(double value);
-
 } // namespace platefit::limits

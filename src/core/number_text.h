@@ -6,10 +6,11 @@
 
 namespace platefit {
 
-// Fixed-point with `decimals` digits after the point: formatFixed(2.345, 1) is "2.3".
-std::string formatFixed(double value, int decimals);
+// Six significant digits, as short as they go ("%g"): 0.25, 300, 1e-09. A
+// float read from "1e-9" shows as 1e-09, not as the double nearest to it.
+std::string numberText(double value);
 
-// The shortest of six significant digits ("%g"): 0.25, 300, 1e+07.
-std::string formatShort(double value);
+// Fixed-point with `decimals` digits after the point: fixedText(2.345, 1) is "2.3".
+std::string fixedText(double value, int decimals);
 
 } // namespace platefit

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/file_formats.h"
 #include "core/file_io.h"
 #include "core/text_case.h"
 #include "mesh/mesh_io.h"
@@ -101,13 +102,14 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
     if (!std::isfinite(options.scale) || options.scale <= 0.0f) {
         return fail(prefix + "the scale " + formatNumber(options.scale) + " is not a positive number");
     }
-    const std::string extension = lowercase(path.extension().string());
-    if (extension != ".stl" && extension != ".obj") {
-        return fail(prefix + "unknown file type '" + extension + "' (expected .stl or .obj)");
+    const FileFormat* format = formatOfName(path);
+    if (format == nullptr || format->kind != FileKind::Mesh) {
+        return fail(prefix + "unknown file type '" + lowercase(path.extension().string()) + "' (expected " +
+                    endingsOf(FileKind::Mesh, ", ", " or ") + ")");
     }
     std::size_t nonFinite = 0;
     std::size_t filePositions = 0;
-    Expected<WeldedMesh> read = readWelded(path, extension == ".stl", nonFinite, filePositions);
+    Expected<WeldedMesh> read = readWelded(path, format->id == FileFormatId::Stl, nonFinite, filePositions);
     if (!read) {
         return fail(read.error());
     }

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/file_io.h"
-#include "mesh/stl_reading.h"
+#include "mesh/detail/stl_reading.h"
 
 namespace platefit::stl_reading {
 

@@ -10,8 +10,8 @@
 
 #include "core/file_io.h"
 #include "core/parallel_shares.h"
+#include "mesh/detail/stl_reading.h"
 #include "mesh/mesh_io.h"
-#include "mesh/stl_reading.h"
 
 namespace platefit {
 

@@ -1,5 +1,5 @@
 // Welding (welder.h); the tables and why they are fast: weld_tables.h.
-#include "mesh/welder.h"
+#include "mesh/detail/welder.h"
 
 #include <algorithm>
 #include <limits>
@@ -8,7 +8,7 @@
 
 #include "core/page_prefault.h"
 #include "core/parallel_shares.h"
-#include "mesh/weld_tables.h"
+#include "mesh/detail/weld_tables.h"
 
 namespace platefit {
 

@@ -1,6 +1,6 @@
 // Builds the inset's flat triangles: thick line segments for the axes and for
 // the letters, whose strokes are drawn from a tiny built-in vector alphabet.
-#include "render/orientation_inset.h"
+#include "render/detail/orientation_inset.h"
 
 #include <algorithm>
 #include <array>

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "render/scene_programs.h"
+#include "render/detail/scene_programs.h"
 
 namespace platefit {
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/orientation_inset.h"
-#include "render/scene_programs.h"
+#include "render/detail/orientation_inset.h"
+#include "render/detail/scene_programs.h"
 
 namespace platefit {
 

@@ -1,5 +1,5 @@
 // Compiling and linking the embedded GLSL sources.
-#include "render/shader_program.h"
+#include "render/detail/shader_program.h"
 
 #include <algorithm>
 #include <string>

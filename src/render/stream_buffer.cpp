@@ -1,5 +1,5 @@
 // Per-frame vertex data for the small things the scene draws besides meshes.
-#include "render/stream_buffer.h"
+#include "render/detail/stream_buffer.h"
 
 #include <utility>
 

@@ -1,5 +1,5 @@
 // Creating the surfaceless EGL context, step by step, each failure named.
-#include "report/egl_context.h"
+#include "report/detail/egl_context.h"
 
 #include <cstring>
 #include <string_view>

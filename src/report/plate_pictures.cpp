@@ -1,8 +1,8 @@
 // Drawing one plate's picture (see plate_pictures.h).
-#include "report/plate_pictures.h"
+#include "report/detail/plate_pictures.h"
 
 #include "render/display_mesh.h"
-#include "report/plate_view.h"
+#include "report/detail/plate_view.h"
 
 namespace platefit {
 

@@ -1,5 +1,5 @@
 // The plate picture's camera (see plate_view.h).
-#include "report/plate_view.h"
+#include "report/detail/plate_view.h"
 
 #include <algorithm>
 #include <cmath>

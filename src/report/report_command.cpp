@@ -12,8 +12,8 @@
 #include "planning/pipeline/exit_codes.h"
 #include "planning/pipeline/export_plates.h"
 #include "planning/pipeline/plate_report.h"
-#include "report/report_document.h"
-#include "report/report_pictures.h"
+#include "report/detail/report_document.h"
+#include "report/detail/report_pictures.h"
 
 namespace platefit {
 

@@ -1,10 +1,10 @@
 // The report's Markdown: its head (plan, date, version), warnings, the bone,
 // the fracture lines, a summary line per plate, then each plate's section (report_plate_section.cpp).
-#include "report/report_document.h"
+#include "report/detail/report_document.h"
 
 #include <sstream>
 
-#include "report/report_format.h"
+#include "report/detail/report_format.h"
 
 namespace platefit {
 
@@ -37,7 +37,7 @@ void boneSection(std::ostream& out, const ReportBone& bone)
         << "| File | " << codeText(bone.source.path.string()) << " |\n"
         << "| Read as | " << cellText(readAsText(bone.source)) << " |\n";
     if (bone.source.scale != 1.0f) {
-        out << "| Scale | " << fixedText(bone.source.scale, 4) << " (positions multiplied by it) |\n";
+        out << "| Scale | " << cellNumber(bone.source.scale, 4) << " (positions multiplied by it) |\n";
     }
     for (const std::string& note : bone.notes) {
         out << "| Note | " << cellText(note) << " |\n";

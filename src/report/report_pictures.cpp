@@ -1,9 +1,9 @@
 // Writing the report's pictures (see report_pictures.h).
-#include "report/report_pictures.h"
+#include "report/detail/report_pictures.h"
 
 #include "planning/pipeline/export_plates.h"
 #include "render/png_writer.h"
-#include "report/egl_context.h"
+#include "report/detail/egl_context.h"
 
 namespace platefit {
 

@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "planning/fit/plate_fit.h"
-#include "report/report_document.h"
-#include "report/report_format.h"
+#include "report/detail/report_document.h"
+#include "report/detail/report_format.h"
 
 namespace platefit {
 
@@ -16,7 +16,7 @@ std::string articleText(const ReportPlate& plate)
 {
     std::string text = plate.planned.article;
     if (plate.spec != nullptr) {
-        text += ": " + plate.spec->description + ", " + fixedText(plate.spec->overallLength(), 0) + " mm";
+        text += ": " + plate.spec->description + ", " + cellNumber(plate.spec->overallLength(), 0) + " mm";
     } else {
         text += " (not in the catalog)";
     }
@@ -42,8 +42,8 @@ std::string spansText(const json& spans)
     for (const json& span : spans) {
         const double from = span["from_s"].get<double>();
         const double to = span["to_s"].get<double>();
-        text += (text.empty() ? "" : "; ") + mmText(to - from) + " wide, from " + fixedText(from, 2) +
-                " to " + fixedText(to, 2) + " mm along the plate from its centre";
+        text += (text.empty() ? "" : "; ") + mmText(to - from) + " wide, from " + cellNumber(from, 2) +
+                " to " + cellNumber(to, 2) + " mm along the plate from its centre";
     }
     return text;
 }
@@ -104,7 +104,7 @@ void bridgeTable(std::ostream& out, const json& bridges)
 
 std::string boneDepthText(double thickness)
 {
-    return thickness >= kBoneThicknessCap ? fixedText(kBoneThicknessCap, 0) + " mm or more"
+    return thickness >= kBoneThicknessCap ? cellNumber(kBoneThicknessCap, 0) + " mm or more"
                                           : mmText(thickness);
 }
 
@@ -121,7 +121,7 @@ void holeTable(std::ostream& out, const json& rings)
         out << mmText(ring["gap_mm"].get<double>()) << " | "
             << boneDepthText(ring["bone_thickness_mm"].get<double>()) << " | ";
         const json& screw = ring["screw_mm"];
-        out << (screw.is_null() ? std::string("none fits") : fixedText(screw.get<double>(), 0) + " mm")
+        out << (screw.is_null() ? std::string("none fits") : cellNumber(screw.get<double>(), 0) + " mm")
             << " |\n";
     }
 }

@@ -13,8 +13,8 @@
 #include <gdcmImageReader.h>
 #include <gdcmScanner.h>
 
+#include "volume/detail/volume_io.h"
 #include "volume/volume.h"
-#include "volume/volume_io.h"
 
 namespace platefit {
 

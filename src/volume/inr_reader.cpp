@@ -5,9 +5,10 @@
 
 #include "core/file_io.h"
 #include "core/limits.h"
+#include "core/number_text.h"
 #include "core/text_case.h"
+#include "volume/detail/volume_io.h"
 #include "volume/volume.h"
-#include "volume/volume_io.h"
 
 namespace platefit {
 
@@ -91,8 +92,7 @@ Expected<InrHeader> parseInrHeader(const std::filesystem::path& path, std::strin
     const std::optional<VoxelType> voxelType =
         *bits >= 1.0 && *bits <= 64.0 ? inrType(*type, int(*bits)) : std::nullopt;
     if (!voxelType) {
-        return fail(name + "unsupported voxel type '" + *type + "' of " + limits::numberText(*bits) +
-                    " bits");
+        return fail(name + "unsupported voxel type '" + *type + "' of " + numberText(*bits) + " bits");
     }
     header.type = *voxelType;
     header.notes.push_back("orientation: INR has none, read as LPS");

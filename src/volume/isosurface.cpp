@@ -11,9 +11,9 @@
 #include <numeric>
 #include <thread>
 
-#include "volume/isosurface_cases.h"
-#include "volume/isosurface_slabs.h"
-#include "volume/volume_io.h"
+#include "volume/detail/isosurface_cases.h"
+#include "volume/detail/isosurface_slabs.h"
+#include "volume/detail/volume_io.h"
 
 namespace platefit {
 

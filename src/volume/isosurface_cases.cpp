@@ -1,5 +1,5 @@
 // Derivation of the marching-cubes cases from the corner signs (see the header).
-#include "volume/isosurface_cases.h"
+#include "volume/detail/isosurface_cases.h"
 
 #include <stdexcept>
 

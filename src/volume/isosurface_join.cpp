@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "mesh/disjoint_sets.h"
-#include "volume/isosurface_slabs.h"
+#include "volume/detail/isosurface_slabs.h"
 
 namespace platefit {
 

@@ -12,8 +12,8 @@
 #include "core/file_io.h"
 #include "core/limits.h"
 #include "core/text_case.h"
+#include "volume/detail/volume_io.h"
 #include "volume/volume.h"
-#include "volume/volume_io.h"
 
 namespace platefit {
 

@@ -11,8 +11,9 @@
 
 #include "core/file_io.h"
 #include "core/limits.h"
+#include "core/number_text.h"
+#include "volume/detail/volume_io.h"
 #include "volume/volume.h"
-#include "volume/volume_io.h"
 
 namespace platefit {
 
@@ -157,7 +158,7 @@ Expected<NiftiHeader> parseNiftiHeader(const std::filesystem::path& path, const 
     }
     const float voxOffset = h.f32(108);
     if (!(voxOffset <= float(limits::kMaxFileBytes))) {
-        return fail(name + "vox_offset " + limits::numberText(voxOffset) + " is not a position in a file");
+        return fail(name + "vox_offset " + numberText(voxOffset) + " is not a position in a file");
     }
     return NiftiHeader{header, std::size_t(std::max(float(headerSize), voxOffset))};
 }

@@ -1,8 +1,10 @@
 // Voxel type conversion, the choice of reader by file name and the files it reads.
 #include "volume/volume.h"
+#include "core/file_formats.h"
 #include "core/file_io.h"
 #include "core/limits.h"
-#include "volume/volume_io.h"
+#include "core/number_text.h"
+#include "volume/detail/volume_io.h"
 
 #include <algorithm>
 #include <bit>
@@ -109,7 +111,7 @@ Expected<int> volumeAxis(const std::filesystem::path& path, std::string_view wha
 {
     if (!(value <= double(limits::kMaxVolumeAxis)) || value != std::floor(value)) {
         return fail(cannotRead(path) + std::string(what) + " must be a whole number of voxels up to " +
-                    std::to_string(limits::kMaxVolumeAxis) + ", not " + limits::numberText(value));
+                    std::to_string(limits::kMaxVolumeAxis) + ", not " + numberText(value));
     }
     // Zero and below stand for "no size": voxelDataBytes says so.
     return value < 1.0 ? 0 : int(value);
@@ -184,62 +186,35 @@ Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const Volume
 
 namespace {
 
-std::string lowerName(const std::filesystem::path& path)
-{
-    std::string name = path.filename().string();
-    std::transform(name.begin(), name.end(), name.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return name;
-}
-
-bool endsWith(const std::string& s, const std::string& tail)
-{
-    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-enum class Format { None, Nrrd, Nifti, MetaImage, Inr, Dicom };
-
-Format formatOf(const std::filesystem::path& path)
+std::optional<FileFormatId> formatOf(const std::filesystem::path& path)
 {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) {
-        return Format::Dicom;
+        return FileFormatId::Dicom;
     }
-    const std::string name = lowerName(path);
-    if (endsWith(name, ".nrrd") || endsWith(name, ".nhdr")) {
-        return Format::Nrrd;
+    const FileFormat* format = formatOfName(path);
+    if (format == nullptr || format->kind != FileKind::Volume) {
+        return std::nullopt;
     }
-    if (endsWith(name, ".nii") || endsWith(name, ".nii.gz")) {
-        return Format::Nifti;
-    }
-    if (endsWith(name, ".mhd") || endsWith(name, ".mha")) {
-        return Format::MetaImage;
-    }
-    if (endsWith(name, ".inr") || endsWith(name, ".inr.gz")) {
-        return Format::Inr;
-    }
-    if (endsWith(name, ".dcm")) {
-        return Format::Dicom;
-    }
-    return Format::None;
+    return format->id;
 }
 
 } // namespace
 
-bool isVolumePath(const std::filesystem::path& path) { return formatOf(path) != Format::None; }
+bool isVolumePath(const std::filesystem::path& path) { return formatOf(path).has_value(); }
 
 Expected<Volume> readVolume(const std::filesystem::path& path)
 {
-    switch (formatOf(path)) {
-    case Format::Nrrd: return readNrrd(path);
-    case Format::Nifti: return readNifti(path);
-    case Format::MetaImage: return readMetaImage(path);
-    case Format::Inr: return readInr(path);
-    case Format::Dicom: return readDicomSeries(path);
-    case Format::None: break;
+    switch (formatOf(path).value_or(FileFormatId::Plan)) {
+    case FileFormatId::Nrrd: return readNrrd(path);
+    case FileFormatId::Nifti: return readNifti(path);
+    case FileFormatId::MetaImage: return readMetaImage(path);
+    case FileFormatId::Inr: return readInr(path);
+    case FileFormatId::Dicom: return readDicomSeries(path);
+    default: break; // not a volume
     }
-    return fail(cannotRead(path) + "not a volume (expected .nrrd, .nhdr, .nii, .nii.gz, .mhd, .mha, .inr, "
-                                   ".inr.gz or a DICOM folder)");
+    return fail(cannotRead(path) + "not a volume (expected " + endingsOf(FileKind::Volume) +
+                " or a DICOM folder)");
 }
 
 Expected<std::vector<std::filesystem::path>> volumeFiles(const std::filesystem::path& path)
@@ -255,13 +230,11 @@ Expected<std::vector<std::filesystem::path>> volumeFiles(const std::filesystem::
         }
         return files;
     };
-    switch (formatOf(path)) {
-    case Format::Nrrd: return withDataFile(openNrrd(path));
-    case Format::MetaImage: return withDataFile(openMetaImage(path));
-    case Format::Dicom: return dicomSeriesFiles(path);
-    case Format::Nifti:
-    case Format::Inr:
-    case Format::None: break;
+    switch (formatOf(path).value_or(FileFormatId::Plan)) {
+    case FileFormatId::Nrrd: return withDataFile(openNrrd(path));
+    case FileFormatId::MetaImage: return withDataFile(openMetaImage(path));
+    case FileFormatId::Dicom: return dicomSeriesFiles(path);
+    default: break; // a file that holds its voxels, or not a volume
     }
     return std::vector<std::filesystem::path>{path};
 }

@@ -1,5 +1,5 @@
 // File reading, zlib inflation and text header parsing for the volume readers.
-#include "volume/volume_io.h"
+#include "volume/detail/volume_io.h"
 #include "core/file_io.h"
 #include "core/text_case.h"
 

@@ -8,7 +8,7 @@
 #include "app/app_state.h"
 #include "app_fixtures.h"
 #include "mesh/mesh_io.h"
-#include "planning/bone/bone_hash.h"
+#include "planning/bone/detail/bone_hash.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"
 

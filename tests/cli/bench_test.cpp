@@ -2,8 +2,8 @@
 // brute-force reference finds what the BVH finds.
 #include <doctest/doctest.h>
 
-#include "cli/bench/bench_points.h"
-#include "cli/bench/brute_force_baseline.h"
+#include "cli/bench/detail/bench_points.h"
+#include "cli/bench/detail/brute_force_baseline.h"
 #include "cli/cli.h"
 #include "cli_runner.h"
 #include "support/synthetic_surfaces.h"

@@ -14,7 +14,7 @@
 
 #include "cli/cli.h"
 #include "cli_runner.h"
-#include "planning/bone/bone_hash.h"
+#include "planning/bone/detail/bone_hash.h"
 #include "planning/plan/plan.h"
 #include "support/synthetic_surfaces.h"
 

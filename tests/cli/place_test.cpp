@@ -10,7 +10,7 @@
 #include "cli/cli.h"
 #include "cli_runner.h"
 #include "mesh/mesh_topology.h"
-#include "planning/bone/bone_hash.h"
+#include "planning/bone/detail/bone_hash.h"
 #include "planning/plan/plan.h"
 #include "support/synthetic_surfaces.h"
 

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/bench/bench_points.h"
+#include "cli/bench/detail/bench_points.h"
 #include "cli/cli.h"
 #include "cli_runner.h"
 

@@ -1,6 +1,6 @@
 // Fuzz target: reading a plate catalog (plates.json).
 #include "fuzz_input.h"
-#include "planning/catalog/catalog_io.h"
+#include "planning/catalog/detail/catalog_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

@@ -11,8 +11,8 @@
 #include <map>
 #include <random>
 
+#include "mesh/detail/welder.h"
 #include "mesh/tri_mesh.h"
-#include "mesh/welder.h"
 #include "support/test_meshes.h"
 
 using namespace platefit;

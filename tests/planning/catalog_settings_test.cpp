@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planning/catalog/catalog.h"
-#include "planning/catalog/catalog_io.h"
+#include "planning/catalog/detail/catalog_io.h"
 
 using namespace platefit;
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "planning/catalog/catalog.h"
-#include "planning/catalog/catalog_io.h"
+#include "planning/catalog/detail/catalog_io.h"
 #include "support/test_files.h"
 
 using namespace platefit;

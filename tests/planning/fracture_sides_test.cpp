@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "planning/baseline_checks.h"
-#include "planning/fit/plate_verdict.h"
+#include "planning/fit/detail/plate_verdict.h"
 #include "planning/fracture/fracture_plates.h"
 #include "planning/pipeline/plate_report.h"
 #include "planning/plate_checks.h"

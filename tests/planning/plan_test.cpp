@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planning/bone/bone_hash.h"
+#include "planning/bone/detail/bone_hash.h"
 #include "planning/plan/plan.h"
 
 using namespace platefit;

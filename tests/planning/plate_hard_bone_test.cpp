@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "planning/bone/bone.h"
-#include "planning/fit/plate_spans.h"
+#include "planning/fit/detail/plate_spans.h"
 #include "planning/plate/plate_invariants.h"
 #include "planning/plate_checks.h"
 #include "planning/plate_property.h"

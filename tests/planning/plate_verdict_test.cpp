@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "planning/fit/plate_verdict.h"
+#include "planning/fit/detail/plate_verdict.h"
 
 using namespace platefit;
 

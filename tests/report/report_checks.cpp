@@ -10,7 +10,7 @@
 #include <stb_image.h>
 #include <sys/wait.h>
 
-#include "planning/bone/bone_hash.h"
+#include "planning/bone/detail/bone_hash.h"
 #include "report/report_command.h"
 
 namespace platefit::test {

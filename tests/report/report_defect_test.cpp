@@ -5,8 +5,8 @@
 
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/pipeline/plate_report.h"
+#include "report/detail/report_document.h"
 #include "report/report_checks.h"
-#include "report/report_document.h"
 #include "support/synthetic_surfaces.h"
 
 using namespace platefit;

@@ -6,8 +6,8 @@
 #include <algorithm>
 
 #include "planning/pipeline/exit_codes.h"
-#include "report/egl_context.h"
-#include "report/plate_view.h"
+#include "report/detail/egl_context.h"
+#include "report/detail/plate_view.h"
 #include "report/report_checks.h"
 #include "support/pixel_colours.h"
 #include "support/synthetic_surfaces.h"

@@ -5,7 +5,7 @@
 
 #include "cli/cli.h"
 #include "cli/cli_runner.h"
-#include "planning/bone/bone_hash.h"
+#include "planning/bone/detail/bone_hash.h"
 #include "support/test_files.h"
 #include "support/volume_writers.h"
 

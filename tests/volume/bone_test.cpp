@@ -12,7 +12,7 @@
 #include "cli/cli_runner.h"
 #include "mesh/mesh_topology.h"
 #include "planning/bone/bone.h"
-#include "planning/bone/bone_hash.h"
+#include "planning/bone/detail/bone_hash.h"
 #include "planning/bone/surface.h"
 #include "planning/plan/plan.h"
 #include "support/test_files.h"

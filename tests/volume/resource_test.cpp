@@ -20,7 +20,7 @@
 
 #include "core/limits.h"
 #include "mesh/mesh_io.h"
-#include "planning/catalog/catalog_io.h"
+#include "planning/catalog/detail/catalog_io.h"
 #include "planning/plan/plan.h"
 #include "support/test_files.h"
 #include "support/volume_writers.h"

@@ -1,5 +1,5 @@
 // Export rows of the benchmark (see bench_export.h).
-#include "cli/bench/bench_export.h"
+#include "cli/bench/detail/bench_export.h"
 
 #include <sstream>
 #include <string>

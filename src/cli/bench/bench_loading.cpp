@@ -1,12 +1,14 @@
 // Loading rows of the benchmark (see bench_loading.h).
-#include "cli/bench/bench_loading.h"
+#include "cli/bench/detail/bench_loading.h"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <fstream>
+#include <cstdint>
 
-#include "cli/input_surface.h"
+#include "cli/detail/input_surface.h"
+#include "core/file_formats.h"
+#include "core/file_io.h"
 #include "core/stopwatch.h"
 #include "mesh/mesh_io.h"
 #include "mesh/subdivide.h"
@@ -18,19 +20,25 @@ namespace {
 // Raw triangles as the file has them, to time welding on its own (surface files only).
 Expected<TriMesh> readRaw(const SurfaceSource& source)
 {
-    std::string extension = source.path.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return extension == ".obj" ? readObj(source.path) : readStl(source.path);
+    const FileFormat* format = formatOfName(source.path);
+    return format != nullptr && format->id == FileFormatId::Obj ? readObj(source.path) : readStl(source.path);
 }
 
-// What `cat FILE > /dev/null` costs: every byte read, in 1 MB blocks.
+// What `cat FILE > /dev/null` costs: every byte read, in 1 MB blocks (through
+// the guarded reader, as the loaders read).
 double catMs(const std::filesystem::path& path)
 {
     const Stopwatch clock;
-    std::ifstream in(path, std::ios::binary);
-    std::vector<char> block(std::size_t{1} << 20);
-    while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0) {
+    Expected<InputFile> in = InputFile::open(path);
+    if (in.ok()) {
+        std::vector<char> block(std::size_t{1} << 20);
+        for (std::uint64_t left = in->size(); left > 0;) {
+            const std::size_t bytes = std::size_t(std::min<std::uint64_t>(left, block.size()));
+            if (!in->read(block.data(), bytes)) {
+                break;
+            }
+            left -= bytes;
+        }
     }
     return clock.elapsedMs();
 }

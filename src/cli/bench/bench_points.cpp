@@ -1,5 +1,5 @@
 // Deterministic benchmark points (see bench_points.h).
-#include "cli/bench/bench_points.h"
+#include "cli/bench/detail/bench_points.h"
 
 #include <algorithm>
 

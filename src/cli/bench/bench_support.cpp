@@ -1,5 +1,5 @@
 // Medians, timing tables and temporary files for the benchmarks (see bench_support.h).
-#include "cli/bench/bench_support.h"
+#include "cli/bench/detail/bench_support.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,5 +1,5 @@
 // Brute-force cascade baseline (see brute_force_baseline.h).
-#include "cli/bench/brute_force_baseline.h"
+#include "cli/bench/detail/brute_force_baseline.h"
 
 #include <cmath>
 #include <limits>

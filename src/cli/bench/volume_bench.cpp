@@ -1,5 +1,5 @@
 // Synthetic CT and the timing of read + isosurface (see volume_bench.h).
-#include "cli/bench/volume_bench.h"
+#include "cli/bench/detail/volume_bench.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cli/arguments.h"
-#include "cli/bench/bench_support.h"
+#include "cli/bench/detail/bench_support.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "core/stopwatch.h"

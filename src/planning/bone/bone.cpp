@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <future>
 
+#include "core/number_text.h"
 #include "core/stopwatch.h"
-#include "planning/bone/bone_hash.h"
+#include "planning/bone/detail/bone_hash.h"
 #include "volume/isosurface.h"
 
 namespace platefit {
@@ -44,13 +44,6 @@ Expected<float> parseThreshold(std::string_view text)
     return value;
 }
 
-std::string thresholdText(float iso)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", iso);
-    return text;
-}
-
 IsoRange isoRange(const Volume& volume)
 {
     IsoRange range;
@@ -69,7 +62,7 @@ Status checkSource(const SurfaceSource& source)
 {
     if (!std::isfinite(source.scale) || !(source.scale > 0.0f)) {
         return fail("the scale of '" + source.path.string() + "' must be a positive number, not " +
-                    thresholdText(source.scale));
+                    numberText(source.scale));
     }
     if (!isVolumePath(source.path)) {
         return Done{};
@@ -144,9 +137,8 @@ Expected<LoadedMesh> volumeMesh(const Volume& volume, const SurfaceSource& sourc
     Isosurface surface = extractIsosurface(volume, {*source.iso, source.step, !source.allPieces});
     if (surface.mesh.empty()) {
         const IsoRange range = isoRange(volume);
-        return fail("'" + source.path.string() + "' has no surface at threshold " +
-                    thresholdText(*source.iso) + " (its values run from " + thresholdText(range.low) +
-                    " to " + thresholdText(range.high) + ")");
+        return fail("'" + source.path.string() + "' has no surface at threshold " + numberText(*source.iso) +
+                    " (its values run from " + numberText(range.low) + " to " + numberText(range.high) + ")");
     }
     LoadedMesh loaded;
     noteOrientation(volume, source, loaded.report);
@@ -204,6 +196,8 @@ std::string hashText(std::future<Expected<std::string>>& pending)
 }
 
 } // namespace
+
+std::string thresholdText(float iso) { return numberText(iso); }
 
 Expected<BoneVolume> readBoneVolume(const std::filesystem::path& path)
 {

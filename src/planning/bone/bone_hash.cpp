@@ -1,5 +1,5 @@
 // FNV-1a 64 over a file, or over the names and bytes of the files a volume is read from.
-#include "planning/bone/bone_hash.h"
+#include "planning/bone/detail/bone_hash.h"
 
 #include <algorithm>
 #include <array>

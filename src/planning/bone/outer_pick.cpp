@@ -356,9 +356,9 @@ Expected<SurfaceHit> snapToSurface(const Surface& surface, const glm::vec3& poin
     const float reach = snapReach(surface);
     const auto hit = surface.closestPoint(point, reach);
     if (!hit) {
-        return fail("no surface within " + formatFixed(reach, 1) + " mm of " + what + " (" +
-                    formatFixed(point.x, 1) + ", " + formatFixed(point.y, 1) + ", " +
-                    formatFixed(point.z, 1) + ")");
+        return fail("no surface within " + fixedText(reach, 1) + " mm of " + what + " (" +
+                    fixedText(point.x, 1) + ", " + fixedText(point.y, 1) + ", " +
+                    fixedText(point.z, 1) + ")");
     }
     return *hit;
 }

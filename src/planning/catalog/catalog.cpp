@@ -6,9 +6,9 @@
 
 #include "core/file_io.h"
 #include "core/limits.h"
-#include "planning/catalog/catalog_embedded.h"
-#include "planning/catalog/catalog_io.h"
 #include "planning/catalog/catalog_rings.h"
+#include "planning/catalog/detail/catalog_embedded.h"
+#include "planning/catalog/detail/catalog_io.h"
 
 namespace platefit {
 

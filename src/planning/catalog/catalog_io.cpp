@@ -1,6 +1,6 @@
 // Reading plates.json and ring element OBJs, and writing the OBJ text the ring
 // generator commits to rings/.
-#include "planning/catalog/catalog_io.h"
+#include "planning/catalog/detail/catalog_io.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "mesh/mesh_io.h"
 
-#include "planning/catalog/catalog_settings.h"
+#include "planning/catalog/detail/catalog_settings.h"
 
 namespace platefit {
 

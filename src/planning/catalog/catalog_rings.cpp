@@ -10,8 +10,8 @@
 
 #include <glm/gtc/constants.hpp>
 
-#include "planning/catalog/catalog_embedded.h"
-#include "planning/catalog/catalog_io.h"
+#include "planning/catalog/detail/catalog_embedded.h"
+#include "planning/catalog/detail/catalog_io.h"
 
 namespace platefit {
 

@@ -1,8 +1,8 @@
 // Reading and range-checking the catalog-wide parts of plates.json.
-#include "planning/catalog/catalog_settings.h"
+#include "planning/catalog/detail/catalog_settings.h"
+#include "core/number_text.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
@@ -11,13 +11,6 @@ namespace platefit {
 namespace {
 
 using nlohmann::json;
-
-std::string number(float value)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", double(value));
-    return text;
-}
 
 // A number in [lo, hi]; a missing field keeps `value` as it is.
 Status readRanged(const json& object, const char* key, float lo, float hi, float& value,
@@ -29,8 +22,8 @@ Status readRanged(const json& object, const char* key, float lo, float hi, float
     const json& field = object[key];
     const double v = field.is_number() ? field.get<double>() : std::nan("");
     if (!(v >= double(lo) && v <= double(hi))) {
-        return fail(where + ": field '" + key + "' must be a number from " + number(lo) + " to " +
-                    number(hi) + ", got " + field.dump());
+        return fail(where + ": field '" + key + "' must be a number from " + numberText(lo) + " to " +
+                    numberText(hi) + ", got " + field.dump());
     }
     value = float(v);
     return Done{};

@@ -1,4 +1,4 @@
-#include "planning/fit/fracture_sides.h"
+#include "planning/fit/detail/fracture_sides.h"
 
 #include <limits>
 #include <optional>

@@ -8,9 +8,9 @@
 #include <cmath>
 
 #include "mesh/unit_vector.h"
-#include "planning/fit/fracture_sides.h"
-#include "planning/fit/plate_spans.h"
-#include "planning/fit/plate_verdict.h"
+#include "planning/fit/detail/fracture_sides.h"
+#include "planning/fit/detail/plate_spans.h"
+#include "planning/fit/detail/plate_verdict.h"
 #include "planning/plate/plate_centreline.h"
 
 namespace platefit {

@@ -1,7 +1,7 @@
 // The stretches with no bone under a plate: the path's spans, the crevices
 // the centreline is lifted across (read from the path at the same arc
 // length), and runs of stations, sorted and joined.
-#include "planning/fit/plate_spans.h"
+#include "planning/fit/detail/plate_spans.h"
 
 #include <algorithm>
 #include <optional>

@@ -1,6 +1,7 @@
 // The verdict's rules: each turns one measure of the fit and its thresholds
 // into findings with a sentence a surgeon can read.
-#include "planning/fit/plate_verdict.h"
+#include "planning/fit/detail/plate_verdict.h"
+#include "core/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,22 +13,15 @@ namespace platefit {
 
 namespace {
 
-std::string number(float value, const char* unit, int decimals)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.*f%s", decimals, double(value), unit);
-    return text;
-}
-
 // "23°": as few decimals as tell the measure from its limit (one below 10), so
 // a bend just over the limit does not read "15°, over 15°".
 std::string apartFrom(float value, float limit, const char* unit)
 {
     int decimals = value < 10.0f ? 1 : 0;
-    while (decimals < 3 && number(value, unit, decimals) == number(limit, unit, decimals)) {
+    while (decimals < 3 && fixedText(value, decimals) == fixedText(limit, decimals)) {
         ++decimals;
     }
-    return number(value, unit, decimals);
+    return fixedText(value, decimals) + unit;
 }
 
 // "an" before a number read aloud with a vowel first ("an 80° corner", "an 18°
@@ -78,11 +72,11 @@ void holeRule(const Fit& fit, const FitThresholds&, std::vector<FitFinding>& fin
         if (!hole.onBone) {
             findings.push_back(
                 {Verdict::DoesNotFit, hole.boneBelow
-                                          ? name + " stands " + number(hole.gapMm, " mm", 1) + " off the bone"
+                                          ? name + " stands " + fixedText(hole.gapMm, 1) + " mm off the bone"
                                           : name + " has no bone under it"});
         } else if (!hole.screwMm) {
             findings.push_back({Verdict::Check, name + ": no screw fits in " +
-                                                    number(hole.boneThicknessMm, " mm", 1) + " of bone"});
+                                                    fixedText(hole.boneThicknessMm, 1) + " mm of bone"});
         }
     }
 }
@@ -120,8 +114,8 @@ void followRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>&
                 first == last ? "bar " + std::to_string(first + 1)
                               : "bars " + std::to_string(first + 1) + "–" + std::to_string(last + 1);
             findings.push_back({gap > t.holeMaxGap ? Verdict::DoesNotFit : Verdict::Check,
-                                bars + " cannot follow " + article(angle) + number(angle, "°", 0) +
-                                    (turn > 0.0f ? " corner" : " edge") + ": " + number(gap, " mm", 1) +
+                                bars + " cannot follow " + article(angle) + fixedText(angle, 0) + "°" +
+                                    (turn > 0.0f ? " corner" : " edge") + ": " + fixedText(gap, 1) + " mm" +
                                     " gap under hole " + std::to_string(*worst + 1)});
         }
         first = last + 1;

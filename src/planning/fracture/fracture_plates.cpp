@@ -1,19 +1,12 @@
 // Plates placed across fracture lines.
 #include "planning/fracture/fracture_plates.h"
+#include "core/number_text.h"
 
-#include <cstdio>
 #include <limits>
 
 namespace platefit {
 
 namespace {
-
-std::string mm(float value)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f mm", double(value));
-    return text;
-}
 
 Error noDirection(int index)
 {
@@ -67,9 +60,10 @@ Expected<PlannedPlate> parallelPlate(const PlannedPlate& first, const FractureLi
     }
     const float s = crossing->s + offset;
     if (s < 0.0f || s > line.length()) {
-        return fail("fracture " + std::to_string(index + 1) + " is " + mm(line.length()) +
-                    " long: " + mm(std::abs(offset)) + " along it from the plate is past its " +
-                    (offset < 0.0f ? "first" : "last") + " point");
+        return fail("fracture " + std::to_string(index + 1) + " is " + fixedText(line.length(), 1) +
+                    " mm long: " + fixedText(std::abs(offset), 1) +
+                    " mm along it from the plate is past its " + (offset < 0.0f ? "first" : "last") +
+                    " point");
     }
     PlannedPlate second = first;
     const LinePoint at = lineAt(line, s);

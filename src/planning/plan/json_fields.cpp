@@ -1,5 +1,6 @@
 // Safe JSON parsing and value descriptions (see json_fields.h).
-#include "planning/plan/json_fields.h"
+#include "planning/plan/detail/json_fields.h"
+#include "core/number_text.h"
 
 namespace platefit {
 
@@ -49,7 +50,7 @@ std::string describeJson(const json& value)
     case json::value_t::null: return "null";
     case json::value_t::number_integer: return std::to_string(value.get<std::int64_t>());
     case json::value_t::number_unsigned: return std::to_string(value.get<std::uint64_t>());
-    case json::value_t::number_float: return limits::numberText(value.get<double>());
+    case json::value_t::number_float: return numberText(value.get<double>());
     default: return "a value of another kind";
     }
 }

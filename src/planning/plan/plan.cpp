@@ -11,7 +11,7 @@
 
 #include "core/file_io.h"
 #include "core/limits.h"
-#include "planning/plan/json_fields.h"
+#include "planning/plan/detail/json_fields.h"
 
 namespace platefit {
 

@@ -8,7 +8,7 @@
 
 #include "core/number_text.h"
 #include "mesh/unit_vector.h"
-#include "planning/plate/baseline_trace.h"
+#include "planning/plate/detail/baseline_trace.h"
 
 namespace platefit {
 
@@ -31,7 +31,7 @@ namespace baseline_detail {
 std::string endMessage(const std::string& what, float distance, int side, const std::string& why)
 {
     std::string message =
-        what + " " + formatFixed(distance, 1) + " mm from the centre toward " + (side > 0 ? "+D" : "-D");
+        what + " " + fixedText(distance, 1) + " mm from the centre toward " + (side > 0 ? "+D" : "-D");
     return why.empty() ? message : message + " (" + why + ")";
 }
 

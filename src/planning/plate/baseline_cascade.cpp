@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planning/plate/baseline_trace.h"
+#include "planning/plate/detail/baseline_trace.h"
 
 namespace platefit::baseline_detail {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planning/plate/baseline_trace.h"
+#include "planning/plate/detail/baseline_trace.h"
 
 #include "core/limits.h"
 

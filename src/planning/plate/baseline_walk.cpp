@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "mesh/unit_vector.h"
-#include "planning/plate/baseline_trace.h"
+#include "planning/plate/detail/baseline_trace.h"
 
 namespace platefit::baseline_detail {
 

@@ -1,7 +1,7 @@
 // Looking for dips: a short ray down each underside point's normal from a
 // little above it; bone met before the point is bone over the underside. All
 // the rays of a plate are cast at once.
-#include "planning/plate/bone_clearance.h"
+#include "planning/plate/detail/bone_clearance.h"
 
 #include <cmath>
 

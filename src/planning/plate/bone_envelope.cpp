@@ -3,7 +3,7 @@
 // once) give the bone's profile across; a flat plate pressed down at its
 // middle rests on the profile's upper hull there. Between stations the rest is
 // interpolated.
-#include "planning/plate/bone_envelope.h"
+#include "planning/plate/detail/bone_envelope.h"
 
 #include <algorithm>
 #include <array>

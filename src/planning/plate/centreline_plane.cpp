@@ -1,13 +1,13 @@
 // The centreline's plane: its untwisted frame, its development, and the
 // nearest-point frames that carry places of the plane back onto the bone.
-#include "planning/plate/centreline_plane.h"
+#include "planning/plate/detail/centreline_plane.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "mesh/unit_vector.h"
-#include "planning/plate/plane_closing.h"
+#include "planning/plate/detail/plane_closing.h"
 
 namespace platefit {
 

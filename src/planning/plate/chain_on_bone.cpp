@@ -12,10 +12,10 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "mesh/unit_vector.h"
-#include "planning/plate/bone_clearance.h"
-#include "planning/plate/centreline_plane.h"
-#include "planning/plate/chain_walk.h"
-#include "planning/plate/plate_chain.h"
+#include "planning/plate/detail/bone_clearance.h"
+#include "planning/plate/detail/centreline_plane.h"
+#include "planning/plate/detail/chain_walk.h"
+#include "planning/plate/detail/plate_chain.h"
 #include "planning/plate/plate_invariants.h"
 
 namespace platefit {

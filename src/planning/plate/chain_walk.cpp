@@ -2,7 +2,7 @@
 // its arc's share of the bend, about the normal and the heading by its share
 // of the in-plane turn and the twist, and moves the point along the mean of
 // the headings before and after.
-#include "planning/plate/chain_walk.h"
+#include "planning/plate/detail/chain_walk.h"
 
 #include <algorithm>
 #include <cmath>

@@ -9,12 +9,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <string>
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "core/number_text.h"
 #include "mesh/unit_vector.h"
 #include "planning/catalog/catalog_rings.h"
 #include "planning/plate/chain_on_bone.h"
@@ -68,13 +68,6 @@ void joinSections(TriMesh& shell, const Section& a, const Section& b)
     }
 }
 
-std::string millimetres(float value)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f", value);
-    return text;
-}
-
 // The centreline's arc length of the plate's middle, or why the plate cannot be built.
 Expected<float> checkBaseline(const PlateSpec& plate, const Baseline& baseline,
                               const std::vector<CentrelinePoint>& centreline)
@@ -97,9 +90,9 @@ Expected<float> checkBaseline(const PlateSpec& plate, const Baseline& baseline,
     constexpr float slack = 1e-3f; // mm; arc lengths are summed in float
     const float from = centreline.front().sigma - middle, to = centreline.back().sigma - middle;
     if (from > -half + slack || to < half - slack) {
-        return fail(cannot + "the baseline covers " + millimetres(from) + " to " + millimetres(to) +
-                    " mm but the plate is shorter than needed: it spans " + millimetres(-half) + " to " +
-                    millimetres(half) + " mm");
+        return fail(cannot + "the baseline covers " + fixedText(from, 1) + " to " + fixedText(to, 1) +
+                    " mm but the plate is shorter than needed: it spans " + fixedText(-half, 1) + " to " +
+                    fixedText(half, 1) + " mm");
     }
     return middle;
 }

@@ -2,12 +2,12 @@
 // it on the outside holds no other vertex; between two such vertices the arc
 // of the disk resting on both is the closing, unless it would cut a vertex,
 // which is then made a touching one and both halves are closed again.
-#include "planning/plate/plane_closing.h"
+#include "planning/plate/detail/plane_closing.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "planning/plate/section_plane.h"
+#include "planning/plate/detail/section_plane.h"
 
 namespace platefit {
 

@@ -2,13 +2,13 @@
 // a grid cell, bucketed by their pieces' middles, so the segments near a point
 // are found among the few cells around it however long a segment is (a run-on
 // end, a chord across a gap).
-#include "planning/plate/plane_curve.h"
+#include "planning/plate/detail/plane_curve.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "planning/plate/plane_closing.h"
+#include "planning/plate/detail/plane_closing.h"
 
 namespace platefit {
 

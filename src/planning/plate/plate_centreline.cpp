@@ -9,9 +9,9 @@
 #include <cmath>
 
 #include "mesh/unit_vector.h"
-#include "planning/plate/bone_envelope.h"
-#include "planning/plate/plane_closing.h"
-#include "planning/plate/section_plane.h"
+#include "planning/plate/detail/bone_envelope.h"
+#include "planning/plate/detail/plane_closing.h"
+#include "planning/plate/detail/section_plane.h"
 
 namespace platefit {
 

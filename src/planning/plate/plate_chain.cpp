@@ -5,7 +5,7 @@
 // bar cannot bend far enough to keep clear (a concave corner sharper than the
 // plate can follow), the first ring is lifted and tilted, as little as clears
 // it: the plate then bridges the corner, standing off the bone.
-#include "planning/plate/plate_chain.h"
+#include "planning/plate/detail/plate_chain.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include <limits>
 #include <optional>
 
-#include "planning/plate/plane_curve.h"
+#include "planning/plate/detail/plane_curve.h"
 
 namespace platefit {
 

@@ -4,10 +4,10 @@
 #include "planning/plate/plate_invariants.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <vector>
 
+#include "core/number_text.h"
 #include "mesh/mesh_topology.h"
 #include "mesh/rigid_copies.h"
 #include "mesh/self_intersection.h"
@@ -34,18 +34,11 @@ constexpr float kBendChord = 0.1f; // mm
 constexpr float kBendSlackShare = 0.05f;
 constexpr float kBendSlackRadians = 0.5f * 3.14159265f / 180.0f; // 0.5 deg
 
-std::string fixed(float value, int decimals)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.*f", decimals, double(value));
-    return text;
-}
-
 // A limit: "6.0", "5.25", as many decimals as it has (two at most).
 std::string limitText(float value)
 {
-    const std::string two = fixed(value, 2);
-    return two.back() == '0' ? fixed(value, 1) : two;
+    const std::string two = fixedText(value, 2);
+    return two.back() == '0' ? fixedText(value, 1) : two;
 }
 
 // A measure: one decimal, more when that would read as its limit ("6.4 mm
@@ -53,15 +46,15 @@ std::string limitText(float value)
 std::string measureText(float value, float limit)
 {
     int decimals = 1;
-    while (decimals < 3 && fixed(value, decimals) == fixed(limit, decimals)) {
+    while (decimals < 3 && fixedText(value, decimals) == fixedText(limit, decimals)) {
         ++decimals;
     }
-    return fixed(value, decimals);
+    return fixedText(value, decimals);
 }
 
 std::string pointText(const glm::vec3& p)
 {
-    return "(" + fixed(p.x, 1) + ", " + fixed(p.y, 1) + ", " + fixed(p.z, 1) + ")";
+    return "(" + fixedText(p.x, 1) + ", " + fixedText(p.y, 1) + ", " + fixedText(p.z, 1) + ")";
 }
 
 // The 1-based number of the ring whose centre is nearest p (1 without rings).
@@ -124,7 +117,7 @@ std::optional<InvariantBreak> checkClosed(const Implant& implant)
                                   " pieces, not one: one of them " + nearHole(implant, centre));
     }
     if (!(check.volume > 0.0)) {
-        return broken(closed, "the shell encloses " + fixed(float(check.volume), 1) +
+        return broken(closed, "the shell encloses " + fixedText(float(check.volume), 1) +
                                   " mm³: it is turned inside out");
     }
     return std::nullopt;
@@ -287,10 +280,10 @@ std::optional<InvariantBreak> checkBend(const PlateSpec& plate, const Implant& i
             const std::size_t ring = nearFirst ? b + 1 : b + 2;
             const float fromRing = nearFirst ? worstAt : arcs.back() - worstAt;
             return broken(PlateInvariant::BarBend,
-                          "bar " + std::to_string(b + 1) + " bends to a " + fixed(worstArc / worstTurn, 1) +
-                              " mm radius " + fixed(fromRing, 1) + " mm from ring " + std::to_string(ring) +
-                              " (at least " + limitText(radius) + " mm), at " +
-                              pointText(pointAtArc(frames, arcs, worstAt)));
+                          "bar " + std::to_string(b + 1) + " bends to a " +
+                              fixedText(worstArc / worstTurn, 1) + " mm radius " + fixedText(fromRing, 1) +
+                              " mm from ring " + std::to_string(ring) + " (at least " + limitText(radius) +
+                              " mm), at " + pointText(pointAtArc(frames, arcs, worstAt)));
         }
     }
     return std::nullopt;

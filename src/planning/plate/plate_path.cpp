@@ -9,7 +9,7 @@
 #include <cstddef>
 
 #include "mesh/unit_vector.h"
-#include "planning/plate/baseline_trace.h"
+#include "planning/plate/detail/baseline_trace.h"
 #include "planning/plate/plate_centreline.h"
 
 namespace platefit {

@@ -2,7 +2,7 @@
 // segment turns by the angle between it and the next about the local lateral
 // axis (tangent x normal), so the plane curve keeps the bending a plate feels
 // and drops its twist and in-plane turns.
-#include "planning/plate/section_plane.h"
+#include "planning/plate/detail/section_plane.h"
 
 #include <algorithm>
 #include <cmath>

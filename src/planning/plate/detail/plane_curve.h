@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "planning/plate/section_plane.h"
+#include "planning/plate/detail/section_plane.h"
 
 namespace platefit {
 

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "cli/bench/bench_support.h"
+#include "cli/bench/detail/bench_support.h"
 #include "planning/bone/bone.h"
 #include "planning/catalog/catalog.h"
 #include "planning/plate/baseline.h"

@@ -11,7 +11,7 @@
 #include <optional>
 #include <vector>
 
-#include "planning/plate/section_plane.h"
+#include "planning/plate/detail/section_plane.h"
 
 namespace platefit {
 

@@ -9,11 +9,11 @@
 
 namespace platefit {
 
-std::string fixedText(double value, int decimals);
-std::string mmText(double value);                 // "0.06 mm"
-std::string degreesText(double value);            // "6.9°"
-std::string percentText(double share);            // 0.975 -> "97.5 %"
-std::string pointText(const nlohmann::json& xyz); // [1, 2, 3] -> "1.00, 2.00, 3.00"
+std::string cellNumber(double value, int decimals); // fixedText, but never "-0.00"
+std::string mmText(double value);                   // "0.06 mm"
+std::string degreesText(double value);              // "6.9°"
+std::string percentText(double share);              // 0.975 -> "97.5 %"
+std::string pointText(const nlohmann::json& xyz);   // [1, 2, 3] -> "1.00, 2.00, 3.00"
 // Text that stays inside one table cell: '|' escaped, line breaks as spaces.
 std::string cellText(std::string text);
 // A file name as Markdown shows it: `name`.

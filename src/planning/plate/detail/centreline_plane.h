@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "planning/plate/baseline.h"
-#include "planning/plate/plane_curve.h"
-#include "planning/plate/section_plane.h"
+#include "planning/plate/detail/plane_curve.h"
+#include "planning/plate/detail/section_plane.h"
 
 namespace platefit {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "planning/bone/surface.h"
-#include "planning/plate/section_plane.h"
+#include "planning/plate/detail/section_plane.h"
 
 namespace platefit {
 

@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "planning/plate/plate_chain.h"
+#include "planning/plate/detail/plate_chain.h"
 
 namespace platefit {
 

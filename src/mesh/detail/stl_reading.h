@@ -12,8 +12,8 @@
 
 #include "core/expected.h"
 #include "core/page_prefault.h"
+#include "mesh/detail/welder.h"
 #include "mesh/tri_mesh.h"
-#include "mesh/welder.h"
 
 namespace platefit::stl_reading {
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <optional>
 
-#include "cli/bench/bench_support.h"
+#include "cli/bench/detail/bench_support.h"
 #include "cli/commands.h"
 #include "planning/bone/bone.h"
 #include "planning/bone/surface.h"

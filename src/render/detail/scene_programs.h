@@ -2,9 +2,9 @@
 // draw the scene (scene_renderer.cpp, scene_guides.cpp); not for other rooms.
 #pragma once
 
+#include "render/detail/shader_program.h"
+#include "render/detail/stream_buffer.h"
 #include "render/scene_renderer.h"
-#include "render/shader_program.h"
-#include "render/stream_buffer.h"
 
 namespace platefit {
 

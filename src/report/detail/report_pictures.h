@@ -11,7 +11,7 @@
 
 #include "core/expected.h"
 #include "planning/pipeline/plate_pipeline.h"
-#include "report/plate_pictures.h"
+#include "report/detail/plate_pictures.h"
 
 namespace platefit {
 

@@ -84,6 +84,9 @@ else()
   message(STATUS "xvfb-run not found: the whole-program viewer test is not built")
 endif()
 
+# The rooms' walls: a forbidden include fails to build, an allowed one builds.
+add_subdirectory(boundaries)
+
 # libFuzzer targets, one per reader (PLATEFIT_FUZZ=ON).
 if(PLATEFIT_FUZZ)
   add_subdirectory(fuzz)

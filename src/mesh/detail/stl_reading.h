@@ -1,5 +1,5 @@
 // What the STL readers share (stl_reader.cpp: the format and binary files;
-// stl_ascii_reader.cpp: ASCII files); for the geometry layer only.
+// stl_ascii_reader.cpp: ASCII files); for the mesh room only.
 #pragma once
 
 #include <cmath>

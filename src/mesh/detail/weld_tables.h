@@ -1,4 +1,4 @@
-// The tables of the welder (weld.cpp), for the geometry layer only. An STL
+// The tables of the welder (weld.cpp), for the mesh room only. An STL
 // soup repeats each position about six times; a 6.4 M-triangle file has 19 M
 // corners to look up in a table far too large for any cache. Three things
 // keep that fast:

@@ -4,10 +4,10 @@
 
 namespace platefit {
 
-std::string numberText(double value)
+std::string numberText(double value, int significant)
 {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", value);
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*g", significant, value);
     return text;
 }
 

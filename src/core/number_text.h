@@ -6,9 +6,10 @@
 
 namespace platefit {
 
-// Six significant digits, as short as they go ("%g"): 0.25, 300, 1e-09. A
-// float read from "1e-9" shows as 1e-09, not as the double nearest to it.
-std::string numberText(double value);
+// `significant` digits (six unless told), as short as they go ("%g"): 0.25,
+// 300, 1e-09. A float read from "1e-9" shows as 1e-09, not as the double
+// nearest to it.
+std::string numberText(double value, int significant = 6);
 
 // Fixed-point with `decimals` digits after the point: fixedText(2.345, 1) is "2.3".
 std::string fixedText(double value, int decimals);

@@ -2,11 +2,11 @@
 // triangles into a welded mesh with normals, and tell the user what was done.
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 
 #include "core/file_formats.h"
 #include "core/file_io.h"
+#include "core/number_text.h"
 #include "core/text_case.h"
 #include "mesh/mesh_io.h"
 
@@ -19,13 +19,6 @@ namespace {
 constexpr float kMinPlausibleDiagonal = 20.0f;
 constexpr float kMaxPlausibleDiagonal = 2000.0f;
 
-std::string formatNumber(float value)
-{
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 4);
-    return std::string(buffer, result.ptr);
-}
-
 // The warning, and the scale to mm of the unit the size most likely is in.
 void noteImplausibleSize(const std::filesystem::path& path, float diagonal, LoadReport& report)
 {
@@ -35,7 +28,7 @@ void noteImplausibleSize(const std::filesystem::path& path, float diagonal, Load
     };
     static constexpr Unit kUnits[] = {
         {"cm", 10.0f}, {"inches", 25.4f}, {"m", 1000.0f}, {"0.1 mm", 0.1f}, {"um", 0.001f}};
-    std::string warning = quotedPath(path) + " is " + formatNumber(diagonal) +
+    std::string warning = quotedPath(path) + " is " + numberText(diagonal, 4) +
                           " mm across (bounding-box diagonal), " +
                           (diagonal < kMinPlausibleDiagonal ? "small" : "large") + " for a bone in mm";
     report.implausibleSize = true;
@@ -44,7 +37,7 @@ void noteImplausibleSize(const std::filesystem::path& path, float diagonal, Load
         if (scaled >= kMinPlausibleDiagonal && scaled <= kMaxPlausibleDiagonal) {
             report.likelyScale = unit.toMm;
             warning +=
-                std::string("; it may be in ") + unit.name + " (x" + formatNumber(unit.toMm) + " to mm)";
+                std::string("; it may be in ") + unit.name + " (x" + numberText(unit.toMm, 4) + " to mm)";
             break;
         }
     }
@@ -100,7 +93,7 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
 {
     const std::string prefix = cannotRead(path);
     if (!std::isfinite(options.scale) || options.scale <= 0.0f) {
-        return fail(prefix + "the scale " + formatNumber(options.scale) + " is not a positive number");
+        return fail(prefix + "the scale " + numberText(options.scale, 4) + " is not a positive number");
     }
     const FileFormat* format = formatOfName(path);
     if (format == nullptr || format->kind != FileKind::Mesh) {

@@ -101,9 +101,15 @@ platefit_embed(platefit_render shaders ${shader_files})
 platefit_room(platefit_cli cli PARTS bench)
 target_link_libraries(platefit_cli PUBLIC platefit_planning)
 
-# app: the viewer window (GLFW + Dear ImGui), its input and its workers.
-platefit_room(platefit_app app)
-target_link_libraries(platefit_app PUBLIC platefit_render platefit_imgui glfw Threads::Threads)
+# app/model: what the viewer works on, without a window: the plan being edited,
+# its undo history, the autosave, the workers (plates, a volume's surfaces).
+platefit_room(platefit_app_model app/model)
+target_link_libraries(platefit_app_model PUBLIC platefit_planning Threads::Threads)
+
+# app/window: the viewer window (GLFW + Dear ImGui): the frame loop, its tools
+# (input, panels, prompts) and the drawing of the model.
+platefit_room(platefit_app app/window)
+target_link_libraries(platefit_app PUBLIC platefit_app_model platefit_render platefit_imgui glfw Threads::Threads)
 # GL comes from glad; GLFW must not include the system's gl.h.
 target_compile_definitions(platefit_app PRIVATE GLFW_INCLUDE_NONE)
 

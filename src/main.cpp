@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/viewer.h"
+#include "app/window/viewer.h"
 #include "cli/cli.h"
 #include "report/report_command.h"
 

@@ -47,7 +47,7 @@ if(PLATEFIT_TSAN_TESTS)
   add_executable(platefit_worker_tsan_tests app/implant_worker_test.cpp support/doctest_main.cpp)
   target_compile_options(platefit_worker_tsan_tests PRIVATE ${PLATEFIT_WARNINGS} -fsanitize=thread -O1 -g)
   target_link_options(platefit_worker_tsan_tests PRIVATE -fsanitize=thread)
-  target_include_directories(platefit_worker_tsan_tests PRIVATE ${CMAKE_BINARY_DIR}/rooms/app)
+  target_include_directories(platefit_worker_tsan_tests PRIVATE ${CMAKE_BINARY_DIR}/rooms/app_model)
   target_link_libraries(platefit_worker_tsan_tests PRIVATE doctest::doctest glm::glm Threads::Threads)
   add_test(NAME app_worker_tsan COMMAND platefit_worker_tsan_tests --no-intro=true)
   set_tests_properties(app_worker_tsan PROPERTIES TIMEOUT 300

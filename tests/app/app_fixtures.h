@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "app/app_state.h"
+#include "app/model/app_state.h"
 #include "volume/volume.h"
 
 namespace platefit::test {

@@ -9,8 +9,8 @@
 #include <functional>
 #include <string>
 
-#include "app/app_state.h"
-#include "app/edit_history.h"
+#include "app/model/app_state.h"
+#include "app/model/edit_history.h"
 #include "app_fixtures.h"
 #include "mesh/mesh_io.h"
 #include "support/synthetic_surfaces.h"

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "app/app_state.h"
+#include "app/model/app_state.h"
 #include "app_fixtures.h"
 #include "mesh/mesh_io.h"
 #include "planning/bone/bone_hash.h"

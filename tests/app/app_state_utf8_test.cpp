@@ -3,7 +3,7 @@
 // with a message, keep every plate and never throw (it aborted the viewer).
 #include <doctest/doctest.h>
 
-#include "app/app_state.h"
+#include "app/model/app_state.h"
 #include "mesh/mesh_io.h"
 #include "support/synthetic_surfaces.h"
 #include "support/test_files.h"

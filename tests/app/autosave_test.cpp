@@ -8,7 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "app/autosave.h"
+#include "app/model/autosave.h"
 #include "app_fixtures.h"
 #include "support/test_files.h"
 

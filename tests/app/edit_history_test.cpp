@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "app/edit_history.h"
+#include "app/model/edit_history.h"
 #include "app_fixtures.h"
 #include "support/synthetic_volumes.h"
 #include "support/test_files.h"

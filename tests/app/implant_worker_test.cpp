@@ -7,7 +7,7 @@
 #include <mutex>
 #include <thread>
 
-#include "app/revision_worker.h"
+#include "app/model/revision_worker.h"
 
 namespace platefit {
 namespace {

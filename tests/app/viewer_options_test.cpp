@@ -1,8 +1,8 @@
 // The viewer's command line and the frame-time summary.
 #include <doctest/doctest.h>
 
-#include "app/frame_stats.h"
-#include "app/viewer_options.h"
+#include "app/model/frame_stats.h"
+#include "app/window/viewer_options.h"
 
 namespace platefit {
 

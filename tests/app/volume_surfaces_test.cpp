@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "app/app_state.h"
-#include "app/volume_surfaces.h"
+#include "app/model/app_state.h"
+#include "app/model/volume_surfaces.h"
 #include "app_fixtures.h"
 #include "mesh/mesh_topology.h"
 #include "support/synthetic_volumes.h"

@@ -1,0 +1,393 @@
+// Editing plates: every change recomputes the current baseline on this thread
+// and bumps the revision the worker's results are matched against.
+#include "app/model/app_state.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace platefit {
+
+AppState::AppState(std::shared_ptr<const Catalog> catalog)
+    : m_catalog(std::move(catalog)), m_current(newSlot(""))
+{
+}
+
+PlateSlot AppState::newSlot(const std::string& article)
+{
+    PlateSlot slot;
+    slot.id = m_nextId++;
+    slot.revision = ++m_lastRevision;
+    bool known = m_catalog->find(article) != nullptr;
+    slot.planned.article =
+        known || m_catalog->plates().empty() ? article : m_catalog->plates().front().article;
+    return slot;
+}
+
+void AppState::planChanged()
+{
+    m_unsaved = true;
+    ++m_edits;
+}
+
+void AppState::edited(PlateSlot& slot)
+{
+    planChanged();
+    slot.revision = ++m_lastRevision;
+    if (slot.placed && hasBone()) {
+        slot.geometry = computePlate(*m_bone.surface, *m_catalog, slot.planned, false);
+    } else {
+        slot.geometry = {};
+    }
+}
+
+Status AppState::openBone(const std::filesystem::path& path, std::optional<float> iso, SurfaceSpace space)
+{
+    auto bone = loadBone(SurfaceSource{path, 1.0f, iso, 1, false, space});
+    if (!bone) {
+        return fail(bone.error());
+    }
+    openBone(std::move(*bone));
+    return Done{};
+}
+
+void AppState::openBone(Bone bone)
+{
+    m_bone = std::move(bone);
+    m_kept.clear();
+    m_fractures.clear();
+    m_drawnLine.reset();
+    m_selected.reset();
+    m_current = newSlot(m_current.planned.article);
+    m_unsaved = false;
+    ++m_edits;
+}
+
+void AppState::replaceBone(Bone bone)
+{
+    bone.hash = m_bone.hash; // the same input, hashed when it was first read
+    m_bone = std::move(bone);
+    planChanged(); // the plan records the threshold, with or without plates
+    const float gapReach = 0.5f * m_catalog->path().maxSpan;
+    // A point in a gap stays in it, at the new surface's level around it.
+    auto inGap = [&](const glm::vec3& point) -> std::optional<OuterHit> {
+        auto outer = snapToOuterSurface(*m_bone.surface, point, "", gapReach);
+        return outer && outer->inGap ? std::optional(*outer) : std::nullopt;
+    };
+    auto resnap = [&](PlateSlot& slot) {
+        if (!slot.placed) {
+            return;
+        }
+        PlannedPlate& planned = slot.planned;
+        // The nearest point however far: a new threshold can move the surface by
+        // more than the reach of a centre typed in by hand.
+        if (auto gap = inGap(planned.center)) {
+            planned.center = gap->point;
+            planned.direction = reprojectDirection(planned.direction, gap->normal);
+        } else if (auto nearest = m_bone.surface->closestPoint(planned.center)) {
+            if (auto placement = placeOnSurface(*m_bone.surface, nearest->point, planned.direction)) {
+                planned.center = placement->center;
+                planned.direction = placement->direction;
+            }
+        }
+        for (EditedMarker& marker : planned.markers) {
+            if (auto hit = m_bone.surface->closestPoint(marker.position)) {
+                marker.position = hit->point;
+            }
+        }
+        edited(slot);
+    };
+    for (PlateSlot& slot : m_kept) {
+        resnap(slot);
+    }
+    resnap(m_current);
+    // The lines follow too, or a point off the new surface would leave every line untraced.
+    for (PlannedFracture& line : m_fractures) {
+        for (glm::vec3& point : line.points) {
+            if (auto gap = inGap(point)) {
+                point = gap->point;
+            } else if (auto hit = m_bone.surface->closestPoint(point)) {
+                point = hit->point;
+            }
+        }
+    }
+}
+
+void AppState::select(std::optional<std::size_t> index)
+{
+    m_selected = index && *index < m_kept.size() ? index : std::nullopt;
+}
+
+std::vector<const PlateSlot*> AppState::placedPlates() const
+{
+    std::vector<const PlateSlot*> plates;
+    for (const PlateSlot& slot : m_kept) {
+        plates.push_back(&slot);
+    }
+    if (m_current.placed) {
+        plates.push_back(&m_current);
+    }
+    return plates;
+}
+
+void AppState::setArticle(const std::string& article)
+{
+    if (m_catalog->find(article) == nullptr || article == m_current.planned.article) {
+        return;
+    }
+    m_current.planned.article = article;
+    edited(m_current);
+}
+
+Status AppState::placeAt(const glm::vec3& point)
+{
+    if (!hasBone()) {
+        return fail("open a bone surface first");
+    }
+    auto placement =
+        placeOnSurface(*m_bone.surface, point, m_current.planned.direction, 0.5f * m_catalog->path().maxSpan);
+    if (!placement) {
+        return fail(placement.error());
+    }
+    m_current.planned.center = placement->center;
+    m_current.planned.direction = placement->direction;
+    m_current.planned.markers.clear(); // edits belong to the old position
+    m_current.planned.shift = 0.0f;    // the plate's centre is where it was put
+    m_current.planned.across.reset();  // placed here, it crosses no line (placeAcross puts it on one)
+    m_current.placed = true;
+    edited(m_current);
+    return Done{};
+}
+
+std::string AppState::centreOnGap()
+{
+    if (!m_current.placed || !hasBone()) {
+        return "no plate to centre: Alt+click on the bone to place one";
+    }
+    const PlateGeometry centred =
+        computePlate(*m_bone.surface, *m_catalog, m_current.planned, PlateRequest{false, true});
+    if (!centred.problem.empty() || !centred.warning.empty()) {
+        return !centred.warning.empty() ? centred.warning : centred.problem;
+    }
+    if (centred.shift != m_current.planned.shift) {
+        m_current.planned.shift = centred.shift;
+        edited(m_current);
+    }
+    return "";
+}
+
+float AppState::angle() const
+{
+    return angleOfDirection(m_current.geometry.placement.normal, m_current.planned.direction);
+}
+
+void AppState::setAngle(float degrees)
+{
+    if (!m_current.placed) {
+        return;
+    }
+    m_current.planned.direction = directionFromAngle(m_current.geometry.placement.normal, degrees);
+    m_current.planned.markers.clear(); // a new aim makes the old edits meaningless
+    edited(m_current);
+}
+
+void AppState::turn(float degrees) { setAngle(angle() + degrees); }
+
+void AppState::moveMarker(float s, const glm::vec3& position)
+{
+    if (!m_current.placed) {
+        return;
+    }
+    auto& markers = m_current.planned.markers;
+    auto same = std::find_if(markers.begin(), markers.end(),
+                             [s](const EditedMarker& m) { return std::abs(m.s - s) < 1e-3f; });
+    if (same != markers.end()) {
+        same->position = position;
+    } else {
+        markers.push_back({s, position});
+    }
+    edited(m_current);
+}
+
+namespace {
+
+// The baseline sample that the walk put on an edited marker (it ends exactly
+// on the marker's surface point); -1 when the walk did not reach it.
+int sampleAt(const std::vector<BaselineSample>& samples, const glm::vec3& position)
+{
+    constexpr float reach = 1e-2f; // mm: the walk snaps to the closest surface point
+    int found = -1;
+    float best = reach * reach;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        glm::vec3 d = samples[i].p - position;
+        if (glm::dot(d, d) <= best) {
+            best = glm::dot(d, d);
+            found = static_cast<int>(i);
+        }
+    }
+    return found;
+}
+
+} // namespace
+
+float AppState::markerKey(std::size_t sample) const
+{
+    const auto& samples = m_current.geometry.baseline.samples;
+    for (const EditedMarker& marker : m_current.planned.markers) {
+        if (sampleAt(samples, marker.position) == static_cast<int>(sample)) {
+            return marker.s;
+        }
+    }
+    return samples.at(sample).s;
+}
+
+int AppState::markerSample(float key) const
+{
+    for (const EditedMarker& marker : m_current.planned.markers) {
+        if (std::abs(marker.s - key) < 1e-3f) {
+            return sampleAt(m_current.geometry.baseline.samples, marker.position);
+        }
+    }
+    return -1;
+}
+
+std::vector<std::size_t> AppState::editedSamples() const
+{
+    std::vector<std::size_t> found;
+    for (const EditedMarker& marker : m_current.planned.markers) {
+        if (int i = sampleAt(m_current.geometry.baseline.samples, marker.position); i >= 0) {
+            found.push_back(static_cast<std::size_t>(i));
+        }
+    }
+    return found;
+}
+
+void AppState::resetMarkers()
+{
+    if (m_current.planned.markers.empty()) {
+        return;
+    }
+    m_current.planned.markers.clear();
+    edited(m_current);
+}
+
+bool AppState::keep()
+{
+    if (!m_current.placed) {
+        return false;
+    }
+    PlateSlot next = newSlot(m_current.planned.article);
+    next.planned.direction = m_current.planned.direction;
+    m_current.planned.kept = true;
+    m_kept.push_back(std::move(m_current));
+    m_current = std::move(next);
+    m_selected.reset();
+    planChanged();
+    return true;
+}
+
+void AppState::removeKept(std::size_t index)
+{
+    if (index >= m_kept.size()) {
+        return;
+    }
+    m_kept.erase(m_kept.begin() + static_cast<std::ptrdiff_t>(index));
+    planChanged();
+    if (m_selected && *m_selected == index) {
+        m_selected.reset();
+    } else if (m_selected && *m_selected > index) {
+        --*m_selected;
+    }
+}
+
+void AppState::makeCurrent(std::size_t index)
+{
+    if (index >= m_kept.size()) {
+        return;
+    }
+    PlateSlot chosen = std::move(m_kept[index]);
+    m_kept.erase(m_kept.begin() + static_cast<std::ptrdiff_t>(index));
+    if (m_current.placed) {
+        m_current.planned.kept = true;
+        m_kept.push_back(std::move(m_current));
+    }
+    chosen.planned.kept = false;
+    m_current = std::move(chosen);
+    m_selected.reset();
+    planChanged();
+}
+
+PlanSnapshot AppState::snapshot() const
+{
+    return {m_bone, m_current, m_kept, m_selected, m_fractures, m_drawnLine};
+}
+
+void AppState::restore(PlanSnapshot snapshot)
+{
+    m_bone = std::move(snapshot.bone);
+    m_current = std::move(snapshot.current);
+    m_kept = std::move(snapshot.kept);
+    m_selected = snapshot.selected;
+    m_fractures = std::move(snapshot.fractures);
+    m_drawnLine = snapshot.drawnLine;
+    // A build handed out for a slot may have been dropped as stale while the
+    // plan moved on: whatever is not built is handed out again.
+    m_current.submittedRevision = m_current.builtRevision;
+    for (PlateSlot& slot : m_kept) {
+        slot.submittedRevision = slot.builtRevision;
+    }
+    planChanged();
+}
+
+std::vector<PlateJobTicket> AppState::takeJobs(bool withCurrent)
+{
+    std::vector<PlateJobTicket> jobs;
+    auto want = [&](PlateSlot& slot) {
+        if (slot.placed && slot.submittedRevision != slot.revision && hasBone()) {
+            slot.submittedRevision = slot.revision;
+            jobs.push_back({slot.id, slot.revision,
+                            PlateJob{m_bone.surface, m_catalog, slot.planned, tracedFractures()}});
+        }
+    };
+    for (PlateSlot& slot : m_kept) {
+        want(slot);
+    }
+    if (withCurrent) {
+        want(m_current);
+    }
+    return jobs;
+}
+
+PlateSlot* AppState::findSlot(int id)
+{
+    if (m_current.id == id) {
+        return &m_current;
+    }
+    auto found = std::find_if(m_kept.begin(), m_kept.end(), [id](const PlateSlot& s) { return s.id == id; });
+    return found == m_kept.end() ? nullptr : &*found;
+}
+
+bool AppState::acceptResult(int id, std::uint64_t revision, PlateGeometry geometry)
+{
+    PlateSlot* slot = findSlot(id);
+    if (slot == nullptr || slot->revision != revision) {
+        return false;
+    }
+    slot->setBuilt(revision, std::move(geometry));
+    return true;
+}
+
+void PlateSlot::setBuilt(std::uint64_t revision, PlateGeometry geometry)
+{
+    buildProblem = geometry.problem;
+    built = std::make_shared<const PlateGeometry>(std::move(geometry));
+    implant = built->implant ? std::shared_ptr<const Implant>(built, &*built->implant) : nullptr;
+    builtRevision = revision;
+}
+
+bool AppState::building(bool withCurrent) const
+{
+    auto stale = [](const PlateSlot& s) { return s.placed && s.builtRevision != s.revision; };
+    return std::any_of(m_kept.begin(), m_kept.end(), stale) || (withCurrent && stale(m_current));
+}
+
+} // namespace platefit

@@ -1,0 +1,239 @@
+// What the viewer is working on, without any window: the bone surface, the
+// current plate being placed, the kept plates, the selection and the fracture
+// lines. Every edit recomputes the current baseline at once (it is cheap) and
+// bumps the plate's revision so the worker rebuilds its shell. A file that
+// cannot be opened leaves everything as it was.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/model/implant_worker.h"
+#include "core/expected.h"
+#include "planning/bone/bone.h"
+#include "planning/pipeline/export_plates.h"
+#include "planning/pipeline/plate_pipeline.h"
+#include "planning/plan/plan.h"
+#include "planning/plate/fracture.h"
+
+namespace platefit {
+
+// One plate of the plan. Its geometry is held three times, each derived from
+// another and refreshed in one place only:
+// - `geometry`: the baseline (path, placement; no shell), computed on the UI
+//   thread from `planned` for `revision` by AppState::edited, at every edit;
+// - `built`: the worker's geometry (shell and fit) for `builtRevision`, which
+//   lags `revision` until the worker catches up;
+// - `implant`: `built`'s shell (null when it has none), sharing `built`'s
+//   ownership, so the GPU mesh and the export need not reach through it.
+// `built`, `implant`, `builtRevision` and `buildProblem` change together, only
+// in setBuilt; a snapshot (undo) copies the slot whole, so they stay in step.
+struct PlateSlot {
+    int id = 0; // stable key for the worker and the GPU meshes
+    PlannedPlate planned;
+    bool placed = false;                        // has a centre on the bone
+    std::uint64_t revision = 1;                 // bumped by every edit
+    PlateGeometry geometry;                     // baseline (UI thread) for the current revision
+    std::shared_ptr<const PlateGeometry> built; // the worker's: shell and fit, for builtRevision
+    std::shared_ptr<const Implant> implant;     // built's shell (null when none), shared with it
+    std::uint64_t builtRevision = 0;
+    std::uint64_t submittedRevision = 0; // last revision handed to the worker
+    std::string buildProblem;            // why the worker could not build it
+
+    // The worker's geometry for this revision becomes `built` (and `implant`, `buildProblem`).
+    void setBuilt(std::uint64_t revision, PlateGeometry geometry);
+};
+
+// The plan being edited as an undo step keeps it: the bone (its surface shared,
+// so a step at another threshold holds the old surface without a copy) and
+// every plate with its baseline and built shell, so going back rebuilds nothing.
+// The plan's fracture lines are here too, and the one being drawn, so their
+// edits are undone like any other (EditKind::FractureLine).
+struct PlanSnapshot {
+    Bone bone;
+    PlateSlot current;
+    std::vector<PlateSlot> kept;
+    std::optional<std::size_t> selected;
+    std::vector<PlannedFracture> fractures;
+    std::optional<std::size_t> drawnLine;
+};
+
+// A plate's build handed to the worker: which plate (its id) at which revision.
+struct PlateJobTicket {
+    int id = 0;
+    std::uint64_t revision = 0;
+    PlateJob job;
+};
+
+class AppState {
+public:
+    explicit AppState(std::shared_ptr<const Catalog> catalog);
+
+    const Catalog& catalog() const { return *m_catalog; }
+    const std::shared_ptr<const Catalog>& sharedCatalog() const { return m_catalog; }
+
+    // --- the bone
+    bool hasBone() const { return m_bone.surface != nullptr; }
+    const Bone& bone() const { return m_bone; }
+    // Loads a surface (in the frame it is declared in) or a CT volume at iso; a
+    // new bone starts a new plan.
+    Status openBone(const std::filesystem::path& path, std::optional<float> iso = std::nullopt,
+                    SurfaceSpace space = SurfaceSpace::Lps);
+    // A bone already loaded (the viewer builds a volume's surface on a worker).
+    void openBone(Bone bone);
+    // The same bone at another threshold: every plate stays, its centre and
+    // edited markers moved to the nearest point of the new surface (the
+    // direction kept), its baseline traced again and its shell rebuilt.
+    void replaceBone(Bone bone);
+
+    // --- plates
+    const PlateSlot& current() const { return m_current; }
+    const std::vector<PlateSlot>& kept() const { return m_kept; }
+    std::optional<std::size_t> selected() const { return m_selected; }
+    void select(std::optional<std::size_t> index);
+    // Every plate that has a centre, kept first (the order of a saved plan).
+    std::vector<const PlateSlot*> placedPlates() const;
+
+    void setArticle(const std::string& article);
+    // Moves the current plate's centre to (near) point; keeps its aim. The
+    // plate is no longer slid along its path: its centre is where it was put.
+    Status placeAt(const glm::vec3& point);
+    // Slides the current plate along its path until the middle of the widest
+    // span under it lies at the plate's middle (PlannedPlate::shift; turning it
+    // later turns it about its centre, as placed). Empty when done or already so;
+    // otherwise why not: "no gap under the plate".
+    std::string centreOnGap();
+    // Sets the aim as an angle about the centre normal (see directionFromAngle).
+    void setAngle(float degrees);
+    void turn(float degrees);
+    float angle() const;
+    // A dragged baseline marker: the baseline at arc length s passes through position.
+    void moveMarker(float s, const glm::vec3& position);
+    void resetMarkers();
+    // An edited marker is keyed by the arc length it was dragged from, but its
+    // baseline sample carries the traced length to it: these map between the two.
+    // The key of the marker at a baseline sample (the sample's own s when unedited).
+    float markerKey(std::size_t sample) const;
+    // The baseline sample of the edited marker with this key; -1 when there is none.
+    int markerSample(float key) const;
+    // The baseline samples of every edited marker (to be drawn however crowded).
+    std::vector<std::size_t> editedSamples() const;
+
+    // The current plate becomes a kept plate; a new one (same model) starts. False when unplaced.
+    bool keep();
+    void removeKept(std::size_t index);
+    // A kept plate becomes the current one again; a placed current plate is kept in its stead.
+    void makeCurrent(std::size_t index);
+
+    // --- fracture lines (app_state_fractures.cpp)
+    const std::vector<PlannedFracture>& fractures() const { return m_fractures; }
+    // The lines traced on the bone, in plan order; none at all when a point of
+    // one has no bone near it (a plan opened on another bone).
+    const std::vector<FractureLine>& tracedLines() const { return *tracedFractures(); }
+    // The line points are being added to; empty when none is (the next point starts one).
+    std::optional<std::size_t> drawnLine() const { return m_drawnLine; }
+    // Adds a point on the bone to the line being drawn, or starts a new line
+    // with it. Fails, changing nothing, when it has no bone near it, is the
+    // line's last point again, or the line is full (limits::kMaxFracturePoints).
+    Status addFracturePoint(const glm::vec3& point);
+    // The drawn line loses its last point; a line left with none is gone. False when none is drawn.
+    bool removeFracturePoint();
+    // The drawn line is finished (the next point starts another). Fails for a line of one point.
+    Status endFractureLine();
+    // Drawing stops (the Fracture tool is turned off): a drawn line of two
+    // points or more is ended, one of a single point is removed. Says which,
+    // or nothing when no line is drawn.
+    enum class StoppedLine { None, Ended, Removed };
+    StoppedLine stopDrawingLine();
+    // A plate across the line deleted crosses none; those across later lines keep theirs.
+    void removeFracture(std::size_t index);
+    // The nearest line that passes within kFractureReachMm of point; empty when none does.
+    std::optional<std::size_t> fractureNear(const glm::vec3& point) const;
+    // The current plate onto the line at its point nearest `near`, aimed across
+    // it and centred on a gap under it when there is one (see plateAcross).
+    Status placeAcross(std::size_t line, const glm::vec3& near);
+    // The current plate (which crosses a line) is kept and a second one of the
+    // same model placed `offset` mm along the line from it (negative: toward the
+    // line's first point), across the line there. Fails, changing nothing, past
+    // an end of the line.
+    Status addParallelPlate(float offset);
+
+    // --- the worker
+    // Plates whose shell is wanted and out of date, marked as submitted.
+    // The current plate is wanted only when withCurrent (Show plate on).
+    std::vector<PlateJobTicket> takeJobs(bool withCurrent);
+    // False when the result is stale (an older revision or a plate that is gone).
+    bool acceptResult(int id, std::uint64_t revision, PlateGeometry geometry);
+    // True when a wanted shell is not built yet.
+    bool building(bool withCurrent) const;
+
+    // --- undo
+    // Counts every change of the plan (an edit, an undo, opening one), so a
+    // caller can tell whether an action changed it.
+    std::uint64_t editCount() const { return m_edits; }
+    PlanSnapshot snapshot() const;
+    // The plan as a snapshot holds it (an undo or a redo); it counts as unsaved.
+    void restore(PlanSnapshot snapshot);
+
+    // --- files
+    Plan toPlan() const;
+    Status savePlan(const std::filesystem::path& path);
+    // True when a placed plate would be lost: the plan changed since it was opened or saved.
+    bool hasUnsavedChanges() const { return m_unsaved && !placedPlates().empty(); }
+    // A plan opened from an autosave differs from its own file.
+    void markUnsaved() { m_unsaved = true; }
+    // Loads a plan and its bone (or the given bone instead of the plan's). A
+    // warning (a bone that changed since the plan was saved) lands in *warning.
+    Status openPlan(const std::filesystem::path& path,
+                    const std::optional<std::filesystem::path>& boneOverride, std::string* warning);
+    // All placed plates to one STL, or one file per plate next to it (named
+    // by separatePlatePath); a plate that cannot be built is left out and named.
+    Expected<ExportResult> exportPlates(const std::filesystem::path& path, bool separate) const;
+    // <mesh folder>/<mesh stem>_plates.stl
+    std::filesystem::path defaultExportPath() const;
+
+private:
+    PlateSlot newSlot(const std::string& article);
+    void edited(PlateSlot& slot);
+    void planChanged();
+    PlateSlot* findSlot(int id);
+    Status applyPlan(const Plan& plan);
+    // Every plate across one of the lines (an index; all of them when empty) is
+    // measured again: its holes are counted against what the line is now.
+    void linesChanged(std::optional<std::size_t> line);
+    // A line of these points traced on the bone (fails when one has no bone near it).
+    Expected<FractureLine> traceLine(const std::vector<glm::vec3>& points) const;
+
+    std::shared_ptr<const Catalog> m_catalog;
+    Bone m_bone;
+    PlateSlot m_current;
+    std::vector<PlateSlot> m_kept;
+    std::optional<std::size_t> m_selected;
+    // The plan's fracture lines, kept as opened so that saving keeps them (and
+    // the plates' `across` indices into them).
+    std::vector<PlannedFracture> m_fractures;
+    std::optional<std::size_t> m_drawnLine;
+    // Those lines traced on the bone, for the plates' fits and the view: traced
+    // again when the lines or the bone's surface change, on this thread (about
+    // 0.1 ms a line of a few points on the sample skull, as cheap as a baseline,
+    // and the view and a click near a line need them at once).
+    struct TracedFractures {
+        const Surface* surface = nullptr;
+        std::vector<PlannedFracture> lines;
+        std::shared_ptr<const std::vector<FractureLine>> traced;
+    };
+    mutable TracedFractures m_traced;
+    const std::shared_ptr<const std::vector<FractureLine>>& tracedFractures() const;
+    int m_nextId = 1;
+    // Revisions are never reused, not even by a slot an undo brings back, so a
+    // worker result for (id, revision) always belongs to the plate it is matched to.
+    std::uint64_t m_lastRevision = 0;
+    std::uint64_t m_edits = 0;
+    bool m_unsaved = false; // an edit since the plan was opened or saved
+};
+
+} // namespace platefit

@@ -1,0 +1,12 @@
+// The job the viewer's worker runs: the whole plate, shell included.
+#include "app/model/implant_worker.h"
+
+namespace platefit {
+
+PlateGeometry buildPlateJob(const PlateJob& job)
+{
+    return computePlate(*job.surface, *job.catalog, job.plate,
+                        PlateRequest{.buildShell = true, .fractures = job.fractures.get()});
+}
+
+} // namespace platefit

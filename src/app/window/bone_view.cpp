@@ -1,0 +1,66 @@
+// The bone's GPU meshes and their preparation (see bone_view.h).
+#include "app/window/detail/bone_view.h"
+
+#include <utility>
+
+namespace platefit {
+
+BoneView::BoneView()
+    : m_worker([](const std::shared_ptr<const TriMesh>& mesh) { return prepareBoneDisplay(*mesh); })
+{
+}
+
+Status BoneView::show(std::shared_ptr<const TriMesh> mesh)
+{
+    ++m_requested;
+    m_bounds = boundingBox(*mesh);
+    if (mesh->triangles.size() <= proxyTriangleLimit) {
+        // Small: tens of milliseconds here, and the view is never a frame behind.
+        return upload(prepareBoneDisplay(*mesh));
+    }
+    m_worker.submit(0, m_requested, std::move(mesh));
+    return Done{};
+}
+
+void BoneView::clear()
+{
+    ++m_requested; // a mesh still being prepared is not shown
+    m_full = GpuMesh();
+    m_proxy = GpuMesh();
+    m_bounds.reset();
+    ++m_version;
+}
+
+Status BoneView::poll()
+{
+    Status status = Done{};
+    for (auto& done : m_worker.poll()) {
+        if (done.revision == m_requested) {
+            status = upload(done.result);
+        }
+    }
+    return status;
+}
+
+Status BoneView::upload(const BoneDisplay& display)
+{
+    ++m_version;
+    m_proxy = GpuMesh();
+    if (Status s = m_full.upload(display.full, display.faces); !s) {
+        return s;
+    }
+    if (display.proxy) {
+        return m_proxy.upload(*display.proxy, display.proxyFaces);
+    }
+    return Done{};
+}
+
+const GpuMesh* BoneView::forFrame(bool moving) const
+{
+    if (moving && !m_proxy.empty()) {
+        return &m_proxy;
+    }
+    return m_full.empty() ? nullptr : &m_full;
+}
+
+} // namespace platefit

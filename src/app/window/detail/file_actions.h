@@ -1,0 +1,94 @@
+// File actions: the FILES section (open, export, save), the file browser, the
+// welcome screen's Open..., Ctrl+E and Ctrl+S, and the question asked before a
+// close, or opening another file, would lose a plan changed since it was saved.
+// Opening itself is the viewer's (it replaces the plan under every tool): this
+// asks it to, through the opener it is given.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "app/window/detail/file_browser.h"
+#include "app/window/detail/key_commands.h"
+#include "app/window/detail/workbench.h"
+
+namespace platefit {
+
+class RecoveryTool;
+
+// A file to open, and a CT volume's threshold when it is known.
+struct OpenRequest {
+    std::filesystem::path path;
+    std::optional<float> iso;
+};
+
+class FileActions {
+public:
+    // Opens a file (asking first, when askFirst, if the plan is unsaved); a failure is its message.
+    using Opener = std::function<void(const OpenRequest& request, bool askFirst)>;
+
+    FileActions(Workbench& bench, RecoveryTool& recovery, Opener open)
+        : m_bench(bench), m_recovery(recovery), m_open(std::move(open))
+    {
+    }
+
+    // Surface files opened are in RAS (--ras, the Open dialog's checkbox).
+    bool rasSurface() const { return m_rasSurface; }
+    void setRasSurface(bool ras) { m_rasSurface = ras; }
+    // The plan's file: opened from or last saved to.
+    const std::optional<std::filesystem::path>& planFile() const { return m_planFile; }
+    // A plan was opened (planFile: its file; none for a bone): the fields follow
+    // it. Returns the plan's file, or the one a first save would write.
+    std::filesystem::path planOpened(const std::optional<std::filesystem::path>& planFile);
+
+    bool command(KeyCommand command);
+    void drawFiles();
+    void drawWelcome();
+    // The browser while it is open.
+    void drawBrowser();
+
+    // The question before an unsaved plan is lost (see unsaved_prompt.cpp).
+    void askBeforeQuit();
+    void askBeforeOpen(const OpenRequest& request);
+    bool asking() const;
+    // The close was answered: the window may close.
+    bool quitAnswered() const { return m_unsaved.stage == UnsavedPlan::Stage::Quitting; }
+    // The question while it is asked; true once the answer is to close the window.
+    bool drawUnsavedPrompt();
+    // Once the file opened after "Open without saving" has opened: the old plan's
+    // autosave is to go (true once).
+    bool takeDiscardAutosave();
+
+private:
+    void exportPlates();
+    void savePlan();
+    // The file browser for Open, with the RAS surface checkbox.
+    void browseToOpen();
+
+    enum class Browse { Open, SavePlan, Export };
+    // The whole of the unsaved-plan question, from the asking to what follows the answer.
+    struct UnsavedPlan {
+        enum class Stage { Idle, AskingToQuit, AskingToOpen, Quitting };
+        Stage stage = Stage::Idle;
+        OpenRequest open; // AskingToOpen: the file that waits for the answer
+        bool discardAutosave =
+            false; // Open without saving: the old plan's autosave goes once the other opens
+    };
+
+    Workbench& m_bench;
+    RecoveryTool& m_recovery;
+    Opener m_open;
+    bool m_separateFiles = false;
+    bool m_rasSurface = false;
+    std::string m_openPath;
+    std::string m_exportPath;
+    std::string m_planPath;
+    std::optional<std::filesystem::path> m_planFile;
+    FileBrowser m_browser;
+    Browse m_browseFor = Browse::Open;
+    UnsavedPlan m_unsaved;
+};
+
+} // namespace platefit

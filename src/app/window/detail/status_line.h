@@ -1,0 +1,38 @@
+// The status line at the bottom of the window: the bone's name and frame, the
+// mouse's hint, what is being built, and the last message (an error in red,
+// and on stderr).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "app/model/app_state.h"
+#include "app/window/detail/view_camera.h"
+
+namespace platefit {
+
+class StatusLine {
+public:
+    void report(const std::string& message, bool error = false);
+    // "opened ..." with what the bone's loading noted and a plan's warning (shown as an
+    // error); the loading warnings also go to stderr.
+    void reportOpened(const Bone& bone, const std::string& message, const std::string& planWarning = "");
+
+    // What is drawn besides the message.
+    struct Shown {
+        std::string hint;               // what the mouse does now
+        std::optional<float> buildsIso; // a bone surface being built at this threshold
+        bool buildsPlates = false;
+    };
+    void draw(const ViewCamera& view, const AppState& state, const Shown& shown) const;
+
+private:
+    std::string m_message;
+    bool m_isError = false;
+};
+
+// The message with what the bone's loading noted (and a plan's warning first).
+std::string withLoadingNotes(const Bone& bone, const std::string& message,
+                             const std::string& planWarning = "");
+
+} // namespace platefit

@@ -1,0 +1,202 @@
+// The FILES section, the browser and the welcome screen; export and save (see
+// file_actions.h). A failure is a message; the plates stay in the viewer.
+#include "app/window/detail/file_actions.h"
+
+#include <new>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "app/model/autosave.h"
+#include "app/window/detail/recovery_tool.h"
+#include "app/window/detail/ui_colours.h"
+#include "app/window/detail/ui_section.h"
+#include "core/file_io.h"
+
+namespace platefit {
+namespace {
+
+enum class PathAction { None, Browse, Act };
+
+// A path field, a browse button ("...") and an optional action button on one row.
+PathAction pathField(const char* id, std::string* path, const char* hint, const char* action)
+{
+    ImGui::PushID(id);
+    float browse = ImGui::GetFrameHeight() * 1.4f;
+    float actionWidth = action ? 70.0f : 0.0f;
+    float spacing = ImGui::GetStyle().ItemSpacing.x;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - browse - spacing -
+                            (action ? actionWidth + spacing : 0.0f));
+    ImGui::InputTextWithHint("##path", hint, path);
+    if (ImGui::IsItemHovered() && !path->empty()) {
+        ImGui::SetTooltip("%s", path->c_str()); // the field shows only the start of a long path
+    }
+    PathAction result = PathAction::None;
+    ImGui::SameLine();
+    if (ImGui::Button("...", ImVec2(browse, 0))) {
+        result = PathAction::Browse;
+    }
+    if (action) {
+        ImGui::SameLine();
+        if (ImGui::Button(action, ImVec2(actionWidth, 0))) {
+            result = PathAction::Act;
+        }
+    }
+    ImGui::PopID();
+    return result;
+}
+
+} // namespace
+
+std::filesystem::path FileActions::planOpened(const std::optional<std::filesystem::path>& planFile)
+{
+    const auto& bonePath = m_bench.state.bone().source.path;
+    m_openPath = bonePath.string();
+    m_exportPath = m_bench.state.defaultExportPath().string();
+    const std::filesystem::path plan = planFile.value_or(defaultPlanPath(bonePath));
+    m_planPath = plan.string();
+    m_planFile = planFile;
+    return plan;
+}
+
+bool FileActions::command(KeyCommand command)
+{
+    switch (command) {
+    case KeyCommand::Export: exportPlates(); return true;
+    case KeyCommand::SavePlan: savePlan(); return true;
+    default: return false;
+    }
+}
+
+void FileActions::exportPlates()
+{
+    Expected<ExportResult> exported = fail("not enough memory to export to " + quotedPath(m_exportPath));
+    try {
+        exported = m_bench.state.exportPlates(m_exportPath, m_separateFiles);
+    } catch (const std::bad_alloc&) {
+        // exported keeps its message; the old file is untouched (see AtomicFileWriter).
+    }
+    if (!exported) {
+        m_bench.report(exported.error(), true);
+        return;
+    }
+    const std::size_t count = exported->platesWritten;
+    const auto& written = exported->written;
+    std::string message =
+        count == 0
+            ? std::string("no plate could be built")
+            : "exported " + std::to_string(count) + (count == 1 ? " plate to " : " plates to ") +
+                  (written.size() == 1 ? written.front().string()
+                                       : std::to_string(written.size()) + " files beside " + m_exportPath);
+    for (const PlateExportFailure& failure : exported->failed) {
+        message += "; " + failure.describe();
+    }
+    m_bench.report(message, !exported->failed.empty());
+}
+
+void FileActions::savePlan()
+{
+    Status saved = fail("not enough memory to save " + quotedPath(m_planPath));
+    try {
+        saved = m_bench.state.savePlan(m_planPath);
+    } catch (const std::bad_alloc&) {
+        // saved keeps its message; the plates stay in the viewer.
+    }
+    if (Status s = saved; !s) {
+        m_bench.report(s.error(), true);
+    } else {
+        m_bench.report("saved plan " + m_planPath);
+        m_planFile = m_planPath;
+        m_recovery.planSaved(*m_planFile);
+    }
+}
+
+void FileActions::browseToOpen()
+{
+    m_browseFor = Browse::Open;
+    m_browser.open(m_openPath, "Open a bone surface or plan", false,
+                   BrowserOption{"RAS surface (mirror x, y)",
+                                 "The surface file is in RAS (+x right, +y anterior), as older 3D Slicer\n"
+                                 "exports are: it is mirrored in x and y into LPS (+x the patient's left,\n"
+                                 "+y posterior). CT volumes and plans say their own orientation.",
+                                 &m_rasSurface});
+}
+
+void FileActions::drawBrowser()
+{
+    auto chosen = m_browser.draw();
+    if (!chosen) {
+        return;
+    }
+    switch (m_browseFor) {
+    case Browse::Open:
+        m_openPath = chosen->string();
+        m_open(OpenRequest{*chosen, std::nullopt}, true);
+        break;
+    case Browse::SavePlan:
+        m_planPath = chosen->string();
+        savePlan();
+        break;
+    case Browse::Export: m_exportPath = chosen->string(); break;
+    }
+}
+
+void FileActions::drawWelcome()
+{
+    const glm::ivec4& rect = m_bench.view.rect();
+    float scale = 1.0f / m_bench.view.pixelScale();
+    ImVec2 centre((rect.x + rect.z * 0.5f) * scale, (rect.y + rect.w * 0.5f) * scale);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(420, 0));
+    ImGui::Begin("Welcome", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextColored(goldColour, "platefit");
+    ImGui::TextWrapped("Open the patient's bone surface (STL or OBJ from CT) or a saved plan to begin.");
+    ImGui::Spacing();
+    if (ImGui::Button("Open...", ImVec2(-1, 0))) {
+        browseToOpen();
+    }
+    ImGui::TextDisabled("or drop a file onto this window");
+    ImGui::End();
+}
+
+void FileActions::drawFiles()
+{
+    section("FILES");
+    ImGuiStyle& style = ImGui::GetStyle();
+    float half = (ImGui::GetContentRegionAvail().x - style.ItemSpacing.x) * 0.5f;
+    switch (pathField("open", &m_openPath, "bone surface, CT volume or plan", "Open")) {
+    case PathAction::Browse: browseToOpen(); break;
+    case PathAction::Act: m_open(OpenRequest{m_openPath, std::nullopt}, true); break;
+    case PathAction::None: break;
+    }
+    ImGui::Checkbox("RAS surface", &m_rasSurface);
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Surface files opened are in RAS (+x right, +y anterior), as older 3D Slicer\n"
+                          "exports are: mirrored in x and y into LPS. Volumes and plans say their own.");
+    }
+    switch (pathField("export", &m_exportPath, "plates STL file", "Export")) {
+    case PathAction::Browse:
+        m_browseFor = Browse::Export;
+        m_browser.open(m_exportPath, "Export plates to", true);
+        break;
+    case PathAction::Act: exportPlates(); break;
+    case PathAction::None: break;
+    }
+    ImGui::Checkbox("Separate files", &m_separateFiles);
+    ImGui::SameLine();
+    ImGui::TextDisabled("  %s exports", keyNames(KeyCommand::Export).c_str());
+    if (pathField("plan", &m_planPath, "plan JSON file", nullptr) == PathAction::Browse) {
+        m_browseFor = Browse::SavePlan;
+        m_browser.open(m_planPath, "Save the plan as", true);
+    }
+    if (ImGui::Button("Save plan", ImVec2(half, 0))) {
+        savePlan();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Open plan", ImVec2(half, 0))) {
+        m_open(OpenRequest{m_planPath, std::nullopt}, true);
+    }
+}
+
+} // namespace platefit

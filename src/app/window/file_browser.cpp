@@ -9,22 +9,13 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "core/text_case.h"
+#include "core/file_formats.h"
 
 namespace platefit {
 namespace {
 
-bool openable(const std::filesystem::path& path)
-{
-    const std::string ext = lowercase(path.extension().string());
-    for (const char* known :
-         {".stl", ".obj", ".json", ".inr", ".dcm", ".nii", ".mhd", ".mha", ".nrrd", ".nhdr", ".gz"}) {
-        if (ext == known) {
-            return true;
-        }
-    }
-    return false;
-}
+// A file platefit can open: a mesh, a volume or a plan (core/file_formats).
+bool openable(const std::filesystem::path& path) { return formatOfName(path) != nullptr; }
 
 } // namespace
 

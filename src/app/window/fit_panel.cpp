@@ -7,6 +7,7 @@
 #include "app/window/detail/fit_panel.h"
 #include "app/window/detail/ui_colours.h"
 #include "app/window/detail/ui_section.h"
+#include "core/number_text.h"
 
 namespace platefit {
 namespace {
@@ -28,9 +29,7 @@ std::string screwText(const RingFit& hole)
     if (!hole.screwMm) {
         return "too thin";
     }
-    char text[16];
-    std::snprintf(text, sizeof text, "%g", double(*hole.screwMm));
-    return text;
+    return numberText(*hole.screwMm);
 }
 
 // One column per hole (a plate has a handful): its screw, and on hover the

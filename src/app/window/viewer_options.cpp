@@ -1,6 +1,7 @@
 // Parsing the viewer's command line; every mistake gets a message naming the option.
 #include "app/window/viewer_options.h"
 
+#include "core/file_formats.h"
 #include "planning/bone/bone.h"
 
 #include <charconv>
@@ -66,9 +67,13 @@ std::optional<glm::ivec2> parseSize(const std::string& text)
     return glm::ivec2{*w, *h};
 }
 
-bool isPlanFile(const std::filesystem::path& path) { return path.extension() == ".json"; }
-
 } // namespace
+
+bool isPlanFile(const std::filesystem::path& path)
+{
+    const FileFormat* format = formatOfName(path);
+    return format != nullptr && format->kind == FileKind::Plan;
+}
 
 std::optional<StartView> parseStartView(const std::string& name)
 {

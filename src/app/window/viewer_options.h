@@ -43,4 +43,7 @@ Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
 
 const char* viewerUsage();
 
+// Whether the file is a plan (by its name, as the file-format table says).
+bool isPlanFile(const std::filesystem::path& path);
+
 } // namespace platefit

@@ -9,6 +9,7 @@
 
 #include "app/model/autosave.h"
 #include "app/window/detail/viewer_app.h"
+#include "app/window/viewer_options.h"
 #include "core/file_io.h"
 
 namespace platefit {
@@ -26,7 +27,7 @@ Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float
             return chooseVolumeThreshold(path);
         }
         Status status = Done{};
-        if (path.extension() == ".json") {
+        if (isPlanFile(path)) {
             std::string warning;
             status = state.openPlan(path, std::nullopt, &warning);
             if (status) {

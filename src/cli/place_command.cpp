@@ -115,10 +115,10 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
         return Error{fracture.error()};
     }
     request.centreGiven = arguments.value("center") || !(*fracture && (*fracture)->placeAcross);
-    auto center = request.centreGiven ? arguments.vec3("center", limits::kCoordinateMm)
+    auto centre = request.centreGiven ? arguments.vec3("center", limits::kCoordinateMm)
                                       : Expected<glm::vec3>(glm::vec3(0.0f));
-    if (!center) {
-        return Error{center.error()};
+    if (!centre) {
+        return Error{centre.error()};
     }
     auto angle = arguments.number("angle", 0.0f, limits::kAngleDeg);
     if (!angle) {
@@ -144,7 +144,7 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     }
     request.source = *source;
     request.plate.article = *article;
-    request.plate.center = *center;
+    request.plate.centre = *centre;
     request.plate.accuracy = *accuracy;
     request.plate.kept = true;
     request.angle = *angle;
@@ -181,7 +181,7 @@ Status savePlatePlan(const std::string& path, const Bone& bone, const FracturePl
     recordBone(plan, bone);
     for (std::size_t i = 0; i < built.size(); ++i) {
         PlannedPlate plate = placement.plates[i].plate;
-        plate.center = built[i].placement.center;
+        plate.centre = built[i].placement.centre;
         plate.direction = built[i].placement.direction;
         plate.shift = built[i].shift;
         plan.plates.push_back(plate);
@@ -231,12 +231,12 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     printLoadWarnings(bone->report, io.err);
     // The angle is measured about the normal where the centre lands, so snap first.
     if (request->centreGiven) {
-        const auto snapped = placeOnSurface(*bone->surface, request->plate.center, {1.0f, 0.0f, 0.0f},
+        const auto snapped = placeOnSurface(*bone->surface, request->plate.centre, {1.0f, 0.0f, 0.0f},
                                             0.5f * catalog->path().maxSpan);
         if (!snapped) {
             return commandError(io, kName, ExitPlacementFailed, snapped.error());
         }
-        request->plate.center = snapped->center;
+        request->plate.centre = snapped->centre;
         request->plate.direction = directionFromAngle(snapped->normal, request->angle);
     }
     const auto placement = platesToBuild(*bone->surface, *catalog, *request);

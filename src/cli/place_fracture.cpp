@@ -87,7 +87,7 @@ Expected<FracturePlacement> placeWithFracture(const Surface& surface, float maxS
     PlannedPlate first = plate;
     first.across = 0;
     if (request.placeAcross) {
-        const std::optional<glm::vec3> near = centreGiven ? std::optional(plate.center) : std::nullopt;
+        const std::optional<glm::vec3> near = centreGiven ? std::optional(plate.centre) : std::nullopt;
         auto placed = plateAcross(plate, placement.lines.front(), 0, near);
         if (!placed) {
             return Error{placed.error()};

@@ -15,7 +15,7 @@ struct Box {
     glm::vec3 min{0.0f};
     glm::vec3 max{0.0f};
 
-    glm::vec3 center() const { return 0.5f * (min + max); }
+    glm::vec3 centre() const { return 0.5f * (min + max); }
     glm::vec3 size() const { return max - min; }
     float diagonal() const { return glm::length(max - min); }
 

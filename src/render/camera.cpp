@@ -61,7 +61,7 @@ glm::mat4 Camera::projection(float aspect) const
 {
     // The clip planes hug the scene's bounding sphere (with room for a pivot
     // moved off centre) so the depth buffer's precision goes where the bone is.
-    const float toScene = glm::length(eye() - m_sceneCenter);
+    const float toScene = glm::length(eye() - m_sceneCentre);
     const float farPlane = toScene + 1.5f * m_sceneRadius;
     const float nearPlane = std::max(toScene - 1.5f * m_sceneRadius, nearestClip * m_sceneRadius);
     return glm::perspective(glm::radians(m_fovyDegrees), std::max(aspect, 1e-3f), nearPlane,
@@ -169,15 +169,15 @@ float Camera::fittingDistance(float radius, float aspect) const
 
 void Camera::frame(const Box& box, float aspect)
 {
-    m_sceneCenter = box.center();
+    m_sceneCentre = box.centre();
     m_sceneRadius = std::max(0.5f * box.diagonal(), 1e-3f);
-    m_pivot = m_sceneCenter;
+    m_pivot = m_sceneCentre;
     setDistance(fittingDistance(m_sceneRadius, aspect));
 }
 
 void Camera::focus(const Box& box, float aspect)
 {
-    m_pivot = box.center();
+    m_pivot = box.centre();
     setDistance(fittingDistance(std::max(0.5f * box.diagonal(), 1e-3f), aspect));
 }
 

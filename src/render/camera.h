@@ -86,7 +86,7 @@ private:
     glm::quat m_orientation{1.0f, 0.0f, 0.0f, 0.0f};
     float m_fovyDegrees = 30.0f;
     float m_sceneRadius = 50.0f;
-    glm::vec3 m_sceneCenter{0.0f};
+    glm::vec3 m_sceneCentre{0.0f};
 };
 
 } // namespace platefit

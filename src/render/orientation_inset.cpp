@@ -126,14 +126,14 @@ std::vector<float> orientationInsetTriangles(const glm::quat& orientation, float
               [](const Placed& a, const Placed& b) { return a.eye.z < b.eye.z; });
 
     const auto isAway = [](const Placed& item) { return item.eye.z < -1e-3f; };
-    const auto letterCenter = [&](const Placed& item) {
+    const auto letterCentre = [&](const Placed& item) {
         return labelDistance * glm::vec2(item.eye.x, item.eye.y);
     };
     // A letter on an axis pointing away is left out where a nearer letter would cover it.
     const auto hiddenLetter = [&](const Placed& item) {
         return isAway(item) && std::any_of(placed.begin(), placed.end(), [&](const Placed& other) {
                    return !isAway(other) &&
-                          glm::length(letterCenter(other) - letterCenter(item)) < 1.2f * letterHeight;
+                          glm::length(letterCentre(other) - letterCentre(item)) < 1.2f * letterHeight;
                });
     };
 
@@ -147,7 +147,7 @@ std::vector<float> orientationInsetTriangles(const glm::quat& orientation, float
         if (hiddenLetter(item)) {
             continue;
         }
-        const glm::vec2 origin = letterCenter(item) - letterHeight * glm::vec2(0.35f, 0.5f);
+        const glm::vec2 origin = letterCentre(item) - letterHeight * glm::vec2(0.35f, 0.5f);
         const glm::vec4 letterColor = away ? glm::vec4(0.7f, 0.7f, 0.7f, 1) : glm::vec4(1, 1, 1, 1);
         for (const Stroke& stroke : letterStrokes(item.axis->letter)) {
             for (std::size_t i = 1; i < stroke.size(); ++i) {

@@ -135,7 +135,7 @@ std::vector<ScrewAxis> screwAxes(const Implant& implant, const Fit& fit, float p
         if (const std::optional<float> length = fit.rings[i].screwMm) {
             const ImplantRing& ring = implant.rings[i];
             axes.push_back(
-                {ring.center - plateThickness * ring.screwAxis, ring.center + *length * ring.screwAxis});
+                {ring.centre - plateThickness * ring.screwAxis, ring.centre + *length * ring.screwAxis});
         }
     }
     return axes;

@@ -191,8 +191,8 @@ void SceneRenderer::drawMarkers(const SceneContent& content, const Camera& camer
     for (const glm::vec3& marker : content.markers) {
         points.insert(points.end(), {marker.x, marker.y, marker.z});
     }
-    if (content.center) {
-        points.insert(points.end(), {content.center->x, content.center->y, content.center->z});
+    if (content.centre) {
+        points.insert(points.end(), {content.centre->x, content.centre->y, content.centre->z});
     }
     if (points.empty()) {
         return;
@@ -221,9 +221,9 @@ void SceneRenderer::drawMarkers(const SceneContent& content, const Camera& camer
         marker.set("uOutline", glm::vec3(1.0f));
         m_programs->points.draw(GL_POINTS, content.hoveredMarker, 1);
     }
-    if (content.center) {
-        marker.set("uDiameter", m_style.centerDiameter);
-        marker.set("uColor", m_style.center);
+    if (content.centre) {
+        marker.set("uDiameter", m_style.centreDiameter);
+        marker.set("uColor", m_style.centre);
         marker.set("uOutline", glm::vec3(1.0f));
         m_programs->points.draw(GL_POINTS, markerCount, 1);
     }

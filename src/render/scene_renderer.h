@@ -44,7 +44,7 @@ struct SceneContent {
     std::vector<ScrewAxis> screws;   // drawn through the holes, dimmer where bone hides them (screwAxes)
     std::vector<glm::vec3> markers;  // baseline markers, drawn over the bone
     int hoveredMarker = -1;          // index into markers, -1: none
-    std::optional<glm::vec3> center; // the current plate's centre
+    std::optional<glm::vec3> centre; // the current plate's centre
     bool showInset = true;
 };
 
@@ -58,7 +58,7 @@ struct SceneStyle {
     glm::vec3 plateSelectedGlow{0.45f, 0.30f, 0.05f}; // added to the kept colour
     glm::vec3 marker{0.15f, 0.85f, 0.25f};
     glm::vec3 markerHovered{0.65f, 1.0f, 0.35f};
-    glm::vec3 center{0.95f, 0.20f, 0.15f};
+    glm::vec3 centre{0.95f, 0.20f, 0.15f};
     glm::vec3 gapTouch{0.96f, 0.74f, 0.22f}; // the plate's gold
     glm::vec3 gapFar{0.90f, 0.10f, 0.08f};
     glm::vec3 gapNotMeasured{0.58f, 0.62f, 0.68f}; // titanium grey: over a span
@@ -70,7 +70,7 @@ struct SceneStyle {
     float screwLineWidth = 3.0f;
     float markerDiameter = 9.0f; // shrinks (to 4) where markers crowd, so they read as a dotted line
     float hoveredMarkerDiameter = 15.0f;
-    float centerDiameter = 13.0f;
+    float centreDiameter = 13.0f;
     int insetSize = 110; // side of the square inset in the lower-right corner
 };
 

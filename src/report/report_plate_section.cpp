@@ -142,7 +142,7 @@ std::string plateSection(const ReportPlate& plate, const std::string& pictureLeg
             << "| Article | " << cellText(articleText(plate)) << " |\n"
             << "| Centre as planned | "
             << pointText(
-                   json::array({plate.planned.center.x, plate.planned.center.y, plate.planned.center.z}))
+                   json::array({plate.planned.centre.x, plate.planned.centre.y, plate.planned.centre.z}))
             << " (mm, LPS) |\n";
         return out.str();
     }

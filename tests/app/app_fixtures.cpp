@@ -30,7 +30,7 @@ void planOnPlane(AppState& state, const std::filesystem::path& folder)
     REQUIRE(state.keep());
     REQUIRE(state.placeAt({15.0f, 10.0f, 0.0f}).ok());
     state.setAngle(30.0f);
-    state.moveMarker(6.0f, state.current().planned.center + glm::vec3(6.0f, 5.0f, 0.0f));
+    state.moveMarker(6.0f, state.current().planned.centre + glm::vec3(6.0f, 5.0f, 0.0f));
     REQUIRE(state.current().planned.markers.size() == 1);
 }
 

@@ -51,14 +51,14 @@ TEST_CASE("Centre on gap slides the current plate onto a slot: its middle holes 
     CHECK(why.empty());
     // The plate's middle (between its middle holes, 12 mm apart) moves from x = 5 to the slot's middle.
     CHECK(current.planned.shift == doctest::Approx(-5.0f).epsilon(0.02));
-    CHECK(current.planned.center.x == doctest::Approx(5.0f).epsilon(1e-3)); // the click stays where it was
+    CHECK(current.planned.centre.x == doctest::Approx(5.0f).epsilon(1e-3)); // the click stays where it was
     CHECK(current.builtRevision != current.revision);                       // rebuilt on the worker
     buildAll(state, true);
     REQUIRE(current.built->implant);
     const auto& rings = current.built->implant->rings;
     REQUIRE(rings.size() == 4);
-    CHECK(rings[1].center.x == doctest::Approx(-6.0f).epsilon(0.02));
-    CHECK(rings[2].center.x == doctest::Approx(6.0f).epsilon(0.02));
+    CHECK(rings[1].centre.x == doctest::Approx(-6.0f).epsilon(0.02));
+    CHECK(rings[2].centre.x == doctest::Approx(6.0f).epsilon(0.02));
     CHECK(current.built->fit->verdict == Verdict::Fits);
     REQUIRE(current.built->fit->spans.size() == 1);
 
@@ -75,7 +75,7 @@ TEST_CASE("Centre on gap slides the current plate onto a slot: its middle holes 
     CHECK(reopened.current().planned.shift == current.planned.shift);
     buildAll(reopened, true);
     REQUIRE(reopened.current().built->implant);
-    CHECK(reopened.current().built->implant->rings[1].center.x == doctest::Approx(rings[1].center.x));
+    CHECK(reopened.current().built->implant->rings[1].centre.x == doctest::Approx(rings[1].centre.x));
     REQUIRE(history.undo(state));
     CHECK(state.current().planned.shift == 0.0f);
 

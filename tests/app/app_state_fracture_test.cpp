@@ -127,7 +127,7 @@ TEST_CASE("an Alt+click near a line places the plate across it, perpendicular an
     const PlateSlot& current = state.current();
     CHECK(current.placed);
     CHECK(current.planned.across == 0);
-    CHECK(glm::distance(current.planned.center, glm::vec3(0.0f, 5.0f, 0.0f)) < 0.05f);
+    CHECK(glm::distance(current.planned.centre, glm::vec3(0.0f, 5.0f, 0.0f)) < 0.05f);
     CHECK(degreesFromPerpendicular(current.planned.direction) < 0.5f);
     CHECK(current.planned.shift == 0.0f); // no gap under it
 
@@ -165,8 +165,8 @@ TEST_CASE("a plate placed across a line along a slot is centred on the slot")
     const auto& rings = current.built->implant->rings;
     REQUIRE(rings.size() == 4);
     // Its two middle holes (12 mm apart) either side of the slot, their middle on the slot's.
-    CHECK(std::abs(0.5f * (rings[1].center.x + rings[2].center.x)) < 0.3f);
-    CHECK(std::abs(rings[1].center.x - rings[2].center.x) == doctest::Approx(12.0f).epsilon(0.02));
+    CHECK(std::abs(0.5f * (rings[1].centre.x + rings[2].centre.x)) < 0.3f);
+    CHECK(std::abs(rings[1].centre.x - rings[2].centre.x) == doctest::Approx(12.0f).epsilon(0.02));
 }
 
 TEST_CASE("Add parallel plate keeps the plate and places the second one along the line")
@@ -176,7 +176,7 @@ TEST_CASE("Add parallel plate keeps the plate and places the second one along th
     lineOnPlane(state, folder);
     CHECK_FALSE(state.addParallelPlate(10.0f).ok()); // no plate across a line yet
     REQUIRE(state.placeAcross(0, {2.0f, 5.0f, 0.0f}).ok());
-    const glm::vec3 first = state.current().planned.center;
+    const glm::vec3 first = state.current().planned.centre;
 
     const std::string before = planText(state, folder / "plan.json");
     CHECK_FALSE(state.addParallelPlate(30.0f).ok()); // y = 35: past the line's last point (y = 30)
@@ -184,13 +184,13 @@ TEST_CASE("Add parallel plate keeps the plate and places the second one along th
 
     REQUIRE(state.addParallelPlate(-10.0f).ok()); // toward the first point (y = -30)
     REQUIRE(state.kept().size() == 1);
-    CHECK(glm::distance(state.kept()[0].planned.center, first) < 1e-4f);
+    CHECK(glm::distance(state.kept()[0].planned.centre, first) < 1e-4f);
     const PlannedPlate& second = state.current().planned;
     CHECK(state.current().placed);
     CHECK_FALSE(second.kept);
     CHECK(second.article == state.kept()[0].planned.article);
     CHECK(second.across == 0);
-    CHECK(glm::distance(second.center, first - glm::vec3(0.0f, 10.0f, 0.0f)) < 0.05f);
+    CHECK(glm::distance(second.centre, first - glm::vec3(0.0f, 10.0f, 0.0f)) < 0.05f);
     CHECK(degreesFromPerpendicular(second.direction) < 0.5f);
 }
 

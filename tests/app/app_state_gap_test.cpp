@@ -45,7 +45,7 @@ TEST_CASE("a centre and a line's points in a gap stay in it, also when the surfa
     AppState state(test::builtinCatalog());
     REQUIRE(state.openBone(writeSlab(folder, "slab.stl", 0.0f)).ok());
     REQUIRE(state.placeAt({0.2f, 3.0f, 0.0f}).ok());
-    checkInGap(state.current().planned.center, 0.0f);
+    checkInGap(state.current().planned.centre, 0.0f);
     CHECK(state.current().geometry.problem.empty());
     REQUIRE(state.addFracturePoint({0.0f, -10.0f, 0.0f}).ok());
     REQUIRE(state.addFracturePoint({-0.3f, 10.0f, 0.0f}).ok());
@@ -57,8 +57,8 @@ TEST_CASE("a centre and a line's points in a gap stay in it, also when the surfa
     auto raised = loadBone({writeSlab(folder, "raised.stl", 0.4f), 1.0f, std::nullopt, 1, false});
     REQUIRE(raised.ok());
     state.replaceBone(std::move(*raised));
-    checkInGap(state.current().planned.center, 0.4f);
-    CHECK(std::abs(state.current().planned.center.y - 3.0f) < 0.05f);
+    checkInGap(state.current().planned.centre, 0.4f);
+    CHECK(std::abs(state.current().planned.centre.y - 3.0f) < 0.05f);
     CHECK(state.current().geometry.problem.empty());
     REQUIRE(state.fractures().size() == 1);
     for (const glm::vec3& point : state.fractures()[0].points) {

@@ -36,8 +36,8 @@ TEST_CASE("a click places the current plate on the bone and traces its baseline"
     REQUIRE(state.placeAt({3.0f, -2.0f, 4.0f}).ok()); // above the plane: snapped down
     const PlateSlot& current = state.current();
     CHECK(current.placed);
-    CHECK(current.geometry.placement.center.z == doctest::Approx(0.0f).epsilon(1e-4));
-    CHECK(current.geometry.placement.center.x == doctest::Approx(3.0f).epsilon(1e-3));
+    CHECK(current.geometry.placement.centre.z == doctest::Approx(0.0f).epsilon(1e-4));
+    CHECK(current.geometry.placement.centre.x == doctest::Approx(3.0f).epsilon(1e-3));
     const PlateSpec* spec = state.catalog().find(current.planned.article);
     REQUIRE(spec != nullptr);
     const auto& samples = current.geometry.baseline.samples;
@@ -119,7 +119,7 @@ TEST_CASE("a plate the worker found not physical is kept as a problem, with no s
     // pipeline's refusal of a good plate with its third ring moved.
     PlateGeometry result = buildPlateJob(jobs[0].job);
     REQUIRE(result.implant.has_value());
-    result.implant->rings[2].center += 2.0f * result.implant->rings[2].direction;
+    result.implant->rings[2].centre += 2.0f * result.implant->rings[2].direction;
     REQUIRE_FALSE(keepIfPhysical(*builtinCatalog()->find(jobs[0].job.plate.article), result));
     REQUIRE(state.acceptResult(jobs[0].id, jobs[0].revision, std::move(result)));
     const PlateSlot& current = state.current();
@@ -186,9 +186,9 @@ TEST_CASE("keeping, selecting, editing and deleting plates")
     CHECK(state.selected() == 0u); // the selection follows its plate
     state.select(0);
     state.makeCurrent(0); // the placed current plate is kept in its stead
-    CHECK(state.current().geometry.placement.center.x == doctest::Approx(20.0f).epsilon(1e-3));
+    CHECK(state.current().geometry.placement.centre.x == doctest::Approx(20.0f).epsilon(1e-3));
     REQUIRE(state.kept().size() == 1);
-    CHECK(state.kept()[0].geometry.placement.center.y == doctest::Approx(20.0f).epsilon(1e-3));
+    CHECK(state.kept()[0].geometry.placement.centre.y == doctest::Approx(20.0f).epsilon(1e-3));
     CHECK_FALSE(state.selected());
     for (const PlateSlot& slot : state.kept()) {
         CHECK(slot.id != firstId);
@@ -217,7 +217,7 @@ TEST_CASE("a bad file leaves the work untouched")
     CHECK(state.bone().source.path == plane);
     CHECK(state.kept().size() == 1);
     CHECK(state.current().placed);
-    CHECK(state.current().geometry.placement.center.x == doctest::Approx(-5.0f).epsilon(1e-3));
+    CHECK(state.current().geometry.placement.centre.x == doctest::Approx(-5.0f).epsilon(1e-3));
 }
 
 TEST_CASE("a saved plan opens again with its plates")
@@ -240,8 +240,8 @@ TEST_CASE("a saved plan opens again with its plates")
     CHECK(reopened.kept()[0].planned.article == "M-4320");
     CHECK(angleDifference(angleOfDirection({0, 0, 1}, reopened.kept()[0].planned.direction), 45.0f) < 1e-2f);
     REQUIRE(reopened.current().placed);
-    CHECK(reopened.current().geometry.placement.center.x == doctest::Approx(15.0f).epsilon(1e-3));
-    CHECK(reopened.current().geometry.placement.center.y == doctest::Approx(-10.0f).epsilon(1e-3));
+    CHECK(reopened.current().geometry.placement.centre.x == doctest::Approx(15.0f).epsilon(1e-3));
+    CHECK(reopened.current().geometry.placement.centre.y == doctest::Approx(-10.0f).epsilon(1e-3));
 }
 
 TEST_CASE("exporting all plates to one STL or to separate files")

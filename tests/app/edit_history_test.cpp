@@ -61,7 +61,7 @@ TEST_CASE("each kind of edit undone gives back the plan JSON before it, redone t
          [](AppState& s) {
              for (int frame = 1; frame <= 5;
                   ++frame) { // a drag: the marker follows the cursor frame by frame
-                 s.moveMarker(-8.0f, s.current().planned.center + glm::vec3(-8.0f, 0.6f * frame, 0.0f));
+                 s.moveMarker(-8.0f, s.current().planned.centre + glm::vec3(-8.0f, 0.6f * frame, 0.0f));
              }
          }},
         {EditKind::ResetMarkers, [](AppState& s) { s.resetMarkers(); }},
@@ -146,7 +146,7 @@ TEST_CASE("a drag is one step; an edit that changes nothing is none")
     history.begin(EditKind::MarkerDrag, state, at(1.0));
     CHECK(history.open());
     for (int frame = 1; frame <= 30; ++frame) {
-        state.moveMarker(-8.0f, state.current().planned.center + glm::vec3(-8.0f, 0.1f * frame, 0.0f));
+        state.moveMarker(-8.0f, state.current().planned.centre + glm::vec3(-8.0f, 0.1f * frame, 0.0f));
     }
     history.end(state);
     CHECK_FALSE(history.open());
@@ -193,7 +193,7 @@ TEST_CASE("at least 100 steps; beyond the limit the oldest go")
     CHECK(bounded.undoSteps() == 5);
     while (bounded.undo(state)) {
     }
-    CHECK(glm::distance(state.current().planned.center, glm::vec3(4.0f, 0.0f, 0.0f)) <
+    CHECK(glm::distance(state.current().planned.centre, glm::vec3(4.0f, 0.0f, 0.0f)) <
           1e-4f); // before the 4th
 }
 
@@ -295,7 +295,7 @@ TEST_CASE("a worker result for an undone edit is never taken for a later one")
     test::buildAll(state, true);
     REQUIRE(state.current().implant);
     const glm::vec3 middle =
-        boundingBox(state.current().implant->shell).center(); // the shell's, where it was placed last
+        boundingBox(state.current().implant->shell).centre(); // the shell's, where it was placed last
     CHECK(glm::distance(glm::vec2(middle), glm::vec2(-20.0f, 5.0f)) < 0.5f);
 }
 

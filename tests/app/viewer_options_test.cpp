@@ -18,10 +18,10 @@ TEST_CASE("the viewer's command line with every option")
     CHECK(*o.mesh == "skull.stl");
     CHECK_FALSE(o.plan);
     CHECK(o.plate == "M-4322");
-    REQUIRE(o.center);
-    CHECK(o.center->x == doctest::Approx(1.5));
-    CHECK(o.center->y == doctest::Approx(-2.0));
-    CHECK(o.center->z == doctest::Approx(30.0));
+    REQUIRE(o.centre);
+    CHECK(o.centre->x == doctest::Approx(1.5));
+    CHECK(o.centre->y == doctest::Approx(-2.0));
+    CHECK(o.centre->z == doctest::Approx(30.0));
     REQUIRE(o.angle);
     CHECK(*o.angle == doctest::Approx(-45.0));
     CHECK(o.view == StartView::Left); // render's sagittal preset looks from the left

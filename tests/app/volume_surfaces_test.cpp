@@ -152,8 +152,8 @@ TEST_CASE("a new threshold keeps every plate and moves it onto the new surface")
     for (const PlateSlot* slot : state.placedPlates()) {
         const PlannedPlate& before = slot == &state.kept()[0] ? keptBefore : currentBefore;
         const PlannedPlate& after = slot->planned;
-        CHECK(glm::length(after.center) == doctest::Approx(20.0f).epsilon(0.02));
-        CHECK(degreesBetween(after.center, before.center) < 1.0f); // straight in, along the radius
+        CHECK(glm::length(after.centre) == doctest::Approx(20.0f).epsilon(0.02));
+        CHECK(degreesBetween(after.centre, before.centre) < 1.0f); // straight in, along the radius
         CHECK(degreesBetween(after.direction, before.direction) < 1.0f);
         REQUIRE(slot->geometry.problem.empty());
         for (const BaselineSample& sample : slot->geometry.baseline.samples) {
@@ -200,7 +200,7 @@ TEST_CASE("a plan's volume is rebuilt at the plan's step and pieces, and saved s
     CHECK(mesh.triangles.size() * 3 < full->surface->mesh().triangles.size()); // every second voxel
     REQUIRE(state.current().placed);
     CHECK(state.current().geometry.problem.empty());
-    CHECK(glm::distance(state.current().geometry.placement.center, centre) ==
+    CHECK(glm::distance(state.current().geometry.placement.centre, centre) ==
           doctest::Approx(14.0f).epsilon(0.05));
     const Plan again = state.toPlan();
     CHECK(again.meshStep == 2);

@@ -47,14 +47,14 @@ TEST_CASE("bench points lie on the surface and have room for the longest plate")
     const auto points = benchPlacements(*sphere, catalog, 8);
     REQUIRE(points.size() == 8);
     for (std::size_t i = 0; i < points.size(); ++i) {
-        CHECK(glm::length(points[i].center) == doctest::Approx(50.0f).epsilon(1e-3));
-        CHECK(glm::dot(points[i].normal, glm::normalize(points[i].center)) > 0.999f);
+        CHECK(glm::length(points[i].centre) == doctest::Approx(50.0f).epsilon(1e-3));
+        CHECK(glm::dot(points[i].normal, glm::normalize(points[i].centre)) > 0.999f);
         for (std::size_t j = 0; j < i; ++j) {
-            CHECK(glm::length(points[i].center - points[j].center) > 10.0f);
+            CHECK(glm::length(points[i].centre - points[j].centre) > 10.0f);
         }
     }
     // Same points every time.
-    CHECK(benchPlacements(*sphere, catalog, 8)[3].center == points[3].center);
+    CHECK(benchPlacements(*sphere, catalog, 8)[3].centre == points[3].centre);
 }
 
 TEST_CASE("the brute-force cascade hits where the BVH's pick does")
@@ -69,7 +69,7 @@ TEST_CASE("the brute-force cascade hits where the BVH's pick does")
     REQUIRE(brute.samples.size() == 37);
     for (std::size_t i = 0; i < brute.samples.size(); ++i) {
         const float offset = static_cast<float>(static_cast<int>(i) - 18);
-        const Ray ray{placement.center + offset * placement.direction + half * normal, -normal};
+        const Ray ray{placement.centre + offset * placement.direction + half * normal, -normal};
         const auto hit = sphere->pick(ray);
         REQUIRE(hit.has_value());
         CHECK(glm::length(hit->point - brute.samples[i].p) < 1e-3f);

@@ -146,7 +146,7 @@ TEST_CASE("--parallel: the second plate the given distance along the line, eithe
         REQUIRE(saved->plates.size() == 2);
         CHECK(saved->plates[1].across == std::optional<int>(0));
         CHECK(saved->plates[1].kept);
-        CHECK(glm::distance(saved->plates[1].center, glm::vec3(0.0f, 3.0f + offset, 0.0f)) < 0.01f);
+        CHECK(glm::distance(saved->plates[1].centre, glm::vec3(0.0f, 3.0f + offset, 0.0f)) < 0.01f);
     }
     // The line is 60 mm long: 30 mm past the plate at y = 3 is past its end.
     const auto past = runPlatefit({"place", "--mesh", mesh, "--plate", "M-4322", "--across", "0,-30,0:0,30,0",

@@ -43,13 +43,13 @@ TEST_CASE("placing M-4322 on a sphere: report, STL and plan agree with the spher
 
     const nlohmann::json report = readJson(folder / "report.json");
     CHECK(report["article"] == "M-4322");
-    const glm::vec3 center = vec3Of(report["center"]);
+    const glm::vec3 centre = vec3Of(report["center"]);
     const glm::vec3 normal = vec3Of(report["normal"]);
     const glm::vec3 direction = vec3Of(report["direction"]);
-    CHECK(glm::length(center) == doctest::Approx(kRadius).epsilon(1e-4));
+    CHECK(glm::length(centre) == doctest::Approx(kRadius).epsilon(1e-4));
     // Snapped to the nearest point: on the ray from the sphere's centre through the given point.
-    CHECK(glm::dot(glm::normalize(center), glm::normalize(glm::vec3(3, -2, 56))) > 0.99999f);
-    CHECK(glm::dot(normal, glm::normalize(center)) > 0.9998f);
+    CHECK(glm::dot(glm::normalize(centre), glm::normalize(glm::vec3(3, -2, 56))) > 0.99999f);
+    CHECK(glm::dot(normal, glm::normalize(centre)) > 0.9998f);
     CHECK(std::abs(glm::dot(direction, normal)) < 1e-3f);
     CHECK(report["angle_deg"].get<float>() == doctest::Approx(30.0f).epsilon(1e-3));
 
@@ -85,7 +85,7 @@ TEST_CASE("placing M-4322 on a sphere: report, STL and plan agree with the spher
     REQUIRE(plan->plates.size() == 1);
     CHECK(plan->plates[0].article == "M-4322");
     CHECK(plan->plates[0].kept);
-    CHECK(glm::length(plan->plates[0].center - center) < 1e-4f);
+    CHECK(glm::length(plan->plates[0].centre - centre) < 1e-4f);
     CHECK(glm::length(plan->plates[0].direction - direction) < 1e-4f);
 }
 

@@ -31,10 +31,10 @@ TEST_CASE("placing each plate on the skull succeeds with a closed shell")
     REQUIRE(points.size() == 3);
     for (const Placement& point : points) {
         for (const PlateSpec& plate : catalog.plates()) {
-            const std::string center = std::to_string(point.center.x) + "," + std::to_string(point.center.y) +
-                                       "," + std::to_string(point.center.z);
+            const std::string centre = std::to_string(point.centre.x) + "," + std::to_string(point.centre.y) +
+                                       "," + std::to_string(point.centre.z);
             const auto run = test::runPlatefit({"place", "--mesh", skull.string(), "--plate", plate.article,
-                                                "--center", center, "--json", "-"});
+                                                "--center", centre, "--json", "-"});
             REQUIRE_MESSAGE(run.code == ExitOk, run.err);
             const auto report = nlohmann::json::parse(run.out);
             CHECK(report["closed"] == true);

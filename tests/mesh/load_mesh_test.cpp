@@ -66,9 +66,9 @@ TEST_CASE("an STL box loads welded, closed, with outward normals and no warning"
     CHECK(shell.closedOutward());
     CHECK(shell.volume == doctest::Approx(40.0 * 30.0 * 20.0));
     REQUIRE(mesh.normals.size() == 8);
-    const glm::vec3 center(20, 15, 10);
+    const glm::vec3 centre(20, 15, 10);
     for (std::size_t i = 0; i < 8; ++i) {
-        CHECK(glm::dot(mesh.normals[i], mesh.positions[i] - center) > 0.0f);
+        CHECK(glm::dot(mesh.normals[i], mesh.positions[i] - centre) > 0.0f);
     }
 }
 

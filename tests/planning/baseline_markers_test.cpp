@@ -70,7 +70,7 @@ TEST_CASE("sphere: markers on both sides lie on the baseline, which stays on the
         const auto p =
             placeOnSurface(*sphere, {50.0f * std::sin(angle), aside, 50.0f * std::cos(angle)}, {1, 0, 0});
         REQUIRE(p.ok());
-        return EditedMarker{s, p->center};
+        return EditedMarker{s, p->centre};
     };
     BaselineRequest request;
     request.placement = *centre;

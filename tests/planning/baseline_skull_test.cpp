@@ -22,7 +22,7 @@ TEST_CASE("skull: walk baselines at a dozen points are on the surface and evenly
     auto loaded = loadMesh(path);
     REQUIRE(loaded.ok());
     const auto skull = surfaceOf(std::move(loaded->mesh));
-    const glm::vec3 middle = skull->bounds().center();
+    const glm::vec3 middle = skull->bounds().centre();
     int traced = 0, complete = 0;
     // Twelve directions around the skull (an icosahedron's corners); each ray
     // from outside toward the middle picks where a plate is placed.

@@ -74,10 +74,10 @@ TEST_CASE("sphere: samples on the great circle, arc between samples equals the s
         for (const auto method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
             CAPTURE(methodName(method));
             const Baseline baseline =
-                trace(*sphere, placement->center, placement->normal, placement->direction, method);
+                trace(*sphere, placement->centre, placement->normal, placement->direction, method);
             CHECK(baseline.complete());
             checkWellFormed(*sphere, baseline);
-            const glm::vec3 c = placement->center;
+            const glm::vec3 c = placement->centre;
             const glm::vec3 planeNormal = glm::normalize(glm::cross(c, placement->direction));
             for (std::size_t i = 0; i < baseline.samples.size(); ++i) {
                 const BaselineSample& sample = baseline.samples[i];
@@ -128,10 +128,10 @@ TEST_CASE("sine wave: arc length matches the integral along the curve")
     const auto sine = surfaceOf(sineWaveMesh(amplitude, wavelength));
     const auto placement = placeOnSurface(*sine, {3.0f, 0.0f, 10.0f}, {1, 0, 0});
     REQUIRE(placement.ok());
-    const Baseline baseline = trace(*sine, placement->center, placement->normal, placement->direction);
+    const Baseline baseline = trace(*sine, placement->centre, placement->normal, placement->direction);
     CHECK(baseline.complete());
     checkWellFormed(*sine, baseline);
-    const float x0 = placement->center.x;
+    const float x0 = placement->centre.x;
     for (const auto& sample : baseline.samples) {
         CHECK(std::abs(sample.p.y) < 0.01f);
         CHECK(sample.p.z == doctest::Approx(amplitude * std::sin(k * sample.p.x)).epsilon(0.002));
@@ -252,9 +252,9 @@ TEST_CASE("the direction survives a move: re-projected, tangent, closest to the 
     const glm::vec3 target = 55.0f * glm::normalize(glm::vec3(0.4f, -0.3f, 1.0f)); // off the surface
     const auto moved = placeOnSurface(*sphere, target, oldDirection);
     REQUIRE(moved.ok());
-    CHECK(glm::length(moved->center) == doctest::Approx(50.0f).epsilon(1e-4));
-    CHECK(degreesBetween(moved->center, target) < 0.2f);
-    CHECK(degreesBetween(moved->normal, moved->center) < 1.0f);
+    CHECK(glm::length(moved->centre) == doctest::Approx(50.0f).epsilon(1e-4));
+    CHECK(degreesBetween(moved->centre, target) < 0.2f);
+    CHECK(degreesBetween(moved->normal, moved->centre) < 1.0f);
     CHECK(std::abs(glm::dot(moved->direction, moved->normal)) < 1e-5f);
     CHECK(glm::length(moved->direction) == doctest::Approx(1.0f));
     for (float degrees = 0.0f; degrees < 360.0f; degrees += 5.0f) {

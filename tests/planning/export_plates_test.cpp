@@ -31,7 +31,7 @@ std::vector<ExportPlate> platesAroundThePole(int count, int unknown = -1)
         const float angle = glm::radians(20.0f * float(i));
         PlannedPlate planned;
         planned.article = i == unknown ? "M-0000" : (i % 2 == 0 ? "M-4322" : "M-4138");
-        planned.center = {0.0f, 0.0f, kRadius + 2.0f};
+        planned.centre = {0.0f, 0.0f, kRadius + 2.0f};
         planned.direction = {std::cos(angle), std::sin(angle), 0.0f};
         planned.kept = true;
         plates.push_back({planned, nullptr});

@@ -49,7 +49,7 @@ void checkRightAngle(const PlateGeometry& geometry, const glm::vec3& tangent)
     CHECK(std::abs(test::degreesBetween(geometry.placement.direction, tangent) - 90.0f) <=
           kRightAngleTolerance);
     const auto& rings = geometry.implant->rings;
-    const glm::vec3 middleBar = rings[rings.size() / 2].center - rings[rings.size() / 2 - 1].center;
+    const glm::vec3 middleBar = rings[rings.size() / 2].centre - rings[rings.size() / 2 - 1].centre;
     CHECK(std::abs(test::degreesBetween(middleBar, tangent) - 90.0f) <= kRightAngleTolerance);
 }
 
@@ -81,7 +81,7 @@ TEST_CASE("plane, straight line: the plate sits on the line's nearest point, at 
     const glm::vec3 near{3.0f, -4.0f, 0.0f};
     const PlateGeometry geometry = buildAcross(*plane, line, near);
     // The foot of the perpendicular from `near` to the line.
-    CHECK(glm::distance(geometry.placement.center, glm::dot(near, tangent) * tangent) < 0.01f);
+    CHECK(glm::distance(geometry.placement.centre, glm::dot(near, tangent) * tangent) < 0.01f);
     checkRightAngle(geometry, tangent);
     CHECK(geometry.warning == "no gap under the plate");
     CHECK(geometry.shift == 0.0f);
@@ -89,7 +89,7 @@ TEST_CASE("plane, straight line: the plate sits on the line's nearest point, at 
     // With no point given, the middle of the line.
     Expected<PlannedPlate> middle = plateAcross(plate("M-4138", {0, 1, 0}), line, 0, std::nullopt);
     REQUIRE(middle.ok());
-    CHECK(glm::length(middle->center) < 0.01f);
+    CHECK(glm::length(middle->centre) < 0.01f);
     // Of the two ways across, the one nearer the plate's old aim.
     CHECK(glm::dot(middle->direction, glm::vec3(0, 1, 0)) > 0.0f);
 }
@@ -103,7 +103,7 @@ TEST_CASE("plane, curved line: across a circle drawn a point a degree, the plate
         CAPTURE(degrees);
         const float phi = glm::radians(degrees);
         const PlateGeometry geometry = buildAcross(*plane, line, (kRadius + 3.0f) * outward(phi));
-        CHECK(glm::distance(geometry.placement.center, onCylinder(phi, 0.0f)) < 0.05f);
+        CHECK(glm::distance(geometry.placement.centre, onCylinder(phi, 0.0f)) < 0.05f);
         checkRightAngle(geometry, circleTangent(phi));
     }
 }
@@ -114,11 +114,11 @@ TEST_CASE("cylinder, straight line along it: the plate goes around, at right ang
     const FractureLine line = traced(*cylinder, {onCylinder(0.3f, -20.0f), onCylinder(0.3f, 20.0f)});
     const PlateGeometry geometry =
         buildAcross(*cylinder, line, onCylinder(0.3f, 4.0f) + 2.0f * outward(0.3f));
-    CHECK(glm::distance(geometry.placement.center, onCylinder(0.3f, 4.0f)) < 0.05f);
+    CHECK(glm::distance(geometry.placement.centre, onCylinder(0.3f, 4.0f)) < 0.05f);
     checkRightAngle(geometry, {0, 0, 1});
     // Around the cylinder: every ring at the height of the centre.
     for (const ImplantRing& ring : geometry.implant->rings) {
-        CHECK(std::abs(ring.center.z - 4.0f) < 0.05f);
+        CHECK(std::abs(ring.centre.z - 4.0f) < 0.05f);
     }
 }
 
@@ -127,7 +127,7 @@ TEST_CASE("cylinder, curved lines: around it the plate runs along the axis; acro
     const auto cylinder = test::surfaceOf(test::cylinderMesh({0, 0, 1}, kRadius, 120.0f));
     const FractureLine around = traced(*cylinder, circlePoints(5.0f, -40, 40, 20));
     const PlateGeometry axial = buildAcross(*cylinder, around, onCylinder(0.2f, 7.0f));
-    CHECK(glm::distance(axial.placement.center, onCylinder(0.2f, 5.0f)) < 0.05f);
+    CHECK(glm::distance(axial.placement.centre, onCylinder(0.2f, 5.0f)) < 0.05f);
     checkRightAngle(axial, circleTangent(0.2f));
     CHECK(test::degreesBetween(axial.placement.direction, {0, 0, 1}) < kRightAngleTolerance);
 
@@ -140,7 +140,7 @@ TEST_CASE("cylinder, curved lines: around it the plate runs along the axis; acro
     for (const float phi : {-0.25f, 0.0f, 0.1f, 0.4f}) {
         CAPTURE(phi);
         const PlateGeometry geometry = buildAcross(*cylinder, helix, onCylinder(phi, kRadius * phi));
-        CHECK(glm::distance(geometry.placement.center, onCylinder(phi, kRadius * phi)) < 0.05f);
+        CHECK(glm::distance(geometry.placement.centre, onCylinder(phi, kRadius * phi)) < 0.05f);
         const glm::vec3 tangent = glm::normalize(circleTangent(phi) + glm::vec3(0, 0, 1));
         checkRightAngle(geometry, tangent);
         // Along the other helix through the point, which descends at 45 degrees.
@@ -166,13 +166,13 @@ TEST_CASE("the parallel plate lies the given arc length along the line, across i
         CHECK_FALSE(second->kept);
         CHECK(second->across == std::optional<int>(0));
         // Arc length around the circle from the first plate's centre.
-        CHECK(std::abs(kRadius * (angleOf(second->center) - angleOf(first->center)) - offset) < 0.5f);
-        CHECK(std::abs(second->center.z - 5.0f) < 0.05f);
+        CHECK(std::abs(kRadius * (angleOf(second->centre) - angleOf(first->centre)) - offset) < 0.5f);
+        CHECK(std::abs(second->centre.z - 5.0f) < 0.05f);
         // Across the line there, turned the way the first plate is.
         CHECK(test::degreesBetween(second->direction, {0, 0, -1}) < kRightAngleTolerance);
         const std::vector<FractureLine> lines{around};
         checkRightAngle(test::buildAndCheck(*cylinder, *second, true, &lines),
-                        circleTangent(angleOf(second->center)));
+                        circleTangent(angleOf(second->centre)));
     }
     // 62.8 mm of line, the first plate at its middle.
     const Expected<PlannedPlate> past = parallelPlate(*first, around, 0, 40.0f);
@@ -188,7 +188,7 @@ TEST_CASE("the parallel plate lies the given arc length along the line, across i
     REQUIRE(onPlane.ok());
     Expected<PlannedPlate> beside = parallelPlate(*onPlane, arc, 0, kParallelOffsetMm);
     REQUIRE(beside.ok());
-    const float phi = angleOf(beside->center);
+    const float phi = angleOf(beside->centre);
     CHECK(std::abs(kRadius * (phi - glm::radians(45.0f)) - kParallelOffsetMm) < 0.5f);
     CHECK(std::abs(test::degreesBetween(beside->direction, circleTangent(phi)) - 90.0f) <=
           kRightAngleTolerance);

@@ -51,9 +51,9 @@ void checkSides(const PlateGeometry& geometry, float lineX, int left, int right)
     for (std::size_t i = 0; i < rings.size(); ++i) {
         CAPTURE(i);
         CHECK(geometry.fit->rings[i].onBone);
-        CHECK(sides.side[i] == (rings[i].center.x < lineX ? 1 : -1));
+        CHECK(sides.side[i] == (rings[i].centre.x < lineX ? 1 : -1));
         CHECK(sides.clearanceMm[i] ==
-              doctest::Approx(std::abs(rings[i].center.x - lineX) - kHoleRadius).epsilon(0.01));
+              doctest::Approx(std::abs(rings[i].centre.x - lineX) - kHoleRadius).epsilon(0.01));
     }
 }
 
@@ -76,7 +76,7 @@ TEST_CASE("slot: a 4-hole plate across the line, centred on the gap, has 2 screw
     CHECK(longBar.warning.empty());
     const float expected[] = {-12.0f, -6.0f, 6.0f, 12.0f};
     for (std::size_t i = 0; i < 4; ++i) {
-        CHECK(std::abs(longBar.implant->rings[i].center.x - expected[i]) < 0.1f);
+        CHECK(std::abs(longBar.implant->rings[i].centre.x - expected[i]) < 0.1f);
     }
     checkSides(longBar, -kSlotHalfWidth, 2, 2);
     CHECK(longBar.fit->verdict == Verdict::Fits);

@@ -28,9 +28,9 @@ PlannedPlate plateAt(const std::string& article, glm::vec3 centre)
 void checkRingsBesideGap(const Implant& implant)
 {
     for (const ImplantRing& ring : implant.rings) {
-        CAPTURE(ring.center);
-        CHECK(std::abs(ring.center.z) < 0.05f);
-        CHECK(std::abs(ring.center.x) > kHalfGap + 1.0f);
+        CAPTURE(ring.centre);
+        CHECK(std::abs(ring.centre.z) < 0.05f);
+        CHECK(std::abs(ring.centre.x) > kHalfGap + 1.0f);
     }
 }
 
@@ -41,7 +41,7 @@ TEST_CASE("a plate whose centre lies in the slab's gap is built across it from t
     const auto slab = test::surfaceOf(test::gappedSlabMesh(kHalfGap));
     const PlateGeometry geometry = test::buildAndCheck(*slab, plateAt("M-4320", {0.3f, 4.0f, 0.0f}));
     // The centre stays in the gap at the front's level, its normal the front's.
-    CHECK(glm::distance(geometry.placement.center, glm::vec3(0.3f, 4.0f, 0.0f)) < 0.05f);
+    CHECK(glm::distance(geometry.placement.centre, glm::vec3(0.3f, 4.0f, 0.0f)) < 0.05f);
     CHECK(test::degreesBetween(geometry.placement.normal, {0, 0, 1}) < 1.0f);
     // One span across the gap, from rim to rim, and the path on the front beyond it.
     REQUIRE(geometry.baseline.spans.size() == 1);
@@ -89,8 +89,8 @@ TEST_CASE("a fracture line drawn in the gap runs along its middle at the front's
     Expected<PlannedPlate> planned =
         plateAcross(plateAt("M-4320", {5, 5, 0}), lines[0], 0, glm::vec3(5, 5, 0));
     REQUIRE(planned.ok());
-    CHECK(std::abs(planned->center.x) < kHalfGap);
-    CHECK(std::abs(planned->center.z) < 0.05f);
+    CHECK(std::abs(planned->centre.x) < kHalfGap);
+    CHECK(std::abs(planned->centre.z) < 0.05f);
     CHECK(std::abs(planned->direction.x) > 0.99f);
     const PlateGeometry geometry = test::buildAndCheck(*slab, *planned, true, &lines);
     CHECK(geometry.warning.empty());
@@ -98,7 +98,7 @@ TEST_CASE("a fracture line drawn in the gap runs along its middle at the front's
     // M-4320's long middle bar spans the gap: its middle over the gap's middle.
     const auto& rings = geometry.implant->rings;
     REQUIRE(rings.size() == 4);
-    const float middle = 0.5f * (rings[1].center.x + rings[2].center.x);
+    const float middle = 0.5f * (rings[1].centre.x + rings[2].centre.x);
     CHECK(std::abs(middle) < 0.3f);
     REQUIRE(geometry.fit->fracture);
     CHECK(geometry.fit->fracture->left == 2);

@@ -120,7 +120,7 @@ void checkOnSurface(const Surface& surface, const PlateSpec& plate, const Baseli
 {
     for (std::size_t i = 0; i < implant.rings.size(); ++i) {
         const ImplantRing& ring = implant.rings[i];
-        const auto nearest = surface.closestPoint(ring.center, 1.0f);
+        const auto nearest = surface.closestPoint(ring.centre, 1.0f);
         REQUIRE(nearest);
         CHECK(nearest->distance < 0.02f);
         CHECK(degreesBetween(ring.normal, nearest->normal) < 1.0f);
@@ -128,7 +128,7 @@ void checkOnSurface(const Surface& surface, const PlateSpec& plate, const Baseli
         if (i > 0) {
             const float pitch = plate.pitches[i - 1];
             CHECK(std::abs(polylineLength(baseline, implant.rings[i - 1].s, ring.s) - pitch) < 0.05f);
-            CHECK(glm::distance(ring.center, implant.rings[i - 1].center) < pitch + 0.05f);
+            CHECK(glm::distance(ring.centre, implant.rings[i - 1].centre) < pitch + 0.05f);
         }
     }
 }
@@ -165,17 +165,17 @@ TEST_CASE("on a plane every plate is a closed shell of the analytic volume")
         const std::vector<float> offsets = plate.holeOffsets();
         for (std::size_t i = 0; i < implant.rings.size(); ++i) {
             const ImplantRing& ring = implant.rings[i];
-            CHECK(glm::length(ring.center - glm::vec3(offsets[i], 0, 0)) < 1e-4f);
+            CHECK(glm::length(ring.centre - glm::vec3(offsets[i], 0, 0)) < 1e-4f);
             CHECK(degreesBetween(ring.normal, {0, 0, 1}) < 1.0f);
             CHECK(degreesBetween(ring.screwAxis, {0, 0, -1}) < 1.0f);
             CHECK(std::abs(ring.lift) < 1e-6f); // float rounding of the chain laid flat
             if (i > 0) {
-                CHECK(glm::distance(ring.center, implant.rings[i - 1].center) ==
+                CHECK(glm::distance(ring.centre, implant.rings[i - 1].centre) ==
                       doctest::Approx(plate.pitches[i - 1]).epsilon(0.05 / plate.pitches[i - 1]));
             }
             // The screw hole is open: no vertex comes nearer the screw axis than its radius.
             for (const glm::vec3& p : implant.shell.positions) {
-                CHECK(std::hypot(p.x - ring.center.x, p.y - ring.center.y) >
+                CHECK(std::hypot(p.x - ring.centre.x, p.y - ring.centre.y) >
                       0.5f * plate.holeDiameter - 1e-4f);
             }
         }
@@ -231,14 +231,14 @@ TEST_CASE("on a circle of r = 50 mm the rings sit on the arc one pitch apart")
         CHECK(checkShell(implant.shell).volume == doctest::Approx(analyticVolume(plate)).epsilon(0.1));
         for (std::size_t i = 0; i < implant.rings.size(); ++i) {
             const ImplantRing& ring = implant.rings[i];
-            CHECK(glm::length(ring.center) == doctest::Approx(r).epsilon(1e-5));
-            CHECK(std::abs(ring.center.y) < 1e-5f);
-            CHECK(degreesBetween(ring.normal, ring.center) < 1.0f);
-            CHECK(degreesBetween(ring.screwAxis, -ring.center) < 1.0f);
+            CHECK(glm::length(ring.centre) == doctest::Approx(r).epsilon(1e-5));
+            CHECK(std::abs(ring.centre.y) < 1e-5f);
+            CHECK(degreesBetween(ring.normal, ring.centre) < 1.0f);
+            CHECK(degreesBetween(ring.screwAxis, -ring.centre) < 1.0f);
             if (i > 0) {
                 const float pitch = plate.pitches[i - 1];
                 const float chord = 2.0f * r * std::sin(pitch / (2.0f * r));
-                CHECK(std::abs(glm::distance(ring.center, implant.rings[i - 1].center) - chord) < 0.05f);
+                CHECK(std::abs(glm::distance(ring.centre, implant.rings[i - 1].centre) - chord) < 0.05f);
             }
         }
         // Taking the circle as the section of a cylinder about Y, the plate lies
@@ -265,8 +265,8 @@ TEST_CASE("inside a concave circle the plate is still one closed shell")
     checkClosed(implant);
     for (std::size_t i = 1; i < implant.rings.size(); ++i) {
         const float chord = 2.0f * 30.0f * std::sin(6.0f / 60.0f);
-        CHECK(std::abs(glm::distance(implant.rings[i].center, implant.rings[i - 1].center) - chord) < 0.05f);
-        CHECK(degreesBetween(implant.rings[i].normal, -implant.rings[i].center) < 1.0f);
+        CHECK(std::abs(glm::distance(implant.rings[i].centre, implant.rings[i - 1].centre) - chord) < 0.05f);
+        CHECK(degreesBetween(implant.rings[i].normal, -implant.rings[i].centre) < 1.0f);
     }
 }
 
@@ -308,11 +308,11 @@ TEST_CASE("on a traced sphere of r = 50 mm the rings are one great-circle pitch 
         const glm::vec3 greatCircleAxis = glm::normalize(glm::cross(centre, direction));
         for (std::size_t i = 0; i < implant.rings.size(); ++i) {
             const ImplantRing& ring = implant.rings[i];
-            CHECK(glm::length(ring.center) == doctest::Approx(r).epsilon(1e-3));
-            CHECK(degreesBetween(ring.normal, ring.center) < 1.0f);
-            CHECK(std::abs(glm::dot(ring.center, greatCircleAxis)) < 0.1f);
+            CHECK(glm::length(ring.centre) == doctest::Approx(r).epsilon(1e-3));
+            CHECK(degreesBetween(ring.normal, ring.centre) < 1.0f);
+            CHECK(std::abs(glm::dot(ring.centre, greatCircleAxis)) < 0.1f);
             if (i > 0) {
-                const float arc = r * glm::radians(degreesBetween(ring.center, implant.rings[i - 1].center));
+                const float arc = r * glm::radians(degreesBetween(ring.centre, implant.rings[i - 1].centre));
                 CHECK(std::abs(arc - plate.pitches[i - 1]) < 0.05f);
             }
         }
@@ -330,18 +330,18 @@ TEST_CASE("on a traced cylinder of r = 30 mm: a straight plate along the axis, a
     const Implant straight = placeAndCheck(catalog, *cylinder, plate, centre, normal, {0.0f, 0.0f, 1.0f});
     const std::vector<float> offsets = plate.holeOffsets();
     for (std::size_t i = 0; i < straight.rings.size(); ++i) {
-        CHECK(glm::distance(straight.rings[i].center, glm::vec3(r, 0.0f, offsets[i])) < 0.05f);
+        CHECK(glm::distance(straight.rings[i].centre, glm::vec3(r, 0.0f, offsets[i])) < 0.05f);
         CHECK(degreesBetween(straight.rings[i].normal, normal) < 1.0f);
     }
 
     const Implant bent = placeAndCheck(catalog, *cylinder, plate, centre, normal, {0.0f, 1.0f, 0.0f});
     for (std::size_t i = 0; i < bent.rings.size(); ++i) {
-        const glm::vec3 c = bent.rings[i].center;
+        const glm::vec3 c = bent.rings[i].centre;
         CHECK(std::hypot(c.x, c.y) == doctest::Approx(r).epsilon(1e-3));
         CHECK(std::abs(c.z) < 0.05f);
         CHECK(degreesBetween(bent.rings[i].normal, {c.x, c.y, 0.0f}) < 1.0f);
         if (i > 0) {
-            const glm::vec3 b = bent.rings[i - 1].center;
+            const glm::vec3 b = bent.rings[i - 1].centre;
             const float arc = r * glm::radians(degreesBetween({c.x, c.y, 0.0f}, {b.x, b.y, 0.0f}));
             CHECK(std::abs(arc - plate.pitches[i - 1]) < 0.05f);
         }

@@ -63,9 +63,9 @@ TEST_CASE("defect 1: a number no double holds is a message in any field, not an 
 TEST_CASE("defect 2: nesting 100 000 deep is refused before parsing, and messages never dump a value")
 {
     const std::string deep = std::string(100000, '[') + std::string(100000, ']');
-    const std::string center = errorOf(planWithPlateField("center", deep));
-    CHECK(has(center, "nest deeper than 64 levels"));
-    CHECK(center.size() < 300);
+    const std::string centre = errorOf(planWithPlateField("center", deep));
+    CHECK(has(centre, "nest deeper than 64 levels"));
+    CHECK(centre.size() < 300);
     CHECK(has(errorOf(planWithMesh("", deep)), "nest deeper than 64 levels"));
     // Within the depth limit, a wrong container is described in a few words.
     const std::string nested = std::string(30, '[') + std::string(30, ']');

@@ -128,7 +128,7 @@ TEST_CASE("a plan survives saving and loading, with the surface beside it writte
         const PlannedPlate& a = plan.plates[i];
         const PlannedPlate& b = loaded->plates[i];
         CHECK(a.article == b.article);
-        CHECK(a.center == b.center);
+        CHECK(a.centre == b.centre);
         CHECK(a.direction == b.direction);
         CHECK(a.method == b.method);
         CHECK(a.accuracy == b.accuracy);
@@ -260,7 +260,7 @@ TEST_CASE("a version-1 plan, written before fracture lines, reads with none")
     REQUIRE_MESSAGE(plan.ok(), (plan.ok() ? "" : plan.error()));
     CHECK(plan->fractures.empty());
     REQUIRE(plan->plates.size() == 2);
-    CHECK(plan->plates[0].center == glm::vec3(1.5f, -2.25f, 3.0f));
+    CHECK(plan->plates[0].centre == glm::vec3(1.5f, -2.25f, 3.0f));
     CHECK(plan->plates[0].markers.size() == 1);
     CHECK(plan->plates[1].method == BaselineMethod::Cascade);
     CHECK_FALSE(plan->plates[0].across);

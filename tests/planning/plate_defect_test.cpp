@@ -34,7 +34,7 @@ PlateGeometry brokenPlate(const Surface& surface, const PlannedPlate& planned)
 {
     PlateGeometry geometry = test::buildAndCheck(surface, planned);
     ImplantRing& third = geometry.implant->rings[2];
-    third.center += 2.0f * third.direction;
+    third.centre += 2.0f * third.direction;
     CHECK_FALSE(keepIfPhysical(*builtinCatalog().find(planned.article), geometry));
     return geometry;
 }

@@ -30,7 +30,7 @@ std::vector<float> rimGaps(const PlateGeometry& geometry, std::size_t ring, floa
     const ImplantRing& r = geometry.implant->rings[ring];
     std::vector<float> gaps;
     for (const GapSample& sample : geometry.fit->gapMap) {
-        const glm::vec3 offset = geometry.implant->shell.positions[sample.vertex] - r.center;
+        const glm::vec3 offset = geometry.implant->shell.positions[sample.vertex] - r.centre;
         const float fromAxis = glm::length(offset - glm::dot(offset, r.normal) * r.normal);
         if (std::abs(glm::dot(offset, r.normal)) < 1e-4f && std::abs(fromAxis - radius) < 1e-3f) {
             gaps.push_back(sample.gapMm);
@@ -57,8 +57,8 @@ TEST_CASE("sphere: a ring's rim stands off the bone by the sagitta r^2 / 2R, and
                 CHECK(std::abs(gap - r * r / (2.0f * R)) < 0.02f);
             }
             const ImplantRing& ring = geometry.implant->rings[i];
-            CHECK(std::abs(glm::length(ring.center) - R) < 0.01f); // touches at the hole
-            CHECK(degreesBetween(ring.screwAxis, -ring.center) < 0.5f);
+            CHECK(std::abs(glm::length(ring.centre) - R) < 0.01f); // touches at the hole
+            CHECK(degreesBetween(ring.screwAxis, -ring.centre) < 0.5f);
             const RingFit& hole = geometry.fit->rings[i];
             CHECK(hole.onBone);
             CHECK(hole.gapMm < 0.01f);

@@ -24,9 +24,9 @@ PlateGeometry place(const Surface& surface, const std::string& article, glm::vec
 void checkRingsOnPlane(const PlateSpec& plate, const Implant& implant)
 {
     for (std::size_t i = 0; i < implant.rings.size(); ++i) {
-        CHECK(std::abs(implant.rings[i].center.z) < 0.01f);
+        CHECK(std::abs(implant.rings[i].centre.z) < 0.01f);
         if (i > 0) {
-            const float apart = glm::distance(implant.rings[i].center, implant.rings[i - 1].center);
+            const float apart = glm::distance(implant.rings[i].centre, implant.rings[i - 1].centre);
             CHECK(std::abs(apart - plate.pitches[i - 1]) < 0.4f);
         }
     }
@@ -54,7 +54,7 @@ TEST_CASE("slot: every plate spans a 3 mm slot, and centred on it has a middle h
             const std::vector<float> offsets = plate.holeOffsets();
             int left = 0, right = 0;
             for (std::size_t i = 0; i < offsets.size(); ++i) {
-                const float x = centred.implant->rings[i].center.x;
+                const float x = centred.implant->rings[i].centre.x;
                 CHECK(std::abs(x - (5.0f + centred.shift + offsets[i])) < 0.1f);
                 // No hole over the slot: each hole's rim clear of it, on bone.
                 CHECK(std::abs(x) - 0.5f * plate.holeDiameter > 1.5f);
@@ -76,13 +76,13 @@ TEST_CASE("a hole over the slot has no bone under it, and the plate does not fit
     const PlateGeometry geometry = place(*slot, "M-4322", {3.0f, 0.0f, 0.0f}, BaselineMethod::Walk, false);
     for (std::size_t i = 0; i < geometry.fit->rings.size(); ++i) {
         CAPTURE(i);
-        const float x = geometry.implant->rings[i].center.x;
+        const float x = geometry.implant->rings[i].centre.x;
         CHECK(geometry.fit->rings[i].onBone == (std::abs(x) > 1.5f));
         CHECK(geometry.fit->rings[i].screwMm.has_value() == (std::abs(x) > 1.5f));
     }
-    CHECK(std::abs(geometry.implant->rings[2].center.x) < 0.05f);
+    CHECK(std::abs(geometry.implant->rings[2].centre.x) < 0.05f);
     // The ring still rests on the slot's rims either side.
-    CHECK(std::abs(geometry.implant->rings[2].center.z) < 0.01f);
+    CHECK(std::abs(geometry.implant->rings[2].centre.z) < 0.01f);
     CHECK(geometry.fit->verdict == Verdict::DoesNotFit);
     CHECK(geometry.fit->reasons.front() == "hole 3 has no bone under it");
 }
@@ -97,7 +97,7 @@ TEST_CASE("a plate clicked in the middle of a slot has no gap measured at the sl
     // 5 mm gap.
     const PlateGeometry geometry = place(*slot, "M-4320", {0.0f, 0.0f, 0.0f}, BaselineMethod::Walk, false);
     REQUIRE(geometry.fit->spans.size() == 1);
-    CHECK(glm::length(geometry.placement.center) < 1e-3f);
+    CHECK(glm::length(geometry.placement.centre) < 1e-3f);
     REQUIRE(geometry.baseline.spans.size() == 1);
     CHECK(geometry.baseline.spans[0].fromS == doctest::Approx(-1.5f).epsilon(0.1));
     CHECK(geometry.baseline.spans[0].toS == doctest::Approx(1.5f).epsilon(0.1));
@@ -111,7 +111,7 @@ TEST_CASE("centring on a gap with no gap under the plate warns and places it as 
     const PlateGeometry geometry = place(*plane, "M-4320", {5.0f, 0.0f, 0.0f}, BaselineMethod::Walk, true);
     CHECK(geometry.warning == "no gap under the plate");
     CHECK(geometry.shift == 0.0f);
-    CHECK(std::abs(geometry.implant->rings[0].center.x - (5.0f - 12.0f)) < 1e-3f);
+    CHECK(std::abs(geometry.implant->rings[0].centre.x - (5.0f - 12.0f)) < 1e-3f);
 }
 
 TEST_CASE("groove 1.5 mm wide and 2 mm deep: the plate lies across it, rings a pitch apart")

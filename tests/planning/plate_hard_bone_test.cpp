@@ -52,11 +52,11 @@ Built build(const test::PropertyBone& bone, const std::string& article, glm::vec
     REQUIRE_MESSAGE(placed.ok(), (placed.ok() ? "" : placed.error()));
     test::Placed record;
     record.article = article;
-    record.site = {placed->center, placed->normal};
+    record.site = {placed->centre, placed->normal};
     record.angleDeg = angleOfDirection(placed->normal, placed->direction);
     PlannedPlate planned;
     planned.article = article;
-    planned.center = placed->center;
+    planned.centre = placed->centre;
     planned.direction = placed->direction;
     planned.kept = true;
     return {computePlate(*bone.surface, test::builtinCatalog(), planned, PlateRequest{true, false}),
@@ -112,7 +112,7 @@ TEST_CASE("crack: a plate across a 2 mm crack 5 mm deep with overhanging walls s
             CHECK(fit.maxGapMm < 0.5f);
             // A hole over the crack has no bone to hold its screw; one beside it does.
             for (std::size_t h = 0; h < fit.rings.size(); ++h) {
-                const glm::vec3 hole = built.geometry.implant->rings[h].center;
+                const glm::vec3 hole = built.geometry.implant->rings[h].centre;
                 CAPTURE(hole);
                 if (std::abs(hole.z) < 0.5f * crack.width) {
                     CHECK_FALSE(fit.rings[h].onBone);

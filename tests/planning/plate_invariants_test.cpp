@@ -85,7 +85,7 @@ std::size_t triangleNear(const TriMesh& shell, const glm::vec3& p)
 glm::vec3 onRing(const Implant& implant, std::size_t ring)
 {
     const ImplantRing& r = implant.rings[ring];
-    return r.center + 2.2f * glm::normalize(glm::cross(r.normal, r.direction)) + 0.5f * r.normal;
+    return r.centre + 2.2f * glm::normalize(glm::cross(r.normal, r.direction)) + 0.5f * r.normal;
 }
 
 // Replaces the frames between bar b's ports by points at arc lengths `u` along
@@ -224,7 +224,7 @@ TEST_CASE("a plate folded so that its end passes through another ring intersects
         p = fold(p);
     }
     for (ImplantRing& ring : folded.rings) {
-        ring.center = fold(ring.center);
+        ring.centre = fold(ring.centre);
     }
     const ShellCheck shell = checkShell(folded.shell);
     REQUIRE(shell.closedOutward());
@@ -238,11 +238,11 @@ TEST_CASE("a plate folded so that its end passes through another ring intersects
     REQUIRE(std::sscanf(crossing.message.c_str(), "triangles near hole %d intersect at (%f, %f, %f)", &hole,
                         &x, &y, &z) == 4);
     const glm::vec3 at(x, y, z);
-    CHECK(glm::distance(at, folded.rings[1].center) < 3.6f);
-    CHECK(glm::distance(at, folded.rings[5].center) < 3.6f);
+    CHECK(glm::distance(at, folded.rings[1].centre) < 3.6f);
+    CHECK(glm::distance(at, folded.rings[5].centre) < 3.6f);
     int nearest = 0;
     for (std::size_t i = 0; i < folded.rings.size(); ++i) {
-        if (glm::distance(at, folded.rings[i].center) < glm::distance(at, folded.rings[nearest].center)) {
+        if (glm::distance(at, folded.rings[i].centre) < glm::distance(at, folded.rings[nearest].centre)) {
             nearest = int(i);
         }
     }
@@ -263,7 +263,7 @@ TEST_CASE("with the ring elements, a ring placed rigidly is not tested against i
     // now pass through the ring's top face, and the ring is no copy of its element.
     Implant distorted = good;
     const ImplantRing& third = distorted.rings[2];
-    const glm::vec3 rim = third.center + 2.5f * glm::normalize(glm::cross(third.normal, third.direction));
+    const glm::vec3 rim = third.centre + 2.5f * glm::normalize(glm::cross(third.normal, third.direction));
     std::size_t moved = 0;
     for (std::size_t v = 0; v < distorted.shell.positions.size(); ++v) {
         if (glm::distance(distorted.shell.positions[v], rim) <
@@ -287,13 +287,13 @@ TEST_CASE("a ring moved along the plate breaks the pitch")
 {
     const PlateSpec& plate = spec("M-4322");
     Implant moved = planePlate();
-    moved.rings[2].center += 2.0f * moved.rings[2].direction;
+    moved.rings[2].centre += 2.0f * moved.rings[2].direction;
     // Rings 2 and 3 were 6 mm apart on the plane; now 8.
     CHECK(requireBreak(plate, moved, PlateInvariant::Pitch).message ==
           "rings 2 and 3 are 8.0 mm apart: the pitch is 6.0 mm (5.25 to 6.35 mm allowed)");
 
     Implant closer = planePlate();
-    closer.rings[4].center -= 1.0f * closer.rings[4].direction;
+    closer.rings[4].centre -= 1.0f * closer.rings[4].direction;
     CHECK(contains(requireBreak(plate, closer, PlateInvariant::Pitch).message,
                    "rings 4 and 5 are 5.0 mm apart"));
 }
@@ -390,7 +390,7 @@ TEST_CASE("the first invariant broken is the one reported")
 {
     const PlateSpec& plate = spec("M-4138");
     Implant both = planePlate("M-4138");
-    both.rings[3].center += 3.0f * both.rings[3].direction; // pitch
+    both.rings[3].centre += 3.0f * both.rings[3].direction; // pitch
     both.shell.triangles.pop_back();                        // and the shell
     CHECK(checkPlateInvariants(plate, both)->invariant == PlateInvariant::ClosedShell);
 }

@@ -47,7 +47,7 @@ TEST_CASE("a plate placed above a sphere is snapped onto it and built closed")
     const PlannedPlate planned{"M-4322", {0, 0, 53}, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, true};
     const PlateGeometry geometry = computePlate(*sphere, catalog, planned, true);
     REQUIRE_MESSAGE(geometry.problem.empty(), geometry.problem);
-    CHECK(glm::length(geometry.placement.center) == doctest::Approx(50.0f).epsilon(1e-3));
+    CHECK(glm::length(geometry.placement.centre) == doctest::Approx(50.0f).epsilon(1e-3));
     CHECK(geometry.placement.normal.z == doctest::Approx(1.0f).epsilon(1e-3));
     CHECK(std::abs(geometry.placement.direction.x) == doctest::Approx(1.0f).epsilon(1e-3));
     REQUIRE(geometry.implant.has_value());

@@ -46,7 +46,7 @@ float excess(const PlateSpec& plate, const Implant& implant)
 {
     float worst = 0.0f;
     for (std::size_t i = 0; i < plate.pitches.size() && i + 1 < implant.rings.size(); ++i) {
-        const float apart = glm::distance(implant.rings[i].center, implant.rings[i + 1].center);
+        const float apart = glm::distance(implant.rings[i].centre, implant.rings[i + 1].centre);
         worst = std::max(
             {worst, plate.pitches[i] - kPitchShorterBy - apart, apart - plate.pitches[i] - kPitchLongerBy});
     }
@@ -100,9 +100,9 @@ Site SiteSampler::next(Random& random)
         if (!placed) {
             continue;
         }
-        const glm::vec3 above = placed->center + 0.05f * placed->normal;
+        const glm::vec3 above = placed->centre + 0.05f * placed->normal;
         if (!m_surface.pick({above, placed->normal, 0.0f, m_clearance})) {
-            return {placed->center, placed->normal};
+            return {placed->centre, placed->normal};
         }
     }
     FAIL("no outward-facing site found in 100000 tries");
@@ -123,7 +123,7 @@ std::optional<std::pair<std::string, std::string>> ownChecks(const PlateSpec& pl
                                                           std::to_string(plate.holes()) + " holes"};
     }
     for (std::size_t i = 0; i < plate.pitches.size(); ++i) {
-        const float apart = glm::distance(implant.rings[i].center, implant.rings[i + 1].center);
+        const float apart = glm::distance(implant.rings[i].centre, implant.rings[i + 1].centre);
         const float pitch = plate.pitches[i];
         if (apart < pitch - kPitchShorterBy || apart > pitch + kPitchLongerBy) {
             return std::pair{
@@ -154,7 +154,7 @@ Placed placePlate(const PropertyBone& bone, const std::string& article, const Si
     const Catalog& catalog = builtinCatalog();
     PlannedPlate planned;
     planned.article = article;
-    planned.center = site.center;
+    planned.centre = site.centre;
     planned.direction = directionFromAngle(site.normal, angleDeg);
     planned.kept = true;
     const PlateGeometry geometry = computePlate(*bone.surface, catalog, planned, PlateRequest{true, false});
@@ -190,8 +190,8 @@ Placed placePlate(const PropertyBone& bone, const std::string& article, const Si
 std::string placeCommand(const PropertyBone& bone, const Placed& placed)
 {
     return "platefit place " + bone.meshArguments + " --plate " + placed.article + " --center " +
-           number(placed.site.center.x) + "," + number(placed.site.center.y) + "," +
-           number(placed.site.center.z) + " --angle " + number(placed.angleDeg);
+           number(placed.site.centre.x) + "," + number(placed.site.centre.y) + "," +
+           number(placed.site.centre.z) + " --angle " + number(placed.angleDeg);
 }
 
 void Tally::add(const Placed& placed)

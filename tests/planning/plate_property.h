@@ -37,7 +37,7 @@ private:
 };
 
 struct Site {
-    glm::vec3 center{0.0f}; // on the bone, where the plate's centre is planned
+    glm::vec3 centre{0.0f}; // on the bone, where the plate's centre is planned
     glm::vec3 normal{0.0f};
 };
 

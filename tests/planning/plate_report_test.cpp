@@ -55,7 +55,7 @@ TEST_CASE("a plate's report names every measure as the issue does")
         // An open sheet never lets the screw axis out again: bone "thicker" than measured, the longest screw.
         CHECK(ring["bone_thickness_mm"].get<float>() == doctest::Approx(kBoneThicknessCap));
         CHECK(ring["screw_mm"].get<float>() == doctest::Approx(8.0f));
-        CHECK(ring["center"][0].get<float>() == doctest::Approx(geometry.implant->rings[i].center.x));
+        CHECK(ring["center"][0].get<float>() == doctest::Approx(geometry.implant->rings[i].centre.x));
     }
     REQUIRE(report["bridges"].size() == 3);
     CHECK(keysOf(report["bridges"][1]) == std::set<std::string>{"bend_deg", "inplane_deg", "twist_deg"});

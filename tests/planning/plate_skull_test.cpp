@@ -61,7 +61,7 @@ bool open(const Surface& skull, const Site& site)
 std::vector<Site> sites(const Surface& skull)
 {
     std::vector<Site> found;
-    const glm::vec3 middle = skull.bounds().center();
+    const glm::vec3 middle = skull.bounds().centre();
     for (const glm::vec3& corner : test::sphereMesh(1.0f, 1).positions) {
         const glm::vec3 toward = -glm::normalize(corner);
         if (const auto hit = skull.pick({middle - 400.0f * toward, toward})) {
@@ -119,7 +119,7 @@ TEST_CASE("skull: at ten sites no vertex of any plate lies inside the bone by mo
                 }
                 CHECK(std::abs(length - plate.pitches[i]) < 0.4f);
                 const float chord =
-                    glm::distance(geometry.implant->rings[i].center, geometry.implant->rings[i + 1].center);
+                    glm::distance(geometry.implant->rings[i].centre, geometry.implant->rings[i + 1].centre);
                 CHECK(chord < plate.pitches[i] + 0.4f);
             }
         }

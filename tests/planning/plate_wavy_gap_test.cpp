@@ -61,7 +61,7 @@ Fit checkSpannedAcross(const TriMesh& bone, const test::ZigzagBand& band)
         CAPTURE(i);
         CHECK(fit.rings[i].onBone);
         CHECK(fit.rings[i].gapMm < 0.5f);
-        CHECK_FALSE(band.contains(geometry.implant->rings[i].center, -0.5f * plate.ringOuterDiameter));
+        CHECK_FALSE(band.contains(geometry.implant->rings[i].centre, -0.5f * plate.ringOuterDiameter));
     }
 
     // Every underside vertex over the band is over a span; there is such a vertex.
@@ -167,7 +167,7 @@ TEST_CASE("an M-4320 across a zigzag gap in skull_yahoo's forehead fits, the mis
     const auto skull = test::surfaceOf(loaded->mesh);
     // The frontal bone 45 mm below the vertex, at the midline, facing the face (-y).
     const Box bounds = skull->bounds();
-    const glm::vec3 front{bounds.center().x, bounds.min.y - 50.0f, bounds.max.z - 45.0f};
+    const glm::vec3 front{bounds.centre().x, bounds.min.y - 50.0f, bounds.max.z - 45.0f};
     const auto hit = skull->pick({front, {0.0f, 1.0f, 0.0f}});
     REQUIRE(hit);
     REQUIRE(test::degreesBetween(hit->normal, {0.0f, -1.0f, 0.0f}) < 45.0f);

@@ -113,7 +113,7 @@ TEST_CASE("framing a plate centres and fits it, keeping the orientation and the 
     const float sceneRadius = camera.sceneRadius();
     const Box plate{{30.0f, -12.0f, 35.0f}, {42.0f, 12.0f, 37.0f}}; // a 24 mm plate on the ball's side
     camera.focus(plate, aspect());
-    CHECK(glm::distance(camera.pivot(), plate.center()) < 1e-4f);
+    CHECK(glm::distance(camera.pivot(), plate.centre()) < 1e-4f);
     CHECK(std::abs(glm::dot(camera.orientation(), orientation)) > 1.0f - 1e-6f);
     CHECK(camera.sceneRadius() == sceneRadius);
     // Every corner of the plate's box is in the view, and the box fills a good part of it.

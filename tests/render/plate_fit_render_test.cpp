@@ -126,9 +126,9 @@ TEST_CASE("a plate over a groove is red over it and gold where it lies on the bo
                      "gold on the bar " + std::to_string(x) + " mm beside the groove");
     }
     for (const ImplantRing& ring : implant.rings) {
-        const glm::vec3 rim = ring.center + glm::vec3(0, 1.5f, 1.0f); // across the rim, on top
+        const glm::vec3 rim = ring.centre + glm::vec3(0, 1.5f, 1.0f); // across the rim, on top
         checks.check(test::isGold(image.at(pixelOf(rim))),
-                     "gold on the ring at x = " + std::to_string(ring.center.x));
+                     "gold on the ring at x = " + std::to_string(ring.centre.x));
     }
 
     // The same gap against a limit of 10 mm is under a fifth of the way to red: still gold.
@@ -218,7 +218,7 @@ TEST_CASE("screw axes run along the holes to their lengths, dimmer where the bon
             CHECK(scene.plate.fit->rings[i].screwMm == length);
             CHECK(axes[i].head.z == doctest::Approx(1.0f).epsilon(0.01));
             CHECK(axes[i].tip.z == doctest::Approx(-length).epsilon(0.01));
-            CHECK(std::abs(axes[i].tip.x - implant.rings[i].center.x) < 0.01f);
+            CHECK(std::abs(axes[i].tip.x - implant.rings[i].centre.x) < 0.01f);
         }
         // From the front, level with the plate: the axes are vertical lines.
         const Camera camera = cameraOn(ViewPreset::Coronal, kPlaneScene, {{-14, -2, -10}, {14, 2, 2}});

@@ -84,7 +84,7 @@ std::vector<glm::vec3> ringRimPoints(const ImplantRing& ring, const PlateSpec& p
 {
     const glm::vec3 across = glm::normalize(glm::cross(ring.normal, glm::vec3(0, 1, 0)));
     const float rim = 0.25f * (plate.countersinkDiameter + plate.ringOuterDiameter);
-    const glm::vec3 top = ring.center + plate.thickness * ring.normal;
+    const glm::vec3 top = ring.centre + plate.thickness * ring.normal;
     return {top + rim * across, top - rim * across};
 }
 
@@ -167,7 +167,7 @@ TEST_CASE("the scene shows bone, plates, markers, centre and inset where they pr
     const glm::vec3 hidden = lateralPoint(-22.0f, 0.0f) * glm::vec3(-1, 1, 1); // far side
     content.markers.push_back(hidden);
     content.hoveredMarker = 2;
-    content.center = lateralPoint(0.0f, 8.0f); // the current plate's centre, under its bar
+    content.centre = lateralPoint(0.0f, 8.0f); // the current plate's centre, under its bar
 
     const test::Image image = f.render(content, camera, viewport);
     test::ImageChecks checks(image, "scene_sagittal");
@@ -204,7 +204,7 @@ TEST_CASE("the scene shows bone, plates, markers, centre and inset where they pr
                          "the current plate is brighter than a kept one at " + ring);
         }
         // Through the screw hole, on the ring's axis, the bone shows.
-        checks.check(test::isIvory(pixel(f.current.rings[i].center)), "bone through the hole of " + ring);
+        checks.check(test::isIvory(pixel(f.current.rings[i].centre)), "bone through the hole of " + ring);
     }
 
     for (int i = 0; i < 5; ++i) {
@@ -214,22 +214,22 @@ TEST_CASE("the scene shows bone, plates, markers, centre and inset where they pr
     }
     checks.check(test::isGreen(pixel(content.markers[0])), "markers are green");
     checks.check(test::isIvory(pixel(hidden)), "a marker behind the bone stays hidden");
-    checks.check(test::near(pixel(*content.center), style.center, 0.02f), "the centre is marked");
+    checks.check(test::near(pixel(*content.centre), style.centre, 0.02f), "the centre is marked");
 
     // The inset: lower-right corner of the view, S up (blue), the posterior
     // direction (+y, green) to the right in this view from the patient's left.
     const int insetSize = std::min(style.insetSize, viewport.w / 3);
-    const glm::vec2 insetCenter = offset + glm::vec2(view) - glm::vec2(8.0f + 0.5f * insetSize);
+    const glm::vec2 insetCentre = offset + glm::vec2(view) - glm::vec2(8.0f + 0.5f * insetSize);
     int changed = 0;
     for (int y = -insetSize / 2; y < insetSize / 2; ++y) {
         for (int x = -insetSize / 2; x < insetSize / 2; ++x) {
-            changed += test::near(image.at(insetCenter + glm::vec2(x, y)), style.background) ? 0 : 1;
+            changed += test::near(image.at(insetCentre + glm::vec2(x, y)), style.background) ? 0 : 1;
         }
     }
     checks.check(changed > insetSize * insetSize / 2, "the inset covers its corner");
-    const glm::vec3 up = image.at(insetCenter + glm::vec2(0, -0.15f * insetSize));
+    const glm::vec3 up = image.at(insetCentre + glm::vec2(0, -0.15f * insetSize));
     checks.check(up.b > up.r + 0.2f && up.b > up.g + 0.1f, "blue S axis up in the inset");
-    const glm::vec3 toRight = image.at(insetCenter + glm::vec2(0.15f * insetSize, 0));
+    const glm::vec3 toRight = image.at(insetCentre + glm::vec2(0.15f * insetSize, 0));
     checks.check(toRight.g > toRight.r + 0.2f && toRight.g > toRight.b + 0.2f,
                  "green P axis to the right in the inset");
 }
@@ -301,7 +301,7 @@ TEST_CASE("presets give the silhouettes of a mesh long in y, and the inset turns
     content.showInset = true;
     content.bone = nullptr;
     const SceneStyle& style = f.renderer->style();
-    const glm::vec2 insetCenter = glm::vec2(imageSize) - glm::vec2(8.0f + 0.5f * style.insetSize);
+    const glm::vec2 insetCentre = glm::vec2(imageSize) - glm::vec2(8.0f + 0.5f * style.insetSize);
     const float step = 0.15f * static_cast<float>(style.insetSize);
     const auto isRed = [](glm::vec3 c) { return c.r > c.g + 0.2f && c.r > c.b + 0.2f; };
     const auto isGreenish = [](glm::vec3 c) { return c.g > c.r + 0.2f && c.g > c.b + 0.2f; };
@@ -309,16 +309,16 @@ TEST_CASE("presets give the silhouettes of a mesh long in y, and the inset turns
     Camera camera = presetCamera(ViewPreset::Coronal, imageSize);
     const test::Image coronal = f.render(content, camera, viewport);
     test::ImageChecks coronalChecks(coronal, "inset_coronal");
-    coronalChecks.check(isRed(coronal.at(insetCenter + glm::vec2(step, 0))), "coronal: L to the right");
+    coronalChecks.check(isRed(coronal.at(insetCentre + glm::vec2(step, 0))), "coronal: L to the right");
     camera.opposite();
     const test::Image posterior = f.render(content, camera, viewport);
     test::ImageChecks posteriorChecks(posterior, "inset_posterior");
-    posteriorChecks.check(isRed(posterior.at(insetCenter + glm::vec2(-step, 0))),
+    posteriorChecks.check(isRed(posterior.at(insetCentre + glm::vec2(-step, 0))),
                           "from behind: L to the left");
     camera.setPreset(ViewPreset::Axial);
     const test::Image axial = f.render(content, camera, viewport);
     test::ImageChecks axialChecks(axial, "inset_axial");
-    axialChecks.check(isGreenish(axial.at(insetCenter + glm::vec2(0, -step))), "axial: A up");
+    axialChecks.check(isGreenish(axial.at(insetCentre + glm::vec2(0, -step))), "axial: A up");
 }
 
 // Height in pixels of the marker discs (fill or outline) over p, up and down.

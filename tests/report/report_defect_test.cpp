@@ -23,7 +23,7 @@ TEST_CASE("a plate that is not physical is named in the report with why; the oth
         PlateGeometry geometry = computePlate(*plane, catalog, planned, true);
         REQUIRE_MESSAGE(geometry.problem.empty(), geometry.problem);
         if (i == 1) {
-            geometry.implant->rings[3].center += 3.0f * geometry.implant->rings[3].direction;
+            geometry.implant->rings[3].centre += 3.0f * geometry.implant->rings[3].direction;
             REQUIRE_FALSE(keepIfPhysical(*catalog.find("M-4138"), geometry));
         }
         document.plates.push_back({std::size_t(i + 1), planned, plateReport(planned, geometry),

@@ -286,7 +286,7 @@ TEST_CASE("a plan placed at step 2 on every piece exports the plate on that same
     CHECK(saved->meshStep == 2);
     CHECK(saved->meshAllPieces);
     REQUIRE(saved->plates.size() == 1);
-    const glm::vec3 plateCentre = saved->plates[0].center;
+    const glm::vec3 plateCentre = saved->plates[0].centre;
     CHECK(glm::distance(plateCentre, centre) == doctest::Approx(12.0f).epsilon(0.05));
     CHECK(distanceToSurface(source(volume, boneHu, 2, true), plateCentre) < 1e-3f);
     // The full-resolution largest piece is the outer sphere, far from the plate.

@@ -312,7 +312,7 @@ TEST_CASE("the CLI's --ras mirrors a surface file, and a plan records its frame"
     REQUIRE(saved.ok());
     CHECK(saved->meshSpace == SurfaceSpace::Ras);
     REQUIRE(saved->plates.size() == 1);
-    CHECK(glm::distance(saved->plates[0].center, tip) < 1.0f);
+    CHECK(glm::distance(saved->plates[0].centre, tip) < 1.0f);
     CHECK(test::readAll(plan).find(R"("space": "RAS")") != std::string::npos);
     // Exported from the plan, the plate lands on the mirrored surface again.
     const auto exported =
@@ -320,7 +320,7 @@ TEST_CASE("the CLI's --ras mirrors a surface file, and a plan records its frame"
     REQUIRE_MESSAGE(exported.code == ExitOk, exported.err);
     const Expected<TriMesh> plate = readStl(dir / "p.stl");
     REQUIRE(plate.ok());
-    CHECK(glm::distance(boundingBox(*plate).center(), tip) < 4.0f);
+    CHECK(glm::distance(boundingBox(*plate).centre(), tip) < 4.0f);
 
     // Without --ras the bump is not there: the centre is far from any surface.
     const auto undeclared = test::runPlatefit(
@@ -349,7 +349,7 @@ TEST_CASE("a plan saved before volumes were read in LPS is moved into LPS once, 
     CHECK(exported.err.find("its plates were moved from the file's frame into LPS") != std::string::npos);
     const Expected<TriMesh> plate = readStl(dir / "old.stl");
     REQUIRE(plate.ok());
-    CHECK(glm::distance(boundingBox(*plate).center(), tip) < 4.0f); // on the left bump, where it was planned
+    CHECK(glm::distance(boundingBox(*plate).centre(), tip) < 4.0f); // on the left bump, where it was planned
 
     // A plan that records its frame is taken as it is: there, those numbers are off the bone.
     test::writeBytes(dir / "new.json", planText(R"(, "space": "LPS")"));

@@ -165,7 +165,7 @@ TEST_CASE("an anisotropic, translated, rotated NRRD lands where its header says"
     const Isosurface s = extractIsosurface(*read, {0.0f});
     const ShellCheck check = checkShell(s.mesh);
     CHECK(check.closedOutward());
-    CHECK(glm::distance(boundingBox(s.mesh).center(), centre) < 0.5f);
+    CHECK(glm::distance(boundingBox(s.mesh).centre(), centre) < 0.5f);
     CHECK(test::worstSphereDistance(s.mesh, centre, {radius}) < 0.5f * 2.0f);
     CHECK(check.volume == doctest::Approx(test::ballVolume(radius)).epsilon(0.03));
     CHECK(test::radialNormalFraction(s.mesh, centre, 1.0f) > 0.97f);

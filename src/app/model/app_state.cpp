@@ -80,12 +80,12 @@ void AppState::replaceBone(Bone bone)
         PlannedPlate& planned = slot.planned;
         // The nearest point however far: a new threshold can move the surface by
         // more than the reach of a centre typed in by hand.
-        if (auto gap = inGap(planned.center)) {
-            planned.center = gap->point;
+        if (auto gap = inGap(planned.centre)) {
+            planned.centre = gap->point;
             planned.direction = reprojectDirection(planned.direction, gap->normal);
-        } else if (auto nearest = m_bone.surface->closestPoint(planned.center)) {
+        } else if (auto nearest = m_bone.surface->closestPoint(planned.centre)) {
             if (auto placement = placeOnSurface(*m_bone.surface, nearest->point, planned.direction)) {
-                planned.center = placement->center;
+                planned.centre = placement->centre;
                 planned.direction = placement->direction;
             }
         }
@@ -148,7 +148,7 @@ Status AppState::placeAt(const glm::vec3& point)
     if (!placement) {
         return fail(placement.error());
     }
-    m_current.planned.center = placement->center;
+    m_current.planned.centre = placement->centre;
     m_current.planned.direction = placement->direction;
     m_current.planned.markers.clear(); // edits belong to the old position
     m_current.planned.shift = 0.0f;    // the plate's centre is where it was put

@@ -112,7 +112,7 @@ void PlacementTool::drawPlacement()
         ImGui::TextDisabled("Alt+click on the bone to place the plate");
         return;
     }
-    const glm::vec3& c = current.geometry.placement.center;
+    const glm::vec3& c = current.geometry.placement.centre;
     ImGui::TextDisabled("Centre %.1f, %.1f, %.1f mm", c.x, c.y, c.z);
     const std::string& problem = !current.geometry.problem.empty()           ? current.geometry.problem
                                  : current.builtRevision == current.revision ? current.buildProblem

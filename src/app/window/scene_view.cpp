@@ -107,13 +107,13 @@ bool SceneView::render(Workbench& bench, const SceneLook& look, glm::ivec2 frame
             }
             content.markers = look.markers;
             content.hoveredMarker = look.hoveredMarker;
-            content.center = current.geometry.placement.center;
+            content.centre = current.geometry.placement.centre;
         }
     }
     const bool legend = gap && !content.plates.empty();
     key.markers = content.markers;
     key.hovered = content.hoveredMarker;
-    key.center = content.center;
+    key.centre = content.centre;
     // While the scene changes from frame to frame (orbit, pan, zoom, spin, a
     // dragged marker) a large bone is drawn as its proxy, and without
     // multisampling (which costs llvmpipe about twice the time); the first still

@@ -70,8 +70,8 @@ bool ViewerApp::start(const ViewerOptions& options)
             state.setArticle(options.plate);
         }
     }
-    if (options.center && ok) {
-        if (Status s = state.placeAt(*options.center); !s) {
+    if (options.centre && ok) {
+        if (Status s = state.placeAt(*options.centre); !s) {
             failed(s.error());
         } else if (options.angle) {
             state.setAngle(*options.angle);

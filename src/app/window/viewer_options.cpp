@@ -147,8 +147,8 @@ Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
         } else if (arg == "--plate") {
             options.plate = value;
         } else if (arg == "--center") {
-            options.center = parsePoint(value);
-            if (!options.center) {
+            options.centre = parsePoint(value);
+            if (!options.centre) {
                 return bad("a point X,Y,Z in mm");
             }
         } else if (arg == "--angle") {
@@ -198,7 +198,7 @@ Expected<ViewerOptions> parseViewerOptions(const std::vector<std::string>& args)
             return fail("unknown option " + arg);
         }
     }
-    if (options.angle && !options.center) {
+    if (options.angle && !options.centre) {
         return fail("--angle needs --center");
     }
     if (options.screenshot && options.frames == 0) {

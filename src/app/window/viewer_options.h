@@ -22,7 +22,7 @@ struct ViewerOptions {
     std::optional<std::filesystem::path> mesh; // a bone surface or CT volume
     std::optional<std::filesystem::path> plan;
     std::string plate; // article of the current plate; empty: the catalog's first
-    std::optional<glm::vec3> center;
+    std::optional<glm::vec3> centre;
     std::optional<float> angle; // degrees, see directionFromAngle
     StartView view = StartView::All;
     glm::ivec2 size{1280, 800}; // framebuffer size

@@ -25,7 +25,7 @@ Plan planOf(const SurfaceSource& source, const PlateSpec& plate, const std::vect
         const Placement& at = placements[std::size_t(i) % placements.size()];
         PlannedPlate planned;
         planned.article = plate.article;
-        planned.center = at.center;
+        planned.centre = at.centre;
         planned.direction = directionFromAngle(at.normal, float(i % 7) * 2.0f);
         planned.kept = true;
         plan.plates.push_back(planned);

@@ -27,7 +27,7 @@ std::vector<Placement> benchPlacements(const Surface& surface, const Catalog& ca
                     continue;
                 }
                 const glm::vec3 outward = glm::normalize(glm::vec3(x, y, z));
-                const Ray ray{bounds.center() + bounds.diagonal() * outward, -outward};
+                const Ray ray{bounds.centre() + bounds.diagonal() * outward, -outward};
                 const auto hit = surface.pick(ray);
                 if (!hit) {
                     continue;

@@ -51,7 +51,7 @@ BruteForceBaseline bruteForceCascade(const TriMesh& mesh, const Placement& place
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const glm::uvec3& tri = mesh.triangles[t];
         for (int corner = 0; corner < 3; ++corner) {
-            const glm::vec3 offset = mesh.positions[tri[corner]] - placement.center;
+            const glm::vec3 offset = mesh.positions[tri[corner]] - placement.centre;
             if (glm::dot(offset, offset) <= radius * radius) {
                 region.push_back(t);
                 break;
@@ -65,7 +65,7 @@ BruteForceBaseline bruteForceCascade(const TriMesh& mesh, const Placement& place
     const int steps = static_cast<int>(std::floor(halfLength / accuracy + 1e-4f));
     std::size_t zero = 0; // the sample of the centre ray (or the first hit)
     for (int k = -steps; k <= steps; ++k) {
-        const glm::vec3 origin = placement.center + (static_cast<float>(k) * accuracy) * placement.direction +
+        const glm::vec3 origin = placement.centre + (static_cast<float>(k) * accuracy) * placement.direction +
                                  lift * placement.normal;
         float nearest = std::numeric_limits<float>::infinity();
         BaselineSample sample;

@@ -11,7 +11,7 @@ FractureSides holesAroundLine(const FractureLine& line, int index, const Implant
     FractureSides sides;
     sides.line = index;
     for (std::size_t i = 0; i < implant.rings.size(); ++i) {
-        const glm::vec3& centre = implant.rings[i].center;
+        const glm::vec3& centre = implant.rings[i].centre;
         const std::optional<LinePoint> nearest = nearestOnLine(line, centre);
         const LineOffset offset = nearest ? offsetFromLine(*nearest, centre)
                                           : LineOffset{0, std::numeric_limits<float>::infinity()};

@@ -158,14 +158,14 @@ float deepestElsewhere(const FitInputs& in, const std::vector<GapSample>& gapMap
 RingFit measureHole(const FitInputs& in, const ImplantRing& ring)
 {
     RingFit hole;
-    const auto entry = distanceToBone(in.surface, ring.center, ring.screwAxis, kBoneThicknessCap);
+    const auto entry = distanceToBone(in.surface, ring.centre, ring.screwAxis, kBoneThicknessCap);
     if (!entry) {
         return hole;
     }
     hole.boneBelow = true;
     hole.gapMm = std::max(0.0f, *entry);
     // From where the screw enters, on through the bone to where it leaves.
-    const glm::vec3 start = ring.center + hole.gapMm * ring.screwAxis;
+    const glm::vec3 start = ring.centre + hole.gapMm * ring.screwAxis;
     constexpr float step = 1e-3f; // past the entry's own triangle
     const auto exit = in.surface.pick({start, ring.screwAxis, step, kBoneThicknessCap});
     hole.boneThicknessMm = exit ? exit->distance : kBoneThicknessCap;

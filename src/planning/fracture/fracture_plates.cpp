@@ -44,7 +44,7 @@ Expected<PlannedPlate> plateAcross(PlannedPlate plate, const FractureLine& line,
         return noDirection(index);
     }
     const LinePoint at = near ? *nearestOnLine(line, *near) : lineAt(line, 0.5f * line.length());
-    plate.center = at.p;
+    plate.centre = at.p;
     plate.direction = acrossLike(at, plate.direction);
     plate.markers.clear();
     plate.across = index;
@@ -54,7 +54,7 @@ Expected<PlannedPlate> plateAcross(PlannedPlate plate, const FractureLine& line,
 Expected<PlannedPlate> parallelPlate(const PlannedPlate& first, const FractureLine& line, int index,
                                      float offset)
 {
-    const std::optional<LinePoint> crossing = nearestOnLine(line, first.center);
+    const std::optional<LinePoint> crossing = nearestOnLine(line, first.centre);
     if (!crossing) {
         return noDirection(index);
     }
@@ -67,7 +67,7 @@ Expected<PlannedPlate> parallelPlate(const PlannedPlate& first, const FractureLi
     }
     PlannedPlate second = first;
     const LinePoint at = lineAt(line, s);
-    second.center = at.p;
+    second.centre = at.p;
     second.direction = acrossLike(at, first.direction);
     second.markers.clear();
     second.kept = false;

@@ -102,7 +102,7 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
     const Stopwatch snapClock;
     // A centre in a gap stays in it, at the level of the bone around (as far as the viewer and place look).
     auto placement =
-        placeOnSurface(surface, planned.center, planned.direction, 0.5f * catalog.path().maxSpan);
+        placeOnSurface(surface, planned.centre, planned.direction, 0.5f * catalog.path().maxSpan);
     geometry.timings.snap = snapClock.elapsedMs();
     if (!placement) {
         geometry.problem = placement.error();

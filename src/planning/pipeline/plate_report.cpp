@@ -34,7 +34,7 @@ json ringsJson(const Implant& implant, const Fit* fit)
     json rings = json::array();
     for (std::size_t i = 0; i < implant.rings.size(); ++i) {
         const ImplantRing& ring = implant.rings[i];
-        json entry = {{"center", vec3Json(ring.center)},
+        json entry = {{"center", vec3Json(ring.centre)},
                       {"normal", vec3Json(ring.normal)},
                       {"screw_axis", vec3Json(ring.screwAxis)},
                       {"s", ring.s}};
@@ -85,7 +85,7 @@ nlohmann::json plateReport(const PlannedPlate& planned, const PlateGeometry& geo
     const Fit* fit = geometry.fit ? &*geometry.fit : nullptr;
     json report = {
         {"article", planned.article},
-        {"center", vec3Json(placement.center)},
+        {"center", vec3Json(placement.centre)},
         {"normal", vec3Json(placement.normal)},
         {"direction", vec3Json(placement.direction)},
         {"angle_deg", angleOfDirection(placement.normal, placement.direction)},

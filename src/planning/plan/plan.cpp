@@ -90,7 +90,7 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
     const std::string prefix = where + ".";
     const PlannedPlate defaults;
     const auto article = reader.get<std::string>(value, prefix, "article");
-    const auto center = reader.inRange(reader.get<glm::vec3>(value, prefix, "center"), prefix + "center",
+    const auto centre = reader.inRange(reader.get<glm::vec3>(value, prefix, "center"), prefix + "center",
                                        limits::kCoordinateMm);
     const auto direction = reader.get<glm::vec3>(value, prefix, "direction");
     const auto method =
@@ -105,7 +105,7 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
     // Absent: the plate crosses no fracture line (and every version-1 plate).
     const auto across = reader.get<int>(value, prefix, "across", -1);
     if (Status status =
-            firstProblem(article, center, direction, method, accuracy, kept, shift, markers, across);
+            firstProblem(article, centre, direction, method, accuracy, kept, shift, markers, across);
         !status) {
         return Error{status.error()};
     }
@@ -123,7 +123,7 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
         return reader.problem(prefix + "across",
                               "must be a fracture's index (0 or more), not " + std::to_string(*across));
     }
-    PlannedPlate plate{*article, *center, *direction, {}, *parsedMethod, *accuracy, *kept, *shift};
+    PlannedPlate plate{*article, *centre, *direction, {}, *parsedMethod, *accuracy, *kept, *shift};
     if (*across >= 0) {
         plate.across = *across;
     }
@@ -280,7 +280,7 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
             markers.push_back({{"s", marker.s}, {"position", vec3Json(marker.position)}});
         }
         json entry = {{"article", plate.article},
-                      {"center", vec3Json(plate.center)},
+                      {"center", vec3Json(plate.centre)},
                       {"direction", vec3Json(plate.direction)},
                       {"markers", markers},
                       {"method", methodName(plate.method)},

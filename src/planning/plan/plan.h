@@ -17,15 +17,15 @@ namespace platefit {
 
 struct PlannedPlate {
     std::string article;
-    glm::vec3 center{0.0f};
+    glm::vec3 centre{0.0f};
     glm::vec3 direction{1.0f, 0.0f, 0.0f};
     std::vector<EditedMarker> markers;
     BaselineMethod method = BaselineMethod::Walk;
     float accuracy = 1.0f;
     bool kept = false; // false: the current plate being placed
-    // Arc length along the plate's path from `center` to the plate's centre (it
+    // Arc length along the plate's path from `centre` to the plate's centre (it
     // was slid along its path: Centre on gap); 0 puts the plate's centre on
-    // `center`. The centre stays where it was clicked, on bone, since the plate's
+    // `centre`. The centre stays where it was clicked, on bone, since the plate's
     // own centre may lie over the gap; saved as "shift_mm" when not 0.
     float shift = 0.0f; // within limits::kPlateShiftMm
     // The fracture line the plate crosses (an index into Plan::fractures): its

@@ -10,7 +10,7 @@ std::optional<std::string> movePlanIntoLps(Plan& plan, const Bone& bone)
     }
     const glm::vec3 signs = bone.volume->voxels->lpsFromFile; // a sign flip: a direction moves alike
     for (PlannedPlate& plate : plan.plates) {
-        plate.center *= signs;
+        plate.centre *= signs;
         plate.direction *= signs;
         for (EditedMarker& marker : plate.markers) {
             marker.position *= signs;

@@ -21,7 +21,7 @@ std::optional<BaselineMethod> parseMethod(const std::string& name);
 // Where a plate sits: a surface point, its normal and the plate's axis in the
 // tangent plane (unit, perpendicular to normal).
 struct Placement {
-    glm::vec3 center{0.0f};
+    glm::vec3 centre{0.0f};
     glm::vec3 normal{0.0f, 0.0f, 1.0f};
     glm::vec3 direction{1.0f, 0.0f, 0.0f};
 };

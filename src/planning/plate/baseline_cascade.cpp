@@ -26,13 +26,13 @@ SidePath cascadeSide(const Surface& surface, const SideRequest& request)
 {
     SidePath path;
     const Placement& placement = request.placement;
-    path.points.push_back({placement.center, placement.normal, 0.0f, true});
+    path.points.push_back({placement.centre, placement.normal, 0.0f, true});
     const float target = coveringLength(0.0f, request.halfLength, request.accuracy);
     // High enough for the surface to rise 45 deg over the whole half length.
     const float lift = std::max(request.halfLength, 5.0f);
     const glm::vec3 along = float(request.side) * request.accuracy * placement.direction;
     const auto cast = [&](int k) {
-        const glm::vec3 origin = placement.center + float(k) * along + lift * placement.normal;
+        const glm::vec3 origin = placement.centre + float(k) * along + lift * placement.normal;
         return surface.pick({origin, -placement.normal, 0.0f, 2.0f * lift});
     };
     // Why the hit of ray k does not continue the path from `previous`; empty when it does.

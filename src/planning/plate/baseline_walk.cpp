@@ -220,11 +220,11 @@ SidePath walkSide(const Surface& surface, const SideRequest& request)
 {
     SidePath path;
     const Placement& placement = request.placement;
-    path.points.push_back({placement.center, placement.normal, 0.0f, true});
+    path.points.push_back({placement.centre, placement.normal, 0.0f, true});
     Walker walker(surface, std::min(0.25f, 0.25f * request.accuracy), request.maxSpan, path);
-    const auto onSurface = surface.closestPoint(placement.center, 0.01f);
+    const auto onSurface = surface.closestPoint(placement.centre, 0.01f);
     const glm::vec3 facet = onSurface ? surface.faceNormal(onSurface->triangle) : placement.normal;
-    WalkState state{placement.center, placement.normal, facet, float(request.side) * placement.direction,
+    WalkState state{placement.centre, placement.normal, facet, float(request.side) * placement.direction,
                     0.0f};
     for (const auto& marker : request.markers) {
         if (auto problem = walkTo(walker, state, marker, request.side, surface, path.points)) {

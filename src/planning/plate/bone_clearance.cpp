@@ -27,13 +27,13 @@ std::vector<UndersidePoint> undersidePoints(const PlateSpec& plate, const ChainO
     const float radius = 0.5f * plate.ringOuterDiameter;
     for (const RingOnBone& ring : chain.rings) {
         const glm::vec3 lateral = glm::cross(ring.direction, ring.normal);
-        points.push_back({ring.center, ring.normal, ring.sigma});
+        points.push_back({ring.centre, ring.normal, ring.sigma});
         for (const float fraction : kFootprintRadii) {
             for (int k = 0; k < kFootprintPoints; ++k) {
                 const float angle = 6.2831853f * float(k) / float(kFootprintPoints);
                 const float along = fraction * radius * std::cos(angle),
                             across = fraction * radius * std::sin(angle);
-                points.push_back({ring.center + along * ring.direction + across * lateral, ring.normal,
+                points.push_back({ring.centre + along * ring.direction + across * lateral, ring.normal,
                                   ring.sigma + along});
             }
         }

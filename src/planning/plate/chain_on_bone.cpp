@@ -96,7 +96,7 @@ std::vector<PlateFrame> walkToward(const ChainLayout& layout, const ChainBar& ba
                                    const RingOnBone& from, const RingTarget& to, int side)
 {
     const float s = float(side), R = layout.ringHalfLength;
-    const PlateFrame start{from.center + s * R * from.direction, s * from.direction, from.normal};
+    const PlateFrame start{from.centre + s * R * from.direction, s * from.direction, from.normal};
     const ChainBar walked = side > 0 ? bar : bar.reversed();
     const glm::vec3 heading = s * to.direction;
     const PlateFrame bent = walkBar(start, walked, s, 0.0f, 0.0f).back();

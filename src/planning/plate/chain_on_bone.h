@@ -15,7 +15,7 @@
 namespace platefit {
 
 struct RingOnBone {
-    glm::vec3 center{0.0f};    // the middle of its underside
+    glm::vec3 centre{0.0f};    // the middle of its underside
     glm::vec3 normal{0.0f};    // away from the bone
     glm::vec3 direction{0.0f}; // along the plate toward +sigma
     float sigma = 0.0f;        // where it stands along the centreline

@@ -100,7 +100,7 @@ Expected<float> checkBaseline(const PlateSpec& plate, const Baseline& baseline,
 // A ring where it stands on the bone: its underside's centre, its normal and
 // where its local +Z points (perpendicular to the normal).
 struct RingPose {
-    glm::vec3 center{0.0f};
+    glm::vec3 centre{0.0f};
     glm::vec3 normal{0.0f, 0.0f, 1.0f};
     glm::vec3 forward{0.0f, 0.0f, 1.0f};
 };
@@ -128,16 +128,16 @@ struct PlacedRing {
 Expected<PlacedRing> placeRing(const PlateSpec& plate, const RingElement& element, const RingPose& pose,
                                const glm::vec3& along, float sigma, Implant& implant)
 {
-    PlacedRing ring{pose, {pose.center, pose.normal, along, sigma}, std::nullopt, std::nullopt};
+    PlacedRing ring{pose, {pose.centre, pose.normal, along, sigma}, std::nullopt, std::nullopt};
     const glm::quat rotation = ringRotation(pose);
     TriMesh& shell = implant.shell;
     const auto base = static_cast<std::uint32_t>(shell.positions.size());
     for (std::size_t v = 0; v < element.mesh.positions.size(); ++v) {
-        const glm::vec3 p = pose.center + rotation * element.mesh.positions[v];
+        const glm::vec3 p = pose.centre + rotation * element.mesh.positions[v];
         shell.positions.push_back(p);
         if (std::abs(element.mesh.positions[v].y) < 1e-5f) {
             implant.underside.push_back(
-                {base + std::uint32_t(v), -pose.normal, sigma + glm::dot(p - pose.center, along)});
+                {base + std::uint32_t(v), -pose.normal, sigma + glm::dot(p - pose.centre, along)});
         }
     }
     for (const glm::uvec3& t : element.mesh.triangles) {
@@ -225,12 +225,12 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
     for (std::size_t i = 0; i < holes; ++i) {
         const RingOnBone& at = chain.rings[i];
         // An end ring's one port (-Z) faces the plate's centre: at the first ring that is +s.
-        const RingPose pose{at.center, at.normal, i == 0 ? -at.direction : at.direction};
+        const RingPose pose{at.centre, at.normal, i == 0 ? -at.direction : at.direction};
         Expected<PlacedRing> ring = placeRing(plate, elementAt(i), pose, at.direction, at.sigma, implant);
         if (!ring) {
             return fail(ring.error());
         }
-        implant.rings.push_back({at.center, at.normal, at.direction, -at.normal,
+        implant.rings.push_back({at.centre, at.normal, at.direction, -at.normal,
                                  sOfSigma(implant.centreline, at.sigma), at.sigma, at.lift});
         placed.push_back(*ring);
     }
@@ -252,7 +252,7 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
     // The hole pattern's middle: the middle ring, or the middle of the bridge between the middle two.
     implant.middle =
         holes % 2 == 1
-            ? implant.rings[holes / 2].center
+            ? implant.rings[holes / 2].centre
             : implant.bridges[holes / 2 - 1].frames[implant.bridges[holes / 2 - 1].frames.size() / 2].p;
     computeVertexNormals(implant.shell);
     return implant;

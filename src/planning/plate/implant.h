@@ -17,7 +17,7 @@
 namespace platefit {
 
 struct ImplantRing {
-    glm::vec3 center{0.0f};    // centre of the ring's underside: the bottom of the hole
+    glm::vec3 centre{0.0f};    // centre of the ring's underside: the bottom of the hole
     glm::vec3 normal{0.0f};    // its normal, away from the bone
     glm::vec3 direction{0.0f}; // along the plate toward +s, perpendicular to normal
     glm::vec3 screwAxis{0.0f}; // unit, into the bone (-normal)

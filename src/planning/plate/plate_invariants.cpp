@@ -63,7 +63,7 @@ int nearestRing(const Implant& implant, const glm::vec3& p)
     int nearest = 1;
     float best = std::numeric_limits<float>::max();
     for (std::size_t i = 0; i < implant.rings.size(); ++i) {
-        const float d = glm::distance(implant.rings[i].center, p);
+        const float d = glm::distance(implant.rings[i].centre, p);
         if (d < best) {
             best = d;
             nearest = int(i) + 1;
@@ -154,7 +154,7 @@ std::optional<InvariantBreak> checkPitch(const PlateSpec& plate, const Implant& 
     }
     for (std::size_t i = 0; i + 1 < holes; ++i) {
         const float pitch = plate.pitches[i];
-        const float apart = glm::distance(implant.rings[i].center, implant.rings[i + 1].center);
+        const float apart = glm::distance(implant.rings[i].centre, implant.rings[i + 1].centre);
         const float lo = pitch - kPitchShorterBy, hi = pitch + kPitchLongerBy;
         if (!(apart >= lo && apart <= hi)) {
             return broken(PlateInvariant::Pitch,

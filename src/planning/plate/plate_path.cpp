@@ -22,7 +22,7 @@ using baseline_detail::SideRequest;
 Baseline centreOnly(const Placement& placement, std::string problem)
 {
     Baseline baseline;
-    baseline.samples.push_back({placement.center, placement.normal, 0.0f});
+    baseline.samples.push_back({placement.centre, placement.normal, 0.0f});
     baseline.problem = std::move(problem);
     return baseline;
 }

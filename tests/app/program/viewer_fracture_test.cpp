@@ -93,7 +93,7 @@ OnPolyline nearestOnPolyline(const std::vector<glm::vec3>& points, const glm::ve
 }
 
 // The plate's own centre: its clicked centre slid along its direction by its shift (Centre on gap).
-glm::vec3 plateCentre(const PlannedPlate& plate) { return plate.center + plate.shift * plate.direction; }
+glm::vec3 plateCentre(const PlannedPlate& plate) { return plate.centre + plate.shift * plate.direction; }
 
 bool canRun()
 {
@@ -152,7 +152,7 @@ TEST_CASE("a fracture line drawn across the sample's chin: the plate across it a
     REQUIRE(parallel.ok());
     REQUIRE(parallel->plates.size() == 2);
     CHECK(parallel->plates[0].kept); // the first plate, kept as it was
-    CHECK(glm::distance(parallel->plates[0].center, first.center) < 1e-4f);
+    CHECK(glm::distance(parallel->plates[0].centre, first.centre) < 1e-4f);
     const PlannedPlate& second = parallel->plates[1];
     CHECK_FALSE(second.kept);
     CHECK(second.article == first.article);

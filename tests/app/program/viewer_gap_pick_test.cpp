@@ -88,7 +88,7 @@ TEST_CASE("an Alt+click in a gap lands in it at the front's level; a line drawn 
     auto placed = loadPlan(folder / "placed.json");
     REQUIRE(placed.ok());
     REQUIRE(placed->plates.size() == 1);
-    const glm::vec3 centre = placed->plates[0].center;
+    const glm::vec3 centre = placed->plates[0].centre;
     checkInGap(centre);
     CHECK(std::abs(centre.z - clicked.z) < 0.5f);
 
@@ -105,15 +105,15 @@ TEST_CASE("an Alt+click in a gap lands in it at the front's level; a line drawn 
     REQUIRE(across->plates.size() == 1);
     const PlannedPlate& plate = across->plates[0];
     CHECK(plate.across == 0);
-    checkInGap(plate.center);
-    CHECK(std::abs(plate.center.z - beside.z) < 1.0f);
+    checkInGap(plate.centre);
+    CHECK(std::abs(plate.centre.z - beside.z) < 1.0f);
     CHECK(std::abs(plate.direction.x) > 0.99f); // across the gap
 
     // Nothing under the click: the plan is as it was, and the status line said why.
     auto unchanged = loadPlan(folder / "empty.json");
     REQUIRE(unchanged.ok());
     REQUIRE(unchanged->plates.size() == 1);
-    CHECK(unchanged->plates[0].center == plate.center);
+    CHECK(unchanged->plates[0].centre == plate.centre);
     CHECK(unchanged->plates[0].direction == plate.direction);
     CHECK(unchanged->fractures.size() == 1);
     const std::string log = test::fileText(folder / "viewer.log");
@@ -162,8 +162,8 @@ TEST_CASE("Alt+clicks in a gap cut through the sample CT's chin land on the chin
     auto placed = loadPlan(folder / "placed.json");
     REQUIRE(placed.ok());
     REQUIRE(placed->plates.size() == 1);
-    onFront(placed->plates[0].center);
-    CHECK(std::abs(placed->plates[0].center.z - chin->line[1].z) < 1.5f);
+    onFront(placed->plates[0].centre);
+    CHECK(std::abs(placed->plates[0].centre.z - chin->line[1].z) < 1.5f);
 
     auto drawn = loadPlan(folder / "drawn.json");
     REQUIRE(drawn.ok());
@@ -184,7 +184,7 @@ TEST_CASE("Alt+clicks in a gap cut through the sample CT's chin land on the chin
     REQUIRE(across.ok());
     REQUIRE(across->plates.size() == 1);
     CHECK(across->plates[0].across == 0);
-    onFront(across->plates[0].center);
+    onFront(across->plates[0].centre);
     CHECK(std::abs(across->plates[0].direction.x) > 0.95f);
     const std::string log = test::fileText(folder / "viewer.log");
     CHECK(log.find("no bone there: nothing changed") != std::string::npos);

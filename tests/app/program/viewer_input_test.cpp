@@ -60,7 +60,7 @@ PlannedPlate topPlate()
 {
     PlannedPlate top;
     top.article = "M-4138";
-    top.center = ballCentre + glm::vec3(0.0f, 0.0f, 18.0f);
+    top.centre = ballCentre + glm::vec3(0.0f, 0.0f, 18.0f);
     top.direction = {1.0f, 0.0f, 0.0f};
     top.kept = true;
     return top;
@@ -106,7 +106,7 @@ TEST_CASE("Alt+click, wheel, Keep, Ctrl+S and Ctrl+E under real X events")
     REQUIRE(placed.ok());
     REQUIRE(placed->plates.size() == 1);
     CHECK_FALSE(placed->plates[0].kept);
-    CHECK(glm::distance(placed->plates[0].center, target) < 1.0f);
+    CHECK(glm::distance(placed->plates[0].centre, target) < 1.0f);
 
     // At the end: the same plate, kept, turned by two wheel steps about the face normal.
     auto saved = loadPlan(plan);
@@ -114,7 +114,7 @@ TEST_CASE("Alt+click, wheel, Keep, Ctrl+S and Ctrl+E under real X events")
     REQUIRE(saved->plates.size() == 1); // the new current plate has no centre yet
     const PlannedPlate& kept = saved->plates[0];
     CHECK(kept.kept);
-    CHECK(glm::distance(kept.center, placed->plates[0].center) < 1e-3f);
+    CHECK(glm::distance(kept.centre, placed->plates[0].centre) < 1e-3f);
     CHECK(std::abs(degreesBetween(kept.direction, placed->plates[0].direction) - 2.0f * wheelStepDegrees) <
           0.2f);
     CHECK(std::abs(glm::dot(kept.direction, glm::vec3(0.0f, 1.0f, 0.0f))) < 1e-3f); // still in the face
@@ -214,8 +214,8 @@ TEST_CASE(
     REQUIRE(saved->plates.size() == 1);
     const PlannedPlate& moved = saved->plates[0];
     CHECK(moved.kept);
-    CHECK(glm::distance(moved.center, centre) == doctest::Approx(14.0f).epsilon(0.02)); // radius 18 - 4
-    CHECK(degreesBetween(moved.center - centre, top.center - centre) < 1.0f);
+    CHECK(glm::distance(moved.centre, centre) == doctest::Approx(14.0f).epsilon(0.02)); // radius 18 - 4
+    CHECK(degreesBetween(moved.centre - centre, top.centre - centre) < 1.0f);
     CHECK(degreesBetween(moved.direction, top.direction) < 1.0f);
 }
 
@@ -246,7 +246,7 @@ TEST_CASE("another CT volume opened and cancelled with Esc leaves the plan; Ente
     CHECK(kept->meshIso == 0.0f);
     REQUIRE(kept->plates.size() == 1);
     CHECK(kept->plates[0].kept);
-    CHECK(glm::distance(kept->plates[0].center, top.center) < 0.5f);
+    CHECK(glm::distance(kept->plates[0].centre, top.centre) < 0.5f);
 
     // Opened: the other volume at its suggested threshold (the middle of its values), a new plan.
     auto opened = loadPlan(newPlan);
@@ -299,7 +299,7 @@ TEST_CASE("closing the window with an unsaved plate asks: save and quit, or quit
     auto saved = loadPlan(plan);
     REQUIRE(saved.ok());
     REQUIRE(saved->plates.size() == 1);
-    CHECK(glm::distance(saved->plates[0].center, glm::vec3(0.0f, -20.0f, 0.0f)) < 1e-3f);
+    CHECK(glm::distance(saved->plates[0].centre, glm::vec3(0.0f, -20.0f, 0.0f)) < 1e-3f);
 
     std::filesystem::remove(plan);
     REQUIRE(drive("drive_close.sh", common + "535 305 " + quoted(folder)) == 0); // Quit without saving

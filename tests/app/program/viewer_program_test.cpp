@@ -100,11 +100,11 @@ TEST_CASE("the viewer shows a plan's plates in its screenshot")
     plan.meshPath = bone;
     PlannedPlate kept;
     kept.article = "M-4322";
-    kept.center = {-15.0f, -20.0f, 0.0f};
+    kept.centre = {-15.0f, -20.0f, 0.0f};
     kept.kept = true;
     PlannedPlate current;
     current.article = "M-4138";
-    current.center = {15.0f, 20.0f, 0.0f};
+    current.centre = {15.0f, 20.0f, 0.0f};
     current.direction = {0.0f, 1.0f, 0.0f};
     plan.plates = {kept, current};
     REQUIRE(savePlan(plan, folder / "plan.json").ok());
@@ -131,7 +131,7 @@ TEST_CASE("a plan that opens frames its plates")
     plan.meshPath = bone;
     PlannedPlate plate;
     plate.article = "M-4138"; // 23 mm on a 100 mm bone
-    plate.center = {30.0f, 25.0f, 0.0f};
+    plate.centre = {30.0f, 25.0f, 0.0f};
     plate.kept = true;
     plan.plates = {plate};
     REQUIRE(savePlan(plan, folder / "plan.json").ok());
@@ -210,7 +210,7 @@ TEST_CASE(
     CHECK(before->plates[0].shift == 0.0f);
     // The plate's middle (between its middle holes, 12 mm apart) moves from x = 5 onto the slot's middle.
     CHECK(centred->plates[0].shift == doctest::Approx(-5.0f).epsilon(0.02));
-    CHECK(glm::distance(centred->plates[0].center, before->plates[0].center) < 1e-4f); // clicked centre stays
+    CHECK(glm::distance(centred->plates[0].centre, before->plates[0].centre) < 1e-4f); // clicked centre stays
     CHECK(undone->plates[0].shift == 0.0f);
     auto clicked = loadPlan(folder / "clicked.json");
     REQUIRE(clicked.ok());

@@ -67,7 +67,7 @@ TEST_CASE("three edits undone give back the plan before each; redone, the plan a
     REQUIRE(kept->plates.size() == 1); // the new current plate has no centre yet
     CHECK(kept->plates[0].kept);
     REQUIRE(placed->plates.size() == 2);
-    CHECK(glm::distance(placed->plates[1].center, target) < 1.0f);
+    CHECK(glm::distance(placed->plates[1].centre, target) < 1.0f);
 
     // Each undo gives back the plan before the edit, byte for byte: the two
     // notches were one step (a burst), so the third undo reaches the start.
@@ -102,7 +102,7 @@ TEST_CASE(
     REQUIRE(restored->plates.size() == 1); // the new current plate after Keep has no centre
     const PlannedPlate& plate = restored->plates[0];
     CHECK(plate.kept);
-    CHECK(glm::distance(plate.center, target) < 1.0f);
+    CHECK(glm::distance(plate.centre, target) < 1.0f);
     CHECK(std::abs(glm::dot(plate.direction, glm::vec3(0.0f, 1.0f, 0.0f))) < 1e-3f);
     // From a new plate's direction, +x, kept when it is placed on the face.
     const float turnedBy = degreesBetween(plate.direction, glm::vec3(1.0f, 0.0f, 0.0f));
@@ -125,7 +125,7 @@ TEST_CASE("opening another plan with an unsaved plate asks first: Cancel keeps i
     other.meshPath = box.file;
     PlannedPlate plate;
     plate.article = "M-4322";
-    plate.center = {10.0f, -20.0f, -10.0f};
+    plate.centre = {10.0f, -20.0f, -10.0f};
     plate.kept = true;
     other.plates = {plate};
     const std::filesystem::path plan = folder / "box_plan.json";
@@ -151,7 +151,7 @@ TEST_CASE("opening another plan with an unsaved plate asks first: Cancel keeps i
     REQUIRE(opened.ok());
     REQUIRE(opened->plates.size() == 1);
     CHECK(opened->plates[0].article == "M-4322");
-    CHECK(glm::distance(opened->plates[0].center, plate.center) < 1e-3f);
+    CHECK(glm::distance(opened->plates[0].centre, plate.centre) < 1e-3f);
 }
 
 } // namespace platefit

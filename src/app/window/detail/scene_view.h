@@ -62,7 +62,7 @@ private:
         std::vector<std::tuple<int, std::uint64_t, int>> plates; // id, built revision, look
         std::vector<glm::vec3> markers;
         int hovered = -1;
-        std::optional<glm::vec3> center;
+        std::optional<glm::vec3> centre;
         bool byGap = false;
         bool operator==(const SceneKey&) const = default;
     };

@@ -31,7 +31,7 @@ Expected<nlohmann::json> parseJsonText(std::string_view text, const std::string&
 
 // Reads fields of a parsed document checking their types and ranges; each
 // message names the file ("plan 'x.json'") and where in it the field sits
-// ("plates[1].center").
+// ("plates[1].centre").
 class JsonFieldReader {
 public:
     explicit JsonFieldReader(std::string file) : m_file(std::move(file)) {}

@@ -1,14 +1,11 @@
 // Parsing the surface options and printing what loading noted (see input_surface.h).
 #include "cli/detail/input_surface.h"
-#include "core/number_text.h"
 
 #include <cmath>
 
+#include "core/number_text.h"
+
 namespace platefit {
-
-namespace {
-
-} // namespace
 
 std::vector<OptionSpec> withSurfaceOptions(std::vector<OptionSpec> options)
 {

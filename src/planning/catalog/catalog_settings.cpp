@@ -1,10 +1,11 @@
 // Reading and range-checking the catalog-wide parts of plates.json.
 #include "planning/catalog/detail/catalog_settings.h"
-#include "core/number_text.h"
 
 #include <cmath>
 
 #include <nlohmann/json.hpp>
+
+#include "core/number_text.h"
 
 namespace platefit {
 

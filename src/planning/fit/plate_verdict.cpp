@@ -1,13 +1,14 @@
 // The verdict's rules: each turns one measure of the fit and its thresholds
 // into findings with a sentence a surgeon can read.
 #include "planning/fit/detail/plate_verdict.h"
-#include "core/number_text.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <utility>
+
+#include "core/number_text.h"
 
 namespace platefit {
 

@@ -1,8 +1,7 @@
 // Plates placed across fracture lines.
 #include "planning/fracture/fracture_plates.h"
-#include "core/number_text.h"
 
-#include <limits>
+#include "core/number_text.h"
 
 namespace platefit {
 

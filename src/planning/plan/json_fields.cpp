@@ -1,5 +1,6 @@
 // Safe JSON parsing and value descriptions (see json_fields.h).
 #include "planning/plan/detail/json_fields.h"
+
 #include "core/number_text.h"
 
 namespace platefit {

@@ -2,9 +2,7 @@
 // placement snapped to the bone) and the message of a side that ends.
 #include "planning/plate/baseline.h"
 
-#include <algorithm>
 #include <cmath>
-#include <cstddef>
 
 #include "core/number_text.h"
 #include "mesh/unit_vector.h"

@@ -131,7 +131,7 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     if (!catalog.find(*article)) {
         std::string known;
         for (const PlateSpec& plate : catalog.plates()) {
-            known += (known.empty() ? "" : ", ") + plate.article;
+            known += (known.empty() ? "" : ", ") + plate.id;
         }
         return fail("--plate: unknown plate '" + *article + "' (the catalog has " + known + ")");
     }
@@ -143,7 +143,7 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
         request.plate.method = *parsed;
     }
     request.source = *source;
-    request.plate.article = *article;
+    request.plate.id = *article;
     request.plate.centre = *centre;
     request.plate.accuracy = *accuracy;
     request.plate.kept = true;
@@ -285,7 +285,7 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
         }
     }
     for (std::size_t i = 0; i < built.size(); ++i) {
-        const std::string name = (i == 0 ? "" : "parallel plate ") + placement->plates[i].plate.article;
+        const std::string name = (i == 0 ? "" : "parallel plate ") + placement->plates[i].plate.id;
         if (!built[i].problem.empty()) {
             // A plate that is not physical is named by its problem already.
             const std::string said = !built[i].defect ? name + ": " + built[i].problem
@@ -299,7 +299,7 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     }
     for (std::size_t i = 0; i < built.size(); ++i) {
         const PlateGeometry& plate = built[i];
-        io.err << (i == 0 ? "" : "parallel plate ") << placement->plates[i].plate.article << ": "
+        io.err << (i == 0 ? "" : "parallel plate ") << placement->plates[i].plate.id << ": "
                << plate.implant->shell.triangles.size() << " triangles, " << plate.implant->rings.size()
                << " rings, " << verdictName(plate.fit->verdict) << ", baseline " << plate.timings.baseline
                << " ms, implant " << plate.timings.implant << " ms, invariants " << plate.timings.invariants

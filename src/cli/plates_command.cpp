@@ -35,7 +35,7 @@ int runPlates(std::span<const std::string> words, CliStreams& io)
             pitches += text;
         }
         char line[256];
-        std::snprintf(line, sizeof line, "%-8s %2d holes %6.1f mm  pitches %-12s %s\n", plate.article.c_str(),
+        std::snprintf(line, sizeof line, "%-8s %2d holes %6.1f mm  pitches %-12s %s\n", plate.id.c_str(),
                       plate.holes(), plate.overallLength(), pitches.c_str(), plate.description.c_str());
         io.out << line;
     }

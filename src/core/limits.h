@@ -102,6 +102,7 @@ inline constexpr Range kMarkerArcMm{-1000.0, 1000.0, "mm"};
 // How far a plate is slid along its path (Centre on gap), mm: the longest
 // plate is 35 mm and a span at most 10 mm, so a real slide is well within it.
 inline constexpr Range kPlateShiftMm{-100.0, 100.0, "mm"};
+inline constexpr Range kCompressionOffsetMm{0.0, 2.0, "mm"}; // a plate's compression bend off the bone
 
 // Points of one fracture line (a plan's or --across/--fracture): a point a
 // millimetre across a whole skull is a few hundred.

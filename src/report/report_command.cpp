@@ -86,7 +86,7 @@ std::vector<BuiltPlate> buildReportPlates(const PlanInput& input, ReportDocument
     std::vector<BuiltPlate> built = buildPlates(*input.bone.surface, catalog, plates, input.fractures);
     for (const BuiltPlate& plate : built) {
         document.plates.push_back({plate.number, plate.planned, plateReport(plate.planned, *plate.geometry),
-                                   catalog.find(plate.planned.article), std::nullopt});
+                                   catalog.find(plate.planned.id), std::nullopt});
     }
     return built;
 }
@@ -99,7 +99,7 @@ Status addPictures(const Bone& bone, const std::vector<BuiltPlate>& built, const
     std::vector<std::size_t> plateOf;
     for (std::size_t i = 0; i < built.size(); ++i) {
         if (built[i].ok()) {
-            jobs.push_back({built[i].number, built[i].planned.article, built[i].geometry.get()});
+            jobs.push_back({built[i].number, built[i].planned.id, built[i].geometry.get()});
             plateOf.push_back(i);
         }
     }

@@ -88,7 +88,7 @@ void summaryTable(std::ostream& out, const std::vector<ReportPlate>& plates)
 {
     out << "## Plates\n\n| Plate | Article | Verdict |\n|---:|---|---|\n";
     for (const ReportPlate& plate : plates) {
-        out << "| " << plate.number << " | " << cellText(plate.planned.article) << " | " << summaryText(plate)
+        out << "| " << plate.number << " | " << cellText(plate.planned.id) << " | " << summaryText(plate)
             << " |\n";
     }
     out << '\n';

@@ -41,7 +41,7 @@ Expected<PicturesWritten> writePictures(const TriMesh& bone, const std::vector<P
                                        pixels.error());
             continue;
         }
-        const auto path = picturePath(report, job.number, job.article);
+        const auto path = picturePath(report, job.number, job.id);
         const glm::ivec2 size = (*pictures)->size();
         if (Status saved = writePng(path, size.x, size.y, *pixels); !saved) {
             return Error{saved.error()};

@@ -14,7 +14,7 @@ using nlohmann::json;
 
 std::string articleText(const ReportPlate& plate)
 {
-    std::string text = plate.planned.article;
+    std::string text = plate.planned.id;
     if (plate.spec != nullptr) {
         text += ": " + plate.spec->description + ", " + cellNumber(plate.spec->overallLength(), 0) + " mm";
     } else {
@@ -133,7 +133,7 @@ std::string plateSection(const ReportPlate& plate, const std::string& pictureLeg
     std::ostringstream out;
     const json& report = plate.report;
     const bool built = report["fit"].is_object();
-    out << "## Plate " << plate.number << ": " << plate.planned.article << ", "
+    out << "## Plate " << plate.number << ": " << plate.planned.id << ", "
         << (built ? report["fit"]["verdict"].get<std::string>() : std::string("could not be built"))
         << "\n\n";
     if (!built) {
@@ -149,7 +149,7 @@ std::string plateSection(const ReportPlate& plate, const std::string& pictureLeg
     if (plate.picture) {
         // A link with spaces or brackets in it is only a link between < and >.
         const bool plain = plate.picture->find_first_of(" ()<>") == std::string::npos;
-        out << "![Plate " << plate.number << ", " << plate.planned.article << "]("
+        out << "![Plate " << plate.number << ", " << plate.planned.id << "]("
             << (plain ? *plate.picture : "<" + *plate.picture + ">") << ")\n\n*" << pictureLegend << "*\n\n";
     }
     out << "| Plate " << plate.number << " | |\n|---|---|\n";

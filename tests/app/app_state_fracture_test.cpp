@@ -188,7 +188,7 @@ TEST_CASE("Add parallel plate keeps the plate and places the second one along th
     const PlannedPlate& second = state.current().planned;
     CHECK(state.current().placed);
     CHECK_FALSE(second.kept);
-    CHECK(second.article == state.kept()[0].planned.article);
+    CHECK(second.id == state.kept()[0].planned.id);
     CHECK(second.across == 0);
     CHECK(glm::distance(second.centre, first - glm::vec3(0.0f, 10.0f, 0.0f)) < 0.05f);
     CHECK(degreesFromPerpendicular(second.direction) < 0.5f);

@@ -38,7 +38,7 @@ TEST_CASE("a click places the current plate on the bone and traces its baseline"
     CHECK(current.placed);
     CHECK(current.geometry.placement.centre.z == doctest::Approx(0.0f).epsilon(1e-4));
     CHECK(current.geometry.placement.centre.x == doctest::Approx(3.0f).epsilon(1e-3));
-    const PlateSpec* spec = state.catalog().find(current.planned.article);
+    const PlateSpec* spec = state.catalog().find(current.planned.id);
     REQUIRE(spec != nullptr);
     const auto& samples = current.geometry.baseline.samples;
     REQUIRE(samples.size() >= 2);
@@ -120,7 +120,7 @@ TEST_CASE("a plate the worker found not physical is kept as a problem, with no s
     PlateGeometry result = buildPlateJob(jobs[0].job);
     REQUIRE(result.implant.has_value());
     result.implant->rings[2].centre += 2.0f * result.implant->rings[2].direction;
-    REQUIRE_FALSE(keepIfPhysical(*builtinCatalog()->find(jobs[0].job.plate.article), result));
+    REQUIRE_FALSE(keepIfPhysical(*builtinCatalog()->find(jobs[0].job.plate.id), result));
     REQUIRE(state.acceptResult(jobs[0].id, jobs[0].revision, std::move(result)));
     const PlateSlot& current = state.current();
     // The panel shows buildProblem in red for the current plate (and a kept
@@ -154,7 +154,7 @@ TEST_CASE("results for an older revision are dropped")
     REQUIRE(state.current().implant != nullptr);
     CHECK_FALSE(state.building(true));
     // The shell lies on the flat bone: between its bottom and the plate's thickness.
-    const PlateSpec* spec = state.catalog().find(state.current().planned.article);
+    const PlateSpec* spec = state.catalog().find(state.current().planned.id);
     for (const glm::vec3& p : state.current().implant->shell.positions) {
         CHECK(p.z > -0.05f);
         CHECK(p.z < spec->thickness + 0.05f);
@@ -171,7 +171,7 @@ TEST_CASE("keeping, selecting, editing and deleting plates")
     REQUIRE(state.placeAt({-20, 0, 0}).ok());
     int firstId = state.current().id;
     REQUIRE(state.keep());
-    CHECK(state.current().planned.article == "M-4322");
+    CHECK(state.current().planned.id == "M-4322");
     CHECK_FALSE(state.current().placed);
     REQUIRE(state.placeAt({20, 0, 0}).ok());
     REQUIRE(state.keep());
@@ -237,7 +237,7 @@ TEST_CASE("a saved plan opens again with its plates")
     REQUIRE(reopened.openPlan(folder / "case.json", std::nullopt, &warning).ok());
     CHECK(warning.empty());
     REQUIRE(reopened.kept().size() == 1);
-    CHECK(reopened.kept()[0].planned.article == "M-4320");
+    CHECK(reopened.kept()[0].planned.id == "M-4320");
     CHECK(angleDifference(angleOfDirection({0, 0, 1}, reopened.kept()[0].planned.direction), 45.0f) < 1e-2f);
     REQUIRE(reopened.current().placed);
     CHECK(reopened.current().geometry.placement.centre.x == doctest::Approx(15.0f).epsilon(1e-3));
@@ -299,7 +299,7 @@ TEST_CASE("the worker builds the plates the state hands it")
     REQUIRE(state.current().implant != nullptr);
     CHECK(state.current().builtRevision == state.current().revision);
     CHECK(state.current().implant->rings.size() ==
-          static_cast<std::size_t>(state.catalog().find(state.current().planned.article)->holes()));
+          static_cast<std::size_t>(state.catalog().find(state.current().planned.id)->holes()));
 }
 
 TEST_CASE("what loading a bone notes stays with the bone, for the viewer to show")

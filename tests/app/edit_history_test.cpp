@@ -157,7 +157,7 @@ TEST_CASE("a drag is one step; an edit that changes nothing is none")
     history.begin(EditKind::MarkerDrag, state, at(2.0)); // a click on a marker that is let go where it was
     history.end(state);
     history.edit(EditKind::PlateModel, state, at(3.0),
-                 [&](AppState& s) { s.setArticle(s.current().planned.article); }); // the model it already has
+                 [&](AppState& s) { s.setArticle(s.current().planned.id); }); // the model it already has
     CHECK(history.undoSteps() == 0);
     CHECK(history.redoSteps() == 1); // and the undone drag can still be redone
 }

@@ -43,7 +43,7 @@ TEST_CASE("bench points lie on the surface and have room for the longest plate")
 {
     const auto sphere = Surface::build(std::make_shared<const TriMesh>(test::sphereMesh(50.0f, 5))).value();
     const Catalog catalog = Catalog::builtin().value();
-    CHECK(longestPlate(catalog).article == "M-4322");
+    CHECK(longestPlate(catalog).id == "M-4322");
     const auto points = benchPlacements(*sphere, catalog, 8);
     REQUIRE(points.size() == 8);
     for (std::size_t i = 0; i < points.size(); ++i) {

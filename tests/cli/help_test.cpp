@@ -61,7 +61,7 @@ TEST_CASE("plates prints the catalog, one plate per line")
         std::string holesWord;
         float length = 0.0f;
         words >> article >> holes >> holesWord >> length;
-        CHECK(article == plate.article);
+        CHECK(article == plate.id);
         CHECK(holes == plate.holes());
         CHECK(length == doctest::Approx(plate.overallLength()).epsilon(0.01));
     }

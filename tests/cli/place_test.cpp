@@ -83,7 +83,7 @@ TEST_CASE("placing M-4322 on a sphere: report, STL and plan agree with the spher
     CHECK(plan->meshPath == std::filesystem::absolute(mesh));
     CHECK(plan->meshHash == hashFile(mesh).value());
     REQUIRE(plan->plates.size() == 1);
-    CHECK(plan->plates[0].article == "M-4322");
+    CHECK(plan->plates[0].id == "M-4322");
     CHECK(plan->plates[0].kept);
     CHECK(glm::length(plan->plates[0].centre - centre) < 1e-4f);
     CHECK(glm::length(plan->plates[0].direction - direction) < 1e-4f);

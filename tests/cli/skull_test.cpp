@@ -33,7 +33,7 @@ TEST_CASE("placing each plate on the skull succeeds with a closed shell")
         for (const PlateSpec& plate : catalog.plates()) {
             const std::string centre = std::to_string(point.centre.x) + "," + std::to_string(point.centre.y) +
                                        "," + std::to_string(point.centre.z);
-            const auto run = test::runPlatefit({"place", "--mesh", skull.string(), "--plate", plate.article,
+            const auto run = test::runPlatefit({"place", "--mesh", skull.string(), "--plate", plate.id,
                                                 "--center", centre, "--json", "-"});
             REQUIRE_MESSAGE(run.code == ExitOk, run.err);
             const auto report = nlohmann::json::parse(run.out);

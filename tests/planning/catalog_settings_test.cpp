@@ -48,7 +48,7 @@ TEST_CASE("the built-in catalog states the path, fit and screw settings of the d
     CHECK(fit.minScrewsPerSide == 2);
     CHECK(fit.minHoleToFracture == doctest::Approx(2.0f));
     for (const PlateSpec& plate : catalog.plates()) {
-        CAPTURE(plate.article);
+        CAPTURE(plate.id);
         CHECK(plate.system.name == "Modus 2.0");
         CHECK(plate.system.screwDiameter == doctest::Approx(2.0f));
         CHECK(plate.system.screwLengths == std::vector<float>{4.0f, 5.0f, 6.0f, 7.0f, 8.0f});

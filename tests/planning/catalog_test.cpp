@@ -75,7 +75,7 @@ TEST_CASE("a user's catalog is read with the built-in rings")
     REQUIRE_MESSAGE(catalog.ok(), catalog.error());
     REQUIRE(catalog->plates().size() == 1);
     const PlateSpec& plate = catalog->plates().front();
-    CHECK(plate.article == "X-3");
+    CHECK(plate.id == "X-3");
     CHECK(plate.holes() == 3);
     CHECK(plate.overallLength() == doctest::Approx(20.0f));
     CHECK(plate.holeOffsets() == std::vector<float>{-7.5f, -0.5f, 7.5f});

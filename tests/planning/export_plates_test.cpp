@@ -30,7 +30,7 @@ std::vector<ExportPlate> platesAroundThePole(int count, int unknown = -1)
     for (int i = 0; i < count; ++i) {
         const float angle = glm::radians(20.0f * float(i));
         PlannedPlate planned;
-        planned.article = i == unknown ? "M-0000" : (i % 2 == 0 ? "M-4322" : "M-4138");
+        planned.id = i == unknown ? "M-0000" : (i % 2 == 0 ? "M-4322" : "M-4138");
         planned.centre = {0.0f, 0.0f, kRadius + 2.0f};
         planned.direction = {std::cos(angle), std::sin(angle), 0.0f};
         planned.kept = true;
@@ -60,7 +60,7 @@ TEST_CASE("plates are handed on in plan order, each the one its entry asks for, 
     for (std::size_t i = 0; i < taken.size(); ++i) {
         CAPTURE(i);
         CHECK(taken[i].number == i + 1);
-        CHECK(taken[i].planned.article == plates[i].planned.article);
+        CHECK(taken[i].planned.id == plates[i].planned.id);
         CHECK(taken[i].planned.direction == plates[i].planned.direction);
         REQUIRE(taken[i].geometry != nullptr);
         CHECK(taken[i].ok() == (i != 5));

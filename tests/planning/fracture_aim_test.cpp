@@ -162,7 +162,7 @@ TEST_CASE("the parallel plate lies the given arc length along the line, across i
         CAPTURE(offset);
         Expected<PlannedPlate> second = parallelPlate(*first, around, 0, offset);
         REQUIRE_MESSAGE(second.ok(), (second.ok() ? "" : second.error()));
-        CHECK(second->article == "M-4320");
+        CHECK(second->id == "M-4320");
         CHECK_FALSE(second->kept);
         CHECK(second->across == std::optional<int>(0));
         // Arc length around the circle from the first plate's centre.

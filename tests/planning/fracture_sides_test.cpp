@@ -83,7 +83,7 @@ TEST_CASE("slot: a 4-hole plate across the line, centred on the gap, has 2 screw
     CHECK(longBar.fit->reasons.empty());
 
     // M-4138's 6 mm pitch puts its second hole 1.5 mm from the line: its rim 0.45 mm.
-    planned->article = "M-4138";
+    planned->id = "M-4138";
     const PlateGeometry shortBar = test::buildAndCheck(*slot, *planned, true, &lines);
     checkSides(shortBar, -kSlotHalfWidth, 2, 2);
     CHECK(shortBar.fit->verdict == Verdict::Check);

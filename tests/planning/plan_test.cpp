@@ -127,7 +127,7 @@ TEST_CASE("a plan survives saving and loading, with the surface beside it writte
     for (std::size_t i = 0; i < 2; ++i) {
         const PlannedPlate& a = plan.plates[i];
         const PlannedPlate& b = loaded->plates[i];
-        CHECK(a.article == b.article);
+        CHECK(a.id == b.id);
         CHECK(a.centre == b.centre);
         CHECK(a.direction == b.direction);
         CHECK(a.method == b.method);
@@ -305,7 +305,7 @@ TEST_CASE("bad plan files say what is wrong and where")
          "plates[1].center must be an array of 3 numbers"},
         {"number_article.json",
          planText("1", R"({"article": 4322, "center": [0, 0, 0], "direction": [1, 0, 0]})"),
-         "plates[0].article must be a string"},
+         "plates[0].id must be a string"},
         {"bad_method.json", planText("1", "{" + plate + R"(, "method": "fly"})"),
          "plates[0].method must be \"walk\" or \"cascade\""},
         {"bad_kept.json", planText("1", "{" + plate + R"(, "kept": 1})"),

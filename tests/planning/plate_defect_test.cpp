@@ -35,7 +35,7 @@ PlateGeometry brokenPlate(const Surface& surface, const PlannedPlate& planned)
     PlateGeometry geometry = test::buildAndCheck(surface, planned);
     ImplantRing& third = geometry.implant->rings[2];
     third.centre += 2.0f * third.direction;
-    CHECK_FALSE(keepIfPhysical(*builtinCatalog().find(planned.article), geometry));
+    CHECK_FALSE(keepIfPhysical(*builtinCatalog().find(planned.id), geometry));
     return geometry;
 }
 

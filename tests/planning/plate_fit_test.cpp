@@ -91,8 +91,8 @@ TEST_CASE("cylinder: across it each bridge bends pitch / R, along it none does")
     const float R = 30.0f;
     const auto cylinder = test::surfaceOf(test::cylinderMesh({0.0f, 0.0f, 1.0f}, R, 120.0f));
     for (const PlateSpec& plate : test::builtinCatalog().plates()) {
-        CAPTURE(plate.article);
-        const PlateGeometry across = place(*cylinder, plate.article, {R, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f});
+        CAPTURE(plate.id);
+        const PlateGeometry across = place(*cylinder, plate.id, {R, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f});
         REQUIRE(across.fit->bridges.size() == plate.pitches.size());
         for (std::size_t i = 0; i < plate.pitches.size(); ++i) {
             CAPTURE(i);
@@ -100,7 +100,7 @@ TEST_CASE("cylinder: across it each bridge bends pitch / R, along it none does")
             CHECK(std::abs(across.fit->bridges[i].bendDeg - expected) < 0.5f);
             CHECK(across.fit->bridges[i].twistDeg < 0.5f);
         }
-        const PlateGeometry along = place(*cylinder, plate.article, {R, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f});
+        const PlateGeometry along = place(*cylinder, plate.id, {R, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f});
         for (const BridgeFit& bridge : along.fit->bridges) {
             CHECK(bridge.bendDeg < 0.5f);
         }

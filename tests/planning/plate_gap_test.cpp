@@ -40,13 +40,13 @@ TEST_CASE("slot: every plate spans a 3 mm slot, and centred on it has a middle h
     for (const BaselineMethod method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
         for (const PlateSpec& plate : test::builtinCatalog().plates()) {
             CAPTURE(std::string(methodName(method)));
-            CAPTURE(plate.article);
+            CAPTURE(plate.id);
             // Placed 5 mm beside the slot's middle, the plate crosses it off centre.
-            const PlateGeometry asPlaced = place(*slot, plate.article, {5.0f, 0.0f, 0.0f}, method, false);
+            const PlateGeometry asPlaced = place(*slot, plate.id, {5.0f, 0.0f, 0.0f}, method, false);
             REQUIRE(asPlaced.fit->spans.size() == 1);
             CHECK(asPlaced.shift == 0.0f);
 
-            const PlateGeometry centred = place(*slot, plate.article, {5.0f, 0.0f, 0.0f}, method, true);
+            const PlateGeometry centred = place(*slot, plate.id, {5.0f, 0.0f, 0.0f}, method, true);
             CHECK(centred.warning.empty());
             REQUIRE(centred.fit->spans.size() == 1);
             // The plate slid 5 mm toward -D (the cascade's span ends at its rays, 1 mm apart).

@@ -51,11 +51,11 @@ Built build(const test::PropertyBone& bone, const std::string& article, glm::vec
     const auto placed = placeOnSurface(*bone.surface, point, toward);
     REQUIRE_MESSAGE(placed.ok(), (placed.ok() ? "" : placed.error()));
     test::Placed record;
-    record.article = article;
+    record.id = article;
     record.site = {placed->centre, placed->normal};
     record.angleDeg = angleOfDirection(placed->normal, placed->direction);
     PlannedPlate planned;
-    planned.article = article;
+    planned.id = article;
     planned.centre = placed->centre;
     planned.direction = placed->direction;
     planned.kept = true;
@@ -90,7 +90,7 @@ TEST_CASE("crack: a plate across a 2 mm crack 5 mm deep with overhanging walls s
         for (const float above : {3.0f, 6.0f}) {
             const float polar = 0.5f * std::numbers::pi_v<float> - above / crack.radius;
             const glm::vec3 centre = crack.radius * glm::vec3(std::sin(polar), 0.0f, std::cos(polar));
-            const Built built = build(bone, plate.article, centre, {0.0f, 0.0f, -1.0f});
+            const Built built = build(bone, plate.id, centre, {0.0f, 0.0f, -1.0f});
             CAPTURE(built.command);
             checkPhysical(plate, built.geometry);
             if (!built.geometry.implant) {
@@ -149,14 +149,14 @@ TEST_CASE("corner: a plate across an 80 or 110 deg concave corner does not fold,
             // Marching cubes fills the sharp corner by a fraction of its 0.4 mm voxel.
             const float lowest = std::max(rolling, tilted) - 0.3f;
             // On the floor 1 mm before the corner, aimed at the wall.
-            const Built built = build(bone, plate.article, {-1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f});
+            const Built built = build(bone, plate.id, {-1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f});
             CAPTURE(built.command);
             checkPhysical(plate, built.geometry);
             if (!built.geometry.fit) {
                 continue;
             }
             const Fit& fit = *built.geometry.fit;
-            MESSAGE(plate.article << " across the " << angle << " deg corner: largest gap " << fit.maxGapMm
+            MESSAGE(plate.id << " across the " << angle << " deg corner: largest gap " << fit.maxGapMm
                                   << " mm (at least " << lowest << "), "
                                   << std::string(verdictName(fit.verdict)));
             // A plate in the bone would show a smaller gap: the bound holds only for one outside it.

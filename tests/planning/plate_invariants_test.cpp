@@ -135,8 +135,8 @@ std::vector<float> evenly(float from, float to, float step)
 void checkBuiltPlates(const Surface& surface, const glm::vec3& centre)
 {
     for (const PlateSpec& plate : builtinCatalog().plates()) {
-        CAPTURE(plate.article);
-        const PlannedPlate planned{plate.article, centre, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, true};
+        CAPTURE(plate.id);
+        const PlannedPlate planned{plate.id, centre, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, true};
         const PlateGeometry geometry = test::buildAndCheck(surface, planned);
         const auto found = checkPlateInvariants(plate, *geometry.implant);
         CHECK_MESSAGE(!found, (found ? found->message : ""));

@@ -148,12 +148,12 @@ Placed placePlate(const PropertyBone& bone, const std::string& article, const Si
 {
     Placed placed;
     placed.bone = bone.name;
-    placed.article = article;
+    placed.id = article;
     placed.site = site;
     placed.angleDeg = angleDeg;
     const Catalog& catalog = builtinCatalog();
     PlannedPlate planned;
-    planned.article = article;
+    planned.id = article;
     planned.centre = site.centre;
     planned.direction = directionFromAngle(site.normal, angleDeg);
     planned.kept = true;
@@ -189,7 +189,7 @@ Placed placePlate(const PropertyBone& bone, const std::string& article, const Si
 
 std::string placeCommand(const PropertyBone& bone, const Placed& placed)
 {
-    return "platefit place " + bone.meshArguments + " --plate " + placed.article + " --center " +
+    return "platefit place " + bone.meshArguments + " --plate " + placed.id + " --center " +
            number(placed.site.centre.x) + "," + number(placed.site.centre.y) + "," +
            number(placed.site.centre.z) + " --angle " + number(placed.angleDeg);
 }
@@ -227,7 +227,7 @@ Tally placeAtRandom(const PropertyBone& bone, int count, std::uint32_t seed)
     for (int k = 0; k < count; ++k) {
         const Site site = sampler.next(random);
         const float angle = 360.0f * random.uniform();
-        tally.add(placePlate(bone, plates[std::size_t(k) % plates.size()].article, site, angle));
+        tally.add(placePlate(bone, plates[std::size_t(k) % plates.size()].id, site, angle));
     }
     return tally;
 }

@@ -64,7 +64,7 @@ enum class Outcome {
 
 struct Placed {
     std::string bone;
-    std::string article;
+    std::string id;
     Site site;
     float angleDeg = 0.0f;
     Outcome outcome = Outcome::Built;

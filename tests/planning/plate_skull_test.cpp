@@ -96,8 +96,8 @@ TEST_CASE("skull: at ten sites no vertex of any plate lies inside the bone by mo
             const glm::vec3 direction = directionFromAngle(all[k].normal, 40.0f * float(tried));
             const PlateGeometry geometry =
                 computePlate(*skull, test::builtinCatalog(),
-                             planned(plate.article, all[k].point, direction, BaselineMethod::Walk), true);
-            CAPTURE(plate.article);
+                             planned(plate.id, all[k].point, direction, BaselineMethod::Walk), true);
+            CAPTURE(plate.id);
             CAPTURE(all[k].point.x);
             CAPTURE(all[k].point.y);
             CAPTURE(all[k].point.z);
@@ -155,13 +155,13 @@ TEST_CASE("skull with a 3 mm fracture gap: every plate centred on the gap spans 
         for (const BaselineMethod method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
             for (const PlateSpec& plate : test::builtinCatalog().plates()) {
                 CAPTURE(std::string(methodName(method)));
-                CAPTURE(plate.article);
+                CAPTURE(plate.id);
                 CAPTURE(site.point.x);
                 CAPTURE(site.point.y);
                 CAPTURE(site.point.z);
                 // Clicked 4 mm beside the fracture, on one fragment.
                 const PlannedPlate beside =
-                    planned(plate.article, site.point + 4.0f * direction, direction, method);
+                    planned(plate.id, site.point + 4.0f * direction, direction, method);
                 const PlateGeometry geometry =
                     computePlate(*fractured, test::builtinCatalog(), beside, PlateRequest{true, true});
                 REQUIRE_MESSAGE(geometry.problem.empty(), geometry.problem);

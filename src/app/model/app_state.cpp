@@ -18,8 +18,8 @@ PlateSlot AppState::newSlot(const std::string& article)
     slot.id = m_nextId++;
     slot.revision = ++m_lastRevision;
     bool known = m_catalog->find(article) != nullptr;
-    slot.planned.article =
-        known || m_catalog->plates().empty() ? article : m_catalog->plates().front().article;
+    slot.planned.id =
+        known || m_catalog->plates().empty() ? article : m_catalog->plates().front().id;
     return slot;
 }
 
@@ -57,7 +57,7 @@ void AppState::openBone(Bone bone)
     m_fractures.clear();
     m_drawnLine.reset();
     m_selected.reset();
-    m_current = newSlot(m_current.planned.article);
+    m_current = newSlot(m_current.planned.id);
     m_unsaved = false;
     ++m_edits;
 }
@@ -131,10 +131,10 @@ std::vector<const PlateSlot*> AppState::placedPlates() const
 
 void AppState::setArticle(const std::string& article)
 {
-    if (m_catalog->find(article) == nullptr || article == m_current.planned.article) {
+    if (m_catalog->find(article) == nullptr || article == m_current.planned.id) {
         return;
     }
-    m_current.planned.article = article;
+    m_current.planned.id = article;
     edited(m_current);
 }
 
@@ -275,7 +275,7 @@ bool AppState::keep()
     if (!m_current.placed) {
         return false;
     }
-    PlateSlot next = newSlot(m_current.planned.article);
+    PlateSlot next = newSlot(m_current.planned.id);
     next.planned.direction = m_current.planned.direction;
     m_current.planned.kept = true;
     m_kept.push_back(std::move(m_current));

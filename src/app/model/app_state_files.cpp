@@ -43,8 +43,8 @@ Status AppState::openPlan(const std::filesystem::path& path,
         return fail(plan.error());
     }
     for (const PlannedPlate& plate : plan->plates) {
-        if (m_catalog->find(plate.article) == nullptr) {
-            return fail("plan '" + path.string() + "' names plate '" + plate.article +
+        if (m_catalog->find(plate.id) == nullptr) {
+            return fail("plan '" + path.string() + "' names plate '" + plate.id +
                         "', which is not in the catalog");
         }
     }
@@ -84,11 +84,11 @@ Status AppState::applyPlan(const Plan& plan)
     m_selected.reset();
     m_fractures = plan.fractures;
     m_drawnLine.reset();
-    m_current = newSlot(m_current.planned.article);
+    m_current = newSlot(m_current.planned.id);
     bool haveCurrent = false;
     for (const PlannedPlate& planned : plan.plates) {
         bool asCurrent = !planned.kept && !haveCurrent;
-        PlateSlot slot = newSlot(planned.article);
+        PlateSlot slot = newSlot(planned.id);
         slot.planned = planned;
         slot.planned.kept = !asCurrent;
         slot.placed = true;

@@ -26,9 +26,9 @@ void PlacementTool::drawPlateModels()
     ImU32 metal = ImGui::GetColorU32(goldColour);
     ImU32 background = ImGui::GetColorU32(ImGuiCol_WindowBg);
     for (const PlateSpec& plate : catalog.plates()) {
-        bool chosen = m_bench.state.current().planned.article == plate.article;
-        if (ImGui::RadioButton(plate.article.c_str(), chosen)) {
-            m_bench.recordEdit(EditKind::PlateModel, [&] { m_bench.state.setArticle(plate.article); });
+        bool chosen = m_bench.state.current().planned.id == plate.id;
+        if (ImGui::RadioButton(plate.id.c_str(), chosen)) {
+            m_bench.recordEdit(EditKind::PlateModel, [&] { m_bench.state.setArticle(plate.id); });
         }
         ImGui::SameLine(92.0f);
         ImVec2 at = ImGui::GetCursorScreenPos();
@@ -141,12 +141,12 @@ void PlacementTool::drawKeptList()
                                             4.0f));
     for (std::size_t i = 0; i < kept.size(); ++i) {
         ImGui::PushID(static_cast<int>(i));
-        const PlateSpec* spec = m_bench.catalog->find(kept[i].planned.article);
+        const PlateSpec* spec = m_bench.catalog->find(kept[i].planned.id);
         const PlateSlot& slot = kept[i];
         bool failed = slot.builtRevision == slot.revision && !slot.implant;
         const char* built = slot.implant ? "" : failed ? "  (not built)" : "  (building)";
         char label[96];
-        std::snprintf(label, sizeof label, "%zu   %s   %.0f mm%s", i + 1, slot.planned.article.c_str(),
+        std::snprintf(label, sizeof label, "%zu   %s   %.0f mm%s", i + 1, slot.planned.id.c_str(),
                       spec ? spec->overallLength() : 0.0f, built);
         if (failed) {
             ImGui::PushStyleColor(ImGuiCol_Text, errorColour);

@@ -60,7 +60,7 @@ void SceneView::syncPlates(Workbench& bench)
         PlateMesh entry;
         if (cached != m_plateMeshes.end() && cached->second.revision == slot->builtRevision) {
             entry = std::move(cached->second);
-        } else if (Status s = uploadPlate(entry, *slot->built, bench.catalog->find(slot->planned.article));
+        } else if (Status s = uploadPlate(entry, *slot->built, bench.catalog->find(slot->planned.id));
                    !s) {
             bench.report(s.error(), true);
             continue;

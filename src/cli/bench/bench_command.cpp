@@ -78,9 +78,9 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog,
     std::vector<double> regionTriangles;
     const PlateSpec& longest = longestPlate(catalog);
     const TemporaryFile exportFile("plate.stl");
-    const std::string walkRow = "baseline walk " + longest.article;
-    const std::string cascadeRow = "baseline cascade " + longest.article;
-    const std::string bruteRow = "brute-force cascade " + longest.article;
+    const std::string walkRow = "baseline walk " + longest.id;
+    const std::string cascadeRow = "baseline cascade " + longest.id;
+    const std::string bruteRow = "brute-force cascade " + longest.id;
     for (const Placement& placement : placements) {
         BaselineRequest request;
         request.placement = placement;
@@ -107,23 +107,23 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog,
         for (const PlateSpec& plate : catalog.plates()) {
             // The plate's own baseline, as the pipeline traces it (spans, centreline).
             PlannedPlate planned;
-            planned.article = plate.article;
+            planned.id = plate.id;
             const Baseline baseline =
                 computeBaseline(surface, baselineRequestFor(catalog, plate, placement, planned));
             for (int run = 0; run < runs && baseline.complete(); ++run) {
                 const Stopwatch implant;
                 const auto built = buildImplant(plate, catalog.rings(), baseline, surface);
-                timings.add("implant " + plate.article, implant.elapsedMs());
+                timings.add("implant " + plate.id, implant.elapsedMs());
                 if (built && &plate == &longest) {
                     const Stopwatch invariants;
                     checkPlateInvariants(plate, *built, &catalog.rings());
-                    timings.add("invariants " + plate.article, invariants.elapsedMs());
+                    timings.add("invariants " + plate.id, invariants.elapsedMs());
                     const Stopwatch fit;
                     measurePlateFit(surface, catalog, plate, *built, baseline);
-                    timings.add("fit " + plate.article, fit.elapsedMs());
+                    timings.add("fit " + plate.id, fit.elapsedMs());
                     const Stopwatch exporting;
                     if (writeStl(exportFile.path(), built->shell)) {
-                        timings.add("export " + plate.article + " (binary STL)", exporting.elapsedMs());
+                        timings.add("export " + plate.id + " (binary STL)", exporting.elapsedMs());
                     }
                 }
             }
@@ -176,7 +176,7 @@ int runBench(std::span<const std::string> words, CliStreams& io)
     if (placements.empty()) {
         return commandError(io, kName, ExitPlacementFailed,
                             "no point of '" + source->path.string() + "' has room for " +
-                                longestPlate(*catalog).article);
+                                longestPlate(*catalog).id);
     }
     const PlateBenchFacts facts = benchPlates(**surface, *catalog, placements, *runs, timings);
     // A whole export of 1000 plates takes a second: a few runs are enough.
@@ -194,11 +194,11 @@ int runBench(std::span<const std::string> words, CliStreams& io)
     }
     io.out << ", " << placements.size() << " points, " << *runs << " runs\n";
     timings.print(io.out);
-    const double brute = timings.median("brute-force cascade " + longest.article);
+    const double brute = timings.median("brute-force cascade " + longest.id);
     char line[160];
     std::snprintf(line, sizeof line, "brute force / BVH cascade: %.0fx   brute force / walk: %.0fx\n",
-                  brute / std::max(timings.median("baseline cascade " + longest.article), 1e-9),
-                  brute / std::max(timings.median("baseline walk " + longest.article), 1e-9));
+                  brute / std::max(timings.median("baseline cascade " + longest.id), 1e-9),
+                  brute / std::max(timings.median("baseline walk " + longest.id), 1e-9));
     io.out << line;
     const auto ratio = [&timings](const char* over, const char* under) {
         return timings.median(over) / std::max(timings.median(under), 1e-9);

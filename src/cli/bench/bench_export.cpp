@@ -24,7 +24,7 @@ Plan planOf(const SurfaceSource& source, const PlateSpec& plate, const std::vect
     for (int i = 0; i < count; ++i) {
         const Placement& at = placements[std::size_t(i) % placements.size()];
         PlannedPlate planned;
-        planned.article = plate.article;
+        planned.id = plate.id;
         planned.centre = at.centre;
         planned.direction = directionFromAngle(at.normal, float(i % 7) * 2.0f);
         planned.kept = true;

@@ -2,6 +2,7 @@
 // program, or a user's plates.json used with the built-in rings.
 #include "planning/catalog/catalog.h"
 
+#include <algorithm>
 #include <numeric>
 
 #include "core/file_io.h"
@@ -12,9 +13,50 @@
 
 namespace platefit {
 
+glm::vec2 PlateLayout::vertex(int index) const
+{
+    return isNode(index) ? nodes[std::size_t(index) - holes.size()] : holes[std::size_t(index)];
+}
+
+PlateLayout straightLayout(const std::vector<float>& pitches)
+{
+    PlateLayout layout;
+    float along = 0.0f;
+    layout.holes.push_back({0.0f, 0.0f});
+    for (const float pitch : pitches) {
+        along += pitch;
+        layout.holes.push_back({along, 0.0f});
+        layout.bars.push_back({int(layout.holes.size()) - 2, int(layout.holes.size()) - 1});
+    }
+    for (glm::vec2& hole : layout.holes) {
+        hole.x -= 0.5f * along;
+    }
+    return layout;
+}
+
+PlateLayout mirroredLayout(const PlateLayout& layout)
+{
+    PlateLayout mirrored = layout;
+    for (std::vector<glm::vec2>* points : {&mirrored.holes, &mirrored.nodes}) {
+        for (glm::vec2& p : *points) {
+            p.y = -p.y;
+        }
+    }
+    return mirrored;
+}
+
 float PlateSpec::overallLength() const
 {
-    return std::accumulate(pitches.begin(), pitches.end(), 0.0f) + ringOuterDiameter;
+    if (straight()) {
+        return std::accumulate(pitches.begin(), pitches.end(), 0.0f) + ringOuterDiameter;
+    }
+    float widest = 0.0f;
+    for (const glm::vec2& a : layout.holes) {
+        for (const glm::vec2& b : layout.holes) {
+            widest = std::max(widest, glm::distance(a, b));
+        }
+    }
+    return widest + ringOuterDiameter;
 }
 
 float PlateSpec::middleOffset() const
@@ -87,8 +129,10 @@ Expected<Contents> readCatalog(std::string_view json, const std::string& source)
 
 } // namespace
 
-Catalog::Catalog(std::vector<PlateSpec> plates, CatalogSettings settings, RingSet rings)
-    : m_plates(std::move(plates)), m_settings(settings), m_rings(std::move(rings))
+Catalog::Catalog(std::vector<PlateSpec> plates, CatalogSettings settings, RingSet rings,
+                 std::map<std::string, std::vector<RingElement>> layoutElements)
+    : m_plates(std::move(plates)), m_settings(settings), m_rings(std::move(rings)),
+      m_layoutElements(std::move(layoutElements))
 {
 }
 
@@ -98,7 +142,7 @@ Expected<Catalog> Catalog::builtin()
     if (!contents) {
         return fail(contents.error());
     }
-    return Catalog(std::move(contents->parsed.plates), contents->parsed.settings, std::move(contents->rings));
+    return Catalog(std::move(contents->parsed.plates), contents->parsed.settings, std::move(contents->rings), {});
 }
 
 Expected<Catalog> Catalog::fromFile(const std::filesystem::path& path)
@@ -112,17 +156,37 @@ Expected<Catalog> Catalog::fromFile(const std::filesystem::path& path)
     if (!contents) {
         return fail(contents.error());
     }
-    return Catalog(std::move(contents->parsed.plates), contents->parsed.settings, std::move(contents->rings));
+    return Catalog(std::move(contents->parsed.plates), contents->parsed.settings, std::move(contents->rings), {});
 }
 
-const PlateSpec* Catalog::find(const std::string& article) const
+const PlateSpec* Catalog::find(const std::string& name) const
 {
     for (const PlateSpec& plate : m_plates) {
-        if (plate.article == article) {
+        if (plate.id == name || plate.article == name) {
             return &plate;
         }
     }
     return nullptr;
+}
+
+const PlateSpec* Catalog::mirrorOf(const PlateSpec& plate) const
+{
+    const PlateLayout mirrored = mirroredLayout(plate.layout);
+    if (mirrored == plate.layout) {
+        return nullptr;
+    }
+    for (const PlateSpec& other : m_plates) {
+        if (other.layout == mirrored) {
+            return &other;
+        }
+    }
+    return nullptr;
+}
+
+const std::vector<RingElement>* Catalog::layoutElements(const PlateSpec& plate) const
+{
+    const auto found = m_layoutElements.find(plate.id);
+    return found == m_layoutElements.end() ? nullptr : &found->second;
 }
 
 } // namespace platefit

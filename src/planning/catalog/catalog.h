@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,10 +56,31 @@ struct CatalogSettings {
     FitThresholds fit;
 };
 
+// A plate as it is made, flat: its holes and the junctions without a hole
+// (nodes) in the plate's own plane, mm, +x its axis (the direction the wheel
+// turns), the origin its centre; bars join them. Vertices are numbered holes
+// first, then nodes. The bars form a tree (catalog_io checks it).
+struct PlateLayout {
+    std::vector<glm::vec2> holes;
+    std::vector<glm::vec2> nodes;
+    std::vector<std::array<int, 2>> bars; // vertex indices
+
+    int vertices() const { return static_cast<int>(holes.size() + nodes.size()); }
+    bool isNode(int vertex) const { return vertex >= static_cast<int>(holes.size()); }
+    glm::vec2 vertex(int index) const;
+    bool operator==(const PlateLayout&) const = default;
+};
+
 struct PlateSpec {
-    std::string article;        // "M-4322"
-    std::string description;    // "Modus 2.0 straight plate, 6 holes"
-    std::vector<float> pitches; // centre-to-centre distances between neighbouring holes, mm
+    std::string id;                     // "M-4322", "L4-left": what --plate, the plan and messages name it by
+    std::optional<std::string> article; // the vendor's number; none until it is filled in
+    std::string group = "straight";     // the viewer's plate list: "straight", "L", "T/Y/X", "curved"
+    std::string description;            // "Modus 2.0 straight plate, 6 holes"
+    // A straight plate's centre-to-centre distances between neighbouring holes,
+    // mm; empty for a shaped plate.
+    std::vector<float> pitches;
+    // Every plate's: a straight plate's is its row of holes along x, centred.
+    PlateLayout layout;
     float thickness = 1.0f;
     float ringOuterDiameter = 5.0f;
     float holeDiameter = 2.1f;
@@ -65,17 +88,25 @@ struct PlateSpec {
     float barWidth = 2.0f;
     PlateSystem system;
 
-    int holes() const { return static_cast<int>(pitches.size()) + 1; }
-    // Sum of pitches + ring outer diameter.
+    bool straight() const { return !pitches.empty(); }
+    int holes() const { return static_cast<int>(layout.holes.size()); }
+    // A straight plate: sum of pitches + ring outer diameter. A shaped one: the
+    // widest distance between two of its holes + ring outer diameter.
     float overallLength() const;
-    // Signed arc length of each hole from the plate's centre (the middle of the
-    // hole pattern), ascending.
+    // A straight plate's: signed arc length of each hole from the plate's centre
+    // (the middle of the hole pattern), ascending.
     std::vector<float> holeOffsets() const;
     // Where the plate's middle is, as an offset like holeOffsets(): the middle of
     // the bridge at the centre (0 for an even number of holes; M-4320's long
     // bridge), or of the bridge after the middle hole of an odd plate.
     float middleOffset() const;
 };
+
+// The straight plate's layout: its holes along x at holeOffsets(), each joined to the next.
+PlateLayout straightLayout(const std::vector<float>& pitches);
+
+// The layout mirrored across its axis (y to -y): an L plate for the other side.
+PlateLayout mirroredLayout(const PlateLayout& layout);
 
 // An open rectangular loop of four vertices where a bridge joins a ring.
 struct RingPort {
@@ -105,17 +136,29 @@ public:
     static Expected<Catalog> fromFile(const std::filesystem::path& path);
 
     const std::vector<PlateSpec>& plates() const { return m_plates; }
-    const PlateSpec* find(const std::string& article) const;
+    // By id or by article number.
+    const PlateSpec* find(const std::string& name) const;
+    // The plate whose layout is this one's mirrored (L4-left for L4-right), if
+    // the catalog has one other than the plate itself.
+    const PlateSpec* mirrorOf(const PlateSpec& plate) const;
+    // A shaped plate's ring elements, one per vertex of its layout (holes, then
+    // nodes), made from its dimensions: element v has one port per bar at v,
+    // in the order of layout.bars, each along the bar's direction in the
+    // plate's plane (layout +x is the element's local +Z, layout +y its +X).
+    // None for a straight plate (it is built of rings()) or one not in this catalog.
+    const std::vector<RingElement>* layoutElements(const PlateSpec& plate) const;
     const RingSet& rings() const { return m_rings; }
     const PathLimits& path() const { return m_settings.path; }
     const FitThresholds& fit() const { return m_settings.fit; }
 
 private:
-    Catalog(std::vector<PlateSpec> plates, CatalogSettings settings, RingSet rings);
+    Catalog(std::vector<PlateSpec> plates, CatalogSettings settings, RingSet rings,
+            std::map<std::string, std::vector<RingElement>> layoutElements);
 
     std::vector<PlateSpec> m_plates;
     CatalogSettings m_settings;
     RingSet m_rings;
+    std::map<std::string, std::vector<RingElement>> m_layoutElements; // by plate id
 };
 
 } // namespace platefit

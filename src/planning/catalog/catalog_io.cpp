@@ -43,9 +43,9 @@ Expected<PlateSpec> parsePlate(const json& plate, const std::vector<PlateSystem>
             return fail(where + ": field '" + key + "' must be a non-empty string");
         }
     }
-    spec.article = plate["article"].get<std::string>();
+    spec.id = plate["article"].get<std::string>();
     spec.description = plate["description"].get<std::string>();
-    const std::string named = where + " ('" + spec.article + "')";
+    const std::string named = where + " ('" + spec.id + "')";
     if (!plate.contains("pitches") || !plate["pitches"].is_array() || plate["pitches"].empty()) {
         return fail(named + ": field 'pitches' must be a non-empty list of numbers");
     }
@@ -71,6 +71,8 @@ Expected<PlateSpec> parsePlate(const json& plate, const std::vector<PlateSystem>
         }
         spec.pitches.push_back(pitch.get<float>());
     }
+    spec.layout = straightLayout(spec.pitches);
+    spec.article = spec.id;
     if (!(spec.holeDiameter < spec.countersinkDiameter && spec.countersinkDiameter < spec.ringOuterDiameter &&
           spec.barWidth < spec.ringOuterDiameter)) {
         return fail(named +
@@ -125,8 +127,8 @@ Expected<ParsedCatalog> parseCatalog(std::string_view text, const std::string& s
             return fail(plate.error());
         }
         for (const PlateSpec& earlier : plates) {
-            if (earlier.article == plate->article) {
-                return fail(where + ": article '" + plate->article + "' is listed twice");
+            if (earlier.id == plate->id) {
+                return fail(where + ": article '" + plate->id + "' is listed twice");
             }
         }
         plates.push_back(std::move(*plate));

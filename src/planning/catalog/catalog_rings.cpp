@@ -87,8 +87,8 @@ Expected<RingDimensions> sharedRingDimensions(const std::vector<PlateSpec>& plat
     const RingDimensions shared = ringDimensions(plates.front());
     for (const PlateSpec& plate : plates) {
         if (!(ringDimensions(plate) == shared)) {
-            return fail("plate '" + plate.article + "' has other ring dimensions than '" +
-                        plates.front().article + "'; one ring set serves the whole catalog");
+            return fail("plate '" + plate.id + "' has other ring dimensions than '" +
+                        plates.front().id + "'; one ring set serves the whole catalog");
         }
     }
     return shared;
@@ -257,7 +257,7 @@ Status checkRingsFit(const PlateSpec& plate, const RingSet& rings)
             if (std::abs(hi.y - lo.y - plate.thickness) > tolerance ||
                 std::abs(width - plate.barWidth) > tolerance ||
                 std::abs(reach - 0.5f * plate.ringOuterDiameter) > tolerance) {
-                return fail("plate '" + plate.article +
+                return fail("plate '" + plate.id +
                             "': its thickness, bar width or ring diameter differ from "
                             "the ring elements (" +
                             port.name + " is " + std::to_string(width) + " x " + std::to_string(hi.y - lo.y) +

@@ -9,7 +9,7 @@ namespace platefit {
 
 std::string PlateExportFailure::describe() const
 {
-    return "plate " + std::to_string(number) + " (" + article + "): " + problem;
+    return "plate " + std::to_string(number) + " (" + id + "): " + problem;
 }
 
 std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::size_t number,
@@ -29,7 +29,7 @@ std::vector<std::filesystem::path> exportPaths(const std::vector<ExportPlate>& p
     }
     std::vector<std::filesystem::path> paths;
     for (std::size_t i = 0; i < plates.size(); ++i) {
-        paths.push_back(separatePlatePath(options.out, i + 1, plates[i].planned.article));
+        paths.push_back(separatePlatePath(options.out, i + 1, plates[i].planned.id));
     }
     return paths;
 }
@@ -61,7 +61,7 @@ namespace {
 
 PlateExportFailure failureOf(const BuiltPlate& plate)
 {
-    return {plate.number, plate.planned.article, plate.geometry->problem};
+    return {plate.number, plate.planned.id, plate.geometry->problem};
 }
 
 } // namespace
@@ -85,7 +85,7 @@ Status PlatesWriter::add(const BuiltPlate& plate)
     }
     const TriMesh& shell = plate.geometry->implant->shell;
     if (m_options.separate) {
-        const auto path = separatePlatePath(m_options.out, plate.number, plate.planned.article);
+        const auto path = separatePlatePath(m_options.out, plate.number, plate.planned.id);
         if (Status status = writeStl(path, shell, m_options.format); !status) {
             return status;
         }

@@ -50,7 +50,7 @@ struct ExportOptions {
 // A plate that could not be built; number counts from 1 in plan order.
 struct PlateExportFailure {
     std::size_t number = 0;
-    std::string article;
+    std::string id;
     std::string problem;
 
     std::string describe() const; // "plate 2 (M-4322): surface ends ..."

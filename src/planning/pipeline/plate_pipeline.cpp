@@ -82,7 +82,7 @@ bool keepIfPhysical(const PlateSpec& plate, PlateGeometry& geometry, const RingS
         return true;
     }
     geometry.problem =
-        plate.article +
+        plate.id +
         " is not a physical plate (a defect of the builder, please report it): " + broken->message;
     geometry.defect = broken->invariant;
     geometry.implant.reset();
@@ -94,9 +94,9 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
                            const PlateRequest& request)
 {
     PlateGeometry geometry;
-    const PlateSpec* plate = catalog.find(planned.article);
+    const PlateSpec* plate = catalog.find(planned.id);
     if (!plate) {
-        geometry.problem = "unknown plate '" + planned.article + "'";
+        geometry.problem = "unknown plate '" + planned.id + "'";
         return geometry;
     }
     const Stopwatch snapClock;

@@ -84,7 +84,7 @@ nlohmann::json plateReport(const PlannedPlate& planned, const PlateGeometry& geo
     const Placement& placement = geometry.placement;
     const Fit* fit = geometry.fit ? &*geometry.fit : nullptr;
     json report = {
-        {"article", planned.article},
+        {"article", planned.id},
         {"center", vec3Json(placement.centre)},
         {"normal", vec3Json(placement.normal)},
         {"direction", vec3Json(placement.direction)},

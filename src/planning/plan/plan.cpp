@@ -279,7 +279,7 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
         for (const EditedMarker& marker : plate.markers) {
             markers.push_back({{"s", marker.s}, {"position", vec3Json(marker.position)}});
         }
-        json entry = {{"article", plate.article},
+        json entry = {{"article", plate.id},
                       {"center", vec3Json(plate.centre)},
                       {"direction", vec3Json(plate.direction)},
                       {"markers", markers},

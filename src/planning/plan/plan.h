@@ -16,7 +16,7 @@
 namespace platefit {
 
 struct PlannedPlate {
-    std::string article;
+    std::string id; // the catalog's id of the plate, or its article number
     glm::vec3 centre{0.0f};
     glm::vec3 direction{1.0f, 0.0f, 0.0f};
     std::vector<EditedMarker> markers;
@@ -31,6 +31,10 @@ struct PlannedPlate {
     // The fracture line the plate crosses (an index into Plan::fractures): its
     // holes are counted on each side of it. Empty: none.
     std::optional<int> across = std::nullopt;
+    // The compression bend: the plate's middle (over the fracture line it
+    // crosses, or its own middle) stands this far off the bone, its end holes
+    // on it; 0 to limits::kCompressionOffsetMm. Saved as "offset_mm" when not 0.
+    float offsetMm = 0.0f;
 };
 
 // A fracture line as drawn: its points on the bone, in order (fracture.h traces it).

@@ -72,7 +72,7 @@ void joinSections(TriMesh& shell, const Section& a, const Section& b)
 Expected<float> checkBaseline(const PlateSpec& plate, const Baseline& baseline,
                               const std::vector<CentrelinePoint>& centreline)
 {
-    const std::string cannot = "cannot build " + plate.article + ": ";
+    const std::string cannot = "cannot build " + plate.id + ": ";
     if (!baseline.complete()) {
         return fail(cannot + baseline.problem);
     }
@@ -241,6 +241,8 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
             return fail("the ring elements have no ports facing each other along the plate");
         }
         implant.bridges.push_back(planBridge(plate, implant.shell, placed[i], placed[i + 1], chain.bars[i]));
+        implant.bridges.back().from = int(i);
+        implant.bridges.back().to = int(i) + 1;
         frames += implant.bridges.back().frames.size();
     }
     // Four vertices a section; eight triangles between two.

@@ -30,23 +30,45 @@ struct ImplantBridge {
     std::vector<BarFrame> frames; // its underside's middle line, port to port (both included)
     bool atLimit = false;         // bent as far as the plate system allows: the bone bends more
     float boneTurnDeg = 0.0f;     // how far the centreline turns between its two rings (+ concave)
+    // The layout's vertices it joins (PlateLayout: holes, then nodes): a
+    // straight plate's bridges[i] joins i and i + 1.
+    int from = 0;
+    int to = 0;
 };
 
 // A shell vertex on the plate's underside: where the gap to the bone is measured.
 struct UndersideVertex {
     std::uint32_t vertex = 0;
     glm::vec3 normal{0.0f}; // the underside's normal there, toward the bone
-    float sigma = 0.0f;     // where it is along the centreline
+    float sigma = 0.0f;     // where it is along the centreline (of its arm, on a shaped plate)
+    int arm = 0;            // a shaped plate's arm it belongs to
+};
+
+// A shaped plate's run of bars laid as one chain: from a ring already laid
+// (its first vertex) outward along one direction of the layout, over the
+// path traced there on the bone.
+struct ImplantArm {
+    std::vector<int> vertices;               // layout vertices along it, the first the one it starts from
+    Baseline baseline;                       // its path, arc length from the first vertex's place
+    std::vector<CentrelinePoint> centreline; // what its chain is laid on
 };
 
 struct Implant {
     TriMesh shell;
-    std::vector<ImplantRing> rings;
-    std::vector<ImplantBridge> bridges; // bridges[i] joins rings[i] and rings[i + 1]
+    std::vector<ImplantRing> rings;     // one per hole, in the layout's order
+    std::vector<ImplantRing> nodes;     // a shaped plate's junctions without a hole (layout.nodes)
+    std::vector<ImplantBridge> bridges; // a straight plate's bridges[i] joins rings[i] and rings[i + 1]
+    std::vector<ImplantArm> arms;       // a shaped plate's; empty for a straight one
     std::vector<UndersideVertex> underside;
     std::vector<CentrelinePoint> centreline; // the one the plate is laid along
     glm::vec3 middle{
         0.0f}; // the middle of the hole pattern on the underside: the plate's reach is measured from it
+
+    // The ring or node at a layout vertex.
+    const ImplantRing& vertex(int index) const
+    {
+        return index < int(rings.size()) ? rings[std::size_t(index)] : nodes[std::size_t(index) - rings.size()];
+    }
 };
 
 // Fails (with the reason) when the baseline is incomplete or too short for the

@@ -149,7 +149,7 @@ std::optional<InvariantBreak> checkPitch(const PlateSpec& plate, const Implant& 
     if (implant.rings.size() != holes || implant.bridges.size() + 1 != holes) {
         return broken(PlateInvariant::Pitch, "the plate has " + std::to_string(implant.rings.size()) +
                                                  " rings and " + std::to_string(implant.bridges.size()) +
-                                                 " bars; " + plate.article + " has " + std::to_string(holes) +
+                                                 " bars; " + plate.id + " has " + std::to_string(holes) +
                                                  " holes and " + std::to_string(holes - 1) + " bars");
     }
     for (std::size_t i = 0; i + 1 < holes; ++i) {

@@ -17,7 +17,7 @@ namespace platefit {
 
 struct PictureJob {
     std::size_t number = 0; // the plate's, from 1
-    std::string article;
+    std::string id;
     const PlateGeometry* geometry = nullptr; // built (implant and fit)
 };
 

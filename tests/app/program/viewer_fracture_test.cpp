@@ -155,7 +155,7 @@ TEST_CASE("a fracture line drawn across the sample's chin: the plate across it a
     CHECK(glm::distance(parallel->plates[0].centre, first.centre) < 1e-4f);
     const PlannedPlate& second = parallel->plates[1];
     CHECK_FALSE(second.kept);
-    CHECK(second.article == first.article);
+    CHECK(second.id == first.id);
     CHECK(second.across == 0);
     const OnPolyline secondOn = nearestOnPolyline(line, plateCentre(second));
     INFO("second plate: " << secondOn.distance << " mm from the line, " << secondOn.s - firstOn.s

@@ -59,7 +59,7 @@ Volume ballVolume(float radius)
 PlannedPlate topPlate()
 {
     PlannedPlate top;
-    top.article = "M-4138";
+    top.id = "M-4138";
     top.centre = ballCentre + glm::vec3(0.0f, 0.0f, 18.0f);
     top.direction = {1.0f, 0.0f, 0.0f};
     top.kept = true;

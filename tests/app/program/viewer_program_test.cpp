@@ -99,11 +99,11 @@ TEST_CASE("the viewer shows a plan's plates in its screenshot")
     Plan plan;
     plan.meshPath = bone;
     PlannedPlate kept;
-    kept.article = "M-4322";
+    kept.id = "M-4322";
     kept.centre = {-15.0f, -20.0f, 0.0f};
     kept.kept = true;
     PlannedPlate current;
-    current.article = "M-4138";
+    current.id = "M-4138";
     current.centre = {15.0f, 20.0f, 0.0f};
     current.direction = {0.0f, 1.0f, 0.0f};
     plan.plates = {kept, current};
@@ -130,7 +130,7 @@ TEST_CASE("a plan that opens frames its plates")
     Plan plan;
     plan.meshPath = bone;
     PlannedPlate plate;
-    plate.article = "M-4138"; // 23 mm on a 100 mm bone
+    plate.id = "M-4138"; // 23 mm on a 100 mm bone
     plate.centre = {30.0f, 25.0f, 0.0f};
     plate.kept = true;
     plan.plates = {plate};

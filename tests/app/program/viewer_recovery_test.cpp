@@ -124,7 +124,7 @@ TEST_CASE("opening another plan with an unsaved plate asks first: Cancel keeps i
     Plan other;
     other.meshPath = box.file;
     PlannedPlate plate;
-    plate.article = "M-4322";
+    plate.id = "M-4322";
     plate.centre = {10.0f, -20.0f, -10.0f};
     plate.kept = true;
     other.plates = {plate};
@@ -150,7 +150,7 @@ TEST_CASE("opening another plan with an unsaved plate asks first: Cancel keeps i
     auto opened = loadPlan(plan);
     REQUIRE(opened.ok());
     REQUIRE(opened->plates.size() == 1);
-    CHECK(opened->plates[0].article == "M-4322");
+    CHECK(opened->plates[0].id == "M-4322");
     CHECK(glm::distance(opened->plates[0].centre, plate.centre) < 1e-3f);
 }
 

@@ -305,7 +305,7 @@ TEST_CASE("bad plan files say what is wrong and where")
          "plates[1].center must be an array of 3 numbers"},
         {"number_article.json",
          planText("1", R"({"article": 4322, "center": [0, 0, 0], "direction": [1, 0, 0]})"),
-         "plates[0].id must be a string"},
+         "plates[0].article must be a string"},
         {"bad_method.json", planText("1", "{" + plate + R"(, "method": "fly"})"),
          "plates[0].method must be \"walk\" or \"cascade\""},
         {"bad_kept.json", planText("1", "{" + plate + R"(, "kept": 1})"),

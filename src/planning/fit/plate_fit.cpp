@@ -70,6 +70,17 @@ std::optional<float> distanceToBone(const Surface& surface, const glm::vec3& poi
     return hit ? gapOf(*hit, direction) : std::nullopt;
 }
 
+// The spans an underside vertex is looked up in, and the centreline of its arm.
+std::vector<Span>& spansOf(Fit& fit, const Implant& implant, const UndersideVertex& vertex)
+{
+    return implant.arms.empty() ? fit.spans : fit.armSpans[std::size_t(vertex.arm)];
+}
+
+const std::vector<CentrelinePoint>& centrelineOf(const Implant& implant, const UndersideVertex& vertex)
+{
+    return implant.arms.empty() ? implant.centreline : implant.arms[std::size_t(vertex.arm)].centreline;
+}
+
 void measureGaps(const FitInputs& in, Fit& fit)
 {
     const TriMesh& shell = in.implant.shell;
@@ -79,11 +90,11 @@ void measureGaps(const FitInputs& in, Fit& fit)
     std::vector<Ray> rays;
     std::vector<std::size_t> rayOf;
     for (const UndersideVertex& vertex : in.implant.underside) {
-        const float s = sOfSigma(in.implant.centreline, vertex.sigma);
+        const float s = sOfSigma(centrelineOf(in.implant, vertex), vertex.sigma);
         stations.push_back(s);
-        const bool spanned = overSpan(fit.spans, s);
+        const bool spanned = overSpan(spansOf(fit, in.implant, vertex), s);
         sampleOf[vertex.vertex] = int(fit.gapMap.size());
-        fit.gapMap.push_back({vertex.vertex, 0.0f, 0.0f, spanned});
+        fit.gapMap.push_back({vertex.vertex, 0.0f, vertex.intendedGap, 0.0f, spanned});
         if (!spanned) {
             rays.push_back(rayToBone(shell.positions[vertex.vertex], vertex.normal, kGapReach));
             rayOf.push_back(fit.gapMap.size() - 1);
@@ -91,17 +102,23 @@ void measureGaps(const FitInputs& in, Fit& fit)
     }
     std::vector<std::optional<SurfaceHit>> hits(rays.size());
     in.surface.pickMany(rays, hits);
-    std::vector<float> noBone;
+    // Stations with no bone under them, per arm (one for a straight plate).
+    std::vector<std::vector<float>> noBone(std::max<std::size_t>(1, in.implant.arms.size()));
     for (std::size_t r = 0; r < rays.size(); ++r) {
         GapSample& sample = fit.gapMap[rayOf[r]];
         const std::optional<float> gap = hits[r] ? gapOf(*hits[r], rays[r].direction) : std::nullopt;
-        sample.gapMm = gap.value_or(0.0f);
+        sample.gapMm = gap.value_or(0.0f) - (gap ? sample.intendedMm : 0.0f);
         sample.overSpan = !gap;
         if (!gap) {
-            noBone.push_back(stations[rayOf[r]]);
+            noBone[std::size_t(in.implant.underside[rayOf[r]].arm)].push_back(stations[rayOf[r]]);
         }
     }
-    fit.spans = withStations(std::move(fit.spans), std::move(noBone), kSpanJoin);
+    if (in.implant.arms.empty()) {
+        fit.spans = withStations(std::move(fit.spans), std::move(noBone.front()), kSpanJoin);
+    }
+    for (std::size_t a = 0; a < fit.armSpans.size(); ++a) {
+        fit.armSpans[a] = withStations(std::move(fit.armSpans[a]), std::move(noBone[a]), kSpanJoin);
+    }
     // Each underside triangle's area shared among its corners.
     for (std::size_t t = 0; t < shell.triangles.size(); ++t) {
         const glm::uvec3& tri = shell.triangles[t];
@@ -119,7 +136,7 @@ void measureGaps(const FitInputs& in, Fit& fit)
             continue;
         }
         fit.maxGapMm = std::max(fit.maxGapMm, sample.gapMm);
-        fit.maxPenetrationMm = std::max(fit.maxPenetrationMm, -sample.gapMm);
+        fit.maxPenetrationMm = std::max(fit.maxPenetrationMm, -(sample.gapMm + sample.intendedMm));
         area += sample.areaMm2;
         weighted += sample.areaMm2 * std::max(0.0f, sample.gapMm);
         close += sample.gapMm <= kCloseGap ? sample.areaMm2 : 0.0f;
@@ -164,6 +181,7 @@ RingFit measureHole(const FitInputs& in, const ImplantRing& ring)
     }
     hole.boneBelow = true;
     hole.gapMm = std::max(0.0f, *entry);
+    hole.intendedGapMm = ring.intendedGap;
     // From where the screw enters, on through the bone to where it leaves.
     const glm::vec3 start = ring.centre + hole.gapMm * ring.screwAxis;
     constexpr float step = 1e-3f; // past the entry's own triangle
@@ -206,6 +224,36 @@ const char* verdictName(Verdict verdict)
     return "check";
 }
 
+namespace {
+
+// A shaped plate's bar measured by the frames at its ports: its rings'
+// normals, and its own direction there for theirs.
+BridgeFit measureBar(const Implant& implant, const ImplantBridge& bar)
+{
+    ImplantRing a = implant.vertex(bar.from), b = implant.vertex(bar.to);
+    if (bar.frames.size() >= 2) {
+        a.direction = bar.frames.front().t;
+        b.direction = bar.frames.back().t;
+    }
+    return measureBridge(a, b);
+}
+
+// Where no bone is under the plate along a centreline, from `first`'s rim to
+// `last`'s: the path's gaps and the crevices deeper than a screw's reach, a
+// crack's whole mouth when it is narrower than two bend radii (as narrow as
+// the plate cannot enter).
+std::vector<Span> spansAlong(const FitInputs& in, const Baseline& baseline,
+                             const std::vector<CentrelinePoint>& centreline, float first, float last)
+{
+    const float reach = 0.5f * in.plate.ringOuterDiameter;
+    const float from = sOfSigma(centreline, std::min(first, last) - reach);
+    const float to = sOfSigma(centreline, std::max(first, last) + reach);
+    return spansUnder(baseline, centreline, from, to, in.thresholds.holeMaxGap,
+                      2.0f * in.plate.system.minBendRadius);
+}
+
+} // namespace
+
 Fit measureFit(const FitInputs& in)
 {
     Fit fit;
@@ -213,27 +261,34 @@ Fit measureFit(const FitInputs& in)
     if (implant.rings.empty() || implant.centreline.empty()) {
         return fit;
     }
-    // Where no bone is under the plate, from its first ring's rim to its last
-    // one's: the path's gaps and the crevices deeper than a screw's reach, a
-    // crack's whole mouth when it is narrower than two bend radii (as narrow as
-    // the plate cannot enter).
-    const float reach = 0.5f * in.plate.ringOuterDiameter;
-    const float from = sOfSigma(implant.centreline, implant.rings.front().sigma - reach);
-    const float to = sOfSigma(implant.centreline, implant.rings.back().sigma + reach);
-    fit.spans = spansUnder(in.baseline, implant.centreline, from, to, in.thresholds.holeMaxGap,
-                           2.0f * in.plate.system.minBendRadius);
+    if (implant.arms.empty()) {
+        fit.spans = spansAlong(in, in.baseline, implant.centreline, implant.rings.front().sigma,
+                               implant.rings.back().sigma);
+    }
+    for (const ImplantArm& arm : implant.arms) {
+        const float last = arm.vertices.size() > 1 ? implant.vertex(arm.vertices.back()).sigma : 0.0f;
+        fit.armSpans.push_back(spansAlong(in, arm.baseline, arm.centreline, 0.0f, last));
+    }
     measureGaps(in, fit);
     fit.maxPenetrationMm = std::max(fit.maxPenetrationMm, deepestElsewhere(in, fit.gapMap));
     for (const ImplantRing& ring : implant.rings) {
         fit.rings.push_back(measureHole(in, ring));
     }
-    for (std::size_t i = 0; i + 1 < implant.rings.size(); ++i) {
-        BridgeFit bridge = measureBridge(implant.rings[i], implant.rings[i + 1]);
-        if (i < implant.bridges.size()) {
-            bridge.atLimit = implant.bridges[i].atLimit;
-            bridge.boneTurnDeg = implant.bridges[i].boneTurnDeg;
+    if (implant.arms.empty()) {
+        for (std::size_t i = 0; i + 1 < implant.rings.size(); ++i) {
+            BridgeFit bridge = measureBridge(implant.rings[i], implant.rings[i + 1]);
+            if (i < implant.bridges.size()) {
+                bridge.atLimit = implant.bridges[i].atLimit;
+                bridge.boneTurnDeg = implant.bridges[i].boneTurnDeg;
+            }
+            fit.bridges.push_back(bridge);
         }
-        fit.bridges.push_back(bridge);
+    }
+    for (std::size_t i = 0; !implant.arms.empty() && i < implant.bridges.size(); ++i) {
+        BridgeFit bar = measureBar(implant, implant.bridges[i]);
+        bar.atLimit = implant.bridges[i].atLimit;
+        bar.boneTurnDeg = implant.bridges[i].boneTurnDeg;
+        fit.bridges.push_back(bar);
     }
     if (in.fracture && in.fracture->hasDirection()) {
         fit.fracture =

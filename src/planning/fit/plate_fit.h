@@ -27,7 +27,10 @@ const char* verdictName(Verdict verdict);
 // measure to.
 struct GapSample {
     std::uint32_t vertex = 0;
+    // Off the shape the plate is meant to have: less the compression bend's
+    // intended gap there (0 without one); the bone itself is at gapMm + intendedMm.
     float gapMm = 0.0f;
+    float intendedMm = 0.0f;
     float areaMm2 = 0.0f; // the share of the underside's area this vertex stands for
     bool overSpan = false;
 };
@@ -38,6 +41,7 @@ struct RingFit {
     float boneThicknessMm = 0.0f; // entry to exit along the screw axis, capped at kBoneThicknessCap
     std::optional<float> screwMm; // the longest catalog screw that stays inside the bone by the margin
     bool boneBelow = false;       // bone along the screw axis at all (within kBoneThicknessCap)
+    float intendedGapMm = 0.0f;   // the compression bend's gap there: gapMm beyond it is a misfit
 };
 
 struct BridgeFit {
@@ -74,8 +78,10 @@ struct Fit {
     float areaWithin05 = 0.0f;     // fraction of the area within 0.5 mm of the bone
     float areaWithin15 = 0.0f;     // and within 1.5 mm
     std::vector<RingFit> rings;
-    std::vector<BridgeFit> bridges;
-    std::vector<Span> spans; // where no bone is under the plate, across its width (path arc length)
+    std::vector<BridgeFit> bridges; // one per bar, as Implant::bridges
+    std::vector<Span> spans;        // where no bone is under the plate, across its width (path arc length)
+    // A shaped plate's, per arm (Implant::arms), in the arc length of the arm's path; spans stays empty.
+    std::vector<std::vector<Span>> armSpans;
     std::optional<FractureSides> fracture; // for a plate across a fracture line
     Verdict verdict = Verdict::Fits;
     std::vector<std::string> reasons; // why it is not `fits`, worst first

@@ -42,6 +42,9 @@ std::string overLimit(float value, float limit, const char* unit)
     return apartFrom(value, limit, unit) + ", over " + limitText;
 }
 
+// How far a hole stands off the bone beyond what its compression bend means it to.
+float misfit(const RingFit& hole) { return hole.gapMm - hole.intendedGapMm; }
+
 using Rule = void (*)(const Fit&, const FitThresholds&, std::vector<FitFinding>&);
 
 void gapRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>& findings)
@@ -104,12 +107,12 @@ void followRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>&
         // The hole of the run's rings that stands farthest off the bone under it.
         std::optional<std::size_t> worst;
         for (std::size_t h = first; h <= last + 1 && h < fit.rings.size(); ++h) {
-            if (fit.rings[h].boneBelow && (!worst || fit.rings[h].gapMm > fit.rings[*worst].gapMm)) {
+            if (fit.rings[h].boneBelow && (!worst || misfit(fit.rings[h]) > misfit(fit.rings[*worst]))) {
                 worst = h;
             }
         }
-        if (worst && fit.rings[*worst].gapMm > t.fitsMaxGap) {
-            const float gap = fit.rings[*worst].gapMm;
+        if (worst && misfit(fit.rings[*worst]) > t.fitsMaxGap) {
+            const float gap = misfit(fit.rings[*worst]);
             const float angle = 180.0f - std::min(180.0f, std::abs(turn));
             const std::string bars =
                 first == last ? "bar " + std::to_string(first + 1)

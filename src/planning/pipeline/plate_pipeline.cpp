@@ -9,6 +9,7 @@
 #include "core/stopwatch.h"
 #include "planning/plate/plate_centreline.h"
 #include "planning/plate/plate_path.h"
+#include "planning/plate/shaped_implant.h"
 
 namespace platefit {
 
@@ -29,6 +30,75 @@ const FractureLine* crossedLine(const PlannedPlate& planned, const PlateRequest&
     warning += (warning.empty() ? "" : "; ") + std::string("fracture ") + std::to_string(index + 1) +
                " is not among the plan's lines: the screws on each side of it are not counted";
     return nullptr;
+}
+
+// Where the fracture line crosses the baseline: the arc length between the
+// two samples it passes between, if it does.
+std::optional<float> crossingOf(const FractureLine* line, const Baseline& baseline)
+{
+    if (!line || !line->hasDirection()) {
+        return std::nullopt;
+    }
+    int before = 0;
+    for (std::size_t k = 0; k < baseline.samples.size(); ++k) {
+        const BaselineSample& sample = baseline.samples[k];
+        const std::optional<LinePoint> nearest = nearestOnLine(*line, sample.p);
+        const int side = nearest ? offsetFromLine(*nearest, sample.p).side : 0;
+        if (side != 0 && before != 0 && side != before) {
+            return 0.5f * (sample.s + baseline.samples[k - 1].s);
+        }
+        before = side != 0 ? side : before;
+    }
+    return std::nullopt;
+}
+
+// A shaped plate: its axis traced through the centre for the view, its
+// layout laid on the worker.
+void computeShaped(const Surface& surface, const Catalog& catalog, const PlateSpec& plate,
+                   const PlannedPlate& planned, const PlateRequest& request, PlateGeometry& geometry)
+{
+    const Stopwatch baselineClock;
+    BaselineRequest axis = baselineRequestFor(catalog, plate, geometry.placement, planned);
+    float along = 0.0f;
+    for (const glm::vec2& hole : plate.layout.holes) {
+        along = std::max(along, std::abs(hole.x));
+    }
+    axis.halfLength = along + 0.5f * plate.ringOuterDiameter + 1.0f;
+    axis.markers.clear();
+    axis.shift = 0.0f;
+    geometry.baseline = computeBaseline(surface, axis);
+    geometry.timings.baseline = baselineClock.elapsedMs();
+    if (!request.buildShell) {
+        return;
+    }
+    const std::vector<RingElement>* elements = catalog.layoutElements(plate);
+    if (planned.offsetMm > 0.0f) {
+        // A shaped plate's arms are one bar of 1 mm from a junction: too
+        // short to arch off the bone and back onto it.
+        geometry.problem = "the compression bend is for straight plates: " + plate.id + " is a shaped plate";
+        return;
+    }
+    if (!elements) {
+        geometry.problem = "cannot build " + plate.id + ": the catalog has no ring elements for its layout";
+        return;
+    }
+    const Stopwatch implantClock;
+    const ShapedRequest shaped{geometry.placement, planned.accuracy, catalog.path().maxSpan};
+    auto implant = buildShapedImplant(plate, *elements, surface, shaped);
+    geometry.timings.implant = implantClock.elapsedMs();
+    if (!implant) {
+        geometry.problem = implant.error();
+        return;
+    }
+    geometry.implant = std::move(*implant);
+    if (!keepIfPhysical(plate, geometry, nullptr, elements) || !request.measureFit) {
+        return;
+    }
+    const FractureLine* fracture = crossedLine(planned, request, geometry.warning);
+    const Stopwatch fitClock;
+    geometry.fit = measurePlateFit(surface, catalog, plate, *geometry.implant, geometry.baseline, fracture,
+                                   planned.across.value_or(0));
+    geometry.timings.fit = fitClock.elapsedMs();
 }
 
 } // namespace
@@ -70,20 +140,21 @@ Fit measurePlateFit(const Surface& surface, const Catalog& catalog, const PlateS
     return measureFit({surface, plate, catalog.fit(), implant, baseline, fracture, fractureIndex});
 }
 
-bool keepIfPhysical(const PlateSpec& plate, PlateGeometry& geometry, const RingSet* elements)
+bool keepIfPhysical(const PlateSpec& plate, PlateGeometry& geometry, const RingSet* elements,
+                    const std::vector<RingElement>* layoutElements)
 {
     if (!geometry.implant) {
         return true;
     }
     const Stopwatch clock;
-    const std::optional<InvariantBreak> broken = checkPlateInvariants(plate, *geometry.implant, elements);
+    const std::optional<InvariantBreak> broken =
+        checkPlateInvariants(plate, *geometry.implant, elements, layoutElements);
     geometry.timings.invariants = clock.elapsedMs();
     if (!broken) {
         return true;
     }
     geometry.problem =
-        plate.id +
-        " is not a physical plate (a defect of the builder, please report it): " + broken->message;
+        plate.id + " is not a physical plate (a defect of the builder, please report it): " + broken->message;
     geometry.defect = broken->invariant;
     geometry.implant.reset();
     geometry.fit.reset();
@@ -109,6 +180,10 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
         return geometry;
     }
     geometry.placement = *placement;
+    if (!plate->straight()) {
+        computeShaped(surface, catalog, *plate, planned, request, geometry);
+        return geometry;
+    }
     const Stopwatch baselineClock;
     BaselineRequest baselineRequest = baselineRequestFor(catalog, *plate, geometry.placement, planned);
     geometry.baseline = computeBaseline(surface, baselineRequest);
@@ -130,8 +205,11 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
     if (!request.buildShell) {
         return geometry;
     }
+    std::string warning;
+    const FractureLine* fracture = crossedLine(planned, request, warning);
     const Stopwatch implantClock;
-    auto implant = buildImplant(*plate, catalog.rings(), geometry.baseline, surface);
+    const CompressionBend bend{planned.offsetMm, crossingOf(fracture, geometry.baseline)};
+    auto implant = buildImplant(*plate, catalog.rings(), geometry.baseline, surface, bend);
     geometry.timings.implant = implantClock.elapsedMs();
     if (!implant) {
         geometry.problem = implant.error();
@@ -141,7 +219,7 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
     if (!keepIfPhysical(*plate, geometry, &catalog.rings()) || !request.measureFit) {
         return geometry;
     }
-    const FractureLine* fracture = crossedLine(planned, request, geometry.warning);
+    geometry.warning += (geometry.warning.empty() || warning.empty() ? "" : "; ") + warning;
     const Stopwatch fitClock;
     geometry.fit = measurePlateFit(surface, catalog, *plate, *geometry.implant, geometry.baseline, fracture,
                                    planned.across.value_or(0));

@@ -79,7 +79,9 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
 // timings.invariants. Returns false when the plate was refused. computePlate
 // runs it on every plate it builds, right after building it, with the ring
 // elements the plate was built of (see checkPlateInvariants).
-bool keepIfPhysical(const PlateSpec& plate, PlateGeometry& geometry, const RingSet* elements = nullptr);
+// A shaped plate's elements are its layoutElements.
+bool keepIfPhysical(const PlateSpec& plate, PlateGeometry& geometry, const RingSet* elements = nullptr,
+                    const std::vector<RingElement>* layoutElements = nullptr);
 
 // The shift (arc length along the path from the centre to the plate's centre)
 // that puts the middle of the widest span on the baseline at the plate's

@@ -41,15 +41,16 @@ constexpr float kDipTolerance = 0.01f; // mm
 constexpr float kDipSpread = 0.5f;     // mm
 constexpr float kDipMargin = 0.005f;   // mm
 
-ChainLayout chainLayout(const PlateSpec& plate, float middle)
+ChainLayout chainLayout(const PlateSpec& plate, const std::vector<float>& pitches,
+                        std::vector<float> holeOffsets, float middle)
 {
     ChainLayout layout;
     layout.bendRadius = plate.system.minBendRadius * (1.0f + kBendRadiusMargin);
     layout.followRadius = plate.system.minBendRadius;
     layout.middleSigma = middle;
-    layout.holeOffsets = plate.holeOffsets();
+    layout.holeOffsets = std::move(holeOffsets);
     layout.ringHalfLength = 0.5f * plate.ringOuterDiameter;
-    for (const float pitch : plate.pitches) {
+    for (const float pitch : pitches) {
         const float length = pitch - plate.ringOuterDiameter;
         layout.barLengths.push_back(length);
         layout.maxBends.push_back(maxBarBend(length, plate.system.minBendRadius, kBendRadiusMargin,
@@ -113,9 +114,10 @@ std::vector<PlateFrame> walkToward(const ChainLayout& layout, const ChainBar& ba
     return walkBar(start, walked, s, inplane, twist);
 }
 
-// The chain carried onto the bone: its first ring by its own place, each next
-// one where its bar, walked from the one before, puts it.
-ChainOnBone carry(const Chain& chain, const CentrelinePlane& plane, const ChainLayout& layout)
+// The chain carried onto the bone: its first ring by its own place (or where
+// it is held), each next one where its bar, walked from the one before, puts it.
+ChainOnBone carry(const Chain& chain, const CentrelinePlane& plane, const ChainLayout& layout,
+                  std::size_t first, const RingOnBone* held = nullptr)
 {
     const std::size_t n = chain.rings.size();
     const float R = layout.ringHalfLength;
@@ -126,9 +128,9 @@ ChainOnBone carry(const Chain& chain, const CentrelinePlane& plane, const ChainL
     for (const ChainRing& link : chain.rings) {
         targets.push_back(targetOf(plane, link));
     }
-    const std::size_t first = firstLaidRing(n);
-    placed.rings[first] = {targets[first].frame.mapPoint(chain.rings[first].centre), targets[first].normal,
-                           targets[first].direction, 0.0f, 0.0f};
+    placed.rings[first] = held ? *held
+                               : RingOnBone{targets[first].frame.mapPoint(chain.rings[first].centre),
+                                            targets[first].normal, targets[first].direction, 0.0f, 0.0f};
     const auto lay = [&](std::size_t bar, std::size_t from, std::size_t to, int side) {
         std::vector<PlateFrame> walk =
             walkToward(layout, chain.bars[bar], bar, placed.rings[from], targets[to], side);
@@ -169,17 +171,26 @@ ChainOnBone carry(const Chain& chain, const CentrelinePlane& plane, const ChainL
     return placed;
 }
 
-} // namespace
-
-ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline,
-                      float middleSigma, const Surface* surface)
+// What the chain is laid on: the developed centreline raised by the lift the
+// plate is meant to stand off the bone with.
+DevelopedCurve liftedGround(const CentrelinePlane& plane, const LiftProfile& lift)
 {
-    const ChainLayout layout = chainLayout(plate, middleSigma);
-    const CentrelinePlane plane(centreline, middleSigma, layout.followRadius);
-    // What the chain is laid on, raised wherever the laid plate still dipped into the bone.
     DevelopedCurve ground = plane.curve();
-    Chain laid = layChain(ground, plane.sigma(), layout);
-    ChainOnBone placed = carry(laid, plane, layout);
+    if (!lift.knots.empty()) {
+        for (std::size_t j = 0; j < ground.q.size(); ++j) {
+            ground.q[j] += lift.at(plane.sigma()[j]) * ground.nu[j];
+        }
+    }
+    return ground;
+}
+
+// Lays the chain with `lay` and carries it onto the bone, then lays it again
+// over the ground raised wherever the laid plate still dipped into the bone.
+template <class Lay>
+ChainOnBone clearOfBone(const PlateSpec& plate, const CentrelinePlane& plane, DevelopedCurve ground,
+                        const Surface* surface, Lay lay)
+{
+    ChainOnBone placed = lay(ground, std::optional<float>{});
     for (int round = 0; surface && round < kClearingRounds; ++round) {
         const std::vector<Dip> dips = dipsIntoBone(*surface, plate, placed, kDipTolerance);
         if (dips.empty()) {
@@ -196,11 +207,84 @@ ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>
         for (std::size_t j = 0; j < raise.size(); ++j) {
             ground.q[j] += raise[j] * ground.nu[j];
         }
-        // Raised a little where it dipped: a tilt that cleared before is tried again first.
-        laid = layChain(ground, plane.sigma(), layout, laid.tilt);
-        placed = carry(laid, plane, layout);
+        placed = lay(ground, placed.tilt);
     }
     return placed;
+}
+
+// Where a place on the bone is in the section plane, by the curve point nearest it.
+ChainRing inPlane(const DevelopedCurve& curve, const glm::vec3& centre, const glm::vec3& direction)
+{
+    std::size_t k = 0;
+    for (std::size_t j = 1; j < curve.p.size(); ++j) {
+        if (glm::distance(curve.p[j], centre) < glm::distance(curve.p[k], centre)) {
+            k = j;
+        }
+    }
+    const glm::vec3 off = centre - curve.p[k];
+    const glm::vec2 y =
+        curve.q[k] + glm::dot(off, curve.t[k]) * curve.tau[k] + glm::dot(off, curve.m[k]) * curve.nu[k];
+    const glm::vec2 d =
+        glm::dot(direction, curve.t[k]) * curve.tau[k] + glm::dot(direction, curve.m[k]) * curve.nu[k];
+    return {y, std::atan2(d.y, d.x)};
+}
+
+} // namespace
+
+float LiftProfile::at(float sigma) const
+{
+    if (knots.empty()) {
+        return 0.0f;
+    }
+    if (sigma <= knots.front().x) {
+        return knots.front().y;
+    }
+    for (std::size_t k = 1; k < knots.size(); ++k) {
+        if (sigma <= knots[k].x) {
+            const float width = knots[k].x - knots[k - 1].x;
+            const float w = width > 0.0f ? (sigma - knots[k - 1].x) / width : 1.0f;
+            return glm::mix(knots[k - 1].y, knots[k].y, w);
+        }
+    }
+    return knots.back().y;
+}
+
+ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline,
+                      float middleSigma, const Surface* surface, const LiftProfile& lift)
+{
+    const ChainLayout layout = chainLayout(plate, plate.pitches, plate.holeOffsets(), middleSigma);
+    const CentrelinePlane plane(centreline, middleSigma, layout.followRadius);
+    const std::size_t first = firstLaidRing(layout.holeOffsets.size());
+    return clearOfBone(plate, plane, liftedGround(plane, lift), surface,
+                       [&](const DevelopedCurve& ground, std::optional<float> tilt) {
+                           const Chain laid = layChain(ground, plane.sigma(), layout, tilt);
+                           ChainOnBone placed = carry(laid, plane, layout, first);
+                           placed.tilt = laid.tilt;
+                           return placed;
+                       });
+}
+
+ChainOnBone layRunOnBone(const PlateSpec& plate, const RunRequest& run,
+                         const std::vector<CentrelinePoint>& centreline, float startSigma,
+                         const RingOnBone& held, const Surface* surface)
+{
+    std::vector<float> offsets{0.0f};
+    for (const float pitch : run.pitches) {
+        offsets.push_back(offsets.back() + pitch);
+    }
+    ChainLayout layout = chainLayout(plate, run.pitches, std::move(offsets), startSigma);
+    layout.aimAbove = run.aimAbove;
+    const CentrelinePlane plane(centreline, startSigma, layout.followRadius);
+    return clearOfBone(plate, plane, liftedGround(plane, run.lift), surface,
+                       [&](const DevelopedCurve& ground, std::optional<float>) {
+                           const Chain laid = layChainFrom(ground, plane.sigma(), layout,
+                                                           inPlane(ground, held.centre, held.direction));
+                           RingOnBone start = held;
+                           start.sigma = startSigma;
+                           ChainOnBone placed = carry(laid, plane, layout, 0, &start);
+                           placed.riseNeeded = laid.riseNeeded;
+                           return placed;
+                       });
 }
 
 } // namespace platefit

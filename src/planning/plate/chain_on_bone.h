@@ -6,6 +6,7 @@
 // twist. Each bar is carried by its two rings' frames, blended.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "planning/bone/surface.h"
@@ -44,11 +45,36 @@ struct BarOnBone {
 struct ChainOnBone {
     std::vector<RingOnBone> rings;
     std::vector<BarOnBone> bars; // bars[i] joins rings[i] and rings[i + 1]
+    std::optional<float> tilt;   // the first ring's tilt in the section plane, when it was tilted
+    float riseNeeded = 0.0f;     // a run's: how far its held first ring would have to rise to clear the bone
+};
+
+// How far the plate is meant to stand off the bone along its centreline (the
+// compression bend): linear between knots (sigma, lift), constant beyond the
+// first and last; none when it has no knots.
+struct LiftProfile {
+    std::vector<glm::vec2> knots; // ascending sigma
+    float at(float sigma) const;
 };
 
 // The chain of `plate`, its hole pattern's centre at `middleSigma`, laid on the
-// centreline; given the bone, laid again where it still dips into it.
+// centreline raised by `lift`; given the bone, laid again where it still dips into it.
 ChainOnBone layOnBone(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline,
-                      float middleSigma, const Surface* surface);
+                      float middleSigma, const Surface* surface, const LiftProfile& lift = {});
+
+// A shaped plate's run of bars in one direction of its layout.
+struct RunRequest {
+    std::vector<float> pitches;  // centre to centre, from the ring it leaves outward
+    std::vector<float> aimAbove; // per ring (the first one's unused): aimed this far above the bone first
+    LiftProfile lift;            // the compression bend along it
+};
+
+// The run laid outward from the ring `held` (already laid; its direction
+// along the run) over the centreline of the run's path, on which `held`
+// stands at startSigma. The first ring of the result is `held`; riseNeeded
+// says how far it would have to stand higher for the run to clear the bone.
+ChainOnBone layRunOnBone(const PlateSpec& plate, const RunRequest& run,
+                         const std::vector<CentrelinePoint>& centreline, float startSigma,
+                         const RingOnBone& held, const Surface* surface);
 
 } // namespace platefit

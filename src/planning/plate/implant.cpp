@@ -18,55 +18,12 @@
 #include "mesh/unit_vector.h"
 #include "planning/catalog/catalog_rings.h"
 #include "planning/plate/chain_on_bone.h"
+#include "planning/plate/detail/shell_parts.h"
 #include "planning/plate/plate_centreline.h"
 
 namespace platefit {
 
 namespace {
-
-// A bridge's cross-section as four shell vertices: bottom -L, bottom +L, top +L,
-// top -L, with L = t x n. Joining two in this order faces the tube outward.
-using Section = std::array<std::uint32_t, 4>;
-
-// Sorts a placed port's four vertices into the Section order of the bridge
-// running along frame.t.
-Expected<Section> portSection(const TriMesh& shell, const RingPort& port, std::uint32_t base,
-                              const BarFrame& frame, float thickness)
-{
-    Section section{};
-    std::array<bool, 4> filled{};
-    for (std::uint32_t v : port.loop) {
-        const glm::vec3 offset = shell.positions[base + v] - frame.p;
-        const bool top = glm::dot(offset, frame.n) > 0.5f * thickness;
-        const bool plus = glm::dot(offset, frame.lateral()) > 0.0f;
-        const int slot = top ? (plus ? 2 : 3) : (plus ? 1 : 0);
-        if (filled[slot]) {
-            return fail("ring port '" + port.name + "' is not a bar-width x thickness rectangle");
-        }
-        filled[slot] = true;
-        section[slot] = base + v;
-    }
-    return section;
-}
-
-Section addSection(TriMesh& shell, const BarFrame& frame, float halfWidth, float thickness)
-{
-    const auto first = static_cast<std::uint32_t>(shell.positions.size());
-    const glm::vec3 side = halfWidth * frame.lateral();
-    const glm::vec3 up = thickness * frame.n;
-    shell.positions.insert(shell.positions.end(),
-                           {frame.p - side, frame.p + side, frame.p + side + up, frame.p - side + up});
-    return {first, first + 1, first + 2, first + 3};
-}
-
-void joinSections(TriMesh& shell, const Section& a, const Section& b)
-{
-    for (int m = 0; m < 4; ++m) {
-        const int next = (m + 1) % 4;
-        shell.triangles.push_back({a[m], b[m], b[next]});
-        shell.triangles.push_back({a[m], b[next], a[next]});
-    }
-}
 
 // The centreline's arc length of the plate's middle, or why the plate cannot be built.
 Expected<float> checkBaseline(const PlateSpec& plate, const Baseline& baseline,
@@ -97,24 +54,6 @@ Expected<float> checkBaseline(const PlateSpec& plate, const Baseline& baseline,
     return middle;
 }
 
-// A ring where it stands on the bone: its underside's centre, its normal and
-// where its local +Z points (perpendicular to the normal).
-struct RingPose {
-    glm::vec3 centre{0.0f};
-    glm::vec3 normal{0.0f, 0.0f, 1.0f};
-    glm::vec3 forward{0.0f, 0.0f, 1.0f};
-};
-
-// Local +Y onto the normal, then local +Z turned about it onto forward.
-glm::quat ringRotation(const RingPose& pose)
-{
-    const glm::quat alignNormal(glm::vec3(0.0f, 1.0f, 0.0f), pose.normal);
-    const glm::vec3 z = alignNormal * glm::vec3(0.0f, 0.0f, 1.0f);
-    const float angle =
-        std::atan2(glm::dot(glm::cross(z, pose.forward), pose.normal), glm::dot(z, pose.forward));
-    return glm::angleAxis(angle, pose.normal) * alignNormal;
-}
-
 // A placed ring: its pose, its frame at the underside's centre along the
 // plate, and the sections of its ports toward -s and +s.
 struct PlacedRing {
@@ -126,7 +65,7 @@ struct PlacedRing {
 
 // The ring's mesh into the shell at its pose, its underside vertices, its ports.
 Expected<PlacedRing> placeRing(const PlateSpec& plate, const RingElement& element, const RingPose& pose,
-                               const glm::vec3& along, float sigma, Implant& implant)
+                               const glm::vec3& along, float sigma, const LiftProfile& lift, Implant& implant)
 {
     PlacedRing ring{pose, {pose.centre, pose.normal, along, sigma}, std::nullopt, std::nullopt};
     const glm::quat rotation = ringRotation(pose);
@@ -136,8 +75,8 @@ Expected<PlacedRing> placeRing(const PlateSpec& plate, const RingElement& elemen
         const glm::vec3 p = pose.centre + rotation * element.mesh.positions[v];
         shell.positions.push_back(p);
         if (std::abs(element.mesh.positions[v].y) < 1e-5f) {
-            implant.underside.push_back(
-                {base + std::uint32_t(v), -pose.normal, sigma + glm::dot(p - pose.centre, along)});
+            const float at = sigma + glm::dot(p - pose.centre, along);
+            implant.underside.push_back({base + std::uint32_t(v), -pose.normal, at, 0, lift.at(at)});
         }
     }
     for (const glm::uvec3& t : element.mesh.triangles) {
@@ -177,7 +116,7 @@ ImplantBridge planBridge(const PlateSpec& plate, const TriMesh& shell, const Pla
 
 // The bridge's sections into the shell, joined to the two rings' ports.
 void addBridge(const PlateSpec& plate, const ImplantBridge& bridge, const PlacedRing& from,
-               const PlacedRing& to, Implant& implant)
+               const PlacedRing& to, const LiftProfile& lift, Implant& implant)
 {
     TriMesh& shell = implant.shell;
     Section previous = *from.towardPlus;
@@ -186,15 +125,87 @@ void addBridge(const PlateSpec& plate, const ImplantBridge& bridge, const Placed
         const Section section = addSection(shell, frame, 0.5f * plate.barWidth, plate.thickness);
         joinSections(shell, previous, section);
         for (const std::uint32_t bottom : {section[0], section[1]}) {
-            implant.underside.push_back({bottom, -frame.n, frame.sigma});
+            implant.underside.push_back({bottom, -frame.n, frame.sigma, 0, lift.at(frame.sigma)});
         }
         previous = section;
     }
     joinSections(shell, previous, *to.towardMinus);
 }
 
+// The compression bend along the centreline: an arch from the end rings'
+// inner rims (where the plate leaves the bone) up to `offset` at its place (a
+// fracture's crossing, or the plate's middle), sampled every kArchStep; the
+// end rings lie flat on the bone beyond. Each side is two parabolas, flat at
+// both ends: bent as evenly as it can be (4 offset / width^2), so that a
+// plate whose chain follows circles of its follow radius follows it.
+LiftProfile compressionProfile(const PlateSpec& plate, float middle, float offset, float at)
+{
+    constexpr float kArchStep = 0.25f; // mm
+    const std::vector<float> holes = plate.holeOffsets();
+    const float R = 0.5f * plate.ringOuterDiameter;
+    const float lo = middle + holes.front() + R, hi = middle + holes.back() - R;
+    if (!(offset > 0.0f) || !(hi - lo > 2.0f * kArchStep)) {
+        return {};
+    }
+    at = std::clamp(at, lo + kArchStep, hi - kArchStep);
+    LiftProfile lift;
+    for (float sigma = lo; sigma < hi; sigma += kArchStep) {
+        // t from 0 at the rim to 1 at the top.
+        const float t = sigma < at ? (sigma - lo) / (at - lo) : (hi - sigma) / (hi - at);
+        const float rise = t < 0.5f ? 2.0f * t * t : 1.0f - 2.0f * (1.0f - t) * (1.0f - t);
+        lift.knots.push_back({sigma, offset * rise});
+    }
+    lift.knots.push_back({hi, 0.0f});
+    return lift;
+}
+
+// How far the laid chain's underside stands above the centreline at sigma:
+// at its ring centre or bar frame nearest there.
+float heightAt(const ChainOnBone& chain, const std::vector<CentrelinePoint>& centreline, float sigma)
+{
+    glm::vec3 nearest = chain.rings.front().centre;
+    float best = std::abs(chain.rings.front().sigma - sigma);
+    const auto consider = [&](const glm::vec3& p, float at) {
+        if (std::abs(at - sigma) < best) {
+            best = std::abs(at - sigma);
+            nearest = p;
+        }
+    };
+    for (const RingOnBone& ring : chain.rings) {
+        consider(ring.centre, ring.sigma);
+    }
+    for (const BarOnBone& bar : chain.bars) {
+        for (const BarFrame& frame : bar.frames) {
+            consider(frame.p, frame.sigma);
+        }
+    }
+    const CentrelinePoint under = centrelineAt(centreline, sigma);
+    return glm::dot(nearest - under.p, under.n);
+}
+
+// The chain laid with its compression bend: the arch's height set so that
+// the underside at the bend's place stands its offset off the bone (flat rings
+// on a convex arch stand a little above it at their ends).
+ChainOnBone layCompressed(const PlateSpec& plate, const std::vector<CentrelinePoint>& centreline,
+                          float middle, const Surface* surface, const CompressionBend& bend,
+                          LiftProfile& lift)
+{
+    const float at = bend.atS ? sigmaOfS(centreline, *bend.atS) : middle;
+    lift = compressionProfile(plate, middle, bend.offsetMm, at);
+    ChainOnBone chain = layOnBone(plate, centreline, middle, surface, lift);
+    if (lift.knots.empty()) {
+        return chain;
+    }
+    const float reached = heightAt(chain, centreline, at);
+    if (reached > 0.5f * bend.offsetMm && std::abs(reached - bend.offsetMm) > 0.01f) {
+        lift = compressionProfile(plate, middle, bend.offsetMm * bend.offsetMm / reached, at);
+        chain = layOnBone(plate, centreline, middle, surface, lift);
+    }
+    return chain;
+}
+
 Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline,
-                        const Surface* surface)
+                        const Surface* surface, const CompressionBend& bend)
 {
     Implant implant;
     implant.centreline = baseline.centreline.empty() ? closePath(baseline, plate.system.minBendRadius,
@@ -220,18 +231,21 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
     implant.shell.positions.reserve(ringVertices);
     implant.shell.triangles.reserve(ringTriangles);
 
-    const ChainOnBone chain = layOnBone(plate, implant.centreline, *middle, surface);
+    LiftProfile lift;
+    const ChainOnBone chain = layCompressed(plate, implant.centreline, *middle, surface, bend, lift);
     std::vector<PlacedRing> placed;
     for (std::size_t i = 0; i < holes; ++i) {
         const RingOnBone& at = chain.rings[i];
         // An end ring's one port (-Z) faces the plate's centre: at the first ring that is +s.
         const RingPose pose{at.centre, at.normal, i == 0 ? -at.direction : at.direction};
-        Expected<PlacedRing> ring = placeRing(plate, elementAt(i), pose, at.direction, at.sigma, implant);
+        Expected<PlacedRing> ring =
+            placeRing(plate, elementAt(i), pose, at.direction, at.sigma, lift, implant);
         if (!ring) {
             return fail(ring.error());
         }
         implant.rings.push_back({at.centre, at.normal, at.direction, -at.normal,
-                                 sOfSigma(implant.centreline, at.sigma), at.sigma, at.lift});
+                                 sOfSigma(implant.centreline, at.sigma), at.sigma, at.lift,
+                                 lift.at(at.sigma)});
         placed.push_back(*ring);
     }
     // The bridges are planned first, so that the shell grows once for all of them.
@@ -249,7 +263,7 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
     implant.shell.positions.reserve(ringVertices + 4 * frames);
     implant.shell.triangles.reserve(ringTriangles + 8 * frames);
     for (std::size_t i = 0; i < implant.bridges.size(); ++i) {
-        addBridge(plate, implant.bridges[i], placed[i], placed[i + 1], implant);
+        addBridge(plate, implant.bridges[i], placed[i], placed[i + 1], lift, implant);
     }
     // The hole pattern's middle: the middle ring, or the middle of the bridge between the middle two.
     implant.middle =
@@ -264,13 +278,13 @@ Expected<Implant> build(const PlateSpec& plate, const RingSet& rings, const Base
 
 Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline)
 {
-    return build(plate, rings, baseline, nullptr);
+    return build(plate, rings, baseline, nullptr, {});
 }
 
 Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline,
-                               const Surface& surface)
+                               const Surface& surface, const CompressionBend& bend)
 {
-    return build(plate, rings, baseline, &surface);
+    return build(plate, rings, baseline, &surface, bend);
 }
 
 } // namespace platefit

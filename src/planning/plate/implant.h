@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/expected.h"
@@ -24,6 +25,7 @@ struct ImplantRing {
     float s = 0.0f;            // arc length of the bone path under the hole
     float sigma = 0.0f;        // arc length along the plate's centreline
     float lift = 0.0f;         // how far its centre stands off the centreline, mm
+    float intendedGap = 0.0f;  // the compression bend's: how far it is meant to stand off the bone, mm
 };
 
 struct ImplantBridge {
@@ -39,9 +41,10 @@ struct ImplantBridge {
 // A shell vertex on the plate's underside: where the gap to the bone is measured.
 struct UndersideVertex {
     std::uint32_t vertex = 0;
-    glm::vec3 normal{0.0f}; // the underside's normal there, toward the bone
-    float sigma = 0.0f;     // where it is along the centreline (of its arm, on a shaped plate)
-    int arm = 0;            // a shaped plate's arm it belongs to
+    glm::vec3 normal{0.0f};   // the underside's normal there, toward the bone
+    float sigma = 0.0f;       // where it is along the centreline (of its arm, on a shaped plate)
+    int arm = 0;              // a shaped plate's arm it belongs to
+    float intendedGap = 0.0f; // the compression bend's: how far it is meant to stand off the bone, mm
 };
 
 // A shaped plate's run of bars laid as one chain: from a ring already laid
@@ -67,7 +70,8 @@ struct Implant {
     // The ring or node at a layout vertex.
     const ImplantRing& vertex(int index) const
     {
-        return index < int(rings.size()) ? rings[std::size_t(index)] : nodes[std::size_t(index) - rings.size()];
+        return index < int(rings.size()) ? rings[std::size_t(index)]
+                                         : nodes[std::size_t(index) - rings.size()];
     }
 };
 
@@ -78,7 +82,16 @@ struct Implant {
 // alone (the baseline is all there is of the bone), or, given the surface,
 // over the bone's rise beside it across the plate's width.
 Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline);
+// The compression bend of a straight plate: its underside stands offsetMm off
+// the bone over the holes either side of where a fracture line crosses its
+// path (atS, the path's arc length), or of its middle, falling to 0 at its
+// end holes, which stay on the bone.
+struct CompressionBend {
+    float offsetMm = 0.0f;
+    std::optional<float> atS;
+};
+
 Expected<Implant> buildImplant(const PlateSpec& plate, const RingSet& rings, const Baseline& baseline,
-                               const Surface& surface);
+                               const Surface& surface, const CompressionBend& bend = {});
 
 } // namespace platefit

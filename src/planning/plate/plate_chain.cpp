@@ -412,6 +412,46 @@ Chain drape(const Ground& ground, const ChainLayout& layout, std::size_t first, 
     }
 }
 
+// The chain laid outward from its first ring, held where it is: each bar in
+// turn, stepping back to aim a ring higher where the bar after it cannot
+// clear the bone. Where the first bar cannot clear it from the held ring, the
+// bar is laid as clear as it gets, and how far the held ring would have to
+// rise is kept.
+Chain drapeFrom(const Ground& ground, const ChainLayout& layout, const ChainRing& held)
+{
+    const std::size_t n = layout.holeOffsets.size();
+    const float R = layout.ringHalfLength;
+    std::vector<float> above = layout.aimAbove;
+    above.resize(n, 0.0f);
+    Chain chain{std::vector<ChainRing>(n), std::vector<ChainBar>(n - 1), std::vector<char>(n - 1, 0), 0.0f,
+                std::nullopt};
+    chain.rings[0] = held;
+    const ChainBar flat{held.centre - R * unit2(held.heading), held.heading, {}, 0.0f, 0.0f};
+    chain.penetration = stepDepth(ground.bone, Step{flat, R});
+    chain.riseNeeded = chain.penetration > kTouching ? chain.penetration + kRaisedClear : 0.0f;
+    int backSteps = 0;
+    for (std::size_t i = 0; i + 1 < n;) {
+        const BarLayer layer(ground, layout, i, 1, chain.rings[i], above[i + 1]);
+        const BarLayer::Choice choice = layer.lay();
+        if (choice.depth > kTouching && backSteps < kBackSteps) {
+            ++backSteps;
+            if (i == 0) {
+                chain.riseNeeded = std::max(chain.riseNeeded, choice.depth + kRaisedClear);
+            } else {
+                above[i] += choice.depth + kRaisedClear;
+                --i;
+                continue;
+            }
+        }
+        chain.atLimit[i] = std::abs(choice.bend) >= layer.most() * (1.0f - 1e-3f);
+        chain.penetration = std::max(chain.penetration, choice.depth);
+        chain.bars[i] = choice.step.bar;
+        chain.rings[i + 1] = {choice.step.ringCentre(), choice.step.bar.endHeading()};
+        ++i;
+    }
+    return chain;
+}
+
 // How far the rings' centres stand off the bone, as one number to make small.
 float standOff(const PlaneCurve& bone, const Chain& chain)
 {
@@ -498,13 +538,28 @@ float maxBarBend(float length, float minRadius, float radiusMargin, float ringHa
     return std::min(length / (minRadius * (1.0f + radiusMargin)), byPitch);
 }
 
-Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout,
-               std::optional<float> tilt)
+namespace {
+
+Ground groundOf(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout)
 {
     PlaneCurve bone = runOn(PlaneCurve(curve.q, curve.nu, sigma), kRunOn, kShapeSpacing);
     PlaneCurve follow =
         flatPieceMiddles(closedWith(bone, layout.followRadius, kShapeSpacing), layout.ringHalfLength);
-    const Ground ground{std::move(bone), std::move(follow)};
+    return Ground{std::move(bone), std::move(follow)};
+}
+
+} // namespace
+
+Chain layChainFrom(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout,
+                   const ChainRing& held)
+{
+    return drapeFrom(groundOf(curve, sigma, layout), layout, held);
+}
+
+Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout,
+               std::optional<float> tilt)
+{
+    const Ground ground = groundOf(curve, sigma, layout);
     const std::size_t first = firstLaidRing(layout.holeOffsets.size());
     Chain laid = drape(ground, layout, first, 0.0f, 0.0f);
     if (laid.penetration <= kTouching) {

@@ -3,6 +3,7 @@
 // 1-based hole, ring and bar numbers, distances in mm and a point.
 #include "planning/plate/plate_invariants.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -123,13 +124,12 @@ std::optional<InvariantBreak> checkClosed(const Implant& implant)
     return std::nullopt;
 }
 
-std::optional<InvariantBreak> checkCrossing(const Implant& implant, const RingSet* elements)
+std::optional<InvariantBreak> checkCrossing(const Implant& implant,
+                                            const std::vector<const TriMesh*>& elements)
 {
-    const std::vector<TriangleRun> rigid =
-        elements ? findRigidCopies(implant.shell,
-                                   {&elements->end.mesh, &elements->middle.mesh, &elements->angle.mesh},
-                                   kCopyTolerance)
-                 : std::vector<TriangleRun>{};
+    const std::vector<TriangleRun> rigid = elements.empty()
+                                               ? std::vector<TriangleRun>{}
+                                               : findRigidCopies(implant.shell, elements, kCopyTolerance);
     if (const auto crossing = findSelfCrossing(implant.shell, kCrossingTolerance, rigid)) {
         const int ring = nearestRing(implant, crossing->point);
         return broken(PlateInvariant::NoSelfIntersection, "triangles near hole " + std::to_string(ring) +
@@ -143,24 +143,45 @@ std::string allowedText(float length)
     return limitText(length - kPitchShorterBy) + " to " + limitText(length + kPitchLongerBy) + " mm allowed";
 }
 
+// The layout's distance between the centres bar b joins.
+float pitchOf(const PlateSpec& plate, std::size_t b)
+{
+    if (plate.straight()) {
+        return plate.pitches[b];
+    }
+    const std::array<int, 2>& bar = plate.layout.bars[b];
+    return glm::distance(plate.layout.vertex(bar[0]), plate.layout.vertex(bar[1]));
+}
+
+// "ring 2", or "node 1" for a junction without a hole.
+std::string vertexText(const PlateSpec& plate, int vertex)
+{
+    return plate.layout.isNode(vertex) ? "node " + std::to_string(vertex - plate.holes() + 1)
+                                       : "ring " + std::to_string(vertex + 1);
+}
+
 std::optional<InvariantBreak> checkPitch(const PlateSpec& plate, const Implant& implant)
 {
-    const std::size_t holes = std::size_t(plate.holes());
-    if (implant.rings.size() != holes || implant.bridges.size() + 1 != holes) {
+    const std::size_t holes = std::size_t(plate.holes()), bars = plate.layout.bars.size();
+    if (implant.rings.size() != holes || implant.nodes.size() != plate.layout.nodes.size() ||
+        implant.bridges.size() != bars) {
         return broken(PlateInvariant::Pitch, "the plate has " + std::to_string(implant.rings.size()) +
                                                  " rings and " + std::to_string(implant.bridges.size()) +
                                                  " bars; " + plate.id + " has " + std::to_string(holes) +
-                                                 " holes and " + std::to_string(holes - 1) + " bars");
+                                                 " holes and " + std::to_string(bars) + " bars");
     }
-    for (std::size_t i = 0; i + 1 < holes; ++i) {
-        const float pitch = plate.pitches[i];
-        const float apart = glm::distance(implant.rings[i].centre, implant.rings[i + 1].centre);
+    for (std::size_t b = 0; b < bars; ++b) {
+        const ImplantBridge& bridge = implant.bridges[b];
+        const float pitch = pitchOf(plate, b);
+        const float apart =
+            glm::distance(implant.vertex(bridge.from).centre, implant.vertex(bridge.to).centre);
         const float lo = pitch - kPitchShorterBy, hi = pitch + kPitchLongerBy;
         if (!(apart >= lo && apart <= hi)) {
-            return broken(PlateInvariant::Pitch,
-                          "rings " + std::to_string(i + 1) + " and " + std::to_string(i + 2) + " are " +
-                              measureText(apart, apart < lo ? lo : hi) + " mm apart: the pitch is " +
-                              limitText(pitch) + " mm (" + allowedText(pitch) + ")");
+            return broken(PlateInvariant::Pitch, "rings " + std::to_string(bridge.from + 1) + " and " +
+                                                     std::to_string(bridge.to + 1) + " are " +
+                                                     measureText(apart, apart < lo ? lo : hi) +
+                                                     " mm apart: the pitch is " + limitText(pitch) + " mm (" +
+                                                     allowedText(pitch) + ")");
         }
     }
     return std::nullopt;
@@ -168,7 +189,11 @@ std::optional<InvariantBreak> checkPitch(const PlateSpec& plate, const Implant& 
 
 std::optional<InvariantBreak> checkReach(const PlateSpec& plate, const Implant& implant)
 {
-    const float reach = 0.5f * plate.overallLength() + kReachBeyondHalfLength;
+    // A shaped plate's middle is one of its vertices: all of it lies within
+    // its widest extent of it.
+    const float reach = (plate.straight() ? 0.5f * plate.overallLength()
+                                          : plate.overallLength() - 0.5f * plate.ringOuterDiameter) +
+                        kReachBeyondHalfLength;
     const glm::vec3* farthest = nullptr;
     float most = 0.0f; // squared, then not
     for (const glm::vec3& p : implant.shell.positions) {
@@ -277,12 +302,12 @@ std::optional<InvariantBreak> checkBend(const PlateSpec& plate, const Implant& i
         }
         if (worstExcess > 0.0f) {
             const bool nearFirst = worstAt <= 0.5f * arcs.back();
-            const std::size_t ring = nearFirst ? b + 1 : b + 2;
+            const int ring = nearFirst ? implant.bridges[b].from : implant.bridges[b].to;
             const float fromRing = nearFirst ? worstAt : arcs.back() - worstAt;
             return broken(PlateInvariant::BarBend,
                           "bar " + std::to_string(b + 1) + " bends to a " +
                               fixedText(worstArc / worstTurn, 1) + " mm radius " + fixedText(fromRing, 1) +
-                              " mm from ring " + std::to_string(ring) + " (at least " + limitText(radius) +
+                              " mm from " + vertexText(plate, ring) + " (at least " + limitText(radius) +
                               " mm), at " + pointText(pointAtArc(frames, arcs, worstAt)));
         }
     }
@@ -294,7 +319,7 @@ std::optional<InvariantBreak> checkBarLength(const PlateSpec& plate, const Impla
     for (std::size_t b = 0; b < implant.bridges.size(); ++b) {
         const std::vector<BarFrame>& frames = implant.bridges[b].frames;
         const float length = frames.empty() ? 0.0f : arcLengths(frames).back();
-        const float catalog = plate.pitches[b] - plate.ringOuterDiameter;
+        const float catalog = pitchOf(plate, b) - plate.ringOuterDiameter;
         const float lo = catalog - kPitchShorterBy, hi = catalog + kPitchLongerBy;
         if (!(length >= lo && length <= hi)) {
             return broken(PlateInvariant::BarLength, "bar " + std::to_string(b + 1) + " is " +
@@ -323,12 +348,22 @@ const char* invariantName(PlateInvariant invariant)
 }
 
 std::optional<InvariantBreak> checkPlateInvariants(const PlateSpec& plate, const Implant& implant,
-                                                   const RingSet* elements)
+                                                   const RingSet* elements,
+                                                   const std::vector<RingElement>* layoutElements)
 {
     if (auto closed = checkClosed(implant)) {
         return closed;
     }
-    if (auto crossing = checkCrossing(implant, elements)) {
+    std::vector<const TriMesh*> meshes;
+    if (elements) {
+        meshes = {&elements->end.mesh, &elements->middle.mesh, &elements->angle.mesh};
+    }
+    if (layoutElements) {
+        for (const RingElement& element : *layoutElements) {
+            meshes.push_back(&element.mesh);
+        }
+    }
+    if (auto crossing = checkCrossing(implant, meshes)) {
         return crossing;
     }
     if (auto pitch = checkPitch(plate, implant)) {

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "planning/catalog/catalog.h"
 #include "planning/plate/implant.h"
@@ -47,7 +48,9 @@ struct InvariantBreak {
 // vertex, is not tested against itself for crossings (an element does not
 // cross itself: rings_test checks each), only against the rest of the shell:
 // several times quicker. Without them every pair of triangles is tested.
+// A shaped plate's elements are its layoutElements (Catalog::layoutElements).
 std::optional<InvariantBreak> checkPlateInvariants(const PlateSpec& plate, const Implant& implant,
-                                                   const RingSet* elements = nullptr);
+                                                   const RingSet* elements = nullptr,
+                                                   const std::vector<RingElement>* layoutElements = nullptr);
 
 } // namespace platefit

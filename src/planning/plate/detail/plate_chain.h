@@ -26,6 +26,9 @@ struct ChainLayout {
     // (its pitch over its bend limit, at the stiffest bar): where the bone is
     // closed by a wider one, the rings' centres are laid on that closing.
     float followRadius = 20.0f; // mm
+    // A run laid from a held ring (layChainFrom): how far above the curve it
+    // follows each ring is aimed at first (empty: on it).
+    std::vector<float> aimAbove;
 };
 
 struct ChainRing {
@@ -62,6 +65,9 @@ struct Chain {
     // How far the first ring was tilted to clear a bone the chain cannot
     // follow (empty: it follows it untilted).
     std::optional<float> tilt;
+    // Laid from a held first ring (layChainFrom): how far that ring would have
+    // to rise for the chain to clear the bone (0: it clears).
+    float riseNeeded = 0.0f;
 };
 
 // The most a bar of `length` may bend: no tighter than `minRadius` (with
@@ -84,5 +90,13 @@ inline std::size_t firstLaidRing(std::size_t rings) { return (rings - 1) / 2; }
 // tried alone first, and searched around only when no lift clears there.
 Chain layChain(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout,
                std::optional<float> tilt = std::nullopt);
+
+// A shaped plate's run of bars: the chain laid from its first ring `held`
+// (the ring it leaves, laid before) outward toward +sigma only, that ring kept
+// where it is. `layout.holeOffsets` start at 0 (the held ring); where the
+// chain cannot clear the bone from it, riseNeeded says how far it would have
+// to stand higher.
+Chain layChainFrom(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout,
+                   const ChainRing& held);
 
 } // namespace platefit

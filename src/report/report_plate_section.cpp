@@ -42,8 +42,12 @@ std::string spansText(const json& spans)
     for (const json& span : spans) {
         const double from = span["from_s"].get<double>();
         const double to = span["to_s"].get<double>();
-        text += (text.empty() ? "" : "; ") + mmText(to - from) + " wide, from " + cellNumber(from, 2) +
-                " to " + cellNumber(to, 2) + " mm along the plate from its centre";
+        const auto arm = span.find("arm");
+        const std::string along = arm != span.end()
+                                      ? " mm along arm " + std::to_string(arm->get<int>()) + " from the ring it leaves"
+                                      : " mm along the plate from its centre";
+        text += (text.empty() ? "" : "; ") + mmText(to - from) + " wide, from " + cellNumber(from, 2) + " to " +
+                cellNumber(to, 2) + along;
     }
     return text;
 }
@@ -74,11 +78,24 @@ void sidesRow(std::ostream& out, const ReportPlate& plate)
         << (*sides)[0].get<int>() << " left, " << (*sides)[1].get<int>() << " right |\n";
 }
 
+// "bent 1.5 mm off the bone at fracture 1 (compression)", or at its middle.
+void compressionRow(std::ostream& out, const ReportPlate& plate)
+{
+    if (!(plate.planned.offsetMm > 0.0f)) {
+        return;
+    }
+    const std::string at = plate.planned.across ? "fracture " + std::to_string(*plate.planned.across + 1)
+                                                : std::string("its middle");
+    out << "| Compression bend | bent " << mmText(plate.planned.offsetMm) << " off the bone at " << at
+        << " (compression) |\n";
+}
+
 void fitRows(std::ostream& out, const ReportPlate& plate)
 {
     const json& report = plate.report;
     const json& fit = report["fit"];
     out << "| Verdict | " << cellText(verdictText(fit)) << " |\n";
+    compressionRow(out, plate);
     sidesRow(out, plate);
     out << "| Gap, largest | " << mmText(fit["max_gap_mm"].get<double>()) << " |\n"
         << "| Gap, mean | " << mmText(fit["mean_gap_mm"].get<double>()) << " |\n"
@@ -95,7 +112,10 @@ void bridgeTable(std::ostream& out, const json& bridges)
     out << "\n| Bridge | Between holes | Bend | Twist | In-plane |\n|---:|:---:|---:|---:|---:|\n";
     for (std::size_t i = 0; i < bridges.size(); ++i) {
         const json& bridge = bridges[i];
-        out << "| " << i + 1 << " | " << i + 1 << "–" << i + 2 << " | "
+        const auto between = bridge.find("between");
+        const bool named = between != bridge.end() && between->is_array() && between->size() == 2;
+        out << "| " << i + 1 << " | " << (named ? (*between)[0].get<int>() : int(i) + 1) << "–"
+            << (named ? (*between)[1].get<int>() : int(i) + 2) << " | "
             << degreesText(bridge["bend_deg"].get<double>()) << " | "
             << degreesText(bridge["twist_deg"].get<double>()) << " | "
             << degreesText(bridge["inplane_deg"].get<double>()) << " |\n";

@@ -21,6 +21,7 @@
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/plate/plate_invariants.h"
 #include "planning/plate/plate_path.h"
+#include "planning/plate/shaped_implant.h"
 
 namespace platefit {
 
@@ -35,7 +36,8 @@ median of each, in ms:
   baseline walk and cascade (longest plate), the original tool's brute-force
   cascade (every ray against every triangle near the centre, Möller–Trumbore,
   no BVH), implant build for each plate (the chain of rings and bent bars
-  laid onto the bone), the check of the longest plate's invariants (one closed
+  laid onto the bone; a shaped plate's layout laid run by run, and Y5's
+  implant and fit together), the check of the longest plate's invariants (one closed
   shell without self-intersection, pitch, reach, bends and bar lengths), the
   fit of the longest plate (gap map, bends, the bone
   under each hole and its screw), export of the longest plate to a
@@ -65,11 +67,37 @@ namespace {
 
 constexpr std::string_view kName = "bench";
 constexpr std::size_t kMaxPoints = 8;
+// The shaped plate whose implant and fit are timed together.
+constexpr std::string_view kShapedFitted = "Y5";
 
 struct PlateBenchFacts {
     double regionTriangles = 0.0;    // median, in the brute force's region of interest
     std::size_t cascadeComplete = 0; // points where the cascade covered the plate
 };
+
+// A shaped plate's implant (its layout laid run by run) and, for the one the
+// issue names (Y5), its implant and fit together.
+void benchShaped(const Surface& surface, const Catalog& catalog, const PlateSpec& plate,
+                 const Placement& placement, int runs, Timings& timings)
+{
+    const std::vector<RingElement>* elements = catalog.layoutElements(plate);
+    if (!elements) {
+        return;
+    }
+    const ShapedRequest request{placement, 1.0f, catalog.path().maxSpan};
+    for (int run = 0; run < runs; ++run) {
+        const Stopwatch both;
+        const Expected<Implant> built = buildShapedImplant(plate, *elements, surface, request);
+        if (!built) {
+            return;
+        }
+        timings.add("implant " + plate.id, both.elapsedMs());
+        if (plate.id == kShapedFitted) {
+            measurePlateFit(surface, catalog, plate, *built, {});
+            timings.add("implant + fit " + plate.id, both.elapsedMs());
+        }
+    }
+}
 
 PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog,
                             const std::vector<Placement>& placements, int runs, Timings& timings)
@@ -105,6 +133,10 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog,
             regionTriangles.push_back(static_cast<double>(result.regionTriangles));
         }
         for (const PlateSpec& plate : catalog.plates()) {
+            if (!plate.straight()) {
+                benchShaped(surface, catalog, plate, placement, runs, timings);
+                continue;
+            }
             // The plate's own baseline, as the pipeline traces it (spans, centreline).
             PlannedPlate planned;
             planned.id = plate.id;

@@ -50,15 +50,35 @@ json ringsJson(const Implant& implant, const Fit* fit)
     return rings;
 }
 
-json bridgesJson(const Fit& fit)
+// Each bar with the layout vertices it joins, numbered from 1 (a shaped
+// plate's nodes after its holes).
+json bridgesJson(const Fit& fit, const Implant& implant)
 {
     json bridges = json::array();
-    for (const BridgeFit& bridge : fit.bridges) {
-        bridges.push_back({{"bend_deg", bridge.bendDeg},
-                           {"inplane_deg", bridge.inplaneDeg},
-                           {"twist_deg", bridge.twistDeg}});
+    for (std::size_t i = 0; i < fit.bridges.size(); ++i) {
+        const BridgeFit& bridge = fit.bridges[i];
+        json entry = {{"bend_deg", bridge.bendDeg},
+                      {"inplane_deg", bridge.inplaneDeg},
+                      {"twist_deg", bridge.twistDeg}};
+        if (i < implant.bridges.size()) {
+            entry["between"] = json::array({implant.bridges[i].from + 1, implant.bridges[i].to + 1});
+        }
+        bridges.push_back(std::move(entry));
     }
     return bridges;
+}
+
+// A straight plate's spans; a shaped plate's of each arm, with its number from 1.
+json allSpansJson(const Fit& fit)
+{
+    json spans = spansJson(fit.spans);
+    for (std::size_t arm = 0; arm < fit.armSpans.size(); ++arm) {
+        for (json span : spansJson(fit.armSpans[arm])) {
+            span["arm"] = arm + 1;
+            spans.push_back(std::move(span));
+        }
+    }
+    return spans;
 }
 
 json fitJson(const Fit& fit)
@@ -94,8 +114,8 @@ nlohmann::json plateReport(const PlannedPlate& planned, const PlateGeometry& geo
         {"shift_mm", geometry.shift},
         {"baseline", baselineJson(geometry.baseline)},
         {"rings", geometry.implant ? ringsJson(*geometry.implant, fit) : json::array()},
-        {"bridges", fit ? bridgesJson(*fit) : json::array()},
-        {"spans", spansJson(fit ? fit->spans : geometry.baseline.spans)},
+        {"bridges", fit && geometry.implant ? bridgesJson(*fit, *geometry.implant) : json::array()},
+        {"spans", fit ? allSpansJson(*fit) : spansJson(geometry.baseline.spans)},
         {"fit", fit ? fitJson(*fit) : json(nullptr)},
         {"triangles", 0},
         {"closed", false},

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <regex>
 #include <sstream>
@@ -40,17 +41,37 @@ std::string masked(const std::string& message)
     return std::regex_replace(message, numbers, "#");
 }
 
+// The layout's centre distance of each bar (a straight plate's pitches).
+float layoutPitch(const PlateSpec& plate, std::size_t bar)
+{
+    const std::array<int, 2>& ends = plate.layout.bars[bar];
+    return glm::distance(plate.layout.vertex(ends[0]), plate.layout.vertex(ends[1]));
+}
+
+// How far any part may lie from the plate's middle: half a straight plate's
+// length; a shaped plate's middle is its root vertex, so its widest extent.
+float allowedReach(const PlateSpec& plate)
+{
+    return (plate.straight() ? 0.5f * plate.overallLength()
+                             : plate.overallLength() - 0.5f * plate.ringOuterDiameter) +
+           kReachBeyondHalfLength;
+}
+
 // How far the plate is out of the pitch's and the reach's bounds at its worst
 // (0 within them): a measure of how gross a break is.
 float excess(const PlateSpec& plate, const Implant& implant)
 {
     float worst = 0.0f;
-    for (std::size_t i = 0; i < plate.pitches.size() && i + 1 < implant.rings.size(); ++i) {
-        const float apart = glm::distance(implant.rings[i].centre, implant.rings[i + 1].centre);
-        worst = std::max(
-            {worst, plate.pitches[i] - kPitchShorterBy - apart, apart - plate.pitches[i] - kPitchLongerBy});
+    for (std::size_t b = 0; b < plate.layout.bars.size(); ++b) {
+        const std::array<int, 2>& ends = plate.layout.bars[b];
+        if (std::size_t(std::max(ends[0], ends[1])) >= implant.rings.size() + implant.nodes.size()) {
+            continue;
+        }
+        const float apart = glm::distance(implant.vertex(ends[0]).centre, implant.vertex(ends[1]).centre);
+        const float pitch = layoutPitch(plate, b);
+        worst = std::max({worst, pitch - kPitchShorterBy - apart, apart - pitch - kPitchLongerBy});
     }
-    const float reach = 0.5f * plate.overallLength() + kReachBeyondHalfLength;
+    const float reach = allowedReach(plate);
     for (const glm::vec3& p : implant.shell.positions) {
         worst = std::max(worst, glm::distance(p, implant.middle) - reach);
     }
@@ -118,21 +139,22 @@ std::optional<std::pair<std::string, std::string>> ownChecks(const PlateSpec& pl
               << shell.misorientedEdges << " misoriented edges, volume " << shell.volume << " mm3";
         return std::pair{std::string("closed shell (test)"), where.str()};
     }
-    if (implant.rings.size() != plate.pitches.size() + 1) {
+    if (implant.rings.size() != plate.layout.holes.size() || implant.nodes.size() != plate.layout.nodes.size()) {
         return std::pair{std::string("pitch (test)"), std::to_string(implant.rings.size()) + " rings for " +
                                                           std::to_string(plate.holes()) + " holes"};
     }
-    for (std::size_t i = 0; i < plate.pitches.size(); ++i) {
-        const float apart = glm::distance(implant.rings[i].centre, implant.rings[i + 1].centre);
-        const float pitch = plate.pitches[i];
+    for (std::size_t b = 0; b < plate.layout.bars.size(); ++b) {
+        const std::array<int, 2>& ends = plate.layout.bars[b];
+        const float apart = glm::distance(implant.vertex(ends[0]).centre, implant.vertex(ends[1]).centre);
+        const float pitch = layoutPitch(plate, b);
         if (apart < pitch - kPitchShorterBy || apart > pitch + kPitchLongerBy) {
             return std::pair{
                 std::string(apart < pitch ? "pitch: rings close (test)" : "pitch: rings apart (test)"),
-                "rings " + std::to_string(i + 1) + " and " + std::to_string(i + 2) + " are " +
+                "rings " + std::to_string(ends[0] + 1) + " and " + std::to_string(ends[1] + 1) + " are " +
                     fixed(apart, 2) + " mm apart, the pitch is " + fixed(pitch, 1) + " mm"};
         }
     }
-    const float reach = 0.5f * plate.overallLength() + kReachBeyondHalfLength;
+    const float reach = allowedReach(plate);
     float farthest = 0.0f;
     for (const glm::vec3& p : implant.shell.positions) {
         farthest = std::max(farthest, glm::distance(p, implant.middle));

@@ -62,6 +62,9 @@ float PlateSpec::overallLength() const
 float PlateSpec::middleOffset() const
 {
     const std::vector<float> offsets = holeOffsets();
+    if (offsets.size() < 2) {
+        return 0.0f; // a shaped plate's middle is its root, at its centre
+    }
     // The first bridge that ends past the centre holds it (or starts at it, when a
     // hole sits at the centre).
     std::size_t k = 0;

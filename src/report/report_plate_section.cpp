@@ -43,11 +43,11 @@ std::string spansText(const json& spans)
         const double from = span["from_s"].get<double>();
         const double to = span["to_s"].get<double>();
         const auto arm = span.find("arm");
-        const std::string along = arm != span.end()
-                                      ? " mm along arm " + std::to_string(arm->get<int>()) + " from the ring it leaves"
-                                      : " mm along the plate from its centre";
-        text += (text.empty() ? "" : "; ") + mmText(to - from) + " wide, from " + cellNumber(from, 2) + " to " +
-                cellNumber(to, 2) + along;
+        const std::string along = arm != span.end() ? " mm along arm " + std::to_string(arm->get<int>()) +
+                                                          " from the ring it leaves"
+                                                    : " mm along the plate from its centre";
+        text += (text.empty() ? "" : "; ") + mmText(to - from) + " wide, from " + cellNumber(from, 2) +
+                " to " + cellNumber(to, 2) + along;
     }
     return text;
 }

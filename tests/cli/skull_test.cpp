@@ -31,6 +31,9 @@ TEST_CASE("placing each plate on the skull succeeds with a closed shell")
     REQUIRE(points.size() == 3);
     for (const Placement& point : points) {
         for (const PlateSpec& plate : catalog.plates()) {
+            if (!plate.straight()) {
+                continue; // a straight plate's; shaped plates in shaped_plate_test.cpp
+            }
             const std::string centre = std::to_string(point.centre.x) + "," + std::to_string(point.centre.y) +
                                        "," + std::to_string(point.centre.z);
             const auto run = test::runPlatefit({"place", "--mesh", skull.string(), "--plate", plate.id,

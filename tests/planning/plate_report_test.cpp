@@ -58,7 +58,10 @@ TEST_CASE("a plate's report names every measure as the issue does")
         CHECK(ring["center"][0].get<float>() == doctest::Approx(geometry.implant->rings[i].centre.x));
     }
     REQUIRE(report["bridges"].size() == 3);
-    CHECK(keysOf(report["bridges"][1]) == std::set<std::string>{"bend_deg", "inplane_deg", "twist_deg"});
+    CHECK(keysOf(report["bridges"][1]) ==
+          std::set<std::string>{"between", "bend_deg", "inplane_deg", "twist_deg"});
+    // The second bar joins holes 2 and 3 (numbered from 1).
+    CHECK(report["bridges"][1]["between"] == nlohmann::json::array({2, 3}));
     REQUIRE(report["spans"].size() == 1);
     CHECK(report["spans"][0]["from_s"].get<float>() < report["spans"][0]["to_s"].get<float>());
     CHECK(keysOf(report["fit"]) == std::set<std::string>{"max_gap_mm", "mean_gap_mm", "max_penetration_mm",

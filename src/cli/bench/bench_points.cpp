@@ -12,11 +12,10 @@ namespace platefit {
 const PlateSpec& longestPlate(const Catalog& catalog)
 {
     // The straight ones first: a shaped plate is never the longest.
-    return *std::max_element(catalog.plates().begin(), catalog.plates().end(),
-                             [](const PlateSpec& a, const PlateSpec& b) {
-                                 return std::pair(a.straight(), a.overallLength()) <
-                                        std::pair(b.straight(), b.overallLength());
-                             });
+    return *std::max_element(
+        catalog.plates().begin(), catalog.plates().end(), [](const PlateSpec& a, const PlateSpec& b) {
+            return std::pair(a.straight(), a.overallLength()) < std::pair(b.straight(), b.overallLength());
+        });
 }
 
 std::vector<Placement> benchPlacements(const Surface& surface, const Catalog& catalog, std::size_t maxPoints)

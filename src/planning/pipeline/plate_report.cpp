@@ -57,9 +57,8 @@ json bridgesJson(const Fit& fit, const Implant& implant)
     json bridges = json::array();
     for (std::size_t i = 0; i < fit.bridges.size(); ++i) {
         const BridgeFit& bridge = fit.bridges[i];
-        json entry = {{"bend_deg", bridge.bendDeg},
-                      {"inplane_deg", bridge.inplaneDeg},
-                      {"twist_deg", bridge.twistDeg}};
+        json entry = {
+            {"bend_deg", bridge.bendDeg}, {"inplane_deg", bridge.inplaneDeg}, {"twist_deg", bridge.twistDeg}};
         if (i < implant.bridges.size()) {
             entry["between"] = json::array({implant.bridges[i].from + 1, implant.bridges[i].to + 1});
         }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <glm/gtc/quaternion.hpp>
@@ -212,8 +213,12 @@ ChainOnBone clearOfBone(const PlateSpec& plate, const CentrelinePlane& plane, De
     return placed;
 }
 
-// Where a place on the bone is in the section plane, by the curve point nearest it.
-ChainRing inPlane(const DevelopedCurve& curve, const glm::vec3& centre, const glm::vec3& direction)
+// Where a ring on the bone is in the section plane: its centre by the curve
+// point nearest it, its heading by the curve's chord across the ring (a
+// single point's tangent may be kinked by the facets under it) turned by the
+// ring's own angle to that chord in the section.
+ChainRing inPlane(const DevelopedCurve& curve, const std::vector<float>& sigma, float halfLength,
+                  const glm::vec3& centre, const glm::vec3& direction)
 {
     std::size_t k = 0;
     for (std::size_t j = 1; j < curve.p.size(); ++j) {
@@ -221,12 +226,28 @@ ChainRing inPlane(const DevelopedCurve& curve, const glm::vec3& centre, const gl
             k = j;
         }
     }
+    const auto nearestTo = [&](float at) {
+        std::size_t best = 0;
+        for (std::size_t j = 1; j < sigma.size(); ++j) {
+            best = std::abs(sigma[j] - at) < std::abs(sigma[best] - at) ? j : best;
+        }
+        return best;
+    };
+    const std::size_t a = nearestTo(sigma[k] - halfLength), b = nearestTo(sigma[k] + halfLength);
     const glm::vec3 off = centre - curve.p[k];
     const glm::vec2 y =
         curve.q[k] + glm::dot(off, curve.t[k]) * curve.tau[k] + glm::dot(off, curve.m[k]) * curve.nu[k];
-    const glm::vec2 d =
-        glm::dot(direction, curve.t[k]) * curve.tau[k] + glm::dot(direction, curve.m[k]) * curve.nu[k];
-    return {y, std::atan2(d.y, d.x)};
+    if (a == b) {
+        const glm::vec2 d =
+            glm::dot(direction, curve.t[k]) * curve.tau[k] + glm::dot(direction, curve.m[k]) * curve.nu[k];
+        return {y, std::atan2(d.y, d.x)};
+    }
+    const glm::vec3 chord = curve.p[b] - curve.p[a];
+    const glm::vec2 flat = curve.q[b] - curve.q[a];
+    const glm::vec3 lateral = glm::normalize(glm::cross(curve.t[k], curve.m[k]));
+    const float turn =
+        std::atan2(glm::dot(glm::cross(chord, direction), lateral), glm::dot(chord, direction));
+    return {y, std::atan2(flat.y, flat.x) + turn};
 }
 
 } // namespace
@@ -277,8 +298,10 @@ ChainOnBone layRunOnBone(const PlateSpec& plate, const RunRequest& run,
     const CentrelinePlane plane(centreline, startSigma, layout.followRadius);
     return clearOfBone(plate, plane, liftedGround(plane, run.lift), surface,
                        [&](const DevelopedCurve& ground, std::optional<float>) {
-                           const Chain laid = layChainFrom(ground, plane.sigma(), layout,
-                                                           inPlane(ground, held.centre, held.direction));
+                           const Chain laid =
+                               layChainFrom(ground, plane.sigma(), layout,
+                                            inPlane(ground, plane.sigma(), layout.ringHalfLength, held.centre,
+                                                    held.direction));
                            RingOnBone start = held;
                            start.sigma = startSigma;
                            ChainOnBone placed = carry(laid, plane, layout, 0, &start);

@@ -105,7 +105,10 @@ Expected<LaidPlate> layRuns(const PlateSpec& plate, const PlateLayout& layout, c
         const int start = run.vertices.front();
         const VertexPose& from = laid.poses[std::size_t(start)];
         const glm::vec3 direction = turned(from.xAxis, from.normal, run.angle);
-        const Expected<Placement> foot = placeOnSurface(surface, from.centre, direction);
+        // The bone under it: a ring raised to clear the bone (or over a gap) stands off it.
+        const Expected<Placement> foot = placeOnSurface(
+            surface, from.centre, direction,
+            std::max(kDefaultGapReachMm, 0.5f * request.maxSpan) + std::abs(from.lift));
         if (!foot) {
             return fail("cannot build " + plate.id + ": " + foot.error());
         }

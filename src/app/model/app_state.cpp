@@ -18,8 +18,7 @@ PlateSlot AppState::newSlot(const std::string& article)
     slot.id = m_nextId++;
     slot.revision = ++m_lastRevision;
     bool known = m_catalog->find(article) != nullptr;
-    slot.planned.id =
-        known || m_catalog->plates().empty() ? article : m_catalog->plates().front().id;
+    slot.planned.id = known || m_catalog->plates().empty() ? article : m_catalog->plates().front().id;
     return slot;
 }
 
@@ -129,15 +128,6 @@ std::vector<const PlateSlot*> AppState::placedPlates() const
     return plates;
 }
 
-void AppState::setArticle(const std::string& article)
-{
-    if (m_catalog->find(article) == nullptr || article == m_current.planned.id) {
-        return;
-    }
-    m_current.planned.id = article;
-    edited(m_current);
-}
-
 Status AppState::placeAt(const glm::vec3& point)
 {
     if (!hasBone()) {
@@ -194,7 +184,8 @@ void AppState::turn(float degrees) { setAngle(angle() + degrees); }
 
 void AppState::moveMarker(float s, const glm::vec3& position)
 {
-    if (!m_current.placed) {
+    const PlateSpec* spec = currentSpec();
+    if (!m_current.placed || spec == nullptr || !spec->straight()) {
         return;
     }
     auto& markers = m_current.planned.markers;

@@ -98,7 +98,19 @@ public:
     // Every plate that has a centre, kept first (the order of a saved plan).
     std::vector<const PlateSlot*> placedPlates() const;
 
+    // The catalog's plate of the current slot; null when the catalog has none of its name.
+    // (This and the three below: app_state_plates.cpp.)
+    const PlateSpec* currentSpec() const;
+    // Another plate of the catalog for the current slot, its centre, aim and offset kept.
     void setArticle(const std::string& article);
+    // The current plate becomes its mirror image in the catalog (L4-left and
+    // L4-right), as setArticle. Fails, changing nothing, for a plate with none:
+    // "T5 has no mirror image in the catalog".
+    Status mirrorPlate();
+    // The compression bend of the current plate (PlannedPlate::offsetMm),
+    // clamped to limits::kCompressionOffsetMm; a value that is not a number
+    // changes nothing.
+    void setOffset(float mm);
     // Moves the current plate's centre to (near) point; keeps its aim. The
     // plate is no longer slid along its path: its centre is where it was put.
     Status placeAt(const glm::vec3& point);
@@ -111,7 +123,9 @@ public:
     void setAngle(float degrees);
     void turn(float degrees);
     float angle() const;
-    // A dragged baseline marker: the baseline at arc length s passes through position.
+    // A dragged baseline marker: the baseline at arc length s passes through
+    // position. Only a straight plate has markers (the builder of shaped plates
+    // lays its bars from the centre and takes none): ignored for another.
     void moveMarker(float s, const glm::vec3& position);
     void resetMarkers();
     // An edited marker is keyed by the arc length it was dragged from, but its

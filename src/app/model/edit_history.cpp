@@ -23,6 +23,8 @@ const char* editName(EditKind kind)
     case EditKind::CentreOnGap: return "centre on gap";
     case EditKind::FractureLine: return "fracture line";
     case EditKind::Parallel: return "parallel plate";
+    case EditKind::Mirror: return "mirror";
+    case EditKind::Offset: return "offset";
     }
     return "edit";
 }

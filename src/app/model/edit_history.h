@@ -27,6 +27,8 @@ enum class EditKind {
     CentreOnGap,  // the current plate slid along its path onto the widest gap under it
     FractureLine, // a fracture line drawn, changed or deleted
     Parallel,     // the current plate kept and the second plate of its pair placed along its line
+    Mirror,       // the current plate changed for its mirror image (an L plate for the other side)
+    Offset,       // the current plate's compression bend (one drag of the field)
 };
 
 // How the Undo and Redo buttons name a step: "turn", "marker drag".

@@ -23,6 +23,8 @@ constexpr std::array bindings{
     KeyBinding{GLFW_KEY_G, 0, ctrl, KeyCommand::CentreOnGap, "G",
                "slides the current plate until the widest gap under it lies between its middle holes"},
     KeyBinding{GLFW_KEY_HOME, 0, ctrl, KeyCommand::ViewAll, "Home", "the whole bone in view"},
+    KeyBinding{GLFW_KEY_M, 0, ctrl, KeyCommand::MirrorPlate, "M",
+               "the current plate becomes its mirror image: an L plate for the other side"},
     KeyBinding{GLFW_KEY_E, ctrl, 0, KeyCommand::Export, "Ctrl+E",
                "exports the plates to the Export field's path, no questions"},
     KeyBinding{GLFW_KEY_S, ctrl, 0, KeyCommand::SavePlan, "Ctrl+S",

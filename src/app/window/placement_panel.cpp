@@ -1,6 +1,6 @@
-// The panel's sections of the placement tool: the plate models, the placement
-// of the current plate, and the kept plates. Every button calls into AppState
-// or the camera; each edit is one undo step.
+// The panel's sections of the placement tool: the placement of the current
+// plate and the kept plates (the plate models are plate_model_panel.cpp's).
+// Every button calls into AppState or the camera; each edit is one undo step.
 #include <algorithm>
 #include <cstdio>
 
@@ -8,40 +8,10 @@
 
 #include "app/window/detail/fit_panel.h"
 #include "app/window/detail/placement_tool.h"
-#include "app/window/detail/plate_icon.h"
 #include "app/window/detail/ui_colours.h"
 #include "app/window/detail/ui_section.h"
 
 namespace platefit {
-
-void PlacementTool::drawPlateModels()
-{
-    section("PLATE MODEL");
-    const Catalog& catalog = *m_bench.catalog;
-    float longest = 0.0f;
-    for (const PlateSpec& plate : catalog.plates()) {
-        longest = std::max(longest, plate.overallLength());
-    }
-    ImDrawList* list = ImGui::GetWindowDrawList();
-    ImU32 metal = ImGui::GetColorU32(goldColour);
-    ImU32 background = ImGui::GetColorU32(ImGuiCol_WindowBg);
-    for (const PlateSpec& plate : catalog.plates()) {
-        bool chosen = m_bench.state.current().planned.id == plate.id;
-        if (ImGui::RadioButton(plate.id.c_str(), chosen)) {
-            m_bench.recordEdit(EditKind::PlateModel, [&] { m_bench.state.setArticle(plate.id); });
-        }
-        ImGui::SameLine(92.0f);
-        ImVec2 at = ImGui::GetCursorScreenPos();
-        ImVec2 iconSize(120.0f, ImGui::GetFrameHeight());
-        drawPlateIcon(list, at, iconSize, plate, longest, metal, background);
-        ImGui::Dummy(iconSize);
-        if (ImGui::IsItemHovered()) {
-            ImGui::SetTooltip("%s", plate.description.c_str());
-        }
-        ImGui::SameLine();
-        ImGui::Text("%d holes  %.0f mm", plate.holes(), plate.overallLength());
-    }
-}
 
 ImVec2 PlacementTool::drawModeButtons()
 {

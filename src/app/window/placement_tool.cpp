@@ -17,12 +17,18 @@ namespace platefit {
 
 bool PlacementTool::picking() const { return m_pickToggle || ImGui::GetIO().KeyAlt; }
 
+bool PlacementTool::hasMarkers() const
+{
+    const PlateSpec* spec = m_bench.state.currentSpec();
+    return spec != nullptr && spec->straight();
+}
+
 std::vector<std::size_t> PlacementTool::visibleMarkers() const
 {
     const PlateSlot& current = m_bench.state.current();
     const auto& samples = current.geometry.baseline.samples;
     std::vector<std::size_t> shown;
-    if (!current.placed || samples.empty()) {
+    if (!current.placed || samples.empty() || !hasMarkers()) {
         return shown;
     }
     const Camera& camera = m_bench.view.camera();
@@ -115,7 +121,8 @@ void PlacementTool::drag(const ViewInput& input)
     if (!m_dragS) {
         return;
     }
-    if (!ImGui::IsMouseDown(0)) {
+    // The plate changed under the drag (M mirrors it to a shaped plate): its markers are gone.
+    if (!ImGui::IsMouseDown(0) || !hasMarkers()) {
         m_bench.history.end(m_bench.state);
         m_dragS.reset();
     } else if (input.pixel != m_lastMouse) {
@@ -174,11 +181,11 @@ void PlacementTool::keepPlate()
 
 bool PlacementTool::command(KeyCommand command)
 {
-    if (command != KeyCommand::KeepPlate) {
-        return false;
+    switch (command) {
+    case KeyCommand::KeepPlate: keepPlate(); return true;
+    case KeyCommand::MirrorPlate: mirrorPlate(); return true;
+    default: return false;
     }
-    keepPlate();
-    return true;
 }
 
 std::optional<std::string> PlacementTool::hint(bool pickMode) const
@@ -190,9 +197,8 @@ std::optional<std::string> PlacementTool::hint(bool pickMode) const
         return std::nullopt;
     }
     char text[160];
-    std::snprintf(text, sizeof text,
-                  "Pick: click the bone to set the centre, wheel turns %.1f deg, drag a green marker",
-                  m_wheelStep);
+    std::snprintf(text, sizeof text, "Pick: click the bone to set the centre, wheel turns %.1f deg%s",
+                  m_wheelStep, hasMarkers() ? ", drag a green marker" : "");
     return text;
 }
 

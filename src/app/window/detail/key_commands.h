@@ -19,6 +19,7 @@ enum class KeyCommand {
     Export,      // quick export: the path in the Export field, no questions
     SavePlan,
     KeepPlate,
+    MirrorPlate, // the current plate becomes its mirror image (L4-left and L4-right)
     Undo,
     Redo,
 };

@@ -1,8 +1,8 @@
 // Placement: the current plate on the bone. In pick mode (Alt held or the Pick
 // toggle) a click sets its centre (across a fracture line near it), the wheel
-// turns it, a green baseline marker can be dragged over the bone; the PLATE
-// MODEL, PLACEMENT and KEPT PLATES sections of the panel, and Keep plate
-// (Ctrl+K). Every edit of the plan is one undo step.
+// turns it, a green baseline marker of a straight plate can be dragged over the
+// bone; the PLATE MODEL (with Mirror, M), PLACEMENT and KEPT PLATES sections of
+// the panel, and Keep plate (Ctrl+K). Every edit of the plan is one undo step.
 #pragma once
 
 #include <cstddef>
@@ -13,6 +13,7 @@
 #include <imgui.h>
 
 #include "app/window/detail/key_commands.h"
+#include "app/window/detail/plate_groups.h"
 #include "app/window/detail/view_input.h"
 #include "app/window/detail/workbench.h"
 
@@ -41,6 +42,7 @@ public:
     bool command(KeyCommand command);
     std::optional<std::string> hint(bool pickMode) const;
 
+    // The catalog's plates in their groups, and Mirror (plate_model_panel.cpp).
     void drawPlateModels();
     // The PLACEMENT section's first row: Pick and View (the Fracture tool's toggle
     // goes beside them, at the size returned).
@@ -59,6 +61,9 @@ public:
     Markers markers() const;
 
 private:
+    // Only a straight plate has markers: a shaped one is laid bar by bar from
+    // its centre, and its builder takes none.
+    bool hasMarkers() const;
     // Indices of the baseline samples drawn as markers: every sample when zoomed
     // in, every n-th (always the centre) when they would crowd each other.
     std::vector<std::size_t> visibleMarkers() const;
@@ -66,6 +71,11 @@ private:
     // A click on the bone: the plate across a line within reach, or placed where clicked.
     void place(const glm::vec3& point);
     void keepPlate();
+    void drawPlateList(const std::vector<PlateGroup>& groups);
+    // At the end of the section's title: Mirror L/R, disabled for a plate with no mirror image.
+    void drawMirrorButton();
+    // The current plate for its mirror image (M): one undo step; the status line says when it has none.
+    void mirrorPlate();
 
     Workbench& m_bench;
     RecoveryTool& m_recovery;
@@ -76,6 +86,7 @@ private:
     std::optional<float> m_dragS; // the key of the marker being dragged
     glm::vec2 m_lastMouse{0.0f};
     int m_hoveredMarker = -1;
+    float m_plateListHeight = 100.0f; // the plate list's height as last drawn (pixels)
 };
 
 } // namespace platefit

@@ -1,16 +1,16 @@
-// A small picture of a catalog plate for the plate model list: its rings at
-// their true hole pitches and the bars between them, drawn with ImGui's draw list.
+// A small picture of a catalog plate for the plate list, drawn with ImGui's
+// draw list from its shape (plate_icon_shape.h): bars as lines of their width,
+// holes as rings, junctions as dots.
 #pragma once
 
 #include <imgui.h>
 
-#include "planning/catalog/catalog.h"
+#include "app/window/detail/plate_icon_shape.h"
 
 namespace platefit {
 
-// Draws the plate scaled to fit the box (topLeft, size), centred; `longest` is
-// the overall length (mm) that fills the box's width, so plates compare in size.
-void drawPlateIcon(ImDrawList* list, ImVec2 topLeft, ImVec2 size, const PlateSpec& plate, float longest,
-                   ImU32 metal, ImU32 background);
+// The shape with its box's top-left corner at topLeft (screen pixels).
+void drawPlateIcon(ImDrawList* list, ImVec2 topLeft, const PlateIconShape& shape, ImU32 metal,
+                   ImU32 background);
 
 } // namespace platefit

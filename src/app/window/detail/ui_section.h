@@ -6,10 +6,16 @@
 
 namespace platefit {
 
-inline void section(const char* title)
+// The title alone: a section with a small button at the title's end draws the rule after it.
+inline void sectionTitle(const char* title)
 {
     ImGui::Spacing();
     ImGui::TextColored(ImVec4(0.62f, 0.66f, 0.72f, 1.0f), "%s", title);
+}
+
+inline void section(const char* title)
+{
+    sectionTitle(title);
     ImGui::Separator();
 }
 

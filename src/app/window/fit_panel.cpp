@@ -7,6 +7,7 @@
 #include "app/window/detail/fit_panel.h"
 #include "app/window/detail/ui_colours.h"
 #include "app/window/detail/ui_section.h"
+#include "core/limits.h"
 #include "core/number_text.h"
 
 namespace platefit {
@@ -110,6 +111,32 @@ bool FitPanel::command(KeyCommand command)
     return true;
 }
 
+void FitPanel::drawOffset()
+{
+    AppState& state = m_bench.state;
+    EditHistory& history = m_bench.history;
+    const auto& range = limits::kCompressionOffsetMm;
+    float offset = state.current().planned.offsetMm;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);
+    const bool changed = ImGui::DragFloat("Offset off bone (mm)", &offset, 0.01f, float(range.min),
+                                          float(range.max), "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    // One undo step per drag (or typed value) of the field, as the Angle field's.
+    if (ImGui::IsItemActivated() || (changed && !history.open())) {
+        history.begin(EditKind::Offset, state, EditHistory::Clock::now());
+    }
+    if (changed) {
+        state.setOffset(offset); // clamps too: a typed 5 is 2
+    }
+    if (ImGui::IsItemDeactivated()) {
+        history.end(state);
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("compression bend: the plate's middle stands this far off the bone, its end holes "
+                          "on it\n(%g to %g mm; Ctrl+click to type)",
+                          range.min, range.max);
+    }
+}
+
 void FitPanel::draw()
 {
     const PlateSlot& current = m_bench.state.current();
@@ -126,18 +153,21 @@ void FitPanel::draw()
                           keyNames(KeyCommand::CentreOnGap).c_str());
     }
     const Fit* fit = builtFit(current);
+    ImGui::SameLine();
     if (!fit) {
-        ImGui::SameLine();
         ImGui::TextDisabled("measured once the plate is built");
-        return;
-    }
-    ImGui::SameLine();
-    ImGui::TextUnformatted("Verdict");
-    ImGui::SameLine();
-    ImGui::TextColored(verdictColour(fit->verdict), "%s", verdictName(fit->verdict));
-    if (current.builtRevision != current.revision) {
+    } else {
+        ImGui::TextUnformatted("Verdict");
         ImGui::SameLine();
-        ImGui::TextDisabled("(updating)");
+        ImGui::TextColored(verdictColour(fit->verdict), "%s", verdictName(fit->verdict));
+        if (current.builtRevision != current.revision) {
+            ImGui::SameLine();
+            ImGui::TextDisabled("(updating)");
+        }
+    }
+    drawOffset(); // under the verdict, whose line is the button's
+    if (!fit) {
+        return;
     }
     ImGui::PushTextWrapPos(0.0f);
     for (const std::string& reason : fit->reasons) {

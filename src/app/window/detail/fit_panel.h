@@ -1,6 +1,6 @@
 // The fit panel: the FIT section of the Controls panel (the current plate's
 // verdict with its reasons, its largest gap and bend, a table of its holes'
-// screws, Centre on gap and G), and the legend of the gap colours the 3D view
+// screws, Centre on gap and G, the compression bend's offset), and the legend of the gap colours the 3D view
 // paints plates in. Every number comes from the fit the worker measured with
 // the implant; nothing here measures anything.
 #pragma once
@@ -26,6 +26,8 @@ public:
 private:
     // Centre on gap: one undo step; the status line says when there is no gap.
     void centreOnGap();
+    // The "Offset off bone" field: the current plate's compression bend, one undo step a drag.
+    void drawOffset();
 
     Workbench& m_bench;
 };

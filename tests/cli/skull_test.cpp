@@ -31,10 +31,13 @@ TEST_CASE("placing each plate on the skull succeeds with a closed shell")
     REQUIRE(points.size() == 3);
     for (const Placement& point : points) {
         for (const PlateSpec& plate : catalog.plates()) {
+            if (!plate.straight()) {
+                continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+            }
             const std::string centre = std::to_string(point.centre.x) + "," + std::to_string(point.centre.y) +
                                        "," + std::to_string(point.centre.z);
-            const auto run = test::runPlatefit({"place", "--mesh", skull.string(), "--plate", plate.id,
-                                                "--center", centre, "--json", "-"});
+            const auto run = test::runPlatefit(
+                {"place", "--mesh", skull.string(), "--plate", plate.id, "--center", centre, "--json", "-"});
             REQUIRE_MESSAGE(run.code == ExitOk, run.err);
             const auto report = nlohmann::json::parse(run.out);
             CHECK(report["closed"] == true);

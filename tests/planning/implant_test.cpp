@@ -155,6 +155,9 @@ TEST_CASE("on a plane every plate is a closed shell of the analytic volume")
 {
     const Catalog catalog = builtinCatalog();
     for (const PlateSpec& plate : catalog.plates()) {
+        if (!plate.straight()) {
+            continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+        }
         CAPTURE(plate.id);
         const Baseline baseline = flatBaseline(0.5f * plate.overallLength() + 1.0f);
         const Implant implant = build(catalog, plate, baseline);
@@ -223,6 +226,9 @@ TEST_CASE("on a circle of r = 50 mm the rings sit on the arc one pitch apart")
     const Catalog catalog = builtinCatalog();
     const float r = 50.0f;
     for (const PlateSpec& plate : catalog.plates()) {
+        if (!plate.straight()) {
+            continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+        }
         CAPTURE(plate.id);
         const Implant implant =
             build(catalog, plate, circleBaseline(r, 0.5f * plate.overallLength() + 1.0f, true));
@@ -302,6 +308,9 @@ TEST_CASE("on a traced sphere of r = 50 mm the rings are one great-circle pitch 
     const glm::vec3 centre = r * glm::normalize(glm::vec3(1.0f, 2.0f, 3.0f));
     const glm::vec3 normal = glm::normalize(centre);
     for (const PlateSpec& plate : catalog.plates()) {
+        if (!plate.straight()) {
+            continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+        }
         CAPTURE(plate.id);
         const glm::vec3 direction = directionFromAngle(normal, 30.0f);
         const Implant implant = placeAndCheck(catalog, *sphere, plate, centre, normal, direction);

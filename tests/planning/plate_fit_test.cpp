@@ -91,6 +91,9 @@ TEST_CASE("cylinder: across it each bridge bends pitch / R, along it none does")
     const float R = 30.0f;
     const auto cylinder = test::surfaceOf(test::cylinderMesh({0.0f, 0.0f, 1.0f}, R, 120.0f));
     for (const PlateSpec& plate : test::builtinCatalog().plates()) {
+        if (!plate.straight()) {
+            continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+        }
         CAPTURE(plate.id);
         const PlateGeometry across = place(*cylinder, plate.id, {R, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f});
         REQUIRE(across.fit->bridges.size() == plate.pitches.size());

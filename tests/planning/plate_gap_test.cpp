@@ -39,6 +39,9 @@ TEST_CASE("slot: every plate spans a 3 mm slot, and centred on it has a middle h
     const auto slot = test::surfaceOf(test::slotPlaneMesh(100.0f, 1.5f, 0.5f));
     for (const BaselineMethod method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
         for (const PlateSpec& plate : test::builtinCatalog().plates()) {
+            if (!plate.straight()) {
+                continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+            }
             CAPTURE(std::string(methodName(method)));
             CAPTURE(plate.id);
             // Placed 5 mm beside the slot's middle, the plate crosses it off centre.

@@ -85,6 +85,9 @@ TEST_CASE("crack: a plate across a 2 mm crack 5 mm deep with overhanging walls s
     test::CrackedSphere crack;
     crack.width = 2.0f;
     for (const PlateSpec& plate : test::builtinCatalog().plates()) {
+        if (!plate.straight()) {
+            continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+        }
         // The centre on the sphere 3 mm (a hole over the crack) and 6 mm (a bar
         // over it) above the crack's middle, the plate aimed across it.
         for (const float above : {3.0f, 6.0f}) {
@@ -132,6 +135,9 @@ TEST_CASE("corner: a plate across an 80 or 110 deg concave corner does not fold,
         const float theta = glm::radians(angle);
         const float turn = std::numbers::pi_v<float> - theta; // from the floor's direction to the wall's
         for (const PlateSpec& plate : test::builtinCatalog().plates()) {
+            if (!plate.straight()) {
+                continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+            }
             CAPTURE(angle);
             // Even bent to the system's radius everywhere, a plate from the floor
             // to the wall passes the corner no closer than the circle of that
@@ -157,8 +163,7 @@ TEST_CASE("corner: a plate across an 80 or 110 deg concave corner does not fold,
             }
             const Fit& fit = *built.geometry.fit;
             MESSAGE(plate.id << " across the " << angle << " deg corner: largest gap " << fit.maxGapMm
-                                  << " mm (at least " << lowest << "), "
-                                  << std::string(verdictName(fit.verdict)));
+                             << " mm (at least " << lowest << "), " << std::string(verdictName(fit.verdict)));
             // A plate in the bone would show a smaller gap: the bound holds only for one outside it.
             CHECK(test::deepestInside(*bone.surface, built.geometry.implant->shell) <= 0.05f);
             CHECK(fit.maxGapMm > 0.0f);

@@ -135,6 +135,9 @@ std::vector<float> evenly(float from, float to, float step)
 void checkBuiltPlates(const Surface& surface, const glm::vec3& centre)
 {
     for (const PlateSpec& plate : builtinCatalog().plates()) {
+        if (!plate.straight()) {
+            continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+        }
         CAPTURE(plate.id);
         const PlannedPlate planned{plate.id, centre, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, true};
         const PlateGeometry geometry = test::buildAndCheck(surface, planned);

@@ -222,7 +222,10 @@ Tally placeAtRandom(const PropertyBone& bone, int count, std::uint32_t seed)
 {
     Random random(seed);
     SiteSampler sampler(*bone.surface);
-    const std::vector<PlateSpec>& plates = builtinCatalog().plates();
+    // Straight plates only: a shaped plate is laid arm by arm (issue 22), which its builder's tests cover.
+    std::vector<PlateSpec> plates;
+    std::copy_if(builtinCatalog().plates().begin(), builtinCatalog().plates().end(),
+                 std::back_inserter(plates), [](const PlateSpec& plate) { return plate.straight(); });
     Tally tally;
     for (int k = 0; k < count; ++k) {
         const Site site = sampler.next(random);

@@ -92,6 +92,9 @@ TEST_CASE("skull: at ten sites no vertex of any plate lies inside the bone by mo
     int built = 0, tried = 0;
     for (std::size_t k = 0; k < 10; ++k) {
         for (const PlateSpec& plate : test::builtinCatalog().plates()) {
+            if (!plate.straight()) {
+                continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+            }
             ++tried;
             const glm::vec3 direction = directionFromAngle(all[k].normal, 40.0f * float(tried));
             const PlateGeometry geometry =
@@ -154,6 +157,9 @@ TEST_CASE("skull with a 3 mm fracture gap: every plate centred on the gap spans 
         const glm::vec3 parity = glm::normalize(glm::cross(direction, glm::vec3(0.0123f, 0.0456f, 1.0f)));
         for (const BaselineMethod method : {BaselineMethod::Walk, BaselineMethod::Cascade}) {
             for (const PlateSpec& plate : test::builtinCatalog().plates()) {
+                if (!plate.straight()) {
+                    continue; // a shaped plate is laid arm by arm (issue 22): its builder's tests
+                }
                 CAPTURE(std::string(methodName(method)));
                 CAPTURE(plate.id);
                 CAPTURE(site.point.x);

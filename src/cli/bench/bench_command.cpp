@@ -105,6 +105,9 @@ PlateBenchFacts benchPlates(const Surface& surface, const Catalog& catalog,
             regionTriangles.push_back(static_cast<double>(result.regionTriangles));
         }
         for (const PlateSpec& plate : catalog.plates()) {
+            if (!plate.straight()) {
+                continue; // the implant rows time the chain of a straight plate; shaped ones: issue 22
+            }
             // The plate's own baseline, as the pipeline traces it (spans, centreline).
             PlannedPlate planned;
             planned.id = plate.id;

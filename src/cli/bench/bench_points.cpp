@@ -2,6 +2,7 @@
 #include "cli/bench/detail/bench_points.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/plate/plate_path.h"
@@ -10,9 +11,12 @@ namespace platefit {
 
 const PlateSpec& longestPlate(const Catalog& catalog)
 {
+    // Straight plates first: the baseline rows trace one straight path, and a
+    // shaped plate is laid arm by arm (issue 22).
     return *std::max_element(
-        catalog.plates().begin(), catalog.plates().end(),
-        [](const PlateSpec& a, const PlateSpec& b) { return a.overallLength() < b.overallLength(); });
+        catalog.plates().begin(), catalog.plates().end(), [](const PlateSpec& a, const PlateSpec& b) {
+            return std::pair(a.straight(), a.overallLength()) < std::pair(b.straight(), b.overallLength());
+        });
 }
 
 std::vector<Placement> benchPlacements(const Surface& surface, const Catalog& catalog, std::size_t maxPoints)

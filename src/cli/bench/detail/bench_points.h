@@ -16,7 +16,8 @@ namespace platefit {
 // baseline for the longest plate (angle 0) completes there. At most maxPoints.
 std::vector<Placement> benchPlacements(const Surface& surface, const Catalog& catalog, std::size_t maxPoints);
 
-// The catalog's plate with the largest overall length.
+// The catalog's straight plate with the largest overall length (a shaped one
+// only when it has no straight plate).
 const PlateSpec& longestPlate(const Catalog& catalog);
 
 } // namespace platefit

@@ -19,7 +19,8 @@ std::filesystem::path writeTemp(const std::string& name, const std::string& text
     return path;
 }
 
-// A one-plate catalog with the built-in ring dimensions; `extra` replaces the dimension fields.
+// A one-plate catalog (format 1 unless told) with the built-in ring dimensions;
+// `dimensions` replaces the dimension fields.
 std::string userCatalog(const std::string& dimensions = R"("thickness": 1.0, "ring_outer_diameter": 5.0,
       "hole_diameter": 2.1, "countersink_diameter": 3.6, "bar_width": 2.0)",
                         const std::string& version = "1")
@@ -32,11 +33,11 @@ std::string userCatalog(const std::string& dimensions = R"("thickness": 1.0, "ri
 
 } // namespace
 
-TEST_CASE("the built-in catalog holds the three plates of the design")
+TEST_CASE("the built-in catalog holds the three straight plates of the design")
 {
     Expected<Catalog> catalog = Catalog::builtin();
     REQUIRE_MESSAGE(catalog.ok(), catalog.error());
-    REQUIRE(catalog->plates().size() == 3);
+    REQUIRE(catalog->plates().size() == 10); // and seven shaped ones (catalog_layout_test)
     const struct {
         const char* article;
         int holes;
@@ -49,6 +50,10 @@ TEST_CASE("the built-in catalog holds the three plates of the design")
         CAPTURE(e.article);
         const PlateSpec* plate = catalog->find(e.article);
         REQUIRE(plate != nullptr);
+        CHECK(plate->id == e.article);
+        CHECK(plate->article == std::optional<std::string>(e.article));
+        CHECK(plate->group == "straight");
+        CHECK(plate->straight());
         CHECK(plate->holes() == e.holes);
         CHECK(plate->overallLength() == doctest::Approx(e.length));
         const std::vector<float> offsets = plate->holeOffsets();
@@ -153,6 +158,16 @@ TEST_CASE("ring OBJ text reads back as the same ring")
     CHECK(portDirection("port_+x") == glm::vec3(1, 0, 0));
     CHECK(portName({0, 0, -1}) == "port_-z");
     CHECK_FALSE(portDirection("port_x").has_value());
+    // A port off the axes (a shaped plate's bar) is named by its angle from +X toward +Z.
+    CHECK(portName(glm::normalize(glm::vec3(1, 0, 1))) == "port_45deg");
+    CHECK(portName(glm::normalize(glm::vec3(-5, 0, -3))) == "port_-149.0362deg");
+    const std::optional<glm::vec3> diagonal = portDirection("port_-149.0362deg");
+    REQUIRE(diagonal.has_value());
+    CHECK(glm::length(*diagonal - glm::normalize(glm::vec3(-5, 0, -3))) < 1e-5f);
+    for (const char* bad : {"port_deg", "port_200deg", "port_4x5deg", "port_45", "port_+45deg "}) {
+        CAPTURE(bad);
+        CHECK_FALSE(portDirection(bad).has_value());
+    }
 }
 
 TEST_CASE("broken ring OBJs are reported, not crashed on")

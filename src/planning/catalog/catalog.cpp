@@ -107,6 +107,7 @@ Expected<RingSet> builtinRings()
 struct Contents {
     ParsedCatalog parsed;
     RingSet rings;
+    std::map<std::string, std::vector<RingElement>> layoutElements; // by plate id
 };
 
 Expected<Contents> readCatalog(std::string_view json, const std::string& source)
@@ -119,12 +120,21 @@ Expected<Contents> readCatalog(std::string_view json, const std::string& source)
     if (!rings) {
         return fail(rings.error());
     }
+    std::map<std::string, std::vector<RingElement>> layoutElements;
     for (const PlateSpec& plate : parsed->plates) {
         if (Status fits = checkRingsFit(plate, *rings); !fits) {
             return fail("plate catalog '" + source + "': " + fits.error());
         }
+        // A shaped plate's elements are made from its own layout: a user's has no OBJ in rings/.
+        if (!plate.straight()) {
+            Expected<std::vector<RingElement>> elements = generateLayoutElements(plate);
+            if (!elements) {
+                return fail("plate catalog '" + source + "': " + elements.error());
+            }
+            layoutElements.emplace(plate.id, std::move(*elements));
+        }
     }
-    return Contents{std::move(*parsed), std::move(*rings)};
+    return Contents{std::move(*parsed), std::move(*rings), std::move(layoutElements)};
 }
 
 } // namespace
@@ -142,7 +152,8 @@ Expected<Catalog> Catalog::builtin()
     if (!contents) {
         return fail(contents.error());
     }
-    return Catalog(std::move(contents->parsed.plates), contents->parsed.settings, std::move(contents->rings), {});
+    return Catalog(std::move(contents->parsed.plates), contents->parsed.settings, std::move(contents->rings),
+                   std::move(contents->layoutElements));
 }
 
 Expected<Catalog> Catalog::fromFile(const std::filesystem::path& path)
@@ -156,7 +167,8 @@ Expected<Catalog> Catalog::fromFile(const std::filesystem::path& path)
     if (!contents) {
         return fail(contents.error());
     }
-    return Catalog(std::move(contents->parsed.plates), contents->parsed.settings, std::move(contents->rings), {});
+    return Catalog(std::move(contents->parsed.plates), contents->parsed.settings, std::move(contents->rings),
+                   std::move(contents->layoutElements));
 }
 
 const PlateSpec* Catalog::find(const std::string& name) const
@@ -185,8 +197,11 @@ const PlateSpec* Catalog::mirrorOf(const PlateSpec& plate) const
 
 const std::vector<RingElement>* Catalog::layoutElements(const PlateSpec& plate) const
 {
+    // By id, and only for this catalog's plate of that id (another catalog's may differ).
     const auto found = m_layoutElements.find(plate.id);
-    return found == m_layoutElements.end() ? nullptr : &found->second;
+    const PlateSpec* own = find(plate.id);
+    return found == m_layoutElements.end() || !own || !(own->layout == plate.layout) ? nullptr
+                                                                                     : &found->second;
 }
 
 } // namespace platefit

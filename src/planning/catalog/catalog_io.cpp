@@ -1,15 +1,15 @@
-// Reading plates.json and ring element OBJs, and writing the OBJ text the ring
-// generator commits to rings/.
+// Reading plates.json: the catalog-wide settings (catalog_settings.cpp) and
+// its plates, straight (pitches) or shaped (a layout, catalog_layout.cpp),
+// each field range-checked with a message naming the file, the plate and the field.
 #include "planning/catalog/detail/catalog_io.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <cstdint>
 
 #include <nlohmann/json.hpp>
 
-#include "mesh/mesh_io.h"
-
+#include "planning/catalog/detail/catalog_layout.h"
 #include "planning/catalog/detail/catalog_settings.h"
 
 namespace platefit {
@@ -17,6 +17,9 @@ namespace platefit {
 namespace {
 
 using nlohmann::json;
+
+constexpr const char* kGroups[] = {"straight", "L", "T/Y/X", "curved"};
+constexpr std::size_t kMaxIdLength = 40;
 
 // Reads one positive number of a plate; `where` is "plates.json: plate 2 ('M-4320')".
 Expected<float> positiveField(const json& plate, const char* key, const std::string& where)
@@ -31,23 +34,137 @@ Expected<float> positiveField(const json& plate, const char* key, const std::str
     return value.get<float>();
 }
 
-Expected<PlateSpec> parsePlate(const json& plate, const std::vector<PlateSystem>& systems,
+// An id names files (export --separate writes plates_1_<id>.stl) and is typed
+// after --plate: letters, digits, space, '-', '_', '.', '+', not starting
+// with a space, '-' or '.'.
+bool validId(const std::string& id)
+{
+    const auto allowed = [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == ' ' ||
+               c == '-' || c == '_' || c == '.' || c == '+';
+    };
+    return !id.empty() && id.size() <= kMaxIdLength && std::all_of(id.begin(), id.end(), allowed) &&
+           id.front() != ' ' && id.front() != '-' && id.front() != '.' && id.back() != ' ';
+}
+
+// The plate's id (its article when it gives none) and its article: a
+// vendor's number, or (format 2) null until there is one.
+Status readNames(const json& plate, int version, const std::string& where, PlateSpec& spec)
+{
+    if (!plate.contains("article")) {
+        return fail(where + ": missing field 'article' (the vendor's number" +
+                    std::string(version >= 2 ? ", or null when there is none yet)" : ")"));
+    }
+    const json& article = plate["article"];
+    if (article.is_string() && !article.get<std::string>().empty()) {
+        spec.article = article.get<std::string>();
+    } else if (!(article.is_null() && version >= 2)) {
+        return fail(where + ": field 'article' must be a non-empty string" +
+                    std::string(version >= 2 ? " or null" : ""));
+    }
+    if (plate.contains("id")) {
+        if (!plate["id"].is_string() || plate["id"].get<std::string>().empty()) {
+            return fail(where + ": field 'id' must be a non-empty string");
+        }
+        spec.id = plate["id"].get<std::string>();
+    } else if (spec.article) {
+        spec.id = *spec.article;
+    } else {
+        return fail(where + ": a plate whose article is null needs an 'id'");
+    }
+    if (!validId(spec.id)) {
+        return fail(where + ": the id '" + spec.id +
+                    "' must be letters, digits, spaces, '-', '_', '.' or '+' " + "(at most " +
+                    std::to_string(kMaxIdLength) +
+                    ", not starting with a space, '-' or '.'): it names files and is typed after --plate");
+    }
+    return Done{};
+}
+
+Status readGroup(const json& plate, bool straight, const std::string& named, PlateSpec& spec)
+{
+    if (!plate.contains("group")) {
+        if (!straight) {
+            return fail(named +
+                        ": a shaped plate (holes, bars) needs a 'group': \"L\", \"T/Y/X\" or \"curved\"");
+        }
+        spec.group = "straight";
+        return Done{};
+    }
+    const json& group = plate["group"];
+    const auto known = [&](const char* name) {
+        return group.is_string() && group.get<std::string>() == name;
+    };
+    if (std::none_of(std::begin(kGroups), std::end(kGroups), known)) {
+        return fail(named + ": field 'group' must be \"straight\", \"L\", \"T/Y/X\" or \"curved\"");
+    }
+    spec.group = group.get<std::string>();
+    if (straight != (spec.group == "straight")) {
+        return fail(named +
+                    (straight ? ": a plate with 'pitches' is in group \"straight\", not \""
+                              : ": a shaped plate (holes, bars) is not in group \"") +
+                    spec.group + "\"");
+    }
+    return Done{};
+}
+
+Status readPitches(const json& plate, const std::string& named, PlateSpec& spec)
+{
+    const json& pitches = plate["pitches"];
+    if (!pitches.is_array() || pitches.empty() || pitches.size() >= std::size_t(kMaxLayoutHoles)) {
+        return fail(named + ": field 'pitches' must be a list of 1 to " +
+                    std::to_string(kMaxLayoutHoles - 1) + " numbers");
+    }
+    double length = 0.0;
+    for (const json& pitch : pitches) {
+        if (!pitch.is_number() || !(pitch.get<double>() > spec.ringOuterDiameter) ||
+            !(pitch.get<double>() <= 2.0 * kLayoutCoordinateMm.max)) {
+            return fail(named +
+                        ": every pitch must be a number larger than the ring outer diameter (and at most " +
+                        std::to_string(int(2.0 * kLayoutCoordinateMm.max)) + " mm)");
+        }
+        length += pitch.get<double>();
+        spec.pitches.push_back(pitch.get<float>());
+    }
+    if (length > 2.0 * kLayoutCoordinateMm.max) {
+        return fail(named + ": its pitches add up to more than " +
+                    std::to_string(int(2.0 * kLayoutCoordinateMm.max)) + " mm");
+    }
+    spec.layout = straightLayout(spec.pitches);
+    return Done{};
+}
+
+Expected<PlateSpec> parsePlate(const json& plate, int version, const std::vector<PlateSystem>& systems,
                                const std::string& where)
 {
     if (!plate.is_object()) {
         return fail(where + ": must be an object");
     }
     PlateSpec spec;
-    for (const char* key : {"article", "description"}) {
-        if (!plate.contains(key) || !plate[key].is_string() || plate[key].get<std::string>().empty()) {
-            return fail(where + ": field '" + key + "' must be a non-empty string");
-        }
+    if (Status names = readNames(plate, version, where, spec); !names) {
+        return fail(names.error());
     }
-    spec.id = plate["article"].get<std::string>();
-    spec.description = plate["description"].get<std::string>();
     const std::string named = where + " ('" + spec.id + "')";
-    if (!plate.contains("pitches") || !plate["pitches"].is_array() || plate["pitches"].empty()) {
-        return fail(named + ": field 'pitches' must be a non-empty list of numbers");
+    if (!plate.contains("description") || !plate["description"].is_string() ||
+        plate["description"].get<std::string>().empty()) {
+        return fail(named + ": field 'description' must be a non-empty string");
+    }
+    spec.description = plate["description"].get<std::string>();
+    const bool straight = plate.contains("pitches");
+    const bool shaped = plate.contains("holes") || plate.contains("nodes") || plate.contains("bars");
+    if (straight && shaped) {
+        return fail(named + ": has 'pitches' and a layout ('holes', 'nodes', 'bars'); a plate is straight "
+                            "(pitches) or shaped (holes, nodes, bars)");
+    }
+    if (!straight && !shaped) {
+        return fail(named + ": needs 'pitches' (a straight plate) or 'holes' and 'bars' (a shaped plate)");
+    }
+    if (shaped && version < 2) {
+        return fail(named + ": a layout (holes, nodes, bars) needs format_version 2; version 1 lists "
+                            "straight plates (pitches) only");
+    }
+    if (Status group = readGroup(plate, straight, named, spec); !group) {
+        return fail(group.error());
     }
     struct Dimension {
         const char* key;
@@ -65,18 +182,21 @@ Expected<PlateSpec> parsePlate(const json& plate, const std::vector<PlateSystem>
         }
         *dimension.target = *value;
     }
-    for (const json& pitch : plate["pitches"]) {
-        if (!pitch.is_number() || !(pitch.get<double>() > spec.ringOuterDiameter)) {
-            return fail(named + ": every pitch must be a number larger than the ring outer diameter");
-        }
-        spec.pitches.push_back(pitch.get<float>());
-    }
-    spec.layout = straightLayout(spec.pitches);
-    spec.article = spec.id;
     if (!(spec.holeDiameter < spec.countersinkDiameter && spec.countersinkDiameter < spec.ringOuterDiameter &&
           spec.barWidth < spec.ringOuterDiameter)) {
         return fail(named +
                     ": needs hole < countersink < ring outer diameter and bar width < ring outer diameter");
+    }
+    if (straight) {
+        if (Status pitches = readPitches(plate, named, spec); !pitches) {
+            return fail(pitches.error());
+        }
+    } else {
+        Expected<PlateLayout> layout = parseLayout(plate, spec.ringOuterDiameter, spec.barWidth, named);
+        if (!layout) {
+            return fail(layout.error());
+        }
+        spec.layout = std::move(*layout);
     }
     Expected<PlateSystem> system = systemOfPlate(plate, systems, named);
     if (!system) {
@@ -84,6 +204,31 @@ Expected<PlateSpec> parsePlate(const json& plate, const std::vector<PlateSystem>
     }
     spec.system = std::move(*system);
     return spec;
+}
+
+// Every name --plate and plans go by (ids, and articles that are not null)
+// names one plate.
+Status checkNamesUnique(const std::vector<PlateSpec>& plates, const std::string& where)
+{
+    const auto number = [](std::size_t i) { return "plate " + std::to_string(i + 1); };
+    for (std::size_t j = 0; j < plates.size(); ++j) {
+        for (std::size_t i = 0; i < j; ++i) {
+            const PlateSpec &a = plates[i], &b = plates[j];
+            const std::string both = " (" + number(i) + " and " + number(j) + ")";
+            if (a.id == b.id) {
+                return fail(where + ": id '" + b.id + "' is listed twice" + both);
+            }
+            if (a.article && a.article == b.article) {
+                return fail(where + ": article '" + *b.article + "' is listed twice" + both);
+            }
+            if (b.article == a.id || a.article == b.id) {
+                const std::string name = b.article == a.id ? a.id : b.id;
+                return fail(where + ": '" + name + "' is one plate's id and another's article" + both +
+                            "; --plate and plans name a plate by either");
+            }
+        }
+    }
+    return Done{};
 }
 
 } // namespace
@@ -104,10 +249,17 @@ Expected<ParsedCatalog> parseCatalog(std::string_view text, const std::string& s
     if (!document.contains("format_version") || !document["format_version"].is_number_integer()) {
         return fail(where + ": missing field 'format_version'");
     }
-    if (document["format_version"].get<int>() != plateCatalogFormatVersion) {
-        return fail(where + ": format_version " + document["format_version"].dump() +
-                    " is not supported (expected " + std::to_string(plateCatalogFormatVersion) + ")");
+    const json& format = document["format_version"];
+    const bool known = format.is_number_unsigned()
+                           ? format.get<std::uint64_t>() <= std::uint64_t(plateCatalogFormatVersion)
+                           : format.get<std::int64_t>() >= 1 &&
+                                 format.get<std::int64_t>() <= std::int64_t(plateCatalogFormatVersion);
+    if (!known || format.get<std::int64_t>() < oldestPlateCatalogFormatVersion) {
+        return fail(where + ": format_version " + format.dump() + " is not supported (this platefit reads " +
+                    std::to_string(oldestPlateCatalogFormatVersion) + " to " +
+                    std::to_string(plateCatalogFormatVersion) + ")");
     }
+    const int version = int(format.get<std::int64_t>());
     if (!document.contains("plates") || !document["plates"].is_array() || document["plates"].empty()) {
         return fail(where + ": field 'plates' must be a non-empty list");
     }
@@ -122,16 +274,14 @@ Expected<ParsedCatalog> parseCatalog(std::string_view text, const std::string& s
     std::vector<PlateSpec> plates;
     for (std::size_t i = 0; i < document["plates"].size(); ++i) {
         Expected<PlateSpec> plate =
-            parsePlate(document["plates"][i], *systems, where + ": plate " + std::to_string(i + 1));
+            parsePlate(document["plates"][i], version, *systems, where + ": plate " + std::to_string(i + 1));
         if (!plate) {
             return fail(plate.error());
         }
-        for (const PlateSpec& earlier : plates) {
-            if (earlier.id == plate->id) {
-                return fail(where + ": article '" + plate->id + "' is listed twice");
-            }
-        }
         plates.push_back(std::move(*plate));
+    }
+    if (Status unique = checkNamesUnique(plates, where); !unique) {
+        return fail(unique.error());
     }
     return ParsedCatalog{std::move(plates), *settings};
 }
@@ -143,83 +293,6 @@ Expected<std::vector<PlateSpec>> parsePlates(std::string_view text, const std::s
         return fail(parsed.error());
     }
     return std::move(parsed->plates);
-}
-
-std::string portName(const glm::vec3& axis)
-{
-    const int k = std::abs(axis.x) > 0.5f ? 0 : std::abs(axis.y) > 0.5f ? 1 : 2;
-    return std::string("port_") + (axis[k] < 0.0f ? '-' : '+') + "xyz"[k];
-}
-
-std::optional<glm::vec3> portDirection(const std::string& name)
-{
-    const std::string prefix = "port_";
-    if (name.size() != prefix.size() + 2 || name.compare(0, prefix.size(), prefix) != 0) {
-        return std::nullopt;
-    }
-    const char sign = name[prefix.size()];
-    const std::string axes = "xyz";
-    const std::size_t k = axes.find(name[prefix.size() + 1]);
-    if ((sign != '+' && sign != '-') || k == std::string::npos) {
-        return std::nullopt;
-    }
-    glm::vec3 direction(0.0f);
-    direction[static_cast<int>(k)] = sign == '+' ? 1.0f : -1.0f;
-    return direction;
-}
-
-Expected<RingElement> parseRingObj(std::string_view text, const std::string& source)
-{
-    const std::string where = "ring element '" + source + "'";
-    if (text.empty()) {
-        return fail(where + ": missing or empty");
-    }
-    auto content = parseObj(text, where + ": ");
-    if (!content) {
-        return Error{content.error()};
-    }
-    RingElement ring;
-    ring.mesh = std::move(content->mesh);
-    for (const ObjPolyline& line : content->polylines) {
-        const std::optional<glm::vec3> direction = portDirection(line.name);
-        if (!direction || line.lines != 1 || line.vertices.size() != 4) {
-            return fail(where + ": '" + line.name + "' must be one port_<sign><axis> loop of four vertices");
-        }
-        RingPort port{line.name, *direction, {}};
-        std::copy(line.vertices.begin(), line.vertices.end(), port.loop.begin());
-        ring.ports.push_back(std::move(port));
-    }
-    if (ring.mesh.triangles.empty() || ring.ports.empty()) {
-        return fail(where + ": needs faces and at least one port");
-    }
-    return ring;
-}
-
-std::string ringObjText(const RingElement& ring, const std::string& comment)
-{
-    std::string text = "# " + comment + "\n";
-    char line[128];
-    // Rounding first and adding +0 turns a tiny negative into 0, never "-0.000000",
-    // so equal geometry always prints the same.
-    auto fixed = [](float v) { return std::round(static_cast<double>(v) * 1e6) / 1e6 + 0.0; };
-    for (const glm::vec3& p : ring.mesh.positions) {
-        std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", fixed(p.x), fixed(p.y), fixed(p.z));
-        text += line;
-    }
-    text += "o ring\ng ring\n";
-    for (const glm::uvec3& t : ring.mesh.triangles) {
-        std::snprintf(line, sizeof line, "f %u %u %u\n", t.x + 1, t.y + 1, t.z + 1);
-        text += line;
-    }
-    for (const RingPort& port : ring.ports) {
-        // The OBJ reader (tinyobjloader) drops a group holding only lines when the next `g` starts,
-        // but keeps it at an `o`: each port is its own object and group.
-        text += "o " + port.name + "\ng " + port.name + "\n";
-        std::snprintf(line, sizeof line, "l %u %u %u %u\n", port.loop[0] + 1, port.loop[1] + 1,
-                      port.loop[2] + 1, port.loop[3] + 1);
-        text += line;
-    }
-    return text;
 }
 
 } // namespace platefit

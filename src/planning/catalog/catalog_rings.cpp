@@ -1,16 +1,15 @@
-// Ring element geometry: a rim of the ring's outer diameter with a rectangular
-// tab per port, a cylindrical screw hole and a conical countersink, all as one
-// shell that is open only at the ports' end faces.
+// Element geometry: a rim of the ring's outer diameter with a rectangular tab
+// per port and, for a ring, a cylindrical screw hole and a conical
+// countersink (a node is closed on top and bottom instead), all as one shell
+// that is open only at the ports' end faces.
 #include "planning/catalog/catalog_rings.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include <glm/gtc/constants.hpp>
 
-#include "planning/catalog/detail/catalog_embedded.h"
 #include "planning/catalog/detail/catalog_io.h"
 
 namespace platefit {
@@ -87,11 +86,124 @@ Expected<RingDimensions> sharedRingDimensions(const std::vector<PlateSpec>& plat
     const RingDimensions shared = ringDimensions(plates.front());
     for (const PlateSpec& plate : plates) {
         if (!(ringDimensions(plate) == shared)) {
-            return fail("plate '" + plate.id + "' has other ring dimensions than '" +
-                        plates.front().id + "'; one ring set serves the whole catalog");
+            return fail("plate '" + plate.id + "' has other ring dimensions than '" + plates.front().id +
+                        "'; one ring set serves the whole catalog");
         }
     }
     return shared;
+}
+
+namespace {
+
+// The rim of an element: its points around +Y, sorted by angle, each a vertex
+// at the bottom and one at the top.
+struct Rim {
+    std::vector<RimPoint> points;
+    std::uint32_t bottom = 0; // the first bottom vertex; the top ones follow the bottom ones
+    std::uint32_t top = 0;
+};
+
+float junctionAngleOf(const RingDimensions& dims)
+{
+    return std::asin(0.5f * dims.barWidth / (0.5f * dims.outerDiameter));
+}
+
+// Adds the rim's vertices (bottom, then top) to `ring`.
+Expected<Rim> addRim(const RingDimensions& dims, const std::vector<glm::vec3>& portAxes, RingElement& ring)
+{
+    const float radius = 0.5f * dims.outerDiameter;
+    const float halfWidth = 0.5f * dims.barWidth;
+    const float step = twoPi / segments;
+    // The tab's side meets the rim at junctionAngle; its end corners sit at cornerAngle.
+    const float junctionAngle = junctionAngleOf(dims);
+    const float cornerAngle = std::atan2(halfWidth, radius);
+    const float keepClear = 0.5f * minPortAngle(dims); // no sliver next to a junction
+
+    Rim rim;
+    std::vector<float> portAngles;
+    for (std::size_t k = 0; k < portAxes.size(); ++k) {
+        const glm::vec3 axis = portAxes[k];
+        if (std::abs(axis.y) > 1e-6f || std::abs(glm::length(axis) - 1.0f) > 1e-6f) {
+            return fail("a ring port must be a unit axis in the XZ plane");
+        }
+        const float alpha = wrapAngle(std::atan2(axis.z, axis.x));
+        for (std::size_t other = 0; other < k; ++other) {
+            if (portAngleBetween(axis, portAxes[other]) < 2.0f * keepClear) {
+                return fail("ring ports are too close together for the bar width");
+            }
+        }
+        portAngles.push_back(alpha);
+        const glm::vec2 d(axis.x, axis.z);
+        const glm::vec2 lateral(-d.y, d.x);
+        const float rimReach = std::sqrt(radius * radius - halfWidth * halfWidth);
+        const int port = static_cast<int>(k);
+        rim.points.push_back({wrapAngle(alpha - junctionAngle), rimReach * d - halfWidth * lateral, -1});
+        rim.points.push_back({wrapAngle(alpha - cornerAngle), radius * d - halfWidth * lateral, port});
+        rim.points.push_back({wrapAngle(alpha + cornerAngle), radius * d + halfWidth * lateral, -1});
+        rim.points.push_back({wrapAngle(alpha + junctionAngle), rimReach * d + halfWidth * lateral, -1});
+    }
+    for (int k = 0; k < segments; ++k) {
+        const float phi = step * static_cast<float>(k);
+        const bool underTab = std::any_of(portAngles.begin(), portAngles.end(), [&](float alpha) {
+            return angularDistance(phi, alpha) < keepClear;
+        });
+        if (!underTab) {
+            rim.points.push_back({phi, radius * glm::vec2(std::cos(phi), std::sin(phi)), -1});
+        }
+    }
+    std::sort(rim.points.begin(), rim.points.end(),
+              [](const RimPoint& a, const RimPoint& b) { return a.angle < b.angle; });
+
+    const auto m = static_cast<std::uint32_t>(rim.points.size());
+    rim.bottom = static_cast<std::uint32_t>(ring.mesh.positions.size());
+    rim.top = rim.bottom + m;
+    for (float y : {0.0f, dims.thickness}) {
+        for (const RimPoint& point : rim.points) {
+            ring.mesh.positions.push_back(at(point.xz, y));
+        }
+    }
+    return rim;
+}
+
+// The rim's side wall, open at each port's end face, and the ports.
+void addRimWall(const Rim& rim, const std::vector<glm::vec3>& portAxes, RingElement& ring)
+{
+    const auto m = static_cast<std::uint32_t>(rim.points.size());
+    ring.ports.resize(portAxes.size());
+    for (std::uint32_t i = 0; i < m; ++i) {
+        const std::uint32_t next = (i + 1) % m;
+        if (rim.points[i].opensPort >= 0) {
+            const auto k = static_cast<std::size_t>(rim.points[i].opensPort);
+            ring.ports[k] = {portName(portAxes[k]),
+                             portAxes[k],
+                             {rim.bottom + i, rim.top + i, rim.top + next, rim.bottom + next}};
+            continue;
+        }
+        ring.mesh.triangles.push_back({rim.bottom + i, rim.top + i, rim.top + next});
+        ring.mesh.triangles.push_back({rim.bottom + i, rim.top + next, rim.bottom + next});
+    }
+}
+
+std::vector<float> anglesOf(const Rim& rim)
+{
+    std::vector<float> angles;
+    for (const RimPoint& point : rim.points) {
+        angles.push_back(point.angle);
+    }
+    return angles;
+}
+
+} // namespace
+
+float minPortAngle(const RingDimensions& dims)
+{
+    // A quarter of a segment on each side of a tab keeps a rim vertex off the junction.
+    return 2.0f * (junctionAngleOf(dims) + 0.25f * (twoPi / segments));
+}
+
+float portAngleBetween(const glm::vec3& a, const glm::vec3& b)
+{
+    return angularDistance(wrapAngle(std::atan2(a.z, a.x)), wrapAngle(std::atan2(b.z, b.x)));
 }
 
 Expected<RingElement> generateRing(const RingDimensions& dims, const std::vector<glm::vec3>& portAxes)
@@ -106,57 +218,16 @@ Expected<RingElement> generateRing(const RingDimensions& dims, const std::vector
         return fail("ring dimensions do not fit: need hole < countersink < outer diameter, bar width < outer "
                     "diameter and a countersink shallower than the plate");
     }
-    const float step = twoPi / segments;
-    // The tab's side meets the rim at junctionAngle; its end corners sit at cornerAngle.
-    const float junctionAngle = std::asin(halfWidth / radius);
-    const float cornerAngle = std::atan2(halfWidth, radius);
-    const float keepClear = junctionAngle + 0.25f * step; // no sliver next to a junction
-
-    std::vector<RimPoint> rim;
-    std::vector<float> portAngles;
-    for (std::size_t k = 0; k < portAxes.size(); ++k) {
-        const glm::vec3 axis = portAxes[k];
-        if (std::abs(axis.y) > 1e-6f || std::abs(glm::length(axis) - 1.0f) > 1e-6f) {
-            return fail("a ring port must be a unit axis in the XZ plane");
-        }
-        const float alpha = wrapAngle(std::atan2(axis.z, axis.x));
-        for (float other : portAngles) {
-            if (angularDistance(alpha, other) < 2.0f * keepClear) {
-                return fail("ring ports are too close together for the bar width");
-            }
-        }
-        portAngles.push_back(alpha);
-        const glm::vec2 d(axis.x, axis.z);
-        const glm::vec2 lateral(-d.y, d.x);
-        const float rimReach = std::sqrt(radius * radius - halfWidth * halfWidth);
-        const int port = static_cast<int>(k);
-        rim.push_back({wrapAngle(alpha - junctionAngle), rimReach * d - halfWidth * lateral, -1});
-        rim.push_back({wrapAngle(alpha - cornerAngle), radius * d - halfWidth * lateral, port});
-        rim.push_back({wrapAngle(alpha + cornerAngle), radius * d + halfWidth * lateral, -1});
-        rim.push_back({wrapAngle(alpha + junctionAngle), rimReach * d + halfWidth * lateral, -1});
-    }
-    for (int k = 0; k < segments; ++k) {
-        const float phi = step * static_cast<float>(k);
-        const bool underTab = std::any_of(portAngles.begin(), portAngles.end(), [&](float alpha) {
-            return angularDistance(phi, alpha) < keepClear;
-        });
-        if (!underTab) {
-            rim.push_back({phi, radius * glm::vec2(std::cos(phi), std::sin(phi)), -1});
-        }
-    }
-    std::sort(rim.begin(), rim.end(), [](const RimPoint& a, const RimPoint& b) { return a.angle < b.angle; });
-
     RingElement ring;
-    TriMesh& mesh = ring.mesh;
-    const auto m = static_cast<std::uint32_t>(rim.size());
-    const auto n = static_cast<std::uint32_t>(segments);
-    const std::uint32_t rimBottom = 0, rimTop = m, holeBottom = 2 * m, holeTop = 2 * m + n,
-                        sinkTop = 2 * m + 2 * n;
-    for (float y : {0.0f, dims.thickness}) {
-        for (const RimPoint& point : rim) {
-            mesh.positions.push_back(at(point.xz, y));
-        }
+    const Expected<Rim> rim = addRim(dims, portAxes, ring);
+    if (!rim) {
+        return fail(rim.error());
     }
+    TriMesh& mesh = ring.mesh;
+    const float step = twoPi / segments;
+    const auto n = static_cast<std::uint32_t>(segments);
+    const std::uint32_t holeBottom = static_cast<std::uint32_t>(mesh.positions.size()),
+                        holeTop = holeBottom + n, sinkTop = holeBottom + 2 * n;
     const struct {
         float radius, y;
     } circles[] = {
@@ -167,26 +238,10 @@ Expected<RingElement> generateRing(const RingDimensions& dims, const std::vector
             mesh.positions.push_back(at(circle.radius * glm::vec2(std::cos(phi), std::sin(phi)), circle.y));
         }
     }
-
-    std::vector<float> rimAngles;
-    for (const RimPoint& point : rim) {
-        rimAngles.push_back(point.angle);
-    }
-    zipBand(mesh.triangles, rimAngles, rimBottom, holeBottom, false);
-    zipBand(mesh.triangles, rimAngles, rimTop, sinkTop, true);
-    ring.ports.resize(portAxes.size());
-    for (std::uint32_t i = 0; i < m; ++i) {
-        const std::uint32_t next = (i + 1) % m;
-        if (rim[i].opensPort >= 0) {
-            const auto k = static_cast<std::size_t>(rim[i].opensPort);
-            ring.ports[k] = {portName(portAxes[k]),
-                             portAxes[k],
-                             {rimBottom + i, rimTop + i, rimTop + next, rimBottom + next}};
-            continue;
-        }
-        mesh.triangles.push_back({rimBottom + i, rimTop + i, rimTop + next});
-        mesh.triangles.push_back({rimBottom + i, rimTop + next, rimBottom + next});
-    }
+    const std::vector<float> rimAngles = anglesOf(*rim);
+    zipBand(mesh.triangles, rimAngles, rim->bottom, holeBottom, false);
+    zipBand(mesh.triangles, rimAngles, rim->top, sinkTop, true);
+    addRimWall(*rim, portAxes, ring);
     // The hole's cylinder, then the countersink cone, both facing the screw axis.
     for (const auto& [lower, upper] : {std::pair{holeBottom, holeTop}, std::pair{holeTop, sinkTop}}) {
         for (std::uint32_t j = 0; j < n; ++j) {
@@ -198,44 +253,30 @@ Expected<RingElement> generateRing(const RingDimensions& dims, const std::vector
     return ring;
 }
 
-Expected<std::vector<RingFile>> generateRingFiles(const RingDimensions& dims)
+Expected<RingElement> generateNode(const RingDimensions& dims, const std::vector<glm::vec3>& portAxes)
 {
-    const glm::vec3 minusZ(0, 0, -1), plusZ(0, 0, 1), plusX(1, 0, 0);
-    const struct {
-        const char* kind;
-        std::vector<glm::vec3> ports;
-    } kinds[] = {{"end", {minusZ}}, {"middle", {minusZ, plusZ}}, {"angle", {minusZ, plusX}}};
-    char header[400];
-    std::vector<RingFile> files;
-    for (const auto& kind : kinds) {
-        Expected<RingElement> ring = generateRing(dims, kind.ports);
-        if (!ring) {
-            return fail(ring.error());
-        }
-        std::snprintf(
-            header, sizeof header,
-            "platefit ring element '%s', written by platefit_ring_generator from "
-            "rings/plates.json: do not edit.\n# mm; centre at the origin, bottom y = 0, top y = %.3f, "
-            "normal +y; outer diameter %.3f, hole %.3f, countersink %.3f, bar width %.3f",
-            kind.kind, dims.thickness, dims.outerDiameter, dims.holeDiameter, dims.countersinkDiameter,
-            dims.barWidth);
-        files.push_back({std::string("ring_") + kind.kind + ".obj", ringObjText(*ring, header)});
+    if (!(0.5f * dims.barWidth < 0.5f * dims.outerDiameter && dims.thickness > 0.0f)) {
+        return fail("node dimensions do not fit: need bar width < outer diameter and a positive thickness");
     }
-    return files;
-}
-
-Expected<std::vector<RingFile>> generateBuiltinRingFiles()
-{
-    Expected<std::vector<PlateSpec>> plates =
-        parsePlates(embedded::rings("plates.json"), "built-in plates.json");
-    if (!plates) {
-        return fail(plates.error());
+    RingElement node;
+    const Expected<Rim> rim = addRim(dims, portAxes, node);
+    if (!rim) {
+        return fail(rim.error());
     }
-    Expected<RingDimensions> dimensions = sharedRingDimensions(*plates);
-    if (!dimensions) {
-        return fail(dimensions.error());
+    // Bottom and top closed by a fan from the centre: no screw goes through a node.
+    TriMesh& mesh = node.mesh;
+    const std::uint32_t centreBottom = static_cast<std::uint32_t>(mesh.positions.size());
+    const std::uint32_t centreTop = centreBottom + 1;
+    mesh.positions.push_back({0.0f, 0.0f, 0.0f});
+    mesh.positions.push_back({0.0f, dims.thickness, 0.0f});
+    const auto m = static_cast<std::uint32_t>(rim->points.size());
+    for (std::uint32_t i = 0; i < m; ++i) {
+        const std::uint32_t next = (i + 1) % m;
+        mesh.triangles.push_back({rim->bottom + i, rim->bottom + next, centreBottom});
+        mesh.triangles.push_back({rim->top + i, centreTop, rim->top + next});
     }
-    return generateRingFiles(*dimensions);
+    addRimWall(*rim, portAxes, node);
+    return node;
 }
 
 Status checkRingsFit(const PlateSpec& plate, const RingSet& rings)

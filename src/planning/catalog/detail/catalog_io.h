@@ -11,7 +11,10 @@
 
 namespace platefit {
 
-inline constexpr int plateCatalogFormatVersion = 1;
+// 2: plates get an id, a group and either pitches or a layout; 1 (pitches
+// only, each plate named by its article) still reads.
+inline constexpr int plateCatalogFormatVersion = 2;
+inline constexpr int oldestPlateCatalogFormatVersion = 1;
 
 struct ParsedCatalog {
     std::vector<PlateSpec> plates;
@@ -23,9 +26,12 @@ Expected<ParsedCatalog> parseCatalog(std::string_view json, const std::string& s
 // The same, its plates only.
 Expected<std::vector<PlateSpec>> parsePlates(std::string_view json, const std::string& source);
 
-// "port_-z" for the local axis -Z; ports run along the axes of the ring's frame.
+// "port_-z" for the local axis -Z. A port off the axes (a bar of a shaped
+// plate) is named by its angle about +Y from +X toward +Z, degrees in
+// [-180, 180] to 4 decimals: "port_45deg", "port_-120.9638deg".
 std::string portName(const glm::vec3& axis);
-// The axis a port name stands for; empty for a name that is not "port_" + sign + axis.
+// The axis a port name stands for; empty for a name that is neither
+// "port_" + sign + axis nor "port_" + angle + "deg".
 std::optional<glm::vec3> portDirection(const std::string& name);
 
 // Reads a ring element from OBJ text; `source` names it in messages.

@@ -104,7 +104,7 @@ TEST_CASE("place --center-on-gap slides the plate onto a slot, its plan keeps it
         return std::string(std::istreambuf_iterator<char>(in), {});
     }();
     CHECK(contains(planText, "\"shift_mm\""));
-    CHECK(contains(planText, "\"version\": 2")); // the current format (fracture lines)
+    CHECK(contains(planText, "\"version\": 3")); // the current format (plates by id, offsets)
     const auto loaded = loadPlan(plan);
     REQUIRE(loaded.ok());
     REQUIRE(loaded->plates.size() == 1);

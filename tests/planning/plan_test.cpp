@@ -121,8 +121,12 @@ TEST_CASE("a plan survives saving and loading, with the surface beside it writte
     // The slid plate's shift as typed; the other plate has none to write.
     CHECK(readText(path).find(R"("shift_mm": -4.7)") != std::string::npos);
     CHECK(readText(path).find("shift_mm") == readText(path).rfind("shift_mm"));
-    // shift_mm is optional: it needs no format of its own (2 is the fracture lines').
-    CHECK(readText(path).find(R"("version": 2)") != std::string::npos);
+    // shift_mm is optional: it needs no format of its own (3 is the plates' ids and offsets).
+    CHECK(readText(path).find(R"("version": 3)") != std::string::npos);
+    // A plate is written by its catalog name under "plate"; no offset to write for either.
+    CHECK(readText(path).find(R"("plate": "M-4322")") != std::string::npos);
+    CHECK(readText(path).find("\"article\"") == std::string::npos);
+    CHECK(readText(path).find("offset_mm") == std::string::npos);
     REQUIRE(loaded->plates.size() == 2);
     for (std::size_t i = 0; i < 2; ++i) {
         const PlannedPlate& a = plan.plates[i];
@@ -222,7 +226,7 @@ TEST_CASE("fracture lines and the line each plate crosses survive saving and loa
     const auto path = folder / "plan.json";
     REQUIRE(savePlan(plan, path).ok());
     const nlohmann::json written = nlohmann::json::parse(readText(path));
-    CHECK(written["version"] == 2);
+    CHECK(written["version"] == 3);
     CHECK(written["fractures"][0]["points"][1] == nlohmann::json::array({1.0, 0.0, 3.125}));
     CHECK(written["plates"][0]["across"] == 1);
     CHECK_FALSE(written["plates"][1].contains("across")); // a plate across no line has no field
@@ -266,20 +270,65 @@ TEST_CASE("a version-1 plan, written before fracture lines, reads with none")
     CHECK_FALSE(plan->plates[0].across);
     CHECK_FALSE(plan->plates[1].across);
 
-    // Saved again, it is a version-2 plan with the same plates.
+    // Its "article" names the plate as "plate" does now.
+    CHECK(plan->plates[0].id == "M-4322");
+    CHECK(plan->plates[1].id == "M-4138");
+    CHECK(plan->plates[0].offsetMm == 0.0f);
+
+    // Saved again, it is a version-3 plan with the same plates.
     REQUIRE(savePlan(*plan, path).ok());
     const auto again = loadPlan(path);
     REQUIRE(again.ok());
-    CHECK(readText(path).find(R"("version": 2)") != std::string::npos);
+    CHECK(readText(path).find(R"("version": 3)") != std::string::npos);
     CHECK(again->plates[1].direction == plan->plates[1].direction);
+    CHECK(again->plates[1].id == "M-4138");
+}
+
+TEST_CASE(
+    "a plate's offset and a shaped plate's id survive saving and loading; older plans name it by article")
+{
+    const auto folder = freshFolder("version_3");
+    Plan plan = samplePlan(folder / "bone.stl");
+    plan.plates[0].offsetMm = 1.25f;
+    plan.plates[1].id = "L4-left";
+    const auto path = folder / "plan.json";
+    REQUIRE(savePlan(plan, path).ok());
+    const nlohmann::json written = nlohmann::json::parse(readText(path));
+    CHECK(written["plates"][0]["plate"] == "M-4322");
+    CHECK(written["plates"][0]["offset_mm"] == 1.25);
+    CHECK(written["plates"][1]["plate"] == "L4-left");
+    CHECK_FALSE(written["plates"][1].contains("offset_mm")); // 0 is not written
+    CHECK_FALSE(written["plates"][0].contains("article"));
+    const auto loaded = loadPlan(path);
+    REQUIRE_MESSAGE(loaded.ok(), (loaded.ok() ? "" : loaded.error()));
+    CHECK(loaded->plates[0].offsetMm == 1.25f);
+    CHECK(loaded->plates[0].id == "M-4322");
+    CHECK(loaded->plates[1].offsetMm == 0.0f);
+    CHECK(loaded->plates[1].id == "L4-left");
+
+    // An offset as typed: 0.3 is written as 0.3; the range's ends read.
+    plan.plates[0].offsetMm = 0.3f;
+    plan.plates[1].offsetMm = 2.0f;
+    REQUIRE(savePlan(plan, path).ok());
+    CHECK(readText(path).find(R"("offset_mm": 0.3)") != std::string::npos);
+    CHECK(loadPlan(path)->plates[1].offsetMm == 2.0f);
+
+    // A version-2 plan, as platefit wrote it, names its plates by "article".
+    writeText(path, fracturePlan("[]", R"(, "kept": true)"));
+    const auto legacy = loadPlan(path);
+    REQUIRE_MESSAGE(legacy.ok(), (legacy.ok() ? "" : legacy.error()));
+    REQUIRE(legacy->plates.size() == 1);
+    CHECK(legacy->plates[0].id == "M-4322");
+    CHECK(legacy->plates[0].kept);
+    CHECK(legacy->plates[0].offsetMm == 0.0f);
 }
 
 TEST_CASE("bad plan files say what is wrong and where")
 {
     CHECK(loadError("not_json.json", "{\"version\": 1,").find("not valid JSON") != std::string::npos);
     CHECK(loadError("array.json", "[1, 2]").find("must be a JSON object") != std::string::npos);
-    const std::string newer = loadError("newer.json", planText("3", goodPlate));
-    CHECK(newer.find("version 3 is newer than this platefit reads (2)") != std::string::npos);
+    const std::string newer = loadError("newer.json", planText("4", goodPlate));
+    CHECK(newer.find("version 4 is newer than this platefit reads (3)") != std::string::npos);
     CHECK(newer.find("update platefit") != std::string::npos);
     std::string manyPoints = "[0, 0, 0]";
     for (int i = 1; i <= 1000; ++i) {
@@ -305,7 +354,18 @@ TEST_CASE("bad plan files say what is wrong and where")
          "plates[1].center must be an array of 3 numbers"},
         {"number_article.json",
          planText("1", R"({"article": 4322, "center": [0, 0, 0], "direction": [1, 0, 0]})"),
-         "plates[0].id must be a string"},
+         "plates[0].article must be a string"},
+        {"number_plate.json",
+         planText("3", R"({"plate": 4322, "center": [0, 0, 0], "direction": [1, 0, 0]})"),
+         "plates[0].plate must be a string"},
+        {"no_plate.json", planText("3", R"({"center": [0, 0, 0], "direction": [1, 0, 0]})"),
+         "plates[0].plate is missing"},
+        {"big_offset.json", planText("3", "{" + plate + R"(, "offset_mm": 2.5})"),
+         "plates[0].offset_mm must be between 0 and 2 mm, not 2.5"},
+        {"negative_offset.json", planText("3", "{" + plate + R"(, "offset_mm": -1})"),
+         "plates[0].offset_mm must be between 0 and 2 mm, not -1"},
+        {"text_offset.json", planText("3", "{" + plate + R"(, "offset_mm": "x"})"),
+         "plates[0].offset_mm must be a number, not \"x\""},
         {"bad_method.json", planText("1", "{" + plate + R"(, "method": "fly"})"),
          "plates[0].method must be \"walk\" or \"cascade\""},
         {"bad_kept.json", planText("1", "{" + plate + R"(, "kept": 1})"),

@@ -1,7 +1,8 @@
 // Plans on disk: JSON with a format version, the bone surface's path (relative
 // to the plan's folder when the surface lies in or below it) and hash, and the
-// plates, and the fracture lines they cross (version 2). Reading checks every
-// field so a damaged file says what is wrong.
+// plates, and the fracture lines they cross (version 2), each plate named by
+// its catalog id and with its compression offset (version 3). Reading checks
+// every field so a damaged file says what is wrong.
 #include "planning/plan/plan.h"
 
 #include <charconv>
@@ -89,7 +90,9 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
     }
     const std::string prefix = where + ".";
     const PlannedPlate defaults;
-    const auto article = reader.get<std::string>(value, prefix, "article");
+    // "plate" since version 3; "article" before (it held the article number, which was the id).
+    const char* nameKey = value.contains("plate") || !value.contains("article") ? "plate" : "article";
+    const auto id = reader.get<std::string>(value, prefix, nameKey);
     const auto centre = reader.inRange(reader.get<glm::vec3>(value, prefix, "center"), prefix + "center",
                                        limits::kCoordinateMm);
     const auto direction = reader.get<glm::vec3>(value, prefix, "direction");
@@ -100,12 +103,14 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
     const auto kept = reader.get<bool>(value, prefix, "kept", defaults.kept);
     const auto shift = reader.inRange(reader.get<float>(value, prefix, "shift_mm", defaults.shift),
                                       prefix + "shift_mm", limits::kPlateShiftMm);
+    const auto offset = reader.inRange(reader.get<float>(value, prefix, "offset_mm", defaults.offsetMm),
+                                       prefix + "offset_mm", limits::kCompressionOffsetMm);
     // Absent markers read as nullptr: the plate has none.
     const auto markers = reader.get<const json*>(value, prefix, "markers", nullptr);
     // Absent: the plate crosses no fracture line (and every version-1 plate).
     const auto across = reader.get<int>(value, prefix, "across", -1);
     if (Status status =
-            firstProblem(article, centre, direction, method, accuracy, kept, shift, markers, across);
+            firstProblem(id, centre, direction, method, accuracy, kept, shift, offset, markers, across);
         !status) {
         return Error{status.error()};
     }
@@ -123,10 +128,11 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
         return reader.problem(prefix + "across",
                               "must be a fracture's index (0 or more), not " + std::to_string(*across));
     }
-    PlannedPlate plate{*article, *centre, *direction, {}, *parsedMethod, *accuracy, *kept, *shift};
+    PlannedPlate plate{*id, *centre, *direction, {}, *parsedMethod, *accuracy, *kept, *shift};
     if (*across >= 0) {
         plate.across = *across;
     }
+    plate.offsetMm = *offset;
     for (std::size_t i = 0; *markers && i < (*markers)->size(); ++i) {
         auto marker = readMarker(reader, (**markers)[i], prefix + "markers[" + std::to_string(i) + "]");
         if (!marker) {
@@ -279,7 +285,7 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
         for (const EditedMarker& marker : plate.markers) {
             markers.push_back({{"s", marker.s}, {"position", vec3Json(marker.position)}});
         }
-        json entry = {{"article", plate.id},
+        json entry = {{"plate", plate.id},
                       {"center", vec3Json(plate.centre)},
                       {"direction", vec3Json(plate.direction)},
                       {"markers", markers},
@@ -292,6 +298,9 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
         }
         if (plate.across) {
             entry["across"] = *plate.across;
+        }
+        if (plate.offsetMm != 0.0f) {
+            entry["offset_mm"] = typedNumber(plate.offsetMm);
         }
         plates.push_back(std::move(entry));
     }

@@ -46,7 +46,9 @@ struct PlannedFracture {
 
 struct Plan {
     // 2: fracture lines and the line each plate crosses; version-1 plans read with none.
-    static constexpr int formatVersion = 2;
+    // 3: a plate is named by "plate" (its catalog id; "article" before, still
+    // read) and may carry "offset_mm" (its compression bend).
+    static constexpr int formatVersion = 3;
     std::filesystem::path meshPath;
     std::string meshHash; // hashBoneSource of the surface's input; empty when unknown
     float meshScale = 1.0f;

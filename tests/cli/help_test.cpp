@@ -1,9 +1,8 @@
-// Help, dispatch and the catalog listing.
+// Help and dispatch (the catalog listing: plates_test).
 #include <doctest/doctest.h>
 
 #include "cli/cli.h"
 #include "cli_runner.h"
-#include "planning/catalog/catalog.h"
 
 using namespace platefit;
 using test::contains;
@@ -42,30 +41,4 @@ TEST_CASE("subcommands are told from other first arguments")
     CHECK(unknown.code == ExitUsage);
     CHECK(contains(unknown.err, "no subcommand 'plase'"));
     CHECK(runPlatefit({}).code == ExitUsage);
-}
-
-TEST_CASE("plates prints the catalog, one plate per line")
-{
-    const auto run = runPlatefit({"plates"});
-    REQUIRE(run.code == ExitOk);
-    const Catalog catalog = Catalog::builtin().value();
-    std::istringstream lines(run.out);
-    std::string line;
-    std::size_t count = 0;
-    while (std::getline(lines, line)) {
-        REQUIRE(count < catalog.plates().size());
-        const PlateSpec& plate = catalog.plates()[count++];
-        std::istringstream words(line);
-        std::string article;
-        int holes = 0;
-        std::string holesWord;
-        float length = 0.0f;
-        words >> article >> holes >> holesWord >> length;
-        CHECK(article == plate.id);
-        CHECK(holes == plate.holes());
-        CHECK(length == doctest::Approx(plate.overallLength()).epsilon(0.01));
-    }
-    CHECK(count == catalog.plates().size());
-    CHECK(contains(run.out, "M-4322"));
-    CHECK(runPlatefit({"plates", "--extra"}).code == ExitUsage);
 }

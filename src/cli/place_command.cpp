@@ -24,7 +24,7 @@ namespace platefit {
 std::string_view placeUsage()
 {
     static const std::string usage =
-        R"(usage: platefit place --mesh FILE --plate ARTICLE --center X,Y,Z [--center-on-gap] [options]
+        R"(usage: platefit place --mesh FILE --plate ID --center X,Y,Z [--center-on-gap] [options]
 
 Places one plate on the bone surface in FILE ()" +
         endingsOf(FileKind::Mesh, ", ", " or ") + R"(, mm) and builds it.
@@ -37,7 +37,11 @@ The centre is snapped to the nearest surface point.
                       x and y into platefit's LPS (+x the patient's left, +y posterior)
   --iso VALUE         a CT volume's bone threshold: a number, bone (300 HU) or dense-bone
   --step K            a CT volume's voxel step (1 to 8, default 1)  --all-pieces  keep every piece
-  --plate ARTICLE     a plate of the catalog (see 'platefit plates')
+  --plate ID          a plate of the catalog by its id or article number (see
+                      'platefit plates')
+  --offset MM         the compression bend: the plate's middle (over the fracture
+                      line it crosses, or its own middle) stands MM off the bone,
+                      its end holes on it (0 to 2, default 0)
   --center X,Y,Z      where the plate's centre should sit, mm (each within 10 m)
   --angle DEG         the plate's axis, degrees counter-clockwise about the surface
                       normal from normalize(N x Z) (X when N is along Z); default 0
@@ -48,8 +52,9 @@ The centre is snapped to the nearest surface point.
                       (between its middle holes); with no gap it warns "no gap
                       under the plate" and places the plate as given
   --out PLATE.stl     write the plate (binary STL)
-  --json REPORT.json  write a report ('-' for standard output): article, center,
-                      normal, direction, angle_deg, method, accuracy, shift_mm,
+  --json REPORT.json  write a report ('-' for standard output): plate (its id),
+                      article (null when it has none), center, normal,
+                      direction, angle_deg, method, accuracy, shift_mm, offset_mm,
                       baseline [{p, n, s}], rings [{center, normal, screw_axis, s,
                       on_bone, gap_mm, bone_thickness_mm, screw_mm}], bridges
                       [{bend_deg, inplane_deg, twist_deg}], spans [{from_s, to_s}],
@@ -106,9 +111,9 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     if (!source) {
         return Error{source.error()};
     }
-    auto article = arguments.required("plate");
-    if (!article) {
-        return Error{article.error()};
+    auto name = arguments.required("plate");
+    if (!name) {
+        return Error{name.error()};
     }
     auto fracture = readFractureRequest(arguments);
     if (!fracture) {
@@ -128,12 +133,18 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     if (!accuracy) {
         return Error{accuracy.error()};
     }
-    if (!catalog.find(*article)) {
+    auto offset = arguments.number("offset", request.plate.offsetMm, limits::kCompressionOffsetMm);
+    if (!offset) {
+        return Error{offset.error()};
+    }
+    // By id or article; the plan and the report name it by its id.
+    const PlateSpec* plate = catalog.find(*name);
+    if (!plate) {
         std::string known;
-        for (const PlateSpec& plate : catalog.plates()) {
-            known += (known.empty() ? "" : ", ") + plate.id;
+        for (const PlateSpec& listed : catalog.plates()) {
+            known += (known.empty() ? "" : ", ") + listed.id;
         }
-        return fail("--plate: unknown plate '" + *article + "' (the catalog has " + known + ")");
+        return fail("--plate: unknown plate '" + *name + "' (the catalog has " + known + ")");
     }
     if (const std::string* method = arguments.value("method")) {
         const auto parsed = parseMethod(*method);
@@ -143,7 +154,8 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
         request.plate.method = *parsed;
     }
     request.source = *source;
-    request.plate.id = *article;
+    request.plate.id = plate->id;
+    request.plate.offsetMm = *offset;
     request.plate.centre = *centre;
     request.plate.accuracy = *accuracy;
     request.plate.kept = true;
@@ -152,11 +164,23 @@ Expected<PlaceRequest> readRequest(const Arguments& arguments, const Catalog& ca
     return request;
 }
 
+// The plate's names and offset in its report: "plate" its id, "article" the
+// vendor's number (null when it has none; the report's "article" held the id
+// before, which a straight plate's article still is), "offset_mm".
+void addPlateNames(nlohmann::json& report, const PlannedPlate& planned, const Catalog& catalog)
+{
+    const PlateSpec* plate = catalog.find(planned.id);
+    report["plate"] = planned.id;
+    report["article"] = plate && plate->article ? nlohmann::json(*plate->article) : nlohmann::json(nullptr);
+    report["offset_mm"] = planned.offsetMm;
+}
+
 // One plate's report (plate_report.h) with what only the command knows.
 nlohmann::json reportJson(const PlannedPlate& plate, const PlateGeometry& geometry, const Bone& bone,
-                          const nlohmann::json& timings)
+                          const Catalog& catalog, const nlohmann::json& timings)
 {
     nlohmann::json report = plateReport(plate, geometry);
+    addPlateNames(report, plate, catalog);
     report["surface_triangles"] = bone.mesh().triangles.size();
     report["timings_ms"].update(timings);
     return report;
@@ -208,9 +232,9 @@ std::string sidesNote(const PlateGeometry& geometry)
 int runPlace(std::span<const std::string> words, CliStreams& io)
 {
     const Stopwatch total;
-    std::vector<OptionSpec> options{{"plate", true},  {"center", true},   {"angle", true},
-                                    {"method", true}, {"accuracy", true}, {"center-on-gap", false},
-                                    {"out", true},    {"json", true},     {"save-plan", true}};
+    std::vector<OptionSpec> options{
+        {"plate", true},  {"center", true},         {"angle", true}, {"method", true}, {"accuracy", true},
+        {"offset", true}, {"center-on-gap", false}, {"out", true},   {"json", true},   {"save-plan", true}};
     options.insert(options.end(), kFractureOptions.begin(), kFractureOptions.end());
     const auto arguments = Arguments::parse(words, withSurfaceOptions(options));
     if (!arguments) {
@@ -278,8 +302,11 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     if (const std::string* json = arguments->value("json")) {
         const nlohmann::json timings = {
             {"load", bone->readMs}, {"bvh", bone->bvhMs}, {"write", writeMs}, {"total", total.elapsedMs()}};
-        nlohmann::json report = reportJson(placement->plates[0].plate, geometry, *bone, timings);
+        nlohmann::json report = reportJson(placement->plates[0].plate, geometry, *bone, *catalog, timings);
         addFractureReport(report, *placement, built);
+        if (report.contains("parallel")) {
+            addPlateNames(report["parallel"], placement->plates[1].plate, *catalog);
+        }
         if (Status status = writeJsonOutput(*json, report, io); !status && written) {
             written = status;
         }

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <fstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -104,6 +105,35 @@ TEST_CASE("the cascade method and a report on standard output")
     CHECK(report["baseline"].size() >= 50);
 }
 
+TEST_CASE("place --offset: the plate's compression offset in its report and its plan, its names beside it")
+{
+    const auto folder = test::cliFolder("place_offset");
+    const std::string mesh = test::writeMeshFile(test::sphereMesh(kRadius, 5), folder / "sphere.stl");
+    const auto run =
+        runPlatefit({"place", "--mesh", mesh, "--plate", "M-4138", "--center", "0,0,50", "--offset", "1.5",
+                     "--json", "-", "--save-plan", (folder / "plan.json").string()});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    const auto report = nlohmann::json::parse(run.out);
+    CHECK(report["offset_mm"] == 1.5);
+    CHECK(report["plate"] == "M-4138");
+    CHECK(report["article"] == "M-4138"); // a straight plate's article is its id
+    const auto plan = loadPlan(folder / "plan.json");
+    REQUIRE(plan.ok());
+    REQUIRE(plan->plates.size() == 1);
+    CHECK(plan->plates[0].offsetMm == 1.5f);
+    CHECK(plan->plates[0].id == "M-4138");
+
+    // Without --offset the plate lies on the bone: 0, and the plan says nothing of it.
+    const auto flat = runPlatefit({"place", "--mesh", mesh, "--plate", "M-4138", "--center", "0,0,50",
+                                   "--json", "-", "--save-plan", (folder / "flat.json").string()});
+    REQUIRE_MESSAGE(flat.code == ExitOk, flat.err);
+    CHECK(nlohmann::json::parse(flat.out)["offset_mm"] == 0.0);
+    CHECK(loadPlan(folder / "flat.json")->plates[0].offsetMm == 0.0f);
+    std::ifstream saved(folder / "flat.json");
+    CHECK_FALSE(contains(std::string(std::istreambuf_iterator<char>(saved), {}), "offset_mm"));
+    CHECK(contains(runPlatefit({"place", "--help"}).out, "--offset MM"));
+}
+
 TEST_CASE("bad arguments are usage errors naming the option")
 {
     const auto folder = test::cliFolder("place_usage");
@@ -145,6 +175,10 @@ TEST_CASE("bad arguments are usage errors naming the option")
         {with({"--out"}), "--out needs a value"},
         {with({"stray"}), "unexpected argument 'stray'"},
         {with({"--plate", "M-4138"}), "--plate is given twice"},
+        {with({"--offset", "2.5"}), "--offset must be between 0 and 2 mm, not 2.5"},
+        {with({"--offset", "-1"}), "--offset must be between 0 and 2 mm, not -1"},
+        {with({"--offset", "x"}), "--offset: expected a number, got 'x'"},
+        {with({"--offset"}), "--offset needs a value"},
     };
     for (const Case& c : cases) {
         const auto run = runPlatefit(c.words);

@@ -17,9 +17,10 @@ namespace {
 
 constexpr float nameWidth = 74.0f; // the radio button and the longest id ("L4-right", "M-4322")
 constexpr float iconWidth = 96.0f; // the longest plate fills it
-// The list scrolls past this height (pixels at a pixel ratio of 1): a catalog
-// of many plates would otherwise push the rest of the panel off the window.
-constexpr float listCap = 170.0f;
+// The list scrolls past the height of this many straight plates' rows: a
+// catalog of many plates would otherwise push the rest of the panel down or
+// off the window, and the panel below keeps its place.
+constexpr float listCapRows = 3.0f;
 
 // Moves the cursor down so that an item of this height sits in the middle of the row's.
 void centreInRow(float rowHeight, float itemHeight)
@@ -38,13 +39,14 @@ void PlacementTool::drawPlateModels()
     // Last frame's height of the list: the list is as tall as its plates, up to the cap.
     // Below the cap the list is as tall as its rows (the last one's trailing
     // spacing aside) and has nothing to scroll: the wheel over it scrolls the panel.
+    const float spacing = ImGui::GetStyle().ItemSpacing.y;
+    const float listCap = listCapRows * ImGui::GetFrameHeight() + (listCapRows - 1.0f) * spacing;
     const bool scrolls = m_plateListHeight > listCap;
     ImGui::BeginChild("plate list", ImVec2(0.0f, std::min(m_plateListHeight, listCap)), false,
                       scrolls ? 0 : ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     drawPlateList(groups);
     // Each row ends in the spacing between items (TableNextRow's height): the last row's,
     // and the table's after it, are the spacing the child gets after it.
-    const float spacing = ImGui::GetStyle().ItemSpacing.y;
     m_plateListHeight = std::max(ImGui::GetCursorPosY() - 2.0f * spacing, 1.0f);
     ImGui::EndChild();
 }

@@ -1,6 +1,5 @@
 // `platefit plates`: the plate catalog, one plate per line, or (--json) every
 // plate with its layout and dimensions for a program to read.
-#include <charconv>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +7,7 @@
 #include "cli/arguments.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
+#include "core/number_text.h"
 #include "planning/catalog/catalog.h"
 
 namespace platefit {
@@ -34,21 +34,11 @@ mm, hole pitches in mm (straight plates) or the number of nodes and bars
 
 namespace {
 
-// The shortest decimal that reads back as the same float: 4.2426, not 4.242599964141846.
-double shortest(float value)
-{
-    char text[32];
-    const auto written = std::to_chars(text, text + sizeof text, value);
-    double parsed = value;
-    std::from_chars(text, written.ptr, parsed);
-    return parsed;
-}
-
 nlohmann::json pointsJson(const std::vector<glm::vec2>& points)
 {
     nlohmann::json list = nlohmann::json::array();
     for (const glm::vec2& p : points) {
-        list.push_back({shortest(p.x), shortest(p.y)});
+        list.push_back({shortestDecimal(p.x), shortestDecimal(p.y)});
     }
     return list;
 }
@@ -70,17 +60,17 @@ nlohmann::json plateJson(const PlateSpec& plate)
     if (plate.straight()) {
         nlohmann::json pitches = nlohmann::json::array();
         for (const float pitch : plate.pitches) {
-            pitches.push_back(shortest(pitch));
+            pitches.push_back(shortestDecimal(pitch));
         }
         entry["pitches"] = pitches;
     }
-    entry["thickness"] = shortest(plate.thickness);
-    entry["ring_outer_diameter"] = shortest(plate.ringOuterDiameter);
-    entry["hole_diameter"] = shortest(plate.holeDiameter);
-    entry["countersink_diameter"] = shortest(plate.countersinkDiameter);
-    entry["bar_width"] = shortest(plate.barWidth);
+    entry["thickness"] = shortestDecimal(plate.thickness);
+    entry["ring_outer_diameter"] = shortestDecimal(plate.ringOuterDiameter);
+    entry["hole_diameter"] = shortestDecimal(plate.holeDiameter);
+    entry["countersink_diameter"] = shortestDecimal(plate.countersinkDiameter);
+    entry["bar_width"] = shortestDecimal(plate.barWidth);
     entry["system"] = plate.system.name;
-    entry["overall_length_mm"] = shortest(plate.overallLength());
+    entry["overall_length_mm"] = shortestDecimal(plate.overallLength());
     return entry;
 }
 

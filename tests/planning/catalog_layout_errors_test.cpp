@@ -10,21 +10,11 @@
 
 #include "planning/catalog/catalog.h"
 #include "planning/catalog/detail/catalog_layout.h"
-#include "support/test_files.h"
+#include "planning/catalog_files.h"
 
 using namespace platefit;
 
 namespace {
-
-std::filesystem::path writeTemp(const std::string& name, const std::string& text)
-{
-    const std::filesystem::path path = test::scratchDir("catalog_errors_" + name) / name;
-    test::writeBytes(path, text);
-    return path;
-}
-
-const std::string kDimensions = R"("thickness": 1.0, "ring_outer_diameter": 5.0, "hole_diameter": 2.1,
-    "countersink_diameter": 3.6, "bar_width": 2.0)";
 
 // A format-2 catalog of one plate: its names and its layout (or pitches), and the built-in dimensions.
 std::string oneShapedPlate(const std::string& layout,
@@ -32,7 +22,7 @@ std::string oneShapedPlate(const std::string& layout,
                            const std::string& version = "2")
 {
     return R"({"format_version": )" + version + R"(, "plates": [{)" + names +
-           R"(, "description": "test plate", )" + layout + ", " + kDimensions + "}]}";
+           R"(, "description": "test plate", )" + layout + ", " + std::string(test::kRingDimensions) + "}]}";
 }
 
 } // namespace
@@ -138,7 +128,7 @@ TEST_CASE("bad layouts are refused with a message naming the file, the plate and
     };
     for (const auto& c : cases) {
         CAPTURE(c.file);
-        Expected<Catalog> catalog = Catalog::fromFile(writeTemp(c.file, c.text));
+        Expected<Catalog> catalog = Catalog::fromFile(test::writeCatalogFile(c.file, c.text));
         REQUIRE_FALSE(catalog.ok());
         CHECK_MESSAGE(catalog.error().find(c.file) != std::string::npos, catalog.error());
         CHECK_MESSAGE(catalog.error().find(c.problem) != std::string::npos, catalog.error());
@@ -150,7 +140,8 @@ TEST_CASE("bad layouts are refused with a message naming the file, the plate and
 
 TEST_CASE("ids and articles each name one plate")
 {
-    const std::string layout = R"("holes": [[0, 0], [6, 0]], "bars": [[0, 1]], )" + kDimensions;
+    const std::string layout =
+        R"("holes": [[0, 0], [6, 0]], "bars": [[0, 1]], )" + std::string(test::kRingDimensions);
     const auto twoPlates = [&](const std::string& first, const std::string& second) {
         return R"({"format_version": 2, "plates": [{)" + first + R"(, "group": "L", "description": "a", )" +
                layout + "}, {" + second + R"(, "group": "L", "description": "b", )" + layout + "}]}";
@@ -169,15 +160,16 @@ TEST_CASE("ids and articles each name one plate")
     };
     for (const auto& c : cases) {
         CAPTURE(c.file);
-        Expected<Catalog> catalog = Catalog::fromFile(writeTemp(c.file, c.text));
+        Expected<Catalog> catalog = Catalog::fromFile(test::writeCatalogFile(c.file, c.text));
         REQUIRE_FALSE(catalog.ok());
         CHECK_MESSAGE(catalog.error().find(c.file) != std::string::npos, catalog.error());
         CHECK_MESSAGE(catalog.error().find(c.problem) != std::string::npos, catalog.error());
     }
     // Two plates without articles are no clash.
-    CHECK(Catalog::fromFile(writeTemp("two_null.json", twoPlates(R"("id": "A", "article": null)",
-                                                                 R"("id": "B", "article": null)")))
-              .ok());
+    CHECK(
+        Catalog::fromFile(test::writeCatalogFile("two_null.json", twoPlates(R"("id": "A", "article": null)",
+                                                                            R"("id": "B", "article": null)")))
+            .ok());
 }
 
 TEST_CASE("a layout made in code is checked the same way, a NaN among its coordinates too")

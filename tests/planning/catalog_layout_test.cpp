@@ -9,7 +9,7 @@
 #include "planning/catalog/catalog.h"
 #include "planning/catalog/catalog_rings.h"
 #include "planning/catalog/detail/catalog_io.h"
-#include "support/test_files.h"
+#include "planning/catalog_files.h"
 
 using namespace platefit;
 
@@ -17,16 +17,6 @@ namespace {
 
 using Points = std::vector<glm::vec2>;
 using Bars = std::vector<std::array<int, 2>>;
-
-std::filesystem::path writeTemp(const std::string& name, const std::string& text)
-{
-    const std::filesystem::path path = test::scratchDir("catalog_layout_" + name) / name;
-    test::writeBytes(path, text);
-    return path;
-}
-
-const std::string kDimensions = R"("thickness": 1.0, "ring_outer_diameter": 5.0, "hole_diameter": 2.1,
-    "countersink_diameter": 3.6, "bar_width": 2.0)";
 
 void checkPoints(const Points& actual, const Points& expected)
 {
@@ -161,11 +151,11 @@ TEST_CASE("a user's catalog names a plate by an id of its own, its article besid
 {
     const std::string text = R"({"format_version": 2, "plates": [
         {"id": "long-4", "article": "A-100", "description": "a", "pitches": [6, 6, 6], )" +
-                             kDimensions + R"(},
+                             std::string(test::kRingDimensions) + R"(},
         {"id": "Y-3", "article": null, "group": "T/Y/X", "description": "b",
          "holes": [[-6, 0], [4, 4], [4, -4]], "nodes": [[0, 0]], "bars": [[3, 0], [3, 1], [3, 2]], )" +
-                             kDimensions + "}]}";
-    const Catalog catalog = Catalog::fromFile(writeTemp("ids.json", text)).value();
+                             std::string(test::kRingDimensions) + "}]}";
+    const Catalog catalog = Catalog::fromFile(test::writeCatalogFile("ids.json", text)).value();
     REQUIRE(catalog.plates().size() == 2);
     CHECK(catalog.find("long-4") == catalog.find("A-100"));
     CHECK(catalog.find("long-4")->group == "straight"); // the default for a plate with pitches

@@ -6,18 +6,11 @@
 
 #include "planning/catalog/catalog.h"
 #include "planning/catalog/detail/catalog_io.h"
-#include "support/test_files.h"
+#include "planning/catalog_files.h"
 
 using namespace platefit;
 
 namespace {
-
-std::filesystem::path writeTemp(const std::string& name, const std::string& text)
-{
-    const std::filesystem::path path = test::scratchDir("catalog_" + name) / name;
-    test::writeBytes(path, text);
-    return path;
-}
 
 // A one-plate catalog (format 1 unless told) with the built-in ring dimensions;
 // `dimensions` replaces the dimension fields.
@@ -76,7 +69,7 @@ TEST_CASE("the built-in catalog holds the three straight plates of the design")
 
 TEST_CASE("a user's catalog is read with the built-in rings")
 {
-    Expected<Catalog> catalog = Catalog::fromFile(writeTemp("user.json", userCatalog()));
+    Expected<Catalog> catalog = Catalog::fromFile(test::writeCatalogFile("user.json", userCatalog()));
     REQUIRE_MESSAGE(catalog.ok(), catalog.error());
     REQUIRE(catalog->plates().size() == 1);
     const PlateSpec& plate = catalog->plates().front();
@@ -127,7 +120,7 @@ TEST_CASE("bad user catalogs give a message naming the file and the problem")
     };
     for (const auto& c : cases) {
         CAPTURE(c.file);
-        Expected<Catalog> catalog = Catalog::fromFile(writeTemp(c.file, c.text));
+        Expected<Catalog> catalog = Catalog::fromFile(test::writeCatalogFile(c.file, c.text));
         REQUIRE_FALSE(catalog.ok());
         CHECK_MESSAGE(catalog.error().find(c.file) != std::string::npos, catalog.error());
         CHECK_MESSAGE(catalog.error().find(c.problem) != std::string::npos, catalog.error());

@@ -5,13 +5,13 @@
 // every field so a damaged file says what is wrong.
 #include "planning/plan/plan.h"
 
-#include <charconv>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "core/file_io.h"
 #include "core/limits.h"
+#include "core/number_text.h"
 #include "planning/plan/detail/json_fields.h"
 
 namespace platefit {
@@ -23,17 +23,6 @@ using nlohmann::json;
 constexpr const char* kFormatName = "platefit-plan";
 
 json vec3Json(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
-
-// A number the user typed, as the shortest decimal that reads back as the same
-// float: a threshold of 2.9 is saved as 2.9, not as 2.9000000953674316.
-double typedNumber(float value)
-{
-    char text[32];
-    const auto written = std::to_chars(text, text + sizeof text, value);
-    double shortest = value;
-    std::from_chars(text, written.ptr, shortest);
-    return shortest;
-}
 
 // A bone threshold: a number, or absent for a surface file. Plans written
 // before it was a number hold it as text ("2.9", "bone"; "" for none).
@@ -290,17 +279,17 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
                       {"direction", vec3Json(plate.direction)},
                       {"markers", markers},
                       {"method", methodName(plate.method)},
-                      {"accuracy", typedNumber(plate.accuracy)},
+                      {"accuracy", shortestDecimal(plate.accuracy)},
                       {"kept", plate.kept}};
         // Optional, so a plan with no plate slid reads as it did before the field.
         if (plate.shift != 0.0f) {
-            entry["shift_mm"] = typedNumber(plate.shift);
+            entry["shift_mm"] = shortestDecimal(plate.shift);
         }
         if (plate.across) {
             entry["across"] = *plate.across;
         }
         if (plate.offsetMm != 0.0f) {
-            entry["offset_mm"] = typedNumber(plate.offsetMm);
+            entry["offset_mm"] = shortestDecimal(plate.offsetMm);
         }
         plates.push_back(std::move(entry));
     }
@@ -317,14 +306,14 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
                      {"mesh",
                       {{"path", storedMeshPath(plan.meshPath, path)},
                        {"hash", plan.meshHash},
-                       {"scale", typedNumber(plan.meshScale)},
+                       {"scale", shortestDecimal(plan.meshScale)},
                        {"step", plan.meshStep},
                        {"all_pieces", plan.meshAllPieces},
                        {"space", spaceName(plan.meshSpace)}}},
                      {"plates", plates},
                      {"fractures", fractures}};
     if (plan.meshIso) {
-        document["mesh"]["iso"] = typedNumber(*plan.meshIso);
+        document["mesh"]["iso"] = shortestDecimal(*plan.meshIso);
     }
     return document;
 }

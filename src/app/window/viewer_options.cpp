@@ -94,7 +94,7 @@ std::optional<StartView> parseStartView(const std::string& name)
 
 const char* viewerUsage()
 {
-    return "usage: platefit [MESH | PLAN.json] [--plan PLAN.json] [--plate ARTICLE]\n"
+    return "usage: platefit [MESH | PLAN.json] [--plan PLAN.json] [--plate ID]\n"
            "                [--center X,Y,Z [--angle DEG]] [--view NAME] [--size WxH]\n"
            "                [--iso VALUE|bone|dense-bone] [--ras] [--samples N]\n"
            "                [--frames N [--spin DEG] [--screenshot OUT.png]]\n"

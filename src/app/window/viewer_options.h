@@ -1,5 +1,5 @@
 // The viewer's command line: `platefit [MESH | PLAN.json] [--plan PLAN.json]
-// [--plate ARTICLE] [--center X,Y,Z [--angle DEG]] [--view NAME] [--size WxH]
+// [--plate ID] [--center X,Y,Z [--angle DEG]] [--view NAME] [--size WxH]
 // [--iso VALUE] [--ras] [--samples N] [--frames N [--spin DEG] [--screenshot OUT.png]]`.
 #pragma once
 
@@ -21,7 +21,7 @@ enum class StartView { All, Anterior, Posterior, Left, Right, Superior, Inferior
 struct ViewerOptions {
     std::optional<std::filesystem::path> mesh; // a bone surface or CT volume
     std::optional<std::filesystem::path> plan;
-    std::string plate; // article of the current plate; empty: the catalog's first
+    std::string plate; // id (or article) of the current plate; empty: the catalog's first
     std::optional<glm::vec3> centre;
     std::optional<float> angle; // degrees, see directionFromAngle
     StartView view = StartView::All;

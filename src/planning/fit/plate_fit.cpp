@@ -78,7 +78,8 @@ std::vector<Span>& spansOf(Fit& fit, const Implant& implant, const UndersideVert
 
 const std::vector<CentrelinePoint>& centrelineOf(const Implant& implant, const UndersideVertex& vertex)
 {
-    return implant.arms.empty() ? implant.centreline : implant.arms[std::size_t(vertex.arm)].centreline;
+    return implant.arms.empty() ? implant.centreline
+                                : implant.arms[std::size_t(vertex.arm)].baseline.centreline;
 }
 
 void measureGaps(const FitInputs& in, Fit& fit)
@@ -267,7 +268,7 @@ Fit measureFit(const FitInputs& in)
     }
     for (const ImplantArm& arm : implant.arms) {
         const float last = arm.vertices.size() > 1 ? implant.vertex(arm.vertices.back()).sigma : 0.0f;
-        fit.armSpans.push_back(spansAlong(in, arm.baseline, arm.centreline, 0.0f, last));
+        fit.armSpans.push_back(spansAlong(in, arm.baseline, arm.baseline.centreline, 0.0f, last));
     }
     measureGaps(in, fit);
     fit.maxPenetrationMm = std::max(fit.maxPenetrationMm, deepestElsewhere(in, fit.gapMap));

@@ -51,9 +51,9 @@ struct UndersideVertex {
 // (its first vertex) outward along one direction of the layout, over the
 // path traced there on the bone.
 struct ImplantArm {
-    std::vector<int> vertices;               // layout vertices along it, the first the one it starts from
-    Baseline baseline;                       // its path, arc length from the first vertex's place
-    std::vector<CentrelinePoint> centreline; // what its chain is laid on
+    std::vector<int> vertices; // layout vertices along it, the first the one it starts from
+    Baseline baseline;         // its path, arc length from the first vertex's place; its chain is
+                               // laid on baseline.centreline
 };
 
 struct Implant {

@@ -106,9 +106,9 @@ Expected<LaidPlate> layRuns(const PlateSpec& plate, const PlateLayout& layout, c
         const VertexPose& from = laid.poses[std::size_t(start)];
         const glm::vec3 direction = turned(from.xAxis, from.normal, run.angle);
         // The bone under it: a ring raised to clear the bone (or over a gap) stands off it.
-        const Expected<Placement> foot = placeOnSurface(
-            surface, from.centre, direction,
-            std::max(kDefaultGapReachMm, 0.5f * request.maxSpan) + std::abs(from.lift));
+        const Expected<Placement> foot =
+            placeOnSurface(surface, from.centre, direction,
+                           std::max(kDefaultGapReachMm, 0.5f * request.maxSpan) + std::abs(from.lift));
         if (!foot) {
             return fail("cannot build " + plate.id + ": " + foot.error());
         }
@@ -143,9 +143,7 @@ Expected<LaidPlate> layRuns(const PlateSpec& plate, const PlateLayout& layout, c
                 ring.direction, int(r),      ring.sigma,
                 ring.lift};
         }
-        ImplantArm arm{run.vertices, std::move(path), {}};
-        arm.centreline = arm.baseline.centreline;
-        laid.arms.push_back(std::move(arm));
+        laid.arms.push_back({run.vertices, std::move(path)});
         laid.chains.push_back(std::move(chain));
     }
     return laid;
@@ -229,13 +227,13 @@ Expected<Implant> stitch(const PlateSpec& plate, const std::vector<RingElement>&
     }
     for (std::size_t v = 0; v < laid.poses.size(); ++v) {
         const VertexPose& pose = laid.poses[v];
-        const std::vector<CentrelinePoint>& centreline = laid.arms[std::size_t(pose.arm)].centreline;
+        const std::vector<CentrelinePoint>& centreline = laid.arms[std::size_t(pose.arm)].baseline.centreline;
         ImplantRing ring{pose.centre, pose.normal, pose.xAxis, -pose.normal, sOfSigma(centreline, pose.sigma),
                          pose.sigma,  pose.lift};
         (layout.isNode(int(v)) ? implant.nodes : implant.rings).push_back(ring);
     }
     implant.middle = laid.poses[std::size_t(plan.root)].centre;
-    implant.centreline = laid.arms.front().centreline;
+    implant.centreline = laid.arms.front().baseline.centreline;
     implant.arms = std::move(laid.arms);
     computeVertexNormals(shell);
     return implant;

@@ -70,7 +70,7 @@ std::vector<Dip> dipsIntoBone(const Surface& surface, const PlateSpec& plate, co
         const bool fromInside = glm::dot(hits[i]->normal, rays[i].direction) > 0.0f;
         const float depth = fromInside ? kLook : kLook - hits[i]->distance;
         if (depth > tolerance) {
-            dips.push_back({points[i].sigma, depth});
+            dips.push_back({points[i].sigma, depth, fromInside});
         }
     }
     return dips;

@@ -185,14 +185,19 @@ DevelopedCurve liftedGround(const CentrelinePlane& plane, const LiftProfile& lif
 }
 
 // Lays the chain with `lay` and carries it onto the bone, then lays it again
-// over the ground raised wherever the laid plate still dipped into the bone.
+// over the ground raised wherever the laid plate still dipped into the bone,
+// but for dips up to `heldUpTo` along the centreline: they are under a ring
+// held where it is (a run's first), which no new lay moves.
 template <class Lay>
 ChainOnBone clearOfBone(const PlateSpec& plate, const CentrelinePlane& plane, DevelopedCurve ground,
-                        const Surface* surface, Lay lay)
+                        const Surface* surface, Lay lay, float heldUpTo = -std::numeric_limits<float>::max())
 {
     ChainOnBone placed = lay(ground, std::optional<float>{});
     for (int round = 0; surface && round < kClearingRounds; ++round) {
-        const std::vector<Dip> dips = dipsIntoBone(*surface, plate, placed, kDipTolerance);
+        std::vector<Dip> dips = dipsIntoBone(*surface, plate, placed, kDipTolerance);
+        dips.erase(
+            std::remove_if(dips.begin(), dips.end(), [&](const Dip& dip) { return dip.sigma <= heldUpTo; }),
+            dips.end());
         if (dips.empty()) {
             break;
         }
@@ -295,18 +300,19 @@ ChainOnBone layRunOnBone(const PlateSpec& plate, const RunRequest& run,
     ChainLayout layout = chainLayout(plate, run.pitches, std::move(offsets), startSigma);
     layout.aimAbove = run.aimAbove;
     const CentrelinePlane plane(centreline, startSigma, layout.followRadius);
-    return clearOfBone(plate, plane, liftedGround(plane, run.lift), surface,
-                       [&](const DevelopedCurve& ground, std::optional<float>) {
-                           const Chain laid =
-                               layChainFrom(ground, plane.sigma(), layout,
-                                            inPlane(ground, plane.sigma(), layout.ringHalfLength, held.centre,
-                                                    held.direction));
-                           RingOnBone start = held;
-                           start.sigma = startSigma;
-                           ChainOnBone placed = carry(laid, plane, layout, 0, &start);
-                           placed.riseNeeded = laid.riseNeeded;
-                           return placed;
-                       });
+    return clearOfBone(
+        plate, plane, liftedGround(plane, run.lift), surface,
+        [&](const DevelopedCurve& ground, std::optional<float>) {
+            const Chain laid = layChainFrom(
+                ground, plane.sigma(), layout,
+                inPlane(ground, plane.sigma(), layout.ringHalfLength, held.centre, held.direction));
+            RingOnBone start = held;
+            start.sigma = startSigma;
+            ChainOnBone placed = carry(laid, plane, layout, 0, &start);
+            placed.riseNeeded = laid.riseNeeded;
+            return placed;
+        },
+        startSigma + layout.ringHalfLength);
 }
 
 } // namespace platefit

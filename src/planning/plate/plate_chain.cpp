@@ -54,8 +54,12 @@ constexpr int kBackSteps = 3;
 // the turn a bar makes to leave and meet its flush rings.
 constexpr float kEndArc = 0.5f; // mm
 // The chain may reach past the traced curve (it is shorter than its path over a
-// concave bend): the curve is taken to go on straight this far.
-constexpr float kRunOn = 12.0f; // mm
+// concave bend): the curve is taken to go on straight this far, its points
+// this far apart (a closing's arc resting on the straight run-on between two
+// of them dips under it by at most an eighth of the spacing squared over its
+// radius: 0.002 mm on the 20 mm closing the rings follow).
+constexpr float kRunOn = 12.0f;       // mm
+constexpr float kRunOnSpacing = 0.5f; // mm
 // The first ring is lifted and tilted no more than this to clear the bone.
 constexpr float kLeastLift = 0.05f;      // mm
 constexpr float kMostLift = 12.8f;       // mm
@@ -542,7 +546,7 @@ namespace {
 
 Ground groundOf(const DevelopedCurve& curve, const std::vector<float>& sigma, const ChainLayout& layout)
 {
-    PlaneCurve bone = runOn(PlaneCurve(curve.q, curve.nu, sigma), kRunOn, kShapeSpacing);
+    PlaneCurve bone = runOn(PlaneCurve(curve.q, curve.nu, sigma), kRunOn, kRunOnSpacing);
     PlaneCurve follow =
         flatPieceMiddles(closedWith(bone, layout.followRadius, kShapeSpacing), layout.ringHalfLength);
     return Ground{std::move(bone), std::move(follow)};

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "planning/plate/chain_on_bone.h"
+#include "planning/plate/detail/bone_clearance.h"
 #include "planning/plate/detail/layout_runs.h"
 #include "planning/plate/detail/shell_parts.h"
 #include "planning/plate/plate_centreline.h"
@@ -83,6 +84,19 @@ Expected<VertexPose> rootPose(const PlateSpec& plate, const Surface& surface, co
     return VertexPose{glm::mix(a.p, b.p, w), normal, xAxis, xAxis};
 }
 
+// How far the root ring, flat at its place, dips into the bone under its
+// footprint (on a concave spot its rim does): it stands that much higher.
+float footprintDip(const PlateSpec& plate, const Surface& surface, const VertexPose& root)
+{
+    ChainOnBone alone;
+    alone.rings.push_back({root.centre, root.normal, root.xAxis, 0.0f, 0.0f});
+    float deepest = 0.0f;
+    for (const Dip& dip : dipsIntoBone(surface, plate, alone, kRiseTolerance)) {
+        deepest = dip.beyondLook ? deepest : std::max(deepest, dip.depth + kRiseTolerance);
+    }
+    return deepest;
+}
+
 // Lays every run once, the vertices aimed `aim` above the bone (the root
 // lifted by its aim), and says how far each run's first ring would have to
 // rise for it to clear the bone.
@@ -105,10 +119,10 @@ Expected<LaidPlate> layRuns(const PlateSpec& plate, const PlateLayout& layout, c
         const int start = run.vertices.front();
         const VertexPose& from = laid.poses[std::size_t(start)];
         const glm::vec3 direction = turned(from.xAxis, from.normal, run.angle);
-        // The bone under it: a ring raised to clear the bone (or over a gap) stands off it.
+        // The bone under it: below a ring raised to clear the bone, or over a gap.
         const Expected<Placement> foot =
-            placeOnSurface(surface, from.centre, direction,
-                           std::max(kDefaultGapReachMm, 0.5f * request.maxSpan) + std::abs(from.lift));
+            placeOnSurface(surface, from.centre - from.lift * from.normal, direction,
+                           std::max(kDefaultGapReachMm, 0.5f * request.maxSpan));
         if (!foot) {
             return fail("cannot build " + plate.id + ": " + foot.error());
         }
@@ -255,6 +269,7 @@ Expected<Implant> buildShapedImplant(const PlateSpec& plate, const std::vector<R
         return fail(root.error());
     }
     std::vector<float> aim(std::size_t(layout.vertices()), 0.0f);
+    aim[std::size_t(plan.root)] = footprintDip(plate, surface, *root);
     Expected<LaidPlate> laid = fail("");
     for (int round = 0; round < kRiseRounds; ++round) {
         laid = layRuns(plate, layout, plan, surface, request, *root, aim);

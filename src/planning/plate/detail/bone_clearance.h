@@ -14,8 +14,9 @@
 namespace platefit {
 
 struct Dip {
-    float sigma = 0.0f; // along the plate's centreline
-    float depth = 0.0f; // of the bone over the plate's underside there, mm
+    float sigma = 0.0f;      // along the plate's centreline
+    float depth = 0.0f;      // of the bone over the plate's underside there, mm
+    bool beyondLook = false; // deeper than the look above the underside reaches: depth is that reach
 };
 
 // Points of the underside deeper in the bone than `tolerance` (mm).

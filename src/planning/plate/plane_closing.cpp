@@ -19,7 +19,7 @@ std::vector<char> touchedVertices(const std::vector<glm::vec2>& q, const std::ve
     const std::size_t n = q.size();
     const float window = 8.0f * radius + 8.0f;
     const float inner = (radius - kClosingClearance) * (radius - kClosingClearance);
-    const PlaneGrid grid(q, radius);
+    const PlaneGrid grid(q, 0.5f * radius);
     std::vector<char> touched(n, 1);
     for (std::size_t k = 1; k + 1 < n; ++k) {
         const glm::vec2 centre = q[k] + radius * nu[k];

@@ -34,7 +34,9 @@ void styleUi(float scale)
     const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
     if (std::FILE* f = std::fopen(font, "rb")) {
         std::fclose(f);
-        io.Fonts->AddFontFromFileTTF(font, 15.0f * scale);
+        // Latin-1 and the dashes of General Punctuation ("bars 1–7" in a verdict).
+        static constexpr ImWchar kGlyphs[] = {0x0020, 0x00FF, 0x2010, 0x2027, 0};
+        io.Fonts->AddFontFromFileTTF(font, 15.0f * scale, nullptr, kGlyphs);
     } else {
         io.Fonts->AddFontDefault();
     }

@@ -354,6 +354,19 @@ private:
     float m_boneMiddle = 0.0f;
 };
 
+// Puts the bar `layer` chose into the chain as bar `bar` and the ring it
+// reaches as ring `to` (laid toward -sigma when side is -1: the same bar seen
+// from its other end).
+void keepBar(Chain& chain, const BarLayer& layer, const BarLayer::Choice& choice, std::size_t bar,
+             std::size_t to, int side)
+{
+    const ChainBar& laid = choice.step.bar;
+    chain.atLimit[bar] = std::abs(choice.bend) >= layer.most() * (1.0f - 1e-3f);
+    chain.penetration = std::max(chain.penetration, choice.depth);
+    chain.bars[bar] = side > 0 ? laid : laid.reversed();
+    chain.rings[to] = {choice.step.ringCentre(), side > 0 ? laid.endHeading() : laid.endHeading() - kPi};
+}
+
 // The chain laid from ring `first`, put `lift` off the curve it follows at its
 // place and tilted by `tilt`. Where a bar cannot clear the bone from the ring it
 // leaves (that ring lies too low to leave it clear), the ring is aimed higher
@@ -396,13 +409,7 @@ Chain drape(const Ground& ground, const ChainLayout& layout, std::size_t first, 
                     i = side > 0 ? i - 1 : i + 1;
                     continue;
                 }
-                const ChainBar& laid = choice.step.bar;
-                chain.atLimit[bar] = std::abs(choice.bend) >= layer.most() * (1.0f - 1e-3f);
-                chain.penetration = std::max(chain.penetration, choice.depth);
-                // Laid toward -sigma: the same bar seen from its other end.
-                chain.bars[bar] = side > 0 ? laid : laid.reversed();
-                chain.rings[to] = {choice.step.ringCentre(),
-                                   side > 0 ? laid.endHeading() : laid.endHeading() - kPi};
+                keepBar(chain, layer, choice, bar, to, side);
                 if (chain.penetration > enough) {
                     return true;
                 }
@@ -447,10 +454,7 @@ Chain drapeFrom(const Ground& ground, const ChainLayout& layout, const ChainRing
                 continue;
             }
         }
-        chain.atLimit[i] = std::abs(choice.bend) >= layer.most() * (1.0f - 1e-3f);
-        chain.penetration = std::max(chain.penetration, choice.depth);
-        chain.bars[i] = choice.step.bar;
-        chain.rings[i + 1] = {choice.step.ringCentre(), choice.step.bar.endHeading()};
+        keepBar(chain, layer, choice, i, i + 1, 1);
         ++i;
     }
     return chain;

@@ -36,7 +36,9 @@ The centre is snapped to the nearest surface point.
   --ras               the surface file is in RAS (+x right, +y anterior): mirrored in
                       x and y into platefit's LPS (+x the patient's left, +y posterior)
   --iso VALUE         a CT volume's bone threshold: a number, bone (300 HU) or dense-bone
-  --step K            a CT volume's voxel step (1 to 8, default 1)  --all-pieces  keep every piece
+  --step K            a CT volume's voxel step (1 to 8, default 1)
+  --all-pieces        a CT volume's surface keeps every piece (default: only the
+                      largest, which drops speckle and loose fragments)
   --plate ID          a plate of the catalog by its id or article number (see
                       'platefit plates')
   --offset MM         the compression bend: the plate's middle (over the fracture

@@ -4,6 +4,7 @@
 #include "cli/detail/input_surface.h"
 #include "planning/fracture/fracture_plates.h"
 #include "planning/pipeline/export_plates.h"
+#include "planning/pipeline/plate_pipeline.h"
 #include "planning/plan/plan_frame.h"
 
 namespace platefit {
@@ -36,6 +37,9 @@ Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err
     auto catalog = Catalog::builtin();
     if (!catalog) {
         return Error{catalog.error()};
+    }
+    if (const std::optional<std::string> problem = armMarkersProblem(*plan, *catalog)) {
+        return fail("plan '" + planPath + "': " + *problem);
     }
     auto bone = loadBone(surfaceSourceOf(*plan));
     if (!bone) {

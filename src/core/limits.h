@@ -99,6 +99,10 @@ inline constexpr Range kThreshold{-1e9, 1e9, ""};
 // Arc length of an edited marker along the baseline, mm.
 inline constexpr Range kMarkerArcMm{-1000.0, 1000.0, "mm"};
 
+// A plate's hole as the plan and the report number it, from 1: the catalog's
+// layouts have at most 32 holes (the longest real plates about 20).
+inline constexpr Range kHoleNumber{1.0, 32.0, ""};
+
 // How far a plate is slid along its path (Centre on gap), mm: the longest
 // plate is 35 mm and a span at most 10 mm, so a real slide is well within it.
 inline constexpr Range kPlateShiftMm{-100.0, 100.0, "mm"};

@@ -1,5 +1,5 @@
 // Directions: from a vector that may be too short to have one, the part of a
-// vector across an axis, and the angle between two.
+// vector across an axis, and the angle between two (signed about an axis).
 #pragma once
 
 #include <cmath>
@@ -25,6 +25,13 @@ inline glm::vec3 perpendicularTo(const glm::vec3& v, const glm::vec3& axis)
 inline float angleBetween(const glm::vec3& a, const glm::vec3& b)
 {
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+// The angle from `from` to `to` about the unit vector `axis` (radians, -pi to
+// pi, counter-clockwise seen from its tip), for vectors across it.
+inline float signedAngle(const glm::vec3& from, const glm::vec3& to, const glm::vec3& axis)
+{
+    return std::atan2(glm::dot(glm::cross(from, to), axis), glm::dot(from, to));
 }
 
 } // namespace platefit

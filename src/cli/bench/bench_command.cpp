@@ -84,7 +84,7 @@ void benchShaped(const Surface& surface, const Catalog& catalog, const PlateSpec
     if (!elements) {
         return;
     }
-    const ShapedRequest request{placement, 1.0f, catalog.path().maxSpan};
+    const ShapedRequest request{placement, 1.0f, catalog.path().maxSpan, {}};
     for (int run = 0; run < runs; ++run) {
         const Stopwatch both;
         const Expected<Implant> built = buildShapedImplant(plate, *elements, surface, request);

@@ -46,6 +46,7 @@ Expected<PlannedPlate> plateAcross(PlannedPlate plate, const FractureLine& line,
     plate.centre = at.p;
     plate.direction = acrossLike(at, plate.direction);
     plate.markers.clear();
+    plate.armMarkers.clear();
     plate.across = index;
     return plate;
 }
@@ -69,6 +70,7 @@ Expected<PlannedPlate> parallelPlate(const PlannedPlate& first, const FractureLi
     second.centre = at.p;
     second.direction = acrossLike(at, first.direction);
     second.markers.clear();
+    second.armMarkers.clear();
     second.kept = false;
     second.across = index;
     return second;

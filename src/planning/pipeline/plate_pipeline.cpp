@@ -83,7 +83,8 @@ void computeShaped(const Surface& surface, const Catalog& catalog, const PlateSp
         return;
     }
     const Stopwatch implantClock;
-    const ShapedRequest shaped{geometry.placement, planned.accuracy, catalog.path().maxSpan};
+    const ShapedRequest shaped{geometry.placement, planned.accuracy, catalog.path().maxSpan,
+                               planned.armMarkers};
     auto implant = buildShapedImplant(plate, *elements, surface, shaped);
     geometry.timings.implant = implantClock.elapsedMs();
     if (!implant) {
@@ -102,6 +103,20 @@ void computeShaped(const Surface& surface, const Catalog& catalog, const PlateSp
 }
 
 } // namespace
+
+std::optional<std::string> armMarkersProblem(const Plan& plan, const Catalog& catalog)
+{
+    for (std::size_t i = 0; i < plan.plates.size(); ++i) {
+        const PlateSpec* plate = catalog.find(plan.plates[i].id);
+        if (plate == nullptr || plate->straight()) {
+            continue;
+        }
+        if (const std::optional<std::string> problem = armMarkerProblem(*plate, plan.plates[i].armMarkers)) {
+            return "plates[" + std::to_string(i) + "].arm_markers: " + *problem;
+        }
+    }
+    return std::nullopt;
+}
 
 float baselineHalfLength(const PlateSpec& plate) { return 0.5f * plate.overallLength() + 1.0f; }
 

@@ -24,6 +24,13 @@ float baselineHalfLength(const PlateSpec& plate);
 BaselineRequest baselineRequestFor(const Catalog& catalog, const PlateSpec& plate, const Placement& placement,
                                    const PlannedPlate& planned);
 
+// Why a plan's arm markers cannot bend its shaped plates' arms
+// ("plates[1].arm_markers: hole 3 is not an arm end of Y5 (its arm ends are
+// holes 1, 4 and 5)"); empty when they can. A straight plate's arm markers,
+// like a shaped plate's baseline markers, are ignored; a plate the catalog
+// does not know is left to computePlate.
+std::optional<std::string> armMarkersProblem(const Plan& plan, const Catalog& catalog);
+
 // Wall-clock time of each step, ms (0 for a step that did not run).
 struct PlateTimings {
     double snap = 0.0;

@@ -1,7 +1,8 @@
 // Plans on disk: JSON with a format version, the bone surface's path (relative
 // to the plan's folder when the surface lies in or below it) and hash, and the
 // plates, and the fracture lines they cross (version 2), each plate named by
-// its catalog id and with its compression offset (version 3). Reading checks
+// its catalog id and with its compression offset and a shaped plate's dragged
+// arm ends (version 3). Reading checks
 // every field so a damaged file says what is wrong.
 #include "planning/plan/plan.h"
 
@@ -72,6 +73,40 @@ Expected<EditedMarker> readMarker(const JsonFieldReader& reader, const json& val
     return EditedMarker{*s, *position};
 }
 
+Expected<ArmMarker> readArmMarker(const JsonFieldReader& reader, const json& value, const std::string& where)
+{
+    if (!value.is_object()) {
+        return reader.problem(where, "must be an object {hole, position}");
+    }
+    const auto hole = reader.get<int>(value, where + ".", "hole");
+    const auto number = hole ? reader.inRange(float(*hole), where + ".hole", limits::kHoleNumber)
+                             : Expected<float>(Error{hole.error()});
+    const auto position = reader.inRange(reader.get<glm::vec3>(value, where + ".", "position"),
+                                         where + ".position", limits::kCoordinateMm);
+    if (Status status = firstProblem(number, position); !status) {
+        return Error{status.error()};
+    }
+    return ArmMarker{*hole - 1, *position};
+}
+
+// A list of markers read one by one (absent: none).
+template <class Marker, class ReadOne>
+Status readList(const JsonFieldReader& reader, const json* list, const std::string& where, ReadOne readOne,
+                std::vector<Marker>& into)
+{
+    if (list && !list->is_array()) {
+        return reader.problem(where, "must be an array");
+    }
+    for (std::size_t i = 0; list && i < list->size(); ++i) {
+        auto marker = readOne(reader, (*list)[i], where + "[" + std::to_string(i) + "]");
+        if (!marker) {
+            return Error{marker.error()};
+        }
+        into.push_back(*marker);
+    }
+    return Done{};
+}
+
 Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& value, const std::string& where)
 {
     if (!value.is_object()) {
@@ -96,10 +131,11 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
                                        prefix + "offset_mm", limits::kCompressionOffsetMm);
     // Absent markers read as nullptr: the plate has none.
     const auto markers = reader.get<const json*>(value, prefix, "markers", nullptr);
+    const auto armMarkers = reader.get<const json*>(value, prefix, "arm_markers", nullptr);
     // Absent: the plate crosses no fracture line (and every version-1 plate).
     const auto across = reader.get<int>(value, prefix, "across", -1);
-    if (Status status =
-            firstProblem(id, centre, direction, method, accuracy, kept, shift, offset, markers, across);
+    if (Status status = firstProblem(id, centre, direction, method, accuracy, kept, shift, offset, markers,
+                                     armMarkers, across);
         !status) {
         return Error{status.error()};
     }
@@ -110,9 +146,6 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
     if (!(glm::length(*direction) > 1e-6f)) {
         return reader.problem(prefix + "direction", "must not be zero");
     }
-    if (*markers && !(*markers)->is_array()) {
-        return reader.problem(prefix + "markers", "must be an array");
-    }
     if (value.contains("across") && *across < 0) {
         return reader.problem(prefix + "across",
                               "must be a fracture's index (0 or more), not " + std::to_string(*across));
@@ -122,12 +155,13 @@ Expected<PlannedPlate> readPlate(const JsonFieldReader& reader, const json& valu
         plate.across = *across;
     }
     plate.offsetMm = *offset;
-    for (std::size_t i = 0; *markers && i < (*markers)->size(); ++i) {
-        auto marker = readMarker(reader, (**markers)[i], prefix + "markers[" + std::to_string(i) + "]");
-        if (!marker) {
-            return Error{marker.error()};
-        }
-        plate.markers.push_back(*marker);
+    if (Status status = readList(reader, *markers, prefix + "markers", readMarker, plate.markers); !status) {
+        return Error{status.error()};
+    }
+    if (Status status =
+            readList(reader, *armMarkers, prefix + "arm_markers", readArmMarker, plate.armMarkers);
+        !status) {
+        return Error{status.error()};
     }
     return plate;
 }
@@ -290,6 +324,13 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
         }
         if (plate.offsetMm != 0.0f) {
             entry["offset_mm"] = shortestDecimal(plate.offsetMm);
+        }
+        if (!plate.armMarkers.empty()) {
+            json armMarkers = json::array();
+            for (const ArmMarker& marker : plate.armMarkers) {
+                armMarkers.push_back({{"hole", marker.hole + 1}, {"position", vec3Json(marker.position)}});
+            }
+            entry["arm_markers"] = std::move(armMarkers);
         }
         plates.push_back(std::move(entry));
     }

@@ -12,6 +12,7 @@
 #include "core/expected.h"
 #include "planning/bone/bone.h"
 #include "planning/plate/baseline.h"
+#include "planning/plate/shaped_implant.h"
 
 namespace platefit {
 
@@ -19,7 +20,7 @@ struct PlannedPlate {
     std::string id; // the catalog's id of the plate, or its article number
     glm::vec3 centre{0.0f};
     glm::vec3 direction{1.0f, 0.0f, 0.0f};
-    std::vector<EditedMarker> markers;
+    std::vector<EditedMarker> markers; // a straight plate's (a shaped plate's builder takes none)
     BaselineMethod method = BaselineMethod::Walk;
     float accuracy = 1.0f;
     bool kept = false; // false: the current plate being placed
@@ -35,6 +36,9 @@ struct PlannedPlate {
     // crosses, or its own middle) stands this far off the bone, its end holes
     // on it; 0 to limits::kCompressionOffsetMm. Saved as "offset_mm" when not 0.
     float offsetMm = 0.0f;
+    // A shaped plate's dragged arm ends (a straight plate takes none), saved
+    // as "arm_markers" when there are any, holes numbered from 1.
+    std::vector<ArmMarker> armMarkers = {};
 };
 
 // A fracture line as drawn: its points on the bone, in order (fracture.h traces it).
@@ -47,7 +51,8 @@ struct PlannedFracture {
 struct Plan {
     // 2: fracture lines and the line each plate crosses; version-1 plans read with none.
     // 3: a plate is named by "plate" (its catalog id; "article" before, still
-    // read) and may carry "offset_mm" (its compression bend).
+    // read) and may carry "offset_mm" (its compression bend) and "arm_markers"
+    // (a shaped plate's dragged arm ends, read with none before).
     static constexpr int formatVersion = 3;
     std::filesystem::path meshPath;
     std::string meshHash; // hashBoneSource of the surface's input; empty when unknown

@@ -15,6 +15,9 @@ std::optional<std::string> movePlanIntoLps(Plan& plan, const Bone& bone)
         for (EditedMarker& marker : plate.markers) {
             marker.position *= signs;
         }
+        for (ArmMarker& marker : plate.armMarkers) {
+            marker.position *= signs;
+        }
     }
     plan.frameRecorded = true;
     return "the plan was saved before platefit read '" + plan.meshPath.filename().string() +

@@ -60,11 +60,6 @@ ChainLayout chainLayout(const PlateSpec& plate, const std::vector<float>& pitche
     return layout;
 }
 
-float signedAngle(const glm::vec3& from, const glm::vec3& to, const glm::vec3& axis)
-{
-    return std::atan2(glm::dot(glm::cross(from, to), axis), glm::dot(from, to));
-}
-
 // What a ring laid in the plane would be by its own place on the bone: its
 // heading, and its normal turned about it to lie flat on the bone there when it
 // rests on it.

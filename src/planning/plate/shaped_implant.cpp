@@ -10,6 +10,7 @@
 #include <string>
 
 #include "planning/plate/chain_on_bone.h"
+#include "planning/plate/detail/arm_aim.h"
 #include "planning/plate/detail/layout_runs.h"
 #include "planning/plate/detail/shell_parts.h"
 #include "planning/plate/plate_centreline.h"
@@ -29,6 +30,22 @@ constexpr float kPathMargin = 1.5f; // mm
 glm::vec3 turned(const glm::vec3& v, const glm::vec3& axis, float angle)
 {
     return glm::angleAxis(angle, axis) * v;
+}
+
+const ArmMarker* markerAt(const std::vector<ArmMarker>& markers, int hole)
+{
+    const auto found =
+        std::find_if(markers.begin(), markers.end(), [hole](const ArmMarker& m) { return m.hole == hole; });
+    return found == markers.end() ? nullptr : &*found;
+}
+
+std::string holeList(const std::vector<int>& holes)
+{
+    std::string text;
+    for (std::size_t k = 0; k < holes.size(); ++k) {
+        text += (k == 0 ? "" : k + 1 == holes.size() ? " and " : ", ") + std::to_string(holes[k] + 1);
+    }
+    return text;
 }
 
 // Where a vertex of the layout was laid.
@@ -83,14 +100,55 @@ Expected<VertexPose> rootPose(const PlateSpec& plate, const Surface& surface, co
     return VertexPose{glm::mix(a.p, b.p, w), normal, xAxis, xAxis};
 }
 
+// A run traced from the ring it leaves and laid on the bone.
+struct LaidRun {
+    Baseline path;
+    ChainOnBone chain;
+};
+
+// Traces the run's path from `foot` (through `through`, a point on the bone,
+// when its end is dragged) and lays its chain from `held`.
+Expected<LaidRun> layRun(const PlateSpec& plate, const LayoutRun& run, const Surface& surface,
+                         const ShapedRequest& request, const Placement& foot, const RingOnBone& held,
+                         const std::vector<float>& aim, const std::optional<glm::vec3>& through)
+{
+    const float R = 0.5f * plate.ringOuterDiameter;
+    float length = 0.0f;
+    for (const float pitch : run.pitches) {
+        length += pitch;
+    }
+    BaselineRequest pathRequest;
+    pathRequest.placement = foot;
+    pathRequest.halfLength = 0.5f * length + R + kPathMargin;
+    pathRequest.shift = 0.5f * length;
+    pathRequest.accuracy = request.accuracy;
+    pathRequest.maxSpan = request.maxSpan;
+    pathRequest.closingRadius = plate.system.minBendRadius;
+    pathRequest.closingHalfWidth = R;
+    if (through) {
+        pathRequest.markers.push_back({length, *through}); // the walk heads for it from the start
+    }
+    Baseline path = computeBaseline(surface, pathRequest);
+    if (!path.complete()) {
+        return fail("cannot build " + plate.id + ": toward hole " + std::to_string(run.vertices.back() + 1) +
+                    " " + path.problem);
+    }
+    RunRequest runRequest{run.pitches, {}, {}};
+    for (const int vertex : run.vertices) {
+        runRequest.aimAbove.push_back(aim[std::size_t(vertex)]);
+    }
+    ChainOnBone chain = layRunOnBone(plate, runRequest, path.centreline, 0.0f, held, &surface);
+    return LaidRun{std::move(path), std::move(chain)};
+}
+
 // Lays every run once, the vertices aimed `aim` above the bone (the root
 // lifted by its aim), and says how far each run's first ring would have to
-// rise for it to clear the bone.
+// rise for it to clear the bone. A run whose end is dragged is aimed so that
+// its end ring lands on the marker, as far as its bars can turn.
 Expected<LaidPlate> layRuns(const PlateSpec& plate, const PlateLayout& layout, const LayoutPlan& plan,
                             const Surface& surface, const ShapedRequest& request, VertexPose root,
                             const std::vector<float>& aim)
 {
-    const float R = 0.5f * plate.ringOuterDiameter;
     LaidPlate laid;
     laid.poses.resize(std::size_t(layout.vertices()));
     laid.rise.assign(laid.poses.size(), 0.0f);
@@ -112,29 +170,25 @@ Expected<LaidPlate> layRuns(const PlateSpec& plate, const PlateLayout& layout, c
         if (!foot) {
             return fail("cannot build " + plate.id + ": " + foot.error());
         }
-        float length = 0.0f;
-        for (const float pitch : run.pitches) {
-            length += pitch;
-        }
-        BaselineRequest pathRequest;
-        pathRequest.placement = *foot;
-        pathRequest.halfLength = 0.5f * length + R + kPathMargin;
-        pathRequest.shift = 0.5f * length;
-        pathRequest.accuracy = request.accuracy;
-        pathRequest.maxSpan = request.maxSpan;
-        pathRequest.closingRadius = plate.system.minBendRadius;
-        pathRequest.closingHalfWidth = R;
-        Baseline path = computeBaseline(surface, pathRequest);
-        if (!path.complete()) {
-            return fail("cannot build " + plate.id + ": toward hole " +
-                        std::to_string(run.vertices.back() + 1) + " " + path.problem);
-        }
-        RunRequest runRequest{run.pitches, {}, {}};
-        for (const int vertex : run.vertices) {
-            runRequest.aimAbove.push_back(aim[std::size_t(vertex)]);
-        }
         const RingOnBone held{from.centre, from.normal, direction, 0.0f, from.lift};
-        ChainOnBone chain = layRunOnBone(plate, runRequest, path.centreline, 0.0f, held, &surface);
+        const auto lay = [&](const std::optional<glm::vec3>& through) {
+            return layRun(plate, run, surface, request, *foot, held, aim, through);
+        };
+        Expected<LaidRun> laidRun = fail("");
+        if (const ArmMarker* marker = markerAt(request.armMarkers, run.vertices.back())) {
+            laidRun = aimArm(marker->position, from.centre, from.normal, [&](const glm::vec3& through) {
+                Expected<LaidRun> tried = lay(through);
+                const std::optional<glm::vec3> end =
+                    tried ? std::optional(tried->chain.rings.back().centre) : std::nullopt;
+                return std::pair{std::move(tried), end};
+            });
+        } else {
+            laidRun = lay(std::nullopt);
+        }
+        if (!laidRun) {
+            return fail(laidRun.error());
+        }
+        ChainOnBone& chain = laidRun->chain;
         laid.rise[std::size_t(start)] = std::max(laid.rise[std::size_t(start)], chain.riseNeeded);
         for (std::size_t k = 1; k < run.vertices.size(); ++k) {
             const RingOnBone& ring = chain.rings[k];
@@ -143,7 +197,7 @@ Expected<LaidPlate> layRuns(const PlateSpec& plate, const PlateLayout& layout, c
                 ring.direction, int(r),      ring.sigma,
                 ring.lift};
         }
-        laid.arms.push_back({run.vertices, std::move(path)});
+        laid.arms.push_back({run.vertices, std::move(laidRun->path)});
         laid.chains.push_back(std::move(chain));
     }
     return laid;
@@ -241,6 +295,37 @@ Expected<Implant> stitch(const PlateSpec& plate, const std::vector<RingElement>&
 
 } // namespace
 
+std::vector<int> armEndHoles(const PlateLayout& layout)
+{
+    std::vector<int> ends;
+    for (const LayoutRun& run : planLayout(layout).runs) {
+        const int end = run.vertices.back();
+        const auto bars = std::count_if(layout.bars.begin(), layout.bars.end(),
+                                        [end](const auto& bar) { return bar[0] == end || bar[1] == end; });
+        if (!layout.isNode(end) && bars == 1) {
+            ends.push_back(end);
+        }
+    }
+    std::sort(ends.begin(), ends.end());
+    return ends;
+}
+
+std::optional<std::string> armMarkerProblem(const PlateSpec& plate, const std::vector<ArmMarker>& markers)
+{
+    const std::vector<int> ends = armEndHoles(plate.layout);
+    for (std::size_t k = 0; k < markers.size(); ++k) {
+        const int hole = markers[k].hole;
+        if (std::find(ends.begin(), ends.end(), hole) == ends.end()) {
+            return "hole " + std::to_string(hole + 1) + " is not an arm end of " + plate.id +
+                   (ends.empty() ? " (it has none)" : " (its arm ends are holes " + holeList(ends) + ")");
+        }
+        if (markerAt(markers, hole) != &markers[k]) {
+            return "hole " + std::to_string(hole + 1) + " has two markers";
+        }
+    }
+    return std::nullopt;
+}
+
 Expected<Implant> buildShapedImplant(const PlateSpec& plate, const std::vector<RingElement>& elements,
                                      const Surface& surface, const ShapedRequest& request)
 {
@@ -248,6 +333,9 @@ Expected<Implant> buildShapedImplant(const PlateSpec& plate, const std::vector<R
     if (elements.size() != std::size_t(layout.vertices()) || layout.bars.empty()) {
         return fail("cannot build " + plate.id + ": its layout has " + std::to_string(layout.vertices()) +
                     " vertices but " + std::to_string(elements.size()) + " ring elements");
+    }
+    if (const std::optional<std::string> problem = armMarkerProblem(plate, request.armMarkers)) {
+        return fail("cannot build " + plate.id + ": " + *problem);
     }
     const LayoutPlan plan = planLayout(layout);
     const Expected<VertexPose> root = rootPose(plate, surface, request, layout.vertex(plan.root));

@@ -8,6 +8,8 @@
 // bar; the result is one closed shell, like a straight plate's.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/expected.h"
@@ -18,11 +20,32 @@
 
 namespace platefit {
 
+// An arm's end hole dragged over the bone: the run of bars that ends at `hole`
+// (an arm end, see armEndHoles) is traced from the ring it leaves through
+// `position` (a point on the bone), so the arm bends in the plate's plane as
+// far as its bars allow.
+struct ArmMarker {
+    int hole = 0; // 0-based (the plan and the report number holes from 1)
+    glm::vec3 position{0.0f};
+
+    bool operator==(const ArmMarker&) const = default;
+};
+
 struct ShapedRequest {
     Placement placement;   // the plate's centre on the bone, its normal and its +x axis there
     float accuracy = 1.0f; // of the runs' paths, mm
     float maxSpan = 0.0f;  // the widest gap a run's path crosses, mm
+    std::vector<ArmMarker> armMarkers;
 };
+
+// The holes an arm ends at, ascending: each hole of one bar that a run of
+// the layout ends at (not the root, which no run ends at).
+std::vector<int> armEndHoles(const PlateLayout& layout);
+
+// Why `markers` cannot bend the arms of `plate` ("hole 3 is not an arm end of
+// Y5 (its arm ends are holes 1, 4 and 5)", holes numbered from 1); empty when
+// each names an arm end, at most one per hole.
+std::optional<std::string> armMarkerProblem(const PlateSpec& plate, const std::vector<ArmMarker>& markers);
 
 // `elements` are Catalog::layoutElements(plate). Fails with the reason when a
 // run's path cannot be traced (the surface ends under an arm).

@@ -90,16 +90,13 @@ TEST_CASE("a dragged marker bends the baseline; Reset markers undoes it")
     CHECK(nearest < 0.5f);
     // The marker's sample carries the traced arc length (longer than 10 on the
     // detour), yet it maps back to the edit's key, so a second drag moves the same edit.
-    int sample = state.markerSample(10.0f);
-    REQUIRE(sample >= 0);
-    const BaselineSample& onMarker =
-        state.current().geometry.baseline.samples[static_cast<std::size_t>(sample)];
+    REQUIRE(state.editedSamples().size() == 1);
+    const std::size_t sample = state.editedSamples().front();
+    const BaselineSample& onMarker = state.current().geometry.baseline.samples[sample];
     CHECK(glm::length(onMarker.p - target) < 1e-2f);
     CHECK(onMarker.s > 10.0f + 0.1f);
-    CHECK(state.markerKey(static_cast<std::size_t>(sample)) == doctest::Approx(10.0f));
-    CHECK(state.editedSamples() == std::vector<std::size_t>{static_cast<std::size_t>(sample)});
+    CHECK(state.markerKey(sample) == doctest::Approx(10.0f));
     CHECK(state.markerKey(0) == doctest::Approx(state.current().geometry.baseline.samples[0].s));
-    CHECK(state.markerSample(4.0f) == -1);
     state.resetMarkers();
     CHECK(state.current().planned.markers.empty());
     for (const BaselineSample& sample : state.current().geometry.baseline.samples) {

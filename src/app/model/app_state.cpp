@@ -88,10 +88,16 @@ void AppState::replaceBone(Bone bone)
                 planned.direction = placement->direction;
             }
         }
-        for (EditedMarker& marker : planned.markers) {
-            if (auto hit = m_bone.surface->closestPoint(marker.position)) {
-                marker.position = hit->point;
+        auto toSurface = [&](glm::vec3& point) {
+            if (auto hit = m_bone.surface->closestPoint(point)) {
+                point = hit->point;
             }
+        };
+        for (EditedMarker& marker : planned.markers) {
+            toSurface(marker.position);
+        }
+        for (ArmMarker& marker : planned.armMarkers) {
+            toSurface(marker.position);
         }
         edited(slot);
     };
@@ -141,8 +147,9 @@ Status AppState::placeAt(const glm::vec3& point)
     m_current.planned.centre = placement->centre;
     m_current.planned.direction = placement->direction;
     m_current.planned.markers.clear(); // edits belong to the old position
-    m_current.planned.shift = 0.0f;    // the plate's centre is where it was put
-    m_current.planned.across.reset();  // placed here, it crosses no line (placeAcross puts it on one)
+    m_current.planned.armMarkers.clear();
+    m_current.planned.shift = 0.0f;   // the plate's centre is where it was put
+    m_current.planned.across.reset(); // placed here, it crosses no line (placeAcross puts it on one)
     m_current.placed = true;
     edited(m_current);
     return Done{};
@@ -177,89 +184,11 @@ void AppState::setAngle(float degrees)
     }
     m_current.planned.direction = directionFromAngle(m_current.geometry.placement.normal, degrees);
     m_current.planned.markers.clear(); // a new aim makes the old edits meaningless
+    m_current.planned.armMarkers.clear();
     edited(m_current);
 }
 
 void AppState::turn(float degrees) { setAngle(angle() + degrees); }
-
-void AppState::moveMarker(float s, const glm::vec3& position)
-{
-    const PlateSpec* spec = currentSpec();
-    if (!m_current.placed || spec == nullptr || !spec->straight()) {
-        return;
-    }
-    auto& markers = m_current.planned.markers;
-    auto same = std::find_if(markers.begin(), markers.end(),
-                             [s](const EditedMarker& m) { return std::abs(m.s - s) < 1e-3f; });
-    if (same != markers.end()) {
-        same->position = position;
-    } else {
-        markers.push_back({s, position});
-    }
-    edited(m_current);
-}
-
-namespace {
-
-// The baseline sample that the walk put on an edited marker (it ends exactly
-// on the marker's surface point); -1 when the walk did not reach it.
-int sampleAt(const std::vector<BaselineSample>& samples, const glm::vec3& position)
-{
-    constexpr float reach = 1e-2f; // mm: the walk snaps to the closest surface point
-    int found = -1;
-    float best = reach * reach;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        glm::vec3 d = samples[i].p - position;
-        if (glm::dot(d, d) <= best) {
-            best = glm::dot(d, d);
-            found = static_cast<int>(i);
-        }
-    }
-    return found;
-}
-
-} // namespace
-
-float AppState::markerKey(std::size_t sample) const
-{
-    const auto& samples = m_current.geometry.baseline.samples;
-    for (const EditedMarker& marker : m_current.planned.markers) {
-        if (sampleAt(samples, marker.position) == static_cast<int>(sample)) {
-            return marker.s;
-        }
-    }
-    return samples.at(sample).s;
-}
-
-int AppState::markerSample(float key) const
-{
-    for (const EditedMarker& marker : m_current.planned.markers) {
-        if (std::abs(marker.s - key) < 1e-3f) {
-            return sampleAt(m_current.geometry.baseline.samples, marker.position);
-        }
-    }
-    return -1;
-}
-
-std::vector<std::size_t> AppState::editedSamples() const
-{
-    std::vector<std::size_t> found;
-    for (const EditedMarker& marker : m_current.planned.markers) {
-        if (int i = sampleAt(m_current.geometry.baseline.samples, marker.position); i >= 0) {
-            found.push_back(static_cast<std::size_t>(i));
-        }
-    }
-    return found;
-}
-
-void AppState::resetMarkers()
-{
-    if (m_current.planned.markers.empty()) {
-        return;
-    }
-    m_current.planned.markers.clear();
-    edited(m_current);
-}
 
 bool AppState::keep()
 {

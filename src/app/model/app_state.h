@@ -101,7 +101,8 @@ public:
     // The catalog's plate of the current slot; null when the catalog has none of its name.
     // (This and the three below: app_state_plates.cpp.)
     const PlateSpec* currentSpec() const;
-    // Another plate of the catalog for the current slot, its centre, aim and offset kept.
+    // Another plate of the catalog for the current slot, its centre, aim and
+    // offset kept; its arm markers dropped (they name the old layout's holes).
     void setArticle(const std::string& article);
     // The current plate becomes its mirror image in the catalog (L4-left and
     // L4-right), as setArticle. Fails, changing nothing, for a plate with none:
@@ -123,17 +124,25 @@ public:
     void setAngle(float degrees);
     void turn(float degrees);
     float angle() const;
+    // (These to hasEditedMarkers: app_state_markers.cpp.)
     // A dragged baseline marker: the baseline at arc length s passes through
-    // position. Only a straight plate has markers (the builder of shaped plates
-    // lays its bars from the centre and takes none): ignored for another.
+    // position. Only a straight plate has baseline markers: ignored for another.
     void moveMarker(float s, const glm::vec3& position);
+    // A shaped plate's arm end dragged: the arm ending at `hole` (0-based, an
+    // arm end: armEndHoles) is traced through position. Ignored for a straight
+    // plate or a hole that ends no arm.
+    void moveArmMarker(int hole, const glm::vec3& position);
+    // The current shaped plate's arm ends as they are drawn: a dragged one at
+    // its marker, the others at their ring on the last shell built of this
+    // plate (none before it is built); none for a straight plate.
+    std::vector<ArmMarker> armMarkers() const;
+    // Drops the dragged markers of either kind.
     void resetMarkers();
+    bool hasEditedMarkers() const;
     // An edited marker is keyed by the arc length it was dragged from, but its
     // baseline sample carries the traced length to it: these map between the two.
     // The key of the marker at a baseline sample (the sample's own s when unedited).
     float markerKey(std::size_t sample) const;
-    // The baseline sample of the edited marker with this key; -1 when there is none.
-    int markerSample(float key) const;
     // The baseline samples of every edited marker (to be drawn however crowded).
     std::vector<std::size_t> editedSamples() const;
 

@@ -48,6 +48,9 @@ Status AppState::openPlan(const std::filesystem::path& path,
                         "', which is not in the catalog");
         }
     }
+    if (const std::optional<std::string> problem = armMarkersProblem(*plan, *m_catalog)) {
+        return fail("plan '" + path.string() + "': " + *problem);
+    }
     // Another bone file keeps the plan's threshold and extraction but not its scale.
     SurfaceSource source = surfaceSourceOf(*plan);
     if (boneOverride) {

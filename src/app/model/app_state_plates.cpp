@@ -16,6 +16,7 @@ void AppState::setArticle(const std::string& article)
         return;
     }
     m_current.planned.id = article;
+    m_current.planned.armMarkers.clear();
     edited(m_current);
 }
 

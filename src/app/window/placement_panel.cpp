@@ -72,7 +72,7 @@ void PlacementTool::drawPlacement()
     }
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::BeginDisabled(current.planned.markers.empty());
+    ImGui::BeginDisabled(!state.hasEditedMarkers());
     if (ImGui::Button("Reset markers", ImVec2(half, 0))) {
         m_bench.recordEdit(EditKind::ResetMarkers, [&] { state.resetMarkers(); });
     }

@@ -17,18 +17,13 @@ namespace platefit {
 
 bool PlacementTool::picking() const { return m_pickToggle || ImGui::GetIO().KeyAlt; }
 
-bool PlacementTool::hasMarkers() const
-{
-    const PlateSpec* spec = m_bench.state.currentSpec();
-    return spec != nullptr && spec->straight();
-}
-
 std::vector<std::size_t> PlacementTool::visibleMarkers() const
 {
     const PlateSlot& current = m_bench.state.current();
     const auto& samples = current.geometry.baseline.samples;
     std::vector<std::size_t> shown;
-    if (!current.placed || samples.empty() || !hasMarkers()) {
+    const PlateSpec* spec = m_bench.state.currentSpec();
+    if (!current.placed || samples.empty() || spec == nullptr || !spec->straight()) {
         return shown;
     }
     const Camera& camera = m_bench.view.camera();
@@ -57,18 +52,30 @@ std::vector<std::size_t> PlacementTool::visibleMarkers() const
     return shown;
 }
 
+std::vector<PlacementTool::Handle> PlacementTool::handles() const
+{
+    std::vector<Handle> shown;
+    const auto& samples = m_bench.state.current().geometry.baseline.samples;
+    for (std::size_t i : visibleMarkers()) {
+        shown.push_back({samples[i].p, m_bench.state.markerKey(i)});
+    }
+    for (const ArmMarker& arm : m_bench.state.armMarkers()) {
+        shown.push_back({arm.position, 0.0f, arm.hole});
+    }
+    return shown;
+}
+
 int PlacementTool::markerUnder(glm::vec2 pixel) const
 {
-    const PlateSlot& current = m_bench.state.current();
-    if (!current.placed) {
+    if (!m_bench.state.current().placed) {
         return -1;
     }
     float reach = 9.0f * m_bench.view.pixelScale();
     float best = reach * reach;
     int found = -1;
-    const auto& samples = current.geometry.baseline.samples;
-    for (std::size_t i : visibleMarkers()) {
-        glm::vec3 p = m_bench.view.camera().project(samples[i].p, m_bench.view.size());
+    const std::vector<Handle> shown = handles();
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+        glm::vec3 p = m_bench.view.camera().project(shown[i].point, m_bench.view.size());
         glm::vec2 d = glm::vec2(p) - pixel;
         if (p.z >= 0.0f && p.z <= 1.0f && glm::dot(d, d) < best) {
             best = glm::dot(d, d);
@@ -81,20 +88,22 @@ int PlacementTool::markerUnder(glm::vec2 pixel) const
 PlacementTool::Markers PlacementTool::markers() const
 {
     Markers markers;
-    const auto& samples = m_bench.state.current().geometry.baseline.samples;
-    for (std::size_t i : visibleMarkers()) {
-        if (static_cast<int>(i) == m_hoveredMarker) {
-            markers.hovered = static_cast<int>(markers.points.size());
-        }
-        markers.points.push_back(samples[i].p);
+    for (const Handle& handle : handles()) {
+        markers.points.push_back(handle.point);
     }
+    markers.hovered = m_hoveredMarker < static_cast<int>(markers.points.size()) ? m_hoveredMarker : -1;
     return markers;
 }
 
 void PlacementTool::hover(const ViewInput& input, bool fractureToolOn)
 {
-    if (m_dragS) {
-        m_hoveredMarker = m_bench.state.markerSample(*m_dragS);
+    if (m_drag) {
+        // The dragged marker, wherever the rebuilt path put it among the markers drawn.
+        const std::vector<Handle> shown = handles();
+        const auto same = std::find_if(shown.begin(), shown.end(), [&](const Handle& h) {
+            return h.hole == m_drag->hole && (h.hole >= 0 || std::abs(h.s - m_drag->s) < 1e-3f);
+        });
+        m_hoveredMarker = same == shown.end() ? -1 : static_cast<int>(same - shown.begin());
     } else {
         m_hoveredMarker = input.over && input.pickMode && !fractureToolOn ? markerUnder(input.pixel) : -1;
     }
@@ -105,8 +114,10 @@ bool PlacementTool::press(const ViewInput& input)
     if (!input.pickMode || !ImGui::IsMouseClicked(0)) {
         return false;
     }
-    if (m_hoveredMarker >= 0) {
-        m_dragS = m_bench.state.markerKey(static_cast<std::size_t>(m_hoveredMarker));
+    const std::vector<Handle> shown = handles();
+    if (m_hoveredMarker >= 0 && m_hoveredMarker < static_cast<int>(shown.size())) {
+        m_drag = shown[static_cast<std::size_t>(m_hoveredMarker)];
+        m_dragPlate = m_bench.state.current().planned.id;
         m_lastMouse = input.pixel;
         m_bench.history.begin(EditKind::MarkerDrag, m_bench.state,
                               EditHistory::Clock::now()); // one step per drag
@@ -118,18 +129,23 @@ bool PlacementTool::press(const ViewInput& input)
 
 void PlacementTool::drag(const ViewInput& input)
 {
-    if (!m_dragS) {
+    if (!m_drag) {
         return;
     }
-    // The plate changed under the drag (M mirrors it to a shaped plate): its markers are gone.
-    if (!ImGui::IsMouseDown(0) || !hasMarkers()) {
+    // The plate changed under the drag (M mirrors an L plate): its markers are gone.
+    if (!ImGui::IsMouseDown(0) || m_bench.state.current().planned.id != m_dragPlate) {
         m_bench.history.end(m_bench.state);
-        m_dragS.reset();
+        m_drag.reset();
     } else if (input.pixel != m_lastMouse) {
         // A marker slides on the bone: over a gap, or where no outer surface is, it waits
         // where it was (the path spans the gap; bone seen through it is not under the plate).
         if (auto hit = m_bench.pickOuterAt(input.pixel); hit && !hit->inGap) {
-            m_bench.state.moveMarker(*m_dragS, hit->point); // the baseline re-forms this frame
+            // The baseline re-forms this frame, a shaped plate's shell on the worker.
+            if (m_drag->hole >= 0) {
+                m_bench.state.moveArmMarker(m_drag->hole, hit->point);
+            } else {
+                m_bench.state.moveMarker(m_drag->s, hit->point);
+            }
         }
     }
     m_lastMouse = input.pixel;
@@ -137,7 +153,7 @@ void PlacementTool::drag(const ViewInput& input)
 
 void PlacementTool::stopDragging()
 {
-    m_dragS.reset();
+    m_drag.reset();
     m_hoveredMarker = -1;
 }
 
@@ -190,15 +206,16 @@ bool PlacementTool::command(KeyCommand command)
 
 std::optional<std::string> PlacementTool::hint(bool pickMode) const
 {
-    if (m_dragS) {
-        return "Dragging a baseline marker over the bone";
+    if (m_drag) {
+        return m_drag->hole >= 0 ? "Dragging an arm's end over the bone"
+                                 : "Dragging a baseline marker over the bone";
     }
     if (!pickMode) {
         return std::nullopt;
     }
     char text[160];
     std::snprintf(text, sizeof text, "Pick: click the bone to set the centre, wheel turns %.1f deg%s",
-                  m_wheelStep, hasMarkers() ? ", drag a green marker" : "");
+                  m_wheelStep, handles().empty() ? "" : ", drag a green marker");
     return text;
 }
 

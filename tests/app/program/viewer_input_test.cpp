@@ -2,7 +2,8 @@
 // events (xdotool): Alt+click on a box's front face places the plate there, two
 // wheel notches turn it by two wheel steps, Ctrl+K keeps it, Ctrl+S saves the
 // plan and Ctrl+E exports the plates; dragging a baseline marker with Alt held
-// bends the baseline through the point it was dropped on; a new value typed
+// bends the baseline through the point it was dropped on, and a shaped plate's
+// arm end the arm toward it; a new value typed
 // into the Bone threshold slider of a plan on a CT volume moves its plate onto
 // the new surface; another volume opened from the panel is cancelled with Esc
 // (the plan stays) and opened with Enter; the file browser opens a folder as a
@@ -19,6 +20,7 @@
 #include <string>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_topology.h"
@@ -188,6 +190,54 @@ TEST_CASE("a baseline marker dragged with Alt held bends the baseline through wh
         nearest = std::min(nearest, glm::distance(sample.p, marker.position));
     }
     CHECK(nearest < 0.05f);
+}
+
+TEST_CASE("a shaped plate's arm end dragged with Alt held is saved as its arm marker and bends that arm")
+{
+    if (!canDriveX()) {
+        return;
+    }
+    auto folder = test::scratchDir("viewer_arm_marker_drag");
+    const CoronalBox box(folder);
+    auto surface = Surface::build(std::make_shared<const TriMesh>(box.mesh));
+    REQUIRE(surface.ok());
+    auto catalog = Catalog::builtin();
+    REQUIRE(catalog.ok());
+    // Y5 at the middle of the front face, as the viewer places it from the command line.
+    PlannedPlate planned{"Y5", {0.0f, -20.0f, 0.0f}, directionFromAngle({0.0f, -1.0f, 0.0f}, 0.0f),
+                         {},   BaselineMethod::Walk, 1.0f,
+                         false};
+    const PlateGeometry straight = computePlate(**surface, *catalog, planned, true);
+    REQUIRE(straight.implant);
+    // Hole 4's ring turned 8 degrees about the junction (hole 3), on the face.
+    const glm::vec3 junction = straight.implant->rings[2].centre, end = straight.implant->rings[3].centre;
+    const glm::vec3 to =
+        junction + glm::angleAxis(glm::radians(8.0f), glm::vec3(0.0f, -1.0f, 0.0f)) * (end - junction);
+    const glm::ivec2 fromPixel = box.pixel(end), toPixel = box.pixel(to);
+    INFO("dragging hole 4 from pixel " << fromPixel.x << ", " << fromPixel.y << " to " << toPixel.x << ", "
+                                       << toPixel.y);
+    std::filesystem::path plan = folder / "box_plan.json";
+    REQUIRE(drive("drive_marker_drag.sh", quoted(box.file) + " 0,-20,0 " + std::to_string(width) + "x" +
+                                              std::to_string(height) + " " + std::to_string(fromPixel.x) +
+                                              " " + std::to_string(fromPixel.y) + " " +
+                                              std::to_string(toPixel.x) + " " + std::to_string(toPixel.y) +
+                                              " " + quoted(plan) + " " + quoted(folder) + " Y5") == 0);
+
+    auto saved = loadPlan(plan);
+    REQUIRE(saved.ok());
+    REQUIRE(saved->plates.size() == 1);
+    const PlannedPlate& dragged = saved->plates[0];
+    CHECK(glm::distance(dragged.centre, planned.centre) < 0.01f); // dragged, not placed again
+    CHECK(dragged.markers.empty());
+    REQUIRE(dragged.armMarkers.size() == 1);
+    CHECK(dragged.armMarkers[0].hole == 3);
+    CHECK(std::abs(dragged.armMarkers[0].position.y - (-20.0f)) < 0.01f); // slid over the face
+    CHECK(glm::distance(dragged.armMarkers[0].position, to) < 0.6f);      // pixels are ~0.15 mm
+    // The saved plan bends that arm toward the marker.
+    const PlateGeometry bent = computePlate(**surface, *catalog, dragged, true);
+    REQUIRE(bent.implant);
+    const glm::vec3& marker = dragged.armMarkers[0].position;
+    CHECK(glm::distance(bent.implant->rings[3].centre, marker) < 0.5f * glm::distance(end, marker));
 }
 
 TEST_CASE(

@@ -1,8 +1,8 @@
 // Placement: the current plate on the bone. In pick mode (Alt held or the Pick
 // toggle) a click sets its centre (across a fracture line near it), the wheel
-// turns it, a green baseline marker of a straight plate can be dragged over the
-// bone; the PLATE MODEL (with Mirror, M), PLACEMENT and KEPT PLATES sections of
-// the panel, and Keep plate (Ctrl+K). Every edit of the plan is one undo step.
+// turns it, a green marker can be dragged over the bone (a straight plate's
+// baseline markers, a shaped plate's arm ends); the PLATE MODEL (with Mirror, M), PLACEMENT and KEPT PLATES
+// sections of the panel, and Keep plate (Ctrl+K). Every edit of the plan is one undo step.
 #pragma once
 
 #include <cstddef>
@@ -34,7 +34,7 @@ public:
     bool press(const ViewInput& input);
     // While a marker is dragged it slides on the bone under the mouse; it ends with the button up.
     void drag(const ViewInput& input);
-    bool dragging() const { return m_dragS.has_value(); }
+    bool dragging() const { return m_drag.has_value(); }
     // An undo or redo ends a drag going on (the history has closed its step).
     void stopDragging();
     // In pick mode or over a marker, the wheel turns a placed plate (Ctrl+wheel zooms): false otherwise.
@@ -61,13 +61,19 @@ public:
     Markers markers() const;
 
 private:
-    // Only a straight plate has markers: a shaped one is laid bar by bar from
-    // its centre, and its builder takes none.
-    bool hasMarkers() const;
+    // A marker that can be dragged: a straight plate's baseline sample (by the
+    // key of its edit, AppState::markerKey) or a shaped plate's arm end hole.
+    struct Handle {
+        glm::vec3 point{0.0f};
+        float s = 0.0f;
+        int hole = -1; // -1: a baseline marker
+    };
+    // The markers drawn now, of whichever kind the current plate has.
+    std::vector<Handle> handles() const;
     // Indices of the baseline samples drawn as markers: every sample when zoomed
     // in, every n-th (always the centre) when they would crowd each other.
     std::vector<std::size_t> visibleMarkers() const;
-    int markerUnder(glm::vec2 pixel) const; // a sample index, -1: none
+    int markerUnder(glm::vec2 pixel) const; // an index into handles(), -1: none
     // A click on the bone: the plate across a line within reach, or placed where clicked.
     void place(const glm::vec3& point);
     void keepPlate();
@@ -83,9 +89,10 @@ private:
     float m_wheelStep = 5.0f;
     bool m_showPlate = true;
     bool m_colourByGap = true;    // plates gold to red by their gap to the bone, or plain gold
-    std::optional<float> m_dragS; // the key of the marker being dragged
+    std::optional<Handle> m_drag; // the marker being dragged
+    std::string m_dragPlate;      // the plate it is dragged on
     glm::vec2 m_lastMouse{0.0f};
-    int m_hoveredMarker = -1;
+    int m_hoveredMarker = -1;         // an index into handles()
     float m_plateListHeight = 100.0f; // the plate list's height as last drawn (pixels)
 };
 

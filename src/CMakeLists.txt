@@ -51,7 +51,7 @@ target_include_directories(platefit_volume SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 target_link_libraries(platefit_volume PUBLIC platefit_mesh PRIVATE ZLIB::ZLIB gdcmMSFF)
 
 # planning's rooms, in their order (each links only those before it):
-# bone, catalog < plate < fit < plan < fracture < pipeline.
+# bone, catalog < plate < fit < plan < fracture < pipeline < template.
 # bone: the surface and its BVH (the only user of Embree), the bone's hash, picks.
 platefit_room(platefit_bone planning/bone)
 target_link_libraries(platefit_bone PUBLIC platefit_volume PRIVATE embree)
@@ -83,9 +83,13 @@ target_link_libraries(platefit_fracture PUBLIC platefit_plan platefit_fit)
 platefit_room(platefit_pipeline planning/pipeline)
 target_link_libraries(platefit_pipeline PUBLIC platefit_fracture)
 
+# template: bending templates, the bone under a plan's plates closed into solids.
+platefit_room(platefit_template planning/template)
+target_link_libraries(platefit_template PUBLIC platefit_pipeline)
+
 # What the layers above planning link: all of planning.
 add_library(platefit_planning INTERFACE)
-target_link_libraries(platefit_planning INTERFACE platefit_pipeline)
+target_link_libraries(platefit_planning INTERFACE platefit_template)
 
 # render: OpenGL 3.3 core into whatever context is current; no window, no UI.
 platefit_room(platefit_render render)

@@ -113,6 +113,13 @@ inline constexpr std::size_t kMaxFracturePoints = 1000;
 // (a mandible's body is about 100 mm long).
 inline constexpr Range kParallelMm{5.0, 100.0, "mm"};
 
+// A bending template (platefit template): the bone within the margin of a
+// plate's footprint, from a rim around it (1 mm) to a model of a whole side of
+// the face (30 mm); a base from a sheet that still stands (1 mm) to a block
+// that wastes resin (50 mm).
+inline constexpr Range kTemplateMarginMm{1.0, 30.0, "mm"};
+inline constexpr Range kTemplateBaseMm{1.0, 50.0, "mm"};
+
 // A plan's format version, and any other count in a plan.
 inline constexpr Range kSmallInteger{-1e9, 1e9, ""};
 

@@ -21,6 +21,7 @@ platefit_probe(probe_bone_sees_no_path platefit_bone planning/bone planning/plat
 platefit_probe(probe_plate_sees_no_fit platefit_plate planning/plate planning/fit/plate_fit.h FORBIDDEN)
 platefit_probe(probe_fit_sees_no_fracture platefit_fit planning/fit planning/fracture/fracture_plates.h FORBIDDEN)
 platefit_probe(probe_plan_sees_no_pipeline platefit_plan planning/plan planning/pipeline/plate_pipeline.h FORBIDDEN)
+platefit_probe(probe_pipeline_sees_no_template platefit_pipeline planning/pipeline planning/template/bending_template.h FORBIDDEN)
 platefit_probe(probe_render_sees_no_detail platefit_render render planning/plate/detail/plate_chain.h FORBIDDEN)
 platefit_probe(probe_cli_sees_no_render platefit_cli cli render/camera.h FORBIDDEN)
 platefit_probe(probe_fit_sees_the_plate platefit_fit planning/fit planning/plate/implant.h ALLOWED)

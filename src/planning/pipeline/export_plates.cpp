@@ -12,13 +12,18 @@ std::string PlateExportFailure::describe() const
     return "plate " + std::to_string(number) + " (" + id + "): " + problem;
 }
 
-std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::size_t number,
-                                        const std::string& article)
+std::filesystem::path suffixedPath(const std::filesystem::path& out, const std::string& suffix)
 {
     const std::string extension = out.has_extension() ? out.extension().string() : ".stl";
     std::filesystem::path path = out;
-    path.replace_filename(out.stem().string() + "_" + std::to_string(number) + "_" + article + extension);
+    path.replace_filename(out.stem().string() + suffix + extension);
     return path;
+}
+
+std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::size_t number,
+                                        const std::string& article)
+{
+    return suffixedPath(out, "_" + std::to_string(number) + "_" + article);
 }
 
 std::vector<std::filesystem::path> exportPaths(const std::vector<ExportPlate>& plates,

@@ -63,6 +63,10 @@ struct ExportResult {
     std::vector<PlateExportFailure> failed; // left out; the others are still written
 };
 
+// out with suffix added to its stem: PLATES.stl and "_1" give PLATES_1.stl
+// (the extension of out, .stl when it has none).
+std::filesystem::path suffixedPath(const std::filesystem::path& out, const std::string& suffix);
+
 // The file of plate `number` (from 1) when each plate has its own:
 // PLATES.stl gives PLATES_1_M-4322.stl (the extension of out, .stl when it has none).
 std::filesystem::path separatePlatePath(const std::filesystem::path& out, std::size_t number,

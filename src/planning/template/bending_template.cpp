@@ -1,0 +1,114 @@
+// Building a plan's bending templates (see bending_template.h).
+#include "planning/template/bending_template.h"
+
+#include <algorithm>
+#include <string>
+
+#include "mesh/mesh_topology.h"
+#include "mesh/self_intersection.h"
+#include "planning/template/plate_footprint.h"
+#include "planning/template/template_region.h"
+
+namespace platefit {
+
+namespace {
+
+// Two triangles cross when each passes through the other's plane by more than
+// this: float noise on a mesh 100 mm from the origin is about 1e-5 mm.
+constexpr float kCrossingTolerance = 1e-4f; // mm
+
+std::string platesNamed(const std::vector<std::size_t>& numbers)
+{
+    std::string text = numbers.size() == 1 ? "plate " : "plates ";
+    for (std::size_t i = 0; i < numbers.size(); ++i) {
+        text += (i == 0 ? "" : ", ") + std::to_string(numbers[i]);
+    }
+    return text;
+}
+
+// The region cut along the margin, its largest piece, and the seat raised on it.
+SurfacePatch templateTop(const Surface& bone, const std::vector<const std::vector<std::uint32_t>*>& regions,
+                         const std::vector<const PlateFootprint*>& footprints, float margin,
+                         std::size_t& piecesDropped)
+{
+    SurfacePatch top = regionPatch(bone.mesh(), regions, footprints);
+    const PatchValue distance = [&](const glm::vec3& p) { return footprintsDistance(footprints, p); };
+    splitAtLevel(top, margin, distance);
+    keepBelow(top, margin);
+    piecesDropped = keepLargestPiece(top);
+    constexpr float kFoot = kSeatRimFootMm, kTop = kFoot + kSeatRimRampMm;
+    constexpr float kOuterTop = kFoot + kSeatRimWidthMm - kSeatRimRampMm,
+                    kOuterFoot = kFoot + kSeatRimWidthMm;
+    for (float level : {kFoot, kTop, kOuterTop, kOuterFoot}) {
+        splitAtLevel(top, level, distance);
+    }
+    for (std::size_t v = 0; v < top.mesh.positions.size(); ++v) {
+        top.mesh.positions[v] += seatRimHeight(top.values[v]) * top.mesh.normals[v];
+    }
+    return top;
+}
+
+Status checkSolid(const TriMesh& mesh)
+{
+    const ShellCheck shell = checkShell(mesh);
+    if (!shell.closedOutward() || shell.components != 1) {
+        return fail("it is not one closed, outward shell (" + std::to_string(shell.boundaryEdges) +
+                    " open, " + std::to_string(shell.nonManifoldEdges) + " non-manifold, " +
+                    std::to_string(shell.misorientedEdges) + " misoriented edges, " +
+                    std::to_string(shell.components) + " pieces)");
+    }
+    if (const auto crossing = findSelfCrossing(mesh, kCrossingTolerance)) {
+        return fail("it passes through itself (triangles " + std::to_string(crossing->first) + " and " +
+                    std::to_string(crossing->second) + ")");
+    }
+    return Done{};
+}
+
+} // namespace
+
+float seatRimHeight(float distanceMm)
+{
+    const float fromEdge =
+        std::min(distanceMm - kSeatRimFootMm, kSeatRimFootMm + kSeatRimWidthMm - distanceMm);
+    return kSeatRimHeightMm * std::clamp(fromEdge / kSeatRimRampMm, 0.0f, 1.0f);
+}
+
+Expected<std::vector<BendingTemplate>>
+buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, const TemplateOptions& options)
+{
+    std::vector<PlateFootprint> footprints;
+    std::vector<std::vector<std::uint32_t>> regions;
+    for (const TemplatePlate& plate : plates) {
+        footprints.push_back(plateFootprint(*plate.plate, *plate.implant));
+        regions.push_back(plateRegion(bone, footprints.back(), options.marginMm));
+        if (regions.back().empty()) {
+            return fail("plate " + std::to_string(plate.number) + " has no bone under it for a template");
+        }
+    }
+    std::vector<BendingTemplate> templates;
+    for (const std::vector<std::size_t>& group : groupTouchingRegions(bone.mesh(), regions)) {
+        BendingTemplate made;
+        std::vector<const std::vector<std::uint32_t>*> groupRegions;
+        std::vector<const PlateFootprint*> groupFootprints;
+        for (std::size_t i : group) {
+            made.plates.push_back(plates[i].number);
+            groupRegions.push_back(&regions[i]);
+            groupFootprints.push_back(&footprints[i]);
+        }
+        const SurfacePatch top =
+            templateTop(bone, groupRegions, groupFootprints, options.marginMm, made.piecesDropped);
+        auto solid = closeIntoSolid(top.mesh, options.baseMm);
+        if (!solid) {
+            return fail("the template of " + platesNamed(made.plates) + ": " + solid.error());
+        }
+        if (Status checked = checkSolid(solid->mesh); !checked) {
+            return fail("the template of " + platesNamed(made.plates) +
+                        " is not printable (a defect, please " + "report it): " + checked.error());
+        }
+        made.solid = std::move(*solid);
+        templates.push_back(std::move(made));
+    }
+    return templates;
+}
+
+} // namespace platefit

@@ -1,0 +1,56 @@
+// A bending template: a printable model of the bone under a plan's plates,
+// not of the whole skull, to bend a stock plate on by hand. Its top is the
+// bone within a margin of the plates' footprints (cut along that margin), its
+// seat a raised rim around each plate's outline, and it is closed by walls
+// down to a flat base parallel to its mean plane. Plates whose regions touch
+// share one template.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "core/expected.h"
+#include "planning/bone/surface.h"
+#include "planning/catalog/catalog.h"
+#include "planning/plate/implant.h"
+#include "planning/template/template_solid.h"
+
+namespace platefit {
+
+// The seat: a rim of this height around each plate's footprint, this wide,
+// its sides sloping over the ramp (so no face of the rim is vertical). Its
+// foot is this far off the footprint's outline, so that the top is cut there
+// and the bone under the plate keeps its place.
+inline constexpr float kSeatRimHeightMm = 0.4f;
+inline constexpr float kSeatRimWidthMm = 0.6f;
+inline constexpr float kSeatRimRampMm = 0.1f;
+inline constexpr float kSeatRimFootMm = 0.02f;
+
+struct TemplateOptions {
+    float marginMm = 6.0f; // the bone within this of a plate's footprint (limits::kTemplateMarginMm)
+    float baseMm = 3.0f;   // the base this far below the top's lowest point (limits::kTemplateBaseMm)
+};
+
+// A built plate of the plan, by its number in the plan (from 1).
+struct TemplatePlate {
+    std::size_t number = 0;
+    const PlateSpec* plate = nullptr;
+    const Implant* implant = nullptr;
+};
+
+struct BendingTemplate {
+    std::vector<std::size_t> plates; // the numbers of the plates it holds, ascending
+    TemplateSolid solid;             // one closed, outward-oriented shell that does not cross itself
+    std::size_t piecesDropped = 0;   // pieces of bone cut off the region's largest by the margin
+};
+
+// Every template of the plates, in the order of their first plate. Fails,
+// naming the template's plates, when one cannot be closed into a solid or is
+// not one closed shell that does not cross itself (a defect, never written).
+Expected<std::vector<BendingTemplate>>
+buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, const TemplateOptions& options);
+
+// The height of the seat's rim at a distance from a plate's footprint.
+float seatRimHeight(float distanceMm);
+
+} // namespace platefit

@@ -1,0 +1,42 @@
+// A piece of the bone surface being cut into a template's top: its vertices
+// (with their normals) each carry one value, the distance to the plates'
+// footprints, and the patch is cut along the lines where that value reaches a
+// level, the way marching squares cuts a grid: the region's edge at the
+// margin, the seat's rim around the footprint.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "mesh/tri_mesh.h"
+
+namespace platefit {
+
+struct SurfacePatch {
+    TriMesh mesh;              // positions, unit normals, triangles (outward, as the bone's)
+    std::vector<float> values; // one per position
+
+    bool empty() const { return mesh.triangles.empty(); }
+};
+
+// The value of a point of the patch (its distance to the footprints).
+using PatchValue = std::function<float(const glm::vec3&)>;
+
+// Splits every triangle that level crosses along it: each edge crossed gets
+// one new vertex, shared by the triangles on both sides, on the edge where
+// valueAt reaches level (found by bisection, so the cut is where the value
+// is, not where a straight line between the corners' values puts it); its
+// normal is interpolated. A value within a hair of level is moved just above
+// it first, so no cut lands on a corner and no sliver of zero area is made.
+void splitAtLevel(SurfacePatch& patch, float level, const PatchValue& valueAt);
+
+// Keeps the triangles whose corners all lie at or below level (after
+// splitAtLevel, every triangle lies on one side) and drops the vertices no
+// triangle uses any more.
+void keepBelow(SurfacePatch& patch, float level);
+
+// Keeps only the largest piece (by area) of those connected through shared
+// vertices; returns how many other pieces were dropped.
+std::size_t keepLargestPiece(SurfacePatch& patch);
+
+} // namespace platefit

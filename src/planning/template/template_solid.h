@@ -1,0 +1,29 @@
+// A template's top (a cut piece of the bone surface, outward as the bone is)
+// closed into a solid that stands on a printer's bed: its inner holes filled,
+// walls straight down from its outline to a flat base parallel to its mean
+// plane, the base below its lowest point by a depth.
+#pragma once
+
+#include <cstddef>
+
+#include "core/expected.h"
+#include "mesh/tri_mesh.h"
+
+namespace platefit {
+
+struct TemplateSolid {
+    TriMesh mesh;                   // the top's triangles first, then the fills, walls and base
+    std::size_t topTriangles = 0;   // how many of the first triangles are the top
+    glm::vec3 up{0.0f, 0.0f, 1.0f}; // the mean plane's normal (the area-weighted mean of the top's)
+    float baseLevel = 0.0f;         // dot(p, up) of every point of the base
+    std::size_t holesFilled = 0;    // inner outlines of the top, each closed by a fan to its centre
+};
+
+// Fails, saying why, when the top has no triangle or no outline, when its
+// outline touches itself at a corner, or when the outline seen along up folds
+// over itself (the base could not be flat and simple). The outline with the
+// largest area seen along up is the outer one; every other is a hole in the
+// top (a hole in the bone, say), filled with a fan of triangles to its centre.
+Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm);
+
+} // namespace platefit

@@ -21,6 +21,8 @@ constexpr std::array kSubcommands{
     Subcommand{"place", "place one plate on a bone surface; write its STL, report, plan", placeUsage,
                runPlace},
     Subcommand{"export", "build every plate of a plan and write STL", exportUsage, runExport},
+    Subcommand{"template", "write bending templates: the bone under a plan's kept plates (STL)",
+               templateUsage, runTemplate},
     Subcommand{"bench", "time loading, BVH, baselines, implants; compare with brute force", benchUsage,
                runBench},
     Subcommand{"convert", "turn a CT volume into its bone surface (STL)", convertUsage, runConvert},

@@ -40,6 +40,8 @@ std::string_view placeUsage();
 int runPlace(std::span<const std::string> arguments, CliStreams& io);
 std::string_view exportUsage();
 int runExport(std::span<const std::string> arguments, CliStreams& io);
+std::string_view templateUsage();
+int runTemplate(std::span<const std::string> arguments, CliStreams& io);
 std::string_view benchUsage();
 int runBench(std::span<const std::string> arguments, CliStreams& io);
 std::string_view convertUsage();

@@ -23,7 +23,7 @@ TEST_CASE("bench with one run prints every row")
           "baseline cascade M-4322", "brute-force cascade M-4322", "implant M-4138", "implant M-4320",
           "implant M-4322", "invariants M-4322", "fit M-4322", "export M-4322", "brute force / BVH cascade",
           "export, plan of 1000 plates (whole command)", "shells of 1000 plates built (no file)",
-          "export of 1000 plates / of 1"}) {
+          "template, plan of 4 plates (whole command)", "export of 1000 plates / of 1"}) {
         CHECK_MESSAGE(contains(run.out, row), row);
     }
     CHECK(contains(run.out, "5120 triangles"));

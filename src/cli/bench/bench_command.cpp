@@ -43,7 +43,8 @@ median of each, in ms:
   under each hole and its screw), export of the longest plate to a
   temporary binary STL, a read of the file's bytes (as cat does), and the
   whole `platefit export` of a plan of 1 plate and of 1000, and the shells of
-  those 1000 built alone (no loading, no file); and the ratios: brute force /
+  those 1000 built alone (no loading, no file), the whole `platefit template`
+  of a plan of 4 plates; and the ratios: brute force /
   BVH, load / cat, export of 1000 plates / of 1 and / their shells alone.
 Baselines and implants are measured at up to 8 fixed points of the surface
 (rays from outside toward the centre of the bounding box along the 26 cube
@@ -216,6 +217,9 @@ int runBench(std::span<const std::string> words, CliStreams& io)
                                       std::min(*runs, 3), timings);
         !exported) {
         return commandError(io, kName, ExitBadInput, exported.error());
+    }
+    if (Status made = benchTemplate(*loadSource, longestPlate(*catalog), placements, *runs, timings); !made) {
+        return commandError(io, kName, ExitPlacementFailed, made.error());
     }
 
     const PlateSpec& longest = longestPlate(*catalog);

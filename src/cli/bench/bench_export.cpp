@@ -12,11 +12,8 @@
 
 namespace platefit {
 
-namespace {
-
-// count plates at the placements in turn, each aimed a little further round.
-Plan planOf(const SurfaceSource& source, const PlateSpec& plate, const std::vector<Placement>& placements,
-            int count)
+Plan benchPlan(const SurfaceSource& source, const PlateSpec& plate, const std::vector<Placement>& placements,
+               int count)
 {
     Plan plan;
     recordSurfaceSource(plan, source, "");
@@ -33,14 +30,12 @@ Plan planOf(const SurfaceSource& source, const PlateSpec& plate, const std::vect
     return plan;
 }
 
-} // namespace
-
 Status benchExport(const SurfaceSource& source, const Surface& surface, const Catalog& catalog,
                    const PlateSpec& plate, const std::vector<Placement>& placements, int runs,
                    Timings& timings)
 {
     std::vector<ExportPlate> shells;
-    for (const PlannedPlate& planned : planOf(source, plate, placements, manyPlates).plates) {
+    for (const PlannedPlate& planned : benchPlan(source, plate, placements, manyPlates).plates) {
         shells.push_back({planned, nullptr});
     }
     for (int run = 0; run < runs; ++run) {
@@ -55,7 +50,7 @@ Status benchExport(const SurfaceSource& source, const Surface& surface, const Ca
     const TemporaryFile out("plates.stl");
     for (const auto& [count, row] : {std::pair{1, exportOneRow}, std::pair{manyPlates, exportManyRow}}) {
         const TemporaryFile planFile("plan_" + std::to_string(count) + ".json");
-        if (Status saved = savePlan(planOf(source, plate, placements, count), planFile.path()); !saved) {
+        if (Status saved = savePlan(benchPlan(source, plate, placements, count), planFile.path()); !saved) {
             return saved;
         }
         const std::vector<std::string> words{"--plan", planFile.path().string(), "--out",
@@ -70,6 +65,30 @@ Status benchExport(const SurfaceSource& source, const Surface& surface, const Ca
                 return fail("the benchmark's export of " + std::to_string(count) +
                             " plates failed: " + complained.str());
             }
+        }
+    }
+    return Done{};
+}
+
+Status benchTemplate(const SurfaceSource& source, const PlateSpec& plate,
+                     const std::vector<Placement>& placements, int runs, Timings& timings)
+{
+    const TemporaryFile planFile("plan_template.json");
+    if (Status saved = savePlan(benchPlan(source, plate, placements, templatePlates), planFile.path());
+        !saved) {
+        return saved;
+    }
+    const TemporaryFile out("template.stl");
+    const std::vector<std::string> words{"--plan", planFile.path().string(), "--out", out.path().string()};
+    for (int run = 0; run < runs; ++run) {
+        std::ostringstream said, complained;
+        CliStreams io{said, complained};
+        const Stopwatch clock;
+        const int code = runTemplate(words, io);
+        timings.add(templateRow, clock.elapsedMs());
+        if (code != ExitOk) {
+            return fail("the benchmark's template of " + std::to_string(templatePlates) +
+                        " plates failed: " + complained.str());
         }
     }
     return Done{};

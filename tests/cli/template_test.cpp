@@ -1,0 +1,132 @@
+// `platefit template`: a plan's kept plates into bending templates, one closed
+// shell per group of touching regions, in one STL or one file each; bad input
+// is named with a non-zero exit code; PrusaSlicer slices a template when it is
+// installed.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "cli/cli.h"
+#include "cli_runner.h"
+#include "mesh/mesh_topology.h"
+#include "planning/plan/plan.h"
+#include "support/synthetic_surfaces.h"
+
+using namespace platefit;
+using test::contains;
+using test::runPlatefit;
+
+namespace {
+
+// A plan beside its sphere: an M-4138 kept on top and one on the far side,
+// and, when asked, one not kept.
+std::filesystem::path writeSpherePlan(const std::filesystem::path& folder, bool kept = true)
+{
+    test::writeMeshFile(test::sphereMesh(50.0f, 5), folder / "sphere.stl");
+    Plan plan;
+    plan.meshPath = folder / "sphere.stl";
+    plan.plates.push_back({"M-4138", {0, 0, 50}, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, kept});
+    plan.plates.push_back({"M-4138", {0, 0, -50}, {1, 0, 0}, {}, BaselineMethod::Walk, 1.0f, kept});
+    const auto path = folder / "plan.json";
+    REQUIRE(savePlan(plan, path).ok());
+    return path;
+}
+
+ShellCheck shellOf(const std::filesystem::path& path)
+{
+    const auto mesh = loadMesh(path);
+    REQUIRE_MESSAGE(mesh.ok(), path.string());
+    return checkShell(mesh->mesh);
+}
+
+} // namespace
+
+TEST_CASE("template writes one closed shell per group of plates, together or one file each")
+{
+    const auto folder = test::cliFolder("template");
+    const auto plan = writeSpherePlan(folder);
+    const auto out = folder / "templates.stl";
+    const auto run = runPlatefit({"template", "--plan", plan.string(), "--out", out.string()});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    CHECK(contains(run.out, "template 1 (plate 1: "));
+    CHECK(contains(run.out, "template 2 (plate 2: "));
+    const ShellCheck both = shellOf(out);
+    CHECK(both.closedOutward());
+    CHECK(both.components == 2);
+
+    const auto separate = runPlatefit({"template", "--plan", plan.string(), "--out", out.string(),
+                                       "--separate", "--margin", "4", "--base", "5"});
+    REQUIRE_MESSAGE(separate.code == ExitOk, separate.err);
+    for (const char* name : {"templates_1.stl", "templates_2.stl"}) {
+        CAPTURE(name);
+        const ShellCheck one = shellOf(folder / name);
+        CHECK(one.closedOutward());
+        CHECK(one.components == 1);
+    }
+}
+
+TEST_CASE("template refuses bad input with a message naming it")
+{
+    const auto folder = test::cliFolder("template_bad");
+    const auto plan = writeSpherePlan(folder);
+    const std::string out = (folder / "t.stl").string();
+    const auto missingPlan =
+        runPlatefit({"template", "--plan", (folder / "none.json").string(), "--out", out});
+    CHECK(missingPlan.code == ExitBadInput);
+    CHECK(contains(missingPlan.err, "none.json"));
+
+    for (const auto& [option, value] :
+         {std::pair{"--margin", "0.5"}, std::pair{"--margin", "31"}, std::pair{"--margin", "six"},
+          std::pair{"--base", "0"}, std::pair{"--base", "nan"}}) {
+        CAPTURE(option);
+        CAPTURE(value);
+        const auto bad = runPlatefit({"template", "--plan", plan.string(), "--out", out, option, value});
+        CHECK(bad.code == ExitUsage);
+        CHECK(contains(bad.err, option));
+    }
+    CHECK(runPlatefit({"template", "--plan", plan.string()}).code == ExitUsage);
+    CHECK(runPlatefit({"template", "--out", out}).code == ExitUsage);
+
+    const auto overBone =
+        runPlatefit({"template", "--plan", plan.string(), "--out", (folder / "sphere.stl").string()});
+    CHECK(overBone.code == ExitBadInput);
+    CHECK(contains(overBone.err, "sphere.stl"));
+
+    const auto noneKept = writeSpherePlan(test::cliFolder("template_none_kept"), false);
+    const auto notKept = runPlatefit({"template", "--plan", noneKept.string(), "--out", out});
+    CHECK(notKept.code == ExitBadInput);
+    CHECK(contains(notKept.err, "no kept plate"));
+
+    const auto noBone = folder / "no_bone";
+    std::filesystem::create_directories(noBone);
+    std::filesystem::copy_file(plan, noBone / "plan.json");
+    std::ofstream(noBone / "sphere.stl") << "not an stl";
+    const auto unreadable =
+        runPlatefit({"template", "--plan", (noBone / "plan.json").string(), "--out", out});
+    CHECK(unreadable.code == ExitBadInput);
+    CHECK(contains(unreadable.err, "sphere.stl"));
+    CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("PrusaSlicer slices a template (when it is installed)")
+{
+    if (std::system("command -v prusa-slicer > /dev/null 2>&1") != 0) {
+        MESSAGE("skipped: prusa-slicer is not installed");
+        return;
+    }
+    const auto folder = test::cliFolder("template_prusa");
+    const auto plan = writeSpherePlan(folder);
+    const auto out = folder / "t.stl";
+    const auto run = runPlatefit({"template", "--plan", plan.string(), "--out", out.string(), "--separate"});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    const auto gcode = folder / "t_1.gcode";
+    const std::string command = "prusa-slicer --export-gcode --output '" + gcode.string() + "' '" +
+                                (folder / "t_1.stl").string() + "' > '" + (folder / "prusa.log").string() +
+                                "' 2>&1";
+    CHECK(std::system(command.c_str()) == 0);
+    std::ifstream sliced(gcode);
+    REQUIRE(sliced);
+    const std::string text((std::istreambuf_iterator<char>(sliced)), std::istreambuf_iterator<char>());
+    CHECK(contains(text, "estimated printing time"));
+}

@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "mesh/mesh_io.h"
+#include "mesh/mesh_topology.h"
 
 namespace platefit::test {
 
@@ -53,6 +54,16 @@ inline std::string writeMeshFile(const TriMesh& mesh, const std::filesystem::pat
 inline glm::vec3 vec3Of(const nlohmann::json& value)
 {
     return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
+}
+
+// The shell checks of the mesh in an STL a command wrote.
+inline ShellCheck shellOfFile(const std::filesystem::path& path)
+{
+    const auto mesh = loadMesh(path);
+    if (!mesh) {
+        throw std::runtime_error("cannot read " + path.string() + ": " + mesh.error());
+    }
+    return checkShell(mesh->mesh);
 }
 
 inline bool contains(const std::string& text, const std::string& part)

@@ -35,13 +35,6 @@ std::filesystem::path writeSpherePlan(const std::filesystem::path& folder, bool 
     return path;
 }
 
-ShellCheck shellOf(const std::filesystem::path& path)
-{
-    const auto mesh = loadMesh(path);
-    REQUIRE_MESSAGE(mesh.ok(), path.string());
-    return checkShell(mesh->mesh);
-}
-
 } // namespace
 
 TEST_CASE("two plates into one binary STL: two closed components")
@@ -52,7 +45,7 @@ TEST_CASE("two plates into one binary STL: two closed components")
     const auto run = runPlatefit({"export", "--plan", plan.string(), "--out", out.string()});
     REQUIRE_MESSAGE(run.code == ExitOk, run.err);
     CHECK(contains(run.out, "2 plates"));
-    const ShellCheck shell = shellOf(out);
+    const ShellCheck shell = test::shellOfFile(out);
     CHECK(shell.closedOutward());
     CHECK(shell.components == 2);
 }
@@ -71,7 +64,7 @@ TEST_CASE("--separate writes one file per plate, named by number and article; --
         std::string first;
         std::ifstream(path) >> first;
         CHECK(first == "solid");
-        const ShellCheck shell = shellOf(path);
+        const ShellCheck shell = test::shellOfFile(path);
         CHECK(shell.closedOutward());
         CHECK(shell.components == 1);
     }
@@ -86,7 +79,7 @@ TEST_CASE("a plate that cannot be built is named, the others are written, exit 4
     CHECK(run.code == ExitPlacementFailed);
     CHECK(contains(run.err, "plate 2 (M-0000)"));
     CHECK(contains(run.err, "1 of 3 plates could not be built"));
-    CHECK(shellOf(out).components == 2);
+    CHECK(test::shellOfFile(out).components == 2);
 
     const auto separate = runPlatefit(
         {"export", "--plan", plan.string(), "--out", (folder / "each.stl").string(), "--separate"});

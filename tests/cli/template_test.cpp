@@ -33,13 +33,6 @@ std::filesystem::path writeSpherePlan(const std::filesystem::path& folder, bool 
     return path;
 }
 
-ShellCheck shellOf(const std::filesystem::path& path)
-{
-    const auto mesh = loadMesh(path);
-    REQUIRE_MESSAGE(mesh.ok(), path.string());
-    return checkShell(mesh->mesh);
-}
-
 } // namespace
 
 TEST_CASE("template writes one closed shell per group of plates, together or one file each")
@@ -51,7 +44,7 @@ TEST_CASE("template writes one closed shell per group of plates, together or one
     REQUIRE_MESSAGE(run.code == ExitOk, run.err);
     CHECK(contains(run.out, "template 1 (plate 1: "));
     CHECK(contains(run.out, "template 2 (plate 2: "));
-    const ShellCheck both = shellOf(out);
+    const ShellCheck both = test::shellOfFile(out);
     CHECK(both.closedOutward());
     CHECK(both.components == 2);
 
@@ -60,7 +53,7 @@ TEST_CASE("template writes one closed shell per group of plates, together or one
     REQUIRE_MESSAGE(separate.code == ExitOk, separate.err);
     for (const char* name : {"templates_1.stl", "templates_2.stl"}) {
         CAPTURE(name);
-        const ShellCheck one = shellOf(folder / name);
+        const ShellCheck one = test::shellOfFile(folder / name);
         CHECK(one.closedOutward());
         CHECK(one.components == 1);
     }

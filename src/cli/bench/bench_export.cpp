@@ -1,6 +1,7 @@
 // Export rows of the benchmark (see bench_export.h).
 #include "cli/bench/detail/bench_export.h"
 
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -11,6 +12,27 @@
 #include "planning/plan/plan.h"
 
 namespace platefit {
+
+namespace {
+
+// A whole subcommand run `runs` times, each run's time added to row.
+Status timeCommand(int (*command)(std::span<const std::string>, CliStreams&),
+                   const std::vector<std::string>& words, int runs, const std::string& row, Timings& timings)
+{
+    for (int run = 0; run < runs; ++run) {
+        std::ostringstream said, complained;
+        CliStreams io{said, complained};
+        const Stopwatch clock;
+        const int code = command(words, io);
+        timings.add(row, clock.elapsedMs());
+        if (code != ExitOk) {
+            return fail("the benchmark's \"" + row + "\" failed: " + complained.str());
+        }
+    }
+    return Done{};
+}
+
+} // namespace
 
 Plan benchPlan(const SurfaceSource& source, const PlateSpec& plate, const std::vector<Placement>& placements,
                int count)
@@ -55,16 +77,8 @@ Status benchExport(const SurfaceSource& source, const Surface& surface, const Ca
         }
         const std::vector<std::string> words{"--plan", planFile.path().string(), "--out",
                                              out.path().string()};
-        for (int run = 0; run < runs; ++run) {
-            std::ostringstream said, complained;
-            CliStreams io{said, complained};
-            const Stopwatch clock;
-            const int code = runExport(words, io);
-            timings.add(row, clock.elapsedMs());
-            if (code != ExitOk) {
-                return fail("the benchmark's export of " + std::to_string(count) +
-                            " plates failed: " + complained.str());
-            }
+        if (Status timed = timeCommand(runExport, words, runs, row, timings); !timed) {
+            return timed;
         }
     }
     return Done{};
@@ -80,18 +94,7 @@ Status benchTemplate(const SurfaceSource& source, const PlateSpec& plate,
     }
     const TemporaryFile out("template.stl");
     const std::vector<std::string> words{"--plan", planFile.path().string(), "--out", out.path().string()};
-    for (int run = 0; run < runs; ++run) {
-        std::ostringstream said, complained;
-        CliStreams io{said, complained};
-        const Stopwatch clock;
-        const int code = runTemplate(words, io);
-        timings.add(templateRow, clock.elapsedMs());
-        if (code != ExitOk) {
-            return fail("the benchmark's template of " + std::to_string(templatePlates) +
-                        " plates failed: " + complained.str());
-        }
-    }
-    return Done{};
+    return timeCommand(runTemplate, words, runs, templateRow, timings);
 }
 
 } // namespace platefit

@@ -218,8 +218,9 @@ int runBench(std::span<const std::string> words, CliStreams& io)
         !exported) {
         return commandError(io, kName, ExitBadInput, exported.error());
     }
+    // A template the bone's shape refuses at these points leaves its row out, not the others.
     if (Status made = benchTemplate(*loadSource, longestPlate(*catalog), placements, *runs, timings); !made) {
-        return commandError(io, kName, ExitPlacementFailed, made.error());
+        io.err << "platefit bench: no template row: " << made.error() << '\n';
     }
 
     const PlateSpec& longest = longestPlate(*catalog);

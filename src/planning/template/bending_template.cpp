@@ -17,6 +17,11 @@ namespace {
 // this: float noise on a mesh 100 mm from the origin is about 1e-5 mm.
 constexpr float kCrossingTolerance = 1e-4f; // mm
 
+// The top keeps the bone facing within about 78 degrees of its mean plane's
+// normal, so that walls straight down from its outline pass under it.
+constexpr float kSteepestCosine = 0.5f;
+constexpr int kFacingPasses = 2;
+
 std::string platesNamed(const std::vector<std::size_t>& numbers)
 {
     std::string text = numbers.size() == 1 ? "plate " : "plates ";
@@ -36,6 +41,14 @@ SurfacePatch templateTop(const Surface& bone, const std::vector<const std::vecto
     splitAtLevel(top, margin, distance);
     keepBelow(top, margin);
     piecesDropped = keepLargestPiece(top);
+    // Bone turned away from the mean plane (the lower border of the mandible
+    // under a plate on its body) would overhang the walls: it is left out, and
+    // the mean plane found again without it.
+    for (int pass = 0; pass < kFacingPasses; ++pass) {
+        keepFacing(top, meanNormal(top.mesh), kSteepestCosine);
+        piecesDropped += keepLargestPiece(top);
+    }
+    openPinches(top);
     constexpr float kFoot = kSeatRimFootMm, kTop = kFoot + kSeatRimRampMm;
     constexpr float kOuterTop = kFoot + kSeatRimWidthMm - kSeatRimRampMm,
                     kOuterFoot = kFoot + kSeatRimWidthMm;
@@ -48,18 +61,28 @@ SurfacePatch templateTop(const Surface& bone, const std::vector<const std::vecto
     return top;
 }
 
-Status checkSolid(const TriMesh& mesh)
+// What a triangle of the solid belongs to, for a message.
+std::string partOf(const TemplateSolid& solid, std::uint32_t triangle)
 {
-    const ShellCheck shell = checkShell(mesh);
+    return triangle < solid.topTriangles ? "its top" : "its walls or base";
+}
+
+// A shell that is not closed is a defect of the builder; walls that cross the
+// top are the bone turning too far from the mean plane for one flat base.
+Status checkSolid(const TemplateSolid& solid)
+{
+    const ShellCheck shell = checkShell(solid.mesh);
     if (!shell.closedOutward() || shell.components != 1) {
-        return fail("it is not one closed, outward shell (" + std::to_string(shell.boundaryEdges) +
-                    " open, " + std::to_string(shell.nonManifoldEdges) + " non-manifold, " +
-                    std::to_string(shell.misorientedEdges) + " misoriented edges, " +
+        return fail("it is not one closed, outward shell (a defect, please report it: " +
+                    std::to_string(shell.boundaryEdges) + " open, " + std::to_string(shell.nonManifoldEdges) +
+                    " non-manifold, " + std::to_string(shell.misorientedEdges) + " misoriented edges, " +
                     std::to_string(shell.components) + " pieces)");
     }
-    if (const auto crossing = findSelfCrossing(mesh, kCrossingTolerance)) {
-        return fail("it passes through itself (triangles " + std::to_string(crossing->first) + " and " +
-                    std::to_string(crossing->second) + ")");
+    if (const auto crossing = findSelfCrossing(solid.mesh, kCrossingTolerance)) {
+        return fail(
+            partOf(solid, crossing->first) + " passes through " + partOf(solid, crossing->second) +
+            " (triangles " + std::to_string(crossing->first) + " and " + std::to_string(crossing->second) +
+            "): the bone turns too far from one flat base there; a smaller --margin may keep it clear");
     }
     return Done{};
 }
@@ -101,9 +124,9 @@ buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, co
         if (!solid) {
             return fail("the template of " + platesNamed(made.plates) + ": " + solid.error());
         }
-        if (Status checked = checkSolid(solid->mesh); !checked) {
+        if (Status checked = checkSolid(*solid); !checked) {
             return fail("the template of " + platesNamed(made.plates) +
-                        " is not printable (a defect, please " + "report it): " + checked.error());
+                        " is not printable: " + checked.error());
         }
         made.solid = std::move(*solid);
         templates.push_back(std::move(made));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "mesh/disjoint_sets.h"
 #include "mesh/unit_vector.h"
@@ -130,6 +131,60 @@ void keepBelow(SurfacePatch& patch, float level)
     keepTriangles(patch, [&](const glm::uvec3& t) {
         return patch.values[t.x] <= level && patch.values[t.y] <= level && patch.values[t.z] <= level;
     });
+}
+
+void keepFacing(SurfacePatch& patch, const glm::vec3& up, float minCosine)
+{
+    keepTriangles(patch, [&](const glm::uvec3& t) {
+        const TriMesh& mesh = patch.mesh;
+        const glm::vec3 area =
+            doubleAreaVector(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
+        return glm::dot(area, up) >= minCosine * glm::length(area);
+    });
+}
+
+namespace {
+
+// The corners with more than one outline edge leaving them.
+std::unordered_set<std::uint32_t> pinchedCorners(const TriMesh& mesh)
+{
+    std::unordered_set<std::uint64_t> edges;
+    for (const glm::uvec3& t : mesh.triangles) {
+        for (int i = 0; i < 3; ++i) {
+            edges.insert((std::uint64_t(t[i]) << 32) | t[(i + 1) % 3]);
+        }
+    }
+    std::unordered_map<std::uint32_t, int> leaving;
+    std::unordered_set<std::uint32_t> pinched;
+    for (std::uint64_t edge : edges) {
+        const auto from = std::uint32_t(edge >> 32), to = std::uint32_t(edge);
+        if (edges.count((std::uint64_t(to) << 32) | from) == 0 && ++leaving[from] > 1) {
+            pinched.insert(from);
+        }
+    }
+    return pinched;
+}
+
+// Enough rounds for any real outline; each drops the triangles around its corners.
+constexpr int kPinchRounds = 8;
+
+} // namespace
+
+std::size_t openPinches(SurfacePatch& patch)
+{
+    std::size_t opened = 0;
+    for (int round = 0; round < kPinchRounds; ++round) {
+        const auto pinched = pinchedCorners(patch.mesh);
+        if (pinched.empty()) {
+            break;
+        }
+        opened += pinched.size();
+        keepTriangles(patch, [&](const glm::uvec3& t) {
+            return pinched.count(t.x) == 0 && pinched.count(t.y) == 0 && pinched.count(t.z) == 0;
+        });
+        keepLargestPiece(patch);
+    }
+    return opened;
 }
 
 std::size_t keepLargestPiece(SurfacePatch& patch)

@@ -35,6 +35,15 @@ void splitAtLevel(SurfacePatch& patch, float level, const PatchValue& valueAt);
 // triangle uses any more.
 void keepBelow(SurfacePatch& patch, float level);
 
+// Keeps the triangles that face up: the cosine of the angle between their
+// normal and unit up at least minCosine.
+void keepFacing(SurfacePatch& patch, const glm::vec3& up, float minCosine);
+
+// Drops the triangles around every corner where the patch's outline touches
+// itself (a corner with two runs of outline through it), again until there
+// is none, then keeps the largest piece; returns how many corners there were.
+std::size_t openPinches(SurfacePatch& patch);
+
 // Keeps only the largest piece (by area) of those connected through shared
 // vertices; returns how many other pieces were dropped.
 std::size_t keepLargestPiece(SurfacePatch& patch);

@@ -85,6 +85,15 @@ void fillHole(TriMesh& mesh, const Loop& loop)
 
 } // namespace
 
+glm::vec3 meanNormal(const TriMesh& mesh)
+{
+    glm::vec3 areaSum(0.0f);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        areaSum += triangleAreaNormal(mesh, t);
+    }
+    return unitOr(areaSum, glm::vec3(0.0f, 0.0f, 1.0f));
+}
+
 Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm)
 {
     if (top.triangles.empty()) {
@@ -101,11 +110,7 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm)
     solid.mesh.positions = top.positions;
     solid.mesh.triangles = top.triangles;
     solid.topTriangles = top.triangles.size();
-    glm::vec3 areaSum(0.0f);
-    for (std::size_t t = 0; t < top.triangles.size(); ++t) {
-        areaSum += triangleAreaNormal(top, t);
-    }
-    solid.up = unitOr(areaSum, glm::vec3(0.0f, 0.0f, 1.0f));
+    solid.up = meanNormal(top);
     float lowest = std::numeric_limits<float>::max();
     for (const glm::vec3& p : top.positions) {
         lowest = std::min(lowest, glm::dot(p, solid.up));

@@ -19,6 +19,9 @@ struct TemplateSolid {
     std::size_t holesFilled = 0;    // inner outlines of the top, each closed by a fan to its centre
 };
 
+// The area-weighted mean of the mesh's triangle normals, unit (+Z for none).
+glm::vec3 meanNormal(const TriMesh& mesh);
+
 // Fails, saying why, when the top has no triangle or no outline, when its
 // outline touches itself at a corner, or when the outline seen along up folds
 // over itself (the base could not be flat and simple). The outline with the

@@ -15,7 +15,8 @@ namespace platefit {
 
 namespace {
 
-// A whole subcommand run `runs` times, each run's time added to row.
+// A whole subcommand run `runs` times, each run's time added to row; the first
+// failure stops it.
 Status timeCommand(int (*command)(std::span<const std::string>, CliStreams&),
                    const std::vector<std::string>& words, int runs, const std::string& row, Timings& timings)
 {
@@ -24,10 +25,11 @@ Status timeCommand(int (*command)(std::span<const std::string>, CliStreams&),
         CliStreams io{said, complained};
         const Stopwatch clock;
         const int code = command(words, io);
-        timings.add(row, clock.elapsedMs());
+        const double ms = clock.elapsedMs();
         if (code != ExitOk) {
             return fail("the benchmark's \"" + row + "\" failed: " + complained.str());
         }
+        timings.add(row, ms); // only a run that did the whole work
     }
     return Done{};
 }

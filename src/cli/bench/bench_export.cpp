@@ -1,6 +1,7 @@
 // Export rows of the benchmark (see bench_export.h).
 #include "cli/bench/detail/bench_export.h"
 
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -14,9 +15,29 @@ namespace platefit {
 
 namespace {
 
-// count plates at the placements in turn, each aimed a little further round.
-Plan planOf(const SurfaceSource& source, const PlateSpec& plate, const std::vector<Placement>& placements,
-            int count)
+// A whole subcommand run `runs` times, each run's time added to row; the first
+// failure stops it.
+Status timeCommand(int (*command)(std::span<const std::string>, CliStreams&),
+                   const std::vector<std::string>& words, int runs, const std::string& row, Timings& timings)
+{
+    for (int run = 0; run < runs; ++run) {
+        std::ostringstream said, complained;
+        CliStreams io{said, complained};
+        const Stopwatch clock;
+        const int code = command(words, io);
+        const double ms = clock.elapsedMs();
+        if (code != ExitOk) {
+            return fail("the benchmark's \"" + row + "\" failed: " + complained.str());
+        }
+        timings.add(row, ms); // only a run that did the whole work
+    }
+    return Done{};
+}
+
+} // namespace
+
+Plan benchPlan(const SurfaceSource& source, const PlateSpec& plate, const std::vector<Placement>& placements,
+               int count)
 {
     Plan plan;
     recordSurfaceSource(plan, source, "");
@@ -33,14 +54,12 @@ Plan planOf(const SurfaceSource& source, const PlateSpec& plate, const std::vect
     return plan;
 }
 
-} // namespace
-
 Status benchExport(const SurfaceSource& source, const Surface& surface, const Catalog& catalog,
                    const PlateSpec& plate, const std::vector<Placement>& placements, int runs,
                    Timings& timings)
 {
     std::vector<ExportPlate> shells;
-    for (const PlannedPlate& planned : planOf(source, plate, placements, manyPlates).plates) {
+    for (const PlannedPlate& planned : benchPlan(source, plate, placements, manyPlates).plates) {
         shells.push_back({planned, nullptr});
     }
     for (int run = 0; run < runs; ++run) {
@@ -55,24 +74,29 @@ Status benchExport(const SurfaceSource& source, const Surface& surface, const Ca
     const TemporaryFile out("plates.stl");
     for (const auto& [count, row] : {std::pair{1, exportOneRow}, std::pair{manyPlates, exportManyRow}}) {
         const TemporaryFile planFile("plan_" + std::to_string(count) + ".json");
-        if (Status saved = savePlan(planOf(source, plate, placements, count), planFile.path()); !saved) {
+        if (Status saved = savePlan(benchPlan(source, plate, placements, count), planFile.path()); !saved) {
             return saved;
         }
         const std::vector<std::string> words{"--plan", planFile.path().string(), "--out",
                                              out.path().string()};
-        for (int run = 0; run < runs; ++run) {
-            std::ostringstream said, complained;
-            CliStreams io{said, complained};
-            const Stopwatch clock;
-            const int code = runExport(words, io);
-            timings.add(row, clock.elapsedMs());
-            if (code != ExitOk) {
-                return fail("the benchmark's export of " + std::to_string(count) +
-                            " plates failed: " + complained.str());
-            }
+        if (Status timed = timeCommand(runExport, words, runs, row, timings); !timed) {
+            return timed;
         }
     }
     return Done{};
+}
+
+Status benchTemplate(const SurfaceSource& source, const PlateSpec& plate,
+                     const std::vector<Placement>& placements, int runs, Timings& timings)
+{
+    const TemporaryFile planFile("plan_template.json");
+    if (Status saved = savePlan(benchPlan(source, plate, placements, templatePlates), planFile.path());
+        !saved) {
+        return saved;
+    }
+    const TemporaryFile out("template.stl");
+    const std::vector<std::string> words{"--plan", planFile.path().string(), "--out", out.path().string()};
+    return timeCommand(runTemplate, words, runs, templateRow, timings);
 }
 
 } // namespace platefit

@@ -1,5 +1,6 @@
 // Users' catalogs the catalog tests write: a file in its own scratch folder,
-// and the built-in plates' ring dimensions as plates.json fields.
+// the built-in plates' ring dimensions as plates.json fields, and the check
+// that a bad one is refused with its file and problem named.
 #pragma once
 
 #include <filesystem>
@@ -13,5 +14,9 @@ inline constexpr const char* kRingDimensions =
 
 // Writes `text` to `name` in a scratch folder of its own.
 std::filesystem::path writeCatalogFile(const std::string& name, const std::string& text);
+
+// Writes `text` to `name` and checks that reading it fails with a message
+// naming the file and holding `problem`; returns that message.
+std::string checkRefused(const std::string& name, const std::string& text, const std::string& problem);
 
 } // namespace platefit::test

@@ -127,13 +127,9 @@ TEST_CASE("bad layouts are refused with a message naming the file, the plate and
          "format_version 0 is not supported"},
     };
     for (const auto& c : cases) {
-        CAPTURE(c.file);
-        Expected<Catalog> catalog = Catalog::fromFile(test::writeCatalogFile(c.file, c.text));
-        REQUIRE_FALSE(catalog.ok());
-        CHECK_MESSAGE(catalog.error().find(c.file) != std::string::npos, catalog.error());
-        CHECK_MESSAGE(catalog.error().find(c.problem) != std::string::npos, catalog.error());
+        const std::string error = test::checkRefused(c.file, c.text, c.problem);
         if (std::string(c.file) != "nan.json" && std::string(c.file).rfind("version_", 0) != 0) {
-            CHECK_MESSAGE(catalog.error().find("plate 1") != std::string::npos, catalog.error());
+            CHECK_MESSAGE(error.find("plate 1") != std::string::npos, error);
         }
     }
 }
@@ -159,11 +155,7 @@ TEST_CASE("ids and articles each name one plate")
          "'B' is one plate's id and another's article"},
     };
     for (const auto& c : cases) {
-        CAPTURE(c.file);
-        Expected<Catalog> catalog = Catalog::fromFile(test::writeCatalogFile(c.file, c.text));
-        REQUIRE_FALSE(catalog.ok());
-        CHECK_MESSAGE(catalog.error().find(c.file) != std::string::npos, catalog.error());
-        CHECK_MESSAGE(catalog.error().find(c.problem) != std::string::npos, catalog.error());
+        test::checkRefused(c.file, c.text, c.problem);
     }
     // Two plates without articles are no clash.
     CHECK(

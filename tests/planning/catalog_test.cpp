@@ -119,11 +119,7 @@ TEST_CASE("bad user catalogs give a message naming the file and the problem")
          "larger than the ring"},
     };
     for (const auto& c : cases) {
-        CAPTURE(c.file);
-        Expected<Catalog> catalog = Catalog::fromFile(test::writeCatalogFile(c.file, c.text));
-        REQUIRE_FALSE(catalog.ok());
-        CHECK_MESSAGE(catalog.error().find(c.file) != std::string::npos, catalog.error());
-        CHECK_MESSAGE(catalog.error().find(c.problem) != std::string::npos, catalog.error());
+        test::checkRefused(c.file, c.text, c.problem);
     }
     Expected<Catalog> missing = Catalog::fromFile("/nonexistent/plates.json");
     REQUIRE_FALSE(missing.ok());

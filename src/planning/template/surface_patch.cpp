@@ -9,6 +9,7 @@
 
 #include "mesh/disjoint_sets.h"
 #include "mesh/unit_vector.h"
+#include "planning/template/detail/mesh_edges.h"
 
 namespace platefit {
 
@@ -20,11 +21,6 @@ constexpr float kLevelHair = 1e-4f;
 // 5 mm to under 0.001 mm.
 constexpr int kBisections = 13;
 
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b)
-{
-    return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-}
-
 class EdgeCutter {
 public:
     EdgeCutter(SurfacePatch& patch, float level, const PatchValue& valueAt)
@@ -35,7 +31,7 @@ public:
     // The vertex where level crosses the edge a-b (made once per edge).
     std::uint32_t cut(std::uint32_t a, std::uint32_t b)
     {
-        const auto [found, made] = m_cuts.try_emplace(edgeKey(a, b), 0u);
+        const auto [found, made] = m_cuts.try_emplace(undirectedEdgeKey(a, b), 0u);
         if (!made) {
             return found->second;
         }
@@ -148,17 +144,10 @@ namespace {
 // The corners with more than one outline edge leaving them.
 std::unordered_set<std::uint32_t> pinchedCorners(const TriMesh& mesh)
 {
-    std::unordered_set<std::uint64_t> edges;
-    for (const glm::uvec3& t : mesh.triangles) {
-        for (int i = 0; i < 3; ++i) {
-            edges.insert((std::uint64_t(t[i]) << 32) | t[(i + 1) % 3]);
-        }
-    }
     std::unordered_map<std::uint32_t, int> leaving;
     std::unordered_set<std::uint32_t> pinched;
-    for (std::uint64_t edge : edges) {
-        const auto from = std::uint32_t(edge >> 32), to = std::uint32_t(edge);
-        if (edges.count((std::uint64_t(to) << 32) | from) == 0 && ++leaving[from] > 1) {
+    for (const auto& [from, to] : outlineEdges(mesh)) {
+        if (++leaving[from] > 1) {
             pinched.insert(from);
         }
     }

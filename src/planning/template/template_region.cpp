@@ -7,15 +7,11 @@
 #include <utility>
 
 #include "mesh/disjoint_sets.h"
+#include "planning/template/detail/mesh_edges.h"
 
 namespace platefit {
 
 namespace {
-
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b)
-{
-    return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-}
 
 // The candidates (indices into `triangles`) reached from the seeds through shared edges.
 std::vector<bool> reachedFrom(const TriMesh& mesh, const std::vector<std::uint32_t>& triangles,
@@ -25,9 +21,9 @@ std::vector<bool> reachedFrom(const TriMesh& mesh, const std::vector<std::uint32
     edges.reserve(3 * triangles.size());
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         const glm::uvec3& t = mesh.triangles[triangles[i]];
-        edges.push_back({edgeKey(t.x, t.y), i});
-        edges.push_back({edgeKey(t.y, t.z), i});
-        edges.push_back({edgeKey(t.z, t.x), i});
+        edges.push_back({undirectedEdgeKey(t.x, t.y), i});
+        edges.push_back({undirectedEdgeKey(t.y, t.z), i});
+        edges.push_back({undirectedEdgeKey(t.z, t.x), i});
     }
     std::sort(edges.begin(), edges.end());
     std::vector<std::vector<std::size_t>> neighbours(triangles.size());

@@ -11,6 +11,7 @@
 
 #include "mesh/polygon_triangulation.h"
 #include "mesh/unit_vector.h"
+#include "planning/template/detail/mesh_edges.h"
 
 namespace platefit {
 
@@ -18,22 +19,13 @@ namespace {
 
 using Loop = std::vector<std::uint32_t>; // vertices in the order the top's boundary edges run
 
-std::uint64_t directedKey(std::uint32_t from, std::uint32_t to) { return (std::uint64_t(from) << 32) | to; }
-
 // The top's outlines: its edges in one triangle only, joined into loops in
 // the direction the triangles run them.
 Expected<std::vector<Loop>> outlines(const TriMesh& top)
 {
-    std::unordered_set<std::uint64_t> edges;
-    for (const glm::uvec3& t : top.triangles) {
-        for (int i = 0; i < 3; ++i) {
-            edges.insert(directedKey(t[i], t[(i + 1) % 3]));
-        }
-    }
     std::unordered_map<std::uint32_t, std::uint32_t> next;
-    for (std::uint64_t edge : edges) {
-        const auto from = std::uint32_t(edge >> 32), to = std::uint32_t(edge);
-        if (edges.count(directedKey(to, from)) == 0 && !next.try_emplace(from, to).second) {
+    for (const auto& [from, to] : outlineEdges(top)) {
+        if (!next.try_emplace(from, to).second) {
             return fail("the template's outline touches itself at a corner of the bone");
         }
     }

@@ -51,10 +51,15 @@ target_include_directories(platefit_volume SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 target_link_libraries(platefit_volume PUBLIC platefit_mesh PRIVATE ZLIB::ZLIB gdcmMSFF)
 
 # planning's rooms, in their order (each links only those before it):
-# bone, catalog < plate < fit < plan < fracture < pipeline < template.
+# bone < fragments; bone, catalog < plate < fit < plan (which names fragments) < fracture < pipeline < template.
 # bone: the surface and its BVH (the only user of Embree), the bone's hash, picks.
 platefit_room(platefit_bone planning/bone)
 target_link_libraries(platefit_bone PUBLIC platefit_volume PRIVATE embree)
+
+# fragments: the bone's pieces, their poses, the mirror plane and the
+# registration of a fragment onto the mirrored other side (Eigen, private).
+platefit_room(platefit_fragments planning/fragments)
+target_link_libraries(platefit_fragments PUBLIC platefit_bone PRIVATE Eigen3::Eigen)
 
 # catalog: plates, rings and system settings (nlohmann-json; rings/ embedded).
 platefit_room(platefit_catalog planning/catalog)
@@ -73,7 +78,7 @@ target_link_libraries(platefit_fit PUBLIC platefit_plate)
 
 # plan: the plan file and its frame (nlohmann-json).
 platefit_room(platefit_plan planning/plan)
-target_link_libraries(platefit_plan PUBLIC platefit_plate nlohmann_json::nlohmann_json)
+target_link_libraries(platefit_plan PUBLIC platefit_plate platefit_fragments nlohmann_json::nlohmann_json)
 
 # fracture: the plan's lines on the bone, plates across them.
 platefit_room(platefit_fracture planning/fracture)

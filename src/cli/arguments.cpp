@@ -158,6 +158,32 @@ Expected<glm::vec3> Arguments::vec3(std::string_view name, const limits::Range& 
     return *parsed;
 }
 
+Expected<Arguments::TwoTriples> Arguments::twoTriples(std::string_view name, std::string_view form,
+                                                      const Triple& first, const Triple& second) const
+{
+    auto text = required(name);
+    if (!text) {
+        return Error{text.error()};
+    }
+    std::size_t third = 0;
+    for (int comma = 0; comma < 3 && third != std::string::npos; ++comma) {
+        third = text->find(',', comma == 0 ? 0 : third + 1);
+    }
+    const std::string option = "--" + std::string(name);
+    const auto firstValue = third == std::string::npos ? std::nullopt : parseVec3(text->substr(0, third));
+    const auto secondValue = third == std::string::npos ? std::nullopt : parseVec3(text->substr(third + 1));
+    if (!firstValue || !secondValue) {
+        return fail(option + ": expected " + std::string(form) + " (six numbers), got '" + *text + "'");
+    }
+    for (const auto& [triple, value] : {std::pair{&first, *firstValue}, std::pair{&second, *secondValue}}) {
+        if (Status checked = checkPoint(option + " " + std::string(triple->name), value, triple->range);
+            !checked) {
+            return Error{checked.error()};
+        }
+    }
+    return TwoTriples{*firstValue, *secondValue};
+}
+
 Expected<std::vector<glm::vec3>> Arguments::points(std::string_view name, const limits::Range& range) const
 {
     auto text = required(name);

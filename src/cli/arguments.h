@@ -38,6 +38,18 @@ public:
     Expected<int> integer(std::string_view name, int fallback, const limits::Range& range) const;
     // "X,Y,Z", each number inside range.
     Expected<glm::vec3> vec3(std::string_view name, const limits::Range& range) const;
+    // "A,B,C,D,E,F": two triples, each inside its range. Messages name them as
+    // `form` (how help writes the value) and the triples' names ("--move turn X").
+    struct Triple {
+        std::string_view name;
+        const limits::Range& range;
+    };
+    struct TwoTriples {
+        glm::vec3 first{0.0f};
+        glm::vec3 second{0.0f};
+    };
+    Expected<TwoTriples> twoTriples(std::string_view name, std::string_view form, const Triple& first,
+                                    const Triple& second) const;
     // "X,Y,Z:X,Y,Z[:...]", a polyline of one or more points, each number inside range.
     Expected<std::vector<glm::vec3>> points(std::string_view name, const limits::Range& range) const;
 

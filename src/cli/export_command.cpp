@@ -16,10 +16,11 @@ namespace platefit {
 std::string_view exportUsage()
 {
     return R"(usage: platefit export --plan PLAN.json [--out PLATES.stl [--ascii] [--separate]]
-                       [--json REPORT.json]
+                       [--json REPORT.json] [--bone BONE.stl]
 
 Builds every plate of the plan (kept or not) on the plan's bone surface and
-writes them as STL, and its fit report as JSON; at least one of --out and --json.
+writes them as STL, and its fit report as JSON; at least one of --out, --json
+and --bone. The plan's bone has its fragments where the plan moved them.
 
   --plan PLAN.json  the plan; its surface path is taken relative to the plan's folder
   --out FILE.stl    all plates in one file
@@ -27,6 +28,9 @@ writes them as STL, and its fit report as JSON; at least one of --out and --json
   --separate        one file per plate instead, named after --out with the plate's
                     number in the plan (from 1) and article:
                     --out PLATES.stl gives PLATES_1_M-4322.stl, PLATES_2_M-4138.stl, ...
+  --bone BONE.stl   the plan's bone as the plates sit on it: every fragment in its
+                    planned place (the reduced bone a surgeon prints to pre-bend
+                    on; --ascii applies too)
   --json REPORT.json  {"plates": [...]}: one report per plate in plan order, as
                     'platefit place --json' writes it (rings with their screws,
                     bridges, spans, fit with its verdict and reasons, timings_ms);
@@ -61,8 +65,8 @@ void printWritten(const ExportResult& exported, const ExportOptions& options, Cl
 
 int runExport(std::span<const std::string> words, CliStreams& io)
 {
-    const std::vector<OptionSpec> options{
-        {"plan", true}, {"out", true}, {"ascii", false}, {"separate", false}, {"json", true}};
+    const std::vector<OptionSpec> options{{"plan", true},      {"out", true},  {"ascii", false},
+                                          {"separate", false}, {"json", true}, {"bone", true}};
     const auto arguments = Arguments::parse(words, options);
     if (!arguments) {
         return usageError(io, kName, arguments.error());
@@ -73,12 +77,13 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     }
     const std::string* out = arguments->value("out");
     const std::string* json = arguments->value("json");
-    if (!out && !json) {
-        return usageError(io, kName, "--out or --json is required");
+    const std::string* boneOut = arguments->value("bone");
+    if (!out && !json && !boneOut) {
+        return usageError(io, kName, "--out, --json or --bone is required");
     }
-    if (!out && (arguments->flag("ascii") || arguments->flag("separate"))) {
+    if (!out && (arguments->flag("separate") || (!boneOut && arguments->flag("ascii")))) {
         return usageError(io, kName,
-                          std::string("--") + (arguments->flag("ascii") ? "ascii" : "separate") +
+                          std::string("--") + (arguments->flag("separate") ? "separate" : "ascii") +
                               " needs --out");
     }
     auto input = loadPlanInput(*planPath, io.err);
@@ -98,6 +103,9 @@ int runExport(std::span<const std::string> words, CliStreams& io)
     }
     if (json && *json != "-") {
         outputs.push_back(*json);
+    }
+    if (boneOut) {
+        outputs.push_back(*boneOut);
     }
     if (Status checked = checkNotBone(outputs, input->bone.source); !checked) {
         return commandError(io, kName, ExitBadInput, checked.error());
@@ -143,6 +151,17 @@ int runExport(std::span<const std::string> words, CliStreams& io)
         if (Status status = writeJsonOutput(*json, platesReport(built), io); !status) {
             return commandError(io, kName, ExitBadInput, status.error());
         }
+    }
+    if (boneOut) {
+        const TriMesh& bone = input->bone.mesh();
+        if (Status written =
+                writeStl(*boneOut, bone, arguments->flag("ascii") ? StlFormat::Ascii : StlFormat::Binary);
+            !written) {
+            return commandError(io, kName, ExitBadInput, written.error());
+        }
+        io.out << "wrote " << *boneOut << " (the bone, " << bone.triangles.size() << " triangles, "
+               << input->plan.fragments.size()
+               << (input->plan.fragments.size() == 1 ? " fragment moved)\n" : " fragments moved)\n");
     }
     if (!exported.failed.empty()) {
         return commandError(io, kName, ExitPlacementFailed,

@@ -18,6 +18,20 @@ std::vector<OptionSpec> withSurfaceOptions(std::vector<OptionSpec> options)
     return options;
 }
 
+std::string surfaceOptionsHelp()
+{
+    return R"(  --mesh FILE         the bone surface, or a CT volume (with --iso)
+  --scale S           multiply the surface's coordinates by S (e.g. 1000 for metres;
+                      0.001 to 1000)
+  --ras               the surface file is in RAS (+x right, +y anterior): mirrored in
+                      x and y into platefit's LPS (+x the patient's left, +y posterior)
+  --iso VALUE         a CT volume's bone threshold: a number, bone (300 HU) or dense-bone
+  --step K            a CT volume's voxel step (1 to 8, default 1)
+  --all-pieces        a CT volume's surface keeps every piece (default: only the
+                      largest, which drops speckle and loose fragments)
+)";
+}
+
 Expected<float> isoOption(const Arguments& arguments)
 {
     const auto text = arguments.required("iso");

@@ -30,16 +30,8 @@ Places one plate on the bone surface in FILE ()" +
         endingsOf(FileKind::Mesh, ", ", " or ") + R"(, mm) and builds it.
 The centre is snapped to the nearest surface point.
 
-  --mesh FILE         the bone surface, or a CT volume (with --iso)
-  --scale S           multiply the surface's coordinates by S (e.g. 1000 for metres;
-                      0.001 to 1000)
-  --ras               the surface file is in RAS (+x right, +y anterior): mirrored in
-                      x and y into platefit's LPS (+x the patient's left, +y posterior)
-  --iso VALUE         a CT volume's bone threshold: a number, bone (300 HU) or dense-bone
-  --step K            a CT volume's voxel step (1 to 8, default 1)
-  --all-pieces        a CT volume's surface keeps every piece (default: only the
-                      largest, which drops speckle and loose fragments)
-  --plate ID          a plate of the catalog by its id or article number (see
+)" + surfaceOptionsHelp() +
+        R"(  --plate ID          a plate of the catalog by its id or article number (see
                       'platefit plates')
   --offset MM         the compression bend: the plate's middle (over the fracture
                       line it crosses, or its own middle) stands MM off the bone,

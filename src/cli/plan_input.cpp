@@ -3,6 +3,7 @@
 
 #include "cli/detail/input_surface.h"
 #include "planning/fracture/fracture_plates.h"
+#include "planning/fragments/fragment_poses.h"
 #include "planning/pipeline/export_plates.h"
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/plan/plan_frame.h"
@@ -41,11 +42,16 @@ Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err
     if (const std::optional<std::string> problem = armMarkersProblem(*plan, *catalog)) {
         return fail("plan '" + planPath + "': " + *problem);
     }
-    auto bone = loadBone(surfaceSourceOf(*plan));
-    if (!bone) {
-        return Error{bone.error()};
+    auto scanned = loadBone(surfaceSourceOf(*plan));
+    if (!scanned) {
+        return Error{scanned.error()};
     }
-    printLoadWarnings(bone->report, err);
+    printLoadWarnings(scanned->report, err);
+    // The plates sit on the bone with its fragments where the plan put them.
+    auto bone = reducedBone(*scanned, plan->fragments);
+    if (!bone) {
+        return fail("plan '" + planPath + "': " + bone.error());
+    }
     auto fractures = traceFractures(*bone->surface, plan->fractures, catalog->path().maxSpan);
     if (!fractures) {
         return fail("plan '" + planPath + "': " + fractures.error());

@@ -124,6 +124,15 @@ inline constexpr Range kParallelMm{5.0, 100.0, "mm"};
 inline constexpr Range kTemplateMarginMm{1.0, 30.0, "mm"};
 inline constexpr Range kTemplateBaseMm{1.0, 50.0, "mm"};
 
+// A bone's fragment as the plan, the CLI and the viewer number it, from 1 (the
+// largest piece): a CT's speckle can make thousands of pieces, a real fracture
+// a handful; a fragment's triangles, as the plan records them to check the
+// piece is the same, at most a mesh's.
+inline constexpr Range kFragmentNumber{1.0, 1e6, ""};
+inline constexpr Range kFragmentTriangles{1.0, 4e9, ""};
+// A fragment's turn typed in (reduce --move), degrees each way about an axis.
+inline constexpr Range kFragmentTurnDeg{-180.0, 180.0, "degrees"};
+
 // A plan's format version, and any other count in a plan.
 inline constexpr Range kSmallInteger{-1e9, 1e9, ""};
 

@@ -52,6 +52,7 @@ Status AppState::openBone(const std::filesystem::path& path, std::optional<float
 void AppState::openBone(Bone bone)
 {
     m_bone = std::move(bone);
+    m_fragments.clear();
     m_kept.clear();
     m_fractures.clear();
     m_drawnLine.reset();
@@ -64,7 +65,13 @@ void AppState::openBone(Bone bone)
 void AppState::replaceBone(Bone bone)
 {
     bone.hash = m_bone.hash; // the same input, hashed when it was first read
-    m_bone = std::move(bone);
+    // The fragments move with the new surface while its pieces are the same;
+    // another threshold that makes other pieces leaves them where they were scanned.
+    auto reduced = reducedBone(bone, m_fragments);
+    if (!reduced) {
+        m_fragments.clear();
+    }
+    m_bone = reduced ? std::move(*reduced) : std::move(bone);
     planChanged(); // the plan records the threshold, with or without plates
     const float gapReach = 0.5f * m_catalog->path().maxSpan;
     // A point in a gap stays in it, at the new surface's level around it.
@@ -238,12 +245,13 @@ void AppState::makeCurrent(std::size_t index)
 
 PlanSnapshot AppState::snapshot() const
 {
-    return {m_bone, m_current, m_kept, m_selected, m_fractures, m_drawnLine};
+    return {m_bone, m_fragments, m_current, m_kept, m_selected, m_fractures, m_drawnLine};
 }
 
 void AppState::restore(PlanSnapshot snapshot)
 {
     m_bone = std::move(snapshot.bone);
+    m_fragments = std::move(snapshot.fragments);
     m_current = std::move(snapshot.current);
     m_kept = std::move(snapshot.kept);
     m_selected = snapshot.selected;

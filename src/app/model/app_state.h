@@ -15,6 +15,8 @@
 #include "app/model/implant_worker.h"
 #include "core/expected.h"
 #include "planning/bone/bone.h"
+#include "planning/fragments/fragment_poses.h"
+#include "planning/fragments/mirror_alignment.h"
 #include "planning/pipeline/export_plates.h"
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/plan/plan.h"
@@ -55,6 +57,7 @@ struct PlateSlot {
 // edits are undone like any other (EditKind::FractureLine).
 struct PlanSnapshot {
     Bone bone;
+    std::vector<FragmentPose> fragments;
     PlateSlot current;
     std::vector<PlateSlot> kept;
     std::optional<std::size_t> selected;
@@ -89,6 +92,22 @@ public:
     // edited markers moved to the nearest point of the new surface (the
     // direction kept), its baseline traced again and its shell rebuilt.
     void replaceBone(Bone bone);
+
+    // --- the bone's fragments (app_state_fragments.cpp)
+    // Its pieces, the largest first, as findFragments numbers them (the same
+    // for the bone as scanned and as reduced: a move keeps every triangle).
+    const std::vector<Fragment>& fragments() const;
+    // Those moved into place, with their motion from the scan.
+    const std::vector<FragmentPose>& fragmentPoses() const { return m_fragments; }
+    // Moves fragment `index` (into fragments()) further by `motion`; its BVH is
+    // built again and every placed plate is laid on the moved bone again.
+    Status moveFragment(std::size_t index, const RigidMotion& motion);
+    // Fragment `index` back where it was scanned.
+    Status resetFragment(std::size_t index);
+    // Moves fragment `index` onto the mirror image of the rest of the bone
+    // (alignToMirror) across the bone's mid-sagittal plane (found once per
+    // bone). Fails, changing nothing, when the alignment does.
+    Expected<MirrorAlignment> alignFragmentToMirror(std::size_t index);
 
     // --- plates
     const PlateSlot& current() const { return m_current; }
@@ -232,7 +251,20 @@ private:
     Expected<FractureLine> traceLine(const std::vector<glm::vec3>& points) const;
 
     std::shared_ptr<const Catalog> m_catalog;
+    // The bone as the plates sit on it: with the plan's fragments moved into
+    // place (reducedBone), as m_fragments has them; saving keeps them.
     Bone m_bone;
+    std::vector<FragmentPose> m_fragments;
+    // The bone's pieces and its mirror plane, worked out once per bone: the
+    // same source (a threshold of its own) and hash, with as many triangles.
+    struct FragmentCache {
+        SurfaceSource source;
+        std::string hash;
+        std::size_t triangles = 0;
+        std::vector<Fragment> pieces;
+        std::optional<MirrorPlane> plane;
+    };
+    mutable FragmentCache m_fragmentCache;
     PlateSlot m_current;
     std::vector<PlateSlot> m_kept;
     std::optional<std::size_t> m_selected;

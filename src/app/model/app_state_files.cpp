@@ -20,6 +20,7 @@ Plan AppState::toPlan() const
         plan.plates.push_back(slot->planned);
     }
     plan.fractures = m_fractures;
+    plan.fragments = m_fragments;
     return plan;
 }
 
@@ -61,7 +62,8 @@ Status AppState::openPlan(const std::filesystem::path& path,
     if (bonePath.empty()) {
         return fail("plan '" + path.string() + "' names no bone surface");
     }
-    bool sameBone = hasBone() && source == m_bone.source;
+    // The bone as scanned can be kept only when no fragment of it was moved.
+    bool sameBone = hasBone() && source == m_bone.source && m_fragments.empty();
     Bone bone = m_bone;
     if (!sameBone) {
         auto loaded = loadBone(source);
@@ -77,7 +79,12 @@ Status AppState::openPlan(const std::filesystem::path& path,
             *warning = changed && moved ? *changed + "; " + *moved : changed.value_or(moved.value_or(""));
         }
     }
-    m_bone = std::move(bone);
+    auto reduced = reducedBone(bone, plan->fragments);
+    if (!reduced) {
+        return fail("plan '" + path.string() + "': " + reduced.error());
+    }
+    m_bone = std::move(*reduced);
+    m_fragments = plan->fragments;
     return applyPlan(*plan);
 }
 

@@ -25,6 +25,7 @@ const char* editName(EditKind kind)
     case EditKind::Parallel: return "parallel plate";
     case EditKind::Mirror: return "mirror";
     case EditKind::Offset: return "offset";
+    case EditKind::Fragment: return "fragment move";
     }
     return "edit";
 }

@@ -29,6 +29,7 @@ enum class EditKind {
     Parallel,     // the current plate kept and the second plate of its pair placed along its line
     Mirror,       // the current plate changed for its mirror image (an L plate for the other side)
     Offset,       // the current plate's compression bend (one drag of the field)
+    Fragment,     // a fragment of the bone moved: by hand, onto the mirror, or back
 };
 
 // How the Undo and Redo buttons name a step: "turn", "marker drag".

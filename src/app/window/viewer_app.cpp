@@ -21,7 +21,8 @@ ViewerApp::ViewerApp(GLFWwindow* window, std::shared_ptr<const Catalog> catalog,
     : m_window(window), m_bench(std::move(catalog)), m_worker(buildPlateJob), m_scene(std::move(renderer)),
       m_recovery(m_bench, stateFolder(std::getenv("XDG_STATE_HOME"), std::getenv("HOME"))),
       m_navigation(m_bench), m_placement(m_bench, m_recovery), m_fracture(m_bench, m_recovery),
-      m_fit(m_bench), m_files(m_bench, m_recovery, [this](const OpenRequest& request, bool askFirst) {
+      m_fragments(m_bench), m_fit(m_bench),
+      m_files(m_bench, m_recovery, [this](const OpenRequest& request, bool askFirst) {
           if (Status s = openAny(request.path, request.iso, askFirst); !s) {
               m_bench.report(s.error(), true);
           }
@@ -204,6 +205,7 @@ void ViewerApp::drawControls()
     m_fracture.drawToggle(m_placement.drawModeButtons());
     m_placement.drawPlacement();
     m_fracture.drawPanel();
+    m_fragments.draw();
     m_fit.draw();
     m_placement.drawKeptList();
     m_navigation.drawViewButtons();

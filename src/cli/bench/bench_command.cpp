@@ -9,6 +9,7 @@
 
 #include "cli/arguments.h"
 #include "cli/bench/detail/bench_export.h"
+#include "cli/bench/detail/bench_fragments.h"
 #include "cli/bench/detail/bench_loading.h"
 #include "cli/bench/detail/bench_points.h"
 #include "cli/bench/detail/bench_support.h"
@@ -217,6 +218,10 @@ int runBench(std::span<const std::string> words, CliStreams& io)
                                       std::min(*runs, 3), timings);
         !exported) {
         return commandError(io, kName, ExitBadInput, exported.error());
+    }
+    // A bone the mirror does not register onto (not near symmetric) leaves its rows out, not the others.
+    if (Status fragments = benchFragments(**surface, placements, *runs, timings); !fragments) {
+        io.err << "platefit bench: no fragment rows: " << fragments.error() << '\n';
     }
     // A template the bone's shape refuses at these points leaves its row out, not the others.
     if (Status made = benchTemplate(*loadSource, longestPlate(*catalog), placements, *runs, timings); !made) {

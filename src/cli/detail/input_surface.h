@@ -16,6 +16,8 @@ namespace platefit {
 
 // The options of the surface source, to append to a subcommand's own.
 std::vector<OptionSpec> withSurfaceOptions(std::vector<OptionSpec> options);
+// The help text of those options, for a subcommand's usage.
+std::string surfaceOptionsHelp();
 // --mesh (required), --scale, --ras, --iso, --step, --all-pieces; errors are usage
 // errors that name the option ("bone" and "dense-bone" become numbers here).
 Expected<SurfaceSource> surfaceSourceFrom(const Arguments& arguments);

@@ -2,7 +2,8 @@
 // to the plan's folder when the surface lies in or below it) and hash, and the
 // plates, and the fracture lines they cross (version 2), each plate named by
 // its catalog id and with its compression offset and a shaped plate's dragged
-// arm ends (version 3). Reading checks
+// arm ends (version 3), and the bone's moved fragments (version 3 too, read
+// as none before). Reading checks
 // every field so a damaged file says what is wrong.
 #include "planning/plan/plan.h"
 
@@ -14,6 +15,7 @@
 #include "core/limits.h"
 #include "core/number_text.h"
 #include "planning/plan/detail/json_fields.h"
+#include "planning/plan/detail/plan_fragments.h"
 
 namespace platefit {
 
@@ -281,6 +283,11 @@ Expected<Plan> readPlan(const JsonFieldReader& reader, const json& document,
     if (Status fractures = readFractures(reader, document, plan); !fractures) {
         return Error{fractures.error()};
     }
+    auto fragments = readFragmentPoses(reader, document);
+    if (!fragments) {
+        return Error{fragments.error()};
+    }
+    plan.fragments = std::move(*fragments);
     return plan;
 }
 
@@ -355,6 +362,9 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
                      {"fractures", fractures}};
     if (plan.meshIso) {
         document["mesh"]["iso"] = shortestDecimal(*plan.meshIso);
+    }
+    if (!plan.fragments.empty()) {
+        document["fragments"] = fragmentPosesJson(plan.fragments);
     }
     return document;
 }

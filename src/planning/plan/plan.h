@@ -11,6 +11,7 @@
 
 #include "core/expected.h"
 #include "planning/bone/bone.h"
+#include "planning/fragments/fragment_poses.h"
 #include "planning/plate/baseline.h"
 #include "planning/plate/shaped_implant.h"
 
@@ -52,7 +53,8 @@ struct Plan {
     // 2: fracture lines and the line each plate crosses; version-1 plans read with none.
     // 3: a plate is named by "plate" (its catalog id; "article" before, still
     // read) and may carry "offset_mm" (its compression bend) and "arm_markers"
-    // (a shaped plate's dragged arm ends, read with none before).
+    // (a shaped plate's dragged arm ends, read with none before); the plan may
+    // carry "fragments" (the bone's pieces moved into place, read with none before).
     static constexpr int formatVersion = 3;
     std::filesystem::path meshPath;
     std::string meshHash; // hashBoneSource of the surface's input; empty when unknown
@@ -70,6 +72,9 @@ struct Plan {
     bool frameRecorded = true;
     std::vector<PlannedPlate> plates;
     std::vector<PlannedFracture> fractures;
+    // The bone's fragments moved into place (none: planned on the bone as
+    // scanned); the plates sit on the reduced bone (reducedBone).
+    std::vector<FragmentPose> fragments;
 };
 
 // The bone surface a plan's plates were placed on, as the loaders take it.

@@ -26,6 +26,7 @@
 #include "app/window/detail/file_actions.h"
 #include "app/window/detail/fit_panel.h"
 #include "app/window/detail/fracture_tool.h"
+#include "app/window/detail/fragment_panel.h"
 #include "app/window/detail/navigation_tool.h"
 #include "app/window/detail/placement_tool.h"
 #include "app/window/detail/recovery_tool.h"
@@ -109,6 +110,7 @@ private:
     NavigationTool m_navigation;
     PlacementTool m_placement;
     FractureTool m_fracture;
+    FragmentPanel m_fragments;
     FitPanel m_fit;
     FileActions m_files;
     WindowEvents m_events;

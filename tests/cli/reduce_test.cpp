@@ -1,0 +1,236 @@
+// `platefit fragments`, `platefit reduce` and `export --bone` on bones made on
+// purpose: a blob symmetric about a tilted plane with a piece of it cut free and
+// displaced, and two closed pieces.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "cli_runner.h"
+#include "planning/bone/surface.h"
+#include "planning/fragments/fragment_poses.h"
+#include "support/fragment_shapes.h"
+#include "support/synthetic_surfaces.h"
+#include "support/test_meshes.h"
+
+namespace platefit {
+
+namespace {
+
+const RigidMotion kBlobPlaced{rotationAbout({0.0, 0.6, 0.8}, 5.0), glm::dvec3(3.0, 0.0, 0.0)};
+
+struct DisplacedBone {
+    TriMesh home;      // the blob with its piece cut free, in place
+    TriMesh displaced; // the same, the piece moved 4 mm and turned 8 degrees
+    glm::vec3 site{0.0f};
+};
+
+DisplacedBone displacedBone()
+{
+    DisplacedBone bone;
+    bone.site = kBlobPlaced.apply(glm::vec3(30.0f, 8.0f, 10.0f));
+    bone.home = test::cutFree(test::symmetricBlobMesh(kBlobPlaced), bone.site, 16.0f, 2.0f);
+    const std::vector<Fragment> fragments = findFragments(bone.home);
+    const FragmentPose pose{2, std::uint32_t(fragments.at(1).triangles.size()),
+                            motionFromAngles({4.8, 0.0, 6.4}, {0.0, 4.0, 0.0}, fragments.at(1).centre)};
+    bone.displaced = *posedMesh(bone.home, fragments, std::span(&pose, 1));
+    return bone;
+}
+
+nlohmann::json readJson(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+// How far the piece's corners are from where they were cut, mm rms: the
+// meshes hold the same triangles in the same order (an STL read back does).
+double rmsFromHome(const TriMesh& home, const TriMesh& mesh)
+{
+    REQUIRE(mesh.triangles.size() == home.triangles.size());
+    double squares = 0.0;
+    const std::vector<std::uint32_t> piece = findFragments(home).at(1).triangles;
+    for (const std::uint32_t t : piece) {
+        for (int k = 0; k < 3; ++k) {
+            squares += std::pow(
+                glm::length(mesh.positions[mesh.triangles[t][k]] - home.positions[home.triangles[t][k]]),
+                2.0);
+        }
+    }
+    return std::sqrt(squares / double(3 * piece.size()));
+}
+
+} // namespace
+
+TEST_CASE("fragments lists the bone's pieces, the largest first")
+{
+    const auto folder = test::cliFolder("fragments");
+    const DisplacedBone bone = displacedBone();
+    const auto mesh = test::writeMeshFile(bone.displaced, folder / "bone.stl");
+    const auto run = test::runPlatefit({"fragments", "--mesh", mesh, "--json", (folder / "f.json").string()});
+    REQUIRE_MESSAGE(run.code == 0, run.err);
+    CHECK(test::contains(run.out, "2 fragments"));
+    const auto listed = readJson(folder / "f.json")["fragments"];
+    REQUIRE(listed.size() == 2);
+    CHECK(listed[0]["index"] == 1);
+    CHECK(listed[0]["triangles"].get<std::size_t>() > listed[1]["triangles"].get<std::size_t>());
+    CHECK(listed[0]["triangles"].get<std::size_t>() + listed[1]["triangles"].get<std::size_t>() ==
+          bone.displaced.triangles.size());
+    // The piece lies about the site it was cut around (4 mm off it, displaced).
+    CHECK(glm::length(test::vec3Of(listed[1]["centre"]) - bone.site) < 12.0f);
+}
+
+TEST_CASE("reduce --align-mirror brings a displaced piece back within 0.3 mm, and the plan opens on it")
+{
+    const auto folder = test::cliFolder("reduce");
+    const DisplacedBone bone = displacedBone();
+    const auto mesh = test::writeMeshFile(bone.displaced, folder / "bone.stl");
+    const auto reduced = folder / "reduced.stl", report = folder / "r.json", plan = folder / "plan.json";
+    const auto run = test::runPlatefit(
+        {"reduce", "--mesh", mesh, "--fragment-at",
+         std::to_string(bone.site.x) + "," + std::to_string(bone.site.y) + "," + std::to_string(bone.site.z),
+         "--align-mirror", "--out", reduced.string(), "--json", report.string(), "--save-plan",
+         plan.string()});
+    REQUIRE_MESSAGE(run.code == 0, run.err);
+    CHECK(test::contains(run.out, "mirror plane: through"));
+
+    const auto home = Surface::build(std::make_shared<const TriMesh>(bone.home));
+    REQUIRE(home);
+    const auto written = loadMesh(reduced);
+    REQUIRE(written);
+    // Before, the piece stood 4 mm and more off its place; now it is back in it.
+    CHECK(rmsFromHome(bone.home, bone.displaced) > 4.0);
+    CHECK(rmsFromHome(bone.home, written->mesh) < 0.3);
+
+    const auto r = readJson(report);
+    REQUIRE(r["fragments"].size() == 2);
+    CHECK(r["fragments"][1]["selected"] == true);
+    CHECK(r["fragments"][0]["selected"] == false);
+    CHECK(r["fragments"][1]["rmse_mm"].get<double>() < 0.3);
+    CHECK(r["fragments"][1]["motion_deg"].get<double>() == doctest::Approx(8.0).epsilon(0.05));
+    CHECK(r["fragments"][0]["motion_mm"].get<double>() == 0.0);
+    const glm::dvec3 normal(test::vec3Of(r["mirror_plane"]["normal"]));
+    CHECK(glm::dot(normal, kBlobPlaced.rotation * glm::dvec3(1, 0, 0)) > std::cos(0.5 * 3.14159265 / 180.0));
+    for (const char* timing : {"load", "fragments", "mirror_plane", "align", "write"}) {
+        CHECK(r["timings_ms"][timing].get<double>() >= 0.0);
+    }
+
+    // The saved plan, with a plate placed on the moved piece: the plate sits on it where it went.
+    nlohmann::json document = readJson(plan);
+    REQUIRE(document["fragments"].size() == 1);
+    const auto onPiece = (*home)->closestPoint(bone.site);
+    REQUIRE(onPiece);
+    const glm::vec3 across = glm::normalize(glm::cross(onPiece->normal, glm::vec3(0.0f, 0.0f, 1.0f)));
+    document["plates"] =
+        nlohmann::json::array({{{"plate", "M-4320"},
+                                {"center", {onPiece->point.x, onPiece->point.y, onPiece->point.z}},
+                                {"direction", {across.x, across.y, across.z}},
+                                {"markers", nlohmann::json::array()},
+                                {"method", "walk"},
+                                {"accuracy", 1.0},
+                                {"kept", true}}});
+    std::ofstream(plan) << document.dump(2);
+    const auto exported =
+        test::runPlatefit({"export", "--plan", plan.string(), "--json", (folder / "plates.json").string(),
+                           "--bone", (folder / "bone_out.stl").string()});
+    REQUIRE_MESSAGE(exported.code == 0, exported.err);
+    const auto reducedSurface = Surface::build(std::make_shared<const TriMesh>(written->mesh));
+    REQUIRE(reducedSurface);
+    const auto rings = readJson(folder / "plates.json")["plates"][0]["rings"];
+    REQUIRE(rings.size() == 4);
+    for (const auto& ring : rings) {
+        const glm::vec3 centre = test::vec3Of(ring["center"]);
+        const auto hit = (*reducedSurface)->closestPoint(centre);
+        REQUIRE(hit);
+        CHECK(hit->distance - ring["gap_mm"].get<float>() < 0.05f);
+    }
+    const auto boneOut = loadMesh(folder / "bone_out.stl");
+    REQUIRE(boneOut);
+    CHECK(rmsFromHome(bone.home, boneOut->mesh) < 0.3);
+}
+
+TEST_CASE("export --bone writes one closed shell per fragment, each in its new place")
+{
+    const auto folder = test::cliFolder("reduce_bone");
+    TriMesh two = test::boxMesh({0, 0, 0}, {20, 20, 20});
+    const TriMesh small = test::boxMesh({40, 0, 0}, {44, 4, 4});
+    const auto offset = std::uint32_t(two.positions.size());
+    two.positions.insert(two.positions.end(), small.positions.begin(), small.positions.end());
+    for (const glm::uvec3& t : small.triangles) {
+        two.triangles.push_back(t + offset);
+    }
+    const auto mesh = test::writeMeshFile(two, folder / "two.stl");
+    const auto plan = folder / "plan.json";
+    const auto run = test::runPlatefit({"reduce", "--mesh", mesh, "--fragment", "2", "--move",
+                                        "0,0,90,-10,0,5", "--save-plan", plan.string()});
+    REQUIRE_MESSAGE(run.code == 0, run.err);
+    nlohmann::json document = readJson(plan);
+    document["plates"] = nlohmann::json::array({{{"plate", "M-4320"},
+                                                 {"center", {10.0, 10.0, 20.0}},
+                                                 {"direction", {1.0, 0.0, 0.0}},
+                                                 {"kept", true}}});
+    std::ofstream(plan) << document.dump(2);
+    const auto out = folder / "bone_out.stl";
+    const auto exported = test::runPlatefit({"export", "--plan", plan.string(), "--bone", out.string()});
+    REQUIRE_MESSAGE(exported.code == 0, exported.err);
+    const auto written = loadMesh(out);
+    REQUIRE(written);
+    const ShellCheck shells = checkShell(written->mesh);
+    CHECK(shells.components == 2);
+    CHECK(shells.closedOutward());
+    const std::vector<Fragment> pieces = findFragments(written->mesh);
+    REQUIRE(pieces.size() == 2);
+    // Turned 90 degrees about z about its centre (42, 2, 2), then moved by (-10, 0, 5).
+    CHECK(pieces[1].box.min.x == doctest::Approx(30.0f));
+    CHECK(pieces[1].box.max.x == doctest::Approx(34.0f));
+    CHECK(pieces[1].box.min.z == doctest::Approx(5.0f));
+    CHECK(pieces[1].volume == doctest::Approx(64.0));
+    CHECK(pieces[0].box.max.x == doctest::Approx(20.0f));
+}
+
+TEST_CASE("reduce refuses bad options and plans with bad fragments, naming the problem")
+{
+    const auto folder = test::cliFolder("reduce_bad");
+    const auto mesh = test::writeMeshFile(displacedBone().displaced, folder / "bone.stl");
+    const auto out = (folder / "out.stl").string();
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+        {{"--fragment", "3", "--out", out}, "the bone has 2 fragments"},
+        {{"--fragment", "0", "--out", out}, "--fragment"},
+        {{"--fragment", "2", "--move", "1,2,3", "--out", out}, "expected RX,RY,RZ,TX,TY,TZ"},
+        {{"--fragment", "2", "--move", "200,0,0,0,0,0", "--out", out}, "--move turn X must be between"},
+        {{"--fragment", "2", "--move", "0,0,0,0,0,1e6", "--out", out}, "--move shift Z must be between"},
+        {{"--fragment", "2", "--mirror-plane", "0,0,0:0,0,0", "--out", out}, "normal has no length"},
+        {{"--fragment", "2", "--mirror-plane", "left", "--out", out}, "expected auto or X,Y,Z:NX,NY,NZ"},
+        {{"--align-mirror", "--out", out}, "which fragment moves?"},
+        {{"--fragment", "1", "--fragment-at", "0,0,0", "--out", out}, "give one"},
+        {{"--fragment", "2"}, "--out, --json or --save-plan is required"},
+        {{"--fragment-at", "500,0,0", "--out", out}, "no surface within"},
+    };
+    for (const auto& [options, message] : cases) {
+        std::vector<std::string> words{"reduce", "--mesh", mesh};
+        words.insert(words.end(), options.begin(), options.end());
+        const auto run = test::runPlatefit(words);
+        CAPTURE(run.err);
+        CHECK(run.code == 2);
+        CHECK(test::contains(run.err, message));
+    }
+
+    // A plan whose fragment is not the bone's: refused when it opens, the fragment named.
+    const auto plan = folder / "plan.json";
+    REQUIRE(test::runPlatefit({"reduce", "--mesh", mesh, "--fragment", "2", "--move", "0,0,0,1,0,0",
+                               "--save-plan", plan.string()})
+                .code == 0);
+    nlohmann::json document = readJson(plan);
+    document["fragments"][0]["select"]["triangles"] = 7;
+    document["plates"] = nlohmann::json::array({{{"plate", "M-4320"},
+                                                 {"center", {0.0, 0.0, 40.0}},
+                                                 {"direction", {1.0, 0.0, 0.0}},
+                                                 {"kept", true}}});
+    std::ofstream(plan) << document.dump(2);
+    const auto refused = test::runPlatefit({"export", "--plan", plan.string(), "--out", out});
+    CHECK(refused.code == 3);
+    CHECK(test::contains(refused.err, "fragments[0]: fragment 2 of the bone has"));
+    CHECK(test::contains(refused.err, "the plan's 7"));
+}
+
+} // namespace platefit

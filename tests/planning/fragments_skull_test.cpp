@@ -1,0 +1,71 @@
+// A piece of the real skull's zygoma cut free, displaced and aligned back onto
+// the mirror image of the other side (skipped when the skull is absent).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "mesh/mesh_io.h"
+#include "planning/fragments/fragment_poses.h"
+#include "planning/fragments/mirror_alignment.h"
+#include "planning/fragments/mirror_plane.h"
+#include "support/fragment_shapes.h"
+#include "support/test_files.h"
+
+namespace platefit {
+
+TEST_CASE("a piece of the skull's zygoma cut free and displaced comes back within 2 mm rms")
+{
+    const auto path = test::sharedDataDir() / "skull_yahoo.stl";
+    if (!std::filesystem::exists(path)) {
+        MESSAGE("skipped: " << path.string() << " is absent");
+        return;
+    }
+    auto loaded = loadMesh(path);
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+    const auto whole = Surface::build(std::make_shared<const TriMesh>(loaded->mesh));
+    REQUIRE(whole);
+    // The right cheek (the patient's right is -x, the face toward -y), seen from the front and side.
+    const auto cheek =
+        (*whole)->pick({{-200.0f, -200.0f, 0.0f}, glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f))});
+    REQUIRE(cheek);
+    const TriMesh cut = test::cutFree(loaded->mesh, cheek->point, 14.0f, 2.0f);
+    const auto cutSurface = Surface::build(std::make_shared<const TriMesh>(cut));
+    REQUIRE(cutSurface);
+    const std::vector<Fragment> fragments = findFragments(cut);
+    REQUIRE(fragments.size() >= 2);
+    const auto onPiece = (*cutSurface)->closestPoint(cheek->point, 1.0f);
+    REQUIRE(onPiece);
+    const int selected = fragmentOfTriangle(fragments, onPiece->triangle);
+    REQUIRE(selected > 0);
+    const Fragment& piece = fragments[std::size_t(selected)];
+    CHECK(piece.triangles.size() > 300);
+
+    const RigidMotion displaced = motionFromAngles({0.0, 8.0, 0.0}, {0.0, -4.0, 0.0}, piece.centre);
+    const FragmentPose pose{std::uint32_t(selected + 1), std::uint32_t(piece.triangles.size()), displaced};
+    const auto moved = posedMesh(cut, fragments, std::span(&pose, 1));
+    REQUIRE(moved);
+    const auto plane = findMirrorPlane(**cutSurface);
+    REQUIRE(plane);
+    const auto aligned = alignToMirror(*moved, fragments, std::size_t(selected), plane->plane);
+    REQUIRE_MESSAGE(aligned.ok(), aligned.error());
+
+    double squares = 0.0, before = 0.0;
+    std::size_t count = 0;
+    for (const std::uint32_t t : piece.triangles) {
+        const std::uint32_t v = cut.triangles[t].x;
+        const glm::dvec3 home(cut.positions[v]), now(moved->positions[v]);
+        squares += std::pow(glm::length(aligned->motion.apply(now) - home), 2.0);
+        before += std::pow(glm::length(now - home), 2.0);
+        ++count;
+    }
+    const double rms = std::sqrt(squares / double(count));
+    CHECK(std::sqrt(before / double(count)) > 4.0);
+    CHECK(rms < 2.0);
+    MESSAGE("zygoma piece of " << piece.triangles.size() << " triangles: " << rms
+                               << " mm rms from its place after alignment (registration rms "
+                               << aligned->rmsMm << " mm, the skull's mirror image " << plane->rmsMm
+                               << " mm rms from it), " << aligned->iterations << " rounds");
+}
+
+} // namespace platefit

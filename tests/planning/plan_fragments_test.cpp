@@ -1,0 +1,94 @@
+// A plan's moved fragments in the file: fragments[{select {piece, triangles},
+// transform}], saved and read back equal to the bit; every bad field refused
+// with a message naming it; a plan without them reads with none.
+#include <doctest/doctest.h>
+
+#include <string>
+#include <utility>
+
+#include "planning/plan/plan.h"
+#include "support/test_files.h"
+
+using namespace platefit;
+
+namespace {
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+const std::string kIdentity = "[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]";
+
+std::string planWithFragments(const std::string& fragments)
+{
+    return R"({"version": 3, "mesh": {"path": "bone.stl"}, "plates": [], "fragments": )" + fragments + "}";
+}
+
+Expected<Plan> loadText(const std::string& text)
+{
+    const auto path = test::scratchDir("plan_fragments/case") / "plan.json";
+    test::writeBytes(path, text);
+    return loadPlan(path);
+}
+
+} // namespace
+
+TEST_CASE("moved fragments survive saving and loading exactly")
+{
+    Plan plan;
+    plan.meshPath = "bone.stl";
+    plan.fragments = {{2, 5120, motionFromAngles({3.25, -7.5, 11.0}, {0.1, -4.0, 2.7}, {40.0, -60.0, 5.0})},
+                      {5, 12, {glm::dmat3(1.0), glm::dvec3(1.0 / 3.0, 0.0, 0.0)}}};
+    const auto path = test::scratchDir("plan_fragments/round_trip") / "plan.json";
+    REQUIRE(savePlan(plan, path));
+    const auto loaded = loadPlan(path);
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+    CHECK(loaded->fragments == plan.fragments);
+
+    const auto none = loadText(R"({"version": 2, "mesh": {"path": "bone.stl"}, "plates": []})");
+    REQUIRE(none);
+    CHECK(none->fragments.empty());
+}
+
+TEST_CASE("bad fragments in a plan are refused with the field named")
+{
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {R"({"select": {"piece": 2, "triangles": 10}})", "fragments[0].transform is missing"},
+        {R"({"transform": )" + kIdentity + "}", "fragments[0].select is missing"},
+        {R"({"select": {"triangles": 10}, "transform": )" + kIdentity + "}",
+         "fragments[0].select.piece is missing"},
+        {R"({"select": {"piece": 0, "triangles": 10}, "transform": )" + kIdentity + "}",
+         "fragments[0].select.piece must be between 1 and"},
+        {R"({"select": {"piece": 1.5, "triangles": 10}, "transform": )" + kIdentity + "}",
+         "fragments[0].select.piece must be a whole number"},
+        {R"({"select": {"piece": 2, "triangles": -3}, "transform": )" + kIdentity + "}",
+         "fragments[0].select.triangles must be between 1 and"},
+        {R"({"select": {"piece": 2, "triangles": 10}, "transform": [[1, 0, 0, 0]]})",
+         "fragments[0].transform must be 4 rows of 4 numbers"},
+        {R"({"select": {"piece": 2, "triangles": 10}, "transform": [[1, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})",
+         "fragments[0].transform[0] must be a row of 4 numbers"},
+        {R"({"select": {"piece": 2, "triangles": 10}, "transform": [[1, 0, 0, "x"], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})",
+         "fragments[0].transform[0][3] must be a number"},
+        {R"({"select": {"piece": 2, "triangles": 10}, "transform": [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})",
+         "is not a rigid motion: its 3x3 part is not a rotation"},
+        {R"({"select": {"piece": 2, "triangles": 10}, "transform": [[-1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})",
+         "a mirror image, not a rotation"},
+        {R"({"select": {"piece": 2, "triangles": 10}, "transform": [[1, 0, 0, 1e9], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})",
+         "its translation must be between"},
+        {R"({"select": {"piece": 2, "triangles": 10}, "transform": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1, 1]]})",
+         "the last row is not 0 0 0 1"},
+        {"7", "fragments[0] must be an object"},
+    };
+    for (const auto& [fragment, message] : cases) {
+        const auto plan = loadText(planWithFragments("[" + fragment + "]"));
+        REQUIRE_FALSE(plan.ok());
+        CAPTURE(plan.error());
+        CHECK(has(plan.error(), message));
+        CHECK(has(plan.error(), "plan.json"));
+    }
+    const std::string twice = R"({"select": {"piece": 2, "triangles": 10}, "transform": )" + kIdentity + "}";
+    const auto duplicated = loadText(planWithFragments("[" + twice + ", " + twice + "]"));
+    REQUIRE_FALSE(duplicated.ok());
+    CHECK(has(duplicated.error(), "fragments[1] moves piece 2 again"));
+    const auto notAList = loadText(planWithFragments("{}"));
+    REQUIRE_FALSE(notAList.ok());
+    CHECK(has(notAList.error(), "fragments"));
+}

@@ -1,51 +1,58 @@
 // `platefit report`: the plan's plates built once each on the plan's bone
 // (planning/plate_pipeline.h, as export builds them), their numbers from the
-// plate report (planning/plate_report.h) written as Markdown, and a picture of
-// each beside it.
+// plate report (planning/plate_report.h) and a picture of each, written as
+// Markdown, HTML or PDF (report_output.h).
 #include "report/report_command.h"
 
 #include <chrono>
 #include <ctime>
 
 #include "cli/plan_input.h"
-#include "core/file_io.h"
 #include "planning/pipeline/exit_codes.h"
 #include "planning/pipeline/export_plates.h"
 #include "planning/pipeline/plate_report.h"
 #include "report/detail/report_document.h"
+#include "report/detail/report_output.h"
+#include "report/detail/report_pdf.h"
 #include "report/detail/report_pictures.h"
 
 namespace platefit {
 
 std::string_view reportUsage()
 {
-    return R"(usage: platefit report --plan PLAN.json --out REPORT.md
+    return R"(usage: platefit report --plan PLAN.json --out REPORT.md|REPORT.html|REPORT.pdf
 
 Builds every plate of the plan on the plan's bone, as export does, and writes a
 report a surgeon can read: per plate its article, position, angle, verdict
 with its reasons, gaps, bends per bridge and holes with their screws; the bone
-and how it was read; the date and platefit's version. Beside it, one picture
-per plate, the plate on its bone: REPORT.md gives REPORT_1_M-4322.png, ...
+and how it was read; the date and platefit's version; and a picture of each
+plate on its bone. The name's extension chooses the format:
+  .md    Markdown, the pictures beside it: REPORT_1_M-4322.png, ...
+  .html  one self-contained page (pictures and style inside it) that prints
+         on A4 pages, each plate on a page of its own
+  .pdf   that page printed to PDF by headless Chromium: needs Debian's
+         chromium-headless-shell on PATH
 
 Pictures are drawn with no display (EGL on Mesa's surfaceless platform). When
 no such context can be made, the report is written without them, says why,
 and the exit code is still 0 (a warning on stderr).
 
   --plan PLAN.json  the plan; its surface path is taken relative to the plan's folder
-  --out REPORT.md   the report (Markdown); the pictures go beside it
+  --out REPORT      the report: .md, .html or .pdf
 
 A plate that cannot be built is named in the report with why; the others are
 still reported, and the exit code is 4.
 
-exit codes: 0 ok, 2 usage, 3 unreadable plan or surface, or unwritable output,
-            4 some plate could not be built
+exit codes: 0 ok, 2 usage (an --out that is not .md, .html or .pdf), 3 unreadable
+            plan or surface, unwritable output, or a PDF that cannot be printed
+            (chromium-headless-shell absent or failing), 4 some plate could not be built
 )";
 }
 
 Subcommand reportSubcommand()
 {
-    return {"report", "write a surgeon's report of a plan (Markdown, a picture per plate)", reportUsage,
-            runReport};
+    return {"report", "write a surgeon's report of a plan (Markdown, HTML or PDF, a picture per plate)",
+            reportUsage, runReport};
 }
 
 namespace {
@@ -91,9 +98,9 @@ std::vector<BuiltPlate> buildReportPlates(const PlanInput& input, ReportDocument
     return built;
 }
 
-// The pictures of the plates that were built, named in the document.
-Status addPictures(const Bone& bone, const std::vector<BuiltPlate>& built, const std::filesystem::path& out,
-                   ReportDocument& document, CliStreams& io)
+// The pictures of the plates that were built, in the document.
+void addPictures(const Bone& bone, const std::vector<BuiltPlate>& built, ReportDocument& document,
+                 CliStreams& io)
 {
     std::vector<PictureJob> jobs;
     std::vector<std::size_t> plateOf;
@@ -103,20 +110,16 @@ Status addPictures(const Bone& bone, const std::vector<BuiltPlate>& built, const
             plateOf.push_back(i);
         }
     }
-    auto written = writePictures(bone.mesh(), jobs, out);
-    if (!written) {
-        return Error{written.error()};
-    }
+    PicturesDrawn drawn = drawPictures(bone.mesh(), jobs);
     for (std::size_t j = 0; j < jobs.size(); ++j) {
-        if (written->files[j]) {
-            document.plates[plateOf[j]].picture = written->files[j]->filename().string();
+        if (drawn.png[j]) {
+            document.plates[plateOf[j]].picture = ReportPicture{std::move(*drawn.png[j]), {}};
         }
     }
-    for (const std::string& warning : written->warnings) {
+    for (const std::string& warning : drawn.warnings) {
         io.err << "warning: " << warning << '\n';
         document.warnings.push_back(warning);
     }
-    return Done{};
 }
 
 } // namespace
@@ -127,7 +130,19 @@ int runReport(std::span<const std::string> words, CliStreams& io)
     if (!parsed) {
         return usageError(io, kName, parsed.error());
     }
-    const std::filesystem::path out = parsed->out;
+    // The format, and for a PDF its printer, before any plate is built.
+    auto format = reportFormatOf(parsed->out);
+    if (!format) {
+        return usageError(io, kName, format.error());
+    }
+    ReportTarget target{parsed->out, *format, {}};
+    if (target.format == ReportFormat::Pdf) {
+        auto printer = findPdfPrinter();
+        if (!printer) {
+            return commandError(io, kName, ExitBadInput, printer.error());
+        }
+        target.printer = *printer;
+    }
     auto input = loadPlanInput(parsed->plan, io.err);
     if (!input) {
         return commandError(io, kName, ExitBadInput, input.error());
@@ -146,17 +161,15 @@ int runReport(std::span<const std::string> words, CliStreams& io)
     for (const PlateExportFailure& failure : failed) {
         io.err << "platefit report: " << failure.describe() << '\n';
     }
-    if (Status pictures = addPictures(input->bone, built, out, document, io); !pictures) {
-        return commandError(io, kName, ExitBadInput, pictures.error());
-    }
-    if (Status written = writeFileAtomically(out, reportMarkdown(document)); !written) {
+    addPictures(input->bone, built, document, io);
+    if (Status written = writeReport(document, target); !written) {
         return commandError(io, kName, ExitBadInput, written.error());
     }
     std::size_t pictures = 0;
     for (const ReportPlate& plate : document.plates) {
         pictures += plate.picture.has_value();
     }
-    io.out << "wrote " << out.string() << " (" << plan.plates.size()
+    io.out << "wrote " << target.out.string() << " (" << plan.plates.size()
            << (plan.plates.size() == 1 ? " plate, " : " plates, ") << pictures
            << (pictures == 1 ? " picture" : " pictures") << ")\n";
     if (!failed.empty()) {

@@ -1,4 +1,4 @@
-// The report's number and cell formats (see report_format.h).
+// The report's number formats (see report_format.h).
 #include "report/detail/report_format.h"
 
 #include "core/number_text.h"
@@ -28,27 +28,6 @@ std::string pointText(const nlohmann::json& xyz)
     }
     return cellNumber(xyz[0].get<double>(), 2) + ", " + cellNumber(xyz[1].get<double>(), 2) + ", " +
            cellNumber(xyz[2].get<double>(), 2);
-}
-
-std::string cellText(std::string text)
-{
-    std::string cell;
-    for (const char c : text) {
-        if (c == '|') {
-            cell += "\\|";
-        } else if (c == '\n' || c == '\r') {
-            cell += ' ';
-        } else {
-            cell += c;
-        }
-    }
-    return cell;
-}
-
-std::string codeText(const std::string& text)
-{
-    const std::string fence = text.find('`') == std::string::npos ? "`" : "``";
-    return fence + (fence.size() > 1 ? " " : "") + cellText(text) + (fence.size() > 1 ? " " : "") + fence;
 }
 
 } // namespace platefit

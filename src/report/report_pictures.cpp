@@ -1,4 +1,4 @@
-// Writing the report's pictures (see report_pictures.h).
+// Drawing the report's pictures (see report_pictures.h).
 #include "report/detail/report_pictures.h"
 
 #include "planning/pipeline/export_plates.h"
@@ -15,40 +15,37 @@ std::filesystem::path picturePath(const std::filesystem::path& report, std::size
     return separatePlatePath(png.replace_extension(".png"), number, article);
 }
 
-Expected<PicturesWritten> writePictures(const TriMesh& bone, const std::vector<PictureJob>& jobs,
-                                        const std::filesystem::path& report, const PictureOptions& options)
+PicturesDrawn drawPictures(const TriMesh& bone, const std::vector<PictureJob>& jobs,
+                           const PictureOptions& options)
 {
-    PicturesWritten written;
-    written.files.resize(jobs.size());
+    PicturesDrawn drawn;
+    drawn.png.resize(jobs.size());
     if (jobs.empty()) {
-        return written;
+        return drawn;
     }
     auto context = EglContext::create();
     if (!context) {
-        written.warnings.push_back("no pictures: " + context.error());
-        return written;
+        drawn.warnings.push_back("no pictures: " + context.error());
+        return drawn;
     }
     auto pictures = PlatePictures::create(bone, options);
     if (!pictures) {
-        written.warnings.push_back("no pictures: " + pictures.error());
-        return written;
+        drawn.warnings.push_back("no pictures: " + pictures.error());
+        return drawn;
     }
     for (std::size_t i = 0; i < jobs.size(); ++i) {
         const PictureJob& job = jobs[i];
         auto pixels = (*pictures)->draw(*job.geometry);
-        if (!pixels) {
-            written.warnings.push_back("no picture of plate " + std::to_string(job.number) + ": " +
-                                       pixels.error());
+        const glm::ivec2 size = (*pictures)->size();
+        auto png = pixels ? encodePng(size.x, size.y, *pixels) : Expected<std::string>(Error{pixels.error()});
+        if (!png) {
+            drawn.warnings.push_back("no picture of plate " + std::to_string(job.number) + ": " +
+                                     png.error());
             continue;
         }
-        const auto path = picturePath(report, job.number, job.id);
-        const glm::ivec2 size = (*pictures)->size();
-        if (Status saved = writePng(path, size.x, size.y, *pixels); !saved) {
-            return Error{saved.error()};
-        }
-        written.files[i] = path;
+        drawn.png[i] = std::move(*png);
     }
-    return written;
+    return drawn;
 }
 
 } // namespace platefit

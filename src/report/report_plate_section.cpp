@@ -1,16 +1,21 @@
 // One plate's section of the report: its picture, its placement and fit, its
 // bridges and its holes, all read from the plate report's JSON.
-#include <sstream>
-
 #include "planning/fit/plate_fit.h"
-#include "report/detail/report_document.h"
 #include "report/detail/report_format.h"
+#include "report/detail/report_page.h"
 
 namespace platefit {
 
 namespace {
 
 using nlohmann::json;
+using Align = Table::Align;
+using Rows = std::vector<std::vector<RichText>>;
+
+void addRow(Rows& rows, std::string label, RichText value)
+{
+    rows.push_back({plain(std::move(label)), std::move(value)});
+}
 
 std::string articleText(const ReportPlate& plate)
 {
@@ -23,14 +28,13 @@ std::string articleText(const ReportPlate& plate)
     return text;
 }
 
-std::string verdictText(const json& fit)
+RichText verdictText(const json& fit)
 {
-    std::string text = "**" + fit["verdict"].get<std::string>() + "**";
-    const json& reasons = fit["reasons"];
-    for (std::size_t i = 0; i < reasons.size(); ++i) {
-        text += (i == 0 ? ": " : "; ") + reasons[i].get<std::string>();
+    std::string reasons;
+    for (const json& reason : fit["reasons"]) {
+        reasons += (reasons.empty() ? ": " : "; ") + reason.get<std::string>();
     }
-    return text;
+    return strong(fit["verdict"].get<std::string>()) + plain(reasons);
 }
 
 std::string spansText(const json& spans)
@@ -52,21 +56,23 @@ std::string spansText(const json& spans)
     return text;
 }
 
-void placementRows(std::ostream& out, const ReportPlate& plate)
+void placementRows(Rows& rows, const ReportPlate& plate)
 {
     const json& report = plate.report;
-    out << "| Article | " << cellText(articleText(plate)) << " |\n"
-        << "| Centre | " << pointText(report["center"]) << " (mm, LPS) |\n"
-        << "| Angle | " << degreesText(report["angle_deg"].get<double>()) << " (direction "
-        << pointText(report["direction"]) << ") |\n"
-        << "| Baseline | " << report["method"].get<std::string>() << ", every "
-        << mmText(report["accuracy"].get<double>()) << " |\n"
-        << "| Kept | " << (plate.planned.kept ? "yes" : "no: the plate being placed when the plan was saved")
-        << " |\n";
+    addRow(rows, "Article", plain(articleText(plate)));
+    addRow(rows, "Centre", plain(pointText(report["center"]) + " (mm, LPS)"));
+    addRow(rows, "Angle",
+           plain(degreesText(report["angle_deg"].get<double>()) + " (direction " +
+                 pointText(report["direction"]) + ")"));
+    addRow(
+        rows, "Baseline",
+        plain(report["method"].get<std::string>() + ", every " + mmText(report["accuracy"].get<double>())));
+    addRow(rows, "Kept",
+           plain(plate.planned.kept ? "yes" : "no: the plate being placed when the plan was saved"));
 }
 
 // The holes on bone left and right of the line the plate crosses (fit.holes_per_side).
-void sidesRow(std::ostream& out, const ReportPlate& plate)
+void sidesRow(Rows& rows, const ReportPlate& plate)
 {
     // A plate that crosses no line has no such field (and [] of a const json must not look for one).
     const json& fit = plate.report["fit"];
@@ -74,52 +80,67 @@ void sidesRow(std::ostream& out, const ReportPlate& plate)
     if (!plate.planned.across || sides == fit.end() || !sides->is_array() || sides->size() != 2) {
         return;
     }
-    out << "| Holes on bone each side of fracture " << *plate.planned.across + 1 << " | "
-        << (*sides)[0].get<int>() << " left, " << (*sides)[1].get<int>() << " right |\n";
+    addRow(rows, "Holes on bone each side of fracture " + std::to_string(*plate.planned.across + 1),
+           plain(std::to_string((*sides)[0].get<int>()) + " left, " + std::to_string((*sides)[1].get<int>()) +
+                 " right"));
 }
 
 // "bent 1.5 mm off the bone at fracture 1 (compression)", or at its middle.
-void compressionRow(std::ostream& out, const ReportPlate& plate)
+void compressionRow(Rows& rows, const ReportPlate& plate)
 {
     if (!(plate.planned.offsetMm > 0.0f)) {
         return;
     }
     const std::string at = plate.planned.across ? "fracture " + std::to_string(*plate.planned.across + 1)
                                                 : std::string("its middle");
-    out << "| Compression bend | bent " << mmText(plate.planned.offsetMm) << " off the bone at " << at
-        << " (compression) |\n";
+    addRow(rows, "Compression bend",
+           plain("bent " + mmText(plate.planned.offsetMm) + " off the bone at " + at + " (compression)"));
 }
 
-void fitRows(std::ostream& out, const ReportPlate& plate)
+void fitRows(Rows& rows, const ReportPlate& plate)
 {
     const json& report = plate.report;
     const json& fit = report["fit"];
-    out << "| Verdict | " << cellText(verdictText(fit)) << " |\n";
-    compressionRow(out, plate);
-    sidesRow(out, plate);
-    out << "| Gap, largest | " << mmText(fit["max_gap_mm"].get<double>()) << " |\n"
-        << "| Gap, mean | " << mmText(fit["mean_gap_mm"].get<double>()) << " |\n"
-        << "| Underside within 0.5 mm of the bone | " << percentText(fit["area_within_0_5mm"].get<double>())
-        << " |\n"
-        << "| Underside within 1.5 mm of the bone | " << percentText(fit["area_within_1_5mm"].get<double>())
-        << " |\n"
-        << "| Deepest into the bone | " << mmText(fit["max_penetration_mm"].get<double>()) << " |\n"
-        << "| Spans (no bone under the plate) | " << spansText(report["spans"]) << " |\n";
+    addRow(rows, "Verdict", verdictText(fit));
+    compressionRow(rows, plate);
+    sidesRow(rows, plate);
+    addRow(rows, "Gap, largest", plain(mmText(fit["max_gap_mm"].get<double>())));
+    addRow(rows, "Gap, mean", plain(mmText(fit["mean_gap_mm"].get<double>())));
+    addRow(rows, "Underside within 0.5 mm of the bone",
+           plain(percentText(fit["area_within_0_5mm"].get<double>())));
+    addRow(rows, "Underside within 1.5 mm of the bone",
+           plain(percentText(fit["area_within_1_5mm"].get<double>())));
+    addRow(rows, "Deepest into the bone", plain(mmText(fit["max_penetration_mm"].get<double>())));
+    addRow(rows, "Spans (no bone under the plate)", plain(spansText(report["spans"])));
 }
 
-void bridgeTable(std::ostream& out, const json& bridges)
+// The plate's own table: "Plate N" over its labels and values.
+Table plateTable(const ReportPlate& plate, Rows rows)
 {
-    out << "\n| Bridge | Between holes | Bend | Twist | In-plane |\n|---:|:---:|---:|---:|---:|\n";
+    return {{{"Plate " + std::to_string(plate.number), Align::Left}, {"", Align::Left}}, std::move(rows)};
+}
+
+Table bridgeTable(const json& bridges)
+{
+    Table table{{{"Bridge", Align::Right},
+                 {"Between holes", Align::Centre},
+                 {"Bend", Align::Right},
+                 {"Twist", Align::Right},
+                 {"In-plane", Align::Right}},
+                {}};
     for (std::size_t i = 0; i < bridges.size(); ++i) {
         const json& bridge = bridges[i];
         const auto between = bridge.find("between");
         const bool named = between != bridge.end() && between->is_array() && between->size() == 2;
-        out << "| " << i + 1 << " | " << (named ? (*between)[0].get<int>() : int(i) + 1) << "–"
-            << (named ? (*between)[1].get<int>() : int(i) + 2) << " | "
-            << degreesText(bridge["bend_deg"].get<double>()) << " | "
-            << degreesText(bridge["twist_deg"].get<double>()) << " | "
-            << degreesText(bridge["inplane_deg"].get<double>()) << " |\n";
+        const int from = named ? (*between)[0].get<int>() : int(i) + 1;
+        const int to = named ? (*between)[1].get<int>() : int(i) + 2;
+        table.rows.push_back({plain(std::to_string(i + 1)),
+                              plain(std::to_string(from) + "–" + std::to_string(to)),
+                              plain(degreesText(bridge["bend_deg"].get<double>())),
+                              plain(degreesText(bridge["twist_deg"].get<double>())),
+                              plain(degreesText(bridge["inplane_deg"].get<double>()))});
     }
+    return table;
 }
 
 std::string boneDepthText(double thickness)
@@ -128,59 +149,72 @@ std::string boneDepthText(double thickness)
                                           : mmText(thickness);
 }
 
-void holeTable(std::ostream& out, const json& rings)
+Table holeTable(const json& rings)
 {
-    out << "\n| Hole | Centre (mm, LPS) | Gap | Bone along the screw | Screw |\n|---:|---|---:|---:|---|\n";
+    Table table{{{"Hole", Align::Right},
+                 {"Centre (mm, LPS)", Align::Left},
+                 {"Gap", Align::Right},
+                 {"Bone along the screw", Align::Right},
+                 {"Screw", Align::Left}},
+                {}};
     for (std::size_t i = 0; i < rings.size(); ++i) {
         const json& ring = rings[i];
-        out << "| " << i + 1 << " | " << pointText(ring["center"]) << " | ";
+        const RichText number = plain(std::to_string(i + 1));
+        const RichText centre = plain(pointText(ring["center"]));
         if (!ring.value("on_bone", false)) {
-            out << "— | — | no bone |\n";
+            table.rows.push_back({number, centre, plain("—"), plain("—"), plain("no bone")});
             continue;
         }
-        out << mmText(ring["gap_mm"].get<double>()) << " | "
-            << boneDepthText(ring["bone_thickness_mm"].get<double>()) << " | ";
         const json& screw = ring["screw_mm"];
-        out << (screw.is_null() ? std::string("none fits") : cellNumber(screw.get<double>(), 0) + " mm")
-            << " |\n";
+        table.rows.push_back(
+            {number, centre, plain(mmText(ring["gap_mm"].get<double>())),
+             plain(boneDepthText(ring["bone_thickness_mm"].get<double>())),
+             plain(screw.is_null() ? std::string("none fits") : cellNumber(screw.get<double>(), 0) + " mm")});
     }
+    return table;
+}
+
+ReportSection unbuiltSection(const ReportPlate& plate, std::string heading)
+{
+    const glm::vec3 centre = plate.planned.centre;
+    Rows rows;
+    addRow(rows, "Article", plain(articleText(plate)));
+    addRow(rows, "Centre as planned",
+           plain(pointText(json::array({centre.x, centre.y, centre.z})) + " (mm, LPS)"));
+    return {std::move(heading),
+            {Paragraph{strong("Not built:") +
+                       plain(" " + plate.report.value("problem", std::string("unknown problem")))},
+             plateTable(plate, std::move(rows))},
+            true};
 }
 
 } // namespace
 
-std::string plateSection(const ReportPlate& plate, const std::string& pictureLegend)
+ReportSection plateSection(const ReportPlate& plate, const std::string& pictureLegend)
 {
-    std::ostringstream out;
     const json& report = plate.report;
     const bool built = report["fit"].is_object();
-    out << "## Plate " << plate.number << ": " << plate.planned.id << ", "
-        << (built ? report["fit"]["verdict"].get<std::string>() : std::string("could not be built"))
-        << "\n\n";
+    std::string heading =
+        "Plate " + std::to_string(plate.number) + ": " + plate.planned.id + ", " +
+        (built ? report["fit"]["verdict"].get<std::string>() : std::string("could not be built"));
     if (!built) {
-        out << "**Not built:** " << report.value("problem", std::string("unknown problem")) << "\n\n"
-            << "| Plate " << plate.number << " | |\n|---|---|\n"
-            << "| Article | " << cellText(articleText(plate)) << " |\n"
-            << "| Centre as planned | "
-            << pointText(
-                   json::array({plate.planned.centre.x, plate.planned.centre.y, plate.planned.centre.z}))
-            << " (mm, LPS) |\n";
-        return out.str();
+        return unbuiltSection(plate, std::move(heading));
     }
+    ReportSection section{std::move(heading), {}, true};
     if (plate.picture) {
-        // A link with spaces or brackets in it is only a link between < and >.
-        const bool plain = plate.picture->find_first_of(" ()<>") == std::string::npos;
-        out << "![Plate " << plate.number << ", " << plate.planned.id << "]("
-            << (plain ? *plate.picture : "<" + *plate.picture + ">") << ")\n\n*" << pictureLegend << "*\n\n";
+        section.blocks.push_back(Picture{"Plate " + std::to_string(plate.number) + ", " + plate.planned.id,
+                                         *plate.picture, pictureLegend});
     }
-    out << "| Plate " << plate.number << " | |\n|---|---|\n";
-    placementRows(out, plate);
-    fitRows(out, plate);
+    Rows rows;
+    placementRows(rows, plate);
+    fitRows(rows, plate);
     if (report.contains("warning")) {
-        out << "| Note | " << cellText(report["warning"].get<std::string>()) << " |\n";
+        addRow(rows, "Note", plain(report["warning"].get<std::string>()));
     }
-    bridgeTable(out, report["bridges"]);
-    holeTable(out, report["rings"]);
-    return out.str();
+    section.blocks.push_back(plateTable(plate, std::move(rows)));
+    section.blocks.push_back(bridgeTable(report["bridges"]));
+    section.blocks.push_back(holeTable(report["rings"]));
+    return section;
 }
 
 } // namespace platefit

@@ -16,14 +16,16 @@
 namespace platefit::test {
 
 std::filesystem::path writePlan(const std::filesystem::path& folder, const TriMesh& bone,
-                                const std::vector<PlannedPlate>& plates)
+                                const std::vector<PlannedPlate>& plates, const std::string& boneName,
+                                const std::string& planName)
 {
     Plan plan;
-    plan.meshPath = folder / "bone.stl";
+    plan.meshPath = folder / boneName;
+    std::filesystem::create_directories(plan.meshPath.parent_path());
     writeMeshFile(bone, plan.meshPath);
     plan.meshHash = hashFile(plan.meshPath).value();
     plan.plates = plates;
-    const auto path = folder / "plan.json";
+    const auto path = folder / planName;
     REQUIRE(savePlan(plan, path).ok());
     return path;
 }
@@ -152,10 +154,18 @@ glm::vec3 Png::at(int x, int y) const
 
 Png readPng(const std::filesystem::path& path)
 {
+    INFO("reading " << path.string());
+    return decodePng(readText(path));
+}
+
+Png decodePng(const std::string& bytes)
+{
     Png png;
     int channels = 0;
-    unsigned char* pixels = stbi_load(path.string().c_str(), &png.width, &png.height, &channels, 3);
-    REQUIRE_MESSAGE(pixels != nullptr, "cannot read " << path.string());
+    unsigned char* pixels =
+        stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()),
+                              &png.width, &png.height, &channels, 3);
+    REQUIRE_MESSAGE(pixels != nullptr, "not a PNG");
     png.rgb.assign(pixels,
                    pixels + 3 * static_cast<std::size_t>(png.width) * static_cast<std::size_t>(png.height));
     stbi_image_free(pixels);

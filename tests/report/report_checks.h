@@ -1,7 +1,8 @@
 // What the report tests share: a plan written beside its synthetic bone, the
 // report run in-process (with the table entry main adds) or as the whole
 // program, and reading the Markdown back: a plate's section, a row of its
-// table, the rows of its bridge and hole tables, and the PNG beside it.
+// table, the rows of its bridge and hole tables, and the PNG beside it (or
+// any PNG's bytes).
 #pragma once
 
 #include <cstdint>
@@ -17,9 +18,12 @@
 
 namespace platefit::test {
 
-// folder/bone.stl and folder/plan.json (with the bone's hash) holding these plates.
+// folder/bone.stl and folder/plan.json (with the bone's hash) holding these
+// plates; other names (a bone's may have a folder before it) when given.
 std::filesystem::path writePlan(const std::filesystem::path& folder, const TriMesh& bone,
-                                const std::vector<PlannedPlate>& plates);
+                                const std::vector<PlannedPlate>& plates,
+                                const std::string& boneName = "bone.stl",
+                                const std::string& planName = "plan.json");
 PlannedPlate plannedPlate(const std::string& article, glm::vec3 centre, glm::vec3 direction);
 
 // `platefit report --plan PLAN --out OUT` in this process.
@@ -48,5 +52,6 @@ struct Png {
     glm::vec3 at(int x, int y) const; // in [0, 1]
 };
 Png readPng(const std::filesystem::path& path);
+Png decodePng(const std::string& bytes); // a PNG file's bytes
 
 } // namespace platefit::test

@@ -5,7 +5,7 @@
 
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/pipeline/plate_report.h"
-#include "report/detail/report_document.h"
+#include "report/detail/report_markdown.h"
 #include "report/report_checks.h"
 #include "support/synthetic_surfaces.h"
 
@@ -29,7 +29,7 @@ TEST_CASE("a plate that is not physical is named in the report with why; the oth
         document.plates.push_back({std::size_t(i + 1), planned, plateReport(planned, geometry),
                                    catalog.find("M-4138"), std::nullopt});
     }
-    const std::string markdown = reportMarkdown(document);
+    const std::string markdown = reportMarkdown(reportPage(document));
     const std::string failed = test::plateSection(markdown, 2);
     CHECK(contains(failed, "## Plate 2: M-4138, could not be built"));
     CHECK(contains(failed,

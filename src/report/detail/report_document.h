@@ -1,9 +1,8 @@
-// The report as a surgeon reads it: Markdown with the plan, the bone and how it
-// was read, the date and platefit's version, warnings first, then one section
-// per plate in plan order (its picture, a table of its placement and fit with
-// its holes on each side of the fracture line it crosses, its bridges and its
-// holes), after the plan's fracture lines when it has some; a plate that could not be built named with why.
-// The numbers are the plate report's JSON (planning/plate_report.h), only written here, never computed again.
+// What the report is about: the plan, the bone and how it was read, the date
+// and platefit's version, warnings, the plan's fracture lines, and each plate
+// in plan order with its numbers and its picture (or, for a plate that could
+// not be built, why). report_page.h turns it into what the report says.
+// The numbers are the plate report's JSON (planning/plate_report.h), only written, never computed again.
 #pragma once
 
 #include <cstddef>
@@ -21,12 +20,17 @@
 
 namespace platefit {
 
+struct ReportPicture {
+    std::string png;      // the PNG file's bytes
+    std::string fileName; // beside a Markdown report, its file's name; empty in an HTML page
+};
+
 struct ReportPlate {
     std::size_t number = 0; // from 1, in plan order
     PlannedPlate planned;
-    nlohmann::json report;              // plateReport(planned, geometry)
-    const PlateSpec* spec = nullptr;    // the catalog's; null for an article it does not list
-    std::optional<std::string> picture; // the PNG's file name, beside the report
+    nlohmann::json report;           // plateReport(planned, geometry)
+    const PlateSpec* spec = nullptr; // the catalog's; null for an article it does not list
+    std::optional<ReportPicture> picture;
 };
 
 // The bone as the report describes it.
@@ -51,10 +55,5 @@ struct ReportDocument {
     std::string pictureLegend;           // the caption under every picture
     std::vector<FractureLine> fractures; // the plan's lines traced on the bone, in plan order
 };
-
-std::string reportMarkdown(const ReportDocument& document);
-
-// One plate's section (reportMarkdown's part for it).
-std::string plateSection(const ReportPlate& plate, const std::string& pictureLegend);
 
 } // namespace platefit

@@ -1,4 +1,4 @@
-// How the report writes numbers, points and table cells: one way everywhere,
+// How the report writes numbers and points: one way everywhere,
 // so a surgeon reads every length alike (mm, two decimals) and every angle
 // alike (degrees, one decimal).
 #pragma once
@@ -14,9 +14,5 @@ std::string mmText(double value);                   // "0.06 mm"
 std::string degreesText(double value);              // "6.9°"
 std::string percentText(double share);              // 0.975 -> "97.5 %"
 std::string pointText(const nlohmann::json& xyz);   // [1, 2, 3] -> "1.00, 2.00, 3.00"
-// Text that stays inside one table cell: '|' escaped, line breaks as spaces.
-std::string cellText(std::string text);
-// A file name as Markdown shows it: `name`.
-std::string codeText(const std::string& text);
 
 } // namespace platefit

@@ -1,6 +1,7 @@
-// The pictures beside a report: one PNG per built plate, drawn in an EGL
-// context of their own (egl_context.h). No context, no pictures: the report
-// is written without them and says why.
+// The report's pictures: one PNG per built plate, drawn in an EGL context of
+// their own (egl_context.h) and encoded in memory, to be written beside a
+// Markdown report or embedded in an HTML page. No context, no pictures: the
+// report is written without them and says why.
 #pragma once
 
 #include <cstddef>
@@ -9,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "core/expected.h"
 #include "planning/pipeline/plate_pipeline.h"
 #include "report/detail/plate_pictures.h"
 
@@ -21,20 +21,17 @@ struct PictureJob {
     const PlateGeometry* geometry = nullptr; // built (implant and fit)
 };
 
-struct PicturesWritten {
-    std::vector<std::optional<std::filesystem::path>> files; // per job: its PNG, or none
-    std::vector<std::string> warnings;                       // why some or all are missing
+struct PicturesDrawn {
+    std::vector<std::optional<std::string>> png; // per job: its PNG file's bytes, or none
+    std::vector<std::string> warnings;           // why some or all are missing
 };
 
 // REPORT.md's picture of plate `number`: REPORT_2_M-4322.png beside it.
 std::filesystem::path picturePath(const std::filesystem::path& report, std::size_t number,
                                   const std::string& article);
 
-// Draws and writes every job's picture beside the report. A picture that
-// cannot be drawn (no EGL, no GL 3.3) is a warning; fails only when a PNG
-// cannot be written.
-Expected<PicturesWritten> writePictures(const TriMesh& bone, const std::vector<PictureJob>& jobs,
-                                        const std::filesystem::path& report,
-                                        const PictureOptions& options = {});
+// Draws every job's picture. One that cannot be drawn (no EGL, no GL 3.3) is a warning.
+PicturesDrawn drawPictures(const TriMesh& bone, const std::vector<PictureJob>& jobs,
+                           const PictureOptions& options = {});
 
 } // namespace platefit

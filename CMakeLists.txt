@@ -53,8 +53,9 @@ endif()
 include(third_party/dependencies.cmake)
 include(third_party/glad.cmake)
 include(third_party/sample_data.cmake)
-# Our own build step: shaders and ring meshes embedded into the binary.
+# Our own build steps: shaders and ring meshes embedded into the binary, the version.
 include(cmake/embed_files.cmake)
+include(cmake/version.cmake)
 
 add_subdirectory(src)
 add_subdirectory(rings/generator)

@@ -37,9 +37,10 @@ function(platefit_room target folder)
 endfunction()
 
 # core: errors as values, limits, guarded file reads and atomic writes, thread
-# helpers, the stopwatch, text helpers. No geometry.
+# helpers, the stopwatch, text helpers, the version. No geometry.
 platefit_room(platefit_core core)
 target_link_libraries(platefit_core PUBLIC Threads::Threads)
+platefit_version_source(platefit_core)
 
 # mesh: TriMesh, welding, topology, subdivision, STL and OBJ (GLM, tinyobjloader).
 platefit_room(platefit_mesh mesh)
@@ -122,7 +123,6 @@ target_compile_definitions(platefit_app PRIVATE GLFW_INCLUDE_NONE)
 # with an EGL context of its own; main adds it to the CLI's subcommand table.
 platefit_room(platefit_report report)
 target_link_libraries(platefit_report PUBLIC platefit_cli platefit_render PRIVATE PkgConfig::EGL)
-target_compile_definitions(platefit_report PRIVATE PLATEFIT_VERSION="${PROJECT_VERSION}")
 
 add_executable(platefit main.cpp)
 target_compile_options(platefit PRIVATE ${PLATEFIT_WARNINGS})

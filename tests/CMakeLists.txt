@@ -31,6 +31,8 @@ platefit_test_suite(core)
 platefit_test_suite(mesh)
 platefit_test_suite(planning)
 platefit_test_suite(cli platefit_cli)
+# --version is checked against the project's version.
+target_compile_definitions(platefit_cli_tests PRIVATE PLATEFIT_PROJECT_VERSION="${PROJECT_VERSION}")
 platefit_test_suite(volume platefit_cli)
 platefit_test_suite(render platefit_render PkgConfig::OSMESA)
 platefit_test_suite(app platefit_app)

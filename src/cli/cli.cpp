@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "core/version.h"
 
 namespace platefit {
 
@@ -32,6 +33,8 @@ constexpr std::array kSubcommands{
 
 bool isHelpWord(std::string_view word) { return word == "help" || word == "--help" || word == "-h"; }
 
+bool isVersionWord(std::string_view word) { return word == "--version"; }
+
 const Subcommand* findSubcommand(std::string_view name, std::span<const Subcommand> table)
 {
     for (const Subcommand& command : table) {
@@ -45,7 +48,8 @@ const Subcommand* findSubcommand(std::string_view name, std::span<const Subcomma
 void printHelp(std::ostream& out, std::span<const Subcommand> table)
 {
     out << "usage: platefit <subcommand> [options]\n"
-           "       platefit <subcommand> --help\n\n"
+           "       platefit <subcommand> --help\n"
+           "       platefit --version   (prints platefit's version and the git commit it was built from)\n\n"
            "subcommands:\n";
     for (const Subcommand& command : table) {
         out << "  " << command.name << std::string(14 - std::min<std::size_t>(command.name.size(), 13), ' ')
@@ -62,7 +66,7 @@ std::span<const Subcommand> subcommands() { return kSubcommands; }
 
 bool isSubcommand(std::string_view name, std::span<const Subcommand> table)
 {
-    return isHelpWord(name) || findSubcommand(name, table) != nullptr;
+    return isHelpWord(name) || isVersionWord(name) || findSubcommand(name, table) != nullptr;
 }
 
 int usageError(CliStreams& io, std::string_view command, const std::string& message)
@@ -94,6 +98,10 @@ int runCommand(std::span<const std::string> words, CliStreams& io, std::span<con
             return ExitUsage;
         }
         printHelp(io.out, table);
+        return ExitOk;
+    }
+    if (isVersionWord(words[0])) {
+        io.out << "platefit " << platefitVersion() << '\n';
         return ExitOk;
     }
     const Subcommand* command = findSubcommand(words[0], table);

@@ -9,6 +9,7 @@
 
 #include "cli/plan_input.h"
 #include "core/file_io.h"
+#include "core/version.h"
 #include "planning/pipeline/exit_codes.h"
 #include "planning/pipeline/export_plates.h"
 #include "planning/pipeline/plate_report.h"
@@ -135,7 +136,7 @@ int runReport(std::span<const std::string> words, CliStreams& io)
     const Plan& plan = input->plan;
     ReportDocument document{parsed->plan,
                             localTimeNow(),
-                            PLATEFIT_VERSION,
+                            std::string(platefitVersion()),
                             describeBone(plan, input->bone),
                             input->warnings,
                             {},

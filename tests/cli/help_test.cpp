@@ -1,6 +1,8 @@
 // Help and dispatch (the catalog listing: plates_test).
 #include <doctest/doctest.h>
 
+#include <filesystem>
+
 #include "cli/cli.h"
 #include "cli_runner.h"
 
@@ -41,4 +43,23 @@ TEST_CASE("subcommands are told from other first arguments")
     CHECK(unknown.code == ExitUsage);
     CHECK(contains(unknown.err, "no subcommand 'plase'"));
     CHECK(runPlatefit({}).code == ExitUsage);
+}
+
+TEST_CASE("--version prints the project's version, with the commit when built from a checkout")
+{
+    CHECK(isSubcommand("--version"));
+    const auto run = runPlatefit({"--version"});
+    CHECK(run.code == ExitOk);
+    CHECK(run.err.empty());
+    const std::string expected = "platefit " PLATEFIT_PROJECT_VERSION;
+    REQUIRE(run.out.starts_with(expected));
+    const std::string commit = run.out.substr(expected.size());
+    if (std::filesystem::exists(std::filesystem::path(PLATEFIT_SOURCE_DIR) / ".git")) {
+        CHECK(commit.starts_with(" (git "));
+        CHECK(commit.ends_with(")\n"));
+        CHECK(commit.size() >= std::string(" (git 1234567)\n").size());
+    } else {
+        CHECK(commit == "\n");
+    }
+    CHECK(contains(runPlatefit({"--help"}).out, "platefit --version"));
 }

@@ -13,6 +13,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/window/detail/ui_colours.h"
+#include "core/version.h"
 
 namespace platefit {
 
@@ -209,6 +210,9 @@ void ViewerApp::drawControls()
     m_navigation.drawViewButtons();
     drawThreshold();
     m_files.drawFiles();
+    // About: the version, as `platefit --version` prints it.
+    const std::string_view version = platefitVersion();
+    ImGui::TextDisabled("platefit %.*s", static_cast<int>(version.size()), version.data());
     ImGui::End();
 }
 

@@ -1,10 +1,14 @@
 // Entry point: a subcommand runs the headless CLI, anything else opens the viewer.
 // Running out of memory ends either with a message, never with abort(). The
 // CLI's table gets the subcommands of the layers it may not use (report, which
-// draws) here, where every layer may be used.
+// draws; viewer, the window) here, where every layer may be used.
+#include <algorithm>
 #include <cstdio>
+#include <iostream>
 #include <new>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/window/viewer.h"
@@ -13,23 +17,34 @@
 
 namespace {
 
+// The viewer is a subcommand too (`platefit viewer ...`, so help and the man
+// page list its options), and the default when the first word is not one.
+int runViewerCommand(std::span<const std::string> words, platefit::CliStreams& io)
+{
+    auto options = platefit::parseViewerOptions(std::vector<std::string>(words.begin(), words.end()));
+    if (!options) {
+        io.err << "platefit: " << options.error() << '\n' << platefit::viewerUsage();
+        return platefit::ExitUsage;
+    }
+    if (options->help) {
+        io.out << platefit::viewerUsage();
+        return platefit::ExitOk;
+    }
+    return platefit::runViewer(*options);
+}
+
 int run(int argc, char** argv)
 {
     std::vector<platefit::Subcommand> table(platefit::subcommands().begin(), platefit::subcommands().end());
     table.push_back(platefit::reportSubcommand());
+    table.push_back({"viewer", "open the 3D viewer (also when the first argument is no subcommand)",
+                     [] { return std::string_view(platefit::viewerUsage()); }, runViewerCommand});
     if (argc > 1 && platefit::isSubcommand(argv[1], table)) {
         return platefit::runCli(argc, argv, table);
     }
-    auto options = platefit::parseViewerOptions(std::vector<std::string>(argv + 1, argv + argc));
-    if (!options) {
-        std::fprintf(stderr, "platefit: %s\n%s", options.error().c_str(), platefit::viewerUsage());
-        return platefit::ExitUsage;
-    }
-    if (options->help) {
-        std::fputs(platefit::viewerUsage(), stdout);
-        return platefit::ExitOk;
-    }
-    return platefit::runViewer(*options);
+    const std::vector<std::string> words(argv + std::min(argc, 1), argv + argc);
+    platefit::CliStreams io{std::cout, std::cerr};
+    return runViewerCommand(words, io);
 }
 
 } // namespace

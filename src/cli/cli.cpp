@@ -49,7 +49,8 @@ void printHelp(std::ostream& out, std::span<const Subcommand> table)
 {
     out << "usage: platefit <subcommand> [options]\n"
            "       platefit <subcommand> --help\n"
-           "       platefit --version   (prints platefit's version and the git commit it was built from)\n\n"
+           "       platefit --version   (prints platefit's version and the git commit it was built from)\n"
+           "       platefit [MESH | PLAN.json] [options]   (opens the viewer, see platefit viewer --help)\n\n"
            "subcommands:\n";
     for (const Subcommand& command : table) {
         out << "  " << command.name << std::string(14 - std::min<std::size_t>(command.name.size(), 13), ' ')

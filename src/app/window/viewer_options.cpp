@@ -98,6 +98,7 @@ const char* viewerUsage()
            "                [--center X,Y,Z [--angle DEG]] [--view NAME] [--size WxH]\n"
            "                [--iso VALUE|bone|dense-bone] [--ras] [--samples N]\n"
            "                [--frames N [--spin DEG] [--screenshot OUT.png]]\n"
+           "       platefit viewer ...          (the same)\n"
            "       platefit <subcommand> ...   (headless; see platefit help)\n"
            "  MESH      bone surface (.stl, .obj) or CT volume (NRRD, NIfTI, MetaImage, INR, DICOM folder)\n"
            "  --ras     the surface file is in RAS (+x right, +y anterior): mirrored in x and y\n"

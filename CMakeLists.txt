@@ -49,6 +49,7 @@ if(platefit_sanitizers)
   set(PLATEFIT_TSAN_TESTS OFF CACHE BOOL "" FORCE)
 endif()
 
+include(GNUInstallDirs)
 # Outside code, all Debian's: libraries, the generated GL loader, the sample volume.
 include(third_party/dependencies.cmake)
 include(third_party/glad.cmake)

@@ -117,6 +117,17 @@ platefit_room(platefit_app app/window)
 target_link_libraries(platefit_app PUBLIC platefit_app_model platefit_render platefit_imgui glfw Threads::Threads)
 # GL comes from glad; GLFW must not include the system's gl.h.
 target_compile_definitions(platefit_app PRIVATE GLFW_INCLUDE_NONE)
+# The sample skull, found relative to the program wherever it is installed
+# (app/window/detail/sample_volume.h); empty paths when there is no sample.
+set(sample_installed "")
+set(sample_in_build "")
+if(PLATEFIT_SAMPLE_VOLUME)
+  get_filename_component(sample_name ${PLATEFIT_SAMPLE_VOLUME} NAME)
+  file(RELATIVE_PATH sample_installed /${CMAKE_INSTALL_BINDIR} /${PLATEFIT_SAMPLE_INSTALL_DIR}/${sample_name})
+  file(RELATIVE_PATH sample_in_build ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PLATEFIT_SAMPLE_VOLUME})
+endif()
+target_compile_definitions(platefit_app PRIVATE PLATEFIT_SAMPLE_INSTALLED="${sample_installed}"
+                           PLATEFIT_SAMPLE_IN_BUILD="${sample_in_build}")
 
 # report: the surgeon's report of a plan (Markdown, a picture of each plate). A
 # headless subcommand that draws: it uses cli (options, messages) and render,

@@ -12,7 +12,8 @@ target_include_directories(platefit_test_support SYSTEM PRIVATE ${GDCM_INCLUDE_D
 target_compile_definitions(platefit_test_support PUBLIC
   PLATEFIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PLATEFIT_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
-  PLATEFIT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+  PLATEFIT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+  PLATEFIT_SAMPLE_VOLUME="${PLATEFIT_SAMPLE_VOLUME}")
 
 function(platefit_test_suite room)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/*.cpp)

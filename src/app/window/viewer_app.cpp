@@ -12,6 +12,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include "app/window/detail/sample_volume.h"
 #include "app/window/detail/ui_colours.h"
 #include "core/version.h"
 
@@ -56,9 +57,9 @@ bool ViewerApp::start(const ViewerOptions& options)
         if (Status s = openAny(*options.mesh, options.iso); !s) {
             failed(s.error());
         }
-    } else if (std::filesystem::exists(PLATEFIT_SAMPLE_VOLUME)) {
+    } else if (const auto sample = findSampleVolume()) {
         // The bundled sample skull (a CT volume; bone at 2.9) so there is something to try at once.
-        if (Status s = openAny(PLATEFIT_SAMPLE_VOLUME, 2.9f); !s) {
+        if (Status s = openAny(*sample, 2.9f); !s) {
             m_bench.report(s.error(), true);
         } else {
             m_bench.report(withLoadingNotes(state.bone(), "sample skull (CT at 2.9)"));

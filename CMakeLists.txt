@@ -60,6 +60,11 @@ include(cmake/version.cmake)
 
 add_subdirectory(src)
 add_subdirectory(rings/generator)
+# Installing and the Debian package. They take what the build made: `make
+# install` and cpack do not build everything first (the tests too, one job at
+# a time), and the test that runs cpack builds nothing.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+add_subdirectory(packaging)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -90,6 +90,9 @@ endif()
 # The rooms' walls: a forbidden include fails to build, an allowed one builds.
 add_subdirectory(boundaries)
 
+# Installing (cmake --install, the desktop entry, the man page) and the Debian package.
+add_subdirectory(install)
+
 # libFuzzer targets, one per reader (PLATEFIT_FUZZ=ON).
 if(PLATEFIT_FUZZ)
   add_subdirectory(fuzz)

@@ -1,4 +1,5 @@
-# What `cmake --install` puts in place (README, "Installing"): the program; its desktop entry; the MIME types of plans and of
+# What `cmake --install` puts in place and `cpack -G DEB` packs (README,
+# "Installing"): the program; its desktop entry; the MIME types of plans and of
 # the CT formats the shared database lacks; the icon; the man page, generated
 # from the help text at build time; the sample skull the viewer opens when
 # started without a file (found relative to the program, app/window/detail/sample_volume.h).
@@ -30,3 +31,27 @@ if(HELP2MAN)
 else()
   message(WARNING "help2man not found (bash third_party/setup.sh installs it): no man page is built or installed")
 endif()
+
+# The Debian package: `cpack -G DEB` in the build folder writes
+# platefit_<version>_<arch>.deb. Its Depends are derived by dpkg-shlibdeps from
+# the libraries the program links, so they name runtime packages, never -dev ones.
+set(PLATEFIT_PACKAGE_MAINTAINER "platefit developers <platefit@example.invalid>"
+    CACHE STRING "The Maintainer field of the Debian package")
+set(CPACK_PACKAGE_NAME platefit)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_CONTACT ${PLATEFIT_PACKAGE_MAINTAINER})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "pre-planning of facial-surgery titanium miniplates")
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+    "Open a patient's bone surface (STL, OBJ) or CT volume (NRRD, NIfTI, MetaImage, INR, DICOM), "
+    "place commercially available miniplates on it, see them bent to the bone with their fit "
+    "measured, and export them as STL for 3D printing. A command line runs the same planning "
+    "without a window.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Read at run time, not linked: the viewer's font (ImGui's own without it).
+# GL and Mesa's EGL come with libglfw3 and libegl1, which depend on them.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS fonts-dejavu-core)
+include(CPack)

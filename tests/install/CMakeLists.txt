@@ -1,11 +1,12 @@
 # The installed program and its package (packaging/): installed into a
 # temporary prefix and run from elsewhere, the desktop entry and MIME types,
-# the man page against the help. Each test is a bash
+# the man page against the help, the Debian package. Each test is a bash
 # script; 77 means skipped (a tool it needs is missing, and it says which).
 set(platefit_install_tests
     runs_anywhere    # cmake --install, then the program run from another folder
     desktop_entry    # desktop-file-validate, the MIME package, plans told from JSON
-    man_page)        # every subcommand and option of the help in the man page
+    man_page         # every subcommand and option of the help in the man page
+    deb_package)     # cpack -G DEB: its Depends and contents; the unpacked program runs
 set(has_sample 0)
 if(PLATEFIT_SAMPLE_VOLUME)
   set(has_sample 1)

@@ -49,15 +49,22 @@ if(platefit_sanitizers)
   set(PLATEFIT_TSAN_TESTS OFF CACHE BOOL "" FORCE)
 endif()
 
+include(GNUInstallDirs)
 # Outside code, all Debian's: libraries, the generated GL loader, the sample volume.
 include(third_party/dependencies.cmake)
 include(third_party/glad.cmake)
 include(third_party/sample_data.cmake)
-# Our own build step: shaders and ring meshes embedded into the binary.
+# Our own build steps: shaders and ring meshes embedded into the binary, the version.
 include(cmake/embed_files.cmake)
+include(cmake/version.cmake)
 
 add_subdirectory(src)
 add_subdirectory(rings/generator)
+# Installing and the Debian package. They take what the build made: `make
+# install` and cpack do not build everything first (the tests too, one job at
+# a time), and the test that runs cpack builds nothing.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+add_subdirectory(packaging)
 
 include(CTest)
 if(BUILD_TESTING)

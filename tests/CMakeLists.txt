@@ -12,7 +12,8 @@ target_include_directories(platefit_test_support SYSTEM PRIVATE ${GDCM_INCLUDE_D
 target_compile_definitions(platefit_test_support PUBLIC
   PLATEFIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PLATEFIT_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
-  PLATEFIT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+  PLATEFIT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+  PLATEFIT_SAMPLE_VOLUME="${PLATEFIT_SAMPLE_VOLUME}")
 
 function(platefit_test_suite room)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/*.cpp)
@@ -31,6 +32,8 @@ platefit_test_suite(core)
 platefit_test_suite(mesh)
 platefit_test_suite(planning)
 platefit_test_suite(cli platefit_cli)
+# --version is checked against the project's version.
+target_compile_definitions(platefit_cli_tests PRIVATE PLATEFIT_PROJECT_VERSION="${PROJECT_VERSION}")
 platefit_test_suite(volume platefit_cli)
 platefit_test_suite(render platefit_render PkgConfig::OSMESA)
 platefit_test_suite(app platefit_app)
@@ -86,6 +89,9 @@ endif()
 
 # The rooms' walls: a forbidden include fails to build, an allowed one builds.
 add_subdirectory(boundaries)
+
+# Installing (cmake --install, the desktop entry, the man page) and the Debian package.
+add_subdirectory(install)
 
 # libFuzzer targets, one per reader (PLATEFIT_FUZZ=ON).
 if(PLATEFIT_FUZZ)

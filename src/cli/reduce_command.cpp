@@ -25,7 +25,7 @@ std::string_view reduceUsage()
     static const std::string usage =
         R"(usage: platefit reduce --mesh FILE [--fragment K | --fragment-at X,Y,Z]
                        [--move RX,RY,RZ,TX,TY,TZ] [--align-mirror]
-                       [--mirror-plane auto|X,Y,Z:NX,NY,NZ]
+                       [--mirror-plane auto|X,Y,Z:NX,NY,NZ|A:B:C]
                        [--out REDUCED.stl] [--json R.json] [--save-plan PLAN.json]
 
 Moves one fragment of the bone (see 'platefit fragments') back into place and
@@ -41,10 +41,11 @@ writes the reduced bone: every fragment, the moved one in its new place.
   --align-mirror      then register it rigidly onto the mirror image of the rest
                       of the bone across the mid-sagittal plane (point-to-plane
                       ICP, the farthest 20% of pairs left out), from where it stands
-  --mirror-plane auto|X,Y,Z:NX,NY,NZ
+  --mirror-plane auto|X,Y,Z:NX,NY,NZ|A:B:C
                       the mid-sagittal plane: found by registering the bone's
                       mirror image onto it (auto, the default with --align-mirror),
-                      or through the point X,Y,Z with normal NX,NY,NZ
+                      through the point X,Y,Z with normal NX,NY,NZ, or through
+                      three points (nasion, say, and two more on the midline)
   --out REDUCED.stl   the reduced bone (binary STL; --ascii for ASCII)
   --json R.json       mirror_plane {point, normal, rms_mm}, fragments [{index,
                       triangles, selected, transform (4x4 row-major, mm: from where
@@ -76,7 +77,8 @@ struct PlaneResult {
     std::optional<double> rmsMm; // found by registration
 };
 
-// --mirror-plane X,Y,Z:NX,NY,NZ; nothing for auto or when it is not given.
+// --mirror-plane X,Y,Z:NX,NY,NZ (a point and the normal) or A:B:C (three
+// points on it); nothing for auto or when it is not given.
 Expected<std::optional<MirrorPlane>> givenMirrorPlane(const Arguments& arguments)
 {
     const std::string* given = arguments.value("mirror-plane");

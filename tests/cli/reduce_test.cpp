@@ -17,47 +17,10 @@ namespace platefit {
 
 namespace {
 
-const RigidMotion kBlobPlaced{rotationAbout({0.0, 0.6, 0.8}, 5.0), glm::dvec3(3.0, 0.0, 0.0)};
-
-struct DisplacedBone {
-    TriMesh home;      // the blob with its piece cut free, in place
-    TriMesh displaced; // the same, the piece moved 4 mm and turned 8 degrees
-    glm::vec3 site{0.0f};
-};
-
-DisplacedBone displacedBone()
-{
-    DisplacedBone bone;
-    bone.site = kBlobPlaced.apply(glm::vec3(30.0f, 8.0f, 10.0f));
-    bone.home = test::cutFree(test::symmetricBlobMesh(kBlobPlaced), bone.site, 16.0f, 2.0f);
-    const std::vector<Fragment> fragments = findFragments(bone.home);
-    const FragmentPose pose{2, std::uint32_t(fragments.at(1).triangles.size()),
-                            motionFromAngles({4.8, 0.0, 6.4}, {0.0, 4.0, 0.0}, fragments.at(1).centre)};
-    bone.displaced = *posedMesh(bone.home, fragments, std::span(&pose, 1));
-    return bone;
-}
-
 nlohmann::json readJson(const std::filesystem::path& path)
 {
     std::ifstream in(path);
     return nlohmann::json::parse(in);
-}
-
-// How far the piece's corners are from where they were cut, mm rms: the
-// meshes hold the same triangles in the same order (an STL read back does).
-double rmsFromHome(const TriMesh& home, const TriMesh& mesh)
-{
-    REQUIRE(mesh.triangles.size() == home.triangles.size());
-    double squares = 0.0;
-    const std::vector<std::uint32_t> piece = findFragments(home).at(1).triangles;
-    for (const std::uint32_t t : piece) {
-        for (int k = 0; k < 3; ++k) {
-            squares += std::pow(
-                glm::length(mesh.positions[mesh.triangles[t][k]] - home.positions[home.triangles[t][k]]),
-                2.0);
-        }
-    }
-    return std::sqrt(squares / double(3 * piece.size()));
 }
 
 } // namespace
@@ -65,7 +28,7 @@ double rmsFromHome(const TriMesh& home, const TriMesh& mesh)
 TEST_CASE("fragments lists the bone's pieces, the largest first")
 {
     const auto folder = test::cliFolder("fragments");
-    const DisplacedBone bone = displacedBone();
+    const test::DisplacedBlob bone = test::displacedBlob();
     const auto mesh = test::writeMeshFile(bone.displaced, folder / "bone.stl");
     const auto run = test::runPlatefit({"fragments", "--mesh", mesh, "--json", (folder / "f.json").string()});
     REQUIRE_MESSAGE(run.code == 0, run.err);
@@ -83,7 +46,7 @@ TEST_CASE("fragments lists the bone's pieces, the largest first")
 TEST_CASE("reduce --align-mirror brings a displaced piece back within 0.3 mm, and the plan opens on it")
 {
     const auto folder = test::cliFolder("reduce");
-    const DisplacedBone bone = displacedBone();
+    const test::DisplacedBlob bone = test::displacedBlob();
     const auto mesh = test::writeMeshFile(bone.displaced, folder / "bone.stl");
     const auto reduced = folder / "reduced.stl", report = folder / "r.json", plan = folder / "plan.json";
     const auto run = test::runPlatefit(
@@ -99,8 +62,8 @@ TEST_CASE("reduce --align-mirror brings a displaced piece back within 0.3 mm, an
     const auto written = loadMesh(reduced);
     REQUIRE(written);
     // Before, the piece stood 4 mm and more off its place; now it is back in it.
-    CHECK(rmsFromHome(bone.home, bone.displaced) > 4.0);
-    CHECK(rmsFromHome(bone.home, written->mesh) < 0.3);
+    CHECK(test::rmsFromHome(bone.home, bone.displaced, bone.piece) > 4.0);
+    CHECK(test::rmsFromHome(bone.home, written->mesh, bone.piece) < 0.3);
 
     const auto r = readJson(report);
     REQUIRE(r["fragments"].size() == 2);
@@ -110,7 +73,7 @@ TEST_CASE("reduce --align-mirror brings a displaced piece back within 0.3 mm, an
     CHECK(r["fragments"][1]["motion_deg"].get<double>() == doctest::Approx(8.0).epsilon(0.05));
     CHECK(r["fragments"][0]["motion_mm"].get<double>() == 0.0);
     const glm::dvec3 normal(test::vec3Of(r["mirror_plane"]["normal"]));
-    CHECK(glm::dot(normal, kBlobPlaced.rotation * glm::dvec3(1, 0, 0)) > std::cos(0.5 * 3.14159265 / 180.0));
+    CHECK(glm::dot(normal, test::blobPlacement().rotation * glm::dvec3(1, 0, 0)) > std::cos(0.5 * 3.14159265 / 180.0));
     for (const char* timing : {"load", "fragments", "mirror_plane", "align", "write"}) {
         CHECK(r["timings_ms"][timing].get<double>() >= 0.0);
     }
@@ -146,7 +109,7 @@ TEST_CASE("reduce --align-mirror brings a displaced piece back within 0.3 mm, an
     }
     const auto boneOut = loadMesh(folder / "bone_out.stl");
     REQUIRE(boneOut);
-    CHECK(rmsFromHome(bone.home, boneOut->mesh) < 0.3);
+    CHECK(test::rmsFromHome(bone.home, boneOut->mesh, bone.piece) < 0.3);
 }
 
 TEST_CASE("export --bone writes one closed shell per fragment, each in its new place")
@@ -186,12 +149,21 @@ TEST_CASE("export --bone writes one closed shell per fragment, each in its new p
     CHECK(pieces[1].box.min.z == doctest::Approx(5.0f));
     CHECK(pieces[1].volume == doctest::Approx(64.0));
     CHECK(pieces[0].box.max.x == doctest::Approx(20.0f));
+
+    // A mirror plane through three points: x = 5, its normal toward +x.
+    const auto planeRun =
+        test::runPlatefit({"reduce", "--mesh", mesh, "--mirror-plane", "5,0,0:5,0,1:5,1,0", "--json", "-"});
+    REQUIRE_MESSAGE(planeRun.code == 0, planeRun.err);
+    const auto plane = nlohmann::json::parse(planeRun.out)["mirror_plane"];
+    CHECK(glm::length(test::vec3Of(plane["normal"]) - glm::vec3(1.0f, 0.0f, 0.0f)) < 1e-6f);
+    CHECK(test::vec3Of(plane["point"]).x == doctest::Approx(5.0f));
+    CHECK(plane["rms_mm"].is_null());
 }
 
 TEST_CASE("reduce refuses bad options and plans with bad fragments, naming the problem")
 {
     const auto folder = test::cliFolder("reduce_bad");
-    const auto mesh = test::writeMeshFile(displacedBone().displaced, folder / "bone.stl");
+    const auto mesh = test::writeMeshFile(test::displacedBlob().displaced, folder / "bone.stl");
     const auto out = (folder / "out.stl").string();
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
         {{"--fragment", "3", "--out", out}, "the bone has 2 fragments"},
@@ -200,7 +172,8 @@ TEST_CASE("reduce refuses bad options and plans with bad fragments, naming the p
         {{"--fragment", "2", "--move", "200,0,0,0,0,0", "--out", out}, "--move turn X must be between"},
         {{"--fragment", "2", "--move", "0,0,0,0,0,1e6", "--out", out}, "--move shift Z must be between"},
         {{"--fragment", "2", "--mirror-plane", "0,0,0:0,0,0", "--out", out}, "normal has no length"},
-        {{"--fragment", "2", "--mirror-plane", "left", "--out", out}, "expected auto or X,Y,Z:NX,NY,NZ"},
+        {{"--fragment", "2", "--mirror-plane", "left", "--out", out}, "expected auto, X,Y,Z:NX,NY,NZ"},
+        {{"--fragment", "2", "--mirror-plane", "0,0,0:1,1,1:2,2,2", "--out", out}, "lie on one line"},
         {{"--align-mirror", "--out", out}, "which fragment moves?"},
         {{"--fragment", "1", "--fragment-at", "0,0,0", "--out", out}, "give one"},
         {{"--fragment", "2"}, "--out, --json or --save-plan is required"},

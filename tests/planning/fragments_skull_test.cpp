@@ -50,17 +50,8 @@ TEST_CASE("a piece of the skull's zygoma cut free and displaced comes back withi
     const auto aligned = alignToMirror(*moved, fragments, std::size_t(selected), plane->plane);
     REQUIRE_MESSAGE(aligned.ok(), aligned.error());
 
-    double squares = 0.0, before = 0.0;
-    std::size_t count = 0;
-    for (const std::uint32_t t : piece.triangles) {
-        const std::uint32_t v = cut.triangles[t].x;
-        const glm::dvec3 home(cut.positions[v]), now(moved->positions[v]);
-        squares += std::pow(glm::length(aligned->motion.apply(now) - home), 2.0);
-        before += std::pow(glm::length(now - home), 2.0);
-        ++count;
-    }
-    const double rms = std::sqrt(squares / double(count));
-    CHECK(std::sqrt(before / double(count)) > 4.0);
+    const double rms = test::rmsFromHome(cut, *moved, piece.triangles, aligned->motion);
+    CHECK(test::rmsFromHome(cut, *moved, piece.triangles) > 4.0);
     CHECK(rms < 2.0);
     MESSAGE("zygoma piece of " << piece.triangles.size() << " triangles: " << rms
                                << " mm rms from its place after alignment (registration rms "

@@ -35,8 +35,7 @@ double degreesBetween(const glm::dvec3& a, const glm::dvec3& b)
            std::numbers::pi;
 }
 
-// The blob's symmetry plane tilted by 5 degrees and shifted 3 mm along its normal.
-const RigidMotion kBlobPlaced{rotationAbout({0.0, 0.6, 0.8}, 5.0), glm::dvec3(3.0, 0.0, 0.0)};
+const RigidMotion kBlobPlaced = test::blobPlacement();
 
 } // namespace
 
@@ -124,50 +123,20 @@ TEST_CASE("the mirror plane of a bone symmetric on purpose is found within 0.5 d
 TEST_CASE(
     "a fragment cut free, moved 4 mm and turned 8 degrees, is aligned back onto the mirror within 0.3 mm")
 {
-    const TriMesh blob = test::symmetricBlobMesh(kBlobPlaced);
-    // A piece of the blob's +x side, near its surface, cut free by a 2 mm gap.
-    const glm::vec3 site = kBlobPlaced.apply(glm::vec3(30.0f, 8.0f, 10.0f));
-    const TriMesh cut = test::cutFree(blob, site, 16.0f, 2.0f);
-    const std::vector<Fragment> fragments = findFragments(cut);
+    const test::DisplacedBlob blob = test::displacedBlob();
+    const std::vector<Fragment> fragments = findFragments(blob.home);
     REQUIRE(fragments.size() == 2);
-    const Fragment& piece = fragments[1];
-    REQUIRE(piece.triangles.size() > 500);
-
-    glm::dvec3 centre(0.0);
-    for (const std::uint32_t t : piece.triangles) {
-        centre += glm::dvec3(cut.positions[cut.triangles[t].x]);
-    }
-    centre /= double(piece.triangles.size());
-    const RigidMotion displaced = motionFromAngles({8.0 * 0.6, 0.0, 8.0 * 0.8}, {0.0, 4.0, 0.0}, centre);
-    const FragmentPose pose{2, std::uint32_t(piece.triangles.size()), displaced};
-    const auto moved = posedMesh(cut, fragments, std::span(&pose, 1));
-    REQUIRE(moved);
-
-    const auto surface = Surface::build(std::make_shared<const TriMesh>(cut));
+    REQUIRE(blob.piece.size() > 500);
+    const auto surface = Surface::build(std::make_shared<const TriMesh>(blob.home));
     REQUIRE(surface);
     const auto plane = findMirrorPlane(**surface);
     REQUIRE(plane);
-    const auto aligned = alignToMirror(*moved, fragments, 1, plane->plane);
+    const auto aligned = alignToMirror(blob.displaced, fragments, 1, plane->plane);
     REQUIRE(aligned);
 
-    // Every vertex of the fragment, against where it was before it was displaced.
-    double squares = 0.0, before = 0.0;
-    std::size_t count = 0;
-    std::vector<bool> seen(cut.positions.size(), false);
-    for (const std::uint32_t t : piece.triangles) {
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t v = cut.triangles[t][k];
-            if (!seen[v]) {
-                seen[v] = true;
-                const glm::dvec3 home(cut.positions[v]), now(moved->positions[v]);
-                squares += std::pow(glm::length(aligned->motion.apply(now) - home), 2.0);
-                before += std::pow(glm::length(now - home), 2.0);
-                ++count;
-            }
-        }
-    }
-    const double rms = std::sqrt(squares / double(count));
-    CHECK(std::sqrt(before / double(count)) > 4.0);
+    // Every corner of the fragment, against where it was before it was displaced.
+    const double rms = test::rmsFromHome(blob.home, blob.displaced, blob.piece, aligned->motion);
+    CHECK(test::rmsFromHome(blob.home, blob.displaced, blob.piece) > 4.0);
     CHECK(rms < 0.3);
     CHECK(aligned->rmsMm < 0.3);
     CHECK(aligned->motionDeg == doctest::Approx(8.0).epsilon(0.05));

@@ -1,7 +1,13 @@
 #include "support/fragment_shapes.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
+#include <stdexcept>
+#include <string>
 
+#include "planning/fragments/fragment_poses.h"
 #include "support/synthetic_surfaces.h"
 
 namespace platefit::test {
@@ -37,6 +43,40 @@ TriMesh cutFree(const TriMesh& mesh, const glm::vec3& centre, float radius, floa
     }
     computeVertexNormals(cut);
     return cut;
+}
+
+RigidMotion blobPlacement() { return {rotationAbout({0.0, 0.6, 0.8}, 5.0), glm::dvec3(3.0, 0.0, 0.0)}; }
+
+DisplacedBlob displacedBlob()
+{
+    DisplacedBlob blob;
+    blob.site = blobPlacement().apply(glm::vec3(30.0f, 8.0f, 10.0f));
+    blob.home = cutFree(symmetricBlobMesh(blobPlacement()), blob.site, 16.0f, 2.0f);
+    const std::vector<Fragment> fragments = findFragments(blob.home);
+    if (fragments.size() != 2) {
+        throw std::runtime_error("test set-up: the blob's cut made " + std::to_string(fragments.size()) + " pieces");
+    }
+    blob.piece = fragments[1].triangles;
+    const FragmentPose pose{2, std::uint32_t(blob.piece.size()),
+                            motionFromAngles({4.8, 0.0, 6.4}, {0.0, 4.0, 0.0}, fragments[1].centre)};
+    blob.displaced = *posedMesh(blob.home, fragments, std::span(&pose, 1));
+    return blob;
+}
+
+double rmsFromHome(const TriMesh& home, const TriMesh& mesh, const std::vector<std::uint32_t>& triangles,
+                   const RigidMotion& moved)
+{
+    if (mesh.triangles.size() != home.triangles.size()) {
+        return std::numeric_limits<double>::infinity();
+    }
+    double squares = 0.0;
+    for (const std::uint32_t t : triangles) {
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec3 now = moved.apply(glm::dvec3(mesh.positions[mesh.triangles[t][k]]));
+            squares += std::pow(glm::length(now - glm::dvec3(home.positions[home.triangles[t][k]])), 2.0);
+        }
+    }
+    return std::sqrt(squares / double(3 * std::max<std::size_t>(1, triangles.size())));
 }
 
 } // namespace platefit::test

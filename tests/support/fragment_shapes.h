@@ -2,6 +2,9 @@
 // plane, and a fragment cut free of a mesh by a gap.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "mesh/tri_mesh.h"
@@ -19,5 +22,26 @@ TriMesh symmetricBlobMesh(const RigidMotion& placed, int subdivisions = 5);
 // `radius` about `centre` removed, so the bone inside the sphere is a piece of
 // its own, `gap` or more from the rest (a fragment cut free).
 TriMesh cutFree(const TriMesh& mesh, const glm::vec3& centre, float radius, float gap);
+
+// Where the fragment tests put the blob: its plane of symmetry tilted by 5
+// degrees and shifted 3 mm along its normal.
+RigidMotion blobPlacement();
+
+// The placed blob with a piece of its +x side cut free by a 2 mm gap about
+// `site`, and the same with that piece (fragment 2) moved 4 mm and turned 8
+// degrees about its centre.
+struct DisplacedBlob {
+    TriMesh home;
+    TriMesh displaced;
+    glm::vec3 site{0.0f};
+    std::vector<std::uint32_t> piece; // the cut piece's triangles (the same in both)
+};
+DisplacedBlob displacedBlob();
+
+// How far the corners of `triangles` in mesh, moved by `moved`, lie from the
+// same corners in home, mm rms: the meshes hold the same triangles in the same
+// order (as a mesh posed from home, or its STL read back, does).
+double rmsFromHome(const TriMesh& home, const TriMesh& mesh, const std::vector<std::uint32_t>& triangles,
+                   const RigidMotion& moved = {});
 
 } // namespace platefit::test

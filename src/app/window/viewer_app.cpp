@@ -207,12 +207,13 @@ void ViewerApp::drawControls()
     m_fracture.drawToggle(m_placement.drawModeButtons());
     m_placement.drawPlacement();
     m_fracture.drawPanel();
-    m_fragments.draw();
     m_fit.draw();
     m_placement.drawKeptList();
     m_navigation.drawViewButtons();
     drawThreshold();
     m_files.drawFiles();
+    // Last, so a bone in pieces moves no button above it.
+    m_fragments.draw();
     // About: the version, as `platefit --version` prints it.
     const std::string_view version = platefitVersion();
     ImGui::TextDisabled("platefit %.*s", static_cast<int>(version.size()), version.data());

@@ -50,7 +50,7 @@ Expected<MirrorPlane> mirrorPlaneThrough(const glm::dvec3& point, const glm::dve
     }
     const double length = glm::length(normal);
     if (!std::isfinite(length) || length < 1e-9) {
-        return fail("the mirror plane's normal has no length");
+        return fail("the mirror plane's normal has no length (or its three points lie on one line)");
     }
     const glm::dvec3 unit = normal / length;
     return MirrorPlane{point, unit.x < 0.0 ? -unit : unit};

@@ -7,15 +7,14 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/plan_input.h"
-#include "planning/pipeline/export_plates.h"
-#include "planning/template/template_files.h"
+#include "planning/template/plan_templates.h"
 
 namespace platefit {
 
 std::string_view templateUsage()
 {
     return R"(usage: platefit template --plan PLAN.json --out TEMPLATE.stl [--margin MM] [--base MM]
-                         [--separate]
+                         [--holes] [--separate]
 
 Builds the kept plates of the plan on its bone and writes bending templates:
 printable models of the bone under the plates, not of the whole skull, to bend
@@ -26,13 +25,18 @@ a stock plate on by hand.
   --margin MM       the bone within this of each plate's footprint (1 to 30; default 6)
   --base MM         the flat base this far below the template's lowest point
                     (1 to 50; default 3)
+  --holes           a pilot hole 1.5 mm across along each screw's axis, through the
+                    template from its top to its base, to mark the drill points
   --separate        one file per template instead: --out T.stl gives T_1.stl, T_2.stl, ...
 
 A template's top is the bone surface itself, cut along the margin; each plate's
 outline is a rim 0.4 mm high and 0.6 mm wide on it, so the plate sits where it
 was planned. Walls go straight down from the top's outline to a flat base
 parallel to the top's mean plane. Plates whose regions touch share one
-template. Holes in the bone inside a region are closed over.
+template. Holes in the bone inside a region are closed over. A template's
+side wall carries the numbers of its plates in the plan ("1-2"), engraved
+0.5 mm deep in seven-segment strokes, where a stretch of it is long, tall and
+straight enough (the summary says when none is).
 
 exit codes: 0 ok, 2 usage, 3 unreadable plan or surface, a plan with no kept
             plate, or unwritable output, 4 a plate or template could not be built
@@ -51,6 +55,11 @@ std::string describe(const BendingTemplate& made)
         text << (i == 0 ? "" : ", ") << made.plates[i];
     }
     text << ": " << made.solid.mesh.triangles.size() << " triangles";
+    if (!made.solid.pilotHoles.empty()) {
+        text << ", " << made.solid.pilotHoles.size() << " pilot holes";
+    }
+    text << (made.solid.label ? ", labelled " + made.solid.label->text
+                              : ", unlabelled: no stretch of its wall is long, tall and straight enough");
     return text.str();
 }
 
@@ -58,7 +67,8 @@ std::string describe(const BendingTemplate& made)
 
 int runTemplate(std::span<const std::string> words, CliStreams& io)
 {
-    const auto arguments = parsePlanAndOut(words, {{"margin", true}, {"base", true}, {"separate", false}});
+    const auto arguments =
+        parsePlanAndOut(words, {{"margin", true}, {"base", true}, {"holes", false}, {"separate", false}});
     if (!arguments) {
         return usageError(io, kName, arguments.error());
     }
@@ -73,47 +83,16 @@ int runTemplate(std::span<const std::string> words, CliStreams& io)
     if (!input) {
         return commandError(io, kName, ExitBadInput, input.error());
     }
-    std::vector<ExportPlate> kept;
-    std::vector<std::size_t> numbers; // each kept plate's number in the plan
-    for (std::size_t i = 0; i < input->plan.plates.size(); ++i) {
-        if (input->plan.plates[i].kept) {
-            kept.push_back({input->plan.plates[i], nullptr});
-            numbers.push_back(i + 1);
-        }
+    const auto made = exportTemplates(input->bone, input->catalog, input->plan.plates, input->fractures,
+                                      TemplateOptions{*margin, *base, arguments->arguments.flag("holes")},
+                                      arguments->out, separate);
+    if (!made.ok()) {
+        return commandError(io, kName, made.code, "plan '" + arguments->plan + "': " + made.problem);
     }
-    if (kept.empty()) {
-        return commandError(io, kName, ExitBadInput,
-                            "plan '" + arguments->plan + "' has no kept plate to make a template of");
+    for (std::size_t i = 0; i < made.templates.size(); ++i) {
+        io.out << "template " << i + 1 << " (" << describe(made.templates[i]) << ")\n";
     }
-    const std::filesystem::path out = arguments->out;
-    if (Status checked = checkNotBone(templatePaths(out, kept.size(), separate), input->bone.source);
-        !checked) {
-        return commandError(io, kName, ExitBadInput, checked.error());
-    }
-    const std::vector<BuiltPlate> built =
-        buildPlates(*input->bone.surface, input->catalog, kept, input->fractures, PlateParts::ShellOnly);
-    std::vector<TemplatePlate> plates;
-    for (const BuiltPlate& plate : built) {
-        const std::size_t number = numbers[plate.number - 1];
-        if (!plate.ok()) {
-            return commandError(
-                io, kName, ExitPlacementFailed,
-                PlateExportFailure{number, plate.planned.id, plate.geometry->problem}.describe());
-        }
-        plates.push_back({number, input->catalog.find(plate.planned.id), &*plate.geometry->implant});
-    }
-    const auto templates = buildTemplates(*input->bone.surface, plates, TemplateOptions{*margin, *base});
-    if (!templates) {
-        return commandError(io, kName, ExitPlacementFailed, templates.error());
-    }
-    const auto written = writeTemplates(*templates, out, separate);
-    if (!written) {
-        return commandError(io, kName, ExitBadInput, written.error());
-    }
-    for (std::size_t i = 0; i < templates->size(); ++i) {
-        io.out << "template " << i + 1 << " (" << describe((*templates)[i]) << ")\n";
-    }
-    for (const auto& path : *written) {
+    for (const auto& path : made.written) {
         io.out << "wrote " << path.string() << '\n';
     }
     return ExitOk;

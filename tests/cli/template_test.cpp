@@ -48,6 +48,18 @@ TEST_CASE("template writes one closed shell per group of plates, together or one
     CHECK(both.closedOutward());
     CHECK(both.components == 2);
 
+    const auto holes = folder / "holes.stl";
+    const auto withHoles =
+        runPlatefit({"template", "--plan", plan.string(), "--out", holes.string(), "--holes"});
+    REQUIRE_MESSAGE(withHoles.code == ExitOk, withHoles.err);
+    CHECK(contains(withHoles.out, "4 pilot holes"));
+    const ShellCheck drilled = test::shellOfFile(holes);
+    CHECK(drilled.closedOutward());
+    CHECK(drilled.components == 2);
+    // Each hole's tube makes a handle: a genus-4 surface per template.
+    CHECK(drilled.eulerCharacteristic == 2 * (2 - 2 * 4));
+    CHECK(drilled.volume < both.volume);
+
     const auto separate = runPlatefit({"template", "--plan", plan.string(), "--out", out.string(),
                                        "--separate", "--margin", "4", "--base", "5"});
     REQUIRE_MESSAGE(separate.code == ExitOk, separate.err);

@@ -27,4 +27,12 @@ void checkPrintable(const TriMesh& shell);
 // template is the bone under the plate.
 void checkRingsStandOffByTheirGap(const TriMesh& shell, const PlateGeometry& plate);
 
+// Every ring of the template's plates has a pilot hole measured from the
+// wall built for it: the line through the middles of its corners on the top
+// and on the base is the ring's screw axis within 0.5 degrees, its corners lie
+// on a circle 1.5 mm across (within 0.02 mm) about that axis, and a ray down
+// the axis passes through the template without meeting it, while one 1 mm
+// off it meets the top.
+void checkPilotHoles(const BendingTemplate& made, const std::vector<PlateGeometry>& built);
+
 } // namespace platefit::test

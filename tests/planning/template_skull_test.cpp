@@ -1,6 +1,7 @@
 // Bending templates on the real skull (when the shared data is there): two
 // plates far apart on the forehead give two closed shells, two plates 5 mm
-// apart give one; each is printable and the bone under every ring.
+// apart give one; each is printable and the bone under every ring; with pilot
+// holes, each runs along its screw's axis.
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -35,17 +36,27 @@ PlannedPlate foreheadPlate(const Surface& bone, float x, float z)
     return {"M-4138", hit->point, {1.0f, 0.0f, 0.0f}, {}, BaselineMethod::Walk, 1.0f, true};
 }
 
+// The templates with and without pilot holes: printable, the bone under
+// every ring, and the holes along the screw axes.
 void checkTemplates(const Surface& bone, const std::vector<PlannedPlate>& planned, std::size_t expected)
 {
     const auto built = test::buildPlatesFor(bone, planned);
-    const auto templates = test::templatesOf(bone, planned, built);
-    REQUIRE(templates.size() == expected);
-    for (const BendingTemplate& made : templates) {
-        test::checkPrintable(made.solid.mesh);
-        MESSAGE("template of " << made.plates.size() << " plates: " << made.solid.mesh.triangles.size()
-                               << " triangles");
-        for (std::size_t number : made.plates) {
-            test::checkRingsStandOffByTheirGap(made.solid.mesh, built[number - 1]);
+    for (const bool holes : {false, true}) {
+        CAPTURE(holes);
+        const auto templates = test::templatesOf(bone, planned, built, {6.0f, 3.0f, holes});
+        REQUIRE(templates.size() == expected);
+        for (const BendingTemplate& made : templates) {
+            test::checkPrintable(made.solid.mesh);
+            MESSAGE("template of " << made.plates.size() << " plates"
+                                   << std::string(holes ? " with pilot holes: " : ": ")
+                                   << made.solid.mesh.triangles.size() << " triangles");
+            if (holes) {
+                test::checkPilotHoles(made, built);
+                continue;
+            }
+            for (std::size_t number : made.plates) {
+                test::checkRingsStandOffByTheirGap(made.solid.mesh, built[number - 1]);
+            }
         }
     }
 }

@@ -3,10 +3,11 @@
 // rim 0.4 mm above it); its volume is the sphere's, within the margin of the
 // footprint, above the base plane, integrated over that plane here; the base
 // is flat, 3 mm below the top's lowest point; and the rings stand off it by
-// their gaps.
+// their gaps. With pilot holes, each runs along its screw's axis.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <set>
 
 #include "mesh/mesh_topology.h"
 #include "planning/baseline_checks.h"
@@ -67,11 +68,19 @@ TEST_CASE("a template on a sphere is the sphere under the plate, closed by walls
     // By symmetry the mean plane faces the plate's centre, which is at the top.
     CHECK(test::degreesBetween(solid.up, {0.0f, 0.0f, 1.0f}) < 0.5f);
 
+    // The label's corners are on the wall or in it (template_label_test).
+    REQUIRE(solid.label);
+    CHECK(solid.label->text == "1");
+    std::set<std::uint32_t> label;
+    for (std::size_t t = solid.label->first; t < solid.label->end; ++t) {
+        label.insert({solid.mesh.triangles[t].x, solid.mesh.triangles[t].y, solid.mesh.triangles[t].z});
+    }
     float lowestTop = kRadius;
     std::size_t onSphere = 0, onRim = 0, onBase = 0;
-    for (const glm::vec3& p : solid.mesh.positions) {
+    for (std::uint32_t v = 0; v < solid.mesh.positions.size(); ++v) {
+        const glm::vec3 p = solid.mesh.positions[v];
         const float off = glm::length(p) - kRadius;
-        if (std::abs(glm::dot(p, solid.up) - solid.baseLevel) < 1e-3f) {
+        if (std::abs(glm::dot(p, solid.up) - solid.baseLevel) < 1e-3f || label.count(v) != 0) {
             ++onBase;
         } else if (std::abs(off) <= 0.01f) {
             ++onSphere;
@@ -111,4 +120,31 @@ TEST_CASE("the seat's rim rises over its ramps to 0.4 mm in a band 0.6 mm wide a
     CHECK(seatRimHeight(foot + 0.55f) == doctest::Approx(0.2f));
     CHECK(seatRimHeight(foot + 0.6f) == doctest::Approx(0.0f));
     CHECK(seatRimHeight(2.0f) == 0.0f);
+}
+
+TEST_CASE("pilot holes on a sphere run along each screw's axis through the template, 1.5 mm across")
+{
+    const auto sphere = test::surfaceOf(test::sphereMesh(kRadius, 6));
+    // One plate on top, one 15 degrees down the side: its screw axes lean
+    // from the template's mean plane.
+    const float tilt = glm::radians(15.0f);
+    const std::vector<PlannedPlate> planned{
+        {"M-4138", {0.0f, 0.0f, kRadius}, {1.0f, 0.0f, 0.0f}, {}, BaselineMethod::Walk, 1.0f, true},
+        {"M-4322",
+         {0.0f, kRadius * std::sin(tilt), kRadius * std::cos(tilt)},
+         {1.0f, 0.0f, 0.0f},
+         {},
+         BaselineMethod::Walk,
+         1.0f,
+         true}};
+    const auto built = test::buildPlatesFor(*sphere, planned);
+    const auto templates = test::templatesOf(*sphere, planned, built, {6.0f, 3.0f, true});
+    REQUIRE(templates.size() == 1);
+    test::checkPrintable(templates[0].solid.mesh);
+    test::checkPilotHoles(templates[0], built);
+    CHECK(templates[0].solid.holesFilled == 0);
+    // The second plate's holes lean from the base's normal as the sphere does there.
+    for (const ImplantRing& ring : built[1].implant->rings) {
+        CHECK(test::degreesBetween(-ring.screwAxis, templates[0].solid.up) > 5.0f);
+    }
 }

@@ -7,6 +7,7 @@
 #include "mesh/mesh_topology.h"
 #include "mesh/self_intersection.h"
 #include "planning/template/plate_footprint.h"
+#include "planning/template/seven_segment.h"
 #include "planning/template/template_region.h"
 
 namespace platefit {
@@ -34,7 +35,7 @@ std::string platesNamed(const std::vector<std::size_t>& numbers)
 // The region cut along the margin, its largest piece, and the seat raised on it.
 SurfacePatch templateTop(const Surface& bone, const std::vector<const std::vector<std::uint32_t>*>& regions,
                          const std::vector<const PlateFootprint*>& footprints, float margin,
-                         std::size_t& piecesDropped)
+                         std::span<const PilotHole> holes, std::size_t& piecesDropped)
 {
     SurfacePatch top = regionPatch(bone.mesh(), regions, footprints);
     const PatchValue distance = [&](const glm::vec3& p) { return footprintsDistance(footprints, p); };
@@ -58,13 +59,37 @@ SurfacePatch templateTop(const Surface& bone, const std::vector<const std::vecto
     for (std::size_t v = 0; v < top.mesh.positions.size(); ++v) {
         top.mesh.positions[v] += seatRimHeight(top.values[v]) * top.mesh.normals[v];
     }
+    cutPilotHoles(top, holes);
     return top;
+}
+
+// The pilot hole's wall the triangle of the solid is part of, if any.
+const PilotHoleWall* pilotHoleWallOf(const TemplateSolid& solid, std::uint32_t triangle)
+{
+    for (const PilotHoleWall& wall : solid.pilotHoles) {
+        if (triangle >= wall.first && triangle < wall.end) {
+            return &wall;
+        }
+    }
+    return nullptr;
 }
 
 // What a triangle of the solid belongs to, for a message.
 std::string partOf(const TemplateSolid& solid, std::uint32_t triangle)
 {
+    if (const PilotHoleWall* wall = pilotHoleWallOf(solid, triangle)) {
+        return wall->hole.named();
+    }
     return triangle < solid.topTriangles ? "its top" : "its walls or base";
+}
+
+// A pilot hole along the screw axis of each of the plate's holes.
+void addPilotHoles(const TemplatePlate& plate, std::vector<PilotHole>& holes)
+{
+    for (std::size_t i = 0; i < plate.implant->rings.size(); ++i) {
+        const ImplantRing& ring = plate.implant->rings[i];
+        holes.push_back({ring.centre, ring.screwAxis, plate.number, i + 1});
+    }
 }
 
 // A shell that is not closed is a defect of the builder; walls that cross the
@@ -79,10 +104,14 @@ Status checkSolid(const TemplateSolid& solid)
                     std::to_string(shell.components) + " pieces)");
     }
     if (const auto crossing = findSelfCrossing(solid.mesh, kCrossingTolerance)) {
-        return fail(
-            partOf(solid, crossing->first) + " passes through " + partOf(solid, crossing->second) +
-            " (triangles " + std::to_string(crossing->first) + " and " + std::to_string(crossing->second) +
-            "): the bone turns too far from one flat base there; a smaller --margin may keep it clear");
+        const bool hole = pilotHoleWallOf(solid, crossing->first) || pilotHoleWallOf(solid, crossing->second);
+        return fail(partOf(solid, crossing->first) + " passes through " + partOf(solid, crossing->second) +
+                    " (triangles " + std::to_string(crossing->first) + " and " +
+                    std::to_string(crossing->second) + "): " +
+                    (hole ? "the screw's axis runs into another part of the template; a larger --margin may "
+                            "keep it clear"
+                          : "the bone turns too far from one flat base there; a smaller --margin may keep it "
+                            "clear"));
     }
     return Done{};
 }
@@ -113,14 +142,23 @@ buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, co
         BendingTemplate made;
         std::vector<const std::vector<std::uint32_t>*> groupRegions;
         std::vector<const PlateFootprint*> groupFootprints;
+        std::vector<PilotHole> holes;
         for (std::size_t i : group) {
             made.plates.push_back(plates[i].number);
             groupRegions.push_back(&regions[i]);
             groupFootprints.push_back(&footprints[i]);
+            if (options.pilotHoles) {
+                addPilotHoles(plates[i], holes);
+            }
         }
         const SurfacePatch top =
-            templateTop(bone, groupRegions, groupFootprints, options.marginMm, made.piecesDropped);
-        auto solid = closeIntoSolid(top.mesh, options.baseMm);
+            templateTop(bone, groupRegions, groupFootprints, options.marginMm, holes, made.piecesDropped);
+        // The plates' numbers on the wall; where they make the solid cross
+        // itself, the template is made without them.
+        auto solid = closeIntoSolid(top.mesh, options.baseMm, holes, plateNumbersText(made.plates));
+        if (solid && solid->label && !checkSolid(*solid)) {
+            solid = closeIntoSolid(top.mesh, options.baseMm, holes);
+        }
         if (!solid) {
             return fail("the template of " + platesNamed(made.plates) + ": " + solid.error());
         }

@@ -3,7 +3,8 @@
 // bone within a margin of the plates' footprints (cut along that margin), its
 // seat a raised rim around each plate's outline, and it is closed by walls
 // down to a flat base parallel to its mean plane. Plates whose regions touch
-// share one template.
+// share one template. With pilot holes, a hole along each screw's axis runs
+// through it from top to base.
 #pragma once
 
 #include <cstddef>
@@ -27,8 +28,9 @@ inline constexpr float kSeatRimRampMm = 0.1f;
 inline constexpr float kSeatRimFootMm = 0.02f;
 
 struct TemplateOptions {
-    float marginMm = 6.0f; // the bone within this of a plate's footprint (limits::kTemplateMarginMm)
-    float baseMm = 3.0f;   // the base this far below the top's lowest point (limits::kTemplateBaseMm)
+    float marginMm = 6.0f;   // the bone within this of a plate's footprint (limits::kTemplateMarginMm)
+    float baseMm = 3.0f;     // the base this far below the top's lowest point (limits::kTemplateBaseMm)
+    bool pilotHoles = false; // a pilot hole along each screw's axis (pilot_hole.h)
 };
 
 // A built plate of the plan, by its number in the plan (from 1).

@@ -129,6 +129,13 @@ void keepBelow(SurfacePatch& patch, float level)
     });
 }
 
+void keepAbove(SurfacePatch& patch, float level)
+{
+    keepTriangles(patch, [&](const glm::uvec3& t) {
+        return patch.values[t.x] > level || patch.values[t.y] > level || patch.values[t.z] > level;
+    });
+}
+
 void keepFacing(SurfacePatch& patch, const glm::vec3& up, float minCosine)
 {
     keepTriangles(patch, [&](const glm::uvec3& t) {

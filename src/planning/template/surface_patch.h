@@ -35,6 +35,10 @@ void splitAtLevel(SurfacePatch& patch, float level, const PatchValue& valueAt);
 // triangle uses any more.
 void keepBelow(SurfacePatch& patch, float level);
 
+// Keeps the triangles with a corner above level: after splitAtLevel, those
+// on the other side from keepBelow's.
+void keepAbove(SurfacePatch& patch, float level);
+
 // Keeps the triangles that face up: the cosine of the angle between their
 // normal and unit up at least minCosine.
 void keepFacing(SurfacePatch& patch, const glm::vec3& up, float minCosine);

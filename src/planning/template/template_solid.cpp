@@ -2,6 +2,7 @@
 #include "planning/template/template_solid.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -75,6 +76,46 @@ void fillHole(TriMesh& mesh, const Loop& loop)
     }
 }
 
+// The pilot hole whose rim the loop is (every corner on its wall), if any.
+const PilotHole* rimOf(const TriMesh& mesh, const Loop& loop, std::span<const PilotHole> holes)
+{
+    for (const PilotHole& hole : holes) {
+        if (std::all_of(loop.begin(), loop.end(),
+                        [&](std::uint32_t v) { return hole.onWall(mesh.positions[v]); })) {
+            return &hole;
+        }
+    }
+    return nullptr;
+}
+
+// A wall from a loop of the top down to the base, each corner carried along
+// `down` (unit, dot(down, up) < 0) to the base plane; its corners on the base
+// in the loop's order. Outward as the top is: it runs the loop's edges the
+// other way.
+std::vector<std::uint32_t> addWall(TriMesh& mesh, const Loop& loop, const glm::vec3& up, float baseLevel,
+                                   const glm::vec3& down)
+{
+    const float fall = -glm::dot(down, up); // how far down per mm along down
+    const std::size_t n = loop.size();
+    std::vector<std::uint32_t> below(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 p = mesh.positions[loop[i]];
+        below[i] = std::uint32_t(mesh.positions.size());
+        mesh.positions.push_back(p + ((glm::dot(p, up) - baseLevel) / fall) * down);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = (i + 1) % n;
+        mesh.triangles.push_back({loop[j], loop[i], below[i]});
+        mesh.triangles.push_back({loop[j], below[i], below[j]});
+    }
+    return below;
+}
+
+std::string degreesFromUp(const PilotHole& hole, const glm::vec3& up)
+{
+    return std::to_string(int(std::lround(glm::degrees(angleBetween(-hole.axis, up))))) + " degrees";
+}
+
 } // namespace
 
 glm::vec3 meanNormal(const TriMesh& mesh)
@@ -86,7 +127,8 @@ glm::vec3 meanNormal(const TriMesh& mesh)
     return unitOr(areaSum, glm::vec3(0.0f, 0.0f, 1.0f));
 }
 
-Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm)
+Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm,
+                                       std::span<const PilotHole> holes, const std::string& label)
 {
     if (top.triangles.empty()) {
         return fail("the template has no bone under it");
@@ -95,8 +137,16 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm)
     if (!loops) {
         return Error{loops.error()};
     }
-    if (loops->empty()) {
-        return fail("the template's top has no outline (the bone there is closed)");
+    std::vector<const PilotHole*> rims;
+    for (const Loop& loop : *loops) {
+        rims.push_back(rimOf(top, loop, holes));
+    }
+    for (const PilotHole& hole : holes) {
+        if (std::count(rims.begin(), rims.end(), &hole) != 1) {
+            return fail(hole.named() +
+                        " does not pass through the template's top with bone all round it (it meets the "
+                        "top's edge, another hole, or no bone near its ring)");
+        }
     }
     TemplateSolid solid;
     solid.mesh.positions = top.positions;
@@ -109,33 +159,59 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm)
     }
     solid.baseLevel = lowest - baseDepthMm;
 
-    const auto outer = std::max_element(loops->begin(), loops->end(), [&](const Loop& a, const Loop& b) {
-        return areaAlong(top, a, solid.up) < areaAlong(top, b, solid.up);
-    });
-    for (auto loop = loops->begin(); loop != loops->end(); ++loop) {
-        if (loop != outer) {
-            fillHole(solid.mesh, *loop);
+    std::size_t outer = loops->size();
+    for (std::size_t l = 0; l < loops->size(); ++l) {
+        if (rims[l] == nullptr && (outer == loops->size() || areaAlong(top, (*loops)[l], solid.up) >
+                                                                 areaAlong(top, (*loops)[outer], solid.up))) {
+            outer = l;
+        }
+    }
+    if (outer == loops->size()) {
+        return fail("the template's top has no outline (the bone there is closed)");
+    }
+    TriMesh& mesh = solid.mesh;
+    for (std::size_t l = 0; l < loops->size(); ++l) {
+        if (l != outer && rims[l] == nullptr) {
+            fillHole(mesh, (*loops)[l]);
             ++solid.holesFilled;
         }
     }
-    TriMesh& mesh = solid.mesh;
-    const std::size_t n = outer->size();
-    std::vector<std::uint32_t> below(n); // the outline's points dropped onto the base
-    for (std::size_t i = 0; i < n; ++i) {
-        const glm::vec3 p = mesh.positions[(*outer)[i]];
-        below[i] = std::uint32_t(mesh.positions.size());
-        mesh.positions.push_back(p - (glm::dot(p, solid.up) - solid.baseLevel) * solid.up);
+    const std::size_t wallFirst = mesh.triangles.size();
+    const std::vector<std::uint32_t> below =
+        addWall(mesh, (*loops)[outer], solid.up, solid.baseLevel, -solid.up);
+    if (!label.empty()) {
+        solid.label = engraveLabel(mesh, (*loops)[outer], below, wallFirst, solid.up, solid.baseLevel, label);
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t j = (i + 1) % n;
-        mesh.triangles.push_back({(*outer)[j], (*outer)[i], below[i]});
-        mesh.triangles.push_back({(*outer)[j], below[i], below[j]});
+    std::vector<std::vector<std::uint32_t>> holesInBase;
+    for (std::size_t l = 0; l < loops->size(); ++l) {
+        if (const PilotHole* hole = rims[l]) {
+            if (angleBetween(-hole->axis, solid.up) > glm::radians(kPilotHoleSteepestDeg)) {
+                return fail(hole->named() + " is " + degreesFromUp(*hole, solid.up) +
+                            " from the base's normal, more than " +
+                            std::to_string(int(kPilotHoleSteepestDeg)) +
+                            ": too oblique to pass straight through the base");
+            }
+            const std::size_t first = mesh.triangles.size();
+            const std::vector<std::uint32_t> rimBelow =
+                addWall(mesh, (*loops)[l], solid.up, solid.baseLevel, hole->axis);
+            solid.pilotHoles.push_back({*hole, first, mesh.triangles.size()});
+            holesInBase.emplace_back(rimBelow.rbegin(), rimBelow.rend());
+        }
     }
-    // The base faces down: its outline runs the other way round.
+    // The base faces down: its outline runs the other way round, and so do its holes.
     const std::vector<std::uint32_t> base(below.rbegin(), below.rend());
-    if (!triangulatePolygon(mesh.positions, base, mesh.triangles)) {
-        return fail("the template's outline folds over itself seen from its base (" + std::to_string(n) +
-                    " corners): a smaller --margin may keep it simple");
+    const PolygonWithHolesSplit split =
+        triangulatePolygonWithHoles(mesh.positions, base, holesInBase, mesh.triangles);
+    if (split.holeOutside) {
+        const PilotHole& hole = solid.pilotHoles[*split.holeOutside].hole;
+        return fail(hole.named() +
+                    " leaves the template through its side before it reaches the base (it is " +
+                    degreesFromUp(hole, solid.up) +
+                    " from the base's normal): a larger --margin or a smaller --base may keep it inside");
+    }
+    if (!split.earsOnly) {
+        return fail("the template's outline folds over itself seen from its base (" +
+                    std::to_string(below.size()) + " corners): a smaller --margin may keep it simple");
     }
     return solid;
 }

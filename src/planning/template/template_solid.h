@@ -1,15 +1,29 @@
 // A template's top (a cut piece of the bone surface, outward as the bone is)
 // closed into a solid that stands on a printer's bed: its inner holes filled,
 // walls straight down from its outline to a flat base parallel to its mean
-// plane, the base below its lowest point by a depth.
+// plane, the base below its lowest point by a depth; a pilot hole's rim cut
+// in the top is joined to the base by the hole's wall, along its axis.
 #pragma once
 
 #include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "core/expected.h"
 #include "mesh/tri_mesh.h"
+#include "planning/template/pilot_hole.h"
+#include "planning/template/wall_label.h"
 
 namespace platefit {
+
+// The triangles of a pilot hole's wall in a solid: [first, end).
+struct PilotHoleWall {
+    PilotHole hole;
+    std::size_t first = 0;
+    std::size_t end = 0;
+};
 
 struct TemplateSolid {
     TriMesh mesh;                   // the top's triangles first, then the fills, walls and base
@@ -17,6 +31,8 @@ struct TemplateSolid {
     glm::vec3 up{0.0f, 0.0f, 1.0f}; // the mean plane's normal (the area-weighted mean of the top's)
     float baseLevel = 0.0f;         // dot(p, up) of every point of the base
     std::size_t holesFilled = 0;    // inner outlines of the top, each closed by a fan to its centre
+    std::vector<PilotHoleWall> pilotHoles;
+    std::optional<WallLabel> label; // engraved in its side wall, when a stretch of it has room
 };
 
 // The area-weighted mean of the mesh's triangle normals, unit (+Z for none).
@@ -26,7 +42,14 @@ glm::vec3 meanNormal(const TriMesh& mesh);
 // outline touches itself at a corner, or when the outline seen along up folds
 // over itself (the base could not be flat and simple). The outline with the
 // largest area seen along up is the outer one; every other is a hole in the
-// top (a hole in the bone, say), filled with a fan of triangles to its centre.
-Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm);
+// top (a hole in the bone, say), filled with a fan of triangles to its centre,
+// except the rims of the pilot holes cut in it (cutPilotHoles): each is
+// joined to the base by a wall along its axis, and the base has a hole there.
+// Fails, naming the hole, when a hole's rim is not an outline of its own in
+// the top, its axis is more than kPilotHoleSteepestDeg from up, or it meets
+// the base outside the base's outline. A label, when not empty, is engraved
+// into the wall (engraveLabel) where it has room.
+Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm,
+                                       std::span<const PilotHole> holes = {}, const std::string& label = {});
 
 } // namespace platefit

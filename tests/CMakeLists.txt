@@ -33,7 +33,7 @@ platefit_test_suite(planning)
 platefit_test_suite(cli platefit_cli)
 platefit_test_suite(volume platefit_cli)
 platefit_test_suite(render platefit_render PkgConfig::OSMESA)
-platefit_test_suite(app platefit_app)
+platefit_test_suite(app platefit_app platefit_cli)
 # stb_image reads back the PNGs the program writes (the report's, the viewer's screenshots).
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # The report, in this process and as the whole program (no EGL, --help); PNGs read back with stb.

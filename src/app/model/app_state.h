@@ -19,6 +19,7 @@
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/plan/plan.h"
 #include "planning/plate/fracture.h"
+#include "planning/template/plan_templates.h"
 
 namespace platefit {
 
@@ -218,6 +219,12 @@ public:
     Expected<ExportResult> exportPlates(const std::filesystem::path& path, bool separate) const;
     // <mesh folder>/<mesh stem>_plates.stl
     std::filesystem::path defaultExportPath() const;
+    // The bending templates of the kept plates, as `platefit template` makes
+    // them from the plan saved now (its defaults: margin 6 mm, base 3 mm),
+    // written to path; nothing is written when one is refused.
+    TemplatesExport exportTemplates(const std::filesystem::path& path) const;
+    // <mesh folder>/<mesh stem>_template.stl
+    std::filesystem::path defaultTemplatePath() const;
 
 private:
     PlateSlot newSlot(const std::string& article);

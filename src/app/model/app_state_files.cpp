@@ -1,5 +1,6 @@
 // The viewer's files: plans in and out, plates exported as STL. Nothing in the
 // state changes until a file has been read completely and checked.
+#include <string>
 #include <utility>
 
 #include "app/model/app_state.h"
@@ -107,13 +108,36 @@ Status AppState::applyPlan(const Plan& plan)
     return Done{};
 }
 
+namespace {
+
+// <mesh folder>/<mesh stem><suffix>.stl, or <suffix without its _>.stl without a bone.
+std::filesystem::path besideBone(const std::filesystem::path& bone, const std::string& suffix)
+{
+    if (bone.empty()) {
+        return suffix.substr(1) + ".stl";
+    }
+    return bone.parent_path() / (bone.stem().string() + suffix + ".stl");
+}
+
+} // namespace
+
 std::filesystem::path AppState::defaultExportPath() const
 {
-    const std::filesystem::path& bone = m_bone.source.path;
-    if (bone.empty()) {
-        return "plates.stl";
+    return besideBone(m_bone.source.path, "_plates");
+}
+
+std::filesystem::path AppState::defaultTemplatePath() const
+{
+    return besideBone(m_bone.source.path, "_template");
+}
+
+TemplatesExport AppState::exportTemplates(const std::filesystem::path& path) const
+{
+    if (!hasBone()) {
+        return {ExitBadInput, "no bone to make a template of: open one first", {}, {}};
     }
-    return bone.parent_path() / (bone.stem().string() + "_plates.stl");
+    return platefit::exportTemplates(m_bone, *m_catalog, toPlan().plates, *tracedFractures(),
+                                     TemplateOptions{}, path, false);
 }
 
 const std::shared_ptr<const std::vector<FractureLine>>& AppState::tracedFractures() const

@@ -2,6 +2,8 @@
 // file_actions.h). A failure is a message; the plates stay in the viewer.
 #include "app/window/detail/file_actions.h"
 
+#include <algorithm>
+#include <exception>
 #include <new>
 
 #include <imgui.h>
@@ -23,7 +25,9 @@ PathAction pathField(const char* id, std::string* path, const char* hint, const 
 {
     ImGui::PushID(id);
     float browse = ImGui::GetFrameHeight() * 1.4f;
-    float actionWidth = action ? 70.0f : 0.0f;
+    float actionWidth =
+        action ? std::max(70.0f, ImGui::CalcTextSize(action).x + 2.0f * ImGui::GetStyle().FramePadding.x)
+               : 0.0f;
     float spacing = ImGui::GetStyle().ItemSpacing.x;
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - browse - spacing -
                             (action ? actionWidth + spacing : 0.0f));
@@ -53,6 +57,7 @@ std::filesystem::path FileActions::planOpened(const std::optional<std::filesyste
     const auto& bonePath = m_bench.state.bone().source.path;
     m_openPath = bonePath.string();
     m_exportPath = m_bench.state.defaultExportPath().string();
+    m_templatePath = m_bench.state.defaultTemplatePath().string();
     const std::filesystem::path plan = planFile.value_or(defaultPlanPath(bonePath));
     m_planPath = plan.string();
     m_planFile = planFile;
@@ -92,6 +97,27 @@ void FileActions::exportPlates()
         message += "; " + failure.describe();
     }
     m_bench.report(message, !exported->failed.empty());
+}
+
+void FileActions::exportTemplates()
+{
+    TemplatesExport made{
+        ExitBadInput, "not enough memory to make templates for " + quotedPath(m_templatePath), {}, {}};
+    try {
+        made = m_bench.state.exportTemplates(m_templatePath);
+    } catch (const std::bad_alloc&) {
+        // made keeps its message; the plan is untouched and nothing is written.
+    } catch (const std::exception& error) {
+        made.problem = std::string("the template could not be made: ") + error.what();
+    }
+    if (!made.ok()) {
+        m_bench.report("no template written: " + made.problem, true);
+        return;
+    }
+    const std::size_t count = made.templates.size();
+    m_bench.report("exported " + std::to_string(count) + (count == 1 ? " template to " : " templates to ") +
+                       made.written.front().string(),
+                   false);
 }
 
 void FileActions::savePlan()
@@ -138,6 +164,10 @@ void FileActions::drawBrowser()
         savePlan();
         break;
     case Browse::Export: m_exportPath = chosen->string(); break;
+    case Browse::ExportTemplate:
+        m_templatePath = chosen->string();
+        exportTemplates();
+        break;
     }
 }
 
@@ -186,6 +216,18 @@ void FileActions::drawFiles()
     ImGui::Checkbox("Separate files", &m_separateFiles);
     ImGui::SameLine();
     ImGui::TextDisabled("  %s exports", keyNames(KeyCommand::Export).c_str());
+    switch (pathField("template", &m_templatePath, "bending template STL file", "Export template")) {
+    case PathAction::Browse:
+        m_browseFor = Browse::ExportTemplate;
+        m_browser.open(m_templatePath, "Export the kept plates' bending template to", true);
+        break;
+    case PathAction::Act: exportTemplates(); break;
+    case PathAction::None: break;
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("The bone under the kept plates, with a seat for each, to bend them on by hand\n"
+                          "(as platefit template with its defaults: margin 6 mm, base 3 mm).");
+    }
     if (pathField("plan", &m_planPath, "plan JSON file", nullptr) == PathAction::Browse) {
         m_browseFor = Browse::SavePlan;
         m_browser.open(m_planPath, "Save the plan as", true);

@@ -63,11 +63,12 @@ public:
 
 private:
     void exportPlates();
+    void exportTemplates();
     void savePlan();
     // The file browser for Open, with the RAS surface checkbox.
     void browseToOpen();
 
-    enum class Browse { Open, SavePlan, Export };
+    enum class Browse { Open, SavePlan, Export, ExportTemplate };
     // The whole of the unsaved-plan question, from the asking to what follows the answer.
     struct UnsavedPlan {
         enum class Stage { Idle, AskingToQuit, AskingToOpen, Quitting };
@@ -84,6 +85,7 @@ private:
     bool m_rasSurface = false;
     std::string m_openPath;
     std::string m_exportPath;
+    std::string m_templatePath;
     std::string m_planPath;
     std::optional<std::filesystem::path> m_planFile;
     FileBrowser m_browser;

@@ -92,6 +92,18 @@ void checkCovered(const Polygons& polygons, const std::vector<glm::uvec3>& trian
     }
 }
 
+// The polygons split by ear clipping only, and covered exactly once.
+std::vector<glm::uvec3> splitAndCheck(const Polygons& polygons)
+{
+    std::vector<glm::uvec3> triangles;
+    const auto split =
+        triangulatePolygonWithHoles(polygons.positions, polygons.outline, polygons.holes, triangles);
+    REQUIRE(split.earsOnly);
+    CHECK_FALSE(split.holeOutside);
+    checkCovered(polygons, triangles);
+    return triangles;
+}
+
 } // namespace
 
 TEST_CASE("a square with two round holes is split around them")
@@ -100,12 +112,7 @@ TEST_CASE("a square with two round holes is split around them")
     polygons.addOutline({{0, 0}, {10, 0}, {10, 10}, {0, 10}});
     polygons.addCircleHole(3, 5, 1.5f, 24);
     polygons.addCircleHole(7, 4, 0.75f, 19);
-    std::vector<glm::uvec3> triangles;
-    const auto split =
-        triangulatePolygonWithHoles(polygons.positions, polygons.outline, polygons.holes, triangles);
-    REQUIRE(split.earsOnly);
-    CHECK_FALSE(split.holeOutside);
-    checkCovered(polygons, triangles);
+    splitAndCheck(polygons);
 }
 
 TEST_CASE("a hole behind a reflex corner is joined to a corner it sees")
@@ -117,12 +124,7 @@ TEST_CASE("a hole behind a reflex corner is joined to a corner it sees")
     polygons.addCircleHole(2, 5, 1.0f, 16);
     polygons.addCircleHole(10, 6, 1.0f, 16);
     polygons.addCircleHole(6, 1.5f, 0.6f, 12);
-    std::vector<glm::uvec3> triangles;
-    const auto split =
-        triangulatePolygonWithHoles(polygons.positions, polygons.outline, polygons.holes, triangles);
-    REQUIRE(split.earsOnly);
-    CHECK_FALSE(split.holeOutside);
-    checkCovered(polygons, triangles);
+    splitAndCheck(polygons);
 }
 
 TEST_CASE("a hole outside the outline or across it is refused and nothing is added")
@@ -153,12 +155,7 @@ TEST_CASE("corners in straight runs are cut with a neighbour, never as a triangl
                                       polygons.add(x + 0.4f, y + 1.4f), polygons.add(x + 0.4f, y)});
         }
     }
-    std::vector<glm::uvec3> triangles;
-    const auto split =
-        triangulatePolygonWithHoles(polygons.positions, polygons.outline, polygons.holes, triangles);
-    REQUIRE(split.earsOnly);
-    checkCovered(polygons, triangles);
-    for (const glm::uvec3& t : triangles) {
+    for (const glm::uvec3& t : splitAndCheck(polygons)) {
         const glm::vec3 a = polygons.positions[t.x], b = polygons.positions[t.y], c = polygons.positions[t.z];
         CHECK(glm::length(glm::cross(b - a, c - a)) > 1e-3f);
     }

@@ -209,6 +209,11 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm,
                     degreesFromUp(hole, solid.up) +
                     " from the base's normal): a larger --margin or a smaller --base may keep it inside");
     }
+    if (!split.earsOnly && !holesInBase.empty()) {
+        return fail("its base, with its " + std::to_string(holesInBase.size()) +
+                    " pilot holes, could not be split into triangles (no ear was left to cut): without "
+                    "--holes it may be made");
+    }
     if (!split.earsOnly) {
         return fail("the template's outline folds over itself seen from its base (" +
                     std::to_string(below.size()) + " corners): a smaller --margin may keep it simple");

@@ -135,7 +135,7 @@ TEST_CASE("opening another plan with an unsaved plate asks first: Cancel keeps i
     // At 1000x900 (no panel scrolling with the current plate's fit shown): the
     // panel's Open plan button and the prompt's Cancel and Open without saving
     // (re-measure them on a screenshot when the panel or the prompt changes).
-    REQUIRE(drive("drive_open_prompt.sh", quoted(box.file) + " 0,-20,0 1000x900 250 819 677 375 535 375 " +
+    REQUIRE(drive("drive_open_prompt.sh", quoted(box.file) + " 0,-20,0 1000x900 250 844 677 375 535 375 " +
                                               quoted(plan) + " " + quoted(exported) + " " + quoted(folder)) ==
             0);
 

@@ -86,11 +86,16 @@ Expected<std::optional<MirrorPlane>> givenMirrorPlane(const Arguments& arguments
         return std::optional<MirrorPlane>();
     }
     const auto points = arguments.points("mirror-plane", limits::kCoordinateMm);
-    if (!points || points->size() != 2) {
-        return fail("--mirror-plane: expected auto or X,Y,Z:NX,NY,NZ (a point and a normal), got '" + *given +
-                    "'");
+    if (!points || points->size() < 2 || points->size() > 3) {
+        return fail("--mirror-plane: expected auto, X,Y,Z:NX,NY,NZ (a point and a normal) or three points "
+                    "X,Y,Z:X,Y,Z:X,Y,Z, got '" +
+                    *given + "'");
     }
-    auto plane = mirrorPlaneThrough(glm::dvec3((*points)[0]), glm::dvec3((*points)[1]));
+    const glm::dvec3 a((*points)[0]);
+    const glm::dvec3 normal = points->size() == 2
+                                  ? glm::dvec3((*points)[1])
+                                  : glm::cross(glm::dvec3((*points)[1]) - a, glm::dvec3((*points)[2]) - a);
+    auto plane = mirrorPlaneThrough(a, normal);
     if (!plane) {
         return fail("--mirror-plane: " + plane.error());
     }

@@ -58,12 +58,11 @@ void FragmentPanel::draw()
         char label[128];
         if (pose) {
             const glm::dvec3 centre = pieces[i].centre;
-            std::snprintf(label, sizeof label, "Fragment %zu   %zu triangles   moved %.1f mm %.1f deg", i + 1,
+            std::snprintf(label, sizeof label, "%zu   %zu tri   moved %.1f mm, %.1f deg", i + 1,
                           pieces[i].triangles.size(), glm::length(pose->motion.apply(centre) - centre),
                           rotationDegrees(pose->motion));
         } else {
-            std::snprintf(label, sizeof label, "Fragment %zu   %zu triangles", i + 1,
-                          pieces[i].triangles.size());
+            std::snprintf(label, sizeof label, "%zu   %zu triangles", i + 1, pieces[i].triangles.size());
         }
         if (ImGui::Selectable(label, m_selected == i)) {
             m_selected = m_selected == i ? std::nullopt : std::optional<std::size_t>(i);

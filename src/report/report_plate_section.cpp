@@ -202,8 +202,10 @@ ReportSection plateSection(const ReportPlate& plate, const std::string& pictureL
     }
     ReportSection section{std::move(heading), {}, true};
     if (plate.picture) {
-        section.blocks.push_back(Picture{"Plate " + std::to_string(plate.number) + ", " + plate.planned.id,
-                                         *plate.picture, pictureLegend});
+        // Built in place: GCC 12 at -O2 takes a moved temporary variant for uninitialised.
+        section.blocks.emplace_back(std::in_place_type<Picture>,
+                                    "Plate " + std::to_string(plate.number) + ", " + plate.planned.id,
+                                    *plate.picture, pictureLegend);
     }
     Rows rows;
     placementRows(rows, plate);

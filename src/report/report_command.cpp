@@ -9,6 +9,7 @@
 
 #include "cli/plan_input.h"
 #include "core/version.h"
+#include "planning/fragments/fragments.h"
 #include "planning/pipeline/exit_codes.h"
 #include "planning/pipeline/export_plates.h"
 #include "planning/pipeline/plate_report.h"
@@ -84,6 +85,23 @@ ReportBone describeBone(const Plan& plan, const Bone& bone)
 
 // Each plate built once with its fit, as export builds them, and its report's
 // numbers in the document.
+// The plan's moved fragments: the bone is reduced already, so each one's
+// centre as scanned is its centre now, moved back.
+std::vector<ReportFragment> movedFragments(const PlanInput& input)
+{
+    std::vector<ReportFragment> listed;
+    if (input.plan.fragments.empty()) {
+        return listed;
+    }
+    const std::vector<Fragment> pieces = findFragments(input.bone.mesh());
+    for (const FragmentPose& pose : input.plan.fragments) {
+        const glm::dvec3 scanned = inverse(pose.motion).apply(pieces.at(pose.number - 1).centre);
+        listed.push_back({pose.number, pose.triangles, glm::length(pose.motion.apply(scanned) - scanned),
+                          rotationDegrees(pose.motion)});
+    }
+    return listed;
+}
+
 std::vector<BuiltPlate> buildReportPlates(const PlanInput& input, ReportDocument& document)
 {
     std::vector<ExportPlate> plates;
@@ -156,7 +174,8 @@ int runReport(std::span<const std::string> words, CliStreams& io)
                             input->warnings,
                             {},
                             std::string(PlatePictures::legend()),
-                            input->fractures};
+                            input->fractures,
+                            movedFragments(*input)};
     const std::vector<BuiltPlate> built = buildReportPlates(*input, document);
     const std::vector<PlateExportFailure> failed = failedPlates(built);
     for (const PlateExportFailure& failure : failed) {

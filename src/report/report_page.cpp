@@ -73,6 +73,25 @@ ReportSection boneSection(const ReportBone& bone)
     return {"Bone", {labelledRows(std::move(rows))}};
 }
 
+ReportSection fragmentSection(const std::vector<ReportFragment>& fragments)
+{
+    Table table{{{"Fragment", Align::Right},
+                 {"Triangles", Align::Right},
+                 {"Moved", Align::Right},
+                 {"Turned", Align::Right}},
+                {}};
+    for (const ReportFragment& fragment : fragments) {
+        table.rows.push_back({plain(std::to_string(fragment.number)),
+                              plain(std::to_string(fragment.triangles)), plain(mmText(fragment.movedMm)),
+                              plain(degreesText(fragment.turnedDeg))});
+    }
+    return {"Fragments moved",
+            {Paragraph{plain("The plan puts these fragments of the bone back in place (numbered as 'platefit "
+                             "fragments' numbers them; moved: their centre). Its plates are planned on the "
+                             "bone with them there.")},
+             std::move(table)}};
+}
+
 RichText pointOf(const glm::vec3& p) { return plain(pointText(nlohmann::json::array({p.x, p.y, p.z}))); }
 
 ReportSection fractureSection(const std::vector<FractureLine>& lines)
@@ -134,6 +153,9 @@ ReportPage reportPage(const ReportDocument& document)
         page.opening.emplace_back(std::in_place_type<WarningNote>, warning);
     }
     page.sections.push_back(boneSection(document.bone));
+    if (!document.fragments.empty()) {
+        page.sections.push_back(fragmentSection(document.fragments));
+    }
     if (!document.fractures.empty()) {
         page.sections.push_back(fractureSection(document.fractures));
     }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -33,6 +34,14 @@ struct ReportPlate {
     std::optional<ReportPicture> picture;
 };
 
+// A fragment of the bone the plan moves into place, as the report lists it.
+struct ReportFragment {
+    std::uint32_t number = 1; // as `platefit fragments` numbers it
+    std::size_t triangles = 0;
+    double movedMm = 0.0;   // how far its centre moves
+    double turnedDeg = 0.0; // how far it turns
+};
+
 // The bone as the report describes it.
 struct ReportBone {
     SurfaceSource source;
@@ -52,8 +61,9 @@ struct ReportDocument {
     // saved, the plan was moved into LPS, the pictures could not be made.
     std::vector<std::string> warnings;
     std::vector<ReportPlate> plates;
-    std::string pictureLegend;           // the caption under every picture
-    std::vector<FractureLine> fractures; // the plan's lines traced on the bone, in plan order
+    std::string pictureLegend;             // the caption under every picture
+    std::vector<FractureLine> fractures;   // the plan's lines traced on the bone, in plan order
+    std::vector<ReportFragment> fragments; // the plan's moved fragments, in plan order
 };
 
 } // namespace platefit

@@ -1,0 +1,43 @@
+// The report of a plan that moves a fragment of the bone lists it: which one,
+// and how far it moves and turns, from the motion the plan holds.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "report/report_checks.h"
+#include "support/test_files.h"
+#include "support/test_meshes.h"
+
+namespace platefit {
+
+TEST_CASE("the report lists the plan's moved fragments with how far they move and turn")
+{
+    const auto folder = test::scratchDir("report/fragments");
+    TriMesh bone = test::boxMesh({0, 0, 0}, {60, 60, 10});
+    const TriMesh small = test::boxMesh({80, 0, 0}, {84, 4, 4});
+    const auto offset = std::uint32_t(bone.positions.size());
+    bone.positions.insert(bone.positions.end(), small.positions.begin(), small.positions.end());
+    for (const glm::uvec3& t : small.triangles) {
+        bone.triangles.push_back(t + offset);
+    }
+    const auto planPath =
+        test::writePlan(folder, bone, {test::plannedPlate("M-4320", {30, 30, 10}, {1, 0, 0})});
+    auto plan = loadPlan(planPath);
+    REQUIRE(plan);
+    // Turned 90 degrees about z about its centre (82, 2, 2), then moved by (-10, 0, 5): 11.18 mm.
+    plan->fragments = {{2, 12, motionFromAngles({0.0, 0.0, 90.0}, {-10.0, 0.0, 5.0}, {82.0, 2.0, 2.0})}};
+    REQUIRE(savePlan(*plan, planPath));
+    const auto out = folder / "report.md";
+    const auto run = test::runReport(planPath, out);
+    REQUIRE_MESSAGE(run.code == 0, run.err);
+    const std::string markdown = test::readText(out);
+    CHECK(markdown.find("## Fragments moved") != std::string::npos);
+    const auto rows = test::tableRows(markdown, "Fragment");
+    REQUIRE(rows.size() == 1);
+    CHECK(rows[0][0] == "2");
+    CHECK(rows[0][1] == "12");
+    CHECK(test::leadingNumber(rows[0][2]) == doctest::Approx(std::sqrt(125.0)).epsilon(0.001));
+    CHECK(test::leadingNumber(rows[0][3]) == doctest::Approx(90.0));
+}
+
+} // namespace platefit

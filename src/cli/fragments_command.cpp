@@ -36,8 +36,6 @@ namespace {
 
 constexpr std::string_view kName = "fragments";
 
-nlohmann::json vectorJson(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
-
 } // namespace
 
 int runFragments(std::span<const std::string> words, CliStreams& io)
@@ -72,8 +70,8 @@ int runFragments(std::span<const std::string> words, CliStreams& io)
              {"triangles", fragment.triangles.size()},
              {"area_mm2", fragment.area},
              {"volume_mm3", fragment.volume},
-             {"centre", vectorJson(fragment.centre)},
-             {"box", {{"min", vectorJson(fragment.box.min)}, {"max", vectorJson(fragment.box.max)}}}});
+             {"centre", pointJson(fragment.centre)},
+             {"box", {{"min", pointJson(fragment.box.min)}, {"max", pointJson(fragment.box.max)}}}});
     }
     if (const std::string* json = arguments->value("json")) {
         if (Status written = writeJsonOutput(*json, {{"fragments", list}}, io); !written) {

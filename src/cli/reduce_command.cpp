@@ -152,8 +152,6 @@ Expected<std::optional<std::size_t>> selectedFragment(const Arguments& arguments
     return std::optional<std::size_t>();
 }
 
-nlohmann::json vectorJson(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
-
 nlohmann::json rowsJson(const RigidMotion& motion)
 {
     nlohmann::json rows = nlohmann::json::array();
@@ -190,8 +188,8 @@ nlohmann::json reportJson(const std::vector<Fragment>& fragments, std::optional<
                                  {"write", timings.write}}}};
     if (plane) {
         document["mirror_plane"] = {
-            {"point", vectorJson(plane->plane.point)},
-            {"normal", vectorJson(plane->plane.normal)},
+            {"point", pointJson(plane->plane.point)},
+            {"normal", pointJson(plane->plane.normal)},
             {"rms_mm", plane->rmsMm ? nlohmann::json(*plane->rmsMm) : nlohmann::json()}};
     }
     return document;

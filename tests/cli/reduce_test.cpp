@@ -73,7 +73,8 @@ TEST_CASE("reduce --align-mirror brings a displaced piece back within 0.3 mm, an
     CHECK(r["fragments"][1]["motion_deg"].get<double>() == doctest::Approx(8.0).epsilon(0.05));
     CHECK(r["fragments"][0]["motion_mm"].get<double>() == 0.0);
     const glm::dvec3 normal(test::vec3Of(r["mirror_plane"]["normal"]));
-    CHECK(glm::dot(normal, test::blobPlacement().rotation * glm::dvec3(1, 0, 0)) > std::cos(0.5 * 3.14159265 / 180.0));
+    CHECK(glm::dot(normal, test::blobPlacement().rotation * glm::dvec3(1, 0, 0)) >
+          std::cos(0.5 * 3.14159265 / 180.0));
     for (const char* timing : {"load", "fragments", "mirror_plane", "align", "write"}) {
         CHECK(r["timings_ms"][timing].get<double>() >= 0.0);
     }
@@ -115,13 +116,8 @@ TEST_CASE("reduce --align-mirror brings a displaced piece back within 0.3 mm, an
 TEST_CASE("export --bone writes one closed shell per fragment, each in its new place")
 {
     const auto folder = test::cliFolder("reduce_bone");
-    TriMesh two = test::boxMesh({0, 0, 0}, {20, 20, 20});
-    const TriMesh small = test::boxMesh({40, 0, 0}, {44, 4, 4});
-    const auto offset = std::uint32_t(two.positions.size());
-    two.positions.insert(two.positions.end(), small.positions.begin(), small.positions.end());
-    for (const glm::uvec3& t : small.triangles) {
-        two.triangles.push_back(t + offset);
-    }
+    const TriMesh two =
+        test::joinedMesh(test::boxMesh({0, 0, 0}, {20, 20, 20}), test::boxMesh({40, 0, 0}, {44, 4, 4}));
     const auto mesh = test::writeMeshFile(two, folder / "two.stl");
     const auto plan = folder / "plan.json";
     const auto run = test::runPlatefit({"reduce", "--mesh", mesh, "--fragment", "2", "--move",

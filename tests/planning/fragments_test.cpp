@@ -17,18 +17,6 @@ namespace platefit {
 
 namespace {
 
-TriMesh joined(const TriMesh& a, const TriMesh& b)
-{
-    TriMesh both = a;
-    const auto offset = std::uint32_t(a.positions.size());
-    both.positions.insert(both.positions.end(), b.positions.begin(), b.positions.end());
-    for (const glm::uvec3& t : b.triangles) {
-        both.triangles.push_back(t + offset);
-    }
-    computeVertexNormals(both);
-    return both;
-}
-
 double degreesBetween(const glm::dvec3& a, const glm::dvec3& b)
 {
     return std::acos(std::clamp(std::abs(glm::dot(glm::normalize(a), glm::normalize(b))), 0.0, 1.0)) * 180.0 /
@@ -42,8 +30,8 @@ const RigidMotion kBlobPlaced = test::blobPlacement();
 TEST_CASE("a bone's fragments are its connected pieces, the largest first")
 {
     const TriMesh small = test::boxMesh({0, 0, 0}, {1, 2, 3});
-    const TriMesh bone =
-        joined(small, joined(test::boxMesh({10, 0, 0}, {14, 4, 4}), test::boxMesh({20, 0, 0}, {21, 1, 1})));
+    const TriMesh bone = test::joinedMesh(small, test::joinedMesh(test::boxMesh({10, 0, 0}, {14, 4, 4}),
+                                                                  test::boxMesh({20, 0, 0}, {21, 1, 1})));
     const std::vector<Fragment> fragments = findFragments(bone);
     REQUIRE(fragments.size() == 3);
     // Three boxes of 12 triangles each: pieces of one size come in the order of their first triangle.
@@ -57,7 +45,7 @@ TEST_CASE("a bone's fragments are its connected pieces, the largest first")
     CHECK(fragmentOfTriangle(fragments, 99) == -1);
 
     const TriMesh sphere = test::symmetricBlobMesh({}, 3);
-    const TriMesh boneWithBlob = joined(small, sphere);
+    const TriMesh boneWithBlob = test::joinedMesh(small, sphere);
     const std::vector<Fragment> two = findFragments(boneWithBlob);
     REQUIRE(two.size() == 2);
     CHECK(two[0].triangles.size() == sphere.triangles.size()); // the largest first, though it comes second
@@ -147,7 +135,8 @@ TEST_CASE(
 
 TEST_CASE("poses are checked against the bone's fragments and move only their own vertices")
 {
-    const TriMesh bone = joined(test::boxMesh({0, 0, 0}, {1, 1, 1}), test::boxMesh({5, 0, 0}, {6, 1, 1}));
+    const TriMesh bone =
+        test::joinedMesh(test::boxMesh({0, 0, 0}, {1, 1, 1}), test::boxMesh({5, 0, 0}, {6, 1, 1}));
     const std::vector<Fragment> fragments = findFragments(bone);
     REQUIRE(fragments.size() == 2);
     const RigidMotion shift{glm::dmat3(1.0), glm::dvec3(0.0, 0.0, 10.0)};

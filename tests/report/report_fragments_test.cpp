@@ -13,13 +13,8 @@ namespace platefit {
 TEST_CASE("the report lists the plan's moved fragments with how far they move and turn")
 {
     const auto folder = test::scratchDir("report/fragments");
-    TriMesh bone = test::boxMesh({0, 0, 0}, {60, 60, 10});
-    const TriMesh small = test::boxMesh({80, 0, 0}, {84, 4, 4});
-    const auto offset = std::uint32_t(bone.positions.size());
-    bone.positions.insert(bone.positions.end(), small.positions.begin(), small.positions.end());
-    for (const glm::uvec3& t : small.triangles) {
-        bone.triangles.push_back(t + offset);
-    }
+    const TriMesh bone =
+        test::joinedMesh(test::boxMesh({0, 0, 0}, {60, 60, 10}), test::boxMesh({80, 0, 0}, {84, 4, 4}));
     const auto planPath =
         test::writePlan(folder, bone, {test::plannedPlate("M-4320", {30, 30, 10}, {1, 0, 0})});
     auto plan = loadPlan(planPath);

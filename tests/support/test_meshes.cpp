@@ -28,6 +28,18 @@ TriMesh randomSoup(std::size_t count)
     return mesh;
 }
 
+TriMesh joinedMesh(const TriMesh& a, const TriMesh& b)
+{
+    TriMesh both = a;
+    const auto offset = std::uint32_t(a.positions.size());
+    both.positions.insert(both.positions.end(), b.positions.begin(), b.positions.end());
+    for (const glm::uvec3& t : b.triangles) {
+        both.triangles.push_back(t + offset);
+    }
+    computeVertexNormals(both);
+    return both;
+}
+
 TriMesh boxMesh(glm::vec3 lo, glm::vec3 hi)
 {
     TriMesh mesh;

@@ -8,6 +8,10 @@ namespace platefit::test {
 // An axis-aligned box from lo to hi, 12 triangles, outward oriented.
 TriMesh boxMesh(glm::vec3 lo, glm::vec3 hi);
 
+// Both meshes as one, b's vertices after a's (two pieces, unless they share
+// vertices), with vertex normals.
+TriMesh joinedMesh(const TriMesh& a, const TriMesh& b);
+
 // count separate triangles with awkward coordinates (tiny, huge, many digits)
 // for exact round trips; the same ones every time.
 TriMesh randomSoup(std::size_t count);

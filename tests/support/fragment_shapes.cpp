@@ -7,7 +7,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "mesh/subdivide.h"
 #include "planning/fragments/fragment_poses.h"
+#include "support/test_meshes.h"
 #include "support/synthetic_surfaces.h"
 
 namespace platefit::test {
@@ -77,6 +79,11 @@ double rmsFromHome(const TriMesh& home, const TriMesh& mesh, const std::vector<s
         }
     }
     return std::sqrt(squares / double(3 * std::max<std::size_t>(1, triangles.size())));
+}
+
+TriMesh splittableBar()
+{
+    return subdivideMidpoint(boxMesh({-20, -5, 0}, {20, 5, 6}), 4);
 }
 
 } // namespace platefit::test

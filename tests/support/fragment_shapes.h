@@ -44,4 +44,9 @@ DisplacedBlob displacedBlob();
 double rmsFromHome(const TriMesh& home, const TriMesh& mesh, const std::vector<std::uint32_t>& triangles,
                    const RigidMotion& moved = {});
 
+// A closed bar 40 mm long (x from -20 to 20), 10 wide (y from -5 to 5) and 6
+// high (z from 0 to 6), its faces split into small triangles: a bone of one
+// piece for the tests that split it along a line.
+TriMesh splittableBar();
+
 } // namespace platefit::test

@@ -1,0 +1,372 @@
+// The cut along fracture lines (see bone_cut.h): the ribbon swept from the
+// line, the mesh's edges that pass through it, and the triangles split there.
+#include "planning/fragments/bone_cut.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "core/stopwatch.h"
+
+namespace platefit {
+
+namespace {
+
+// How deep the bone is under a point of its surface: to where a ray along
+// -normal leaves it, and a little more.
+float depthUnder(const Surface& surface, const glm::vec3& point, const glm::vec3& normal)
+{
+    constexpr float kOffSurfaceMm = 0.05f;
+    const Ray inward{point - kOffSurfaceMm * normal, -normal, 0.0f, kCutFarSideMm};
+    const std::optional<SurfaceHit> far = surface.pick(inward);
+    return far ? far->distance + kOffSurfaceMm + kCutOverhangMm : kCutMaxDepthMm;
+}
+
+// The line in even stretches of at most kCutStretchMm, each point's normal
+// the mean of the line's normals within half a stretch of it: a line traced
+// on the bone comes in small, uneven steps, and a surface swept from steps as
+// short as those would twist with every facet the trace crossed.
+CutLine evenStretches(const CutLine& line)
+{
+    std::vector<float> s(line.points.size(), 0.0f);
+    for (std::size_t i = 1; i < s.size(); ++i) {
+        s[i] = s[i - 1] + glm::length(line.points[i] - line.points[i - 1]);
+    }
+    const float total = s.back();
+    const int stretches = std::max(1, int(std::ceil(total / kCutStretchMm)));
+    const float step = total / float(stretches);
+    CutLine even;
+    std::size_t segment = 0;
+    for (int k = 0; k <= stretches; ++k) {
+        const float at = k == stretches ? total : float(k) * step;
+        while (segment + 2 < s.size() && s[segment + 1] < at) {
+            ++segment;
+        }
+        const float span = s[segment + 1] - s[segment];
+        const float share = span > 0.0f ? std::clamp((at - s[segment]) / span, 0.0f, 1.0f) : 0.0f;
+        even.points.push_back(glm::mix(line.points[segment], line.points[segment + 1], share));
+        glm::vec3 normal(0.0f);
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            if (std::abs(s[i] - at) <= 0.5f * step) {
+                normal += line.normals[i];
+            }
+        }
+        const std::size_t nearest = share < 0.5f ? segment : segment + 1;
+        even.normals.push_back(glm::length(normal) > 1e-6f ? glm::normalize(normal) : line.normals[nearest]);
+    }
+    return even;
+}
+
+struct RibbonTriangle {
+    glm::vec3 a, b, c;
+    Box box = Box::none();
+};
+
+// The surface the line sweeps: from each point of the line, a segment from
+// the overhang above the bone to its depth below along -normal; consecutive
+// segments joined by two triangles, so the ribbon has no gap where the line
+// bends or its normals turn. It runs on past both ends of the line by the
+// overhang, along the line's direction there.
+Expected<std::vector<RibbonTriangle>> ribbonOf(const Surface& surface, const CutLine& drawn, std::size_t index)
+{
+    const std::string where = "cut line " + std::to_string(index + 1) + ": ";
+    if (drawn.normals.size() != drawn.points.size()) {
+        return fail(where + "has " + std::to_string(drawn.points.size()) + " points but " +
+                    std::to_string(drawn.normals.size()) + " normals");
+    }
+    constexpr float kShortestLineMm = 1e-3f;
+    float length = 0.0f;
+    for (std::size_t i = 1; i < drawn.points.size(); ++i) {
+        length += glm::length(drawn.points[i] - drawn.points[i - 1]);
+    }
+    if (drawn.points.size() < 2 || length < kShortestLineMm) {
+        return fail(where + "needs two points apart");
+    }
+    CutLine line = evenStretches(drawn);
+    std::vector<float> depths;
+    for (std::size_t i = 0; i < line.points.size(); ++i) {
+        depths.push_back(depthUnder(surface, line.points[i], line.normals[i]));
+    }
+    // Past each end, as deep as the end (the point run on to is off the bone).
+    const auto runOn = [&](std::size_t end, std::size_t inner) {
+        return line.points[end] + kCutOverhangMm * glm::normalize(line.points[end] - line.points[inner]);
+    };
+    const std::size_t last = line.points.size() - 1;
+    const glm::vec3 before = runOn(0, 1), after = runOn(last, last - 1);
+    line.points.insert(line.points.begin(), before);
+    line.normals.insert(line.normals.begin(), line.normals.front());
+    depths.insert(depths.begin(), depths.front());
+    line.points.push_back(after);
+    line.normals.push_back(line.normals.back());
+    depths.push_back(depths.back());
+    std::vector<glm::vec3> tops, bottoms;
+    for (std::size_t i = 0; i < line.points.size(); ++i) {
+        tops.push_back(line.points[i] + kCutOverhangMm * line.normals[i]);
+        bottoms.push_back(line.points[i] - depths[i] * line.normals[i]);
+    }
+    std::vector<RibbonTriangle> ribbon;
+    const auto add = [&](const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+        RibbonTriangle triangle{a, b, c};
+        for (const glm::vec3& corner : {a, b, c}) {
+            triangle.box.include(corner);
+        }
+        ribbon.push_back(triangle);
+    };
+    for (std::size_t i = 0; i + 1 < line.points.size(); ++i) {
+        add(tops[i], tops[i + 1], bottoms[i + 1]);
+        add(tops[i], bottoms[i + 1], bottoms[i]);
+    }
+    return ribbon;
+}
+
+// Triangles of the mesh near enough to the ribbon to be crossed by it.
+std::vector<std::uint32_t> trianglesNearRibbon(const Surface& surface, const std::vector<RibbonTriangle>& ribbon)
+{
+    std::unordered_set<std::uint32_t> near;
+    std::vector<std::uint32_t> found;
+    for (const RibbonTriangle& triangle : ribbon) {
+        found.clear();
+        surface.trianglesNear(triangle.box.centre(), 0.5f * triangle.box.diagonal() + 0.01f, found);
+        near.insert(found.begin(), found.end());
+    }
+    std::vector<std::uint32_t> sorted(near.begin(), near.end());
+    std::sort(sorted.begin(), sorted.end());
+    return sorted;
+}
+
+// Where the segment from p to q passes through the triangle, as a share of
+// the way from p (Moller and Trumbore's test, the segment as the ray).
+std::optional<float> segmentThrough(const glm::vec3& p, const glm::vec3& q, const RibbonTriangle& triangle)
+{
+    const glm::vec3 d = q - p;
+    const glm::vec3 e1 = triangle.b - triangle.a, e2 = triangle.c - triangle.a;
+    const glm::vec3 h = glm::cross(d, e2);
+    const float det = glm::dot(e1, h);
+    if (std::abs(det) < 1e-12f) {
+        return std::nullopt; // the segment runs along the triangle's plane
+    }
+    const glm::vec3 s = p - triangle.a;
+    const float u = glm::dot(s, h) / det;
+    const glm::vec3 qv = glm::cross(s, e1);
+    const float v = glm::dot(d, qv) / det;
+    const float t = glm::dot(e2, qv) / det;
+    if (u < 0.0f || v < 0.0f || u + v > 1.0f || t <= 0.0f || t >= 1.0f) {
+        return std::nullopt;
+    }
+    return t;
+}
+
+std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b)
+{
+    return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+// Where an edge passes through the ribbon: the point, at `share` of the way
+// from its lower-numbered end; `cut` false once the cut is taken back.
+struct EdgeCut {
+    float share = 0.0f;
+    bool cut = true;
+    std::uint32_t lowCopy = 0;  // the new vertex on the side of the lower-numbered end
+    std::uint32_t highCopy = 0; // and on the higher one's
+};
+
+using EdgeCuts = std::unordered_map<std::uint64_t, EdgeCut>;
+
+// An edge is cut where it passes through the ribbon an odd number of times
+// (an edge that goes through and back again has its ends on one side): at the
+// middle of its crossings. A triangle the ribbon passes through whole then has
+// two of its edges cut, or none.
+void findEdgeCuts(const TriMesh& mesh, const std::vector<std::uint32_t>& triangles,
+                  const std::vector<RibbonTriangle>& ribbon, EdgeCuts& cuts)
+{
+    std::unordered_set<std::uint64_t> seen;
+    std::vector<float> crossings;
+    for (const std::uint32_t t : triangles) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
+            if (!seen.insert(edgeKey(a, b)).second || cuts.contains(edgeKey(a, b))) {
+                continue; // a later line does not cut an edge again
+            }
+            const glm::vec3 low = mesh.positions[std::min(a, b)], high = mesh.positions[std::max(a, b)];
+            Box edgeBox = Box::none();
+            edgeBox.include(low);
+            edgeBox.include(high);
+            crossings.clear();
+            for (const RibbonTriangle& triangle : ribbon) {
+                const bool apart = glm::any(glm::lessThan(edgeBox.max, triangle.box.min)) ||
+                                   glm::any(glm::greaterThan(edgeBox.min, triangle.box.max));
+                if (!apart) {
+                    if (const auto share = segmentThrough(low, high, triangle)) {
+                        crossings.push_back(*share);
+                    }
+                }
+            }
+            // Through an edge the ribbon's triangles share, both say so: once.
+            std::sort(crossings.begin(), crossings.end());
+            constexpr float kSameCrossing = 1e-5f;
+            crossings.erase(std::unique(crossings.begin(), crossings.end(),
+                                        [](float x, float y) { return y - x < kSameCrossing; }),
+                            crossings.end());
+            if (crossings.size() % 2 == 1) {
+                cuts.emplace(edgeKey(a, b), EdgeCut{crossings[crossings.size() / 2]});
+            }
+        }
+    }
+}
+
+int cutEdgesOf(const TriMesh& mesh, std::uint32_t t, const EdgeCuts& cuts)
+{
+    int count = 0;
+    for (int k = 0; k < 3; ++k) {
+        const auto it = cuts.find(edgeKey(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]));
+        count += it != cuts.end() && it->second.cut ? 1 : 0;
+    }
+    return count;
+}
+
+// A triangle is split in two along a cut through two of its edges. Where the
+// ribbon ends inside a triangle (one edge cut, or three where it folds
+// through), its cuts are taken back, and so on until every triangle has two
+// or none: a cut that does not go all the way round is no cut at all.
+void keepSplittableCuts(const TriMesh& mesh, EdgeCuts& cuts)
+{
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+            const int count = cutEdgesOf(mesh, t, cuts);
+            if (count == 0 || count == 2) {
+                continue;
+            }
+            for (int k = 0; k < 3; ++k) {
+                const auto it = cuts.find(edgeKey(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]));
+                if (it != cuts.end()) {
+                    it->second.cut = false;
+                }
+            }
+            changed = true;
+        }
+    }
+}
+
+// The two copies of every cut's new vertex, appended to the mesh.
+void addCutVertices(TriMesh& mesh, EdgeCuts& cuts)
+{
+    const bool withNormals = mesh.normals.size() == mesh.positions.size();
+    std::vector<std::pair<std::uint64_t, EdgeCut*>> ordered;
+    for (auto& [key, cut] : cuts) {
+        if (cut.cut) {
+            ordered.emplace_back(key, &cut);
+        }
+    }
+    std::sort(ordered.begin(), ordered.end()); // the same mesh numbers its new vertices the same way
+    for (auto& [key, cut] : ordered) {
+        const std::uint32_t low = std::uint32_t(key >> 32), high = std::uint32_t(key & 0xffffffffu);
+        const glm::vec3 point = glm::mix(mesh.positions[low], mesh.positions[high], cut->share);
+        cut->lowCopy = std::uint32_t(mesh.positions.size());
+        cut->highCopy = cut->lowCopy + 1;
+        mesh.positions.push_back(point);
+        mesh.positions.push_back(point);
+        if (withNormals) {
+            const glm::vec3 normal = unitOrUp(glm::mix(mesh.normals[low], mesh.normals[high], cut->share));
+            mesh.normals.push_back(normal);
+            mesh.normals.push_back(normal);
+        }
+    }
+}
+
+// The copy of edge (from, to)'s new vertex on from's side.
+std::uint32_t copyOnSideOf(const EdgeCuts& cuts, std::uint32_t from, std::uint32_t to)
+{
+    const EdgeCut& cut = cuts.at(edgeKey(from, to));
+    return from < to ? cut.lowCopy : cut.highCopy;
+}
+
+bool isCut(const EdgeCuts& cuts, std::uint32_t a, std::uint32_t b)
+{
+    const auto it = cuts.find(edgeKey(a, b));
+    return it != cuts.end() && it->second.cut;
+}
+
+// The triangles of the mesh with each cut one split in three, in place: the
+// corner the cut isolates as one, the rest as two, both turning as it did.
+std::vector<glm::uvec3> splitTriangles(const TriMesh& mesh, const EdgeCuts& cuts)
+{
+    std::vector<glm::uvec3> out;
+    out.reserve(mesh.triangles.size() + 2 * cuts.size());
+    for (const glm::uvec3& tri : mesh.triangles) {
+        int lone = -1;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t corner = tri[k];
+            if (isCut(cuts, corner, tri[(k + 1) % 3]) && isCut(cuts, corner, tri[(k + 2) % 3])) {
+                lone = k;
+            }
+        }
+        if (lone < 0) {
+            out.push_back(tri);
+            continue;
+        }
+        const std::uint32_t i0 = tri[lone], i1 = tri[(lone + 1) % 3], i2 = tri[(lone + 2) % 3];
+        out.emplace_back(i0, copyOnSideOf(cuts, i0, i1), copyOnSideOf(cuts, i0, i2));
+        const std::uint32_t near1 = copyOnSideOf(cuts, i1, i0), near2 = copyOnSideOf(cuts, i2, i0);
+        out.emplace_back(near1, i1, i2);
+        out.emplace_back(near1, i2, near2);
+    }
+    return out;
+}
+
+} // namespace
+
+Expected<TriMesh> cutAlongLines(const Surface& surface, std::span<const CutLine> lines)
+{
+    TriMesh mesh = surface.mesh();
+    const Surface* cutSoFar = &surface;
+    std::shared_ptr<const Surface> rebuilt;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        // Each line cuts the mesh as the lines before it left it: a later one
+        // may cross an earlier cut. The bone's depth is the same either way.
+        auto ribbon = ribbonOf(surface, lines[i], i);
+        if (!ribbon) {
+            return fail(ribbon.error());
+        }
+        if (i > 0) {
+            auto built = Surface::build(std::make_shared<const TriMesh>(mesh));
+            if (!built) {
+                return fail(built.error());
+            }
+            rebuilt = *built;
+            cutSoFar = rebuilt.get();
+        }
+        EdgeCuts cuts;
+        findEdgeCuts(mesh, trianglesNearRibbon(*cutSoFar, *ribbon), *ribbon, cuts);
+        keepSplittableCuts(mesh, cuts);
+        addCutVertices(mesh, cuts);
+        mesh.triangles = splitTriangles(mesh, cuts);
+    }
+    return mesh;
+}
+
+Expected<Bone> cutBone(const Bone& bone, std::span<const CutLine> lines)
+{
+    if (lines.empty()) {
+        return bone;
+    }
+    auto mesh = cutAlongLines(*bone.surface, lines);
+    if (!mesh) {
+        return fail(mesh.error());
+    }
+    const Stopwatch clock;
+    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(*mesh)));
+    if (!surface) {
+        return fail(surface.error());
+    }
+    Bone cut = bone;
+    cut.surface = *surface;
+    cut.bvhMs = clock.elapsedMs();
+    return cut;
+}
+
+} // namespace platefit

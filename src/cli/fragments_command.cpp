@@ -8,6 +8,8 @@
 #include "cli/commands.h"
 #include "cli/detail/input_surface.h"
 #include "cli/detail/json_output.h"
+#include "cli/detail/split_option.h"
+#include "planning/pipeline/exit_codes.h"
 #include "planning/fragments/fragments.h"
 
 namespace platefit {
@@ -15,7 +17,7 @@ namespace platefit {
 std::string_view fragmentsUsage()
 {
     static const std::string usage =
-        R"(usage: platefit fragments --mesh FILE [--json FRAGMENTS.json] [options]
+        R"(usage: platefit fragments --mesh FILE [--split X,Y,Z:X,Y,Z[:...]] [--json FRAGMENTS.json] [options]
 
 Lists the bone's fragments: its connected pieces, numbered from 1, the largest
 (most triangles) first, each with its triangles, surface area, volume (of a
@@ -23,11 +25,12 @@ closed piece) and bounding box in mm. A displaced fracture in a CT or an STL
 usually gives separate pieces; 'platefit reduce' moves them back. A CT volume's
 small pieces are dropped unless --all-pieces: the pieces kept are the fragments.
 
-)" + surfaceOptionsHelp() +
+)" + surfaceOptionsHelp() + splitOptionHelp() +
         R"(  --json FILE         {"fragments": [{index, triangles, area_mm2, volume_mm3,
                       centre, box {min, max}}]}; '-' for standard output
 
-exit codes: 0 ok, 2 usage, 3 unreadable surface or unwritable output
+exit codes: 0 ok, 2 usage, 3 unreadable surface or unwritable output,
+            4 the split failed (the message says why)
 )";
     return usage;
 }
@@ -40,7 +43,7 @@ constexpr std::string_view kName = "fragments";
 
 int runFragments(std::span<const std::string> words, CliStreams& io)
 {
-    const auto arguments = Arguments::parse(words, withSurfaceOptions({{"json", true}}));
+    const auto arguments = Arguments::parse(words, withSurfaceOptions({{"json", true}, kSplitOption}));
     if (!arguments) {
         return usageError(io, kName, arguments.error());
     }
@@ -48,12 +51,20 @@ int runFragments(std::span<const std::string> words, CliStreams& io)
     if (!source) {
         return usageError(io, kName, source.error());
     }
-    const auto loaded = loadBoneMesh(*source);
+    const auto splitLine = splitLineOption(*arguments);
+    if (!splitLine) {
+        return usageError(io, kName, splitLine.error());
+    }
+    const auto loaded = loadBone(*source);
     if (!loaded) {
         return commandError(io, kName, ExitBadInput, loaded.error());
     }
     printLoadWarnings(loaded->report, io.err);
-    const std::vector<Fragment> fragments = findFragments(loaded->mesh);
+    const auto split = *splitLine ? splitAlong(**splitLine, *loaded) : Expected<Bone>(*loaded);
+    if (!split) {
+        return commandError(io, kName, ExitPlacementFailed, split.error());
+    }
+    const std::vector<Fragment> fragments = findFragments(split->mesh());
     nlohmann::json list = nlohmann::json::array();
     std::ostringstream table;
     table << std::fixed << std::setprecision(1) << fragments.size()

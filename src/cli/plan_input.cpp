@@ -3,7 +3,7 @@
 
 #include "cli/detail/input_surface.h"
 #include "planning/fracture/fracture_plates.h"
-#include "planning/fragments/fragment_poses.h"
+#include "planning/fracture/planned_bone.h"
 #include "planning/pipeline/export_plates.h"
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/plan/plan_frame.h"
@@ -47,8 +47,8 @@ Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err
         return Error{scanned.error()};
     }
     printLoadWarnings(scanned->report, err);
-    // The plates sit on the bone with its fragments where the plan put them.
-    auto bone = reducedBone(*scanned, plan->fragments);
+    // The plates sit on the bone split and with its fragments where the plan put them.
+    auto bone = plannedBone(*scanned, *plan, catalog->path().maxSpan);
     if (!bone) {
         return fail("plan '" + planPath + "': " + bone.error());
     }

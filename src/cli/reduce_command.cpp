@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/detail/input_surface.h"
 #include "cli/detail/json_output.h"
+#include "cli/detail/split_option.h"
 #include "core/stopwatch.h"
 #include "planning/bone/outer_pick.h"
 #include "planning/fragments/fragment_poses.h"
@@ -25,13 +26,13 @@ std::string_view reduceUsage()
     static const std::string usage =
         R"(usage: platefit reduce --mesh FILE [--fragment K | --fragment-at X,Y,Z]
                        [--move RX,RY,RZ,TX,TY,TZ] [--align-mirror]
-                       [--mirror-plane auto|X,Y,Z:NX,NY,NZ|A:B:C]
+                       [--mirror-plane auto|X,Y,Z:NX,NY,NZ|A:B:C] [--split X,Y,Z:X,Y,Z[:...]]
                        [--out REDUCED.stl] [--json R.json] [--save-plan PLAN.json]
 
 Moves one fragment of the bone (see 'platefit fragments') back into place and
 writes the reduced bone: every fragment, the moved one in its new place.
 
-)" + surfaceOptionsHelp() +
+)" + surfaceOptionsHelp() + splitOptionHelp() +
         R"(  --fragment K        the fragment numbered K by 'platefit fragments' (1: the largest)
   --fragment-at X,Y,Z the fragment whose surface lies nearest the point (mm)
   --move RX,RY,RZ,TX,TY,TZ
@@ -53,8 +54,9 @@ writes the reduced bone: every fragment, the moved one in its new place.
                       without), motion_mm (of its centre), motion_deg}],
                       timings_ms {load, fragments, mirror_plane, align, write};
                       '-' for standard output
-  --save-plan PLAN    a plan of the bone with the fragment moved (no plates yet):
-                      the viewer opens it on the reduced bone
+  --save-plan PLAN    a plan of the bone with the fragment moved (no plates yet),
+                      and the --split line that splits it: the viewer opens it on
+                      the reduced bone
 
 At least one of --out, --json and --save-plan. Coordinates are LPS mm.
 
@@ -207,7 +209,8 @@ int runReduce(std::span<const std::string> words, CliStreams& io)
                                                                        {"out", true},
                                                                        {"ascii", false},
                                                                        {"json", true},
-                                                                       {"save-plan", true}}));
+                                                                       {"save-plan", true},
+                                                                       kSplitOption}));
     if (!arguments) {
         return usageError(io, kName, arguments.error());
     }
@@ -241,16 +244,25 @@ int runReduce(std::span<const std::string> words, CliStreams& io)
     if (!givenPlane) {
         return usageError(io, kName, givenPlane.error());
     }
+    const auto splitLine = splitLineOption(*arguments);
+    if (!splitLine) {
+        return usageError(io, kName, splitLine.error());
+    }
 
     Timings timings;
     // With the report on standard output, what is said goes to standard error.
     std::ostream& says = json && *json == "-" ? io.err : io.out;
     Stopwatch clock;
-    const auto bone = loadBone(*source);
-    if (!bone) {
-        return commandError(io, kName, ExitBadInput, bone.error());
+    const auto scanned = loadBone(*source);
+    if (!scanned) {
+        return commandError(io, kName, ExitBadInput, scanned.error());
     }
-    printLoadWarnings(bone->report, io.err);
+    printLoadWarnings(scanned->report, io.err);
+    const auto split = *splitLine ? splitAlong(**splitLine, *scanned) : Expected<Bone>(*scanned);
+    if (!split) {
+        return commandError(io, kName, ExitPlacementFailed, split.error());
+    }
+    const Bone* bone = &*split;
     timings.load = clock.elapsedMs();
     clock.restart();
     const std::vector<Fragment> fragments = findFragments(bone->mesh());
@@ -331,6 +343,9 @@ int runReduce(std::span<const std::string> words, CliStreams& io)
     if (planPath) {
         Plan plan;
         recordBone(plan, *bone);
+        if (*splitLine) {
+            plan.fractures.push_back(**splitLine);
+        }
         plan.fragments = poses;
         if (Status saved = savePlan(plan, *planPath); !saved) {
             return commandError(io, kName, ExitBadInput, saved.error());

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <tuple>
 
 #include "cli_runner.h"
 #include "planning/bone/surface.h"
@@ -200,6 +201,69 @@ TEST_CASE("reduce refuses bad options and plans with bad fragments, naming the p
     CHECK(refused.code == 3);
     CHECK(test::contains(refused.err, "fragments[0]: fragment 2 of the bone has"));
     CHECK(test::contains(refused.err, "the plan's 7"));
+}
+
+
+TEST_CASE("--split cuts the bone along a line first: its sides are fragments, moved and exported as planned")
+{
+    const auto folder = test::cliFolder("reduce_split");
+    const auto mesh = test::writeMeshFile(test::splittableBar(), folder / "bar.stl");
+    const std::string across = "0.3,-4,6:0.3,4,6"; // over the bar's top at x = 0.3, on past its sides
+    const auto listed = test::runPlatefit({"fragments", "--mesh", mesh, "--split", across, "--json", "-"});
+    REQUIRE_MESSAGE(listed.code == 0, listed.err);
+    const auto pieces = nlohmann::json::parse(listed.out)["fragments"];
+    REQUIRE(pieces.size() == 2);
+    // One each side of the cut, whose plane both meet.
+    const std::size_t right = test::vec3Of(pieces[0]["box"]["min"]).x > 0.0f ? 0 : 1;
+    CHECK(test::vec3Of(pieces[right]["box"]["min"]).x == doctest::Approx(0.3f).epsilon(1e-4));
+    CHECK(test::vec3Of(pieces[1 - right]["box"]["max"]).x == doctest::Approx(0.3f).epsilon(1e-4));
+
+    const auto plan = folder / "plan.json";
+    const auto moved = test::runPlatefit({"reduce", "--mesh", mesh, "--split", across, "--fragment",
+                                          std::to_string(right + 1), "--move", "0,0,0,5,0,0", "--save-plan",
+                                          plan.string()});
+    REQUIRE_MESSAGE(moved.code == 0, moved.err);
+    nlohmann::json document = readJson(plan);
+    REQUIRE(document["fractures"].size() == 1);
+    CHECK(document["fractures"][0]["splits_bone"] == true);
+    document["plates"] = nlohmann::json::array({{{"plate", "M-4138"},
+                                                 {"center", {-10.0, 0.0, 6.0}},
+                                                 {"direction", {1.0, 0.0, 0.0}},
+                                                 {"kept", true}}});
+    std::ofstream(plan) << document.dump(2);
+    const auto out = folder / "bone_out.stl";
+    const auto exported = test::runPlatefit({"export", "--plan", plan.string(), "--bone", out.string()});
+    REQUIRE_MESSAGE(exported.code == 0, exported.err);
+    const auto written = loadMesh(out);
+    REQUIRE(written);
+    const std::vector<Fragment> parts = findFragments(written->mesh);
+    REQUIRE(parts.size() == 2);
+    // The right side, from x = 0.3 to 20, moved 5 mm along x; the left one where it was.
+    const std::size_t shifted = parts[0].box.min.x > 0.0f ? 0 : 1;
+    CHECK(parts[shifted].box.min.x == doctest::Approx(5.3f).epsilon(1e-4));
+    CHECK(parts[shifted].box.max.x == doctest::Approx(25.0f).epsilon(1e-4));
+    CHECK(parts[1 - shifted].box.min.x == doctest::Approx(-20.0f));
+    CHECK(parts[1 - shifted].box.max.x == doctest::Approx(0.3f).epsilon(1e-4));
+}
+
+TEST_CASE("--split refuses a line it cannot use, naming why")
+{
+    const auto folder = test::cliFolder("reduce_split_bad");
+    const auto mesh = test::writeMeshFile(test::splittableBar(), folder / "bar.stl");
+    const std::vector<std::tuple<std::string, int, std::string>> cases{
+        {"0.3,-1,6:0.3,1,6", 4, "the line cuts nothing"},
+        {"0.3,-4,6", 2, "--split: a line of 2 to 1000 points"},
+        {"0.3,-4:0.3,4,6", 2, "--split point 1"},
+        {"0.3,-4,6:1e9,4,6", 2, "--split point 2"},
+        {"300,-4,6:300,4,6", 4, "no surface within"},
+    };
+    for (const auto& [line, code, message] : cases) {
+        const auto run = test::runPlatefit({"fragments", "--mesh", mesh, "--split", line});
+        CAPTURE(line);
+        CAPTURE(run.err);
+        CHECK(run.code == code);
+        CHECK(test::contains(run.err, message));
+    }
 }
 
 } // namespace platefit

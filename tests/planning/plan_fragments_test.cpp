@@ -3,8 +3,11 @@
 // with a message naming it; a plan without them reads with none.
 #include <doctest/doctest.h>
 
+#include <fstream>
 #include <string>
 #include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "planning/plan/plan.h"
 #include "support/test_files.h"
@@ -91,4 +94,25 @@ TEST_CASE("bad fragments in a plan are refused with the field named")
     const auto notAList = loadText(planWithFragments("{}"));
     REQUIRE_FALSE(notAList.ok());
     CHECK(has(notAList.error(), "fragments"));
+}
+
+TEST_CASE("a fracture line that splits the bone says so in the plan, and only then")
+{
+    Plan plan;
+    plan.meshPath = "bone.stl";
+    plan.fractures = {{{{0.0f, -4.0f, 6.0f}, {0.0f, 4.0f, 6.0f}}, true}, {{{5.0f, 0.0f, 6.0f}}, false}};
+    const auto path = test::scratchDir("plan_fragments/splits") / "plan.json";
+    REQUIRE(savePlan(plan, path));
+    std::ifstream file(path);
+    const nlohmann::json written = nlohmann::json::parse(file);
+    CHECK(written["fractures"][0]["splits_bone"] == true);
+    CHECK_FALSE(written["fractures"][1].contains("splits_bone"));
+    const auto loaded = loadPlan(path);
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+    CHECK(loaded->fractures == plan.fractures);
+
+    const auto notFlag = loadText(
+        R"({"version": 3, "mesh": {"path": "bone.stl"}, "plates": [], "fractures": [{"points": [[0, 0, 0]], "splits_bone": "yes"}]})");
+    REQUIRE_FALSE(notFlag);
+    CHECK(has(notFlag.error(), "fractures[0].splits_bone"));
 }

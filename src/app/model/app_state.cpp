@@ -51,6 +51,7 @@ Status AppState::openBone(const std::filesystem::path& path, std::optional<float
 
 void AppState::openBone(Bone bone)
 {
+    m_scanned = bone;
     m_bone = std::move(bone);
     m_fragments.clear();
     m_kept.clear();
@@ -65,13 +66,11 @@ void AppState::openBone(Bone bone)
 void AppState::replaceBone(Bone bone)
 {
     bone.hash = m_bone.hash; // the same input, hashed when it was first read
-    // The fragments move with the new surface while its pieces are the same;
-    // another threshold that makes other pieces leaves them where they were scanned.
-    auto reduced = reducedBone(bone, m_fragments);
-    if (!reduced) {
-        m_fragments.clear();
-    }
-    m_bone = reduced ? std::move(*reduced) : std::move(bone);
+    m_scanned = std::move(bone);
+    // The bone is split and its fragments move with the new surface while its
+    // pieces are the same; another threshold that makes other pieces leaves
+    // them where they were scanned, and one the lines cannot be traced on leaves it whole.
+    settlePlannedBone();
     planChanged(); // the plan records the threshold, with or without plates
     const float gapReach = 0.5f * m_catalog->path().maxSpan;
     // A point in a gap stays in it, at the new surface's level around it.
@@ -245,11 +244,12 @@ void AppState::makeCurrent(std::size_t index)
 
 PlanSnapshot AppState::snapshot() const
 {
-    return {m_bone, m_fragments, m_current, m_kept, m_selected, m_fractures, m_drawnLine};
+    return {m_scanned, m_bone, m_fragments, m_current, m_kept, m_selected, m_fractures, m_drawnLine};
 }
 
 void AppState::restore(PlanSnapshot snapshot)
 {
+    m_scanned = std::move(snapshot.scanned);
     m_bone = std::move(snapshot.bone);
     m_fragments = std::move(snapshot.fragments);
     m_current = std::move(snapshot.current);

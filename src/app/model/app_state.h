@@ -57,6 +57,7 @@ struct PlateSlot {
 // The plan's fracture lines are here too, and the one being drawn, so their
 // edits are undone like any other (EditKind::FractureLine).
 struct PlanSnapshot {
+    Bone scanned; // as read, and as split and reduced
     Bone bone;
     std::vector<FragmentPose> fragments;
     PlateSlot current;
@@ -192,8 +193,16 @@ public:
     // or nothing when no line is drawn.
     enum class StoppedLine { None, Ended, Removed };
     StoppedLine stopDrawingLine();
-    // A plate across the line deleted crosses none; those across later lines keep theirs.
+    // A plate across the line deleted crosses none; those across later lines
+    // keep theirs. Deleting a line that splits the bone joins its pieces again,
+    // and leaves every fragment where it was scanned when the pieces change.
     void removeFracture(std::size_t index);
+    // The bone split along line `index`, or no longer (planned_bone.h: on the
+    // bone as scanned). Fails, changing nothing, while a fragment is moved
+    // (splitting numbers the pieces anew), for a line of one point, a line that
+    // cuts nothing, or when the cut fails; every placed plate is laid on the
+    // split bone again.
+    Status setSplitsBone(std::size_t index, bool splits);
     // The nearest line that passes within kFractureReachMm of point; empty when none does.
     std::optional<std::size_t> fractureNear(const glm::vec3& point) const;
     // The current plate onto the line at its point nearest `near`, aimed across
@@ -258,9 +267,18 @@ private:
     Expected<FractureLine> traceLine(const std::vector<glm::vec3>& points) const;
 
     std::shared_ptr<const Catalog> m_catalog;
-    // The bone as the plates sit on it: with the plan's fragments moved into
-    // place (reducedBone), as m_fragments has them; saving keeps them.
+    // The bone as read, and as the plates sit on it: split along the lines that
+    // split it and with the plan's fragments moved into place (plannedBone), as
+    // m_fractures and m_fragments have them; saving keeps them.
+    Bone m_scanned;
     Bone m_bone;
+    // m_bone made again from the scan, as the lines and poses are now.
+    Status rebuildPlannedBone();
+    // As rebuildPlannedBone, and when the poses no longer fit the pieces they
+    // are dropped, and when the lines cannot be traced they split it no more.
+    void settlePlannedBone();
+    // Every placed plate, where it was put, laid on the bone as it is now.
+    void relayPlates();
     std::vector<FragmentPose> m_fragments;
     // The bone's pieces and its mirror plane, worked out once per bone: the
     // same source (a threshold of its own) and hash, with as many triangles.

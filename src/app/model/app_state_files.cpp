@@ -6,6 +6,7 @@
 #include "app/model/app_state.h"
 
 #include "planning/fracture/fracture_plates.h"
+#include "planning/fracture/planned_bone.h"
 #include "planning/pipeline/export_plates.h"
 #include "planning/plan/plan_frame.h"
 
@@ -63,9 +64,8 @@ Status AppState::openPlan(const std::filesystem::path& path,
     if (bonePath.empty()) {
         return fail("plan '" + path.string() + "' names no bone surface");
     }
-    // The bone as scanned can be kept only when no fragment of it was moved.
-    bool sameBone = hasBone() && source == m_bone.source && m_fragments.empty();
-    Bone bone = m_bone;
+    const bool sameBone = hasBone() && source == m_scanned.source;
+    Bone bone = m_scanned;
     if (!sameBone) {
         auto loaded = loadBone(source);
         if (!loaded) {
@@ -80,11 +80,12 @@ Status AppState::openPlan(const std::filesystem::path& path,
             *warning = changed && moved ? *changed + "; " + *moved : changed.value_or(moved.value_or(""));
         }
     }
-    auto reduced = reducedBone(bone, plan->fragments);
-    if (!reduced) {
-        return fail("plan '" + path.string() + "': " + reduced.error());
+    auto planned = plannedBone(bone, *plan, m_catalog->path().maxSpan);
+    if (!planned) {
+        return fail("plan '" + path.string() + "': " + planned.error());
     }
-    m_bone = std::move(*reduced);
+    m_scanned = std::move(bone);
+    m_bone = std::move(*planned);
     m_fragments = plan->fragments;
     return applyPlan(*plan);
 }

@@ -8,6 +8,7 @@
 
 #include "core/limits.h"
 #include "planning/fracture/fracture_plates.h"
+#include "planning/fracture/planned_bone.h"
 
 namespace platefit {
 
@@ -107,12 +108,72 @@ AppState::StoppedLine AppState::stopDrawingLine()
     return StoppedLine::Removed;
 }
 
+Status AppState::rebuildPlannedBone()
+{
+    Plan planned;
+    planned.fractures = m_fractures;
+    planned.fragments = m_fragments;
+    auto bone = plannedBone(m_scanned, planned, m_catalog->path().maxSpan);
+    if (!bone) {
+        return fail(bone.error());
+    }
+    m_bone = std::move(*bone);
+    return Done{};
+}
+
+void AppState::settlePlannedBone()
+{
+    if (rebuildPlannedBone()) {
+        return;
+    }
+    m_fragments.clear();
+    if (rebuildPlannedBone()) {
+        return;
+    }
+    for (PlannedFracture& line : m_fractures) {
+        line.splitsBone = false;
+    }
+    m_bone = m_scanned;
+}
+
+Status AppState::setSplitsBone(std::size_t index, bool splits)
+{
+    if (index >= m_fractures.size()) {
+        return fail("the plan has no fracture " + std::to_string(index + 1));
+    }
+    if (m_fractures[index].splitsBone == splits) {
+        return Done{};
+    }
+    if (!m_fragments.empty()) {
+        return fail("reset the moved fragments first: splitting the bone numbers its pieces anew");
+    }
+    const Bone before = m_bone;
+    m_fractures[index].splitsBone = splits;
+    Status rebuilt = rebuildPlannedBone();
+    if (rebuilt && splits && !cutsAnything(before, m_bone)) {
+        rebuilt = fail(kSplitCutsNothing);
+    }
+    if (!rebuilt) {
+        m_fractures[index].splitsBone = !splits;
+        m_bone = before;
+        return rebuilt;
+    }
+    relayPlates();
+    planChanged();
+    return Done{};
+}
+
 void AppState::removeFracture(std::size_t index)
 {
     if (index >= m_fractures.size()) {
         return;
     }
+    const bool splitsBone = m_fractures[index].splitsBone;
     m_fractures.erase(m_fractures.begin() + static_cast<std::ptrdiff_t>(index));
+    if (splitsBone) {
+        settlePlannedBone(); // the pieces it parted are joined again
+        relayPlates();
+    }
     if (m_drawnLine && *m_drawnLine == index) {
         m_drawnLine.reset();
     } else if (m_drawnLine && *m_drawnLine > index) {

@@ -44,15 +44,19 @@ Status AppState::moveFragment(std::size_t index, const RigidMotion& motion)
     }
     std::erase_if(m_fragments, [](const FragmentPose& p) { return p.motion.isIdentity(); });
     m_bone.surface = *surface;
-    // The plates stay where they were put and are laid on the bone as it is now.
+    relayPlates();
+    planChanged();
+    return Done{};
+}
+
+void AppState::relayPlates()
+{
     if (m_current.placed) {
         edited(m_current);
     }
     for (PlateSlot& slot : m_kept) {
         edited(slot);
     }
-    planChanged();
-    return Done{};
 }
 
 Status AppState::resetFragment(std::size_t index)

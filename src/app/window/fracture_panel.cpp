@@ -2,6 +2,8 @@
 // plan's lines over the 3D view.
 #include <algorithm>
 #include <cstdio>
+#include <new>
+#include <string>
 #include <vector>
 
 #include <imgui.h>
@@ -51,6 +53,7 @@ void FractureTool::drawPanel()
         ImGui::PopTextWrapPos();
     }
     std::optional<std::size_t> remove;
+    std::optional<std::size_t> split;
     const std::vector<FractureLine>& traced = state.tracedLines();
     for (std::size_t i = 0; i < lines.size(); ++i) {
         ImGui::PushID(static_cast<int>(i));
@@ -60,7 +63,7 @@ void FractureTool::drawPanel()
                       lines[i].points.size(), double(length));
         const bool selected = m_selected == i;
         const bool drawing = state.drawnLine() == i;
-        const float button = 60.0f;
+        const float button = 105.0f;
         if (drawing) { // in the lighter red it is drawn in
             ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(drawnLineRed));
         }
@@ -75,10 +78,24 @@ void FractureTool::drawPanel()
             }
         }
         ImGui::SameLine();
+        if (ImGui::SmallButton(lines[i].splitsBone ? "Join" : "Split")) {
+            split = i;
+        }
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip(lines[i].splitsBone
+                                  ? "The bone is split along this line: join it again"
+                                  : "Split the bone along this line, through the bone along its normals,\n"
+                                    "for a crack the scan did not separate: each side becomes a fragment\n"
+                                    "of its own (FRAGMENTS). Draw the line across the bone to its edges.");
+        }
+        ImGui::SameLine();
         if (ImGui::SmallButton("Delete")) {
             remove = i;
         }
         ImGui::PopID();
+    }
+    if (split) {
+        toggleSplit(*split);
     }
     if (remove) {
         m_bench.recordEdit(EditKind::FractureLine, [&] { state.removeFracture(*remove); });
@@ -111,6 +128,29 @@ void FractureTool::drawPanel()
     if (ImGui::RadioButton("last point", !m_parallelTowardFirst)) {
         m_parallelTowardFirst = false;
     }
+}
+
+void FractureTool::toggleSplit(std::size_t line)
+{
+    AppState& state = m_bench.state;
+    const bool splits = !state.fractures()[line].splitsBone;
+    const auto shown = state.bone().surface;
+    Status done = Done{};
+    try {
+        m_bench.recordEdit(EditKind::FractureLine, [&] { done = state.setSplitsBone(line, splits); });
+    } catch (const std::bad_alloc&) {
+        done = fail("not enough memory to split the bone");
+    }
+    if (!done) {
+        m_bench.report(lineLabel(line) + ": " + done.error(), true);
+        return;
+    }
+    if (state.bone().surface != shown) {
+        m_bench.showBoneMesh(state.bone().surface->sharedMesh());
+    }
+    const std::size_t pieces = state.fragments().size();
+    m_bench.report(lineLabel(line) + (splits ? " splits the bone: " : " no longer splits the bone: ") +
+                   std::to_string(pieces) + (pieces == 1 ? " fragment" : " fragments"));
 }
 
 void FractureTool::drawLines()

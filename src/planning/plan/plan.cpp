@@ -172,7 +172,7 @@ Expected<PlannedFracture> readFracture(const JsonFieldReader& reader, const json
                                        const std::string& where)
 {
     if (!value.is_object()) {
-        return reader.problem(where, "must be an object {points}");
+        return reader.problem(where, "must be an object {points, splits_bone}");
     }
     const auto points = reader.container(value, where + ".", "points", true);
     if (!points) {
@@ -183,7 +183,11 @@ Expected<PlannedFracture> readFracture(const JsonFieldReader& reader, const json
                                                      " points, more than a line may have (" +
                                                      std::to_string(limits::kMaxFracturePoints) + ")");
     }
-    PlannedFracture fracture;
+    const auto splits = reader.get<bool>(value, where + ".", "splits_bone", false);
+    if (!splits) {
+        return Error{splits.error()};
+    }
+    PlannedFracture fracture{{}, *splits};
     for (std::size_t i = 0; i < (*points)->size(); ++i) {
         const std::string at = where + ".points[" + std::to_string(i) + "]";
         auto point = reader.inRange(reader.read<glm::vec3>((**points)[i], at), at, limits::kCoordinateMm);
@@ -347,7 +351,11 @@ json planJson(const Plan& plan, const std::filesystem::path& path)
         for (const glm::vec3& point : fracture.points) {
             points.push_back(vec3Json(point));
         }
-        fractures.push_back({{"points", points}});
+        json line = {{"points", points}};
+        if (fracture.splitsBone) {
+            line["splits_bone"] = true;
+        }
+        fractures.push_back(std::move(line));
     }
     json document = {{"format", kFormatName},
                      {"version", Plan::formatVersion},

@@ -45,6 +45,9 @@ struct PlannedPlate {
 // A fracture line as drawn: its points on the bone, in order (fracture.h traces it).
 struct PlannedFracture {
     std::vector<glm::vec3> points;
+    // The bone is split along it (bone_cut.h), on the bone as scanned, before
+    // any fragment is moved: saved as "splits_bone" when true.
+    bool splitsBone = false;
 
     bool operator==(const PlannedFracture&) const = default;
 };
@@ -54,7 +57,8 @@ struct Plan {
     // 3: a plate is named by "plate" (its catalog id; "article" before, still
     // read) and may carry "offset_mm" (its compression bend) and "arm_markers"
     // (a shaped plate's dragged arm ends, read with none before); the plan may
-    // carry "fragments" (the bone's pieces moved into place, read with none before).
+    // carry "fragments" (the bone's pieces moved into place, read with none before),
+    // and a fracture line "splits_bone" (false before).
     static constexpr int formatVersion = 3;
     std::filesystem::path meshPath;
     std::string meshHash; // hashBoneSource of the surface's input; empty when unknown

@@ -45,6 +45,8 @@ private:
     void removePoint(); // Backspace
     void stopDrawing(); // the tool turned off
     void addParallelPlate();
+    // The bone split along the line, or joined again (one undo step).
+    void toggleSplit(std::size_t line);
 
     Workbench& m_bench;
     RecoveryTool& m_recovery;

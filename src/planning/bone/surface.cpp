@@ -1,53 +1,21 @@
-// Surface: the Embree 3 BVH over the bone mesh. Embree's errors are collected by
-// the device's error callback and become the Expected error of build(); queries
-// after the build only read the committed scene, so they may run concurrently.
+// Surface: the Embree 3 BVH over the bone mesh, built whole here (a mesh in
+// pieces: surface_pieces.cpp), and the queries of either. Embree's errors are
+// collected by the device's error callback and become the Expected error of
+// build(); queries after the build only read the committed scene, so they may
+// run concurrently.
 #include "planning/bone/surface.h"
-
-#include <embree3/rtcore.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <mutex>
 #include <string>
 #include <vector>
 
-#include "core/page_prefault.h"
+#include "planning/bone/detail/surface_scenes.h"
 
 namespace platefit {
 
 namespace {
-
-static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "Embree reads positions as packed float3");
-static_assert(sizeof(glm::uvec3) == 3 * sizeof(unsigned), "Embree reads triangles as packed uint3");
-
-// Build quality by size. CPU time of the build (robust scene) and of a pick,
-// on the skull and its subdivisions, this 2-core machine:
-//   100k triangles: HIGH 32 ms, LOW 30 ms; picks 0.36 vs 0.46 us
-//   400k triangles: HIGH 130 ms, LOW 45 ms
-//   1.6M triangles: HIGH 510 ms, LOW 190 ms; picks 1.0 vs 1.25 us
-// (MEDIUM builds no faster than HIGH.) Small meshes get HIGH's faster queries
-// for free; on large ones LOW saves a third of a second of loading, and a
-// baseline (about a hundred queries) stays far below a millisecond.
-constexpr std::size_t kHighQualityMaxTriangles = 250'000;
-
-RTCBuildQuality buildQualityFor(std::size_t triangles)
-{
-    return triangles <= kHighQualityMaxTriangles ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_LOW;
-}
-
-const char* errorName(RTCError code)
-{
-    switch (code) {
-    case RTC_ERROR_NONE: return "no error";
-    case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
-    case RTC_ERROR_CANCELLED: return "cancelled";
-    default: return "unknown error";
-    }
-}
 
 // The closest point of triangle (a, b, c) to p, as the point and its
 // barycentric (u, v): point = a + u (b - a) + v (c - a), Embree's convention.
@@ -102,7 +70,19 @@ TrianglePoint closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const gl
     return {a + u * ab + v * ac, u, v};
 }
 
+// The mesh's triangle a point query has reached (through its piece's instance, if any).
+std::uint32_t reachedTriangle(const Surface::Impl& impl, const RTCPointQueryFunctionArguments& args)
+{
+    const RTCPointQueryContext& context = *args.context;
+    return impl.triangleOf(context.instStackSize > 0 ? context.instID[0] : RTC_INVALID_GEOMETRY_ID,
+                           args.primID);
+}
+
+// Queries through instances still see the query point and radius in world
+// space (Embree moves its own copy into each piece), so distances are
+// measured on the mesh as placed.
 struct ClosestQuery {
+    const Surface::Impl* impl;
     const TriMesh* mesh;
     glm::vec3 point;
     bool found = false;
@@ -114,7 +94,8 @@ struct ClosestQuery {
 bool onPointQuery(RTCPointQueryFunctionArguments* args)
 {
     auto& query = *static_cast<ClosestQuery*>(args->userPtr);
-    const glm::uvec3& t = query.mesh->triangles[args->primID];
+    const std::uint32_t triangle = reachedTriangle(*query.impl, *args);
+    const glm::uvec3& t = query.mesh->triangles[triangle];
     const auto& pos = query.mesh->positions;
     const TrianglePoint candidate = closestOnTriangle(query.point, pos[t.x], pos[t.y], pos[t.z]);
     const float distance = glm::length(candidate.point - query.point);
@@ -122,7 +103,7 @@ bool onPointQuery(RTCPointQueryFunctionArguments* args)
         return false;
     }
     query.found = true;
-    query.triangle = args->primID;
+    query.triangle = triangle;
     query.best = candidate;
     query.distance = distance;
     args->query->radius = distance;
@@ -131,6 +112,7 @@ bool onPointQuery(RTCPointQueryFunctionArguments* args)
 
 // Collects the triangles within the query's radius; the radius stays, so every one is visited.
 struct NearQuery {
+    const Surface::Impl* impl;
     const TriMesh* mesh;
     glm::vec3 point;
     std::vector<std::uint32_t>* triangles;
@@ -139,11 +121,12 @@ struct NearQuery {
 bool onNearQuery(RTCPointQueryFunctionArguments* args)
 {
     auto& query = *static_cast<NearQuery*>(args->userPtr);
-    const glm::uvec3& t = query.mesh->triangles[args->primID];
+    const std::uint32_t triangle = reachedTriangle(*query.impl, *args);
+    const glm::uvec3& t = query.mesh->triangles[triangle];
     const auto& pos = query.mesh->positions;
     const TrianglePoint candidate = closestOnTriangle(query.point, pos[t.x], pos[t.y], pos[t.z]);
     if (glm::length(candidate.point - query.point) <= args->query->radius) {
-        query.triangles->push_back(args->primID);
+        query.triangles->push_back(triangle);
     }
     return false;
 }
@@ -163,107 +146,26 @@ void queryAround(RTCScene scene, const glm::vec3& p, float radius, RTCPointQuery
     rtcPointQuery(scene, &query, &context, visit, user);
 }
 
-Error buildError(const std::string& what) { return fail("cannot build the surface: " + what); }
-
 } // namespace
-
-struct Surface::Impl {
-    // Embree reports through a callback; the first message is what build() returns.
-    struct ErrorSink {
-        std::mutex mutex;
-        std::string message;
-    };
-
-    static void onError(void* user, RTCError code, const char* message)
-    {
-        auto& sink = *static_cast<ErrorSink*>(user);
-        const std::lock_guard lock(sink.mutex);
-        if (sink.message.empty()) {
-            sink.message = std::string("Embree ") + errorName(code) + ": " + (message ? message : "");
-        }
-    }
-
-    std::string firstError()
-    {
-        const std::lock_guard lock(errors.mutex);
-        return errors.message;
-    }
-
-    ~Impl()
-    {
-        if (scene) {
-            rtcReleaseScene(scene);
-        }
-        if (device) {
-            rtcReleaseDevice(device);
-        }
-    }
-
-    ErrorSink errors;
-    RTCDevice device = nullptr;
-    RTCScene scene = nullptr;
-    // A copy of the positions with one spare vertex: Embree loads 16 bytes at
-    // the last vertex, past the end of a packed float3 array.
-    std::vector<glm::vec3> paddedPositions;
-};
 
 Expected<std::shared_ptr<const Surface>> Surface::build(std::shared_ptr<const TriMesh> mesh)
 {
-    if (!mesh || mesh->empty()) {
-        return buildError("the mesh has no triangles");
+    auto checked = detail::checkedMesh(std::move(mesh));
+    if (!checked) {
+        return Error{checked.error()};
     }
-    const std::size_t vertexCount = mesh->positions.size();
-    for (const auto& t : mesh->triangles) {
-        if (t.x >= vertexCount || t.y >= vertexCount || t.z >= vertexCount) {
-            return buildError("a triangle refers to vertex " + std::to_string(std::max({t.x, t.y, t.z})) +
-                              " of " + std::to_string(vertexCount));
-        }
-    }
-    for (const auto& p : mesh->positions) {
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-            return buildError("a vertex has a NaN or infinite coordinate");
-        }
-    }
-    if (mesh->normals.size() != vertexCount) {
-        auto withNormals = std::make_shared<TriMesh>(*mesh);
-        computeVertexNormals(*withNormals);
-        mesh = std::move(withNormals);
-    }
-
     auto impl = std::make_unique<Impl>();
-    impl->device = rtcNewDevice(nullptr);
-    if (!impl->device) {
-        return buildError(std::string("no Embree device: ") + errorName(rtcGetDeviceError(nullptr)));
+    auto device = detail::newDevice(impl->errors);
+    if (!device) {
+        return Error{device.error()};
     }
-    rtcSetDeviceErrorFunction(impl->device, &Impl::onError, &impl->errors);
-
-    reservePrefaulted(impl->paddedPositions, vertexCount + 1);
-    impl->paddedPositions.assign(mesh->positions.begin(), mesh->positions.end());
-    impl->paddedPositions.push_back(glm::vec3(0.0f));
-
-    impl->scene = rtcNewScene(impl->device);
-    if (impl->scene) {
-        // Robust traversal: cascade rays along grid lines must not slip between triangles.
-        rtcSetSceneFlags(impl->scene, RTC_SCENE_FLAG_ROBUST);
-        const RTCBuildQuality quality = buildQualityFor(mesh->triangles.size());
-        rtcSetSceneBuildQuality(impl->scene, quality);
-        RTCGeometry geometry = rtcNewGeometry(impl->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        if (geometry) {
-            rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                       impl->paddedPositions.data(), 0, sizeof(glm::vec3), vertexCount);
-            rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                       mesh->triangles.data(), 0, sizeof(glm::uvec3), mesh->triangles.size());
-            rtcSetGeometryBuildQuality(geometry, quality);
-            rtcCommitGeometry(geometry);
-            rtcAttachGeometry(impl->scene, geometry);
-            rtcReleaseGeometry(geometry);
-        }
-        rtcCommitScene(impl->scene);
+    impl->device = *device;
+    impl->padded = detail::paddedPositions((*checked)->positions);
+    impl->scene = detail::triangleScene(impl->device, impl->padded, (*checked)->triangles);
+    if (const std::string error = impl->errors.first(); !error.empty()) {
+        return detail::buildError(error);
     }
-    if (const std::string error = impl->firstError(); !error.empty()) {
-        return buildError(error);
-    }
-    auto surface = std::shared_ptr<Surface>(new Surface(std::move(mesh), std::move(impl)));
+    auto surface = std::shared_ptr<Surface>(new Surface(std::move(*checked), std::move(impl)));
     surface->m_bounds = boundingBox(*surface->m_mesh);
     return std::shared_ptr<const Surface>(std::move(surface));
 }
@@ -295,7 +197,8 @@ std::optional<SurfaceHit> Surface::pick(const Ray& ray) const
     if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
         return std::nullopt;
     }
-    return hitOn(query.hit.primID, query.hit.u, query.hit.v, query.ray.tfar);
+    return hitOn(m_impl->triangleOf(query.hit.instID[0], query.hit.primID), query.hit.u, query.hit.v,
+                 query.ray.tfar);
 }
 
 void Surface::pickMany(std::span<const Ray> rays, std::span<std::optional<SurfaceHit>> hits) const
@@ -330,8 +233,9 @@ void Surface::pickMany(std::span<const Ray> rays, std::span<std::optional<Surfac
         for (std::size_t i = 0; i < count; ++i) {
             hits[first + i] = packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID
                                   ? std::nullopt
-                                  : std::optional(hitOn(packet.hit.primID[i], packet.hit.u[i],
-                                                        packet.hit.v[i], packet.ray.tfar[i]));
+                                  : std::optional(hitOn(m_impl->triangleOf(packet.hit.instID[0][i],
+                                                                           packet.hit.primID[i]),
+                                                        packet.hit.u[i], packet.hit.v[i], packet.ray.tfar[i]));
         }
     }
 }
@@ -350,7 +254,7 @@ SurfaceHit Surface::hitOn(std::uint32_t triangle, float u, float v, float distan
 
 std::optional<SurfaceHit> Surface::closestPoint(const glm::vec3& p, float maxDistance) const
 {
-    ClosestQuery closest{m_mesh.get(), p};
+    ClosestQuery closest{m_impl.get(), m_mesh.get(), p};
     queryAround(m_impl->scene, p, maxDistance, &onPointQuery, &closest);
     if (!closest.found) {
         return std::nullopt;
@@ -369,7 +273,7 @@ void Surface::trianglesNear(const glm::vec3& p, float radius, std::vector<std::u
         return;
     }
     const std::size_t first = triangles.size();
-    NearQuery near{m_mesh.get(), p, &triangles};
+    NearQuery near{m_impl.get(), m_mesh.get(), p, &triangles};
     queryAround(m_impl->scene, p, radius, &onNearQuery, &near);
     // A high-quality BVH splits large triangles between leaves: one may be met twice.
     std::sort(triangles.begin() + std::ptrdiff_t(first), triangles.end());

@@ -74,6 +74,33 @@ TEST_CASE("a fragment aligned to the mirror in the viewer: undo, redo, save and 
     CHECK(test::rmsFromHome(blob.home, reopened.bone().mesh(), blob.piece) > 4.0);
 }
 
+TEST_CASE("a fragment moved again in the viewer places the bone's pieces anew, building no BVH")
+{
+    const auto folder = test::scratchDir("app_fragments_again");
+    const test::DisplacedBlob blob = test::displacedBlob();
+    AppState state(test::builtinCatalog());
+    REQUIRE(state.openBone(writeBlob(folder, blob)));
+    CHECK(state.bone().surface->pieceCount() == 0); // as loaded: built whole
+    // Outward (the piece is on the blob's +x side), turned a little about its centre.
+    const RigidMotion step = motionFromAngles({0.0, 0.0, 3.0}, {1.5, 0.0, 0.0}, state.fragments()[1].centre);
+    REQUIRE(state.moveFragment(1, step));
+    const std::shared_ptr<const Surface> first = state.bone().surface;
+    CHECK(first->pieceCount() == 2);
+    REQUIRE(state.moveFragment(1, step));
+    CHECK(state.bone().surface->sharesPiecesWith(*first));
+    // The piece twice the step from where it was scanned, and the surface answers there.
+    const RigidMotion twice = then(step, step);
+    CHECK(test::rmsFromHome(blob.displaced, state.bone().mesh(), blob.piece, inverse(twice)) < 1e-4);
+    const glm::vec3 corner = blob.displaced.positions[blob.displaced.triangles[blob.piece.front()].x];
+    CHECK(state.bone().surface->closestPoint(twice.apply(corner))->distance < 1e-4f);
+    CHECK(state.bone().surface->closestPoint(corner)->distance > 0.5f);
+
+    REQUIRE(state.resetFragment(1));
+    CHECK(state.fragmentPoses().empty());
+    CHECK(state.bone().surface->sharesPiecesWith(*first));
+    CHECK(test::rmsFromHome(blob.displaced, state.bone().mesh(), blob.piece) == 0.0);
+}
+
 TEST_CASE("moving a fragment that is not there changes nothing")
 {
     const auto folder = test::scratchDir("app_fragments_bad");

@@ -100,8 +100,9 @@ public:
     const std::vector<Fragment>& fragments() const;
     // Those moved into place, with their motion from the scan.
     const std::vector<FragmentPose>& fragmentPoses() const { return m_fragments; }
-    // Moves fragment `index` (into fragments()) further by `motion`; its BVH is
-    // built again and every placed plate is laid on the moved bone again.
+    // Moves fragment `index` (into fragments()) further by `motion` (the first
+    // move builds a BVH per fragment, every later one only places them); every
+    // placed plate is laid on the moved bone again.
     Status moveFragment(std::size_t index, const RigidMotion& motion);
     // Fragment `index` back where it was scanned.
     Status resetFragment(std::size_t index);
@@ -256,6 +257,8 @@ private:
     void linesChanged(std::optional<std::size_t> line);
     // A line of these points traced on the bone (fails when one has no bone near it).
     Expected<FractureLine> traceLine(const std::vector<glm::vec3>& points) const;
+    // The bone's fragments at these poses (posedSurface), its plates laid on it again.
+    Status poseFragments(std::vector<FragmentPose> poses);
 
     std::shared_ptr<const Catalog> m_catalog;
     // The bone as the plates sit on it: with the plan's fragments moved into

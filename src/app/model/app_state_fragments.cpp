@@ -22,28 +22,39 @@ const std::vector<Fragment>& AppState::fragments() const
 
 Status AppState::moveFragment(std::size_t index, const RigidMotion& motion)
 {
-    const std::vector<Fragment>& pieces = fragments();
-    if (index >= pieces.size()) {
+    if (index >= fragments().size()) {
         return fail("the bone has no fragment " + std::to_string(index + 1));
     }
-    const FragmentPose step{std::uint32_t(index + 1), std::uint32_t(pieces[index].triangles.size()), motion};
-    auto moved = posedMesh(m_bone.mesh(), pieces, std::span(&step, 1));
-    if (!moved) {
-        return fail(moved.error());
-    }
-    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(*moved)));
-    if (!surface) {
-        return fail(surface.error());
-    }
-    const auto pose = std::find_if(m_fragments.begin(), m_fragments.end(),
-                                   [&](const FragmentPose& p) { return p.number == step.number; });
-    if (pose == m_fragments.end()) {
-        m_fragments.push_back(step);
+    std::vector<FragmentPose> poses = m_fragments;
+    const auto pose = std::find_if(poses.begin(), poses.end(),
+                                   [&](const FragmentPose& p) { return p.number == index + 1; });
+    if (pose == poses.end()) {
+        poses.push_back({std::uint32_t(index + 1), std::uint32_t(fragments()[index].triangles.size()), motion});
     } else {
         pose->motion = then(pose->motion, motion);
     }
-    std::erase_if(m_fragments, [](const FragmentPose& p) { return p.motion.isIdentity(); });
+    std::erase_if(poses, [](const FragmentPose& p) { return p.motion.isIdentity(); });
+    return poseFragments(std::move(poses));
+}
+
+Status AppState::resetFragment(std::size_t index)
+{
+    std::vector<FragmentPose> poses = m_fragments;
+    if (std::erase_if(poses, [&](const FragmentPose& p) { return p.number == index + 1; }) == 0) {
+        return Done{}; // where it was scanned already
+    }
+    return poseFragments(std::move(poses));
+}
+
+Status AppState::poseFragments(std::vector<FragmentPose> poses)
+{
+    // The first pose builds the fragments' BVHs; every later one only places them.
+    auto surface = posedSurface(*m_bone.surface, fragments(), poses);
+    if (!surface) {
+        return fail(surface.error());
+    }
     m_bone.surface = *surface;
+    m_fragments = std::move(poses);
     // The plates stay where they were put and are laid on the bone as it is now.
     if (m_current.placed) {
         edited(m_current);
@@ -52,21 +63,6 @@ Status AppState::moveFragment(std::size_t index, const RigidMotion& motion)
         edited(slot);
     }
     planChanged();
-    return Done{};
-}
-
-Status AppState::resetFragment(std::size_t index)
-{
-    const auto pose = std::find_if(m_fragments.begin(), m_fragments.end(),
-                                   [&](const FragmentPose& p) { return p.number == index + 1; });
-    if (pose == m_fragments.end()) {
-        return Done{}; // where it was scanned already
-    }
-    if (Status moved = moveFragment(index, inverse(pose->motion)); !moved) {
-        return moved;
-    }
-    // Rounding leaves the motion a hair from none: it is none.
-    std::erase_if(m_fragments, [&](const FragmentPose& p) { return p.number == index + 1; });
     return Done{};
 }
 

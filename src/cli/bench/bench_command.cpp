@@ -12,6 +12,7 @@
 #include "cli/bench/detail/bench_fragments.h"
 #include "cli/bench/detail/bench_loading.h"
 #include "cli/bench/detail/bench_points.h"
+#include "cli/bench/detail/bench_queries.h"
 #include "cli/bench/detail/bench_support.h"
 #include "cli/bench/detail/brute_force_baseline.h"
 #include "cli/cli.h"
@@ -34,6 +35,7 @@ std::string_view benchUsage()
 Times each step of the planning job on the bone surface in FILE and prints the
 median of each, in ms:
   load (read, clean, weld, normals), weld alone, subdivide, BVH build,
+  1024 picks (one by one, and in packets of 16) and closest points,
   baseline walk and cascade (longest plate), the original tool's brute-force
   cascade (every ray against every triangle near the centre, Möller–Trumbore,
   no BVH), implant build for each plate (the chain of rings and bent bars
@@ -212,6 +214,7 @@ int runBench(std::span<const std::string> words, CliStreams& io)
                             "no point of '" + source->path.string() + "' has room for " +
                                 longestPlate(*catalog).id);
     }
+    benchQueries(**surface, "", *runs, timings);
     const PlateBenchFacts facts = benchPlates(**surface, *catalog, placements, *runs, timings);
     // A whole export of 1000 plates takes a second: a few runs are enough.
     if (Status exported = benchExport(*loadSource, **surface, *catalog, longestPlate(*catalog), placements,

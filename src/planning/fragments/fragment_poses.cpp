@@ -56,17 +56,36 @@ Expected<TriMesh> posedMesh(const TriMesh& mesh, const std::vector<Fragment>& fr
     return posed;
 }
 
+Expected<std::shared_ptr<const Surface>> posedSurface(const Surface& surface,
+                                                      const std::vector<Fragment>& fragments,
+                                                      std::span<const FragmentPose> poses)
+{
+    if (Status checked = checkPoses(fragments, poses); !checked) {
+        return fail(checked.error());
+    }
+    std::vector<glm::dmat4> placements(fragments.size(), glm::dmat4(1.0));
+    for (const FragmentPose& pose : poses) {
+        placements[pose.number - 1] = matrixOf(pose.motion);
+    }
+    if (surface.pieceCount() > 0) {
+        return surface.placed(placements);
+    }
+    std::vector<std::vector<std::uint32_t>> pieces;
+    pieces.reserve(fragments.size());
+    for (const Fragment& fragment : fragments) {
+        pieces.push_back(fragment.triangles);
+    }
+    return Surface::buildInPieces(surface.sharedMesh(), std::move(pieces), placements);
+}
+
 Expected<Bone> reducedBone(const Bone& bone, std::span<const FragmentPose> poses)
 {
     if (poses.empty()) {
         return bone;
     }
-    auto mesh = posedMesh(bone.mesh(), findFragments(bone.mesh()), poses);
-    if (!mesh) {
-        return fail(mesh.error());
-    }
+    const std::vector<Fragment> fragments = findFragments(bone.mesh());
     const Stopwatch clock;
-    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(*mesh)));
+    auto surface = posedSurface(*bone.surface, fragments, poses);
     if (!surface) {
         return fail(surface.error());
     }

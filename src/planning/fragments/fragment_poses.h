@@ -34,8 +34,17 @@ Status checkPoses(const std::vector<Fragment>& fragments, std::span<const Fragme
 Expected<TriMesh> posedMesh(const TriMesh& mesh, const std::vector<Fragment>& fragments,
                             std::span<const FragmentPose> poses);
 
+// The bone's surface with its fragments posed, built in pieces (a BVH per
+// fragment under one scene of instances, Surface::buildInPieces) so that
+// posing them again builds no BVH. `surface` is the bone as scanned (built
+// whole: its pieces are built), or a surface this made for these fragments
+// (its built pieces are placed anew, in microseconds; the mesh is copied).
+Expected<std::shared_ptr<const Surface>> posedSurface(const Surface& surface,
+                                                      const std::vector<Fragment>& fragments,
+                                                      std::span<const FragmentPose> poses);
+
 // The bone with its fragments posed: the same source and hash (the plan's bone
-// is still the scan), its mesh moved and its BVH built again. No poses: the bone itself.
+// is still the scan), its surface posedSurface's. No poses: the bone itself.
 Expected<Bone> reducedBone(const Bone& bone, std::span<const FragmentPose> poses);
 
 } // namespace platefit

@@ -46,6 +46,13 @@ double rotationDegrees(const RigidMotion& motion)
     return std::acos(cosine) * 180.0 / std::numbers::pi;
 }
 
+glm::dmat4 matrixOf(const RigidMotion& motion)
+{
+    glm::dmat4 matrix(motion.rotation);
+    matrix[3] = glm::dvec4(motion.translation, 1.0);
+    return matrix;
+}
+
 Matrix4Rows rowsOf(const RigidMotion& motion)
 {
     Matrix4Rows rows{};

@@ -40,6 +40,8 @@ RigidMotion motionFromAngles(const glm::dvec3& degrees, const glm::dvec3& transl
 double rotationDegrees(const RigidMotion& motion);
 
 Matrix4Rows rowsOf(const RigidMotion& motion);
+// The motion as glm's 4x4 matrix (columns), as a Surface places its pieces.
+glm::dmat4 matrixOf(const RigidMotion& motion);
 // The motion a 4x4 row-major matrix holds, or why it holds none: a rotation
 // part that is not orthonormal with determinant +1 (within 1e-4), a last row
 // that is not 0 0 0 1, or a translation beyond limits::kCoordinateMm.

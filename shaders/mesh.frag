@@ -20,6 +20,7 @@ uniform float uGapRedAt;
 uniform vec3 uGapTouch;
 uniform vec3 uGapFar;
 uniform vec3 uGapNotMeasured;
+uniform float uOpacity; // 1: opaque; less for the mirrored bone drawn as a ghost
 
 out vec4 fragColor;
 
@@ -40,5 +41,5 @@ void main()
     float diffuse = uAmbient + (1.0 - uAmbient) * facing;
     vec3 highlight = mix(vec3(1.0), base, uMetallic) * uSpecular * pow(facing, uShininess);
     vec3 rim = uRim * pow(1.0 - facing, 2.0);
-    fragColor = vec4(base * diffuse + highlight + uEmissive + rim, 1.0);
+    fragColor = vec4(base * diffuse + highlight + uEmissive + rim, uOpacity);
 }

@@ -1,33 +1,19 @@
 // Draws the scene: bone and plates with headlight shading (a plate in gold or
-// by its gap), the guides, markers and the centre as sprites lifted over the
-// bone, then the orientation inset.
+// by its gap; the selected fragment drawn again over the bone, tinted), the
+// guides, the translucent mirror and the handle's rings, markers and the centre
+// as sprites lifted over the bone, then the orientation inset.
 #include "render/scene_renderer.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "render/detail/orientation_inset.h"
+#include "render/detail/scene_materials.h"
 #include "render/detail/scene_programs.h"
 
 namespace platefit {
 
 namespace {
-
-struct Material {
-    glm::vec3 color{1.0f};
-    float ambient = 0.3f;
-    float specular = 0.0f;
-    float shininess = 16.0f;
-    float metallic = 0.0f;
-    glm::vec3 emissive{0.0f};
-    glm::vec3 rim{0.0f};
-};
-
-Material boneMaterial(const SceneStyle& style)
-{
-    // Matte: a faint white sheen only where the bone faces the eye.
-    return {style.bone, 0.28f, 0.07f, 24.0f, 0.0f, {}, {}};
-}
 
 Material plateMaterial(const SceneStyle& style, PlateLook look)
 {
@@ -38,29 +24,6 @@ Material plateMaterial(const SceneStyle& style, PlateLook look)
         return {style.plateKept, 0.35f, 0.30f, 40.0f, 0.8f, style.plateSelectedGlow, {0.9f, 0.8f, 0.4f}};
     }
     return {};
-}
-
-// Back faces of a closed outward shell are never seen from outside; an open
-// mesh shows its inside, lit as its outside (two-sided lighting).
-void drawMesh(const GpuMesh& mesh)
-{
-    if (mesh.closedOutward()) {
-        glEnable(GL_CULL_FACE);
-    } else {
-        glDisable(GL_CULL_FACE);
-    }
-    mesh.draw();
-}
-
-void applyMaterial(const ShaderProgram& program, const Material& material)
-{
-    program.set("uColor", material.color);
-    program.set("uAmbient", material.ambient);
-    program.set("uSpecular", material.specular);
-    program.set("uShininess", material.shininess);
-    program.set("uMetallic", material.metallic);
-    program.set("uEmissive", material.emissive);
-    program.set("uRim", material.rim);
 }
 
 void applyGapColours(const ShaderProgram& program, const SceneStyle& style, const PlateDrawItem& plate)
@@ -159,9 +122,22 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera, gl
     mesh.set("uView", view);
     mesh.set("uProjection", projection);
     mesh.set("uGapMode", 0);
+    mesh.set("uOpacity", 1.0f);
     if (content.bone != nullptr) {
         applyMaterial(mesh, boneMaterial(m_style));
         drawMesh(*content.bone);
+    }
+    if (content.selectedFragment != nullptr) {
+        // The same triangles as the bone's, pulled a hair toward the eye so they win its depth.
+        Material tinted = boneMaterial(m_style);
+        tinted.color = m_style.fragmentSelected;
+        applyMaterial(mesh, tinted);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(-1.0f, -2.0f);
+        glDepthFunc(GL_LEQUAL);
+        drawMesh(*content.selectedFragment);
+        glDepthFunc(GL_LESS);
+        glDisable(GL_POLYGON_OFFSET_FILL);
     }
     for (const PlateDrawItem& plate : content.plates) {
         if (plate.mesh != nullptr) {
@@ -173,6 +149,8 @@ void SceneRenderer::render(const SceneContent& content, const Camera& camera, gl
     glDisable(GL_CULL_FACE);
 
     drawGuides(content, camera, view, projection, viewSize);
+    drawTranslucent(content, camera, view, projection, viewSize);
+    drawRings(content, camera, view, projection, viewSize);
     drawMarkers(content, camera, view, projection, viewSize);
     if (content.showInset) {
         drawInset(camera, glm::ivec4(viewport.x, bottom, viewport.z, viewport.w));

@@ -1,10 +1,12 @@
-// Draws the viewer's scene into the current framebuffer: the bone, plates
-// (plain, or coloured by their gap to the bone), the spans they lie over, the
-// axes of their screws, baseline markers, the plate centre and the orientation
-// inset. OpenGL 3.3 core; no window, no UI. Create, render and destroy with the
-// context current.
+// Draws the viewer's scene into the current framebuffer: the bone (its
+// selected fragment tinted), plates (plain, or coloured by their gap to the
+// bone), the spans they lie over, the axes of their screws, the mirrored bone
+// and the mirror plane (translucent), the fragment handle's rings, baseline
+// markers, the plate centre and the orientation inset. OpenGL 3.3 core; no
+// window, no UI. Create, render and destroy with the context current.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -13,6 +15,7 @@
 
 #include "core/expected.h"
 #include "render/camera.h"
+#include "render/fragment_display.h"
 #include "render/gpu_mesh.h"
 #include "render/plate_display.h"
 
@@ -46,6 +49,12 @@ struct SceneContent {
     int hoveredMarker = -1;          // index into markers, -1: none
     std::optional<glm::vec3> centre; // the current plate's centre
     bool showInset = true;
+    // The bone's fragments (scene_fragments.cpp).
+    const GpuMesh* selectedFragment = nullptr; // its triangles as in the bone: drawn over it, tinted
+    const GpuMesh* ghost = nullptr;            // the bone's mirror image, translucent
+    std::optional<std::array<glm::vec3, 4>> mirrorPlane; // a translucent square (mirrorPlaneQuad)
+    std::vector<HandleRing> rings; // the selected fragment's handle, about x, y, z; seen through the bone
+    int hoveredRing = -1;          // index into rings, -1: none
 };
 
 // Colours are RGB in [0, 1] as written to the framebuffer (no sRGB conversion);
@@ -72,6 +81,16 @@ struct SceneStyle {
     float hoveredMarkerDiameter = 15.0f;
     float centreDiameter = 13.0f;
     int insetSize = 110; // side of the square inset in the lower-right corner
+
+    glm::vec3 fragmentSelected{0.66f, 0.80f, 0.95f}; // the bone's colour tinted toward blue
+    glm::vec3 ghost{0.55f, 0.85f, 0.80f};
+    float ghostOpacity = 0.30f;
+    glm::vec3 mirrorPlane{0.30f, 0.65f, 1.0f};
+    float mirrorPlaneOpacity = 0.28f;
+    std::array<glm::vec3, 3> ringColours{glm::vec3{0.95f, 0.25f, 0.25f}, glm::vec3{0.30f, 0.90f, 0.30f},
+                                         glm::vec3{0.35f, 0.50f, 1.0f}}; // about x, y, z
+    float ringWidth = 2.5f;
+    float hoveredRingWidth = 5.0f;
 };
 
 class SceneRenderer {
@@ -102,6 +121,12 @@ private:
     void drawGuides(const SceneContent& content, const Camera& camera, const glm::mat4& view,
                     const glm::mat4& projection, glm::ivec2 viewSize);
     void drawInset(const Camera& camera, glm::ivec4 glViewportRect);
+    // The mirrored bone and the mirror plane, blended over what is drawn; then
+    // the handle's rings over everything (scene_fragments.cpp).
+    void drawTranslucent(const SceneContent& content, const Camera& camera, const glm::mat4& view,
+                         const glm::mat4& projection, glm::ivec2 viewSize);
+    void drawRings(const SceneContent& content, const Camera& camera, const glm::mat4& view,
+                   const glm::mat4& projection, glm::ivec2 viewSize);
 
     SceneStyle m_style;
     std::unique_ptr<Programs> m_programs;

@@ -109,6 +109,11 @@ public:
     // (alignToMirror) across the bone's mid-sagittal plane (found once per
     // bone). Fails, changing nothing, when the alignment does.
     Expected<MirrorAlignment> alignFragmentToMirror(std::size_t index);
+    // (These two: app_state_mirror.cpp.) The bone's mid-sagittal plane when
+    // it is known (found for this bone already); none before.
+    std::optional<MirrorPlane> knownMirrorPlane() const;
+    // The plane, found now (findMirrorPlane) when it is not known yet, then kept for the bone.
+    Expected<MirrorPlane> mirrorPlane();
 
     // --- plates
     const PlateSlot& current() const { return m_current; }

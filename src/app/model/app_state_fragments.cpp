@@ -76,14 +76,11 @@ Expected<MirrorAlignment> AppState::alignFragmentToMirror(std::size_t index)
     if (index >= pieces.size()) {
         return fail("the bone has no fragment " + std::to_string(index + 1));
     }
-    if (!m_fragmentCache.plane) {
-        auto found = findMirrorPlane(*m_bone.surface);
-        if (!found) {
-            return fail(found.error());
-        }
-        m_fragmentCache.plane = found->plane;
+    const auto plane = mirrorPlane();
+    if (!plane) {
+        return fail(plane.error());
     }
-    auto aligned = alignToMirror(m_bone.mesh(), pieces, index, *m_fragmentCache.plane);
+    auto aligned = alignToMirror(m_bone.mesh(), pieces, index, *plane);
     if (!aligned) {
         return aligned;
     }

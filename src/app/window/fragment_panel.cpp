@@ -41,14 +41,11 @@ template <class Move> void FragmentPanel::moveBone(const Move& move)
 void FragmentPanel::draw()
 {
     AppState& state = m_bench.state;
-    if (!state.hasBone() || state.fragments().size() < 2) {
-        m_selected.reset();
+    if (!m_tool.available()) {
         return;
     }
     const std::vector<Fragment>& pieces = state.fragments();
-    if (m_selected && *m_selected >= pieces.size()) {
-        m_selected.reset();
-    }
+    const std::optional<std::size_t> selected = m_tool.selected();
     section("FRAGMENTS");
     const std::size_t shownRows = std::min<std::size_t>(pieces.size(), 8);
     ImGui::BeginChild("fragments",
@@ -64,16 +61,20 @@ void FragmentPanel::draw()
         } else {
             std::snprintf(label, sizeof label, "%zu   %zu triangles", i + 1, pieces[i].triangles.size());
         }
-        if (ImGui::Selectable(label, m_selected == i)) {
-            m_selected = m_selected == i ? std::nullopt : std::optional<std::size_t>(i);
+        if (ImGui::Selectable(label, selected == i)) {
+            m_tool.select(selected == i ? std::nullopt : std::optional<std::size_t>(i));
+        }
+        if (selected == i && m_tool.dragging()) {
+            ImGui::SetScrollHereY(); // the fragment clicked in the view, in sight in the list
         }
     }
     ImGui::EndChild();
-    if (!m_selected) {
-        ImGui::TextDisabled("Select a fragment to move it");
+    m_tool.drawToggles();
+    if (!selected) {
+        ImGui::TextDisabled("Select a fragment (in the list, or click it with Move on the bone)");
         return;
     }
-    const std::size_t index = *m_selected;
+    const std::size_t index = *selected;
     ImGui::InputFloat3("Turn (deg)", &m_turnDeg.x, "%.1f");
     ImGui::InputFloat3("Shift (mm)", &m_shiftMm.x, "%.2f");
     for (int k = 0; k < 3; ++k) {

@@ -16,7 +16,7 @@ constexpr std::array bindings{
                "opens a CT volume at the threshold chosen; ends the fracture line being drawn"},
     KeyBinding{GLFW_KEY_KP_ENTER, 0, 0, KeyCommand::Confirm, "", "as Enter"},
     KeyBinding{GLFW_KEY_ESCAPE, 0, 0, KeyCommand::Cancel, "Esc",
-               "cancels a CT volume's threshold window: the work stays as it was"},
+               "cancels a CT volume's threshold window: the work stays as it was; leaves Move fragments"},
     KeyBinding{GLFW_KEY_BACKSPACE, 0, ctrl, KeyCommand::RemovePoint, "Backspace",
                "removes the last point of the fracture line being drawn"},
     KeyBinding{GLFW_KEY_F, 0, ctrl, KeyCommand::FramePlate, "F", "the current plate fills the view"},

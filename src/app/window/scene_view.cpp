@@ -109,11 +109,26 @@ bool SceneView::render(Workbench& bench, const SceneLook& look, glm::ivec2 frame
             content.hoveredMarker = look.hoveredMarker;
             content.centre = current.geometry.placement.centre;
         }
+        if (Status s = m_fragmentLayers.sync(state, look.selectedFragment, look.ghostPlane, look.holdGhost);
+            !s) {
+            bench.report(s.error(), true);
+        }
+        content.selectedFragment = m_fragmentLayers.selected();
+        content.ghost = m_fragmentLayers.ghost();
+        content.rings = look.rings;
+        content.hoveredRing = look.hoveredRing;
+        if (look.mirrorPlane && bench.boneView.bounds()) {
+            content.mirrorPlane = mirrorPlaneQuad(*look.mirrorPlane, *bench.boneView.bounds());
+        }
     }
     const bool legend = gap && !content.plates.empty();
     key.markers = content.markers;
     key.hovered = content.hoveredMarker;
     key.centre = content.centre;
+    key.fragmentLayers = m_fragmentLayers.version();
+    key.rings = content.rings;
+    key.hoveredRing = content.hoveredRing;
+    key.mirrorPlane = content.mirrorPlane;
     // While the scene changes from frame to frame (orbit, pan, zoom, spin, a
     // dragged marker) a large bone is drawn as its proxy, and without
     // multisampling (which costs llvmpipe about twice the time); the first still

@@ -23,7 +23,7 @@ ViewerApp::ViewerApp(GLFWwindow* window, std::shared_ptr<const Catalog> catalog,
     : m_window(window), m_bench(std::move(catalog)), m_worker(buildPlateJob), m_scene(std::move(renderer)),
       m_recovery(m_bench, stateFolder(std::getenv("XDG_STATE_HOME"), std::getenv("HOME"))),
       m_navigation(m_bench), m_placement(m_bench, m_recovery), m_fracture(m_bench, m_recovery),
-      m_fragments(m_bench), m_fit(m_bench),
+      m_fragmentTool(m_bench), m_fragments(m_bench, m_fragmentTool), m_fit(m_bench),
       m_files(m_bench, m_recovery, [this](const OpenRequest& request, bool askFirst) {
           if (Status s = openAny(request.path, request.iso, askFirst); !s) {
               m_bench.report(s.error(), true);
@@ -230,6 +230,14 @@ void ViewerApp::renderScene(bool finalFrame)
     PlacementTool::Markers markers = m_placement.markers();
     look.markers = std::move(markers.points);
     look.hoveredMarker = markers.hovered;
+    if (const FragmentTool::Shape* fragment = m_fragmentTool.shape()) {
+        look.selectedFragment = fragment->mesh;
+    }
+    look.rings = m_fragmentTool.rings();
+    look.hoveredRing = m_fragmentTool.hoveredRing();
+    look.mirrorPlane = m_fragmentTool.shownPlane();
+    look.ghostPlane = m_fragmentTool.ghostPlane();
+    look.holdGhost = m_fragmentTool.dragging();
     glm::ivec2 framebuffer;
     glfwGetFramebufferSize(m_window, &framebuffer.x, &framebuffer.y);
     if (m_scene.render(m_bench, look, framebuffer, finalFrame)) {

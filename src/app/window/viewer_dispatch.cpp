@@ -1,8 +1,9 @@
 // The window's events to the tools, in a fixed order: the first that takes
 // one ends its way. The keys' commands come from the key table; the mouse over
-// the 3D view goes to the fracture tool, then placement, then navigation
-// (pick mode decides between the first two and the last), the wheel to
-// placement (to turn the plate) and else to navigation (to zoom).
+// the 3D view goes to the Move fragments tool (while on), the fracture tool,
+// then placement, then navigation (pick mode decides between the fracture
+// tool and placement, and the last), the wheel to placement (to turn the
+// plate) and else to navigation (to zoom).
 #include <utility>
 
 #include <imgui.h>
@@ -19,6 +20,9 @@ std::string ViewerApp::mouseHint() const
         return "Open a bone surface to begin";
     }
     const bool picking = pickMode();
+    if (std::optional<std::string> hint = m_fragmentTool.hint()) {
+        return *hint;
+    }
     if (std::optional<std::string> hint = m_fracture.hint(picking)) {
         return *hint;
     }
@@ -44,7 +48,13 @@ void ViewerApp::handleKeys()
                 m_fracture.command(command);
             }
             break;
-        case KeyCommand::Cancel: cancelVolumeChoice(); break;
+        case KeyCommand::Cancel:
+            if (m_threshold.choice()) {
+                cancelVolumeChoice();
+            } else {
+                m_fragmentTool.leave();
+            }
+            break;
         case KeyCommand::Undo: travel(true); break;
         case KeyCommand::Redo: travel(false); break;
         default:
@@ -66,16 +76,19 @@ void ViewerApp::handleViewInput()
     input.pickMode = pickMode();
     input.presses = presses.count;
     input.doubled = presses.doubled;
-    m_cursor.update(m_window, input.over && input.pickMode);
+    m_cursor.update(m_window, input.over && (input.pickMode || m_fragmentTool.on()));
     if (!m_bench.state.hasBone()) {
         return;
     }
     m_placement.hover(input, m_fracture.on());
-    if (input.over && !m_navigation.dragging() && !m_placement.dragging()) {
-        m_fracture.press(input) || m_placement.press(input) || m_navigation.press(input);
+    m_fragmentTool.hover(input);
+    if (input.over && !m_navigation.dragging() && !m_placement.dragging() && !m_fragmentTool.dragging()) {
+        m_fragmentTool.press(input) || m_fracture.press(input) || m_placement.press(input) ||
+            m_navigation.press(input);
     }
     m_navigation.drag(input);
     m_placement.drag(input);
+    m_fragmentTool.drag(input);
     if (input.over && io.MouseWheel != 0.0f && !m_placement.wheel(input, io.MouseWheel)) {
         m_navigation.wheel(input, io.MouseWheel);
     }

@@ -63,6 +63,8 @@ void ViewerApp::planOpened(const std::optional<std::filesystem::path>& planFile,
 {
     boneSurfaceChanged();
     m_scene.clearPlates();
+    m_fragmentTool.setOn(false); // another bone: its fragments are others
+    m_fragmentTool.select(std::nullopt);
     const std::filesystem::path plan = m_files.planOpened(planFile);
     if (frameView) {
         m_bench.applyView(StartView::Anterior);
@@ -96,6 +98,7 @@ void ViewerApp::travel(bool back)
     AppState& state = m_bench.state;
     history.end(state); // a drag still going on is a step to undo
     m_placement.stopDragging();
+    m_fragmentTool.stopDragging();
     const std::optional<EditKind> kind = back ? history.nextUndo() : history.nextRedo();
     if (!kind) {
         m_bench.report(back ? "nothing to undo" : "nothing to redo");

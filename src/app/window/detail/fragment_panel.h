@@ -1,20 +1,20 @@
 // The FRAGMENTS section of the Controls panel, shown when the bone is in more
-// than one piece: each fragment with how far it was moved, and for the one
-// selected, a move typed in (turn about its centre, then shift), Align to
-// mirror and Reset, each one undo step.
+// than one piece: each fragment with how far it was moved (the one selected in
+// the list is the Move fragments tool's, selected by a click in the view too),
+// the tool's toggles, and for the one selected, a move typed in (turn about
+// its centre, then shift), Align to mirror and Reset, each one undo step.
 #pragma once
-
-#include <optional>
 
 #include <glm/glm.hpp>
 
+#include "app/window/detail/fragment_tool.h"
 #include "app/window/detail/workbench.h"
 
 namespace platefit {
 
 class FragmentPanel {
 public:
-    explicit FragmentPanel(Workbench& bench) : m_bench(bench) {}
+    FragmentPanel(Workbench& bench, FragmentTool& tool) : m_bench(bench), m_tool(tool) {}
     void draw();
 
 private:
@@ -23,7 +23,7 @@ private:
     template <class Move> void moveBone(const Move& move);
 
     Workbench& m_bench;
-    std::optional<std::size_t> m_selected;
+    FragmentTool& m_tool;
     glm::vec3 m_turnDeg{0.0f};
     glm::vec3 m_shiftMm{0.0f};
 };

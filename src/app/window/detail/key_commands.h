@@ -11,7 +11,7 @@ namespace platefit {
 
 enum class KeyCommand {
     Confirm,     // a CT volume's threshold window opens; else the fracture line being drawn ends
-    Cancel,      // a CT volume's threshold window closes, the work left as it was
+    Cancel,      // a CT volume's threshold window closes, the work left as it was; else Move fragments ends
     RemovePoint, // the fracture line being drawn loses its last point
     FramePlate,  // the current plate fills the view
     CentreOnGap, // the current plate slides until the widest gap under it is at its middle

@@ -3,6 +3,7 @@
 // multisampled once still), and screenshots.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -11,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "app/window/detail/fragment_layers.h"
 #include "app/window/detail/workbench.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_target.h"
@@ -33,6 +35,15 @@ struct SceneLook {
     bool planShown = true;   // false while a new volume's preview is shown alone
     std::vector<glm::vec3> markers;
     int hoveredMarker = -1;
+    // The bone's fragments (the Move fragments tool's): the selected one,
+    // tinted; its handle's rings; the mirror plane; the plane the ghost is
+    // mirrored across; holdGhost while a fragment is dragged.
+    std::shared_ptr<const TriMesh> selectedFragment;
+    std::vector<HandleRing> rings;
+    int hoveredRing = -1;
+    std::optional<MirrorPlane> mirrorPlane;
+    std::optional<MirrorPlane> ghostPlane;
+    bool holdGhost = false;
 };
 
 class SceneView {
@@ -64,6 +75,10 @@ private:
         int hovered = -1;
         std::optional<glm::vec3> centre;
         bool byGap = false;
+        std::uint64_t fragmentLayers = 0; // which upload of the tint and the ghost
+        std::vector<HandleRing> rings;
+        int hoveredRing = -1;
+        std::optional<std::array<glm::vec3, 4>> mirrorPlane;
         bool operator==(const SceneKey&) const = default;
     };
     // The scene drawn into an offscreen target only when its key changed; false when
@@ -72,6 +87,7 @@ private:
 
     std::unique_ptr<SceneRenderer> m_renderer;
     std::map<int, PlateMesh> m_plateMeshes;
+    FragmentLayers m_fragmentLayers;
     std::optional<OffscreenTarget> m_viewTarget;   // multisampled: the still scene
     std::optional<OffscreenTarget> m_movingTarget; // single-sampled: while the scene changes
     bool m_viewTargetFailed = false;

@@ -6,6 +6,8 @@
 //   PLACEMENT and KEPT PLATES;
 // - FractureTool: fracture lines and the plates across them;
 // - FitPanel: the FIT section and the gap legend;
+// - FragmentTool, FragmentPanel: the bone's fragments (Move fragments, the
+//   mirror plane and the ghost), the FRAGMENTS section;
 // - RecoveryTool: the autosave and the offer to restore it;
 // - FileActions: open, save, export, the browser and the unsaved-plan question;
 // - VolumeThreshold: a CT volume's threshold (viewer_volume.cpp is its glue).
@@ -27,6 +29,7 @@
 #include "app/window/detail/fit_panel.h"
 #include "app/window/detail/fracture_tool.h"
 #include "app/window/detail/fragment_panel.h"
+#include "app/window/detail/fragment_tool.h"
 #include "app/window/detail/navigation_tool.h"
 #include "app/window/detail/placement_tool.h"
 #include "app/window/detail/recovery_tool.h"
@@ -110,6 +113,7 @@ private:
     NavigationTool m_navigation;
     PlacementTool m_placement;
     FractureTool m_fracture;
+    FragmentTool m_fragmentTool;
     FragmentPanel m_fragments;
     FitPanel m_fit;
     FileActions m_files;

@@ -1,8 +1,9 @@
 // The bone's fragments in the scene: the mirrored bone (a ghost) and the mirror
 // plane blended over what is drawn, testing depth without writing it, so the
-// bone in front of them hides them and they tint the bone behind; the handle's
-// rings last, seen through the bone like the markers, the one under the mouse
-// wider. The selected fragment's tint is drawn with the bone (scene_renderer.cpp).
+// bone in front of them hides them and they tint the bone behind (the ghost
+// only where it stands out of the bone); the handle's rings last, seen through
+// the bone like the markers, the one under the mouse wider. The selected
+// fragment's tint is drawn with the bone (scene_renderer.cpp).
 #include "render/detail/line_builder.h"
 #include "render/detail/scene_materials.h"
 #include "render/detail/scene_programs.h"
@@ -41,7 +42,14 @@ void SceneRenderer::drawTranslucent(const SceneContent& content, const Camera& c
         applyMaterial(mesh, ghost);
         mesh.set("uGapMode", 0);
         mesh.set("uOpacity", m_style.ghostOpacity);
-        drawMesh(*content.ghost);
+        // Pushed a hair back: where the mirror image lies on the bone (the healthy
+        // side, mirrored onto its twin) the bone wins; it shows where it stands out.
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.0f, 4.0f);
+        // Its front faces only, closed or not: one veil, not the far side seen through the near.
+        glEnable(GL_CULL_FACE);
+        content.ghost->draw();
+        glDisable(GL_POLYGON_OFFSET_FILL);
         mesh.set("uOpacity", 1.0f);
         glDisable(GL_CULL_FACE);
         stopBlending();

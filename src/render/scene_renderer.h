@@ -51,7 +51,7 @@ struct SceneContent {
     bool showInset = true;
     // The bone's fragments (scene_fragments.cpp).
     const GpuMesh* selectedFragment = nullptr; // its triangles as in the bone: drawn over it, tinted
-    const GpuMesh* ghost = nullptr;            // the bone's mirror image, translucent
+    const GpuMesh* ghost = nullptr; // the bone's mirror image (outward), translucent, its front faces only
     std::optional<std::array<glm::vec3, 4>> mirrorPlane; // a translucent square (mirrorPlaneQuad)
     std::vector<HandleRing> rings; // the selected fragment's handle, about x, y, z; seen through the bone
     int hoveredRing = -1;          // index into rings, -1: none

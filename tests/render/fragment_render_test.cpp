@@ -224,3 +224,65 @@ TEST_CASE("the selected fragment is drawn over the bone in its tint, the rest of
                                                          " fragment pixels not tinted");
     checks.check(changedOnRest == 0, std::to_string(changedOnRest) + " pixels of the rest changed");
 }
+
+TEST_CASE(
+    "the mirrored bone is a translucent ghost where it stands out of the bone, none where it lies on it")
+{
+    test::SceneHarness harness(imageSize);
+    const Camera camera = sagittalCamera();
+    const TriMesh ellipsoid = test::ellipsoidMesh(radii);
+    GpuMesh bone;
+    REQUIRE(bone.upload(ellipsoid, facesOf(ellipsoid)));
+    SceneContent content;
+    content.bone = &bone;
+    content.showInset = false;
+    const test::Image plain = harness.render(content, camera);
+    const SceneStyle style = harness.renderer().style();
+
+    SUBCASE("on the bone (a symmetric bone's mirror image): the bone as it was")
+    {
+        content.ghost = &bone;
+        const test::Image drawn = harness.render(content, camera);
+        test::ImageChecks checks(drawn, "ghost_on_bone");
+        int changed = 0;
+        for (int y = 0; y < imageSize.y; ++y) {
+            for (int x = 0; x < imageSize.x; ++x) {
+                changed += test::near(drawn.atPixel(x, y), plain.atPixel(x, y), tolerance) ? 0 : 1;
+            }
+        }
+        checks.check(changed == 0, std::to_string(changed) + " pixels changed");
+    }
+    SUBCASE("shifted 30 mm along y: over the background, the ghost's colour at its opacity")
+    {
+        TriMesh shifted = ellipsoid;
+        for (glm::vec3& p : shifted.positions) {
+            p.y += 30.0f;
+        }
+        GpuMesh ghost;
+        REQUIRE(ghost.upload(shifted, facesOf(shifted)));
+        content.ghost = &ghost;
+        const test::Image drawn = harness.render(content, camera);
+        SceneStyle opaque = style;
+        opaque.ghostOpacity = 1.0f;
+        harness.renderer().setStyle(opaque);
+        const test::Image solid = harness.render(content, camera);
+        harness.renderer().setStyle(style);
+        test::ImageChecks checks(drawn, "ghost_shifted");
+        const float a = style.ghostOpacity;
+        int overBackground = 0, wrong = 0;
+        for (int y = 0; y < imageSize.y; ++y) {
+            for (int x = 0; x < imageSize.x; ++x) {
+                if (atOutline(plain, x, y, style.background) || atOutline(solid, x, y, style.background) ||
+                    !test::near(plain.atPixel(x, y), style.background, 0.02f) ||
+                    test::near(solid.atPixel(x, y), style.background, 0.02f)) {
+                    continue; // only where the ghost alone covers the background
+                }
+                ++overBackground;
+                const glm::vec3 expected = (1.0f - a) * style.background + a * solid.atPixel(x, y);
+                wrong += test::near(drawn.atPixel(x, y), expected, tolerance) ? 0 : 1;
+            }
+        }
+        CHECK(overBackground > 1000);
+        checks.check(wrong == 0, std::to_string(wrong) + " of its pixels over the background not blended");
+    }
+}

@@ -1,8 +1,6 @@
 // The selected fragment and the ghost on the GPU (see fragment_layers.h).
 #include "app/window/detail/fragment_layers.h"
 
-#include "render/display_mesh.h"
-
 namespace platefit {
 
 namespace {
@@ -47,8 +45,8 @@ Status FragmentLayers::sync(const AppState& state, const std::shared_ptr<const T
     ++m_version;
     m_ghostSurface = surface;
     m_ghostPlane = ghostPlane;
-    const TriMesh mirrored = mirroredMesh(surface->mesh(), *ghostPlane);
-    return m_ghost.upload(mirrored, facesOf(mirrored));
+    // Outward, as the bone is; the renderer draws a ghost's front faces only, closed or not.
+    return m_ghost.upload(mirroredMesh(surface->mesh(), *ghostPlane), Faces::ClosedOutward);
 }
 
 } // namespace platefit

@@ -28,6 +28,15 @@ void stopBlending()
     glDisable(GL_BLEND);
 }
 
+// The guide program in use with the scene's transforms; the buffer it draws from.
+StreamBuffer& useGuides(SceneRenderer::Programs& programs, const glm::mat4& view, const glm::mat4& projection)
+{
+    programs.guide.use();
+    programs.guide.set("uView", view);
+    programs.guide.set("uProjection", projection);
+    return programs.guides;
+}
+
 } // namespace
 
 void SceneRenderer::drawTranslucent(const SceneContent& content, const Camera& camera, const glm::mat4& view,
@@ -66,14 +75,8 @@ void SceneRenderer::drawTranslucent(const SceneContent& content, const Camera& c
         square.insert(square.end(), {p.x, p.y, p.z, colour.r, colour.g, colour.b, alpha});
     }
     LineBuilder outline(camera, viewSize);
-    for (std::size_t i = 0; i < corners.size(); ++i) {
-        outline.add(corners[i], corners[(i + 1) % corners.size()], colour, kPlaneOutlinePixels);
-    }
-    const ShaderProgram& guide = m_programs->guide;
-    guide.use();
-    guide.set("uView", view);
-    guide.set("uProjection", projection);
-    StreamBuffer& buffer = m_programs->guides;
+    outline.addLoop({corners.begin(), corners.end()}, colour, kPlaneOutlinePixels);
+    StreamBuffer& buffer = useGuides(*m_programs, view, projection);
     blendOver();
     buffer.upload(square);
     buffer.draw(GL_TRIANGLES, 0, buffer.vertexCount());
@@ -93,19 +96,12 @@ void SceneRenderer::drawRings(const SceneContent& content, const Camera& camera,
     }
     LineBuilder lines(camera, viewSize);
     for (std::size_t r = 0; r < content.rings.size(); ++r) {
-        const std::vector<glm::vec3> points = ringPoints(content.rings[r]);
         const glm::vec3 colour = m_style.ringColours[r % m_style.ringColours.size()];
         const float width =
             static_cast<int>(r) == content.hoveredRing ? m_style.hoveredRingWidth : m_style.ringWidth;
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            lines.add(points[i], points[(i + 1) % points.size()], colour, width);
-        }
+        lines.addLoop(ringPoints(content.rings[r]), colour, width);
     }
-    const ShaderProgram& guide = m_programs->guide;
-    guide.use();
-    guide.set("uView", view);
-    guide.set("uProjection", projection);
-    StreamBuffer& buffer = m_programs->guides;
+    StreamBuffer& buffer = useGuides(*m_programs, view, projection);
     glDisable(GL_DEPTH_TEST);
     buffer.upload(lines.vertices());
     buffer.draw(GL_TRIANGLES, 0, buffer.vertexCount());

@@ -5,7 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <filesystem>
+#include <optional>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -186,28 +186,15 @@ TEST_CASE("Esc leaves Move fragments, and a bone in one piece has no fragments t
     CHECK_FALSE(tool.selected());
 }
 
-} // namespace platefit
-
-namespace platefit {
-
 TEST_CASE("on the skull, a piece of the zygoma dragged follows the mouse (each step timed)")
 {
-    const auto path = test::sharedDataDir() / "skull_yahoo.stl";
-    if (!std::filesystem::exists(path)) {
-        MESSAGE("skipped: " << path.string() << " is absent");
+    const std::optional<test::CheekCut> skull = test::skullCheekCut();
+    if (!skull) {
+        MESSAGE("skipped: skull_yahoo.stl is absent");
         return;
     }
-    auto loaded = loadMesh(path);
-    REQUIRE_MESSAGE(loaded.ok(), loaded.error());
-    const auto whole = Surface::build(std::make_shared<const TriMesh>(loaded->mesh));
-    REQUIRE(whole);
-    // The right cheek (the patient's right is -x, the face toward -y), seen from the front and side.
-    const glm::vec3 eyeward = glm::normalize(glm::vec3(-1.0f, -1.0f, 0.0f));
-    const auto cheek = (*whole)->pick({{-200.0f, -200.0f, 0.0f}, -eyeward});
-    REQUIRE(cheek);
-    const auto folder = test::scratchDir("fragment_tool_skull");
-    const auto cutPath = folder / "skull_cut.stl";
-    REQUIRE(writeStl(cutPath, test::cutFree(loaded->mesh, cheek->point, 14.0f, 2.0f)));
+    const auto cutPath = test::scratchDir("fragment_tool_skull") / "skull_cut.stl";
+    REQUIRE(writeStl(cutPath, skull->cut));
 
     Workbench bench(test::builtinCatalog());
     REQUIRE(bench.state.openBone(cutPath));
@@ -215,15 +202,15 @@ TEST_CASE("on the skull, a piece of the zygoma dragged follows the mouse (each s
     bench.view.layout({1100, 800}, {1100, 800});
     Camera& camera = bench.view.camera();
     camera.frame(boundingBox(bench.state.bone().mesh()), bench.view.aspect());
-    camera.setOrientation(glm::quatLookAt(-eyeward, glm::vec3(0, 0, 1)));
-    camera.setPivot(cheek->point);
+    camera.setOrientation(glm::quatLookAt(-skull->eyeward, glm::vec3(0, 0, 1)));
+    camera.setPivot(skull->cheek);
     camera.setDistance(300.0f);
     FragmentTool tool(bench);
     tool.setOn(true);
     const auto pixelOf = [&](const glm::dvec3& p) {
         return glm::vec2(camera.project(glm::vec3(p), bench.view.size()));
     };
-    const glm::vec2 from = pixelOf(glm::dvec3(cheek->point));
+    const glm::vec2 from = pixelOf(glm::dvec3(skull->cheek));
     REQUIRE(tool.pressAt(from));
     REQUIRE(tool.selected());
     REQUIRE(*tool.selected() > 0); // not the skull's body

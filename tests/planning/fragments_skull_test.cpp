@@ -3,38 +3,28 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <filesystem>
+#include <optional>
 
-#include "mesh/mesh_io.h"
 #include "planning/fragments/fragment_poses.h"
 #include "planning/fragments/mirror_alignment.h"
 #include "planning/fragments/mirror_plane.h"
 #include "support/fragment_shapes.h"
-#include "support/test_files.h"
 
 namespace platefit {
 
 TEST_CASE("a piece of the skull's zygoma cut free and displaced comes back within 2 mm rms")
 {
-    const auto path = test::sharedDataDir() / "skull_yahoo.stl";
-    if (!std::filesystem::exists(path)) {
-        MESSAGE("skipped: " << path.string() << " is absent");
+    const std::optional<test::CheekCut> skull = test::skullCheekCut();
+    if (!skull) {
+        MESSAGE("skipped: skull_yahoo.stl is absent");
         return;
     }
-    auto loaded = loadMesh(path);
-    REQUIRE_MESSAGE(loaded.ok(), loaded.error());
-    const auto whole = Surface::build(std::make_shared<const TriMesh>(loaded->mesh));
-    REQUIRE(whole);
-    // The right cheek (the patient's right is -x, the face toward -y), seen from the front and side.
-    const auto cheek =
-        (*whole)->pick({{-200.0f, -200.0f, 0.0f}, glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f))});
-    REQUIRE(cheek);
-    const TriMesh cut = test::cutFree(loaded->mesh, cheek->point, 14.0f, 2.0f);
+    const TriMesh& cut = skull->cut;
     const auto cutSurface = Surface::build(std::make_shared<const TriMesh>(cut));
     REQUIRE(cutSurface);
     const std::vector<Fragment> fragments = findFragments(cut);
     REQUIRE(fragments.size() >= 2);
-    const auto onPiece = (*cutSurface)->closestPoint(cheek->point, 1.0f);
+    const auto onPiece = (*cutSurface)->closestPoint(skull->cheek, 1.0f);
     REQUIRE(onPiece);
     const int selected = fragmentOfTriangle(fragments, onPiece->triangle);
     REQUIRE(selected > 0);

@@ -7,8 +7,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "mesh/mesh_io.h"
+#include "planning/bone/surface.h"
 #include "planning/fragments/fragment_poses.h"
 #include "support/synthetic_surfaces.h"
+#include "support/test_files.h"
 
 namespace platefit::test {
 
@@ -54,13 +57,36 @@ DisplacedBlob displacedBlob()
     blob.home = cutFree(symmetricBlobMesh(blobPlacement()), blob.site, 16.0f, 2.0f);
     const std::vector<Fragment> fragments = findFragments(blob.home);
     if (fragments.size() != 2) {
-        throw std::runtime_error("test set-up: the blob's cut made " + std::to_string(fragments.size()) + " pieces");
+        throw std::runtime_error("test set-up: the blob's cut made " + std::to_string(fragments.size()) +
+                                 " pieces");
     }
     blob.piece = fragments[1].triangles;
     const FragmentPose pose{2, std::uint32_t(blob.piece.size()),
                             motionFromAngles({4.8, 0.0, 6.4}, {0.0, 4.0, 0.0}, fragments[1].centre)};
     blob.displaced = *posedMesh(blob.home, fragments, std::span(&pose, 1));
     return blob;
+}
+
+std::optional<CheekCut> skullCheekCut()
+{
+    const auto path = sharedDataDir() / "skull_yahoo.stl";
+    if (!std::filesystem::exists(path)) {
+        return std::nullopt;
+    }
+    auto loaded = loadMesh(path);
+    if (!loaded) {
+        throw std::runtime_error("test set-up: " + loaded.error());
+    }
+    const auto whole = Surface::build(std::make_shared<const TriMesh>(loaded->mesh));
+    CheekCut cut;
+    cut.eyeward = glm::normalize(glm::vec3(-1.0f, -1.0f, 0.0f));
+    const auto cheek = whole ? (*whole)->pick({{-200.0f, -200.0f, 0.0f}, -cut.eyeward}) : std::nullopt;
+    if (!cheek) {
+        throw std::runtime_error("test set-up: no cheek where the skull's should be");
+    }
+    cut.cheek = cheek->point;
+    cut.cut = cutFree(loaded->mesh, cut.cheek, 14.0f, 2.0f);
+    return cut;
 }
 
 double rmsFromHome(const TriMesh& home, const TriMesh& mesh, const std::vector<std::uint32_t>& triangles,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -37,6 +38,17 @@ struct DisplacedBlob {
     std::vector<std::uint32_t> piece; // the cut piece's triangles (the same in both)
 };
 DisplacedBlob displacedBlob();
+
+// skull_yahoo.stl with a piece of its right cheek (the patient's right is -x,
+// the face toward -y) cut free: 14 mm about the point a ray from the front and
+// side meets first, by a 2 mm gap. None when the skull is absent (the test
+// skips); a skull that cannot be read or cut throws.
+struct CheekCut {
+    TriMesh cut;
+    glm::vec3 cheek{0.0f};   // the point the ray met
+    glm::vec3 eyeward{0.0f}; // unit, from the cheek back toward where the ray came from
+};
+std::optional<CheekCut> skullCheekCut();
 
 // How far the corners of `triangles` in mesh, moved by `moved`, lie from the
 // same corners in home, mm rms: the meshes hold the same triangles in the same

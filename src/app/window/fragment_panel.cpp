@@ -71,7 +71,7 @@ void FragmentPanel::draw()
     ImGui::EndChild();
     m_tool.drawToggles();
     if (!selected) {
-        ImGui::TextDisabled("Select a fragment (in the list, or click it with Move on the bone)");
+        ImGui::TextDisabled("Pick one here, or turn on Move and click it");
         return;
     }
     const std::size_t index = *selected;

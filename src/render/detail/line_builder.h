@@ -40,6 +40,14 @@ public:
         }
     }
 
+    // A closed polyline: each point to the next, the last back to the first.
+    void addLoop(const std::vector<glm::vec3>& points, glm::vec3 colour, float widthPixels)
+    {
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            add(points[i], points[(i + 1) % points.size()], colour, widthPixels);
+        }
+    }
+
     const std::vector<float>& vertices() const { return m_vertices; }
     void clear() { m_vertices.clear(); }
 

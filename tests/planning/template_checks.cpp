@@ -3,14 +3,30 @@
 
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <map>
 #include <set>
 
+#include "mesh/mesh_io.h"
 #include "mesh/mesh_topology.h"
 #include "mesh/self_intersection.h"
 #include "planning/baseline_checks.h"
 #include "planning/plate_checks.h"
+#include "support/test_files.h"
 
 namespace platefit::test {
+
+std::shared_ptr<const Surface> templateSkull()
+{
+    const auto path = sharedDataDir() / "skull_yahoo.stl";
+    if (!std::filesystem::exists(path)) {
+        MESSAGE("skipped: " << path.string() << " is absent");
+        return nullptr;
+    }
+    Expected<LoadedMesh> loaded = loadMesh(path);
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+    return surfaceOf(std::move(loaded->mesh));
+}
 
 std::vector<PlateGeometry> buildPlatesFor(const Surface& bone, const std::vector<PlannedPlate>& planned)
 {
@@ -46,6 +62,28 @@ void checkPrintable(const TriMesh& shell)
     CHECK_FALSE(findSelfCrossing(shell, 1e-4f));
 }
 
+void checkEdgesPaired(const TriMesh& shell)
+{
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> runs; // directed edge -> triangles running it
+    double volume = 0.0;
+    for (const glm::uvec3& t : shell.triangles) {
+        for (int i = 0; i < 3; ++i) {
+            ++runs[{t[i], t[(i + 1) % 3]}];
+        }
+        const glm::dvec3 a(shell.positions[t.x]), b(shell.positions[t.y]), c(shell.positions[t.z]);
+        volume += glm::dot(a, glm::cross(b, c)) / 6.0;
+    }
+    std::size_t unpaired = 0;
+    for (const auto& [edge, count] : runs) {
+        const auto back = runs.find({edge.second, edge.first});
+        if (count != 1 || back == runs.end() || back->second != 1) {
+            ++unpaired;
+        }
+    }
+    CHECK(unpaired == 0);
+    CHECK(volume > 0.0);
+}
+
 void checkRingsStandOffByTheirGap(const TriMesh& shell, const PlateGeometry& plate)
 {
     REQUIRE(plate.implant);
@@ -55,7 +93,10 @@ void checkRingsStandOffByTheirGap(const TriMesh& shell, const PlateGeometry& pla
         CAPTURE(i);
         const ImplantRing& ring = plate.implant->rings[i];
         const auto hit = model->pick({ring.centre - 0.5f * ring.screwAxis, ring.screwAxis, 0.0f, 20.0f});
-        REQUIRE(hit);
+        CHECK(hit);
+        if (!hit) {
+            continue;
+        }
         CAPTURE(plate.fit->rings[i].gapMm);
         CHECK(std::abs((hit->distance - 0.5f) - plate.fit->rings[i].gapMm) <= 0.05f);
     }
@@ -107,9 +148,24 @@ void checkPilotHole(const TemplateSolid& solid, const PilotHoleWall& wall, const
         (std::abs(glm::dot(p, solid.up) - solid.baseLevel) < 1e-3f ? onBase : onTop).push_back(p);
         all.push_back(p);
     }
-    CHECK(onTop.size() >= 16);
-    REQUIRE(onTop.size() == onBase.size());
-    const glm::dvec3 axis = glm::normalize(centroid(onBase) - centroid(onTop));
+    CHECK(onBase.size() >= 16);
+    REQUIRE(onBase.size() <= onTop.size());
+    // Each corner on the base came down the axis from one on the top (the
+    // others on the top share a neighbour's): paired with the one whose line
+    // to it runs nearest the axis found so far, from the centroids' line.
+    glm::dvec3 axis = glm::normalize(centroid(onBase) - centroid(onTop));
+    for (int pass = 0; pass < 3; ++pass) {
+        glm::dvec3 sum(0.0);
+        for (const glm::vec3& b : onBase) {
+            glm::dvec3 best(0.0);
+            for (const glm::vec3& t : onTop) {
+                const glm::dvec3 line = glm::normalize(glm::dvec3(b) - glm::dvec3(t));
+                best = glm::dot(line, axis) > glm::dot(best, axis) ? line : best;
+            }
+            sum += best;
+        }
+        axis = glm::normalize(sum);
+    }
     CHECK(degreesBetween(glm::vec3(axis), ring.screwAxis) < 0.5f);
 
     const glm::dvec3 e1 =

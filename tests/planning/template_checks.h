@@ -3,12 +3,16 @@
 // shell that does not cross itself, the bone under each ring).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/template/bending_template.h"
 
 namespace platefit::test {
+
+// The shared skull_yahoo.stl as a surface; empty, with a message, when it is absent.
+std::shared_ptr<const Surface> templateSkull();
 
 // The plates built (shell and fit) and checked; numbered from 1.
 std::vector<PlateGeometry> buildPlatesFor(const Surface& bone, const std::vector<PlannedPlate>& planned);
@@ -22,14 +26,19 @@ std::vector<BendingTemplate> templatesOf(const Surface& bone, const std::vector<
 // mesh room's checks, independent of the builder's own).
 void checkPrintable(const TriMesh& shell);
 
+// The same counted here, not by the mesh room: every edge is run once each
+// way (by exactly two triangles, in opposite directions) and the signed
+// volume (the divergence theorem over the triangles) is positive.
+void checkEdgesPaired(const TriMesh& shell);
+
 // Every ring's underside stands off the template's top by its gap to the bone
 // (the fit's, along its screw axis) within 0.05 mm at its centre: the
 // template is the bone under the plate.
 void checkRingsStandOffByTheirGap(const TriMesh& shell, const PlateGeometry& plate);
 
 // Every ring of the template's plates has a pilot hole measured from the
-// wall built for it: the line through the middles of its corners on the top
-// and on the base is the ring's screw axis within 0.5 degrees, its corners lie
+// wall built for it: the lines from its corners on the base up to the corners
+// on the top they came from are the ring's screw axis within 0.5 degrees, its corners lie
 // on a circle 1.5 mm across (within 0.02 mm) about that axis, and a ray down
 // the axis passes through the template without meeting it, while one 1 mm
 // off it meets the top.

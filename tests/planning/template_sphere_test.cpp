@@ -143,8 +143,9 @@ TEST_CASE("pilot holes on a sphere run along each screw's axis through the templ
     test::checkPrintable(templates[0].solid.mesh);
     test::checkPilotHoles(templates[0], built);
     CHECK(templates[0].solid.holesFilled == 0);
-    // The second plate's holes lean from the base's normal as the sphere does there.
+    // The second plate's holes lean from the base's normal as the sphere does
+    // there (the base faces between the two plates, base_direction.h).
     for (const ImplantRing& ring : built[1].implant->rings) {
-        CHECK(test::degreesBetween(-ring.screwAxis, templates[0].solid.up) > 5.0f);
+        CHECK(test::degreesBetween(-ring.screwAxis, templates[0].solid.up) > 2.0f);
     }
 }

@@ -2,10 +2,12 @@
 #include "planning/template/bending_template.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "mesh/mesh_topology.h"
 #include "mesh/self_intersection.h"
+#include "planning/template/base_direction.h"
 #include "planning/template/plate_footprint.h"
 #include "planning/template/seven_segment.h"
 #include "planning/template/template_region.h"
@@ -18,11 +20,6 @@ namespace {
 // this: float noise on a mesh 100 mm from the origin is about 1e-5 mm.
 constexpr float kCrossingTolerance = 1e-4f; // mm
 
-// The top keeps the bone facing within about 78 degrees of its mean plane's
-// normal, so that walls straight down from its outline pass under it.
-constexpr float kSteepestCosine = 0.5f;
-constexpr int kFacingPasses = 2;
-
 std::string platesNamed(const std::vector<std::size_t>& numbers)
 {
     std::string text = numbers.size() == 1 ? "plate " : "plates ";
@@ -32,35 +29,50 @@ std::string platesNamed(const std::vector<std::size_t>& numbers)
     return text;
 }
 
-// The region cut along the margin, its largest piece, and the seat raised on it.
-SurfacePatch templateTop(const Surface& bone, const std::vector<const std::vector<std::uint32_t>*>& regions,
-                         const std::vector<const PlateFootprint*>& footprints, float margin,
-                         std::span<const PilotHole> holes, std::size_t& piecesDropped)
+// The region cut along the margin, its largest piece, trimmed to a height
+// field over the base it stands on, and the seat raised on it.
+struct TemplateTop {
+    SurfacePatch patch;
+    glm::vec3 up{0.0f, 0.0f, 1.0f};
+};
+
+Expected<TemplateTop> templateTop(const Surface& bone, const std::vector<const std::vector<std::uint32_t>*>& regions,
+                        const std::vector<const PlateFootprint*>& footprints, float margin,
+                        std::span<const PilotHole> holes, BendingTemplate& made)
 {
     SurfacePatch top = regionPatch(bone.mesh(), regions, footprints);
     const PatchValue distance = [&](const glm::vec3& p) { return footprintsDistance(footprints, p); };
     splitAtLevel(top, margin, distance);
     keepBelow(top, margin);
-    piecesDropped = keepLargestPiece(top);
-    // Bone turned away from the mean plane (the lower border of the mandible
-    // under a plate on its body) would overhang the walls: it is left out, and
-    // the mean plane found again without it.
-    for (int pass = 0; pass < kFacingPasses; ++pass) {
-        keepFacing(top, meanNormal(top.mesh), kSteepestCosine);
-        piecesDropped += keepLargestPiece(top);
-    }
-    openPinches(top);
+    made.piecesDropped = keepLargestPiece(top);
     constexpr float kFoot = kSeatRimFootMm, kTop = kFoot + kSeatRimRampMm;
     constexpr float kOuterTop = kFoot + kSeatRimWidthMm - kSeatRimRampMm,
                     kOuterFoot = kFoot + kSeatRimWidthMm;
-    for (float level : {kFoot, kTop, kOuterTop, kOuterFoot}) {
+    // Bone that turns past kTopSteepestDeg from every base's normal (the
+    // lower border of the mandible under a plate on its body) is left out,
+    // but for the bone under the rings and their seats.
+    splitAtLevel(top, kOuterFoot, distance);
+    const PatchPin underRings = [&](const glm::vec3& p) {
+        return std::any_of(footprints.begin(), footprints.end(),
+                           [&](const PlateFootprint* footprint) { return footprint->discsDistance(p) <= kOuterFoot; });
+    };
+    const TrimmedTop trimmed = standOnBase(top, underRings);
+    if (!trimmed.ringsKept) {
+        return fail("the bone between its rings turns more than " + std::to_string(int(kTopSteepestDeg)) +
+                    " degrees from any one flat base that keeps the bone under them: it would fall in pieces "
+                    "(plates planned apart may make a template each)");
+    }
+    made.areaTrimmedMm2 = trimmed.areaDropped;
+    made.steepestDeg = glm::degrees(std::acos(std::clamp(trimmed.direction.leastCosine, -1.0f, 1.0f)));
+    openPinches(top);
+    for (float level : {kFoot, kTop, kOuterTop}) {
         splitAtLevel(top, level, distance);
     }
     for (std::size_t v = 0; v < top.mesh.positions.size(); ++v) {
         top.mesh.positions[v] += seatRimHeight(top.values[v]) * top.mesh.normals[v];
     }
     cutPilotHoles(top, holes);
-    return top;
+    return TemplateTop{std::move(top), trimmed.direction.up};
 }
 
 // The pilot hole's wall the triangle of the solid is part of, if any.
@@ -80,7 +92,10 @@ std::string partOf(const TemplateSolid& solid, std::uint32_t triangle)
     if (const PilotHoleWall* wall = pilotHoleWallOf(solid, triangle)) {
         return wall->hole.named();
     }
-    return triangle < solid.topTriangles ? "its top" : "its walls or base";
+    if (triangle < solid.topTriangles) {
+        return "its top";
+    }
+    return triangle < solid.wallsFirst ? "the fill of a hole in its top" : "its walls or base";
 }
 
 // A pilot hole along the screw axis of each of the plate's holes.
@@ -151,13 +166,16 @@ buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, co
                 addPilotHoles(plates[i], holes);
             }
         }
-        const SurfacePatch top =
-            templateTop(bone, groupRegions, groupFootprints, options.marginMm, holes, made.piecesDropped);
+        const auto top = templateTop(bone, groupRegions, groupFootprints, options.marginMm, holes, made);
+        if (!top) {
+            return fail("the template of " + platesNamed(made.plates) + ": " + top.error());
+        }
         // The plates' numbers on the wall; where they make the solid cross
         // itself, the template is made without them.
-        auto solid = closeIntoSolid(top.mesh, options.baseMm, holes, plateNumbersText(made.plates));
+        auto solid =
+            closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes, plateNumbersText(made.plates));
         if (solid && solid->label && !checkSolid(*solid)) {
-            solid = closeIntoSolid(top.mesh, options.baseMm, holes);
+            solid = closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes);
         }
         if (!solid) {
             return fail("the template of " + platesNamed(made.plates) + ": " + solid.error());

@@ -2,7 +2,8 @@
 // not of the whole skull, to bend a stock plate on by hand. Its top is the
 // bone within a margin of the plates' footprints (cut along that margin), its
 // seat a raised rim around each plate's outline, and it is closed by walls
-// down to a flat base parallel to its mean plane. Plates whose regions touch
+// down to a flat base, its normal chosen so that the top is a height field
+// over it (base_direction.h). Plates whose regions touch
 // share one template. With pilot holes, a hole along each screw's axis runs
 // through it from top to base.
 #pragma once
@@ -44,6 +45,8 @@ struct BendingTemplate {
     std::vector<std::size_t> plates; // the numbers of the plates it holds, ascending
     TemplateSolid solid;             // one closed, outward-oriented shell that does not cross itself
     std::size_t piecesDropped = 0;   // pieces of bone cut off the region's largest by the margin
+    double areaTrimmedMm2 = 0.0;     // bone of the region left out for turning too far from the base
+    float steepestDeg = 0.0f;        // the top's bone turns at most this far from the base's normal
 };
 
 // Every template of the plates, in the order of their first plate. Fails,

@@ -42,12 +42,18 @@ float stripDistance(const FootprintStrip& strip, const glm::vec3& p)
 
 } // namespace
 
-float PlateFootprint::distance(const glm::vec3& p) const
+float PlateFootprint::discsDistance(const glm::vec3& p) const
 {
     float nearest = std::numeric_limits<float>::infinity();
     for (const FootprintDisc& disc : discs) {
         nearest = std::min(nearest, discDistance(disc, p));
     }
+    return nearest;
+}
+
+float PlateFootprint::distance(const glm::vec3& p) const
+{
+    float nearest = discsDistance(p);
     for (const FootprintStrip& strip : strips) {
         nearest = std::min(nearest, stripDistance(strip, p));
     }

@@ -44,6 +44,8 @@ struct PlateFootprint {
     // within kFootprintDepthMm above or below it, else measured across it
     // (in its plane) and beyond that depth.
     float distance(const glm::vec3& p) const;
+    // The same to the nearest disc only: the bone under the rings.
+    float discsDistance(const glm::vec3& p) const;
 };
 
 // The footprint of a built plate: every ring's and node's disc (the catalog's

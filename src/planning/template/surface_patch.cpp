@@ -136,14 +136,35 @@ void keepAbove(SurfacePatch& patch, float level)
     });
 }
 
-void keepFacing(SurfacePatch& patch, const glm::vec3& up, float minCosine)
+namespace {
+
+bool allPinned(const TriMesh& mesh, const glm::uvec3& t, const PatchPin& pinned)
+{
+    return pinned(mesh.positions[t.x]) && pinned(mesh.positions[t.y]) && pinned(mesh.positions[t.z]);
+}
+
+} // namespace
+
+void keepFacing(SurfacePatch& patch, const glm::vec3& up, float minCosine, const PatchPin& pinned)
 {
     keepTriangles(patch, [&](const glm::uvec3& t) {
         const TriMesh& mesh = patch.mesh;
         const glm::vec3 area =
             doubleAreaVector(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
-        return glm::dot(area, up) >= minCosine * glm::length(area);
+        return glm::dot(area, up) >= minCosine * glm::length(area) || allPinned(mesh, t, pinned);
     });
+}
+
+TriMesh pinnedPart(const TriMesh& mesh, const PatchPin& pinned)
+{
+    TriMesh part;
+    part.positions = mesh.positions;
+    for (const glm::uvec3& t : mesh.triangles) {
+        if (allPinned(mesh, t, pinned)) {
+            part.triangles.push_back(t);
+        }
+    }
+    return part;
 }
 
 namespace {

@@ -39,9 +39,16 @@ void keepBelow(SurfacePatch& patch, float level);
 // on the other side from keepBelow's.
 void keepAbove(SurfacePatch& patch, float level);
 
-// Keeps the triangles that face up: the cosine of the angle between their
-// normal and unit up at least minCosine.
-void keepFacing(SurfacePatch& patch, const glm::vec3& up, float minCosine);
+// Whether a point of the patch is to be kept whichever way the bone faces there.
+using PatchPin = std::function<bool(const glm::vec3&)>;
+
+// Keeps the triangles that face up (the cosine of the angle between their
+// normal and unit up at least minCosine) and those whose corners are all
+// pinned, whichever way they face.
+void keepFacing(SurfacePatch& patch, const glm::vec3& up, float minCosine, const PatchPin& pinned);
+
+// The patch's triangles whose corners are all pinned, over all its positions.
+TriMesh pinnedPart(const TriMesh& mesh, const PatchPin& pinned);
 
 // Drops the triangles around every corner where the patch's outline touches
 // itself (a corner with two runs of outline through it), again until there

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -62,18 +63,17 @@ double areaAlong(const TriMesh& mesh, const Loop& loop, const glm::vec3& up)
     return 0.5 * glm::dot(sum, glm::dvec3(up));
 }
 
-// A hole of the top closed by a fan of triangles from its centre.
-void fillHole(TriMesh& mesh, const Loop& loop)
+// A hole of the top closed by triangles between its corners, split as its
+// outline seen along up is (it runs clockwise seen from up, so the fill runs
+// it the other way round).
+void fillHole(TriMesh& mesh, const Loop& loop, const glm::vec3& up)
 {
-    glm::vec3 centre(0.0f);
+    std::vector<glm::vec3> flat = mesh.positions;
     for (std::uint32_t v : loop) {
-        centre += mesh.positions[v];
+        flat[v] -= glm::dot(flat[v], up) * up;
     }
-    const auto middle = std::uint32_t(mesh.positions.size());
-    mesh.positions.push_back(centre / float(loop.size()));
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-        mesh.triangles.push_back({loop[(i + 1) % loop.size()], loop[i], middle});
-    }
+    const Loop reversed(loop.rbegin(), loop.rend());
+    triangulatePolygon(flat, reversed, mesh.triangles);
 }
 
 // The pilot hole whose rim the loop is (every corner on its wall), if any.
@@ -88,20 +88,17 @@ const PilotHole* rimOf(const TriMesh& mesh, const Loop& loop, std::span<const Pi
     return nullptr;
 }
 
-// A wall from a loop of the top down to the base, each corner carried along
-// `down` (unit, dot(down, up) < 0) to the base plane; its corners on the base
-// in the loop's order. Outward as the top is: it runs the loop's edges the
-// other way.
-std::vector<std::uint32_t> addWall(TriMesh& mesh, const Loop& loop, const glm::vec3& up, float baseLevel,
-                                   const glm::vec3& down)
+// A wall straight down from a loop of the top to the base; its corners on
+// the base in the loop's order. Outward as the top is: it runs the loop's
+// edges the other way.
+std::vector<std::uint32_t> addWall(TriMesh& mesh, const Loop& loop, const glm::vec3& up, float baseLevel)
 {
-    const float fall = -glm::dot(down, up); // how far down per mm along down
     const std::size_t n = loop.size();
     std::vector<std::uint32_t> below(n);
     for (std::size_t i = 0; i < n; ++i) {
         const glm::vec3 p = mesh.positions[loop[i]];
         below[i] = std::uint32_t(mesh.positions.size());
-        mesh.positions.push_back(p + ((glm::dot(p, up) - baseLevel) / fall) * down);
+        mesh.positions.push_back(p - (glm::dot(p, up) - baseLevel) * up);
     }
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t j = (i + 1) % n;
@@ -111,6 +108,73 @@ std::vector<std::uint32_t> addWall(TriMesh& mesh, const Loop& loop, const glm::v
     return below;
 }
 
+// A pilot hole's rim turns on around its axis by at least this from one
+// corner of the hole in the base to the next (radians: 0.015 mm at its
+// radius). The rim's corners are where the top's finer triangles cross it,
+// some of them a few thousandths of a mm apart, and the top moved off the
+// rim's band wobbles by as much: carried down the axis one by one, they would
+// double back on the base and leave its polygon crossing itself.
+constexpr float kRimTurnRad = 0.02f;
+
+float wrapAngle(float radians)
+{
+    return std::remainder(radians, 2.0f * std::numbers::pi_v<float>);
+}
+
+// A pilot hole's wall from its rim (a loop of the top) down its axis to the
+// base: a corner of the rim that turns on around the axis by at least
+// kRimTurnRad from the last one carried down is carried down too, the others
+// share that one's corner on the base (their edge of the wall is one
+// triangle). Returns the hole's corners on the base, in the loop's order.
+std::vector<std::uint32_t> addHoleWall(TriMesh& mesh, const Loop& loop, const glm::vec3& up, float baseLevel,
+                                       const PilotHole& hole)
+{
+    const glm::vec3 e1 = glm::normalize(
+        glm::cross(hole.axis, std::abs(hole.axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+    const glm::vec3 e2 = glm::cross(hole.axis, e1);
+    const std::size_t n = loop.size();
+    std::vector<float> turned(n, 0.0f); // from the first corner, round the axis
+    float previous = 0.0f;
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 w = mesh.positions[loop[i]] - hole.point;
+        const float angle = std::atan2(glm::dot(w, e2), glm::dot(w, e1));
+        turned[i] = i == 0 ? 0.0f : turned[i - 1] + wrapAngle(angle - previous);
+        previous = angle;
+    }
+    const float round = turned[n - 1] + wrapAngle(std::atan2(glm::dot(mesh.positions[loop[0]] - hole.point, e2),
+                                                             glm::dot(mesh.positions[loop[0]] - hole.point, e1)) -
+                                                  previous);
+    const float sense = round < 0.0f ? -1.0f : 1.0f;
+    std::vector<std::size_t> carried{0}; // the corners carried down, each the first of those sharing its corner
+    for (std::size_t i = 1; i < n; ++i) {
+        const bool turnsOn = sense * (turned[i] - turned[carried.back()]) >= kRimTurnRad;
+        const bool beforeFirst = sense * (round - turned[i]) >= kRimTurnRad;
+        if (turnsOn && beforeFirst) {
+            carried.push_back(i);
+        }
+    }
+    const float fall = -glm::dot(hole.axis, up);
+    std::vector<std::uint32_t> onBase;
+    std::vector<std::uint32_t> below(n);
+    for (std::size_t k = 0, i = 0; i < n; ++i) {
+        if (k < carried.size() && carried[k] == i) {
+            const glm::vec3 p = mesh.positions[loop[i]];
+            onBase.push_back(std::uint32_t(mesh.positions.size()));
+            mesh.positions.push_back(p + ((glm::dot(p, up) - baseLevel) / fall) * hole.axis);
+            ++k;
+        }
+        below[i] = onBase.back();
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = (i + 1) % n;
+        mesh.triangles.push_back({loop[j], loop[i], below[i]});
+        if (below[j] != below[i]) {
+            mesh.triangles.push_back({loop[j], below[i], below[j]});
+        }
+    }
+    return onBase;
+}
+
 std::string degreesFromUp(const PilotHole& hole, const glm::vec3& up)
 {
     return std::to_string(int(std::lround(glm::degrees(angleBetween(-hole.axis, up))))) + " degrees";
@@ -118,16 +182,7 @@ std::string degreesFromUp(const PilotHole& hole, const glm::vec3& up)
 
 } // namespace
 
-glm::vec3 meanNormal(const TriMesh& mesh)
-{
-    glm::vec3 areaSum(0.0f);
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        areaSum += triangleAreaNormal(mesh, t);
-    }
-    return unitOr(areaSum, glm::vec3(0.0f, 0.0f, 1.0f));
-}
-
-Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm,
+Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, float baseDepthMm,
                                        std::span<const PilotHole> holes, const std::string& label)
 {
     if (top.triangles.empty()) {
@@ -152,7 +207,7 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm,
     solid.mesh.positions = top.positions;
     solid.mesh.triangles = top.triangles;
     solid.topTriangles = top.triangles.size();
-    solid.up = meanNormal(top);
+    solid.up = up;
     float lowest = std::numeric_limits<float>::max();
     for (const glm::vec3& p : top.positions) {
         lowest = std::min(lowest, glm::dot(p, solid.up));
@@ -172,13 +227,14 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm,
     TriMesh& mesh = solid.mesh;
     for (std::size_t l = 0; l < loops->size(); ++l) {
         if (l != outer && rims[l] == nullptr) {
-            fillHole(mesh, (*loops)[l]);
+            fillHole(mesh, (*loops)[l], solid.up);
             ++solid.holesFilled;
         }
     }
     const std::size_t wallFirst = mesh.triangles.size();
+    solid.wallsFirst = wallFirst;
     const std::vector<std::uint32_t> below =
-        addWall(mesh, (*loops)[outer], solid.up, solid.baseLevel, -solid.up);
+        addWall(mesh, (*loops)[outer], solid.up, solid.baseLevel);
     if (!label.empty()) {
         solid.label = engraveLabel(mesh, (*loops)[outer], below, wallFirst, solid.up, solid.baseLevel, label);
     }
@@ -193,7 +249,7 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm,
             }
             const std::size_t first = mesh.triangles.size();
             const std::vector<std::uint32_t> rimBelow =
-                addWall(mesh, (*loops)[l], solid.up, solid.baseLevel, hole->axis);
+                addHoleWall(mesh, (*loops)[l], solid.up, solid.baseLevel, *hole);
             solid.pilotHoles.push_back({*hole, first, mesh.triangles.size()});
             holesInBase.emplace_back(rimBelow.rbegin(), rimBelow.rend());
         }

@@ -1,7 +1,7 @@
 // A template's top (a cut piece of the bone surface, outward as the bone is)
 // closed into a solid that stands on a printer's bed: its inner holes filled,
-// walls straight down from its outline to a flat base parallel to its mean
-// plane, the base below its lowest point by a depth; a pilot hole's rim cut
+// walls straight down from its outline to a flat base square to a direction
+// (base_direction.h), the base below its lowest point by a depth; a pilot hole's rim cut
 // in the top is joined to the base by the hole's wall, along its axis.
 #pragma once
 
@@ -28,28 +28,27 @@ struct PilotHoleWall {
 struct TemplateSolid {
     TriMesh mesh;                   // the top's triangles first, then the fills, walls and base
     std::size_t topTriangles = 0;   // how many of the first triangles are the top
-    glm::vec3 up{0.0f, 0.0f, 1.0f}; // the mean plane's normal (the area-weighted mean of the top's)
+    std::size_t wallsFirst = 0;     // the fills of its inner holes before it, the walls and base from it
+    glm::vec3 up{0.0f, 0.0f, 1.0f}; // the base's normal, out of the top (base_direction.h)
     float baseLevel = 0.0f;         // dot(p, up) of every point of the base
-    std::size_t holesFilled = 0;    // inner outlines of the top, each closed by a fan to its centre
+    std::size_t holesFilled = 0;    // inner outlines of the top, each closed by triangles over it
     std::vector<PilotHoleWall> pilotHoles;
     std::optional<WallLabel> label; // engraved in its side wall, when a stretch of it has room
 };
-
-// The area-weighted mean of the mesh's triangle normals, unit (+Z for none).
-glm::vec3 meanNormal(const TriMesh& mesh);
 
 // Fails, saying why, when the top has no triangle or no outline, when its
 // outline touches itself at a corner, or when the outline seen along up folds
 // over itself (the base could not be flat and simple). The outline with the
 // largest area seen along up is the outer one; every other is a hole in the
-// top (a hole in the bone, say), filled with a fan of triangles to its centre,
-// except the rims of the pilot holes cut in it (cutPilotHoles): each is
+// top (a hole in the bone, say), filled with triangles between its corners
+// that, seen along up, split it as ear clipping does (so a top that is a
+// height field stays one), except the rims of the pilot holes cut in it (cutPilotHoles): each is
 // joined to the base by a wall along its axis, and the base has a hole there.
 // Fails, naming the hole, when a hole's rim is not an outline of its own in
 // the top, its axis is more than kPilotHoleSteepestDeg from up, or it meets
 // the base outside the base's outline. A label, when not empty, is engraved
 // into the wall (engraveLabel) where it has room.
-Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, float baseDepthMm,
+Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, float baseDepthMm,
                                        std::span<const PilotHole> holes = {}, const std::string& label = {});
 
 } // namespace platefit

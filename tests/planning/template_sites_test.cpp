@@ -193,8 +193,8 @@ TEST_CASE("templates at many sites of the skull are printable shells, or refused
         }
         CHECK(tally->tried >= 100);
     }
-    // Measured on skull_yahoo.stl: 14 of 109 plans refused without pilot
-    // holes (bone that folds under or between the rings), 54 of 109 with
+    // Measured on skull_yahoo.stl: 10 of 109 plans refused without pilot
+    // holes (bone that folds under or between the rings), 53 of 109 with
     // them (mostly screw axes that leave through the side or meet the top's
     // edge); before the base's direction was chosen, 71 of the 218 in all.
     CHECK(plain.refusedShare() <= 0.15);

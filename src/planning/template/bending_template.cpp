@@ -69,7 +69,7 @@ Expected<TemplateTop> templateTop(const Surface& bone, const std::vector<const s
         splitAtLevel(top, level, distance);
     }
     for (std::size_t v = 0; v < top.mesh.positions.size(); ++v) {
-        top.mesh.positions[v] += seatRimHeight(top.values[v]) * top.mesh.normals[v];
+        top.mesh.positions[v] += seatRimHeight(top.values[v]) * trimmed.direction.up;
     }
     cutPilotHoles(top, holes);
     return TemplateTop{std::move(top), trimmed.direction.up};

@@ -13,14 +13,18 @@ namespace platefit {
 
 namespace {
 
-// The bar (x from -20 to 20) opened, with a line drawn across its top at x = 0.3.
-void openBarWithLine(AppState& state, const std::filesystem::path& folder)
+// The bar (x from -20 to 20) opened, with a line drawn across its top at
+// x = 0.3 from y = fromY to toY (none when both are 0).
+void openBarWithLine(AppState& state, const std::filesystem::path& folder, float fromY = -4.0f, float toY = 4.0f)
 {
     const auto path = folder / "bar.stl";
     REQUIRE(writeStl(path, test::splittableBar()));
     REQUIRE(state.openBone(path));
-    REQUIRE(state.addFracturePoint({0.3f, -4.0f, 6.0f}));
-    REQUIRE(state.addFracturePoint({0.3f, 4.0f, 6.0f}));
+    if (fromY == 0.0f && toY == 0.0f) {
+        return;
+    }
+    REQUIRE(state.addFracturePoint({0.3f, fromY, 6.0f}));
+    REQUIRE(state.addFracturePoint({0.3f, toY, 6.0f}));
     REQUIRE(state.endFractureLine());
 }
 
@@ -75,6 +79,10 @@ TEST_CASE("a bone split along a line in the viewer: undo, redo, save and open ag
     }
     CHECK(between == 0);
     CHECK(beyond > 0);
+    // Its pieces are described where they were scanned, as the poses start from there.
+    CHECK(reopened.fragments()[right].box.min.x == doctest::Approx(0.3f).epsilon(1e-4));
+    CHECK(reopened.fragments()[right].centre.x ==
+          doctest::Approx(state.fragments()[right].centre.x).epsilon(1e-6));
     CHECK(test::planText(reopened, folder / "reopened.json") == test::planText(state, folder / "moved.json"));
 
     // While a fragment is moved the pieces keep their numbers: no split changes them.
@@ -94,11 +102,8 @@ TEST_CASE("a bone split along a line in the viewer: undo, redo, save and open ag
 
 TEST_CASE("a line of one point does not split the bone, and changes nothing")
 {
-    const auto folder = test::scratchDir("app_split_bad");
-    const auto path = folder / "bar.stl";
-    REQUIRE(writeStl(path, test::splittableBar()));
     AppState state(test::builtinCatalog());
-    REQUIRE(state.openBone(path));
+    openBarWithLine(state, test::scratchDir("app_split_bad"), 0.0f, 0.0f);
     REQUIRE(state.addFracturePoint({0.3f, 0.0f, 6.0f}));
     const Status refused = state.setSplitsBone(0, true);
     REQUIRE_FALSE(refused);
@@ -110,14 +115,8 @@ TEST_CASE("a line of one point does not split the bone, and changes nothing")
 
 TEST_CASE("a line that stops short of the bone's edges cuts nothing, and is refused so")
 {
-    const auto folder = test::scratchDir("app_split_short");
-    const auto path = folder / "bar.stl";
-    REQUIRE(writeStl(path, test::splittableBar()));
     AppState state(test::builtinCatalog());
-    REQUIRE(state.openBone(path));
-    REQUIRE(state.addFracturePoint({0.3f, -1.0f, 6.0f}));
-    REQUIRE(state.addFracturePoint({0.3f, 1.0f, 6.0f}));
-    REQUIRE(state.endFractureLine());
+    openBarWithLine(state, test::scratchDir("app_split_short"), -1.0f, 1.0f);
     const auto before = state.bone().surface;
     const Status refused = state.setSplitsBone(0, true);
     REQUIRE_FALSE(refused);

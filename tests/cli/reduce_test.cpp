@@ -24,6 +24,23 @@ nlohmann::json readJson(const std::filesystem::path& path)
     return nlohmann::json::parse(in);
 }
 
+// The reduced bone `export --bone` writes for the plan, with one kept plate added (export needs one).
+TriMesh exportedBone(const std::filesystem::path& plan, const std::string& plate, const glm::vec3& centre)
+{
+    nlohmann::json document = readJson(plan);
+    document["plates"] = nlohmann::json::array({{{"plate", plate},
+                                                 {"center", {centre.x, centre.y, centre.z}},
+                                                 {"direction", {1.0, 0.0, 0.0}},
+                                                 {"kept", true}}});
+    std::ofstream(plan) << document.dump(2);
+    const auto out = plan.parent_path() / "bone_out.stl";
+    const auto exported = test::runPlatefit({"export", "--plan", plan.string(), "--bone", out.string()});
+    REQUIRE_MESSAGE(exported.code == 0, exported.err);
+    auto written = loadMesh(out);
+    REQUIRE(written);
+    return std::move(written->mesh);
+}
+
 } // namespace
 
 TEST_CASE("fragments lists the bone's pieces, the largest first")
@@ -124,21 +141,11 @@ TEST_CASE("export --bone writes one closed shell per fragment, each in its new p
     const auto run = test::runPlatefit({"reduce", "--mesh", mesh, "--fragment", "2", "--move",
                                         "0,0,90,-10,0,5", "--save-plan", plan.string()});
     REQUIRE_MESSAGE(run.code == 0, run.err);
-    nlohmann::json document = readJson(plan);
-    document["plates"] = nlohmann::json::array({{{"plate", "M-4320"},
-                                                 {"center", {10.0, 10.0, 20.0}},
-                                                 {"direction", {1.0, 0.0, 0.0}},
-                                                 {"kept", true}}});
-    std::ofstream(plan) << document.dump(2);
-    const auto out = folder / "bone_out.stl";
-    const auto exported = test::runPlatefit({"export", "--plan", plan.string(), "--bone", out.string()});
-    REQUIRE_MESSAGE(exported.code == 0, exported.err);
-    const auto written = loadMesh(out);
-    REQUIRE(written);
-    const ShellCheck shells = checkShell(written->mesh);
+    const TriMesh written = exportedBone(plan, "M-4320", {10.0f, 10.0f, 20.0f});
+    const ShellCheck shells = checkShell(written);
     CHECK(shells.components == 2);
     CHECK(shells.closedOutward());
-    const std::vector<Fragment> pieces = findFragments(written->mesh);
+    const std::vector<Fragment> pieces = findFragments(written);
     REQUIRE(pieces.size() == 2);
     // Turned 90 degrees about z about its centre (42, 2, 2), then moved by (-10, 0, 5).
     CHECK(pieces[1].box.min.x == doctest::Approx(30.0f));
@@ -223,20 +230,10 @@ TEST_CASE("--split cuts the bone along a line first: its sides are fragments, mo
                                           std::to_string(right + 1), "--move", "0,0,0,5,0,0", "--save-plan",
                                           plan.string()});
     REQUIRE_MESSAGE(moved.code == 0, moved.err);
-    nlohmann::json document = readJson(plan);
+    const nlohmann::json document = readJson(plan);
     REQUIRE(document["fractures"].size() == 1);
     CHECK(document["fractures"][0]["splits_bone"] == true);
-    document["plates"] = nlohmann::json::array({{{"plate", "M-4138"},
-                                                 {"center", {-10.0, 0.0, 6.0}},
-                                                 {"direction", {1.0, 0.0, 0.0}},
-                                                 {"kept", true}}});
-    std::ofstream(plan) << document.dump(2);
-    const auto out = folder / "bone_out.stl";
-    const auto exported = test::runPlatefit({"export", "--plan", plan.string(), "--bone", out.string()});
-    REQUIRE_MESSAGE(exported.code == 0, exported.err);
-    const auto written = loadMesh(out);
-    REQUIRE(written);
-    const std::vector<Fragment> parts = findFragments(written->mesh);
+    const std::vector<Fragment> parts = findFragments(exportedBone(plan, "M-4138", {-10.0f, 0.0f, 6.0f}));
     REQUIRE(parts.size() == 2);
     // The right side, from x = 0.3 to 20, moved 5 mm along x; the left one where it was.
     const std::size_t shifted = parts[0].box.min.x > 0.0f ? 0 : 1;

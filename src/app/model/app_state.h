@@ -97,7 +97,9 @@ public:
 
     // --- the bone's fragments (app_state_fragments.cpp)
     // Its pieces, the largest first, as findFragments numbers them (the same
-    // for the bone as scanned and as reduced: a move keeps every triangle).
+    // for the bone as scanned and as reduced: a move keeps every triangle),
+    // each described where it was scanned (its centre and box before its
+    // pose's motion, where the poses start from), however the bone stands now.
     const std::vector<Fragment>& fragments() const;
     // Those moved into place, with their motion from the scan.
     const std::vector<FragmentPose>& fragmentPoses() const { return m_fragments; }

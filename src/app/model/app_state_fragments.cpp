@@ -16,6 +16,21 @@ const std::vector<Fragment>& AppState::fragments() const
         m_fragmentCache = {m_bone.source, m_bone.hash, triangles,
                            m_bone.surface ? findFragments(m_bone.mesh()) : std::vector<Fragment>{},
                            std::nullopt};
+        // A plan opened with its fragments moved: the pieces where they were scanned.
+        for (const FragmentPose& pose : m_fragments) {
+            if (pose.number <= m_fragmentCache.pieces.size()) {
+                Fragment& piece = m_fragmentCache.pieces[pose.number - 1];
+                const RigidMotion back = inverse(pose.motion);
+                piece.centre = back.apply(piece.centre);
+                piece.box = Box::none();
+                const TriMesh& mesh = m_bone.mesh();
+                for (const std::uint32_t t : piece.triangles) {
+                    for (int k = 0; k < 3; ++k) {
+                        piece.box.include(back.apply(mesh.positions[mesh.triangles[t][k]]));
+                    }
+                }
+            }
+        }
     }
     return m_fragmentCache.pieces;
 }

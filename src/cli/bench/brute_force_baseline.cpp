@@ -5,42 +5,9 @@
 #include <limits>
 #include <optional>
 
+#include "mesh/ray_triangle.h"
+
 namespace platefit {
-
-namespace {
-
-struct TriangleHit {
-    float t = 0.0f;
-    float u = 0.0f;
-    float v = 0.0f;
-};
-
-// Möller–Trumbore, both faces.
-std::optional<TriangleHit> intersect(const glm::vec3& origin, const glm::vec3& direction, const glm::vec3& a,
-                                     const glm::vec3& b, const glm::vec3& c)
-{
-    const glm::vec3 edge1 = b - a;
-    const glm::vec3 edge2 = c - a;
-    const glm::vec3 p = glm::cross(direction, edge2);
-    const float determinant = glm::dot(edge1, p);
-    if (std::abs(determinant) < 1e-12f) {
-        return std::nullopt;
-    }
-    const float inverse = 1.0f / determinant;
-    const glm::vec3 toOrigin = origin - a;
-    const float u = glm::dot(toOrigin, p) * inverse;
-    if (u < 0.0f || u > 1.0f) {
-        return std::nullopt;
-    }
-    const glm::vec3 q = glm::cross(toOrigin, edge1);
-    const float v = glm::dot(direction, q) * inverse;
-    if (v < 0.0f || u + v > 1.0f) {
-        return std::nullopt;
-    }
-    return TriangleHit{glm::dot(edge2, q) * inverse, u, v};
-}
-
-} // namespace
 
 BruteForceBaseline bruteForceCascade(const TriMesh& mesh, const Placement& placement, float halfLength,
                                      float accuracy)
@@ -71,8 +38,8 @@ BruteForceBaseline bruteForceCascade(const TriMesh& mesh, const Placement& place
         BaselineSample sample;
         for (std::size_t t : region) {
             const glm::uvec3& tri = mesh.triangles[t];
-            const auto hit =
-                intersect(origin, down, mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]);
+            const auto hit = rayThroughTriangle(origin, down, mesh.positions[tri.x], mesh.positions[tri.y],
+                                                mesh.positions[tri.z]);
             if (hit && hit->t >= 0.0f && hit->t < nearest) {
                 nearest = hit->t;
                 sample.p = origin + hit->t * down;

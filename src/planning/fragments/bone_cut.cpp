@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "core/stopwatch.h"
+#include "mesh/ray_triangle.h"
 
 namespace platefit {
 
@@ -138,26 +138,14 @@ std::vector<std::uint32_t> trianglesNearRibbon(const Surface& surface, const std
     return sorted;
 }
 
-// Where the segment from p to q passes through the triangle, as a share of
-// the way from p (Moller and Trumbore's test, the segment as the ray).
+// Where the segment from p to q passes through the triangle, as a share of the way from p.
 std::optional<float> segmentThrough(const glm::vec3& p, const glm::vec3& q, const RibbonTriangle& triangle)
 {
-    const glm::vec3 d = q - p;
-    const glm::vec3 e1 = triangle.b - triangle.a, e2 = triangle.c - triangle.a;
-    const glm::vec3 h = glm::cross(d, e2);
-    const float det = glm::dot(e1, h);
-    if (std::abs(det) < 1e-12f) {
-        return std::nullopt; // the segment runs along the triangle's plane
-    }
-    const glm::vec3 s = p - triangle.a;
-    const float u = glm::dot(s, h) / det;
-    const glm::vec3 qv = glm::cross(s, e1);
-    const float v = glm::dot(d, qv) / det;
-    const float t = glm::dot(e2, qv) / det;
-    if (u < 0.0f || v < 0.0f || u + v > 1.0f || t <= 0.0f || t >= 1.0f) {
+    const auto hit = rayThroughTriangle(p, q - p, triangle.a, triangle.b, triangle.c);
+    if (!hit || hit->t <= 0.0f || hit->t >= 1.0f) {
         return std::nullopt;
     }
-    return t;
+    return hit->t;
 }
 
 std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b)

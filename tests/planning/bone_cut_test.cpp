@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "planning/bone/bone.h"
 #include "planning/fragments/bone_cut.h"
 #include "planning/fragments/fragments.h"
 #include "support/fragment_shapes.h"
+#include "support/synthetic_surfaces.h"
 
 namespace platefit {
 
@@ -133,11 +135,46 @@ TEST_CASE("a line that does not reach across the bone leaves it whole, with no s
     CHECK(openEdges(*cut, allTriangles(*cut)).empty());
 }
 
+TEST_CASE("a line over half a rod's round section, top to bottom, cuts it round on the line's plane")
+{
+    // A rod along x of radius 6: like a bone's body drawn across from its ridge
+    // to its lower border on one side, where the normals turn through 180 degrees.
+    constexpr float radius = 6.0f;
+    constexpr int segments = 128;
+    auto rod = Surface::build(std::make_shared<const TriMesh>(
+        test::cylinderMesh({1.0f, 0.0f, 0.0f}, radius, 60.0f, segments)));
+    REQUIRE(rod);
+    const float x0 = 0.3f;
+    CutLine line;
+    for (int i = 0; i <= 24; ++i) {
+        const float angle = float(std::numbers::pi) * (0.5f + float(i) / 24.0f); // top, round -y, to the bottom
+        const glm::vec3 normal{0.0f, std::cos(angle), std::sin(angle)};
+        line.points.push_back(glm::vec3(x0, 0.0f, 0.0f) + radius * normal);
+        line.normals.push_back(normal);
+    }
+    auto cut = cutAlongLines(**rod, std::span(&line, 1));
+    REQUIRE(cut);
+    const std::vector<Fragment> pieces = findFragments(*cut);
+    REQUIRE(pieces.size() == 2);
+    for (const Fragment& piece : pieces) {
+        // Open only at x = x0, in one loop round the whole section (its polygon's perimeter).
+        double loop = 0.0;
+        for (const auto& [a, b] : openEdges(*cut, piece.triangles)) {
+            CHECK(std::abs(a.x - x0) < 1e-4f);
+            CHECK(std::abs(b.x - x0) < 1e-4f);
+            loop += glm::length(b - a);
+        }
+        CHECK(loop == doctest::Approx(2.0 * segments * radius * std::sin(std::numbers::pi / segments)).epsilon(1e-3));
+        CHECK((piece.centre.x < x0 ? piece.box.max.x : piece.box.min.x) == doctest::Approx(x0).epsilon(1e-4));
+    }
+}
+
 TEST_CASE("a line with a bend cuts along both its stretches, and two lines cut the bar in three")
 {
     const auto bar = barSurface();
     CutLine bent;
-    bent.points = {{-3.1f, -4.0f, 6.0f}, {-1.1f, 0.3f, 6.0f}, {-3.1f, 4.0f, 6.0f}};
+    // Bent by 4 mm, far more than a plane through it would miss it by (kPlanarLineMm): swept as a ribbon.
+    bent.points = {{-3.1f, -4.0f, 6.0f}, {0.9f, 0.3f, 6.0f}, {-3.1f, 4.0f, 6.0f}};
     bent.normals.assign(3, glm::vec3(0, 0, 1));
     const std::vector<CutLine> lines{bent, lineAcrossTop(7.3f, 4.0f, -4.0f)};
     auto cut = cutAlongLines(*bar, lines);
@@ -147,11 +184,11 @@ TEST_CASE("a line with a bend cuts along both its stretches, and two lines cut t
     CHECK(area(*cut, allTriangles(*cut)) == doctest::Approx(area(bar->mesh(), allTriangles(bar->mesh()))).epsilon(1e-5));
     // The middle piece lies between the bent cut and the straight one at x = 7.3.
     const Fragment& middle = *std::find_if(pieces.begin(), pieces.end(), [](const Fragment& f) {
-        return f.box.min.x > -4.0f && f.box.max.x < 8.0f;
+        return f.box.min.x > -5.0f && f.box.max.x < 8.0f;
     });
     // The bent cut meets the bar's sides (y = -5, 5) where its end stretches,
     // run on, do: the steeper one, from the bend to (-3.1, 4), the farther out.
-    CHECK(middle.box.min.x == doctest::Approx(-3.1f - 2.0f / 3.7f).epsilon(1e-4));
+    CHECK(middle.box.min.x == doctest::Approx(-3.1f - 4.0f / 3.7f).epsilon(1e-4));
     CHECK(middle.box.max.x == doctest::Approx(7.3f).epsilon(1e-4));
 }
 

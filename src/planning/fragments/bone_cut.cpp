@@ -6,11 +6,12 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "core/stopwatch.h"
 #include "mesh/ray_triangle.h"
+#include "planning/fragments/detail/edge_cuts.h"
+#include "planning/fragments/detail/plane_cut.h"
 
 namespace platefit {
 
@@ -66,12 +67,8 @@ struct RibbonTriangle {
     Box box = Box::none();
 };
 
-// The surface the line sweeps: from each point of the line, a segment from
-// the overhang above the bone to its depth below along -normal; consecutive
-// segments joined by two triangles, so the ribbon has no gap where the line
-// bends or its normals turn. It runs on past both ends of the line by the
-// overhang, along the line's direction there.
-Expected<std::vector<RibbonTriangle>> ribbonOf(const Surface& surface, const CutLine& drawn, std::size_t index)
+// The line in even stretches (evenStretches), or why it cannot be cut along.
+Expected<CutLine> evenLineOf(const CutLine& drawn, std::size_t index)
 {
     const std::string where = "cut line " + std::to_string(index + 1) + ": ";
     if (drawn.normals.size() != drawn.points.size()) {
@@ -86,11 +83,16 @@ Expected<std::vector<RibbonTriangle>> ribbonOf(const Surface& surface, const Cut
     if (drawn.points.size() < 2 || length < kShortestLineMm) {
         return fail(where + "needs two points apart");
     }
-    CutLine line = evenStretches(drawn);
-    std::vector<float> depths;
-    for (std::size_t i = 0; i < line.points.size(); ++i) {
-        depths.push_back(depthUnder(surface, line.points[i], line.normals[i]));
-    }
+    return evenStretches(drawn);
+}
+
+// The surface the line sweeps: from each point of the line, a segment from
+// the overhang above the bone to its depth below along -normal; consecutive
+// segments joined by two triangles, so the ribbon has no gap where the line
+// bends or its normals turn. It runs on past both ends of the line by the
+// overhang, along the line's direction there.
+std::vector<RibbonTriangle> ribbonOf(CutLine line, std::vector<float> depths)
+{
     // Past each end, as deep as the end (the point run on to is off the bone).
     const auto runOn = [&](std::size_t end, std::size_t inner) {
         return line.points[end] + kCutOverhangMm * glm::normalize(line.points[end] - line.points[inner]);
@@ -148,22 +150,6 @@ std::optional<float> segmentThrough(const glm::vec3& p, const glm::vec3& q, cons
     return hit->t;
 }
 
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b)
-{
-    return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-}
-
-// Where an edge passes through the ribbon: the point, at `share` of the way
-// from its lower-numbered end; `cut` false once the cut is taken back.
-struct EdgeCut {
-    float share = 0.0f;
-    bool cut = true;
-    std::uint32_t lowCopy = 0;  // the new vertex on the side of the lower-numbered end
-    std::uint32_t highCopy = 0; // and on the higher one's
-};
-
-using EdgeCuts = std::unordered_map<std::uint64_t, EdgeCut>;
-
 // An edge is cut where it passes through the ribbon an odd number of times
 // (an edge that goes through and back again has its ends on one side): at the
 // middle of its crossings. A triangle the ribbon passes through whole then has
@@ -206,133 +192,41 @@ void findEdgeCuts(const TriMesh& mesh, const std::vector<std::uint32_t>& triangl
     }
 }
 
-int cutEdgesOf(const TriMesh& mesh, std::uint32_t t, const EdgeCuts& cuts)
-{
-    int count = 0;
-    for (int k = 0; k < 3; ++k) {
-        const auto it = cuts.find(edgeKey(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]));
-        count += it != cuts.end() && it->second.cut ? 1 : 0;
-    }
-    return count;
-}
-
-// A triangle is split in two along a cut through two of its edges. Where the
-// ribbon ends inside a triangle (one edge cut, or three where it folds
-// through), its cuts are taken back, and so on until every triangle has two
-// or none: a cut that does not go all the way round is no cut at all.
-void keepSplittableCuts(const TriMesh& mesh, EdgeCuts& cuts)
-{
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
-            const int count = cutEdgesOf(mesh, t, cuts);
-            if (count == 0 || count == 2) {
-                continue;
-            }
-            for (int k = 0; k < 3; ++k) {
-                const auto it = cuts.find(edgeKey(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]));
-                if (it != cuts.end()) {
-                    it->second.cut = false;
-                }
-            }
-            changed = true;
-        }
-    }
-}
-
-// The two copies of every cut's new vertex, appended to the mesh.
-void addCutVertices(TriMesh& mesh, EdgeCuts& cuts)
-{
-    const bool withNormals = mesh.normals.size() == mesh.positions.size();
-    std::vector<std::pair<std::uint64_t, EdgeCut*>> ordered;
-    for (auto& [key, cut] : cuts) {
-        if (cut.cut) {
-            ordered.emplace_back(key, &cut);
-        }
-    }
-    std::sort(ordered.begin(), ordered.end()); // the same mesh numbers its new vertices the same way
-    for (auto& [key, cut] : ordered) {
-        const std::uint32_t low = std::uint32_t(key >> 32), high = std::uint32_t(key & 0xffffffffu);
-        const glm::vec3 point = glm::mix(mesh.positions[low], mesh.positions[high], cut->share);
-        cut->lowCopy = std::uint32_t(mesh.positions.size());
-        cut->highCopy = cut->lowCopy + 1;
-        mesh.positions.push_back(point);
-        mesh.positions.push_back(point);
-        if (withNormals) {
-            const glm::vec3 normal = unitOrUp(glm::mix(mesh.normals[low], mesh.normals[high], cut->share));
-            mesh.normals.push_back(normal);
-            mesh.normals.push_back(normal);
-        }
-    }
-}
-
-// The copy of edge (from, to)'s new vertex on from's side.
-std::uint32_t copyOnSideOf(const EdgeCuts& cuts, std::uint32_t from, std::uint32_t to)
-{
-    const EdgeCut& cut = cuts.at(edgeKey(from, to));
-    return from < to ? cut.lowCopy : cut.highCopy;
-}
-
-bool isCut(const EdgeCuts& cuts, std::uint32_t a, std::uint32_t b)
-{
-    const auto it = cuts.find(edgeKey(a, b));
-    return it != cuts.end() && it->second.cut;
-}
-
-// The triangles of the mesh with each cut one split in three, in place: the
-// corner the cut isolates as one, the rest as two, both turning as it did.
-std::vector<glm::uvec3> splitTriangles(const TriMesh& mesh, const EdgeCuts& cuts)
-{
-    std::vector<glm::uvec3> out;
-    out.reserve(mesh.triangles.size() + 2 * cuts.size());
-    for (const glm::uvec3& tri : mesh.triangles) {
-        int lone = -1;
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t corner = tri[k];
-            if (isCut(cuts, corner, tri[(k + 1) % 3]) && isCut(cuts, corner, tri[(k + 2) % 3])) {
-                lone = k;
-            }
-        }
-        if (lone < 0) {
-            out.push_back(tri);
-            continue;
-        }
-        const std::uint32_t i0 = tri[lone], i1 = tri[(lone + 1) % 3], i2 = tri[(lone + 2) % 3];
-        out.emplace_back(i0, copyOnSideOf(cuts, i0, i1), copyOnSideOf(cuts, i0, i2));
-        const std::uint32_t near1 = copyOnSideOf(cuts, i1, i0), near2 = copyOnSideOf(cuts, i2, i0);
-        out.emplace_back(near1, i1, i2);
-        out.emplace_back(near1, i2, near2);
-    }
-    return out;
-}
-
 } // namespace
 
 Expected<TriMesh> cutAlongLines(const Surface& surface, std::span<const CutLine> lines)
 {
     TriMesh mesh = surface.mesh();
-    const Surface* cutSoFar = &surface;
-    std::shared_ptr<const Surface> rebuilt;
     for (std::size_t i = 0; i < lines.size(); ++i) {
         // Each line cuts the mesh as the lines before it left it: a later one
         // may cross an earlier cut. The bone's depth is the same either way.
-        auto ribbon = ribbonOf(surface, lines[i], i);
-        if (!ribbon) {
-            return fail(ribbon.error());
+        auto line = evenLineOf(lines[i], i);
+        if (!line) {
+            return fail(line.error());
         }
-        if (i > 0) {
-            auto built = Surface::build(std::make_shared<const TriMesh>(mesh));
-            if (!built) {
-                return fail(built.error());
-            }
-            rebuilt = *built;
-            cutSoFar = rebuilt.get();
+        std::vector<float> depths;
+        for (std::size_t k = 0; k < line->points.size(); ++k) {
+            depths.push_back(depthUnder(surface, line->points[k], line->normals[k]));
         }
         EdgeCuts cuts;
-        findEdgeCuts(mesh, trianglesNearRibbon(*cutSoFar, *ribbon), *ribbon, cuts);
+        if (const std::optional<CutPlane> plane = planeOfLine(*line)) {
+            cuts = planeCuts(mesh, *plane, *line, *std::max_element(depths.begin(), depths.end()));
+        }
+        if (cuts.empty()) {
+            std::shared_ptr<const Surface> cutSoFar; // the mesh as the lines before this one cut it
+            if (i > 0) {
+                auto built = Surface::build(std::make_shared<const TriMesh>(mesh));
+                if (!built) {
+                    return fail(built.error());
+                }
+                cutSoFar = *built;
+            }
+            const std::vector<RibbonTriangle> ribbon = ribbonOf(*line, depths);
+            findEdgeCuts(mesh, trianglesNearRibbon(cutSoFar ? *cutSoFar : surface, ribbon), ribbon, cuts);
+        }
         keepSplittableCuts(mesh, cuts);
-        addCutVertices(mesh, cuts);
-        mesh.triangles = splitTriangles(mesh, cuts);
+        keepLoopsAlongLine(mesh, cuts, *line);
+        splitAlongCuts(mesh, cuts);
     }
     return mesh;
 }

@@ -1,16 +1,22 @@
 // A fragment the scan did not separate (a crack that did not go through, noisy
 // CT) is split along a fracture line: the bone is cut by the surface swept from
-// the line through the bone along its normals. That surface is a ribbon of
-// triangles: from each point of the line (in even stretches of 2 mm at most,
-// whatever steps it was traced in) a segment from a little above the bone down
-// to its far side (where a ray along -normal leaves the bone, plus a little),
-// and the ribbon goes on a little past the line's ends so that a line drawn to
-// the bone's edge cuts through it. Every triangle the ribbon passes through is
-// split where it does, and the two sides get their own copies of the new
-// vertices: they no longer share one, so they are fragments of their own
-// (fragments.h). A cut that does not go all the way round (a line that stops
-// short of the bone's edge) is taken back whole. The cut is not capped: the
-// pieces are open there, which planning on their outer surface does not mind.
+// the line through the bone along its normals.
+// - A line that lies in a plane along its normals (a fracture across a bone's
+//   body, traced between two points) is cut by that plane, on the loops of it
+//   that are the line's (detail/plane_cut.h): they are closed, so such a cut
+//   always goes all the way round.
+// - Any other line (or one whose plane has no loop of its own) sweeps a ribbon
+//   of triangles: from each point of the line (in even stretches of 2 mm at
+//   most, whatever steps it was traced in) a segment from a little above the
+//   bone down to its far side (where a ray along -normal leaves the bone, plus
+//   a little), going on a little past the line's ends so that a line drawn to
+//   the bone's edge cuts through it.
+// Every triangle the cut passes through is split where it does, and the two
+// sides get their own copies of the new vertices: they no longer share one,
+// so they are fragments of their own (fragments.h). A cut that does not go
+// all the way round (a line that stops short of the bone's edge) is taken back
+// whole. The cut is not capped: the pieces are open there, which planning on
+// their outer surface does not mind.
 #pragma once
 
 #include <span>

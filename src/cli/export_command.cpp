@@ -129,7 +129,8 @@ int runExport(std::span<const std::string> words, CliStreams& io)
                                    built.push_back(std::move(plate));
                                }
                                return Status(Done{});
-                           });
+                           },
+                           input->fragmentOf);
     if (!streamed) {
         return commandError(io, kName, ExitBadInput, streamed.error());
     }

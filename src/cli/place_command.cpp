@@ -15,6 +15,7 @@
 #include "core/file_io.h"
 #include "core/stopwatch.h"
 #include "mesh/tri_mesh.h"
+#include "planning/fragments/fragments.h"
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/pipeline/plate_report.h"
 #include "planning/plan/plan.h"
@@ -54,7 +55,9 @@ The centre is snapped to the nearest surface point.
                       [{bend_deg, inplane_deg, twist_deg}], spans [{from_s, to_s}],
                       fit {max_gap_mm, mean_gap_mm, max_penetration_mm,
                       area_within_0_5mm, area_within_1_5mm, verdict, reasons,
-                      holes_per_side [left, right] across a fracture line},
+                      holes_per_side [left, right] across a fracture line,
+                      screws_per_fragment [{fragment, screws}] on a bone of
+                      several fragments},
                       triangles, closed, volume_mm3, surface_triangles,
                       timings_ms {load, bvh, snap, baseline, implant, invariants,
                       fit, write, total}; problem when the plate could not be
@@ -268,10 +271,13 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     }
     std::vector<PlateGeometry> built;
     TriMesh shells;
+    // On a bone of several fragments, the fits count the screws in each.
+    const std::vector<std::uint32_t> fragmentOf =
+        fragmentNumbers(findFragments(bone->mesh()), bone->mesh().triangles.size());
     for (const PlacePlate& plate : placement->plates) {
         const bool centreOnGap = plate.centreOnGap || arguments->flag("center-on-gap");
         built.push_back(computePlate(*bone->surface, *catalog, plate.plate,
-                                     PlateRequest{true, centreOnGap, &placement->lines}));
+                                     PlateRequest{true, centreOnGap, &placement->lines, true, fragmentOf}));
         if (built.back().implant) {
             appendMesh(shells, built.back().implant->shell);
         }

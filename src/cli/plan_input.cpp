@@ -56,7 +56,10 @@ Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err
     if (!fractures) {
         return fail("plan '" + planPath + "': " + fractures.error());
     }
-    PlanInput input{std::move(*plan), std::move(*catalog), std::move(*bone), std::move(*fractures), {}};
+    std::vector<Fragment> fragments = findFragments(bone->mesh());
+    std::vector<std::uint32_t> fragmentOf = fragmentNumbers(fragments, bone->mesh().triangles.size());
+    PlanInput input{std::move(*plan),      std::move(*catalog),  std::move(*bone),       std::move(*fractures),
+                    std::move(fragments), std::move(fragmentOf), {}};
     for (auto warning :
          {boneChangedWarning(input.plan, input.bone), movePlanIntoLps(input.plan, input.bone)}) {
         if (warning) {

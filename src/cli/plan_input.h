@@ -4,6 +4,7 @@
 // into LPS when it is older than that.
 #pragma once
 
+#include <cstdint>
 #include <ostream>
 #include <span>
 #include <string>
@@ -13,6 +14,7 @@
 #include "core/expected.h"
 #include "planning/bone/bone.h"
 #include "planning/catalog/catalog.h"
+#include "planning/fragments/fragments.h"
 #include "planning/plan/plan.h"
 #include "planning/plate/fracture.h"
 
@@ -33,6 +35,9 @@ struct PlanInput {
     Catalog catalog;
     Bone bone;
     std::vector<FractureLine> fractures; // the plan's lines traced on the bone, in plan order
+    std::vector<Fragment> fragments; // the bone's pieces (findFragments), where the plan puts them
+    // Their numbers by triangle (fragmentNumbers: empty for one piece), for the fits' screws in each.
+    std::vector<std::uint32_t> fragmentOf;
     // Printed already as "warning: ..."; kept for a report to show: the bone
     // changed since the plan was saved, the plan was moved into LPS.
     std::vector<std::string> warnings;

@@ -178,7 +178,7 @@ nlohmann::json reportJson(const std::vector<Fragment>& fragments, std::optional<
              {"selected", chosen},
              {"transform", rowsJson(own)},
              {"rmse_mm", chosen && alignment ? nlohmann::json(alignment->rmsMm) : nlohmann::json()},
-             {"motion_mm", glm::length(own.apply(centre) - centre)},
+             {"motion_mm", shiftOf(own, centre)},
              {"motion_deg", rotationDegrees(own)}});
     }
     nlohmann::json document = {{"fragments", list},
@@ -296,7 +296,7 @@ int runReduce(std::span<const std::string> words, CliStreams& io)
         }
         const auto pose = [&] {
             return FragmentPose{std::uint32_t(**selected + 1), std::uint32_t(fragment.triangles.size()),
-                                motion};
+                                motion, alignment ? std::optional(alignment->rmsMm) : std::nullopt};
         };
         if (arguments->flag("align-mirror")) {
             clock.restart();
@@ -317,7 +317,7 @@ int runReduce(std::span<const std::string> words, CliStreams& io)
         const glm::dvec3 centre = fragment.centre;
         says << std::fixed << std::setprecision(2) << "fragment " << **selected + 1 << " ("
              << fragment.triangles.size() << " triangles): moved "
-             << glm::length(motion.apply(centre) - centre) << " mm, turned " << rotationDegrees(motion)
+             << shiftOf(motion, centre) << " mm, turned " << rotationDegrees(motion)
              << " deg";
         if (alignment) {
             says << "; aligned to the mirror " << alignment->rmsMm << " mm rms (" << alignment->pairs

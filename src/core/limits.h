@@ -132,6 +132,8 @@ inline constexpr Range kFragmentNumber{1.0, 1e6, ""};
 inline constexpr Range kFragmentTriangles{1.0, 4e9, ""};
 // A fragment's turn typed in (reduce --move), degrees each way about an axis.
 inline constexpr Range kFragmentTurnDeg{-180.0, 180.0, "degrees"};
+// The RMS distance of a fragment aligned to the mirror, as a plan records it.
+inline constexpr Range kFragmentRmsMm{0.0, 1000.0, "mm"};
 
 // A plan's format version, and any other count in a plan.
 inline constexpr Range kSmallInteger{-1e9, 1e9, ""};

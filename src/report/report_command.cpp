@@ -93,11 +93,10 @@ std::vector<ReportFragment> movedFragments(const PlanInput& input)
     if (input.plan.fragments.empty()) {
         return listed;
     }
-    const std::vector<Fragment> pieces = findFragments(input.bone.mesh());
     for (const FragmentPose& pose : input.plan.fragments) {
-        const glm::dvec3 scanned = inverse(pose.motion).apply(pieces.at(pose.number - 1).centre);
-        listed.push_back({pose.number, pose.triangles, glm::length(pose.motion.apply(scanned) - scanned),
-                          rotationDegrees(pose.motion)});
+        const glm::dvec3 scanned = inverse(pose.motion).apply(input.fragments.at(pose.number - 1).centre);
+        listed.push_back({pose.number, pose.triangles, shiftOf(pose.motion, scanned),
+                          rotationDegrees(pose.motion), pose.alignedRmsMm});
     }
     return listed;
 }
@@ -109,7 +108,8 @@ std::vector<BuiltPlate> buildReportPlates(const PlanInput& input, ReportDocument
         plates.push_back({planned, nullptr});
     }
     const Catalog& catalog = input.catalog;
-    std::vector<BuiltPlate> built = buildPlates(*input.bone.surface, catalog, plates, input.fractures);
+    std::vector<BuiltPlate> built = buildPlates(*input.bone.surface, catalog, plates, input.fractures,
+                                                PlateParts::ShellAndFit, input.fragmentOf);
     for (const BuiltPlate& plate : built) {
         document.plates.push_back({plate.number, plate.planned, plateReport(plate.planned, *plate.geometry),
                                    catalog.find(plate.planned.id), std::nullopt});

@@ -78,17 +78,21 @@ ReportSection fragmentSection(const std::vector<ReportFragment>& fragments)
     Table table{{{"Fragment", Align::Right},
                  {"Triangles", Align::Right},
                  {"Moved", Align::Right},
-                 {"Turned", Align::Right}},
+                 {"Turned", Align::Right},
+                 {"Placed", Align::Left}},
                 {}};
     for (const ReportFragment& fragment : fragments) {
-        table.rows.push_back({plain(std::to_string(fragment.number)),
-                              plain(std::to_string(fragment.triangles)), plain(mmText(fragment.movedMm)),
-                              plain(degreesText(fragment.turnedDeg))});
+        table.rows.push_back(
+            {plain(std::to_string(fragment.number)), plain(std::to_string(fragment.triangles)),
+             plain(mmText(fragment.movedMm)), plain(degreesText(fragment.turnedDeg)),
+             plain(fragment.alignedRmsMm ? "aligned to the mirror, " + mmText(*fragment.alignedRmsMm) + " RMS"
+                                         : std::string("by hand"))});
     }
     return {"Fragments moved",
             {Paragraph{plain("The plan puts these fragments of the bone back in place (numbered as 'platefit "
                              "fragments' numbers them; moved: their centre). Its plates are planned on the "
-                             "bone with them there.")},
+                             "bone with them there. A fragment aligned to the mirror image of the other side "
+                             "gives its RMS distance to it.")},
              std::move(table)}};
 }
 

@@ -85,6 +85,22 @@ void sidesRow(Rows& rows, const ReportPlate& plate)
                  " right"));
 }
 
+// The screws in each fragment the plate holds (fit.screws_per_fragment, on a bone of several).
+void fragmentsRow(Rows& rows, const ReportPlate& plate)
+{
+    const json& fit = plate.report["fit"];
+    const auto screws = fit.find("screws_per_fragment");
+    if (screws == fit.end() || !screws->is_array() || screws->empty()) {
+        return;
+    }
+    std::string text;
+    for (const json& entry : *screws) {
+        text += (text.empty() ? "" : ", ") + std::to_string(entry["screws"].get<int>()) + " in fragment " +
+                std::to_string(entry["fragment"].get<int>());
+    }
+    addRow(rows, "Screws per fragment", plain(text));
+}
+
 // "bent 1.5 mm off the bone at fracture 1 (compression)", or at its middle.
 void compressionRow(Rows& rows, const ReportPlate& plate)
 {
@@ -104,6 +120,7 @@ void fitRows(Rows& rows, const ReportPlate& plate)
     addRow(rows, "Verdict", verdictText(fit));
     compressionRow(rows, plate);
     sidesRow(rows, plate);
+    fragmentsRow(rows, plate);
     addRow(rows, "Gap, largest", plain(mmText(fit["max_gap_mm"].get<double>())));
     addRow(rows, "Gap, mean", plain(mmText(fit["mean_gap_mm"].get<double>())));
     addRow(rows, "Underside within 0.5 mm of the bone",

@@ -125,4 +125,35 @@ TEST_CASE("a line that stops short of the bone's edges cuts nothing, and is refu
     CHECK(state.bone().surface == before);
 }
 
+TEST_CASE("a plate across the split counts its screws in each piece, as the pieces lie under its holes")
+{
+    const auto folder = test::scratchDir("app_split_screws");
+    AppState state(test::builtinCatalog());
+    openBarWithLine(state, folder);
+    REQUIRE(state.setSplitsBone(0, true));
+    REQUIRE(state.fragments().size() == 2);
+    // M-4320 along the bar, its middle on the cut: two holes each side of x = 0.3.
+    state.setArticle("M-4320");
+    REQUIRE(state.placeAt({0.3f, 0.0f, 6.0f}).ok());
+    state.setAngle(angleOfDirection({0.0f, 0.0f, 1.0f}, {1.0f, 0.0f, 0.0f}));
+    test::buildAll(state, true);
+    REQUIRE(state.current().built);
+    REQUIRE(state.current().built->fit);
+    const Fit& fit = *state.current().built->fit;
+    REQUIRE(fit.fragments);
+    const std::size_t right = rightPiece(state);
+    const auto& rings = state.current().built->implant->rings;
+    REQUIRE(fit.fragments->fragment.size() == rings.size());
+    int onRight = 0;
+    for (std::size_t i = 0; i < rings.size(); ++i) {
+        CAPTURE(i);
+        const bool isRight = rings[i].centre.x > 0.3f;
+        onRight += isRight ? 1 : 0;
+        CHECK(fit.fragments->fragment[i] == (isRight ? right : 1 - right) + 1);
+    }
+    CHECK(onRight > 0);
+    CHECK(onRight < int(rings.size()));
+    CHECK(fit.fragments->screws.size() == 2);
+}
+
 } // namespace platefit

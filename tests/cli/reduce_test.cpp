@@ -100,6 +100,8 @@ TEST_CASE("reduce --align-mirror brings a displaced piece back within 0.3 mm, an
     // The saved plan, with a plate placed on the moved piece: the plate sits on it where it went.
     nlohmann::json document = readJson(plan);
     REQUIRE(document["fragments"].size() == 1);
+    // The plan keeps how well the alignment put it there.
+    CHECK(document["fragments"][0]["rmse_mm"].get<double>() == doctest::Approx(r["fragments"][1]["rmse_mm"].get<double>()));
     const auto onPiece = (*home)->closestPoint(bone.site);
     REQUIRE(onPiece);
     const glm::vec3 across = glm::normalize(glm::cross(onPiece->normal, glm::vec3(0.0f, 0.0f, 1.0f)));
@@ -129,6 +131,19 @@ TEST_CASE("reduce --align-mirror brings a displaced piece back within 0.3 mm, an
     const auto boneOut = loadMesh(folder / "bone_out.stl");
     REQUIRE(boneOut);
     CHECK(test::rmsFromHome(bone.home, boneOut->mesh, bone.piece) < 0.3);
+
+    // On a bone of two fragments the plate's screws are counted in each: every hole on bone once.
+    const auto fit = readJson(folder / "plates.json")["plates"][0]["fit"];
+    REQUIRE(fit.contains("screws_per_fragment"));
+    int counted = 0, onBone = 0;
+    for (const auto& entry : fit["screws_per_fragment"]) {
+        CHECK((entry["fragment"] == 1 || entry["fragment"] == 2));
+        counted += entry["screws"].get<int>();
+    }
+    for (const auto& ring : rings) {
+        onBone += ring["on_bone"].get<bool>() ? 1 : 0;
+    }
+    CHECK(counted == onBone);
 }
 
 TEST_CASE("export --bone writes one closed shell per fragment, each in its new place")

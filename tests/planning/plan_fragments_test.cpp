@@ -1,5 +1,5 @@
 // A plan's moved fragments in the file: fragments[{select {piece, triangles},
-// transform}], saved and read back equal to the bit; every bad field refused
+// transform, rmse_mm when aligned to the mirror}], saved and read back equal to the bit; every bad field refused
 // with a message naming it; a plan without them reads with none.
 #include <doctest/doctest.h>
 
@@ -38,7 +38,8 @@ TEST_CASE("moved fragments survive saving and loading exactly")
 {
     Plan plan;
     plan.meshPath = "bone.stl";
-    plan.fragments = {{2, 5120, motionFromAngles({3.25, -7.5, 11.0}, {0.1, -4.0, 2.7}, {40.0, -60.0, 5.0})},
+    // One aligned to the mirror (its RMS kept), one moved by hand.
+    plan.fragments = {{2, 5120, motionFromAngles({3.25, -7.5, 11.0}, {0.1, -4.0, 2.7}, {40.0, -60.0, 5.0}), 0.4375},
                       {5, 12, {glm::dmat3(1.0), glm::dvec3(1.0 / 3.0, 0.0, 0.0)}}};
     const auto path = test::scratchDir("plan_fragments/round_trip") / "plan.json";
     REQUIRE(savePlan(plan, path));
@@ -79,6 +80,10 @@ TEST_CASE("bad fragments in a plan are refused with the field named")
         {R"({"select": {"piece": 2, "triangles": 10}, "transform": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1, 1]]})",
          "the last row is not 0 0 0 1"},
         {"7", "fragments[0] must be an object"},
+        {R"({"select": {"piece": 2, "triangles": 10}, "transform": )" + kIdentity + R"(, "rmse_mm": "small"})",
+         "fragments[0].rmse_mm must be a number"},
+        {R"({"select": {"piece": 2, "triangles": 10}, "transform": )" + kIdentity + R"(, "rmse_mm": -0.5})",
+         "fragments[0].rmse_mm must be between 0 and 1000"},
     };
     for (const auto& [fragment, message] : cases) {
         const auto plan = loadText(planWithFragments("[" + fragment + "]"));

@@ -273,7 +273,8 @@ std::vector<PlateJobTicket> AppState::takeJobs(bool withCurrent)
         if (slot.placed && slot.submittedRevision != slot.revision && hasBone()) {
             slot.submittedRevision = slot.revision;
             jobs.push_back({slot.id, slot.revision,
-                            PlateJob{m_bone.surface, m_catalog, slot.planned, tracedFractures()}});
+                            PlateJob{m_bone.surface, m_catalog, slot.planned, tracedFractures(),
+                                     fragmentNumbersOfBone()}});
         }
     };
     for (PlateSlot& slot : m_kept) {

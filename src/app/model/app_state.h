@@ -298,8 +298,12 @@ private:
         std::size_t triangles = 0;
         std::vector<Fragment> pieces;
         std::optional<MirrorPlane> plane;
+        // fragmentNumbers of the pieces, made when a plate is first built on them.
+        std::shared_ptr<const std::vector<std::uint32_t>> numbers;
     };
     mutable FragmentCache m_fragmentCache;
+    // Each of the bone's triangles' fragment number, for the plates' fits.
+    const std::shared_ptr<const std::vector<std::uint32_t>>& fragmentNumbersOfBone() const;
     PlateSlot m_current;
     std::vector<PlateSlot> m_kept;
     std::optional<std::size_t> m_selected;

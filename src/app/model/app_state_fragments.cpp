@@ -8,6 +8,28 @@
 
 namespace platefit {
 
+namespace {
+
+// The poses with fragment `index` moved further by `motion`, recorded as
+// aligned to the mirror with that RMS, or as placed by hand (none); a fragment
+// moved back where it was scanned has no pose.
+std::vector<FragmentPose> movedOnce(std::vector<FragmentPose> poses, const std::vector<Fragment>& pieces,
+                                    std::size_t index, const RigidMotion& motion, std::optional<double> rmsMm)
+{
+    const auto pose = std::find_if(poses.begin(), poses.end(),
+                                   [&](const FragmentPose& p) { return p.number == index + 1; });
+    if (pose == poses.end()) {
+        poses.push_back({std::uint32_t(index + 1), std::uint32_t(pieces[index].triangles.size()), motion, rmsMm});
+    } else {
+        pose->motion = then(pose->motion, motion);
+        pose->alignedRmsMm = rmsMm;
+    }
+    std::erase_if(poses, [](const FragmentPose& p) { return p.motion.isIdentity(); });
+    return poses;
+}
+
+} // namespace
+
 const std::vector<Fragment>& AppState::fragments() const
 {
     const std::size_t triangles = m_bone.surface ? m_bone.mesh().triangles.size() : 0;
@@ -15,7 +37,7 @@ const std::vector<Fragment>& AppState::fragments() const
         m_fragmentCache.triangles != triangles) {
         m_fragmentCache = {m_bone.source, m_bone.hash, triangles,
                            m_bone.surface ? findFragments(m_bone.mesh()) : std::vector<Fragment>{},
-                           std::nullopt};
+                           std::nullopt, nullptr};
         // A plan opened with its fragments moved: the pieces where they were scanned.
         for (const FragmentPose& pose : m_fragments) {
             if (pose.number <= m_fragmentCache.pieces.size()) {
@@ -35,21 +57,23 @@ const std::vector<Fragment>& AppState::fragments() const
     return m_fragmentCache.pieces;
 }
 
+const std::shared_ptr<const std::vector<std::uint32_t>>& AppState::fragmentNumbersOfBone() const
+{
+    const std::vector<Fragment>& pieces = fragments();
+    if (!m_fragmentCache.numbers) {
+        const std::size_t triangles = m_bone.surface ? m_bone.mesh().triangles.size() : 0;
+        m_fragmentCache.numbers =
+            std::make_shared<const std::vector<std::uint32_t>>(fragmentNumbers(pieces, triangles));
+    }
+    return m_fragmentCache.numbers;
+}
+
 Status AppState::moveFragment(std::size_t index, const RigidMotion& motion)
 {
     if (index >= fragments().size()) {
         return fail("the bone has no fragment " + std::to_string(index + 1));
     }
-    std::vector<FragmentPose> poses = m_fragments;
-    const auto pose = std::find_if(poses.begin(), poses.end(),
-                                   [&](const FragmentPose& p) { return p.number == index + 1; });
-    if (pose == poses.end()) {
-        poses.push_back({std::uint32_t(index + 1), std::uint32_t(fragments()[index].triangles.size()), motion});
-    } else {
-        pose->motion = then(pose->motion, motion);
-    }
-    std::erase_if(poses, [](const FragmentPose& p) { return p.motion.isIdentity(); });
-    return poseFragments(std::move(poses));
+    return poseFragments(movedOnce(m_fragments, fragments(), index, motion, std::nullopt));
 }
 
 Status AppState::resetFragment(std::size_t index)
@@ -99,7 +123,8 @@ Expected<MirrorAlignment> AppState::alignFragmentToMirror(std::size_t index)
     if (!aligned) {
         return aligned;
     }
-    if (Status moved = moveFragment(index, aligned->motion); !moved) {
+    if (Status moved = poseFragments(movedOnce(m_fragments, pieces, index, aligned->motion, aligned->rmsMm));
+        !moved) {
         return fail(moved.error());
     }
     return aligned;

@@ -2,7 +2,9 @@
 // RevisionWorker, one job per plate (keyed by its id, tagged by its revision).
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "app/model/revision_worker.h"
 #include "planning/bone/surface.h"
@@ -19,6 +21,9 @@ struct PlateJob {
     // The plan's lines traced on the bone: a plate across one counts its holes
     // on each side of it.
     std::shared_ptr<const std::vector<FractureLine>> fractures;
+    // The bone's fragment by triangle (fragmentNumbers; empty for one piece):
+    // the fit counts the plate's screws in each.
+    std::shared_ptr<const std::vector<std::uint32_t>> fragmentOf;
 };
 
 PlateGeometry buildPlateJob(const PlateJob& job);

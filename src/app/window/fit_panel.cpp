@@ -1,5 +1,6 @@
 // The fit panel (see fit_panel.h).
 #include <algorithm>
+#include <string>
 #include <cstdio>
 
 #include <imgui.h>
@@ -189,6 +190,13 @@ void FitPanel::draw()
             widest = std::max(widest, span.width());
         }
         ImGui::Text("Gaps under it %zu, the widest %.1f mm", fit->spans.size(), double(widest));
+    }
+    if (fit->fragments && !fit->fragments->screws.empty()) {
+        std::string held;
+        for (const auto& [fragment, count] : fit->fragments->screws) {
+            held += (held.empty() ? "" : ", ") + std::to_string(count) + " in " + std::to_string(fragment);
+        }
+        ImGui::Text("Screws per fragment  %s", held.c_str());
     }
     screwTable(*fit);
 }

@@ -56,7 +56,7 @@ void FragmentPanel::draw()
         if (pose) {
             const glm::dvec3 centre = pieces[i].centre;
             std::snprintf(label, sizeof label, "%zu   %zu tri   moved %.1f mm, %.1f deg", i + 1,
-                          pieces[i].triangles.size(), glm::length(pose->motion.apply(centre) - centre),
+                          pieces[i].triangles.size(), shiftOf(pose->motion, centre),
                           rotationDegrees(pose->motion));
         } else {
             std::snprintf(label, sizeof label, "%zu   %zu triangles", i + 1, pieces[i].triangles.size());

@@ -179,7 +179,7 @@ void FragmentTool::release()
     if (!applied.isIdentity() && m_selected) {
         char said[120];
         std::snprintf(said, sizeof said, "fragment %zu moved %.1f mm, turned %.1f deg", *m_selected + 1,
-                      glm::length(applied.apply(pivot) - pivot), rotationDegrees(applied));
+                      shiftOf(applied, pivot), rotationDegrees(applied));
         m_bench.report(said);
     }
 }

@@ -1,5 +1,6 @@
 #include "planning/fit/detail/fracture_sides.h"
 
+#include <algorithm>
 #include <limits>
 #include <optional>
 
@@ -23,6 +24,28 @@ FractureSides holesAroundLine(const FractureLine& line, int index, const Implant
         }
     }
     return sides;
+}
+
+FragmentScrews screwsPerFragment(const std::vector<RingFit>& holes, std::span<const std::uint32_t> fragmentOf)
+{
+    FragmentScrews screws;
+    for (const RingFit& hole : holes) {
+        const bool known = hole.onBone && hole.entryTriangle < fragmentOf.size();
+        const std::uint32_t fragment = known ? fragmentOf[hole.entryTriangle] : 0;
+        screws.fragment.push_back(fragment);
+        if (fragment == 0) {
+            continue;
+        }
+        const auto counted = std::find_if(screws.screws.begin(), screws.screws.end(),
+                                          [&](const auto& entry) { return entry.first == fragment; });
+        if (counted == screws.screws.end()) {
+            screws.screws.emplace_back(fragment, 1);
+        } else {
+            ++counted->second;
+        }
+    }
+    std::sort(screws.screws.begin(), screws.screws.end());
+    return screws;
 }
 
 } // namespace platefit

@@ -62,12 +62,14 @@ std::optional<float> gapOf(const SurfaceHit& hit, const glm::vec3& direction)
 }
 
 // Along `direction` (unit) from `point`: how far to the bone under it (negative
-// when the point is already inside, down to -kLookAbove), or none within `reach`.
-std::optional<float> distanceToBone(const Surface& surface, const glm::vec3& point,
-                                    const glm::vec3& direction, float reach)
+// when the point is already inside, down to -kLookAbove) and the triangle met
+// there, or none within `reach`.
+std::optional<std::pair<float, std::uint32_t>> boneAlong(const Surface& surface, const glm::vec3& point,
+                                                         const glm::vec3& direction, float reach)
 {
     const auto hit = surface.pick(rayToBone(point, direction, reach));
-    return hit ? gapOf(*hit, direction) : std::nullopt;
+    const std::optional<float> gap = hit ? gapOf(*hit, direction) : std::nullopt;
+    return gap ? std::optional(std::pair{*gap, hit->triangle}) : std::nullopt;
 }
 
 // The spans an underside vertex is looked up in, and the centreline of its arm.
@@ -176,12 +178,13 @@ float deepestElsewhere(const FitInputs& in, const std::vector<GapSample>& gapMap
 RingFit measureHole(const FitInputs& in, const ImplantRing& ring)
 {
     RingFit hole;
-    const auto entry = distanceToBone(in.surface, ring.centre, ring.screwAxis, kBoneThicknessCap);
+    const auto entry = boneAlong(in.surface, ring.centre, ring.screwAxis, kBoneThicknessCap);
     if (!entry) {
         return hole;
     }
     hole.boneBelow = true;
-    hole.gapMm = std::max(0.0f, *entry);
+    hole.gapMm = std::max(0.0f, entry->first);
+    hole.entryTriangle = entry->second;
     hole.intendedGapMm = ring.intendedGap;
     // From where the screw enters, on through the bone to where it leaves.
     const glm::vec3 start = ring.centre + hole.gapMm * ring.screwAxis;
@@ -294,6 +297,9 @@ Fit measureFit(const FitInputs& in)
     if (in.fracture && in.fracture->hasDirection()) {
         fit.fracture =
             holesAroundLine(*in.fracture, in.fractureIndex, implant, fit.rings, in.plate.holeDiameter);
+    }
+    if (!in.fragmentOf.empty()) {
+        fit.fragments = screwsPerFragment(fit.rings, in.fragmentOf);
     }
     applyVerdict(fit, in.thresholds);
     return fit;

@@ -6,7 +6,9 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planning/bone/surface.h"
@@ -42,6 +44,7 @@ struct RingFit {
     std::optional<float> screwMm; // the longest catalog screw that stays inside the bone by the margin
     bool boneBelow = false;       // bone along the screw axis at all (within kBoneThicknessCap)
     float intendedGapMm = 0.0f;   // the compression bend's gap there: gapMm beyond it is a misfit
+    std::uint32_t entryTriangle = 0; // the bone's triangle the screw axis enters (with boneBelow)
 };
 
 struct BridgeFit {
@@ -69,6 +72,13 @@ struct FractureSides {
                                     // plane; negative when the line runs through the hole
 };
 
+// The holes of a plate on a bone of several fragments, by the fragment each
+// screw goes into (fragments.h numbers them, from 1).
+struct FragmentScrews {
+    std::vector<std::uint32_t> fragment; // per hole: its screw's fragment; 0 not on bone
+    std::vector<std::pair<std::uint32_t, int>> screws; // the fragments holding screws, by number, and how many
+};
+
 struct Fit {
     std::vector<GapSample> gapMap;
     // Over the underside over bone (spans left out):
@@ -83,6 +93,7 @@ struct Fit {
     // A shaped plate's, per arm (Implant::arms), in the arc length of the arm's path; spans stays empty.
     std::vector<std::vector<Span>> armSpans;
     std::optional<FractureSides> fracture; // for a plate across a fracture line
+    std::optional<FragmentScrews> fragments; // on a bone of several fragments
     Verdict verdict = Verdict::Fits;
     std::vector<std::string> reasons; // why it is not `fits`, worst first
 };
@@ -100,6 +111,9 @@ struct FitInputs {
     // are counted on each side. None (or a line of one point): no count.
     const FractureLine* fracture = nullptr;
     int fractureIndex = 0;
+    // The bone's fragment by triangle of the surface's mesh (fragmentNumbers):
+    // the holes' screws are counted in each fragment. Empty: one piece, no count.
+    std::span<const std::uint32_t> fragmentOf = {};
 };
 
 Fit measureFit(const FitInputs& inputs);

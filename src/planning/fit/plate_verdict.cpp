@@ -166,11 +166,26 @@ void fractureRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding
     }
 }
 
+// A plate that joins fragments holds each of them by enough screws.
+void fragmentRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>& findings)
+{
+    if (!fit.fragments || fit.fragments->screws.size() < 2) {
+        return;
+    }
+    for (const auto& [fragment, count] : fit.fragments->screws) {
+        if (count < t.minScrewsPerSide) {
+            findings.push_back({Verdict::Check, std::to_string(count) + (count == 1 ? " screw" : " screws") +
+                                                    " in fragment " + std::to_string(fragment) + ", needs " +
+                                                    std::to_string(t.minScrewsPerSide)});
+        }
+    }
+}
+
 } // namespace
 
 std::vector<FitFinding> judgeFit(const Fit& fit, const FitThresholds& thresholds)
 {
-    const Rule rules[] = {bendRule, holeRule, followRule, penetrationRule, gapRule, fractureRule};
+    const Rule rules[] = {bendRule, holeRule, followRule, penetrationRule, gapRule, fractureRule, fragmentRule};
     std::vector<FitFinding> findings;
     for (const Rule& rule : rules) {
         rule(fit, thresholds, findings);

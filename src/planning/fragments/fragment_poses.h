@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct FragmentPose {
     std::uint32_t number = 1;    // from 1, the largest piece
     std::uint32_t triangles = 0; // the piece's, as it was when moved
     RigidMotion motion;          // from the scan's place to the planned one
+    // The RMS distance to the mirror image of the rest of the bone of the
+    // alignment that put it here (mirror_alignment.h); none when placed by hand.
+    std::optional<double> alignedRmsMm = std::nullopt;
 
     bool operator==(const FragmentPose&) const = default;
 };

@@ -89,4 +89,20 @@ int fragmentOfTriangle(const std::vector<Fragment>& fragments, std::uint32_t tri
     return -1;
 }
 
+std::vector<std::uint32_t> fragmentNumbers(const std::vector<Fragment>& fragments, std::size_t triangleCount)
+{
+    if (fragments.size() < 2) {
+        return {};
+    }
+    std::vector<std::uint32_t> numbers(triangleCount, 0);
+    for (std::size_t i = 0; i < fragments.size(); ++i) {
+        for (const std::uint32_t triangle : fragments[i].triangles) {
+            if (triangle < triangleCount) {
+                numbers[triangle] = std::uint32_t(i + 1);
+            }
+        }
+    }
+    return numbers;
+}
+
 } // namespace platefit

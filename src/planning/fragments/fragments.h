@@ -5,6 +5,7 @@
 // fragment with it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -36,5 +37,10 @@ TriMesh fragmentMesh(const TriMesh& mesh, const Fragment& fragment);
 // The index of the fragment holding a triangle of the mesh (fragments as
 // findFragments gives them for it), -1 when none does.
 int fragmentOfTriangle(const std::vector<Fragment>& fragments, std::uint32_t triangle);
+
+// Each of the mesh's triangleCount triangles' fragment number (from 1, as
+// plans number them; 0 for one in none), or nothing when there are fewer than
+// two fragments: what a plate's fit counts its screws in each fragment by.
+std::vector<std::uint32_t> fragmentNumbers(const std::vector<Fragment>& fragments, std::size_t triangleCount);
 
 } // namespace platefit

@@ -63,7 +63,7 @@ Expected<MirrorAlignment> alignToMirror(const TriMesh& mesh, const std::vector<F
     centre /= double(samples.points.size());
     return MirrorAlignment{fit.motion,
                            fit.rmsMm,
-                           glm::length(fit.motion.apply(centre) - centre),
+                           shiftOf(fit.motion, centre),
                            rotationDegrees(fit.motion),
                            fit.iterations,
                            fit.pairs};

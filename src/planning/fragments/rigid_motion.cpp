@@ -46,6 +46,11 @@ double rotationDegrees(const RigidMotion& motion)
     return std::acos(cosine) * 180.0 / std::numbers::pi;
 }
 
+double shiftOf(const RigidMotion& motion, const glm::dvec3& point)
+{
+    return glm::length(motion.apply(point) - point);
+}
+
 glm::dmat4 matrixOf(const RigidMotion& motion)
 {
     glm::dmat4 matrix(motion.rotation);

@@ -38,6 +38,8 @@ RigidMotion motionFromAngles(const glm::dvec3& degrees, const glm::dvec3& transl
 
 // The angle of the motion's rotation, degrees (0 to 180).
 double rotationDegrees(const RigidMotion& motion);
+// How far the motion moves a point (a fragment's centre), mm.
+double shiftOf(const RigidMotion& motion, const glm::dvec3& point);
 
 Matrix4Rows rowsOf(const RigidMotion& motion);
 // The motion as glm's 4x4 matrix (columns), as a Surface places its pieces.

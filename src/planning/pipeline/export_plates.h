@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -91,11 +92,13 @@ enum class PlateParts {
 // Every plate in plan order: those already built as they are, the others built
 // here (the shell and, unless only it is asked for, the fit; a plate across
 // one of the plan's lines, traced by traceFractures, with its holes counted on
-// each side of it).
+// each side of it; on a bone of several fragments, fragmentOf's numbers by
+// triangle, with its screws counted in each).
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates,
                                     const std::vector<FractureLine>& fractures = {},
-                                    PlateParts parts = PlateParts::ShellAndFit);
+                                    PlateParts parts = PlateParts::ShellAndFit,
+                                    std::span<const std::uint32_t> fragmentOf = {});
 
 // The plates as buildPlates makes them, each handed to take in plan order as
 // soon as it and those before it are built, while the later ones are built on
@@ -105,7 +108,8 @@ std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
 // is thrown here once every thread has stopped.
 Status buildPlatesInOrder(const Surface& bone, const Catalog& catalog, const std::vector<ExportPlate>& plates,
                           const std::vector<FractureLine>& fractures, PlateParts parts,
-                          const std::function<Status(BuiltPlate&&)>& take);
+                          const std::function<Status(BuiltPlate&&)>& take,
+                          std::span<const std::uint32_t> fragmentOf = {});
 
 // The plates that could not be built, in plan order.
 std::vector<PlateExportFailure> failedPlates(const std::vector<BuiltPlate>& plates);

@@ -98,7 +98,7 @@ void computeShaped(const Surface& surface, const Catalog& catalog, const PlateSp
     const FractureLine* fracture = crossedLine(planned, request, geometry.warning);
     const Stopwatch fitClock;
     geometry.fit = measurePlateFit(surface, catalog, plate, *geometry.implant, geometry.baseline, fracture,
-                                   planned.across.value_or(0));
+                                   planned.across.value_or(0), request.fragmentOf);
     geometry.timings.fit = fitClock.elapsedMs();
 }
 
@@ -150,9 +150,9 @@ std::optional<float> gapCentringShift(const PlateSpec& plate, const Baseline& ba
 
 Fit measurePlateFit(const Surface& surface, const Catalog& catalog, const PlateSpec& plate,
                     const Implant& implant, const Baseline& baseline, const FractureLine* fracture,
-                    int fractureIndex)
+                    int fractureIndex, std::span<const std::uint32_t> fragmentOf)
 {
-    return measureFit({surface, plate, catalog.fit(), implant, baseline, fracture, fractureIndex});
+    return measureFit({surface, plate, catalog.fit(), implant, baseline, fracture, fractureIndex, fragmentOf});
 }
 
 bool keepIfPhysical(const PlateSpec& plate, PlateGeometry& geometry, const RingSet* elements,
@@ -237,7 +237,7 @@ PlateGeometry computePlate(const Surface& surface, const Catalog& catalog, const
     geometry.warning += (geometry.warning.empty() || warning.empty() ? "" : "; ") + warning;
     const Stopwatch fitClock;
     geometry.fit = measurePlateFit(surface, catalog, *plate, *geometry.implant, geometry.baseline, fracture,
-                                   planned.across.value_or(0));
+                                   planned.across.value_or(0), request.fragmentOf);
     geometry.timings.fit = fitClock.elapsedMs();
     return geometry;
 }

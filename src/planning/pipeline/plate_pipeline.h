@@ -3,7 +3,9 @@
 // The one path the CLI, the viewer and its worker all use.
 #pragma once
 
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "planning/catalog/catalog.h"
@@ -54,6 +56,9 @@ struct PlateRequest {
     const std::vector<FractureLine>* fractures = nullptr;
     // With the shell, its fit too (an export of the shells alone needs none).
     bool measureFit = true;
+    // The bone's fragments by triangle (fragmentNumbers): the fit counts the
+    // plate's screws in each. Empty: the bone is one piece. Read only during the call.
+    std::span<const std::uint32_t> fragmentOf = {};
 };
 
 struct PlateGeometry {
@@ -96,9 +101,10 @@ bool keepIfPhysical(const PlateSpec& plate, PlateGeometry& geometry, const RingS
 std::optional<float> gapCentringShift(const PlateSpec& plate, const Baseline& baseline);
 
 // The fit of a built plate, as computePlate measures it (for timing it alone);
-// with a fracture line (and its index in the plan), its holes on each side.
+// with a fracture line (and its index in the plan), its holes on each side,
+// and with the bone's fragments by triangle, its screws in each.
 Fit measurePlateFit(const Surface& surface, const Catalog& catalog, const PlateSpec& plate,
                     const Implant& implant, const Baseline& baseline, const FractureLine* fracture = nullptr,
-                    int fractureIndex = 0);
+                    int fractureIndex = 0, std::span<const std::uint32_t> fragmentOf = {});
 
 } // namespace platefit

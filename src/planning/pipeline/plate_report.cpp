@@ -93,6 +93,14 @@ json fitJson(const Fit& fit)
     if (fit.fracture) {
         entry["holes_per_side"] = json::array({fit.fracture->left, fit.fracture->right});
     }
+    // Only on a bone of several fragments: [{fragment, screws}], by fragment number.
+    if (fit.fragments) {
+        json screws = json::array();
+        for (const auto& [fragment, count] : fit.fragments->screws) {
+            screws.push_back({{"fragment", fragment}, {"screws", count}});
+        }
+        entry["screws_per_fragment"] = std::move(screws);
+    }
     return entry;
 }
 

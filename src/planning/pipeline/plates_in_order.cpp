@@ -98,10 +98,13 @@ private:
 
 Status buildPlatesInOrder(const Surface& bone, const Catalog& catalog, const std::vector<ExportPlate>& plates,
                           const std::vector<FractureLine>& fractures, PlateParts parts,
-                          const std::function<Status(BuiltPlate&&)>& take)
+                          const std::function<Status(BuiltPlate&&)>& take,
+                          std::span<const std::uint32_t> fragmentOf)
 {
-    const PlateRequest request{
-        .buildShell = true, .fractures = &fractures, .measureFit = parts == PlateParts::ShellAndFit};
+    const PlateRequest request{.buildShell = true,
+                               .fractures = &fractures,
+                               .measureFit = parts == PlateParts::ShellAndFit,
+                               .fragmentOf = fragmentOf};
     std::size_t toBuild = 0;
     for (const ExportPlate& plate : plates) {
         toBuild += plate.built ? 0 : 1;
@@ -155,7 +158,8 @@ Status buildPlatesInOrder(const Surface& bone, const Catalog& catalog, const std
 
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates,
-                                    const std::vector<FractureLine>& fractures, PlateParts parts)
+                                    const std::vector<FractureLine>& fractures, PlateParts parts,
+                                    std::span<const std::uint32_t> fragmentOf)
 {
     std::vector<BuiltPlate> built;
     built.reserve(plates.size());
@@ -163,7 +167,7 @@ std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
     (void)buildPlatesInOrder(bone, catalog, plates, fractures, parts, [&](BuiltPlate&& plate) {
         built.push_back(std::move(plate));
         return Status(Done{});
-    });
+    }, fragmentOf);
     return built;
 }
 

@@ -1,6 +1,7 @@
 #include "planning/plan/detail/plan_fragments.h"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "core/limits.h"
@@ -53,6 +54,22 @@ Expected<std::uint32_t> readCount(const JsonFieldReader& reader, const json& obj
     return std::uint32_t(value);
 }
 
+// An aligned fragment's RMS distance to the mirror: none when it was placed by hand.
+Expected<std::optional<double>> readRms(const JsonFieldReader& reader, const json& pose, const std::string& field)
+{
+    const auto it = pose.find("rmse_mm");
+    if (it == pose.end()) {
+        return std::optional<double>();
+    }
+    if (!it->is_number() || !std::isfinite(it->get<double>())) {
+        return reader.problem(field, "must be a number, not " + describeJson(*it));
+    }
+    if (Status inRange = limits::checkRange(field, it->get<double>(), limits::kFragmentRmsMm); !inRange) {
+        return reader.problem(field, inRange.error().substr(field.size() + 1));
+    }
+    return std::optional<double>(it->get<double>());
+}
+
 Expected<FragmentPose> readPose(const JsonFieldReader& reader, const json& value, const std::string& where)
 {
     if (!value.is_object()) {
@@ -76,7 +93,11 @@ Expected<FragmentPose> readPose(const JsonFieldReader& reader, const json& value
     if (!motion) {
         return reader.problem(where + ".transform", "is not a rigid motion: " + problem);
     }
-    return FragmentPose{*piece, *triangles, *motion};
+    const auto rms = readRms(reader, value, where + ".rmse_mm");
+    if (!rms) {
+        return Error{rms.error()};
+    }
+    return FragmentPose{*piece, *triangles, *motion, *rms};
 }
 
 } // namespace
@@ -116,8 +137,11 @@ json fragmentPosesJson(const std::vector<FragmentPose>& poses)
         for (const auto& row : rowsOf(pose.motion)) {
             rows.push_back(json::array({row[0], row[1], row[2], row[3]}));
         }
-        list.push_back(
-            {{"select", {{"piece", pose.number}, {"triangles", pose.triangles}}}, {"transform", rows}});
+        json entry = {{"select", {{"piece", pose.number}, {"triangles", pose.triangles}}}, {"transform", rows}};
+        if (pose.alignedRmsMm) {
+            entry["rmse_mm"] = *pose.alignedRmsMm;
+        }
+        list.push_back(std::move(entry));
     }
     return list;
 }

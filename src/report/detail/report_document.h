@@ -40,6 +40,7 @@ struct ReportFragment {
     std::size_t triangles = 0;
     double movedMm = 0.0;   // how far its centre moves
     double turnedDeg = 0.0; // how far it turns
+    std::optional<double> alignedRmsMm = std::nullopt; // to the mirror, when aligned to it
 };
 
 // The bone as the report describes it.

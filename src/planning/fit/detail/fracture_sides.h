@@ -1,6 +1,9 @@
-// A built plate's holes counted on each side of the fracture line it crosses.
+// A built plate's holes counted on each side of the fracture line it crosses,
+// and in each fragment of the bone.
 #pragma once
 
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "planning/fit/plate_fit.h"
@@ -14,5 +17,9 @@ namespace platefit {
 // hole is counted and every one is infinitely far.
 FractureSides holesAroundLine(const FractureLine& line, int index, const Implant& implant,
                               const std::vector<RingFit>& holes, float holeDiameter);
+
+// Each hole on bone by the fragment its screw enters (fragmentOf: the
+// fragment's number by triangle of the bone), the fragments in number order.
+FragmentScrews screwsPerFragment(const std::vector<RingFit>& holes, std::span<const std::uint32_t> fragmentOf);
 
 } // namespace platefit

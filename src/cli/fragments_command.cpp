@@ -55,16 +55,11 @@ int runFragments(std::span<const std::string> words, CliStreams& io)
     if (!splitLine) {
         return usageError(io, kName, splitLine.error());
     }
-    const auto loaded = loadBone(*source);
-    if (!loaded) {
-        return commandError(io, kName, ExitBadInput, loaded.error());
+    const SplitBone split = loadSplitBone(*source, *splitLine, io.err);
+    if (!split.bone) {
+        return commandError(io, kName, split.exitCode, split.problem);
     }
-    printLoadWarnings(loaded->report, io.err);
-    const auto split = *splitLine ? splitAlong(**splitLine, *loaded) : Expected<Bone>(*loaded);
-    if (!split) {
-        return commandError(io, kName, ExitPlacementFailed, split.error());
-    }
-    const std::vector<Fragment> fragments = findFragments(split->mesh());
+    const std::vector<Fragment> fragments = findFragments(split.bone->mesh());
     nlohmann::json list = nlohmann::json::array();
     std::ostringstream table;
     table << std::fixed << std::setprecision(1) << fragments.size()

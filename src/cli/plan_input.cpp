@@ -48,7 +48,7 @@ Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err
     }
     printLoadWarnings(scanned->report, err);
     // The plates sit on the bone split and with its fragments where the plan put them.
-    auto bone = plannedBone(*scanned, *plan, catalog->path().maxSpan);
+    auto bone = plannedBone(*scanned, plan->fractures, plan->fragments, catalog->path().maxSpan);
     if (!bone) {
         return fail("plan '" + planPath + "': " + bone.error());
     }

@@ -253,16 +253,11 @@ int runReduce(std::span<const std::string> words, CliStreams& io)
     // With the report on standard output, what is said goes to standard error.
     std::ostream& says = json && *json == "-" ? io.err : io.out;
     Stopwatch clock;
-    const auto scanned = loadBone(*source);
-    if (!scanned) {
-        return commandError(io, kName, ExitBadInput, scanned.error());
+    const SplitBone split = loadSplitBone(*source, *splitLine, io.err);
+    if (!split.bone) {
+        return commandError(io, kName, split.exitCode, split.problem);
     }
-    printLoadWarnings(scanned->report, io.err);
-    const auto split = *splitLine ? splitAlong(**splitLine, *scanned) : Expected<Bone>(*scanned);
-    if (!split) {
-        return commandError(io, kName, ExitPlacementFailed, split.error());
-    }
-    const Bone* bone = &*split;
+    const Bone* bone = &*split.bone;
     timings.load = clock.elapsedMs();
     clock.restart();
     const std::vector<Fragment> fragments = findFragments(bone->mesh());

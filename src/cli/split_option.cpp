@@ -1,7 +1,9 @@
 #include "cli/detail/split_option.h"
 
+#include "cli/detail/input_surface.h"
 #include "planning/catalog/catalog.h"
 #include "planning/fracture/planned_bone.h"
+#include "planning/pipeline/exit_codes.h"
 
 namespace platefit {
 
@@ -47,6 +49,23 @@ Expected<Bone> splitAlong(const PlannedFracture& line, const Bone& scanned)
         return fail(std::string("--split: ") + kSplitCutsNothing);
     }
     return split;
+}
+
+SplitBone loadSplitBone(const SurfaceSource& source, const std::optional<PlannedFracture>& line, std::ostream& err)
+{
+    auto scanned = loadBone(source);
+    if (!scanned) {
+        return {std::nullopt, ExitBadInput, scanned.error()};
+    }
+    printLoadWarnings(scanned->report, err);
+    if (!line) {
+        return {std::move(*scanned), ExitOk, {}};
+    }
+    auto split = splitAlong(*line, *scanned);
+    if (!split) {
+        return {std::nullopt, ExitPlacementFailed, split.error()};
+    }
+    return {std::move(*split), ExitOk, {}};
 }
 
 } // namespace platefit

@@ -142,4 +142,27 @@ TEST_CASE("skull: two lines across the mandible cut the bone between them free, 
     }
 }
 
+TEST_CASE("skull: lines across the zygomatic arch, whose section this model joins to the skull's, leave no sliver")
+{
+    const auto path = test::sharedDataDir() / "skull_yahoo.stl";
+    if (!std::filesystem::exists(path)) {
+        MESSAGE("skipped: skull_yahoo.stl is absent");
+        return;
+    }
+    auto scanned = loadBone({path});
+    REQUIRE(scanned);
+    // The plane of each line meets the arch in one loop with the temporal bone
+    // behind it, which the line does not cross: the ribbon is swept instead,
+    // and whatever it cuts is a cut along the line, never a small loop of its
+    // own deep in the bone (these two made pieces of 18 and 5 triangles so).
+    const std::vector<PlannedFracture> lines{
+        {{{-63.8f, -15.0f, -4.4f}, {-67.1f, -15.0f, -9.7f}, {-62.7f, -15.0f, -18.6f}}, true},
+        {{{-63.1f, -5.0f, -4.0f}, {-64.6f, -5.0f, -8.7f}, {-59.7f, -5.0f, -17.4f}}, true}};
+    auto split = splitBone(*scanned, lines, kMaxSpanMm);
+    REQUIRE_MESSAGE(split, (split ? "" : split.error()));
+    for (const Fragment& piece : findFragments(split->mesh())) {
+        CHECK(piece.triangles.size() > 1000);
+    }
+}
+
 } // namespace platefit

@@ -80,7 +80,7 @@ Status AppState::openPlan(const std::filesystem::path& path,
             *warning = changed && moved ? *changed + "; " + *moved : changed.value_or(moved.value_or(""));
         }
     }
-    auto planned = plannedBone(bone, *plan, m_catalog->path().maxSpan);
+    auto planned = plannedBone(bone, plan->fractures, plan->fragments, m_catalog->path().maxSpan);
     if (!planned) {
         return fail("plan '" + path.string() + "': " + planned.error());
     }

@@ -110,10 +110,7 @@ AppState::StoppedLine AppState::stopDrawingLine()
 
 Status AppState::rebuildPlannedBone()
 {
-    Plan planned;
-    planned.fractures = m_fractures;
-    planned.fragments = m_fragments;
-    auto bone = plannedBone(m_scanned, planned, m_catalog->path().maxSpan);
+    auto bone = plannedBone(m_scanned, m_fractures, m_fragments, m_catalog->path().maxSpan);
     if (!bone) {
         return fail(bone.error());
     }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include "cli/arguments.h"
@@ -23,5 +24,15 @@ Expected<std::optional<PlannedFracture>> splitLineOption(const Arguments& argume
 
 // The bone split along the line; fails when it cannot be traced or cuts nothing.
 Expected<Bone> splitAlong(const PlannedFracture& line, const Bone& scanned);
+
+// The bone read from `source` (what loading noted printed to err) and split
+// along the --split line when there is one; or the exit code to give and why
+// (ExitBadInput: it cannot be read; ExitPlacementFailed: the line cannot split it).
+struct SplitBone {
+    std::optional<Bone> bone;
+    int exitCode = 0;
+    std::string problem;
+};
+SplitBone loadSplitBone(const SurfaceSource& source, const std::optional<PlannedFracture>& line, std::ostream& err);
 
 } // namespace platefit

@@ -36,13 +36,14 @@ bool cutsAnything(const Bone& scanned, const Bone& split)
     return split.mesh().triangles.size() != scanned.mesh().triangles.size();
 }
 
-Expected<Bone> plannedBone(const Bone& scanned, const Plan& plan, float maxSpan)
+Expected<Bone> plannedBone(const Bone& scanned, const std::vector<PlannedFracture>& fractures,
+                           std::span<const FragmentPose> poses, float maxSpan)
 {
-    auto split = splitBone(scanned, plan.fractures, maxSpan);
+    auto split = splitBone(scanned, fractures, maxSpan);
     if (!split) {
         return split;
     }
-    return reducedBone(*split, plan.fragments);
+    return reducedBone(*split, poses);
 }
 
 } // namespace platefit

@@ -4,6 +4,7 @@
 // viewer (AppState) both make it here.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "planning/fracture/fracture_plates.h"
@@ -27,7 +28,8 @@ inline constexpr const char* kSplitCutsNothing =
 // Whether the split bone is cut anywhere the scanned one is not.
 bool cutsAnything(const Bone& scanned, const Bone& split);
 
-// The bone split as the plan's lines say, with the plan's fragments in place.
-Expected<Bone> plannedBone(const Bone& scanned, const Plan& plan, float maxSpan);
+// The bone split as a plan's lines say, with its fragments in place.
+Expected<Bone> plannedBone(const Bone& scanned, const std::vector<PlannedFracture>& fractures,
+                           std::span<const FragmentPose> poses, float maxSpan);
 
 } // namespace platefit

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "planning/fracture/fracture_plates.h"
@@ -35,17 +36,27 @@ PlannedFracture acrossMandible(float y, std::initializer_list<glm::vec2> face)
     return line;
 }
 
+// The test skull, read; none when it is absent.
+std::optional<Bone> skullBone()
+{
+    const auto path = test::sharedDataDir() / "skull_yahoo.stl";
+    if (!std::filesystem::exists(path)) {
+        return std::nullopt;
+    }
+    auto bone = loadBone({path});
+    REQUIRE_MESSAGE(bone, (bone ? "" : bone.error()));
+    return std::move(*bone);
+}
+
 } // namespace
 
 TEST_CASE("skull: two lines across the mandible cut the bone between them free, along their planes")
 {
-    const auto path = test::sharedDataDir() / "skull_yahoo.stl";
-    if (!std::filesystem::exists(path)) {
+    const std::optional<Bone> scanned = skullBone();
+    if (!scanned) {
         MESSAGE("skipped: skull_yahoo.stl is absent");
         return;
     }
-    auto scanned = loadBone({path});
-    REQUIRE(scanned);
     REQUIRE(findFragments(scanned->mesh()).size() == 1);
     const std::vector<PlannedFracture> lines{
         acrossMandible(-40.0f, {{-28.2f, -62.0f}, {-37.5f, -84.0f}, {-34.0f, -96.0f}}),
@@ -144,13 +155,11 @@ TEST_CASE("skull: two lines across the mandible cut the bone between them free, 
 
 TEST_CASE("skull: lines across the zygomatic arch, whose section this model joins to the skull's, leave no sliver")
 {
-    const auto path = test::sharedDataDir() / "skull_yahoo.stl";
-    if (!std::filesystem::exists(path)) {
+    const std::optional<Bone> scanned = skullBone();
+    if (!scanned) {
         MESSAGE("skipped: skull_yahoo.stl is absent");
         return;
     }
-    auto scanned = loadBone({path});
-    REQUIRE(scanned);
     // The plane of each line meets the arch in one loop with the temporal bone
     // behind it, which the line does not cross: the ribbon is swept instead,
     // and whatever it cuts is a cut along the line, never a small loop of its

@@ -23,34 +23,52 @@ constexpr double kGap = 1e-8;
 // has every normal facing it, the steps run to the origin and never stop).
 constexpr int kMaxSteps = 4000;
 
-// The unit normals of the triangles of some area, and their area-weighted mean.
+// The unit normals of the triangles of some area, one array per coordinate
+// (so the search for the least along a direction runs over plain arrays),
+// and their area-weighted mean.
 struct Normals {
-    std::vector<glm::dvec3> units;
+    std::vector<double> x, y, z;
     glm::dvec3 areaSum{0.0};
     double area = 0.0;
+
+    std::size_t size() const { return x.size(); }
+    glm::dvec3 operator[](std::size_t i) const { return {x[i], y[i], z[i]}; }
+
+    // The first of the normals least along d.
+    std::size_t leastAlong(const glm::dvec3& d) const
+    {
+        std::size_t least = 0;
+        double lowest = x[0] * d.x + y[0] * d.y + z[0] * d.z;
+        for (std::size_t i = 1; i < x.size(); ++i) {
+            const double along = x[i] * d.x + y[i] * d.y + z[i] * d.z;
+            if (along < lowest) {
+                lowest = along;
+                least = i;
+            }
+        }
+        return least;
+    }
 };
 
 Normals unitNormals(const TriMesh& mesh)
 {
     Normals normals;
-    normals.units.reserve(mesh.triangles.size());
+    for (auto* coordinate : {&normals.x, &normals.y, &normals.z}) {
+        coordinate->reserve(mesh.triangles.size());
+    }
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const glm::dvec3 area(triangleAreaNormal(mesh, t));
         const double length = glm::length(area);
         if (length > 0.0) {
-            normals.units.push_back(area / length);
+            const glm::dvec3 unit = area / length;
+            normals.x.push_back(unit.x);
+            normals.y.push_back(unit.y);
+            normals.z.push_back(unit.z);
             normals.areaSum += area;
             normals.area += length;
         }
     }
     return normals;
-}
-
-const glm::dvec3& leastAlong(const std::vector<glm::dvec3>& normals, const glm::dvec3& x)
-{
-    return *std::min_element(normals.begin(), normals.end(), [&](const glm::dvec3& a, const glm::dvec3& b) {
-        return glm::dot(a, x) < glm::dot(b, x);
-    });
 }
 
 } // namespace
@@ -71,13 +89,13 @@ float leastCosine(const TriMesh& mesh, const glm::vec3& up)
 BaseDirection heightFieldDirection(const TriMesh& mesh)
 {
     const Normals normals = unitNormals(mesh);
-    if (normals.units.empty()) {
+    if (normals.size() == 0) {
         return {};
     }
     const glm::vec3 mean = unitOr(glm::vec3(normals.areaSum), glm::vec3(0.0f, 0.0f, 1.0f));
     glm::dvec3 x = normals.areaSum / normals.area; // in the hull: the normals' area-weighted mean
     for (int step = 0; step < kMaxSteps; ++step) {
-        const glm::dvec3& n = leastAlong(normals.units, x);
+        const glm::dvec3 n = normals[normals.leastAlong(x)];
         const glm::dvec3 toward = n - x;
         const double gap = -glm::dot(x, toward);
         if (gap <= kGap) {

@@ -172,15 +172,18 @@ buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, co
         }
         // The plates' numbers on the wall; where they make the solid cross
         // itself, the template is made without them.
+        // Each solid made is checked once.
         auto solid =
             closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes, plateNumbersText(made.plates));
-        if (solid && solid->label && !checkSolid(*solid)) {
+        Status checked = solid ? checkSolid(*solid) : Status{Done{}};
+        if (solid && solid->label && !checked) {
             solid = closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes);
+            checked = solid ? checkSolid(*solid) : Status{Done{}};
         }
         if (!solid) {
             return fail("the template of " + platesNamed(made.plates) + ": " + solid.error());
         }
-        if (Status checked = checkSolid(*solid); !checked) {
+        if (!checked) {
             return fail("the template of " + platesNamed(made.plates) +
                         " is not printable: " + checked.error());
         }

@@ -131,6 +131,37 @@ Status checkSolid(const TemplateSolid& solid)
     return Done{};
 }
 
+// Whether the label's triangles cross another of the solid's near them: the
+// solid's triangles whose boxes meet the label's box, checked alone (their
+// vertices as in the solid, so that the pairs tested are the whole check's).
+// A crossing there is one the whole check finds; none there leaves it to decide.
+bool labelCrosses(const TemplateSolid& solid)
+{
+    const TriMesh& mesh = solid.mesh;
+    auto boxOf = [&](const glm::uvec3& t) {
+        Box box = Box::none();
+        for (int i = 0; i < 3; ++i) {
+            box.include(mesh.positions[t[i]]);
+        }
+        return box;
+    };
+    Box label = Box::none();
+    for (std::size_t t = solid.label->first; t < solid.label->end; ++t) {
+        label.include(boxOf(mesh.triangles[t]));
+    }
+    const glm::vec3 slack(kCrossingTolerance);
+    TriMesh near;
+    near.positions = mesh.positions;
+    for (const glm::uvec3& t : mesh.triangles) {
+        const Box box = boxOf(t);
+        if (glm::all(glm::lessThanEqual(box.min, label.max + slack)) &&
+            glm::all(glm::lessThanEqual(label.min - slack, box.max))) {
+            near.triangles.push_back(t);
+        }
+    }
+    return findSelfCrossing(near, kCrossingTolerance).has_value();
+}
+
 } // namespace
 
 float seatRimHeight(float distanceMm)
@@ -171,10 +202,14 @@ buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, co
             return fail("the template of " + platesNamed(made.plates) + ": " + top.error());
         }
         // The plates' numbers on the wall; where they make the solid cross
-        // itself, the template is made without them.
-        // Each solid made is checked once.
+        // itself, the template is made without them. A label that crosses
+        // the solid near it is left out before the whole check (which would
+        // fail), so that the check mostly runs once.
         auto solid =
             closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes, plateNumbersText(made.plates));
+        if (solid && solid->label && labelCrosses(*solid)) {
+            solid = closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes);
+        }
         Status checked = solid ? checkSolid(*solid) : Status{Done{}};
         if (solid && solid->label && !checked) {
             solid = closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes);

@@ -11,6 +11,11 @@ namespace platefit {
 
 namespace {
 
+// 1 / sqrt(3), a little less, and a slack far above rounding (mm): the bound
+// on a strip's distance stays below it.
+constexpr float kInverseSqrt3 = 0.577f;
+constexpr float kBoundSlackMm = 1e-3f;
+
 // From a point's distance across a disc or strip (beyond its edge) and along its normal.
 float footprintDistance(float across, float along)
 {
@@ -55,6 +60,14 @@ float PlateFootprint::distance(const glm::vec3& p) const
 {
     float nearest = discsDistance(p);
     for (const FootprintStrip& strip : strips) {
+        // A strip no nearer than its bound below is passed over: the point is
+        // |w| from its segment, at most halfWidth + kFootprintDepthMm + sqrt(3)
+        // times its distance (the three parts of stripDistance, each at most it).
+        const glm::vec3 middle = 0.5f * (strip.from + strip.to);
+        const float fromSegment = glm::length(p - middle) - 0.5f * glm::length(strip.to - strip.from);
+        if ((fromSegment - strip.halfWidth - kFootprintDepthMm) * kInverseSqrt3 - kBoundSlackMm > nearest) {
+            continue;
+        }
         nearest = std::min(nearest, stripDistance(strip, p));
     }
     return nearest;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "mesh/disjoint_sets.h"
 #include "planning/baseline_checks.h"
@@ -211,5 +212,62 @@ TEST_CASE("a template's number is engraved 0.5 mm deep in its side wall, one poc
         CHECK(std::abs(glm::dot(byX[0].middle - byX[1].middle, right)) < 0.05f);
         CHECK(std::abs(glm::dot(byX[0].middle - byX[1].middle, solid.up)) > 0.4f * kDigitHeightMm);
         CHECK(glm::dot(byX[2].middle - byX[1].middle, right) > kDigitSpacingMm);
+    }
+}
+
+TEST_CASE("a shared template on the skull keeps its label with pilot holes (once lost with --holes)")
+{
+    const auto bone = test::templateSkull();
+    if (!bone) {
+        return;
+    }
+    // Two M-4322 on the upper face, turned 45 degrees, 12 mm apart (a site
+    // of template_sites_test): their regions touch, so they share one
+    // template, labelled "1-2". With pilot holes, a hole's cut to the base's
+    // outline once met a triangle of the label's wall lying in the base's
+    // plane, and the label was left out.
+    const glm::vec3 out = glm::normalize(glm::vec3(0.0f, -1.0f, 1.0f));
+    const auto site = bone->pick({bone->bounds().centre() + bone->bounds().diagonal() * out, -out});
+    REQUIRE(site);
+    const PlannedPlate first{"M-4322", site->point, directionFromAngle(site->normal, 45.0f), {},
+                             BaselineMethod::Walk, 1.0f, true};
+    const glm::vec3 across = glm::normalize(glm::cross(site->normal, first.direction));
+    const auto beside =
+        bone->pick({site->point + 12.0f * across + 20.0f * site->normal, -site->normal, 0.0f, 40.0f});
+    REQUIRE(beside);
+    PlannedPlate second = first;
+    second.centre = beside->point;
+    second.direction =
+        glm::normalize(first.direction - glm::dot(first.direction, beside->normal) * beside->normal);
+    const std::vector<PlannedPlate> planned{first, second};
+    const auto built = test::buildPlatesFor(*bone, planned);
+    const std::size_t rings = built[0].implant->rings.size() + built[1].implant->rings.size();
+    for (const bool holes : {false, true}) {
+        CAPTURE(holes);
+        const auto templates = test::templatesOf(*bone, planned, built, {6.0f, 3.0f, holes});
+        REQUIRE(templates.size() == 1);
+        const TemplateSolid& solid = templates[0].solid;
+        test::checkPrintable(solid.mesh);
+        CHECK(solid.pilotHoles.size() == (holes ? rings : 0u));
+        REQUIRE(solid.label);
+        CHECK(solid.label->text == "1-2");
+        // Measured from the shell: each of the 8 strokes of "1-2" is a
+        // pocket whose 4 side edges run 0.5 mm into the solid, level with
+        // the base (the wall here is not flat enough for the outline's
+        // distances the sphere's label is measured by).
+        std::set<std::pair<std::uint32_t, std::uint32_t>> sides;
+        for (std::size_t t = solid.label->first; t < solid.label->end; ++t) {
+            for (int i = 0; i < 3; ++i) {
+                const std::uint32_t a = solid.mesh.triangles[t][i], b = solid.mesh.triangles[t][(i + 1) % 3];
+                const glm::vec3 edge = solid.mesh.positions[b] - solid.mesh.positions[a];
+                if (std::abs(glm::length(edge) - kLabelDepthMm) < 0.01f &&
+                    std::abs(glm::dot(glm::normalize(edge), solid.up)) < 0.01f &&
+                    std::abs(glm::dot(glm::normalize(edge), solid.label->outward)) > 0.999f) {
+                    sides.insert({std::min(a, b), std::max(a, b)});
+                }
+            }
+        }
+        CHECK(sides.size() == 4 * 8);
+        CHECK(solid.label->pockets == 8);
     }
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include "mesh/mesh_topology.h"
@@ -162,6 +163,36 @@ bool labelCrosses(const TemplateSolid& solid)
     return findSelfCrossing(near, kCrossingTolerance).has_value();
 }
 
+// A template's solid, and its crossing check.
+struct CheckedSolid {
+    Expected<TemplateSolid> solid;
+    Status checked = Done{};
+};
+
+// The solid with its plates' numbers on the wall, split as the wall stands
+// or else laid flat; where both make it cross itself, without them. A label
+// that crosses the solid near it is left out before the whole check (which
+// would fail), so that the check mostly runs once.
+CheckedSolid labelledSolid(const TriMesh& top, const glm::vec3& up, float baseMm, std::span<const PilotHole> holes,
+                           const std::string& text)
+{
+    for (const LabelLayout layout : {LabelLayout::AsItStands, LabelLayout::LaidFlat}) {
+        auto solid = closeIntoSolid(top, up, baseMm, holes, text, layout);
+        if (!solid) {
+            return {std::move(solid)};
+        }
+        if (!solid->label || !labelCrosses(*solid)) {
+            Status checked = checkSolid(*solid);
+            if (checked || !solid->label) {
+                return {std::move(solid), std::move(checked)};
+            }
+        }
+    }
+    auto solid = closeIntoSolid(top, up, baseMm, holes);
+    Status checked = solid ? checkSolid(*solid) : Status{Done{}};
+    return {std::move(solid), std::move(checked)};
+}
+
 } // namespace
 
 float seatRimHeight(float distanceMm)
@@ -201,28 +232,16 @@ buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, co
         if (!top) {
             return fail("the template of " + platesNamed(made.plates) + ": " + top.error());
         }
-        // The plates' numbers on the wall; where they make the solid cross
-        // itself, the template is made without them. A label that crosses
-        // the solid near it is left out before the whole check (which would
-        // fail), so that the check mostly runs once.
-        auto solid =
-            closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes, plateNumbersText(made.plates));
-        if (solid && solid->label && labelCrosses(*solid)) {
-            solid = closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes);
+        CheckedSolid solid =
+            labelledSolid(top->patch.mesh, top->up, options.baseMm, holes, plateNumbersText(made.plates));
+        if (!solid.solid) {
+            return fail("the template of " + platesNamed(made.plates) + ": " + solid.solid.error());
         }
-        Status checked = solid ? checkSolid(*solid) : Status{Done{}};
-        if (solid && solid->label && !checked) {
-            solid = closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes);
-            checked = solid ? checkSolid(*solid) : Status{Done{}};
-        }
-        if (!solid) {
-            return fail("the template of " + platesNamed(made.plates) + ": " + solid.error());
-        }
-        if (!checked) {
+        if (!solid.checked) {
             return fail("the template of " + platesNamed(made.plates) +
-                        " is not printable: " + checked.error());
+                        " is not printable: " + solid.checked.error());
         }
-        made.solid = std::move(*solid);
+        made.solid = std::move(*solid.solid);
         templates.push_back(std::move(made));
     }
     return templates;

@@ -183,7 +183,8 @@ std::string degreesFromUp(const PilotHole& hole, const glm::vec3& up)
 } // namespace
 
 Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, float baseDepthMm,
-                                       std::span<const PilotHole> holes, const std::string& label)
+                                       std::span<const PilotHole> holes, const std::string& label,
+                                       LabelLayout layout)
 {
     if (top.triangles.empty()) {
         return fail("the template has no bone under it");
@@ -236,7 +237,8 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, 
     const std::vector<std::uint32_t> below =
         addWall(mesh, (*loops)[outer], solid.up, solid.baseLevel);
     if (!label.empty()) {
-        solid.label = engraveLabel(mesh, (*loops)[outer], below, wallFirst, solid.up, solid.baseLevel, label);
+        solid.label = engraveLabel(mesh, (*loops)[outer], below, wallFirst, solid.up, solid.baseLevel, label,
+                                   layout);
     }
     std::vector<std::vector<std::uint32_t>> holesInBase;
     for (std::size_t l = 0; l < loops->size(); ++l) {

@@ -47,8 +47,9 @@ struct TemplateSolid {
 // Fails, naming the hole, when a hole's rim is not an outline of its own in
 // the top, its axis is more than kPilotHoleSteepestDeg from up, or it meets
 // the base outside the base's outline. A label, when not empty, is engraved
-// into the wall (engraveLabel) where it has room.
+// into the wall (engraveLabel, laid out as asked) where it has room.
 Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, float baseDepthMm,
-                                       std::span<const PilotHole> holes = {}, const std::string& label = {});
+                                       std::span<const PilotHole> holes = {}, const std::string& label = {},
+                                       LabelLayout layout = LabelLayout::AsItStands);
 
 } // namespace platefit

@@ -11,6 +11,11 @@ namespace platefit {
 
 namespace {
 
+// The wall laid flat is sheared up along it by this (mm per mm), so that no
+// two strokes' corners are level (a cut from one to the outline would run
+// through the other's), while its foot stays one straight line.
+constexpr float kFlatShear = 0.0173f;
+
 // Corners a to a + count of the loop (round its end), their wall straight
 // along `along` (unit, in the base plane), lowest `height` above the base.
 struct Stretch {
@@ -54,7 +59,6 @@ public:
 
     glm::vec3 base(std::size_t i) const { return m_mesh.positions[m_below[i % m_loop.size()]]; }
 
-private:
     float wallHeight(std::size_t i) const
     {
         return glm::dot(m_mesh.positions[m_loop[i % m_loop.size()]], m_up) - m_baseLevel;
@@ -76,6 +80,7 @@ private:
         return stretch;
     }
 
+private:
     const TriMesh& m_mesh;
     const std::vector<std::uint32_t>& m_loop;
     const std::vector<std::uint32_t>& m_below;
@@ -87,7 +92,8 @@ private:
 
 std::optional<WallLabel> engraveLabel(TriMesh& mesh, const std::vector<std::uint32_t>& loop,
                                       const std::vector<std::uint32_t>& below, std::size_t wallFirst,
-                                      const glm::vec3& up, float baseLevel, const std::string& text)
+                                      const glm::vec3& up, float baseLevel, const std::string& text,
+                                      LabelLayout layout)
 {
     const std::vector<SegmentRect> strokes = sevenSegmentText(text);
     const float width = sevenSegmentWidth(text);
@@ -111,15 +117,25 @@ std::optional<WallLabel> engraveLabel(TriMesh& mesh, const std::vector<std::uint
                                                       kLabelTopClearanceMm - kDigitHeightMm));
     const glm::vec3 outward = glm::normalize(glm::cross(stretch->along, up));
     const std::size_t positionsBefore = mesh.positions.size();
+    // The stretch's wall's corners laid flat (along it, up from the base),
+    // each with its vertex in the mesh.
+    std::vector<glm::vec3> flat;
+    std::vector<std::uint32_t> vertexOf;
+    auto flatCorner = [&](glm::vec2 p, std::uint32_t vertex) {
+        flat.push_back({p.y + kFlatShear * p.x, 0.0f, p.x});
+        vertexOf.push_back(vertex);
+        return std::uint32_t(flat.size() - 1);
+    };
     std::vector<std::vector<std::uint32_t>> holes;
     std::vector<glm::uvec3> pockets;
     for (const SegmentRect& stroke : strokes) {
         // Clockwise seen from outside, as a hole in the wall runs.
         const glm::vec2 lo = start + stroke.min, hi = start + stroke.max;
-        std::vector<std::uint32_t> rim, floor;
+        std::vector<std::uint32_t> rim, floor, hole;
         for (const glm::vec2 corner : {lo, glm::vec2(lo.x, hi.y), hi, glm::vec2(hi.x, lo.y)}) {
             const glm::vec3 p = onWall(corner);
             rim.push_back(std::uint32_t(mesh.positions.size()));
+            hole.push_back(flatCorner(corner, rim.back()));
             mesh.positions.push_back(p);
             floor.push_back(std::uint32_t(mesh.positions.size()));
             mesh.positions.push_back(p - kLabelDepthMm * outward);
@@ -131,22 +147,45 @@ std::optional<WallLabel> engraveLabel(TriMesh& mesh, const std::vector<std::uint
         }
         pockets.push_back({floor[0], floor[3], floor[2]});
         pockets.push_back({floor[0], floor[2], floor[1]});
-        holes.push_back(std::move(rim));
+        holes.push_back(std::move(hole));
     }
     // The stretch's wall, counter-clockwise seen from outside: along its top
     // backward, then along its foot.
     std::vector<std::uint32_t> outline;
     for (std::size_t i = 0; i <= stretch->count; ++i) {
-        outline.push_back(loop[(stretch->a + stretch->count - i) % n]);
+        const std::size_t back = stretch->count - i;
+        outline.push_back(
+            flatCorner({stretch->x[back], walls.wallHeight(stretch->a + back)}, loop[(stretch->a + back) % n]));
     }
     for (std::size_t i = 0; i <= stretch->count; ++i) {
-        outline.push_back(below[(stretch->a + i) % n]);
+        outline.push_back(flatCorner({stretch->x[i], 0.0f}, below[(stretch->a + i) % n]));
     }
     std::vector<glm::uvec3> wall;
-    const PolygonWithHolesSplit split = triangulatePolygonWithHoles(mesh.positions, outline, holes, wall);
-    if (split.holeOutside || !split.earsOnly) {
-        mesh.positions.resize(positionsBefore);
-        return std::nullopt;
+    if (layout == LabelLayout::LaidFlat) {
+        const PolygonWithHolesSplit split = triangulatePolygonWithHoles(flat, outline, holes, wall);
+        if (split.holeOutside || !split.earsOnly) {
+            mesh.positions.resize(positionsBefore);
+            return std::nullopt;
+        }
+        for (glm::uvec3& triangle : wall) {
+            triangle = {vertexOf[triangle.x], vertexOf[triangle.y], vertexOf[triangle.z]};
+        }
+    } else {
+        auto inMesh = [&](std::vector<std::uint32_t> corners) {
+            for (std::uint32_t& corner : corners) {
+                corner = vertexOf[corner];
+            }
+            return corners;
+        };
+        std::vector<std::vector<std::uint32_t>> rims;
+        for (const auto& hole : holes) {
+            rims.push_back(inMesh(hole));
+        }
+        const PolygonWithHolesSplit split = triangulatePolygonWithHoles(mesh.positions, inMesh(outline), rims, wall);
+        if (split.holeOutside || !split.earsOnly) {
+            mesh.positions.resize(positionsBefore);
+            return std::nullopt;
+        }
     }
     std::vector<bool> replaced(mesh.triangles.size(), false);
     for (std::size_t i = 0; i < stretch->count; ++i) {

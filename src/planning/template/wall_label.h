@@ -42,8 +42,15 @@ struct WallLabel {
 // loop, in the loop's order): that wall's triangles along the stretch chosen
 // are replaced by the labelled stretch, appended at the end. Empty, the mesh
 // untouched, when no stretch is long, tall and straight enough.
+//
+// The stretch's wall, with the strokes' holes, is split into triangles as it
+// stands, or laid flat (along it, up from the base): then its corners on the
+// base lie on one line and no triangle has three of them (as it stands, one
+// may lie in the base's plane, where the base's triangles may meet it).
+enum class LabelLayout { AsItStands, LaidFlat };
 std::optional<WallLabel> engraveLabel(TriMesh& mesh, const std::vector<std::uint32_t>& loop,
                                       const std::vector<std::uint32_t>& below, std::size_t wallFirst,
-                                      const glm::vec3& up, float baseLevel, const std::string& text);
+                                      const glm::vec3& up, float baseLevel, const std::string& text,
+                                      LabelLayout layout = LabelLayout::AsItStands);
 
 } // namespace platefit

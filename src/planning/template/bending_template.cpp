@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include "mesh/mesh_topology.h"
@@ -131,6 +132,67 @@ Status checkSolid(const TemplateSolid& solid)
     return Done{};
 }
 
+// Whether the label's triangles cross another of the solid's near them: the
+// solid's triangles whose boxes meet the label's box, checked alone (their
+// vertices as in the solid, so that the pairs tested are the whole check's).
+// A crossing there is one the whole check finds; none there leaves it to decide.
+bool labelCrosses(const TemplateSolid& solid)
+{
+    const TriMesh& mesh = solid.mesh;
+    auto boxOf = [&](const glm::uvec3& t) {
+        Box box = Box::none();
+        for (int i = 0; i < 3; ++i) {
+            box.include(mesh.positions[t[i]]);
+        }
+        return box;
+    };
+    Box label = Box::none();
+    for (std::size_t t = solid.label->first; t < solid.label->end; ++t) {
+        label.include(boxOf(mesh.triangles[t]));
+    }
+    const glm::vec3 slack(kCrossingTolerance);
+    TriMesh near;
+    near.positions = mesh.positions;
+    for (const glm::uvec3& t : mesh.triangles) {
+        const Box box = boxOf(t);
+        if (glm::all(glm::lessThanEqual(box.min, label.max + slack)) &&
+            glm::all(glm::lessThanEqual(label.min - slack, box.max))) {
+            near.triangles.push_back(t);
+        }
+    }
+    return findSelfCrossing(near, kCrossingTolerance).has_value();
+}
+
+// A template's solid, and its crossing check.
+struct CheckedSolid {
+    Expected<TemplateSolid> solid;
+    Status checked = Done{};
+};
+
+// The solid with its plates' numbers on the wall, split as the wall stands
+// or else laid flat; where both make it cross itself, without them. A label
+// that crosses the solid near it is left out before the whole check (which
+// would fail), so that the check mostly runs once.
+CheckedSolid labelledSolid(const TriMesh& top, const glm::vec3& up, float baseMm, std::span<const PilotHole> holes,
+                           const std::string& text)
+{
+    for (const LabelLayout layout : {LabelLayout::AsItStands, LabelLayout::LaidFlat}) {
+        auto solid = closeIntoSolid(top, up, baseMm, holes, text, layout);
+        if (!solid) {
+            return {std::move(solid)};
+        }
+        if (!solid->label || !labelCrosses(*solid)) {
+            Status checked = checkSolid(*solid);
+            if (checked || !solid->label) {
+                return {std::move(solid), std::move(checked)};
+            }
+        }
+    }
+    auto solid = closeIntoSolid(top, up, baseMm, holes);
+    Status checked = solid ? checkSolid(*solid) : Status{Done{}};
+    return {std::move(solid), std::move(checked)};
+}
+
 } // namespace
 
 float seatRimHeight(float distanceMm)
@@ -170,21 +232,16 @@ buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, co
         if (!top) {
             return fail("the template of " + platesNamed(made.plates) + ": " + top.error());
         }
-        // The plates' numbers on the wall; where they make the solid cross
-        // itself, the template is made without them.
-        auto solid =
-            closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes, plateNumbersText(made.plates));
-        if (solid && solid->label && !checkSolid(*solid)) {
-            solid = closeIntoSolid(top->patch.mesh, top->up, options.baseMm, holes);
+        CheckedSolid solid =
+            labelledSolid(top->patch.mesh, top->up, options.baseMm, holes, plateNumbersText(made.plates));
+        if (!solid.solid) {
+            return fail("the template of " + platesNamed(made.plates) + ": " + solid.solid.error());
         }
-        if (!solid) {
-            return fail("the template of " + platesNamed(made.plates) + ": " + solid.error());
-        }
-        if (Status checked = checkSolid(*solid); !checked) {
+        if (!solid.checked) {
             return fail("the template of " + platesNamed(made.plates) +
-                        " is not printable: " + checked.error());
+                        " is not printable: " + solid.checked.error());
         }
-        made.solid = std::move(*solid);
+        made.solid = std::move(*solid.solid);
         templates.push_back(std::move(made));
     }
     return templates;

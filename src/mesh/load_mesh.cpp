@@ -102,7 +102,9 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
     }
     std::size_t nonFinite = 0;
     std::size_t filePositions = 0;
+    reportProgress(options.progress, "loading", 0.0);
     Expected<WeldedMesh> read = readWelded(path, format->id == FileFormatId::Stl, nonFinite, filePositions);
+    reportProgress(options.progress, "loading", 0.7); // read and welded: the clean-up is left
     if (!read) {
         return fail(read.error());
     }
@@ -135,6 +137,7 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
     if (options.scale != 1.0f) {
         scaleMesh(mesh, options.scale); // the normals keep their directions
     }
+    reportProgress(options.progress, "loading", 1.0);
     return loaded;
 }
 

@@ -13,6 +13,7 @@
 
 #include "core/expected.h"
 #include "core/file_io.h"
+#include "core/progress.h"
 #include "mesh/tri_mesh.h"
 
 namespace platefit {
@@ -20,7 +21,8 @@ namespace platefit {
 enum class StlFormat { Binary, Ascii };
 
 struct LoadOptions {
-    float scale = 1.0f; // positions are multiplied by this after reading
+    float scale = 1.0f;           // positions are multiplied by this after reading
+    Progress* progress = nullptr; // told "loading": read, then cleaned
 };
 
 // What loading did to the file's triangles, for the user to see.

@@ -108,7 +108,7 @@ Expected<InrHeader> parseInrHeader(const std::filesystem::path& path, std::strin
 
 } // namespace
 
-Expected<Volume> readInr(const std::filesystem::path& path)
+Expected<Volume> readInr(const std::filesystem::path& path, Progress* progress)
 {
     Expected<WholeVolumeFile> file = WholeVolumeFile::open(path, limits::kMaxVolumeHeaderBytes);
     if (!file) {
@@ -127,7 +127,7 @@ Expected<Volume> readInr(const std::filesystem::path& path)
         return Error{bytes.error()};
     }
     const std::size_t start = std::min(parsed->headerBytes, bytes->size());
-    return volumeFromBytes(path, parsed->header, bytes->data() + start, bytes->size() - start);
+    return volumeFromBytes(path, parsed->header, bytes->data() + start, bytes->size() - start, progress);
 }
 
 } // namespace platefit

@@ -5,6 +5,7 @@
 #include "volume/isosurface.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -54,6 +55,25 @@ struct Grid {
     }
 };
 
+// The layers of cells done over every slab, told to the progress by one slab
+// (the isosurface's last few per cent, joining the slabs, are not counted).
+struct LayerCount {
+    std::atomic<int>& done;
+    int total = 1;
+    Progress* progress = nullptr;
+    bool reports = false;
+
+    // False once the work is to stop.
+    bool layerDone()
+    {
+        const int now = done.fetch_add(1, std::memory_order_relaxed) + 1;
+        if (reports) {
+            reportProgress(progress, "isosurface", 0.95 * double(now) / double(total));
+        }
+        return !progressCancelled(progress);
+    }
+};
+
 class SlabExtractor {
 public:
     SlabExtractor(const Grid& grid, const CaseTable& table, bool flip)
@@ -63,7 +83,9 @@ public:
     }
 
     // Cells between slices k and k + 1 for k in [begin, end); k runs from -1 to n.z - 1.
-    Slab run(int begin, int end)
+    // Every layer done is counted; stops early (the slab left unfinished) once
+    // the progress is cancelled.
+    Slab run(int begin, int end, LayerCount& count)
     {
         Slab slab;
         reserveOutput(begin, end);
@@ -83,6 +105,9 @@ public:
             std::swap(lowMask, highMask);
             std::swap(bottom, top);
             top.validFrom = std::uint32_t(m_mesh.positions.size());
+            if (!count.layerDone()) {
+                break;
+            }
         }
         slab.last = bottom;
         slab.last.keepOnlyValid();
@@ -295,13 +320,21 @@ Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& opti
     const int slabCount =
         std::clamp(options.threads > 0 ? options.threads : int(hardware), 1, std::max(1, layers / 4));
     std::vector<Slab> slabs(static_cast<std::size_t>(slabCount));
+    std::atomic<int> layersDone{0};
     runShares(slabs.size(), [&](std::size_t s) {
         const int begin = -1 + layers * int(s) / slabCount;
         const int end = -1 + layers * (int(s) + 1) / slabCount;
-        slabs[s] = SlabExtractor(grid, table, flip).run(begin, end);
+        // The first slab reports for all (Progress is told from one thread at a time).
+        LayerCount count{layersDone, layers, options.progress, s == 0};
+        slabs[s] = SlabExtractor(grid, table, flip).run(begin, end, count);
     });
-    JoinedSurface joined = joinSlabs(slabs, options.keepLargestPiece);
     Isosurface result;
+    if (progressCancelled(options.progress)) {
+        result.cancelled = true;
+        return result;
+    }
+    JoinedSurface joined = joinSlabs(slabs, options.keepLargestPiece);
+    reportProgress(options.progress, "isosurface", 1.0);
     result.mesh = std::move(joined.mesh);
     result.trianglesExtracted = joined.trianglesExtracted;
     result.pieces = joined.pieces;

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 
+#include "core/progress.h"
 #include "mesh/tri_mesh.h"
 #include "volume/volume.h"
 
@@ -17,6 +18,7 @@ struct IsosurfaceOptions {
     int step = 1;                 // use every step-th voxel along each axis (1: full resolution)
     bool keepLargestPiece = true; // drop everything but the piece with the most triangles
     int threads = 0;              // 0: one per hardware thread
+    Progress* progress = nullptr; // told "isosurface" and the share of layers done; may cancel
 };
 
 struct Isosurface {
@@ -24,6 +26,7 @@ struct Isosurface {
     std::size_t trianglesExtracted = 0; // before pieces were dropped
     std::size_t pieces = 0;             // connected pieces found before any were dropped (0: not counted)
     std::size_t piecesDropped = 0;
+    bool cancelled = false; // progress asked to stop: the mesh is empty
 };
 
 Isosurface extractIsosurface(const Volume& volume, const IsosurfaceOptions& options);

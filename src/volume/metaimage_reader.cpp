@@ -175,7 +175,7 @@ Expected<HeaderedFile> openMetaImage(const std::filesystem::path& path)
     return meta;
 }
 
-Expected<Volume> readMetaImage(const std::filesystem::path& path)
+Expected<Volume> readMetaImage(const std::filesystem::path& path, Progress* progress)
 {
     Expected<HeaderedFile> file = openMetaImage(path);
     if (!file) {
@@ -294,7 +294,7 @@ Expected<Volume> readMetaImage(const std::filesystem::path& path)
         data += offset;
         available -= offset;
     }
-    return volumeFromBytes(path, header, data, available);
+    return volumeFromBytes(path, header, data, available, progress);
 }
 
 } // namespace platefit

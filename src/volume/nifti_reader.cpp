@@ -165,7 +165,7 @@ Expected<NiftiHeader> parseNiftiHeader(const std::filesystem::path& path, const 
 
 } // namespace
 
-Expected<Volume> readNifti(const std::filesystem::path& path)
+Expected<Volume> readNifti(const std::filesystem::path& path, Progress* progress)
 {
     Expected<WholeVolumeFile> file = WholeVolumeFile::open(path, headerSize);
     if (!file) {
@@ -192,7 +192,7 @@ Expected<Volume> readNifti(const std::filesystem::path& path)
         return fail(name + "data ends after 0 of " + std::to_string(*needed) +
                     " bytes (vox_offset is past the end of the file)");
     }
-    return volumeFromBytes(path, parsed->header, bytes->data() + start, bytes->size() - start);
+    return volumeFromBytes(path, parsed->header, bytes->data() + start, bytes->size() - start, progress);
 }
 
 } // namespace platefit

@@ -169,7 +169,7 @@ Expected<HeaderedFile> openNrrd(const std::filesystem::path& path)
     return nrrd;
 }
 
-Expected<Volume> readNrrd(const std::filesystem::path& path)
+Expected<Volume> readNrrd(const std::filesystem::path& path, Progress* progress)
 {
     Expected<HeaderedFile> file = openNrrd(path);
     if (!file) {
@@ -293,7 +293,7 @@ Expected<Volume> readNrrd(const std::filesystem::path& path)
     } else {
         start = std::min(payload->size(), start + std::size_t(*byteSkip));
     }
-    return volumeFromBytes(path, header, payload->data() + start, payload->size() - start);
+    return volumeFromBytes(path, header, payload->data() + start, payload->size() - start, progress);
 }
 
 } // namespace platefit

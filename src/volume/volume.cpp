@@ -152,7 +152,7 @@ Expected<std::size_t> voxelDataBytes(const std::filesystem::path& path, const Vo
 }
 
 Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const VolumeHeader& header,
-                                 const char* bytes, std::size_t available)
+                                 const char* bytes, std::size_t available, Progress* progress)
 {
     const Expected<std::size_t> needed = voxelDataBytes(path, header);
     if (!needed) {
@@ -175,7 +175,14 @@ Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const Volume
     volume.values.reserve(count);
     adviseHugePages(volume.values.data(), count * sizeof(float));
     volume.values.resize(count);
-    convertVoxels(bytes, count, header.type, header.bigEndian, volume.values.data());
+    // In pieces of 1 M voxels, each told to progress.
+    constexpr std::size_t piece = std::size_t(1) << 20;
+    const std::size_t size = voxelBytes(header.type);
+    for (std::size_t begin = 0; begin < count; begin += piece) {
+        const std::size_t n = std::min(piece, count - begin);
+        convertVoxels(bytes + begin * size, n, header.type, header.bigEndian, volume.values.data() + begin);
+        reportProgress(progress, "reading", double(begin + n) / double(count));
+    }
     if (header.slope != 1.0f || header.intercept != 0.0f) {
         for (float& v : volume.values) {
             v = header.slope * v + header.intercept;
@@ -203,14 +210,18 @@ std::optional<FileFormatId> formatOf(const std::filesystem::path& path)
 
 bool isVolumePath(const std::filesystem::path& path) { return formatOf(path).has_value(); }
 
-Expected<Volume> readVolume(const std::filesystem::path& path)
+Expected<Volume> readVolume(const std::filesystem::path& path, Progress* progress)
 {
     switch (formatOf(path).value_or(FileFormatId::Plan)) {
-    case FileFormatId::Nrrd: return readNrrd(path);
-    case FileFormatId::Nifti: return readNifti(path);
-    case FileFormatId::MetaImage: return readMetaImage(path);
-    case FileFormatId::Inr: return readInr(path);
-    case FileFormatId::Dicom: return readDicomSeries(path);
+    case FileFormatId::Nrrd: return readNrrd(path, progress);
+    case FileFormatId::Nifti: return readNifti(path, progress);
+    case FileFormatId::MetaImage: return readMetaImage(path, progress);
+    case FileFormatId::Inr: return readInr(path, progress);
+    case FileFormatId::Dicom: {
+        auto volume = readDicomSeries(path);
+        reportProgress(progress, "reading", 1.0);
+        return volume;
+    }
     default: break; // not a volume
     }
     return fail(cannotRead(path) + "not a volume (expected " + endingsOf(FileKind::Volume) +

@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 
 #include "core/expected.h"
+#include "core/progress.h"
 
 namespace platefit {
 
@@ -101,20 +102,23 @@ Expected<std::size_t> voxelDataBytes(const std::filesystem::path& path, const Vo
 // Fills a Volume from a header and the voxel bytes that follow it (checked by
 // voxelDataBytes); fails with "data ends after N of M bytes" when the bytes are
 // too few.
+// Converting the voxels is told to progress as "reading" (the file is mapped,
+// so its pages are read as they are converted).
 Expected<Volume> volumeFromBytes(const std::filesystem::path& path, const VolumeHeader& header,
-                                 const char* bytes, std::size_t available);
+                                 const char* bytes, std::size_t available, Progress* progress = nullptr);
 
 // True when the path names a format readVolume understands (by extension, or a folder).
 bool isVolumePath(const std::filesystem::path& path);
 
 // Reads a volume, choosing the reader by extension (.nrrd/.nhdr, .nii/.nii.gz,
-// .mhd/.mha, .inr/.inr.gz) or, for a folder, as a DICOM series.
-Expected<Volume> readVolume(const std::filesystem::path& path);
+// .mhd/.mha, .inr/.inr.gz) or, for a folder, as a DICOM series. How far it is
+// goes to progress ("reading"; a DICOM series says only when it is done).
+Expected<Volume> readVolume(const std::filesystem::path& path, Progress* progress = nullptr);
 
-Expected<Volume> readNrrd(const std::filesystem::path& path);
-Expected<Volume> readNifti(const std::filesystem::path& path);
-Expected<Volume> readMetaImage(const std::filesystem::path& path);
-Expected<Volume> readInr(const std::filesystem::path& path);
+Expected<Volume> readNrrd(const std::filesystem::path& path, Progress* progress = nullptr);
+Expected<Volume> readNifti(const std::filesystem::path& path, Progress* progress = nullptr);
+Expected<Volume> readMetaImage(const std::filesystem::path& path, Progress* progress = nullptr);
+Expected<Volume> readInr(const std::filesystem::path& path, Progress* progress = nullptr);
 // A folder of slices, or one slice file naming its folder.
 Expected<Volume> readDicomSeries(const std::filesystem::path& folder);
 

@@ -1,6 +1,7 @@
-// The viewer's CT volume surfaces: a step-2 preview, then the full surface, both
-// from the worker; only the latest request's come out; and a bone whose
-// threshold changes keeps its plates, moved onto the new surface.
+// The viewer's CT volume surfaces: a step-2 preview, then the full mesh, then
+// the bone over that mesh, all from the worker; only the latest request's come
+// out, and a cancelled one stops; a bone whose threshold changes keeps its
+// plates, moved onto the new surface.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -45,6 +46,19 @@ SurfaceSource ballSource()
     return source;
 }
 
+using Stage = VolumeSurfaces::Stage;
+
+// The update of a stage, or nullptr.
+const VolumeSurfaces::Update* stageOf(const std::vector<VolumeSurfaces::Update>& updates, Stage stage)
+{
+    for (const auto& update : updates) {
+        if (update.stage == stage) {
+            return &update;
+        }
+    }
+    return nullptr;
+}
+
 float degreesBetween(glm::vec3 a, glm::vec3 b)
 {
     float cosine = glm::dot(glm::normalize(a), glm::normalize(b));
@@ -53,7 +67,7 @@ float degreesBetween(glm::vec3 a, glm::vec3 b)
 
 } // namespace
 
-TEST_CASE("a threshold request gives a step-2 preview, then the full surface")
+TEST_CASE("a threshold request gives a step-2 preview, then the full mesh, then the bone over it")
 {
     VolumeSurfaces surfaces;
     surfaces.request(ballVolume(), ballSource(), 5.0f);
@@ -61,22 +75,47 @@ TEST_CASE("a threshold request gives a step-2 preview, then the full surface")
     CHECK(*surfaces.pendingIso() == 5.0f);
     surfaces.waitIdle();
     auto updates = surfaces.poll();
-    REQUIRE(updates.size() == 2);
-    REQUIRE(updates[0].bone.ok());
-    REQUIRE(updates[1].bone.ok());
-    CHECK_FALSE(updates[0].full);
-    CHECK(updates[1].full);
+    REQUIRE(updates.size() == 3);
+    CHECK(updates[0].stage == Stage::Preview);
+    CHECK(updates[1].stage == Stage::FullMesh);
+    CHECK(updates[2].stage == Stage::Full);
+    for (const auto& update : updates) {
+        REQUIRE(update.status.ok());
+        REQUIRE(update.mesh != nullptr);
+    }
     CHECK_FALSE(surfaces.pendingIso().has_value());
 
-    const TriMesh& preview = updates[0].bone->surface->mesh();
-    const TriMesh& full = updates[1].bone->surface->mesh();
+    const TriMesh& preview = *updates[0].mesh;
+    const TriMesh& full = *updates[1].mesh;
     CHECK(preview.triangles.size() * 3 < full.triangles.size()); // about a quarter
     CHECK(worstRadiusError(full, ballRadius - 5.0f) < 0.5f);     // half a voxel
     CHECK(worstRadiusError(preview, ballRadius - 5.0f) < 1.0f);  // half a preview voxel
-    const Bone& bone = *updates[1].bone;
+    REQUIRE(updates[2].bone.has_value());
+    const Bone& bone = *updates[2].bone;
+    CHECK(bone.surface->sharedMesh() == updates[1].mesh); // the mesh shown is the one planned on
     CHECK(bone.source.iso == 5.0f);
     CHECK(bone.source.path == "ball.nrrd");
     CHECK(bone.volume.has_value()); // kept for the next change of threshold
+}
+
+TEST_CASE("each stage starts once the one before is shown")
+{
+    VolumeSurfaces surfaces;
+    surfaces.request(ballVolume(), ballSource(), 5.0f);
+    std::vector<Stage> seen;
+    for (int round = 0; round < 3; ++round) {
+        // waitIdle would start the next stage itself: the worker is waited for
+        // by polling, as the window does, until the stage it runs is done.
+        std::vector<VolumeSurfaces::Update> updates;
+        while (updates.empty()) {
+            updates = surfaces.poll();
+        }
+        REQUIRE(updates.size() == 1); // nothing more comes before shown()
+        seen.push_back(updates[0].stage);
+        CHECK(surfaces.shown() == (round < 2));
+    }
+    CHECK(seen == std::vector<Stage>{Stage::Preview, Stage::FullMesh, Stage::Full});
+    CHECK_FALSE(surfaces.busy());
 }
 
 TEST_CASE("only the latest threshold's surfaces come out; a cancelled request gives none")
@@ -88,24 +127,38 @@ TEST_CASE("only the latest threshold's surfaces come out; a cancelled request gi
     }
     surfaces.waitIdle();
     auto updates = surfaces.poll();
-    REQUIRE_FALSE(updates.empty());
-    CHECK(updates.back().full);
+    REQUIRE(updates.size() == 3);
     for (const auto& update : updates) {
-        REQUIRE(update.bone.ok());
-        CHECK(update.bone->source.iso == 8.0f);
-        CHECK(worstRadiusError(update.bone->surface->mesh(), ballRadius - 8.0f) < 1.0f);
+        REQUIRE(update.status.ok());
+        CHECK(worstRadiusError(*update.mesh, ballRadius - 8.0f) < 1.0f);
     }
-    int previews = 0;
-    for (const auto& update : updates) {
-        previews += update.full ? 0 : 1;
-    }
-    CHECK(previews <= 1);
+    REQUIRE(updates.back().bone.has_value());
+    CHECK(updates.back().bone->source.iso == 8.0f);
 
     surfaces.request(volume, ballSource(), 3.0f);
     surfaces.cancel();
     CHECK_FALSE(surfaces.pendingIso().has_value());
+    CHECK_FALSE(surfaces.progress().has_value());
     surfaces.waitIdle();
     CHECK(surfaces.poll().empty());
+}
+
+TEST_CASE("a cancelled request gives nothing, and the surface before it stays")
+{
+    VolumeSurfaces surfaces;
+    surfaces.request(ballVolume(), ballSource(), 5.0f);
+    surfaces.waitIdle();
+    auto before = surfaces.poll();
+    REQUIRE(before.size() == 3);
+    const std::shared_ptr<const TriMesh> kept = before.back().mesh;
+
+    surfaces.request(ballVolume(), ballSource(), 8.0f);
+    surfaces.poll();
+    surfaces.cancel(); // whatever stage runs stops (the isosurface's own test shows it stops early)
+    surfaces.waitIdle();
+    CHECK(surfaces.poll().empty());
+    CHECK_FALSE(surfaces.shown()); // and no later stage starts
+    CHECK(worstRadiusError(*kept, ballRadius - 5.0f) < 0.5f);
 }
 
 TEST_CASE("a threshold with no surface is an error naming the file and the values")
@@ -116,9 +169,9 @@ TEST_CASE("a threshold with no surface is an error naming the file and the value
     auto updates = surfaces.poll();
     REQUIRE(updates.size() == 2);
     for (const auto& update : updates) {
-        REQUIRE_FALSE(update.bone.ok());
-        CHECK(update.bone.error().find("ball.nrrd") != std::string::npos);
-        CHECK(update.bone.error().find("no surface at threshold 100") != std::string::npos);
+        REQUIRE_FALSE(update.status.ok());
+        CHECK(update.status.error().find("ball.nrrd") != std::string::npos);
+        CHECK(update.status.error().find("no surface at threshold 100") != std::string::npos);
     }
 }
 
@@ -223,16 +276,21 @@ TEST_CASE("a new threshold keeps the bone's step and pieces")
     surfaces.request(shell, SurfaceSource{"shell.inr", 1.0f, 0.0f, 2, true}, 1.0f);
     surfaces.waitIdle();
     auto updates = surfaces.poll();
-    REQUIRE(updates.size() == 2);
-    REQUIRE(updates[1].full);
-    REQUIRE(updates[1].bone.ok());
-    const Bone& bone = *updates[1].bone;
+    REQUIRE(updates.size() == 3);
+    const VolumeSurfaces::Update* full = stageOf(updates, Stage::Full);
+    REQUIRE(full != nullptr);
+    REQUIRE(full->bone.has_value());
+    const Bone& bone = *full->bone;
     CHECK(bone.source.step == 2);
     CHECK(bone.source.allPieces);
     CHECK(bone.source.iso == 1.0f);
     CHECK(checkShell(bone.surface->mesh()).components == 2); // both walls, as the plan had them
-    REQUIRE(updates[0].bone.ok());
-    CHECK(updates[0].bone->source.step == 4); // the preview: every second voxel of those
+    const VolumeSurfaces::Update* preview = stageOf(updates, Stage::Preview);
+    REQUIRE(preview != nullptr);
+    REQUIRE(preview->mesh != nullptr);
+    // The preview: every second voxel of those, about a quarter of the triangles.
+    CHECK(preview->mesh->triangles.size() * 3 < bone.mesh().triangles.size());
+    CHECK(checkShell(*preview->mesh).components == 2);
 }
 
 } // namespace platefit

@@ -1,49 +1,119 @@
-// The volume surface worker: jobs under two keys, so a new request replaces both
-// a queued preview and a queued full build; results are matched by revision. A
-// replaced job keeps its place in the queue, so a full build can come first.
+// The volume surface worker: a job per stage, each submitted once the last is
+// shown (the BVH job with the full mesh); results are matched by revision, and
+// an older request's running job is stopped through its progress's cancel.
 #include "app/model/volume_surfaces.h"
+
+#include <utility>
+
+#include "core/thread_priority.h"
 
 namespace platefit {
 
-Expected<Bone> buildSurfaceJob(const SurfaceJob& job) { return boneFromVolume(job.volume, job.source); }
+Expected<SurfaceBuilt> buildSurfaceJob(const SurfaceJob& job)
+{
+    lowerThreadPriority(); // the window's frames first (the isosurface's threads inherit it)
+    if (job.progress && job.progress->cancelled()) {
+        return fail("the surface of '" + job.source.path.string() + "' was cancelled");
+    }
+    if (job.extracted) {
+        reportProgress(job.progress.get(), "building the picking structure", 0.0);
+        auto bone = boneFromVolumeMesh(job.volume, *job.extracted, job.source);
+        if (!bone) {
+            return Error{bone.error()};
+        }
+        return SurfaceBuilt{job.extracted, std::move(*bone)};
+    }
+    auto mesh = volumeSurfaceMesh(job.volume, job.source, job.progress.get());
+    if (!mesh) {
+        return Error{mesh.error()};
+    }
+    return SurfaceBuilt{std::make_shared<const VolumeMesh>(std::move(*mesh)), std::nullopt};
+}
 
 VolumeSurfaces::VolumeSurfaces() : m_worker(buildSurfaceJob) {}
 
 void VolumeSurfaces::request(BoneVolume volume, SurfaceSource source, float iso)
 {
-    ++m_revision;
+    cancel();
     m_pendingIso = iso;
     source.iso = iso;
-    SurfaceJob job{std::move(volume), source};
+    SurfaceJob job{std::move(volume), source, std::make_shared<TaskProgress>(), nullptr};
     job.source.step = source.step * previewStep;
     m_worker.submit(Preview, m_revision, job);
     job.source.step = source.step;
-    m_worker.submit(Full, m_revision, std::move(job));
+    m_request = std::move(job);
 }
 
 void VolumeSurfaces::cancel()
 {
     ++m_revision;
+    if (m_request) {
+        m_request->progress->cancel();
+    }
+    m_request.reset();
+    m_next.reset();
     m_pendingIso.reset();
+}
+
+std::optional<TaskProgress::Reading> VolumeSurfaces::progress() const
+{
+    if (!m_request) {
+        return std::nullopt;
+    }
+    return m_request->progress->read();
+}
+
+bool VolumeSurfaces::shown()
+{
+    if (!m_next || !m_request) {
+        return false;
+    }
+    m_worker.submit(*m_next, m_revision, *m_request);
+    m_next.reset();
+    return true;
+}
+
+void VolumeSurfaces::waitIdle()
+{
+    do {
+        m_worker.waitIdle();
+        collect();
+    } while (shown());
 }
 
 std::vector<VolumeSurfaces::Update> VolumeSurfaces::poll()
 {
-    std::vector<Update> updates;
+    collect();
+    return std::exchange(m_collected, {});
+}
+
+void VolumeSurfaces::collect()
+{
     for (auto& done : m_worker.poll()) {
-        if (done.revision != m_revision) {
+        if (done.revision != m_revision || !m_request) {
             continue;
         }
-        bool full = done.key == Full;
-        if (!full && !m_pendingIso) {
-            continue; // the queue can run a request's full build before its preview
+        const Stage stage = done.key == Preview    ? Stage::Preview
+                            : done.key == FullMesh ? Stage::FullMesh
+                                                   : Stage::Full;
+        Update update{stage, Done{}, nullptr, std::nullopt};
+        if (!done.result) {
+            update.status = Error{done.result.error()};
+        } else {
+            update.mesh = done.result->mesh->mesh;
+            update.bone = std::move(done.result->bone);
         }
-        if (full) {
+        if (stage == Stage::Preview) {
+            m_next = FullMesh; // a preview that failed may still have a full surface
+        } else if (stage == Stage::FullMesh && update.status) {
+            m_request->extracted = done.result->mesh;
+            m_next = Bvh;
+        } else {
+            m_request.reset(); // the bone, or the full surface's failure: the request is done
             m_pendingIso.reset();
         }
-        updates.push_back({full, std::move(done.result)});
+        m_collected.push_back(std::move(update));
     }
-    return updates;
 }
 
 } // namespace platefit

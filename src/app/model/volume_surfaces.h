@@ -1,7 +1,10 @@
 // Surfaces of a CT volume at a threshold, built on a worker thread of their own
 // so the window never waits for marching cubes: a quick preview at voxel step 2
-// first, then the full resolution. Only the latest request's surfaces come out;
-// whatever an older request produces is dropped.
+// first, then the full resolution's mesh, shown at once, then its Surface (the
+// BVH picks and plans need), which makes it the bone. Each stage starts once
+// the one before is on screen (shown()), so that the frame drawing it does not
+// share the cores with the next. Only the latest request's surfaces come out; a
+// newer request or a cancel stops the older one's work.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +14,7 @@
 #include <vector>
 
 #include "app/model/revision_worker.h"
+#include "app/model/task_progress.h"
 #include "planning/bone/bone.h"
 
 namespace platefit {
@@ -18,9 +22,17 @@ namespace platefit {
 struct SurfaceJob {
     BoneVolume volume;    // its voxels shared read-only with the UI thread
     SurfaceSource source; // names the volume's file, the threshold, step and pieces
+    std::shared_ptr<TaskProgress> progress;      // the request's: how far, and its cancel
+    std::shared_ptr<const VolumeMesh> extracted; // set: only the BVH over it is left to build
 };
 
-Expected<Bone> buildSurfaceJob(const SurfaceJob& job);
+// What one job made: the isosurface's mesh, or (for a job with a mesh) the bone.
+struct SurfaceBuilt {
+    std::shared_ptr<const VolumeMesh> mesh;
+    std::optional<Bone> bone;
+};
+
+Expected<SurfaceBuilt> buildSurfaceJob(const SurfaceJob& job);
 
 class VolumeSurfaces {
 public:
@@ -29,29 +41,48 @@ public:
     VolumeSurfaces();
 
     // Starts building the surface of volume at iso, otherwise as source says (its
-    // path, scale, pieces and step): the preview at previewStep times that step, then the full one.
+    // path, scale, pieces and step): the preview at previewStep times that step,
+    // then the full one. The request before it is cancelled.
     void request(BoneVolume volume, SurfaceSource source, float iso);
-    // Drops whatever the outstanding request would still produce.
+    // Stops and drops whatever the outstanding request would still produce.
     void cancel();
 
-    struct Update {
-        bool full = false; // false: the step-2 preview
-        Expected<Bone> bone;
+    enum class Stage {
+        Preview,  // the step-2 mesh: to show
+        FullMesh, // the full mesh: to show while its BVH is built
+        Full,     // the bone: the full mesh with its BVH
     };
-    // The latest request's surfaces finished since the last call, preview first.
+    struct Update {
+        Stage stage = Stage::Preview;
+        Status status = Done{};                   // an error names the file and the threshold
+        std::shared_ptr<const TriMesh> mesh;      // every stage's, when it succeeded
+        std::optional<Bone> bone;                 // Full's
+    };
+    // The latest request's stages finished since the last call, in order.
     std::vector<Update> poll();
+    // What poll gave is on screen: the next stage starts. True when one did.
+    bool shown();
 
     // The threshold whose full surface is still to come.
     std::optional<float> pendingIso() const { return m_pendingIso; }
-    // True while the worker runs or has jobs queued (stale ones included).
-    bool busy() const { return m_worker.busy(); }
-    void waitIdle() { m_worker.waitIdle(); }
+    // How far the outstanding request is (nothing when there is none).
+    std::optional<TaskProgress::Reading> progress() const;
+    // True while a request is outstanding, or the worker runs or has jobs queued (stale ones included).
+    bool busy() const { return m_request.has_value() || m_worker.busy(); }
+    // Blocks until the outstanding request is finished (for --frames and tests).
+    void waitIdle();
 
 private:
-    enum Key { Preview, Full };
-    RevisionWorker<SurfaceJob, Expected<Bone>> m_worker;
+    enum Key { Preview, FullMesh, Bvh };
+    // Takes the worker's results of the latest request into m_collected.
+    void collect();
+
+    std::vector<Update> m_collected;
+    RevisionWorker<SurfaceJob, Expected<SurfaceBuilt>> m_worker;
     std::uint64_t m_revision = 0;
     std::optional<float> m_pendingIso;
+    std::optional<SurfaceJob> m_request; // the outstanding request's full job
+    std::optional<Key> m_next;           // its stage to start once the last is shown
 };
 
 } // namespace platefit

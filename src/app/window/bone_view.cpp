@@ -3,28 +3,43 @@
 
 #include <utility>
 
+#include "core/thread_priority.h"
+
 namespace platefit {
 
 BoneView::BoneView()
-    : m_worker([](const std::shared_ptr<const TriMesh>& mesh) { return prepareBoneDisplay(*mesh); })
+    : m_worker([](const std::shared_ptr<const TriMesh>& mesh) {
+          lowerThreadPriority(); // the window's frames first
+          return prepareBoneDisplay(*mesh);
+      })
 {
 }
 
-Status BoneView::show(std::shared_ptr<const TriMesh> mesh)
+Status BoneView::show(std::shared_ptr<const TriMesh> mesh, Prepare prepare, Faces asIs)
 {
+    if (mesh == m_shown && mesh) {
+        return Done{};
+    }
     ++m_requested;
+    m_shown = mesh;
     m_bounds = boundingBox(*mesh);
     if (mesh->triangles.size() <= proxyTriangleLimit) {
         // Small: tens of milliseconds here, and the view is never a frame behind.
         return upload(prepareBoneDisplay(*mesh));
     }
-    m_worker.submit(0, m_requested, std::move(mesh));
-    return Done{};
+    ++m_version;
+    m_proxy = GpuMesh();
+    Status uploaded = m_full.upload(*mesh, asIs);
+    if (uploaded && prepare == Prepare::Later) {
+        m_worker.submit(0, m_requested, std::move(mesh));
+    }
+    return uploaded;
 }
 
 void BoneView::clear()
 {
     ++m_requested; // a mesh still being prepared is not shown
+    m_shown.reset();
     m_full = GpuMesh();
     m_proxy = GpuMesh();
     m_bounds.reset();

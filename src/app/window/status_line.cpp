@@ -40,8 +40,9 @@ void StatusLine::reportOpened(const Bone& bone, const std::string& message, cons
     report(withLoadingNotes(bone, message, planWarning), !planWarning.empty()); // a changed bone is a problem
 }
 
-void StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown& shown) const
+bool StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown& shown) const
 {
+    bool cancel = false;
     const glm::ivec4& rect = view.rect();
     float scale = 1.0f / view.pixelScale();
     float top = (rect.y + rect.w) * scale;
@@ -66,7 +67,15 @@ void StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown
     ImGui::TextDisabled("%s", shown.hint.c_str());
     if (shown.buildsIso) {
         ImGui::SameLine(0.0f, 24.0f);
-        ImGui::TextColored(goldColour, "building the bone surface at %g...", *shown.buildsIso);
+        ImGui::TextColored(goldColour, "bone surface at %g:", *shown.buildsIso);
+        const TaskProgress::Reading reading = shown.surfaceProgress.value_or(TaskProgress::Reading{});
+        const std::string label =
+            (reading.stage.empty() ? std::string("starting") : reading.stage) + " " +
+            std::to_string(static_cast<int>(100.0 * reading.fraction)) + "%";
+        ImGui::SameLine();
+        ImGui::ProgressBar(static_cast<float>(reading.fraction), ImVec2(220.0f, 0.0f), label.c_str());
+        ImGui::SameLine();
+        cancel = ImGui::SmallButton("Cancel##surface");
     }
     if (shown.buildsPlates) {
         ImGui::SameLine(0.0f, 24.0f);
@@ -83,6 +92,7 @@ void StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown
     ImGui::End();
     ImGui::PopStyleColor();
     ImGui::PopStyleVar();
+    return cancel;
 }
 
 } // namespace platefit

@@ -118,6 +118,9 @@ int ViewerApp::run(const ViewerOptions& options)
     if (options.frames > 0) {
         std::printf("frame time %s\ncpu time   %s\n", m_frameTimes.summary().c_str(),
                     m_cpuTimes.summary().c_str());
+        if (std::string timeline = m_timeline.summary(); !timeline.empty()) {
+            std::printf("CT volume: %s\n", timeline.c_str());
+        }
     }
     return m_screenshotError.empty() ? 0 : 1;
 }
@@ -126,6 +129,10 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
 {
     if (interactive && !m_worker.busy() && !m_threshold.busy() && !m_bench.boneView.preparing()) {
         glfwWaitEventsTimeout(0.1); // nothing moves by itself: sleep until the user acts
+    } else if (m_threshold.busy()) {
+        // A CT's surface is being built on every core; a frame drawn in software
+        // takes its share of them. Until the user acts, frames only show its progress.
+        glfwWaitEventsTimeout(0.5);
     } else {
         glfwPollEvents();
     }
@@ -154,9 +161,11 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     drawControls();
-    m_bench.status.draw(
-        m_bench.view, m_bench.state,
-        {mouseHint(), m_threshold.pendingIso(), m_worker.busy() || m_bench.state.building(withCurrent())});
+    if (m_bench.status.draw(m_bench.view, m_bench.state,
+                            {mouseHint(), m_threshold.pendingIso(),
+                             m_worker.busy() || m_bench.state.building(withCurrent()), m_threshold.progress()})) {
+        cancelSurface();
+    }
     if (!m_bench.state.hasBone() && !m_threshold.choice()) {
         m_files.drawWelcome();
     }
@@ -188,6 +197,8 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
         }
     }
     glfwSwapBuffers(m_window);
+    m_threshold.shown();
+    m_timeline.drawn();
 }
 
 void ViewerApp::drawControls()

@@ -16,10 +16,12 @@ namespace platefit {
 
 Status ViewerApp::chooseVolumeThreshold(const std::filesystem::path& path)
 {
+    m_timeline.opened();
     auto volume = readBoneVolume(path);
     if (!volume) {
         return Error{volume.error()};
     }
+    m_timeline.read();
     m_threshold.choose(path, std::move(*volume));
     m_bench.report("choose the bone threshold of " + path.filename().string());
     return Done{};
@@ -43,18 +45,27 @@ void ViewerApp::collectSurfaces()
 {
     using Kind = VolumeThreshold::Update::Kind;
     for (VolumeThreshold::Update& update : m_threshold.poll()) {
-        if (!update.bone) {
-            m_bench.report(update.bone.error(), true); // e.g. no surface at this threshold: choose another
+        if (!update.status) {
+            m_bench.report(update.status.error(), true); // e.g. no surface at this threshold: choose another
             continue;
         }
         if (update.kind == Kind::Ready) {
             applySurface(std::move(*update.bone));
             continue;
         }
-        // The first preview of a new volume frames the camera on it.
-        bool frame = update.kind == Kind::Preview && m_threshold.forNewBone() && !m_bench.boneMeshIsPreview;
-        m_bench.showBoneMesh(update.bone->surface->sharedMesh());
+        if (update.kind == Kind::Chosen) {
+            m_timeline.ready();
+            continue; // its mesh is shown already (Full)
+        }
+        // The first surface of a new volume to come, preview or full, frames the camera on it.
+        bool frame = m_threshold.forNewBone() && !m_bench.boneMeshIsPreview;
+        // The preview is drawn as it is: it is soon replaced. The full mesh is
+        // prepared for drawing (vertex cache order, the moving view's proxy) while it is shown.
+        m_bench.showBoneMesh(update.mesh,
+                             update.kind == Kind::Full ? BoneView::Prepare::Later : BoneView::Prepare::Never,
+                             Faces::ClosedOutward); // an isosurface's: closed and outward
         m_bench.boneMeshIsPreview = true;
+        m_timeline.shown(update.kind == Kind::Full);
         if (frame) {
             m_bench.applyView(StartView::Anterior);
         }
@@ -63,6 +74,7 @@ void ViewerApp::collectSurfaces()
 
 void ViewerApp::applySurface(Bone bone)
 {
+    m_timeline.ready();
     std::string name = bone.source.path.filename().string();
     std::string iso = bone.source.iso ? thresholdText(*bone.source.iso) : "";
     if (m_threshold.forNewBone()) {
@@ -112,6 +124,19 @@ void ViewerApp::acceptVolumeChoice()
     if (std::optional<Bone> ready = m_threshold.accept()) {
         applySurface(std::move(*ready));
     }
+}
+
+void ViewerApp::cancelSurface()
+{
+    if (m_threshold.choice()) {
+        cancelVolumeChoice(); // as the threshold window's Cancel
+        return;
+    }
+    dropSurfaceRequest();
+    if (m_bench.state.hasBone()) {
+        m_threshold.boneShown(m_bench.state.bone()); // the slider back at the bone's threshold
+    }
+    m_bench.report("the new bone surface was cancelled: the bone stays as it was");
 }
 
 void ViewerApp::cancelVolumeChoice()

@@ -54,16 +54,21 @@ void VolumeThreshold::drop()
 
 std::vector<VolumeThreshold::Update> VolumeThreshold::poll()
 {
+    using Stage = VolumeSurfaces::Stage;
     std::vector<Update> updates;
     for (VolumeSurfaces::Update& done : m_surfaces.poll()) {
-        if (!done.full || !done.bone) {
-            updates.push_back({Update::Kind::Preview, std::move(done.bone)});
-        } else if (m_forNewBone && m_choice) {
-            m_choice->ready = *done.bone; // the threshold is not chosen yet: shown, kept for Open
-            updates.push_back({Update::Kind::Chosen, std::move(done.bone)});
-        } else {
-            updates.push_back({Update::Kind::Ready, std::move(done.bone)});
+        Update update{Update::Kind::Preview, std::move(done.status), std::move(done.mesh), std::move(done.bone)};
+        if (done.stage == Stage::FullMesh) {
+            update.kind = Update::Kind::Full;
+        } else if (done.stage == Stage::Full && update.status) {
+            if (m_forNewBone && m_choice) {
+                m_choice->ready = update.bone; // the threshold is not chosen yet: shown, kept for Open
+                update.kind = Update::Kind::Chosen;
+            } else {
+                update.kind = Update::Kind::Ready;
+            }
         }
+        updates.push_back(std::move(update));
     }
     return updates;
 }

@@ -32,9 +32,9 @@ std::optional<glm::vec3> Workbench::clickedPoint(glm::vec2 pixel)
     return hit->point;
 }
 
-void Workbench::showBoneMesh(std::shared_ptr<const TriMesh> mesh)
+void Workbench::showBoneMesh(std::shared_ptr<const TriMesh> mesh, BoneView::Prepare prepare, Faces asIs)
 {
-    if (Status s = boneView.show(std::move(mesh)); !s) {
+    if (Status s = boneView.show(std::move(mesh), prepare, asIs); !s) {
         report(s.error(), true);
     }
 }

@@ -96,9 +96,9 @@ SurfaceSource withoutThreshold(SurfaceSource source, LoadReport& report)
 // A surface file in the frame its source declares, brought to LPS: RAS is the
 // half turn about the superior axis (x and y mirrored; winding and normals
 // stay outward).
-Expected<LoadedMesh> loadSurfaceFile(const SurfaceSource& source)
+Expected<LoadedMesh> loadSurfaceFile(const SurfaceSource& source, Progress* progress)
 {
-    auto loaded = loadMesh(source.path, LoadOptions{source.scale});
+    auto loaded = loadMesh(source.path, LoadOptions{source.scale, progress});
     if (!loaded || source.space == SurfaceSpace::Lps) {
         return loaded;
     }
@@ -129,12 +129,15 @@ void noteOrientation(const Volume& volume, const SurfaceSource& source, LoadRepo
 }
 
 // The surface of a volume at source.iso, checked as a surface file is.
-Expected<LoadedMesh> volumeMesh(const Volume& volume, const SurfaceSource& source)
+Expected<LoadedMesh> volumeMesh(const Volume& volume, const SurfaceSource& source, Progress* progress)
 {
     if (Status checked = checkSource(source); !checked) {
         return Error{checked.error()};
     }
-    Isosurface surface = extractIsosurface(volume, {*source.iso, source.step, !source.allPieces});
+    Isosurface surface = extractIsosurface(volume, {*source.iso, source.step, !source.allPieces, 0, progress});
+    if (surface.cancelled) {
+        return fail("the surface of '" + source.path.string() + "' was cancelled");
+    }
     if (surface.mesh.empty()) {
         const IsoRange range = isoRange(volume);
         return fail("'" + source.path.string() + "' has no surface at threshold " + numberText(*source.iso) +
@@ -159,17 +162,18 @@ Expected<LoadedMesh> volumeMesh(const Volume& volume, const SurfaceSource& sourc
     return loaded;
 }
 
-Expected<Bone> boneFromMesh(LoadedMesh loaded, const SurfaceSource& source, double readMs)
+Expected<Bone> boneFromMesh(std::shared_ptr<const TriMesh> mesh, LoadReport report, const SurfaceSource& source,
+                            double readMs)
 {
     const Stopwatch clock;
-    auto surface = Surface::build(std::make_shared<const TriMesh>(std::move(loaded.mesh)));
+    auto surface = Surface::build(std::move(mesh));
     if (!surface) {
         return fail("cannot use '" + source.path.string() + "': " + surface.error());
     }
     Bone bone;
     bone.source = source;
     bone.surface = std::move(*surface);
-    bone.report = std::move(loaded.report);
+    bone.report = std::move(report);
     bone.readMs = readMs;
     bone.bvhMs = clock.elapsedMs();
     return bone;
@@ -199,10 +203,10 @@ std::string hashText(std::future<Expected<std::string>>& pending)
 
 std::string thresholdText(float iso) { return numberText(iso); }
 
-Expected<BoneVolume> readBoneVolume(const std::filesystem::path& path)
+Expected<BoneVolume> readBoneVolume(const std::filesystem::path& path, Progress* progress)
 {
     auto hash = hashWhileReading(path);
-    auto volume = readVolume(path);
+    auto volume = readVolume(path, progress);
     if (!volume) {
         return Error{volume.error()};
     }
@@ -213,64 +217,80 @@ Expected<BoneVolume> readBoneVolume(const std::filesystem::path& path)
     return read;
 }
 
-Expected<LoadedMesh> loadBoneMesh(const SurfaceSource& source)
+Expected<LoadedMesh> loadBoneMesh(const SurfaceSource& source, Progress* progress)
 {
     if (Status checked = checkSource(source); !checked) {
         return Error{checked.error()}; // before reading: a bad setting is the user's first problem
     }
     if (!isVolumePath(source.path)) {
-        auto loaded = loadSurfaceFile(source);
+        auto loaded = loadSurfaceFile(source, progress);
         if (loaded) {
             withoutThreshold(source, loaded->report);
         }
         return loaded;
     }
-    auto volume = readVolume(source.path);
+    auto volume = readVolume(source.path, progress);
     if (!volume) {
         return Error{volume.error()};
     }
-    return volumeMesh(*volume, source);
+    return volumeMesh(*volume, source, progress);
 }
 
-Expected<Bone> loadBone(const SurfaceSource& source)
+Expected<Bone> loadBone(const SurfaceSource& source, Progress* progress)
 {
     if (Status checked = checkSource(source); !checked) {
         return Error{checked.error()};
     }
     const Stopwatch clock;
     if (isVolumePath(source.path)) {
-        auto volume = readBoneVolume(source.path);
+        auto volume = readBoneVolume(source.path, progress);
         if (!volume) {
             return Error{volume.error()};
         }
         const double readMs = clock.elapsedMs();
-        auto bone = boneFromVolume(*volume, source);
+        auto bone = boneFromVolume(*volume, source, progress);
         if (bone) {
             bone->readMs += readMs;
         }
         return bone;
     }
     auto hash = hashWhileReading(source.path);
-    auto loaded = loadSurfaceFile(source);
+    auto loaded = loadSurfaceFile(source, progress);
     if (!loaded) {
         return Error{loaded.error()};
     }
     const SurfaceSource kept = withoutThreshold(source, loaded->report);
-    auto bone = boneFromMesh(std::move(*loaded), kept, clock.elapsedMs());
+    auto bone = boneFromMesh(std::make_shared<const TriMesh>(std::move(loaded->mesh)), std::move(loaded->report),
+                             kept, clock.elapsedMs());
     if (bone) {
         bone->hash = hashText(hash);
     }
     return bone;
 }
 
-Expected<Bone> boneFromVolume(const BoneVolume& volume, const SurfaceSource& source)
+Expected<Bone> boneFromVolume(const BoneVolume& volume, const SurfaceSource& source, Progress* progress)
+{
+    auto mesh = volumeSurfaceMesh(volume, source, progress);
+    if (!mesh) {
+        return Error{mesh.error()};
+    }
+    return boneFromVolumeMesh(volume, std::move(*mesh), source);
+}
+
+Expected<VolumeMesh> volumeSurfaceMesh(const BoneVolume& volume, const SurfaceSource& source, Progress* progress)
 {
     const Stopwatch clock;
-    auto loaded = volumeMesh(*volume.voxels, source);
+    auto loaded = volumeMesh(*volume.voxels, source, progress);
     if (!loaded) {
         return Error{loaded.error()};
     }
-    auto bone = boneFromMesh(std::move(*loaded), source, clock.elapsedMs());
+    return VolumeMesh{std::make_shared<const TriMesh>(std::move(loaded->mesh)), std::move(loaded->report),
+                      clock.elapsedMs()};
+}
+
+Expected<Bone> boneFromVolumeMesh(const BoneVolume& volume, VolumeMesh mesh, const SurfaceSource& source)
+{
+    auto bone = boneFromMesh(std::move(mesh.mesh), std::move(mesh.report), source, mesh.extractMs);
     if (bone) {
         bone->volume = volume;
         bone->hash = volume.hash;

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "core/expected.h"
+#include "core/progress.h"
 #include "mesh/mesh_io.h"
 #include "planning/bone/surface.h"
 #include "volume/volume.h"
@@ -86,16 +87,29 @@ struct Bone {
 Status checkSource(const SurfaceSource& source);
 
 // Reads a CT volume and notes its value range and hash.
-Expected<BoneVolume> readBoneVolume(const std::filesystem::path& path);
+Expected<BoneVolume> readBoneVolume(const std::filesystem::path& path, Progress* progress = nullptr);
 
 // The bone's mesh alone, without the BVH or the hash (convert and the benchmarks).
-Expected<LoadedMesh> loadBoneMesh(const SurfaceSource& source);
+// Reading a volume and its isosurface are told to progress (see readVolume, extractIsosurface).
+Expected<LoadedMesh> loadBoneMesh(const SurfaceSource& source, Progress* progress = nullptr);
 
 // The bone, ready to plan on. A threshold given for a surface file is dropped with a warning.
-Expected<Bone> loadBone(const SurfaceSource& source);
+Expected<Bone> loadBone(const SurfaceSource& source, Progress* progress = nullptr);
 
 // The bone of a volume already read (source.path names it) at source.iso,
 // with source's step and pieces.
-Expected<Bone> boneFromVolume(const BoneVolume& volume, const SurfaceSource& source);
+Expected<Bone> boneFromVolume(const BoneVolume& volume, const SurfaceSource& source, Progress* progress = nullptr);
+
+// boneFromVolume in its two halves, so the surface can be shown before its BVH
+// is built: the isosurface (told to progress, which may cancel it) ...
+struct VolumeMesh {
+    std::shared_ptr<const TriMesh> mesh;
+    LoadReport report;
+    double extractMs = 0.0;
+};
+Expected<VolumeMesh> volumeSurfaceMesh(const BoneVolume& volume, const SurfaceSource& source,
+                                       Progress* progress = nullptr);
+// ... and the Surface (BVH) over it: the bone.
+Expected<Bone> boneFromVolumeMesh(const BoneVolume& volume, VolumeMesh mesh, const SurfaceSource& source);
 
 } // namespace platefit

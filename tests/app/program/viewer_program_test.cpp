@@ -2,8 +2,9 @@
 // three frames and writes a screenshot; the plates must be there in gold, a run
 // with the bone alone must show none, a plan opens framed on its plates, and a
 // CT volume opened without a threshold must show its surface while the
-// threshold is asked for; the Centre on gap key slides a plate onto a slot and
-// the panel shows the plate's verdict in its colour before and after.
+// threshold is asked for, framed however far from the origin it lies; the
+// Centre on gap key slides a plate onto a slot and the panel shows the plate's
+// verdict in its colour before and after.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -163,6 +164,42 @@ TEST_CASE("a CT volume opened without a threshold is previewed while the thresho
     int bone = viewPixels(png, test::isIvory);
     INFO("ivory pixels: " << bone);
     CHECK(bone > 20000);
+}
+
+TEST_CASE("a CT volume far from the origin, as scanners place them, is framed when its surface appears")
+{
+    auto folder = test::scratchDir("viewer_program_far_volume");
+    const glm::vec3 origin(-120.0f, -250.0f, -900.0f);
+    std::filesystem::path ball = folder / "far.inr";
+    test::writeFloatInr(ball, test::sampleVolume({48, 48, 48}, glm::vec3(1.0f), origin, glm::mat3(1.0f),
+                                                 test::ballField(origin + glm::vec3(24.0f), 18.0f)));
+    std::filesystem::path png = folder / "far.png";
+    REQUIRE(runViewer("'" + ball.string() + "' --screenshot '" + png.string() + "'") == 0);
+    // The ball, 36 mm across, fills the middle of the view: its ivory pixels
+    // centred on the view's centre (the threshold window covers only its top).
+    int w = 0, h = 0, channels = 0;
+    unsigned char* pixels = stbi_load(png.string().c_str(), &w, &h, &channels, 3);
+    REQUIRE(pixels != nullptr);
+    glm::dvec2 sum(0.0);
+    int count = 0;
+    for (int y = 0; y < h - statusHeight; ++y) {
+        for (int x = panelWidth + 1; x < w; ++x) {
+            const unsigned char* p = pixels + 3 * (y * w + x);
+            if (test::isIvory(glm::vec3(p[0], p[1], p[2]) / 255.0f)) {
+                sum += glm::dvec2(x, y);
+                ++count;
+            }
+        }
+    }
+    stbi_image_free(pixels);
+    INFO("ivory pixels: " << count);
+    REQUIRE(count > 20000);
+    const glm::dvec2 centroid = sum / double(count);
+    const glm::dvec2 viewCentre(0.5 * (panelWidth + w), 0.5 * (h - statusHeight));
+    INFO("ivory centroid " << centroid.x << ", " << centroid.y << "; view centre " << viewCentre.x << ", "
+                           << viewCentre.y);
+    CHECK(std::abs(centroid.x - viewCentre.x) < 40.0);
+    CHECK(std::abs(centroid.y - viewCentre.y) < 60.0); // the window hides a little of its top
 }
 
 TEST_CASE("a bad file on the viewer's command line fails with a message, not a crash")

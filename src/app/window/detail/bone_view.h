@@ -2,7 +2,8 @@
 // a large bone a proxy of at most 150 k triangles drawn while the view moves.
 // Preparing them (meshoptimizer, the shell check that allows back-face culling)
 // is done at once for a small bone and on a worker of its own for a large one;
-// until then the view keeps what it showed. Picking and planning never see this.
+// until then the view draws the large mesh as it is (both sides, in its own
+// order: slower to draw, but on screen at once). Picking and planning never see this.
 #pragma once
 
 #include <cstdint>
@@ -20,9 +21,14 @@ class BoneView {
 public:
     BoneView();
 
-    // Shows this mesh from now on (once prepared; a large one on the worker).
-    // Fails when the GPU cannot take a small one.
-    Status show(std::shared_ptr<const TriMesh> mesh);
+    // Whether a large mesh is prepared for drawing: Never for one soon replaced (a preview).
+    enum class Prepare { Later, Never };
+    // Shows this mesh from now on; a large one as it is until the worker has
+    // prepared it, its faces drawn as asIs says (a volume's isosurface is closed
+    // and outward by construction; a file's is not known until it is checked).
+    // The mesh shown already is left as it is. Fails when the GPU cannot take it.
+    Status show(std::shared_ptr<const TriMesh> mesh, Prepare prepare = Prepare::Later,
+                Faces asIs = Faces::TwoSided);
     void clear();
     // Uploads what the worker has finished; fails when the GPU cannot take it.
     Status poll();
@@ -40,6 +46,7 @@ private:
     Status upload(const BoneDisplay& display);
 
     RevisionWorker<std::shared_ptr<const TriMesh>, BoneDisplay> m_worker;
+    std::shared_ptr<const TriMesh> m_shown; // the mesh last shown
     GpuMesh m_full;
     GpuMesh m_proxy;
     std::optional<Box> m_bounds;

@@ -1,12 +1,13 @@
 // The status line at the bottom of the window: the bone's name and frame, the
-// mouse's hint, what is being built, and the last message (an error in red,
-// and on stderr).
+// mouse's hint, what is being built (a CT's surface with a progress bar and
+// Cancel), and the last message (an error in red, and on stderr).
 #pragma once
 
 #include <optional>
 #include <string>
 
 #include "app/model/app_state.h"
+#include "app/model/task_progress.h"
 #include "app/window/detail/view_camera.h"
 
 namespace platefit {
@@ -23,8 +24,10 @@ public:
         std::string hint;               // what the mouse does now
         std::optional<float> buildsIso; // a bone surface being built at this threshold
         bool buildsPlates = false;
+        std::optional<TaskProgress::Reading> surfaceProgress; // how far that surface is: a bar, with Cancel
     };
-    void draw(const ViewCamera& view, const AppState& state, const Shown& shown) const;
+    // True when the surface's Cancel was pressed.
+    bool draw(const ViewCamera& view, const AppState& state, const Shown& shown) const;
 
 private:
     std::string m_message;

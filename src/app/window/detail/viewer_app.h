@@ -25,6 +25,7 @@
 
 #include "app/model/frame_stats.h"
 #include "app/model/implant_worker.h"
+#include "app/model/surface_timeline.h"
 #include "app/window/detail/file_actions.h"
 #include "app/window/detail/fit_panel.h"
 #include "app/window/detail/fracture_tool.h"
@@ -103,6 +104,9 @@ private:
     // The choice's Open (Enter): its full surface starts a plan. Cancel (Esc): the work stays as it was.
     void acceptVolumeChoice();
     void cancelVolumeChoice();
+    // The status line's Cancel of a surface being built: a choice ends as by its
+    // Cancel; a new threshold of the bone is dropped, the bone stays.
+    void cancelSurface();
 
     GLFWwindow* m_window;
     Workbench m_bench;
@@ -121,6 +125,7 @@ private:
     PickCursor m_cursor;
     FrameStats m_frameTimes;
     FrameStats m_cpuTimes; // process CPU (all threads, llvmpipe's too): unaffected by a busy machine
+    SurfaceTimeline m_timeline;
     std::string m_screenshotError;
 };
 

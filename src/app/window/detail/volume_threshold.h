@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -40,11 +41,14 @@ public:
     struct Update {
         enum class Kind {
             Preview, // the step-2 surface: to show
-            Chosen,  // a choice's full surface: to show; it opens on Open
-            Ready,   // a full surface to open (a new plan) or to replace the bone's
+            Full,    // the full surface's mesh: to show while its BVH is built
+            Chosen,  // a choice's bone: its surface is shown; it opens on Open
+            Ready,   // a bone to open (a new plan) or to replace the bone's
         };
         Kind kind = Kind::Preview;
-        Expected<Bone> bone; // an error names the file and the threshold
+        Status status = Done{};              // an error names the file and the threshold
+        std::shared_ptr<const TriMesh> mesh; // Preview's and Full's
+        std::optional<Bone> bone;            // Chosen's and Ready's
     };
     // What the worker finished since the last call, in order.
     std::vector<Update> poll();
@@ -65,8 +69,12 @@ public:
 
     // The threshold whose full surface is still to come.
     std::optional<float> pendingIso() const { return m_surfaces.pendingIso(); }
+    // How far the surface on its way is, when one is.
+    std::optional<TaskProgress::Reading> progress() const { return m_surfaces.progress(); }
     bool busy() const { return m_surfaces.busy(); }
     void waitIdle() { m_surfaces.waitIdle(); }
+    // What poll gave is drawn: the surface's next stage may start.
+    void shown() { m_surfaces.shown(); }
 
 private:
     VolumeSurfaces m_surfaces;

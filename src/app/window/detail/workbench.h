@@ -51,7 +51,8 @@ struct Workbench {
     // pickOuterAt for a click: the point, or the reason in red on the status line.
     std::optional<glm::vec3> clickedPoint(glm::vec2 pixel);
 
-    void showBoneMesh(std::shared_ptr<const TriMesh> mesh);
+    void showBoneMesh(std::shared_ptr<const TriMesh> mesh, BoneView::Prepare prepare = BoneView::Prepare::Later,
+                      Faces asIs = Faces::TwoSided);
     void applyView(StartView start) { view.applyView(start, boneView.bounds()); }
     void viewAll() { view.viewAll(boneView.bounds()); }
     void frameCurrentPlate();

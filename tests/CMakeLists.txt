@@ -87,6 +87,14 @@ else()
   message(STATUS "xvfb-run not found: the whole-program viewer test is not built")
 endif()
 
+# The CLI's progress line: shown on a pseudo-terminal, absent in a pipe and with --quiet.
+find_program(PYTHON3 python3)
+if(PYTHON3)
+  add_test(NAME cli_progress_line COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_line.py
+           $<TARGET_FILE:platefit>)
+  set_tests_properties(cli_progress_line PROPERTIES TIMEOUT 300)
+endif()
+
 # The rooms' walls: a forbidden include fails to build, an allowed one builds.
 add_subdirectory(boundaries)
 

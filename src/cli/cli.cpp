@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/detail/terminal_progress.h"
 #include "core/version.h"
 
 namespace platefit {
@@ -60,7 +61,10 @@ void printHelp(std::ostream& out, std::span<const Subcommand> table)
         out << "  " << command.name << std::string(14 - std::min<std::size_t>(command.name.size(), 13), ' ')
             << command.summary << '\n';
     }
-    out << "\nexit codes: 0 ok, 2 usage error, 3 unreadable input (or unwritable output),\n"
+    out << "\nOn a terminal, long work (reading a volume, its isosurface, loading a large mesh,\n"
+           "an export, the report's pictures) shows a progress line on stderr; --quiet after\n"
+           "the subcommand, or a pipe, leaves it out.\n"
+           "\nexit codes: 0 ok, 2 usage error, 3 unreadable input (or unwritable output),\n"
            "            4 placement failed (the message says where and why)\n"
            "lengths are in mm.\n";
 }
@@ -115,20 +119,28 @@ int runCommand(std::span<const std::string> words, CliStreams& io, std::span<con
         printHelp(io.err, table);
         return ExitUsage;
     }
-    const auto arguments = words.subspan(1);
-    for (const std::string& word : arguments) {
+    std::vector<std::string> arguments;
+    bool quiet = false;
+    for (const std::string& word : words.subspan(1)) {
         if (word == "--help" || word == "-h") {
             io.out << command->usage();
             return ExitOk;
         }
+        if (word == "--quiet") {
+            quiet = true; // every subcommand's: no progress line
+        } else {
+            arguments.push_back(word);
+        }
     }
-    return command->run(arguments, io);
+    CliStreams commandIo{io.out, io.err, quiet ? nullptr : io.progress};
+    return command->run(arguments, commandIo);
 }
 
 int runCli(int argc, char** argv, std::span<const Subcommand> table)
 {
     const std::vector<std::string> words(argv + std::min(argc, 1), argv + argc);
-    CliStreams io{std::cout, std::cerr};
+    TerminalProgress line(stderr);
+    CliStreams io{std::cout, std::cerr, stderrIsTerminal() ? &line : nullptr};
     return runCommand(words, io, table);
 }
 

@@ -8,11 +8,14 @@
 #include <string_view>
 #include <vector>
 
+#include "core/progress.h"
+
 namespace platefit {
 
 struct CliStreams {
     std::ostream& out;
     std::ostream& err;
+    Progress* progress = nullptr; // the progress line on a terminal; none in a pipe, with --quiet or in tests
 };
 
 struct Subcommand {

@@ -89,7 +89,8 @@ int runConvert(std::span<const std::string> words, CliStreams& io)
                           "'" + volume.string() + "' is not a volume (see --help for the formats)");
     }
     const Stopwatch clock;
-    const auto loaded = loadBoneMesh({volume, *scale, *iso, *step, arguments->flag("all-pieces")});
+    const auto loaded =
+        loadBoneMesh({volume, *scale, *iso, *step, arguments->flag("all-pieces")}, io.progress);
     if (!loaded) {
         return commandError(io, kName, ExitBadInput, loaded.error());
     }

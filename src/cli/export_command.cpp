@@ -86,7 +86,7 @@ int runExport(std::span<const std::string> words, CliStreams& io)
                           std::string("--") + (arguments->flag("separate") ? "separate" : "ascii") +
                               " needs --out");
     }
-    auto input = loadPlanInput(*planPath, io.err);
+    auto input = loadPlanInput(*planPath, io.err, io.progress);
     if (!input) {
         return commandError(io, kName, ExitBadInput, input.error());
     }

@@ -55,7 +55,7 @@ int runFragments(std::span<const std::string> words, CliStreams& io)
     if (!splitLine) {
         return usageError(io, kName, splitLine.error());
     }
-    const auto loaded = loadBone(*source);
+    const auto loaded = loadBone(*source, io.progress);
     if (!loaded) {
         return commandError(io, kName, ExitBadInput, loaded.error());
     }

@@ -242,7 +242,7 @@ int runPlace(std::span<const std::string> words, CliStreams& io)
     if (!request) {
         return usageError(io, kName, request.error());
     }
-    const auto bone = loadBone(request->source);
+    const auto bone = loadBone(request->source, io.progress);
     if (!bone) {
         return commandError(io, kName, ExitBadInput, bone.error());
     }

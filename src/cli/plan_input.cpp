@@ -26,7 +26,7 @@ Expected<PlanAndOut> parsePlanAndOut(std::span<const std::string> words, std::ve
     return PlanAndOut{std::move(*arguments), std::move(*plan), std::move(*out)};
 }
 
-Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err)
+Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err, Progress* progress)
 {
     auto plan = loadPlan(planPath);
     if (!plan) {
@@ -42,7 +42,7 @@ Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err
     if (const std::optional<std::string> problem = armMarkersProblem(*plan, *catalog)) {
         return fail("plan '" + planPath + "': " + *problem);
     }
-    auto scanned = loadBone(surfaceSourceOf(*plan));
+    auto scanned = loadBone(surfaceSourceOf(*plan), progress);
     if (!scanned) {
         return Error{scanned.error()};
     }

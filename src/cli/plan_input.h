@@ -40,6 +40,6 @@ struct PlanInput {
 
 // Fails (an unreadable input: ExitBadInput) when the plan, the catalog or the
 // bone cannot be read, or the plan has no plates.
-Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err);
+Expected<PlanInput> loadPlanInput(const std::string& planPath, std::ostream& err, Progress* progress = nullptr);
 
 } // namespace platefit

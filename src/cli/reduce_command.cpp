@@ -253,7 +253,7 @@ int runReduce(std::span<const std::string> words, CliStreams& io)
     // With the report on standard output, what is said goes to standard error.
     std::ostream& says = json && *json == "-" ? io.err : io.out;
     Stopwatch clock;
-    const auto scanned = loadBone(*source);
+    const auto scanned = loadBone(*source, io.progress);
     if (!scanned) {
         return commandError(io, kName, ExitBadInput, scanned.error());
     }

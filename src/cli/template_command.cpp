@@ -79,7 +79,7 @@ int runTemplate(std::span<const std::string> words, CliStreams& io)
         return usageError(io, kName, !margin ? margin.error() : base.error());
     }
     const bool separate = arguments->arguments.flag("separate");
-    auto input = loadPlanInput(arguments->plan, io.err);
+    auto input = loadPlanInput(arguments->plan, io.err, io.progress);
     if (!input) {
         return commandError(io, kName, ExitBadInput, input.error());
     }

@@ -162,7 +162,7 @@ int runReport(std::span<const std::string> words, CliStreams& io)
         }
         target.printer = *printer;
     }
-    auto input = loadPlanInput(parsed->plan, io.err);
+    auto input = loadPlanInput(parsed->plan, io.err, io.progress);
     if (!input) {
         return commandError(io, kName, ExitBadInput, input.error());
     }

@@ -55,7 +55,7 @@ int runFragments(std::span<const std::string> words, CliStreams& io)
     if (!splitLine) {
         return usageError(io, kName, splitLine.error());
     }
-    const SplitBone split = loadSplitBone(*source, *splitLine, io.err);
+    const SplitBone split = loadSplitBone(*source, *splitLine, io.err, io.progress);
     if (!split.bone) {
         return commandError(io, kName, split.exitCode, split.problem);
     }

@@ -253,7 +253,7 @@ int runReduce(std::span<const std::string> words, CliStreams& io)
     // With the report on standard output, what is said goes to standard error.
     std::ostream& says = json && *json == "-" ? io.err : io.out;
     Stopwatch clock;
-    const SplitBone split = loadSplitBone(*source, *splitLine, io.err);
+    const SplitBone split = loadSplitBone(*source, *splitLine, io.err, io.progress);
     if (!split.bone) {
         return commandError(io, kName, split.exitCode, split.problem);
     }

@@ -51,9 +51,10 @@ Expected<Bone> splitAlong(const PlannedFracture& line, const Bone& scanned)
     return split;
 }
 
-SplitBone loadSplitBone(const SurfaceSource& source, const std::optional<PlannedFracture>& line, std::ostream& err)
+SplitBone loadSplitBone(const SurfaceSource& source, const std::optional<PlannedFracture>& line, std::ostream& err,
+                        Progress* progress)
 {
-    auto scanned = loadBone(source);
+    auto scanned = loadBone(source, progress);
     if (!scanned) {
         return {std::nullopt, ExitBadInput, scanned.error()};
     }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/arguments.h"
+#include "core/progress.h"
 #include "planning/bone/bone.h"
 #include "planning/plan/plan.h"
 
@@ -25,7 +26,7 @@ Expected<std::optional<PlannedFracture>> splitLineOption(const Arguments& argume
 // The bone split along the line; fails when it cannot be traced or cuts nothing.
 Expected<Bone> splitAlong(const PlannedFracture& line, const Bone& scanned);
 
-// The bone read from `source` (what loading noted printed to err) and split
+// The bone read from `source` (reporting to progress, when given; what loading noted printed to err) and split
 // along the --split line when there is one; or the exit code to give and why
 // (ExitBadInput: it cannot be read; ExitPlacementFailed: the line cannot split it).
 struct SplitBone {
@@ -33,6 +34,7 @@ struct SplitBone {
     int exitCode = 0;
     std::string problem;
 };
-SplitBone loadSplitBone(const SurfaceSource& source, const std::optional<PlannedFracture>& line, std::ostream& err);
+SplitBone loadSplitBone(const SurfaceSource& source, const std::optional<PlannedFracture>& line, std::ostream& err,
+                        Progress* progress);
 
 } // namespace platefit

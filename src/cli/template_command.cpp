@@ -33,10 +33,13 @@ A template's top is the bone surface itself, cut along the margin; each plate's
 outline is a rim 0.4 mm high and 0.6 mm wide on it, so the plate sits where it
 was planned. Walls go straight down from the top's outline to a flat base
 parallel to the top's mean plane. Plates whose regions touch share one
-template. Holes in the bone inside a region are closed over. A template's
-side wall carries the numbers of its plates in the plan ("1-2"), engraved
-0.5 mm deep in seven-segment strokes, where a stretch of it is long, tall and
-straight enough (the summary says when none is).
+template, unless the bone under them all would fall in pieces on one flat
+base: then each has its own (they overlap; --separate writes them apart).
+Holes in the bone inside a region are closed over. A template's side wall
+carries the numbers of its plates in the plan ("1-2"), engraved 0.5 mm deep
+in seven-segment strokes, where a stretch of it is long, tall and straight
+enough and the label does not cross the template (the summary says when it
+is left out, and why).
 
 exit codes: 0 ok, 2 usage, 3 unreadable plan or surface, a plan with no kept
             plate, or unwritable output, 4 a plate or template could not be built
@@ -50,16 +53,18 @@ constexpr std::string_view kName = "template";
 std::string describe(const BendingTemplate& made)
 {
     std::ostringstream text;
-    text << (made.plates.size() == 1 ? "plate " : "plates ");
-    for (std::size_t i = 0; i < made.plates.size(); ++i) {
-        text << (i == 0 ? "" : ", ") << made.plates[i];
-    }
-    text << ": " << made.solid.mesh.triangles.size() << " triangles";
+    text << platesNamed(made.plates) << ": " << made.solid.mesh.triangles.size() << " triangles";
     if (!made.solid.pilotHoles.empty()) {
         text << ", " << made.solid.pilotHoles.size() << " pilot holes";
     }
+    if (!made.apartFrom.empty()) {
+        text << ", apart from " << platesNamed(made.apartFrom)
+             << " (the bone under them all would fall in pieces on one flat base; the templates overlap)";
+    }
     text << (made.solid.label ? ", labelled " + made.solid.label->text
-                              : ", unlabelled: no stretch of its wall is long, tall and straight enough");
+             : made.labelCrossedSolid
+                 ? ", unlabelled: its label would cross another part of the template"
+                 : ", unlabelled: no stretch of its wall is long, tall and straight enough");
     return text.str();
 }
 

@@ -15,6 +15,7 @@
 #include "planning/baseline_checks.h"
 #include "planning/plate_checks.h"
 #include "planning/template/plate_footprint.h"
+#include "planning/template/template_region.h"
 #include "planning/template_checks.h"
 
 using namespace platefit;
@@ -69,7 +70,8 @@ std::optional<PlannedPlate> besideOf(const Surface& bone, const Placement& site,
                                      float apart)
 {
     const glm::vec3 across = glm::normalize(glm::cross(site.normal, first.direction));
-    const auto hit = bone.pick({site.centre + apart * across + 20.0f * site.normal, -site.normal, 0.0f, 40.0f});
+    const auto hit =
+        bone.pick({site.centre + apart * across + 20.0f * site.normal, -site.normal, 0.0f, 40.0f});
     if (!hit) {
         return std::nullopt;
     }
@@ -109,12 +111,15 @@ struct Tally {
     std::size_t tried = 0; // plans whose plates were built
     std::size_t made = 0;  // templates
     std::size_t refused = 0;
+    std::size_t apart = 0; // templates of a plate made apart from the plates its region touches
+    std::size_t unlabelledCrossing = 0, unlabelledNoStretch = 0;
     std::vector<std::string> reasons;
 
     double refusedShare() const { return double(refused) / double(std::max<std::size_t>(tried, 1)); }
 };
 
-void makeAndCheck(const Surface& bone, const std::vector<PlannedPlate>& planned, bool holes, Tally& tally)
+void makeAndCheck(const Surface& bone, const std::vector<PlannedPlate>& planned, bool holes, Tally& tally,
+                  std::size_t site)
 {
     std::vector<PlateGeometry> built;
     std::vector<TemplatePlate> plates;
@@ -138,6 +143,14 @@ void makeAndCheck(const Surface& bone, const std::vector<PlannedPlate>& planned,
     }
     for (const BendingTemplate& made : *templates) {
         ++tally.made;
+        if (!made.apartFrom.empty()) {
+            ++tally.apart;
+            MESSAGE("site " << site << ": plate " << made.plates[0] << " made apart");
+        }
+        CHECK(made.plates.size() + made.apartFrom.size() <= planned.size());
+        if (!made.solid.label) {
+            ++(made.labelCrossedSolid ? tally.unlabelledCrossing : tally.unlabelledNoStretch);
+        }
         test::checkPrintable(made.solid.mesh);
         test::checkEdgesPaired(made.solid.mesh);
         if (holes) {
@@ -173,30 +186,85 @@ TEST_CASE("templates at many sites of the skull are printable shells, or refused
         const Kind& kind = kinds[s % std::size(kinds)];
         CAPTURE(s);
         CAPTURE(std::string(kind.id));
-        const PlannedPlate first{kind.id, at[s].centre, directionFromAngle(at[s].normal, kind.degrees), {},
-                                 BaselineMethod::Walk, 1.0f, true};
+        const PlannedPlate first{
+            kind.id, at[s].centre, directionFromAngle(at[s].normal, kind.degrees), {}, BaselineMethod::Walk,
+            1.0f,    true};
         for (const bool holes : {false, true}) {
             CAPTURE(holes);
             Tally& tally = holes ? drilled : plain;
-            makeAndCheck(*bone, {first}, holes, tally);
+            makeAndCheck(*bone, {first}, holes, tally, s);
             if (const auto second = besideOf(*bone, at[s], first, 12.0f)) {
-                makeAndCheck(*bone, {first, *second}, holes, tally);
+                makeAndCheck(*bone, {first, *second}, holes, tally, s);
             }
         }
     }
     for (const Tally* tally : {&plain, &drilled}) {
-        MESSAGE(std::string(tally == &plain ? "without" : "with") << " pilot holes: " << tally->tried << " plans, "
-                                                        << tally->made << " templates made, " << tally->refused
-                                                        << " refused");
+        MESSAGE(std::string(tally == &plain ? "without" : "with")
+                << " pilot holes: " << tally->tried << " plans, " << tally->made << " templates made ("
+                << tally->apart << " apart from a plate whose region touches), " << tally->refused
+                << " refused; unlabelled: " << tally->unlabelledCrossing << " for crossing the solid, "
+                << tally->unlabelledNoStretch << " for want of a stretch");
         for (const std::string& reason : tally->reasons) {
             MESSAGE("refused: " << reason);
         }
         CHECK(tally->tried >= 100);
     }
-    // Measured on skull_yahoo.stl: 10 of 109 plans refused without pilot
-    // holes (bone that folds under or between the rings), 53 of 109 with
-    // them (mostly screw axes that leave through the side or meet the top's
-    // edge); before the base's direction was chosen, 71 of the 218 in all.
+    // Measured on skull_yahoo.stl: 9 of 109 plans refused without pilot
+    // holes (bone that folds under the rings), 53 of 109 with them (mostly
+    // screw axes that leave through the side or meet the top's edge); before
+    // the base's direction was chosen, 71 of the 218 in all. The pair at site
+    // 38, once refused (the bone between its plates would fall in pieces on
+    // one base), is made plate by plate.
+    CHECK(plain.apart >= 2);
     CHECK(plain.refusedShare() <= 0.15);
     CHECK(drilled.refusedShare() <= 0.55);
+}
+
+TEST_CASE("two M-4322 at site 38, whose bone falls in pieces on one base, get a template each (once refused)")
+{
+    const auto bone = test::templateSkull();
+    if (!bone) {
+        return;
+    }
+    const std::vector<Placement> at = sites(*bone, 30);
+    REQUIRE(at.size() > 38);
+    const glm::vec3 direction = directionFromAngle(at[38].normal, 45.0f);
+    const PlannedPlate first{"M-4322", at[38].centre, direction, {}, BaselineMethod::Walk, 1.0f, true};
+    const auto second = besideOf(*bone, at[38], first, 12.0f);
+    REQUIRE(second);
+    const std::vector<PlannedPlate> planned{first, *second};
+    // As the sites above, the plates as built (the bone there dents into
+    // them by up to 1.5 mm: the plates' own tests' limit is not this one's).
+    std::vector<PlateGeometry> built;
+    std::vector<TemplatePlate> plates;
+    for (const PlannedPlate& plate : planned) {
+        auto geometry = plateAt(*bone, plate);
+        REQUIRE(geometry);
+        built.push_back(std::move(*geometry));
+    }
+    // Their regions share bone: they would share one template.
+    std::vector<std::vector<std::uint32_t>> regions;
+    for (std::size_t i = 0; i < built.size(); ++i) {
+        plates.push_back({i + 1, test::builtinCatalog().find("M-4322"), &*built[i].implant});
+        regions.push_back(plateRegion(*bone, plateFootprint(*plates.back().plate, *built[i].implant), 6.0f));
+    }
+    REQUIRE(groupTouchingRegions(bone->mesh(), regions).size() == 1);
+    const auto made = buildTemplates(*bone, plates, {});
+    REQUIRE_MESSAGE(made.ok(), made.error());
+    const std::vector<BendingTemplate>& templates = *made;
+    REQUIRE(templates.size() == 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+        CAPTURE(i);
+        const BendingTemplate& one = templates[i];
+        CHECK(one.plates == std::vector<std::size_t>{i + 1});
+        CHECK(one.apartFrom == std::vector<std::size_t>{2 - i});
+        test::checkPrintable(one.solid.mesh);
+        test::checkEdgesPaired(one.solid.mesh);
+        const Implant& implant = *built[i].implant;
+        checkTopIsTheBoneUnderRings(*bone, one.solid.mesh,
+                                    plateFootprint(*test::builtinCatalog().find("M-4322"), implant), implant);
+        if (one.solid.label) {
+            CHECK(one.solid.label->text == std::to_string(i + 1));
+        }
+    }
 }

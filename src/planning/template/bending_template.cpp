@@ -21,23 +21,17 @@ namespace {
 // this: float noise on a mesh 100 mm from the origin is about 1e-5 mm.
 constexpr float kCrossingTolerance = 1e-4f; // mm
 
-std::string platesNamed(const std::vector<std::size_t>& numbers)
-{
-    std::string text = numbers.size() == 1 ? "plate " : "plates ";
-    for (std::size_t i = 0; i < numbers.size(); ++i) {
-        text += (i == 0 ? "" : ", ") + std::to_string(numbers[i]);
-    }
-    return text;
-}
-
 // The region cut along the margin, its largest piece, trimmed to a height
-// field over the base it stands on, and the seat raised on it.
+// field over the base it stands on, and the seat raised on it; ringsKept
+// false (the rest unset) when that trimming leaves the bone under the rings
+// in pieces.
 struct TemplateTop {
     SurfacePatch patch;
     glm::vec3 up{0.0f, 0.0f, 1.0f};
+    bool ringsKept = true;
 };
 
-Expected<TemplateTop> templateTop(const Surface& bone, const std::vector<const std::vector<std::uint32_t>*>& regions,
+TemplateTop templateTop(const Surface& bone, const std::vector<const std::vector<std::uint32_t>*>& regions,
                         const std::vector<const PlateFootprint*>& footprints, float margin,
                         std::span<const PilotHole> holes, BendingTemplate& made)
 {
@@ -54,14 +48,13 @@ Expected<TemplateTop> templateTop(const Surface& bone, const std::vector<const s
     // but for the bone under the rings and their seats.
     splitAtLevel(top, kOuterFoot, distance);
     const PatchPin underRings = [&](const glm::vec3& p) {
-        return std::any_of(footprints.begin(), footprints.end(),
-                           [&](const PlateFootprint* footprint) { return footprint->discsDistance(p) <= kOuterFoot; });
+        return std::any_of(footprints.begin(), footprints.end(), [&](const PlateFootprint* footprint) {
+            return footprint->discsDistance(p) <= kOuterFoot;
+        });
     };
     const TrimmedTop trimmed = standOnBase(top, underRings);
     if (!trimmed.ringsKept) {
-        return fail("the bone between its rings turns more than " + std::to_string(int(kTopSteepestDeg)) +
-                    " degrees from any one flat base that keeps the bone under them: it would fall in pieces "
-                    "(plates planned apart may make a template each)");
+        return TemplateTop{{}, {}, false};
     }
     made.areaTrimmedMm2 = trimmed.areaDropped;
     made.steepestDeg = glm::degrees(std::acos(std::clamp(trimmed.direction.leastCosine, -1.0f, 1.0f)));
@@ -73,7 +66,7 @@ Expected<TemplateTop> templateTop(const Surface& bone, const std::vector<const s
         top.mesh.positions[v] += seatRimHeight(top.values[v]) * trimmed.direction.up;
     }
     cutPilotHoles(top, holes);
-    return TemplateTop{std::move(top), trimmed.direction.up};
+    return TemplateTop{std::move(top), trimmed.direction.up, true};
 }
 
 // The pilot hole's wall the triangle of the solid is part of, if any.
@@ -163,18 +156,20 @@ bool labelCrosses(const TemplateSolid& solid)
     return findSelfCrossing(near, kCrossingTolerance).has_value();
 }
 
-// A template's solid, and its crossing check.
+// A template's solid, its crossing check, and whether its label was left
+// out for crossing it.
 struct CheckedSolid {
     Expected<TemplateSolid> solid;
     Status checked = Done{};
+    bool labelCrossed = false;
 };
 
 // The solid with its plates' numbers on the wall, split as the wall stands
 // or else laid flat; where both make it cross itself, without them. A label
 // that crosses the solid near it is left out before the whole check (which
 // would fail), so that the check mostly runs once.
-CheckedSolid labelledSolid(const TriMesh& top, const glm::vec3& up, float baseMm, std::span<const PilotHole> holes,
-                           const std::string& text)
+CheckedSolid labelledSolid(const TriMesh& top, const glm::vec3& up, float baseMm,
+                           std::span<const PilotHole> holes, const std::string& text)
 {
     for (const LabelLayout layout : {LabelLayout::AsItStands, LabelLayout::LaidFlat}) {
         auto solid = closeIntoSolid(top, up, baseMm, holes, text, layout);
@@ -190,10 +185,71 @@ CheckedSolid labelledSolid(const TriMesh& top, const glm::vec3& up, float baseMm
     }
     auto solid = closeIntoSolid(top, up, baseMm, holes);
     Status checked = solid ? checkSolid(*solid) : Status{Done{}};
-    return {std::move(solid), std::move(checked)};
+    return {std::move(solid), std::move(checked), true};
+}
+
+// The plates, footprints and regions of buildTemplates, by the plate's index.
+struct PlateInputs {
+    const std::vector<TemplatePlate>& plates;
+    const std::vector<PlateFootprint>& footprints;
+    const std::vector<std::vector<std::uint32_t>>& regions;
+};
+
+// The template of the plates of a group (indices into parts), or why not;
+// ringsSplit when trimming its top to one flat base would leave the bone
+// under their rings in pieces.
+struct GroupTemplate {
+    Expected<BendingTemplate> made;
+    bool ringsSplit = false;
+};
+
+GroupTemplate groupTemplate(const Surface& bone, const PlateInputs& parts,
+                            const std::vector<std::size_t>& group, const TemplateOptions& options)
+{
+    BendingTemplate made;
+    std::vector<const std::vector<std::uint32_t>*> groupRegions;
+    std::vector<const PlateFootprint*> groupFootprints;
+    std::vector<PilotHole> holes;
+    for (std::size_t i : group) {
+        made.plates.push_back(parts.plates[i].number);
+        groupRegions.push_back(&parts.regions[i]);
+        groupFootprints.push_back(&parts.footprints[i]);
+        if (options.pilotHoles) {
+            addPilotHoles(parts.plates[i], holes);
+        }
+    }
+    const std::string named = "the template of " + platesNamed(made.plates);
+    TemplateTop top = templateTop(bone, groupRegions, groupFootprints, options.marginMm, holes, made);
+    if (!top.ringsKept) {
+        return {
+            fail(named + ": the bone between its rings turns more than " +
+                 std::to_string(int(kTopSteepestDeg)) +
+                 " degrees from any one flat base that keeps the bone under them: it would fall in pieces"),
+            true};
+    }
+    CheckedSolid solid =
+        labelledSolid(top.patch.mesh, top.up, options.baseMm, holes, plateNumbersText(made.plates));
+    if (!solid.solid) {
+        return {fail(named + ": " + solid.solid.error())};
+    }
+    if (!solid.checked) {
+        return {fail(named + " is not printable: " + solid.checked.error())};
+    }
+    made.solid = std::move(*solid.solid);
+    made.labelCrossedSolid = !made.solid.label && solid.labelCrossed;
+    return {std::move(made)};
 }
 
 } // namespace
+
+std::string platesNamed(const std::vector<std::size_t>& numbers)
+{
+    std::string text = numbers.size() == 1 ? "plate " : "plates ";
+    for (std::size_t i = 0; i < numbers.size(); ++i) {
+        text += (i == 0 ? "" : ", ") + std::to_string(numbers[i]);
+    }
+    return text;
+}
 
 float seatRimHeight(float distanceMm)
 {
@@ -214,36 +270,36 @@ buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, co
             return fail("plate " + std::to_string(plate.number) + " has no bone under it for a template");
         }
     }
+    const PlateInputs parts{plates, footprints, regions};
     std::vector<BendingTemplate> templates;
     for (const std::vector<std::size_t>& group : groupTouchingRegions(bone.mesh(), regions)) {
-        BendingTemplate made;
-        std::vector<const std::vector<std::uint32_t>*> groupRegions;
-        std::vector<const PlateFootprint*> groupFootprints;
-        std::vector<PilotHole> holes;
+        GroupTemplate shared = groupTemplate(bone, parts, group, options);
+        if (shared.made) {
+            templates.push_back(std::move(*shared.made));
+            continue;
+        }
+        if (!shared.ringsSplit || group.size() == 1) {
+            return fail(shared.made.error());
+        }
+        // The bone under the group's plates would fall in pieces on one
+        // flat base: a template of each plate's own region instead.
         for (std::size_t i : group) {
-            made.plates.push_back(plates[i].number);
-            groupRegions.push_back(&regions[i]);
-            groupFootprints.push_back(&footprints[i]);
-            if (options.pilotHoles) {
-                addPilotHoles(plates[i], holes);
+            GroupTemplate alone = groupTemplate(bone, parts, {i}, options);
+            if (!alone.made) {
+                return fail(alone.made.error());
             }
+            for (std::size_t j : group) {
+                if (j != i) {
+                    alone.made->apartFrom.push_back(plates[j].number);
+                }
+            }
+            templates.push_back(std::move(*alone.made));
         }
-        const auto top = templateTop(bone, groupRegions, groupFootprints, options.marginMm, holes, made);
-        if (!top) {
-            return fail("the template of " + platesNamed(made.plates) + ": " + top.error());
-        }
-        CheckedSolid solid =
-            labelledSolid(top->patch.mesh, top->up, options.baseMm, holes, plateNumbersText(made.plates));
-        if (!solid.solid) {
-            return fail("the template of " + platesNamed(made.plates) + ": " + solid.solid.error());
-        }
-        if (!solid.checked) {
-            return fail("the template of " + platesNamed(made.plates) +
-                        " is not printable: " + solid.checked.error());
-        }
-        made.solid = std::move(*solid.solid);
-        templates.push_back(std::move(made));
     }
+    std::stable_sort(templates.begin(), templates.end(),
+                     [](const BendingTemplate& a, const BendingTemplate& b) {
+                         return a.plates.front() < b.plates.front();
+                     });
     return templates;
 }
 

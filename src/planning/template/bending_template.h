@@ -4,11 +4,13 @@
 // seat a raised rim around each plate's outline, and it is closed by walls
 // down to a flat base, its normal chosen so that the top is a height field
 // over it (base_direction.h). Plates whose regions touch
-// share one template. With pilot holes, a hole along each screw's axis runs
+// share one template, unless the bone under them all cannot stand on one
+// flat base in one piece: then each has its own. With pilot holes, a hole along each screw's axis runs
 // through it from top to base.
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "core/expected.h"
@@ -47,13 +49,22 @@ struct BendingTemplate {
     std::size_t piecesDropped = 0;   // pieces of bone cut off the region's largest by the margin
     double areaTrimmedMm2 = 0.0;     // bone of the region left out for turning too far from the base
     float steepestDeg = 0.0f;        // the top's bone turns at most this far from the base's normal
+    // Plates whose regions touch this template's plate but which were made
+    // apart, each from its own region (their templates overlap): the bone
+    // under them all would fall in pieces on any one flat base. Ascending.
+    std::vector<std::size_t> apartFrom;
+    bool labelCrossedSolid = false; // unlabelled because its label, either way laid, crossed the solid
 };
 
-// Every template of the plates, in the order of their first plate. Fails,
-// naming the template's plates, when one cannot be closed into a solid or is
-// not one closed shell that does not cross itself (a defect, never written).
+// Every template of the plates, in the order of their first plate. Fails, naming
+// the template's plates, when one cannot be closed into a solid, is not one
+// closed shell that does not cross itself (a defect, never written), or is a
+// single plate's whose bone would fall in pieces on one flat base.
 Expected<std::vector<BendingTemplate>>
 buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, const TemplateOptions& options);
+
+// "plate 2" or "plates 1, 2", for messages.
+std::string platesNamed(const std::vector<std::size_t>& numbers);
 
 // The height of the seat's rim at a distance from a plate's footprint.
 float seatRimHeight(float distanceMm);

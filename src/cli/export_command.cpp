@@ -117,20 +117,21 @@ int runExport(std::span<const std::string> words, CliStreams& io)
         writer.emplace(*stl);
     }
     std::vector<BuiltPlate> built;
-    const Status streamed =
-        buildPlatesInOrder(*input->bone.surface, input->catalog, plates, input->fractures,
-                           json ? PlateParts::ShellAndFit : PlateParts::ShellOnly, [&](BuiltPlate&& plate) {
-                               if (writer) {
-                                   if (Status status = writer->add(plate); !status) {
-                                       return status;
-                                   }
-                               }
-                               if (json) {
-                                   built.push_back(std::move(plate));
-                               }
-                               return Status(Done{});
-                           },
-                           input->fragmentOf);
+    const Status streamed = buildPlatesInOrder(
+        *input->bone.surface, input->catalog, plates, input->fractures,
+        json ? PlateParts::ShellAndFit : PlateParts::ShellOnly,
+        [&](BuiltPlate&& plate) {
+            if (writer) {
+                if (Status status = writer->add(plate); !status) {
+                    return status;
+                }
+            }
+            if (json) {
+                built.push_back(std::move(plate));
+            }
+            return Status(Done{});
+        },
+        input->fragmentOf, io.progress);
     if (!streamed) {
         return commandError(io, kName, ExitBadInput, streamed.error());
     }

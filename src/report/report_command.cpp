@@ -101,7 +101,8 @@ std::vector<ReportFragment> movedFragments(const PlanInput& input)
     return listed;
 }
 
-std::vector<BuiltPlate> buildReportPlates(const PlanInput& input, ReportDocument& document)
+std::vector<BuiltPlate> buildReportPlates(const PlanInput& input, ReportDocument& document,
+                                          Progress* progress)
 {
     std::vector<ExportPlate> plates;
     for (const PlannedPlate& planned : input.plan.plates) {
@@ -109,7 +110,7 @@ std::vector<BuiltPlate> buildReportPlates(const PlanInput& input, ReportDocument
     }
     const Catalog& catalog = input.catalog;
     std::vector<BuiltPlate> built = buildPlates(*input.bone.surface, catalog, plates, input.fractures,
-                                                PlateParts::ShellAndFit, input.fragmentOf);
+                                                PlateParts::ShellAndFit, input.fragmentOf, progress);
     for (const BuiltPlate& plate : built) {
         document.plates.push_back({plate.number, plate.planned, plateReport(plate.planned, *plate.geometry),
                                    catalog.find(plate.planned.id), std::nullopt});
@@ -129,7 +130,7 @@ void addPictures(const Bone& bone, const std::vector<BuiltPlate>& built, ReportD
             plateOf.push_back(i);
         }
     }
-    PicturesDrawn drawn = drawPictures(bone.mesh(), jobs);
+    PicturesDrawn drawn = drawPictures(bone.mesh(), jobs, {}, io.progress);
     for (std::size_t j = 0; j < jobs.size(); ++j) {
         if (drawn.png[j]) {
             document.plates[plateOf[j]].picture = ReportPicture{std::move(*drawn.png[j]), {}};
@@ -176,7 +177,7 @@ int runReport(std::span<const std::string> words, CliStreams& io)
                             std::string(PlatePictures::legend()),
                             input->fractures,
                             movedFragments(*input)};
-    const std::vector<BuiltPlate> built = buildReportPlates(*input, document);
+    const std::vector<BuiltPlate> built = buildReportPlates(*input, document, io.progress);
     const std::vector<PlateExportFailure> failed = failedPlates(built);
     for (const PlateExportFailure& failure : failed) {
         io.err << "platefit report: " << failure.describe() << '\n';

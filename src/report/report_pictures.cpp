@@ -16,7 +16,7 @@ std::filesystem::path picturePath(const std::filesystem::path& report, std::size
 }
 
 PicturesDrawn drawPictures(const TriMesh& bone, const std::vector<PictureJob>& jobs,
-                           const PictureOptions& options)
+                           const PictureOptions& options, Progress* progress)
 {
     PicturesDrawn drawn;
     drawn.png.resize(jobs.size());
@@ -34,6 +34,7 @@ PicturesDrawn drawPictures(const TriMesh& bone, const std::vector<PictureJob>& j
         return drawn;
     }
     for (std::size_t i = 0; i < jobs.size(); ++i) {
+        reportProgress(progress, "pictures", double(i) / double(jobs.size()));
         const PictureJob& job = jobs[i];
         auto pixels = (*pictures)->draw(*job.geometry);
         const glm::ivec2 size = (*pictures)->size();
@@ -45,6 +46,7 @@ PicturesDrawn drawPictures(const TriMesh& bone, const std::vector<PictureJob>& j
         }
         drawn.png[i] = std::move(*png);
     }
+    reportProgress(progress, "pictures", 1.0);
     return drawn;
 }
 

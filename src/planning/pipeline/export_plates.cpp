@@ -127,14 +127,15 @@ Expected<ExportResult> PlatesWriter::finish()
 
 Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates, const ExportOptions& options,
-                                    const std::vector<FractureLine>& fractures)
+                                    const std::vector<FractureLine>& fractures, Progress* progress)
 {
     if (Status checked = checkNotBone(exportPaths(plates, options), bone.source); !checked) {
         return Error{checked.error()};
     }
     PlatesWriter writer(options);
-    if (Status written = buildPlatesInOrder(*bone.surface, catalog, plates, fractures, PlateParts::ShellOnly,
-                                            [&](BuiltPlate&& plate) { return writer.add(plate); });
+    if (Status written = buildPlatesInOrder(
+            *bone.surface, catalog, plates, fractures, PlateParts::ShellOnly,
+            [&](BuiltPlate&& plate) { return writer.add(plate); }, {}, progress);
         !written) {
         return Error{written.error()};
     }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.h"
 #include "mesh/mesh_io.h"
 #include "planning/bone/bone.h"
 #include "planning/catalog/catalog.h"
@@ -93,23 +94,25 @@ enum class PlateParts {
 // here (the shell and, unless only it is asked for, the fit; a plate across
 // one of the plan's lines, traced by traceFractures, with its holes counted on
 // each side of it; on a bone of several fragments, fragmentOf's numbers by
-// triangle, with its screws counted in each).
-std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
-                                    const std::vector<ExportPlate>& plates,
-                                    const std::vector<FractureLine>& fractures = {},
-                                    PlateParts parts = PlateParts::ShellAndFit,
-                                    std::span<const std::uint32_t> fragmentOf = {});
+// triangle, with its screws counted in each). progress, when given, hears
+// "plates" and the fraction taken, as buildPlatesInOrder reports it.
+std::vector<BuiltPlate>
+buildPlates(const Surface& bone, const Catalog& catalog, const std::vector<ExportPlate>& plates,
+            const std::vector<FractureLine>& fractures = {}, PlateParts parts = PlateParts::ShellAndFit,
+            std::span<const std::uint32_t> fragmentOf = {}, Progress* progress = nullptr);
 
 // The plates as buildPlates makes them, each handed to take in plan order as
 // soon as it and those before it are built, while the later ones are built on
 // every hardware thread (at most a few per thread ahead of take, so a plan of
 // any length holds a few plates in memory, not all). Returns take's first
 // failure, and then builds no more. An exception thrown by take or by a build
-// is thrown here once every thread has stopped.
+// is thrown here once every thread has stopped. progress, when given, hears
+// "plates" and the fraction of them taken before each take, and 1 at the end
+// (also when take failed), on this thread.
 Status buildPlatesInOrder(const Surface& bone, const Catalog& catalog, const std::vector<ExportPlate>& plates,
                           const std::vector<FractureLine>& fractures, PlateParts parts,
                           const std::function<Status(BuiltPlate&&)>& take,
-                          std::span<const std::uint32_t> fragmentOf = {});
+                          std::span<const std::uint32_t> fragmentOf = {}, Progress* progress = nullptr);
 
 // The plates that could not be built, in plan order.
 std::vector<PlateExportFailure> failedPlates(const std::vector<BuiltPlate>& plates);
@@ -133,10 +136,11 @@ private:
 };
 
 // checkNotBone on exportPaths, then buildPlatesInOrder into a PlatesWriter:
-// each plate is written while the next ones are built.
+// each plate is written while the next ones are built (progress as there).
 Expected<ExportResult> exportPlates(const Bone& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates, const ExportOptions& options,
-                                    const std::vector<FractureLine>& fractures = {});
+                                    const std::vector<FractureLine>& fractures = {},
+                                    Progress* progress = nullptr);
 
 // "'x.stl' has changed since the plan was saved (its hash differs)" when the
 // bone read now is not what the plan was placed on; empty when it is, or when

@@ -99,7 +99,7 @@ private:
 Status buildPlatesInOrder(const Surface& bone, const Catalog& catalog, const std::vector<ExportPlate>& plates,
                           const std::vector<FractureLine>& fractures, PlateParts parts,
                           const std::function<Status(BuiltPlate&&)>& take,
-                          std::span<const std::uint32_t> fragmentOf)
+                          std::span<const std::uint32_t> fragmentOf, Progress* progress)
 {
     const PlateRequest request{.buildShell = true,
                                .fractures = &fractures,
@@ -140,6 +140,7 @@ Status buildPlatesInOrder(const Surface& bone, const Catalog& catalog, const std
         [&] {
             stoppingOnFailure([&] {
                 for (std::size_t index = 0; index < plates.size(); ++index) {
+                    reportProgress(progress, "plates", double(index) / double(plates.size()));
                     std::shared_ptr<const PlateGeometry> geometry = queue.take(index);
                     if (!geometry) {
                         return; // a builder failed: runBeside throws what it threw
@@ -153,21 +154,25 @@ Status buildPlatesInOrder(const Surface& bone, const Catalog& catalog, const std
                 }
             });
         });
+    reportProgress(progress, "plates", 1.0); // all taken, or stopped by take's failure
     return taken;
 }
 
 std::vector<BuiltPlate> buildPlates(const Surface& bone, const Catalog& catalog,
                                     const std::vector<ExportPlate>& plates,
                                     const std::vector<FractureLine>& fractures, PlateParts parts,
-                                    std::span<const std::uint32_t> fragmentOf)
+                                    std::span<const std::uint32_t> fragmentOf, Progress* progress)
 {
     std::vector<BuiltPlate> built;
     built.reserve(plates.size());
     // Keeping a plate cannot fail.
-    (void)buildPlatesInOrder(bone, catalog, plates, fractures, parts, [&](BuiltPlate&& plate) {
-        built.push_back(std::move(plate));
-        return Status(Done{});
-    }, fragmentOf);
+    (void)buildPlatesInOrder(
+        bone, catalog, plates, fractures, parts,
+        [&](BuiltPlate&& plate) {
+            built.push_back(std::move(plate));
+            return Status(Done{});
+        },
+        fragmentOf, progress);
     return built;
 }
 

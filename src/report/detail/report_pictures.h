@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.h"
 #include "planning/pipeline/plate_pipeline.h"
 #include "report/detail/plate_pictures.h"
 
@@ -30,8 +31,9 @@ struct PicturesDrawn {
 std::filesystem::path picturePath(const std::filesystem::path& report, std::size_t number,
                                   const std::string& article);
 
-// Draws every job's picture. One that cannot be drawn (no EGL, no GL 3.3) is a warning.
+// Draws every job's picture. One that cannot be drawn (no EGL, no GL 3.3) is a
+// warning. progress, when given, hears "pictures" and the fraction drawn.
 PicturesDrawn drawPictures(const TriMesh& bone, const std::vector<PictureJob>& jobs,
-                           const PictureOptions& options = {});
+                           const PictureOptions& options = {}, Progress* progress = nullptr);
 
 } // namespace platefit

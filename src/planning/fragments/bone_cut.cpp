@@ -162,8 +162,8 @@ void findEdgeCuts(const TriMesh& mesh, const std::vector<std::uint32_t>& triangl
     for (const std::uint32_t t : triangles) {
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
-            if (!seen.insert(edgeKey(a, b)).second || cuts.contains(edgeKey(a, b))) {
-                continue; // a later line does not cut an edge again
+            if (!seen.insert(edgeKey(a, b)).second) {
+                continue; // an edge of two triangles, looked at already
             }
             const glm::vec3 low = mesh.positions[std::min(a, b)], high = mesh.positions[std::max(a, b)];
             Box edgeBox = Box::none();

@@ -137,6 +137,13 @@ void penetrationRule(const Fit& fit, const FitThresholds& t, std::vector<FitFind
     }
 }
 
+// "1 screw left of fracture 1, needs 2": fewer screws where the plate holds bone than the catalog asks for.
+FitFinding tooFewScrews(int count, const std::string& where, const FitThresholds& t)
+{
+    return {Verdict::Check, std::to_string(count) + (count == 1 ? " screw " : " screws ") + where + ", needs " +
+                                std::to_string(t.minScrewsPerSide)};
+}
+
 // Screws in each fragment, and holes kept clear of the line.
 void fractureRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding>& findings)
 {
@@ -147,9 +154,7 @@ void fractureRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding
     const std::string fracture = "fracture " + std::to_string(sides.line + 1);
     for (const auto& [count, side] : {std::pair{sides.left, "left"}, std::pair{sides.right, "right"}}) {
         if (count < t.minScrewsPerSide) {
-            findings.push_back(
-                {Verdict::Check, std::to_string(count) + (count == 1 ? " screw " : " screws ") + side +
-                                     " of " + fracture + ", needs " + std::to_string(t.minScrewsPerSide)});
+            findings.push_back(tooFewScrews(count, std::string(side) + " of " + fracture, t));
         }
     }
     for (std::size_t i = 0; i < sides.side.size() && i < sides.clearanceMm.size(); ++i) {
@@ -174,9 +179,7 @@ void fragmentRule(const Fit& fit, const FitThresholds& t, std::vector<FitFinding
     }
     for (const auto& [fragment, count] : fit.fragments->screws) {
         if (count < t.minScrewsPerSide) {
-            findings.push_back({Verdict::Check, std::to_string(count) + (count == 1 ? " screw" : " screws") +
-                                                    " in fragment " + std::to_string(fragment) + ", needs " +
-                                                    std::to_string(t.minScrewsPerSide)});
+            findings.push_back(tooFewScrews(count, "in fragment " + std::to_string(fragment), t));
         }
     }
 }

@@ -31,7 +31,7 @@ for _ in $(seq "$runs"); do
 done
 
 declare -A times
-stages=("volume read" "preview on screen" "full surface on screen" "ready to plan")
+stages=("volume read" "preview built" "preview on screen" "full mesh built" "full surface on screen" "ready to plan")
 for _ in $(seq "$runs"); do
   line=$(xvfb-run -a -s '-screen 0 1280x800x24' "$platefit" "$volume" --size 1280x800 --frames 150 2> /dev/null |
     sed -n 's/^CT volume: //p')

@@ -1,11 +1,13 @@
 // The worker's contract without geometry: results arrive, superseded jobs are
-// dropped, shutdown while a job runs is clean. Also built under ThreadSanitizer.
+// dropped, shutdown while a job runs is clean, the finished call comes after
+// the result. Also built under ThreadSanitizer.
 #include <doctest/doctest.h>
 
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "app/model/revision_worker.h"
 
@@ -166,6 +168,31 @@ TEST_CASE("a worker whose jobs are done shuts down without running anything agai
         CHECK_FALSE(worker.busy());
     } // the destructor wakes the idle thread and joins it (a hang fails by ctest's timeout)
     CHECK(calls.load() == 1);
+}
+
+TEST_CASE("finished is called after each job, once its result can be polled")
+{
+    std::mutex mutex;
+    std::condition_variable called;
+    std::vector<int> seenByCallback; // what poll() gave inside each call
+    int calls = 0;
+    TestWorker* self = nullptr;
+    TestWorker worker(runJob, [&] {
+        auto done = self->poll(); // the worker holds no lock while it calls
+        std::lock_guard lock(mutex);
+        for (const auto& d : done) {
+            seenByCallback.push_back(d.result);
+        }
+        ++calls;
+        called.notify_all();
+    });
+    self = &worker;
+    worker.submit(1, 1, TestJob{10});
+    worker.submit(2, 1, TestJob{20});
+    std::unique_lock lock(mutex);
+    called.wait(lock, [&] { return calls == 2; });
+    // Each call found its job's result already there (so a woken window sees it).
+    CHECK(seenByCallback == std::vector<int>{10, 20});
 }
 
 } // namespace platefit

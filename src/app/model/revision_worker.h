@@ -29,8 +29,10 @@ public:
         Result result;
     };
 
-    explicit RevisionWorker(JobFunction function)
-        : m_function(std::move(function)), m_thread([this] { run(); })
+    // finished, when given, is called on the worker's thread after each job's
+    // result is ready to poll (the window's wake-up, so it need not poll to see it).
+    explicit RevisionWorker(JobFunction function, std::function<void()> finished = {})
+        : m_function(std::move(function)), m_finished(std::move(finished)), m_thread([this] { run(); })
     {
     }
 
@@ -112,10 +114,16 @@ private:
             if (m_queue.empty()) {
                 m_idle.notify_all();
             }
+            if (m_finished) {
+                lock.unlock();
+                m_finished();
+                lock.lock();
+            }
         }
     }
 
     JobFunction m_function;
+    std::function<void()> m_finished;
     mutable std::mutex m_mutex;
     std::condition_variable m_wake;
     std::condition_variable m_idle;

@@ -19,14 +19,22 @@ void SurfaceTimeline::read()
     }
 }
 
-void SurfaceTimeline::shown(bool full) { (full ? m_fullPending : m_previewPending) = true; }
+void SurfaceTimeline::shown(bool full)
+{
+    (full ? m_fullPending : m_previewPending) = true;
+    std::optional<double>& built = full ? m_fullBuiltMs : m_previewBuiltMs;
+    if (m_clock && !built) {
+        built = m_clock->elapsedMs();
+    }
+}
 
 void SurfaceTimeline::drawn()
 {
     if (!m_clock) {
         return;
     }
-    for (auto [pending, at] : {std::pair{&m_previewPending, &m_previewMs}, std::pair{&m_fullPending, &m_fullMs}}) {
+    for (auto [pending, at] :
+         {std::pair{&m_previewPending, &m_previewMs}, std::pair{&m_fullPending, &m_fullMs}}) {
         if (*pending && !*at) {
             *at = m_clock->elapsedMs();
         }
@@ -47,12 +55,13 @@ std::string SurfaceTimeline::summary() const
         return "";
     }
     std::string text;
-    for (auto [name, at] : {std::pair{"volume read", &m_readMs}, std::pair{"preview on screen", &m_previewMs},
-                            std::pair{"full surface on screen", &m_fullMs},
-                            std::pair{"ready to plan", &m_readyMs}}) {
+    for (auto [name, at] :
+         {std::pair{"volume read", &m_readMs}, std::pair{"preview built", &m_previewBuiltMs},
+          std::pair{"preview on screen", &m_previewMs}, std::pair{"full mesh built", &m_fullBuiltMs},
+          std::pair{"full surface on screen", &m_fullMs}, std::pair{"ready to plan", &m_readyMs}}) {
         if (*at) {
-            text += (text.empty() ? "" : ", ") + std::string(name) + " " +
-                    std::to_string(std::lround(**at)) + " ms";
+            text += (text.empty() ? "" : ", ") + std::string(name) + " " + std::to_string(std::lround(**at)) +
+                    " ms";
         }
     }
     return text;

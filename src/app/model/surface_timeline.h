@@ -1,5 +1,5 @@
 // When a CT volume's surfaces reached the screen, counted from the moment it
-// was opened: read, the preview drawn, the full surface drawn, and the bone
+// was opened: read, the preview built and drawn, the full mesh built and drawn, and the bone
 // ready to plan on (its BVH built). A --frames run prints it; it is the figure
 // bench/volume_first_picture.sh collects.
 #pragma once
@@ -16,7 +16,7 @@ public:
     // A volume is being opened: the clock starts again.
     void opened();
     void read();
-    // A surface was handed to the view: it counts as on screen at the next drawn().
+    // A surface was built and handed to the view: it counts as on screen at the next drawn().
     void shown(bool full);
     // A frame was drawn and swapped.
     void drawn();
@@ -27,7 +27,7 @@ public:
 
 private:
     std::optional<Stopwatch> m_clock;
-    std::optional<double> m_readMs, m_previewMs, m_fullMs, m_readyMs;
+    std::optional<double> m_readMs, m_previewBuiltMs, m_previewMs, m_fullBuiltMs, m_fullMs, m_readyMs;
     bool m_previewPending = false, m_fullPending = false;
 };
 

@@ -30,7 +30,10 @@ Expected<SurfaceBuilt> buildSurfaceJob(const SurfaceJob& job)
     return SurfaceBuilt{std::make_shared<const VolumeMesh>(std::move(*mesh)), std::nullopt};
 }
 
-VolumeSurfaces::VolumeSurfaces() : m_worker(buildSurfaceJob) {}
+VolumeSurfaces::VolumeSurfaces(std::function<void()> finished)
+    : m_worker(buildSurfaceJob, std::move(finished))
+{
+}
 
 void VolumeSurfaces::request(BoneVolume volume, SurfaceSource source, float iso)
 {

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -20,8 +21,8 @@
 namespace platefit {
 
 struct SurfaceJob {
-    BoneVolume volume;    // its voxels shared read-only with the UI thread
-    SurfaceSource source; // names the volume's file, the threshold, step and pieces
+    BoneVolume volume;                           // its voxels shared read-only with the UI thread
+    SurfaceSource source;                        // names the volume's file, the threshold, step and pieces
     std::shared_ptr<TaskProgress> progress;      // the request's: how far, and its cancel
     std::shared_ptr<const VolumeMesh> extracted; // set: only the BVH over it is left to build
 };
@@ -38,7 +39,8 @@ class VolumeSurfaces {
 public:
     static constexpr int previewStep = 2;
 
-    VolumeSurfaces();
+    // finished is called (on the worker's thread) whenever a stage is ready to poll.
+    explicit VolumeSurfaces(std::function<void()> finished = {});
 
     // Starts building the surface of volume at iso, otherwise as source says (its
     // path, scale, pieces and step): the preview at previewStep times that step,
@@ -54,9 +56,9 @@ public:
     };
     struct Update {
         Stage stage = Stage::Preview;
-        Status status = Done{};                   // an error names the file and the threshold
-        std::shared_ptr<const TriMesh> mesh;      // every stage's, when it succeeded
-        std::optional<Bone> bone;                 // Full's
+        Status status = Done{};              // an error names the file and the threshold
+        std::shared_ptr<const TriMesh> mesh; // every stage's, when it succeeded
+        std::optional<Bone> bone;            // Full's
     };
     // The latest request's stages finished since the last call, in order.
     std::vector<Update> poll();

@@ -60,8 +60,7 @@ void SceneView::syncPlates(Workbench& bench)
         PlateMesh entry;
         if (cached != m_plateMeshes.end() && cached->second.revision == slot->builtRevision) {
             entry = std::move(cached->second);
-        } else if (Status s = uploadPlate(entry, *slot->built, bench.catalog->find(slot->planned.id));
-                   !s) {
+        } else if (Status s = uploadPlate(entry, *slot->built, bench.catalog->find(slot->planned.id)); !s) {
             bench.report(s.error(), true);
             continue;
         }
@@ -136,15 +135,19 @@ bool SceneView::render(Workbench& bench, const SceneLook& look, glm::ivec2 frame
     const bool moving = !finalFrame && !(key == m_previousKey);
     m_previousKey = key;
     content.bone = bench.boneView.forFrame(moving);
-    if (!renderCached(bench, content, key, moving)) {
+    if (!renderCached(bench, content, key, moving, look.stillLater)) {
         m_renderer->render(content, camera, framebuffer, bench.view.rect());
     }
     return legend;
 }
 
-bool SceneView::renderCached(Workbench& bench, const SceneContent& content, const SceneKey& key, bool moving)
+bool SceneView::renderCached(Workbench& bench, const SceneContent& content, const SceneKey& key, bool moving,
+                             bool stillLater)
 {
-    bool fast = moving && m_samples > 1;
+    // Kept only when it shows the scene as it is now, the full bone, not its proxy.
+    const bool keptFast =
+        !moving && stillLater && m_movingTarget && key == m_movingKey && m_movingBone == content.bone;
+    bool fast = (moving || keptFast) && m_samples > 1;
     std::optional<OffscreenTarget>& target = fast ? m_movingTarget : m_viewTarget;
     const glm::ivec4& rect = bench.view.rect();
     glm::ivec2 size = bench.view.size();
@@ -165,12 +168,17 @@ bool SceneView::renderCached(Workbench& bench, const SceneContent& content, cons
     if (!target) {
         return false;
     }
-    if (fast || fresh || !(key == m_drawnKey)) {
+    if (fresh || (fast && !keptFast) || !(key == (fast ? m_movingKey : m_drawnKey))) {
         target->bind();
         m_renderer->render(content, bench.view.camera(), size, glm::ivec4(0, 0, size));
         target->resolve();
         OffscreenTarget::bindDefault();
-        m_drawnKey = moving ? SceneKey{} : key; // a moving image is redrawn once the scene is still
+        if (fast) {
+            m_movingKey = key;
+            m_movingBone = content.bone;
+        } else {
+            m_drawnKey = key;
+        }
     }
     float scale = 1.0f / bench.view.pixelScale();
     ImVec2 from(rect.x * scale, rect.y * scale);

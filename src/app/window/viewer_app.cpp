@@ -21,6 +21,7 @@ namespace platefit {
 ViewerApp::ViewerApp(GLFWwindow* window, std::shared_ptr<const Catalog> catalog,
                      std::unique_ptr<SceneRenderer> renderer)
     : m_window(window), m_bench(std::move(catalog)), m_worker(buildPlateJob), m_scene(std::move(renderer)),
+      m_threshold([] { glfwPostEmptyEvent(); }), // a surface ready: the next frame now, not at the timeout
       m_recovery(m_bench, stateFolder(std::getenv("XDG_STATE_HOME"), std::getenv("HOME"))),
       m_navigation(m_bench), m_placement(m_bench, m_recovery), m_fracture(m_bench, m_recovery),
       m_fragmentTool(m_bench), m_fragments(m_bench, m_fragmentTool), m_fit(m_bench),
@@ -163,7 +164,8 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     drawControls();
     if (m_bench.status.draw(m_bench.view, m_bench.state,
                             {mouseHint(), m_threshold.pendingIso(),
-                             m_worker.busy() || m_bench.state.building(withCurrent()), m_threshold.progress()})) {
+                             m_worker.busy() || m_bench.state.building(withCurrent()),
+                             m_threshold.progress()})) {
         cancelSurface();
     }
     if (!m_bench.state.hasBone() && !m_threshold.choice()) {
@@ -249,6 +251,7 @@ void ViewerApp::renderScene(bool finalFrame)
     look.mirrorPlane = m_fragmentTool.shownPlane();
     look.ghostPlane = m_fragmentTool.ghostPlane();
     look.holdGhost = m_fragmentTool.dragging();
+    look.stillLater = m_threshold.busy();
     glm::ivec2 framebuffer;
     glfwGetFramebufferSize(m_window, &framebuffer.x, &framebuffer.y);
     if (m_scene.render(m_bench, look, framebuffer, finalFrame)) {

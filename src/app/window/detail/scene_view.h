@@ -44,6 +44,10 @@ struct SceneLook {
     std::optional<MirrorPlane> mirrorPlane;
     std::optional<MirrorPlane> ghostPlane;
     bool holdGhost = false;
+    // The cores are busy building a CT's surface: a scene drawn fast (without
+    // multisampling) as it changed is kept when it stops changing, rather than
+    // drawn again multisampled, until this is false again.
+    bool stillLater = false;
 };
 
 class SceneView {
@@ -83,7 +87,8 @@ private:
     };
     // The scene drawn into an offscreen target only when its key changed; false when
     // there is no offscreen target (then the scene is drawn straight to the window).
-    bool renderCached(Workbench& bench, const SceneContent& content, const SceneKey& key, bool moving);
+    bool renderCached(Workbench& bench, const SceneContent& content, const SceneKey& key, bool moving,
+                      bool stillLater);
 
     std::unique_ptr<SceneRenderer> m_renderer;
     std::map<int, PlateMesh> m_plateMeshes;
@@ -91,8 +96,10 @@ private:
     std::optional<OffscreenTarget> m_viewTarget;   // multisampled: the still scene
     std::optional<OffscreenTarget> m_movingTarget; // single-sampled: while the scene changes
     bool m_viewTargetFailed = false;
-    SceneKey m_drawnKey;    // what m_viewTarget holds
-    SceneKey m_previousKey; // the scene of the last frame
+    SceneKey m_drawnKey;                   // what m_viewTarget holds
+    SceneKey m_movingKey;                  // what m_movingTarget holds ...
+    const GpuMesh* m_movingBone = nullptr; // ... drawn with this bone mesh (the full one or its proxy)
+    SceneKey m_previousKey;                // the scene of the last frame
     int m_samples = 4;
 };
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -20,6 +21,9 @@ namespace platefit {
 
 class VolumeThreshold {
 public:
+    // finished wakes the window when a surface is ready (called on the worker's thread).
+    explicit VolumeThreshold(std::function<void()> finished) : m_surfaces(std::move(finished)) {}
+
     struct Choice {
         std::filesystem::path path;
         BoneVolume volume;

@@ -28,14 +28,14 @@ TEST_CASE("Export template writes the kept plates' template as platefit template
 {
     const auto folder = test::scratchDir("app_state_template");
     AppState state(test::builtinCatalog());
-    const TemplatesExport noBone = state.exportTemplates(folder / "none.stl");
+    const TemplatesExport noBone = exportPlanTemplates(state.planExport(), folder / "none.stl");
     CHECK_FALSE(noBone.ok());
     CHECK(noBone.problem.find("no bone") != std::string::npos);
 
     test::planOnPlane(state, folder); // one kept plate, and a current one that is not
     CHECK(state.defaultTemplatePath() == folder / "plane_template.stl");
     const auto viewerFile = folder / "viewer_template.stl";
-    const TemplatesExport made = state.exportTemplates(viewerFile);
+    const TemplatesExport made = exportPlanTemplates(state.planExport(), viewerFile);
     REQUIRE_MESSAGE(made.ok(), made.problem);
     REQUIRE(made.templates.size() == 1);
     CHECK(made.templates[0].plates == std::vector<std::size_t>{1});
@@ -60,7 +60,7 @@ TEST_CASE("Export template refuses a plan with no kept plate, writes nothing and
     REQUIRE(state.openBone(test::writePlane(folder)).ok());
     REQUIRE(state.placeAt({0.0f, 0.0f, 0.0f}).ok()); // placed, not kept
     const auto before = test::planText(state, folder / "before.json");
-    const TemplatesExport refused = state.exportTemplates(folder / "t.stl");
+    const TemplatesExport refused = exportPlanTemplates(state.planExport(), folder / "t.stl");
     CHECK(refused.code == ExitBadInput);
     CHECK(refused.problem.find("no kept plate") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(folder / "t.stl"));

@@ -245,7 +245,7 @@ TEST_CASE("exporting all plates to one STL or to separate files")
 {
     auto folder = test::scratchDir("app_state_export");
     AppState state(builtinCatalog());
-    CHECK_FALSE(state.exportPlates(folder / "none.stl", false).ok());
+    CHECK_FALSE(exportPlanPlates(state.planExport(), {folder / "none.stl"}).ok());
     std::filesystem::path plane = writePlane(folder);
     REQUIRE(state.openBone(plane).ok());
     CHECK(state.defaultExportPath() == folder / "plane_plates.stl");
@@ -253,10 +253,10 @@ TEST_CASE("exporting all plates to one STL or to separate files")
     REQUIRE(state.keep());
     REQUIRE(state.placeAt({20, 0, 0}).ok()); // never built by a worker: export builds it
 
-    auto one = state.exportPlates(folder / "plates.stl", false);
+    auto one = exportPlanPlates(state.planExport(), {folder / "plates.stl"});
     REQUIRE(one.ok());
     REQUIRE(one->written.size() == 1);
-    auto separate = state.exportPlates(folder / "plates.stl", true);
+    auto separate = exportPlanPlates(state.planExport(), {folder / "plates.stl", true});
     REQUIRE(separate.ok());
     REQUIRE(separate->written.size() == 2);
     CHECK(separate->written[0] == folder / "plates_1_M-4138.stl");

@@ -13,15 +13,14 @@
 #include <vector>
 
 #include "app/model/implant_worker.h"
+#include "app/model/plan_export.h"
 #include "core/expected.h"
 #include "planning/bone/bone.h"
 #include "planning/fragments/fragment_poses.h"
 #include "planning/fragments/mirror_alignment.h"
-#include "planning/pipeline/export_plates.h"
 #include "planning/pipeline/plate_pipeline.h"
 #include "planning/plan/plan.h"
 #include "planning/plate/fracture.h"
-#include "planning/template/plan_templates.h"
 
 namespace platefit {
 
@@ -250,15 +249,11 @@ public:
     // warning (a bone that changed since the plan was saved) lands in *warning.
     Status openPlan(const std::filesystem::path& path,
                     const std::optional<std::filesystem::path>& boneOverride, std::string* warning);
-    // All placed plates to one STL, or one file per plate next to it (named
-    // by separatePlatePath); a plate that cannot be built is left out and named.
-    Expected<ExportResult> exportPlates(const std::filesystem::path& path, bool separate) const;
+    // What an export reads of the plan as it is now, to export from another
+    // thread while the plan is edited (plan_export.h).
+    PlanExport planExport() const;
     // <mesh folder>/<mesh stem>_plates.stl
     std::filesystem::path defaultExportPath() const;
-    // The bending templates of the kept plates, as `platefit template` makes
-    // them from the plan saved now (its defaults: margin 6 mm, base 3 mm),
-    // written to path; nothing is written when one is refused.
-    TemplatesExport exportTemplates(const std::filesystem::path& path) const;
     // <mesh folder>/<mesh stem>_template.stl
     std::filesystem::path defaultTemplatePath() const;
 

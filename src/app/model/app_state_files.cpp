@@ -1,5 +1,5 @@
-// The viewer's files: plans in and out, plates exported as STL. Nothing in the
-// state changes until a file has been read completely and checked.
+// The viewer's files: plans in and out, and what an export of the plan reads.
+// Nothing in the state changes until a file has been read completely and checked.
 #include <string>
 #include <utility>
 
@@ -7,7 +7,6 @@
 
 #include "planning/fracture/fracture_plates.h"
 #include "planning/fracture/planned_bone.h"
-#include "planning/pipeline/export_plates.h"
 #include "planning/plan/plan_frame.h"
 
 namespace platefit {
@@ -139,15 +138,6 @@ std::filesystem::path AppState::defaultTemplatePath() const
     return besideBone(m_bone.source.path, "_template");
 }
 
-TemplatesExport AppState::exportTemplates(const std::filesystem::path& path) const
-{
-    if (!hasBone()) {
-        return {ExitBadInput, "no bone to make a template of: open one first", {}, {}};
-    }
-    return platefit::exportTemplates(m_bone, *m_catalog, toPlan().plates, *tracedFractures(),
-                                     TemplateOptions{}, path, false);
-}
-
 const std::shared_ptr<const std::vector<FractureLine>>& AppState::tracedFractures() const
 {
     if (!m_traced.traced || m_traced.surface != m_bone.surface.get() || m_traced.lines != m_fractures) {
@@ -162,17 +152,14 @@ const std::shared_ptr<const std::vector<FractureLine>>& AppState::tracedFracture
     return m_traced.traced;
 }
 
-Expected<ExportResult> AppState::exportPlates(const std::filesystem::path& path, bool separate) const
+PlanExport AppState::planExport() const
 {
-    std::vector<ExportPlate> plates;
+    PlanExport plan{m_bone, m_catalog, {}, tracedFractures()};
     for (const PlateSlot* slot : placedPlates()) {
         const bool built = slot->built && slot->builtRevision == slot->revision;
-        plates.push_back({slot->planned, built ? slot->built : nullptr});
+        plan.plates.push_back({slot->planned, built ? slot->built : nullptr});
     }
-    if (plates.empty()) {
-        return fail("no plates to export: place a plate first");
-    }
-    return platefit::exportPlates(m_bone, *m_catalog, plates, {path, separate}, *tracedFractures());
+    return plan;
 }
 
 } // namespace platefit

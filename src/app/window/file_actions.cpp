@@ -1,9 +1,9 @@
-// The FILES section, the browser and the welcome screen; export and save (see
-// file_actions.h). A failure is a message; the plates stay in the viewer.
+// The FILES section, the browser and the welcome screen; export (on its
+// worker) and save (see file_actions.h). A failure is a message; the plates
+// stay in the viewer.
 #include "app/window/detail/file_actions.h"
 
 #include <algorithm>
-#include <exception>
 #include <new>
 
 #include <imgui.h>
@@ -20,8 +20,10 @@ namespace {
 
 enum class PathAction { None, Browse, Act };
 
-// A path field, a browse button ("...") and an optional action button on one row.
-PathAction pathField(const char* id, std::string* path, const char* hint, const char* action)
+// A path field, a browse button ("...") and an optional action button on one
+// row (greyed while its action cannot be taken: an export runs).
+PathAction pathField(const char* id, std::string* path, const char* hint, const char* action,
+                     bool actionEnabled = true)
 {
     ImGui::PushID(id);
     float browse = ImGui::GetFrameHeight() * 1.4f;
@@ -42,9 +44,11 @@ PathAction pathField(const char* id, std::string* path, const char* hint, const 
     }
     if (action) {
         ImGui::SameLine();
+        ImGui::BeginDisabled(!actionEnabled);
         if (ImGui::Button(action, ImVec2(actionWidth, 0))) {
             result = PathAction::Act;
         }
+        ImGui::EndDisabled();
     }
     ImGui::PopID();
     return result;
@@ -73,51 +77,45 @@ bool FileActions::command(KeyCommand command)
     }
 }
 
-void FileActions::exportPlates()
+void FileActions::exportPlates() { startExport(ExportJob::Kind::Plates, m_exportPath, m_separateFiles); }
+
+void FileActions::exportTemplates() { startExport(ExportJob::Kind::Templates, m_templatePath, false); }
+
+void FileActions::startExport(ExportJob::Kind kind, const std::string& path, bool separate)
 {
-    Expected<ExportResult> exported = fail("not enough memory to export to " + quotedPath(m_exportPath));
-    try {
-        exported = m_bench.state.exportPlates(m_exportPath, m_separateFiles);
-    } catch (const std::bad_alloc&) {
-        // exported keeps its message; the old file is untouched (see AtomicFileWriter).
-    }
-    if (!exported) {
-        m_bench.report(exported.error(), true);
+    if (m_exports.outstanding()) {
+        m_bench.report("an export is running: wait for it to finish", true);
         return;
     }
-    const std::size_t count = exported->platesWritten;
-    const auto& written = exported->written;
-    std::string message =
-        count == 0
-            ? std::string("no plate could be built")
-            : "exported " + std::to_string(count) + (count == 1 ? " plate to " : " plates to ") +
-                  (written.size() == 1 ? written.front().string()
-                                       : std::to_string(written.size()) + " files beside " + m_exportPath);
-    for (const PlateExportFailure& failure : exported->failed) {
-        message += "; " + failure.describe();
+    try {
+        m_exports.start(ExportJob{kind, m_bench.state.planExport(), ExportOptions{path, separate}});
+        m_exporting = kind;
+    } catch (const std::bad_alloc&) {
+        m_bench.report("not enough memory to export to " + quotedPath(path), true); // the plan stays
     }
-    m_bench.report(message, !exported->failed.empty());
 }
 
-void FileActions::exportTemplates()
+void FileActions::collectExport()
 {
-    TemplatesExport made{
-        ExitBadInput, "not enough memory to make templates for " + quotedPath(m_templatePath), {}, {}};
-    try {
-        made = m_bench.state.exportTemplates(m_templatePath);
-    } catch (const std::bad_alloc&) {
-        // made keeps its message; the plan is untouched and nothing is written.
-    } catch (const std::exception& error) {
-        made.problem = std::string("the template could not be made: ") + error.what();
+    if (std::optional<ExportReport> done = m_exports.poll()) {
+        m_bench.report(done->message, done->error);
     }
-    if (!made.ok()) {
-        m_bench.report("no template written: " + made.problem, true);
-        return;
+}
+
+std::optional<StatusLine::Shown::Task> FileActions::exportTask() const
+{
+    const std::optional<TaskProgress::Reading> progress = m_exports.progress();
+    if (!progress) {
+        return std::nullopt;
     }
-    const std::size_t count = made.templates.size();
-    m_bench.report("exported " + std::to_string(count) + (count == 1 ? " template to " : " templates to ") +
-                       made.written.front().string(),
-                   false);
+    return StatusLine::Shown::Task{
+        m_exporting == ExportJob::Kind::Plates ? "exporting plates" : "exporting the template", *progress};
+}
+
+void FileActions::finishExport()
+{
+    m_exports.waitIdle();
+    collectExport();
 }
 
 void FileActions::savePlan()
@@ -205,7 +203,7 @@ void FileActions::drawFiles()
         ImGui::SetTooltip("Surface files opened are in RAS (+x right, +y anterior), as older 3D Slicer\n"
                           "exports are: mirrored in x and y into LPS. Volumes and plans say their own.");
     }
-    switch (pathField("export", &m_exportPath, "plates STL file", "Export")) {
+    switch (pathField("export", &m_exportPath, "plates STL file", "Export", !m_exports.outstanding())) {
     case PathAction::Browse:
         m_browseFor = Browse::Export;
         m_browser.open(m_exportPath, "Export plates to", true);
@@ -216,7 +214,8 @@ void FileActions::drawFiles()
     ImGui::Checkbox("Separate files", &m_separateFiles);
     ImGui::SameLine();
     ImGui::TextDisabled("  %s exports", keyNames(KeyCommand::Export).c_str());
-    switch (pathField("template", &m_templatePath, "bending template STL file", "Export template")) {
+    switch (pathField("template", &m_templatePath, "bending template STL file", "Export template",
+                      !m_exports.outstanding())) {
     case PathAction::Browse:
         m_browseFor = Browse::ExportTemplate;
         m_browser.open(m_templatePath, "Export the kept plates' bending template to", true);

@@ -77,6 +77,15 @@ bool StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown
         ImGui::SameLine();
         cancel = ImGui::SmallButton("Cancel##surface");
     }
+    for (const Shown::Task& task : shown.tasks) {
+        // Until the work first reports, no percentage (an export of templates never does).
+        const std::string label =
+            task.what + (task.progress.stage.empty()
+                             ? std::string("...")
+                             : " " + std::to_string(static_cast<int>(100.0 * task.progress.fraction)) + "%");
+        ImGui::SameLine(0.0f, 24.0f);
+        ImGui::ProgressBar(static_cast<float>(task.progress.fraction), ImVec2(220.0f, 0.0f), label.c_str());
+    }
     if (shown.buildsPlates) {
         ImGui::SameLine(0.0f, 24.0f);
         ImGui::TextColored(goldColour, "building plates...");

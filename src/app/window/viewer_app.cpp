@@ -58,6 +58,12 @@ bool ViewerApp::start(const ViewerOptions& options)
     } else if (options.mesh) {
         if (Status s = openAny(*options.mesh, options.iso); !s) {
             failed(s.error());
+        } else if (options.centre || options.frames > 0) {
+            // A run by script: the plate to place needs the bone, and its exit says whether it opened.
+            m_meshes.waitIdle();
+            if (Status loaded = collectMesh(); !loaded) {
+                failed(loaded.error());
+            }
         }
     } else if (const auto sample = findSampleVolume()) {
         // The bundled sample skull (a CT volume; bone at 2.9) so there is something to try at once.
@@ -82,6 +88,9 @@ bool ViewerApp::start(const ViewerOptions& options)
         }
     }
     m_bench.applyView(options.view);
+    if (m_meshes.outstanding()) {
+        m_startView = options.view; // the command line's view, once its mesh has loaded
+    }
     if (options.plan) {
         m_bench.view.framePlates(state.placedPlates()); // from the direction asked for
     }
@@ -97,6 +106,11 @@ int ViewerApp::run(const ViewerOptions& options)
             // The final frame (and its screenshot) shows every plate built.
             m_threshold.waitIdle();
             collectSurfaces();
+            m_meshes.waitIdle();
+            if (Status s = collectMesh(); !s) {
+                m_bench.report(s.error(), true);
+            }
+            m_files.finishExport();
             m_bench.boneView.waitIdle();
             submitJobs();
             m_worker.waitIdle();
@@ -149,6 +163,10 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     }
     collectResults();
     collectSurfaces();
+    if (Status s = collectMesh(); !s) {
+        m_bench.report(s.error(), true);
+    }
+    m_files.collectExport();
     if (Status s = m_bench.boneView.poll(); !s) {
         m_bench.report(s.error(), true);
     }
@@ -162,13 +180,10 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     drawControls();
-    if (m_bench.status.draw(m_bench.view, m_bench.state,
-                            {mouseHint(), m_threshold.pendingIso(),
-                             m_worker.busy() || m_bench.state.building(withCurrent()),
-                             m_threshold.progress()})) {
+    if (m_bench.status.draw(m_bench.view, m_bench.state, shownStatus())) {
         cancelSurface();
     }
-    if (!m_bench.state.hasBone() && !m_threshold.choice()) {
+    if (!m_bench.state.hasBone() && !m_threshold.choice() && !m_meshes.outstanding()) {
         m_files.drawWelcome();
     }
     drawVolumeChoice();
@@ -201,6 +216,19 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     glfwSwapBuffers(m_window);
     m_threshold.shown();
     m_timeline.drawn();
+}
+
+StatusLine::Shown ViewerApp::shownStatus() const
+{
+    StatusLine::Shown shown{mouseHint(), m_threshold.pendingIso(),
+                            m_worker.busy() || m_bench.state.building(withCurrent()), m_threshold.progress(), {}};
+    if (const std::optional<TaskProgress::Reading> loading = m_meshes.progress()) {
+        shown.tasks.push_back({"loading mesh", *loading});
+    }
+    if (std::optional<StatusLine::Shown::Task> exporting = m_files.exportTask()) {
+        shown.tasks.push_back(std::move(*exporting));
+    }
+    return shown;
 }
 
 void ViewerApp::drawControls()

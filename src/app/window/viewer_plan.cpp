@@ -1,6 +1,7 @@
-// What replaces the plan under every tool: opening a file, restoring an
-// autosave, undo and redo. Files are opened here so a bad one only ever
-// produces a message, and the plan open stays.
+// What replaces the plan under every tool: opening a file (a surface file
+// loaded on a worker, the plan kept until it is ready), restoring an autosave,
+// undo and redo. Files are opened here so a bad one only ever produces a
+// message, and the plan open stays.
 #include <new>
 #include <string>
 #include <utility>
@@ -23,6 +24,8 @@ Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float
     }
     const auto open = [&]() -> Status {
         dropSurfaceRequest(); // whatever is opened now supersedes a surface still being built
+        m_meshes.drop();      // and a mesh still being loaded
+        m_startView.reset();
         if (isVolumePath(path) && !iso) {
             return chooseVolumeThreshold(path);
         }
@@ -36,12 +39,19 @@ Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float
             }
             return status;
         }
-        status = state.openBone(path, iso, m_files.rasSurface() ? SurfaceSpace::Ras : SurfaceSpace::Lps);
-        if (status) {
-            planOpened(std::nullopt);
-            m_bench.reportOpened("opened " + path.filename().string());
+        if (isVolumePath(path)) {
+            status = state.openBone(path, iso);
+            if (status) {
+                planOpened(std::nullopt);
+                m_bench.reportOpened("opened " + path.filename().string());
+            }
+            return status;
         }
-        return status;
+        // A surface file loads on the worker (collectMesh); the plan stays until it is ready.
+        m_meshes.start(SurfaceSource{path, 1.0f, iso, 1, false,
+                                     m_files.rasSurface() ? SurfaceSpace::Ras : SurfaceSpace::Lps});
+        m_editsAtMeshStart = state.editCount();
+        return Done{};
     };
     // A file too large for the memory there is fails like any bad file: the
     // state changes only once a file is read whole, so the open plan stays.
@@ -50,6 +60,30 @@ Status ViewerApp::openAny(const std::filesystem::path& path, std::optional<float
     } catch (const std::bad_alloc&) {
         return fail("not enough memory to open " + quotedPath(path));
     }
+}
+
+Status ViewerApp::collectMesh()
+{
+    std::optional<Expected<Bone>> loaded = m_meshes.poll();
+    if (!loaded) {
+        return Done{};
+    }
+    if (!*loaded) {
+        return Error{loaded->error()};
+    }
+    AppState& state = m_bench.state;
+    const std::filesystem::path path = (*loaded)->source.path;
+    if (state.editCount() != m_editsAtMeshStart && state.hasUnsavedChanges()) {
+        m_files.askBeforeOpen(OpenRequest{path, std::nullopt}); // its answer opens the file again, or not
+        return Done{};
+    }
+    state.openBone(std::move(**loaded));
+    planOpened(std::nullopt);
+    if (m_startView) {
+        m_bench.applyView(*std::exchange(m_startView, std::nullopt));
+    }
+    m_bench.reportOpened("opened " + path.filename().string());
+    return Done{};
 }
 
 void ViewerApp::boneSurfaceChanged()
@@ -76,6 +110,7 @@ void ViewerApp::planOpened(const std::optional<std::filesystem::path>& planFile,
 
 void ViewerApp::restoreAutosave(const std::filesystem::path& autosave)
 {
+    m_meshes.drop(); // the restored plan supersedes a mesh still being loaded
     const std::optional<std::filesystem::path> planFile =
         m_files.planFile(); // the plan's own file stays its file
     std::string warning;

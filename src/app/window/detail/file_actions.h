@@ -1,6 +1,8 @@
 // File actions: the FILES section (open, export, save), the file browser, the
 // welcome screen's Open..., Ctrl+E and Ctrl+S, and the question asked before a
 // close, or opening another file, would lose a plan changed since it was saved.
+// An export runs in the background (ExportWorker) on the plan as it was when
+// asked for, one at a time; the plan may be edited, saved or replaced meanwhile.
 // Opening itself is the viewer's (it replaces the plan under every tool): this
 // asks it to, through the opener it is given.
 #pragma once
@@ -10,8 +12,10 @@
 #include <optional>
 #include <string>
 
+#include "app/model/plan_export.h"
 #include "app/window/detail/file_browser.h"
 #include "app/window/detail/key_commands.h"
+#include "app/window/detail/status_line.h"
 #include "app/window/detail/workbench.h"
 
 namespace platefit {
@@ -44,6 +48,12 @@ public:
     std::filesystem::path planOpened(const std::optional<std::filesystem::path>& planFile);
 
     bool command(KeyCommand command);
+    // The export's end, once it is done: its message in the status line.
+    void collectExport();
+    // How far the running export is, and what it is (none while none runs).
+    std::optional<StatusLine::Shown::Task> exportTask() const;
+    // Blocks until a running export is done (for --frames), then collects it.
+    void finishExport();
     void drawFiles();
     void drawWelcome();
     // The browser while it is open.
@@ -64,6 +74,8 @@ public:
 private:
     void exportPlates();
     void exportTemplates();
+    // Starts an export of the plan as it is now, unless one runs.
+    void startExport(ExportJob::Kind kind, const std::string& path, bool separate);
     void savePlan();
     // The file browser for Open, with the RAS surface checkbox.
     void browseToOpen();
@@ -91,6 +103,8 @@ private:
     FileBrowser m_browser;
     Browse m_browseFor = Browse::Open;
     UnsavedPlan m_unsaved;
+    ExportWorker m_exports{runExportJob};
+    ExportJob::Kind m_exporting = ExportJob::Kind::Plates; // the running export's
 };
 
 } // namespace platefit

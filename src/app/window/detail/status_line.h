@@ -1,10 +1,12 @@
 // The status line at the bottom of the window: the bone's name and frame, the
 // mouse's hint, what is being built (a CT's surface with a progress bar and
-// Cancel), and the last message (an error in red, and on stderr).
+// Cancel; a mesh being opened, an export, each with its bar), and the last
+// message (an error in red, and on stderr).
 #pragma once
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/model/app_state.h"
 #include "app/model/task_progress.h"
@@ -25,6 +27,12 @@ public:
         std::optional<float> buildsIso; // a bone surface being built at this threshold
         bool buildsPlates = false;
         std::optional<TaskProgress::Reading> surfaceProgress; // how far that surface is: a bar, with Cancel
+        // Other work in the background, each a bar: "loading mesh 70%".
+        struct Task {
+            std::string what; // "loading mesh"
+            TaskProgress::Reading progress;
+        };
+        std::vector<Task> tasks;
     };
     // True when the surface's Cancel was pressed.
     bool draw(const ViewCamera& view, const AppState& state, const Shown& shown) const;

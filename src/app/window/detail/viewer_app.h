@@ -9,7 +9,8 @@
 // - FragmentTool, FragmentPanel: the bone's fragments (Move fragments, the
 //   mirror plane and the ghost), the FRAGMENTS section;
 // - RecoveryTool: the autosave and the offer to restore it;
-// - FileActions: open, save, export, the browser and the unsaved-plan question;
+// - FileActions: open, save, export (in the background), the browser and the
+//   unsaved-plan question;
 // - VolumeThreshold: a CT volume's threshold (viewer_volume.cpp is its glue).
 // The keys are in one table (key_commands.h). What the tools share (the plan,
 // its history, the camera, the status line) is the Workbench; opening a plan,
@@ -17,6 +18,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -25,6 +27,7 @@
 
 #include "app/model/frame_stats.h"
 #include "app/model/implant_worker.h"
+#include "app/model/mesh_loader.h"
 #include "app/model/surface_timeline.h"
 #include "app/window/detail/file_actions.h"
 #include "app/window/detail/fit_panel.h"
@@ -63,6 +66,8 @@ private:
     // viewer_app.cpp: the frame loop.
     void frame(const std::optional<std::filesystem::path>& screenshot, bool interactive);
     void drawControls();
+    // What the status line shows besides its message: the hint and the work going on.
+    StatusLine::Shown shownStatus() const;
     void renderScene(bool finalFrame);
     void submitJobs();
     void collectResults();
@@ -78,6 +83,10 @@ private:
     // history starts afresh and a newer autosave is offered; frameView also
     // frames the camera on the bone, and on the plan's plates when it has some.
     void planOpened(const std::optional<std::filesystem::path>& planFile, bool frameView = true);
+    // A surface file opened on the worker, once it is loaded: its bone starts a
+    // new plan, unless the plan open was changed while it loaded and is unsaved
+    // (then the unsaved-plan question is asked again). Returns its failure.
+    Status collectMesh();
     // The bone's surface changed (a new bone, or the same at a new threshold).
     void boneSurfaceChanged();
     void restoreAutosave(const std::filesystem::path& autosave);
@@ -113,6 +122,9 @@ private:
     ImplantWorker m_worker;
     SceneView m_scene;
     VolumeThreshold m_threshold;
+    MeshLoader m_meshes{loadMeshJob};
+    std::uint64_t m_editsAtMeshStart = 0; // the plan's editCount when the loading mesh was asked for
+    std::optional<StartView> m_startView; // the command line's view, for its mesh still loading
     RecoveryTool m_recovery;
     NavigationTool m_navigation;
     PlacementTool m_placement;

@@ -63,8 +63,6 @@ bool StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown
     } else {
         ImGui::TextDisabled("no bone surface open");
     }
-    ImGui::SameLine(0.0f, 24.0f);
-    ImGui::TextDisabled("%s", shown.hint.c_str());
     if (shown.buildsIso) {
         ImGui::SameLine(0.0f, 24.0f);
         ImGui::TextColored(goldColour, "bone surface at %g:", *shown.buildsIso);
@@ -98,6 +96,9 @@ bool StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown
             ImGui::TextUnformatted(m_message.c_str());
         }
     }
+    // Last: the mouse's hint is long, and the work's Cancel must stay in a narrow window.
+    ImGui::SameLine(0.0f, 24.0f);
+    ImGui::TextDisabled("%s", shown.hint.c_str());
     ImGui::End();
     ImGui::PopStyleColor();
     ImGui::PopStyleVar();

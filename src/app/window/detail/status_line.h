@@ -1,7 +1,7 @@
-// The status line at the bottom of the window: the bone's name and frame, the
-// mouse's hint, what is being built (a CT's surface with a progress bar and
-// Cancel; a mesh being opened, an export, each with its bar), and the last
-// message (an error in red, and on stderr).
+// The status line at the bottom of the window: the bone's name and frame,
+// what is being built (a CT's surface with a progress bar and Cancel; a mesh
+// being opened, an export, each with its bar), the last message (an error in
+// red, and on stderr), and the mouse's hint.
 #pragma once
 
 #include <optional>

@@ -22,10 +22,12 @@ public:
     // Runs on the worker thread; it must not throw (a failure is its Result).
     using TaskFunction = std::function<Result(const Job&, Progress&)>;
 
-    explicit LatestTask(TaskFunction function)
-        : m_worker([function = std::move(function)](const Running& running) {
-              return function(running.job, *running.progress);
-          })
+    // finished, when given, is called on the worker's thread once a task's
+    // result is ready to poll (the window's wake-up).
+    explicit LatestTask(TaskFunction function, std::function<void()> finished = {})
+        : m_worker([function = std::move(function)](
+                       const Running& running) { return function(running.job, *running.progress); },
+                   std::move(finished))
     {
     }
 

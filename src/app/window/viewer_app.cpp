@@ -22,14 +22,18 @@ ViewerApp::ViewerApp(GLFWwindow* window, std::shared_ptr<const Catalog> catalog,
                      std::unique_ptr<SceneRenderer> renderer)
     : m_window(window), m_bench(std::move(catalog)), m_worker(buildPlateJob), m_scene(std::move(renderer)),
       m_threshold([] { glfwPostEmptyEvent(); }), // a surface ready: the next frame now, not at the timeout
+      m_meshes(loadMeshJob, [] { glfwPostEmptyEvent(); }),
       m_recovery(m_bench, stateFolder(std::getenv("XDG_STATE_HOME"), std::getenv("HOME"))),
       m_navigation(m_bench), m_placement(m_bench, m_recovery), m_fracture(m_bench, m_recovery),
       m_fragmentTool(m_bench), m_fragments(m_bench, m_fragmentTool), m_fit(m_bench),
-      m_files(m_bench, m_recovery, [this](const OpenRequest& request, bool askFirst) {
-          if (Status s = openAny(request.path, request.iso, askFirst); !s) {
-              m_bench.report(s.error(), true);
-          }
-      })
+      m_files(
+          m_bench, m_recovery,
+          [this](const OpenRequest& request, bool askFirst) {
+              if (Status s = openAny(request.path, request.iso, askFirst); !s) {
+                  m_bench.report(s.error(), true);
+              }
+          },
+          [] { glfwPostEmptyEvent(); })
 {
 }
 

@@ -33,8 +33,9 @@ public:
     // Opens a file (asking first, when askFirst, if the plan is unsaved); a failure is its message.
     using Opener = std::function<void(const OpenRequest& request, bool askFirst)>;
 
-    FileActions(Workbench& bench, RecoveryTool& recovery, Opener open)
-        : m_bench(bench), m_recovery(recovery), m_open(std::move(open))
+    // exported is called (on the export's thread) once an export is done: the window's wake-up.
+    FileActions(Workbench& bench, RecoveryTool& recovery, Opener open, std::function<void()> exported)
+        : m_bench(bench), m_recovery(recovery), m_open(std::move(open)), m_exports(runExportJob, std::move(exported))
     {
     }
 
@@ -103,7 +104,7 @@ private:
     FileBrowser m_browser;
     Browse m_browseFor = Browse::Open;
     UnsavedPlan m_unsaved;
-    ExportWorker m_exports{runExportJob};
+    ExportWorker m_exports;
     ExportJob::Kind m_exporting = ExportJob::Kind::Plates; // the running export's
 };
 

@@ -122,7 +122,7 @@ private:
     ImplantWorker m_worker;
     SceneView m_scene;
     VolumeThreshold m_threshold;
-    MeshLoader m_meshes{loadMeshJob};
+    MeshLoader m_meshes;
     std::uint64_t m_editsAtMeshStart = 0; // the plan's editCount when the loading mesh was asked for
     std::optional<StartView> m_startView; // the command line's view, for its mesh still loading
     RecoveryTool m_recovery;

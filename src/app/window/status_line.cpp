@@ -63,8 +63,6 @@ bool StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown
     } else {
         ImGui::TextDisabled("no bone surface open");
     }
-    ImGui::SameLine(0.0f, 24.0f);
-    ImGui::TextDisabled("%s", shown.hint.c_str());
     if (shown.buildsIso) {
         ImGui::SameLine(0.0f, 24.0f);
         ImGui::TextColored(goldColour, "bone surface at %g:", *shown.buildsIso);
@@ -76,6 +74,15 @@ bool StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown
         ImGui::ProgressBar(static_cast<float>(reading.fraction), ImVec2(220.0f, 0.0f), label.c_str());
         ImGui::SameLine();
         cancel = ImGui::SmallButton("Cancel##surface");
+    }
+    for (const Shown::Task& task : shown.tasks) {
+        // Until the work first reports, no percentage (an export of templates never does).
+        const std::string label =
+            task.what + (task.progress.stage.empty()
+                             ? std::string("...")
+                             : " " + std::to_string(static_cast<int>(100.0 * task.progress.fraction)) + "%");
+        ImGui::SameLine(0.0f, 24.0f);
+        ImGui::ProgressBar(static_cast<float>(task.progress.fraction), ImVec2(220.0f, 0.0f), label.c_str());
     }
     if (shown.buildsPlates) {
         ImGui::SameLine(0.0f, 24.0f);
@@ -89,6 +96,9 @@ bool StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown
             ImGui::TextUnformatted(m_message.c_str());
         }
     }
+    // Last: the mouse's hint is long, and the work's Cancel must stay in a narrow window.
+    ImGui::SameLine(0.0f, 24.0f);
+    ImGui::TextDisabled("%s", shown.hint.c_str());
     ImGui::End();
     ImGui::PopStyleColor();
     ImGui::PopStyleVar();

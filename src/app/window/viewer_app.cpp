@@ -22,14 +22,18 @@ ViewerApp::ViewerApp(GLFWwindow* window, std::shared_ptr<const Catalog> catalog,
                      std::unique_ptr<SceneRenderer> renderer)
     : m_window(window), m_bench(std::move(catalog)), m_worker(buildPlateJob), m_scene(std::move(renderer)),
       m_threshold([] { glfwPostEmptyEvent(); }), // a surface ready: the next frame now, not at the timeout
+      m_meshes(loadMeshJob, [] { glfwPostEmptyEvent(); }),
       m_recovery(m_bench, stateFolder(std::getenv("XDG_STATE_HOME"), std::getenv("HOME"))),
       m_navigation(m_bench), m_placement(m_bench, m_recovery), m_fracture(m_bench, m_recovery),
       m_fragmentTool(m_bench), m_fragments(m_bench, m_fragmentTool), m_fit(m_bench),
-      m_files(m_bench, m_recovery, [this](const OpenRequest& request, bool askFirst) {
-          if (Status s = openAny(request.path, request.iso, askFirst); !s) {
-              m_bench.report(s.error(), true);
-          }
-      })
+      m_files(
+          m_bench, m_recovery,
+          [this](const OpenRequest& request, bool askFirst) {
+              if (Status s = openAny(request.path, request.iso, askFirst); !s) {
+                  m_bench.report(s.error(), true);
+              }
+          },
+          [] { glfwPostEmptyEvent(); })
 {
 }
 
@@ -58,6 +62,12 @@ bool ViewerApp::start(const ViewerOptions& options)
     } else if (options.mesh) {
         if (Status s = openAny(*options.mesh, options.iso); !s) {
             failed(s.error());
+        } else if (options.centre || options.frames > 0) {
+            // A run by script: the plate to place needs the bone, and its exit says whether it opened.
+            m_meshes.waitIdle();
+            if (Status loaded = collectMesh(); !loaded) {
+                failed(loaded.error());
+            }
         }
     } else if (const auto sample = findSampleVolume()) {
         // The bundled sample skull (a CT volume; bone at 2.9) so there is something to try at once.
@@ -82,6 +92,9 @@ bool ViewerApp::start(const ViewerOptions& options)
         }
     }
     m_bench.applyView(options.view);
+    if (m_meshes.outstanding()) {
+        m_startView = options.view; // the command line's view, once its mesh has loaded
+    }
     if (options.plan) {
         m_bench.view.framePlates(state.placedPlates()); // from the direction asked for
     }
@@ -97,6 +110,11 @@ int ViewerApp::run(const ViewerOptions& options)
             // The final frame (and its screenshot) shows every plate built.
             m_threshold.waitIdle();
             collectSurfaces();
+            m_meshes.waitIdle();
+            if (Status s = collectMesh(); !s) {
+                m_bench.report(s.error(), true);
+            }
+            m_files.finishExport();
             m_bench.boneView.waitIdle();
             submitJobs();
             m_worker.waitIdle();
@@ -149,6 +167,10 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     }
     collectResults();
     collectSurfaces();
+    if (Status s = collectMesh(); !s) {
+        m_bench.report(s.error(), true);
+    }
+    m_files.collectExport();
     if (Status s = m_bench.boneView.poll(); !s) {
         m_bench.report(s.error(), true);
     }
@@ -162,13 +184,10 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     drawControls();
-    if (m_bench.status.draw(m_bench.view, m_bench.state,
-                            {mouseHint(), m_threshold.pendingIso(),
-                             m_worker.busy() || m_bench.state.building(withCurrent()),
-                             m_threshold.progress()})) {
+    if (m_bench.status.draw(m_bench.view, m_bench.state, shownStatus())) {
         cancelSurface();
     }
-    if (!m_bench.state.hasBone() && !m_threshold.choice()) {
+    if (!m_bench.state.hasBone() && !m_threshold.choice() && !m_meshes.outstanding()) {
         m_files.drawWelcome();
     }
     drawVolumeChoice();
@@ -201,6 +220,19 @@ void ViewerApp::frame(const std::optional<std::filesystem::path>& screenshot, bo
     glfwSwapBuffers(m_window);
     m_threshold.shown();
     m_timeline.drawn();
+}
+
+StatusLine::Shown ViewerApp::shownStatus() const
+{
+    StatusLine::Shown shown{mouseHint(), m_threshold.pendingIso(),
+                            m_worker.busy() || m_bench.state.building(withCurrent()), m_threshold.progress(), {}};
+    if (const std::optional<TaskProgress::Reading> loading = m_meshes.progress()) {
+        shown.tasks.push_back({"loading mesh", *loading});
+    }
+    if (std::optional<StatusLine::Shown::Task> exporting = m_files.exportTask()) {
+        shown.tasks.push_back(std::move(*exporting));
+    }
+    return shown;
 }
 
 void ViewerApp::drawControls()

@@ -30,4 +30,8 @@ xdotool mousemove --window "$window" "$restore_x" "$restore_y" click 1
 sleep 0.5
 xdotool key ctrl+s
 wait_until "$plan" test -s "$plan" || exit 1
+# The viewer removes the autosave just after the plan is written: the test
+# checks that it did, so it is given the moment to (its absence is not waited
+# for here as a condition: a viewer that keeps it fails the test's check).
+wait_until "the autosave's removal" test ! -e "$autosave" || true
 exit 0

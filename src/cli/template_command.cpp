@@ -1,5 +1,6 @@
 // `platefit template`: the bone under a plan's kept plates as printable
 // bending templates, one closed shell per group of plates whose regions touch.
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,7 +27,11 @@ a stock plate on by hand.
   --base MM         the flat base this far below the template's lowest point
                     (1 to 50; default 3)
   --holes           a pilot hole 1.5 mm across along each screw's axis, through the
-                    template from its top to its base, to mark the drill points
+                    template from its top to its base, to mark the drill points; where
+                    the axis would leave through the side or is more than 60 degrees
+                    from the base's normal, blind: up to 6 mm deep along the axis (at
+                    least 1.5), still marking the point and the direction (the summary
+                    names each blind hole, its depth and why)
   --separate        one file per template instead: --out T.stl gives T_1.stl, T_2.stl, ...
 
 A template's top is the bone surface itself, cut along the margin; each plate's
@@ -55,7 +60,10 @@ std::string describe(const BendingTemplate& made)
     std::ostringstream text;
     text << platesNamed(made.plates) << ": " << made.solid.mesh.triangles.size() << " triangles";
     if (!made.solid.pilotHoles.empty()) {
-        text << ", " << made.solid.pilotHoles.size() << " pilot holes";
+        const auto blind = std::count_if(made.solid.pilotHoles.begin(), made.solid.pilotHoles.end(),
+                                         [](const PilotHoleWall& wall) { return wall.blindDepthMm > 0.0f; });
+        text << ", " << made.solid.pilotHoles.size() << " pilot holes ("
+             << made.solid.pilotHoles.size() - std::size_t(blind) << " through, " << blind << " blind)";
     }
     if (!made.apartFrom.empty()) {
         text << ", apart from " << platesNamed(made.apartFrom)
@@ -96,6 +104,11 @@ int runTemplate(std::span<const std::string> words, CliStreams& io)
     }
     for (std::size_t i = 0; i < made.templates.size(); ++i) {
         io.out << "template " << i + 1 << " (" << describe(made.templates[i]) << ")\n";
+        for (const PilotHoleWall& wall : made.templates[i].solid.pilotHoles) {
+            if (wall.blindDepthMm > 0.0f) {
+                io.out << "  " << wall.described() << '\n';
+            }
+        }
     }
     for (const auto& path : made.written) {
         io.out << "wrote " << path.string() << '\n';

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "mesh/mesh_io.h"
@@ -133,32 +134,67 @@ glm::dvec3 centroid(const std::vector<glm::vec3>& points)
     return sum / double(points.size());
 }
 
-void checkPilotHole(const TemplateSolid& solid, const PilotHoleWall& wall, const ImplantRing& ring,
-                    const Surface& model)
+// The vertices of the solid's top triangles.
+std::set<std::uint32_t> topVerticesOf(const TemplateSolid& solid)
 {
-    std::set<std::uint32_t> corners;
-    for (std::size_t t = wall.first; t < wall.end; ++t) {
+    std::set<std::uint32_t> vertices;
+    for (std::size_t t = 0; t < solid.topTriangles; ++t) {
         for (int i = 0; i < 3; ++i) {
-            corners.insert(solid.mesh.triangles[t][i]);
+            vertices.insert(solid.mesh.triangles[t][i]);
         }
     }
-    std::vector<glm::vec3> onTop, onBase, all;
-    for (std::uint32_t v : corners) {
-        const glm::vec3 p = solid.mesh.positions[v];
-        (std::abs(glm::dot(p, solid.up) - solid.baseLevel) < 1e-3f ? onBase : onTop).push_back(p);
-        all.push_back(p);
+    return vertices;
+}
+
+// The rim corners (on the top's triangles) and the far ones of a pilot hole's
+// wall, and a blind hole's bottom centre: the far corner most triangles of
+// the wall share (the fan's).
+struct HoleCorners {
+    std::vector<glm::vec3> onTop, far;
+    std::optional<glm::vec3> bottomCentre;
+};
+
+HoleCorners holeCorners(const TemplateSolid& solid, const PilotHoleWall& wall,
+                        const std::set<std::uint32_t>& topVertices)
+{
+    std::map<std::uint32_t, int> uses;
+    for (std::size_t t = wall.first; t < wall.end; ++t) {
+        for (int i = 0; i < 3; ++i) {
+            ++uses[solid.mesh.triangles[t][i]];
+        }
     }
-    CHECK(onBase.size() >= 16);
-    REQUIRE(onBase.size() <= onTop.size());
-    // Each corner on the base came down the axis from one on the top (the
-    // others on the top share a neighbour's): paired with the one whose line
-    // to it runs nearest the axis found so far, from the centroids' line.
-    glm::dvec3 axis = glm::normalize(centroid(onBase) - centroid(onTop));
+    HoleCorners corners;
+    std::pair<std::uint32_t, int> busiest{0, 0};
+    for (const auto& [v, count] : uses) {
+        if (topVertices.count(v) == 0 && count > busiest.second) {
+            busiest = {v, count};
+        }
+    }
+    for (const auto& [v, count] : uses) {
+        const glm::vec3 p = solid.mesh.positions[v];
+        if (topVertices.count(v) != 0) {
+            corners.onTop.push_back(p);
+        } else if (busiest.second >= 8 && v == busiest.first) {
+            corners.bottomCentre = p;
+        } else {
+            corners.far.push_back(p);
+        }
+    }
+    return corners;
+}
+
+// The hole's axis from its wall: each far corner came down the axis from one
+// on the top (the others on the top share a neighbour's), paired with the
+// one whose line to it runs nearest the axis found so far, from the
+// centroids' line.
+glm::dvec3 measuredAxis(const HoleCorners& corners)
+{
+    glm::dvec3 axis = glm::normalize(centroid(corners.far) - centroid(corners.onTop));
     for (int pass = 0; pass < 3; ++pass) {
         glm::dvec3 sum(0.0);
-        for (const glm::vec3& b : onBase) {
+        for (const glm::vec3& b : corners.far) {
             glm::dvec3 best(0.0);
-            for (const glm::vec3& t : onTop) {
+            for (const glm::vec3& t : corners.onTop) {
                 const glm::dvec3 line = glm::normalize(glm::dvec3(b) - glm::dvec3(t));
                 best = glm::dot(line, axis) > glm::dot(best, axis) ? line : best;
             }
@@ -166,15 +202,61 @@ void checkPilotHole(const TemplateSolid& solid, const PilotHoleWall& wall, const
         }
         axis = glm::normalize(sum);
     }
+    return axis;
+}
+
+// A blind hole's bottom: square to the axis, at its stated depth below the
+// rim's deepest corner, its centre on the axis where a ray down the axis
+// first meets the template, and at least half a mm of the solid beyond it.
+void checkBlindBottom(const HoleCorners& corners, const PilotHoleWall& wall, const HoleAxis& ring,
+                      const TemplateSolid& solid, const Surface& model)
+{
+    REQUIRE(corners.bottomCentre);
+    auto along = [&](const glm::vec3& p) { return glm::dot(p - ring.centre, ring.screwAxis); };
+    float rimDeepest = -1e9f, farLeast = 1e9f, farMost = -1e9f;
+    for (const glm::vec3& p : corners.onTop) {
+        rimDeepest = std::max(rimDeepest, along(p));
+    }
+    for (const glm::vec3& p : corners.far) {
+        farLeast = std::min(farLeast, along(p));
+        farMost = std::max(farMost, along(p));
+        CHECK(glm::dot(p, solid.up) - solid.baseLevel >= kPilotHoleClearanceMm - 1e-3f);
+    }
+    CHECK(farMost - farLeast < 0.01f);
+    CHECK(std::abs(along(*corners.bottomCentre) - farMost) < 0.01f);
+    const glm::vec3 off = *corners.bottomCentre - ring.centre - along(*corners.bottomCentre) * ring.screwAxis;
+    CHECK(glm::length(off) < 0.01f);
+    CHECK(std::abs((farMost - rimDeepest) - wall.blindDepthMm) < 0.01f);
+    CHECK(wall.blindDepthMm >= kBlindPilotHoleShallowestMm);
+    CHECK(wall.blindDepthMm <= kBlindPilotHoleDeepestMm);
+    const auto bottom = model.pick({ring.centre - 0.5f * ring.screwAxis, ring.screwAxis, 0.0f, 200.0f});
+    REQUIRE(bottom);
+    CHECK(std::abs((bottom->distance - 0.5f) - farMost) < 0.02f);
+    const auto beyond = model.pick({bottom->point + 1e-3f * ring.screwAxis, ring.screwAxis, 0.0f, 200.0f});
+    CHECK(beyond);
+    if (beyond) {
+        CHECK(beyond->distance >= 0.5f);
+    }
+}
+
+void checkPilotHole(const TemplateSolid& solid, const PilotHoleWall& wall, const HoleAxis& ring,
+                    const Surface& model, const std::set<std::uint32_t>& topVertices)
+{
+    const HoleCorners corners = holeCorners(solid, wall, topVertices);
+    CHECK(corners.far.size() >= 16);
+    REQUIRE(corners.far.size() <= corners.onTop.size());
+    const glm::dvec3 axis = measuredAxis(corners);
     CHECK(degreesBetween(glm::vec3(axis), ring.screwAxis) < 0.5f);
 
     const glm::dvec3 e1 =
         glm::normalize(glm::cross(axis, std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
     const glm::dvec3 e2 = glm::cross(axis, e1);
-    const glm::dvec3 origin = centroid(onTop);
+    const glm::dvec3 origin = centroid(corners.onTop);
     std::vector<glm::dvec2> across;
-    for (const glm::vec3& p : all) {
-        across.push_back({glm::dot(glm::dvec3(p) - origin, e1), glm::dot(glm::dvec3(p) - origin, e2)});
+    for (const auto* part : {&corners.onTop, &corners.far}) {
+        for (const glm::vec3& p : *part) {
+            across.push_back({glm::dot(glm::dvec3(p) - origin, e1), glm::dot(glm::dvec3(p) - origin, e2)});
+        }
     }
     const Circle circle = fitCircle(across);
     CHECK(2.0 * circle.radius == doctest::Approx(1.5).epsilon(0.02 / 1.5));
@@ -189,16 +271,31 @@ void checkPilotHole(const TemplateSolid& solid, const PilotHoleWall& wall, const
     CHECK(glm::length(fromRing -
                       glm::dot(fromRing, glm::dvec3(ring.screwAxis)) * glm::dvec3(ring.screwAxis)) < 0.05);
 
-    CHECK_FALSE(model.pick({ring.centre - 0.5f * ring.screwAxis, ring.screwAxis, 0.0f, 200.0f}));
+    if (wall.blindDepthMm == 0.0f) {
+        // Through: its far corners are on the base, and the axis meets nothing.
+        CHECK_FALSE(corners.bottomCentre);
+        for (const glm::vec3& p : corners.far) {
+            CHECK(std::abs(glm::dot(p, solid.up) - solid.baseLevel) < 1e-3f);
+        }
+        CHECK_FALSE(model.pick({ring.centre - 0.5f * ring.screwAxis, ring.screwAxis, 0.0f, 200.0f}));
+    } else {
+        checkBlindBottom(corners, wall, ring, solid, model);
+    }
     CHECK(
         model.pick({ring.centre - 0.5f * ring.screwAxis + 1.0f * glm::vec3(e1), ring.screwAxis, 0.0f, 5.0f}));
 }
 
 } // namespace
 
+void checkPilotHoleWall(const TemplateSolid& solid, const PilotHoleWall& wall, const HoleAxis& axis)
+{
+    checkPilotHole(solid, wall, axis, *surfaceOf(solid.mesh), topVerticesOf(solid));
+}
+
 void checkPilotHoles(const BendingTemplate& made, const std::vector<PlateGeometry>& built)
 {
     const auto model = surfaceOf(made.solid.mesh);
+    const std::set<std::uint32_t> topVertices = topVerticesOf(made.solid);
     std::size_t rings = 0;
     for (std::size_t number : made.plates) {
         const Implant& implant = *built[number - 1].implant;
@@ -209,7 +306,8 @@ void checkPilotHoles(const BendingTemplate& made, const std::vector<PlateGeometr
                 made.solid.pilotHoles.begin(), made.solid.pilotHoles.end(),
                 [&](const PilotHoleWall& w) { return w.hole.plate == number && w.hole.hole == i + 1; });
             REQUIRE(wall != made.solid.pilotHoles.end());
-            checkPilotHole(made.solid, *wall, implant.rings[i], *model);
+            const ImplantRing& ring = implant.rings[i];
+            checkPilotHole(made.solid, *wall, {ring.centre, ring.screwAxis}, *model, topVertices);
             ++rings;
         }
     }

@@ -37,11 +37,24 @@ void checkEdgesPaired(const TriMesh& shell);
 void checkRingsStandOffByTheirGap(const TriMesh& shell, const PlateGeometry& plate);
 
 // Every ring of the template's plates has a pilot hole measured from the
-// wall built for it: the lines from its corners on the base up to the corners
-// on the top they came from are the ring's screw axis within 0.5 degrees, its corners lie
-// on a circle 1.5 mm across (within 0.02 mm) about that axis, and a ray down
-// the axis passes through the template without meeting it, while one 1 mm
-// off it meets the top.
+// wall built for it: the lines from its far corners (on the base, or a blind
+// hole's bottom) up to the corners on the top they came from are the ring's
+// screw axis within 0.5 degrees, its corners lie on a circle 1.5 mm across
+// (within 0.02 mm) about that axis, and a ray 1 mm off the axis meets the
+// top. A ray down the axis of a hole through passes through the template
+// without meeting it; that of a blind hole first meets its bottom, flat and
+// square to the axis at its stated depth below the rim's deepest corner, its
+// corners at least kPilotHoleClearanceMm above the base, and the solid goes
+// on at least 0.5 mm beyond it.
 void checkPilotHoles(const BendingTemplate& made, const std::vector<PlateGeometry>& built);
+
+// A screw's axis: from a ring's underside centre, unit, into the bone.
+struct HoleAxis {
+    glm::vec3 centre{0.0f};
+    glm::vec3 screwAxis{0.0f, 0.0f, -1.0f};
+};
+
+// The same for one pilot hole's wall of the solid, about the axis.
+void checkPilotHoleWall(const TemplateSolid& solid, const PilotHoleWall& wall, const HoleAxis& axis);
 
 } // namespace platefit::test

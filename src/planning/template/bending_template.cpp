@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -101,28 +102,38 @@ void addPilotHoles(const TemplatePlate& plate, std::vector<PilotHole>& holes)
     }
 }
 
+// Whether the solid is printable, and the pilot hole's wall a crossing runs
+// through, when one does.
+struct SolidCheck {
+    Status status = Done{};
+    std::optional<PilotHoleWall> crossingHole;
+};
+
 // A shell that is not closed is a defect of the builder; walls that cross the
 // top are the bone turning too far from the mean plane for one flat base.
-Status checkSolid(const TemplateSolid& solid)
+SolidCheck checkSolid(const TemplateSolid& solid)
 {
     const ShellCheck shell = checkShell(solid.mesh);
     if (!shell.closedOutward() || shell.components != 1) {
-        return fail("it is not one closed, outward shell (a defect, please report it: " +
-                    std::to_string(shell.boundaryEdges) + " open, " + std::to_string(shell.nonManifoldEdges) +
-                    " non-manifold, " + std::to_string(shell.misorientedEdges) + " misoriented edges, " +
-                    std::to_string(shell.components) + " pieces)");
+        return {fail("it is not one closed, outward shell (a defect, please report it: " +
+                     std::to_string(shell.boundaryEdges) + " open, " + std::to_string(shell.nonManifoldEdges) +
+                     " non-manifold, " + std::to_string(shell.misorientedEdges) + " misoriented edges, " +
+                     std::to_string(shell.components) + " pieces)"),
+                std::nullopt};
     }
     if (const auto crossing = findSelfCrossing(solid.mesh, kCrossingTolerance)) {
-        const bool hole = pilotHoleWallOf(solid, crossing->first) || pilotHoleWallOf(solid, crossing->second);
-        return fail(partOf(solid, crossing->first) + " passes through " + partOf(solid, crossing->second) +
-                    " (triangles " + std::to_string(crossing->first) + " and " +
-                    std::to_string(crossing->second) + "): " +
-                    (hole ? "the screw's axis runs into another part of the template; a larger --margin may "
-                            "keep it clear"
-                          : "the bone turns too far from one flat base there; a smaller --margin may keep it "
-                            "clear"));
+        const PilotHoleWall* hole = pilotHoleWallOf(solid, crossing->first);
+        hole = hole ? hole : pilotHoleWallOf(solid, crossing->second);
+        return {fail(partOf(solid, crossing->first) + " passes through " + partOf(solid, crossing->second) +
+                     " (triangles " + std::to_string(crossing->first) + " and " +
+                     std::to_string(crossing->second) + "): " +
+                     (hole ? "the screw's axis runs into another part of the template; a larger --margin may "
+                             "keep it clear"
+                           : "the bone turns too far from one flat base there; a smaller --margin may keep it "
+                             "clear")),
+                hole ? std::optional<PilotHoleWall>(*hole) : std::nullopt};
     }
-    return Done{};
+    return {};
 }
 
 // Whether the label's triangles cross another of the solid's near them: the
@@ -156,11 +167,11 @@ bool labelCrosses(const TemplateSolid& solid)
     return findSelfCrossing(near, kCrossingTolerance).has_value();
 }
 
-// A template's solid, its crossing check, and whether its label was left
-// out for crossing it.
+// A template's solid, its check, and whether its label was left out for
+// crossing it.
 struct CheckedSolid {
     Expected<TemplateSolid> solid;
-    Status checked = Done{};
+    SolidCheck checked;
     bool labelCrossed = false;
 };
 
@@ -174,18 +185,43 @@ CheckedSolid labelledSolid(const TriMesh& top, const glm::vec3& up, float baseMm
     for (const LabelLayout layout : {LabelLayout::AsItStands, LabelLayout::LaidFlat}) {
         auto solid = closeIntoSolid(top, up, baseMm, holes, text, layout);
         if (!solid) {
-            return {std::move(solid)};
+            return {std::move(solid), {}};
         }
         if (!solid->label || !labelCrosses(*solid)) {
-            Status checked = checkSolid(*solid);
-            if (checked || !solid->label) {
-                return {std::move(solid), std::move(checked)};
+            SolidCheck checked = checkSolid(*solid);
+            if (checked.status || !solid->label) {
+                return {std::move(solid), std::move(checked), false};
             }
         }
     }
     auto solid = closeIntoSolid(top, up, baseMm, holes);
-    Status checked = solid ? checkSolid(*solid) : Status{Done{}};
+    SolidCheck checked = solid ? checkSolid(*solid) : SolidCheck{};
     return {std::move(solid), std::move(checked), true};
+}
+
+// The solid, its pilot holes made blind, or shallower, one by one while a
+// hole's wall runs into another part of it: a hole through becomes blind
+// kBlindPilotHoleDeepestMm deep at most, a blind one half as deep, until one
+// less than kBlindPilotHoleShallowestMm deep would be needed.
+CheckedSolid holedSolid(const TriMesh& top, const glm::vec3& up, float baseMm, std::vector<PilotHole>& holes,
+                        const std::string& text)
+{
+    for (;;) {
+        CheckedSolid solid = labelledSolid(top, up, baseMm, holes, text);
+        if (!solid.solid || solid.checked.status || !solid.checked.crossingHole) {
+            return solid;
+        }
+        const PilotHoleWall& crossing = *solid.checked.crossingHole;
+        const float deepest = crossing.blind == BlindReason::None ? kBlindPilotHoleDeepestMm
+                                                                  : 0.5f * crossing.blindDepthMm;
+        const auto hole = std::find_if(holes.begin(), holes.end(), [&](const PilotHole& h) {
+            return h.plate == crossing.hole.plate && h.hole == crossing.hole.hole;
+        });
+        if (deepest < kBlindPilotHoleShallowestMm || hole == holes.end()) {
+            return solid;
+        }
+        hole->deepestMm = deepest;
+    }
 }
 
 // The plates, footprints and regions of buildTemplates, by the plate's index.
@@ -228,12 +264,12 @@ GroupTemplate groupTemplate(const Surface& bone, const PlateInputs& parts,
             true};
     }
     CheckedSolid solid =
-        labelledSolid(top.patch.mesh, top.up, options.baseMm, holes, plateNumbersText(made.plates));
+        holedSolid(top.patch.mesh, top.up, options.baseMm, holes, plateNumbersText(made.plates));
     if (!solid.solid) {
         return {fail(named + ": " + solid.solid.error())};
     }
-    if (!solid.checked) {
-        return {fail(named + " is not printable: " + solid.checked.error())};
+    if (!solid.checked.status) {
+        return {fail(named + " is not printable: " + solid.checked.status.error())};
     }
     made.solid = std::move(*solid.solid);
     made.labelCrossedSolid = !made.solid.label && solid.labelCrossed;

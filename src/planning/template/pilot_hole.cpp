@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <unordered_map>
+#include <unordered_set>
 
+#include "planning/template/detail/mesh_edges.h"
 #include "planning/template/patch_refinement.h"
 
 namespace platefit {
@@ -33,7 +37,91 @@ void moveOffRim(const PilotHole& hole, glm::vec3& p)
     }
 }
 
+// The outline loops of the top whose every corner is on the hole's wall.
+std::vector<std::vector<std::uint32_t>> rimLoops(const TriMesh& top, const PilotHole& hole)
+{
+    std::unordered_map<std::uint32_t, std::uint32_t> next;
+    for (const auto& [from, to] : outlineEdges(top)) {
+        if (hole.onWall(top.positions[from]) && hole.onWall(top.positions[to])) {
+            next.emplace(from, to);
+        }
+    }
+    std::vector<std::vector<std::uint32_t>> loops;
+    std::unordered_set<std::uint32_t> visited;
+    for (const auto& [start, ignored] : next) {
+        std::vector<std::uint32_t> loop;
+        auto at = next.find(start);
+        while (at != next.end() && visited.insert(at->first).second) {
+            loop.push_back(at->first);
+            at = next.find(at->second);
+        }
+        if (at != next.end() && at->first == start && loop.size() >= 3) {
+            loops.push_back(std::move(loop));
+        }
+    }
+    return loops;
+}
+
+// Merges every corner of the hole's rims that does not turn on round its
+// axis from the last one kept (nor is short of the first, the whole way
+// round) into that one; drops the triangles that leaves with no area.
+void turnRimsOneWay(SurfacePatch& top, const PilotHole& hole)
+{
+    std::unordered_map<std::uint32_t, std::uint32_t> mergedInto;
+    for (const std::vector<std::uint32_t>& loop : rimLoops(top.mesh, hole)) {
+        std::vector<glm::vec3> corners;
+        for (std::uint32_t v : loop) {
+            corners.push_back(top.mesh.positions[v]);
+        }
+        const std::vector<float> turned = turnsRound(hole, corners);
+        const float round = turned.back();
+        const float sense = round < 0.0f ? -1.0f : 1.0f;
+        std::size_t kept = 0;
+        for (std::size_t i = 1; i < loop.size(); ++i) {
+            if (sense * (turned[i] - turned[kept]) > 0.0f && sense * (round - turned[i]) > 0.0f) {
+                kept = i;
+            } else {
+                mergedInto[loop[i]] = loop[kept];
+            }
+        }
+    }
+    if (mergedInto.empty()) {
+        return;
+    }
+    for (glm::uvec3& t : top.mesh.triangles) {
+        for (int i = 0; i < 3; ++i) {
+            if (const auto found = mergedInto.find(t[i]); found != mergedInto.end()) {
+                t[i] = found->second;
+            }
+        }
+    }
+    std::erase_if(top.mesh.triangles, [](const glm::uvec3& t) { return t.x == t.y || t.y == t.z || t.z == t.x; });
+}
+
 } // namespace
+
+std::pair<glm::vec3, glm::vec3> squareTo(const glm::vec3& axis)
+{
+    const glm::vec3 e1 = glm::normalize(
+        glm::cross(axis, std::abs(axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+    return {e1, glm::cross(axis, e1)};
+}
+
+std::vector<float> turnsRound(const PilotHole& hole, std::span<const glm::vec3> loop)
+{
+    const auto [e1, e2] = squareTo(hole.axis);
+    auto angleOf = [&](const glm::vec3& p) {
+        const glm::vec3 w = p - hole.point;
+        return std::atan2(glm::dot(w, e2), glm::dot(w, e1));
+    };
+    const float fullTurn = 2.0f * std::numbers::pi_v<float>;
+    std::vector<float> turned{0.0f};
+    for (std::size_t i = 1; i <= loop.size(); ++i) {
+        const float step = std::remainder(angleOf(loop[i % loop.size()]) - angleOf(loop[i - 1]), fullTurn);
+        turned.push_back(turned.back() + step);
+    }
+    return turned;
+}
 
 float PilotHole::distance(const glm::vec3& p) const
 {
@@ -80,6 +168,10 @@ void cutPilotHoles(SurfacePatch& top, std::span<const PilotHole> holes)
     }
     splitAtLevel(top, radius, nearestHole);
     keepAbove(top, radius);
+    for (const PilotHole& hole : holes) {
+        turnRimsOneWay(top, hole);
+    }
+    keepAbove(top, radius); // the vertices merged away dropped
 }
 
 } // namespace platefit

@@ -1,13 +1,17 @@
 // Pilot holes (`platefit template --holes`): a hole 1.5 mm across along each
-// screw's axis, straight through the template from its top to its base, to
-// mark the drill points. The top is cut along the hole's rim (made finer
-// there first, so the rim is round on coarse bone), and closeIntoSolid joins
-// each rim to the base by the hole's wall.
+// screw's axis, straight through the template from its top to its base (or
+// blind, where the axis cannot reach the base: pilot_hole_wall.h), to mark
+// the drill points. The top is cut along the hole's rim (made finer
+// there first, so the rim is round on coarse bone), and closeIntoSolid gives
+// each rim the hole's wall.
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -23,8 +27,9 @@ inline constexpr float kPilotHoleEdgeMm = 0.25f;
 // (a ring that fits stands at most 1.5 mm off the bone), so that bone the
 // axis meets farther on is not.
 inline constexpr float kPilotHoleReachMm = 5.0f;
-// A hole turned farther than this from the base's normal is refused: its
-// wall would run along the base rather than through it.
+// A hole turned farther than this from the base's normal is blind
+// (pilot_hole_wall.h): through, its wall would run along the base rather
+// than through it.
 inline constexpr float kPilotHoleSteepestDeg = 60.0f;
 
 struct PilotHole {
@@ -32,6 +37,9 @@ struct PilotHole {
     glm::vec3 axis{0.0f, 0.0f, -1.0f}; // unit, the screw's axis, into the bone
     std::size_t plate = 0;             // the plate's number in the plan (from 1)
     std::size_t hole = 0;              // the plate's hole (from 1)
+    // Below infinity once a deeper wall of the hole ran into another part of
+    // the template: it is then blind, at most this deep (pilot_hole_wall.h).
+    float deepestMm = std::numeric_limits<float>::infinity();
 
     // Distance from the axis, for points within kPilotHoleReachMm of point
     // along it; beyond, what lies past that reach is added.
@@ -42,9 +50,20 @@ struct PilotHole {
     std::string named() const;
 };
 
+// Two unit directions square to the unit vector and to each other.
+std::pair<glm::vec3, glm::vec3> squareTo(const glm::vec3& axis);
+
+// How far each corner of a loop round the hole's axis has turned about it
+// from the first (radians, step by step, each step the shorter way), and
+// last the whole way back to the first: one more value than corners.
+std::vector<float> turnsRound(const PilotHole& hole, std::span<const glm::vec3> loop);
+
 // Cuts the holes out of the top: its values become the distance to the
 // nearest hole; the top is made finer near them, split along their rims and
-// the triangles inside dropped.
+// the triangles inside dropped. Each rim then turns one way round its axis:
+// a corner of it that does not turn on from the last one kept (where the
+// bone, seen along the axis, folds by a few thousandths of a mm) is merged
+// into that one, so that a wall down the axis does not fold over itself.
 void cutPilotHoles(SurfacePatch& top, std::span<const PilotHole> holes);
 
 } // namespace platefit

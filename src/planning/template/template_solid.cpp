@@ -5,14 +5,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numbers>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
 #include "mesh/polygon_triangulation.h"
-#include "mesh/unit_vector.h"
 #include "planning/template/detail/mesh_edges.h"
 
 namespace platefit {
@@ -108,76 +106,34 @@ std::vector<std::uint32_t> addWall(TriMesh& mesh, const Loop& loop, const glm::v
     return below;
 }
 
-// A pilot hole's rim turns on around its axis by at least this from one
-// corner of the hole in the base to the next (radians: 0.015 mm at its
-// radius). The rim's corners are where the top's finer triangles cross it,
-// some of them a few thousandths of a mm apart, and the top moved off the
-// rim's band wobbles by as much: carried down the axis one by one, they would
-// double back on the base and leave its polygon crossing itself.
-constexpr float kRimTurnRad = 0.02f;
-
-float wrapAngle(float radians)
+// Why the hole's rim is not one outline of the top of its own: the top
+// crosses its axis twice near its ring, its rim runs into the top's edge, a
+// hole in the bone or another pilot hole, or the top does not reach it.
+std::string rimMissing(const TriMesh& top, const std::vector<Loop>& loops, std::size_t outer,
+                       const std::vector<const PilotHole*>& rims, const PilotHole& hole,
+                       std::span<const PilotHole> holes)
 {
-    return std::remainder(radians, 2.0f * std::numbers::pi_v<float>);
-}
-
-// A pilot hole's wall from its rim (a loop of the top) down its axis to the
-// base: a corner of the rim that turns on around the axis by at least
-// kRimTurnRad from the last one carried down is carried down too, the others
-// share that one's corner on the base (their edge of the wall is one
-// triangle). Returns the hole's corners on the base, in the loop's order.
-std::vector<std::uint32_t> addHoleWall(TriMesh& mesh, const Loop& loop, const glm::vec3& up, float baseLevel,
-                                       const PilotHole& hole)
-{
-    const glm::vec3 e1 = glm::normalize(
-        glm::cross(hole.axis, std::abs(hole.axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
-    const glm::vec3 e2 = glm::cross(hole.axis, e1);
-    const std::size_t n = loop.size();
-    std::vector<float> turned(n, 0.0f); // from the first corner, round the axis
-    float previous = 0.0f;
-    for (std::size_t i = 0; i < n; ++i) {
-        const glm::vec3 w = mesh.positions[loop[i]] - hole.point;
-        const float angle = std::atan2(glm::dot(w, e2), glm::dot(w, e1));
-        turned[i] = i == 0 ? 0.0f : turned[i - 1] + wrapAngle(angle - previous);
-        previous = angle;
+    if (std::count(rims.begin(), rims.end(), &hole) > 1) {
+        return "the top crosses its axis more than once within " + std::to_string(int(kPilotHoleReachMm)) +
+               " mm of its ring";
     }
-    const float round = turned[n - 1] + wrapAngle(std::atan2(glm::dot(mesh.positions[loop[0]] - hole.point, e2),
-                                                             glm::dot(mesh.positions[loop[0]] - hole.point, e1)) -
-                                                  previous);
-    const float sense = round < 0.0f ? -1.0f : 1.0f;
-    std::vector<std::size_t> carried{0}; // the corners carried down, each the first of those sharing its corner
-    for (std::size_t i = 1; i < n; ++i) {
-        const bool turnsOn = sense * (turned[i] - turned[carried.back()]) >= kRimTurnRad;
-        const bool beforeFirst = sense * (round - turned[i]) >= kRimTurnRad;
-        if (turnsOn && beforeFirst) {
-            carried.push_back(i);
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+        const Loop& loop = loops[l];
+        if (std::none_of(loop.begin(), loop.end(),
+                         [&](std::uint32_t v) { return hole.onWall(top.positions[v]); })) {
+            continue;
         }
-    }
-    const float fall = -glm::dot(hole.axis, up);
-    std::vector<std::uint32_t> onBase;
-    std::vector<std::uint32_t> below(n);
-    for (std::size_t k = 0, i = 0; i < n; ++i) {
-        if (k < carried.size() && carried[k] == i) {
-            const glm::vec3 p = mesh.positions[loop[i]];
-            onBase.push_back(std::uint32_t(mesh.positions.size()));
-            mesh.positions.push_back(p + ((glm::dot(p, up) - baseLevel) / fall) * hole.axis);
-            ++k;
+        for (const PilotHole& other : holes) {
+            if (&other != &hole && std::any_of(loop.begin(), loop.end(), [&](std::uint32_t v) {
+                    return other.onWall(top.positions[v]);
+                })) {
+                return "it runs into " + other.named();
+            }
         }
-        below[i] = onBase.back();
+        return l == outer ? "its rim runs into the top's outer edge"
+                          : "its rim runs into a hole in the bone, closed over in the template";
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t j = (i + 1) % n;
-        mesh.triangles.push_back({loop[j], loop[i], below[i]});
-        if (below[j] != below[i]) {
-            mesh.triangles.push_back({loop[j], below[i], below[j]});
-        }
-    }
-    return onBase;
-}
-
-std::string degreesFromUp(const PilotHole& hole, const glm::vec3& up)
-{
-    return std::to_string(int(std::lround(glm::degrees(angleBetween(-hole.axis, up))))) + " degrees";
+    return "the top does not reach its axis near its ring";
 }
 
 } // namespace
@@ -196,13 +152,6 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, 
     std::vector<const PilotHole*> rims;
     for (const Loop& loop : *loops) {
         rims.push_back(rimOf(top, loop, holes));
-    }
-    for (const PilotHole& hole : holes) {
-        if (std::count(rims.begin(), rims.end(), &hole) != 1) {
-            return fail(hole.named() +
-                        " does not pass through the template's top with bone all round it (it meets the "
-                        "top's edge, another hole, or no bone near its ring)");
-        }
     }
     TemplateSolid solid;
     solid.mesh.positions = top.positions;
@@ -225,6 +174,12 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, 
     if (outer == loops->size()) {
         return fail("the template's top has no outline (the bone there is closed)");
     }
+    for (const PilotHole& hole : holes) {
+        if (std::count(rims.begin(), rims.end(), &hole) != 1) {
+            return fail(hole.named() + " does not pass through the template's top with bone all round it (" +
+                        rimMissing(top, *loops, outer, rims, hole, holes) + ")");
+        }
+    }
     TriMesh& mesh = solid.mesh;
     for (std::size_t l = 0; l < loops->size(); ++l) {
         if (l != outer && rims[l] == nullptr) {
@@ -240,20 +195,24 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, 
         solid.label = engraveLabel(mesh, (*loops)[outer], below, wallFirst, solid.up, solid.baseLevel, label,
                                    layout);
     }
+    HoleSurroundings around{solid.up, solid.baseLevel, {}};
+    for (std::uint32_t v : (*loops)[outer]) {
+        around.outline.push_back(top.positions[v]);
+    }
     std::vector<std::vector<std::uint32_t>> holesInBase;
+    std::vector<std::size_t> throughWalls; // each hole in the base's wall in solid.pilotHoles
     for (std::size_t l = 0; l < loops->size(); ++l) {
         if (const PilotHole* hole = rims[l]) {
-            if (angleBetween(-hole->axis, solid.up) > glm::radians(kPilotHoleSteepestDeg)) {
-                return fail(hole->named() + " is " + degreesFromUp(*hole, solid.up) +
-                            " from the base's normal, more than " +
-                            std::to_string(int(kPilotHoleSteepestDeg)) +
-                            ": too oblique to pass straight through the base");
+            std::vector<std::uint32_t> onBase;
+            auto wall = addPilotHoleWall(mesh, (*loops)[l], *hole, around, onBase);
+            if (!wall) {
+                return Error{wall.error()};
             }
-            const std::size_t first = mesh.triangles.size();
-            const std::vector<std::uint32_t> rimBelow =
-                addHoleWall(mesh, (*loops)[l], solid.up, solid.baseLevel, *hole);
-            solid.pilotHoles.push_back({*hole, first, mesh.triangles.size()});
-            holesInBase.emplace_back(rimBelow.rbegin(), rimBelow.rend());
+            if (wall->blind == BlindReason::None) {
+                throughWalls.push_back(solid.pilotHoles.size());
+                holesInBase.emplace_back(onBase.rbegin(), onBase.rend());
+            }
+            solid.pilotHoles.push_back(std::move(*wall));
         }
     }
     // The base faces down: its outline runs the other way round, and so do its holes.
@@ -261,11 +220,9 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, 
     const PolygonWithHolesSplit split =
         triangulatePolygonWithHoles(mesh.positions, base, holesInBase, mesh.triangles);
     if (split.holeOutside) {
-        const PilotHole& hole = solid.pilotHoles[*split.holeOutside].hole;
-        return fail(hole.named() +
-                    " leaves the template through its side before it reaches the base (it is " +
-                    degreesFromUp(hole, solid.up) +
-                    " from the base's normal): a larger --margin or a smaller --base may keep it inside");
+        const PilotHoleWall& wall = solid.pilotHoles[throughWalls[*split.holeOutside]];
+        return fail(wall.hole.named() + " meets the base outside its outline (a defect, please report it: it is " +
+                    std::to_string(int(std::lround(wall.degreesFromUp))) + " degrees from the base's normal)");
     }
     if (!split.earsOnly && !holesInBase.empty()) {
         return fail("its base, with its " + std::to_string(holesInBase.size()) +

@@ -2,7 +2,8 @@
 // closed into a solid that stands on a printer's bed: its inner holes filled,
 // walls straight down from its outline to a flat base square to a direction
 // (base_direction.h), the base below its lowest point by a depth; a pilot hole's rim cut
-// in the top is joined to the base by the hole's wall, along its axis.
+// in the top is given the hole's wall along its axis, through to the base or
+// blind (pilot_hole_wall.h).
 #pragma once
 
 #include <cstddef>
@@ -13,17 +14,10 @@
 
 #include "core/expected.h"
 #include "mesh/tri_mesh.h"
-#include "planning/template/pilot_hole.h"
+#include "planning/template/pilot_hole_wall.h"
 #include "planning/template/wall_label.h"
 
 namespace platefit {
-
-// The triangles of a pilot hole's wall in a solid: [first, end).
-struct PilotHoleWall {
-    PilotHole hole;
-    std::size_t first = 0;
-    std::size_t end = 0;
-};
 
 struct TemplateSolid {
     TriMesh mesh;                   // the top's triangles first, then the fills, walls and base
@@ -43,10 +37,9 @@ struct TemplateSolid {
 // top (a hole in the bone, say), filled with triangles between its corners
 // that, seen along up, split it as ear clipping does (so a top that is a
 // height field stays one), except the rims of the pilot holes cut in it (cutPilotHoles): each is
-// joined to the base by a wall along its axis, and the base has a hole there.
-// Fails, naming the hole, when a hole's rim is not an outline of its own in
-// the top, its axis is more than kPilotHoleSteepestDeg from up, or it meets
-// the base outside the base's outline. A label, when not empty, is engraved
+// given a wall along its axis (addPilotHoleWall), and the base has a hole
+// where one runs through. Fails, naming the hole, when a hole's rim is not
+// an outline of its own in the top, or a blind one has no room. A label, when not empty, is engraved
 // into the wall (engraveLabel, laid out as asked) where it has room.
 Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, float baseDepthMm,
                                        std::span<const PilotHole> holes = {}, const std::string& label = {},

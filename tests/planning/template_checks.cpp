@@ -147,34 +147,31 @@ std::set<std::uint32_t> topVerticesOf(const TemplateSolid& solid)
 }
 
 // The rim corners (on the top's triangles) and the far ones of a pilot hole's
-// wall, and a blind hole's bottom centre: the far corner most triangles of
-// the wall share (the fan's).
+// wall, and a blind hole's bottom centre: a far corner nearer the screw's
+// axis than half the hole's radius.
 struct HoleCorners {
     std::vector<glm::vec3> onTop, far;
     std::optional<glm::vec3> bottomCentre;
 };
 
-HoleCorners holeCorners(const TemplateSolid& solid, const PilotHoleWall& wall,
+HoleCorners holeCorners(const TemplateSolid& solid, const PilotHoleWall& wall, const HoleAxis& ring,
                         const std::set<std::uint32_t>& topVertices)
 {
-    std::map<std::uint32_t, int> uses;
+    std::set<std::uint32_t> uses;
     for (std::size_t t = wall.first; t < wall.end; ++t) {
         for (int i = 0; i < 3; ++i) {
-            ++uses[solid.mesh.triangles[t][i]];
+            uses.insert(solid.mesh.triangles[t][i]);
         }
     }
     HoleCorners corners;
-    std::pair<std::uint32_t, int> busiest{0, 0};
-    for (const auto& [v, count] : uses) {
-        if (topVertices.count(v) == 0 && count > busiest.second) {
-            busiest = {v, count};
-        }
-    }
-    for (const auto& [v, count] : uses) {
+    for (std::uint32_t v : uses) {
         const glm::vec3 p = solid.mesh.positions[v];
+        const glm::vec3 w = p - ring.centre;
+        const float radial = glm::length(w - glm::dot(w, ring.screwAxis) * ring.screwAxis);
         if (topVertices.count(v) != 0) {
             corners.onTop.push_back(p);
-        } else if (busiest.second >= 8 && v == busiest.first) {
+        } else if (radial < 0.25f * kPilotHoleDiameterMm) {
+            CHECK_FALSE(corners.bottomCentre);
             corners.bottomCentre = p;
         } else {
             corners.far.push_back(p);
@@ -242,7 +239,7 @@ void checkBlindBottom(const HoleCorners& corners, const PilotHoleWall& wall, con
 void checkPilotHole(const TemplateSolid& solid, const PilotHoleWall& wall, const HoleAxis& ring,
                     const Surface& model, const std::set<std::uint32_t>& topVertices)
 {
-    const HoleCorners corners = holeCorners(solid, wall, topVertices);
+    const HoleCorners corners = holeCorners(solid, wall, ring, topVertices);
     CHECK(corners.far.size() >= 16);
     REQUIRE(corners.far.size() <= corners.onTop.size());
     const glm::dvec3 axis = measuredAxis(corners);
@@ -281,8 +278,10 @@ void checkPilotHole(const TemplateSolid& solid, const PilotHoleWall& wall, const
     } else {
         checkBlindBottom(corners, wall, ring, solid, model);
     }
-    CHECK(
-        model.pick({ring.centre - 0.5f * ring.screwAxis + 1.0f * glm::vec3(e1), ring.screwAxis, 0.0f, 5.0f}));
+    // Bone may fall away under a ring by some mm: the top is cut to 5 mm
+    // beyond where the axis meets it, 10 mm from the ring at most.
+    CHECK(model.pick(
+        {ring.centre - 0.5f * ring.screwAxis + 1.0f * glm::vec3(e1), ring.screwAxis, 0.0f, 3.0f * kPilotHoleReachMm}));
 }
 
 } // namespace

@@ -41,7 +41,7 @@ void checkRingsStandOffByTheirGap(const TriMesh& shell, const PlateGeometry& pla
 // hole's bottom) up to the corners on the top they came from are the ring's
 // screw axis within 0.5 degrees, its corners lie on a circle 1.5 mm across
 // (within 0.02 mm) about that axis, and a ray 1 mm off the axis meets the
-// top. A ray down the axis of a hole through passes through the template
+// top within 15 mm. A ray down the axis of a hole through passes through the template
 // without meeting it; that of a blind hole first meets its bottom, flat and
 // square to the axis at its stated depth below the rim's deepest corner, its
 // corners at least kPilotHoleClearanceMm above the base, and the solid goes

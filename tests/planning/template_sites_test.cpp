@@ -8,6 +8,7 @@
 // and kept from growing.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -113,6 +114,8 @@ struct Tally {
     std::size_t refused = 0;
     std::size_t apart = 0; // templates of a plate made apart from the plates its region touches
     std::size_t unlabelledCrossing = 0, unlabelledNoStretch = 0;
+    std::size_t holes = 0;                 // pilot holes made
+    std::array<std::size_t, 5> blind{};    // of them, blind, by why (BlindReason)
     std::vector<std::string> reasons;
 
     double refusedShare() const { return double(refused) / double(std::max<std::size_t>(tried, 1)); }
@@ -138,7 +141,7 @@ void makeAndCheck(const Surface& bone, const std::vector<PlannedPlate>& planned,
     if (!templates) {
         ++tally.refused;
         CHECK(templates.error().find("plate") != std::string::npos);
-        tally.reasons.push_back(templates.error());
+        tally.reasons.push_back("site " + std::to_string(site) + ": " + templates.error());
         return;
     }
     for (const BendingTemplate& made : *templates) {
@@ -155,6 +158,12 @@ void makeAndCheck(const Surface& bone, const std::vector<PlannedPlate>& planned,
         test::checkEdgesPaired(made.solid.mesh);
         if (holes) {
             test::checkPilotHoles(made, built);
+            for (const PilotHoleWall& wall : made.solid.pilotHoles) {
+                ++tally.holes;
+                if (wall.blind != BlindReason::None) {
+                    ++tally.blind[std::size_t(wall.blind)];
+                }
+            }
         } else {
             for (std::size_t number : made.plates) {
                 const Implant& implant = *built[number - 1].implant;
@@ -204,20 +213,33 @@ TEST_CASE("templates at many sites of the skull are printable shells, or refused
                 << tally->apart << " apart from a plate whose region touches), " << tally->refused
                 << " refused; unlabelled: " << tally->unlabelledCrossing << " for crossing the solid, "
                 << tally->unlabelledNoStretch << " for want of a stretch");
+        if (tally == &drilled) {
+            MESSAGE(tally->holes << " pilot holes, blind: " << tally->blind[std::size_t(BlindReason::Steep)] << " steep, "
+                                 << tally->blind[std::size_t(BlindReason::LeavesSide)] << " leaving through the side, "
+                                 << tally->blind[std::size_t(BlindReason::MeetsHole)] << " meeting another hole, "
+                                 << tally->blind[std::size_t(BlindReason::CrossesTemplate)]
+                                 << " running into the template through");
+        }
         for (const std::string& reason : tally->reasons) {
             MESSAGE("refused: " << reason);
         }
         CHECK(tally->tried >= 100);
     }
     // Measured on skull_yahoo.stl: 9 of 109 plans refused without pilot
-    // holes (bone that folds under the rings), 53 of 109 with them (mostly
-    // screw axes that leave through the side or meet the top's edge); before
-    // the base's direction was chosen, 71 of the 218 in all. The pair at site
-    // 38, once refused (the bone between its plates would fall in pieces on
-    // one base), is made plate by plate.
+    // holes (bone that folds under the rings); with them 21 of 109 (53 before
+    // holes that cannot run through were made blind: 16 leaving through the
+    // side, 14 meeting the top's edge, 15 walls crossing the template, 5 too
+    // steep), of 594 holes made 18 blind for their steepness, 57 for leaving
+    // through the side, 12 for meeting another hole before the base. Left:
+    // the bone's own folds (as without holes), a ring over the bone's edge,
+    // two of a plate's holes that meet, 3 holes with no room for 1.5 mm.
+    // Before the base's direction was chosen, 71 of the 218 in all. The pair
+    // at site 38, once refused (the bone between its plates would fall in
+    // pieces on one base), is made plate by plate.
     CHECK(plain.apart >= 2);
-    CHECK(plain.refusedShare() <= 0.15);
-    CHECK(drilled.refusedShare() <= 0.55);
+    CHECK(plain.refusedShare() <= 0.09);
+    CHECK(drilled.refusedShare() <= 0.2);
+    CHECK(drilled.holes >= 550);
 }
 
 TEST_CASE("two M-4322 at site 38, whose bone falls in pieces on one base, get a template each (once refused)")

@@ -142,6 +142,10 @@ TEST_CASE("pilot holes on a sphere run along each screw's axis through the templ
     REQUIRE(templates.size() == 1);
     test::checkPrintable(templates[0].solid.mesh);
     test::checkPilotHoles(templates[0], built);
+    // On the sphere every axis reaches the base well inside the outline: no hole is blind.
+    for (const PilotHoleWall& wall : templates[0].solid.pilotHoles) {
+        CHECK_MESSAGE(wall.blind == BlindReason::None, wall.described());
+    }
     CHECK(templates[0].solid.holesFilled == 0);
     // The second plate's holes lean from the base's normal as the sphere does
     // there (the base faces between the two plates, base_direction.h).

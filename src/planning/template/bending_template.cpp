@@ -30,6 +30,7 @@ struct TemplateTop {
     SurfacePatch patch;
     glm::vec3 up{0.0f, 0.0f, 1.0f};
     bool ringsKept = true;
+    std::size_t boneHolesFilled = 0; // before the pilot holes were cut (fillBoneHoles)
 };
 
 TemplateTop templateTop(const Surface& bone, const std::vector<const std::vector<std::uint32_t>*>& regions,
@@ -55,7 +56,7 @@ TemplateTop templateTop(const Surface& bone, const std::vector<const std::vector
     };
     const TrimmedTop trimmed = standOnBase(top, underRings);
     if (!trimmed.ringsKept) {
-        return TemplateTop{{}, {}, false};
+        return TemplateTop{{}, {}, false, 0};
     }
     made.areaTrimmedMm2 = trimmed.areaDropped;
     made.steepestDeg = glm::degrees(std::acos(std::clamp(trimmed.direction.leastCosine, -1.0f, 1.0f)));
@@ -66,8 +67,9 @@ TemplateTop templateTop(const Surface& bone, const std::vector<const std::vector
     for (std::size_t v = 0; v < top.mesh.positions.size(); ++v) {
         top.mesh.positions[v] += seatRimHeight(top.values[v]) * trimmed.direction.up;
     }
+    const std::size_t filled = holes.empty() ? 0 : fillBoneHoles(top.mesh, trimmed.direction.up);
     cutPilotHoles(top, holes);
-    return TemplateTop{std::move(top), trimmed.direction.up, true};
+    return TemplateTop{std::move(top), trimmed.direction.up, true, filled};
 }
 
 // The pilot hole's wall the triangle of the solid is part of, if any.
@@ -93,12 +95,18 @@ std::string partOf(const TemplateSolid& solid, std::uint32_t triangle)
     return triangle < solid.wallsFirst ? "the fill of a hole in its top" : "its walls or base";
 }
 
-// A pilot hole along the screw axis of each of the plate's holes.
-void addPilotHoles(const TemplatePlate& plate, std::vector<PilotHole>& holes)
+// A pilot hole along the screw axis of each of the plate's holes, cutting the
+// top within kPilotHoleReachMm of where the axis meets the bone, if it does
+// within twice that of the ring.
+void addPilotHoles(const Surface& bone, const TemplatePlate& plate, std::vector<PilotHole>& holes)
 {
     for (std::size_t i = 0; i < plate.implant->rings.size(); ++i) {
         const ImplantRing& ring = plate.implant->rings[i];
-        holes.push_back({ring.centre, ring.screwAxis, plate.number, i + 1});
+        PilotHole hole{ring.centre, ring.screwAxis, plate.number, i + 1};
+        if (const auto hit = bone.pick({ring.centre, ring.screwAxis, 0.0f, 2.0f * kPilotHoleReachMm})) {
+            hole.reachMm = std::max(kPilotHoleReachMm, hit->distance + kPilotHoleReachMm);
+        }
+        holes.push_back(hole);
     }
 }
 
@@ -251,7 +259,7 @@ GroupTemplate groupTemplate(const Surface& bone, const PlateInputs& parts,
         groupRegions.push_back(&parts.regions[i]);
         groupFootprints.push_back(&parts.footprints[i]);
         if (options.pilotHoles) {
-            addPilotHoles(parts.plates[i], holes);
+            addPilotHoles(bone, parts.plates[i], holes);
         }
     }
     const std::string named = "the template of " + platesNamed(made.plates);
@@ -272,6 +280,7 @@ GroupTemplate groupTemplate(const Surface& bone, const PlateInputs& parts,
         return {fail(named + " is not printable: " + solid.checked.status.error())};
     }
     made.solid = std::move(*solid.solid);
+    made.solid.holesFilled += top.boneHolesFilled;
     made.labelCrossedSolid = !made.solid.label && solid.labelCrossed;
     return {std::move(made)};
 }

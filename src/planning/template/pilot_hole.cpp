@@ -31,7 +31,7 @@ void moveOffRim(const PilotHole& hole, glm::vec3& p)
     const glm::vec3 across = w - along * hole.axis;
     const float radial = glm::length(across);
     const float radius = 0.5f * kPilotHoleDiameterMm;
-    if (std::abs(along) <= kPilotHoleReachMm && std::abs(radial - radius) < kRimBandMm) {
+    if (std::abs(along) <= hole.reachMm && std::abs(radial - radius) < kRimBandMm) {
         const float to = radial < radius ? radius - kRimBandMm : radius + kRimBandMm;
         p += (to / radial - 1.0f) * across;
     }
@@ -128,7 +128,7 @@ float PilotHole::distance(const glm::vec3& p) const
     const glm::vec3 w = p - point;
     const float along = glm::dot(w, axis);
     const float radial = glm::length(w - along * axis);
-    const float beyond = std::max(0.0f, std::abs(along) - kPilotHoleReachMm);
+    const float beyond = std::max(0.0f, std::abs(along) - reachMm);
     return std::sqrt(radial * radial + beyond * beyond);
 }
 

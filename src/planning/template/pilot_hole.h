@@ -24,8 +24,9 @@ inline constexpr float kPilotHoleDiameterMm = 1.5f;
 // polygon of about 20 corners or more, within 0.01 mm of the round hole.
 inline constexpr float kPilotHoleEdgeMm = 0.25f;
 // The top is cut where it is within this of the hole's point along its axis
-// (a ring that fits stands at most 1.5 mm off the bone), so that bone the
-// axis meets farther on is not.
+// (a ring that fits stands at most 1.5 mm off the bone), or of where the axis
+// meets the bone, when farther (a ring over bone that falls away under it),
+// so that bone the axis meets farther on is not.
 inline constexpr float kPilotHoleReachMm = 5.0f;
 // A hole turned farther than this from the base's normal is blind
 // (pilot_hole_wall.h): through, its wall would run along the base rather
@@ -40,8 +41,9 @@ struct PilotHole {
     // Below infinity once a deeper wall of the hole ran into another part of
     // the template: it is then blind, at most this deep (pilot_hole_wall.h).
     float deepestMm = std::numeric_limits<float>::infinity();
+    float reachMm = kPilotHoleReachMm; // the top is cut within this of point along the axis
 
-    // Distance from the axis, for points within kPilotHoleReachMm of point
+    // Distance from the axis, for points within reachMm of point
     // along it; beyond, what lies past that reach is added.
     float distance(const glm::vec3& p) const;
     // Whether p lies on the hole's rim or wall (within a hundredth of a mm).

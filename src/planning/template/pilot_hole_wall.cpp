@@ -84,13 +84,34 @@ std::vector<glm::vec3> blindEnds(const std::vector<glm::vec3>& rim, const PilotH
     return ends;
 }
 
-// Whether every end lies inside the outline and above the base by the clearance.
-bool roomFor(const std::vector<glm::vec3>& ends, const HoleSurroundings& around, const FlatOutline& outline,
-             float baseClearance)
+// Whether every end lies inside the outline, seen along up, by the clearance.
+bool insideOutline(const std::vector<glm::vec3>& ends, const FlatOutline& outline)
+{
+    return std::all_of(ends.begin(), ends.end(),
+                       [&](const glm::vec3& p) { return outline.holdsBy(p, kPilotHoleClearanceMm); });
+}
+
+// Where the hole, through, would meet the base.
+HoleInBase inBase(const PilotHole& hole, const HoleSurroundings& around)
+{
+    const float fall = -glm::dot(hole.axis, around.up);
+    return {hole.point + ((glm::dot(hole.point, around.up) - around.baseLevel) / fall) * hole.axis,
+            0.5f * kPilotHoleDiameterMm / fall};
+}
+
+// Whether the hole in the base stays kPilotHoleClearanceMm off every one through so far.
+bool clearOfHoles(const HoleInBase& hole, const HoleSurroundings& around)
+{
+    return std::all_of(around.through.begin(), around.through.end(), [&](const HoleInBase& other) {
+        return glm::length(hole.centre - other.centre) >= hole.reach + other.reach + kPilotHoleClearanceMm;
+    });
+}
+
+// Whether every end lies above the base by the clearance.
+bool aboveBase(const std::vector<glm::vec3>& ends, const HoleSurroundings& around)
 {
     return std::all_of(ends.begin(), ends.end(), [&](const glm::vec3& p) {
-        return glm::dot(p, around.up) >= around.baseLevel + baseClearance &&
-               outline.holdsBy(p, kPilotHoleClearanceMm);
+        return glm::dot(p, around.up) >= around.baseLevel + kPilotHoleClearanceMm;
     });
 }
 
@@ -161,6 +182,8 @@ std::string PilotHoleWall::described() const
     case BlindReason::LeavesSide:
         return start + "its axis leaves through the template's side before the base (" +
                wholeDegrees(degreesFromUp) + " from the base's normal)";
+    case BlindReason::MeetsHole:
+        return start + "through, it would meet another hole before the base";
     case BlindReason::CrossesTemplate:
     case BlindReason::None:
         break;
@@ -169,7 +192,7 @@ std::string PilotHoleWall::described() const
 }
 
 Expected<PilotHoleWall> addPilotHoleWall(TriMesh& mesh, std::span<const std::uint32_t> rim,
-                                         const PilotHole& hole, const HoleSurroundings& around,
+                                         const PilotHole& hole, HoleSurroundings& around,
                                          std::vector<std::uint32_t>& onBase)
 {
     std::vector<glm::vec3> corners;
@@ -182,11 +205,14 @@ Expected<PilotHoleWall> addPilotHoleWall(TriMesh& mesh, std::span<const std::uin
     const std::vector<std::size_t> carried = carriedCorners(corners, hole);
     if (wall.degreesFromUp > kPilotHoleSteepestDeg) {
         wall.blind = BlindReason::Steep;
-    } else if (!roomFor(throughEnds(corners, hole, around), around, outline, 0.0f)) {
+    } else if (!insideOutline(throughEnds(corners, hole, around), outline)) {
         wall.blind = BlindReason::LeavesSide;
+    } else if (!clearOfHoles(inBase(hole, around), around)) {
+        wall.blind = BlindReason::MeetsHole;
     } else if (hole.deepestMm < std::numeric_limits<float>::infinity()) {
         wall.blind = BlindReason::CrossesTemplate;
     } else {
+        around.through.push_back(inBase(hole, around));
         onBase = addWall(mesh, rim, carried, throughEnds(corners, hole, around));
         wall.end = mesh.triangles.size();
         return wall;
@@ -198,7 +224,7 @@ Expected<PilotHoleWall> addPilotHoleWall(TriMesh& mesh, std::span<const std::uin
     for (float depth = std::min(hole.deepestMm, kBlindPilotHoleDeepestMm);
          depth >= kBlindPilotHoleShallowestMm - 1e-4f; depth -= kBlindDepthStepMm) {
         const std::vector<glm::vec3> ends = blindEnds(corners, hole, deepestRim + depth);
-        if (!roomFor(ends, around, outline, kPilotHoleClearanceMm)) {
+        if (!insideOutline(ends, outline) || !aboveBase(ends, around)) {
             continue;
         }
         const std::vector<std::uint32_t> bottom = addWall(mesh, rim, carried, ends);

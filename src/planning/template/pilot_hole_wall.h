@@ -31,6 +31,7 @@ enum class BlindReason {
     None,           // it runs through to the base
     Steep,          // its axis turns more than kPilotHoleSteepestDeg from the base's normal
     LeavesSide,     // its axis leaves through the template's side before the base (or too near it)
+    MeetsHole,      // through, it would meet another hole through the base before the base
     CrossesTemplate // through, or deeper, its wall ran into another part of the template
 };
 
@@ -49,25 +50,37 @@ struct PilotHoleWall {
     std::string described() const;
 };
 
-// The template as the holes' walls see it: the base's normal, its level, and
-// its outline (the top's outer outline seen along up).
+// Where a hole through meets the base: its axis's point there, and how far
+// from it the hole reaches in the base (its radius over the cosine of its
+// angle with the base's normal: the long half of the ellipse it cuts).
+struct HoleInBase {
+    glm::vec3 centre{0.0f};
+    float reach = 0.0f;
+};
+
+// The template as the holes' walls see it: the base's normal, its level, its
+// outline (the top's outer outline seen along up), and the holes made
+// through so far.
 struct HoleSurroundings {
     glm::vec3 up{0.0f, 0.0f, 1.0f};
     float baseLevel = 0.0f;
     std::vector<glm::vec3> outline; // corners, in order
+    std::vector<HoleInBase> through;
 };
 
 // The hole's wall from its rim (a loop of the mesh's vertices on the hole's
 // wall, in the order the top runs its edges) down its axis, appended to the
 // mesh: through when the hole's depth limit is unset, its axis within
-// kPilotHoleSteepestDeg of up and its every rim corner carried down to the
-// base lands inside the outline by kPilotHoleClearanceMm; else blind, as deep
+// kPilotHoleSteepestDeg of up, its every rim corner carried down to the
+// base lands inside the outline by kPilotHoleClearanceMm and it stays that
+// far from the holes through so far in the base (then it is added to them);
+// else blind, as deep
 // as keeps its bottom that far inside the outline and above the base (in
 // steps of half a mm). Through holes' corners on the base, in the rim's
 // order, go to onBase (for the base's hole). Fails, naming the hole, when
 // not even kBlindPilotHoleShallowestMm has room.
 Expected<PilotHoleWall> addPilotHoleWall(TriMesh& mesh, std::span<const std::uint32_t> rim,
-                                         const PilotHole& hole, const HoleSurroundings& around,
+                                         const PilotHole& hole, HoleSurroundings& around,
                                          std::vector<std::uint32_t>& onBase);
 
 } // namespace platefit

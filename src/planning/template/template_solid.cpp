@@ -114,7 +114,7 @@ std::string rimMissing(const TriMesh& top, const std::vector<Loop>& loops, std::
                        std::span<const PilotHole> holes)
 {
     if (std::count(rims.begin(), rims.end(), &hole) > 1) {
-        return "the top crosses its axis more than once within " + std::to_string(int(kPilotHoleReachMm)) +
+        return "the top crosses its axis more than once within " + std::to_string(int(hole.reachMm)) +
                " mm of its ring";
     }
     for (std::size_t l = 0; l < loops.size(); ++l) {
@@ -137,6 +137,26 @@ std::string rimMissing(const TriMesh& top, const std::vector<Loop>& loops, std::
 }
 
 } // namespace
+
+std::size_t fillBoneHoles(TriMesh& top, const glm::vec3& up)
+{
+    const auto loops = outlines(top);
+    if (!loops || loops->empty()) {
+        return 0;
+    }
+    std::size_t outer = 0;
+    for (std::size_t l = 1; l < loops->size(); ++l) {
+        if (areaAlong(top, (*loops)[l], up) > areaAlong(top, (*loops)[outer], up)) {
+            outer = l;
+        }
+    }
+    for (std::size_t l = 0; l < loops->size(); ++l) {
+        if (l != outer) {
+            fillHole(top, (*loops)[l], up);
+        }
+    }
+    return loops->size() - 1;
+}
 
 Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, float baseDepthMm,
                                        std::span<const PilotHole> holes, const std::string& label,
@@ -195,7 +215,7 @@ Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, 
         solid.label = engraveLabel(mesh, (*loops)[outer], below, wallFirst, solid.up, solid.baseLevel, label,
                                    layout);
     }
-    HoleSurroundings around{solid.up, solid.baseLevel, {}};
+    HoleSurroundings around{solid.up, solid.baseLevel, {}, {}};
     for (std::uint32_t v : (*loops)[outer]) {
         around.outline.push_back(top.positions[v]);
     }

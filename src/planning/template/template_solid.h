@@ -41,6 +41,13 @@ struct TemplateSolid {
 // where one runs through. Fails, naming the hole, when a hole's rim is not
 // an outline of its own in the top, or a blind one has no room. A label, when not empty, is engraved
 // into the wall (engraveLabel, laid out as asked) where it has room.
+// Fills every hole of the top (every outline but the one of largest area seen
+// along up) as closeIntoSolid does, with triangles of the top: a pilot hole
+// cut after that passes through the fill where the bone has a hole under its
+// ring. Returns how many were filled (none when the outline touches itself:
+// closeIntoSolid then says so).
+std::size_t fillBoneHoles(TriMesh& top, const glm::vec3& up);
+
 Expected<TemplateSolid> closeIntoSolid(const TriMesh& top, const glm::vec3& up, float baseDepthMm,
                                        std::span<const PilotHole> holes = {}, const std::string& label = {},
                                        LabelLayout layout = LabelLayout::AsItStands);

@@ -28,10 +28,10 @@ a stock plate on by hand.
                     (1 to 50; default 3)
   --holes           a pilot hole 1.5 mm across along each screw's axis, through the
                     template from its top to its base, to mark the drill points; where
-                    the axis would leave through the side or is more than 60 degrees
-                    from the base's normal, blind: up to 6 mm deep along the axis (at
-                    least 1.5), still marking the point and the direction (the summary
-                    names each blind hole, its depth and why)
+                    the axis would leave through the side, meet another hole, or is
+                    more than 60 degrees from the base's normal, blind: up to 6 mm deep
+                    along the axis (at least 1.5), still marking the point and the
+                    direction (the summary names each blind hole, its depth and why)
   --separate        one file per template instead: --out T.stl gives T_1.stl, T_2.stl, ...
 
 A template's top is the bone surface itself, cut along the margin; each plate's

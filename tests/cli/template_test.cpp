@@ -52,7 +52,10 @@ TEST_CASE("template writes one closed shell per group of plates, together or one
     const auto withHoles =
         runPlatefit({"template", "--plan", plan.string(), "--out", holes.string(), "--holes"});
     REQUIRE_MESSAGE(withHoles.code == ExitOk, withHoles.err);
-    CHECK(contains(withHoles.out, "4 pilot holes"));
+    // On the sphere every screw's axis reaches the base inside the outline.
+    CHECK(contains(withHoles.out, "template 1 (plate 1: "));
+    CHECK(contains(withHoles.out, "4 pilot holes (4 through, 0 blind)"));
+    CHECK_FALSE(contains(withHoles.out, "blind, "));
     const ShellCheck drilled = test::shellOfFile(holes);
     CHECK(drilled.closedOutward());
     CHECK(drilled.components == 2);

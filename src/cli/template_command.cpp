@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/cli.h"
@@ -104,10 +105,17 @@ int runTemplate(std::span<const std::string> words, CliStreams& io)
     }
     for (std::size_t i = 0; i < made.templates.size(); ++i) {
         io.out << "template " << i + 1 << " (" << describe(made.templates[i]) << ")\n";
+        std::vector<const PilotHoleWall*> blind; // by plate and hole
         for (const PilotHoleWall& wall : made.templates[i].solid.pilotHoles) {
             if (wall.blindDepthMm > 0.0f) {
-                io.out << "  " << wall.described() << '\n';
+                blind.push_back(&wall);
             }
+        }
+        std::sort(blind.begin(), blind.end(), [](const PilotHoleWall* a, const PilotHoleWall* b) {
+            return std::pair{a->hole.plate, a->hole.hole} < std::pair{b->hole.plate, b->hole.hole};
+        });
+        for (const PilotHoleWall* wall : blind) {
+            io.out << "  " << wall->described() << '\n';
         }
     }
     for (const auto& path : made.written) {

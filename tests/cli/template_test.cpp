@@ -4,8 +4,10 @@
 // installed.
 #include <doctest/doctest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include "cli/cli.h"
 #include "cli_runner.h"
@@ -72,6 +74,62 @@ TEST_CASE("template writes one closed shell per group of plates, together or one
         CHECK(one.closedOutward());
         CHECK(one.components == 1);
     }
+}
+
+TEST_CASE("template --holes on the skull: holes whose axes leave through the side are blind, each named")
+{
+    const std::filesystem::path skull = std::filesystem::path(PLATEFIT_SHARED_DATA_DIR) / "skull_yahoo.stl";
+    if (!std::filesystem::exists(skull)) {
+        MESSAGE("skipped: " << skull.string() << " is not there");
+        return;
+    }
+    // Three M-4320 on the side of the face (template_skull_test's plates 1, 3
+    // and 4): the first and third share a template, once refused for a hole
+    // leaving through its side.
+    const auto folder = test::cliFolder("template_skull_holes");
+    Plan plan;
+    plan.meshPath = skull;
+    const float d = 0.70710678f;
+    for (const auto& [centre, direction] :
+         {std::pair{glm::vec3(-27.8353f, -27.8353f, -27.8353f), glm::vec3(d, -d, 0.0f)},
+          std::pair{glm::vec3(-50.2409f, -50.2409f, 50.2409f), glm::vec3(d, -d, 0.0f)},
+          std::pair{glm::vec3(-31.2715f, 0.0f, -31.2714f), glm::vec3(0.0f, -1.0f, 0.0f)}}) {
+        plan.plates.push_back({"M-4320", centre, direction, {}, BaselineMethod::Walk, 1.0f, true});
+    }
+    const auto planPath = folder / "plan.json";
+    REQUIRE(savePlan(plan, planPath).ok());
+    const auto out = folder / "holes.stl";
+    const auto run = runPlatefit({"template", "--plan", planPath.string(), "--out", out.string(), "--holes"});
+    REQUIRE_MESSAGE(run.code == ExitOk, run.err);
+    CAPTURE(run.out);
+    // Each template's blind holes are counted in its line and named one a line after it.
+    std::size_t through = 0, blindCounted = 0, blindNamed = 0, templates = 0;
+    std::istringstream lines(run.out);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("template ", 0) == 0) {
+            ++templates;
+            const auto at = line.find(" pilot holes (");
+            REQUIRE(at != std::string::npos);
+            std::size_t t = 0, b = 0;
+            REQUIRE(std::sscanf(line.c_str() + at, " pilot holes (%zu through, %zu blind)", &t, &b) == 2);
+            through += t;
+            blindCounted += b;
+        } else if (line.rfind("  plate ", 0) == 0) {
+            CHECK(contains(line, ": blind, "));
+            ++blindNamed;
+        }
+    }
+    CHECK(templates == 2);
+    CHECK(blindCounted >= 1);
+    CHECK(blindNamed == blindCounted);
+    CHECK(through + blindCounted == 12); // three plates of 4 holes
+    CHECK(contains(run.out, "its axis leaves through the template's side"));
+    // Only a hole through makes a handle: the two shells' Euler characteristic
+    // is 2 - 2 (holes through) each.
+    const ShellCheck shells = test::shellOfFile(out);
+    CHECK(shells.closedOutward());
+    CHECK(shells.components == 2);
+    CHECK(shells.eulerCharacteristic == 2 * 2 - 2 * int(through));
 }
 
 TEST_CASE("template refuses bad input with a message naming it")

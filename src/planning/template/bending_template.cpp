@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -29,6 +30,7 @@ struct TemplateTop {
     SurfacePatch patch;
     glm::vec3 up{0.0f, 0.0f, 1.0f};
     bool ringsKept = true;
+    std::size_t boneHolesFilled = 0; // before the pilot holes were cut (fillBoneHoles)
 };
 
 TemplateTop templateTop(const Surface& bone, const std::vector<const std::vector<std::uint32_t>*>& regions,
@@ -54,7 +56,7 @@ TemplateTop templateTop(const Surface& bone, const std::vector<const std::vector
     };
     const TrimmedTop trimmed = standOnBase(top, underRings);
     if (!trimmed.ringsKept) {
-        return TemplateTop{{}, {}, false};
+        return TemplateTop{{}, {}, false, 0};
     }
     made.areaTrimmedMm2 = trimmed.areaDropped;
     made.steepestDeg = glm::degrees(std::acos(std::clamp(trimmed.direction.leastCosine, -1.0f, 1.0f)));
@@ -65,8 +67,9 @@ TemplateTop templateTop(const Surface& bone, const std::vector<const std::vector
     for (std::size_t v = 0; v < top.mesh.positions.size(); ++v) {
         top.mesh.positions[v] += seatRimHeight(top.values[v]) * trimmed.direction.up;
     }
+    const std::size_t filled = holes.empty() ? 0 : fillBoneHoles(top.mesh, trimmed.direction.up);
     cutPilotHoles(top, holes);
-    return TemplateTop{std::move(top), trimmed.direction.up, true};
+    return TemplateTop{std::move(top), trimmed.direction.up, true, filled};
 }
 
 // The pilot hole's wall the triangle of the solid is part of, if any.
@@ -92,37 +95,53 @@ std::string partOf(const TemplateSolid& solid, std::uint32_t triangle)
     return triangle < solid.wallsFirst ? "the fill of a hole in its top" : "its walls or base";
 }
 
-// A pilot hole along the screw axis of each of the plate's holes.
-void addPilotHoles(const TemplatePlate& plate, std::vector<PilotHole>& holes)
+// A pilot hole along the screw axis of each of the plate's holes, cutting the
+// top within kPilotHoleReachMm of where the axis meets the bone, if it does
+// within twice that of the ring.
+void addPilotHoles(const Surface& bone, const TemplatePlate& plate, std::vector<PilotHole>& holes)
 {
     for (std::size_t i = 0; i < plate.implant->rings.size(); ++i) {
         const ImplantRing& ring = plate.implant->rings[i];
-        holes.push_back({ring.centre, ring.screwAxis, plate.number, i + 1});
+        PilotHole hole{ring.centre, ring.screwAxis, plate.number, i + 1};
+        if (const auto hit = bone.pick({ring.centre, ring.screwAxis, 0.0f, 2.0f * kPilotHoleReachMm})) {
+            hole.reachMm = std::max(kPilotHoleReachMm, hit->distance + kPilotHoleReachMm);
+        }
+        holes.push_back(hole);
     }
 }
 
+// Whether the solid is printable, and the pilot hole's wall a crossing runs
+// through, when one does.
+struct SolidCheck {
+    Status status = Done{};
+    std::optional<PilotHoleWall> crossingHole;
+};
+
 // A shell that is not closed is a defect of the builder; walls that cross the
 // top are the bone turning too far from the mean plane for one flat base.
-Status checkSolid(const TemplateSolid& solid)
+SolidCheck checkSolid(const TemplateSolid& solid)
 {
     const ShellCheck shell = checkShell(solid.mesh);
     if (!shell.closedOutward() || shell.components != 1) {
-        return fail("it is not one closed, outward shell (a defect, please report it: " +
-                    std::to_string(shell.boundaryEdges) + " open, " + std::to_string(shell.nonManifoldEdges) +
-                    " non-manifold, " + std::to_string(shell.misorientedEdges) + " misoriented edges, " +
-                    std::to_string(shell.components) + " pieces)");
+        return {fail("it is not one closed, outward shell (a defect, please report it: " +
+                     std::to_string(shell.boundaryEdges) + " open, " + std::to_string(shell.nonManifoldEdges) +
+                     " non-manifold, " + std::to_string(shell.misorientedEdges) + " misoriented edges, " +
+                     std::to_string(shell.components) + " pieces)"),
+                std::nullopt};
     }
     if (const auto crossing = findSelfCrossing(solid.mesh, kCrossingTolerance)) {
-        const bool hole = pilotHoleWallOf(solid, crossing->first) || pilotHoleWallOf(solid, crossing->second);
-        return fail(partOf(solid, crossing->first) + " passes through " + partOf(solid, crossing->second) +
-                    " (triangles " + std::to_string(crossing->first) + " and " +
-                    std::to_string(crossing->second) + "): " +
-                    (hole ? "the screw's axis runs into another part of the template; a larger --margin may "
-                            "keep it clear"
-                          : "the bone turns too far from one flat base there; a smaller --margin may keep it "
-                            "clear"));
+        const PilotHoleWall* hole = pilotHoleWallOf(solid, crossing->first);
+        hole = hole ? hole : pilotHoleWallOf(solid, crossing->second);
+        return {fail(partOf(solid, crossing->first) + " passes through " + partOf(solid, crossing->second) +
+                     " (triangles " + std::to_string(crossing->first) + " and " +
+                     std::to_string(crossing->second) + "): " +
+                     (hole ? "the screw's axis runs into another part of the template; a larger --margin may "
+                             "keep it clear"
+                           : "the bone turns too far from one flat base there; a smaller --margin may keep it "
+                             "clear")),
+                hole ? std::optional<PilotHoleWall>(*hole) : std::nullopt};
     }
-    return Done{};
+    return {};
 }
 
 // Whether the label's triangles cross another of the solid's near them: the
@@ -156,11 +175,11 @@ bool labelCrosses(const TemplateSolid& solid)
     return findSelfCrossing(near, kCrossingTolerance).has_value();
 }
 
-// A template's solid, its crossing check, and whether its label was left
-// out for crossing it.
+// A template's solid, its check, and whether its label was left out for
+// crossing it.
 struct CheckedSolid {
     Expected<TemplateSolid> solid;
-    Status checked = Done{};
+    SolidCheck checked;
     bool labelCrossed = false;
 };
 
@@ -174,18 +193,43 @@ CheckedSolid labelledSolid(const TriMesh& top, const glm::vec3& up, float baseMm
     for (const LabelLayout layout : {LabelLayout::AsItStands, LabelLayout::LaidFlat}) {
         auto solid = closeIntoSolid(top, up, baseMm, holes, text, layout);
         if (!solid) {
-            return {std::move(solid)};
+            return {std::move(solid), {}};
         }
         if (!solid->label || !labelCrosses(*solid)) {
-            Status checked = checkSolid(*solid);
-            if (checked || !solid->label) {
-                return {std::move(solid), std::move(checked)};
+            SolidCheck checked = checkSolid(*solid);
+            if (checked.status || !solid->label) {
+                return {std::move(solid), std::move(checked), false};
             }
         }
     }
     auto solid = closeIntoSolid(top, up, baseMm, holes);
-    Status checked = solid ? checkSolid(*solid) : Status{Done{}};
+    SolidCheck checked = solid ? checkSolid(*solid) : SolidCheck{};
     return {std::move(solid), std::move(checked), true};
+}
+
+// The solid, its pilot holes made blind, or shallower, one by one while a
+// hole's wall runs into another part of it: a hole through becomes blind
+// kBlindPilotHoleDeepestMm deep at most, a blind one half as deep, until one
+// less than kBlindPilotHoleShallowestMm deep would be needed.
+CheckedSolid holedSolid(const TriMesh& top, const glm::vec3& up, float baseMm, std::vector<PilotHole>& holes,
+                        const std::string& text)
+{
+    for (;;) {
+        CheckedSolid solid = labelledSolid(top, up, baseMm, holes, text);
+        if (!solid.solid || solid.checked.status || !solid.checked.crossingHole) {
+            return solid;
+        }
+        const PilotHoleWall& crossing = *solid.checked.crossingHole;
+        const float deepest = crossing.blind == BlindReason::None ? kBlindPilotHoleDeepestMm
+                                                                  : 0.5f * crossing.blindDepthMm;
+        const auto hole = std::find_if(holes.begin(), holes.end(), [&](const PilotHole& h) {
+            return h.plate == crossing.hole.plate && h.hole == crossing.hole.hole;
+        });
+        if (deepest < kBlindPilotHoleShallowestMm || hole == holes.end()) {
+            return solid;
+        }
+        hole->deepestMm = deepest;
+    }
 }
 
 // The plates, footprints and regions of buildTemplates, by the plate's index.
@@ -215,7 +259,7 @@ GroupTemplate groupTemplate(const Surface& bone, const PlateInputs& parts,
         groupRegions.push_back(&parts.regions[i]);
         groupFootprints.push_back(&parts.footprints[i]);
         if (options.pilotHoles) {
-            addPilotHoles(parts.plates[i], holes);
+            addPilotHoles(bone, parts.plates[i], holes);
         }
     }
     const std::string named = "the template of " + platesNamed(made.plates);
@@ -228,14 +272,15 @@ GroupTemplate groupTemplate(const Surface& bone, const PlateInputs& parts,
             true};
     }
     CheckedSolid solid =
-        labelledSolid(top.patch.mesh, top.up, options.baseMm, holes, plateNumbersText(made.plates));
+        holedSolid(top.patch.mesh, top.up, options.baseMm, holes, plateNumbersText(made.plates));
     if (!solid.solid) {
         return {fail(named + ": " + solid.solid.error())};
     }
-    if (!solid.checked) {
-        return {fail(named + " is not printable: " + solid.checked.error())};
+    if (!solid.checked.status) {
+        return {fail(named + " is not printable: " + solid.checked.status.error())};
     }
     made.solid = std::move(*solid.solid);
+    made.solid.holesFilled += top.boneHolesFilled;
     made.labelCrossedSolid = !made.solid.label && solid.labelCrossed;
     return {std::move(made)};
 }

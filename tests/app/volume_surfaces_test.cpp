@@ -4,7 +4,9 @@
 // plates, moved onto the new surface.
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "app/model/app_state.h"
 #include "app/model/volume_surfaces.h"
@@ -98,23 +100,40 @@ TEST_CASE("a threshold request gives a step-2 preview, then the full mesh, then 
     CHECK(bone.volume.has_value()); // kept for the next change of threshold
 }
 
-TEST_CASE("each stage starts once the one before is shown")
+TEST_CASE("the full mesh follows the preview by itself; its BVH starts once the full mesh is shown")
 {
     VolumeSurfaces surfaces;
     surfaces.request(ballVolume(), ballSource(), 5.0f);
-    std::vector<Stage> seen;
-    for (int round = 0; round < 3; ++round) {
-        // waitIdle would start the next stage itself: the worker is waited for
-        // by polling, as the window does, until the stage it runs is done.
+    // waitIdle would start the BVH itself: the worker is waited for by
+    // polling, as the window does, until the stages it runs are done.
+    const auto next = [&surfaces] {
         std::vector<VolumeSurfaces::Update> updates;
         while (updates.empty()) {
             updates = surfaces.poll();
         }
-        REQUIRE(updates.size() == 1); // nothing more comes before shown()
-        seen.push_back(updates[0].stage);
-        CHECK(surfaces.shown() == (round < 2));
+        return updates;
+    };
+    std::vector<Stage> seen;
+    auto updates = next();
+    for (const auto& update : updates) {
+        seen.push_back(update.stage);
     }
-    CHECK(seen == std::vector<Stage>{Stage::Preview, Stage::FullMesh, Stage::Full});
+    if (seen.size() == 1) { // the preview alone: the full mesh comes without shown()
+        CHECK_FALSE(surfaces.shown());
+        updates = next();
+        REQUIRE(updates.size() == 1);
+        seen.push_back(updates[0].stage);
+    }
+    REQUIRE(seen == std::vector<Stage>{Stage::Preview, Stage::FullMesh});
+    // The ball's BVH takes milliseconds: had it started by itself, it would be
+    // out after this pause. It waits for the full mesh to be on screen.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    CHECK(surfaces.poll().empty());
+    CHECK(surfaces.shown());
+    updates = next();
+    REQUIRE(updates.size() == 1);
+    CHECK(updates[0].stage == Stage::Full);
+    CHECK_FALSE(surfaces.shown());
     CHECK_FALSE(surfaces.busy());
 }
 

@@ -1,5 +1,5 @@
-// The volume surface worker: a job per stage, each submitted once the last is
-// shown (the BVH job with the full mesh); results are matched by revision, and
+// The volume surface worker: a job per stage, the full mesh's once the preview
+// is built, the BVH's (with the full mesh) once that is shown; results are matched by revision, and
 // an older request's running job is stopped through its progress's cancel.
 #include "app/model/volume_surfaces.h"
 
@@ -54,7 +54,7 @@ void VolumeSurfaces::cancel()
         m_request->progress->cancel();
     }
     m_request.reset();
-    m_next.reset();
+    m_bvhWaits = false;
     m_pendingIso.reset();
 }
 
@@ -68,11 +68,11 @@ std::optional<TaskProgress::Reading> VolumeSurfaces::progress() const
 
 bool VolumeSurfaces::shown()
 {
-    if (!m_next || !m_request) {
+    if (!m_bvhWaits || !m_request) {
         return false;
     }
-    m_worker.submit(*m_next, m_revision, *m_request);
-    m_next.reset();
+    m_worker.submit(Bvh, m_revision, *m_request);
+    m_bvhWaits = false;
     return true;
 }
 
@@ -81,7 +81,7 @@ void VolumeSurfaces::waitIdle()
     do {
         m_worker.waitIdle();
         collect();
-    } while (shown());
+    } while (m_worker.busy() || shown()); // collecting the preview starts the full mesh
 }
 
 std::vector<VolumeSurfaces::Update> VolumeSurfaces::poll()
@@ -107,10 +107,12 @@ void VolumeSurfaces::collect()
             update.bone = std::move(done.result->bone);
         }
         if (stage == Stage::Preview) {
-            m_next = FullMesh; // a preview that failed may still have a full surface
+            // At once, while the preview is drawn: the window's frame runs at a
+            // higher priority than this worker (a failed preview may still have a full surface).
+            m_worker.submit(FullMesh, m_revision, *m_request);
         } else if (stage == Stage::FullMesh && update.status) {
             m_request->extracted = done.result->mesh;
-            m_next = Bvh;
+            m_bvhWaits = true;
         } else {
             m_request.reset(); // the bone, or the full surface's failure: the request is done
             m_pendingIso.reset();

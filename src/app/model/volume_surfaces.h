@@ -1,9 +1,10 @@
 // Surfaces of a CT volume at a threshold, built on a worker thread of their own
 // so the window never waits for marching cubes: a quick preview at voxel step 2
 // first, then the full resolution's mesh, shown at once, then its Surface (the
-// BVH picks and plans need), which makes it the bone. Each stage starts once
-// the one before is on screen (shown()), so that the frame drawing it does not
-// share the cores with the next. Only the latest request's surfaces come out; a
+// BVH picks and plans need), which makes it the bone. The full mesh is built
+// while the preview is drawn (the worker runs below the window's priority); the
+// BVH starts once the full mesh is on screen (shown()), so that the frame
+// drawing those millions of triangles has the cores. Only the latest request's surfaces come out; a
 // newer request or a cancel stops the older one's work.
 #pragma once
 
@@ -62,7 +63,7 @@ public:
     };
     // The latest request's stages finished since the last call, in order.
     std::vector<Update> poll();
-    // What poll gave is on screen: the next stage starts. True when one did.
+    // What poll gave is on screen: the BVH's stage starts after the full mesh. True when it did.
     bool shown();
 
     // The threshold whose full surface is still to come.
@@ -84,7 +85,7 @@ private:
     std::uint64_t m_revision = 0;
     std::optional<float> m_pendingIso;
     std::optional<SurfaceJob> m_request; // the outstanding request's full job
-    std::optional<Key> m_next;           // its stage to start once the last is shown
+    bool m_bvhWaits = false;             // its full mesh is out: the BVH starts once it is shown
 };
 
 } // namespace platefit

@@ -99,7 +99,7 @@ int runTemplate(std::span<const std::string> words, CliStreams& io)
     }
     const auto made = exportTemplates(input->bone, input->catalog, input->plan.plates, input->fractures,
                                       TemplateOptions{*margin, *base, arguments->arguments.flag("holes")},
-                                      arguments->out, separate);
+                                      arguments->out, separate, io.progress);
     if (!made.ok()) {
         return commandError(io, kName, made.code, "plan '" + arguments->plan + "': " + made.problem);
     }

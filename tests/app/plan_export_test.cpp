@@ -4,6 +4,7 @@
 // it was asked for though it is edited meanwhile, and says a failure.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,8 +64,8 @@ TEST_CASE("an export of many plates reports the plates written, in order, up to 
     AppState state(test::builtinCatalog());
     threePlates(state, folder);
     RecordedProgress progress;
-    const ExportReport report =
-        runExportJob(ExportJob{ExportJob::Kind::Plates, state.planExport(), {folder / "plates.stl"}}, progress);
+    const ExportReport report = runExportJob(
+        ExportJob{ExportJob::Kind::Plates, state.planExport(), {folder / "plates.stl"}}, progress);
     CHECK_FALSE(report.error);
     CHECK(report.message == "exported 3 plates to " + (folder / "plates.stl").string());
     REQUIRE(progress.fractions.size() >= 4); // before each of the three plates is written, and at the end
@@ -150,6 +151,31 @@ TEST_CASE("an export that cannot be written is an error naming the file; nothing
     CHECK(none.error);
     CHECK(none.message == "no plates to export: place a plate first");
     CHECK_FALSE(std::filesystem::exists(folder / "none.stl"));
+}
+
+TEST_CASE("a template export reports its plates built, then its templates made, each up to 1")
+{
+    const auto folder = test::scratchDir("plan_export_template_progress");
+    AppState state(test::builtinCatalog());
+    threePlates(state, folder); // two kept: their templates
+    RecordedProgress progress;
+    const TemplatesExport made = exportPlanTemplates(state.planExport(), folder / "templates.stl", &progress);
+    REQUIRE_MESSAGE(made.ok(), made.problem);
+    REQUIRE(!made.templates.empty());
+    const auto firstTemplate = std::find(progress.stages.begin(), progress.stages.end(), "templates");
+    REQUIRE(firstTemplate != progress.stages.end());
+    const std::size_t split = std::size_t(firstTemplate - progress.stages.begin());
+    REQUIRE(split >= 1); // the plates came first
+    for (std::size_t i = 0; i < progress.stages.size(); ++i) {
+        CHECK(progress.stages[i] == (i < split ? "plates" : "templates"));
+        if (i > 0 && i != split) {
+            CHECK(progress.fractions[i] >= progress.fractions[i - 1]);
+        }
+    }
+    CHECK(progress.fractions[split - 1] == 1.0); // the plates' stage finished
+    CHECK(progress.fractions[split] == 0.0);     // the first template about to be made
+    CHECK(progress.stages.size() - split >= 2);  // one before each group of plates, then the end
+    CHECK(progress.fractions.back() == 1.0);
 }
 
 TEST_CASE("the export worker's template is the one Export template writes")

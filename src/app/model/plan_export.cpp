@@ -10,7 +10,8 @@
 
 namespace platefit {
 
-Expected<ExportResult> exportPlanPlates(const PlanExport& plan, const ExportOptions& options, Progress* progress)
+Expected<ExportResult> exportPlanPlates(const PlanExport& plan, const ExportOptions& options,
+                                        Progress* progress)
 {
     if (plan.plates.empty()) {
         return fail("no plates to export: place a plate first");
@@ -18,7 +19,8 @@ Expected<ExportResult> exportPlanPlates(const PlanExport& plan, const ExportOpti
     return exportPlates(plan.bone, *plan.catalog, plan.plates, options, *plan.fractures, progress);
 }
 
-TemplatesExport exportPlanTemplates(const PlanExport& plan, const std::filesystem::path& out)
+TemplatesExport exportPlanTemplates(const PlanExport& plan, const std::filesystem::path& out,
+                                    Progress* progress)
 {
     if (!plan.bone.surface) {
         return {ExitBadInput, "no bone to make a template of: open one first", {}, {}};
@@ -27,7 +29,8 @@ TemplatesExport exportPlanTemplates(const PlanExport& plan, const std::filesyste
     for (const ExportPlate& plate : plan.plates) {
         plates.push_back(plate.planned);
     }
-    return exportTemplates(plan.bone, *plan.catalog, plates, *plan.fractures, TemplateOptions{}, out, false);
+    return exportTemplates(plan.bone, *plan.catalog, plates, *plan.fractures, TemplateOptions{}, out, false,
+                           progress);
 }
 
 namespace {
@@ -71,7 +74,7 @@ ExportReport runExportJob(const ExportJob& job, Progress& progress)
         if (job.kind == ExportJob::Kind::Plates) {
             return platesReport(exportPlanPlates(job.plan, job.options, &progress), job.options);
         }
-        return templatesReport(exportPlanTemplates(job.plan, job.options.out));
+        return templatesReport(exportPlanTemplates(job.plan, job.options.out, &progress));
     } catch (const std::bad_alloc&) {
         return {"not enough memory to export to " + quotedPath(job.options.out), true};
     } catch (const std::exception& error) {

@@ -36,7 +36,8 @@ Expected<ExportResult> exportPlanPlates(const PlanExport& plan, const ExportOpti
 // The bending templates of the kept plates, as `platefit template` makes them
 // from the plan saved now (its defaults: margin 6 mm, base 3 mm), written to
 // out; nothing is written when one is refused.
-TemplatesExport exportPlanTemplates(const PlanExport& plan, const std::filesystem::path& out);
+TemplatesExport exportPlanTemplates(const PlanExport& plan, const std::filesystem::path& out,
+                                    Progress* progress = nullptr);
 
 // An export as the viewer's Export and Export template ask for it.
 struct ExportJob {

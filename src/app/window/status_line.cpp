@@ -67,16 +67,16 @@ bool StatusLine::draw(const ViewCamera& view, const AppState& state, const Shown
         ImGui::SameLine(0.0f, 24.0f);
         ImGui::TextColored(goldColour, "bone surface at %g:", *shown.buildsIso);
         const TaskProgress::Reading reading = shown.surfaceProgress.value_or(TaskProgress::Reading{});
-        const std::string label =
-            (reading.stage.empty() ? std::string("starting") : reading.stage) + " " +
-            std::to_string(static_cast<int>(100.0 * reading.fraction)) + "%";
+        const std::string label = (reading.stage.empty() ? std::string("starting") : reading.stage) + " " +
+                                  std::to_string(static_cast<int>(100.0 * reading.fraction)) + "%";
         ImGui::SameLine();
         ImGui::ProgressBar(static_cast<float>(reading.fraction), ImVec2(220.0f, 0.0f), label.c_str());
         ImGui::SameLine();
         cancel = ImGui::SmallButton("Cancel##surface");
     }
     for (const Shown::Task& task : shown.tasks) {
-        // Until the work first reports, no percentage (an export of templates never does).
+        // Until the work first reports, no percentage (a template's export fills the bar twice: its plates,
+        // then its templates).
         const std::string label =
             task.what + (task.progress.stage.empty()
                              ? std::string("...")

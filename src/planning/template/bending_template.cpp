@@ -18,6 +18,13 @@ namespace platefit {
 
 namespace {
 
+// Says the templates' stage is done when it goes out of scope, made or refused,
+// so a progress line on a terminal ends before the message that follows.
+struct TemplatesFinished {
+    Progress* progress;
+    ~TemplatesFinished() { reportProgress(progress, "templates", 1.0); }
+};
+
 // Two triangles cross when each passes through the other's plane by more than
 // this: float noise on a mesh 100 mm from the origin is about 1e-5 mm.
 constexpr float kCrossingTolerance = 1e-4f; // mm
@@ -124,22 +131,24 @@ SolidCheck checkSolid(const TemplateSolid& solid)
     const ShellCheck shell = checkShell(solid.mesh);
     if (!shell.closedOutward() || shell.components != 1) {
         return {fail("it is not one closed, outward shell (a defect, please report it: " +
-                     std::to_string(shell.boundaryEdges) + " open, " + std::to_string(shell.nonManifoldEdges) +
-                     " non-manifold, " + std::to_string(shell.misorientedEdges) + " misoriented edges, " +
+                     std::to_string(shell.boundaryEdges) + " open, " +
+                     std::to_string(shell.nonManifoldEdges) + " non-manifold, " +
+                     std::to_string(shell.misorientedEdges) + " misoriented edges, " +
                      std::to_string(shell.components) + " pieces)"),
                 std::nullopt};
     }
     if (const auto crossing = findSelfCrossing(solid.mesh, kCrossingTolerance)) {
         const PilotHoleWall* hole = pilotHoleWallOf(solid, crossing->first);
         hole = hole ? hole : pilotHoleWallOf(solid, crossing->second);
-        return {fail(partOf(solid, crossing->first) + " passes through " + partOf(solid, crossing->second) +
-                     " (triangles " + std::to_string(crossing->first) + " and " +
-                     std::to_string(crossing->second) + "): " +
-                     (hole ? "the screw's axis runs into another part of the template; a larger --margin may "
-                             "keep it clear"
-                           : "the bone turns too far from one flat base there; a smaller --margin may keep it "
-                             "clear")),
-                hole ? std::optional<PilotHoleWall>(*hole) : std::nullopt};
+        return {
+            fail(partOf(solid, crossing->first) + " passes through " + partOf(solid, crossing->second) +
+                 " (triangles " + std::to_string(crossing->first) + " and " +
+                 std::to_string(crossing->second) + "): " +
+                 (hole ? "the screw's axis runs into another part of the template; a larger --margin may "
+                         "keep it clear"
+                       : "the bone turns too far from one flat base there; a smaller --margin may keep it "
+                         "clear")),
+            hole ? std::optional<PilotHoleWall>(*hole) : std::nullopt};
     }
     return {};
 }
@@ -220,8 +229,8 @@ CheckedSolid holedSolid(const TriMesh& top, const glm::vec3& up, float baseMm, s
             return solid;
         }
         const PilotHoleWall& crossing = *solid.checked.crossingHole;
-        const float deepest = crossing.blind == BlindReason::None ? kBlindPilotHoleDeepestMm
-                                                                  : 0.5f * crossing.blindDepthMm;
+        const float deepest =
+            crossing.blind == BlindReason::None ? kBlindPilotHoleDeepestMm : 0.5f * crossing.blindDepthMm;
         const auto hole = std::find_if(holes.begin(), holes.end(), [&](const PilotHole& h) {
             return h.plate == crossing.hole.plate && h.hole == crossing.hole.hole;
         });
@@ -303,8 +312,9 @@ float seatRimHeight(float distanceMm)
     return kSeatRimHeightMm * std::clamp(fromEdge / kSeatRimRampMm, 0.0f, 1.0f);
 }
 
-Expected<std::vector<BendingTemplate>>
-buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, const TemplateOptions& options)
+Expected<std::vector<BendingTemplate>> buildTemplates(const Surface& bone,
+                                                      const std::vector<TemplatePlate>& plates,
+                                                      const TemplateOptions& options, Progress* progress)
 {
     std::vector<PlateFootprint> footprints;
     std::vector<std::vector<std::uint32_t>> regions;
@@ -317,7 +327,11 @@ buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, co
     }
     const PlateInputs parts{plates, footprints, regions};
     std::vector<BendingTemplate> templates;
-    for (const std::vector<std::size_t>& group : groupTouchingRegions(bone.mesh(), regions)) {
+    const std::vector<std::vector<std::size_t>> groups = groupTouchingRegions(bone.mesh(), regions);
+    const TemplatesFinished finished{progress}; // the line ends at 1.0 however this returns
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        const std::vector<std::size_t>& group = groups[g];
+        reportProgress(progress, "templates", double(g) / double(groups.size()));
         GroupTemplate shared = groupTemplate(bone, parts, group, options);
         if (shared.made) {
             templates.push_back(std::move(*shared.made));

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/expected.h"
+#include "core/progress.h"
 #include "planning/bone/surface.h"
 #include "planning/catalog/catalog.h"
 #include "planning/plate/implant.h"
@@ -60,8 +61,10 @@ struct BendingTemplate {
 // the template's plates, when one cannot be closed into a solid, is not one
 // closed shell that does not cross itself (a defect, never written), or is a
 // single plate's whose bone would fall in pieces on one flat base.
-Expected<std::vector<BendingTemplate>>
-buildTemplates(const Surface& bone, const std::vector<TemplatePlate>& plates, const TemplateOptions& options);
+Expected<std::vector<BendingTemplate>> buildTemplates(const Surface& bone,
+                                                      const std::vector<TemplatePlate>& plates,
+                                                      const TemplateOptions& options,
+                                                      Progress* progress = nullptr);
 
 // "plate 2" or "plates 1, 2", for messages.
 std::string platesNamed(const std::vector<std::size_t>& numbers);

@@ -9,7 +9,7 @@ namespace platefit {
 TemplatesExport exportTemplates(const Bone& bone, const Catalog& catalog,
                                 const std::vector<PlannedPlate>& plates,
                                 const std::vector<FractureLine>& fractures, const TemplateOptions& options,
-                                const std::filesystem::path& out, bool separate)
+                                const std::filesystem::path& out, bool separate, Progress* progress)
 {
     std::vector<ExportPlate> kept;
     std::vector<std::size_t> numbers; // each kept plate's number in the plan
@@ -26,7 +26,7 @@ TemplatesExport exportTemplates(const Bone& bone, const Catalog& catalog,
         return {ExitBadInput, checked.error(), {}, {}};
     }
     const std::vector<BuiltPlate> built =
-        buildPlates(*bone.surface, catalog, kept, fractures, PlateParts::ShellOnly);
+        buildPlates(*bone.surface, catalog, kept, fractures, PlateParts::ShellOnly, {}, progress);
     std::vector<TemplatePlate> templatePlates;
     for (const BuiltPlate& plate : built) {
         const std::size_t number = numbers[plate.number - 1];
@@ -38,7 +38,7 @@ TemplatesExport exportTemplates(const Bone& bone, const Catalog& catalog,
         }
         templatePlates.push_back({number, catalog.find(plate.planned.id), &*plate.geometry->implant});
     }
-    auto templates = buildTemplates(*bone.surface, templatePlates, options);
+    auto templates = buildTemplates(*bone.surface, templatePlates, options, progress);
     if (!templates) {
         return {ExitPlacementFailed, templates.error(), {}, {}};
     }

@@ -29,9 +29,11 @@ struct TemplatesExport {
 
 // The templates of the kept plates of `plates` (a plan's, in its order) on
 // the bone, written to out (or one file each beside it when separate).
+// progress hears "plates" as they are built, then "templates" as each is made.
 TemplatesExport exportTemplates(const Bone& bone, const Catalog& catalog,
                                 const std::vector<PlannedPlate>& plates,
                                 const std::vector<FractureLine>& fractures, const TemplateOptions& options,
-                                const std::filesystem::path& out, bool separate);
+                                const std::filesystem::path& out, bool separate,
+                                Progress* progress = nullptr);
 
 } // namespace platefit

@@ -12,19 +12,7 @@ source "$(dirname "$0")/viewer_session.sh"
 start_viewer "$viewer" "$plan" --size "$size"
 
 mv "$plan" "$out/opened.json"
-xdotool mousemove --window "$window" "$x" "$y"
-sleep 0.3
-xdotool keydown ctrl # Ctrl+click: the slider takes a typed value (Ctrl held over frames, see press)
-sleep 0.25
-xdotool click 1
-sleep 0.25
-xdotool keyup ctrl
-sleep 0.3
-press ctrl a
-sleep 0.2
-xdotool type --delay 100 -- "$value"
-sleep 0.2
-press Return # the surface at the new threshold starts, its bar and Cancel in the status line
+type_into_slider "$x" "$y" "$value" # the surface at the new threshold starts, its bar and Cancel in the status line
 xdotool mousemove --window "$window" "$cancel_x" "$cancel_y"
 sleep 0.3
 xwd -root -silent > "$out/building.xwd" 2>/dev/null # the bar, for a look (re-measure Cancel on it)

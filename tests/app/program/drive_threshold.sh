@@ -11,19 +11,7 @@ source "$(dirname "$0")/viewer_session.sh"
 start_viewer "$viewer" "$plan" --size "$size"
 
 mv "$plan" "$out/opened.json"
-xdotool mousemove --window "$window" "$x" "$y"
-sleep 0.3
-xdotool keydown ctrl # Ctrl+click: the slider takes a typed value (Ctrl held over frames, see press)
-sleep 0.25
-xdotool click 1
-sleep 0.25
-xdotool keyup ctrl
-sleep 0.3
-press ctrl a
-sleep 0.2
-xdotool type --delay 100 "$value"
-sleep 0.2
-press Return # the field lets go of the keyboard, so Ctrl+S reaches the viewer
+type_into_slider "$x" "$y" "$value" # Return: the field lets go of the keyboard, so Ctrl+S reaches the viewer
 sleep 1.5    # the surface at the new threshold is built and the plates moved
 xdotool key ctrl+s
 wait_until "$plan" test -s "$plan" || exit 1

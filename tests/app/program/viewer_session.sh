@@ -106,3 +106,22 @@ click_at() {
   xdotool mousemove --window "$window" "$1" "$2" click 1
   sleep 0.3
 }
+
+# type_into_slider X Y VALUE: Ctrl+click the slider at a window pixel (it then
+# takes a typed value; Ctrl held over frames, see press), type VALUE over what
+# it holds, and press Return.
+type_into_slider() {
+  xdotool mousemove --window "$window" "$1" "$2"
+  sleep 0.3
+  xdotool keydown ctrl
+  sleep 0.25
+  xdotool click 1
+  sleep 0.25
+  xdotool keyup ctrl
+  sleep 0.3
+  press ctrl a
+  sleep 0.2
+  xdotool type --delay 100 -- "$3"
+  sleep 0.2
+  press Return
+}

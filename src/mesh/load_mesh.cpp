@@ -47,10 +47,10 @@ void noteImplausibleSize(const std::filesystem::path& path, float diagonal, Load
 // The file's triangles, welded, with normals; filePositions is how many
 // positions the file has (an STL repeats each corner).
 Expected<WeldedMesh> readWelded(const std::filesystem::path& path, bool stl, std::size_t& nonFinite,
-                                std::size_t& filePositions)
+                                std::size_t& filePositions, Progress* progress)
 {
     if (stl) {
-        Expected<WeldedMesh> read = readStlWelded(path, &nonFinite);
+        Expected<WeldedMesh> read = readStlWelded(path, &nonFinite, progress);
         if (read) {
             filePositions = 3 * read->mesh.triangles.size();
         }
@@ -103,7 +103,8 @@ Expected<LoadedMesh> loadMesh(const std::filesystem::path& path, const LoadOptio
     std::size_t nonFinite = 0;
     std::size_t filePositions = 0;
     reportProgress(options.progress, "loading", 0.0);
-    Expected<WeldedMesh> read = readWelded(path, format->id == FileFormatId::Stl, nonFinite, filePositions);
+    Expected<WeldedMesh> read =
+        readWelded(path, format->id == FileFormatId::Stl, nonFinite, filePositions, options.progress);
     reportProgress(options.progress, "loading", 0.7); // read and welded: the clean-up is left
     if (!read) {
         return fail(read.error());

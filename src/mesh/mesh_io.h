@@ -66,9 +66,12 @@ Status checkBoneSurface(const std::filesystem::path& path, float scale, LoadedMe
 // nonFiniteDropped counts triangles skipped for NaN/Inf coordinates.
 Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);
 // An STL welded as it is read (as weldIdenticalPositions would, without the
-// soup), with its normals and extent.
-Expected<WeldedMesh> readStlWelded(const std::filesystem::path& path,
-                                   std::size_t* nonFiniteDropped = nullptr);
+// soup), with its normals and extent. progress hears "loading" from 0 to
+// kStlReadShare as a binary file's triangles are read (the joining and the
+// clean-up after are the caller's).
+inline constexpr double kStlReadShare = 0.6;
+Expected<WeldedMesh> readStlWelded(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr,
+                                   Progress* progress = nullptr);
 Expected<TriMesh> readObj(const std::filesystem::path& path, std::size_t* nonFiniteDropped = nullptr);
 
 // An OBJ's polylines (`l` elements), by the object or group that holds them:

@@ -51,7 +51,7 @@ void addBinaryTriangles(TriangleCollector& triangles, const char* triangle, std:
 // weld of the whole, in about half the time on two cores.
 Expected<WeldedMesh> readBinaryTriangles(const InputFile& file, const std::filesystem::path& path,
                                          std::uint32_t count, std::size_t* nonFiniteDropped,
-                                         StlCorners corners)
+                                         StlCorners corners, Progress* progress)
 {
     constexpr std::size_t kMinTrianglesPerShare = 50000;
     const std::size_t shares = corners == StlCorners::Welded ? sharesFor(count, kMinTrianglesPerShare) : 1;
@@ -74,6 +74,11 @@ Expected<WeldedMesh> readBinaryTriangles(const InputFile& file, const std::files
             }
             addBinaryTriangles(collected[share], block.data(), triangles);
             t += triangles;
+            if (share == 0) { // one thread reports; the shares are alike and run side by side
+                reportProgress(progress, "loading",
+                               kStlReadShare * double(t - start(0)) /
+                                   double(std::max<std::uint64_t>(start(1), 1)));
+            }
         }
     });
     if (std::find(failed.begin(), failed.end(), 1) != failed.end()) {
@@ -87,7 +92,7 @@ Expected<WeldedMesh> readBinaryTriangles(const InputFile& file, const std::files
 // STL's preamble says how long it is, so a file of any size (a sparse 2 GB one
 // whose count is 0) is judged without reading it all. Only ASCII is read whole.
 Expected<WeldedMesh> readStlAs(const std::filesystem::path& path, std::size_t* nonFiniteDropped,
-                               StlCorners corners)
+                               StlCorners corners, Progress* progress = nullptr)
 {
     Expected<InputFile> file = InputFile::open(path);
     if (!file) {
@@ -109,7 +114,7 @@ Expected<WeldedMesh> readStlAs(const std::filesystem::path& path, std::size_t* n
         std::memcpy(&count, head.data() + kHeaderBytes, sizeof count);
         expectedSize = kPreambleBytes + std::uint64_t{kTriangleBytes} * count;
         if (size == expectedSize) {
-            return readBinaryTriangles(*file, path, count, nonFiniteDropped, corners);
+            return readBinaryTriangles(*file, path, count, nonFiniteDropped, corners, progress);
         }
     }
     if (stl_reading::looksLikeText(head)) {
@@ -132,7 +137,7 @@ Expected<WeldedMesh> readStlAs(const std::filesystem::path& path, std::size_t* n
                     " triangles (binary STL of " + std::to_string(size) + " bytes, " +
                     std::to_string(expectedSize) + " expected)");
     }
-    return readBinaryTriangles(*file, path, count, nonFiniteDropped, corners);
+    return readBinaryTriangles(*file, path, count, nonFiniteDropped, corners, progress);
 }
 
 } // namespace
@@ -146,9 +151,10 @@ Expected<TriMesh> readStl(const std::filesystem::path& path, std::size_t* nonFin
     return std::move(read->mesh);
 }
 
-Expected<WeldedMesh> readStlWelded(const std::filesystem::path& path, std::size_t* nonFiniteDropped)
+Expected<WeldedMesh> readStlWelded(const std::filesystem::path& path, std::size_t* nonFiniteDropped,
+                                   Progress* progress)
 {
-    return readStlAs(path, nonFiniteDropped, StlCorners::Welded);
+    return readStlAs(path, nonFiniteDropped, StlCorners::Welded, progress);
 }
 
 } // namespace platefit

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "mesh/mesh_io.h"
 #include "support/stl_bytes.h"
@@ -38,18 +41,16 @@ void checkNormalsAndExtent(const WeldedMesh& read, const std::vector<Corners>& s
     CHECK(read.extent.bounds.max == high);
 }
 
-} // namespace
+// A 230 x 230 grid of quads as a soup (105 800 triangles: several read and
+// weld blocks, and on two cores two shares welded at once and joined), a
+// NaN triangle in the middle, and the corners a quad shares with the row
+// before far from where that row used them.
+constexpr int kCells = 230;
 
-TEST_CASE("an STL read welded holds the file's corners on shared vertices, binary and ASCII")
+std::vector<Corners> gridSoup()
 {
-    const auto dir = test::scratchDir("stl_welded");
-    // A 230 x 230 grid of quads as a soup (105 800 triangles: several read and
-    // weld blocks, and on two cores two shares welded at once and joined), a
-    // NaN triangle in the middle, and the corners a quad shares with the row
-    // before far from where that row used them.
     const float nan = std::numeric_limits<float>::quiet_NaN();
     std::vector<Corners> soup;
-    constexpr int kCells = 230;
     for (int i = 0; i < kCells; ++i) {
         for (int j = 0; j < kCells; ++j) {
             const glm::vec3 a(0.5f * i, 0.25f * j, 0.01f * (i ^ j)), b(0.5f * (i + 1), 0.25f * j, 0.0f),
@@ -61,6 +62,27 @@ TEST_CASE("an STL read welded holds the file's corners on shared vertices, binar
             soup.push_back({glm::vec3(nan, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)});
         }
     }
+    return soup;
+}
+
+// The stages and fractions a reader reported.
+class RecordedProgress final : public Progress {
+public:
+    void report(std::string_view stage, double fraction) override
+    {
+        stages.emplace_back(stage);
+        fractions.push_back(fraction);
+    }
+    std::vector<std::string> stages;
+    std::vector<double> fractions;
+};
+
+} // namespace
+
+TEST_CASE("an STL read welded holds the file's corners on shared vertices, binary and ASCII")
+{
+    const auto dir = test::scratchDir("stl_welded");
+    const std::vector<Corners> soup = gridSoup();
     const auto binary = dir / "grid.stl";
     test::writeBytes(binary, test::binaryStlBytes("grid", std::uint32_t(soup.size()), soup));
     std::string text = "solid grid\n";
@@ -93,4 +115,28 @@ TEST_CASE("an STL read welded holds the file's corners on shared vertices, binar
         CHECK(welded.positions == expected->positions);
         checkNormalsAndExtent(*read, soup);
     }
+}
+
+TEST_CASE("a binary STL read welded reports its triangles read, growing to its share of loading")
+{
+    const auto dir = test::scratchDir("stl_welded_progress");
+    const std::vector<Corners> soup = gridSoup();
+    const auto binary = dir / "grid.stl";
+    test::writeBytes(binary, test::binaryStlBytes("grid", std::uint32_t(soup.size()), soup));
+    RecordedProgress progress;
+    const auto read = readStlWelded(binary, nullptr, &progress);
+    REQUIRE(read.ok());
+    const auto quiet = readStlWelded(binary);
+    REQUIRE(quiet.ok());
+    CHECK(read->mesh.triangles == quiet->mesh.triangles); // reporting changes nothing read
+    // 105 801 triangles in blocks of 8192, in one or two shares: several reports.
+    REQUIRE(progress.fractions.size() >= 6);
+    for (std::size_t i = 0; i < progress.fractions.size(); ++i) {
+        CHECK(progress.stages[i] == "loading");
+        CHECK(progress.fractions[i] > 0.0);
+        if (i > 0) {
+            CHECK(progress.fractions[i] > progress.fractions[i - 1]);
+        }
+    }
+    CHECK(progress.fractions.back() == doctest::Approx(kStlReadShare));
 }

@@ -13,22 +13,13 @@
 #include "app_fixtures.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
+#include "support/recorded_progress.h"
 #include "support/test_files.h"
 
 namespace platefit {
 namespace {
 
-// Every report the export makes, in order.
-class RecordedProgress final : public Progress {
-public:
-    void report(std::string_view stage, double fraction) override
-    {
-        stages.emplace_back(stage);
-        fractions.push_back(fraction);
-    }
-    std::vector<std::string> stages;
-    std::vector<double> fractions;
-};
+using test::RecordedProgress;
 
 // Three placed plates on the flat bone: two kept and the current one.
 void threePlates(AppState& state, const std::filesystem::path& folder)

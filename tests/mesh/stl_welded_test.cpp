@@ -6,11 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <string>
-#include <string_view>
 #include <vector>
 
 #include "mesh/mesh_io.h"
+#include "support/recorded_progress.h"
 #include "support/stl_bytes.h"
 #include "support/test_files.h"
 #include "support/test_meshes.h"
@@ -65,18 +64,6 @@ std::vector<Corners> gridSoup()
     return soup;
 }
 
-// The stages and fractions a reader reported.
-class RecordedProgress final : public Progress {
-public:
-    void report(std::string_view stage, double fraction) override
-    {
-        stages.emplace_back(stage);
-        fractions.push_back(fraction);
-    }
-    std::vector<std::string> stages;
-    std::vector<double> fractions;
-};
-
 } // namespace
 
 TEST_CASE("an STL read welded holds the file's corners on shared vertices, binary and ASCII")
@@ -123,7 +110,7 @@ TEST_CASE("a binary STL read welded reports its triangles read, growing to its s
     const std::vector<Corners> soup = gridSoup();
     const auto binary = dir / "grid.stl";
     test::writeBytes(binary, test::binaryStlBytes("grid", std::uint32_t(soup.size()), soup));
-    RecordedProgress progress;
+    test::RecordedProgress progress;
     const auto read = readStlWelded(binary, nullptr, &progress);
     REQUIRE(read.ok());
     const auto quiet = readStlWelded(binary);

@@ -5,33 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "support/recorded_progress.h"
 #include "support/synthetic_volumes.h"
 #include "volume/isosurface.h"
 
 namespace platefit {
 namespace {
 
-// Records what it is told; cancels once it has been told cancelAfter times (0: never).
-class RecordedProgress final : public Progress {
-public:
-    explicit RecordedProgress(int cancelAfter = 0) : m_cancelAfter(cancelAfter) {}
-
-    void report(std::string_view stage, double fraction) override
-    {
-        stages.emplace_back(stage);
-        fractions.push_back(fraction);
-    }
-    bool cancelled() const override
-    {
-        return m_cancelAfter > 0 && static_cast<int>(fractions.size()) >= m_cancelAfter;
-    }
-
-    std::vector<std::string> stages;
-    std::vector<double> fractions;
-
-private:
-    int m_cancelAfter;
-};
+using test::RecordedProgress;
 
 Volume ballOf(int size)
 {

@@ -168,7 +168,9 @@ bool SceneView::renderCached(Workbench& bench, const SceneContent& content, cons
     if (!target) {
         return false;
     }
-    if (fresh || (fast && !keptFast) || !(key == (fast ? m_movingKey : m_drawnKey))) {
+    // A fast image is drawn every frame unless kept; a still one when the scene changed.
+    const bool redraw = fast ? !keptFast : !(key == m_drawnKey);
+    if (fresh || redraw) {
         target->bind();
         m_renderer->render(content, bench.view.camera(), size, glm::ivec4(0, 0, size));
         target->resolve();
